@@ -1,0 +1,1 @@
+"""The grammar of DX9 effect files (fx.lark), shipped as package data."""

@@ -1,0 +1,19 @@
+"""fxtool: lint, transpile (GLSL) and execute (NumPy) DirectX 9 HLSL effect files."""
+from __future__ import annotations
+
+from .diagnostics import Diagnostic, FxError, Span
+
+__version__ = "0.1.0"
+__all__ = ["load", "loads", "FxError", "Diagnostic", "Span", "__version__"]
+
+
+def load(path, defines=None, include_dirs=None):
+    """Load an effect file: preprocess, parse, lower and type-check. Raises FxError with diagnostics."""
+    from .front.pipeline import load as _load
+    return _load(path, defines, include_dirs)
+
+
+def loads(source: str, filename: str = "<string>", defines=None, include_dirs=None):
+    """Like `load`, for source text; `filename` is used in diagnostics and for relative includes."""
+    from .front.pipeline import compile_effect
+    return compile_effect(source, filename, defines, include_dirs)

@@ -1,0 +1,4 @@
+"""`python -m fxtool`: the command line."""
+from .cli import entry
+
+entry()

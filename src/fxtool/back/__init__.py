@@ -1,0 +1,1 @@
+"""Backends: generators that read the typed effect model (GLSL, NumPy)."""

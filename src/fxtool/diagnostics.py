@@ -1,0 +1,120 @@
+"""Diagnostics as data: source spans, diagnostic records, FxError, and the text renderer used at the CLI edge."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Optional
+
+
+@dataclass(frozen=True, slots=True)
+class Span:
+    """A location in an original source file (1-based line and column; end is exclusive)."""
+    file: str
+    line: int
+    col: int
+    end_line: int = 0
+    end_col: int = 0
+
+    def __post_init__(self):
+        if self.end_line == 0:
+            object.__setattr__(self, "end_line", self.line)
+            object.__setattr__(self, "end_col", self.col + 1)
+
+
+UNKNOWN_SPAN = Span("<unknown>", 1, 1)
+
+
+@dataclass(slots=True)
+class Fix:
+    """A text edit that repairs a diagnostic: replace span with `replacement`."""
+    message: str
+    edits: list  # list[tuple[Span, str]]
+
+
+@dataclass(slots=True)
+class Diagnostic:
+    code: str
+    message: str
+    span: Span = UNKNOWN_SPAN
+    severity: str = "error"  # "error" | "warning" | "note"
+    notes: list = field(default_factory=list)  # list[tuple[Span, str]]
+    fix: Optional[Fix] = None
+
+    @property
+    def file(self) -> str:
+        return self.span.file
+
+    @property
+    def line(self) -> int:
+        return self.span.line
+
+    @property
+    def column(self) -> int:
+        return self.span.col
+
+    def to_dict(self) -> dict:
+        return {
+            "code": self.code, "severity": self.severity, "message": self.message,
+            "file": self.span.file, "line": self.span.line, "column": self.span.col,
+            "end_line": self.span.end_line, "end_column": self.span.end_col,
+        }
+
+
+class FxError(Exception):
+    """Raised by the library when input cannot be processed; carries the diagnostics."""
+
+    def __init__(self, diagnostics: Iterable[Diagnostic]):
+        self.diagnostics = list(diagnostics)
+        first = self.diagnostics[0] if self.diagnostics else None
+        super().__init__(format_short(first) if first else "fxtool error")
+
+
+def error(code: str, message: str, span: Span = UNKNOWN_SPAN) -> FxError:
+    return FxError([Diagnostic(code, message, span)])
+
+
+def format_short(d: Diagnostic) -> str:
+    return f"{d.span.file}:{d.span.line}:{d.span.col}: {d.severity}[{d.code}]: {d.message}"
+
+
+class SourceCache:
+    """Maps file names to their text so diagnostics can show the offending line."""
+
+    def __init__(self):
+        self._texts: dict[str, list[str]] = {}
+
+    def add(self, name: str, text: str) -> None:
+        self._texts[name] = text.splitlines()
+
+    def line(self, name: str, line: int) -> Optional[str]:
+        lines = self._texts.get(name)
+        if lines is None:
+            try:
+                with open(name, encoding="utf-8", errors="replace") as f:
+                    lines = f.read().splitlines()
+            except OSError:
+                lines = []
+            self._texts[name] = lines
+        if 1 <= line <= len(lines):
+            return lines[line - 1]
+        return None
+
+
+def render(d: Diagnostic, sources: Optional[SourceCache] = None, color: bool = False) -> str:
+    """`file:line:col: severity[CODE]: message`, then the source line and a caret under the span."""
+    sources = sources or SourceCache()
+    head = format_short(d)
+    if color:
+        c = {"error": "31", "warning": "33"}.get(d.severity, "36")
+        head = f"\x1b[1m{d.span.file}:{d.span.line}:{d.span.col}:\x1b[0m \x1b[1;{c}m{d.severity}[{d.code}]\x1b[0m: {d.message}"
+    out = [head]
+    text = sources.line(d.span.file, d.span.line)
+    if text is not None:
+        text = text.replace("\t", " ")
+        width = max(1, (d.span.end_col - d.span.col) if d.span.end_line == d.span.line else len(text) - d.span.col + 1)
+        width = min(width, max(1, len(text) - d.span.col + 1))
+        gutter = f"{d.span.line:>5} | "
+        out.append(gutter + text)
+        out.append(" " * (len(gutter) + d.span.col - 1) + "^" + "~" * (width - 1))
+    for span, msg in d.notes:
+        out.append(f"  note: {span.file}:{span.line}:{span.col}: {msg}")
+    return "\n".join(out)

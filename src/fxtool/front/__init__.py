@@ -1,0 +1,1 @@
+"""Front end: preprocess, parse (Lark), lower to the typed effect model."""

@@ -1,0 +1,1217 @@
+"""Lowers the Lark parse tree to the typed effect model: resolves names, types every expression, makes
+implicit conversions explicit, resolves overloads and intrinsics, and collects semantic errors."""
+from __future__ import annotations
+
+from typing import Optional
+
+from lark import Token, Tree
+
+from ..diagnostics import Diagnostic, FxError, Span
+from ..ir import intrinsics
+from ..ir import nodes as N
+from ..ir.types import (BOOL, FLOAT, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, SimpleType,
+                        StructField, StructType, TextureType, Type, parse_builtin, promote, vector)
+
+ERROR = SimpleType("<error>")  # type of an expression that already produced a diagnostic (no cascades)
+
+VS_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_3_sw", "vs_4_0", "vs_4_0_level_9_1",
+               "vs_4_0_level_9_3", "vs_4_1", "vs_5_0"}
+PS_PROFILES = {"ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2_b", "ps_2_sw", "ps_3_0",
+               "ps_3_sw", "ps_4_0", "ps_4_0_level_9_1", "ps_4_0_level_9_3", "ps_4_1", "ps_5_0"}
+
+# Direct3D 10 system-value names accepted for their DX9 equivalents, as fxc does for SM 2/3 profiles.
+SV_SEMANTICS = {"SV_TARGET": "COLOR", "SV_POSITION": "POSITION", "SV_DEPTH": "DEPTH", "SV_ISFRONTFACE": "VFACE"}
+
+SWIZZLE_SETS = ("xyzw", "rgba")
+
+# Error codes (documented in docs/diagnostics.md).
+E_UNDECLARED = "E0200"
+E_NO_FUNCTION = "E0201"
+E_NO_OVERLOAD = "E0202"
+E_SWIZZLE = "E0203"
+E_TYPE = "E0204"
+E_REDEFINED = "E0205"
+E_NO_RETURN = "E0206"
+E_LVALUE = "E0207"
+E_ARGS = "E0208"
+E_SEMANTIC_USE = "E0209"
+E_TECH_FUNCTION = "E0210"
+E_PROFILE = "E0211"
+E_CONST = "E0212"
+E_BAD_STMT = "E0213"
+
+
+def parse_semantic(text: str) -> N.Semantic:
+    """`texcoord1` → TEXCOORD1, `COLOR` → COLOR0, `SV_Target2` → COLOR2 (raw text kept)."""
+    up = text.upper()
+    i = len(up)
+    while i > 0 and up[i - 1].isdigit():
+        i -= 1
+    name, index = up[:i], int(up[i:]) if i < len(up) else 0
+    name = SV_SEMANTICS.get(name, name)
+    return N.Semantic(name, index, text)
+
+
+def stage_semantic(sem: N.Semantic, stage: str, direction: str) -> N.Semantic:
+    """The DX9 meaning of a semantic at a use: `SV_Position` read by a pixel shader is VPOS."""
+    if sem.name == "POSITION" and stage == "pixel" and direction == "in" and sem.raw.upper().startswith("SV_"):
+        return N.Semantic("VPOS", sem.index, sem.raw)
+    return sem
+
+
+class Lowerer:
+    def __init__(self, pre, filename: str):
+        self.pre = pre
+        self.filename = filename
+        self.diags: list = []
+        self.warnings: list = []
+        self.scopes: list = [{}]
+        self.types: dict = {}  # struct and typedef names -> Type
+        self.functions: dict = {}  # name -> list[Function]
+        self.effect = N.Effect(filename, [], [], [], [])
+        self.func: Optional[N.Function] = None
+        self.loop_depth = 0
+
+    # ------------------------------------------------------------------ utilities
+    def span(self, node) -> Span:
+        if isinstance(node, Token):
+            return self.pre.span(node.line, node.column, node.end_line or node.line,
+                                 node.end_column or node.column + len(node.value))
+        m = node.meta
+        if getattr(m, "empty", True):
+            for c in node.children:
+                if isinstance(c, (Tree, Token)):
+                    return self.span(c)
+            return Span(self.filename, 1, 1)
+        return self.pre.span(m.line, m.column, m.end_line, m.end_column)
+
+    def error(self, code: str, msg: str, span: Span, notes=()) -> None:
+        self.diags.append(Diagnostic(code, msg, span, "error", list(notes)))
+
+    def warn(self, code: str, msg: str, span: Span) -> None:
+        self.warnings.append(Diagnostic(code, msg, span, "warning"))
+
+    def lookup(self, name: str) -> Optional[N.Variable]:
+        for scope in reversed(self.scopes):
+            v = scope.get(name)
+            if v is not None:
+                return v
+        return None
+
+    def declare(self, var: N.Variable) -> None:
+        scope = self.scopes[-1]
+        old = scope.get(var.name)
+        if old is not None:
+            self.error(E_REDEFINED, f"redefinition of '{var.name}'", var.span,
+                       [(old.span, f"'{var.name}' was first declared here")])
+            return
+        if len(self.scopes) == 1 and var.name in self.functions:
+            self.error(E_REDEFINED, f"'{var.name}' is already declared as a function", var.span)
+            return
+        scope[var.name] = var
+
+    # ------------------------------------------------------------------ top level
+    def lower(self, tree: Tree) -> N.Effect:
+        for pragma_span, text in getattr(self.pre, "pragmas", ()):
+            t = text.replace(" ", "").lower()
+            if t.startswith("pack_matrix("):
+                mode = t[len("pack_matrix("):].rstrip(")")
+                if mode in ("row_major", "column_major"):
+                    self.effect.pack_matrix = mode
+        for item in tree.children:
+            if not isinstance(item, Tree):
+                continue
+            handler = getattr(self, "top_" + item.data, None)
+            if handler is not None:
+                handler(item)
+        self.effect.warnings = self.warnings
+        self.effect.files = getattr(self.pre, "files", {})
+        self.effect.source = self.pre
+        if self.diags:
+            raise FxError(sorted(self.diags, key=lambda d: (d.span.file != self.filename, d.span.file,
+                                                            d.span.line, d.span.col)))
+        return self.effect
+
+    def top_empty_decl(self, t):
+        pass
+
+    def top_struct_def(self, t: Tree):
+        name_tok = t.children[0]
+        st = StructType(str(name_tok), [], self.span(name_tok))
+        if st.name in self.types:
+            self.error(E_REDEFINED, f"redefinition of type '{st.name}'", st.span)
+        self.types[st.name] = st
+        seen = {}
+        for fd in t.children[1:]:
+            mods, type_node, decls = self._split_decl(fd.children)
+            base = self.type_of(type_node)
+            interp = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
+            for d in decls:
+                ftype = self.array_type(base, d.children[1])
+                sem = self.semantic_of(d.children[2:])
+                f = StructField(str(d.children[0]), ftype, sem, self.span(d.children[0]), interp)
+                if f.name in seen:
+                    self.error(E_REDEFINED, f"duplicate field '{f.name}' in struct '{st.name}'", f.span)
+                seen[f.name] = f
+                st.fields.append(f)
+        self.effect.structs.append(st)
+
+    def _split_decl(self, children):
+        mods = []
+        i = 0
+        while i < len(children) and isinstance(children[i], Token) and children[i].type in ("MODIFIER", "PARAM_MOD"):
+            mods.append(str(children[i]))
+            i += 1
+        return mods, children[i], children[i + 1:]
+
+    def top_typedef_decl(self, t: Tree):
+        mods, type_node, rest = self._split_decl(t.children)
+        base = self.type_of(type_node)
+        for i in range(0, len(rest), 2):
+            name = str(rest[i])
+            ty = self.array_type(base, rest[i + 1])
+            if name in self.types:
+                self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
+            self.types[name] = ty
+            self.effect.typedefs.append(N.Typedef(name, ty, self.span(rest[i])))
+
+    def top_var_decl(self, t: Tree):
+        mods, type_node, decls = self._split_decl(t.children)
+        base = self.type_of(type_node)
+        for d in decls:
+            name_tok, dims, *rest = d.children
+            ty = self.array_type(base, dims)
+            var = N.Variable(str(name_tok), ty, "global", self.span(name_tok), frozenset(mods))
+            init_node = None
+            for r in rest:
+                if r is None:
+                    continue
+                if r.data == "semantic":
+                    var.semantic = parse_semantic(str(r.children[0]))
+                elif r.data == "register":
+                    var.register = ",".join(str(c) for c in r.children if c is not None)
+                elif r.data == "annotations":
+                    var.annotations = self.annotations(r)
+                elif r.data == "initializer":
+                    init_node = r.children[0]
+            if "row_major" in mods or "column_major" in mods:
+                pass  # packing only; kept in storage for reflection
+            if init_node is not None:
+                if isinstance(init_node, Tree) and init_node.data == "sampler_state":
+                    var.states = [self.state(s, sampler=True) for s in init_node.children]
+                    for s in var.states:
+                        if s.key == "texture" and isinstance(s.value, N.Variable):
+                            var.texture = s.value
+                else:
+                    var.init = self.initializer(init_node, ty)
+            elif "const" in mods and "static" in mods:
+                self.error(E_CONST, f"static const '{var.name}' needs an initializer", var.span)
+            self.declare(var)
+            self.effect.globals.append(var)
+
+    def annotations(self, t: Tree) -> list:
+        out = []
+        for a in t.children:
+            mods, type_node, rest = self._split_decl(a.children)
+            name_tok, dims, value = rest
+            out.append(N.Annotation(self.type_of(type_node), str(name_tok), self.annotation_value(value),
+                                    self.span(name_tok)))
+        return out
+
+    def annotation_value(self, v):
+        if isinstance(v, Token):
+            if v.type == "IDENT":
+                return str(v)
+            return self.literal_value(v)
+        if v.data == "string_lit":
+            return "".join(_unquote(str(s)) for s in v.children)
+        if v.data == "neg_number":
+            val = self.annotation_value(v.children[1])
+            return -val if str(v.children[0]) == "-" else val
+        if v.data == "bool_lit":
+            return str(v.children[0]).lower() == "true"
+        if v.data == "annotation_ident":
+            return str(v.children[0])
+        if v.data in ("float_lit", "int_lit"):
+            return self.literal_value(v.children[0])
+        if v.data == "annotation_list":
+            return tuple(self.annotation_value(c) for c in v.children)
+        if v.data == "annotation_ctor":
+            return tuple(self.annotation_value(c) for c in v.children[1:])
+        return None
+
+    def literal_value(self, tok: Token):
+        s = str(tok)
+        if tok.type == "FLOAT":
+            return float(s.rstrip("fFhHlL"))
+        if tok.type == "INT":
+            s2 = s.rstrip("uUlL")
+            return int(s2, 16) if s2[:2] in ("0x", "0X") else int(s2, 8) if len(s2) > 1 and s2[0] == "0" else int(s2)
+        if tok.type == "BOOL_LIT":
+            return s.lower() == "true"
+        return s
+
+    # ------------------------------------------------------------------ types
+    def type_of(self, t) -> Type:
+        if isinstance(t, Token):
+            return self.named_type(t)
+        d = t.data
+        if d == "type":
+            return self.named_type(t.children[0])
+        if d == "vector_type":
+            b = self.named_type(t.children[0])
+            n = int(t.children[1])
+            if isinstance(b, NumericType) and b.is_scalar and 1 <= n <= 4:
+                return vector(b.base, n)
+            self.error(E_TYPE, "invalid vector type", self.span(t))
+            return ERROR
+        if d == "matrix_type":
+            b = self.named_type(t.children[0])
+            r, c = int(t.children[1]), int(t.children[2])
+            if isinstance(b, NumericType) and b.is_scalar and 1 <= r <= 4 and 1 <= c <= 4:
+                return NumericType(b.base, r, c)
+            self.error(E_TYPE, "invalid matrix type", self.span(t))
+            return ERROR
+        if d == "vector_default":
+            return vector("float", 4)
+        if d == "matrix_default":
+            return NumericType("float", 4, 4)
+        if d == "struct_ref":
+            return self.named_type(t.children[0])
+        raise AssertionError(d)
+
+    def named_type(self, tok: Token) -> Type:
+        name = str(tok)
+        ty = self.types.get(name)
+        if ty is None:
+            ty = parse_builtin(name)
+        if ty is None:
+            self.error(E_UNDECLARED, f"unknown type '{name}'", self.span(tok))
+            return ERROR
+        return ty
+
+    def array_type(self, base: Type, dims: Optional[Tree]) -> Type:
+        if dims is None or not dims.children:
+            return base
+        ty = base
+        for d in reversed(dims.children):
+            size = 0
+            if d is not None:
+                e = self.expr(d)
+                v = const_value(e)
+                if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v <= 0:
+                    if e.type is not ERROR:
+                        self.error(E_CONST, "array size must be a positive integer constant", e.span)
+                else:
+                    size = int(v)
+            ty = ArrayType(ty, size)
+        return ty
+
+    def semantic_of(self, parts) -> Optional[N.Semantic]:
+        sem = None
+        for p in parts:
+            if isinstance(p, Tree) and p.data == "semantic":
+                sem = parse_semantic(str(p.children[0]))
+        return sem
+
+    # ------------------------------------------------------------------ functions
+    def top_function(self, t: Tree):
+        mods, type_node, rest = self._split_decl(t.children)
+        name_tok, params_node, *tail = rest
+        ret = self.type_of(type_node)
+        body_node = tail[-1] if tail and isinstance(tail[-1], Tree) and tail[-1].data == "block" else None
+        sem = self.semantic_of(tail)
+        name = str(name_tok)
+        fn = N.Function(name, ret, [], self.span(name_tok), sem, None, frozenset(mods))
+        if name in self.scopes[0]:
+            self.error(E_REDEFINED, f"'{name}' is already declared as a variable", fn.span)
+        self.scopes.append({})
+        if params_node.data == "params":
+            for p in params_node.children:
+                if p is None:
+                    continue
+                fn.params.append(self.param(p))
+        elif params_node.data == "void_params" and str(params_node.children[0]) != "void":
+            self.error(E_TYPE, f"parameter of type '{params_node.children[0]}' needs a name", self.span(params_node))
+        # Link to an earlier declaration with the same parameter types.
+        overloads = self.functions.setdefault(name, [])
+        prev = next((f for f in overloads if [str(p.type) for p in f.params] == [str(p.type) for p in fn.params]), None)
+        if prev is not None:
+            if prev.body is not None and body_node is not None:
+                self.error(E_REDEFINED, f"redefinition of function '{fn.signature}'", fn.span,
+                           [(prev.span, "first defined here")])
+            target = prev
+            if body_node is not None:
+                prev.params, prev.span, prev.return_semantic = fn.params, fn.span, fn.return_semantic or prev.return_semantic
+        else:
+            overloads.append(fn)
+            self.effect.functions.append(fn)
+            target = fn
+        if body_node is not None:
+            self.func = target
+            target.body = self.block(body_node, new_scope=False)
+            if not _is_void(ret) and ret is not ERROR and _falls_through(target.body):
+                self.error(E_NO_RETURN, f"function '{name}' must return a value on every path", fn.span)
+            self.func = None
+        self.scopes.pop()
+
+    def param(self, p: Tree) -> N.Variable:
+        mods, type_node, rest = self._split_decl(p.children)
+        name_tok, dims, *tail = rest
+        ty = self.array_type(self.type_of(type_node), dims)
+        direction = "inout" if "inout" in mods else "out" if "out" in mods else "in"
+        storage = frozenset(m for m in mods if m in ("uniform", "const"))
+        var = N.Variable(str(name_tok), ty, "param", self.span(name_tok), storage, direction=direction)
+        var.semantic = self.semantic_of([x for x in tail if isinstance(x, Tree) and x.data != "expr"])
+        default = [x for x in tail if x is not None and not (isinstance(x, Tree) and x.data in ("semantic", "register", "packoffset"))]
+        if default:
+            var.init = self.convert(self.expr(default[-1]), ty)
+        var.interpolation = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
+        self.declare(var)
+        return var
+
+    # ------------------------------------------------------------------ statements
+    def block(self, t: Tree, new_scope: bool = True) -> N.Block:
+        if new_scope:
+            self.scopes.append({})
+        stmts = []
+        for c in t.children:
+            s = self.stmt(c)
+            if s is not None:
+                stmts.append(s)
+        if new_scope:
+            self.scopes.pop()
+        return N.Block(self.span(t), stmts)
+
+    def stmt(self, t) -> Optional[N.Stmt]:
+        d = t.data
+        sp = self.span(t)
+        if d == "block":
+            return self.block(t)
+        if d == "local_decl":
+            return self.local_decl(t)
+        if d == "expr_stmt":
+            return N.ExprStmt(sp, self.expr(t.children[0]))
+        if d == "empty_stmt":
+            return None
+        if d == "if_stmt":
+            attrs = self.attributes(t.children[0])
+            cond = self.condition(t.children[1])
+            then = self.sub_stmt(t.children[2])
+            other = self.sub_stmt(t.children[3]) if len(t.children) > 3 and t.children[3] is not None else None
+            return N.If(sp, cond, then, other, attrs)
+        if d == "for_stmt":
+            attrs = self.attributes(t.children[0])
+            self.scopes.append({})
+            init_node = t.children[1]
+            if init_node.data == "local_decl":
+                init = self.local_decl(init_node)
+            else:
+                e = init_node.children[0] if init_node.children else None
+                init = N.ExprStmt(self.span(e), self.expr(e)) if e is not None else None
+            cond = self.condition(t.children[2]) if t.children[2] is not None else None
+            step = self.expr(t.children[3]) if t.children[3] is not None else None
+            self.loop_depth += 1
+            body = self.sub_stmt(t.children[4])
+            self.loop_depth -= 1
+            self.scopes.pop()
+            return N.For(sp, init, cond, step, body, attrs)
+        if d == "while_stmt":
+            attrs = self.attributes(t.children[0])
+            cond = self.condition(t.children[1])
+            self.loop_depth += 1
+            body = self.sub_stmt(t.children[2])
+            self.loop_depth -= 1
+            return N.While(sp, cond, body, attrs)
+        if d == "do_stmt":
+            attrs = self.attributes(t.children[0])
+            self.loop_depth += 1
+            body = self.sub_stmt(t.children[1])
+            self.loop_depth -= 1
+            return N.DoWhile(sp, body, self.condition(t.children[2]), attrs)
+        if d in ("break_stmt", "continue_stmt"):
+            if self.loop_depth == 0:
+                self.error(E_BAD_STMT, f"'{d[:-5]}' outside a loop", sp)
+            return N.Break(sp) if d == "break_stmt" else N.Continue(sp)
+        if d == "return_stmt":
+            value = t.children[0] if t.children else None
+            ret = self.func.return_type if self.func else VOID
+            if value is None:
+                if not _is_void(ret) and ret is not ERROR:
+                    self.error(E_TYPE, f"function must return a value of type '{ret}'", sp)
+                return N.Return(sp, None)
+            e = self.expr(value)
+            if _is_void(ret):
+                self.error(E_TYPE, "void function cannot return a value", e.span)
+                return N.Return(sp, e)
+            return N.Return(sp, self.convert(e, ret))
+        if d == "discard_stmt":
+            return N.Discard(sp)
+        raise AssertionError(d)
+
+    def sub_stmt(self, t) -> N.Stmt:
+        """A statement that forms its own scope (if/loop bodies)."""
+        self.scopes.append({})
+        s = self.stmt(t)
+        self.scopes.pop()
+        return s if s is not None else N.Block(self.span(t), [])
+
+    def attributes(self, t) -> tuple:
+        out = []
+        for a in t.children if t is not None else ():
+            out.append(str(a.children[0]).lower())
+        return tuple(out)
+
+    def condition(self, t) -> N.Expr:
+        e = self.expr(t)
+        if e.type is ERROR:
+            return e
+        if isinstance(e.type, NumericType) and e.type.is_scalar:
+            return self.convert(e, BOOL)
+        if isinstance(e.type, NumericType) and e.type.is_vector:
+            # fxc takes the first component of a vector condition (with a warning)
+            return self.convert(self.convert(e, NumericType(e.type.base)), BOOL)
+        self.error(E_TYPE, f"condition must be a scalar, not '{e.type}'", e.span)
+        return self.bad(e.span)
+
+    def local_decl(self, t: Tree) -> N.DeclStmt:
+        mods, type_node, decls = self._split_decl(t.children)
+        base = self.type_of(type_node)
+        out = []
+        for d in decls:
+            name_tok, dims, *rest = d.children
+            ty = self.array_type(base, dims)
+            var = N.Variable(str(name_tok), ty, "local", self.span(name_tok), frozenset(mods))
+            init = [r for r in rest if r is not None and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
+            if init:
+                var.init = self.initializer(init[-1], ty)
+            elif "const" in mods:
+                self.error(E_CONST, f"const '{var.name}' needs an initializer", var.span)
+            self.declare(var)  # after the initializer: `float x = x;` reads the outer x, as in C
+            if self.func is not None:
+                self.func.locals.append(var)
+            out.append(var)
+        return N.DeclStmt(self.span(t), out)
+
+    def initializer(self, node, ty: Type) -> N.Expr:
+        if isinstance(node, Tree) and node.data == "init_list":
+            return self.init_list(node, ty)
+        if isinstance(node, Tree) and node.data == "sampler_state":
+            self.error(E_TYPE, "sampler_state is only valid for a global sampler", self.span(node))
+            return self.bad(self.span(node))
+        return self.convert(self.expr(node), ty)
+
+    def init_list(self, node: Tree, ty: Type) -> N.Expr:
+        sp = self.span(node)
+        elems = []
+        for c in node.children:
+            if c is None:
+                continue
+            if isinstance(c, Tree) and c.data == "init_list":
+                inner = ty.elem if isinstance(ty, ArrayType) else ty
+                elems.append(self.init_list(c, inner))
+            else:
+                elems.append(self.expr(c))
+        # Flatten to scalar components, then regroup per the target type (C brace elision).
+        flat = []
+        for e in elems:
+            flat.extend(self.components(e))
+        if any(e.type is ERROR for e in flat):
+            return self.bad(sp)
+        leaves = list(_leaf_types(ty))
+        if len(flat) != len(leaves):
+            self.error(E_TYPE, f"initializer has {len(flat)} components, '{ty}' needs {len(leaves)}", sp)
+            return self.bad(sp)
+        return N.InitList(ty, sp, [self.convert(e, lt) for e, lt in zip(flat, leaves)])
+
+    def components(self, e: N.Expr) -> list:
+        """Scalar components of a numeric expression (for initializer lists), as typed sub-expressions."""
+        t = e.type
+        if isinstance(e, N.InitList):
+            return list(e.elems)
+        if not isinstance(t, NumericType) or t.is_scalar:
+            return [e]
+        if t.is_vector:
+            return [N.Swizzle(NumericType(t.base), e.span, e, (i,), "xyzw"[i]) for i in range(t.cols)]
+        return [N.MatrixSwizzle(NumericType(t.base), e.span, e, ((r, c),), f"_m{r}{c}")
+                for r in range(t.rows) for c in range(t.cols)]
+
+    # ------------------------------------------------------------------ techniques and states
+    def top_technique(self, t: Tree):
+        ch = [c for c in t.children[1:]]
+        name = next((str(c) for c in ch if isinstance(c, Token) and c.type == "IDENT"), f"technique{len(self.effect.techniques)}")
+        ann = next((self.annotations(c) for c in ch if isinstance(c, Tree) and c.data == "annotations"), [])
+        tech = N.Technique(name, ann, [], self.span(t.children[0]))
+        names = set()
+        for p in ch:
+            if isinstance(p, Tree) and p.data == "pass":
+                ps = self.pass_(p, len(tech.passes))
+                if ps.name in names:
+                    self.error(E_REDEFINED, f"duplicate pass '{ps.name}' in technique '{name}'", ps.span)
+                names.add(ps.name)
+                tech.passes.append(ps)
+        if any(x.name == name for x in self.effect.techniques):
+            self.error(E_REDEFINED, f"redefinition of technique '{name}'", tech.span)
+        self.effect.techniques.append(tech)
+
+    def pass_(self, p: Tree, index: int) -> N.Pass:
+        ch = p.children[1:]
+        name = next((str(c) for c in ch if isinstance(c, Token) and c.type == "IDENT"), f"p{index}")
+        ann = next((self.annotations(c) for c in ch if isinstance(c, Tree) and c.data == "annotations"), [])
+        ps = N.Pass(name, ann, [], self.span(p.children[0]))
+        for s in ch:
+            if isinstance(s, Tree) and s.data == "state":
+                st = self.state(s)
+                ps.states.append(st)
+                if st.key in ("vertexshader", "pixelshader"):
+                    if isinstance(st.value, N.ShaderBinding) or st.value is None:
+                        setattr(ps, "vertex_shader" if st.key == "vertexshader" else "pixel_shader", st.value)
+                    else:
+                        self.error(E_TYPE, f"'{st.name}' must be 'compile <profile> <function>(...)' or NULL", st.span)
+        return ps
+
+    def state(self, s: Tree, sampler: bool = False) -> N.StateAssignment:
+        name_tok, index, value = s.children
+        name = str(name_tok)
+        sp = self.span(name_tok)
+        idx = int(index) if index is not None else None
+        st = N.StateAssignment(name, idx, None, sp)
+        if value.data == "compile_value":
+            stage = {"vertexshader": "vertex", "pixelshader": "pixel"}.get(name.lower())
+            st.value = self.shader_binding(value, stage, sp)
+            return st
+        if value.data == "ref_value":
+            st.value = self.state_ref(value.children[0])
+            return st
+        node = value.children[0]
+        if isinstance(node, Tree) and node.data == "name":
+            tok = node.children[0]
+            var = self.lookup(str(tok))
+            if var is None:
+                st.value = None if str(tok).upper() == "NULL" else str(tok)  # enum-like: SrcAlpha, Linear, None
+            else:
+                st.value = var
+                st.expr = N.VarRef(var.type, self.span(tok), var)
+            return st
+        e = self.expr(node)
+        st.expr = e
+        v = const_value(e)
+        st.value = v if v is not None else e
+        return st
+
+    def state_ref(self, tok: Token):
+        var = self.lookup(str(tok))
+        if var is None:
+            self.error(E_UNDECLARED, f"undeclared identifier '{tok}'", self.span(tok))
+        return var
+
+    def shader_binding(self, value: Tree, stage: Optional[str], sp: Span):
+        _, profile_tok, fn_tok, args_node = value.children
+        profile = str(profile_tok)
+        if profile not in VS_PROFILES and profile not in PS_PROFILES:
+            self.error(E_PROFILE, f"unknown shader profile '{profile}'", self.span(profile_tok))
+        elif stage == "vertex" and profile not in VS_PROFILES:
+            self.error(E_PROFILE, f"'{profile}' is not a vertex shader profile", self.span(profile_tok))
+        elif stage == "pixel" and profile not in PS_PROFILES:
+            self.error(E_PROFILE, f"'{profile}' is not a pixel shader profile", self.span(profile_tok))
+        args = [self.expr(a) for a in args_node.children if a is not None]
+        name = str(fn_tok)
+        cands = [f for f in self.functions.get(name, []) if f.body is not None]
+        if not cands:
+            self.error(E_TECH_FUNCTION, f"shader entry point '{name}' is not a defined function", self.span(fn_tok))
+            return None
+        chosen = None
+        for f in cands:
+            uniforms = [p for p in f.params if "uniform" in p.storage]
+            needed = [p for p in uniforms if p.init is None]
+            if len(needed) <= len(args) <= len(uniforms):
+                chosen = f
+                break
+        if chosen is None:
+            f = cands[0]
+            n_uni = sum("uniform" in p.storage for p in f.params)
+            self.error(E_ARGS, f"'{name}' has {n_uni} uniform parameter{'s' if n_uni != 1 else ''}, "
+                       f"{len(args)} compile argument{'s' if len(args) != 1 else ''} given", self.span(fn_tok))
+            return None
+        uniforms = [p for p in chosen.params if "uniform" in p.storage]
+        conv = [self.convert(a, p.type) for a, p in zip(args, uniforms)]
+        for a in conv:
+            if a.type is not ERROR and const_value(a) is None and not _is_uniform_ref(a):
+                self.error(E_CONST, "compile argument must be a constant or a uniform", a.span)
+        return N.ShaderBinding(stage or "vertex", profile, chosen, conv, sp)
+
+    # ------------------------------------------------------------------ expressions
+    def bad(self, sp: Span) -> N.Expr:
+        return N.Literal(ERROR, sp, 0)
+
+    def expr(self, t) -> N.Expr:
+        if isinstance(t, Token):
+            return self.token_expr(t)
+        fn = getattr(self, "x_" + t.data, None)
+        if fn is None:
+            raise AssertionError(t.data)
+        return fn(t)
+
+    def token_expr(self, tok: Token) -> N.Expr:
+        sp = self.span(tok)
+        if tok.type == "FLOAT":
+            s = str(tok)
+            base = "half" if s[-1] in "hH" else "double" if s[-1] in "lL" else "float"
+            return N.Literal(NumericType(base), sp, float(s.rstrip("fFhHlL")))
+        if tok.type == "INT":
+            s = str(tok)
+            return N.Literal(UINT if "u" in s.lower() else INT, sp, self.literal_value(tok))
+        if tok.type == "BOOL_LIT":
+            return N.Literal(BOOL, sp, str(tok).lower() == "true")
+        if tok.type == "IDENT":
+            return self.x_name(Tree("name", [tok]))
+        raise AssertionError(tok.type)
+
+    def x_float_lit(self, t):
+        return self.token_expr(t.children[0])
+
+    x_int_lit = x_float_lit
+    x_bool_lit = x_float_lit
+
+    def x_string_lit(self, t):
+        return N.Literal(STRING, self.span(t), "".join(_unquote(str(s)) for s in t.children))
+
+    def x_name(self, t):
+        tok = t.children[0]
+        var = self.lookup(str(tok))
+        sp = self.span(tok)
+        if var is None:
+            if str(tok) in self.functions or intrinsics.is_intrinsic(str(tok)):
+                self.error(E_TYPE, f"function '{tok}' used as a value", sp)
+            else:
+                self.error(E_UNDECLARED, f"undeclared identifier '{tok}'", sp)
+            return self.bad(sp)
+        return N.VarRef(var.type, sp, var)
+
+    def x_member(self, t):
+        base = self.expr(t.children[0])
+        name_tok = t.children[1]
+        name = str(name_tok)
+        sp = _join(base.span, self.span(name_tok))
+        bt = base.type
+        if bt is ERROR:
+            return self.bad(sp)
+        if isinstance(bt, StructType):
+            f = bt.field(name)
+            if f is None:
+                self.error(E_SWIZZLE, f"struct '{bt.name}' has no field '{name}'", self.span(name_tok))
+                return self.bad(sp)
+            return N.Member(f.type, sp, base, f)
+        if isinstance(bt, NumericType) and not bt.is_matrix:
+            idx = _swizzle_indices(name, bt.size)
+            if idx is None:
+                self.error(E_SWIZZLE, f"invalid swizzle '.{name}' on '{bt}'", self.span(name_tok))
+                return self.bad(sp)
+            return N.Swizzle(vector(bt.base, len(idx)), sp, base, idx, name)
+        if isinstance(bt, NumericType) and bt.is_matrix:
+            els = _matrix_swizzle(name, bt.rows, bt.cols)
+            if els is None:
+                self.error(E_SWIZZLE, f"invalid matrix swizzle '.{name}' on '{bt}'", self.span(name_tok))
+                return self.bad(sp)
+            return N.MatrixSwizzle(vector(bt.base, len(els)), sp, base, els, name)
+        self.error(E_SWIZZLE, f"'{bt}' has no member '{name}'", self.span(name_tok))
+        return self.bad(sp)
+
+    def x_index(self, t):
+        base = self.expr(t.children[0])
+        idx = self.expr(t.children[1])
+        sp = self.span(t)
+        if base.type is ERROR or idx.type is ERROR:
+            return self.bad(sp)
+        bt = base.type
+        if not (isinstance(idx.type, NumericType) and idx.type.is_scalar):
+            self.error(E_TYPE, f"index must be a scalar, not '{idx.type}'", idx.span)
+            return self.bad(sp)
+        idx = self.convert(idx, INT) if idx.type.base not in ("int", "uint") else idx
+        if isinstance(bt, ArrayType):
+            return N.Index(bt.elem, sp, base, idx)
+        if isinstance(bt, NumericType) and bt.is_matrix:
+            return N.Index(bt.row_type(), sp, base, idx)
+        if isinstance(bt, NumericType) and bt.is_vector:
+            return N.Index(NumericType(bt.base), sp, base, idx)
+        self.error(E_TYPE, f"cannot index a value of type '{bt}'", sp)
+        return self.bad(sp)
+
+    def x_unop(self, t):
+        op = str(t.children[0])
+        e = self.expr(t.children[1])
+        sp = self.span(t)
+        if e.type is ERROR:
+            return self.bad(sp)
+        if not isinstance(e.type, NumericType):
+            self.error(E_TYPE, f"operator '{op}' needs a numeric operand, not '{e.type}'", sp)
+            return self.bad(sp)
+        if op == "!":
+            return N.Unary(e.type.with_base("bool"), sp, op, self.convert(e, e.type.with_base("bool")))
+        if op == "~":
+            if e.type.base not in ("int", "uint"):
+                self.error(E_TYPE, f"operator '~' needs an integer operand, not '{e.type}'", sp)
+                return self.bad(sp)
+            return N.Unary(e.type, sp, op, e)
+        if e.type.base == "bool":
+            e = self.convert(e, e.type.with_base("int"))
+        if op == "-" and isinstance(e, N.Literal) and not isinstance(e.value, bool):
+            return N.Literal(e.type, sp, -e.value)
+        return N.Unary(e.type, sp, op, e)
+
+    def x_pre_incdec(self, t):
+        return self._incdec(t, str(t.children[0]), t.children[1], True)
+
+    def x_post_incdec(self, t):
+        return self._incdec(t, str(t.children[1]), t.children[0], False)
+
+    def _incdec(self, t, op, target_node, prefix):
+        target = self.expr(target_node)
+        sp = self.span(t)
+        if target.type is ERROR:
+            return self.bad(sp)
+        self.check_lvalue(target)
+        if not isinstance(target.type, NumericType):
+            self.error(E_TYPE, f"operator '{op}' needs a numeric operand", sp)
+            return self.bad(sp)
+        return N.IncDec(target.type, sp, op, target, prefix)
+
+    def x_binop(self, t):
+        left = self.expr(t.children[0])
+        op = str(t.children[1])
+        right = self.expr(t.children[2])
+        return self.binary(op, left, right, self.span(t))
+
+    def binary(self, op: str, left: N.Expr, right: N.Expr, sp: Span) -> N.Expr:
+        if left.type is ERROR or right.type is ERROR:
+            return self.bad(sp)
+        lt, rt = left.type, right.type
+        if not (isinstance(lt, NumericType) and isinstance(rt, NumericType)):
+            self.error(E_TYPE, f"operator '{op}' cannot combine '{lt}' and '{rt}'", sp)
+            return self.bad(sp)
+        shape = self.common_shape(lt, rt, sp, op)
+        if shape is None:
+            return self.bad(sp)
+        if op in ("&&", "||"):
+            base = "bool"
+        elif op in ("&", "|", "^", "<<", ">>", "%") and op != "%":
+            base = promote(lt.base, rt.base)
+            if base not in ("int", "uint", "bool"):
+                self.error(E_TYPE, f"operator '{op}' needs integer operands, not '{lt}' and '{rt}'", sp)
+                return self.bad(sp)
+            base = "int" if base == "bool" else base
+        else:
+            base = promote(lt.base, rt.base)
+            if base == "bool" and op in ("+", "-", "*", "/", "%", "<", ">", "<=", ">="):
+                base = "int"
+        ot = NumericType(base, *shape)
+        left, right = self.convert(left, ot), self.convert(right, ot)
+        rtype = ot.with_base("bool") if op in ("<", ">", "<=", ">=", "==", "!=", "&&", "||") else ot
+        return N.Binary(rtype, sp, op, left, right)
+
+    def common_shape(self, a: NumericType, b: NumericType, sp: Span, what: str):
+        """Shape both operands convert to: a scalar splats; otherwise the smaller shape (fxc truncates)."""
+        if a.is_scalar:
+            return (b.rows, b.cols)
+        if b.is_scalar:
+            return (a.rows, a.cols)
+        if a.is_matrix != b.is_matrix:
+            self.error(E_TYPE, f"operator '{what}' cannot combine '{a}' and '{b}'", sp)
+            return None
+        return (min(a.rows, b.rows), min(a.cols, b.cols))
+
+    def x_ternary(self, t):
+        cond = self.expr(t.children[0])
+        a = self.expr(t.children[1])
+        b = self.expr(t.children[2])
+        sp = self.span(t)
+        if ERROR in (cond.type, a.type, b.type):
+            return self.bad(sp)
+        if isinstance(a.type, NumericType) and isinstance(b.type, NumericType) and isinstance(cond.type, NumericType):
+            shape = self.common_shape(a.type, b.type, sp, "?:")
+            if shape is None:
+                return self.bad(sp)
+            if not cond.type.is_scalar:
+                shape = self.common_shape(cond.type, NumericType("float", *shape), sp, "?:")
+                if shape is None:
+                    return self.bad(sp)
+            ot = NumericType(promote(a.type.base, b.type.base), *shape)
+            ct = NumericType("bool", *shape) if not cond.type.is_scalar else BOOL
+            return N.Ternary(ot, sp, self.convert(cond, ct), self.convert(a, ot), self.convert(b, ot))
+        if isinstance(cond.type, NumericType) and cond.type.is_scalar and _same_type(a.type, b.type):
+            return N.Ternary(a.type, sp, self.convert(cond, BOOL), a, b)
+        self.error(E_TYPE, f"'?:' branches have incompatible types '{a.type}' and '{b.type}'", sp)
+        return self.bad(sp)
+
+    def x_assign(self, t):
+        target = self.expr(t.children[0])
+        op = str(t.children[1])
+        value = self.expr(t.children[2])
+        sp = self.span(t)
+        if target.type is ERROR or value.type is ERROR:
+            return self.bad(sp)
+        self.check_lvalue(target)
+        if op != "=":
+            # `a op= b` types as `a = a op b`, converted back to the target type
+            comb = self.binary(op[:-1], target, value, sp)
+            if comb.type is ERROR:
+                return comb
+            value = comb.right
+            if isinstance(target.type, NumericType) and isinstance(value.type, NumericType) \
+                    and value.type.components > target.type.components:
+                value = self.convert(value, NumericType(value.type.base, target.type.rows, target.type.cols))
+            value = self.convert(value, target.type if not isinstance(target.type, NumericType)
+                                 else target.type.with_base(value.type.base) if isinstance(value.type, NumericType) else target.type)
+            return N.Assign(target.type, sp, op, target, value)
+        return N.Assign(target.type, sp, op, target, self.convert(value, target.type))
+
+    def x_comma(self, t):
+        left = self.expr(t.children[0])
+        right = self.expr(t.children[1])
+        return N.Binary(right.type, self.span(t), ",", left, right)
+
+    def check_lvalue(self, e: N.Expr) -> bool:
+        root = e
+        while True:
+            if isinstance(root, N.Swizzle):
+                if len(set(root.indices)) != len(root.indices):
+                    self.error(E_LVALUE, f"swizzle '.{root.text}' repeats a component and cannot be assigned", root.span)
+                    return False
+                root = root.base
+            elif isinstance(root, N.MatrixSwizzle):
+                root = root.base
+            elif isinstance(root, (N.Member, N.Index)):
+                root = root.base
+            else:
+                break
+        if isinstance(root, N.VarRef):
+            v = root.var
+            if v.is_const or (v.kind == "global" and v.is_uniform):
+                what = "a constant" if v.is_const else "a uniform"
+                self.error(E_LVALUE, f"cannot assign to '{v.name}': it is {what}", e.span)
+                return False
+            if v.kind == "param" and "uniform" in v.storage:
+                self.error(E_LVALUE, f"cannot assign to uniform parameter '{v.name}'", e.span)
+                return False
+            return True
+        self.error(E_LVALUE, "expression is not assignable (not an l-value)", e.span)
+        return False
+
+    def x_cast(self, t):
+        ty = self.array_type(self.type_of(t.children[0]), t.children[1])
+        e = self.expr(t.children[2])
+        sp = self.span(t)
+        if ty is ERROR or e.type is ERROR:
+            return self.bad(sp)
+        return self.convert(e, ty, explicit=True, span=sp)
+
+    def x_construct(self, t):
+        ty = self.type_of(t.children[0])
+        sp = self.span(t)
+        args = [self.expr(a) for a in t.children[1].children if a is not None]
+        if ty is ERROR or any(a.type is ERROR for a in args):
+            return self.bad(sp)
+        if not isinstance(ty, NumericType):
+            self.error(E_TYPE, f"'{ty}' cannot be constructed with '(...)'", sp)
+            return self.bad(sp)
+        for a in args:
+            if not isinstance(a.type, NumericType):
+                self.error(E_TYPE, f"constructor argument of type '{a.type}' is not numeric", a.span)
+                return self.bad(sp)
+        total = sum(a.type.components for a in args)
+        if len(args) == 1 and args[0].type.is_scalar and ty.components > 1:
+            return self.convert(args[0], ty, span=sp)  # float3(0): splat
+        if total != ty.components:
+            self.error(E_ARGS, f"'{ty}' needs {ty.components} components, {total} given", sp)
+            return self.bad(sp)
+        conv = [self.convert(a, a.type.with_base(ty.base)) for a in args]
+        if len(conv) == 1 and _same_type(conv[0].type, ty):
+            return conv[0]
+        return N.Construct(ty, sp, conv)
+
+    def x_call(self, t):
+        name_tok = t.children[0]
+        name = str(name_tok)
+        sp = self.span(t)
+        args = [self.expr(a) for a in t.children[1].children if a is not None]
+        if any(a.type is ERROR for a in args):
+            return self.bad(sp)
+        if name in self.functions:
+            return self.user_call(name, args, sp, name_tok)
+        if intrinsics.is_intrinsic(name):
+            try:
+                params, result, outs = intrinsics.resolve(name, [a.type for a in args])
+            except LookupError as err:
+                self.error(E_NO_OVERLOAD, f"no matching overload for '{name}': {err}", sp)
+                return self.bad(sp)
+            conv = []
+            for i, (a, p) in enumerate(zip(args, params)):
+                if i in outs:
+                    self.check_lvalue(a)
+                    if not _same_type(a.type, p):
+                        self.error(E_TYPE, f"out argument {i + 1} of '{name}' must be '{p}', not '{a.type}'", a.span)
+                    conv.append(a)
+                else:
+                    conv.append(self.convert(a, p, quiet_truncate=name == "mul"))
+            return N.IntrinsicCall(result, sp, name, conv)
+        var = self.lookup(name)
+        if var is not None:
+            self.error(E_TYPE, f"'{name}' is a variable, not a function", self.span(name_tok))
+        else:
+            self.error(E_NO_FUNCTION, f"undeclared function '{name}'", self.span(name_tok))
+        return self.bad(sp)
+
+    def user_call(self, name, args, sp, name_tok):
+        best, best_cost, tie = None, None, False
+        for f in self.functions[name]:
+            cost = self.match_cost(f, args)
+            if cost is None:
+                continue
+            if best_cost is None or cost < best_cost:
+                best, best_cost, tie = f, cost, False
+            elif cost == best_cost:
+                tie = True
+        if best is None:
+            sigs = "; ".join(f.signature for f in self.functions[name])
+            given = ", ".join(str(a.type) for a in args)
+            if len(self.functions[name]) == 1 and len(args) != len(self.functions[name][0].params):
+                f = self.functions[name][0]
+                self.error(E_ARGS, f"'{name}' takes {len(f.params)} argument{'s' if len(f.params) != 1 else ''}, "
+                           f"{len(args)} given", self.span(name_tok))
+            else:
+                self.error(E_NO_OVERLOAD, f"no matching overload for '{name}({given})'; candidates: {sigs}", sp)
+            return self.bad(sp)
+        if tie:
+            self.error(E_NO_OVERLOAD, f"ambiguous call to overloaded function '{name}'", sp)
+        conv = []
+        for a, p in zip(args, best.params):
+            if p.direction in ("out", "inout"):
+                self.check_lvalue(a)
+                conv.append(a)
+            else:
+                conv.append(self.convert(a, p.type))
+        # default parameter values fill the rest
+        for p in best.params[len(args):]:
+            conv.append(p.init)
+        return N.Call(best.return_type, sp, best, conv)
+
+    def match_cost(self, f: N.Function, args) -> Optional[int]:
+        params = f.params
+        required = sum(1 for p in params if p.init is None)
+        if not (required <= len(args) <= len(params)):
+            return None
+        cost = 0
+        for a, p in zip(args, params):
+            c = conversion_cost(a.type, p.type)
+            if c is None or (p.direction != "in" and c != 0):
+                return None
+            cost += c
+        return cost
+
+    # ------------------------------------------------------------------ conversions
+    def convert(self, e: N.Expr, to: Type, explicit: bool = False, span: Optional[Span] = None,
+                quiet_truncate: bool = False) -> N.Expr:
+        frm = e.type
+        sp = span or e.span
+        if frm is ERROR or to is ERROR or _same_type(frm, to):
+            return e
+        if isinstance(frm, NumericType) and isinstance(to, NumericType):
+            cur = e
+            if (frm.rows, frm.cols) != (to.rows, to.cols):
+                shape_kind = _shape_conversion(frm, to, explicit)
+                if shape_kind is None:
+                    self.error(E_TYPE, f"cannot convert '{frm}' to '{to}'", sp)
+                    return self.bad(sp)
+                if shape_kind == "truncate" and not explicit and not quiet_truncate:
+                    self.warn("W0001", f"implicit truncation of '{frm}' to '{to}'", sp)
+                cur = N.Convert(NumericType(frm.base, to.rows, to.cols), sp, cur, shape_kind, explicit)
+            if cur.type.base != to.base:
+                if isinstance(cur, N.Literal) and not explicit:
+                    return N.Literal(to, sp, _cast_literal(cur.value, to.base))
+                cur = N.Convert(to, sp, cur, "base", explicit)
+            return cur
+        if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
+            return e
+        if isinstance(to, StructType) and explicit and isinstance(frm, NumericType) and frm.is_scalar:
+            return N.Convert(to, sp, e, "cast", True)
+        self.error(E_TYPE, f"cannot convert '{frm}' to '{to}'", sp)
+        return self.bad(sp)
+
+
+# ---------------------------------------------------------------------- helpers
+def conversion_cost(frm: Type, to: Type) -> Optional[int]:
+    if _same_type(frm, to):
+        return 0
+    if isinstance(frm, NumericType) and isinstance(to, NumericType):
+        if (frm.rows, frm.cols) == (to.rows, to.cols):
+            return 1 if frm.is_float == to.is_float else 2
+        kind = _shape_conversion(frm, to, False)
+        if kind == "splat":
+            return 3
+        if kind == "truncate":
+            return 4
+        return None
+    if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
+        return 1
+    return None
+
+
+def _shape_conversion(frm: NumericType, to: NumericType, explicit: bool) -> Optional[str]:
+    if frm.is_scalar:
+        return "splat"
+    if to.is_scalar:
+        return "truncate"
+    if frm.is_vector and to.is_vector:
+        return "truncate" if to.cols < frm.cols else None
+    if frm.is_matrix and to.is_matrix:
+        return "truncate" if to.rows <= frm.rows and to.cols <= frm.cols else None
+    if frm.components == to.components:
+        return "cast"  # float4 <-> float2x2 reinterpretation, row by row
+    return None
+
+
+def _same_type(a: Type, b: Type) -> bool:
+    if a is b:
+        return True
+    if isinstance(a, StructType) or isinstance(b, StructType):
+        return False
+    return a == b
+
+
+def _is_void(t: Type) -> bool:
+    return t is VOID
+
+
+def _cast_literal(v, base: str):
+    if base == "bool":
+        return bool(v)
+    if base in ("int", "uint"):
+        return int(v)
+    return float(v)
+
+
+def _is_uniform_ref(e: N.Expr) -> bool:
+    while isinstance(e, N.Convert):
+        e = e.expr
+    return isinstance(e, N.VarRef) and e.var.is_uniform
+
+
+def _swizzle_indices(name: str, size: int) -> Optional[tuple]:
+    if not 1 <= len(name) <= 4:
+        return None
+    for letters in SWIZZLE_SETS:
+        if all(c in letters for c in name):
+            idx = tuple(letters.index(c) for c in name)
+            if all(i < size for i in idx):
+                return idx
+            return None
+    return None
+
+
+def _matrix_swizzle(name: str, rows: int, cols: int) -> Optional[tuple]:
+    """`_m00_m11` (zero-based) or `_11_22` (one-based) → ((0, 0), (1, 1))."""
+    if not name.startswith("_"):
+        return None
+    parts = name[1:].split("_")
+    out = []
+    for p in parts:
+        if len(p) == 3 and p[0] == "m" and p[1:].isdigit():
+            r, c = int(p[1]), int(p[2])
+        elif len(p) == 2 and p.isdigit():
+            r, c = int(p[0]) - 1, int(p[1]) - 1
+        else:
+            return None
+        if not (0 <= r < rows and 0 <= c < cols):
+            return None
+        out.append((r, c))
+    return tuple(out) if 1 <= len(out) <= 4 else None
+
+
+def _leaf_types(t: Type):
+    if isinstance(t, ArrayType):
+        for _ in range(max(t.size, 1)):
+            yield from _leaf_types(t.elem)
+    elif isinstance(t, StructType):
+        for f in t.fields:
+            yield from _leaf_types(f.type)
+    elif isinstance(t, NumericType):
+        for _ in range(t.components):
+            yield NumericType(t.base)
+    else:
+        yield t
+
+
+def _falls_through(s) -> bool:
+    """Can control reach the end of statement `s`? (conservative: loops may always exit)."""
+    if isinstance(s, (N.Return, N.Discard)):
+        return False
+    if isinstance(s, N.Block):
+        return all(_falls_through(x) for x in s.stmts)
+    if isinstance(s, N.If):
+        return s.otherwise is None or _falls_through(s.then) or _falls_through(s.otherwise)
+    if isinstance(s, N.DoWhile):
+        return _falls_through(s.body)
+    return True
+
+
+def _join(a: Span, b: Span) -> Span:
+    if a.file != b.file:
+        return a
+    return Span(a.file, a.line, a.col, b.end_line, b.end_col)
+
+
+def _unquote(s: str) -> str:
+    body = s[1:-1]
+    if "\\" not in body:
+        return body
+    return body.encode("latin-1", "backslashreplace").decode("unicode_escape")
+
+
+def const_value(e: N.Expr):
+    """Compile-time value of an expression (Python number/bool or tuple), or None."""
+    if isinstance(e, N.Literal):
+        return None if e.type is ERROR or e.type is STRING else e.value
+    if isinstance(e, N.Convert) and e.kind == "base":
+        v = const_value(e.expr)
+        if v is None or isinstance(v, tuple):
+            return None
+        return _cast_literal(v, e.type.base)
+    if isinstance(e, N.Convert) and e.kind == "splat" and isinstance(e.type, NumericType):
+        v = const_value(e.expr)
+        return None if v is None else (v,) * e.type.components if e.type.components > 1 else v
+    if isinstance(e, N.Unary):
+        v = const_value(e.operand)
+        if isinstance(v, (int, float)):
+            return -v if e.op == "-" else v if e.op == "+" else (not v) if e.op == "!" else ~int(v)
+        return None
+    if isinstance(e, N.Binary):
+        a, b = const_value(e.left), const_value(e.right)
+        if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+            try:
+                import operator as op
+                fn = {"+": op.add, "-": op.sub, "*": op.mul, "<": op.lt, ">": op.gt, "<=": op.le, ">=": op.ge,
+                      "==": op.eq, "!=": op.ne}.get(e.op)
+                if fn:
+                    return fn(a, b)
+                if e.op == "/":
+                    return a / b if e.type.is_float else int(a / b)
+                if e.op == "%":
+                    return a % b
+            except (ZeroDivisionError, OverflowError):
+                return None
+        return None
+    if isinstance(e, N.VarRef) and e.var.is_const and "static" in e.var.storage and e.var.init is not None:
+        return const_value(e.var.init)
+    if isinstance(e, N.Construct):
+        vals = [const_value(a) for a in e.args]
+        if any(v is None for v in vals):
+            return None
+        flat = []
+        for v in vals:
+            flat.extend(v if isinstance(v, tuple) else (v,))
+        return tuple(flat)
+    return None
+
+
+def lower(tree, pre, filename: str) -> N.Effect:
+    return Lowerer(pre, filename).lower(tree)

@@ -1,0 +1,246 @@
+"""The SM 2/3 intrinsic function table: which intrinsics exist, their parameter kinds and result types.
+
+`resolve(name, arg_types)` returns (param_types, result_type, out_params) or raises LookupError with a
+message. Parameter types are what each argument must be converted to; the lowering inserts the conversions.
+"""
+from __future__ import annotations
+
+from .types import (BOOL, FLOAT, FLOAT4, INT, NumericType, SamplerType, Type, matrix, vector)
+
+# Component-wise float functions of one argument: T -> T (ints are converted to float).
+FLOAT_UNARY = frozenset("""sin cos tan asin acos atan sinh cosh tanh exp exp2 log log2 log10 sqrt rsqrt
+    frac floor ceil round trunc saturate ddx ddy fwidth degrees radians rcp ddx_coarse ddx_fine ddy_coarse
+    ddy_fine""".split())
+# Component-wise of one argument that keep int types.
+ANY_UNARY = frozenset(["abs"])
+FLOAT_BINARY = frozenset("atan2 pow fmod step ldexp".split())
+ANY_BINARY = frozenset("min max".split())
+FLOAT_TERNARY = frozenset("lerp smoothstep mad fma".split())
+ANY_TERNARY = frozenset(["clamp"])
+BOOL_UNARY = frozenset("isnan isinf isfinite".split())
+REDUCE_BOOL = frozenset("all any".split())
+
+TEXTURE_FUNCS = {
+    # name: (sampler dim, coordinate size, extra float args sizes)
+}
+for _dim, _n in (("1D", 1), ("2D", 2), ("3D", 3), ("CUBE", 3)):
+    _p = "tex" + _dim
+    TEXTURE_FUNCS[_p] = (_dim, _n, ())
+    TEXTURE_FUNCS[_p + "lod"] = (_dim, 4, ())
+    TEXTURE_FUNCS[_p + "bias"] = (_dim, 4, ())
+    TEXTURE_FUNCS[_p + "proj"] = (_dim, 4, ())
+    TEXTURE_FUNCS[_p + "grad"] = (_dim, _n, (_n, _n))
+
+OTHER = frozenset("""dot cross length distance normalize reflect refract faceforward mul transpose determinant
+    lit sincos modf frexp D3DCOLORtoUBYTE4 noise clip dst sign asfloat asint asuint abort errorf printf""".split())
+
+NAMES = (FLOAT_UNARY | ANY_UNARY | FLOAT_BINARY | ANY_BINARY | FLOAT_TERNARY | ANY_TERNARY | BOOL_UNARY
+         | REDUCE_BOOL | frozenset(TEXTURE_FUNCS) | OTHER) - frozenset(["abort", "errorf", "printf"])
+
+
+def is_intrinsic(name: str) -> bool:
+    return name in NAMES
+
+
+def _num(t: Type, i: int) -> NumericType:
+    if not isinstance(t, NumericType):
+        raise LookupError(f"argument {i + 1} must be numeric, not '{t}'")
+    return t
+
+
+def _float_base(ts) -> str:
+    bases = {t.base for t in ts}
+    if "double" in bases:
+        return "double"
+    if bases and bases <= {"half"}:
+        return "half"
+    return "float"
+
+
+def _any_base(ts) -> str:
+    bases = {t.base for t in ts}
+    if bases & {"half", "float", "double"}:
+        return _float_base([t for t in ts if t.is_float])
+    if "uint" in bases and "int" not in bases:
+        return "uint"
+    return "int"
+
+
+def _common_shape(ts):
+    """HLSL: scalars splat; otherwise the smallest vector/matrix shape wins (truncation)."""
+    shaped = [t for t in ts if not t.is_scalar]
+    if not shaped:
+        return (0, 0)
+    mats = [t for t in shaped if t.is_matrix]
+    if mats and len(mats) == len(shaped):
+        return (min(t.rows for t in mats), min(t.cols for t in mats))
+    if mats:
+        vecs = [t for t in shaped if t.is_vector]
+        return (0, min(t.cols for t in vecs))
+    return (0, min(t.cols for t in shaped))
+
+
+def _map(ts, base):
+    rows, cols = _common_shape(ts)
+    t = NumericType(base, rows, cols)
+    return [t] * len(ts), t
+
+
+def _vec(t: NumericType, base="float") -> NumericType:
+    """Argument as a float vector of its own length (scalars stay scalars)."""
+    if t.is_matrix:
+        raise LookupError(f"a vector is required, not '{t}'")
+    return NumericType(base, 0, t.cols)
+
+
+def resolve(name: str, args: list):
+    """Resolve intrinsic `name` for argument types `args`. Returns (param_types, result_type, out_indices)."""
+    n = len(args)
+
+    def want(k):
+        if n != k:
+            raise LookupError(f"'{name}' takes {k} argument{'s' if k != 1 else ''}, {n} given")
+
+    if name in FLOAT_UNARY or name in BOOL_UNARY or name in ANY_UNARY:
+        want(1)
+        t = _num(args[0], 0)
+        base = _any_base([t]) if name in ANY_UNARY else _float_base([t])
+        if name in BOOL_UNARY:
+            return [t.with_base(base)], t.with_base("bool"), ()
+        return [t.with_base(base)], t.with_base(base), ()
+    if name == "sign":
+        want(1)
+        t = _num(args[0], 0)
+        return [t], t.with_base("int"), ()
+    if name in FLOAT_BINARY or name in ANY_BINARY:
+        want(2)
+        ts = [_num(a, i) for i, a in enumerate(args)]
+        return (*_map(ts, _any_base(ts) if name in ANY_BINARY else _float_base(ts)), ())
+    if name in FLOAT_TERNARY or name in ANY_TERNARY:
+        want(3)
+        ts = [_num(a, i) for i, a in enumerate(args)]
+        return (*_map(ts, _any_base(ts) if name in ANY_TERNARY else _float_base(ts)), ())
+    if name in REDUCE_BOOL:
+        want(1)
+        t = _num(args[0], 0)
+        return [t], BOOL, ()
+    if name in ("dot", "distance"):
+        want(2)
+        ts = [_num(a, i) for i, a in enumerate(args)]
+        k = min(t.size for t in ts) if all(not t.is_scalar for t in ts) else max(t.size for t in ts)
+        base = _any_base(ts) if name == "dot" else _float_base(ts)
+        p = vector(base, k)
+        return [p, p], NumericType(base), ()
+    if name == "length":
+        want(1)
+        t = _vec(_num(args[0], 0), _float_base([args[0]]))
+        return [t], NumericType(t.base), ()
+    if name == "normalize":
+        want(1)
+        t = _vec(_num(args[0], 0), _float_base([args[0]]))
+        return [t], t, ()
+    if name == "cross":
+        want(2)
+        return [vector("float", 3)] * 2, vector("float", 3), ()
+    if name == "reflect":
+        want(2)
+        ts = [_num(a, i) for i, a in enumerate(args)]
+        k = min(t.size for t in ts)
+        p = vector(_float_base(ts), k)
+        return [p, p], p, ()
+    if name == "refract":
+        want(3)
+        ts = [_num(a, i) for i, a in enumerate(args)]
+        k = min(ts[0].size, ts[1].size)
+        p = vector(_float_base(ts), k)
+        return [p, p, NumericType(p.base)], p, ()
+    if name == "faceforward":
+        want(3)
+        ts = [_num(a, i) for i, a in enumerate(args)]
+        k = min(t.size for t in ts)
+        p = vector(_float_base(ts), k)
+        return [p, p, p], p, ()
+    if name == "mul":
+        want(2)
+        return _resolve_mul(_num(args[0], 0), _num(args[1], 1))
+    if name == "transpose":
+        want(1)
+        t = _num(args[0], 0)
+        if not t.is_matrix:
+            raise LookupError(f"'transpose' needs a matrix, not '{t}'")
+        return [t], matrix(t.base, t.cols, t.rows), ()
+    if name == "determinant":
+        want(1)
+        t = _num(args[0], 0)
+        if not (t.is_matrix and t.rows == t.cols):
+            raise LookupError(f"'determinant' needs a square matrix, not '{t}'")
+        return [t.with_base("float")], FLOAT, ()
+    if name == "lit":
+        want(3)
+        return [FLOAT] * 3, FLOAT4, ()
+    if name == "dst":
+        want(2)
+        return [FLOAT4, FLOAT4], FLOAT4, ()
+    if name == "sincos":
+        want(3)
+        t = _num(args[0], 0).with_base("float")
+        return [t, t, t], SIMPLE_VOID, (1, 2)
+    if name in ("modf", "frexp"):
+        want(2)
+        t = _num(args[0], 0).with_base("float")
+        return [t, t], t, (1,)
+    if name == "D3DCOLORtoUBYTE4":
+        want(1)
+        return [FLOAT4], vector("int", 4), ()
+    if name == "noise":
+        want(1)
+        t = _vec(_num(args[0], 0))
+        return [t], FLOAT, ()
+    if name == "clip":
+        want(1)
+        t = _num(args[0], 0)
+        return [t.with_base("float")], SIMPLE_VOID, ()
+    if name in ("asfloat", "asint", "asuint"):
+        want(1)
+        t = _num(args[0], 0)
+        return [t], t.with_base(name[2:]), ()
+    if name in TEXTURE_FUNCS:
+        dim, size, extra = TEXTURE_FUNCS[name]
+        if n == 4 and not extra and name == "tex" + dim:  # tex2D(s, t, ddx, ddy) form
+            extra = (size, size)
+        want(2 + len(extra))
+        s = args[0]
+        if not isinstance(s, SamplerType):
+            raise LookupError(f"argument 1 of '{name}' must be a sampler, not '{s}'")
+        if s.kind != "sampler" and s.dim != dim:
+            raise LookupError(f"'{name}' needs a sampler{dim}, not '{s}'")
+        _num(args[1], 1)
+        params = [s, vector("float", size)] + [vector("float", k) for k in extra]
+        return params, FLOAT4, ()
+    raise LookupError(f"unknown intrinsic '{name}'")
+
+
+def _resolve_mul(a: NumericType, b: NumericType):
+    """The nine forms of `mul` (row-vector convention): scalar*any, vector.vector, vector*matrix, matrix*vector,
+    matrix*matrix; inner dimensions are truncated to the smaller one as fxc does."""
+    base = _any_base([a, b])
+    if a.is_scalar or b.is_scalar:
+        t = b if a.is_scalar else a
+        return [a.with_base(base), b.with_base(base)], t.with_base(base), ()
+    if a.is_vector and b.is_vector:
+        k = min(a.cols, b.cols)
+        v = vector(base, k)
+        return [v, v], NumericType(base), ()
+    if a.is_vector and b.is_matrix:
+        k = min(a.cols, b.rows)
+        return [vector(base, k), matrix(base, k, b.cols)], vector(base, b.cols), ()
+    if a.is_matrix and b.is_vector:
+        k = min(a.cols, b.cols)
+        return [matrix(base, a.rows, k), vector(base, k)], vector(base, a.rows), ()
+    k = min(a.cols, b.rows)
+    return [matrix(base, a.rows, k), matrix(base, k, b.cols)], matrix(base, a.rows, b.cols), ()
+
+
+from .types import VOID as SIMPLE_VOID  # noqa: E402  (kept at the end: used only as a value above)
+
+__all__ = ["resolve", "is_intrinsic", "NAMES", "TEXTURE_FUNCS", "BOOL", "INT"]

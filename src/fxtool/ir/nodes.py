@@ -1,0 +1,422 @@
+"""Nodes of the typed effect model: expressions (each with its HLSL type), statements, declarations, techniques.
+
+Backends and lint rules read only these nodes. Every node has a `span` into the original source; every name
+is resolved to its declaration; implicit conversions are explicit `Convert` nodes.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+from ..diagnostics import Span
+from .types import Type
+
+
+# --------------------------------------------------------------------------- semantics, annotations, states
+@dataclass(frozen=True, slots=True)
+class Semantic:
+    """A normalised semantic: upper-case name and explicit index (`COLOR` = `COLOR0`). `raw` is as written."""
+    name: str
+    index: int = 0
+    raw: str = ""
+
+    def __str__(self) -> str:
+        return f"{self.name}{self.index}"
+
+
+@dataclass(slots=True, eq=False)
+class Annotation:
+    type: Type
+    name: str
+    value: Any  # Python value: str, bool, int, float, or tuple of numbers
+    span: Span
+
+
+@dataclass(slots=True, eq=False)
+class ShaderBinding:
+    """`compile <profile> entry(args)` in a pass: `args` bind to the entry's `uniform` parameters in order."""
+    stage: str  # "vertex" | "pixel"
+    profile: str
+    function: "Function"
+    args: list  # list[Expr], already converted to the bound parameters' types
+    span: Span
+
+
+@dataclass(slots=True, eq=False)
+class StateAssignment:
+    """A render or sampler state: `name` as written, `key` lower-cased; `value` is a Python value
+    (str for enum-like identifiers, bool, int, float, tuple), a Variable (texture reference),
+    a ShaderBinding, or None for NULL."""
+    name: str
+    index: Optional[int]
+    value: Any
+    span: Span
+    expr: Optional["Expr"] = None  # the typed expression, when the value was an expression
+
+    @property
+    def key(self) -> str:
+        return self.name.lower()
+
+
+# --------------------------------------------------------------------------- declarations
+@dataclass(slots=True, eq=False)
+class Variable:
+    """A global, static global, local, or parameter. `kind` is "global" | "local" | "param"."""
+    name: str
+    type: Type
+    kind: str
+    span: Span
+    storage: frozenset = frozenset()  # "static", "uniform", "extern", "shared", "const", "volatile", "row_major", ...
+    semantic: Optional[Semantic] = None
+    register: Optional[str] = None
+    annotations: list = field(default_factory=list)
+    init: Optional["Expr"] = None
+    direction: str = "in"  # parameters: "in" | "out" | "inout"
+    states: list = field(default_factory=list)  # samplers: list[StateAssignment]
+    texture: Optional["Variable"] = None  # samplers: the bound texture variable
+    interpolation: tuple = ()
+
+    @property
+    def is_uniform(self) -> bool:
+        """A value the application sets (a global that is not `static`, or a `uniform` parameter)."""
+        if self.kind == "global":
+            return "static" not in self.storage
+        return self.kind == "param" and "uniform" in self.storage
+
+    @property
+    def is_const(self) -> bool:
+        return "const" in self.storage
+
+    def __repr__(self) -> str:
+        return f"Variable({self.name}: {self.type}, {self.kind})"
+
+
+@dataclass(slots=True, eq=False)
+class Function:
+    name: str
+    return_type: Type
+    params: list  # list[Variable]
+    span: Span
+    return_semantic: Optional[Semantic] = None
+    body: Optional["Block"] = None  # None for a forward declaration without definition
+    storage: frozenset = frozenset()
+    locals: list = field(default_factory=list)  # every local Variable declared in the body
+
+    @property
+    def signature(self) -> str:
+        return f"{self.return_type} {self.name}({', '.join(str(p.type) for p in self.params)})"
+
+    def __repr__(self) -> str:
+        return f"Function({self.signature})"
+
+
+@dataclass(slots=True, eq=False)
+class Typedef:
+    name: str
+    type: Type
+    span: Span
+
+
+@dataclass(slots=True, eq=False)
+class Pass:
+    name: str
+    annotations: list
+    states: list  # list[StateAssignment], shader bindings included
+    span: Span
+    vertex_shader: Optional[ShaderBinding] = None
+    pixel_shader: Optional[ShaderBinding] = None
+
+
+@dataclass(slots=True, eq=False)
+class Technique:
+    name: str
+    annotations: list
+    passes: list  # list[Pass]
+    span: Span
+
+
+@dataclass(slots=True, eq=False)
+class Effect:
+    """One effect file after preprocessing, parsing, lowering and type checking."""
+    filename: str
+    globals: list  # list[Variable] in declaration order (uniforms, statics, textures, samplers)
+    structs: list  # list[StructType]
+    functions: list  # list[Function] (definitions and overloads, in order)
+    techniques: list  # list[Technique]
+    typedefs: list = field(default_factory=list)
+    pack_matrix: str = "column_major"  # from #pragma pack_matrix
+    warnings: list = field(default_factory=list)  # list[Diagnostic]
+    files: dict = field(default_factory=dict)  # file name -> original text (for diagnostics)
+    source: Any = None  # front.preprocess.Preprocessed
+
+    def function(self, name: str) -> Optional[Function]:
+        """The (first) defined function of that name."""
+        for f in self.functions:
+            if f.name == name and f.body is not None:
+                return f
+        for f in self.functions:
+            if f.name == name:
+                return f
+        return None
+
+    def overloads(self, name: str) -> list:
+        return [f for f in self.functions if f.name == name]
+
+    def global_(self, name: str) -> Optional[Variable]:
+        for g in self.globals:
+            if g.name == name:
+                return g
+        return None
+
+    def technique(self, name: str) -> Optional[Technique]:
+        for t in self.techniques:
+            if t.name == name:
+                return t
+        return None
+
+    @property
+    def uniforms(self) -> list:
+        return [g for g in self.globals if g.is_uniform]
+
+    # Backends attach themselves here lazily (see fxtool.back.numpy); keeps the core import light.
+    def compile_numpy(self, entry: str, args=(), dtype: str = "float32", **kw):
+        from ..back.numpy import compile_entry
+        return compile_entry(self, entry, args=args, dtype=dtype, **kw)
+
+
+# --------------------------------------------------------------------------- expressions
+@dataclass(slots=True, eq=False)
+class Expr:
+    type: Type
+    span: Span
+
+
+@dataclass(slots=True, eq=False)
+class Literal(Expr):
+    value: Any  # bool | int | float
+
+
+@dataclass(slots=True, eq=False)
+class VarRef(Expr):
+    var: Variable
+
+
+@dataclass(slots=True, eq=False)
+class Swizzle(Expr):
+    """Vector (or scalar) swizzle; `indices` are component numbers 0..3 (`.zyx` = (2, 1, 0))."""
+    base: Expr
+    indices: tuple
+    text: str = ""
+
+
+@dataclass(slots=True, eq=False)
+class MatrixSwizzle(Expr):
+    """`M._m01_m10` / `M._12`: `elements` are zero-based (row, col) pairs."""
+    base: Expr
+    elements: tuple
+    text: str = ""
+
+
+@dataclass(slots=True, eq=False)
+class Member(Expr):
+    base: Expr
+    field: Any  # types.StructField
+
+    @property
+    def name(self) -> str:
+        return self.field.name
+
+
+@dataclass(slots=True, eq=False)
+class Index(Expr):
+    """Array element, vector component, or matrix row."""
+    base: Expr
+    index: Expr
+
+
+@dataclass(slots=True, eq=False)
+class Unary(Expr):
+    op: str  # "-" "+" "!" "~"
+    operand: Expr
+
+
+@dataclass(slots=True, eq=False)
+class Binary(Expr):
+    """Operands already converted to a common type (comparison results are bool)."""
+    op: str  # + - * / % < > <= >= == != && || & | ^ << >>
+    left: Expr
+    right: Expr
+
+
+@dataclass(slots=True, eq=False)
+class Ternary(Expr):
+    """`c ? a : b`; component-wise when `cond` is a bool vector."""
+    cond: Expr
+    then: Expr
+    otherwise: Expr
+
+
+@dataclass(slots=True, eq=False)
+class Assign(Expr):
+    """`target op value`, op in = += -= *= /= %= &= |= ^= <<= >>=. `value` is converted to the target type."""
+    op: str
+    target: Expr
+    value: Expr
+
+
+@dataclass(slots=True, eq=False)
+class IncDec(Expr):
+    op: str  # "++" | "--"
+    target: Expr
+    prefix: bool
+
+
+@dataclass(slots=True, eq=False)
+class Call(Expr):
+    """A call of a user function; arguments converted to the parameter types (out/inout are l-values)."""
+    function: Function
+    args: list
+
+
+@dataclass(slots=True, eq=False)
+class IntrinsicCall(Expr):
+    """A call of an HLSL intrinsic; `name` is the HLSL name (`mul`, `tex2Dlod`...), args converted."""
+    name: str
+    args: list
+
+
+@dataclass(slots=True, eq=False)
+class Construct(Expr):
+    """`float4(v.xyz, 1)`: components in order; each arg is a numeric expression of the result's base type."""
+    args: list
+
+
+@dataclass(slots=True, eq=False)
+class Convert(Expr):
+    """A type conversion. kind: "splat" (scalar to vector/matrix), "truncate" (drop trailing components or
+    matrix rows/cols), "base" (int/float/bool/half change, same shape), "cast" (an explicit C cast that is
+    none of those, e.g. struct from scalar). `explicit` is True for C casts written in the source."""
+    expr: Expr
+    kind: str
+    explicit: bool = False
+
+
+@dataclass(slots=True, eq=False)
+class InitList(Expr):
+    """`{a, b, c}` initializer, flattened into the target type's components or array elements."""
+    elems: list
+
+
+# --------------------------------------------------------------------------- statements
+@dataclass(slots=True, eq=False)
+class Stmt:
+    span: Span
+
+
+@dataclass(slots=True, eq=False)
+class Block(Stmt):
+    stmts: list
+
+
+@dataclass(slots=True, eq=False)
+class DeclStmt(Stmt):
+    vars: list  # list[Variable] (each with optional .init)
+
+
+@dataclass(slots=True, eq=False)
+class ExprStmt(Stmt):
+    expr: Expr
+
+
+@dataclass(slots=True, eq=False)
+class If(Stmt):
+    cond: Expr  # bool scalar
+    then: Stmt
+    otherwise: Optional[Stmt]
+    attributes: tuple = ()
+
+
+@dataclass(slots=True, eq=False)
+class For(Stmt):
+    init: Optional[Stmt]
+    cond: Optional[Expr]
+    step: Optional[Expr]
+    body: Stmt
+    attributes: tuple = ()
+
+
+@dataclass(slots=True, eq=False)
+class While(Stmt):
+    cond: Expr
+    body: Stmt
+    attributes: tuple = ()
+
+
+@dataclass(slots=True, eq=False)
+class DoWhile(Stmt):
+    body: Stmt
+    cond: Expr
+    attributes: tuple = ()
+
+
+@dataclass(slots=True, eq=False)
+class Break(Stmt):
+    pass
+
+
+@dataclass(slots=True, eq=False)
+class Continue(Stmt):
+    pass
+
+
+@dataclass(slots=True, eq=False)
+class Return(Stmt):
+    value: Optional[Expr]
+
+
+@dataclass(slots=True, eq=False)
+class Discard(Stmt):
+    pass
+
+
+# --------------------------------------------------------------------------- traversal
+def children(node) -> list:
+    """Direct child nodes (expressions and statements) of a model node, in source order."""
+    t = type(node)
+    fn = _CHILDREN.get(t)
+    return fn(node) if fn else []
+
+
+_CHILDREN = {
+    Swizzle: lambda n: [n.base], MatrixSwizzle: lambda n: [n.base], Member: lambda n: [n.base],
+    Index: lambda n: [n.base, n.index], Unary: lambda n: [n.operand], Binary: lambda n: [n.left, n.right],
+    Ternary: lambda n: [n.cond, n.then, n.otherwise], Assign: lambda n: [n.target, n.value],
+    IncDec: lambda n: [n.target], Call: lambda n: list(n.args), IntrinsicCall: lambda n: list(n.args),
+    Construct: lambda n: list(n.args), Convert: lambda n: [n.expr], InitList: lambda n: list(n.elems),
+    Block: lambda n: list(n.stmts), DeclStmt: lambda n: [v.init for v in n.vars if v.init is not None],
+    ExprStmt: lambda n: [n.expr],
+    If: lambda n: [n.cond, n.then] + ([n.otherwise] if n.otherwise else []),
+    For: lambda n: [x for x in (n.init, n.cond, n.step, n.body) if x is not None],
+    While: lambda n: [n.cond, n.body], DoWhile: lambda n: [n.body, n.cond],
+    Return: lambda n: [n.value] if n.value is not None else [],
+}
+
+
+def walk(node):
+    """Every node below and including `node`, pre-order, without recursion (deep inputs are safe)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        yield n
+        stack.extend(reversed(children(n)))
+
+
+class Visitor:
+    """Dispatch on node class name: define `visit_Binary(self, node)` etc.; `generic_visit` visits children."""
+
+    def visit(self, node):
+        return getattr(self, "visit_" + type(node).__name__, self.generic_visit)(node)
+
+    def generic_visit(self, node):
+        for c in children(node):
+            self.visit(c)

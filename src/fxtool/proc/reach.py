@@ -1,0 +1,88 @@
+"""Reachability: which functions, globals and structs an entry point (or a pass) needs, in dependency order."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..ir import nodes as N
+from ..ir.types import ArrayType, StructType, Type
+
+
+@dataclass
+class Reach:
+    functions: list = field(default_factory=list)  # callees before callers; the entries last
+    globals: list = field(default_factory=list)  # globals read or written (incl. through initializers), decl order
+    structs: list = field(default_factory=list)  # struct types used, dependencies first
+    samplers: list = field(default_factory=list)  # sampler globals used
+    intrinsics: set = field(default_factory=set)  # intrinsic names called
+    discards: bool = False  # some reachable function contains `discard` or `clip`
+
+
+def _struct_deps(t: Type, out: list, seen: set):
+    while isinstance(t, ArrayType):
+        t = t.elem
+    if isinstance(t, StructType) and id(t) not in seen:
+        seen.add(id(t))
+        for f in t.fields:
+            _struct_deps(f.type, out, seen)
+        out.append(t)
+
+
+def reach(effect: N.Effect, entries) -> Reach:
+    """Everything reachable from the given entry functions."""
+    r = Reach()
+    done: set = set()
+    used_globals: set = set()
+    types: list = []
+
+    def visit_fn(fn: N.Function):
+        if id(fn) in done:
+            return
+        done.add(id(fn))
+        types.append(fn.return_type)
+        types.extend(p.type for p in fn.params)
+        for p in fn.params:
+            if p.init is not None:
+                scan(p.init)
+        if fn.body is not None:
+            scan(fn.body)
+        r.functions.append(fn)
+
+    def scan(node):
+        for n in N.walk(node):
+            if isinstance(n, N.Call):
+                visit_fn(n.function)
+            elif isinstance(n, N.VarRef) and n.var.kind == "global":
+                use_global(n.var)
+            elif isinstance(n, N.IntrinsicCall):
+                r.intrinsics.add(n.name)
+                if n.name == "clip":
+                    r.discards = True
+            elif isinstance(n, N.Discard):
+                r.discards = True
+            elif isinstance(n, N.DeclStmt):
+                types.extend(v.type for v in n.vars)
+            elif isinstance(n, N.Expr):
+                types.append(n.type)
+
+    def use_global(g: N.Variable):
+        if id(g) in used_globals:
+            return
+        used_globals.add(id(g))
+        types.append(g.type)
+        if g.init is not None:
+            scan(g.init)
+        if g.texture is not None:
+            use_global(g.texture)
+
+    for e in entries:
+        visit_fn(e)
+    r.globals = [g for g in effect.globals if id(g) in used_globals]
+    r.samplers = [g for g in r.globals if g.type.__class__.__name__ == "SamplerType"]
+    seen: set = set()
+    for t in types:
+        _struct_deps(t, r.structs, seen)
+    return r
+
+
+def pass_entries(p: N.Pass) -> list:
+    return [b.function for b in (p.vertex_shader, p.pixel_shader) if b is not None]
