@@ -487,7 +487,7 @@ class Lowerer:
                 var.init = self.initializer(init[-1], ty)
             elif "const" in mods:
                 self.error(E_CONST, f"const '{var.name}' needs an initializer", var.span)
-            self.declare(var)  # after the initializer: `float x = x;` reads the outer x, as in C
+            self.declare(var)  # after the initializer, so `float x = x;` reads an outer x (C would read the new one)
             if self.func is not None:
                 self.func.locals.append(var)
             out.append(var)
@@ -1017,6 +1017,10 @@ class Lowerer:
             return e
         if isinstance(frm, NumericType) and isinstance(to, NumericType):
             cur = e
+            if frm.is_scalar and not to.is_scalar and frm.base != to.base:
+                # change the base on the scalar first (folds literals), then splat
+                cur = self.convert(e, NumericType(to.base), explicit, span)
+                frm = cur.type
             if (frm.rows, frm.cols) != (to.rows, to.cols):
                 shape_kind = _shape_conversion(frm, to, explicit)
                 if shape_kind is None:

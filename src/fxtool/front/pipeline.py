@@ -1,6 +1,7 @@
 """Runs the front end end to end: read bytes safely, preprocess, parse, lower and type-check to an Effect."""
 from __future__ import annotations
 
+import gc
 import os
 from typing import Mapping, Optional, Sequence
 
@@ -44,8 +45,16 @@ def compile_effect(source: str, filename: str = "<string>", defines: Optional[Ma
     files = getattr(pre, "files", None)
     if files is not None and filename not in files:
         files[filename] = source
-    tree = parser.parse(pre)
-    return lower.lower(tree, pre, filename)
+    # The parse tree is acyclic and short-lived: cyclic GC passes over its many small objects only cost time
+    # (measured: about 2x on the whole front end).
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        tree = parser.parse(pre)
+        return lower.lower(tree, pre, filename)
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def load(path: str, defines=None, include_dirs=None):

@@ -1,0 +1,18 @@
+"""Shared test paths and helpers."""
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+SAMPLES = REPO / "samples"
+BROKEN_SAMPLES = {"part3_verbatim_broken.fx"}
+
+
+def all_samples():
+    """Every sample effect that must load (the deliberately broken one excluded)."""
+    return sorted(p for p in SAMPLES.rglob("*.fx") if p.name not in BROKEN_SAMPLES)
+
+
+@pytest.fixture
+def repo():
+    return REPO
