@@ -1,0 +1,109 @@
+"""An entry point's varying inputs and uniforms as the benchmark sees them, and runners that evaluate it."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..diagnostics import Diagnostic, FxError, Span
+from ..ir import nodes as N
+from ..ir.types import NumericType, StructType
+
+
+@dataclass
+class Port:
+    semantic: str  # "TEXCOORD0"
+    size: int  # components (1 for scalars)
+    name: str  # `input.normal_world`
+    span: Span
+
+
+def find_entry(effect: N.Effect, name: str) -> N.Function:
+    fn = effect.function(name)
+    if fn is None or fn.body is None:
+        have = ", ".join(f.name for f in effect.functions if f.body is not None)
+        raise FxError([Diagnostic("E0802", f"no function '{name}' in {effect.filename} (defined: {have})",
+                                  Span(effect.filename, 1, 1))])
+    return fn
+
+
+def entry_inputs(fn: N.Function, stage: str = "pixel") -> list:
+    """The varying inputs of an entry (parameters and struct fields with semantics), in declaration order."""
+    from ..front.lower import stage_semantic
+    ports = []
+    for p in fn.params:
+        if p.is_uniform or p.direction == "out":
+            continue
+        if isinstance(p.type, StructType):
+            for f in p.type.fields:
+                if f.semantic is not None and isinstance(f.type, NumericType):
+                    sem = stage_semantic(f.semantic, stage, "in")
+                    ports.append(Port(str(sem), f.type.components, f"{p.name}.{f.name}", f.span))
+        elif p.semantic is not None and isinstance(p.type, NumericType):
+            sem = stage_semantic(p.semantic, stage, "in")
+            ports.append(Port(str(sem), p.type.components, p.name, p.span))
+    return ports
+
+
+def entry_uniforms(effect: N.Effect, fn: N.Function) -> list:
+    """The uniform globals an entry reads (numeric only), in declaration order."""
+    from ..proc.reach import reach
+    return [g for g in reach(effect, [fn]).globals if g.is_uniform and isinstance(g.type, NumericType)]
+
+
+def default_value(var: N.Variable):
+    """The initializer's constant value of a uniform, or None."""
+    from ..front.lower import const_value
+    if var.init is None:
+        return None
+    try:
+        v = const_value(var.init)
+    except Exception:  # a non-constant initializer (preshader) has no default here
+        return None
+    return v
+
+
+def _shape_value(var: N.Variable, value, where: str):
+    import numpy as np
+    t = var.type
+    a = np.asarray(value, dtype=np.float64)
+    k = t.components
+    if a.size == 1 and k > 1:
+        a = np.full(k, float(a.reshape(-1)[0]))
+    if a.size != k:
+        raise FxError([Diagnostic("E0803", f"{where}: '{var.name}' is {t} ({k} components), got {a.size} value(s)",
+                                  var.span)])
+    return a.reshape((t.rows, t.cols) if t.is_matrix else (k,) if k > 1 else ())
+
+
+def bind_sweep(effect: N.Effect, fns: list, spec_uniforms: dict) -> list:
+    """The uniform sweep as a list of dicts name -> float64 array shaped like the uniform, covering every
+    uniform the functions read (unspecified ones take their initializer, else zeros)."""
+    import itertools
+
+    import numpy as np
+    used = {}
+    for fn in fns:
+        for g in entry_uniforms(effect, fn):
+            used.setdefault(g.name, g)
+    sweeps = {}
+    for name, values in spec_uniforms.items():
+        var = used.get(name) or effect.global_(name)
+        if var is None or not var.is_uniform:
+            raise FxError([Diagnostic("E0803", f"uniforms: no uniform '{name}' in {effect.filename}",
+                                      Span(effect.filename, 1, 1))])
+        if not isinstance(var.type, NumericType):
+            raise FxError([Diagnostic("E0803", f"uniforms: '{name}' is not numeric ({var.type})", var.span)])
+        k = var.type.components
+        if k > 1 and len(values) == k and all(isinstance(v, float) for v in values):
+            values = [values]  # `albedo = [0.8, 0.8, 0.8]`: one vector, not a sweep of scalars
+        sweeps[name] = [_shape_value(var, v, f"uniforms.{name}") for v in values]
+    for name, var in used.items():
+        if name not in sweeps:
+            d = default_value(var)
+            sweeps[name] = [_shape_value(var, d, f"uniform {name}") if d is not None
+                            else np.zeros(_shape_value(var, 0.0, "").shape)]
+    names = list(sweeps)
+    return [dict(zip(names, c)) for c in itertools.product(*(sweeps[n] for n in names))] or [{}]
+
+
+def scalar_float_uniforms(effect: N.Effect, fn: N.Function) -> list:
+    return [g.name for g in entry_uniforms(effect, fn) if g.type.is_scalar and g.type.is_float]

@@ -1,0 +1,100 @@
+"""Backends for `bench`/`stress`: evaluate an entry on float32 input lanes and time it (NumPy; Mesa GL in gl.py)."""
+from __future__ import annotations
+
+import time
+
+from ..diagnostics import Diagnostic, FxError, Span
+
+
+class Runner:
+    """evaluate(inputs, uniforms) -> (N, c) float array of the chosen output; time(batches, runs) -> (seconds per
+    run, lanes per run). `inputs` maps semantics to (N, k) arrays, `uniforms` names to arrays."""
+    backend = "?"
+    dtype = "float32"
+
+    def evaluate(self, inputs: dict, uniforms: dict):
+        raise NotImplementedError
+
+    def time(self, batches: list, runs: int):
+        """batches: list of (inputs, uniforms); every run evaluates all of them."""
+        times, lanes = [], sum(len(next(iter(b[0].values()))) for b in batches)
+        for _ in range(runs):
+            t0 = time.perf_counter()
+            for inputs, uniforms in batches:
+                self.evaluate(inputs, uniforms)
+            times.append(time.perf_counter() - t0)
+        return times, lanes
+
+
+def pick_output(result, key: str, components: int, where: str):
+    """The output array of a shader result dict (key like COLOR0), as (N, c)."""
+    import numpy as np
+    if isinstance(result, dict):
+        if key not in result:
+            raise FxError([Diagnostic("E0804", f"{where}: no output '{key}' (outputs: {', '.join(result)})",
+                                      Span("<bench>", 1, 1))])
+        out = result[key]
+    else:
+        out = result
+    out = np.asarray(out)
+    out = out.reshape(out.shape[0], -1) if out.ndim > 1 else out[:, None]
+    return out[:, :components] if components else out
+
+
+class CallableRunner(Runner):
+    """A plain Python function fn(inputs, uniforms) -> array or dict (tests, and references written by hand)."""
+    backend = "python"
+
+    def __init__(self, fn, dtype="float32", output="COLOR0", components=0):
+        self.fn, self.dtype, self.output, self.components = fn, dtype, output, components
+
+    def evaluate(self, inputs, uniforms):
+        import numpy as np
+        cast = {k: np.asarray(v, dtype=self.dtype) for k, v in inputs.items()}
+        ucast = {k: np.asarray(v, dtype=self.dtype) for k, v in uniforms.items()}
+        with np.errstate(all="ignore"):
+            return pick_output(self.fn(cast, ucast), self.output, self.components, "function")
+
+
+class NumpyRunner(Runner):
+    """The NumPy backend: `effect.compile_numpy(entry, dtype=...)` called on whole batches."""
+    backend = "numpy"
+
+    def __init__(self, effect, entry: str, dtype="float32", output="COLOR0", components=0, nan_checks=False,
+                 ports=None):
+        self.effect, self.entry, self.dtype = effect, entry, dtype
+        self.output, self.components = output, components
+        self.shader = effect.compile_numpy(entry, dtype=dtype, nan_checks=nan_checks)
+        self.ports = ports or []
+        self.last_result = None
+
+    def _inputs(self, inputs):
+        import numpy as np
+        n = len(next(iter(inputs.values()))) if inputs else 1
+        out = {k: np.ascontiguousarray(v, dtype=self.dtype) for k, v in inputs.items()}
+        for p in self.ports:  # semantics without a domain (POSITION read by a PS): zeros
+            if p.semantic not in out:
+                out[p.semantic] = np.zeros((n, p.size), dtype=self.dtype)
+        return out
+
+    def call(self, inputs, uniforms):
+        import numpy as np
+        ucast = {k: np.asarray(v, dtype=self.dtype) for k, v in uniforms.items()}
+        with np.errstate(all="ignore"):
+            self.last_result = self.shader(self._inputs(inputs), ucast)
+        return self.last_result
+
+    def evaluate(self, inputs, uniforms):
+        return pick_output(self.call(inputs, uniforms), self.output, self.components, self.entry)
+
+    def time(self, batches, runs):
+        prepared = [(self._inputs(i), u) for i, u in batches]
+        import numpy as np
+        times, lanes = [], sum(len(next(iter(b[0].values()))) for b in prepared)
+        for _ in range(runs):
+            t0 = time.perf_counter()
+            with np.errstate(all="ignore"):
+                for inputs, uniforms in prepared:
+                    self.shader(inputs, {k: np.asarray(v, dtype=self.dtype) for k, v in uniforms.items()})
+            times.append(time.perf_counter() - t0)
+        return times, lanes

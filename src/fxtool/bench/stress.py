@@ -1,0 +1,168 @@
+"""`fxtool stress` as a library: adversarial lanes and a hill-climbing search against the entry in float64;
+counts NaN/Inf/negative outputs, finds where a NaN is born even when a later saturate/min/max hides it, and
+keeps the largest errors with their concrete inputs (schema in docs/bench.md)."""
+from __future__ import annotations
+
+from .adversarial import adversarial_inputs, climb, uniform_cases
+from .core import _plain
+from .stats import lane_errors
+
+SCHEMA = "fxtool.stress/1"
+KINDS = ("nan", "inf", "negative")
+EXAMPLES = 5  # examples kept per kind and per hidden-NaN site
+
+
+def classify(out):
+    """Per-lane booleans (nan, inf, negative) of an (N, c) output."""
+    import numpy as np
+    with np.errstate(invalid="ignore"):
+        return {"nan": np.isnan(out).any(axis=1), "inf": np.isinf(out).any(axis=1),
+                "negative": (out < 0).any(axis=1)}
+
+
+def error_with_nonfinite(out, ref):
+    """lane_errors, with +inf where the output is not finite but the reference is."""
+    import numpy as np
+    e = lane_errors(out, ref)
+    bad_out = ~np.isfinite(out).all(axis=1)
+    ref_ok = np.isfinite(ref).all(axis=1)
+    return np.where(bad_out & ref_ok, np.inf, e)
+
+
+def case_literal(inputs: dict, uniforms: dict) -> str:
+    """A Python literal of one lane that can be pasted into a test (float32 values, exact reprs)."""
+    ins = ", ".join(f"{k!r}: [{_plain(v)!r}]" for k, v in inputs.items())
+    uns = ", ".join(f"{k!r}: {_plain(v)!r}" for k, v in uniforms.items())
+    return f"inputs = {{{ins}}}\nuniforms = {{{uns}}}"
+
+
+class _Log:
+    """Collects counts, examples and the largest errors over every evaluated lane."""
+
+    def __init__(self):
+        self.counts = {k: 0 for k in KINDS}
+        self.lanes = 0
+        self.examples = {k: [] for k in KINDS}
+        self.seen_labels = {k: set() for k in KINDS}
+        self.largest = []  # (error, record)
+
+    def add(self, inputs, uniforms, ulabel, labels, out, ref, err):
+        import numpy as np
+        n = len(out)
+        self.lanes += n
+        flags = classify(out)
+        for k in KINDS:
+            self.counts[k] += int(flags[k].sum())
+            for i in np.flatnonzero(flags[k]):
+                if len(self.examples[k]) >= EXAMPLES:
+                    break
+                lab = labels[i] if labels else "search"
+                if (lab, ulabel) in self.seen_labels[k]:
+                    continue
+                self.seen_labels[k].add((lab, ulabel))
+                self.examples[k].append(self.record(inputs, uniforms, ulabel, lab, i, out, ref, err))
+        finite = np.isfinite(err)
+        if finite.any():
+            top = np.argsort(-np.where(finite, err, -1.0), kind="stable")[:EXAMPLES]
+            for i in top:
+                if finite[i]:
+                    self.largest.append((float(err[i]), self.record(inputs, uniforms, ulabel,
+                                                                    labels[i] if labels else "search", i, out, ref, err)))
+            self.largest.sort(key=lambda x: -x[0])
+            del self.largest[EXAMPLES:]
+
+    @staticmethod
+    def record(inputs, uniforms, ulabel, label, i, out, ref, err):
+        lane = {k: a[i] for k, a in inputs.items()}
+        return {"case": label, "uniform_case": ulabel, "inputs": {k: _plain(v) for k, v in lane.items()},
+                "uniforms": {k: _plain(v) for k, v in uniforms.items()}, "output": _plain(out[i]),
+                "reference": _plain(ref[i]), "abs_error": _plain(err[i]), "test_case": case_literal(lane, uniforms)}
+
+
+def run_stress(f32, f64, domains: dict, sizes: dict, sweep: list, scalar_uniforms, budget: int = 4000,
+               seed: int = 1, probe=None, gl=None, progress=None) -> dict:
+    """f32/f64: Runners of the entry in the target dtype and in float64. probe(inputs, uniforms) -> list per lane
+    of {"line", "column", "source", "op"} dicts (first NaN/Inf born inside the entry) or None, from the backend's
+    checked mode; gl: an optional Runner on Mesa, to see whether a hidden NaN reaches a GLSL target's output."""
+    import numpy as np
+    rng = np.random.default_rng(seed)
+    log = _Log()
+    adv, labels = adversarial_inputs(domains, sizes, rng)
+    ucases = uniform_cases(sweep, scalar_uniforms)
+    hidden = {}  # (line, column) -> site record
+    for j, (ulabel, u) in enumerate(ucases):
+        if progress:
+            progress(j, len(ucases) + 1, f"adversarial: {ulabel}")
+        out = f32.evaluate(adv, u)
+        ref = f64.evaluate({k: a.astype(np.float64) for k, a in adv.items()}, u)
+        err = error_with_nonfinite(out, ref)
+        log.add(adv, u, ulabel, labels, out, ref, err)
+        if probe is not None:
+            _hidden_sites(hidden, probe(adv, u), adv, u, ulabel, labels, out, gl)
+    if progress:
+        progress(len(ucases), len(ucases) + 1, "search")
+    used = 0
+    per_point = max(1, budget // max(1, len(sweep)))
+    best = []
+    for u in sweep:
+        def error_of(inputs, u=u):
+            out = f32.evaluate(inputs, u)
+            ref = f64.evaluate({k: a.astype(np.float64) for k, a in inputs.items()}, u)
+            err = error_with_nonfinite(out, ref)
+            log.add(inputs, u, _ulabel(u), None, out, ref, err)
+            return err
+        pop, perr, n = climb(error_of, domains, sizes, per_point, rng)
+        used += n
+        if len(perr):
+            best.append({"uniforms": {k: _plain(v) for k, v in u.items()}, "max_error": _plain(perr[0]),
+                         "inputs": {k: _plain(a[0]) for k, a in pop.items()}})
+    if progress:
+        progress(1, 1, "done")
+    return {"schema": SCHEMA, "dtype": f32.dtype, "budget": budget, "seed": seed,
+            "adversarial_lanes": len(labels) * len(ucases), "search_lanes": used, "lanes": log.lanes,
+            "uniform_cases": [lab for lab, _ in ucases], "counts": dict(log.counts),
+            "findings": {k: log.examples[k] for k in KINDS},
+            "largest_errors": [r for _, r in log.largest], "search_best": best,
+            "hidden_nonfinite": sorted(hidden.values(), key=lambda s: (s["line"], s["column"])),
+            "checked_mode": probe is not None}
+
+
+def _ulabel(u):
+    from .adversarial import _show
+    return ", ".join(f"{k}={_show(v)}" for k, v in u.items())
+
+
+def _hidden_sites(hidden, births, adv, u, ulabel, labels, out, gl):
+    """Record lanes where a NaN/Inf is born inside the entry; `hidden` when the output is finite anyway."""
+    import numpy as np
+    if births is None:
+        return
+    finite = np.isfinite(out).all(axis=1)
+    gl_out = None
+    for i, b in enumerate(births):
+        if not b:
+            continue
+        key = (b.get("line", 0), b.get("column", 0))
+        site = hidden.get(key)
+        if site is None:
+            site = hidden[key] = {"line": key[0], "column": key[1], "source": b.get("source", ""),
+                                  "op": b.get("op", ""), "kind": b.get("kind", "nan"), "lanes": 0,
+                                  "hidden_lanes": 0, "examples": [], "targets": {}}
+        site["lanes"] += 1
+        site["hidden_lanes"] += int(finite[i])
+        if finite[i] and len(site["examples"]) < EXAMPLES:
+            lane = {k: a[i:i + 1] for k, a in adv.items()}
+            ex = {"case": labels[i], "uniform_case": ulabel, "output": _plain(out[i]),
+                  "test_case": case_literal({k: a[0] for k, a in lane.items()}, u)}
+            if gl is not None:
+                try:
+                    g = gl.evaluate(lane, u)[0]
+                    ex["gl_output"] = _plain(g)
+                    site["targets"]["gl"] = "hidden" if np.isfinite(g).all() and site["targets"].get("gl") != "visible" \
+                        else "visible"
+                except Exception as e:  # a GL failure must not lose the NumPy finding
+                    site["targets"].setdefault("gl_error", str(e)[:200])
+            site["examples"].append(ex)
+    for site in hidden.values():
+        site["targets"]["numpy"] = "hidden" if site["hidden_lanes"] == site["lanes"] else \
+            ("partly hidden" if site["hidden_lanes"] else "visible")
