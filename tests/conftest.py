@@ -1,4 +1,5 @@
 """Shared test paths and helpers."""
+import sys
 from pathlib import Path
 
 import pytest
@@ -6,6 +7,7 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 SAMPLES = REPO / "samples"
 BROKEN_SAMPLES = {"part3_verbatim_broken.fx"}
+sys.path.insert(0, str(REPO / "benchmarks"))  # benchmarks/synth.py generates large effects for scaling tests
 
 
 def all_samples():

@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 import fxtool
 from conftest import REPO, all_samples
+from synth import generated_effect as _generated_effect
 
 
 def run_cli(*args, input_bytes=None, cwd=None):
@@ -108,22 +109,6 @@ def test_usage_error_exit_2():
     assert r.returncode == 2 and b"Traceback" not in r.stderr
     r = run_cli("no-such-command")
     assert r.returncode == 2
-
-
-def _generated_effect(n_funcs: int) -> str:
-    parts = ["float4x4 object_to_clip : WORLDVIEWPROJECTION;", "float3 light_dir_world;"]
-    for i in range(n_funcs):
-        parts.append(f"""
-float3 shade_{i}(float3 normal_world, float3 view_world, float k)
-{{
-    float3 h_world = normalize(light_dir_world + view_world);
-    float d = saturate(dot(normal_world, light_dir_world));
-    float s = pow(saturate(dot(normal_world, h_world)), 16.0 + k * {i % 7});
-    [unroll] for (int j = 0; j < 2; j++) {{ d += 0.01 * j; }}
-    if (d > 0.5) {{ s *= 0.5; }} else {{ s = s * 2; }}
-    return float3(d, s, k) * {i % 5 + 1}.0;
-}}""")
-    return "\n".join(parts) + "\n"
 
 
 def test_cost_grows_linearly():

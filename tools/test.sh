@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs what the test suite needs (Debian packages for glslangValidator, SPIRV-Cross and Mesa's EGL
+# llvmpipe driver; the Python test extras) and runs the whole suite. Used by the README and by .ci/run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+need_apt=()
+command -v glslangValidator >/dev/null 2>&1 || need_apt+=(glslang-tools)
+command -v spirv-cross >/dev/null 2>&1 || need_apt+=(spirv-cross)
+ls /usr/lib/*/libEGL_mesa.so.0 >/dev/null 2>&1 || need_apt+=(libegl-mesa0 libegl1)
+ls /usr/lib/*/dri/swrast_dri.so /usr/lib/*/dri/libdril_dri.so >/dev/null 2>&1 || need_apt+=(libgl1-mesa-dri)
+if [ ${#need_apt[@]} -gt 0 ]; then
+  if [ "$(id -u)" = 0 ]; then
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}" >/dev/null
+  else
+    echo "tools/test.sh: missing Debian packages ${need_apt[*]} (run as root to install them)" >&2
+  fi
+fi
+
+python3 -m pip install -q --disable-pip-version-check -e '.[test]'
+exec python3 -m pytest -q "$@"
