@@ -1,0 +1,1422 @@
+"""GLSL generator: turns one technique pass of the typed effect model into a vertex + fragment program and reflection.
+
+Matrix convention (GUIDE §4): an HLSL `floatRxC` becomes a GLSL `matRxC` holding the transpose, so GLSL column i
+is HLSL row i; then `mul(v, M)` is `M * v`, `mul(M, v)` is `v * M`, `M[i]` and constructors keep their order.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from ...diagnostics import Diagnostic, FxError, Span, UNKNOWN_SPAN
+from ...front.lower import const_value, stage_semantic
+from ...ir import nodes as N
+from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
+from ...proc.reach import reach
+from . import intrinsics as I
+from .keywords import is_reserved
+from .targets import TARGETS, Target
+
+# Diagnostic codes of the GLSL backend.
+G_TARGET = "G0100"  # unknown target
+G_SELECT = "G0101"  # unknown technique or pass
+G_UNSUPPORTED = "G0102"  # the target cannot express a construct
+G_SEMANTIC = "G0103"  # missing or unusable semantic on a shader input/output
+G_STAGE = "G0104"  # construct not allowed in this stage (discard in a vertex shader...)
+
+MATRIX_CONVENTION = ("An HLSL floatRxC is a GLSL matRxC (R columns of C rows) holding the transpose: GLSL column i "
+                     "is HLSL row i. Upload a matrix as the HLSL rows in order (row 0 first, the HLSL value's "
+                     "row-major components) with transpose = GL_FALSE. row_major, column_major and "
+                     "#pragma pack_matrix change only D3D register packing and do not change this upload.")
+VPOS_CONVENTION = ("VPOS is gl_FragCoord.xy - 0.5: the D3D9 integer pixel position, but with GL's bottom-left origin "
+                   "(y is not flipped). VFACE is +1 for front faces, -1 for back faces, as gl_FrontFacing decides.")
+
+P_COMMA, P_ASSIGN, P_TERN, P_OR, P_XOR, P_AND, P_BOR, P_BXOR, P_BAND, P_EQ, P_REL, P_SHIFT, P_ADD, P_MUL, \
+    P_UNARY, P_POST, P_ATOM = range(1, 18)
+BIN_PREC = {"||": P_OR, "&&": P_AND, "|": P_BOR, "^": P_BXOR, "&": P_BAND, "==": P_EQ, "!=": P_EQ, "<": P_REL,
+            ">": P_REL, "<=": P_REL, ">=": P_REL, "<<": P_SHIFT, ">>": P_SHIFT, "+": P_ADD, "-": P_ADD, "*": P_MUL,
+            "/": P_MUL, "%": P_MUL}
+VEC_CMP = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=": "greaterThanEqual", "==": "equal",
+           "!=": "notEqual"}
+
+
+def fail(code: str, message: str, span: Span = UNKNOWN_SPAN) -> FxError:
+    return FxError([Diagnostic(code, message, span or UNKNOWN_SPAN)])
+
+
+@dataclass
+class GlslProgram:
+    """One pass as GLSL: vertex and fragment source and the reflection dictionary (see README of the backend)."""
+    technique: str
+    pass_name: str
+    target: str
+    vertex: str
+    fragment: str
+    reflection: dict = field(default_factory=dict)
+
+
+# --------------------------------------------------------------------------- names
+class Namer:
+    """Deterministic GLSL names: HLSL names are kept unless reserved on the target or clashing with generated ones."""
+
+    def __init__(self, effect: N.Effect, target: str):
+        self.target = target
+        self.taken = set()  # every HLSL identifier of the effect: a new name must not capture one
+        for g in effect.globals:
+            self.taken.add(g.name)
+        for s in effect.structs:
+            self.taken.add(s.name)
+            self.taken.update(f.name for f in s.fields)
+        for f in effect.functions:
+            self.taken.add(f.name)
+            self.taken.update(p.name for p in f.params)
+            self.taken.update(v.name for v in f.locals)
+        self.names: dict = {}  # id(obj) -> glsl name
+        self.renamed: dict = {}  # hlsl name -> glsl name (for the reflection)
+
+    def legal(self, name: str) -> bool:
+        return not (is_reserved(name, self.target) or name.startswith(("fx_", "a_", "v_", "o_")))
+
+    def fresh(self, name: str) -> str:
+        if self.legal(name):
+            return name
+        if name in self.renamed:
+            return self.renamed[name]
+        base = name
+        if base.startswith(("gl_", "fx_", "a_", "v_", "o_")):
+            base = "h" + base
+        while "__" in base:
+            base = base.replace("__", "_")
+        base = base.strip("_") or "x"
+        cands = [base] if self.legal(base) and base not in self.taken else []
+        cands += [base + "_"] + [f"{base}_{i}" for i in range(1, 1000)]
+        for c in cands:
+            if self.legal(c) and c not in self.taken:
+                self.taken.add(c)
+                self.renamed[name] = c
+                return c
+        raise AssertionError(name)  # pragma: no cover
+
+    def of(self, obj, name: str) -> str:
+        key = id(obj)
+        n = self.names.get(key)
+        if n is None:
+            n = self.names[key] = self.fresh(name)
+        return n
+
+
+# --------------------------------------------------------------------------- shader interface
+@dataclass
+class IoSlot:
+    """One semantic of an entry point's interface (a parameter, a struct field, or the return value)."""
+    semantic: str  # "TEXCOORD0"
+    name: str  # semantic name without index ("TEXCOORD")
+    index: int
+    type: NumericType
+    span: Span
+
+
+def _entry_uniforms(binding: N.ShaderBinding) -> dict:
+    """id(param) -> bound expression for the entry's `uniform` parameters (compile args, then defaults)."""
+    out = {}
+    uniforms = [p for p in binding.function.params if "uniform" in p.storage]
+    for i, p in enumerate(uniforms):
+        out[id(p)] = binding.args[i] if i < len(binding.args) else p.init
+    return out
+
+
+def _slots(t: Type, sem, stage: str, direction: str, span: Span, what: str) -> list:
+    """Flatten a parameter/return type with its semantic into IoSlots (struct fields carry their own)."""
+    if isinstance(t, StructType):
+        out = []
+        for f in t.fields:
+            out += _slots(f.type, f.semantic, stage, direction, f.span or span, f"field '{f.name}'")
+        return out
+    if sem is None:
+        raise fail(G_SEMANTIC, f"{what} of the {stage} shader entry needs a semantic", span)
+    if not isinstance(t, NumericType) or t.is_matrix:
+        raise fail(G_UNSUPPORTED, f"{what}: a '{t}' shader input/output is not supported (use vectors)", span)
+    s = stage_semantic(sem, stage, direction)
+    return [IoSlot(str(s), s.name, s.index, t, span)]
+
+
+def _interface(binding: N.ShaderBinding) -> tuple:
+    """(inputs, outputs) IoSlots of an entry point, in declaration order."""
+    fn = binding.function
+    stage = binding.stage
+    ins, outs = [], []
+    for p in fn.params:
+        if "uniform" in p.storage:
+            continue
+        if p.direction in ("in", "inout"):
+            ins += _slots(p.type, p.semantic, stage, "in", p.span, f"parameter '{p.name}'")
+        if p.direction in ("out", "inout"):
+            outs += _slots(p.type, p.semantic, stage, "out", p.span, f"parameter '{p.name}'")
+    if fn.return_type.hlsl != "void":
+        outs += _slots(fn.return_type, fn.return_semantic, stage, "out", fn.span, "the return value")
+    return ins, outs
+
+
+# --------------------------------------------------------------------------- static values
+def static_value(e):
+    """Compile-time value of an initializer as a flat tuple/number (InitList and truncations too), or None."""
+    if e is None:
+        return None
+    if isinstance(e, N.InitList):
+        vals = [static_value(x) for x in e.elems]
+        if any(v is None for v in vals):
+            return None
+        flat = []
+        for v in vals:
+            flat.extend(v if isinstance(v, tuple) else (v,))
+        return tuple(flat)
+    if isinstance(e, N.Convert) and e.kind == "base" and isinstance(e.type, NumericType):
+        v = static_value(e.expr)
+        if isinstance(v, tuple):
+            cast = bool if e.type.base == "bool" else int if e.type.base in ("int", "uint") else float
+            return tuple(cast(x) for x in v)
+    v = const_value(e)
+    if isinstance(v, tuple) or isinstance(v, (bool, int, float)):
+        return v
+    return None
+
+
+def _json_value(v):
+    if isinstance(v, tuple):
+        return [_json_value(x) for x in v]
+    if isinstance(v, float) and (v != v or v in (float("inf"), float("-inf"))):
+        return str(v)
+    return v
+
+
+def _state_value(v):
+    if isinstance(v, N.Variable):
+        return v.name
+    if isinstance(v, (str, bool, int, float)) or v is None:
+        return v
+    if isinstance(v, tuple):
+        return [_state_value(x) for x in v]
+    return str(getattr(v, "type", "expression"))
+
+
+# --------------------------------------------------------------------------- the program builder
+class ProgramBuilder:
+    """Builds the GLSL program of one pass: interface, names, sampler units, both stages and the reflection."""
+
+    def __init__(self, effect: N.Effect, technique: N.Technique, pass_: N.Pass, target: Target):
+        self.effect = effect
+        self.technique = technique
+        self.pass_ = pass_
+        self.target = target
+        self.namer = Namer(effect, target.name)
+        self.vs = pass_.vertex_shader
+        self.ps = pass_.pixel_shader
+        if self.vs is None and self.ps is None:
+            raise fail(G_SELECT, f"pass '{pass_.name}' of technique '{technique.name}' has no shaders", pass_.span)
+        self.vs_in, self.vs_out = _interface(self.vs) if self.vs else ([], [])
+        self.ps_in, self.ps_out = _interface(self.ps) if self.ps else ([], [])
+        self.reach_vs = reach(effect, [self.vs.function]) if self.vs else None
+        self.reach_ps = reach(effect, [self.ps.function]) if self.ps else None
+        used = set()
+        for r in (self.reach_vs, self.reach_ps):
+            if r:
+                used.update(id(g) for g in r.globals)
+        self.used_globals = used
+        # Sampler units: one per sampler used by the pass, in declaration order, shared by both stages.
+        self.units = {}
+        for g in effect.globals:
+            if isinstance(g.type, SamplerType) and id(g) in used:
+                self.units[id(g)] = len(self.units)
+        self._check_duplicates()
+        # Varyings: VS outputs the PS reads (POSITION and PSIZE go to built-ins).
+        ps_reads = {s.semantic for s in self.ps_in}
+        self.varyings = [s for s in self.vs_out if s.name not in ("POSITION", "PSIZE") and
+                         (s.semantic in ps_reads if self.ps else s.name == "COLOR")]
+        self.notes: list = []
+
+    def _check_duplicates(self):
+        for slots, what in ((self.vs_in, "vertex shader input"), (self.vs_out, "vertex shader output"),
+                            (self.ps_in, "pixel shader input"), (self.ps_out, "pixel shader output")):
+            seen = {}
+            for s in slots:
+                if s.semantic in seen and "output" in what:
+                    raise fail(G_SEMANTIC, f"{what} semantic {s.semantic} is written twice", s.span)
+                seen[s.semantic] = s
+
+    def build(self) -> GlslProgram:
+        vs_writer = StageWriter(self, "vertex")
+        ps_writer = StageWriter(self, "pixel")
+        vertex = vs_writer.program()
+        fragment = ps_writer.program()
+        return GlslProgram(self.technique.name, self.pass_.name, self.target.name, vertex, fragment,
+                           self.reflection(vs_writer, ps_writer))
+
+    # ------------------------------------------------------------------ reflection
+    def reflection(self, vsw: "StageWriter", psw: "StageWriter") -> dict:
+        t = self.target
+        uniforms = []
+        for g in self.effect.globals:
+            if not g.is_uniform or isinstance(g.type, (SamplerType, TextureType)):
+                continue
+            base = g.type
+            while isinstance(base, ArrayType):
+                base = base.elem
+            if not isinstance(base, (NumericType, StructType)):
+                continue
+            used = id(g) in self.used_globals
+            computed = is_preshader(g)
+            entry = {
+                "name": g.name, "glsl_name": self.namer.of(g, g.name),
+                "type": vsw.type_decl(g.type, g.span, check=False), "hlsl_type": str(g.type),
+                "semantic": str(g.semantic) if g.semantic else None,
+                "annotations": {a.name: _json_value(a.value) for a in g.annotations},
+                "default": _json_value(static_value(g.init)), "used": used, "upload": used and not computed,
+            }
+            if computed:
+                reads = sorted({n.var.name for n in N.walk(g.init) if isinstance(n, N.VarRef)
+                                and n.var.kind == "global"})
+                entry["computed_from"] = reads
+                entry["note"] = ("preshader initializer: computed in the shader from " + ", ".join(reads)
+                                 + "; not a GLSL uniform, the application does not upload it")
+            uniforms.append(entry)
+        samplers = []
+        for g in self.effect.globals:
+            if id(g) in self.units:
+                samplers.append({"name": g.name, "glsl_name": self.namer.of(g, g.name),
+                                 "type": vsw.sampler_type(g), "unit": self.units[id(g)],
+                                 "texture": g.texture.name if g.texture is not None else None,
+                                 "states": {s.name: _state_value(s.value) for s in g.states
+                                            if s.key != "texture"}})
+        attributes = [{"semantic": s.semantic, "name": vsw.attr_name(s), "type": vsw.gtype(vsw.attr_type(s), s.span),
+                       "hlsl_type": str(s.type), "location": i} for i, s in enumerate(vsw.attributes)]
+        varyings = [{"semantic": s.semantic, "name": "v_" + s.semantic, "type": vsw.gtype(s.type, s.span),
+                     "hlsl_type": str(s.type)} for s in self.varyings]
+        outputs = []
+        for s in psw.outputs:
+            if s.name == "COLOR":
+                outputs.append({"semantic": s.semantic, "name": psw.color_target(s.index), "location": s.index})
+            else:
+                outputs.append({"semantic": s.semantic, "name": "gl_FragDepth", "location": None})
+        states = {s.name: _state_value(s.value) for s in self.pass_.states
+                  if s.key not in ("vertexshader", "pixelshader")}
+        return {
+            "target": t.name, "version": t.directive, "technique": self.technique.name, "pass": self.pass_.name,
+            "vertex_entry": self.vs.function.name if self.vs else None,
+            "pixel_entry": self.ps.function.name if self.ps else None,
+            "attributes": attributes, "uniforms": uniforms, "varyings": varyings, "outputs": outputs,
+            "samplers": samplers, "states": states, "renamed": dict(sorted(self.namer.renamed.items())),
+            "matrix_convention": MATRIX_CONVENTION, "vpos_convention": VPOS_CONVENTION,
+            "attribute_binding": ("layout(location) in the shader" if t.layout_locations else
+                                  "bind each attribute name to its location with glBindAttribLocation before linking"),
+            "sampler_binding": "set each sampler uniform to its unit",
+            "notes": vsw.notes + psw.notes,
+        }
+
+
+def is_preshader(g: N.Variable) -> bool:
+    """A non-static global whose initializer is not a constant: D3DX evaluated it on the CPU from other uniforms."""
+    return g.is_uniform and g.init is not None and static_value(g.init) is None
+
+
+# --------------------------------------------------------------------------- one stage
+class StageWriter:
+    """Writes one stage (vertex or fragment) as GLSL source: a method per model node kind."""
+
+    def __init__(self, prog: ProgramBuilder, stage: str):
+        self.prog = prog
+        self.t = prog.target
+        self.stage = stage
+        self.namer = prog.namer
+        self.binding = prog.vs if stage == "vertex" else prog.ps
+        self.helpers: dict = {}  # key -> source, in first-use order
+        self.extensions: list = []
+        self.notes: list = []
+        self.attributes: list = []  # IoSlots (vertex stage)
+        self.outputs: list = []  # IoSlots (pixel stage)
+        self.indent = 0
+        self.lines: list = []
+        self.specialized: dict = {}  # id(param) -> expr for the entry's uniform params
+        if stage == "vertex" and prog.vs:
+            seen = set()
+            for s in prog.vs_in:
+                if s.semantic not in seen:
+                    seen.add(s.semantic)
+                    self.attributes.append(s)
+        if stage == "pixel" and prog.ps:
+            self.outputs = [s for s in prog.ps_out]
+
+    # ------------------------------------------------------------------ utilities
+    def note(self, text: str):
+        if text not in self.notes:
+            self.notes.append(text)
+
+    def unsupported(self, what: str, span: Span) -> FxError:
+        return fail(G_UNSUPPORTED, f"{what} cannot be expressed in GLSL {self.t.name}", span)
+
+    def need_ext(self, line: str):
+        if line not in self.extensions:
+            self.extensions.append(line)
+
+    def helper(self, key: str, text: str):
+        if key not in self.helpers:
+            self.helpers[key] = text
+
+    def emit(self, line: str = ""):
+        self.lines.append(("    " * self.indent + line) if line else "")
+
+    # ------------------------------------------------------------------ types
+    def gtype(self, t: Type, span: Span, check: bool = True) -> str:
+        if isinstance(t, NumericType):
+            base = t.base
+            if t.is_matrix:
+                if base not in ("float", "half", "double") and check:
+                    raise self.unsupported(f"the {base} matrix type '{t}'", span)
+                if t.rows != t.cols and not self.t.non_square and check:
+                    raise self.unsupported(f"the non-square matrix type '{t}'", span)
+                return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
+            if base in ("half", "double"):
+                base = "float"
+            if base == "uint" and not self.t.modern:
+                base = "int"  # no unsigned type before GLSL 1.30 / ES 3.00
+            prefix = {"float": "vec", "int": "ivec", "uint": "uvec", "bool": "bvec"}[base]
+            return base if t.is_scalar else f"{prefix}{t.cols}"
+        if isinstance(t, StructType):
+            return self.namer.of(t, t.name)
+        if isinstance(t, SamplerType):
+            if t.dim == "1D" and not self.t.texture_1d:
+                return "sampler2D"  # GLSL ES has no 1D textures: a 1D texture is bound as an N x 1 2D texture
+            return {"1D": "sampler1D", "2D": "sampler2D", "3D": "sampler3D", "CUBE": "samplerCube"}[t.dim]
+        if isinstance(t, ArrayType):
+            return self.gtype(t.elem, span, check)
+        raise self.unsupported(f"the type '{t}'", span)
+
+    def type_decl(self, t: Type, span: Span, check: bool = True) -> str:
+        """GLSL type with array suffix as used in reflection (`mat4x3[26]`)."""
+        dims = ""
+        while isinstance(t, ArrayType):
+            dims += f"[{t.size}]"
+            t = t.elem
+        return self.gtype(t, span, check) + dims
+
+    def decl(self, t: Type, name: str, span: Span) -> str:
+        dims = ""
+        while isinstance(t, ArrayType):
+            if t.size == 0:
+                raise self.unsupported("an unsized array", span)
+            dims += f"[{t.size}]"
+            t = t.elem
+        return f"{self.gtype(t, span)} {name}{dims}"
+
+    def sampler_type(self, g: N.Variable) -> str:
+        t = g.type
+        if t.kind == "sampler":  # generic sampler: its dimension comes from the lookups that use it
+            for fn_reach in (self.prog.reach_vs, self.prog.reach_ps):
+                if not fn_reach:
+                    continue
+                for f in fn_reach.functions:
+                    for n in N.walk(f.body) if f.body else ():
+                        if (isinstance(n, N.IntrinsicCall) and n.name in I_TEX and n.args
+                                and isinstance(n.args[0], N.VarRef) and n.args[0].var is g):
+                            return self.gtype(SamplerType("sampler" + I_TEX[n.name][0]), g.span)
+        return self.gtype(t, g.span)
+
+    # ------------------------------------------------------------------ program
+    def program(self) -> str:
+        if self.binding is None:
+            body = self.default_stage()
+        else:
+            body = self.stage_body()
+        head = [self.t.directive]
+        head += self.extensions
+        if self.t.es:
+            if self.stage == "pixel" and self.t.version < 300:
+                head += ["#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;", "#else",
+                         "precision mediump float;", "#endif"]
+            else:
+                head += ["precision highp float;", "precision highp int;"]
+            if self.t.version >= 300 and any("sampler3D" in ln for ln in body):
+                head.append("precision highp sampler3D;")
+        entry = self.binding.function.name if self.binding else "(fixed function)"
+        profile = self.binding.profile if self.binding else "none"
+        head.insert(1 + len(self.extensions), f"// fxtool: {self.prog.effect.filename}, technique "
+                    f"{self.prog.technique.name}, pass {self.prog.pass_.name}, {self.stage} shader {entry} ({profile})")
+        out = head + [""]
+        if self.helpers:
+            out += list(self.helpers.values()) + [""]
+        out += body
+        return "\n".join(out).rstrip() + "\n"
+
+    def stage_body(self) -> list:
+        prog = self.prog
+        r = prog.reach_vs if self.stage == "vertex" else prog.reach_ps
+        fn = self.binding.function
+        self.specialized = _entry_uniforms(self.binding)
+        decls: list = []
+        # Structs in dependency order.
+        for s in r.structs:
+            fields = "".join(f"    {self.decl(f.type, self.namer.of(f, f.name), f.span or s.span)};\n"
+                             for f in s.fields)
+            decls.append(f"struct {self.gtype(s, s.span)} {{\n{fields}}};")
+        # Globals: uniforms, samplers, statics, preshader values.
+        init_in_main = []
+        for g in r.globals:
+            if isinstance(g.type, TextureType) or g.type.hlsl == "string":
+                continue
+            name = self.namer.of(g, g.name)
+            if isinstance(g.type, SamplerType):
+                decls.append(f"uniform {self.sampler_type(g)} {name};  // unit {prog.units[id(g)]}")
+                continue
+            if g.is_uniform and not is_preshader(g):
+                text = f"uniform {self.decl(g.type, name, g.span)}"
+                if g.init is not None and self.t.uniform_initializers and not isinstance(g.type, StructType):
+                    text += " = " + self.init_text(g.init, g.type, g.span)
+                decls.append(text + ";")
+                continue
+            # static globals and preshader values: a constant initializer stays, anything else runs in main()
+            is_const = static_value(g.init) is not None
+            if g.init is not None and is_const and (self.t.array_constructors or not isinstance(g.type, ArrayType)):
+                qual = "const " if g.is_const or ("static" in g.storage and g.is_const) else ""
+                decls.append(f"{qual}{self.decl(g.type, name, g.span)} = {self.init_text(g.init, g.type, g.span)};")
+            else:
+                what = "preshader value, computed in main()" if g.is_uniform else "static global"
+                decls.append(f"{self.decl(g.type, name, g.span)};  // {what}")
+                if g.init is not None:
+                    init_in_main.append((g, name))
+        # Interface declarations.
+        decls += self.interface_decls()
+        # Functions, callees first; the entry is specialized (uniform params become constants).
+        funcs: list = []
+        for f in r.functions:
+            funcs += self.function(f, is_entry=f is fn)
+        main = self.main_wrapper(init_in_main)
+        return decls + [""] + funcs + main
+
+    # ------------------------------------------------------------------ interface
+    def attr_name(self, s: IoSlot) -> str:
+        return "a_" + s.semantic
+
+    def attr_type(self, s: IoSlot) -> NumericType:
+        return s.type.with_base("float")  # D3D9 vertex data arrives as floats
+
+    def color_target(self, index: int) -> str:
+        if self.t.layout_locations:
+            return f"o_COLOR{index}"
+        return "gl_FragColor" if index == 0 and len([s for s in self.outputs if s.name == "COLOR"]) == 1 \
+            else f"gl_FragData[{index}]"
+
+    def varying_qual(self, direction: str, s: IoSlot) -> str:
+        interp = ""
+        if s.type.base in ("int", "uint", "bool"):
+            if not self.t.modern:
+                raise self.unsupported(f"the integer varying {s.semantic}", s.span)
+            interp = "flat "
+        if self.t.modern:
+            return interp + direction
+        return "varying"
+
+    def interface_decls(self) -> list:
+        out = []
+        if self.stage == "vertex":
+            for i, s in enumerate(self.attributes):
+                ty = self.gtype(self.attr_type(s), s.span)
+                if self.t.layout_locations:
+                    out.append(f"layout(location = {i}) in {ty} {self.attr_name(s)};")
+                else:
+                    out.append(f"attribute {ty} {self.attr_name(s)};  // location {i}")
+            for s in self.prog.varyings:
+                out.append(f"{self.varying_qual('out', s)} {self.gtype(s.type, s.span)} v_{s.semantic};")
+        else:
+            written = {s.semantic: s for s in self.prog.varyings}
+            for s in self.prog.varyings:
+                out.append(f"{self.varying_qual('in', s)} {self.gtype(s.type, s.span)} v_{s.semantic};")
+            for s in self.outputs:
+                if s.name == "COLOR":
+                    if s.index > 0 and not self.t.mrt:
+                        raise self.unsupported(f"the pixel shader output {s.semantic} (multiple render targets)",
+                                               s.span)
+                    if s.index > 3:
+                        raise fail(G_SEMANTIC, f"{s.semantic}: DX9 has COLOR0..COLOR3 only", s.span)
+                    if self.t.layout_locations:
+                        out.append(f"layout(location = {s.index}) out vec4 o_COLOR{s.index};")
+                elif s.name == "DEPTH":
+                    if not self.t.frag_depth:
+                        raise self.unsupported("the pixel shader output DEPTH (gl_FragDepth)", s.span)
+                else:
+                    raise fail(G_SEMANTIC, f"pixel shader output semantic {s.semantic} is not COLORn or DEPTH",
+                               s.span)
+            del written
+        return out
+
+    def input_value(self, s: IoSlot) -> str:
+        """GLSL expression for an entry input slot."""
+        if self.stage == "vertex":
+            src = self.attr_name(s)
+            return self.fit(src, self.attr_type(s), s.type)
+        if s.name == "VPOS":
+            return self.fit("(gl_FragCoord.xy - 0.5)", NumericType("float", 0, 2), s.type)
+        if s.name == "VFACE":
+            return self.fit("(gl_FrontFacing ? 1.0 : -1.0)", NumericType("float"), s.type)
+        if s.name == "POSITION":
+            self.note("a pixel shader POSITION input reads gl_FragCoord")
+            return self.fit("gl_FragCoord", NumericType("float", 0, 4), s.type)
+        for v in self.prog.varyings:
+            if v.semantic == s.semantic:
+                return self.fit("v_" + s.semantic, v.type, s.type)
+        self.note(f"pixel shader input {s.semantic} is not written by the vertex shader: it reads (0, 0, 0, 1)")
+        return self.fit("vec4(0.0, 0.0, 0.0, 1.0)", NumericType("float", 0, 4), s.type)
+
+    def fit(self, text: str, frm: NumericType, to: NumericType) -> str:
+        """Convert a vector value to another length/base: truncate, or pad with D3D's (0, 0, 0, 1)."""
+        if frm.size > to.size:
+            swz = "xyzw"[:to.size] if to.size > 1 or not to.is_scalar else "x"
+            text = f"{text}.{swz}" if re.fullmatch(r"[\w.\[\]]+|\(.*\)|\w+\(.*\)", text) else f"({text}).{swz}"
+        elif frm.size < to.size:
+            pad = ["0.0", "0.0", "0.0", "1.0"][frm.size:to.size]
+            text = f"vec{to.size}({text}, {', '.join(pad)})"
+        gt = self.gtype(to, UNKNOWN_SPAN)
+        if to.base not in ("float", "half", "double"):
+            text = f"{gt}({text})"
+        return text
+
+    def build_input(self, t: Type, sem, slots: list) -> str:
+        """Constructor of an entry parameter from its input slots (consumed in order)."""
+        if isinstance(t, StructType):
+            args = [self.build_input(f.type, f.semantic, slots) for f in t.fields]
+            return f"{self.gtype(t, t.span)}({', '.join(args)})"
+        return self.input_value(slots.pop(0))
+
+    def store_output(self, s: IoSlot, value: str) -> list:
+        if self.stage == "vertex":
+            if s.name == "POSITION":
+                return [f"gl_Position = {self.fit(value, s.type.with_base('float'), NumericType('float', 0, 4))};"]
+            if s.name == "PSIZE":
+                return [f"gl_PointSize = {self.fit(value, s.type, NumericType('float'))};"]
+            if any(v.semantic == s.semantic for v in self.prog.varyings):
+                return [f"v_{s.semantic} = {value};"]
+            return []  # the pixel shader never reads it
+        if s.name == "COLOR":
+            return [f"{self.color_target(s.index)} = {self.fit(value, s.type, NumericType('float', 0, 4))};"]
+        return [f"gl_FragDepth = {self.fit(value, s.type, NumericType('float'))};"]
+
+    def scatter_output(self, t: Type, sem, access: str, slots: list) -> list:
+        if isinstance(t, StructType):
+            out = []
+            for f in t.fields:
+                out += self.scatter_output(f.type, f.semantic, f"{access}.{self.namer.of(f, f.name)}", slots)
+            return out
+        return self.store_output(slots.pop(0), access)
+
+    def main_wrapper(self, init_in_main) -> list:
+        fn = self.binding.function
+        lines = ["void main()", "{"]
+        self.lines = []
+        self.indent = 1
+        for g, name in init_in_main:
+            self.assign_init(name, g.init, g.type, g.span)
+        lines += self.lines
+        ins, outs = _interface(self.binding)
+        args, post = [], []
+        in_slots, out_slots = list(ins), list(outs)
+        for i, p in enumerate(fn.params):
+            if "uniform" in p.storage:
+                continue
+            if p.direction == "in":
+                args.append(self.build_input(p.type, p.semantic, in_slots))
+            else:
+                tmp = f"fx_arg{i}"
+                init = (" = " + self.build_input(p.type, p.semantic, in_slots)) if p.direction == "inout" else ""
+                lines.append(f"    {self.decl(p.type, tmp, p.span)}{init};")
+                args.append(tmp)
+                post += self.scatter_output(p.type, p.semantic, tmp, out_slots)
+        call = f"{self.namer.of(fn, fn.name)}({', '.join(args)})"
+        if fn.return_type.hlsl != "void":
+            lines.append(f"    {self.decl(fn.return_type, 'fx_result', fn.span)} = {call};")
+            post += self.scatter_output(fn.return_type, fn.return_semantic, "fx_result", out_slots)
+        else:
+            lines.append(f"    {call};")
+        lines += ["    " + x for x in post]
+        lines.append("}")
+        return lines
+
+    def default_stage(self) -> list:
+        """A pass with `= NULL` for this stage: D3D9's fixed function, reduced to a pass-through."""
+        if self.stage == "pixel":
+            self.note("PixelShader = NULL: the fragment shader outputs the COLOR0 varying (or white)")
+            col = next((v for v in self.prog.varyings if v.semantic == "COLOR0"), None)
+            decls = []
+            if col:
+                decls.append(f"{self.varying_qual('in', col)} {self.gtype(col.type, col.span)} v_COLOR0;")
+            target = "o_COLOR0" if self.t.layout_locations else "gl_FragColor"
+            if self.t.layout_locations:
+                decls.append("layout(location = 0) out vec4 o_COLOR0;")
+            value = self.fit("v_COLOR0", col.type, NumericType("float", 0, 4)) if col else "vec4(1.0)"
+            return decls + ["", "void main()", "{", f"    {target} = {value};", "}"]
+        self.note("VertexShader = NULL: the vertex shader passes POSITION0 (already in clip space) and every "
+                  "pixel shader input through from attributes of the same semantic")
+        pos = IoSlot("POSITION0", "POSITION", 0, NumericType("float", 0, 4), UNKNOWN_SPAN)
+        self.attributes = [pos] + [s for s in self.prog.ps_in if s.name not in ("VPOS", "VFACE", "POSITION")]
+        self.prog.varyings = [s for s in self.attributes[1:]]
+        decls = self.interface_decls()
+        body = ["void main()", "{", "    gl_Position = a_POSITION0;"]
+        body += [f"    v_{s.semantic} = a_{s.semantic};" for s in self.prog.varyings]
+        return decls + [""] + body + ["}"]
+
+    # ------------------------------------------------------------------ functions and statements
+    def function(self, fn: N.Function, is_entry: bool) -> list:
+        if fn.body is None:
+            real = next((f for f in self.prog.effect.overloads(fn.name) if f.body is not None and
+                         [str(p.type) for p in f.params] == [str(p.type) for p in fn.params]), None)
+            if real is None:
+                raise fail(G_SELECT, f"function '{fn.name}' is declared but never defined", fn.span)
+            fn = real
+        self.lines = []
+        self.indent = 0
+        params = []
+        consts = []
+        for p in fn.params:
+            pname = self.namer.of(p, p.name)
+            if is_entry and "uniform" in p.storage:
+                value = self.specialized.get(id(p))
+                if value is None:
+                    raise fail(G_SEMANTIC, f"uniform parameter '{p.name}' has no compile argument", p.span)
+                q = "const " if static_value(value) is not None else ""
+                consts.append(f"{q}{self.decl(p.type, pname, p.span)} = {self.expr(value)};")
+                continue
+            if isinstance(p.type, StructType) or isinstance(p.type, ArrayType) or isinstance(p.type, NumericType) \
+                    or isinstance(p.type, SamplerType):
+                qual = {"in": "", "out": "out ", "inout": "inout "}[p.direction]
+                params.append(qual + self.decl(p.type, pname, p.span))
+            else:
+                raise self.unsupported(f"a parameter of type '{p.type}'", p.span)
+        ret = "void" if fn.return_type.hlsl == "void" else self.gtype(fn.return_type, fn.span)
+        if isinstance(fn.return_type, ArrayType):
+            raise self.unsupported("an array return type", fn.span)
+        self.emit(f"{ret} {self.namer.of(fn, fn.name)}({', '.join(params)})")
+        self.emit("{")
+        self.indent += 1
+        if is_entry and consts:
+            self.emit("// compile-time arguments of the pass")
+            for c in consts:
+                self.emit(c)
+        for s in fn.body.stmts:
+            self.stmt(s)
+        self.indent -= 1
+        self.emit("}")
+        self.emit()
+        return self.lines
+
+    def stmt(self, s: N.Stmt):
+        m = getattr(self, "s_" + type(s).__name__)
+        m(s)
+
+    def s_Block(self, s: N.Block):
+        self.emit("{")
+        self.indent += 1
+        for x in s.stmts:
+            self.stmt(x)
+        self.indent -= 1
+        self.emit("}")
+
+    def sub(self, s: N.Stmt):
+        """A statement as the body of if/for/while: always braced."""
+        if isinstance(s, N.Block):
+            self.s_Block(s)
+        else:
+            self.emit("{")
+            self.indent += 1
+            self.stmt(s)
+            self.indent -= 1
+            self.emit("}")
+
+    def s_DeclStmt(self, s: N.DeclStmt):
+        for v in s.vars:
+            name = self.namer.of(v, v.name)
+            if v.init is None:
+                self.emit(self.decl(v.type, name, v.span) + ";")
+            elif isinstance(v.type, ArrayType) and not self.t.array_constructors:
+                self.emit(self.decl(v.type, name, v.span) + ";")
+                self.assign_init(name, v.init, v.type, v.span)
+            else:
+                self.emit(f"{self.decl(v.type, name, v.span)} = {self.init_text(v.init, v.type, v.span)};")
+
+    def assign_init(self, name: str, init: N.Expr, t: Type, span: Span):
+        if isinstance(t, ArrayType) and not self.t.array_constructors:
+            if not isinstance(init, N.InitList):
+                raise self.unsupported("an array assignment", span)
+            for path, text in self.flat_init(t, iter(init.elems), name, span):
+                self.emit(f"{path} = {text};")
+        else:
+            self.emit(f"{name} = {self.init_text(init, t, span)};")
+
+    def flat_init(self, t: Type, it, path: str, span: Span):
+        if isinstance(t, ArrayType):
+            for i in range(t.size):
+                yield from self.flat_init(t.elem, it, f"{path}[{i}]", span)
+        else:
+            yield path, self.group(t, it, span)
+
+    def init_text(self, init: N.Expr, t: Type, span: Span) -> str:
+        if isinstance(init, N.InitList):
+            return self.group(t, iter(init.elems), span)
+        return self.expr(init)
+
+    def group(self, t: Type, it, span: Span) -> str:
+        """Regroup flattened initializer leaves into GLSL constructors of type `t`."""
+        if isinstance(t, ArrayType):
+            if not self.t.array_constructors:
+                raise self.unsupported("an array constructor", span)
+            elems = [self.group(t.elem, it, span) for _ in range(t.size)]
+            return f"{self.type_decl(t, span).replace('[', '[', 1)}({', '.join(elems)})"
+        if isinstance(t, StructType):
+            return f"{self.gtype(t, span)}({', '.join(self.group(f.type, it, span) for f in t.fields)})"
+        if isinstance(t, NumericType):
+            parts = [self.expr(next(it)) for _ in range(t.components)]
+            if t.is_scalar:
+                return parts[0]
+            return f"{self.gtype(t, span)}({', '.join(parts)})"
+        raise self.unsupported(f"an initializer of type '{t}'", span)
+
+    def s_ExprStmt(self, s: N.ExprStmt):
+        e = s.expr
+        if isinstance(e, N.IntrinsicCall) and e.name == "clip":
+            self.clip(e)
+            return
+        if isinstance(e, N.IntrinsicCall) and e.name == "sincos":
+            x = self.expr(e.args[0], P_POST)
+            self.emit(f"{self.expr(e.args[1], P_ASSIGN + 1)} = sin({x});")
+            self.emit(f"{self.expr(e.args[2], P_ASSIGN + 1)} = cos({x});")
+            return
+        self.emit(self.expr(e) + ";")
+
+    def clip(self, e: N.IntrinsicCall):
+        if self.stage != "pixel":
+            raise fail(G_STAGE, "clip() is only valid in a pixel shader", e.span)
+        a = e.args[0]
+        if a.type.is_scalar:
+            self.emit(f"if ({self.expr(a, P_REL + 1)} < 0.0) discard;")
+        else:
+            self.emit(f"if (any(lessThan({self.expr(a)}, {self.gtype(a.type, a.span)}(0.0)))) discard;")
+
+    def s_If(self, s: N.If):
+        self.emit(f"if ({self.expr(s.cond)})")
+        self.sub(s.then)
+        o = s.otherwise
+        while o is not None:
+            if isinstance(o, N.If):
+                self.emit(f"else if ({self.expr(o.cond)})")
+                self.sub(o.then)
+                o = o.otherwise
+            else:
+                self.emit("else")
+                self.sub(o)
+                o = None
+
+    def s_For(self, s: N.For):
+        init = ""
+        if isinstance(s.init, N.DeclStmt):
+            parts = []
+            for v in s.init.vars:
+                name = self.namer.of(v, v.name)
+                parts.append(name + (f" = {self.init_text(v.init, v.type, v.span)}" if v.init is not None else ""))
+            init = f"{self.gtype(s.init.vars[0].type, s.span)} {', '.join(parts)}" if parts else ""
+        elif isinstance(s.init, N.ExprStmt):
+            init = self.expr(s.init.expr)
+        cond = self.expr(s.cond) if s.cond is not None else ""
+        step = self.expr(s.step) if s.step is not None else ""
+        self.emit(f"for ({init}; {cond}; {step})".replace("; )", ";)"))
+        self.sub(s.body)
+
+    def s_While(self, s: N.While):
+        self.emit(f"while ({self.expr(s.cond)})")
+        self.sub(s.body)
+
+    def s_DoWhile(self, s: N.DoWhile):
+        self.emit("do")
+        self.sub(s.body)
+        self.emit(f"while ({self.expr(s.cond)});")
+
+    def s_Break(self, s):
+        self.emit("break;")
+
+    def s_Continue(self, s):
+        self.emit("continue;")
+
+    def s_Return(self, s: N.Return):
+        self.emit(f"return {self.expr(s.value)};" if s.value is not None else "return;")
+
+    def s_Discard(self, s):
+        if self.stage != "pixel":
+            raise fail(G_STAGE, "discard is only valid in a pixel shader", s.span)
+        self.emit("discard;")
+
+    # ------------------------------------------------------------------ expressions
+    def expr(self, e: N.Expr, prec: int = 0) -> str:
+        text, p = getattr(self, "x_" + type(e).__name__)(e)
+        return f"({text})" if p < prec else text
+
+    def x_Literal(self, e: N.Literal):
+        t = e.type
+        v = e.value
+        if isinstance(t, NumericType) and t.base == "bool" or isinstance(v, bool):
+            return ("true" if v else "false"), P_ATOM
+        if isinstance(t, NumericType) and t.base in ("int", "uint"):
+            v = int(v)
+            s = str(v) + ("u" if t.base == "uint" and self.t.modern and v >= 0 else "")
+            return (s, P_ATOM) if v >= 0 else (s, P_UNARY)
+        return float_lit(float(v))
+
+    def x_VarRef(self, e: N.VarRef):
+        return self.namer.of(e.var, e.var.name), P_ATOM
+
+    def x_Swizzle(self, e: N.Swizzle):
+        bt = e.base.type
+        if isinstance(bt, NumericType) and bt.is_scalar:
+            base = self.expr(e.base)
+            if len(e.indices) == 1:
+                return self.x_passthrough(e.base)
+            return f"{self.gtype(e.type, e.span)}({base})", P_POST
+        return f"{self.expr(e.base, P_POST)}.{''.join('xyzw'[i] for i in e.indices)}", P_POST
+
+    def x_MatrixSwizzle(self, e: N.MatrixSwizzle):
+        base = self.expr(e.base, P_POST)
+        parts = [f"{base}[{r}][{c}]" for r, c in e.elements]
+        if len(parts) == 1:
+            return parts[0], P_POST
+        return f"{self.gtype(e.type, e.span)}({', '.join(parts)})", P_POST
+
+    def x_Member(self, e: N.Member):
+        return f"{self.expr(e.base, P_POST)}.{self.namer.of(e.field, e.field.name)}", P_POST
+
+    def x_Index(self, e: N.Index):
+        idx = self.expr(e.index)
+        it = e.index.type
+        if isinstance(it, NumericType) and it.base not in ("int", "uint"):
+            idx = f"int({idx})"
+        return f"{self.expr(e.base, P_POST)}[{idx}]", P_POST
+
+    def x_Unary(self, e: N.Unary):
+        t = e.operand.type
+        if e.op == "+":
+            return self.expr(e.operand, P_UNARY), P_UNARY
+        if e.op == "!" and isinstance(t, NumericType) and not t.is_scalar:
+            return f"not({self.expr(e.operand)})", P_POST
+        if e.op == "~" and not self.t.modern:
+            raise self.unsupported("the bitwise operator '~'", e.span)
+        return f"{e.op}{self.expr(e.operand, P_UNARY)}", P_UNARY
+
+    def operand(self, x: N.Expr, prec: int) -> str:
+        """A binary operand; scalar splats stay scalars (GLSL mixes scalars and vectors/matrices in + - * /)."""
+        if isinstance(x, N.Convert) and x.kind == "splat" and isinstance(x.expr.type, NumericType) \
+                and x.expr.type.base == x.type.base:
+            return self.expr(x.expr, prec)
+        return self.expr(x, prec)
+
+    def x_Binary(self, e: N.Binary):
+        op = e.op
+        lt = e.left.type
+        vec = isinstance(lt, NumericType) and not lt.is_scalar
+        if op in VEC_CMP and vec:
+            if lt.is_matrix:
+                raise self.unsupported("a comparison of matrices", e.span)
+            return f"{VEC_CMP[op]}({self.expr(e.left)}, {self.expr(e.right)})", P_POST
+        if op in ("&&", "||") and vec:
+            n = lt.cols
+            a, b = self.expr(e.left, P_POST), self.expr(e.right, P_POST)
+            comps = [f"{a}.{c} {op} {b}.{c}" for c in "xyzw"[:n]]
+            return f"bvec{n}({', '.join(comps)})", P_POST
+        if op in ("&", "|", "^", "<<", ">>") and not self.t.modern:
+            raise self.unsupported(f"the bitwise operator '{op}'", e.span)
+        if op == "%":
+            return self.modulo(e.left, e.right, e.type, e.span), P_POST
+        if op == "*" and isinstance(lt, NumericType) and lt.is_matrix:
+            for a, b in ((e.left, e.right), (e.right, e.left)):
+                if isinstance(b, N.Convert) and b.kind == "splat":
+                    return f"{self.expr(a, P_MUL)} * {self.expr(b.expr, P_MUL + 1)}", P_MUL
+            return f"matrixCompMult({self.expr(e.left)}, {self.expr(e.right)})", P_POST
+        p = BIN_PREC[op]
+        if op in ("==", "!=", "<", ">", "<=", ">=", "&&", "||"):
+            return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
+        return f"{self.operand(e.left, p)} {op} {self.operand(e.right, p + 1)}", p
+
+    def modulo(self, left: N.Expr, right: N.Expr, t: NumericType, span: Span) -> str:
+        if t.is_matrix:
+            raise self.unsupported("'%' on matrices", span)
+        gt = self.gtype(t, span)
+        if t.is_float:
+            self.use_helper("fx_fmod", gt)
+            return f"fx_fmod({self.expr(left)}, {self.expr(right)})"
+        ft = self.gtype(t.with_base("float"), span)
+        self.use_helper("fx_fmod", ft)
+        return f"{gt}(fx_fmod({ft}({self.expr(left)}), {ft}({self.expr(right)})))"
+
+    def x_Ternary(self, e: N.Ternary):
+        ct = e.cond.type
+        if isinstance(ct, NumericType) and not ct.is_scalar:
+            n = ct.cols
+            t = e.type
+            if self.t.modern and isinstance(t, NumericType) and t.is_float:
+                return f"mix({self.expr(e.otherwise)}, {self.expr(e.then)}, {self.expr(e.cond)})", P_POST
+            c, a, b = (self.expr(x, P_POST) for x in (e.cond, e.then, e.otherwise))
+            comps = [f"{c}.{k} ? {a}.{k} : {b}.{k}" for k in "xyzw"[:n]]
+            return f"{self.gtype(t, e.span)}({', '.join(comps)})", P_POST
+        return (f"{self.expr(e.cond, P_OR)} ? {self.expr(e.then, P_ASSIGN)} : {self.expr(e.otherwise, P_TERN)}",
+                P_TERN)
+
+    def x_Assign(self, e: N.Assign):
+        tt = e.target.type
+        target = self.expr(e.target, P_UNARY)
+        op = e.op
+        if isinstance(e.target, N.MatrixSwizzle) and len(e.target.elements) > 1:
+            raise self.unsupported("an assignment to a multi-element matrix swizzle", e.span)
+        if op == "%=":
+            return f"{target} = {self.modulo(e.target, e.value, tt, e.span)}", P_ASSIGN
+        if op == "*=" and isinstance(tt, NumericType) and tt.is_matrix:
+            v = e.value
+            if isinstance(v, N.Convert) and v.kind == "splat":
+                return f"{target} *= {self.expr(v.expr, P_ASSIGN)}", P_ASSIGN
+            return f"{target} = matrixCompMult({target}, {self.expr(v)})", P_ASSIGN
+        if op in ("&=", "|=", "^=", "<<=", ">>=") and not self.t.modern:
+            raise self.unsupported(f"the operator '{op}'", e.span)
+        value = self.operand(e.value, P_ASSIGN) if op != "=" else self.expr(e.value, P_ASSIGN)
+        return f"{target} {op} {value}", P_ASSIGN
+
+    def x_IncDec(self, e: N.IncDec):
+        t = self.expr(e.target, P_POST)
+        return (f"{e.op}{t}", P_UNARY) if e.prefix else (f"{t}{e.op}", P_POST)
+
+    def x_Call(self, e: N.Call):
+        fn = e.function
+        if fn.body is None:
+            fn = next((f for f in self.prog.effect.overloads(fn.name) if f.body is not None and
+                       [str(p.type) for p in f.params] == [str(p.type) for p in fn.params]), fn)
+        return f"{self.namer.of(fn, fn.name)}({', '.join(self.expr(a) for a in e.args)})", P_POST
+
+    def x_Construct(self, e: N.Construct):
+        parts = []
+        for a in e.args:
+            at = a.type
+            if isinstance(at, NumericType) and at.is_matrix:
+                m = self.expr(a, P_POST)
+                parts += [f"{m}[{i}]" for i in range(at.rows)]  # GLSL column i = HLSL row i
+            else:
+                parts.append(self.expr(a))
+        return f"{self.gtype(e.type, e.span)}({', '.join(parts)})", P_POST
+
+    def x_InitList(self, e: N.InitList):
+        return self.group(e.type, iter(e.elems), e.span), P_POST
+
+    def x_Convert(self, e: N.Convert):
+        frm, to = e.expr.type, e.type
+        if isinstance(to, StructType):  # (S)0: every field from the scalar
+            return self.struct_from_scalar(to, e.expr, e.span), P_POST
+        if not (isinstance(frm, NumericType) and isinstance(to, NumericType)):
+            raise self.unsupported(f"a conversion from '{frm}' to '{to}'", e.span)
+        gto = self.gtype(to, e.span)
+        if e.kind == "base":
+            if self.gtype(frm, e.span) == gto:
+                return self.x_passthrough(e.expr)
+            return f"{gto}({self.expr(e.expr)})", P_POST
+        if e.kind == "splat":
+            x = self.expr(e.expr)
+            if to.is_matrix:
+                col = f"vec{to.cols}({x})"
+                return f"{gto}({', '.join([col] * to.rows)})", P_POST
+            return f"{gto}({x})", P_POST
+        if e.kind == "truncate":
+            if to.is_scalar:
+                if frm.is_matrix:
+                    return f"{self.expr(e.expr, P_POST)}[0][0]", P_POST
+                return f"{self.expr(e.expr, P_POST)}.x", P_POST
+            if to.is_vector:
+                return f"{self.expr(e.expr, P_POST)}.{'xyzw'[:to.cols]}", P_POST
+            if self.t.non_square:
+                return f"{gto}({self.expr(e.expr)})", P_POST
+            m = self.expr(e.expr, P_POST)
+            cols = [f"{m}[{i}].{'xyzw'[:to.cols]}" for i in range(to.rows)]
+            return f"{gto}({', '.join(cols)})", P_POST
+        # "cast": same component count, different shape (float4 <-> float2x2): row-major order both ways
+        if frm.is_matrix:
+            m = self.expr(e.expr, P_POST)
+            return f"{gto}({', '.join(f'{m}[{i}]' for i in range(frm.rows))})", P_POST
+        return f"{gto}({self.expr(e.expr)})", P_POST
+
+    def x_passthrough(self, e: N.Expr):
+        return getattr(self, "x_" + type(e).__name__)(e)
+
+    def struct_from_scalar(self, t: Type, x: N.Expr, span: Span) -> str:
+        xs = self.expr(x)
+        src = x.type
+
+        def build(ft):
+            if isinstance(ft, StructType):
+                return f"{self.gtype(ft, span)}({', '.join(build(f.type) for f in ft.fields)})"
+            if isinstance(ft, ArrayType):
+                if not self.t.array_constructors:
+                    raise self.unsupported("an array constructor", span)
+                return f"{self.type_decl(ft, span)}({', '.join(build(ft.elem) for _ in range(ft.size))})"
+            if isinstance(ft, NumericType):
+                s = xs if self.gtype(src, span) == self.gtype(NumericType(ft.base), span) else \
+                    f"{self.gtype(NumericType(ft.base), span)}({xs})"
+                if ft.is_scalar:
+                    return s
+                if ft.is_matrix:
+                    return f"{self.gtype(ft, span)}({', '.join([f'vec{ft.cols}({s})'] * ft.rows)})"
+                return f"{self.gtype(ft, span)}({s})"
+            raise self.unsupported(f"a cast to a struct with a '{ft}' field", span)
+        return build(t)
+
+    # ------------------------------------------------------------------ intrinsics
+    def use_helper(self, name: str, gt: str):
+        trunc = "trunc" if self.t.modern else "fx_trunc"
+        if trunc == "fx_trunc" and name in ("fx_fmod", "fx_modf"):
+            self.use_helper("fx_trunc", gt)
+        self.helper(f"{name}:{gt}", I.HELPERS[name].format(T=gt, TRUNC=trunc))
+
+    def x_IntrinsicCall(self, e: N.IntrinsicCall):
+        name = e.name
+        args = e.args
+        if name in I.RENAMED:
+            return f"{I.RENAMED[name]}({', '.join(self.expr(a) for a in args)})", P_POST
+        if name in I.DERIVATIVES:
+            if self.stage != "pixel":
+                raise fail(G_STAGE, f"{name}() is only valid in a pixel shader", e.span)
+            if self.t.es and self.t.version < 300:
+                self.need_ext("#extension GL_OES_standard_derivatives : enable")
+            return f"{I.DERIVATIVES[name]}({', '.join(self.expr(a) for a in args)})", P_POST
+        if name in I.INT_CAPABLE:
+            t = e.type
+            if t.base in ("int", "uint") and not self.t.modern:
+                ft = self.gtype(t.with_base("float"), e.span)
+                inner = ", ".join(f"{ft}({self.expr(a)})" for a in args)
+                return f"{self.gtype(t, e.span)}({I.INT_CAPABLE[name]}({inner}))", P_POST
+            return f"{I.INT_CAPABLE[name]}({', '.join(self.expr(a) for a in args)})", P_POST
+        if name in I_TEX:
+            return self.texture(e), P_POST
+        m = getattr(self, "i_" + name, None)
+        if m is None:
+            raise self.unsupported(f"the intrinsic '{name}'", e.span)
+        return m(e)
+
+    def a(self, e: N.IntrinsicCall, i: int, prec: int = 0) -> str:
+        return self.expr(e.args[i], prec)
+
+    def i_saturate(self, e):
+        return f"clamp({self.a(e, 0)}, 0.0, 1.0)", P_POST
+
+    def i_fmod(self, e):
+        return self.modulo(e.args[0], e.args[1], e.type, e.span), P_POST
+
+    def i_round(self, e):
+        self.use_helper("fx_round", self.gtype(e.type, e.span))
+        return f"fx_round({self.a(e, 0)})", P_POST
+
+    def i_trunc(self, e):
+        if self.t.modern:
+            return f"trunc({self.a(e, 0)})", P_POST
+        self.use_helper("fx_trunc", self.gtype(e.type, e.span))
+        return f"fx_trunc({self.a(e, 0)})", P_POST
+
+    def i_rcp(self, e):
+        return f"1.0 / {self.a(e, 0, P_MUL + 1)}", P_MUL
+
+    def i_mad(self, e):
+        return f"{self.a(e, 0, P_MUL)} * {self.a(e, 1, P_MUL + 1)} + {self.a(e, 2, P_ADD + 1)}", P_ADD
+
+    i_fma = i_mad
+
+    def i_ldexp(self, e):
+        return f"{self.a(e, 0, P_MUL)} * exp2({self.a(e, 1)})", P_MUL
+
+    def i_log10(self, e):
+        return f"log2({self.a(e, 0)}) * 0.30102999566398120", P_MUL
+
+    def _hyper(self, e, fn):
+        if self.t.hyperbolic:
+            return f"{fn}({self.a(e, 0)})", P_POST
+        self.use_helper("fx_" + fn, self.gtype(e.type, e.span))
+        return f"fx_{fn}({self.a(e, 0)})", P_POST
+
+    def i_sinh(self, e):
+        return self._hyper(e, "sinh")
+
+    def i_cosh(self, e):
+        return self._hyper(e, "cosh")
+
+    def i_tanh(self, e):
+        return self._hyper(e, "tanh")
+
+    def i_isnan(self, e):
+        t = e.args[0].type
+        if self.t.modern:
+            return f"isnan({self.a(e, 0)})", P_POST
+        x = self.a(e, 0, P_POST)  # NaN is the only value unequal to itself
+        return (f"!({x} == {x})", P_UNARY) if t.is_scalar else (f"notEqual({x}, {x})", P_POST)
+
+    def i_isinf(self, e):
+        t = e.args[0].type
+        if self.t.modern:
+            return f"isinf({self.a(e, 0)})", P_POST
+        x = self.a(e, 0)
+        if t.is_scalar:
+            return f"abs({x}) > {I.FLT_MAX}", P_REL
+        return f"greaterThan(abs({x}), {self.gtype(t, e.span)}({I.FLT_MAX}))", P_POST
+
+    def i_isfinite(self, e):
+        t = e.args[0].type
+        x = self.a(e, 0)  # NaN compares false, so |x| <= FLT_MAX is false for NaN and infinities
+        if t.is_scalar:
+            return f"abs({x}) <= {I.FLT_MAX}", P_REL
+        return f"lessThanEqual(abs({x}), {self.gtype(t, e.span)}({I.FLT_MAX}))", P_POST
+
+    def _as_bool(self, x: N.Expr) -> str:
+        t = x.type
+        if t.base == "bool":
+            return self.expr(x)
+        zero = "0.0" if t.is_float else "0"
+        if t.is_scalar:
+            return f"({self.expr(x, P_EQ)} != {zero})"
+        if t.is_matrix:
+            raise self.unsupported("all()/any() of a matrix", x.span)
+        return f"notEqual({self.expr(x)}, {self.gtype(t, x.span)}({zero}))"
+
+    def i_all(self, e):
+        x = e.args[0]
+        return (self._as_bool(x), P_POST) if x.type.is_scalar else (f"all({self._as_bool(x)})", P_POST)
+
+    def i_any(self, e):
+        x = e.args[0]
+        return (self._as_bool(x), P_POST) if x.type.is_scalar else (f"any({self._as_bool(x)})", P_POST)
+
+    def i_dot(self, e):
+        t = e.args[0].type
+        if t.base in ("int", "uint"):
+            ft = self.gtype(t.with_base("float"), e.span)
+            return f"{self.gtype(e.type, e.span)}(dot({ft}({self.a(e, 0)}), {ft}({self.a(e, 1)})))", P_POST
+        return f"dot({self.a(e, 0)}, {self.a(e, 1)})", P_POST
+
+    def i_mul(self, e):
+        a, b = e.args
+        at, bt = a.type, b.type
+        if at.is_scalar or bt.is_scalar:
+            if (at.is_matrix or bt.is_matrix) or True:
+                return f"{self.expr(a, P_MUL)} * {self.expr(b, P_MUL + 1)}", P_MUL
+        if at.is_vector and bt.is_vector:
+            return self.i_dot(e)
+        if at.base not in ("float", "half", "double"):
+            raise self.unsupported(f"mul() of '{at}' and '{bt}' (integer matrices)", e.span)
+        if at.is_vector:  # row vector times matrix: GLSL M * v with M the transpose
+            return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL
+        if bt.is_vector:  # matrix times column vector: v * M
+            return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL
+        return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL  # (AB)^T = B^T A^T
+
+    def i_transpose(self, e):
+        t = e.args[0].type
+        if self.t.transpose:
+            return f"transpose({self.a(e, 0)})", P_POST
+        if t.rows != t.cols:
+            raise self.unsupported(f"transpose of '{t}'", e.span)
+        self.helper(f"fx_transpose:{t.rows}", I.transpose_helper(t.rows))
+        return f"fx_transpose({self.a(e, 0)})", P_POST
+
+    def i_determinant(self, e):
+        t = e.args[0].type
+        if self.t.determinant:
+            return f"determinant({self.a(e, 0)})", P_POST
+        self.helper(f"fx_determinant:{t.rows}", {2: I.DET2, 3: I.DET3, 4: I.DET4}[t.rows])
+        return f"fx_determinant({self.a(e, 0)})", P_POST
+
+    def i_lit(self, e):
+        self.helper("fx_lit", I.HELPERS["fx_lit"].format())
+        return f"fx_lit({', '.join(self.expr(a) for a in e.args)})", P_POST
+
+    def i_dst(self, e):
+        a, b = self.a(e, 0, P_POST), self.a(e, 1, P_POST)
+        return f"vec4(1.0, {a}.y * {b}.y, {a}.z, {b}.w)", P_POST
+
+    def i_sincos(self, e):
+        x = self.a(e, 0)
+        return (f"{self.a(e, 1, P_ASSIGN + 1)} = sin({x}), {self.a(e, 2, P_ASSIGN + 1)} = cos({x})", P_COMMA)
+
+    def i_modf(self, e):
+        if self.t.modern:
+            return f"modf({self.a(e, 0)}, {self.a(e, 1)})", P_POST
+        self.use_helper("fx_modf", self.gtype(e.type, e.span))
+        return f"fx_modf({self.a(e, 0)}, {self.a(e, 1)})", P_POST
+
+    def i_frexp(self, e):
+        self.use_helper("fx_frexp", self.gtype(e.type, e.span))
+        return f"fx_frexp({self.a(e, 0)}, {self.a(e, 1)})", P_POST
+
+    def i_D3DCOLORtoUBYTE4(self, e):
+        # D3D9 colours are BGRA in memory: swap to RGBA and scale as fxc does (255.001953 survives truncation).
+        return f"ivec4({self.a(e, 0, P_POST)}.zyxw * 255.001953)", P_POST
+
+    def i_clip(self, e):
+        raise fail(G_STAGE, "clip() must be used as a statement", e.span)
+
+    def i_sign(self, e):
+        t = e.args[0].type
+        x = self.a(e, 0)
+        if t.base in ("int", "uint") and not self.t.modern:
+            x = f"{self.gtype(t.with_base('float'), e.span)}({x})"
+        elif t.base == "bool":
+            x = f"{self.gtype(t.with_base('float'), e.span)}({x})"
+        return f"{self.gtype(e.type, e.span)}(sign({x}))", P_POST
+
+    def _bits(self, e, target_base):
+        t = e.args[0].type
+        if t.base == target_base or (t.base in ("half", "double") and target_base == "float"):
+            return self.a(e, 0), P_POST
+        if not self.t.modern:
+            raise self.unsupported(f"the intrinsic '{e.name}'", e.span)
+        if target_base == "float":
+            fn = "uintBitsToFloat" if t.base == "uint" else "intBitsToFloat"
+            if t.base not in ("int", "uint"):
+                return f"{self.gtype(e.type, e.span)}({self.a(e, 0)})", P_POST
+        elif t.is_float:
+            fn = "floatBitsToInt" if target_base == "int" else "floatBitsToUint"
+        else:
+            return f"{self.gtype(e.type, e.span)}({self.a(e, 0)})", P_POST
+        return f"{fn}({self.a(e, 0)})", P_POST
+
+    def i_asfloat(self, e):
+        return self._bits(e, "float")
+
+    def i_asint(self, e):
+        return self._bits(e, "int")
+
+    def i_asuint(self, e):
+        return self._bits(e, "uint")
+
+    def i_noise(self, e):
+        raise self.unsupported("the intrinsic 'noise' (GLSL noise() returns 0 on every driver)", e.span)
+
+    # ------------------------------------------------------------------ textures
+    def texture(self, e: N.IntrinsicCall) -> str:
+        name = e.name
+        dim, _, _ = I_TEX[name]
+        kind = name[3 + len(dim):] if name.startswith("tex" + dim) else ""
+        s = e.args[0]
+        st = s.type
+        if isinstance(st, SamplerType) and st.kind != "sampler":
+            dim = st.dim
+        sampler = self.expr(s)
+        coord = e.args[1]
+        c = self.expr(coord, P_POST)
+        n = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3}[dim]
+        if len(e.args) == 4 and kind == "":
+            kind = "grad"
+        if dim == "1D" and not self.t.texture_1d:
+            self.note("GLSL ES has no 1D textures: bind each 1D texture as an N x 1 2D texture (v = 0.5)")
+            if kind == "grad":
+                raise self.unsupported(f"{name}: 1D texture gradients", e.span)
+            dim, n = "2D", 2
+            if kind in ("", "bias", "lod"):
+                x = c if coord.type.size == 1 else f"{c}.x"
+                rest = f"{c}.w" if kind else ""
+                c = f"vec4({x}, 0.5, 0.0, {rest})" if kind else f"vec2({x}, 0.5)"
+                coord = N.Literal(NumericType("float", 0, 4 if kind else 2), coord.span, 0)
+            else:  # proj: (x / w, 0.5)
+                c = f"vec4({c}.x, 0.5 * {c}.w, 0.0, {c}.w)"
+        if dim == "3D" and not self.t.texture_3d:
+            raise self.unsupported(f"{name}: 3D textures", e.span)
+        swz = "xyzw"[:n]
+        xy = c if coord.type.size == n else f"{c}.{swz}"
+        frag = self.stage == "pixel"
+        if kind == "bias" and not frag:
+            raise fail(G_STAGE, f"{name}() is only valid in a pixel shader", e.span)
+        if kind == "" and not frag:
+            self.note(f"{name}() in a vertex shader samples mip level 0 in GLSL")
+        if self.t.modern:
+            if kind == "":
+                return f"texture({sampler}, {xy})"
+            if kind == "lod":
+                return f"textureLod({sampler}, {c}.{swz}, {c}.w)"
+            if kind == "bias":
+                return f"texture({sampler}, {c}.{swz}, {c}.w)"
+            if kind == "proj":
+                return f"texture({sampler}, {c}.xyz)" if dim == "CUBE" else f"textureProj({sampler}, {c})"
+            return f"textureGrad({sampler}, {xy}, {self.a(e, 2)}, {self.a(e, 3)})"
+        fn = {"1D": "texture1D", "2D": "texture2D", "3D": "texture3D", "CUBE": "textureCube"}[dim]
+        if kind == "":
+            return f"{fn}({sampler}, {xy})"
+        if kind == "bias":
+            return f"{fn}({sampler}, {c}.{swz}, {c}.w)"
+        if kind == "proj":
+            return f"{fn}({sampler}, {c}.xyz)" if dim == "CUBE" else f"{fn}Proj({sampler}, {c})"
+        if frag:  # lod and grad in a fragment shader need ARB_shader_texture_lod (desktop only)
+            if self.t.es:
+                raise self.unsupported(f"{name}() in a fragment shader (needs GL_EXT_shader_texture_lod)", e.span)
+            self.need_ext("#extension GL_ARB_shader_texture_lod : require")
+            if kind == "lod":
+                return f"{fn}Lod({sampler}, {c}.{swz}, {c}.w)"
+            return f"{fn}GradARB({sampler}, {xy}, {self.a(e, 2)}, {self.a(e, 3)})"
+        if kind == "lod":
+            return f"{fn}Lod({sampler}, {c}.{swz}, {c}.w)"
+        raise self.unsupported(f"{name}() in a vertex shader", e.span)
+
+
+from ...ir.intrinsics import TEXTURE_FUNCS as I_TEX  # noqa: E402
+
+
+def float_lit(v: float):
+    if v != v:
+        return "(0.0 / 0.0)", P_ATOM
+    if v in (float("inf"), float("-inf")):
+        return ("(1.0 / 0.0)" if v > 0 else "(-1.0 / 0.0)"), P_ATOM
+    s = repr(v)
+    if "e" in s:
+        mant, exp = s.split("e")
+        if "." not in mant:
+            mant += ".0"
+        s = f"{mant}e{exp}"
+    elif "." not in s:
+        s += ".0"
+    return (s, P_ATOM) if v >= 0 and not s.startswith("-") else (s, P_UNARY)
+
+
+# --------------------------------------------------------------------------- API
+def target_of(name: str) -> Target:
+    t = TARGETS.get(str(name))
+    if t is None:
+        raise fail(G_TARGET, f"unknown GLSL target '{name}' (expected one of {', '.join(TARGETS)})")
+    return t
+
+
+def emit_pass(effect: N.Effect, technique_name: str, pass_name: str, target: str = "330") -> GlslProgram:
+    t = target_of(target)
+    tech = effect.technique(technique_name)
+    if tech is None:
+        names = ", ".join(x.name for x in effect.techniques) or "none"
+        raise fail(G_SELECT, f"no technique '{technique_name}' (techniques: {names})", Span(effect.filename, 1, 1))
+    p = next((x for x in tech.passes if x.name == pass_name), None)
+    if p is None:
+        names = ", ".join(x.name for x in tech.passes) or "none"
+        raise fail(G_SELECT, f"technique '{tech.name}' has no pass '{pass_name}' (passes: {names})", tech.span)
+    return ProgramBuilder(effect, tech, p, t).build()
+
+
+def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=None) -> list:
+    t = target_of(target)
+    techs = effect.techniques
+    if technique is not None:
+        tech = effect.technique(technique)
+        if tech is None:
+            names = ", ".join(x.name for x in effect.techniques) or "none"
+            raise fail(G_SELECT, f"no technique '{technique}' (techniques: {names})", Span(effect.filename, 1, 1))
+        techs = [tech]
+    out = []
+    for tech in techs:
+        passes = tech.passes
+        if pass_ is not None:
+            passes = [p for p in passes if p.name == pass_]
+            if not passes and technique is not None:
+                names = ", ".join(x.name for x in tech.passes) or "none"
+                raise fail(G_SELECT, f"technique '{tech.name}' has no pass '{pass_}' (passes: {names})", tech.span)
+        for p in passes:
+            out.append(ProgramBuilder(effect, tech, p, t).build())
+    if not out:
+        raise fail(G_SELECT, "no pass selected" + (f" (no pass '{pass_}' in any technique)" if pass_ else ""),
+                   Span(effect.filename, 1, 1))
+    return out
