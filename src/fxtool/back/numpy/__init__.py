@@ -1,0 +1,130 @@
+"""NumPy backend: compiles an effect's entry point to a generated, vectorized Python module (docs/numpy.md).
+
+`compile_entry(effect, "ps_main")` returns a callable `shader(inputs, uniforms=None, textures=None)` that
+runs every lane of a batch at once and returns a dict of output arrays keyed by semantic (`COLOR0`).
+min/max/clamp/saturate follow the D3D10+ IEEE 754-2008 rules: a NaN operand yields the other operand and
+saturate(NaN) is 0. With `nan_checks=True` the outputs carry `nan_line`: per lane, the id of the first
+source site whose result was NaN or Inf (0 = none); `shader.nan_source(id)` gives (file, line, text).
+"""
+from __future__ import annotations
+
+from ...diagnostics import Diagnostic, FxError, Span
+
+E_NO_ENTRY = "E0502"
+
+
+class CompiledShader:
+    """A compiled entry point: call it with a batch; `.source` is the generated module text."""
+
+    def __init__(self, source, namespace, entry, stage, dtype):
+        self.source = source
+        self._fn = namespace["shader"]
+        self.namespace = namespace
+        self.entry = entry
+        self.stage = stage
+        self.dtype = dtype
+        self.nan_sites = namespace["NAN_SITES"]
+        self.can_discard = namespace["CAN_DISCARD"]
+
+    def __call__(self, inputs, uniforms=None, textures=None, n=None):
+        return self._fn(inputs, uniforms, textures, n)
+
+    def nan_source(self, site_id):
+        """(file, line, source text) of a `nan_line` value, or None for 0."""
+        site_id = int(site_id)
+        return self.nan_sites[site_id] if 0 < site_id < len(self.nan_sites) else None
+
+    def __repr__(self):
+        return f"<CompiledShader {self.entry} ({self.stage}, {self.dtype})>"
+
+
+def _find_entry(effect, entry):
+    fn = effect.function(entry) if isinstance(entry, str) else entry
+    if fn is None or fn.body is None:
+        names = ", ".join(sorted({f.name for f in effect.functions if f.body is not None})) or "none"
+        raise FxError([Diagnostic(E_NO_ENTRY, f"no function '{entry}' to compile (defined: {names})",
+                                  Span(effect.filename, 1, 1))])
+    return fn
+
+
+def infer_stage(effect, fn) -> str:
+    """'pixel' or 'vertex': from the techniques that bind the function, else from its output semantics."""
+    for t in effect.techniques:
+        for p in t.passes:
+            if p.pixel_shader is not None and p.pixel_shader.function is fn:
+                return "pixel"
+            if p.vertex_shader is not None and p.vertex_shader.function is fn:
+                return "vertex"
+    sem = fn.return_semantic
+    if sem is not None and sem.name in ("COLOR", "DEPTH"):
+        return "pixel"
+    return "vertex"
+
+
+def _key(v):
+    try:
+        hash(v)
+        return v
+    except TypeError:
+        return repr(v)
+
+
+def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None) -> str:
+    """The generated Python module text for an entry point."""
+    from .codegen import ModuleGen
+    fn = _find_entry(effect, entry)
+    if dtype not in ("float32", "float64"):
+        raise ValueError(f"dtype must be 'float32' or 'float64', not {dtype!r}")
+    stage = stage or infer_stage(effect, fn)
+    return ModuleGen(effect, fn, stage, args, dtype, nan_checks,
+                     binding.args if binding is not None else None).generate()
+
+
+def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None, **kw):
+    """Compile (once, then cached per effect, entry, args, dtype and options) an entry point to a CompiledShader."""
+    if kw:
+        raise TypeError(f"unexpected options: {', '.join(sorted(kw))}")
+    fn = _find_entry(effect, entry)
+    stage = stage or infer_stage(effect, fn)
+    cache = effect.__dict__.setdefault("_numpy_cache", {})
+    key = (id(fn), tuple(_key(a) for a in args), dtype, bool(nan_checks), stage, id(binding) if binding else None)
+    hit = cache.get(key)
+    if hit is not None:
+        return hit
+    source = generate_source(effect, fn, args, dtype, nan_checks, stage, binding)
+    namespace = {"__name__": f"fxtool_generated_{fn.name}"}
+    # Only our own generated text is compiled; no input text is ever evaluated.
+    exec(compile(source, f"<fxtool numpy {effect.filename}:{fn.name}>", "exec"), namespace)
+    shader = CompiledShader(source, namespace, fn.name, stage, dtype)
+    cache[key] = shader
+    return shader
+
+
+def find_pass(effect, technique=None, pass_=None):
+    """The Pass named (or the first technique / first pass), raising FxError when missing."""
+    if not effect.techniques:
+        raise FxError([Diagnostic(E_NO_ENTRY, "the effect has no technique", Span(effect.filename, 1, 1))])
+    tech = effect.techniques[0] if technique is None else effect.technique(technique)
+    if tech is None:
+        names = ", ".join(t.name for t in effect.techniques)
+        raise FxError([Diagnostic(E_NO_ENTRY, f"no technique '{technique}' (techniques: {names})",
+                                  Span(effect.filename, 1, 1))])
+    if not tech.passes:
+        raise FxError([Diagnostic(E_NO_ENTRY, f"technique '{tech.name}' has no pass", tech.span)])
+    if pass_ is None:
+        return tech.passes[0]
+    for i, p in enumerate(tech.passes):
+        if p.name == pass_ or str(i) == str(pass_):
+            return p
+    names = ", ".join(p.name for p in tech.passes)
+    raise FxError([Diagnostic(E_NO_ENTRY, f"no pass '{pass_}' in technique '{tech.name}' (passes: {names})", tech.span)])
+
+
+def compile_pass(effect, technique=None, pass_=None, dtype="float32", nan_checks=False):
+    """(vertex shader, pixel shader) of a technique pass, compile arguments bound; None where the pass has none."""
+    p = find_pass(effect, technique, pass_)
+    out = []
+    for b, stage in ((p.vertex_shader, "vertex"), (p.pixel_shader, "pixel")):
+        out.append(None if b is None else compile_entry(effect, b.function, dtype=dtype, nan_checks=nan_checks,
+                                                        stage=stage, binding=b))
+    return tuple(out)

@@ -1,0 +1,732 @@
+"""Runtime helpers for generated NumPy shader modules: HLSL semantics (mul, fmod, round, saturate...), binding, sampling.
+
+Representation: a varying value has a leading batch axis (N, ...), a uniform one has none; numeric
+components trail (vector (..., n), matrix (..., rows, cols)). min/max/clamp/saturate follow the D3D10+
+IEEE 754-2008 rules: a NaN operand yields the other operand, saturate(NaN) = 0.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ...diagnostics import Diagnostic, FxError, Span
+
+MAX_LOOP_ITERATIONS = 65536
+
+
+class ShaderError(FxError):
+    """A shader failed at run time (for example a loop that never ends)."""
+
+
+def loop_limit(file, line, col):
+    raise ShaderError([Diagnostic("E0500", f"loop ran more than {MAX_LOOP_ITERATIONS} iterations",
+                                  Span(file, line, col))])
+
+
+# --------------------------------------------------------------------------- values and structs
+class Struct:
+    """Base of generated struct classes: `_fields` names, `_descs` value descriptors (see `zero`)."""
+    __slots__ = ()
+    _fields: tuple = ()
+    _descs: tuple = ()
+
+    def __init__(self, *values):
+        if values:
+            for f, v in zip(self._fields, values):
+                setattr(self, f, v)
+        else:
+            for f, d in zip(self._fields, self._descs):
+                setattr(self, f, zero(d))
+
+    def _copy(self):
+        new = object.__new__(type(self))
+        for f, d in zip(self._fields, self._descs):
+            setattr(new, f, copy(d, getattr(self, f)))
+        return new
+
+    def __repr__(self):
+        return f"{type(self).__name__}({', '.join(f'{f}={getattr(self, f)!r}' for f in self._fields)})"
+
+
+# Descriptors: ('n', shape, dtype) numeric; a Struct subclass; ('a', size, desc) array (a Python list).
+def zero(d):
+    if isinstance(d, tuple) and d[0] == "n":
+        return np.zeros(d[1], d[2])
+    if isinstance(d, tuple) and d[0] == "a":
+        return [zero(d[2]) for _ in range(d[1])]
+    return d()
+
+
+def copy(d, v):
+    if isinstance(d, tuple) and d[0] == "n":
+        return v  # numeric arrays are never written in place: sharing is safe
+    if isinstance(d, tuple) and d[0] == "a":
+        return [copy(d[2], x) for x in v]
+    return v._copy()
+
+
+def sel(mask, new, old, d):
+    """`new` where `mask` (a batch-shaped bool array) else `old`, for any value kind."""
+    if mask is None:
+        return copy(d, new)
+    if isinstance(d, tuple) and d[0] == "n":
+        m = mask.reshape(mask.shape + (1,) * len(d[1]))
+        return np.where(m, new, old)
+    if isinstance(d, tuple) and d[0] == "a":
+        return [sel(mask, a, b, d[2]) for a, b in zip(new, old)]
+    out = object.__new__(type(old))
+    for f, fd in zip(old._fields, old._descs):
+        setattr(out, f, sel(mask, getattr(new, f), getattr(old, f), fd))
+    return out
+
+
+def as_mask(c):
+    return np.asarray(c, dtype=bool)
+
+
+def ones(n):
+    return np.ones(n, dtype=bool)
+
+
+def full(v, n, rank):
+    """Broadcast a value to batch size n (outputs are always (N, ...))."""
+    v = np.asarray(v)
+    shape = (n,) + v.shape[v.ndim - rank:] if rank else (n,)
+    return np.ascontiguousarray(np.broadcast_to(v, shape))
+
+
+def splat(x, shape):
+    """A scalar repeated to a vector/matrix shape (a full array, so components can be read)."""
+    x = np.asarray(x)
+    return np.broadcast_to(x.reshape(x.shape + (1,) * len(shape)), x.shape + shape)
+
+
+def vec(dtype, *parts):
+    """Constructor `float4(v.xyz, 1)`: parts are (value, number of components as a flat count)."""
+    batch = np.broadcast_shapes(*[np.shape(p)[:np.ndim(p) - r] for p, r in parts])
+    total = sum(int(np.prod(np.shape(p)[np.ndim(p) - r:])) if r else 1 for p, r in parts)
+    out = np.empty(batch + (total,), dtype)
+    i = 0
+    for p, r in parts:
+        if r == 0:
+            out[..., i] = p
+            i += 1
+        else:
+            p = np.asarray(p)
+            k = int(np.prod(p.shape[p.ndim - r:]))
+            out[..., i:i + k] = p.reshape(p.shape[:p.ndim - r] + (k,))
+            i += k
+    return out
+
+
+def mat(dtype, rows, cols, *parts):
+    v = vec(dtype, *parts)
+    return v.reshape(v.shape[:-1] + (rows, cols))
+
+
+def swz_set(v, idx, x):
+    """`v.xz = x`: a new vector with components `idx` replaced."""
+    v = np.asarray(v)
+    x = np.asarray(x)
+    batch = np.broadcast_shapes(v.shape[:-1], x.shape[:-1] if len(idx) > 1 else x.shape)
+    out = np.array(np.broadcast_to(v, batch + v.shape[-1:]), dtype=np.result_type(v, x) if v.dtype != x.dtype else v.dtype)
+    if len(idx) == 1:
+        out[..., idx[0]] = x
+    else:
+        out[..., list(idx)] = x
+    return out.astype(v.dtype, copy=False)
+
+
+def mswz(m, elements):
+    """Matrix swizzle read `M._m00_m11`."""
+    if len(elements) == 1:
+        r, c = elements[0]
+        return m[..., r, c]
+    return np.stack([m[..., r, c] for r, c in elements], axis=-1)
+
+
+def mswz_set(m, elements, x):
+    m = np.asarray(m)
+    x = np.asarray(x)
+    xb = x.shape if len(elements) == 1 else x.shape[:-1]
+    out = np.array(np.broadcast_to(m, np.broadcast_shapes(m.shape[:-2], xb) + m.shape[-2:]))
+    for k, (r, c) in enumerate(elements):
+        out[..., r, c] = x if len(elements) == 1 else x[..., k]
+    return out
+
+
+def ci(i, n):
+    """A uniform index clamped into range (out-of-range reads are undefined in HLSL)."""
+    i = int(i)
+    return 0 if i < 0 else n - 1 if i >= n else i
+
+
+def is_uniform_index(i):
+    return np.ndim(i) == 0
+
+
+def vindex(v, i, rank):
+    """`v[i]` on a vector (rank 1) or a matrix row (rank 2), with a uniform or a varying index."""
+    v = np.asarray(v)
+    axis = v.ndim - rank
+    n = v.shape[axis]
+    if np.ndim(i) == 0:
+        return np.take(v, ci(i, n), axis=axis)
+    i = np.clip(np.asarray(i), 0, n - 1).astype(np.intp)
+    batch = np.broadcast_shapes(v.shape[:axis], i.shape)
+    vb = np.broadcast_to(v, batch + v.shape[axis:])
+    ib = np.broadcast_to(i, batch).reshape(batch + (1,) * rank)
+    return np.take_along_axis(vb, ib, axis=len(batch)).squeeze(len(batch))
+
+
+def vindex_set(v, i, x, rank):
+    """`v[i] = x` on a vector or matrix row, uniform or varying index: a new value."""
+    v = np.asarray(v)
+    x = np.asarray(x)
+    axis = v.ndim - rank
+    n = v.shape[axis]
+    xb = x.shape[:x.ndim - (rank - 1)] if rank > 1 else x.shape
+    batch = np.broadcast_shapes(v.shape[:axis], xb, np.shape(i))
+    out = np.array(np.broadcast_to(v, batch + v.shape[axis:]))
+    if np.ndim(i) == 0:
+        idx = (Ellipsis, ci(i, n)) + (slice(None),) * (rank - 1)
+        out[idx] = x
+        return out
+    i = np.clip(np.asarray(i), 0, n - 1)
+    for k in range(n):
+        idx = (Ellipsis, k) + (slice(None),) * (rank - 1)
+        m = (i == k).reshape(np.shape(i) + (1,) * (rank - 1))
+        out[idx] = np.where(m, x, out[idx])
+    return out
+
+
+def gather(lst, i, d):
+    """`a[i]` on a local array (a Python list) with a varying index."""
+    n = len(lst)
+    if np.ndim(i) == 0:
+        return lst[ci(i, n)]
+    if not (isinstance(d, tuple) and d[0] == "n"):
+        i = np.clip(np.asarray(i), 0, n - 1)
+        out = lst[0]
+        for k in range(1, n):
+            out = sel(i == k, lst[k], out, d)
+        return out
+    rank = len(d[1])
+    i = np.clip(np.asarray(i), 0, n - 1)
+    out = lst[0]
+    for k in range(1, n):
+        out = np.where((i == k).reshape(i.shape + (1,) * rank), lst[k], out)
+    return out
+
+
+def uindex(arr, i):
+    """`a[i]` on a uniform array (an ndarray with a leading count axis), uniform or varying index."""
+    n = arr.shape[0]
+    if np.ndim(i) == 0:
+        return arr[ci(i, n)]
+    return arr[np.clip(np.asarray(i), 0, n - 1)]
+
+
+# --------------------------------------------------------------------------- conversions and arithmetic
+def to_int(x, dtype=np.int32):
+    x = np.asarray(x)
+    if x.dtype.kind == "f":
+        x = np.trunc(np.nan_to_num(x, nan=0.0, posinf=2147483647.0, neginf=-2147483648.0))
+        if dtype == np.uint32:
+            return np.clip(x, 0, 4294967295).astype(dtype)
+        return np.clip(x, -2147483648, 2147483647).astype(dtype)
+    return x.astype(dtype)
+
+
+def to_float(x, dtype):
+    return np.asarray(x).astype(dtype)
+
+
+def to_bool(x):
+    return np.asarray(x) != 0
+
+
+def idiv(a, b):
+    """Integer division truncating toward zero; x / 0 gives 0 here (undefined in HLSL)."""
+    a, b = np.asarray(a), np.asarray(b)
+    dt = np.result_type(a, b)
+    safe = np.where(b == 0, 1, b)
+    q = np.abs(a) // np.abs(safe)
+    q = np.where((a < 0) != (safe < 0), -q, q) if dt.kind == "i" else q
+    return np.where(b == 0, 0, q).astype(dt)
+
+
+def imod(a, b):
+    """Integer % with the sign of the dividend (C semantics)."""
+    a, b = np.asarray(a), np.asarray(b)
+    safe = np.where(b == 0, 1, b)
+    return np.where(b == 0, 0, np.fmod(a, safe)).astype(np.result_type(a, b))
+
+
+def fdiv(a, b, dtype):
+    return np.divide(np.asarray(a, dtype), np.asarray(b, dtype))
+
+
+def fmod(a, b):
+    return np.fmod(a, b)
+
+
+def frac(x):
+    return x - np.floor(x)
+
+
+def round_(x):
+    """HLSL round: half away from zero."""
+    t = np.trunc(x)
+    return np.where(np.abs(x - t) >= 0.5, t + np.sign(x), t)
+
+
+def saturate(x):
+    return np.fmin(np.fmax(x, 0.0), 1.0)  # fmax/fmin drop NaN: saturate(NaN) = 0
+
+
+def clamp(x, lo, hi):
+    return np.fmin(np.fmax(x, lo), hi)
+
+
+def rsqrt(x):
+    return 1.0 / np.sqrt(x)
+
+
+def rcp(x):
+    return 1.0 / x
+
+
+def sign(x):
+    return np.sign(x).astype(np.int32)
+
+
+def step(y, x):
+    return (x >= y).astype(np.result_type(x, y))
+
+
+def lerp(a, b, t):
+    return a + (b - a) * t
+
+
+def smoothstep(a, b, x):
+    t = saturate((x - a) / (b - a))
+    return t * t * (3.0 - 2.0 * t)
+
+
+def exp2(x):
+    return np.exp2(x)
+
+
+def ldexp(x, e):
+    return x * np.exp2(e)
+
+
+def degrees(x):
+    return x * (180.0 / np.pi)
+
+
+def radians(x):
+    return x * (np.pi / 180.0)
+
+
+def dot(a, b):
+    """dot of (..., n) vectors; the component loop beats einsum for n <= 4 on large batches."""
+    n = np.shape(a)[-1]
+    out = a[..., 0] * b[..., 0]
+    for k in range(1, n):
+        out = out + a[..., k] * b[..., k]
+    return out
+
+
+def length(v):
+    return np.sqrt(dot(v, v))
+
+
+def distance(a, b):
+    return length(a - b)
+
+
+def normalize(v):
+    return v / np.sqrt(dot(v, v))[..., None]
+
+
+def cross(a, b):
+    a, b = np.broadcast_arrays(a, b)
+    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+                     a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
+
+
+def reflect(i, n):
+    return i - 2.0 * dot(n, i)[..., None] * n
+
+
+def refract(i, n, eta):
+    cosi = dot(-i, n)
+    k = 1.0 - eta * eta * (1.0 - cosi * cosi)
+    eta_v = np.asarray(eta)[..., None]
+    r = eta_v * i + (eta * cosi - np.sqrt(np.fmax(k, 0.0)))[..., None] * n
+    return np.where((k < 0)[..., None], 0.0, r).astype(np.result_type(i, n))
+
+
+def faceforward(n, i, ng):
+    return np.where((dot(i, ng) < 0)[..., None], n, -n)
+
+
+def mul_vm(v, m):
+    """mul(row vector, matrix)."""
+    if np.ndim(m) == 2:
+        return v @ m
+    return np.einsum("...i,...ij->...j", v, m)
+
+
+def mul_mv(m, v):
+    """mul(matrix, column vector)."""
+    if np.ndim(m) == 2:
+        return v @ m.T
+    return np.einsum("...ij,...j->...i", m, v)
+
+
+def mul_mm(a, b):
+    return np.matmul(a, b)
+
+
+def transpose(m):
+    return np.swapaxes(m, -1, -2)
+
+
+def determinant(m):
+    return np.linalg.det(m).astype(np.asarray(m).dtype)
+
+
+def lit(n_dot_l, n_dot_h, m):
+    n_dot_l, n_dot_h, m = np.broadcast_arrays(n_dot_l, n_dot_h, m)
+    spec = np.where((n_dot_l < 0) | (n_dot_h < 0), 0.0, np.power(np.fmax(n_dot_h, 0.0), m))
+    one = np.ones_like(n_dot_l)
+    return np.stack([one, np.fmax(n_dot_l, 0.0), spec, one], axis=-1).astype(n_dot_l.dtype)
+
+
+def dst(a, b):
+    a, b = np.broadcast_arrays(a, b)
+    return np.stack([np.ones_like(a[..., 0]), a[..., 1] * b[..., 1], a[..., 2], b[..., 3]], axis=-1)
+
+
+def modf(x):
+    ip = np.trunc(x)
+    return x - ip, ip
+
+
+def frexp(x):
+    m, e = np.frexp(x)
+    return m, e.astype(np.asarray(x).dtype)
+
+
+def d3dcolor_to_ubyte4(c):
+    return to_int(np.asarray(c)[..., [2, 1, 0, 3]] * 255.001953)
+
+
+def asfloat(x):
+    x = np.asarray(x)
+    return x.astype(np.int32 if x.dtype.kind != "u" else np.uint32).view(np.float32) if x.dtype.kind in "iu" else x.astype(np.float32)
+
+
+def asint(x):
+    x = np.asarray(x)
+    return x.astype(np.float32).view(np.int32) if x.dtype.kind == "f" else x.astype(np.int32)
+
+
+def asuint(x):
+    x = np.asarray(x)
+    return x.astype(np.float32).view(np.uint32) if x.dtype.kind == "f" else x.astype(np.uint32)
+
+
+def isnan(x):
+    return np.isnan(x)
+
+
+def any_(x, rank):
+    return np.any(x != 0, axis=tuple(range(-rank, 0))) if rank else np.asarray(x) != 0
+
+
+def all_(x, rank):
+    return np.all(x != 0, axis=tuple(range(-rank, 0))) if rank else np.asarray(x) != 0
+
+
+def ddx(x):
+    return np.zeros_like(np.asarray(x))  # a batch has no pixel quads: derivatives are 0
+
+
+ddy = ddx
+fwidth = ddx
+
+
+def clip_mask(x, rank):
+    """Lanes that `clip(x)` discards: any component < 0."""
+    x = np.asarray(x)
+    return np.any(x < 0, axis=tuple(range(-rank, 0))) if rank else x < 0
+
+
+# --------------------------------------------------------------------------- state of one invocation
+class State:
+    """Per-call state shared by the generated functions: discarded lanes and NaN sites."""
+    __slots__ = ("n", "discarded", "nan_line")
+
+    def __init__(self, n, nan_checks=False):
+        self.n = n
+        self.discarded = np.zeros(n, dtype=bool)
+        self.nan_line = np.zeros(n, dtype=np.int32) if nan_checks else None
+
+    def discard(self, mask):
+        if mask is None:
+            self.discarded[:] = True
+        else:
+            self.discarded |= np.broadcast_to(mask, self.discarded.shape)
+
+
+def check(st, v, site, rank, mask):
+    """Record `site` for lanes (active under `mask`) whose value `v` is NaN/Inf and that have none yet."""
+    a = np.asarray(v)
+    if a.dtype.kind != "f":
+        return v
+    bad = ~np.isfinite(a)
+    if rank:
+        bad = bad.any(axis=tuple(range(-rank, 0)))
+    if not bad.any():
+        return v
+    bad = np.broadcast_to(bad, (st.n,))
+    if mask is not None:
+        bad = bad & mask
+    new = bad & (st.nan_line == 0)
+    st.nan_line[new] = site
+    return v
+
+
+# --------------------------------------------------------------------------- binding inputs and uniforms
+def bind_input(inputs, key, comps, rank, dtype, defaults=None):
+    """Fetch a varying input by semantic key (`TEXCOORD0`; `NORMAL` accepted for index 0), as (N, k).
+    Missing trailing components take D3D's defaults (0, 0, 0, 1); extra ones are dropped."""
+    v = None
+    for k in _key_variants(key):
+        if k in inputs:
+            v = inputs[k]
+            break
+    if v is None:
+        raise ValueError(f"missing shader input '{key}' (given: {', '.join(sorted(inputs)) or 'none'})")
+    a = np.asarray(v, dtype=dtype)
+    if rank == 0:
+        if a.ndim == 2 and a.shape[1] >= 1:
+            a = a[:, 0]
+        if a.ndim != 1:
+            raise ValueError(f"input '{key}' must have shape (N,), not {a.shape}")
+        return a
+    if rank == 2:
+        return a.reshape(a.shape[0], *comps)
+    if a.ndim == 1:
+        a = a[:, None]
+    if a.ndim != 2:
+        raise ValueError(f"input '{key}' must have shape (N, {comps[0]}), not {a.shape}")
+    k = comps[0]
+    if a.shape[1] >= k:
+        return a[:, :k]
+    fill = np.array([0, 0, 0, 1], dtype=dtype)[a.shape[1]:k]
+    return np.concatenate([a, np.broadcast_to(fill, (a.shape[0], k - a.shape[1]))], axis=1)
+
+
+def _key_variants(key):
+    yield key
+    base = key.rstrip("0123456789")
+    if key[len(base):] == "0":
+        yield base
+    if key.startswith("VPOS"):
+        yield "POSITION" + key[4:]
+        if key == "VPOS0":
+            yield "POSITION"
+
+
+def batch_size(inputs, n=None):
+    for v in inputs.values():
+        s = np.shape(v)
+        if s:
+            return s[0]
+    return 1 if n is None else n
+
+
+def uniform(uniforms, name, desc):
+    """Convert a uniform value to its HLSL shape (scalar (), vector (n,), matrix (R, C), arrays lead)."""
+    v = uniforms[name]
+    return convert_uniform(v, desc, name)
+
+
+def convert_uniform(v, d, name):
+    if isinstance(d, tuple) and d[0] == "n":
+        a = np.asarray(v, dtype=d[2])
+        if a.shape != d[1]:
+            if a.size == int(np.prod(d[1])):
+                return a.reshape(d[1])
+            if a.ndim == 0:
+                return np.broadcast_to(a, d[1]).copy()
+            raise ValueError(f"uniform '{name}' must have shape {d[1]}, not {a.shape}")
+        return a
+    if isinstance(d, tuple) and d[0] == "u":  # uniform numeric array: (count, ...) ndarray
+        a = np.asarray(v, dtype=d[3])
+        want = (d[1],) + d[2]
+        if a.shape != want:
+            if a.size == int(np.prod(want)):
+                return a.reshape(want)
+            if a.ndim >= 1 and a.shape[0] < d[1] and a.shape[1:] == d[2]:  # fewer elements given: zero-fill
+                out = np.zeros(want, d[3])
+                out[:a.shape[0]] = a
+                return out
+            raise ValueError(f"uniform '{name}' must have shape {want}, not {a.shape}")
+        return a
+    if isinstance(d, tuple) and d[0] == "a":
+        return [convert_uniform(x, d[2], f"{name}[{i}]") for i, x in enumerate(v)]
+    obj = object.__new__(d)
+    for f, fd in zip(d._fields, d._descs):
+        fv = v[f] if isinstance(v, dict) else getattr(v, f)
+        setattr(obj, f, convert_uniform(fv, fd, f"{name}.{f}"))
+    return obj
+
+
+def missing_uniform(name):
+    raise ValueError(f"missing uniform '{name}' (no value given and no initializer)")
+
+
+# --------------------------------------------------------------------------- textures
+def texture(textures, names, dim):
+    """The texture array for a sampler, looked up by sampler name then texture name."""
+    for n in names:
+        if n is not None and n in textures:
+            t = np.asarray(textures[n])
+            if t.dtype.kind != "f":
+                t = t.astype(np.float32) / (255.0 if t.dtype == np.uint8 else 1.0)
+            if t.shape[-1] != 4:
+                t = _to_rgba(t)
+            return t
+    raise ValueError(f"missing texture for sampler '{names[0]}'")
+
+
+def _to_rgba(t):
+    if t.shape[-1] in (1, 2, 3):
+        c = t.shape[-1]
+        fill = np.array([0, 0, 0, 1], t.dtype)[c:]
+        return np.concatenate([t, np.broadcast_to(fill, t.shape[:-1] + (4 - c,))], axis=-1)
+    return np.broadcast_to(t[..., None], t.shape + (4,))
+
+
+_ADDRESS = {"wrap": "wrap", "clamp": "clamp", "mirror": "mirror", "border": "border", "mirroronce": "mirroronce"}
+
+
+def sampler_state(states):
+    """Normalise sampler_state entries {name: value} to (filter, address per axis, border color)."""
+    s = {k.lower(): v for k, v in states.items()}
+    mag = str(s.get("magfilter", s.get("minfilter", s.get("filter", "point")))).lower()
+    linear = any(w in mag for w in ("linear", "anisotropic", "gaussian", "pyramidal"))
+    addr = tuple(_ADDRESS.get(str(s.get("address" + a, "wrap")).lower(), "wrap") for a in "uvw")
+    border = s.get("bordercolor", 0)
+    if isinstance(border, (int, float)) and not isinstance(border, bool):
+        b = int(border)  # D3DCOLOR 0xAARRGGBB
+        border = (((b >> 16) & 255) / 255.0, ((b >> 8) & 255) / 255.0, (b & 255) / 255.0, ((b >> 24) & 255) / 255.0)
+    return linear, addr, np.asarray(border, dtype=np.float64).reshape(-1)[:4] if np.size(border) >= 4 else np.zeros(4)
+
+
+def _address(i, n, mode):
+    """Integer texel indices after addressing; returns (indices, inside-mask for border)."""
+    if mode == "wrap":
+        return np.mod(i, n), None
+    if mode == "mirror":
+        p = np.mod(i, 2 * n)
+        return np.where(p >= n, 2 * n - 1 - p, p), None
+    if mode == "mirroronce":
+        a = np.where(i < 0, -i - 1, i)
+        return np.clip(a, 0, n - 1), None
+    if mode == "border":
+        inside = (i >= 0) & (i < n)
+        return np.clip(i, 0, n - 1), inside
+    return np.clip(i, 0, n - 1), None
+
+
+def sample(tex, coords, state, dtype):
+    """Sample a 1D/2D/3D texture (…, W, 4) at coordinates (…, d) in [0, 1] units, mip level 0.
+    Texture axis order: the last spatial axis is u, the one before v, then w (row 0 = v 0)."""
+    linear, addr, border = state
+    coords = np.asarray(coords, dtype=np.float64)
+    d = coords.shape[-1]
+    spatial = tex.shape[:-1]
+    if len(spatial) < d:
+        tex = tex.reshape((1,) * (d - len(spatial)) + tex.shape)
+        spatial = tex.shape[:-1]
+    sizes = spatial[::-1][:d]  # size along u, v, w
+    batch = coords.shape[:-1]
+    flat = coords.reshape(-1, d)
+    corners = []
+    for a in range(d):
+        x = flat[:, a] * sizes[a]
+        mode = addr[a] if a < 3 else "wrap"
+        if linear:
+            x = x - 0.5
+            i0 = np.floor(x)
+            w = x - i0
+            i0 = np.nan_to_num(i0, nan=0.0, posinf=0.0, neginf=0.0).astype(np.int64)
+            corners.append([(_address(i0, sizes[a], mode), 1.0 - w), (_address(i0 + 1, sizes[a], mode), w)])
+        else:
+            i0 = np.nan_to_num(np.floor(x), nan=0.0, posinf=0.0, neginf=0.0).astype(np.int64)
+            corners.append([(_address(i0, sizes[a], mode), 1.0)])
+    out = np.zeros((flat.shape[0], 4), dtype=np.float64)
+    import itertools
+    for combo in itertools.product(*corners):
+        weight = 1.0
+        idx = []
+        inside = None
+        for (ix, ins), w in combo:
+            weight = weight * w
+            idx.append(ix)
+            if ins is not None:
+                inside = ins if inside is None else inside & ins
+        texel = tex[tuple(reversed(idx))] if len(spatial) == d else tex[(0,) * (len(spatial) - d) + tuple(reversed(idx))]
+        if inside is not None:
+            texel = np.where(inside[:, None], texel, border)
+        out += np.asarray(weight)[..., None] * texel if np.ndim(weight) else weight * texel
+    return out.reshape(batch + (4,)).astype(dtype)
+
+
+def sample_cube(tex, direction, state, dtype):
+    """Sample a cube texture (6, S, S, 4), faces +X, -X, +Y, -Y, +Z, -Z (D3D order and orientation)."""
+    linear, _addr, border = state
+    d = np.asarray(direction, dtype=np.float64)
+    batch = d.shape[:-1]
+    d = d.reshape(-1, 3)
+    x, y, z = d[:, 0], d[:, 1], d[:, 2]
+    ax, ay, az = np.abs(x), np.abs(y), np.abs(z)
+    face = np.where((ax >= ay) & (ax >= az), np.where(x >= 0, 0, 1),
+                    np.where(ay >= az, np.where(y >= 0, 2, 3), np.where(z >= 0, 4, 5)))
+    # (sc, tc, ma) per face, from the D3D cube map face table
+    sc = np.select([face == 0, face == 1, face == 2, face == 3, face == 4], [-z, z, x, x, x], -x)
+    tc = np.select([face == 0, face == 1, face == 2, face == 3, face == 4], [-y, -y, z, -z, -y], -y)
+    ma = np.select([face <= 1, face <= 3], [ax, ay], az)
+    ma = np.where(ma == 0, 1.0, ma)
+    u = 0.5 * (sc / ma + 1.0)
+    v = 0.5 * (tc / ma + 1.0)
+    out = np.zeros((d.shape[0], 4))
+    st = (linear, ("clamp", "clamp", "clamp"), border)
+    for f in range(6):
+        m = face == f
+        if m.any():
+            out[m] = sample(tex[f], np.stack([u[m], v[m]], axis=-1), st, np.float64)
+    return out.reshape(batch + (4,)).astype(dtype)
+
+
+def tex(s, coords, dtype):
+    """Sample a sampler value (texture array, normalised state, dimension) at coordinates (..., d)."""
+    c = np.asarray(coords)
+    if s[2] == "1D":
+        c = c[..., None]
+    if s[2] == "CUBE":
+        return sample_cube(s[0], c, s[1], dtype)
+    return sample(s[0], c, s[1], dtype)
+
+
+def reshape_comp(x, from_rank, shape):
+    """float4 <-> float2x2 reinterpretation, row by row."""
+    x = np.asarray(x)
+    return x.reshape(x.shape[:x.ndim - from_rank] + shape)
