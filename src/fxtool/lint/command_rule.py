@@ -1,0 +1,50 @@
+"""`fxtool rule CODE` prints a lint rule's documentation; `fxtool rule --all` lists every rule."""
+from __future__ import annotations
+
+import sys
+
+
+def add_arguments(p) -> None:
+    p.add_argument("code", nargs="?", metavar="CODE", help="rule code, e.g. N002")
+    p.add_argument("--all", action="store_true", help="list every rule with its summary")
+    p.add_argument("--output-format", choices=("text", "json"), default="text")
+
+
+def run(args) -> int:
+    import json
+    from . import registry
+    rules = registry.all_rules()
+    if args.all:
+        if args.output_format == "json":
+            sys.stdout.write(json.dumps([{"code": r.code, "name": r.name, "category": r.category,
+                                          "fixable": r.fixable, "summary": r.summary} for r in rules.values()],
+                                        indent=2) + "\n")
+        else:
+            for r in rules.values():
+                sys.stdout.write(f"{r.code}  {r.name:<26} {'[*]' if r.fixable else '   '} "
+                                 f"{_cap(r.summary.split(': ', 1)[-1])}\n")
+        return 0
+    if not args.code:
+        sys.stderr.write("fxtool rule: error: give a rule CODE or --all\n")
+        return 2
+    r = rules.get(args.code.upper())
+    if r is None:
+        sys.stderr.write(f"fxtool rule: error: unknown rule '{args.code}' (see `fxtool rule --all`)\n")
+        return 2
+    if args.output_format == "json":
+        sys.stdout.write(json.dumps({"code": r.code, "name": r.name, "category": r.category,
+                                     "fixable": r.fixable, "summary": r.summary, "doc": r.doc}, indent=2) + "\n")
+    else:
+        sys.stdout.write(render_doc(r))
+    return 0
+
+
+def render_doc(r) -> str:
+    """The rule's markdown page: title, fix availability, then the module docstring's sections."""
+    body = r.doc.split("\n", 1)[1].strip() if "\n" in r.doc else ""
+    fix = "Fix is always available." if r.fixable else "Fix is not available."
+    return f"# {r.name} ({r.code})\n\n{_cap(r.summary.split(': ', 1)[-1])}\n\nCategory: {r.category}. {fix}\n\n{body}\n"
+
+
+def _cap(s: str) -> str:
+    return s[:1].upper() + s[1:]

@@ -1,0 +1,181 @@
+"""Lint configuration: `[tool.fxtool.lint]` in pyproject.toml or `fxtool.toml`, found upward from a file."""
+from __future__ import annotations
+
+import fnmatch
+import os
+import re
+from dataclasses import dataclass, field
+from typing import Optional
+
+from ..diagnostics import Diagnostic, FxError, Span
+from ..proc.spaces import DEFAULT_SPACES
+
+DEFAULT_STEMS = ("pos", "position", "normal", "tangent", "binormal", "bitangent", "light", "view", "eye", "dir",
+                 "direction", "halfway", "half")
+DEFAULT_EXCLUDE = (".git", ".hg", ".svn", "__pycache__", ".venv", "venv", "node_modules", "build", "dist")
+EXTENSIONS = (".fx", ".fxh", ".hlsl")
+
+_KEYS = {"select", "ignore", "extend-select", "per-file-ignores", "exclude", "extend-exclude", "spaces",
+         "vector-stems", "extend-vector-stems"}
+
+
+@dataclass
+class Config:
+    root: Optional[str] = None  # folder of the config file (patterns are relative to it)
+    path: Optional[str] = None
+    select: list = field(default_factory=lambda: ["ALL"])
+    ignore: list = field(default_factory=list)
+    extend_select: list = field(default_factory=list)
+    per_file_ignores: dict = field(default_factory=dict)  # glob -> [codes]
+    exclude: list = field(default_factory=lambda: list(DEFAULT_EXCLUDE))
+    spaces: tuple = DEFAULT_SPACES
+    vector_stems: tuple = DEFAULT_STEMS
+
+    def ignored_for(self, path: str) -> list:
+        """Codes ignored for this file by per-file-ignores."""
+        rel = self.relative(path)
+        out = []
+        for pattern, codes in self.per_file_ignores.items():
+            if matches_pattern(rel, pattern):
+                out.extend(codes)
+        return out
+
+    def relative(self, path: str) -> str:
+        p = os.path.abspath(path)
+        if self.root:
+            try:
+                return os.path.relpath(p, self.root).replace(os.sep, "/")
+            except ValueError:
+                pass
+        return path.replace(os.sep, "/")
+
+    def excluded(self, path: str) -> bool:
+        rel = self.relative(path)
+        return any(matches_pattern(rel, pat) for pat in self.exclude)
+
+
+def matches_pattern(rel: str, pattern: str) -> bool:
+    """gitignore-style: a pattern without '/' matches any path component; with '/', the path from the root;
+    a trailing '/' matches folders (here: any leading component); `**` spans folders."""
+    pat = pattern.strip()
+    if not pat or pat.startswith("#"):
+        return False
+    parts = rel.split("/")
+    if pat.endswith("/"):
+        pat = pat.rstrip("/")
+        if "/" not in pat:
+            return any(fnmatch.fnmatchcase(p, pat) for p in parts[:-1]) or fnmatch.fnmatchcase(rel, pat)
+    if "/" not in pat:
+        return any(fnmatch.fnmatchcase(p, pat) for p in parts)
+    pat = pat.lstrip("/")
+    rx = re.escape(pat).replace(r"\*\*/", "(?:.*/)?").replace(r"\*\*", ".*").replace(r"\*", "[^/]*") \
+        .replace(r"\?", "[^/]")
+    return re.fullmatch(rx + "(?:/.*)?", rel) is not None
+
+
+def _codes(v, key, path) -> list:
+    if isinstance(v, str):
+        v = [v]
+    if not isinstance(v, list) or not all(isinstance(x, str) for x in v):
+        raise _bad(path, f"'{key}' must be a list of rule codes")
+    return [x.strip().upper() for x in v]
+
+
+def _bad(path, msg) -> FxError:
+    return FxError([Diagnostic("E0301", f"invalid lint configuration: {msg}", Span(path, 1, 1))])
+
+
+def _table(path: str) -> Optional[dict]:
+    import tomllib
+    try:
+        with open(path, "rb") as f:
+            data = tomllib.load(f)
+    except OSError:
+        return None
+    except tomllib.TOMLDecodeError as e:
+        raise _bad(path, str(e)) from None
+    if os.path.basename(path) == "pyproject.toml":
+        t = data.get("tool", {}).get("fxtool", {})
+        return t.get("lint") if isinstance(t, dict) and "lint" in t else None
+    if isinstance(data.get("lint"), dict):
+        return data["lint"]
+    return data
+
+
+def find_config(start: str) -> Optional[str]:
+    """The nearest fxtool.toml, or pyproject.toml with [tool.fxtool.lint], at or above `start`."""
+    d = os.path.abspath(start if os.path.isdir(start) else os.path.dirname(os.path.abspath(start)))
+    while True:
+        for name in ("fxtool.toml", "pyproject.toml"):
+            p = os.path.join(d, name)
+            if os.path.isfile(p) and _table(p) is not None:
+                return p
+        parent = os.path.dirname(d)
+        if parent == d:
+            return None
+        d = parent
+
+
+def load_config(path: Optional[str]) -> Config:
+    if path is None:
+        return Config()
+    t = _table(path)
+    cfg = Config(root=os.path.dirname(os.path.abspath(path)), path=path)
+    if t is None:
+        return cfg
+    unknown = set(t) - _KEYS
+    if unknown:
+        raise _bad(path, f"unknown key '{sorted(unknown)[0]}'")
+    if "select" in t:
+        cfg.select = _codes(t["select"], "select", path)
+    cfg.ignore = _codes(t.get("ignore", []), "ignore", path)
+    cfg.extend_select = _codes(t.get("extend-select", []), "extend-select", path)
+    pfi = t.get("per-file-ignores", {})
+    if not isinstance(pfi, dict):
+        raise _bad(path, "'per-file-ignores' must be a table of glob = [codes]")
+    cfg.per_file_ignores = {k: _codes(v, f"per-file-ignores.{k}", path) for k, v in pfi.items()}
+    for key in ("exclude", "extend-exclude", "spaces", "vector-stems", "extend-vector-stems"):
+        v = t.get(key)
+        if v is not None and (not isinstance(v, list) or not all(isinstance(x, str) for x in v)):
+            raise _bad(path, f"'{key}' must be a list of strings")
+    if "exclude" in t:
+        cfg.exclude = list(t["exclude"])
+    cfg.exclude += list(t.get("extend-exclude", []))
+    if "spaces" in t:
+        cfg.spaces = tuple(s.lower() for s in t["spaces"])
+    if "vector-stems" in t:
+        cfg.vector_stems = tuple(s.lower() for s in t["vector-stems"])
+    cfg.vector_stems += tuple(s.lower() for s in t.get("extend-vector-stems", []))
+    return cfg
+
+
+class ConfigCache:
+    """One Config per config file, looked up per linted file."""
+
+    def __init__(self, explicit: Optional[str] = None):
+        self.explicit = explicit
+        self._by_path: dict = {}
+
+    def for_file(self, path: str) -> Config:
+        p = self.explicit or find_config(path)
+        if p not in self._by_path:
+            self._by_path[p] = load_config(p)
+        return self._by_path[p]
+
+
+def collect_files(paths, cache: ConfigCache) -> list:
+    """Files to lint: explicit files always; folders walked for *.fx, *.fxh, *.hlsl minus excludes."""
+    out = []
+    for p in paths:
+        if os.path.isdir(p):
+            for dirpath, dirnames, filenames in os.walk(p):
+                cfg = cache.for_file(os.path.join(dirpath, "x.fx"))
+                dirnames[:] = sorted(d for d in dirnames if not cfg.excluded(os.path.join(dirpath, d) + "/x")
+                                     and not cfg.excluded(os.path.join(dirpath, d)))
+                for f in sorted(filenames):
+                    full = os.path.join(dirpath, f)
+                    if f.lower().endswith(EXTENSIONS) and not cfg.excluded(full):
+                        out.append(full)
+        else:
+            out.append(p)
+    return out

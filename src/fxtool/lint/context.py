@@ -1,0 +1,254 @@
+"""What a rule receives: the Effect, the configuration, and lazily computed analyses (usage, spaces, ranges)."""
+from __future__ import annotations
+
+from functools import cached_property
+from typing import Optional
+
+from ..diagnostics import Diagnostic, Fix, Span
+from ..ir import nodes as N
+from ..ir.types import ArrayType, NumericType, StructType
+
+# Intrinsics whose arguments at these indices are written (out parameters).
+INTRINSIC_OUT_ARGS = {"sincos": (1, 2), "modf": (1,), "frexp": (1,)}
+
+
+def lvalue_root(e) -> Optional[N.Expr]:
+    """The VarRef (or Member of a non-variable) at the root of an l-value like `a.b[i].xy`."""
+    while isinstance(e, (N.Swizzle, N.MatrixSwizzle, N.Index, N.Member)):
+        e = e.base
+    return e if isinstance(e, N.VarRef) else None
+
+
+def accesses(e, out: list) -> list:
+    """Append ("read"|"write", Variable, node) for every variable access in `e`, in evaluation order."""
+    if isinstance(e, N.VarRef):
+        out.append(("read", e.var, e))
+    elif isinstance(e, N.Assign):
+        accesses(e.value, out)
+        _lvalue(e.target, out, read=e.op != "=")
+    elif isinstance(e, N.IncDec):
+        _lvalue(e.target, out, read=True)
+    elif isinstance(e, N.Call):
+        for i, a in enumerate(e.args):
+            p = e.function.params[i] if i < len(e.function.params) else None
+            if p is not None and p.direction in ("out", "inout"):
+                _lvalue(a, out, read=p.direction == "inout")
+            else:
+                accesses(a, out)
+    elif isinstance(e, N.IntrinsicCall):
+        outs = INTRINSIC_OUT_ARGS.get(e.name, ())
+        for i, a in enumerate(e.args):
+            if i in outs:
+                _lvalue(a, out, read=False)
+            else:
+                accesses(a, out)
+    else:
+        for c in N.children(e):
+            accesses(c, out)
+    return out
+
+
+def _lvalue(t, out, read: bool):
+    node = t
+    while isinstance(node, (N.Swizzle, N.MatrixSwizzle, N.Index, N.Member)):
+        if isinstance(node, N.Index):
+            accesses(node.index, out)
+        node = node.base
+    if isinstance(node, N.VarRef):
+        if read:
+            out.append(("read", node.var, node))
+        out.append(("write", node.var, node))
+    else:
+        accesses(node, out)
+
+
+def statement_exprs(stmt):
+    """(statement, top-level expression) pairs of a statement tree, in source order."""
+    for n in N.walk(stmt):
+        if isinstance(n, N.Stmt):
+            for c in N.children(n):
+                if isinstance(c, N.Expr):
+                    yield n, c
+
+
+class Context:
+    def __init__(self, effect: N.Effect, filename: str, config):
+        self.effect = effect
+        self.filename = filename
+        self.config = config
+
+    def in_file(self, span: Span) -> bool:
+        """Diagnostics are reported only for the linted file (not for what it includes)."""
+        return span.file == self.filename
+
+    def diag(self, code: str, message: str, span: Span, fix: Optional[Fix] = None) -> Diagnostic:
+        return Diagnostic(code, message, span, "warning", fix=fix)
+
+    @property
+    def defined_functions(self) -> list:
+        return [f for f in self.effect.functions if f.body is not None]
+
+    # ---------------------------------------------------------------- entry points
+    @cached_property
+    def bindings(self) -> list:
+        """(technique, pass, ShaderBinding) for every shader bound in a pass."""
+        out = []
+        for t in self.effect.techniques:
+            for p in t.passes:
+                for b in (p.vertex_shader, p.pixel_shader):
+                    if b is not None:
+                        out.append((t, p, b))
+        return out
+
+    @cached_property
+    def entries(self) -> dict:
+        """id(Function) -> set of stages it is bound as."""
+        out: dict = {}
+        for _, _, b in self.bindings:
+            out.setdefault(id(b.function), set()).add(b.stage)
+        return out
+
+    # ---------------------------------------------------------------- usage
+    @cached_property
+    def usage(self) -> dict:
+        """id(Variable) -> {"read": [nodes], "write": [nodes]} over every function, initializer and pass."""
+        use: dict = {}
+
+        def add(kind, var, node):
+            use.setdefault(id(var), {"read": [], "write": []})[kind].append(node)
+
+        def scan(expr):
+            for kind, var, node in accesses(expr, []):
+                add(kind, var, node)
+
+        for g in self.effect.globals:
+            if g.init is not None:
+                scan(g.init)
+            if g.texture is not None:
+                add("read", g.texture, g)
+            for st in g.states:
+                if isinstance(st.value, N.Variable):
+                    add("read", st.value, st)
+                if st.expr is not None:
+                    scan(st.expr)
+        for fn in self.effect.functions:
+            for p in fn.params:
+                if p.init is not None:
+                    scan(p.init)
+            if fn.body is None:
+                continue
+            for stmt, e in statement_exprs(fn.body):
+                scan(e)
+            for n in N.walk(fn.body):
+                if isinstance(n, N.DeclStmt):
+                    for v in n.vars:
+                        if v.init is not None:
+                            add("write", v, v)
+        for _, p, b in self.bindings:
+            for a in b.args:
+                scan(a)
+        for t in self.effect.techniques:
+            for p in t.passes:
+                for st in p.states:
+                    if isinstance(st.value, N.Variable):
+                        add("read", st.value, st)
+                    if st.expr is not None:
+                        scan(st.expr)
+        return use
+
+    def reads(self, var) -> list:
+        return self.usage.get(id(var), {}).get("read", [])
+
+    def writes(self, var) -> list:
+        return self.usage.get(id(var), {}).get("write", [])
+
+    @cached_property
+    def called(self) -> set:
+        """ids of functions called from any function body or bound in a pass."""
+        out = set(self.entries)
+        for fn in self.defined_functions:
+            for n in N.walk(fn.body):
+                if isinstance(n, N.Call):
+                    out.add(id(n.function))
+        return out
+
+    @cached_property
+    def reachable(self) -> set:
+        """ids of functions reachable from the passes' shaders."""
+        from ..proc.reach import reach
+        fns = [b.function for _, _, b in self.bindings]
+        return {id(f) for f in reach(self.effect, fns).functions} if fns else set()
+
+    # ---------------------------------------------------------------- analyses
+    @cached_property
+    def spaces(self):
+        from ..proc import spaces
+        return spaces.analyze(self.effect, self.config.spaces)
+
+    @cached_property
+    def ranges(self):
+        from ..proc import ranges
+        return ranges.analyze(self.effect)
+
+    # ---------------------------------------------------------------- declarations
+    def declarations(self):
+        """(name, type, semantic, span, owner) for globals, struct fields, parameters and locals in this file;
+        owner is the Variable, or the StructField for fields."""
+        for g in self.effect.globals:
+            yield g.name, g.type, g.semantic, g.span, g
+        for st in self.effect.structs:
+            for f in st.fields:
+                yield f.name, f.type, f.semantic, f.span, f
+        for fn in self.defined_functions + [f for f in self.effect.functions if f.body is None]:
+            for p in fn.params:
+                yield p.name, p.type, p.semantic, p.span, p
+            for v in fn.locals:
+                yield v.name, v.type, v.semantic, v.span, v
+
+    def rename_fix(self, var: N.Variable, new: str, message: str) -> Optional[Fix]:
+        """A fix renaming `var` at its declaration and every reference, or None when that is not safe: a
+        reference outside this file, a name already in use, or text that does not read as the old name."""
+        if self.name_in_use(new, var):
+            return None
+        spans = [var.span]
+        for kind in ("read", "write"):
+            for node in self.usage.get(id(var), {}).get(kind, []):
+                if isinstance(node, N.VarRef):
+                    spans.append(node.span)
+        edits, seen = [], set()
+        for sp in spans:
+            key = (sp.file, sp.line, sp.col)
+            if key in seen:
+                continue
+            seen.add(key)
+            if sp.file != self.filename or sp.end_line != sp.line or sp.end_col - sp.col != len(var.name):
+                return None
+            edits.append((sp, new))
+        return Fix(message, edits)
+
+    def name_in_use(self, name: str, var: N.Variable) -> bool:
+        e = self.effect
+        if any(g.name == name for g in e.globals) or any(f.name == name for f in e.functions):
+            return True
+        if any(s.name == name for s in e.structs) or any(t.name == name for t in e.typedefs):
+            return True
+        if var.kind == "global":
+            return any(v.name == name for f in e.functions for v in list(f.params) + list(f.locals))
+        for f in e.functions:
+            if var in f.params or var in f.locals:
+                return any(v.name == name for v in list(f.params) + list(f.locals))
+        return False
+
+
+def is_float_vector(t) -> bool:
+    return isinstance(t, NumericType) and t.is_vector and t.cols >= 2 and t.is_float
+
+
+def is_matrix(t) -> bool:
+    return isinstance(t, NumericType) and t.is_matrix
+
+
+def struct_of(t) -> Optional[StructType]:
+    while isinstance(t, ArrayType):
+        t = t.elem
+    return t if isinstance(t, StructType) else None

@@ -1,0 +1,232 @@
+"""Runs the selected rules on a file: loading, per-file ignores, `// noqa` suppression, fixes and atomic writes."""
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+from dataclasses import dataclass, field
+from typing import Optional
+
+from ..diagnostics import Diagnostic, Fix, FxError, Span
+from . import registry
+from .context import Context
+
+_NOQA = re.compile(r"//\s*noqa(?::\s*(?P<codes>[A-Za-z]+[0-9]+(?:[\s,]+[A-Za-z]+[0-9]+)*))?", re.IGNORECASE)
+_FILE_NOQA = re.compile(r"//\s*fxtool:\s*noqa(?::\s*(?P<codes>[A-Za-z]+[0-9]+(?:[\s,]+[A-Za-z]+[0-9]+)*))?",
+                        re.IGNORECASE)
+UNUSED_NOQA = "C100"
+
+
+@dataclass
+class Options:
+    select: list = field(default_factory=list)  # from the command line; empty = from config
+    ignore: list = field(default_factory=list)
+    extend_select: list = field(default_factory=list)
+    defines: dict = field(default_factory=dict)
+    include_dirs: list = field(default_factory=list)
+
+
+@dataclass
+class FileResult:
+    path: str
+    diagnostics: list  # list[Diagnostic], sorted
+    failed: bool = False  # unreadable or unparsable
+    text: Optional[str] = None  # source text (for fixes)
+    fixed: int = 0
+
+
+@dataclass
+class Noqa:
+    line: int
+    col: int
+    codes: Optional[list]  # None = every code
+    used: set = field(default_factory=set)
+    file_wide: bool = False
+
+
+def parse_noqa(text: str) -> list:
+    """`// noqa`, `// noqa: C003, N001` per line and `// fxtool: noqa[: CODES]` for the whole file."""
+    out = []
+    for i, line in enumerate(text.splitlines(), 1):
+        if "noqa" not in line.lower():
+            continue
+        m = _FILE_NOQA.search(line)
+        if m:
+            codes = re.split(r"[\s,]+", m.group("codes").upper()) if m.group("codes") else None
+            out.append(Noqa(i, m.start() + 1, codes, file_wide=True))
+            continue
+        m = _NOQA.search(line)
+        if m:
+            codes = re.split(r"[\s,]+", m.group("codes").upper()) if m.group("codes") else None
+            out.append(Noqa(i, m.start() + 1, codes))
+    return out
+
+
+def enabled_codes(cfg, opts: Options, path: str) -> set:
+    codes = registry.all_rules().keys()
+    select = opts.select or cfg.select
+    ignore = list(cfg.ignore) + list(opts.ignore) + cfg.ignored_for(path)
+    extend = list(cfg.extend_select) + list(opts.extend_select)
+    return registry.select(codes, select, ignore, extend)
+
+
+def run_rules(effect, path: str, cfg, codes: set) -> list:
+    ctx = Context(effect, path, cfg)
+    out = []
+    for code, rule in registry.all_rules().items():
+        if code not in codes or code == UNUSED_NOQA:
+            continue
+        for d in rule.check(ctx):
+            if ctx.in_file(d.span):
+                out.append(d)
+    return out
+
+
+def read_text(path: str) -> str:
+    from ..front.pipeline import read_source
+    return read_source(path)
+
+
+def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
+    """Lint source text that belongs to `path` (parse errors come back as error diagnostics)."""
+    from ..front.pipeline import compile_effect
+    codes = enabled_codes(cfg, opts, path)
+    try:
+        effect = compile_effect(text, path, opts.defines, opts.include_dirs)
+    except FxError as e:
+        return FileResult(path, list(e.diagnostics), failed=True, text=text)
+    except RecursionError:
+        return FileResult(path, [Diagnostic("E0003", "input nested too deeply", Span(path, 1, 1))], True, text)
+    diags = run_rules(effect, path, cfg, codes)
+    diags = suppress(diags, text, path, codes)
+    diags.sort(key=lambda d: (d.span.line, d.span.col, d.code))
+    return FileResult(path, diags, text=text)
+
+
+def suppress(diags: list, text: str, path: str, codes: set) -> list:
+    noqas = parse_noqa(text)
+    if not noqas:
+        return diags
+    by_line: dict = {}
+    file_wide = [n for n in noqas if n.file_wide]
+    for n in noqas:
+        if not n.file_wide:
+            by_line.setdefault(n.line, []).append(n)
+    kept = []
+    for d in diags:
+        hit = None
+        for n in file_wide + by_line.get(d.span.line, []):
+            if n.codes is None or d.code in n.codes:
+                hit = n
+                break
+        if hit is None:
+            kept.append(d)
+        else:
+            hit.used.add(d.code)
+    if UNUSED_NOQA in codes:
+        for n in noqas:
+            if n.codes is None:
+                if not n.used and not n.file_wide:
+                    kept.append(Diagnostic(UNUSED_NOQA, "unused 'noqa' directive (nothing to suppress)",
+                                           Span(path, n.line, n.col), "warning"))
+                continue
+            unused = [c for c in n.codes if c not in n.used]
+            # a code that is not enabled here cannot be matched: that suppression is unused too
+            if unused:
+                what = "non-enabled or unused" if any(c not in codes for c in unused) else "unused"
+                kept.append(Diagnostic(UNUSED_NOQA, f"{what} 'noqa' code{'s' if len(unused) > 1 else ''}: "
+                                                    f"{', '.join(unused)}", Span(path, n.line, n.col), "warning"))
+    return kept
+
+
+def lint_file(path: str, cfg, opts: Options) -> FileResult:
+    try:
+        text = read_text(path)
+    except FxError as e:
+        return FileResult(path, list(e.diagnostics), failed=True)
+    return lint_text(text, path, cfg, opts)
+
+
+# ---------------------------------------------------------------------------- fixes
+def _offsets(text: str) -> list:
+    starts = [0]
+    for i, ch in enumerate(text):
+        if ch == "\n":
+            starts.append(i + 1)
+    return starts
+
+
+def apply_fixes(text: str, fixes) -> tuple:
+    """Apply non-overlapping fix edits (earliest fix wins on overlap). Returns (new text, number applied)."""
+    starts = _offsets(text)
+
+    def off(line, col):
+        return starts[line - 1] + col - 1 if 1 <= line <= len(starts) else None
+
+    taken: list = []
+    chosen: list = []
+    applied = 0
+    for fix in fixes:
+        edits = []
+        ok = True
+        for sp, new in fix.edits:
+            a, b = off(sp.line, sp.col), off(sp.end_line, sp.end_col)
+            if a is None or b is None or b < a or b > len(text):
+                ok = False
+                break
+            edits.append((a, b, new))
+        if not ok or any(a < tb and ta < b for a, b, _ in edits for ta, tb in taken):
+            continue
+        taken.extend((a, b) for a, b, _ in edits)
+        chosen.extend(edits)
+        applied += 1
+    out = text
+    for a, b, new in sorted(chosen, reverse=True):
+        out = out[:a] + new + out[b:]
+    return out, applied
+
+
+def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> tuple:
+    """Repeatedly lint and apply safe fixes until none apply. Returns (text, number of fixes applied).
+    A round whose result no longer parses is discarded."""
+    from ..front.pipeline import compile_effect
+    total = 0
+    for _ in range(max_rounds):
+        res = lint_text(text, path, cfg, opts)
+        fixes = [d.fix for d in res.diagnostics if d.fix is not None]
+        if res.failed or not fixes:
+            break
+        new, n = apply_fixes(text, fixes)
+        if n == 0 or new == text:
+            break
+        try:
+            compile_effect(new, path, opts.defines, opts.include_dirs)
+        except (FxError, RecursionError):
+            break
+        text, total = new, total + n
+    return text, total
+
+
+def write_atomic(path: str, text: str) -> None:
+    """Write through a temporary file in the same folder and os.replace, keeping the file's mode."""
+    d = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".fxtool-", suffix=".tmp", dir=d)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
+            f.write(text)
+        try:
+            os.chmod(tmp, os.stat(path).st_mode & 0o7777)
+        except OSError:
+            pass
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def unified_diff(path: str, old: str, new: str) -> str:
+    import difflib
+    return "".join(difflib.unified_diff(old.splitlines(True), new.splitlines(True), path, path))

@@ -1,0 +1,96 @@
+"""C005 read-before-assign: a variable read before any assignment to it.
+
+## What it does
+Follows each function in statement order and reports the first read of a local declared without an
+initializer, or of an `out` parameter, when no assignment to it (whole or partial) can have happened
+before. Writes anywhere in a loop body count for the whole loop, and writes in either branch of an `if`
+count after it, so only reads that are certainly of an unassigned value are reported.
+
+## Why is this bad?
+The value is undefined: drivers return zero, garbage, or the value from a previous invocation, so the
+shader works on one GPU and not on another.
+
+## Example
+```hlsl
+float3 result;
+result *= saturate(dot(normal_world, light_world));
+```
+
+Use instead:
+```hlsl
+float3 result = light_color;
+result *= saturate(dot(normal_world, light_world));
+```
+"""
+from __future__ import annotations
+
+from ..context import accesses
+from ..registry import rule
+from ...ir import nodes as N
+
+
+def _writes_in(stmt) -> set:
+    out = set()
+    for n in N.walk(stmt):
+        if isinstance(n, N.Expr):
+            for kind, var, _ in accesses(n, []):
+                if kind == "write":
+                    out.add(var)
+        elif isinstance(n, N.DeclStmt):
+            out.update(v for v in n.vars if v.init is not None)
+    return out
+
+
+@rule("C005", "read-before-assign")
+def check(ctx):
+    for fn in ctx.defined_functions:
+        pending = {p for p in fn.params if p.direction == "out"}
+        assigned: set = set()
+        reported: set = set()
+        found = []
+
+        def expr(e):
+            for kind, var, node in accesses(e, []):
+                if kind == "write":
+                    assigned.add(var)
+                elif var in pending and var not in assigned and var not in reported:
+                    reported.add(var)
+                    found.append((var, node))
+
+        def stmt(s):
+            if isinstance(s, N.Block):
+                for x in s.stmts:
+                    stmt(x)
+            elif isinstance(s, N.DeclStmt):
+                for v in s.vars:
+                    if v.init is not None:
+                        expr(v.init)
+                        assigned.add(v)
+                    else:
+                        pending.add(v)
+            elif isinstance(s, N.ExprStmt):
+                expr(s.expr)
+            elif isinstance(s, N.If):
+                expr(s.cond)
+                stmt(s.then)
+                if s.otherwise is not None:
+                    stmt(s.otherwise)
+            elif isinstance(s, (N.For, N.While, N.DoWhile)):
+                if isinstance(s, N.For) and s.init is not None:
+                    stmt(s.init)
+                assigned.update(_writes_in(s.body))
+                if isinstance(s, N.For) and s.step is not None:
+                    assigned.update(_writes_in(N.ExprStmt(s.span, s.step)))
+                if s.cond is not None:
+                    expr(s.cond)
+                stmt(s.body)
+                if isinstance(s, N.For) and s.step is not None:
+                    expr(s.step)
+            elif isinstance(s, N.Return):
+                if s.value is not None:
+                    expr(s.value)
+
+        stmt(fn.body)
+        for var, node in found:
+            what = "out parameter" if var.kind == "param" else "local"
+            yield ctx.diag("C005", f"{what} '{var.name}' is read before it is assigned", node.span)

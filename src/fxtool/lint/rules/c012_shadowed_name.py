@@ -1,0 +1,68 @@
+"""C012 shadowed-name: a local or parameter that hides a global or an enclosing variable of the same name.
+
+## What it does
+Reports parameters and locals named like a global variable, and locals declared in an inner block with the
+name of a local or parameter of an enclosing block.
+
+## Why is this bad?
+Code below the declaration silently uses the inner variable; edits meant for the uniform (or the outer value)
+change nothing, and readers cannot tell which one a line means.
+
+## Example
+```hlsl
+float3 light_world;
+float4 ps_main(ps_in input) : COLOR {
+   float3 light_world = normalize(input.light_world);   // hides the uniform
+```
+"""
+from __future__ import annotations
+
+from ..registry import rule
+from ...ir import nodes as N
+
+
+@rule("C012", "shadowed-name")
+def check(ctx):
+    globals_ = {g.name: g for g in ctx.effect.globals}
+    for fn in ctx.defined_functions:
+        for p in fn.params:
+            if p.name in globals_:
+                yield ctx.diag("C012", f"parameter '{p.name}' shadows the global '{p.name}'", p.span)
+        scopes = [{p.name: p for p in fn.params}]
+        found = []
+
+        def declare(v):
+            g = globals_.get(v.name)
+            outer = next((s[v.name] for s in reversed(scopes[:-1]) if v.name in s), None)
+            if outer is not None:
+                found.append((v, f"local '{v.name}' shadows the {outer.kind if outer.kind == 'local' else 'parameter'}"
+                                 f" '{v.name}' of an enclosing block"))
+            elif g is not None:
+                found.append((v, f"local '{v.name}' shadows the global '{v.name}'"))
+            scopes[-1][v.name] = v
+
+        def stmt(s, new_scope=True):
+            if isinstance(s, N.Block):
+                if new_scope:
+                    scopes.append({})
+                for x in s.stmts:
+                    stmt(x)
+                if new_scope:
+                    scopes.pop()
+            elif isinstance(s, N.DeclStmt):
+                for v in s.vars:
+                    declare(v)
+            elif isinstance(s, N.If):
+                stmt(s.then)
+                if s.otherwise is not None:
+                    stmt(s.otherwise)
+            elif isinstance(s, (N.For, N.While, N.DoWhile)):
+                scopes.append({})
+                if isinstance(s, N.For) and s.init is not None:
+                    stmt(s.init)
+                stmt(s.body)
+                scopes.pop()
+
+        stmt(fn.body, new_scope=False)
+        for v, msg in found:
+            yield ctx.diag("C012", msg, v.span)

@@ -1,0 +1,47 @@
+"""C013 unreachable-code: statements after `return`, `discard`, `break` or `continue`.
+
+## What it does
+Reports the first statement of a block that follows a `return`, `discard`, `break` or `continue` (or an `if`
+whose branches all end in one of them).
+
+## Why is this bad?
+The code never runs; it is either dead or was meant to run before the early exit. (`discard` in DX9 may let
+the hardware keep executing, but the results are thrown away.)
+
+## Example
+```hlsl
+if (alpha < 0.5) {
+   discard;
+   alpha = 0;
+}
+```
+"""
+from __future__ import annotations
+
+from ..registry import rule
+from ...ir import nodes as N
+
+_EXITS = (N.Return, N.Discard, N.Break, N.Continue)
+
+
+def _terminates(s) -> bool:
+    if isinstance(s, _EXITS):
+        return True
+    if isinstance(s, N.Block):
+        return any(_terminates(x) for x in s.stmts)
+    if isinstance(s, N.If):
+        return s.otherwise is not None and _terminates(s.then) and _terminates(s.otherwise)
+    return False
+
+
+@rule("C013", "unreachable-code")
+def check(ctx):
+    for fn in ctx.defined_functions:
+        for n in N.walk(fn.body):
+            if not isinstance(n, N.Block):
+                continue
+            for i, s in enumerate(n.stmts[:-1]):
+                if _terminates(s):
+                    what = type(s).__name__.lower() if isinstance(s, _EXITS) else "branches that all exit"
+                    yield ctx.diag("C013", f"unreachable code after {what}", n.stmts[i + 1].span)
+                    break

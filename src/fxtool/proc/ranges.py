@@ -1,0 +1,551 @@
+"""Value-range analysis over the typed model: intervals plus vector-length facts, to find numerical hazards.
+
+Each value is a `Range`: an interval holding every component, bounds on the vector's length, and `top` when
+nothing is known (inputs, uniforms, parameters, texture reads). Intervals flow through `saturate`, `dot` of
+unit vectors, `normalize`, `length`, `max`/`min`/`clamp`, arithmetic, swizzles, constructors and locals. The
+length bounds are what make `normalize(l - n * dot(n, l))` visible: with unit `l`, `n` and a factor that
+reaches 1, the triangle inequality only bounds the length below by 0 (it is 0 when `l == n`).
+
+Hazards are recorded only where the analysis shows them: the operand is not `top` and its range contains the
+bad value. One pass per function in statement order; loop-carried variables are widened to top before the
+loop body, so the cost stays linear in the size of the function.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Optional
+
+from ..ir import nodes as N
+from ..ir.types import NumericType
+
+INF = math.inf
+
+
+@dataclass(frozen=True, slots=True)
+class Range:
+    lo: float = -INF
+    hi: float = INF
+    top: bool = False
+    len_lo: float = 0.0  # bounds on the Euclidean length (vectors; for scalars |x|)
+    len_hi: float = INF
+
+    @property
+    def unit(self) -> bool:
+        return self.len_lo == 1.0 and self.len_hi == 1.0 and not self.top
+
+    def contains(self, x: float) -> bool:
+        return self.lo <= x <= self.hi
+
+    def __str__(self) -> str:
+        return f"[{_num(self.lo)}, {_num(self.hi)}]"
+
+
+def _num(x: float) -> str:
+    if x == INF:
+        return "inf"
+    if x == -INF:
+        return "-inf"
+    return f"{x:.6g}"
+
+
+TOP = Range(top=True)
+BOOLS = Range(0.0, 1.0)
+
+
+def _abs_bounds(lo: float, hi: float) -> tuple:
+    if lo <= 0 <= hi:
+        return 0.0, max(-lo, hi)
+    a, b = abs(lo), abs(hi)
+    return min(a, b), max(a, b)
+
+
+def scalar(lo: float, hi: float, top: bool = False) -> Range:
+    if math.isnan(lo) or math.isnan(hi):
+        return TOP
+    a, b = _abs_bounds(lo, hi)
+    return Range(lo, hi, top, a, b)
+
+
+def vec(lo: float, hi: float, n: int, top: bool = False, len_lo: float = 0.0, len_hi: float = INF) -> Range:
+    """A vector of n components in [lo, hi], intersected with the given length bounds."""
+    if math.isnan(lo) or math.isnan(hi):
+        return TOP
+    a, b = _abs_bounds(lo, hi)
+    r = math.sqrt(n)
+    return Range(lo, hi, top, max(len_lo, a * r if a > 0 else 0.0), min(len_hi, b * r))
+
+
+def _size(t) -> int:
+    return t.size if isinstance(t, NumericType) and not t.is_matrix else 0
+
+
+def _mul(a: float, b: float) -> float:
+    if (a == 0 and math.isinf(b)) or (b == 0 and math.isinf(a)):
+        return 0.0
+    return a * b
+
+
+def _imul(a: Range, b: Range) -> tuple:
+    ps = [_mul(x, y) for x in (a.lo, a.hi) for y in (b.lo, b.hi)]
+    return min(ps), max(ps)
+
+
+def same_expr(a, b) -> bool:
+    """Structural identity of simple l-value expressions (so `c * c` is known to be a square)."""
+    if type(a) is not type(b):
+        return False
+    if isinstance(a, N.VarRef):
+        return a.var is b.var
+    if isinstance(a, N.Swizzle):
+        return a.indices == b.indices and same_expr(a.base, b.base)
+    if isinstance(a, N.Member):
+        return a.field is b.field and same_expr(a.base, b.base)
+    if isinstance(a, N.Convert):
+        return a.kind == b.kind and same_expr(a.expr, b.expr)
+    if isinstance(a, N.Literal):
+        return a.value == b.value
+    return False
+
+
+@dataclass
+class Hazard:
+    kind: str  # "normalize" | "divide" | "sqrt" | "rsqrt" | "log" | "acos" | "asin" | "pow"
+    node: object  # the call or division
+    operand: object  # the offending operand expression
+    range: Range
+
+
+@dataclass
+class RangeResult:
+    hazards: list = field(default_factory=list)
+    ranges: dict = field(default_factory=dict)  # id(expr) -> Range for every expression evaluated
+
+
+def _terminates(s) -> bool:
+    if isinstance(s, (N.Return, N.Discard, N.Break, N.Continue)):
+        return True
+    if isinstance(s, N.Block):
+        return any(_terminates(x) for x in s.stmts)
+    if isinstance(s, N.If):
+        return s.otherwise is not None and _terminates(s.then) and _terminates(s.otherwise)
+    return False
+
+
+def _loop_written(stmt) -> set:
+    out = set()
+    for n in N.walk(stmt):
+        if isinstance(n, (N.Assign, N.IncDec)):
+            t = n.target
+            while isinstance(t, (N.Swizzle, N.MatrixSwizzle, N.Member, N.Index)):
+                t = t.base
+            if isinstance(t, N.VarRef):
+                out.add(t.var)
+        elif isinstance(n, (N.Call, N.IntrinsicCall)):
+            for a in n.args:  # out arguments
+                while isinstance(a, (N.Swizzle, N.Member, N.Index)):
+                    a = a.base
+                if isinstance(a, N.VarRef):
+                    out.add(a.var)
+        elif isinstance(n, N.DeclStmt):
+            out.update(n.vars)
+    return out
+
+
+class _Analyzer:
+    def __init__(self):
+        self.result = RangeResult()
+        self.env: dict = {}
+
+    def hazard(self, kind, node, operand, r):
+        self.result.hazards.append(Hazard(kind, node, operand, r))
+
+    # ---------------------------------------------------------------- statements
+    def function(self, fn: N.Function):
+        self.env = {}
+        if fn.body is not None:
+            self.stmt(fn.body)
+
+    def stmt(self, s):
+        if isinstance(s, N.Block):
+            for x in s.stmts:
+                self.stmt(x)
+        elif isinstance(s, N.DeclStmt):
+            for v in s.vars:
+                self.env[v] = self.expr(v.init) if v.init is not None else TOP
+        elif isinstance(s, N.ExprStmt):
+            self.expr(s.expr)
+        elif isinstance(s, N.If):
+            self.expr(s.cond)
+            before = dict(self.env)
+            self.narrow(s.cond, True)
+            self.stmt(s.then)
+            after_then = self.env
+            self.env = dict(before)
+            self.narrow(s.cond, False)
+            if s.otherwise is not None:
+                self.stmt(s.otherwise)
+            if _terminates(s.then) and not (s.otherwise is not None and _terminates(s.otherwise)):
+                pass  # only the else path continues (`if (d < 0) discard;` leaves d >= 0)
+            elif s.otherwise is not None and _terminates(s.otherwise):
+                self.env = after_then
+            else:
+                self.env = self.join(after_then, self.env)
+        elif isinstance(s, (N.For, N.While, N.DoWhile)):
+            if isinstance(s, N.For) and s.init is not None:
+                self.stmt(s.init)
+            for v in _loop_written(s.body) | (_loop_written(N.ExprStmt(s.span, s.step)) if
+                                               isinstance(s, N.For) and s.step is not None else set()):
+                self.env[v] = TOP
+            self.env = {k: v for k, v in self.env.items() if not isinstance(k, tuple)
+                        or k[0] not in _loop_written(s.body)}
+            if s.cond is not None:
+                self.expr(s.cond)
+            self.stmt(s.body)
+            if isinstance(s, N.For) and s.step is not None:
+                self.expr(s.step)
+        elif isinstance(s, N.Return):
+            if s.value is not None:
+                self.expr(s.value)
+
+    @staticmethod
+    def join(a: dict, b: dict) -> dict:
+        out = {}
+        for k in a.keys() & b.keys():
+            x, y = a[k], b[k]
+            if x is y or x == y:
+                out[k] = x
+            elif x.top or y.top:
+                out[k] = TOP
+            else:
+                out[k] = Range(min(x.lo, y.lo), max(x.hi, y.hi), False, min(x.len_lo, y.len_lo),
+                               max(x.len_hi, y.len_hi))
+        return out
+
+    def narrow(self, cond, positive: bool):
+        """Refine a local's range under `x > k`, `x >= k`, `k < x`... (and `&&` when positive)."""
+        if isinstance(cond, N.Binary) and cond.op == "&&" and positive:
+            self.narrow(cond.left, True)
+            self.narrow(cond.right, True)
+            return
+        if not (isinstance(cond, N.Binary) and cond.op in ("<", ">", "<=", ">=")):
+            return
+        op, a, b = cond.op, cond.left, cond.right
+        flip = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}
+        if not isinstance(a, N.VarRef):
+            a, b, op = b, a, flip[op]
+        if not isinstance(a, N.VarRef) or not isinstance(a.type, NumericType) or not a.type.is_scalar:
+            return
+        if not positive:
+            op = {"<": ">=", ">": "<=", "<=": ">", ">=": "<"}[op]
+        k = self.result.ranges.get(id(b)) or self.expr(b)
+        if k.top:
+            return
+        cur = self.env.get(a.var, TOP)
+        lo, hi = cur.lo, cur.hi
+        if op == ">":
+            lo = max(lo, math.nextafter(k.lo, INF))
+        elif op == ">=":
+            lo = max(lo, k.lo)
+        elif op == "<":
+            hi = min(hi, math.nextafter(k.hi, -INF))
+        else:
+            hi = min(hi, k.hi)
+        if lo <= hi:
+            self.env[a.var] = scalar(lo, hi)
+
+    # ---------------------------------------------------------------- expressions
+    def expr(self, e) -> Range:
+        r = self._expr(e)
+        self.result.ranges[id(e)] = r
+        return r
+
+    def _expr(self, e) -> Range:
+        t = e.type
+        n = _size(t)
+        if isinstance(e, N.Literal):
+            v = e.value
+            if isinstance(v, bool):
+                v = 1.0 if v else 0.0
+            if isinstance(v, (int, float)):
+                return scalar(float(v), float(v))
+            return TOP
+        if isinstance(e, N.VarRef):
+            v = e.var
+            if v.kind == "local":
+                return self.env.get(v, TOP)
+            if v.kind == "global" and "static" in v.storage and v.is_const and v.init is not None:
+                return self.expr(v.init)
+            return TOP
+        if isinstance(e, N.Member):
+            self.expr(e.base)
+            if isinstance(e.base, N.VarRef):
+                return self.env.get((e.base.var, e.field.name), TOP)
+            return TOP
+        if isinstance(e, N.Swizzle):
+            b = self.expr(e.base)
+            if b.top:
+                return TOP
+            bn = _size(e.base.type)
+            if n == bn and sorted(e.indices) == list(range(bn)):
+                return b  # a permutation keeps the length
+            if n <= 1:
+                return scalar(b.lo, b.hi)
+            return vec(b.lo, b.hi, n, len_hi=b.len_hi)
+        if isinstance(e, N.Convert):
+            b = self.expr(e.expr)
+            if b.top or not isinstance(t, NumericType) or t.is_matrix:
+                return TOP
+            if e.kind == "splat":
+                return vec(b.lo, b.hi, n) if n > 1 else b
+            if e.kind == "truncate":
+                return vec(b.lo, b.hi, n, len_hi=b.len_hi) if n > 1 else scalar(b.lo, b.hi)
+            if e.kind == "base":
+                if t.base == "bool":
+                    return BOOLS if n <= 1 else vec(0.0, 1.0, n)
+                if t.base in ("int", "uint"):
+                    return vec(math.trunc(b.lo) if math.isfinite(b.lo) else b.lo,
+                               math.trunc(b.hi) if math.isfinite(b.hi) else b.hi, max(n, 1))
+                return b
+            return TOP
+        if isinstance(e, N.Unary):
+            b = self.expr(e.operand)
+            if e.op == "-":
+                return TOP if b.top else Range(-b.hi, -b.lo, False, b.len_lo, b.len_hi)
+            if e.op == "!":
+                return BOOLS
+            return b if e.op == "+" else TOP
+        if isinstance(e, N.Binary):
+            return self.binary(e, n)
+        if isinstance(e, N.Ternary):
+            self.expr(e.cond)
+            saved = dict(self.env)
+            self.narrow(e.cond, True)
+            a = self.expr(e.then)
+            self.env = dict(saved)
+            self.narrow(e.cond, False)
+            b = self.expr(e.otherwise)
+            self.env = saved
+            if a.top or b.top:
+                return TOP
+            return Range(min(a.lo, b.lo), max(a.hi, b.hi), False, min(a.len_lo, b.len_lo), max(a.len_hi, b.len_hi))
+        if isinstance(e, N.Construct):
+            rs = [self.expr(a) for a in e.args]
+            if not rs or any(r.top for r in rs) or n == 0:
+                return TOP
+            return vec(min(r.lo for r in rs), max(r.hi for r in rs), n)
+        if isinstance(e, N.Assign):
+            return self.assign(e)
+        if isinstance(e, N.IntrinsicCall):
+            return self.intrinsic(e, n)
+        if isinstance(e, N.IncDec):
+            self.expr(e.target)
+            self.invalidate(e.target)
+            return TOP
+        if isinstance(e, N.Call):
+            for a in e.args:
+                self.expr(a)
+            for a, p in zip(e.args, e.function.params):
+                if p.direction != "in":
+                    self.invalidate(a)
+            return TOP
+        for c in N.children(e):
+            self.expr(c)
+        return TOP
+
+    def invalidate(self, target):
+        while isinstance(target, (N.Swizzle, N.MatrixSwizzle, N.Index)):
+            target = target.base
+        if isinstance(target, N.VarRef):
+            self.env[target.var] = TOP
+            for k in [k for k in self.env if isinstance(k, tuple) and k[0] is target.var]:
+                del self.env[k]
+        elif isinstance(target, N.Member) and isinstance(target.base, N.VarRef):
+            self.env[(target.base.var, target.field.name)] = TOP
+
+    def assign(self, e: N.Assign) -> Range:
+        v = self.expr(e.value)
+        tgt = e.target
+        if e.op != "=":
+            old = self.expr(tgt)
+            op = e.op[:-1]
+            if op == "/":
+                self.check_divisor(e, e.value, v)
+            v = self.arith(op, old, v, _size(tgt.type), e.target, e.value)
+        else:
+            for c in N.children(tgt):
+                if isinstance(c, N.Expr) and not isinstance(tgt, (N.Swizzle, N.Member)):
+                    self.expr(c)
+        if isinstance(tgt, N.VarRef):
+            self.env[tgt.var] = v
+        elif isinstance(tgt, N.Member) and isinstance(tgt.base, N.VarRef):
+            self.env[(tgt.base.var, tgt.field.name)] = v
+        else:
+            self.invalidate(tgt)
+        return v
+
+    # ---------------------------------------------------------------- arithmetic
+    def binary(self, e: N.Binary, n: int) -> Range:
+        a, b = self.expr(e.left), self.expr(e.right)
+        if e.op in ("<", ">", "<=", ">=", "==", "!=", "&&", "||"):
+            return BOOLS if n <= 1 else vec(0.0, 1.0, n)
+        if e.op in ("/", "%"):
+            self.check_divisor(e, e.right, b)
+        if e.op == "*" and n > 1 and not (a.top or b.top):
+            # scalar * vector arrives as splat(scalar) * vector: |k v| = |k| |v|
+            for k_node, v in ((e.left, b), (e.right, a)):
+                if isinstance(k_node, N.Convert) and k_node.kind == "splat":
+                    k = self.result.ranges.get(id(k_node.expr), TOP)
+                    if not k.top:
+                        lo, hi = _imul(a, b)
+                        klo, khi = _abs_bounds(k.lo, k.hi)
+                        return vec(lo, hi, n, len_lo=_mul(klo, v.len_lo), len_hi=_mul(khi, v.len_hi))
+        return self.arith(e.op, a, b, n, e.left, e.right)
+
+    def check_divisor(self, node, operand, r: Range):
+        if not r.top and r.contains(0.0):
+            self.hazard("divide", node, operand, r)
+
+    def arith(self, op, a: Range, b: Range, n: int, left=None, right=None) -> Range:
+        if op == "*" and left is not None and same_expr(left, right):
+            m = max(a.lo * a.lo, a.hi * a.hi) if not a.top else INF
+            lo = 0.0 if (a.top or a.contains(0.0)) else min(a.lo * a.lo, a.hi * a.hi)
+            return vec(lo, m, n) if n > 1 else scalar(lo, m)
+        if a.top or b.top:
+            return TOP
+        if op in ("+", "-"):
+            if op == "-":
+                b = Range(-b.hi, -b.lo, False, b.len_lo, b.len_hi)
+            lo, hi = a.lo + b.lo, a.hi + b.hi
+            if math.isnan(lo) or math.isnan(hi):
+                return TOP
+            if n > 1:
+                len_lo = max(0.0, a.len_lo - b.len_hi, b.len_lo - a.len_hi)
+                return vec(lo, hi, n, len_lo=len_lo, len_hi=a.len_hi + b.len_hi)
+            return scalar(lo, hi)
+        if op == "*":
+            lo, hi = _imul(a, b)
+            if n > 1:
+                # component-wise: |a * b| <= |a| |b|, and can be 0 whatever the lengths are
+                return vec(lo, hi, n, len_hi=_mul(a.len_hi, b.len_hi))
+            return scalar(lo, hi)
+        if op == "/":
+            if b.contains(0.0):
+                return TOP  # reported; do not cascade
+            inv = Range(min(1 / b.lo, 1 / b.hi), max(1 / b.lo, 1 / b.hi))
+            lo, hi = _imul(a, inv)
+            return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+        return TOP
+
+    # ---------------------------------------------------------------- intrinsics
+    def intrinsic(self, e: N.IntrinsicCall, n: int) -> Range:
+        name = e.name
+        if name == "dot" and len(e.args) == 2 and same_expr(e.args[0], e.args[1]):
+            a = self.expr(e.args[0])
+            self.expr(e.args[1])
+            return scalar(0.0, INF) if a.top else scalar(a.len_lo ** 2, a.len_hi ** 2)
+        rs = [self.expr(a) for a in e.args]
+        if name == "saturate":
+            r = rs[0]
+            lo, hi = (0.0, 1.0) if r.top else (min(max(r.lo, 0.0), 1.0), min(max(r.hi, 0.0), 1.0))
+            return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+        if name in ("max", "min"):
+            a, b = rs
+            if a.top and b.top:
+                return TOP
+            if name == "max":
+                lo, hi = max(a.lo, b.lo), max(a.hi, b.hi)
+            else:
+                lo, hi = min(a.lo, b.lo), min(a.hi, b.hi)
+            return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+        if name == "clamp":
+            x, a, b = rs
+            if a.top or b.top:
+                return TOP
+            lo = min(max(x.lo, a.lo), b.lo)
+            hi = min(max(x.hi, a.hi), b.hi)
+            return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+        if name == "abs":
+            r = rs[0]
+            if r.top:
+                return TOP
+            lo, hi = _abs_bounds(r.lo, r.hi)
+            return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+        if name == "dot":
+            a, b = rs
+            if a.top or b.top:
+                return TOP
+            p = _mul(a.len_hi, b.len_hi)
+            return scalar(-p, p)
+        if name == "length":
+            r = rs[0]
+            return TOP if r.top else scalar(r.len_lo, r.len_hi)
+        if name == "normalize":
+            r = rs[0]
+            if not r.top and r.len_lo <= 0.0:
+                self.hazard("normalize", e, e.args[0], r)
+            return vec(-1.0, 1.0, n, len_lo=1.0, len_hi=1.0) if n > 1 else scalar(-1.0, 1.0)
+        if name in ("sqrt", "rsqrt", "log", "log2", "log10"):
+            r = rs[0]
+            bad = (r.lo < 0.0) if name == "sqrt" else (r.lo <= 0.0)
+            if not r.top and bad:
+                self.hazard(name if name in ("sqrt", "rsqrt") else "log", e, e.args[0], r)
+            if r.top or r.hi < 0:
+                return TOP
+            if name == "sqrt":
+                lo, hi = math.sqrt(max(r.lo, 0.0)), math.sqrt(r.hi)
+                return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+            return TOP
+        if name in ("acos", "asin"):
+            r = rs[0]
+            if not r.top and (r.lo < -1.0 or r.hi > 1.0):
+                self.hazard(name, e, e.args[0], r)
+            lo, hi = (0.0, math.pi) if name == "acos" else (-math.pi / 2, math.pi / 2)
+            return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+        if name == "pow":
+            b, x = rs
+            if not b.top and b.lo < 0.0:
+                self.hazard("pow", e, e.args[0], b)
+            if not b.top and not x.top and 0.0 <= b.lo and b.hi <= 1.0 and x.lo >= 0.0:
+                return vec(0.0, 1.0, n) if n > 1 else scalar(0.0, 1.0)
+            return TOP
+        if name == "rcp":
+            self.check_divisor(e, e.args[0], rs[0])
+            return TOP
+        if name in ("sin", "cos"):
+            return vec(-1.0, 1.0, n) if n > 1 else scalar(-1.0, 1.0)
+        if name in ("frac", "step", "smoothstep"):
+            return vec(0.0, 1.0, n) if n > 1 else scalar(0.0, 1.0)
+        if name == "lerp":
+            a, b, s = rs
+            if a.top or b.top or s.top or s.lo < 0.0 or s.hi > 1.0:
+                return TOP
+            return vec(min(a.lo, b.lo), max(a.hi, b.hi), n) if n > 1 else scalar(min(a.lo, b.lo), max(a.hi, b.hi))
+        if name in ("floor", "ceil", "round", "trunc"):
+            r = rs[0]
+            if r.top:
+                return TOP
+            f = getattr(math, {"round": "floor", "trunc": "floor"}.get(name, name))
+            lo = f(r.lo) if math.isfinite(r.lo) else r.lo
+            hi = math.ceil(r.hi) if math.isfinite(r.hi) else r.hi
+            return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+        if name in ("sincos", "modf", "frexp"):
+            for i in (1, 2) if name == "sincos" else (1,):
+                if i < len(e.args):
+                    self.invalidate(e.args[i])
+        return TOP
+
+
+def analyze_function(fn: N.Function) -> RangeResult:
+    a = _Analyzer()
+    a.function(fn)
+    return a.result
+
+
+def analyze(effect: N.Effect) -> RangeResult:
+    """Ranges and hazards of every defined function (each analysed on its own: parameters are unknown)."""
+    a = _Analyzer()
+    for fn in effect.functions:
+        if fn.body is not None:
+            a.function(fn)
+    return a.result
