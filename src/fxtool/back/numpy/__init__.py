@@ -86,7 +86,7 @@ def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, sta
         raise TypeError(f"unexpected options: {', '.join(sorted(kw))}")
     fn = _find_entry(effect, entry)
     stage = stage or infer_stage(effect, fn)
-    cache = effect.__dict__.setdefault("_numpy_cache", {})
+    cache = _cache_for(effect)
     key = (id(fn), tuple(_key(a) for a in args), dtype, bool(nan_checks), stage, id(binding) if binding else None)
     hit = cache.get(key)
     if hit is not None:
@@ -98,6 +98,21 @@ def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, sta
     shader = CompiledShader(source, namespace, fn.name, stage, dtype)
     cache[key] = shader
     return shader
+
+
+_CACHES: dict = {}  # id(effect) -> (effect, {key: CompiledShader}); Effect has slots and no weakrefs
+_MAX_EFFECTS = 64
+
+
+def _cache_for(effect):
+    entry = _CACHES.get(id(effect))
+    if entry is not None and entry[0] is effect:
+        _CACHES[id(effect)] = _CACHES.pop(id(effect))  # most recently used last
+        return entry[1]
+    while len(_CACHES) >= _MAX_EFFECTS:
+        _CACHES.pop(next(iter(_CACHES)))
+    _CACHES[id(effect)] = (effect, {})
+    return _CACHES[id(effect)][1]
 
 
 def find_pass(effect, technique=None, pass_=None):

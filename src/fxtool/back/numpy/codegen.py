@@ -541,7 +541,9 @@ class ModuleGen:
             if sem is None:
                 raise FxError([Diagnostic(E_ENTRY, f"entry input '{name}' has no semantic", where.span)])
             key = self._sem_key(sem, "in")
-            return f"_rt.bind_input(_I, {key!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)})"
+            # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
+            opt = ", optional=True" if self.stage == "pixel" and key.startswith("POSITION") else ""
+            return f"_rt.bind_input(_I, {key!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt})"
         raise FxError([Diagnostic(E_UNSUPPORTED, f"entry input '{name}' of type '{t}' is not supported by the "
                                   "NumPy backend", where.span)])
 
@@ -601,6 +603,7 @@ class FunctionGen:
         self.masked_callee = fn is not None and not is_entry and id(fn) in mod.discarders
         self.analysis = Analysis(fn, is_entry, self.masked_callee, mod.varying_globals) if fn is not None else None
         self.outs = [p for p in fn.params if p.direction != "in"] if fn is not None else []
+        self.final_return = None
 
     # ------------------------------------------------------------------ output
     def emit(self, line):
@@ -683,9 +686,10 @@ class FunctionGen:
             if p.direction == "out":
                 self.emit(f"{self.name_of(p)} = {mod.zero(p.type)}")
         self.refresh_mask()
-        self.block(fn.body)
         last = fn.body.stmts[-1] if fn.body.stmts else None
-        if not (isinstance(last, N.Return) and self.mask is None):  # falls off the end
+        self.final_return = last if isinstance(last, N.Return) else None
+        self.block(fn.body)
+        if not isinstance(last, N.Return):  # falls off the end
             self.emit(f"return {self.ret_tuple('_ret' if self.uses_ret else 'None')}")
         init = []
         if self.uses_live:
@@ -904,6 +908,9 @@ class FunctionGen:
         self.uses_ret = True
         if value is not None:
             self.store_var("_ret", value, self.fn.return_type, m)
+        if s is self.final_return and len(self.frames) == 1 and not self.conds:
+            self.emit(f"return {self.ret_tuple('_ret')}")
+            return
         self._retire_lanes(m)
         self.emit("if not _live.any():")
         self.emit(f"    return {self.ret_tuple('_ret')}")

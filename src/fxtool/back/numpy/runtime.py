@@ -502,7 +502,7 @@ def check(st, v, site, rank, mask):
 
 
 # --------------------------------------------------------------------------- binding inputs and uniforms
-def bind_input(inputs, key, comps, rank, dtype, defaults=None):
+def bind_input(inputs, key, comps, rank, dtype, optional=False):
     """Fetch a varying input by semantic key (`TEXCOORD0`; `NORMAL` accepted for index 0), as (N, k).
     Missing trailing components take D3D's defaults (0, 0, 0, 1); extra ones are dropped."""
     v = None
@@ -510,6 +510,8 @@ def bind_input(inputs, key, comps, rank, dtype, defaults=None):
         if k in inputs:
             v = inputs[k]
             break
+    if v is None and optional:
+        return np.zeros(comps, dtype)
     if v is None:
         raise ValueError(f"missing shader input '{key}' (given: {', '.join(sorted(inputs)) or 'none'})")
     a = np.asarray(v, dtype=dtype)
@@ -561,7 +563,7 @@ def convert_uniform(v, d, name):
     if isinstance(d, tuple) and d[0] == "n":
         a = np.asarray(v, dtype=d[2])
         if a.shape != d[1]:
-            if a.size == int(np.prod(d[1])):
+            if a.ndim == 1 and a.size == int(np.prod(d[1])):  # flat values, row by row
                 return a.reshape(d[1])
             if a.ndim == 0:
                 return np.broadcast_to(a, d[1]).copy()
@@ -571,7 +573,7 @@ def convert_uniform(v, d, name):
         a = np.asarray(v, dtype=d[3])
         want = (d[1],) + d[2]
         if a.shape != want:
-            if a.size == int(np.prod(want)):
+            if a.ndim == 1 and a.size == int(np.prod(want)):
                 return a.reshape(want)
             if a.ndim >= 1 and a.shape[0] < d[1] and a.shape[1:] == d[2]:  # fewer elements given: zero-fill
                 out = np.zeros(want, d[3])
