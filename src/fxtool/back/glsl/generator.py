@@ -5,6 +5,7 @@ is HLSL row i; then `mul(v, M)` is `M * v`, `mul(M, v)` is `v * M`, `M[i]` and c
 """
 from __future__ import annotations
 
+import os
 import re
 from dataclasses import dataclass, field
 
@@ -438,7 +439,7 @@ class StageWriter:
                 head.append("precision highp sampler3D;")
         entry = self.binding.function.name if self.binding else "(fixed function)"
         profile = self.binding.profile if self.binding else "none"
-        head.insert(1 + len(self.extensions), f"// fxtool: {self.prog.effect.filename}, technique "
+        head.insert(1 + len(self.extensions), f"// fxtool: {os.path.basename(self.prog.effect.filename)}, technique "
                     f"{self.prog.technique.name}, pass {self.prog.pass_.name}, {self.stage} shader {entry} ({profile})")
         out = head + [""]
         if self.helpers:
