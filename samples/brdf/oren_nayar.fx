@@ -103,7 +103,8 @@ float4 ps_on_dot(ps_in input) : COLOR {
    float n_dot_v = saturate(dot(normal, view));
    float s = dot(light, view) - n_dot_l * n_dot_v;
    float t = max(max(n_dot_l, n_dot_v), 1e-7);
-   float sigma2 = min(roughness * roughness, 1e6);
+   float sigma = min(roughness, 1e3);  // clamp before squaring: 1e20^2 overflows float32
+   float sigma2 = sigma * sigma;
    float a = 1 - 0.5 * sigma2 / (sigma2 + 0.33);
    float b = 0.45 * sigma2 / (sigma2 + 0.09);
    float diffuse = n_dot_l * (a + b * max(0, s) / t);

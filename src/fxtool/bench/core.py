@@ -35,9 +35,10 @@ def input_sizes(ports, domains: dict, where: str) -> dict:
     return sizes
 
 
-def run_bench(spec, make_runner, ports, sweep: list, backends=("numpy",), progress=None) -> dict:
+def run_bench(spec, make_runner, ports, sweep: list, backends=("numpy",), progress=None, data=None) -> dict:
     """make_runner(backend, entry, dtype) -> Runner (dtype "float64" is asked only of the "numpy" backend, for
-    references); ports: the shared varying inputs; sweep: list of uniform dicts (from entry.bind_sweep)."""
+    references); ports: the shared varying inputs; sweep: list of uniform dicts (from entry.bind_sweep).
+    `data`, when a dict, receives the sampled batches, the references and every variant's outputs (for tests)."""
     import numpy as np
     sizes = input_sizes(ports, spec.inputs, spec.reference)
     rng = np.random.default_rng(spec.seed)
@@ -74,6 +75,8 @@ def run_bench(spec, make_runner, ports, sweep: list, backends=("numpy",), progre
                 skipped.append({"backend": backend, "entry": v.entry, "reason": e.diagnostics[0].message})
                 continue
             out = np.concatenate([runner.evaluate(i, u) for i, u in batches])
+            if data is not None:
+                data.setdefault("outputs", {})[(backend, v.entry)] = out
             times, lanes = runner.time(batches, spec.runs)
             per_sample = statistics.median(times) / lanes
             if v.entry == spec.reference:
@@ -95,6 +98,8 @@ def run_bench(spec, make_runner, ports, sweep: list, backends=("numpy",), progre
         for row in rows:
             if row["backend"] == backend and base_time:
                 row["speed_vs_reference"] = base_time / row["time_per_sample_s"]
+    if data is not None:
+        data.update(batches=batches, references=refs)
     if progress:
         progress(steps, steps, "done")
     return {"schema": SCHEMA, "spec": spec.path, "effect": spec.effect, "reference": spec.reference,

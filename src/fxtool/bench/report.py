@@ -27,11 +27,25 @@ def bench_table(result: dict) -> str:
              for row in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))
     out = "\n".join(lines)
-    worst = [f"  {r['backend']}/{r['entry']}: worst input {r['worst']['inputs']} uniforms {r['worst']['uniforms']}"
-             f" -> {r['worst']['output']} (reference {r['worst']['reference']})" for r in result["results"] if r["worst"]]
+    worst = [f"  worst {r['backend']}/{r['entry']}: {_short(r['worst']['inputs'])} {_short(r['worst']['uniforms'])}"
+             f" -> {_short(r['worst']['output'])} (float64 {_short(r['worst']['reference'])})"
+             for r in result["results"] if r["worst"]]
     for s in result.get("skipped", []):
         worst.append(f"  skipped {s['backend']}/{s['entry']}: {s['reason']}")
     return out + ("\n" + "\n".join(worst) if worst else "")
+
+
+def _short(v):
+    """Compact text of a JSON value: floats with 9 significant digits."""
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k}: {_short(x)}" for k, x in v.items()) + "}"
+    if isinstance(v, list):
+        if len(v) > 1 and all(x == v[0] for x in v):
+            return f"[{_short(v[0])} x{len(v)}]"
+        return "[" + ", ".join(_short(x) for x in v) + "]"
+    if isinstance(v, float):
+        return format(v, ".9g")
+    return str(v)
 
 
 def markdown_table(result: dict) -> str:

@@ -32,7 +32,7 @@ class Spec:
     seed: int = 1
     output: str = "COLOR0"
     components: int = 0  # compare the first n components of the output (0 = all)
-    rel_floor: float = 1e-6
+    rel_floor: float = 1e-3
     gl_size: int = 2048
     defines: dict = field(default_factory=dict)
 
@@ -121,7 +121,7 @@ def parse_spec(data: dict, path: str = "<spec>") -> Spec:
         if v is not None and (not isinstance(v, int) or isinstance(v, bool) or v < lo):
             raise _err(path, f"`{k}` must be an integer >= {lo}")
         ints[k] = v
-    rel_floor = data.get("rel_floor", 1e-6)
+    rel_floor = data.get("rel_floor", 1e-3)
     if not _number(rel_floor) or rel_floor <= 0:
         raise _err(path, "`rel_floor` must be a positive number")
     defines = data.get("defines", {})

@@ -1,8 +1,9 @@
 """Error statistics of a float32 (or GL) output against a float64 reference: abs/rel/p99.9/ULP, NaN/Inf, worst input."""
 from __future__ import annotations
 
-# Relative error divides by max(|reference|, REL_FLOOR) so that exact zeros of the reference stay finite.
-REL_FLOOR = 1e-6
+# Relative error is taken over components whose |reference| >= REL_FLOOR: near an exact zero of the
+# reference it measures nothing but the zero (the absolute and ULP figures cover those lanes).
+REL_FLOOR = 1e-3
 
 
 def as_lanes(a):
@@ -52,7 +53,7 @@ def error_stats(out, ref, rel_floor: float = REL_FLOOR) -> dict:
         return res
     o, r = out[ok], ref[ok]
     abs_c = np.abs(o - r)
-    rel_c = abs_c / np.maximum(np.abs(r), rel_floor)
+    rel_c = np.where(np.abs(r) >= rel_floor, abs_c / np.maximum(np.abs(r), rel_floor), 0.0)
     ulp_c = abs_c / ulp32(r)
     abs_l, rel_l, ulp_l = abs_c.max(axis=1), rel_c.max(axis=1), ulp_c.max(axis=1)
     worst = int(np.argmax(abs_l))

@@ -45,6 +45,7 @@ class _Log:
         self.examples = {k: [] for k in KINDS}
         self.seen_labels = {k: set() for k in KINDS}
         self.largest = []  # (error, record)
+        self.most_negative = None  # (value, record)
 
     def add(self, inputs, uniforms, ulabel, labels, out, ref, err):
         import numpy as np
@@ -61,6 +62,12 @@ class _Log:
                     continue
                 self.seen_labels[k].add((lab, ulabel))
                 self.examples[k].append(self.record(inputs, uniforms, ulabel, lab, i, out, ref, err))
+        if flags["negative"].any():
+            low = np.where(flags["negative"], np.nanmin(np.where(np.isnan(out), np.inf, out), axis=1), np.inf)
+            i = int(np.argmin(low))
+            if self.most_negative is None or low[i] < self.most_negative[0]:
+                self.most_negative = (float(low[i]), self.record(inputs, uniforms, ulabel,
+                                                                 labels[i] if labels else "search", i, out, ref, err))
         finite = np.isfinite(err)
         if finite.any():
             top = np.argsort(-np.where(finite, err, -1.0), kind="stable")[:EXAMPLES]
@@ -123,6 +130,7 @@ def run_stress(f32, f64, domains: dict, sizes: dict, sweep: list, scalar_uniform
             "uniform_cases": [lab for lab, _ in ucases], "counts": dict(log.counts),
             "findings": {k: log.examples[k] for k in KINDS},
             "largest_errors": [r for _, r in log.largest], "search_best": best,
+            "most_negative": log.most_negative[1] if log.most_negative else None,
             "hidden_nonfinite": sorted(hidden.values(), key=lambda s: (s["line"], s["column"])),
             "checked_mode": probe is not None}
 
@@ -138,14 +146,14 @@ def _hidden_sites(hidden, births, adv, u, ulabel, labels, out, gl):
     if births is None:
         return
     finite = np.isfinite(out).all(axis=1)
-    gl_out = None
     for i, b in enumerate(births):
         if not b:
             continue
         key = (b.get("line", 0), b.get("column", 0))
         site = hidden.get(key)
         if site is None:
-            site = hidden[key] = {"line": key[0], "column": key[1], "source": b.get("source", ""),
+            site = hidden[key] = {"file": b.get("file", ""), "line": key[0], "column": key[1],
+                                  "source": b.get("source", ""),
                                   "op": b.get("op", ""), "kind": b.get("kind", "nan"), "lanes": 0,
                                   "hidden_lanes": 0, "examples": [], "targets": {}}
         site["lanes"] += 1
@@ -164,5 +172,10 @@ def _hidden_sites(hidden, births, adv, u, ulabel, labels, out, gl):
                     site["targets"].setdefault("gl_error", str(e)[:200])
             site["examples"].append(ex)
     for site in hidden.values():
-        site["targets"]["numpy"] = "hidden" if site["hidden_lanes"] == site["lanes"] else \
+        t = site["targets"]
+        t["numpy"] = "hidden" if site["hidden_lanes"] == site["lanes"] else \
             ("partly hidden" if site["hidden_lanes"] else "visible")
+        if site["hidden_lanes"]:
+            # the NumPy backend follows D3D10+ (saturate(NaN) = 0, min/max drop a NaN operand)
+            t["d3d10+"] = t["numpy"]
+            t["glsl"] = "not guaranteed: GLSL leaves clamp/min/max of NaN undefined"

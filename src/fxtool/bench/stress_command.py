@@ -108,6 +108,11 @@ def text_report(r: dict) -> str:
             lines.append(f"  {kind} at {ex['case']} [{ex['uniform_case']}]: output {ex['output']}, "
                          f"float64 {ex['reference']}")
             lines.extend("      " + t for t in ex["test_case"].splitlines())
+    if r.get("most_negative"):
+        m = r["most_negative"]
+        lines.append(f"  most negative output {min(m['output'])!r} at {m['case']} [{m['uniform_case']}] "
+                     f"(float64 {m['reference']})")
+        lines.extend("      " + t for t in m["test_case"].splitlines())
     if not r["checked_mode"]:
         lines.append("  (no checked mode: NaN/Inf born inside the entry and hidden later cannot be located)")
     for s in r["hidden_nonfinite"]:
@@ -145,7 +150,7 @@ def run(args) -> int:
     import fxtool
     from ..cli import defines_of
     from ..diagnostics import Diagnostic, FxError, Span
-    from .adversarial import _show  # noqa: F401  (labels)
+    from .checked import probe_factory
     from .core import input_sizes
     from .entry import bind_sweep, entry_inputs, find_entry, scalar_float_uniforms
     from .report import Progress
@@ -170,7 +175,7 @@ def run(args) -> int:
     output, comps = (spec.output, spec.components) if spec else ("COLOR0", 0)
     f32 = NumpyRunner(effect, args.entry, args.dtype, output, comps, ports=ports)
     f64 = NumpyRunner(effect, args.entry, "float64", output, comps, ports=ports)
-    probe = make_probe(effect, args.entry, args.dtype, output, comps, ports)
+    probe = probe_factory(effect, args.entry, args.dtype, ports)
     gl = None
     if args.gl:
         try:
@@ -199,9 +204,3 @@ def run(args) -> int:
             f.write("\n")
     return 1 if report["failed"] else 0
 
-
-def make_probe(effect, entry, dtype, output, comps, ports):
-    """probe(inputs, uniforms) -> per-lane first NaN/Inf birth from the NumPy backend's checked mode, or None
-    when the backend has no checked mode."""
-    from .checked import probe_factory
-    return probe_factory(effect, entry, dtype, ports)
