@@ -128,7 +128,7 @@ class Context:
                 add("read", g.texture, g)
             for st in g.states:
                 if isinstance(st.value, N.Variable):
-                    add("read", st.value, st)
+                    add("read", st.value, g)  # the sampler reads its texture
                 if st.expr is not None:
                     scan(st.expr)
         for fn in self.effect.functions:

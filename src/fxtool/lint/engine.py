@@ -165,6 +165,7 @@ def apply_fixes(text: str, fixes) -> tuple:
 
     taken: list = []
     chosen: list = []
+    introduced: set = set()
     applied = 0
     for fix in fixes:
         edits = []
@@ -177,6 +178,10 @@ def apply_fixes(text: str, fixes) -> tuple:
             edits.append((a, b, new))
         if not ok or any(a < tb and ta < b for a, b, _ in edits for ta, tb in taken):
             continue
+        # two renames to the same new name (`mvp` and `wvp` both to object_to_clip) would collide
+        if any(new in introduced for _, _, new in edits):
+            continue
+        introduced.update(new for _, _, new in edits)
         taken.extend((a, b) for a, b, _ in edits)
         chosen.extend(edits)
         applied += 1

@@ -29,6 +29,7 @@ class Range:
     top: bool = False
     len_lo: float = 0.0  # bounds on the Euclidean length (vectors; for scalars |x|)
     len_hi: float = INF
+    zero_if_unknown: bool = False  # 0 is reached only where an unknown input is exactly 0 (`x * x`, `dot(v, v)`)
 
     @property
     def unit(self) -> bool:
@@ -89,6 +90,23 @@ def _mul(a: float, b: float) -> float:
 def _imul(a: Range, b: Range) -> tuple:
     ps = [_mul(x, y) for x in (a.lo, a.hi) for y in (b.lo, b.hi)]
     return min(ps), max(ps)
+
+
+def _key(e):
+    """Environment key of a narrowable l-value: a local, `local.xy`, or `local.field`."""
+    if isinstance(e, N.VarRef) and e.var.kind in ("local", "param"):
+        return e.var
+    if isinstance(e, N.Swizzle) and isinstance(e.base, N.VarRef):
+        return (e.base.var, "swizzle", e.indices)
+    if isinstance(e, N.Member) and isinstance(e.base, N.VarRef):
+        return (e.base.var, e.field.name)
+    return None
+
+
+def _zero_if(r: Range, flag: bool) -> Range:
+    if not flag or r.top:
+        return r
+    return Range(r.lo, r.hi, False, r.len_lo, r.len_hi, True)
 
 
 def same_expr(a, b) -> bool:
@@ -232,16 +250,17 @@ class _Analyzer:
             return
         op, a, b = cond.op, cond.left, cond.right
         flip = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}
-        if not isinstance(a, N.VarRef):
+        if _key(a) is None:
             a, b, op = b, a, flip[op]
-        if not isinstance(a, N.VarRef) or not isinstance(a.type, NumericType) or not a.type.is_scalar:
+        key = _key(a)
+        if key is None or not isinstance(a.type, NumericType) or not a.type.is_scalar:
             return
         if not positive:
             op = {"<": ">=", ">": "<=", "<=": ">", ">=": "<"}[op]
         k = self.result.ranges.get(id(b)) or self.expr(b)
         if k.top:
             return
-        cur = self.env.get(a.var, TOP)
+        cur = self.result.ranges.get(id(a)) or self.env.get(key, TOP)
         lo, hi = cur.lo, cur.hi
         if op == ">":
             lo = max(lo, math.nextafter(k.lo, INF))
@@ -252,7 +271,7 @@ class _Analyzer:
         else:
             hi = min(hi, k.hi)
         if lo <= hi:
-            self.env[a.var] = scalar(lo, hi)
+            self.env[key] = scalar(lo, hi)
 
     # ---------------------------------------------------------------- expressions
     def expr(self, e) -> Range:
@@ -272,7 +291,7 @@ class _Analyzer:
             return TOP
         if isinstance(e, N.VarRef):
             v = e.var
-            if v.kind == "local":
+            if v.kind in ("local", "param"):
                 return self.env.get(v, TOP)
             if v.kind == "global" and "static" in v.storage and v.is_const and v.init is not None:
                 return self.expr(v.init)
@@ -284,6 +303,9 @@ class _Analyzer:
             return TOP
         if isinstance(e, N.Swizzle):
             b = self.expr(e.base)
+            k = _key(e)
+            if k is not None and k in self.env:
+                return self.env[k]  # narrowed by a condition
             if b.top:
                 return TOP
             bn = _size(e.base.type)
@@ -333,7 +355,11 @@ class _Analyzer:
             rs = [self.expr(a) for a in e.args]
             if not rs or any(r.top for r in rs) or n == 0:
                 return TOP
-            return vec(min(r.lo for r in rs), max(r.hi for r in rs), n)
+            # |(a, b, ...)|^2 is the sum of the parts' squared lengths
+            lo2 = sum(r.len_lo ** 2 for r in rs)
+            hi2 = sum(r.len_hi ** 2 for r in rs)
+            return vec(min(r.lo for r in rs), max(r.hi for r in rs), n, len_lo=math.sqrt(lo2),
+                       len_hi=math.sqrt(hi2))
         if isinstance(e, N.Assign):
             return self.assign(e)
         if isinstance(e, N.IntrinsicCall):
@@ -353,13 +379,16 @@ class _Analyzer:
             self.expr(c)
         return TOP
 
+    def _drop_parts(self, var):
+        for k in [k for k in self.env if isinstance(k, tuple) and k[0] is var]:
+            del self.env[k]
+
     def invalidate(self, target):
         while isinstance(target, (N.Swizzle, N.MatrixSwizzle, N.Index)):
             target = target.base
         if isinstance(target, N.VarRef):
             self.env[target.var] = TOP
-            for k in [k for k in self.env if isinstance(k, tuple) and k[0] is target.var]:
-                del self.env[k]
+            self._drop_parts(target.var)
         elif isinstance(target, N.Member) and isinstance(target.base, N.VarRef):
             self.env[(target.base.var, target.field.name)] = TOP
 
@@ -377,6 +406,7 @@ class _Analyzer:
                 if isinstance(c, N.Expr) and not isinstance(tgt, (N.Swizzle, N.Member)):
                     self.expr(c)
         if isinstance(tgt, N.VarRef):
+            self._drop_parts(tgt.var)
             self.env[tgt.var] = v
         elif isinstance(tgt, N.Member) and isinstance(tgt.base, N.VarRef):
             self.env[(tgt.base.var, tgt.field.name)] = v
@@ -403,14 +433,15 @@ class _Analyzer:
         return self.arith(e.op, a, b, n, e.left, e.right)
 
     def check_divisor(self, node, operand, r: Range):
-        if not r.top and r.contains(0.0):
+        if not r.top and r.contains(0.0) and not r.zero_if_unknown:
             self.hazard("divide", node, operand, r)
 
     def arith(self, op, a: Range, b: Range, n: int, left=None, right=None) -> Range:
         if op == "*" and left is not None and same_expr(left, right):
             m = max(a.lo * a.lo, a.hi * a.hi) if not a.top else INF
             lo = 0.0 if (a.top or a.contains(0.0)) else min(a.lo * a.lo, a.hi * a.hi)
-            return vec(lo, m, n) if n > 1 else scalar(lo, m)
+            r = vec(lo, m, n) if n > 1 else scalar(lo, m)
+            return _zero_if(r, a.top or a.zero_if_unknown)
         if a.top or b.top:
             return TOP
         if op in ("+", "-"):
@@ -422,9 +453,15 @@ class _Analyzer:
             if n > 1:
                 len_lo = max(0.0, a.len_lo - b.len_hi, b.len_lo - a.len_hi)
                 return vec(lo, hi, n, len_lo=len_lo, len_hi=a.len_hi + b.len_hi)
-            return scalar(lo, hi)
+            # a sum of non-negative terms is 0 only where each is
+            return _zero_if(scalar(lo, hi), op == "+" and a.lo >= 0 and b.lo >= 0
+                            and (a.zero_if_unknown or a.lo > 0) and (b.zero_if_unknown or b.lo > 0))
         if op == "*":
             lo, hi = _imul(a, b)
+            z = (a.zero_if_unknown or not a.contains(0.0)) and (b.zero_if_unknown or not b.contains(0.0)) \
+                and (a.zero_if_unknown or b.zero_if_unknown)
+            if n <= 1:
+                return _zero_if(scalar(lo, hi), z)
             if n > 1:
                 # component-wise: |a * b| <= |a| |b|, and can be 0 whatever the lengths are
                 return vec(lo, hi, n, len_hi=_mul(a.len_hi, b.len_hi))
@@ -443,7 +480,7 @@ class _Analyzer:
         if name == "dot" and len(e.args) == 2 and same_expr(e.args[0], e.args[1]):
             a = self.expr(e.args[0])
             self.expr(e.args[1])
-            return scalar(0.0, INF) if a.top else scalar(a.len_lo ** 2, a.len_hi ** 2)
+            return _zero_if(scalar(0.0, INF), True) if a.top else scalar(a.len_lo ** 2, a.len_hi ** 2)
         rs = [self.expr(a) for a in e.args]
         if name == "saturate":
             r = rs[0]
@@ -487,14 +524,14 @@ class _Analyzer:
             return vec(-1.0, 1.0, n, len_lo=1.0, len_hi=1.0) if n > 1 else scalar(-1.0, 1.0)
         if name in ("sqrt", "rsqrt", "log", "log2", "log10"):
             r = rs[0]
-            bad = (r.lo < 0.0) if name == "sqrt" else (r.lo <= 0.0)
+            bad = (r.lo < 0.0) if name == "sqrt" else (r.lo < 0.0 or (r.lo <= 0.0 and not r.zero_if_unknown))
             if not r.top and bad:
                 self.hazard(name if name in ("sqrt", "rsqrt") else "log", e, e.args[0], r)
             if r.top or r.hi < 0:
                 return TOP
             if name == "sqrt":
                 lo, hi = math.sqrt(max(r.lo, 0.0)), math.sqrt(r.hi)
-                return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
+                return _zero_if(vec(lo, hi, n) if n > 1 else scalar(lo, hi), r.zero_if_unknown)
             return TOP
         if name in ("acos", "asin"):
             r = rs[0]

@@ -2,7 +2,7 @@
 
 ## What it does
 Reports uniform globals that no function, initializer, sampler state, shader binding or pass state refers
-to. Files without techniques (`.fxh` libraries) are not checked: their users are elsewhere.
+to; a texture bound only to unused samplers is unused too. Files without techniques (`.fxh` libraries) are not checked: their users are elsewhere.
 
 ## Why is this bad?
 The application keeps setting a parameter that does nothing; usually it was meant to be used (a typo picked
@@ -17,6 +17,7 @@ float4x4 object_to_clip : WORLDVIEWPROJECTION;
 from __future__ import annotations
 
 from ..registry import rule
+from ...ir import nodes as N
 
 
 @rule("C001", "unused-uniform")
@@ -24,5 +25,9 @@ def check(ctx):
     if not ctx.effect.techniques:
         return
     for g in ctx.effect.globals:
-        if g.is_uniform and not ctx.reads(g) and not ctx.writes(g):
+        if not g.is_uniform or ctx.writes(g):
+            continue
+        reads = ctx.reads(g)
+        # a texture read only by samplers that are themselves unused is unused too
+        if all(isinstance(r, N.Variable) and not ctx.reads(r) for r in reads):
             yield ctx.diag("C001", f"uniform '{g.name}' is never used", g.span)
