@@ -118,3 +118,18 @@ def test_stress_without_spec_derives_domains(tmp_path, capsys):
     r = json.loads(out.read_text())
     assert rc == 0 and r["lanes"] > 500
     assert "largest errors" in capsys.readouterr().out
+
+
+def test_from_lint_confirms_the_rewrite_hazards_with_inputs(tmp_path):
+    rc, r = _stress(tmp_path, "ps_on_rewrite", "--from-lint")
+    assert r["lint_source"] and r["from_lint"] is not None, r["lint_source"]
+    by_line = {h["line"]: h for h in r["from_lint"]}
+    light_plane = _line_of(FX, "float3 light_plane = normalize(light - cos_theta.x * normal);")
+    division = _line_of(FX, "float diffuse_oren_nayar = cos_phi * sin_theta / max(cos_theta.x, cos_theta.y);")
+    assert by_line[light_plane]["code"] == "H001" and by_line[light_plane]["confirmed"]
+    assert by_line[division]["code"] == "H002" and by_line[division]["confirmed"]
+    inputs, _ = _case(by_line[division]["evidence"]["example"]["test_case"])
+    assert inputs["TEXCOORD0"].shape == (1, 3)
+    # findings in other entries (the angle form's normalize) are reported as not reachable, not as confirmed
+    angle_plane = _line_of(FX, "float3 light_plane = normalize(light - dot(normal, light) * normal);")
+    assert not by_line[angle_plane]["confirmed"] and "call tree" in by_line[angle_plane]["why_not"]

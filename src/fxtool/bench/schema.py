@@ -80,13 +80,14 @@ STRESS_SCHEMA = {
         "hidden_nonfinite": {"type": "array", "items": {
             "type": "object", "additionalProperties": False,
             "required": ["file", "line", "column", "source", "op", "kind", "lanes", "hidden_lanes", "examples",
-                         "targets"],
+                         "visible_examples", "targets"],
             "properties": {
                 "file": {"type": "string"}, "line": {"type": "integer"}, "column": {"type": "integer"},
                 "source": {"type": "string"}, "op": {"type": "string"}, "kind": {"type": "string"},
                 "lanes": {"type": "integer"}, "hidden_lanes": {"type": "integer"},
                 "examples": {"type": "array", "items": {"type": "object", "required": ["case", "uniform_case",
                                                                                        "output", "test_case"]}},
+                "visible_examples": {"type": "array", "items": {"type": "object"}},
                 "targets": {"type": "object", "additionalProperties": {"type": "string"}}}}},
         "checked_mode": {"type": "boolean"}, "fail_on": {"type": "array", "items": {"type": "string"}},
         "failed": {"type": "boolean"},

@@ -155,9 +155,12 @@ def _hidden_sites(hidden, births, adv, u, ulabel, labels, out, gl):
             site = hidden[key] = {"file": b.get("file", ""), "line": key[0], "column": key[1],
                                   "source": b.get("source", ""),
                                   "op": b.get("op", ""), "kind": b.get("kind", "nan"), "lanes": 0,
-                                  "hidden_lanes": 0, "examples": [], "targets": {}}
+                                  "hidden_lanes": 0, "examples": [], "visible_examples": [], "targets": {}}
         site["lanes"] += 1
         site["hidden_lanes"] += int(finite[i])
+        if not finite[i] and len(site["visible_examples"]) < 2:
+            site["visible_examples"].append({"case": labels[i], "uniform_case": ulabel, "output": _plain(out[i]),
+                                             "test_case": case_literal({k: a[i] for k, a in adv.items()}, u)})
         if finite[i] and len(site["examples"]) < EXAMPLES:
             lane = {k: a[i:i + 1] for k, a in adv.items()}
             ex = {"case": labels[i], "uniform_case": ulabel, "output": _plain(out[i]),

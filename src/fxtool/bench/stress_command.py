@@ -45,50 +45,61 @@ def default_domains(ports) -> dict:
     return out
 
 
-def find_hazard_linter():
-    """The linter's entry point returning Diagnostics (hazards have codes starting with H), or None."""
+def lint_hazards(effect, path: str):
+    """The linter's numerical-hazard (H*) diagnostics for the file: (list, source) or (None, why not).
+    fxtool.lint's __init__ exports no function, so this uses its engine: run_rules with every H code."""
     try:
         import fxtool.lint as lint
-    except ImportError:
-        return None, []
-    for name in ("lint_hazards", "hazards", "lint_effect", "lint", "check_effect", "check", "run_rules"):
+        from fxtool.lint import registry
+        from fxtool.lint.config import Config
+        from fxtool.lint.engine import run_rules
+    except ImportError as e:
+        return None, f"the linter is not available ({e})"
+    for name in ("lint_hazards", "hazards"):  # a dedicated entry point, if the linter grows one
         fn = getattr(lint, name, None)
         if callable(fn):
-            return fn, []
-    return None, sorted(n for n in dir(lint) if not n.startswith("_"))
-
-
-def lint_hazards(effect, fn_name: str):
-    fn, exposed = find_hazard_linter()
-    if fn is None:
-        return None, f"fxtool.lint exposes no lint function (it has: {', '.join(exposed) or 'nothing'})"
+            return [d for d in fn(effect) if d.code.startswith("H")], f"fxtool.lint.{name}"
+    codes = {c for c in registry.all_rules() if c.startswith("H")}
+    if not codes:
+        return None, "the linter has no H (numerical hazard) rules"
     try:
-        res = fn(effect)
-    except TypeError:
-        try:
-            res = fn(effect, None)
-        except Exception as e:  # a broken linter must not stop the stress run
-            return None, f"fxtool.lint.{fn.__name__} failed: {e}"
-    except Exception as e:
-        return None, f"fxtool.lint.{fn.__name__} failed: {e}"
-    diags = getattr(res, "diagnostics", res) or []
-    return [d for d in diags if str(getattr(d, "code", "")).startswith("H")], f"fxtool.lint.{fn.__name__}"
+        diags = run_rules(effect, path, Config(), codes)
+    except Exception as e:  # a broken rule must not stop the stress run
+        return None, f"fxtool.lint.engine.run_rules failed: {e}"
+    return sorted((d for d in diags if d.code.startswith("H")), key=lambda d: (d.span.line, d.span.col)), \
+        f"fxtool.lint.engine.run_rules ({', '.join(sorted(codes))})"
 
 
-def replay_lint(hazards, report: dict, entry_fn) -> list:
-    """A hazard is confirmed when the checked run saw a NaN/Inf born on its source lines (or, without a checked
-    mode, never). Lines of other functions than the entry's call tree cannot be reached and say so."""
+def entry_lines(effect, fn) -> set:
+    """(file, line) of every node in the entry's call tree."""
+    from ..ir import nodes as N
+    from ..proc.reach import reach
+    out = set()
+    for f in reach(effect, [fn]).functions:
+        if f.body is not None:
+            out.update((n.span.file, n.span.line) for n in N.walk(f.body))
+    return out
+
+
+def replay_lint(hazards, report: dict, lines: set) -> list:
+    """A hazard is confirmed when the checked run saw a NaN/Inf first born on its source lines (a lane reports only
+    its first birth, so a hazard behind an earlier one can stay unconfirmed). Findings outside the entry's call
+    tree cannot be driven from it and say so."""
+    import os
     out = []
     sites = report.get("hidden_nonfinite", [])
+    same = lambda a, b: os.path.abspath(a) == os.path.abspath(b)  # noqa: E731
     for d in hazards:
         lo, hi = d.span.line, max(d.span.line, d.span.end_line)
-        hit = [s for s in sites if lo <= s["line"] <= hi and s.get("file", d.span.file) == d.span.file]
+        hit = [s for s in sites if lo <= s["line"] <= hi and same(s.get("file") or d.span.file, d.span.file)]
         rec = {"code": d.code, "message": d.message, "file": d.span.file, "line": d.span.line,
                "column": d.span.col, "confirmed": bool(hit)}
         if hit:
-            ex = hit[0]["examples"][:1] or [{}]
+            ex = hit[0]["examples"][:1] or hit[0]["visible_examples"][:1] or [{}]
             rec["evidence"] = {"site": f"{hit[0]['line']}:{hit[0]['column']}", "op": hit[0]["op"],
                                "lanes": hit[0]["lanes"], "example": ex[0]}
+        elif not any(same(f, d.span.file) and lo <= ln <= hi for f, ln in lines):
+            rec["why_not"] = f"not in {report['entry']}'s call tree"
         elif not report.get("checked_mode"):
             rec["why_not"] = "the NumPy backend's checked mode (nan_checks) is unavailable"
         else:
@@ -190,10 +201,10 @@ def run(args) -> int:
     report["from_lint"] = None
     report["lint_source"] = None
     if args.from_lint:
-        hazards, source = lint_hazards(effect, args.entry)
+        hazards, source = lint_hazards(effect, args.file)
         report["lint_source"] = source
         if hazards is not None:
-            report["from_lint"] = replay_lint(hazards, report, fn)
+            report["from_lint"] = replay_lint(hazards, report, entry_lines(effect, fn))
     counts = dict(report["counts"])
     counts["hidden"] = sum(s["hidden_lanes"] for s in report["hidden_nonfinite"])
     report["failed"] = any(counts.get(k, 0) > 0 for k in kinds)
