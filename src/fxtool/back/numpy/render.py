@@ -1,0 +1,316 @@
+"""Draws a technique pass (full-screen quad or lit unit sphere) with a small NumPy rasterizer, or in Mesa via GLSL.
+
+Conventions (D3D9): clip space is row-vector `pos_object * object_to_clip`, NDC y up, z in [0, 1]; image row 0
+is the top; VPOS is the integer pixel position (D3D9 pixel centres), origin top-left; TEXCOORD0 of the quad
+is (0, 0) at the top-left corner. VS outputs are interpolated perspective-correctly.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ...diagnostics import Diagnostic, FxError, Span
+
+E_RENDER = "E0510"
+
+EYE_POS_WORLD = np.array([0.0, 0.0, -3.0])
+LIGHT_POS_WORLD = np.array([2.0, 3.0, -4.0])
+
+
+# --------------------------------------------------------------------------- meshes and cameras (D3D, left-handed)
+def look_at_lh(eye, at, up=(0.0, 1.0, 0.0)):
+    """world_to_view for the row-vector convention (D3DXMatrixLookAtLH)."""
+    eye, at, up = (np.asarray(x, np.float64) for x in (eye, at, up))
+    z = at - eye
+    z /= np.linalg.norm(z)
+    x = np.cross(up, z)
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    m = np.eye(4)
+    m[:3, 0], m[:3, 1], m[:3, 2] = x, y, z
+    m[3, :3] = [-x @ eye, -y @ eye, -z @ eye]
+    return m
+
+
+def perspective_fov_lh(fov_y, aspect, zn, zf):
+    """view_to_clip (D3DXMatrixPerspectiveFovLH): z in [0, w]."""
+    ys = 1.0 / np.tan(fov_y / 2)
+    m = np.zeros((4, 4))
+    m[0, 0], m[1, 1] = ys / aspect, ys
+    m[2, 2], m[2, 3] = zf / (zf - zn), 1.0
+    m[3, 2] = -zn * zf / (zf - zn)
+    return m
+
+
+def sphere_mesh(stacks=32, slices=48):
+    """Unit sphere: POSITION0 (w = 1), NORMAL0, TEXCOORD0, TANGENT0, BINORMAL0, and triangle indices."""
+    th = np.linspace(0, np.pi, stacks + 1)
+    ph = np.linspace(0, 2 * np.pi, slices + 1)
+    t, p = np.meshgrid(th, ph, indexing="ij")
+    normal = np.stack([np.sin(t) * np.cos(p), np.cos(t), np.sin(t) * np.sin(p)], -1).reshape(-1, 3)
+    uv = np.stack([p / (2 * np.pi), t / np.pi], -1).reshape(-1, 2)
+    tangent = np.stack([-np.sin(p), np.zeros_like(p), np.cos(p)], -1).reshape(-1, 3)
+    binormal = np.cross(normal, tangent)
+    idx = []
+    for i in range(stacks):
+        for j in range(slices):
+            a, b = i * (slices + 1) + j, (i + 1) * (slices + 1) + j
+            idx += [(a, a + 1, b), (a + 1, b + 1, b)]
+    pos = np.concatenate([normal, np.ones((len(normal), 1))], 1)
+    attrs = {"POSITION0": pos, "NORMAL0": normal, "TEXCOORD0": uv, "TANGENT0": tangent, "BINORMAL0": binormal,
+             "COLOR0": np.ones((len(normal), 4))}
+    return attrs, np.array(idx, np.int64)
+
+
+def quad_mesh():
+    pos = np.array([[-1, 1, 0, 1], [1, 1, 0, 1], [-1, -1, 0, 1], [1, -1, 0, 1]], np.float64)
+    uv = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float64)
+    normal = np.tile([0.0, 0.0, -1.0], (4, 1))
+    attrs = {"POSITION0": pos, "NORMAL0": normal, "TEXCOORD0": uv, "TANGENT0": np.tile([1.0, 0, 0], (4, 1)),
+             "BINORMAL0": np.tile([0.0, 1, 0], (4, 1)), "COLOR0": np.ones((4, 4))}
+    return attrs, np.array([(0, 1, 2), (1, 3, 2)], np.int64)
+
+
+# --------------------------------------------------------------------------- default uniforms
+def standard_matrices(mesh, width, height):
+    """{semantic: matrix} for the standard transform semantics; the quad uses identities (clip = object)."""
+    if mesh == "quad":
+        world = view = proj = np.eye(4)
+    else:
+        world = np.eye(4)
+        view = look_at_lh(EYE_POS_WORLD, (0, 0, 0))
+        proj = perspective_fov_lh(np.radians(45.0), width / height, 0.1, 100.0)
+    m = {"WORLD": world, "VIEW": view, "PROJECTION": proj, "WORLDVIEW": world @ view,
+         "VIEWPROJECTION": view @ proj, "WORLDVIEWPROJECTION": world @ view @ proj}
+    for k in list(m):
+        inv = np.linalg.inv(m[k])
+        m[k + "INVERSE"] = inv
+        m[k + "TRANSPOSE"] = m[k].T
+        m[k + "INVERSETRANSPOSE"] = inv.T
+    return m
+
+
+# convention names (GUIDE section 6) -> semantic
+CONVENTION_NAMES = {"object_to_world": "WORLD", "world_to_view": "VIEW", "view_to_clip": "PROJECTION",
+                    "object_to_view": "WORLDVIEW", "world_to_clip": "VIEWPROJECTION",
+                    "object_to_clip": "WORLDVIEWPROJECTION", "world_to_object": "WORLDINVERSE",
+                    "view_to_world": "VIEWINVERSE", "clip_to_view": "PROJECTIONINVERSE",
+                    "view_to_object": "WORLDVIEWINVERSE", "clip_to_world": "VIEWPROJECTIONINVERSE",
+                    "clip_to_object": "WORLDVIEWPROJECTIONINVERSE"}
+
+
+def default_uniforms(effect, mesh="sphere", width=256, height=256):
+    """Values for uniforms that have no initializer: transforms by semantic or name, camera/light positions,
+    colour widgets white, UIMin/UIMax midpoints; the rest are left to the shader's own initializers."""
+    from ...ir.types import ArrayType, NumericType
+    mats = standard_matrices(mesh, width, height)
+    out = {}
+    for g in effect.uniforms:
+        t = g.type
+        if not isinstance(t, (NumericType, ArrayType)) or g.init is not None:
+            continue
+        sem = g.semantic.name if g.semantic is not None else ""
+        ann = {a.name.lower(): a.value for a in g.annotations}
+        lname = g.name.lower()
+        if isinstance(t, NumericType) and t.is_matrix:
+            key = sem if sem in mats else CONVENTION_NAMES.get(g.name)
+            m = mats.get(key, np.eye(4)) if key else np.eye(4)
+            out[g.name] = m[:t.rows, :t.cols]
+            continue
+        if isinstance(t, NumericType):
+            n = t.components
+            is_color = "COLOR" in sem or "color" in lname or "colour" in lname or \
+                str(ann.get("uiwidget", "")).lower() == "color"
+            if is_color:
+                v = np.ones(n)
+            elif any(w in sem for w in ("CAMERA", "EYE", "VIEWPOS")) or "eye" in lname or "camera" in lname:
+                v = np.append(EYE_POS_WORLD, 1.0)[:n]
+            elif "LIGHT" in sem or "light" in lname:
+                if "DIR" in sem or "dir" in lname:
+                    v = np.append(-LIGHT_POS_WORLD / np.linalg.norm(LIGHT_POS_WORLD), 0.0)[:n]
+                else:
+                    v = np.append(LIGHT_POS_WORLD, 1.0)[:n]
+            elif "uimin" in ann and "uimax" in ann:
+                v = np.full(n, (float(ann["uimin"]) + float(ann["uimax"])) / 2)
+            elif "TIME" in sem or "time" in lname:
+                v = np.zeros(n)
+            else:
+                v = np.zeros(n)
+            out[g.name] = v if n > 1 else v[0]
+            continue
+        # arrays: matrices identity, the rest zeros (the shader indexes them; the values are a placeholder)
+        elem = t.elem
+        if isinstance(elem, NumericType):
+            shape = (elem.rows, elem.cols) if elem.is_matrix else (elem.cols,) if elem.is_vector else ()
+            base = np.eye(4)[:elem.rows, :elem.cols] if elem.is_matrix else np.zeros(shape)
+            out[g.name] = np.broadcast_to(base, (t.size,) + shape).copy()
+    return out
+
+
+def default_textures(effect, size=64):
+    """A checkerboard for every 2D/3D sampler, coloured faces for cube samplers (by sampler name)."""
+    from ...ir.types import SamplerType
+    out = {}
+    yy, xx = np.mgrid[0:size, 0:size]
+    check = (((xx // 8) + (yy // 8)) % 2).astype(np.float64)
+    tex2d = np.stack([0.25 + 0.75 * check, 0.25 + 0.5 * check, 0.3 + 0.2 * check, np.ones_like(check)], -1)
+    faces = np.array([[1, .3, .3, 1], [.3, 1, 1, 1], [.3, 1, .3, 1], [1, .3, 1, 1], [.3, .3, 1, 1], [1, 1, .3, 1]])
+    for g in effect.globals:
+        if isinstance(g.type, SamplerType):
+            if g.type.dim == "CUBE":
+                out[g.name] = np.broadcast_to(faces[:, None, None, :], (6, size, size, 4)).copy()
+            elif g.type.dim == "3D":
+                out[g.name] = np.broadcast_to(tex2d, (4,) + tex2d.shape).copy()
+            else:
+                out[g.name] = tex2d
+    return out
+
+
+# --------------------------------------------------------------------------- rasterizer
+def rasterize(pos_clip, tris, width, height):
+    """Z-buffered coverage: per pixel the triangle index (-1 = none), screen barycentrics and front-facing flag."""
+    w = pos_clip[:, 3]
+    safe_w = np.where(np.abs(w) < 1e-12, 1e-12, w)
+    ndc = pos_clip[:, :3] / safe_w[:, None]
+    sx = (ndc[:, 0] + 1) * 0.5 * width
+    sy = (1 - ndc[:, 1]) * 0.5 * height
+    zbuf = np.full((height, width), np.inf)
+    tri_id = np.full((height, width), -1, np.int64)
+    bary = np.zeros((height, width, 3))
+    front = np.ones((height, width), bool)
+    for t, (a, b, c) in enumerate(tris):
+        if min(w[a], w[b], w[c]) <= 1e-9:
+            continue  # behind the eye (no clipping: the default camera sees the whole mesh)
+        xa, xb, xc, ya, yb, yc = sx[a], sx[b], sx[c], sy[a], sy[b], sy[c]
+        area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
+        if abs(area) < 1e-12:
+            continue
+        x0, x1 = int(max(np.floor(min(xa, xb, xc)), 0)), int(min(np.ceil(max(xa, xb, xc)), width))
+        y0, y1 = int(max(np.floor(min(ya, yb, yc)), 0)), int(min(np.ceil(max(ya, yb, yc)), height))
+        if x0 >= x1 or y0 >= y1:
+            continue
+        py, px = np.mgrid[y0:y1, x0:x1] + 0.5
+        l0 = ((xb - px) * (yc - py) - (xc - px) * (yb - py)) / area
+        l1 = ((xc - px) * (ya - py) - (xa - px) * (yc - py)) / area
+        l2 = 1 - l0 - l1
+        inside = (l0 >= 0) & (l1 >= 0) & (l2 >= 0)
+        z = l0 * ndc[a, 2] + l1 * ndc[b, 2] + l2 * ndc[c, 2]
+        zb = zbuf[y0:y1, x0:x1]
+        win = inside & (z < zb) & (z >= 0) & (z <= 1)
+        if not win.any():
+            continue
+        zb[win] = z[win]
+        tri_id[y0:y1, x0:x1][win] = t
+        bary[y0:y1, x0:x1][win] = np.stack([l0, l1, l2], -1)[win]
+        front[y0:y1, x0:x1][win] = area > 0  # clockwise on screen (y down) is front-facing in D3D
+    return tri_id, bary, front
+
+
+def interpolate(values, tris, tri_id, bary, inv_w):
+    """Perspective-correct interpolation of per-vertex values at covered pixels: (count, k)."""
+    sel = tri_id >= 0
+    t = tris[tri_id[sel]]
+    b = bary[sel] * inv_w[t]
+    b /= b.sum(-1, keepdims=True)
+    v = values.reshape(len(values), -1)
+    return np.einsum("nk,nkc->nc", b, v[t])
+
+
+def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None):
+    """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0."""
+    width, height = size
+    vs, ps = shaders
+    attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
+    if vs is not None:
+        vout = vs(attrs, uniforms, textures)
+        pos_clip = np.asarray(vout.get("POSITION0"), np.float64)
+        varyings = {k: v for k, v in vout.items() if k not in ("POSITION0", "discarded")}
+    else:
+        pos_clip = attrs["POSITION0"]
+        varyings = dict(attrs)
+    image = np.zeros((height, width, 4), np.float32)
+    if ps is None:
+        return image
+    tri_id, bary, front = rasterize(pos_clip, tris, width, height)
+    sel = tri_id >= 0
+    count = int(sel.sum())
+    if count == 0:
+        return image
+    inv_w = 1.0 / np.where(np.abs(pos_clip[:, 3]) < 1e-12, 1e-12, pos_clip[:, 3])
+    ins = {}
+    for key, v in varyings.items():
+        v = np.asarray(v, np.float64)
+        ins[key] = interpolate(v, tris, tri_id, bary, inv_w)
+    yy, xx = np.nonzero(sel)
+    ins["VPOS0"] = np.stack([xx, yy], -1).astype(np.float64)
+    ins["VFACE0"] = np.where(front[sel], 1.0, -1.0)
+    ins.setdefault("POSITION0", np.stack([xx + 0.5, yy + 0.5, np.zeros(count), np.ones(count)], -1))
+    out = ps(ins, uniforms, textures)
+    color = out.get("COLOR0")
+    if color is None:
+        raise FxError([Diagnostic(E_RENDER, "the pixel shader writes no COLOR0", Span(effect.filename, 1, 1))])
+    color = np.asarray(color, np.float32)
+    keep = ~out["discarded"] if "discarded" in out else np.ones(count, bool)
+    image[yy[keep], xx[keep]] = color[keep]
+    return image
+
+
+def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), uniforms=None, textures=None):
+    """(H, W, 4) float image of a pass drawn by the GLSL backend in Mesa (moderngl, EGL), row 0 = top."""
+    from ..glsl import emit_pass
+    try:
+        import moderngl
+        ctx = moderngl.create_standalone_context(backend="egl", require=330)
+    except Exception as e:
+        raise FxError([Diagnostic(E_RENDER, f"cannot create a headless GL context ({e})",
+                                  Span(effect.filename, 1, 1))]) from None
+    width, height = size
+    prog_src = emit_pass(effect, technique, pass_name, target="330")
+    refl = prog_src.reflection
+    try:
+        prog = ctx.program(vertex_shader=prog_src.vertex, fragment_shader=prog_src.fragment)
+        attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
+        buffers = []
+        for a in refl.get("attributes", []):
+            if a["name"] not in prog:
+                continue
+            k = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4}.get(a["type"], 4)
+            data = np.asarray(attrs.get(a["semantic"], np.zeros((len(attrs["POSITION0"]), k))), np.float32)
+            data = np.ascontiguousarray(data[:, :k]) if data.shape[1] >= k else np.concatenate(
+                [data, np.tile(np.array([0, 0, 0, 1], np.float32)[data.shape[1]:k], (len(data), 1))], 1)
+            buffers.append((ctx.buffer(data.tobytes()), f"{k}f", a["name"]))
+        ibo = ctx.buffer(np.asarray(tris, np.int32).tobytes())
+        vao = ctx.vertex_array(prog, [(b, f, n) for b, f, n in buffers], index_buffer=ibo)
+        values = dict(uniforms or {})
+        for u in refl.get("uniforms", []):
+            name = u.get("glsl_name")
+            if not u.get("used", True) or name not in prog or u["name"] not in values:
+                continue
+            v = np.asarray(values[u["name"]])
+            kind = "i4" if u.get("hlsl_type", "").startswith(("int", "bool", "uint")) else "f4"
+            prog[name].write(np.ascontiguousarray(v, dtype=kind).tobytes())
+        texs = []
+        for unit, s in enumerate(refl.get("samplers", [])):
+            name = s.get("glsl_name", s.get("name"))
+            img = (textures or {}).get(s.get("name")) if textures else None
+            if img is None and textures:
+                img = textures.get(s.get("texture"))
+            if img is None or name not in prog:
+                continue
+            img = np.ascontiguousarray(np.asarray(img, np.float32))
+            if img.ndim != 3:
+                continue  # cube and 3D textures are not uploaded here
+            tex = ctx.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
+            tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            tex.use(unit)
+            prog[name].value = unit
+            texs.append(tex)
+        fbo = ctx.framebuffer(color_attachments=[ctx.texture((width, height), 4, dtype="f4")],
+                              depth_attachment=ctx.depth_texture((width, height)))
+        fbo.use()
+        fbo.clear(0, 0, 0, 0, depth=1.0)
+        ctx.enable(moderngl.DEPTH_TEST)
+        vao.render(moderngl.TRIANGLES)
+        data = np.frombuffer(fbo.color_attachments[0].read(), np.float32).reshape(height, width, 4)
+        return data[::-1].copy()  # GL row 0 is the bottom
+    finally:
+        ctx.release()
