@@ -22,7 +22,7 @@ def run(args) -> int:
         else:
             for r in rules.values():
                 sys.stdout.write(f"{r.code}  {r.name:<26} {'[*]' if r.fixable else '   '} "
-                                 f"{_cap(r.summary.split(': ', 1)[-1])}\n")
+                                 f"{r.summary}\n")
         return 0
     if not args.code:
         sys.stderr.write("fxtool rule: error: give a rule CODE or --all\n")
@@ -43,7 +43,7 @@ def render_doc(r) -> str:
     """The rule's markdown page: title, fix availability, then the module docstring's sections."""
     body = r.doc.split("\n", 1)[1].strip() if "\n" in r.doc else ""
     fix = "Fix is always available." if r.fixable else "Fix is not available."
-    return f"# {r.name} ({r.code})\n\n{_cap(r.summary.split(': ', 1)[-1])}\n\nCategory: {r.category}. {fix}\n\n{body}\n"
+    return f"# {r.name} ({r.code})\n\n{r.summary}\n\nCategory: {r.category}. {fix}\n\n{body}\n"
 
 
 def _cap(s: str) -> str:

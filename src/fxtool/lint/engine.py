@@ -63,11 +63,18 @@ def parse_noqa(text: str) -> list:
 
 
 def enabled_codes(cfg, opts: Options, path: str) -> set:
-    codes = registry.all_rules().keys()
-    select = opts.select or cfg.select
-    ignore = list(cfg.ignore) + list(opts.ignore) + cfg.ignored_for(path)
-    extend = list(cfg.extend_select) + list(opts.extend_select)
-    return registry.select(codes, select, ignore, extend)
+    """Configuration first, then the command line over it (its --select replaces the configured one),
+    then the per-file ignores."""
+    codes = list(registry.all_rules())
+    if opts.select:
+        base = registry.select(codes, opts.select, opts.ignore, opts.extend_select)
+    else:
+        base = registry.select(codes, cfg.select, cfg.ignore, cfg.extend_select)
+        add = registry.select(codes, [], opts.ignore, opts.extend_select)
+        drop = {c for c in codes if any(registry.matches(c, s) for s in opts.ignore)} - add
+        base = (base | add) - drop
+    per_file = cfg.ignored_for(path)
+    return {c for c in base if not any(registry.matches(c, s) for s in per_file)}
 
 
 def run_rules(effect, path: str, cfg, codes: set) -> list:

@@ -45,6 +45,10 @@ def rule(code: str, name: str, fixable: bool = False):
     def deco(fn):
         doc = (sys.modules[fn.__module__].__doc__ or "").strip()
         summary = doc.splitlines()[0] if doc else name
+        prefix = f"{code} {name}: "
+        if summary.startswith(prefix):
+            summary = summary[len(prefix):]
+        summary = summary[:1].upper() + summary[1:]
         _RULES[code] = Rule(code, name, summary, fn, fixable, doc)
         return fn
     return deco
