@@ -56,9 +56,18 @@ def sphere_mesh(stacks=32, slices=48):
             a, b = i * (slices + 1) + j, (i + 1) * (slices + 1) + j
             idx += [(a, a + 1, b), (a + 1, b + 1, b)]
     pos = np.concatenate([normal, np.ones((len(normal), 1))], 1)
-    attrs = {"POSITION0": pos, "NORMAL0": normal, "TEXCOORD0": uv, "TANGENT0": tangent, "BINORMAL0": binormal,
-             "COLOR0": np.ones((len(normal), 4))}
-    return attrs, np.array(idx, np.int64)
+    attrs = {"POSITION0": pos, "NORMAL0": normal, "TEXCOORD0": uv, "TANGENT0": tangent, "BINORMAL0": binormal}
+    return with_defaults(attrs), np.array(idx, np.int64)
+
+
+def with_defaults(attrs):
+    """Vertex colour white, and skinning inputs that bind every vertex fully to bone 0."""
+    n = len(attrs["POSITION0"])
+    attrs.setdefault("COLOR0", np.ones((n, 4)))
+    attrs.setdefault("BLENDWEIGHT0", np.tile([1.0, 0.0, 0.0, 0.0], (n, 1)))
+    attrs.setdefault("BLENDINDICES0", np.zeros((n, 4)))
+    attrs.setdefault("PSIZE0", np.ones(n))
+    return attrs
 
 
 def quad_mesh():
@@ -66,8 +75,8 @@ def quad_mesh():
     uv = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float64)
     normal = np.tile([0.0, 0.0, -1.0], (4, 1))
     attrs = {"POSITION0": pos, "NORMAL0": normal, "TEXCOORD0": uv, "TANGENT0": np.tile([1.0, 0, 0], (4, 1)),
-             "BINORMAL0": np.tile([0.0, 1, 0], (4, 1)), "COLOR0": np.ones((4, 4))}
-    return attrs, np.array([(0, 1, 2), (1, 3, 2)], np.int64)
+             "BINORMAL0": np.tile([0.0, 1, 0], (4, 1))}
+    return with_defaults(attrs), np.array([(0, 1, 2), (1, 3, 2)], np.int64)
 
 
 # --------------------------------------------------------------------------- default uniforms
@@ -287,7 +296,11 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
                 continue
             v = np.asarray(values[u["name"]])
             kind = "i4" if u.get("hlsl_type", "").startswith(("int", "bool", "uint")) else "f4"
-            prog[name].write(np.ascontiguousarray(v, dtype=kind).tobytes())
+            data = np.ascontiguousarray(v, dtype=kind)
+            length = getattr(prog[name], "array_length", 1)
+            if "[" in u.get("hlsl_type", "") and data.ndim and len(data) > length:
+                data = np.ascontiguousarray(data[:length])  # the driver keeps only the elements the shader uses
+            prog[name].write(data.tobytes())
         texs = []
         for unit, s in enumerate(refl.get("samplers", [])):
             name = s.get("glsl_name", s.get("name"))
@@ -312,5 +325,8 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
         vao.render(moderngl.TRIANGLES)
         data = np.frombuffer(fbo.color_attachments[0].read(), np.float32).reshape(height, width, 4)
         return data[::-1].copy()  # GL row 0 is the bottom
+    except moderngl.Error as e:
+        raise FxError([Diagnostic(E_RENDER, f"GL draw failed: {str(e).strip()[:500]}",
+                                  Span(effect.filename, 1, 1))]) from None
     finally:
         ctx.release()
