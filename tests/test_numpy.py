@@ -408,3 +408,103 @@ def test_runaway_loop_is_a_diagnostic_not_a_hang():
     sh = compile_entry(e, "ps_main")
     with pytest.raises(fxtool.FxError, match="loop ran more than"):
         sh({"TEXCOORD0": np.array([0.0, 3.0])})
+
+
+# --------------------------------------------------------------------------- structs, arrays, out intrinsics, discard in helpers
+STRUCTS_SRC = r"""
+struct pair { float2 p; float q; };
+struct holder { pair inner; float w[2]; };
+static float counter = 0;
+
+void bump(float x) { counter += x; }
+
+float first_above(float4 v, float t)
+{
+   for (int i = 0; i < 4; i++) {
+      if (v[i] > t) return (float)i;
+   }
+   return -1;
+}
+
+void maybe_kill(float x) { if (x > 0.9) discard; clip(x + 0.9); }
+
+float4 ps_main(float4 a : TEXCOORD0, float4 b : TEXCOORD1) : COLOR
+{
+   holder h;
+   h.inner.p = a.xy;
+   h.inner.q = 0;
+   h.w[0] = 1; h.w[1] = 2;
+   if (a.z > 0) { h.inner.q = a.z; h.w[1] = 5; } else { h.inner.p.y = -1; }
+   pair pairs[3];
+   pairs[0] = h.inner; pairs[1].p = b.xy; pairs[1].q = 7; pairs[2].p = float2(0, 0); pairs[2].q = 8;
+   int k = (int)(abs(b.z) * 2.99);
+   pair chosen = pairs[k];
+   float4x4 m = 0;
+   m._m01 = a.x;
+   m[2][3] = a.y;
+   float4 v = 0;
+   v[k] = 3;
+   v.xy *= 2;
+   float f = first_above(a, 0.25);
+   int j = 0;
+   float acc = 0;
+   do { acc += a.w; j++; } while (acc < 1 && j < 20);
+   int s = (j << 2) | 1;
+   uint u = 7u >> 1;
+   float sn, cs;
+   sincos(b.w, sn, cs);
+   float ip;
+   float fr = modf(b.w * 3, ip);
+   bump(1); bump(a.x);
+   pair t = (a.x > 0) ? pairs[0] : pairs[2];
+   maybe_kill(b.x);
+   return float4(chosen.p.x + chosen.q + h.inner.p.y + h.inner.q + h.w[1],
+                 m._m01 + m._m23 + v.x + v.y + v.z + f,
+                 acc + s + u + sn + cs + fr + ip,
+                 counter + t.q + t.p.x);
+}
+"""
+
+
+def structs_reference(a, b):
+    """The shader above for one lane, in plain Python."""
+    hp = [a[0], a[1]]; hq = 0.0; w = [1.0, 2.0]
+    if a[2] > 0: hq = a[2]; w[1] = 5.0
+    else: hp[1] = -1.0
+    pairs = [(list(hp), hq), ([b[0], b[1]], 7.0), ([0.0, 0.0], 8.0)]
+    k = int(abs(b[2]) * 2.99)
+    ch = pairs[k]
+    m01, m23 = a[0], a[1]
+    v = [0.0]*4; v[k] = 3.0; v[0] *= 2; v[1] *= 2
+    f = -1.0
+    for i in range(4):
+        if a[i] > 0.25: f = float(i); break
+    j = 0; acc = 0.0
+    while True:
+        acc += a[3]; j += 1
+        if not (acc < 1 and j < 20): break
+    s = (j << 2) | 1
+    u = 3
+    sn, cs = math.sin(b[3]), math.cos(b[3])
+    x = b[3] * 3; ip = math.trunc(x); fr = x - ip
+    counter = 1 + a[0]
+    t = pairs[0] if a[0] > 0 else pairs[2]
+    disc = b[0] > 0.9 or b[0] + 0.9 < 0
+    return [ch[0][0] + ch[1] + hp[1] + hq + w[1], m01 + m23 + v[0] + v[1] + v[2] + f,
+            acc + s + u + sn + cs + fr + ip, counter + t[1] + t[0][0]], disc
+
+
+def test_structs_arrays_loops_and_helper_discard_match_reference():
+    sh = compile_entry(load_text(STRUCTS_SRC), "ps_main", dtype="float64")
+    rng = np.random.default_rng(2)
+    n = 300
+    a = rng.uniform(-1, 1, (n, 4))
+    a[:, 3] = rng.uniform(0.05, 0.6, n)
+    b = rng.uniform(-1, 1, (n, 4))
+    out = sh({"TEXCOORD0": a, "TEXCOORD1": b})
+    for i in range(n):
+        ref, disc = structs_reference(a[i], b[i])
+        assert out["discarded"][i] == disc, i
+        if not disc:
+            np.testing.assert_allclose(out["COLOR0"][i], ref, atol=1e-9, err_msg=f"lane {i}")
+    assert 0 < out["discarded"].sum() < n
