@@ -415,3 +415,39 @@ def test_pre_commit_hooks_file():
         # pre-commit appends the staged file names to the entry
         argv = h["entry"].split()[1:] + [str(SAMPLES / "seed" / "part2_white.fx")]
         assert argv[0] == "lint" and run_cli(*argv)[0] == 0
+
+
+def test_mutated_inputs_never_raise():
+    import random
+    rng = random.Random(11)
+    files = sorted(FIXTURES.glob("*.fx")) + sorted(SAMPLES.rglob("*.fx"))
+    inserts = ["return;", "discard;", "}", "{", "float3 x;", "x", "/ 0", ".xyzw", "(", "IN", "// noqa"]
+    for _ in range(300):
+        f = rng.choice(files)
+        toks = f.read_text().split(" ")
+        i = rng.randrange(len(toks))
+        op = rng.randrange(4)
+        if op == 0:
+            del toks[i]
+        elif op == 1:
+            toks[i] = rng.choice(toks)
+        elif op == 2:
+            toks = toks[:i]
+        else:
+            toks.insert(i, rng.choice(inserts))
+        res = engine.lint_text(" ".join(toks), str(f), Config(), engine.Options())
+        assert not any(d.code == engine.INTERNAL for d in res.diagnostics), res.diagnostics
+
+
+def test_no_rename_fix_through_a_macro():
+    src = """#define MATRIX wvp
+float4x4 wvp : WORLDVIEWPROJECTION;
+float4 vs_main(float4 pos_object : POSITION) : POSITION { return mul(pos_object, MATRIX); }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); } }
+"""
+    res = engine.lint_text(src, "macro.fx", Config(), engine.Options(select=["N002"]))
+    assert [(d.code, d.fix) for d in res.diagnostics] == [("N002", None)]
+    direct = src.replace("MATRIX)", "wvp)")
+    res = engine.lint_text(direct, "macro.fx", Config(), engine.Options(select=["N002"]))
+    assert [(sp.line, new) for sp, new in res.diagnostics[0].fix.edits] == [(2, "object_to_clip"),
+                                                                           (3, "object_to_clip")]

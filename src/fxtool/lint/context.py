@@ -215,6 +215,8 @@ class Context:
             for node in self.usage.get(id(var), {}).get(kind, []):
                 if isinstance(node, N.VarRef):
                     spans.append(node.span)
+        text = (self.effect.files or {}).get(self.filename)
+        lines = text.splitlines() if isinstance(text, str) else None
         edits, seen = [], set()
         for sp in spans:
             key = (sp.file, sp.line, sp.col)
@@ -222,6 +224,10 @@ class Context:
                 continue
             seen.add(key)
             if sp.file != self.filename or sp.end_line != sp.line or sp.end_col - sp.col != len(var.name):
+                return None
+            # the edit must replace the name as written (not, say, a macro that expands to it)
+            if lines is None or not (1 <= sp.line <= len(lines)) or \
+                    lines[sp.line - 1][sp.col - 1:sp.end_col - 1] != var.name:
                 return None
             edits.append((sp, new))
         return Fix(message, edits)

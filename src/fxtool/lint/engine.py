@@ -15,6 +15,7 @@ _NOQA = re.compile(r"//\s*noqa(?::\s*(?P<codes>[A-Za-z]+[0-9]+(?:[\s,]+[A-Za-z]+
 _FILE_NOQA = re.compile(r"//\s*fxtool:\s*noqa(?::\s*(?P<codes>[A-Za-z]+[0-9]+(?:[\s,]+[A-Za-z]+[0-9]+)*))?",
                         re.IGNORECASE)
 UNUSED_NOQA = "C100"
+INTERNAL = "E0999"
 
 
 @dataclass
@@ -83,9 +84,14 @@ def run_rules(effect, path: str, cfg, codes: set) -> list:
     for code, rule in registry.all_rules().items():
         if code not in codes or code == UNUSED_NOQA:
             continue
-        for d in rule.check(ctx):
-            if ctx.in_file(d.span):
-                out.append(d)
+        try:
+            found = [d for d in rule.check(ctx) if ctx.in_file(d.span)]
+        except RecursionError:
+            raise
+        except Exception as e:  # a rule bug must not become a traceback; report it as an input-level error
+            found = [Diagnostic(INTERNAL, f"internal error in rule {code} ({type(e).__name__}: {e}); "
+                                          "please report it", Span(path, 1, 1), "error")]
+        out.extend(found)
     return out
 
 
@@ -104,10 +110,14 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
         return FileResult(path, list(e.diagnostics), failed=True, text=text)
     except RecursionError:
         return FileResult(path, [Diagnostic("E0003", "input nested too deeply", Span(path, 1, 1))], True, text)
-    diags = run_rules(effect, path, cfg, codes)
+    try:
+        diags = run_rules(effect, path, cfg, codes)
+    except RecursionError:
+        return FileResult(path, [Diagnostic("E0003", "input nested too deeply", Span(path, 1, 1))], True, text)
+    failed = any(d.code == INTERNAL for d in diags)
     diags = suppress(diags, text, path, codes)
     diags.sort(key=lambda d: (d.span.line, d.span.col, d.code))
-    return FileResult(path, diags, text=text)
+    return FileResult(path, diags, failed=failed, text=text)
 
 
 def suppress(diags: list, text: str, path: str, codes: set) -> list:
