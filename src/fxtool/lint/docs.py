@@ -20,8 +20,52 @@ def pages() -> dict:
     for code, r in rules.items():
         lines.append(f"| [{code}]({code}.md) | {r.name} | {'[*]' if r.fixable else ''} | "
                      f"{r.summary.replace('|', '/')} |")
+    lines += ["", USAGE.strip()]
     out["README.md"] = "\n".join(lines) + "\n"
     return out
+
+
+USAGE = """
+## Usage
+
+    fxtool lint [PATH ...] [--output-format text|concise|json|sarif|github] [--statistics]
+                [--select CODES] [--ignore CODES] [--extend-select CODES] [--fix | --diff] [--config FILE]
+
+Folders are walked for `*.fx`, `*.fxh`, `*.hlsl`. Exit status: 0 clean, 1 findings, 2 unreadable or unparsable
+input (reported as `E` diagnostics) or a usage error. Selectors are `ALL`, a category letter, a prefix (`C0`)
+or a code; the most specific one wins, and the command line applies over the configuration.
+
+## Configuration
+
+The nearest `fxtool.toml` (keys at the top level or under `[lint]`) or `pyproject.toml` with
+`[tool.fxtool.lint]`, searched upward from each linted file:
+
+```toml
+[tool.fxtool.lint]
+select = ["ALL"]                 # default
+ignore = ["N004"]
+extend-select = []
+per-file-ignores = { "legacy/*.fx" = ["N"] }
+exclude = ["vendor/", "*.gen.fx"]          # gitignore-style, relative to the config file
+spaces = ["object", "world", "view", "clip", "tangent", "screen", "texture"]
+extend-vector-stems = ["ray"]              # or vector-stems = [...] to replace the default stems
+```
+
+## Suppression
+
+`// noqa: CODE, CODE` (or a bare `// noqa`) at the end of the line a finding starts on; `// fxtool: noqa`
+(optionally `: CODES`) anywhere in a file for the whole file. Suppressions that match nothing are reported
+as C100.
+
+## pre-commit
+
+```yaml
+- repo: <this repository>
+  rev: <tag>
+  hooks:
+    - id: fxtool-lint        # or fxtool-lint-fix to apply the safe fixes
+```
+"""
 
 
 def main(argv=None) -> int:
