@@ -14,7 +14,7 @@ DOCS_URL = "https://github.com/fxtool/fxtool/blob/main/docs/rules/{code}.md"
 
 def _name(code: str) -> str:
     r = registry.get(code)
-    return r.name if r else ("syntax-error" if code.startswith("E") else code)
+    return r.name if r else ("input-error" if code.startswith("E") else code)
 
 
 def _head(d, color: bool) -> str:
