@@ -50,7 +50,7 @@ def run_bench(spec, make_runner, ports, sweep: list, backends=("numpy",), progre
 
     refs = {}
     ref_entries = list(dict.fromkeys(v.reference for v in spec.variants))
-    steps = len(ref_entries) + len(backends) * len(spec.variants)
+    steps = len(ref_entries) + len(backends) * (len(spec.variants) + 1)
     step = 0
     for entry in ref_entries:
         if progress:
@@ -62,10 +62,10 @@ def run_bench(spec, make_runner, ports, sweep: list, backends=("numpy",), progre
 
     rows, skipped = [], []
     for backend in backends:
-        base_time = None
+        runners = []
         for v in spec.variants:
             if progress:
-                progress(step, steps, f"{v.entry} on {backend}")
+                progress(step, steps, f"{v.entry} on {backend}: errors")
             step += 1
             try:
                 runner = make_runner(backend, v.entry, "float32")
@@ -77,10 +77,6 @@ def run_bench(spec, make_runner, ports, sweep: list, backends=("numpy",), progre
             out = np.concatenate([runner.evaluate(i, u) for i, u in batches])
             if data is not None:
                 data.setdefault("outputs", {})[(backend, v.entry)] = out
-            times, lanes = runner.time(batches, spec.runs)
-            per_sample = statistics.median(times) / lanes
-            if v.entry == spec.reference:
-                base_time = per_sample
             st = error_stats(out, refs[v.reference], spec.rel_floor)
             worst = None
             if st["worst_lane"] is not None:
@@ -91,10 +87,29 @@ def run_bench(spec, make_runner, ports, sweep: list, backends=("numpy",), progre
                          "uniforms": {k: _plain(x) for k, x in uniforms.items()},
                          "output": _plain(out[lane]), "reference": _plain(refs[v.reference][lane])}
             del st["worst_lane"]
+            runners.append((v, runner, st, worst))
+        # Timing: one untimed warm-up run each, then the runs round-robin over the variants, so that a slow
+        # moment of a shared machine is spread over all of them instead of landing on one.
+        times = {id(r): [] for _, r, _, _ in runners}
+        lanes = {}
+        for _, r, _, _ in runners:
+            r.time(batches, 1)
+        for k in range(spec.runs):
+            if progress:
+                progress(step, steps, f"{backend}: timing run {k + 1}/{spec.runs}")
+            for _, r, _, _ in runners:
+                t, lanes[id(r)] = r.time(batches, 1)
+                times[id(r)].extend(t)
+        step += 1
+        base_time = None
+        for v, r, st, worst in runners:
+            per_sample = statistics.median(times[id(r)]) / lanes[id(r)]
+            if v.entry == spec.reference:
+                base_time = per_sample
             rows.append({"backend": backend, "entry": v.entry, "label": v.label, "reference": v.reference,
-                         "dtype": runner.dtype, "lanes_timed": lanes, "runs": len(times),
-                         "times_s": times, "time_per_sample_s": per_sample, "speed_vs_reference": None,
-                         "errors": st, "worst": worst, "device": getattr(runner, "device", backend)})
+                         "dtype": r.dtype, "lanes_timed": lanes[id(r)], "runs": len(times[id(r)]),
+                         "times_s": times[id(r)], "time_per_sample_s": per_sample, "speed_vs_reference": None,
+                         "errors": st, "worst": worst, "device": getattr(r, "device", backend)})
         for row in rows:
             if row["backend"] == backend and base_time:
                 row["speed_vs_reference"] = base_time / row["time_per_sample_s"]

@@ -80,34 +80,46 @@ class Progress:
 
 
 def plot(result: dict, path: str) -> None:
-    """PNG of time per sample against max abs error (log-log), one marker per backend, Pareto fronts joined."""
+    """PNG of time per sample against max abs error (log-log) per backend. The Pareto front is taken over the
+    variants measured against the spec's reference (one model, different formulations): front points are ringed
+    and joined. Variants of other models (own references) are drawn hollow and stay out of the front."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from .core import pareto
-    fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
+    fig, ax = plt.subplots(figsize=(9, 6), dpi=110)
     markers = {"numpy": "o", "gl": "s"}
+    colors = {"numpy": "tab:blue", "gl": "tab:orange"}
     for backend in result["backends"]:
         rows = [r for r in result["results"] if r["backend"] == backend and r["errors"]["max_abs"]]
         if not rows:
             continue
-        pts = [(r["time_per_sample_s"] * 1e9, r["errors"]["max_abs"]) for r in rows]
-        ax.scatter([p[0] for p in pts], [p[1] for p in pts], marker=markers.get(backend, "^"), s=40,
-                   label=f"{backend}")
-        for r, (t, e) in zip(rows, pts):
+        c, m = colors.get(backend, "tab:green"), markers.get(backend, "^")
+        same = [r for r in rows if r["reference"] == result["reference"]]
+        other = [r for r in rows if r["reference"] != result["reference"]]
+        pts = [(r["time_per_sample_s"] * 1e9, r["errors"]["max_abs"]) for r in same]
+        ax.scatter([p[0] for p in pts], [p[1] for p in pts], marker=m, s=45, color=c,
+                   label=f"{backend}: vs {result['reference']} (float64)")
+        if other:
+            ax.scatter([r["time_per_sample_s"] * 1e9 for r in other], [r["errors"]["max_abs"] for r in other],
+                       marker=m, s=45, facecolors="none", edgecolors=c, label=f"{backend}: other models, vs own exact form")
+        for r in rows:
             ref = "" if r["reference"] == result["reference"] else f" (vs {r['reference']})"
-            ax.annotate(r["entry"] + ref, (t, e), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            ax.annotate(f"{r['entry']}{ref}", (r["time_per_sample_s"] * 1e9, r["errors"]["max_abs"]),
+                        textcoords="offset points", xytext=(6, 3), fontsize=7, color=c)
         front = sorted((pts[i] for i in pareto(pts)), key=lambda p: p[0])
-        ax.plot([p[0] for p in front], [p[1] for p in front], "--", linewidth=1,
-                label=f"{backend} Pareto front")
+        ax.scatter([p[0] for p in front], [p[1] for p in front], s=220, facecolors="none", edgecolors="k",
+                   linewidths=1.2, label=f"{backend}: Pareto front" if backend == result["backends"][0] else None)
+        if len(front) > 1:
+            ax.plot([p[0] for p in front], [p[1] for p in front], "--", color=c, linewidth=1)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("time per sample (ns)")
-    ax.set_ylabel("max absolute error against float64 reference")
-    ax.set_title(f"{result['samples']} samples, median of {result['runs']} runs")
+    ax.set_xlabel("time per sample (ns, median of runs)")
+    ax.set_ylabel("max absolute error against the float64 reference")
+    ax.set_title(f"{result['samples']} samples, median of {result['runs']} runs; ringed: Pareto front")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
