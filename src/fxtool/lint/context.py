@@ -62,15 +62,6 @@ def _lvalue(t, out, read: bool):
         accesses(node, out)
 
 
-def statement_exprs(stmt):
-    """(statement, top-level expression) pairs of a statement tree, in source order."""
-    for n in N.walk(stmt):
-        if isinstance(n, N.Stmt):
-            for c in N.children(n):
-                if isinstance(c, N.Expr):
-                    yield n, c
-
-
 class Context:
     def __init__(self, effect: N.Effect, filename: str, config):
         self.effect = effect
@@ -137,13 +128,20 @@ class Context:
                     scan(p.init)
             if fn.body is None:
                 continue
-            for stmt, e in statement_exprs(fn.body):
-                scan(e)
-            for n in N.walk(fn.body):
-                if isinstance(n, N.DeclStmt):
-                    for v in n.vars:
+            stack = [fn.body]
+            while stack:  # statements only; expressions are walked once, by accesses()
+                st = stack.pop()
+                if isinstance(st, N.DeclStmt):
+                    for v in st.vars:
                         if v.init is not None:
+                            scan(v.init)
                             add("write", v, v)
+                    continue
+                for c in N.children(st):
+                    if isinstance(c, N.Expr):
+                        scan(c)
+                    elif c is not None:
+                        stack.append(c)
         for _, p, b in self.bindings:
             for a in b.args:
                 scan(a)

@@ -22,8 +22,9 @@ from ..ir.types import NumericType
 INF = math.inf
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True)
 class Range:
+    """Treated as immutable (not frozen only because frozen dataclasses construct slowly)."""
     lo: float = -INF
     hi: float = INF
     top: bool = False

@@ -34,12 +34,20 @@ def _terminates(s) -> bool:
     return False
 
 
+def _blocks(body):
+    """Every Block of a function body (statements only: expressions hold no blocks)."""
+    stack = [body]
+    while stack:
+        s = stack.pop()
+        if isinstance(s, N.Block):
+            yield s
+        stack.extend(c for c in N.children(s) if isinstance(c, N.Stmt))
+
+
 @rule("C013", "unreachable-code")
 def check(ctx):
     for fn in ctx.defined_functions:
-        for n in N.walk(fn.body):
-            if not isinstance(n, N.Block):
-                continue
+        for n in _blocks(fn.body):
             for i, s in enumerate(n.stmts[:-1]):
                 if _terminates(s):
                     what = type(s).__name__.lower() if isinstance(s, _EXITS) else "branches that all exit"
