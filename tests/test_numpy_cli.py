@@ -121,3 +121,27 @@ def test_render_every_sample_pass_without_traceback(tmp_path):
                 assert img.shape == (24, 24, 4)
                 drawn += int((np.abs(img).sum(-1) > 0).any())
     assert drawn >= 40
+
+
+def test_float64_mode_agrees_with_float32_on_every_sample_pass():
+    import fxtool as fx
+    from fxtool.back.numpy.render_command import render
+    from fxtool.proc.reach import reach
+    from conftest import all_samples
+    for path in all_samples():
+        e = fx.load(path)
+        for t in e.techniques:
+            for p in t.passes:
+                a = render(e, t.name, p.name, size=(32, 32))
+                b = render(e, t.name, p.name, size=(32, 32), dtype="float64")
+                cov = (np.abs(a).sum(-1) > 0) & (np.abs(b).sum(-1) > 0)
+                x, y = a[cov], b[cov]
+                ok = np.isclose(x, y, rtol=1e-4, atol=1e-4, equal_nan=True).all(-1)
+                fns = [s.function for s in (p.vertex_shader, p.pixel_shader) if s is not None]
+                where = f"{path.name}:{t.name}:{p.name}"
+                if reach(e, fns).samplers:
+                    # a texel or cube-face boundary may flip on a last-bit difference of the coordinate (on
+                    # the sphere's screen diagonals env_map reflects to |x| = |y| exactly: a cube-face tie)
+                    assert ok.mean() >= 0.98, where
+                else:
+                    assert ok.all(), where
