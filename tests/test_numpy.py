@@ -508,3 +508,14 @@ def test_structs_arrays_loops_and_helper_discard_match_reference():
         if not disc:
             np.testing.assert_allclose(out["COLOR0"][i], ref, atol=1e-9, err_msg=f"lane {i}")
     assert 0 < out["discarded"].sum() < n
+
+
+def test_input_text_never_becomes_code():
+    name = 'evil"""\nimport os; os.environ["FXTOOL_PWNED"] = "1"\n""".fx'
+    e = fxtool.loads("float4 ps_main(float2 uv : TEXCOORD0) : COLOR { float x = 1; return x; }", filename=name)
+    sh = compile_entry(e, "ps_main")
+    import os
+    assert "FXTOOL_PWNED" not in os.environ
+    assert sh({"TEXCOORD0": np.zeros((2, 2))})["COLOR0"].tolist() == [[1.0] * 4] * 2
+    first = sh.source.split("\n", 1)[0]
+    assert first.startswith('"""') and first.endswith('."""') and first.count('"""') == 2
