@@ -9,6 +9,7 @@ from lark import Token, Tree
 from ..diagnostics import Diagnostic, FxError, Span
 from ..ir import intrinsics
 from ..ir import nodes as N
+from ..proc.constfold import cast_scalar as _cast_literal, const_value  # noqa: F401 (re-exported)
 from ..ir.types import (BOOL, FLOAT, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, SimpleType,
                         StructField, StructType, TextureType, Type, parse_builtin, promote, vector)
 
@@ -1085,14 +1086,6 @@ def _is_void(t: Type) -> bool:
     return t is VOID
 
 
-def _cast_literal(v, base: str):
-    if base == "bool":
-        return bool(v)
-    if base in ("int", "uint"):
-        return int(v)
-    return float(v)
-
-
 def _is_uniform_ref(e: N.Expr) -> bool:
     while isinstance(e, N.Convert):
         e = e.expr
@@ -1168,52 +1161,6 @@ def _unquote(s: str) -> str:
     if "\\" not in body:
         return body
     return body.encode("latin-1", "backslashreplace").decode("unicode_escape")
-
-
-def const_value(e: N.Expr):
-    """Compile-time value of an expression (Python number/bool or tuple), or None."""
-    if isinstance(e, N.Literal):
-        return None if e.type is ERROR or e.type is STRING else e.value
-    if isinstance(e, N.Convert) and e.kind == "base":
-        v = const_value(e.expr)
-        if v is None or isinstance(v, tuple):
-            return None
-        return _cast_literal(v, e.type.base)
-    if isinstance(e, N.Convert) and e.kind == "splat" and isinstance(e.type, NumericType):
-        v = const_value(e.expr)
-        return None if v is None else (v,) * e.type.components if e.type.components > 1 else v
-    if isinstance(e, N.Unary):
-        v = const_value(e.operand)
-        if isinstance(v, (int, float)):
-            return -v if e.op == "-" else v if e.op == "+" else (not v) if e.op == "!" else ~int(v)
-        return None
-    if isinstance(e, N.Binary):
-        a, b = const_value(e.left), const_value(e.right)
-        if isinstance(a, (int, float)) and isinstance(b, (int, float)):
-            try:
-                import operator as op
-                fn = {"+": op.add, "-": op.sub, "*": op.mul, "<": op.lt, ">": op.gt, "<=": op.le, ">=": op.ge,
-                      "==": op.eq, "!=": op.ne}.get(e.op)
-                if fn:
-                    return fn(a, b)
-                if e.op == "/":
-                    return a / b if e.type.is_float else int(a / b)
-                if e.op == "%":
-                    return a % b
-            except (ZeroDivisionError, OverflowError):
-                return None
-        return None
-    if isinstance(e, N.VarRef) and e.var.is_const and "static" in e.var.storage and e.var.init is not None:
-        return const_value(e.var.init)
-    if isinstance(e, N.Construct):
-        vals = [const_value(a) for a in e.args]
-        if any(v is None for v in vals):
-            return None
-        flat = []
-        for v in vals:
-            flat.extend(v if isinstance(v, tuple) else (v,))
-        return tuple(flat)
-    return None
 
 
 def lower(tree, pre, filename: str) -> N.Effect:

@@ -5,7 +5,7 @@ import json
 import sys
 
 from ..ir import nodes as N
-from .lower import const_value
+from ..proc.constfold import const_value, static_value
 
 
 def _value(v):
@@ -32,13 +32,9 @@ def _expr_text(e: N.Expr) -> str:
 def _default(g: N.Variable):
     if g.init is None:
         return None
-    c = const_value(g.init)
+    c = static_value(g.init)
     if c is not None:
         return list(c) if isinstance(c, tuple) else c
-    if isinstance(g.init, N.InitList):
-        vals = [const_value(x) for x in g.init.elems]
-        if all(v is not None for v in vals):
-            return vals
     return {"preshader": True, "reads": sorted({n.var.name for n in N.walk(g.init) if isinstance(n, N.VarRef)})}
 
 

@@ -10,7 +10,8 @@ import re
 from dataclasses import dataclass, field
 
 from ...diagnostics import Diagnostic, FxError, Span, UNKNOWN_SPAN
-from ...front.lower import const_value, stage_semantic
+from ...front.lower import stage_semantic
+from ...proc.constfold import const_value, static_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.reach import reach
@@ -159,29 +160,6 @@ def _interface(binding: N.ShaderBinding) -> tuple:
 
 
 # --------------------------------------------------------------------------- static values
-def static_value(e):
-    """Compile-time value of an initializer as a flat tuple/number (InitList and truncations too), or None."""
-    if e is None:
-        return None
-    if isinstance(e, N.InitList):
-        vals = [static_value(x) for x in e.elems]
-        if any(v is None for v in vals):
-            return None
-        flat = []
-        for v in vals:
-            flat.extend(v if isinstance(v, tuple) else (v,))
-        return tuple(flat)
-    if isinstance(e, N.Convert) and e.kind == "base" and isinstance(e.type, NumericType):
-        v = static_value(e.expr)
-        if isinstance(v, tuple):
-            cast = bool if e.type.base == "bool" else int if e.type.base in ("int", "uint") else float
-            return tuple(cast(x) for x in v)
-    v = const_value(e)
-    if isinstance(v, tuple) or isinstance(v, (bool, int, float)):
-        return v
-    return None
-
-
 def _json_value(v):
     if isinstance(v, tuple):
         return [_json_value(x) for x in v]

@@ -11,7 +11,8 @@ import keyword
 import re
 
 from ...diagnostics import Diagnostic, FxError
-from ...front.lower import const_value, stage_semantic
+from ...front.lower import stage_semantic
+from ...proc.constfold import const_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
 from ...proc.reach import reach

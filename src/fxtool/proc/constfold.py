@@ -1,0 +1,83 @@
+"""Constant folding over the typed model: the compile-time value of an expression, when it has one."""
+from __future__ import annotations
+
+from ..ir import nodes as N
+from ..ir.types import NumericType
+
+
+def cast_scalar(v, base: str):
+    """A Python number/bool converted as HLSL converts to `base`."""
+    if base == "bool":
+        return bool(v)
+    if base in ("int", "uint"):
+        return int(v)
+    return float(v)
+
+
+def const_value(e: N.Expr):
+    """Compile-time value of an expression (Python number/bool or tuple), or None."""
+    if isinstance(e, N.Literal):
+        return None if not isinstance(e.type, NumericType) else e.value
+    if isinstance(e, N.Convert) and e.kind == "base":
+        v = const_value(e.expr)
+        if v is None or isinstance(v, tuple):
+            return None
+        return cast_scalar(v, e.type.base)
+    if isinstance(e, N.Convert) and e.kind == "splat" and isinstance(e.type, NumericType):
+        v = const_value(e.expr)
+        return None if v is None else (v,) * e.type.components if e.type.components > 1 else v
+    if isinstance(e, N.Unary):
+        v = const_value(e.operand)
+        if isinstance(v, (int, float)):
+            return -v if e.op == "-" else v if e.op == "+" else (not v) if e.op == "!" else ~int(v)
+        return None
+    if isinstance(e, N.Binary):
+        a, b = const_value(e.left), const_value(e.right)
+        if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+            try:
+                import operator as op
+                fn = {"+": op.add, "-": op.sub, "*": op.mul, "<": op.lt, ">": op.gt, "<=": op.le, ">=": op.ge,
+                      "==": op.eq, "!=": op.ne}.get(e.op)
+                if fn:
+                    return fn(a, b)
+                if e.op == "/":
+                    return a / b if e.type.is_float else int(a / b)
+                if e.op == "%":
+                    return a % b
+            except (ZeroDivisionError, OverflowError):
+                return None
+        return None
+    if isinstance(e, N.VarRef) and e.var.is_const and "static" in e.var.storage and e.var.init is not None:
+        return const_value(e.var.init)
+    if isinstance(e, N.Construct):
+        vals = [const_value(a) for a in e.args]
+        if any(v is None for v in vals):
+            return None
+        flat = []
+        for v in vals:
+            flat.extend(v if isinstance(v, tuple) else (v,))
+        return tuple(flat)
+    return None
+
+
+
+def static_value(e):
+    """Like const_value, but also folds initializer lists: the flat tuple of an initializer's components."""
+    if e is None:
+        return None
+    if isinstance(e, N.InitList):
+        vals = [static_value(x) for x in e.elems]
+        if any(v is None for v in vals):
+            return None
+        flat = []
+        for v in vals:
+            flat.extend(v if isinstance(v, tuple) else (v,))
+        return tuple(flat)
+    if isinstance(e, N.Convert) and e.kind == "base" and isinstance(e.type, NumericType):
+        v = static_value(e.expr)
+        if isinstance(v, tuple):
+            return tuple(cast_scalar(x, e.type.base) for x in v)
+    v = const_value(e)
+    if isinstance(v, (tuple, bool, int, float)):
+        return v
+    return None
