@@ -133,3 +133,25 @@ def test_from_lint_confirms_the_rewrite_hazards_with_inputs(tmp_path):
     # findings in other entries (the angle form's normalize) are reported as not reachable, not as confirmed
     angle_plane = _line_of(FX, "float3 light_plane = normalize(light - dot(normal, light) * normal);")
     assert not by_line[angle_plane]["confirmed"] and "call tree" in by_line[angle_plane]["why_not"]
+
+
+def test_gl_target_replays_the_hidden_nan(tmp_path):
+    """--gl draws the hidden-NaN lanes in Mesa: the reported verdict matches the pixels it read back."""
+    from fxtool.diagnostics import FxError
+    try:
+        from fxtool.bench.gl import shared_context
+        shared_context()
+    except FxError as e:
+        pytest.skip(f"no headless GL: {e}")
+    rc, r = _stress(tmp_path, "ps_on_rewrite", "--gl")
+    line = _line_of(FX, "float3 light_plane = normalize(light - cos_theta.x * normal);")
+    site = next(s for s in r["hidden_nonfinite"] if s["line"] == line)
+    gl_out = [ex["gl_output"] for ex in site["examples"]]
+    assert gl_out and site["targets"]["gl"] in ("hidden", "partly hidden", "visible")
+    finite = [all(isinstance(x, float) for x in o) for o in gl_out]
+    assert site["targets"]["gl"] == ("hidden" if all(finite) else "partly hidden" if any(finite) else "visible")
+    finite = all(finite)
+    # Mesa agrees with the NumPy output on these lanes to float32 precision when it hides the NaN
+    if finite:
+        for ex in site["examples"]:
+            assert np.allclose(ex["gl_output"], ex["output"], atol=1e-6)

@@ -58,7 +58,7 @@ def probe_factory(effect, entry: str, dtype: str, ports):
                     file, line, text = src
                     here = ops.get((file, line), [])
                     # the site is a line; name the intrinsics/divisions written on it (leftmost column)
-                    cache[i] = {"file": file, "line": int(line), "column": int(here[0][0]) if here else 0,
+                    cache[i] = {"file": file, "line": int(line), "column": int(here[0][0]) if here else 1,
                                 "source": text, "op": ", ".join(dict.fromkeys(o[1] for o in here)),
                                 "kind": "nan/inf"}
             out.append(cache[i])

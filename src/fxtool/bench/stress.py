@@ -169,13 +169,16 @@ def _hidden_sites(hidden, births, adv, u, ulabel, labels, out, gl):
                 try:
                     g = gl.evaluate(lane, u)[0]
                     ex["gl_output"] = _plain(g)
-                    site["targets"]["gl"] = "hidden" if np.isfinite(g).all() and site["targets"].get("gl") != "visible" \
-                        else "visible"
+                    site["gl_replayed"] = site.get("gl_replayed", 0) + 1
+                    site["gl_hidden"] = site.get("gl_hidden", 0) + int(np.isfinite(g).all())
                 except Exception as e:  # a GL failure must not lose the NumPy finding
                     site["targets"].setdefault("gl_error", str(e)[:200])
             site["examples"].append(ex)
     for site in hidden.values():
         t = site["targets"]
+        if site.get("gl_replayed"):
+            h, n = site.pop("gl_hidden"), site.pop("gl_replayed")
+            t["gl"] = "hidden" if h == n else ("partly hidden" if h else "visible")
         t["numpy"] = "hidden" if site["hidden_lanes"] == site["lanes"] else \
             ("partly hidden" if site["hidden_lanes"] else "visible")
         if site["hidden_lanes"]:
