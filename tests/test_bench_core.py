@@ -70,20 +70,21 @@ def test_spec_parsing_and_errors(tmp_path):
 
 
 def test_error_stats_on_known_errors():
-    ref = np.array([[1.0], [2.0], [0.5], [0.0], [3.0]])
+    ref = np.array([[1.0], [2.0], [0.5], [0.0], [3.0], [1e-4]])
     out = ref.copy()
     out[0, 0] = np.float32(1.0) + np.float32(2 ** -23)  # exactly one float32 ulp above 1
     out[1, 0] = 2.0 + 3e-3
     out[3, 0] = np.nan
     out[4, 0] = -np.inf
-    st = error_stats(out, ref, rel_floor=1e-6)
-    assert st["nan"] == 1 and st["inf"] == 1 and st["negative"] == 1 and st["finite_lanes"] == 3
+    out[5, 0] = 2e-4  # rel error 1 but |ref| < rel_floor: not in max_rel
+    st = error_stats(out, ref, rel_floor=1e-3)
+    assert st["nan"] == 1 and st["inf"] == 1 and st["negative"] == 1 and st["finite_lanes"] == 4
     assert st["max_abs"] == pytest.approx(3e-3, rel=1e-12)
     assert st["max_rel"] == pytest.approx(1.5e-3, rel=1e-12)
     assert st["worst_lane"] == 1
-    # ulps: lane0 = 1 ulp at 1.0; lane1 = 3e-3 / 2^-22; lane2 = 0
-    assert st["ulp_max"] == pytest.approx(3e-3 / 2 ** -22)
-    assert st["ulp_median"] == pytest.approx(1.0)
+    # ulps: lane0 = 1 ulp at 1.0; lane1 = 3e-3 / 2^-22; lane2 = 0; lane5 = 1e-4 / ulp(1e-4) = 1e-4 / 2^-37
+    assert st["ulp_max"] == pytest.approx(1e-4 / 2 ** -37)
+    assert st["ulp_median"] == pytest.approx((1.0 + 3e-3 / 2 ** -22) / 2)
     assert ulp32(np.array([1.0, 0.75, 0.0]))[:2].tolist() == [2 ** -23, 2 ** -24]
 
 
