@@ -10,8 +10,8 @@ from ..diagnostics import Diagnostic, FxError, Span
 from ..ir import intrinsics
 from ..ir import nodes as N
 from ..proc.constfold import cast_scalar as _cast_literal, const_value  # noqa: F401 (re-exported)
-from ..ir.types import (BOOL, FLOAT, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, SimpleType,
-                        StructField, StructType, TextureType, Type, parse_builtin, promote, vector)
+from ..ir.types import (BOOL, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, SimpleType,
+                        StructField, StructType, Type, parse_builtin, promote, vector)
 
 ERROR = SimpleType("<error>")  # type of an expression that already produced a diagnostic (no cascades)
 

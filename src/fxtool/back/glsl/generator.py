@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 from ...diagnostics import Diagnostic, FxError, Span, UNKNOWN_SPAN
 from ...front.lower import stage_semantic
-from ...proc.constfold import const_value, static_value
+from ...proc.constfold import static_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.reach import reach
@@ -505,7 +505,6 @@ class StageWriter:
             for s in self.prog.varyings:
                 out.append(f"{self.varying_qual('out', s)} {self.gtype(s.type, s.span)} v_{s.semantic};")
         else:
-            written = {s.semantic: s for s in self.prog.varyings}
             for s in self.prog.varyings:
                 out.append(f"{self.varying_qual('in', s)} {self.gtype(s.type, s.span)} v_{s.semantic};")
             for s in self.outputs:
