@@ -208,3 +208,28 @@ def test_hand_references_agree_with_each_other():
     nl, nv = np.sum(n * l, axis=1), np.sum(n * v, axis=1)
     dot_form = nl * (1 - 0.5 * 0.25 / 0.58 + 0.45 * 0.25 / 0.34 * np.maximum(0, dot_s) / np.maximum(nl, nv))
     assert np.allclose(qualitative_on(n, l, v, 0.5), dot_form, atol=1e-10)
+
+
+def test_climb_respects_a_small_budget():
+    calls = []
+
+    def error_of(inputs):
+        calls.append(len(inputs["TEXCOORD0"]))
+        return np.zeros(len(inputs["TEXCOORD0"]))
+
+    doms = {"TEXCOORD0": D.Domain("unit")}
+    assert A.climb(error_of, doms, {}, 0, np.random.default_rng(0))[2] == 0 and not calls
+    _, _, used = A.climb(error_of, doms, {}, 10, np.random.default_rng(0))
+    assert used == sum(calls) <= 10
+
+
+def test_progress_bar_draws_on_its_stream_only_when_enabled():
+    import io
+
+    from fxtool.bench.report import Progress
+    s = io.StringIO()
+    Progress(enabled=True, stream=s)(3, 6, "ps_on_dot on numpy")
+    assert s.getvalue().startswith("\r[" + "#" * 15 + "." * 15 + "] 3/6 ps_on_dot")
+    quiet = io.StringIO()
+    Progress(enabled=False, stream=quiet)(3, 6, "x")
+    assert quiet.getvalue() == ""

@@ -139,10 +139,11 @@ def test_gl_target_replays_the_hidden_nan(tmp_path):
     """--gl draws the hidden-NaN lanes in Mesa: the reported verdict matches the pixels it read back."""
     from fxtool.diagnostics import FxError
     try:
-        from fxtool.bench.gl import shared_context
-        shared_context()
+        import fxtool
+        from fxtool.bench.gl import GLRunner
+        GLRunner(fxtool.load(FX), "ps_on_rewrite", size=8)
     except FxError as e:
-        pytest.skip(f"no headless GL: {e}")
+        pytest.skip(f"gl backend unavailable: {e}")
     rc, r = _stress(tmp_path, "ps_on_rewrite", "--gl")
     line = _line_of(FX, "float3 light_plane = normalize(light - cos_theta.x * normal);")
     site = next(s for s in r["hidden_nonfinite"] if s["line"] == line)
@@ -155,3 +156,20 @@ def test_gl_target_replays_the_hidden_nan(tmp_path):
     if finite:
         for ex in site["examples"]:
             assert np.allclose(ex["gl_output"], ex["output"], atol=1e-6)
+
+
+@pytest.mark.parametrize("argv, code", [
+    (["--entry", "ps_missing"], "E0802"),
+    (["--entry", "ps_on_dot", "--budget", "-1"], "E0806"),
+])
+def test_bad_stress_input_is_a_diagnostic(argv, code, capsys):
+    assert main(["stress", FX, *argv]) == 2
+    err = capsys.readouterr().err
+    assert code in err and "Traceback" not in err
+
+
+def test_input_without_domain_is_a_diagnostic(tmp_path, capsys):
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'effect = "{FX}"\nreference = "ps_on_dot"\n[inputs]\nTEXCOORD0 = "unit"\n')
+    assert main(["stress", FX, "--entry", "ps_on_dot", "--spec", str(spec)]) == 2
+    assert "E0805" in capsys.readouterr().err

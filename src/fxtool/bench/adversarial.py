@@ -78,9 +78,7 @@ def adversarial_inputs(domains: dict, sizes: dict, rng, max_lanes: int = 20000):
             d = domains[s]
             if d.kind == "range":
                 out[s] = np.full(sizes.get(s, 1), (d.lo + d.hi) / 2, np.float32)
-            elif d.kind == "unit":
-                out[s] = _f32(np.array([0.0, 0.0, 1.0])[: sizes.get(s, 3)])
-            else:
+            else:  # directions of another normal: its axis
                 out[s] = _f32(np.array([0.0, 0.0, 1.0])[: sizes.get(s, 3)])
         return out
 
@@ -196,6 +194,9 @@ def climb(error_of, domains: dict, sizes: dict, budget: int, rng, start: dict = 
     size (doubled after a success, shrunk after a failure: a (1+1) evolution strategy per member) and keeps
     improvements. Returns (inputs32 of the final population, their errors, evaluations used)."""
     import numpy as np
+    if budget <= 0:
+        return {s: np.zeros((0, sizes.get(s, 3)), np.float32) for s in order(domains)}, np.zeros(0), 0
+    population = min(population, budget)
     seed_n = max(population, budget // 4)
     seed = random_inputs(domains, sizes, seed_n, rng)
     if start:

@@ -67,7 +67,12 @@ class GLRunner(Runner):
         self.entry, self.output, self.components, self.size = entry, output, components, size
         self.ports = ports or []
         tech, p = pass_of_entry(effect, entry)
-        prog = emit_pass(effect, tech.name, p.name, target="330")
+        try:
+            prog = emit_pass(effect, tech.name, p.name, target="330")
+        except FxError:
+            raise
+        except Exception as e:  # a GLSL backend bug must become a skipped row, not a traceback
+            raise _fail(f"the GLSL backend failed on {tech.name}/{p.name}: {type(e).__name__}: {e}") from None
         refl = prog.reflection
         self.varyings = [v for v in refl.get("varyings", [])]
         outs = [o for o in refl.get("outputs", [])] if isinstance(refl.get("outputs"), list) else []

@@ -16,7 +16,7 @@ def add_arguments(p) -> None:
     p.add_argument("--entry", required=True, help="entry point (function) to drive")
     p.add_argument("--spec", help="bench spec (TOML) giving input domains and uniform sweeps")
     p.add_argument("--budget", type=int, default=4000, help="lanes for the random search (default 4000)")
-    p.add_argument("--dtype", default="float32", choices=("float32", "float16", "float64"), help="dtype under test")
+    p.add_argument("--dtype", default="float32", choices=("float32", "float64"), help="dtype under test")
     p.add_argument("--fail-on", default="", metavar="KINDS",
                    help="comma list of nan,inf,negative,hidden: exit 1 when any occurs (hidden = a NaN/Inf born "
                         "inside the entry that a later saturate/min/max hides)")
