@@ -522,7 +522,6 @@ class StageWriter:
                 else:
                     raise fail(G_SEMANTIC, f"pixel shader output semantic {s.semantic} is not COLORn or DEPTH",
                                s.span)
-            del written
         return out
 
     def input_value(self, s: IoSlot) -> str:
