@@ -4,9 +4,8 @@ import subprocess
 import sys
 
 import numpy as np
-import pytest
 
-from conftest import REPO, SAMPLES
+from conftest import REPO
 
 ENV = dict(os.environ, PYTHONPATH=str(REPO / "src"))
 
@@ -87,7 +86,8 @@ def test_render_sphere_centre_pixel_is_the_oren_nayar_value(tmp_path):
     a, b = 1 - 0.125 / 0.58, 0.1125 / 0.34
     lp = light - ci * n
     lp /= np.linalg.norm(lp)
-    vp = view - cr * n  # zero vector: normalize gives NaN, saturate(NaN) = 0
+    vp = view - cr * n
+    assert np.allclose(vp, 0)  # head-on view: normalize(0) gives NaN, saturate(NaN) = 0
     cos_phi = 0.0
     diffuse = ci * (a + b * cos_phi * np.sqrt((1 - ci ** 2) * (1 - cr ** 2)) / max(ci, cr))
     np.testing.assert_allclose(img[32, 32, :3], 0.8 * diffuse, rtol=1e-4)

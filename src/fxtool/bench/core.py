@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import statistics
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Diagnostic, FxError
 from .adversarial import random_inputs
 from .stats import error_stats
 

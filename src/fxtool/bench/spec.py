@@ -6,7 +6,7 @@ import os
 from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostic, FxError, Span
-from .domains import Domain, order, parse_domain
+from .domains import order, parse_domain
 
 DEFAULT_SAMPLES = 1_000_000
 DEFAULT_RUNS = 5

@@ -42,6 +42,7 @@ def _validate(selectors, known) -> None:
 def run(args) -> int:
     from .. import __version__
     from ..cli import defines_of
+    from ..outfile import write_atomic
     from . import engine, output, registry
     from .config import ConfigCache, collect_files
     known = registry.all_rules()
@@ -69,7 +70,7 @@ def run(args) -> int:
                 if args.diff:
                     diffs.append(engine.unified_diff(path, res.text, new))
                 else:
-                    engine.write_atomic(path, new)
+                    write_atomic(path, new)
                     fixed_total += n
                     res = engine.lint_text(new, path, cfg, opts)
         results.append(res)

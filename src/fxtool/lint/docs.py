@@ -8,7 +8,7 @@ import sys
 def pages() -> dict:
     """file name -> markdown text for every rule page and the index."""
     from . import registry
-    from .command_rule import _cap, render_doc
+    from .command_rule import render_doc
     rules = registry.all_rules()
     out = {f"{code}.md": render_doc(r) for code, r in rules.items()}
     lines = ["# fxtool lint rules", "",

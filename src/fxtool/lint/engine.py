@@ -2,13 +2,11 @@
 from __future__ import annotations
 
 import gc
-import os
 import re
-import tempfile
 from dataclasses import dataclass, field
 from typing import Optional
 
-from ..diagnostics import Diagnostic, Fix, FxError, Span
+from ..diagnostics import Diagnostic, FxError, Span
 from . import registry
 from .context import Context
 
@@ -240,26 +238,6 @@ def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> t
             break
         text, total = new, total + n
     return text, total
-
-
-def write_atomic(path: str, text: str) -> None:
-    """Write through a temporary file in the same folder and os.replace, keeping the file's mode."""
-    d = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".fxtool-", suffix=".tmp", dir=d)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-            f.write(text)
-        try:
-            os.chmod(tmp, os.stat(path).st_mode & 0o7777)
-        except OSError:
-            pass
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
 
 
 def unified_diff(path: str, old: str, new: str) -> str:

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from ..ir import nodes as N
-from ..ir.types import NumericType, StructType
+from ..ir.types import NumericType
 
 DEFAULT_SPACES = ("object", "world", "view", "clip", "tangent", "screen", "texture")
 

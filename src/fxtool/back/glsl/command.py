@@ -4,7 +4,6 @@ from __future__ import annotations
 import json
 import os
 import sys
-import tempfile
 
 from . import TARGET_NAMES
 
@@ -20,25 +19,10 @@ def add_arguments(parser) -> None:
     add_source_arguments(parser)
 
 
-def write_atomic(path: str, text: str) -> None:
-    """Write via a temporary file in the same folder and os.replace: readers never see half a file."""
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".fxtool-", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
 def run(args) -> int:
     from ...cli import load_effect
     from ...diagnostics import Diagnostic, FxError, Span
+    from ...outfile import write_atomic
     from .generator import emit_effect
     effect = load_effect(args, args.file)
     programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_)

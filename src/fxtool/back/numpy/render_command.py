@@ -46,12 +46,16 @@ def parse_set(text):
 
 def save_image(image, path):
     import numpy as np
-    if path.lower().endswith(".npy"):
-        np.save(path, image)
-        return
-    from PIL import Image
-    rgba = (np.clip(np.nan_to_num(image, nan=0.0), 0, 1) * 255 + 0.5).astype(np.uint8)
-    Image.fromarray(rgba, "RGBA").save(path)
+
+    from ...outfile import atomic_path
+    with atomic_path(path, keep_mode=False) as tmp:
+        if path.lower().endswith(".npy"):
+            with open(tmp, "wb") as f:  # a file object: np.save would append ".npy" to a name
+                np.save(f, image)
+            return
+        from PIL import Image
+        rgba = (np.clip(np.nan_to_num(image, nan=0.0), 0, 1) * 255 + 0.5).astype(np.uint8)
+        Image.fromarray(rgba, "RGBA").save(tmp, format="PNG")
 
 
 def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",

@@ -1,0 +1,35 @@
+"""Atomic output files: every command that writes (glsl -o, lint --fix, render -o) goes through here, so a
+crash or a bad input never leaves half a file behind."""
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+
+
+@contextlib.contextmanager
+def atomic_path(path: str, keep_mode: bool = True):
+    """Yield a temporary path in the target's folder; on success it replaces `path`, on error it is removed."""
+    folder = os.path.dirname(os.path.abspath(path))
+    ext = os.path.splitext(path)[1]  # writers such as PIL and np.save pick the format from the extension
+    fd, tmp = tempfile.mkstemp(prefix=".fxtool-", suffix=".tmp" + ext, dir=folder)
+    os.close(fd)
+    try:
+        yield tmp
+        if keep_mode:
+            try:
+                os.chmod(tmp, os.stat(path).st_mode & 0o7777)
+            except OSError:
+                pass
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+def write_atomic(path: str, text: str) -> None:
+    """Write `text` as UTF-8, exactly as given (no newline translation)."""
+    with atomic_path(path) as tmp:
+        with open(tmp, "w", encoding="utf-8", newline="") as f:
+            f.write(text)
