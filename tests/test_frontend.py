@@ -401,3 +401,12 @@ def test_implicit_truncation_is_a_warning_not_an_error():
     e = load("float3 f(float4 v) { float3 t = v; return t; }")
     assert [w.code for w in e.warnings] == ["W0001"]
     assert "implicit truncation of 'float4' to 'float3'" in e.warnings[0].message
+
+
+def test_missing_return_analysis_through_loops():
+    # a do-while body runs at least once, so a return in it ends every path; a break does not
+    load("float f(float a) { do { return a; } while (a > 0); }")
+    errs = errors("float f(float a) { do { break; return a; } while (a > 0); }")
+    assert [c for c, *_ in errs] == ["E0206"]
+    errs = errors("float f(float a) { while (a > 0) { return a; } }")
+    assert [c for c, *_ in errs] == ["E0206"]

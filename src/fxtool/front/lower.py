@@ -9,6 +9,7 @@ from lark import Token, Tree
 from ..diagnostics import Diagnostic, FxError, Span
 from ..ir import intrinsics
 from ..ir import nodes as N
+from ..proc.flow import always_exits
 from ..proc.constfold import cast_scalar as _cast_literal, const_value  # noqa: F401 (re-exported)
 from ..ir.types import (BOOL, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, SimpleType,
                         StructField, StructType, Type, parse_builtin, promote, vector)
@@ -350,7 +351,7 @@ class Lowerer:
         if body_node is not None:
             self.func = target
             target.body = self.block(body_node, new_scope=False)
-            if not _is_void(ret) and ret is not ERROR and _falls_through(target.body):
+            if not _is_void(ret) and ret is not ERROR and not always_exits(target.body):
                 self.error(E_NO_RETURN, f"function '{name}' must return a value on every path", fn.span)
             self.func = None
         self.scopes.pop()
@@ -1135,19 +1136,6 @@ def _leaf_types(t: Type):
             yield NumericType(t.base)
     else:
         yield t
-
-
-def _falls_through(s) -> bool:
-    """Can control reach the end of statement `s`? (conservative: loops may always exit)."""
-    if isinstance(s, (N.Return, N.Discard)):
-        return False
-    if isinstance(s, N.Block):
-        return all(_falls_through(x) for x in s.stmts)
-    if isinstance(s, N.If):
-        return s.otherwise is None or _falls_through(s.then) or _falls_through(s.otherwise)
-    if isinstance(s, N.DoWhile):
-        return _falls_through(s.body)
-    return True
 
 
 def _join(a: Span, b: Span) -> Span:

@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..ir import nodes as N
+from .flow import always_exits
 from ..ir.types import NumericType
 
 INF = math.inf
@@ -140,16 +141,6 @@ class RangeResult:
     ranges: dict = field(default_factory=dict)  # id(expr) -> Range for every expression evaluated
 
 
-def _terminates(s) -> bool:
-    if isinstance(s, (N.Return, N.Discard, N.Break, N.Continue)):
-        return True
-    if isinstance(s, N.Block):
-        return any(_terminates(x) for x in s.stmts)
-    if isinstance(s, N.If):
-        return s.otherwise is not None and _terminates(s.then) and _terminates(s.otherwise)
-    return False
-
-
 def _loop_written(stmt) -> set:
     out = set()
     for n in N.walk(stmt):
@@ -203,9 +194,9 @@ class _Analyzer:
             self.narrow(s.cond, False)
             if s.otherwise is not None:
                 self.stmt(s.otherwise)
-            if _terminates(s.then) and not (s.otherwise is not None and _terminates(s.otherwise)):
+            if always_exits(s.then) and not (s.otherwise is not None and always_exits(s.otherwise)):
                 pass  # only the else path continues (`if (d < 0) discard;` leaves d >= 0)
-            elif s.otherwise is not None and _terminates(s.otherwise):
+            elif s.otherwise is not None and always_exits(s.otherwise):
                 self.env = after_then
             else:
                 self.env = self.join(after_then, self.env)

@@ -20,18 +20,9 @@ from __future__ import annotations
 
 from ..registry import rule
 from ...ir import nodes as N
+from ...proc.flow import always_exits
 
 _EXITS = (N.Return, N.Discard, N.Break, N.Continue)
-
-
-def _terminates(s) -> bool:
-    if isinstance(s, _EXITS):
-        return True
-    if isinstance(s, N.Block):
-        return any(_terminates(x) for x in s.stmts)
-    if isinstance(s, N.If):
-        return s.otherwise is not None and _terminates(s.then) and _terminates(s.otherwise)
-    return False
 
 
 def _blocks(body):
@@ -49,7 +40,7 @@ def check(ctx):
     for fn in ctx.defined_functions:
         for n in _blocks(fn.body):
             for i, s in enumerate(n.stmts[:-1]):
-                if _terminates(s):
+                if always_exits(s):
                     what = type(s).__name__.lower() if isinstance(s, _EXITS) else "branches that all exit"
                     yield ctx.diag("C013", f"unreachable code after {what}", n.stmts[i + 1].span)
                     break
