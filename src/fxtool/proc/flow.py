@@ -12,7 +12,12 @@ def always_exits(s, through_loops: bool = True) -> bool:
     if isinstance(s, (N.Break, N.Continue)):
         return through_loops
     if isinstance(s, N.Block):
-        return any(always_exits(x, through_loops) for x in s.stmts)
+        for x in s.stmts:
+            if always_exits(x, through_loops):
+                return True
+            if not through_loops and always_exits(x, True):
+                return False  # leaves the loop on some path: the code after it is unreachable
+        return False
     if isinstance(s, N.If):
         return s.otherwise is not None and always_exits(s.then, through_loops) \
             and always_exits(s.otherwise, through_loops)
