@@ -13,7 +13,7 @@ echo
 echo "== fxtool glsl: every sample, target 330 -> $out/glsl/"
 status=0
 for f in $(find samples -name '*.fx' ! -name 'part3_verbatim_broken.fx' | sort); do
-  name=$(basename "$f" .fx)
+  name=$(echo "${f#samples/}" | sed 's|/|_|g; s|\.fx$||')  # seed/part2_white.fx -> seed_part2_white
   if fxtool glsl "$f" -I samples --target 330 -o "$out/glsl/$name"; then
     n=$(ls "$out/glsl/$name"/*.vert 2>/dev/null | wc -l)
     if command -v glslangValidator >/dev/null 2>&1; then
