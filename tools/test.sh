@@ -7,8 +7,9 @@ cd "$(dirname "$0")/.."
 need_apt=()
 command -v glslangValidator >/dev/null 2>&1 || need_apt+=(glslang-tools)
 command -v spirv-cross >/dev/null 2>&1 || need_apt+=(spirv-cross)
-ls /usr/lib/*/libEGL_mesa.so.0 >/dev/null 2>&1 || need_apt+=(libegl-mesa0 libegl1)
-ls /usr/lib/*/dri/swrast_dri.so /usr/lib/*/dri/libdril_dri.so 2>/dev/null | grep -q . || need_apt+=(libgl1-mesa-dri)
+compgen -G "/usr/lib/*/libEGL_mesa.so.0" >/dev/null || need_apt+=(libegl-mesa0 libegl1)
+compgen -G "/usr/lib/*/dri/swrast_dri.so" >/dev/null || compgen -G "/usr/lib/*/dri/libdril_dri.so" >/dev/null \
+  || need_apt+=(libgl1-mesa-dri)
 if [ ${#need_apt[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ]; then
     apt-get update -qq
