@@ -4,26 +4,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-_CTX = None
-_CTX_ERROR = None
-
-
 def egl_context():
-    """One headless EGL context (Mesa llvmpipe on CI) for the whole session; skip only when EGL is missing."""
-    global _CTX, _CTX_ERROR
-    if _CTX is None and _CTX_ERROR is None:
-        try:
-            import moderngl
-        except ImportError as e:  # pragma: no cover - CI installs moderngl
-            _CTX_ERROR = f"moderngl is not installed ({e})"
-        else:
-            try:
-                _CTX = moderngl.create_standalone_context(backend="egl", require=330)
-            except Exception as e:  # pragma: no cover - CI installs Mesa
-                _CTX_ERROR = f"no EGL/OpenGL 3.3 context (install libegl-mesa0 libgl1-mesa-dri): {e}"
-    if _CTX is None:
-        pytest.skip(_CTX_ERROR)
-    return _CTX
+    """The library's shared headless EGL context (Mesa llvmpipe on CI); skip only when EGL is missing."""
+    from fxtool.back.glsl import mesa
+    from fxtool.diagnostics import FxError
+    try:
+        return mesa.context()
+    except FxError as e:  # pragma: no cover - CI installs moderngl and Mesa
+        pytest.skip(e.diagnostics[0].message)
 
 
 @pytest.fixture(scope="session")
@@ -31,54 +19,15 @@ def gl_ctx():
     return egl_context()
 
 
-def _dtype_of(glsl_type: str):
-    return np.int32 if glsl_type.startswith(("int", "ivec", "uint", "uvec", "bool", "bvec")) else np.float32
-
-
-def upload_uniforms(prog, reflection: dict, values: dict) -> None:
-    """Set every uniform the reflection says to upload. Matrices are given as HLSL (rows x cols) arrays and
-    uploaded as their rows in order with transpose = false, exactly as the reflection's convention states."""
-    for u in reflection["uniforms"]:
-        if not u["upload"]:
-            continue
-        v = values.get(u["name"], u["default"])
-        if v is None:
-            raise KeyError(f"no value for uniform '{u['name']}' ({u['hlsl_type']})")
-        if u["glsl_name"] not in prog:  # the linker dropped it
-            continue
-        arr = np.asarray(v, dtype=_dtype_of(u["type"]))
-        gl_uniform = prog[u["glsl_name"]]
-        data = np.ascontiguousarray(arr).tobytes()
-        # the linker may shorten an array to its last used element
-        size = gl_uniform.array_length * gl_uniform.dimension * 4
-        gl_uniform.write(data[:size])
-
-
-_FILTERS = {"point": "NEAREST", "none": "NEAREST", "linear": "LINEAR", "anisotropic": "LINEAR"}
-
-
 def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
-    """Create a float texture for each sampler from `textures[hlsl sampler name]` ((H, W, 4) array), apply the
-    effect's AddressU/AddressV/MinFilter/MagFilter states from the reflection, and bind it to its unit."""
-    import moderngl
-    made = []
+    """fxtool.back.glsl.mesa.bind_samplers, with a mid-grey 2x2 texture for samplers the test gives none."""
+    from fxtool.back.glsl import mesa
+    full = dict(textures)
     for s in reflection["samplers"]:
-        img = np.asarray(textures.get(s["name"], np.full((2, 2, 4), 0.5)), dtype=np.float32)
-        if img.ndim == 2:
-            img = img[None, :, :]
-        h, w = img.shape[:2]
-        tex = ctx.texture((w, h), 4, np.ascontiguousarray(img).tobytes(), dtype="f4")
-        states = {k.lower(): str(v).lower() for k, v in s["states"].items()}
-        tex.repeat_x = states.get("addressu", "wrap") == "wrap"
-        tex.repeat_y = states.get("addressv", "wrap") == "wrap"
-        mag = getattr(moderngl, _FILTERS.get(states.get("magfilter", "linear"), "LINEAR"))
-        mn = getattr(moderngl, _FILTERS.get(states.get("minfilter", "linear"), "LINEAR"))
-        tex.filter = (mn, mag)
-        tex.use(s["unit"])
-        if s["glsl_name"] in prog:
-            prog[s["glsl_name"]].value = s["unit"]
-        made.append(tex)
-    return made
+        if s["name"] not in full and s.get("texture") not in full:
+            shape = {"samplerCube": (6, 2, 2), "sampler3D": (2, 2, 2), "sampler1D": (2,)}.get(s.get("type"), (2, 2))
+            full[s["name"]] = np.full(shape + (4,), 0.5)
+    return mesa.bind_samplers(ctx, prog, reflection, full)
 
 
 def draw(ctx, program, attributes: dict, uniforms: dict, textures=None, size=(8, 8), clear=-1000.0,
@@ -88,9 +37,11 @@ def draw(ctx, program, attributes: dict, uniforms: dict, textures=None, size=(8,
     triangles into float render targets (one per output COLORn) and return each as an (H, W, 4) array
     (row 0 is the bottom row, as GL reads it)."""
     import moderngl
+
+    from fxtool.back.glsl import mesa
     refl = program.reflection
     prog = ctx.program(vertex_shader=program.vertex, fragment_shader=program.fragment)
-    upload_uniforms(prog, refl, uniforms)
+    mesa.upload_uniforms(prog, refl, uniforms, strict=True)
     keep = bind_samplers(ctx, prog, refl, textures or {})
     content = []
     n = None

@@ -257,6 +257,14 @@ float4 ps_wrap(float2 uv : TEXCOORD0) : COLOR { return tex2D(wrap_sampler, uv + 
 float4 ps_clamp(float2 uv : TEXCOORD0) : COLOR { return tex2D(clamp_sampler, uv + float2(u_offset, 0)); }
 technique wrap { pass p0 { VertexShader = compile vs_2_0 vs_main(); PixelShader = compile ps_2_0 ps_wrap(); } }
 technique clamp { pass p0 { VertexShader = compile vs_2_0 vs_main(); PixelShader = compile ps_2_0 ps_clamp(); } }
+sampler2D mirror_sampler = sampler_state { Texture = <ramp_map>; MinFilter = Point; MagFilter = Point;
+   AddressU = Mirror; AddressV = Mirror; };
+sampler2D border_sampler = sampler_state { Texture = <ramp_map>; MinFilter = Point; MagFilter = Point;
+   AddressU = Border; AddressV = Border; BorderColor = 0x80FF0000; };
+float4 ps_mirror(float2 uv : TEXCOORD0) : COLOR { return tex2D(mirror_sampler, uv + float2(u_offset, 0)); }
+float4 ps_border(float2 uv : TEXCOORD0) : COLOR { return tex2D(border_sampler, uv + float2(u_offset, 0)); }
+technique mirror { pass p0 { VertexShader = compile vs_2_0 vs_main(); PixelShader = compile ps_2_0 ps_mirror(); } }
+technique border { pass p0 { VertexShader = compile vs_2_0 vs_main(); PixelShader = compile ps_2_0 ps_border(); } }
 """
 
 
@@ -275,6 +283,39 @@ def test_texture_wrap_vs_clamp(gl_ctx):
     # Wrap keeps the fraction (.375 .625 .875 .125) -> texels 1 2 3 0; clamp pins to the last texel.
     assert results["wrap"].tolist() == [20, 30, 40, 10]
     assert results["clamp"].tolist() == [40, 40, 40, 40]
+
+
+@pytest.mark.parametrize("tech, offset, expected", [
+    # u = 1.375 1.625 1.875 2.125 mirrored into [0, 1): .625 .375 .125 .125 -> texels 2 1 0 0
+    ("mirror", 1.25, [[30, 0, 0, 1], [20, 0, 0, 1], [10, 0, 0, 1], [10, 0, 0, 1]]),
+    # u = .625 .875 1.125 1.375: texels 2, 3, then BorderColor 0x80FF0000 = (1, 0, 0, 128/255)
+    ("border", 0.5, [[30, 0, 0, 1], [40, 0, 0, 1], [1, 0, 0, 128 / 255], [1, 0, 0, 128 / 255]]),
+])
+def test_texture_mirror_and_border_states(gl_ctx, tech, offset, expected):
+    effect = fxtool.loads(TEXTURED, filename="mirror_border.fx")
+    texels = np.array([[[10, 0, 0, 1], [20, 0, 0, 1], [30, 0, 0, 1], [40, 0, 0, 1]]], np.float32)
+    pos = quad()
+    program = emit_pass(effect, tech, "p0", "330")
+    got = draw(gl_ctx, program, {"POSITION0": pos, "TEXCOORD0": (pos[:, :2] + 1) / 2}, {"u_offset": offset},
+               textures={f"{tech}_sampler": texels}, size=(4, 1))[0][0]
+    np.testing.assert_allclose(got, expected, rtol=1e-6)
+
+
+PASSTHROUGH = """
+float4 vs_main(float4 pos_clip : POSITION) : POSITION { return pos_clip; }
+float4 ps_main() : COLOR { return float4(1, 0, 0, 1); }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+@pytest.mark.parametrize("z, drawn", [(-0.5, False), (-0.01, False), (0.01, True), (0.5, True), (0.99, True)])
+def test_d3d_clip_space_depth_is_kept(gl_ctx, z, drawn):
+    """D3D clips 0 <= z <= w: geometry at z < 0 (in front of the near plane) must not be drawn in GL either."""
+    program = emit_pass(fxtool.loads(PASSTHROUGH, filename="depth.fx"), "t", "p", "330")
+    pos = quad()
+    pos[:, 2] = z
+    out = draw(gl_ctx, program, {"POSITION0": pos}, {}, size=(4, 4), clear=0.0)[0]
+    assert (out[..., 0] == 1).all() if drawn else (out == 0).all()
 
 
 # --------------------------------------------------------------------------- every 330 program links and draws

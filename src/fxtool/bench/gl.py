@@ -13,7 +13,6 @@ in vec2 fxbench_pos;
 void main() { gl_Position = vec4(fxbench_pos, 0.0, 1.0); }
 """
 _SWIZZLE = {"float": ".x", "vec2": ".xy", "vec3": ".xyz", "vec4": ""}
-_CONTEXT = None
 
 
 def _fail(msg: str, span=None) -> FxError:
@@ -21,15 +20,12 @@ def _fail(msg: str, span=None) -> FxError:
 
 
 def shared_context():
-    """One shared headless Mesa context (EGL)."""
-    global _CONTEXT
-    if _CONTEXT is None:
-        try:
-            import moderngl
-            _CONTEXT = moderngl.create_standalone_context(backend="egl", require=330)
-        except Exception as e:  # no moderngl, no EGL, no Mesa: the caller reports and skips
-            raise _fail(f"cannot create a headless GL context ({e})") from None
-    return _CONTEXT
+    """The library's one headless Mesa context (fxtool.back.glsl.mesa), as a bench error when missing."""
+    from ..back.glsl import mesa
+    try:
+        return mesa.context()
+    except FxError as e:  # no moderngl, no EGL, no Mesa: the caller reports and skips
+        raise _fail(e.diagnostics[0].message) from None
 
 
 def pass_of_entry(effect, entry: str):

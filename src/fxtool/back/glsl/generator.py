@@ -30,6 +30,12 @@ MATRIX_CONVENTION = ("An HLSL floatRxC is a GLSL matRxC (R columns of C rows) ho
                      "is HLSL row i. Upload a matrix as the HLSL rows in order (row 0 first, the HLSL value's "
                      "row-major components) with transpose = GL_FALSE. row_major, column_major and "
                      "#pragma pack_matrix change only D3D register packing and do not change this upload.")
+# D3D clip space keeps 0 <= z <= w, GL keeps -w <= z <= w: without the remap GL would draw what D3D clips at
+# the near plane and use half its depth range.
+DEPTH_FIXUP = "gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;  // D3D clip-space z [0, w] -> GL [-w, w]"
+DEPTH_CONVENTION = ("The vertex shader's POSITION is in D3D clip space (0 <= z <= w); the emitted vertex shader "
+                    "remaps it to GL's (-w <= z <= w) as its last statement, so the same geometry is clipped at "
+                    "the near plane and depth keeps its full range with glDepthRange(0, 1).")
 VPOS_CONVENTION = ("VPOS is gl_FragCoord.xy - 0.5: the D3D9 integer pixel position, but with GL's bottom-left origin "
                    "(y is not flipped). VFACE is +1 for front faces, -1 for back faces, as gl_FrontFacing decides.")
 
@@ -285,6 +291,7 @@ class ProgramBuilder:
             "attributes": attributes, "uniforms": uniforms, "varyings": varyings, "outputs": outputs,
             "samplers": samplers, "states": states, "renamed": dict(sorted(self.namer.renamed.items())),
             "matrix_convention": MATRIX_CONVENTION, "vpos_convention": VPOS_CONVENTION,
+            "depth_convention": DEPTH_CONVENTION,
             "attribute_binding": ("layout(location) in the shader" if t.layout_locations else
                                   "bind each attribute name to its location with glBindAttribLocation before linking"),
             "sampler_binding": "set each sampler uniform to its unit",
@@ -612,6 +619,8 @@ class StageWriter:
         else:
             lines.append(f"    {call};")
         lines += ["    " + x for x in post]
+        if self.stage == "vertex" and any(x.startswith("gl_Position =") for x in post):
+            lines.append("    " + DEPTH_FIXUP)
         lines.append("}")
         return lines
 
@@ -634,7 +643,7 @@ class StageWriter:
         self.attributes = [pos] + [s for s in self.prog.ps_in if s.name not in ("VPOS", "VFACE", "POSITION")]
         self.prog.varyings = [s for s in self.attributes[1:]]
         decls = self.interface_decls()
-        body = ["void main()", "{", "    gl_Position = a_POSITION0;"]
+        body = ["void main()", "{", "    gl_Position = a_POSITION0;", "    " + DEPTH_FIXUP]
         body += [f"    v_{s.semantic} = a_{s.semantic};" for s in self.prog.varyings]
         return decls + [""] + body + ["}"]
 

@@ -156,7 +156,7 @@ def default_uniforms(effect, mesh="sphere", width=256, height=256):
 
 
 def default_textures(effect, size=64):
-    """A checkerboard for every 2D/3D sampler, coloured faces for cube samplers (by sampler name)."""
+    """A checkerboard for every 2D/3D sampler (its first row for 1D), coloured faces for cube samplers (by sampler name)."""
     from ...ir.types import SamplerType
     out = {}
     yy, xx = np.mgrid[0:size, 0:size]
@@ -169,6 +169,8 @@ def default_textures(effect, size=64):
                 out[g.name] = np.broadcast_to(faces[:, None, None, :], (6, size, size, 4)).copy()
             elif g.type.dim == "3D":
                 out[g.name] = np.broadcast_to(tex2d, (4,) + tex2d.shape).copy()
+            elif g.type.dim == "1D":
+                out[g.name] = tex2d[0].copy()
             else:
                 out[g.name] = tex2d
     return out
@@ -264,19 +266,20 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
 
 
 def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), uniforms=None, textures=None):
-    """(H, W, 4) float image of a pass drawn by the GLSL backend in Mesa (moderngl, EGL), row 0 = top."""
+    """(H, W, 4) float image of a pass drawn by the GLSL backend in Mesa (moderngl, EGL), row 0 = top.
+    Everything is fed through the reflection (fxtool.back.glsl.mesa), as an application would."""
+    import moderngl
+
     from ..glsl import emit_pass
-    try:
-        import moderngl
-        ctx = moderngl.create_standalone_context(backend="egl", require=330)
-    except Exception as e:
-        raise FxError([Diagnostic(E_RENDER, f"cannot create a headless GL context ({e})",
-                                  Span(effect.filename, 1, 1))]) from None
+    from ..glsl import mesa
+    ctx = mesa.context()
     width, height = size
     prog_src = emit_pass(effect, technique, pass_name, target="330")
     refl = prog_src.reflection
+    objects = []
     try:
         prog = ctx.program(vertex_shader=prog_src.vertex, fragment_shader=prog_src.fragment)
+        objects.append(prog)
         attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
         buffers = []
         for a in refl.get("attributes", []):
@@ -288,40 +291,20 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
                 [data, np.tile(np.array([0, 0, 0, 1], np.float32)[data.shape[1]:k], (len(data), 1))], 1)
             buffers.append((ctx.buffer(data.tobytes()), f"{k}f", a["name"]))
         ibo = ctx.buffer(np.asarray(tris, np.int32).tobytes())
+        objects += [b for b, _, _ in buffers] + [ibo]
         vao = ctx.vertex_array(prog, [(b, f, n) for b, f, n in buffers], index_buffer=ibo)
-        values = dict(uniforms or {})
-        for u in refl.get("uniforms", []):
-            name = u.get("glsl_name")
-            if not u.get("used", True) or name not in prog or u["name"] not in values:
-                continue
-            v = np.asarray(values[u["name"]])
-            kind = "i4" if u.get("hlsl_type", "").startswith(("int", "bool", "uint")) else "f4"
-            data = np.ascontiguousarray(v, dtype=kind)
-            length = getattr(prog[name], "array_length", 1)
-            if "[" in u.get("hlsl_type", "") and data.ndim and len(data) > length:
-                data = np.ascontiguousarray(data[:length])  # the driver keeps only the elements the shader uses
-            prog[name].write(data.tobytes())
-        texs = []
-        for unit, s in enumerate(refl.get("samplers", [])):
-            name = s.get("glsl_name", s.get("name"))
-            img = (textures or {}).get(s.get("name")) if textures else None
-            if img is None and textures:
-                img = textures.get(s.get("texture"))
-            if img is None or name not in prog:
-                continue
-            img = np.ascontiguousarray(np.asarray(img, np.float32))
-            if img.ndim != 3:
-                continue  # cube and 3D textures are not uploaded here
-            tex = ctx.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
-            tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
-            tex.use(unit)
-            prog[name].value = unit
-            texs.append(tex)
+        objects.append(vao)
+        mesa.upload_uniforms(prog, refl, dict(uniforms or {}))
+        objects += mesa.bind_samplers(ctx, prog, refl, textures or {})
         fbo = ctx.framebuffer(color_attachments=[ctx.texture((width, height), 4, dtype="f4")],
                               depth_attachment=ctx.depth_texture((width, height)))
+        objects += [fbo, *fbo.color_attachments, fbo.depth_attachment]
         fbo.use()
         fbo.clear(0, 0, 0, 0, depth=1.0)
+        # the shared context may carry another draw's state: set everything this draw relies on
+        ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
         ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = "<"
         vao.render(moderngl.TRIANGLES)
         data = np.frombuffer(fbo.color_attachments[0].read(), np.float32).reshape(height, width, 4)
         return data[::-1].copy()  # GL row 0 is the bottom
@@ -329,4 +312,6 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
         raise FxError([Diagnostic(E_RENDER, f"GL draw failed: {str(e).strip()[:500]}",
                                   Span(effect.filename, 1, 1))]) from None
     finally:
-        ctx.release()
+        ctx.disable(moderngl.DEPTH_TEST)
+        for o in reversed(objects):
+            o.release()

@@ -59,8 +59,9 @@ def save_image(image, path):
 
 
 def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",
-           dtype="float32"):
-    """Render a pass with defaults for unset uniforms and textures; returns the (H, W, 4) float image."""
+           dtype="float32", textures=None):
+    """Render a pass with defaults for unset uniforms and textures (`textures` replaces the default texture of
+    the samplers it names); returns the (H, W, 4) float image."""
     from . import find_pass
     from .render import default_textures, default_uniforms, render_gl, render_numpy
     p = find_pass(effect, technique, pass_)
@@ -72,7 +73,7 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
     for name in (sets or {}):
         if name not in known:
             raise _usage(f"--set {name}: the effect has no uniform '{name}'")
-    textures = default_textures(effect)
+    textures = {**default_textures(effect), **(textures or {})}
     if backend == "gl":
         return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures)
     from . import compile_pass
