@@ -7,7 +7,8 @@ paths' texture coordinates into equally small colour differences; a point-sample
 D3D9 filters each face on its own) can still land on the neighbouring texel where a coordinate sits on a
 boundary, and is allowed that on a few pixels.
 Passes whose pictures depend on conventions the two paths do not share (VPOS, whose y origin differs by
-design; VFACE; DEPTH; discard) are compared against references in tests/test_numpy*.py instead.
+design; VFACE; DEPTH) are compared against references in tests/test_numpy*.py instead; every sample pass
+that uses discard also uses one of those.
 """
 import numpy as np
 import pytest
@@ -81,8 +82,6 @@ def _comparable(effect, p):
     if p.pixel_shader is None:
         return False
     r = reach(effect, [b.function for b in (p.vertex_shader, p.pixel_shader) if b is not None])
-    if r.discards and "--discards" not in __import__("sys").argv:
-        return False
     for fn in r.functions:
         for prm in fn.params:
             sem = prm.semantic.name if prm.semantic else ""
