@@ -237,3 +237,22 @@ def test_cli_write_is_atomic(tmp_path, monkeypatch):
     assert rc == 2
     assert (out / "main.p0.vert").read_text() == "old"  # never half-written
     assert sorted(os.listdir(out)) == ["main.p0.vert"]  # no temporary files left behind
+
+
+def test_cli_writes_every_pass_the_target_can_express(tmp_path, capsys):
+    """A pass 100es cannot express is a diagnostic (exit 2); the other passes are still written."""
+    src = tmp_path / "two.fx"
+    src.write_text("""
+sampler2D s;
+float4 vs(float4 p : POSITION) : POSITION { return p; }
+float4 ps_lod(float2 uv : TEXCOORD0) : COLOR { return tex2Dlod(s, float4(uv, 0, 1)); }
+float4 ps_plain(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }
+technique lod { pass p0 { VertexShader = compile vs_3_0 vs(); PixelShader = compile ps_3_0 ps_lod(); } }
+technique plain { pass p0 { VertexShader = compile vs_3_0 vs(); PixelShader = compile ps_3_0 ps_plain(); } }
+""")
+    out = tmp_path / "o"
+    rc = cli_main(["glsl", str(src), "--target", "100es", "-o", str(out)])
+    assert rc == 2
+    assert sorted(os.listdir(out)) == ["plain.p0.frag", "plain.p0.json", "plain.p0.vert"]
+    err = capsys.readouterr().err
+    assert err.count("error[G0102]") == 1 and f"{src}:4:55:" in err

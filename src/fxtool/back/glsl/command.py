@@ -25,14 +25,20 @@ def run(args) -> int:
     from ...outfile import write_atomic
     from .generator import emit_effect
     effect = load_effect(args, args.file)
-    programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_)
+    errors: list = []
+    programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors)
+    status = 0
+    if errors:  # the other passes are still written; the run fails
+        from ...cli import print_diagnostics
+        print_diagnostics(errors)
+        status = 2
     if args.output is None:
         out = sys.stdout
         for p in programs:
             out.write(f"// ===== {p.technique}.{p.pass_name}.vert\n{p.vertex}")
             out.write(f"// ===== {p.technique}.{p.pass_name}.frag\n{p.fragment}")
             out.write(f"// ===== {p.technique}.{p.pass_name}.json\n{json.dumps(p.reflection, indent=2)}\n")
-        return 0
+        return status
     try:
         os.makedirs(args.output, exist_ok=True)
         for p in programs:
@@ -43,4 +49,4 @@ def run(args) -> int:
     except OSError as e:
         raise FxError([Diagnostic("G0105", f"cannot write output: {e.strerror or e}",
                                   Span(args.output, 1, 1))]) from None
-    return 0
+    return status

@@ -1383,7 +1383,9 @@ def emit_pass(effect: N.Effect, technique_name: str, pass_name: str, target: str
     return ProgramBuilder(effect, tech, p, t).build()
 
 
-def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=None) -> list:
+def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=None, errors=None) -> list:
+    """Programs of the selected passes. A pass the target cannot express raises FxError, or, when `errors`
+    is a list, adds its diagnostics there and is left out (so one pass does not cost the others)."""
     t = target_of(target)
     techs = effect.techniques
     if technique is not None:
@@ -1401,7 +1403,15 @@ def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=Non
                 names = ", ".join(x.name for x in tech.passes) or "none"
                 raise fail(G_SELECT, f"technique '{tech.name}' has no pass '{pass_}' (passes: {names})", tech.span)
         for p in passes:
-            out.append(ProgramBuilder(effect, tech, p, t).build())
+            try:
+                out.append(ProgramBuilder(effect, tech, p, t).build())
+            except FxError as e:
+                if errors is None:
+                    raise
+                seen = {(d.code, d.message, d.span) for d in errors}
+                errors.extend(d for d in e.diagnostics if (d.code, d.message, d.span) not in seen)
+    if not out and errors:
+        raise FxError(errors)
     if not out:
         raise fail(G_SELECT, "no pass selected" + (f" (no pass '{pass_}' in any technique)" if pass_ else ""),
                    Span(effect.filename, 1, 1))
