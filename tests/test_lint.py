@@ -451,3 +451,12 @@ technique t { pass p { VertexShader = compile vs_3_0 vs_main(); } }
     res = engine.lint_text(direct, "macro.fx", Config(), engine.Options(select=["N002"]))
     assert [(sp.line, new) for sp, new in res.diagnostics[0].fix.edits] == [(2, "object_to_clip"),
                                                                            (3, "object_to_clip")]
+
+
+def test_library_check_api_on_the_seed_rewrite():
+    """fxtool.lint.check: the hazards of the seed's rewrite are exactly its two normalize lines and the division."""
+    import fxtool
+    from fxtool import lint
+    e = fxtool.load(str(SAMPLES / "oren_nayar.fx"))
+    assert [(d.code, d.line) for d in lint.check(e, select=["H"])] == [("H001", 55), ("H001", 56), ("H002", 59)]
+    assert all(d.code.startswith("N") for d in lint.check(e, select=["N"]))

@@ -46,28 +46,13 @@ def default_domains(ports) -> dict:
 
 
 def lint_hazards(effect, path: str):
-    """The linter's numerical-hazard (H*) diagnostics for the file: (list, source) or (None, why not).
-    fxtool.lint's __init__ exports no function, so this uses its engine: run_rules with every H code."""
+    """The linter's numerical-hazard (H*) findings for the file: (list, source) or (None, why not)."""
+    from .. import lint
     try:
-        import fxtool.lint as lint
-        from fxtool.lint import registry
-        from fxtool.lint.config import Config
-        from fxtool.lint.engine import run_rules
-    except ImportError as e:
-        return None, f"the linter is not available ({e})"
-    for name in ("lint_hazards", "hazards"):  # a dedicated entry point, if the linter grows one
-        fn = getattr(lint, name, None)
-        if callable(fn):
-            return [d for d in fn(effect) if d.code.startswith("H")], f"fxtool.lint.{name}"
-    codes = {c for c in registry.all_rules() if c.startswith("H")}
-    if not codes:
-        return None, "the linter has no H (numerical hazard) rules"
-    try:
-        diags = run_rules(effect, path, Config(), codes)
+        diags = lint.check(effect, select=["H"])
     except Exception as e:  # a broken rule must not stop the stress run
-        return None, f"fxtool.lint.engine.run_rules failed: {e}"
-    return sorted((d for d in diags if d.code.startswith("H")), key=lambda d: (d.span.line, d.span.col)), \
-        f"fxtool.lint.engine.run_rules ({', '.join(sorted(codes))})"
+        return None, f"fxtool.lint.check failed: {e}"
+    return [d for d in diags if d.code.startswith("H")], "fxtool.lint.check(select=['H'])"
 
 
 def entry_lines(effect, fn) -> set:
