@@ -410,3 +410,40 @@ def test_missing_return_analysis_through_loops():
     assert [c for c, *_ in errs] == ["E0206"]
     errs = errors("float f(float a) { while (a > 0) { return a; } }")
     assert [c for c, *_ in errs] == ["E0206"]
+
+
+@pytest.mark.parametrize("src, code", [
+    ('float x < string a = ; >;', "E0001"),                                  # annotation without a value
+    ('float x < string a = "s" >;', "E0001"),                                # annotation without ';'
+    ("texture t; sampler s = sampler_state { Texture = <t> };", "E0001"),    # state without ';'
+    ("sampler s = sampler_state { Texture = <1> ; };", "E0001"),             # reference must be a name
+    ("technique t { pass p { VertexShader = compile vs_3_0; } }", "E0001"),  # compile without an entry
+    ("technique t { pass p { } ", "E0001"),                                  # unclosed technique
+    ("technique t { float x; }", "E0001"),                                   # only passes in a technique
+    ("vector<float, 5> v;", "E0204"),                                        # vectors have 1..4 components
+    ("matrix<float, 4> m;", "E0001"),                                        # matrix<> needs rows and cols
+    ("typedef float;", "E0001"),                                             # typedef without a name
+    ("float f() { [unroll( for (;;) {} return 1; }", "E0001"),               # broken attribute
+    ("float3 v = {1, 2};", "E0204"),                                         # initializer component count
+    ("float f(float x : ) { return x; }", "E0001"),                          # semantic without a name
+    ("struct s { float a : POSITION };", "E0001"),                           # field without ';'
+    ("float4 f(float4 v) { return v.; }", "E0001"),                          # member without a name
+    ("float f() { return (float)); }", "E0001"),                             # unbalanced cast
+    ("float f() { return 0x; }", "E0001"),                                   # hex literal without digits
+])
+def test_grammar_negative_cases(src, code):
+    errs = errors(src)
+    assert errs[0][0] == code, errs
+
+
+def test_more_positive_forms():
+    e = load("""
+struct light { float3 color; };
+struct light lights[2];
+float f(in out float x, const float k) { [unroll(4)] for (int i = 0; i < 4; ++i) x += k; return x; }
+float4 g(float4 v) { return (float4)(v.x) + -(v) + !v + (v ? 1 : 0); }
+""")
+    assert str(e.global_("lights").type) == "light[2]"
+    assert e.function("f").params[0].direction == "inout"
+    loop = e.function("f").body.stmts[0]
+    assert loop.attributes == ("unroll",)

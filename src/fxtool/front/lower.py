@@ -360,7 +360,7 @@ class Lowerer:
         mods, type_node, rest = self._split_decl(p.children)
         name_tok, dims, *tail = rest
         ty = self.array_type(self.type_of(type_node), dims)
-        direction = "inout" if "inout" in mods else "out" if "out" in mods else "in"
+        direction = "inout" if "inout" in mods or {"in", "out"} <= set(mods) else "out" if "out" in mods else "in"
         storage = frozenset(m for m in mods if m in ("uniform", "const"))
         var = N.Variable(str(name_tok), ty, "param", self.span(name_tok), storage, direction=direction)
         var.semantic = self.semantic_of([x for x in tail if isinstance(x, Tree) and x.data != "expr"])
