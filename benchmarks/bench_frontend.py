@@ -70,6 +70,7 @@ def strip_effect(src: str) -> str:
 def cold(args) -> None:
     sample = REPO / "samples" / "oren_nayar.fx"
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)  # as installed: compiled modules are cached after the first run
     cmd = [sys.executable, "-m", "fxtool", "reflect", str(sample)]
     subprocess.run(cmd, check=True, capture_output=True, env=env)  # the parser cache exists after this
     t_fx = median_time(lambda: subprocess.run(cmd, check=True, capture_output=True, env=env), args.runs)

@@ -79,6 +79,7 @@ def cold(args) -> None:
     from bench_frontend import strip_effect
     sample = REPO / "samples" / "oren_nayar.fx"
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)  # as installed: compiled modules are cached after the first run
     cmd = [sys.executable, "-m", "fxtool", "lint", "--output-format", "concise", str(sample)]
     subprocess.run(cmd, capture_output=True, env=env)  # the parser cache exists after this
     t_fx = median_time(lambda: subprocess.run(cmd, capture_output=True, env=env), args.runs)
