@@ -7,12 +7,8 @@ and cold `fxtool lint FILE` against glslangValidator on the same file. Ratios ar
 from __future__ import annotations
 
 import argparse
-import os
-import shutil
 import statistics
-import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -75,34 +71,6 @@ def warm(args) -> None:
     print(f"  ratio lint / front end: {t_lint / t_front:.2f}x   target <= 1.5x")
 
 
-def cold(args) -> None:
-    from bench_frontend import strip_effect
-    sample = REPO / "samples" / "oren_nayar.fx"
-    env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
-    env.pop("PYTHONDONTWRITEBYTECODE", None)  # as installed: compiled modules are cached after the first run
-    cmd = [sys.executable, "-m", "fxtool", "lint", "--output-format", "concise", str(sample)]
-    subprocess.run(cmd, capture_output=True, env=env)  # the parser cache exists after this
-    t_fx = median_time(lambda: subprocess.run(cmd, capture_output=True, env=env), args.runs)
-    print(f"cold `fxtool lint {sample.relative_to(REPO)}`: {t_fx * 1e3:.0f} ms (median of {args.runs})")
-    glslang = shutil.which("glslangValidator")
-    if not glslang:
-        print("  glslangValidator not installed: no comparison")
-        return
-    with tempfile.TemporaryDirectory() as d:
-        hlsl = Path(d) / "oren_nayar.hlsl"
-        hlsl.write_text(strip_effect(sample.read_text()))
-        cmds = [[glslang, "-D", "-V", "-S", stage, "-e", entry, "-o", str(Path(d) / f"{stage}.spv"), str(hlsl)]
-                for stage, entry in (("vert", "vs_main"), ("frag", "ps_main"))]
-
-        def both():
-            for c in cmds:
-                subprocess.run(c, check=True, capture_output=True)
-        both()
-        t_gl = median_time(both, args.runs)
-    print(f"  glslangValidator, HLSL front end, VS + PS to SPIR-V: {t_gl * 1e3:.0f} ms")
-    print(f"  ratio fxtool lint / glslangValidator: {t_fx / t_gl:.2f}x")
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--full", action="store_true", help="the issue's size: a 20 000-line effect, 5 runs")
@@ -112,7 +80,8 @@ def main() -> None:
     args.lines = args.lines or (20000 if args.full else 5000)
     args.runs = args.runs or (5 if args.full else 3)
     warm(args)
-    cold(args)
+    from bench_frontend import cold_against_glslang
+    cold_against_glslang(["lint", "--output-format", "concise"], args.runs)
 
 
 if __name__ == "__main__":

@@ -50,14 +50,18 @@ def const_value(e: N.Expr):
     if isinstance(e, N.VarRef) and e.var.is_const and "static" in e.var.storage and e.var.init is not None:
         return const_value(e.var.init)
     if isinstance(e, N.Construct):
-        vals = [const_value(a) for a in e.args]
-        if any(v is None for v in vals):
-            return None
-        flat = []
-        for v in vals:
-            flat.extend(v if isinstance(v, tuple) else (v,))
-        return tuple(flat)
+        return _flat([const_value(a) for a in e.args])
     return None
+
+
+def _flat(vals):
+    """The components of constant parts in order, or None if one part is not constant."""
+    if any(v is None for v in vals):
+        return None
+    flat = []
+    for v in vals:
+        flat.extend(v if isinstance(v, tuple) else (v,))
+    return tuple(flat)
 
 
 
@@ -66,13 +70,7 @@ def static_value(e):
     if e is None:
         return None
     if isinstance(e, N.InitList):
-        vals = [static_value(x) for x in e.elems]
-        if any(v is None for v in vals):
-            return None
-        flat = []
-        for v in vals:
-            flat.extend(v if isinstance(v, tuple) else (v,))
-        return tuple(flat)
+        return _flat([static_value(x) for x in e.elems])
     if isinstance(e, N.Convert) and e.kind == "base" and isinstance(e.type, NumericType):
         v = static_value(e.expr)
         if isinstance(v, tuple):
