@@ -7,9 +7,7 @@ and cold `fxtool lint FILE` against glslangValidator on the same file. Ratios ar
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
-import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
@@ -20,16 +18,10 @@ import fxtool  # noqa: E402
 from fxtool.diagnostics import FxError  # noqa: E402
 from fxtool.lint import engine  # noqa: E402
 from fxtool.lint.config import Config  # noqa: E402
+from bench_frontend import cold_against_glslang, median_time  # noqa: E402
 from synth import effect_of_lines  # noqa: E402
 
 
-def median_time(fn, runs: int) -> float:
-    times = []
-    for _ in range(runs):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
 
 
 def inputs(lines: int) -> list:
@@ -80,7 +72,6 @@ def main() -> None:
     args.lines = args.lines or (20000 if args.full else 5000)
     args.runs = args.runs or (5 if args.full else 3)
     warm(args)
-    from bench_frontend import cold_against_glslang
     cold_against_glslang(["lint", "--output-format", "concise"], args.runs)
 
 
