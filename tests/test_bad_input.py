@@ -128,6 +128,26 @@ def test_cost_grows_linearly():
     assert large < small * 3, (small, large)
 
 
+def test_memory_grows_linearly():
+    """Peak memory of loading per source line stays flat from 1 800 to 14 400 lines (tracemalloc)."""
+    import tracemalloc
+    fxtool.loads(_generated_effect(5))
+
+    def per_line(n):
+        src = _generated_effect(n)
+        tracemalloc.start()
+        try:
+            effect = fxtool.loads(src)
+            peak = tracemalloc.get_traced_memory()[1]
+        finally:
+            tracemalloc.stop()
+        assert len(effect.functions) == n
+        return peak / src.count("\n")
+
+    small, large = per_line(180), per_line(1440)
+    assert large < small * 1.5, (small, large)
+
+
 def test_five_megabyte_file(tmp_path):
     src = _generated_effect(30000)
     src = src[: 5 * 1024 * 1024]
