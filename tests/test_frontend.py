@@ -447,3 +447,26 @@ float4 g(float4 v) { return (float4)(v.x) + -(v) + !v + (v ? 1 : 0); }
     assert e.function("f").params[0].direction == "inout"
     loop = e.function("f").body.stmts[0]
     assert loop.attributes == ("unroll",)
+
+
+def test_for_init_variable_used_after_the_loop_is_hoisted():
+    """fxc keeps a for-init variable visible after the loop; the model declares it before the loop instead."""
+    e = load("""float f(float x) {
+    for (int i = 0; i < 3; i++) { x += i; }
+    for (int j = 0; j < 2; j++) { x -= j; }
+    return x + i;
+}""")
+    stmts = e.function("f").body.stmts
+    assert [type(s).__name__ for s in stmts] == ["DeclStmt", "For", "For", "Return"]
+    assert stmts[0].vars[0].name == "i" and stmts[1].init is None
+    assert isinstance(stmts[2].init, N.DeclStmt)  # j is not used after its loop: left as written
+    ref = [n for n in N.walk(stmts[3]) if isinstance(n, N.VarRef) and n.var.name == "i"][0]
+    assert ref.var is stmts[0].vars[0]
+    assert [w.code for w in e.warnings] == ["W0002"]
+    # an outer variable of the same name does not capture the use after the loop (the loop's is nearer)
+    e = load("static int i = 7; float g() { float s = 0; for (int i = 0; i < 2; i++) s += i; return s + i; }")
+    body = e.function("g").body.stmts
+    assert isinstance(body[1], N.DeclStmt) and body[1].vars[0].kind == "local"
+    # without a use after the loop nothing changes, and the name is not visible outside the block
+    errs = errors("float h() { { for (int k = 0; k < 2; k++) {} } return k; }")
+    assert [c for c, *_ in errs] == ["E0200"]

@@ -361,3 +361,32 @@ def test_every_330_program_links_and_draws(gl_ctx, sample):
         outs = draw(gl_ctx, program, attrs, uniforms, size=(4, 4))
         assert len(outs) == max(1, sum(o["semantic"].startswith("COLOR") for o in refl["outputs"]))
         assert all(o.shape == (4, 4, 4) for o in outs)
+
+
+LEGACY_LOOP = """
+float4 vs_main(float4 pos_clip : POSITION) : POSITION { return pos_clip; }
+float4 ps_main() : COLOR {
+    float s = 0;
+    for (int i = 0; i < 3; i++) { s += 1; }
+    for (int j = 0; j < 5; j++) { if (j == 2) break; }
+    return float4(i, j, s, 1);   // fxc's legacy scope: i and j are still visible
+}
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+@pytest.mark.parametrize("target", ["110", "120", "330", "100es", "300es"])
+def test_for_variable_used_after_its_loop_validates(target, tmp_path):
+    import subprocess
+    program = emit_pass(fxtool.loads(LEGACY_LOOP, filename="legacy.fx"), "t", "p", target)
+    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
+        f = tmp_path / f"s.{stage}"
+        f.write_text(text)
+        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + text
+
+
+def test_for_variable_used_after_its_loop_draws(gl_ctx):
+    program = emit_pass(fxtool.loads(LEGACY_LOOP, filename="legacy.fx"), "t", "p", "330")
+    out = draw(gl_ctx, program, {"POSITION0": quad()}, {}, size=(2, 2))[0]
+    np.testing.assert_array_equal(out[0, 0], [3, 2, 3, 1])  # i ends at 3, j breaks at 2, the body ran 3 times

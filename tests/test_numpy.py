@@ -519,3 +519,17 @@ def test_input_text_never_becomes_code():
     assert sh({"TEXCOORD0": np.zeros((2, 2))})["COLOR0"].tolist() == [[1.0] * 4] * 2
     first = sh.source.split("\n", 1)[0]
     assert first.startswith('"""') and first.endswith('."""') and first.count('"""') == 2
+
+
+def test_for_variable_used_after_its_loop_runs():
+    """fxc's legacy for-init scope: the model hoists the variable; the generated code sees it after the loop."""
+    src = """float4 ps(float2 uv : TEXCOORD0) : COLOR {
+    float s = 0;
+    for (int i = 0; i < 3; i++) { s += uv.x; }
+    for (int j = 0; j < 5; j++) { if (uv.y > j) continue; break; }
+    return float4(i, j, s, 1);
+}"""
+    import numpy as np
+    out = fxtool.loads(src, "legacy.fx").compile_numpy("ps")({"TEXCOORD0": np.array([[0.5, 0.0], [0.25, 2.5]])})
+    # lane 1: uv.y = 2.5 > 0, 1, 2 continues; j = 3 breaks
+    np.testing.assert_allclose(out["COLOR0"], [[3, 0, 1.5, 1], [3, 3, 0.75, 1]])

@@ -72,6 +72,7 @@ class Lowerer:
         self.effect = N.Effect(filename, [], [], [], [])
         self.func: Optional[N.Function] = None
         self.loop_depth = 0
+        self.hoisted: set = set()  # ids of for-init variables used after their loop
 
     # ------------------------------------------------------------------ utilities
     def span(self, node) -> Span:
@@ -96,6 +97,14 @@ class Lowerer:
         for scope in reversed(self.scopes):
             v = scope.get(name)
             if v is not None:
+                return v
+            v = scope.get(("loop", name))
+            if v is not None:
+                # fxc's legacy scope: a for-init variable is still visible after its loop
+                if id(v) not in self.hoisted:
+                    self.hoisted.add(id(v))
+                    self.warn("W0002", f"'{name}' is used after the for loop that declares it (legacy HLSL "
+                                       "scope, which fxc accepts): the declaration is moved before the loop", v.span)
                 return v
         return None
 
@@ -380,9 +389,22 @@ class Lowerer:
             s = self.stmt(c)
             if s is not None:
                 stmts.append(s)
+        if self.hoisted:
+            stmts = self.hoist_loop_vars(stmts)
         if new_scope:
             self.scopes.pop()
         return N.Block(self.span(t), stmts)
+
+    def hoist_loop_vars(self, stmts: list) -> list:
+        """Legacy scope made standard: a loop whose init variable is used after it is declared before it."""
+        out = []
+        for s in stmts:
+            if isinstance(s, N.For) and isinstance(s.init, N.DeclStmt) \
+                    and any(id(v) in self.hoisted for v in s.init.vars):
+                out.append(s.init)
+                s.init = None
+            out.append(s)
+        return out
 
     def stmt(self, t) -> Optional[N.Stmt]:
         d = t.data
@@ -416,6 +438,9 @@ class Lowerer:
             body = self.sub_stmt(t.children[4])
             self.loop_depth -= 1
             self.scopes.pop()
+            if isinstance(init, N.DeclStmt):
+                for v in init.vars:
+                    self.scopes[-1][("loop", v.name)] = v
             return N.For(sp, init, cond, step, body, attrs)
         if d == "while_stmt":
             attrs = self.attributes(t.children[0])
