@@ -390,3 +390,29 @@ def test_for_variable_used_after_its_loop_draws(gl_ctx):
     program = emit_pass(fxtool.loads(LEGACY_LOOP, filename="legacy.fx"), "t", "p", "330")
     out = draw(gl_ctx, program, {"POSITION0": quad()}, {}, size=(2, 2))[0]
     np.testing.assert_array_equal(out[0, 0], [3, 2, 3, 1])  # i ends at 3, j breaks at 2, the body ran 3 times
+
+
+DERIVATIVES = """
+struct vs_out { float4 pos_clip : POSITION; float2 uv : TEXCOORD0; };
+vs_out vs_main(float4 pos : POSITION, float2 uv : TEXCOORD0) { vs_out o; o.pos_clip = pos; o.uv = uv; return o; }
+float4 ps_main(float2 uv : TEXCOORD0) : COLOR { return float4(ddx(uv.x) * 4, ddy(uv.y) * 4, fwidth(uv.y) * 4, 1); }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+def test_ddy_keeps_d3d_orientation(gl_ctx):
+    """HLSL ddy is the pixel below minus this one; GL's dFdy is the pixel above: the backend negates it."""
+    program = emit_pass(fxtool.loads(DERIVATIVES, filename="deriv.fx"), "t", "p", "330")
+    pos = quad()
+    uv = (pos[:, :2] + 1) / 2  # v grows upward on screen here, so the pixel below has the smaller v
+    out = draw(gl_ctx, program, {"POSITION0": pos, "TEXCOORD0": uv}, {}, size=(4, 4))[0]
+    np.testing.assert_allclose(out[..., :3], np.broadcast_to([1.0, -1.0, 1.0], (4, 4, 3)), rtol=1e-6)
+
+
+def test_derivatives_match_the_numpy_renderer(gl_ctx):
+    from fxtool.back.numpy.render_command import render
+    e = fxtool.loads(DERIVATIVES, filename="deriv.fx")
+    a = render(e, size=(8, 8), mesh="quad")
+    b = render(e, size=(8, 8), mesh="quad", backend="gl")
+    np.testing.assert_allclose(a, b, rtol=1e-6)
+    np.testing.assert_allclose(a[..., 1], 0.5)  # 4 * 1/8: v grows downward on the quad mesh, as in D3D

@@ -533,3 +533,36 @@ def test_for_variable_used_after_its_loop_runs():
     out = fxtool.loads(src, "legacy.fx").compile_numpy("ps")({"TEXCOORD0": np.array([[0.5, 0.0], [0.25, 2.5]])})
     # lane 1: uv.y = 2.5 > 0, 1, 2 continues; j = 3 breaks
     np.testing.assert_allclose(out["COLOR0"], [[3, 0, 1.5, 1], [3, 3, 0.75, 1]])
+
+
+DERIV = """float4 ps(float2 uv : TEXCOORD0, uniform float k) : COLOR {
+    return float4(ddx(uv.x * uv.x), ddy(uv.y), ddx_fine(uv.x * uv.y), fwidth(uv.x + k) + ddx(k));
+}"""
+
+
+def test_derivatives_inside_pixel_quads():
+    import numpy as np
+    ps = fxtool.loads(DERIV, "deriv.fx").compile_numpy("ps", args=(2.0,))
+    # one quad: lanes (x, y), (x+1, y), (x, y+1), (x+1, y+1)
+    uv = np.array([[0.5, 1.0], [1.0, 1.0], [0.5, 3.0], [1.0, 3.0]])
+    got = ps({"TEXCOORD0": uv}, quads=True)["COLOR0"]
+    # coarse ddx of u^2 from the top row: 1 - 0.25; ddy of v from the left column: 3 - 1;
+    # fine ddx of u*v per row: (1 - 0.5) * 1 on top, (3 - 1.5) below; fwidth(u + k) = |0.5| + |0|; ddx(k) = 0
+    np.testing.assert_allclose(got, [[0.75, 2, 0.5, 0.5], [0.75, 2, 0.5, 0.5], [0.75, 2, 1.5, 0.5],
+                                     [0.75, 2, 1.5, 0.5]])
+    assert not ps({"TEXCOORD0": uv})["COLOR0"][:, :3].any()  # no pixel layout: no neighbours, 0
+    with pytest.raises(ValueError):
+        ps({"TEXCOORD0": uv[:3]}, quads=True)
+
+
+def test_render_runs_pixel_quads_with_helper_lanes():
+    """The renderer runs whole 2x2 quads: on a full-screen quad d(uv)/dpixel is exactly 1 / size."""
+    import numpy as np
+    from fxtool.back.numpy.render_command import render
+    src = """float4x4 object_to_clip : WORLDVIEWPROJECTION;
+float4 vs(float4 pos : POSITION, inout float2 uv : TEXCOORD0) : POSITION { return pos; }
+float4 ps(float2 uv : TEXCOORD0) : COLOR { return float4(ddx(uv.x) * 8, ddy(uv.y) * 6, 0, 1); }
+technique t { pass p { VertexShader = compile vs_3_0 vs(); PixelShader = compile ps_3_0 ps(); } }"""
+    img = render(fxtool.loads(src, "q.fx"), size=(8, 6), mesh="quad")
+    np.testing.assert_allclose(img[..., 0], 1.0, rtol=1e-6)
+    np.testing.assert_allclose(img[..., 1], 1.0, rtol=1e-6)  # D3D: v and window y both grow downward

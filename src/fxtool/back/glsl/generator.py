@@ -1068,7 +1068,11 @@ class StageWriter:
                 raise fail(G_STAGE, f"{name}() is only valid in a pixel shader", e.span)
             if self.t.es and self.t.version < 300:
                 self.need_ext("#extension GL_OES_standard_derivatives : enable")
-            return f"{I.DERIVATIVES[name]}({', '.join(self.expr(a) for a in args)})", P_POST
+            call = f"{I.DERIVATIVES[name]}({', '.join(self.expr(a) for a in args)})"
+            if name.startswith("ddy"):
+                # D3D window y grows downward, GL's upward: the same screen-space difference has the other sign
+                return f"-{call}", P_UNARY
+            return call, P_POST
         if name in I.INT_CAPABLE:
             t = e.type
             if t.base in ("int", "uint") and not self.t.modern:

@@ -485,11 +485,13 @@ class ModuleGen:
                 "def _run(_I, _U, _T, _n, _st):"]
         out += body
         out += ["", "",
-                "def shader(inputs, uniforms=None, textures=None, n=None):",
-                "    \"\"\"Run the entry point over a batch: inputs by semantic, uniforms by name, textures by sampler.\"\"\"",
+                "def shader(inputs, uniforms=None, textures=None, n=None, quads=False):",
+                "    \"\"\"Run the entry point over a batch: inputs by semantic, uniforms by name, textures by sampler.",
+                "    quads=True: every 4 lanes are a 2x2 pixel quad (x, y), (x+1, y), (x, y+1), (x+1, y+1), which",
+                "    gives ddx/ddy/fwidth their screen-space meaning; otherwise they are 0.\"\"\"",
                 "    inputs = inputs or {}",
                 "    _n = _rt.batch_size(inputs, n)",
-                "    _st = _rt.State(_n, NAN_CHECKS)",
+                "    _st = _rt.State(_n, NAN_CHECKS, quads)",
                 "    with np.errstate(all='ignore'):",
                 "        return _run(inputs, uniforms or {}, textures or {}, _n, _st)", ""]
         return "\n".join(out)
@@ -566,6 +568,9 @@ def py_field(name):
     return py_name(name)
 
 
+# Screen-space derivatives: differences inside 2x2 pixel quads (runtime.ddx), 0 when the batch is not quads.
+_DERIVATIVES = {"ddx": "ddx", "ddx_coarse": "ddx", "ddx_fine": "ddx_fine", "ddy": "ddy", "ddy_coarse": "ddy",
+                "ddy_fine": "ddy_fine", "fwidth": "fwidth"}
 _FLOAT_UNARY_NP = {
     "sin": "np.sin", "cos": "np.cos", "tan": "np.tan", "asin": "np.arcsin", "acos": "np.arccos", "atan": "np.arctan",
     "sinh": "np.sinh", "cosh": "np.cosh", "tanh": "np.tanh", "exp": "np.exp", "exp2": "np.exp2", "log": "np.log",
@@ -573,8 +578,7 @@ _FLOAT_UNARY_NP = {
     "trunc": "np.trunc", "abs": "np.abs", "isnan": "np.isnan", "isinf": "np.isinf", "isfinite": "np.isfinite",
     "rsqrt": "_rt.rsqrt", "rcp": "_rt.rcp", "frac": "_rt.frac", "round": "_rt.round_", "saturate": "_rt.saturate",
     "degrees": "_rt.degrees", "radians": "_rt.radians", "sign": "_rt.sign",
-    "ddx": "_rt.ddx", "ddy": "_rt.ddy", "fwidth": "_rt.fwidth", "ddx_coarse": "_rt.ddx", "ddx_fine": "_rt.ddx",
-    "ddy_coarse": "_rt.ddy", "ddy_fine": "_rt.ddy", "transpose": "_rt.transpose", "determinant": "_rt.determinant",
+    "transpose": "_rt.transpose", "determinant": "_rt.determinant",
     "length": "_rt.length", "normalize": "_rt.normalize", "D3DCOLORtoUBYTE4": "_rt.d3dcolor_to_ubyte4",
     "asfloat": "_rt.asfloat", "asint": "_rt.asint", "asuint": "_rt.asuint",
 }
@@ -1378,6 +1382,10 @@ class FunctionGen:
             return self.chk(f"{paren(self.operand(a[0]))} * {paren(self.operand(a[1]))} + {paren(self.operand(a[2]))}", e)
         if name.startswith("tex"):
             return self.texture_call(e)
+        if name in _DERIVATIVES:
+            if not self.varying(a[0]):
+                return f"np.zeros_like({self.operand(a[0])})"  # a uniform value does not change across pixels
+            return self.chk(f"_rt.{_DERIVATIVES[name]}({self.operand(a[0])}, _st)", e)
         args = [self.operand(x) for x in a]
         if name in _FLOAT_UNARY_NP:
             return self.chk(f"{_FLOAT_UNARY_NP[name]}({args[0]})", e)

@@ -177,17 +177,20 @@ def default_textures(effect, size=64):
 
 
 # --------------------------------------------------------------------------- rasterizer
-def rasterize(pos_clip, tris, width, height):
-    """Z-buffered coverage: per pixel the triangle index (-1 = none), screen barycentrics and front-facing flag."""
+def screen_coords(pos_clip, width, height):
+    """Window x, y (D3D: y grows downward, pixel centres at +0.5) and NDC of clip-space positions."""
     w = pos_clip[:, 3]
     safe_w = np.where(np.abs(w) < 1e-12, 1e-12, w)
     ndc = pos_clip[:, :3] / safe_w[:, None]
-    sx = (ndc[:, 0] + 1) * 0.5 * width
-    sy = (1 - ndc[:, 1]) * 0.5 * height
+    return (ndc[:, 0] + 1) * 0.5 * width, (1 - ndc[:, 1]) * 0.5 * height, ndc
+
+
+def rasterize(pos_clip, tris, width, height):
+    """Z-buffered coverage (D3D: 0 <= z <= 1): per pixel the index of the nearest triangle, -1 for none."""
+    w = pos_clip[:, 3]
+    sx, sy, ndc = screen_coords(pos_clip, width, height)
     zbuf = np.full((height, width), np.inf)
     tri_id = np.full((height, width), -1, np.int64)
-    bary = np.zeros((height, width, 3))
-    front = np.ones((height, width), bool)
     for t, (a, b, c) in enumerate(tris):
         if min(w[a], w[b], w[c]) <= 1e-9:
             continue  # behind the eye (no clipping: the default camera sees the whole mesh)
@@ -211,16 +214,40 @@ def rasterize(pos_clip, tris, width, height):
             continue
         zb[win] = z[win]
         tri_id[y0:y1, x0:x1][win] = t
-        bary[y0:y1, x0:x1][win] = np.stack([l0, l1, l2], -1)[win]
-        front[y0:y1, x0:x1][win] = area > 0  # clockwise on screen (y down) is front-facing in D3D
-    return tri_id, bary, front
+    return tri_id
 
 
-def interpolate(values, tris, tri_id, bary, inv_w):
-    """Perspective-correct interpolation of per-vertex values at covered pixels: (count, k)."""
-    sel = tri_id >= 0
-    t = tris[tri_id[sel]]
-    b = bary[sel] * inv_w[t]
+def quad_lanes(tri_id, pos_clip, tris, width, height):
+    """The pixel-shader lanes of a draw, as a GPU runs them: every 2x2 pixel quad with a covered pixel runs
+    whole, lanes in the order (x, y), (x+1, y), (x, y+1), (x+1, y+1); an uncovered lane is a helper on the
+    triangle of a covered pixel of its quad (its barycentrics extrapolate), so ddx/ddy see real neighbours.
+    Returns lane x, y, triangle, screen barycentrics, front-facing flag and the covered mask."""
+    qy, qx = np.nonzero(tri_id >= 0)
+    qw = (width + 1) // 2
+    quads = np.unique((qy // 2) * qw + qx // 2)
+    lane_x = ((quads % qw) * 2)[:, None] + np.array([0, 1, 0, 1])
+    lane_y = ((quads // qw) * 2)[:, None] + np.array([0, 0, 1, 1])
+    lane_x, lane_y = lane_x.ravel(), lane_y.ravel()
+    inside = (lane_x < width) & (lane_y < height)
+    lane_tri = np.where(inside, tri_id[np.minimum(lane_y, height - 1), np.minimum(lane_x, width - 1)], -1)
+    covered = lane_tri >= 0
+    by_quad = lane_tri.reshape(-1, 4)
+    helper_tri = by_quad[np.arange(len(by_quad)), np.argmax(by_quad >= 0, axis=1)]
+    lane_tri = np.where(covered, lane_tri, np.repeat(helper_tri, 4))
+    sx, sy, _ = screen_coords(pos_clip, width, height)
+    a, b, c = tris[lane_tri].T
+    px, py = lane_x + 0.5, lane_y + 0.5
+    area = (sx[b] - sx[a]) * (sy[c] - sy[a]) - (sx[c] - sx[a]) * (sy[b] - sy[a])
+    l0 = ((sx[b] - px) * (sy[c] - py) - (sx[c] - px) * (sy[b] - py)) / area
+    l1 = ((sx[c] - px) * (sy[a] - py) - (sx[a] - px) * (sy[c] - py)) / area
+    bary = np.stack([l0, l1, 1 - l0 - l1], -1)
+    return lane_x, lane_y, lane_tri, bary, area > 0, covered  # clockwise on screen (y down) faces front in D3D
+
+
+def interpolate(values, tris, lane_tri, bary, inv_w):
+    """Perspective-correct interpolation of per-vertex values at each lane: (lanes, k)."""
+    t = tris[lane_tri]
+    b = bary * inv_w[t]
     b /= b.sum(-1, keepdims=True)
     v = values.reshape(len(values), -1)
     return np.einsum("nk,nkc->nc", b, v[t])
@@ -241,26 +268,25 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     image = np.zeros((height, width, 4), np.float32)
     if ps is None:
         return image
-    tri_id, bary, front = rasterize(pos_clip, tris, width, height)
-    sel = tri_id >= 0
-    count = int(sel.sum())
-    if count == 0:
+    tri_id = rasterize(pos_clip, tris, width, height)
+    if not (tri_id >= 0).any():
         return image
+    xx, yy, lane_tri, bary, front, covered = quad_lanes(tri_id, pos_clip, tris, width, height)
+    count = len(xx)
     inv_w = 1.0 / np.where(np.abs(pos_clip[:, 3]) < 1e-12, 1e-12, pos_clip[:, 3])
     ins = {}
     for key, v in varyings.items():
         v = np.asarray(v, np.float64)
-        ins[key] = interpolate(v, tris, tri_id, bary, inv_w)
-    yy, xx = np.nonzero(sel)
+        ins[key] = interpolate(v, tris, lane_tri, bary, inv_w)
     ins["VPOS0"] = np.stack([xx, yy], -1).astype(np.float64)
-    ins["VFACE0"] = np.where(front[sel], 1.0, -1.0)
+    ins["VFACE0"] = np.where(front, 1.0, -1.0)
     ins.setdefault("POSITION0", np.stack([xx + 0.5, yy + 0.5, np.zeros(count), np.ones(count)], -1))
-    out = ps(ins, uniforms, textures)
+    out = ps(ins, uniforms, textures, quads=True)
     color = out.get("COLOR0")
     if color is None:
         raise FxError([Diagnostic(E_RENDER, "the pixel shader writes no COLOR0", Span(effect.filename, 1, 1))])
     color = np.asarray(color, np.float32)
-    keep = ~out["discarded"] if "discarded" in out else np.ones(count, bool)
+    keep = covered & ~out["discarded"] if "discarded" in out else covered  # helper lanes write nothing
     image[yy[keep], xx[keep]] = color[keep]
     return image
 

@@ -452,12 +452,42 @@ def all_(x, rank):
     return np.all(x != 0, axis=tuple(range(-rank, 0))) if rank else np.asarray(x) != 0
 
 
-def ddx(x):
-    return np.zeros_like(np.asarray(x))  # a batch has no pixel quads: derivatives are 0
+def _quad_diff(x, st, right, below, fine):
+    """Difference across 2x2 quads of lanes (x, y), (x+1, y), (x, y+1), (x+1, y+1) along x (right) or y
+    (below). Coarse, as D3D9 hardware: one value per quad, from its top row / left column."""
+    x = np.asarray(x)
+    if not st.quads:
+        return np.zeros_like(x)  # lanes without a pixel layout have no neighbours
+    q = x.reshape((-1, 4) + x.shape[1:])
+    d = np.empty_like(q)
+    if right:
+        d[:, 0] = d[:, 1] = q[:, 1] - q[:, 0]
+        d[:, 2] = d[:, 3] = (q[:, 3] - q[:, 2]) if fine else (q[:, 1] - q[:, 0])
+    if below:
+        d[:, 0] = d[:, 2] = q[:, 2] - q[:, 0]
+        d[:, 1] = d[:, 3] = (q[:, 3] - q[:, 1]) if fine else (q[:, 2] - q[:, 0])
+    return d.reshape(x.shape)
 
 
-ddy = ddx
-fwidth = ddx
+def ddx(x, st):
+    return _quad_diff(x, st, True, False, False)
+
+
+def ddy(x, st):
+    """D3D's ddy: the pixel below minus this one (window y grows downward)."""
+    return _quad_diff(x, st, False, True, False)
+
+
+def ddx_fine(x, st):
+    return _quad_diff(x, st, True, False, True)
+
+
+def ddy_fine(x, st):
+    return _quad_diff(x, st, False, True, True)
+
+
+def fwidth(x, st):
+    return np.abs(ddx(x, st)) + np.abs(ddy(x, st))
 
 
 def clip_mask(x, rank):
@@ -469,10 +499,13 @@ def clip_mask(x, rank):
 # --------------------------------------------------------------------------- state of one invocation
 class State:
     """Per-call state shared by the generated functions: discarded lanes and NaN sites."""
-    __slots__ = ("n", "discarded", "nan_line")
+    __slots__ = ("n", "discarded", "nan_line", "quads")
 
-    def __init__(self, n, nan_checks=False):
+    def __init__(self, n, nan_checks=False, quads=False):
         self.n = n
+        if quads and n % 4:
+            raise ValueError(f"quads=True needs a lane count divisible by 4, not {n}")
+        self.quads = quads
         self.discarded = np.zeros(n, dtype=bool)
         self.nan_line = np.zeros(n, dtype=np.int32) if nan_checks else None
 
