@@ -416,3 +416,21 @@ def test_derivatives_match_the_numpy_renderer(gl_ctx):
     b = render(e, size=(8, 8), mesh="quad", backend="gl")
     np.testing.assert_allclose(a, b, rtol=1e-6)
     np.testing.assert_allclose(a[..., 1], 0.5)  # 4 * 1/8: v grows downward on the quad mesh, as in D3D
+
+
+FACING = """
+float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }
+float4 ps_main(float face : VFACE) : COLOR { return float4(face, 0, 0, 1); }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+def test_vface_keeps_d3d_winding_in_the_renderer(gl_ctx):
+    """D3D9's front faces are clockwise on screen: the quad mesh's are, in the NumPy renderer and in Mesa."""
+    from fxtool.back.numpy.render_command import render
+    e = fxtool.loads(FACING, filename="facing.fx")
+    a = render(e, size=(4, 4), mesh="quad")
+    b = render(e, size=(4, 4), mesh="quad", backend="gl")
+    np.testing.assert_array_equal(a[..., 0], 1.0)
+    np.testing.assert_array_equal(b[..., 0], 1.0)
+    assert "glFrontFace(GL_CW)" in emit_pass(e, "t", "p").reflection["vpos_convention"]

@@ -37,7 +37,9 @@ DEPTH_CONVENTION = ("The vertex shader's POSITION is in D3D clip space (0 <= z <
                     "remaps it to GL's (-w <= z <= w) as its last statement, so the same geometry is clipped at "
                     "the near plane and depth keeps its full range with glDepthRange(0, 1).")
 VPOS_CONVENTION = ("VPOS is gl_FragCoord.xy - 0.5: the D3D9 integer pixel position, but with GL's bottom-left origin "
-                   "(y is not flipped). VFACE is +1 for front faces, -1 for back faces, as gl_FrontFacing decides.")
+                   "(y is not flipped). VFACE is +1 for front faces, -1 for back faces, as gl_FrontFacing decides: "
+                   "D3D9 treats clockwise triangles as front-facing (its default CullMode = CCW culls the others), "
+                   "so call glFrontFace(GL_CW) to keep VFACE and the CullMode states' D3D meaning.")
 
 P_COMMA, P_ASSIGN, P_TERN, P_OR, P_XOR, P_AND, P_BOR, P_BXOR, P_BAND, P_EQ, P_REL, P_SHIFT, P_ADD, P_MUL, \
     P_UNARY, P_POST, P_ATOM = range(1, 18)

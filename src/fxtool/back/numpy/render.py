@@ -329,6 +329,7 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
         fbo.clear(0, 0, 0, 0, depth=1.0)
         # the shared context may carry another draw's state: set everything this draw relies on
         ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
+        ctx.front_face = "cw"  # D3D9's front faces, as the reflection's convention says
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.depth_func = "<"
         vao.render(moderngl.TRIANGLES)
@@ -339,5 +340,6 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
                                   Span(effect.filename, 1, 1))]) from None
     finally:
         ctx.disable(moderngl.DEPTH_TEST)
+        ctx.front_face = "ccw"
         for o in reversed(objects):
             o.release()
