@@ -63,7 +63,7 @@ def rel(path: Path) -> str:
 # ---------------------------------------------------------------------------- registry
 def test_every_rule_has_module_doc_fixture_snapshot_and_docs_page():
     rules = registry.all_rules()
-    assert len(rules) == len(registry.RULE_MODULES) == 27
+    assert len(rules) == len(registry.RULE_MODULES) == 28
     for code, r in rules.items():
         assert re.fullmatch(r"[NSCH]\d{3}", code)
         for section in ("## What it does", "## Why is this bad?", "## Example"):
@@ -279,7 +279,7 @@ def test_rule_command():
     rc, out, _ = run_cli("rule", "S001")
     assert rc == 0 and out.startswith("# matrix-space-mismatch (S001)") and "## Why is this bad?" in out
     rc, out, _ = run_cli("rule", "--all")
-    assert rc == 0 and len(out.splitlines()) == 27 and out.splitlines()[0].startswith("C001  unused-uniform")
+    assert rc == 0 and len(out.splitlines()) == 28 and out.splitlines()[0].startswith("C001  unused-uniform")
     rc, _, err = run_cli("rule", "X999")
     assert rc == 2 and "unknown rule" in err
 

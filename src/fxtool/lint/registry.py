@@ -14,7 +14,7 @@ RULE_MODULES = (
     "c001_unused_uniform", "c002_unused_function", "c003_unused_local", "c004_unused_parameter",
     "c005_read_before_assign", "c006_unread_vs_output", "c007_unwritten_ps_input", "c008_vs_without_position",
     "c009_ps_without_color", "c010_implicit_truncation", "c011_integer_division", "c012_shadowed_name",
-    "c013_unreachable_code", "c100_unused_noqa",
+    "c013_unreachable_code", "c014_loop_variable_after_loop", "c100_unused_noqa",
     "h001_normalize_zero", "h002_division_by_zero", "h003_sqrt_log_domain", "h004_acos_asin_domain",
     "h005_pow_negative_base",
 )
