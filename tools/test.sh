@@ -20,4 +20,11 @@ if [ ${#need_apt[@]} -gt 0 ]; then
 fi
 
 python3 -m pip install -q --disable-pip-version-check -e '.[test]'
+
+# In CI the real-driver checks must run, not skip: fail here if a tool they need is missing.
+if [ "${CI:-}" = "true" ]; then
+  command -v glslangValidator >/dev/null || { echo "tools/test.sh: glslangValidator missing in CI" >&2; exit 1; }
+  python3 -c 'import moderngl; moderngl.create_standalone_context(backend="egl", require=330).release()' \
+    || { echo "tools/test.sh: no headless GL 3.3 context (Mesa EGL) in CI" >&2; exit 1; }
+fi
 exec python3 -m pytest -q "$@"
