@@ -88,7 +88,7 @@ def plot(result: dict, path: str) -> None:
     import matplotlib.pyplot as plt
 
     from .core import pareto
-    fig, ax = plt.subplots(figsize=(9, 6), dpi=110)
+    fig, ax = plt.subplots(figsize=(11, 6), dpi=110)
     markers = {"numpy": "o", "gl": "s"}
     colors = {"numpy": "tab:blue", "gl": "tab:orange"}
     for backend in result["backends"]:
@@ -119,7 +119,7 @@ def plot(result: dict, path: str) -> None:
     ax.set_ylabel("max absolute error against the float64 reference")
     ax.set_title(f"{result['samples']} samples, median of {result['runs']} runs; ringed: Pareto front")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside: it hid points
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
