@@ -6,15 +6,13 @@ coverage edges are left out (the two rasterizers may break ties differently). Te
 paths' texture coordinates into equally small colour differences; a point-sampled lookup (or a cube lookup near a face edge:
 D3D9 filters each face on its own) can still land on the neighbouring texel where a coordinate sits on a
 boundary, and is allowed that on a few pixels.
-Passes whose pictures depend on conventions the two paths do not share (VPOS, whose y origin differs by
-design; VFACE; DEPTH) are compared against references in tests/test_numpy*.py instead; every sample pass
-that uses discard also uses one of those.
+VPOS: the GLSL backend keeps GL's lower-left origin (documented in the reflection), so the NumPy side is
+rendered with the same origin; VFACE keeps D3D's clockwise front faces on both sides.
 """
 import numpy as np
 import pytest
 
 import fxtool
-from fxtool.proc.reach import reach
 
 from conftest import all_samples
 
@@ -79,26 +77,18 @@ def _discontinuous_lookups(reflection) -> bool:
 
 
 def _comparable(effect, p):
+    """Every pass with a pixel shader, except one that takes POSITION as a direct parameter (D3D9 pixel
+    shaders cannot read it; the GLSL backend maps it to gl_FragCoord, the NumPy renderer to the pixel centre)
+    and one that writes DEPTH: the NumPy renderer resolves visibility by interpolated depth before shading,
+    while D3D and GL depth-test the written value, so overlapping geometry can differ."""
     if p.pixel_shader is None:
         return False
-    r = reach(effect, [b.function for b in (p.vertex_shader, p.pixel_shader) if b is not None])
-    for fn in r.functions:
-        for prm in fn.params:
-            sem = prm.semantic.name if prm.semantic else ""
-            if sem in ("VPOS", "DEPTH", "VFACE") or (sem == "POSITION" and fn is p.pixel_shader.function):
-                return False
-        if fn.return_semantic is not None and fn.return_semantic.name == "DEPTH":
-            return False
-    st = p.pixel_shader.function.return_type
-    if hasattr(st, "fields") and any(f.semantic and f.semantic.name in ("VPOS", "DEPTH") for f in st.fields):
+    fn = p.pixel_shader.function
+    if any(prm.semantic is not None and prm.semantic.name == "POSITION" for prm in fn.params):
         return False
-    for fn in r.functions:
-        for prm in fn.params:
-            t = prm.type
-            if hasattr(t, "fields") and any(f.semantic and f.semantic.name in ("VPOS", "VFACE", "DEPTH")
-                                            for f in t.fields):
-                return False
-    return True
+    outs = [fn.return_semantic] + [prm.semantic for prm in fn.params if prm.direction != "in"]
+    outs += [f.semantic for f in getattr(fn.return_type, "fields", [])]
+    return not any(s is not None and s.name == "DEPTH" for s in outs)
 
 
 def _cases():
@@ -139,7 +129,8 @@ def test_numpy_and_mesa_draw_the_same_pixels(gl, path, technique, pass_):
     if (path.name, technique) in EXTRA:
         sets[EXTRA[(path.name, technique)]] = standard_matrices("sphere", *SIZE)["WORLDVIEWPROJECTION"]
     textures = smooth_textures(e)
-    a = render(e, technique, pass_, size=SIZE, sets=sets, textures=textures)
+    # VPOS: the GLSL backend keeps GL's lower-left origin (documented); the NumPy side is asked for the same
+    a = render(e, technique, pass_, size=SIZE, sets=sets, textures=textures, vpos_origin="lower-left")
     b = render(e, technique, pass_, size=SIZE, sets=sets, backend="gl", textures=textures)
     cov_a = np.abs(a).sum(-1) > 0
     cov_b = np.abs(b).sum(-1) > 0

@@ -253,7 +253,8 @@ def interpolate(values, tris, lane_tri, bary, inv_w):
     return np.einsum("nk,nkc->nc", b, v[t])
 
 
-def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None):
+def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None,
+                 vpos_origin="upper-left"):
     """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0."""
     width, height = size
     vs, ps = shaders
@@ -278,7 +279,9 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     for key, v in varyings.items():
         v = np.asarray(v, np.float64)
         ins[key] = interpolate(v, tris, lane_tri, bary, inv_w)
-    ins["VPOS0"] = np.stack([xx, yy], -1).astype(np.float64)
+    # D3D9's VPOS counts rows from the top; "lower-left" gives the GLSL backend's documented convention
+    vpos_y = yy if vpos_origin == "upper-left" else height - 1 - yy
+    ins["VPOS0"] = np.stack([xx, vpos_y], -1).astype(np.float64)
     ins["VFACE0"] = np.where(front, 1.0, -1.0)
     ins.setdefault("POSITION0", np.stack([xx + 0.5, yy + 0.5, np.zeros(count), np.ones(count)], -1))
     out = ps(ins, uniforms, textures, quads=True)

@@ -59,9 +59,10 @@ def save_image(image, path):
 
 
 def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",
-           dtype="float32", textures=None):
+           dtype="float32", textures=None, vpos_origin="upper-left"):
     """Render a pass with defaults for unset uniforms and textures (`textures` replaces the default texture of
-    the samplers it names); returns the (H, W, 4) float image."""
+    the samplers it names); returns the (H, W, 4) float image. `vpos_origin="lower-left"` makes the NumPy
+    backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left)."""
     from . import find_pass
     from .render import default_textures, default_uniforms, render_gl, render_numpy
     p = find_pass(effect, technique, pass_)
@@ -78,7 +79,7 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
         return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures)
     from . import compile_pass
     shaders = compile_pass(effect, tech.name, p.name, dtype=dtype)
-    return render_numpy(effect, shaders, mesh, size, uniforms, textures)
+    return render_numpy(effect, shaders, mesh, size, uniforms, textures, vpos_origin)
 
 
 def run(args) -> int:
