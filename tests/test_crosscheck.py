@@ -23,7 +23,9 @@ RTOL, ATOL = 1e-5, 1e-6
 LOOSER = {("oren_nayar.fx", "on_angle"): 3e-4, ("oren_nayar_angle.fx", "oren_nayar_angle"): 3e-4,
           ("oren_nayar.fx", "eon_exact"): 5e-5,
           # the detail map is read at uv * DETAIL_SCALE (8): the coordinates' rounding difference grows with it
-          ("textured.fx", "textured"): 1e-5}
+          ("textured.fx", "textured"): 1e-5,
+          # sqrt(b * b - c) cancels near each impostor's silhouette: input rounding grows about a thousandfold
+          ("sphere_impostor.fx", "sphere_impostors"): 3e-4}
 TEXELS = 32
 POINT_FLIP_PIXELS = 0.02  # fraction of pixels where jumping lookups (env_map has two a pixel) may differ, by <= one texel step
 TEXEL_STEP = 2 * np.pi * 0.4 / TEXELS  # largest difference between neighbouring texels of the smooth textures
@@ -78,17 +80,11 @@ def _discontinuous_lookups(reflection) -> bool:
 
 def _comparable(effect, p):
     """Every pass with a pixel shader, except one that takes POSITION as a direct parameter (D3D9 pixel
-    shaders cannot read it; the GLSL backend maps it to gl_FragCoord, the NumPy renderer to the pixel centre)
-    and one that writes DEPTH: the NumPy renderer resolves visibility by interpolated depth before shading,
-    while D3D and GL depth-test the written value, so overlapping geometry can differ."""
+    shaders cannot read it; the GLSL backend maps it to gl_FragCoord, the NumPy renderer to the pixel centre)."""
     if p.pixel_shader is None:
         return False
-    fn = p.pixel_shader.function
-    if any(prm.semantic is not None and prm.semantic.name == "POSITION" for prm in fn.params):
-        return False
-    outs = [fn.return_semantic] + [prm.semantic for prm in fn.params if prm.direction != "in"]
-    outs += [f.semantic for f in getattr(fn.return_type, "fields", [])]
-    return not any(s is not None and s.name == "DEPTH" for s in outs)
+    return not any(prm.semantic is not None and prm.semantic.name == "POSITION"
+                   for prm in p.pixel_shader.function.params)
 
 
 def _cases():

@@ -434,3 +434,29 @@ def test_vface_keeps_d3d_winding_in_the_renderer(gl_ctx):
     np.testing.assert_array_equal(a[..., 0], 1.0)
     np.testing.assert_array_equal(b[..., 0], 1.0)
     assert "glFrontFace(GL_CW)" in emit_pass(e, "t", "p").reflection["vpos_convention"]
+
+
+INVERTED_DEPTH = """
+float4x4 object_to_clip : WORLDVIEWPROJECTION;
+struct vs_out { float4 pos_clip : POSITION; float depth_clip : TEXCOORD0; };
+vs_out vs_main(float4 pos_object : POSITION) {
+    vs_out o; o.pos_clip = mul(pos_object, object_to_clip); o.depth_clip = o.pos_clip.z / o.pos_clip.w; return o;
+}
+struct ps_out { float4 color : COLOR0; float depth : DEPTH; };
+ps_out ps_main(float depth_clip : TEXCOORD0, float face : VFACE) {
+    ps_out o; o.color = float4(face, 0, 0, 1); o.depth = 1 - depth_clip; return o;
+}
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+def test_pixel_shader_depth_decides_visibility(gl_ctx):
+    """With DEPTH = 1 - z the far side of the sphere wins the depth test: only back faces (VFACE -1) show,
+    in the NumPy renderer (which then shades hidden fragments too) and in Mesa."""
+    from fxtool.back.numpy.render_command import render
+    e = fxtool.loads(INVERTED_DEPTH, filename="inverted.fx")
+    for backend in ("numpy", "gl"):
+        img = render(e, size=(32, 32), backend=backend)
+        drawn = img[..., 3] == 1
+        assert drawn.sum() > 300, backend
+        assert (img[..., 0][drawn] == -1).all(), backend

@@ -185,8 +185,9 @@ def screen_coords(pos_clip, width, height):
     return (ndc[:, 0] + 1) * 0.5 * width, (1 - ndc[:, 1]) * 0.5 * height, ndc
 
 
-def rasterize(pos_clip, tris, width, height):
-    """Z-buffered coverage (D3D: 0 <= z <= 1): per pixel the index of the nearest triangle, -1 for none."""
+def rasterize(pos_clip, tris, width, height, fragments=None):
+    """Z-buffered coverage (D3D: 0 <= z <= 1): per pixel the index of the nearest triangle, -1 for none.
+    With a list as `fragments`, every covered (x, y, triangle) is also appended to it, hidden or not."""
     w = pos_clip[:, 3]
     sx, sy, ndc = screen_coords(pos_clip, width, height)
     zbuf = np.full((height, width), np.inf)
@@ -209,6 +210,9 @@ def rasterize(pos_clip, tris, width, height):
         inside = (l0 >= 0) & (l1 >= 0) & (l2 >= 0)
         z = l0 * ndc[a, 2] + l1 * ndc[b, 2] + l2 * ndc[c, 2]
         zb = zbuf[y0:y1, x0:x1]
+        if fragments is not None:
+            fy, fx = np.nonzero(inside & (z >= 0) & (z <= 1))
+            fragments.append((fx + x0, fy + y0, np.full(len(fx), t)))
         win = inside & (z < zb) & (z >= 0) & (z <= 1)
         if not win.any():
             continue
@@ -234,14 +238,35 @@ def quad_lanes(tri_id, pos_clip, tris, width, height):
     by_quad = lane_tri.reshape(-1, 4)
     helper_tri = by_quad[np.arange(len(by_quad)), np.argmax(by_quad >= 0, axis=1)]
     lane_tri = np.where(covered, lane_tri, np.repeat(helper_tri, 4))
+    return (lane_x, lane_y, lane_tri, *_lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height),
+            covered)
+
+
+def fragment_lanes(fragments, pos_clip, tris, width, height):
+    """Like quad_lanes, for every fragment of every triangle (hidden ones too): quads are per triangle."""
+    fx, fy, ft = (np.concatenate(parts) for parts in zip(*fragments))
+    qw, qh = (width + 1) // 2, (height + 1) // 2
+    keys = np.unique((ft * qh + fy // 2) * qw + fx // 2)
+    lane_tri = np.repeat(keys // (qh * qw), 4)
+    q = keys % (qh * qw)
+    lane_x = (((q % qw) * 2)[:, None] + np.array([0, 1, 0, 1])).ravel()
+    lane_y = (((q // qw) * 2)[:, None] + np.array([0, 0, 1, 1])).ravel()
+    code = lambda t, x, y: (t * (height + 1) + y) * (width + 1) + x  # noqa: E731
+    covered = np.isin(code(lane_tri, lane_x, lane_y), code(ft, fx, fy))
+    return (lane_x, lane_y, lane_tri, *_lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height),
+            covered)
+
+
+def _lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height):
+    """Screen barycentrics of each lane's pixel centre in its triangle, and whether that triangle faces front
+    (clockwise on screen with y down, as D3D9 decides)."""
     sx, sy, _ = screen_coords(pos_clip, width, height)
     a, b, c = tris[lane_tri].T
     px, py = lane_x + 0.5, lane_y + 0.5
     area = (sx[b] - sx[a]) * (sy[c] - sy[a]) - (sx[c] - sx[a]) * (sy[b] - sy[a])
     l0 = ((sx[b] - px) * (sy[c] - py) - (sx[c] - px) * (sy[b] - py)) / area
     l1 = ((sx[c] - px) * (sy[a] - py) - (sx[a] - px) * (sy[c] - py)) / area
-    bary = np.stack([l0, l1, 1 - l0 - l1], -1)
-    return lane_x, lane_y, lane_tri, bary, area > 0, covered  # clockwise on screen (y down) faces front in D3D
+    return np.stack([l0, l1, 1 - l0 - l1], -1), area > 0
 
 
 def interpolate(values, tris, lane_tri, bary, inv_w):
@@ -251,6 +276,16 @@ def interpolate(values, tris, lane_tri, bary, inv_w):
     b /= b.sum(-1, keepdims=True)
     v = values.reshape(len(values), -1)
     return np.einsum("nk,nkc->nc", b, v[t])
+
+
+def _writes_depth(effect, ps) -> bool:
+    """Does the pixel shader entry write DEPTH (return semantic, out parameter or output struct field)?"""
+    fn = effect.function(ps.entry) if isinstance(getattr(ps, "entry", None), str) else None
+    if fn is None:
+        return False
+    sems = [fn.return_semantic] + [p.semantic for p in fn.params if p.direction != "in"]
+    sems += [f.semantic for f in getattr(fn.return_type, "fields", [])]
+    return any(s is not None and s.name == "DEPTH" for s in sems)
 
 
 def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None,
@@ -269,10 +304,15 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     image = np.zeros((height, width, 4), np.float32)
     if ps is None:
         return image
-    tri_id = rasterize(pos_clip, tris, width, height)
+    writes_depth = _writes_depth(effect, ps)
+    fragments = [] if writes_depth else None
+    tri_id = rasterize(pos_clip, tris, width, height, fragments)
     if not (tri_id >= 0).any():
         return image
-    xx, yy, lane_tri, bary, front, covered = quad_lanes(tri_id, pos_clip, tris, width, height)
+    if writes_depth:  # the shader's DEPTH takes part in the depth test: shade every fragment, hidden or not
+        xx, yy, lane_tri, bary, front, covered = fragment_lanes(fragments, pos_clip, tris, width, height)
+    else:
+        xx, yy, lane_tri, bary, front, covered = quad_lanes(tri_id, pos_clip, tris, width, height)
     count = len(xx)
     inv_w = 1.0 / np.where(np.abs(pos_clip[:, 3]) < 1e-12, 1e-12, pos_clip[:, 3])
     ins = {}
@@ -290,6 +330,16 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
         raise FxError([Diagnostic(E_RENDER, "the pixel shader writes no COLOR0", Span(effect.filename, 1, 1))])
     color = np.asarray(color, np.float32)
     keep = covered & ~out["discarded"] if "discarded" in out else covered  # helper lanes write nothing
+    if writes_depth:
+        # D3D's default ZFunc LessEqual over the written depth (clamped to the viewport's [0, 1]); the
+        # nearest fragment of each pixel wins, the earlier-drawn one on ties
+        depth = np.clip(np.asarray(out["DEPTH0"], np.float64).reshape(-1), 0.0, 1.0)
+        idx = np.nonzero(keep)[0]
+        idx = idx[np.lexsort((idx, depth[idx], yy[idx] * width + xx[idx]))]
+        first = np.ones(len(idx), bool)
+        first[1:] = (yy[idx] * width + xx[idx])[1:] != (yy[idx] * width + xx[idx])[:-1]
+        keep = np.zeros_like(keep)
+        keep[idx[first]] = True
     image[yy[keep], xx[keep]] = color[keep]
     return image
 
