@@ -460,3 +460,34 @@ def test_library_check_api_on_the_seed_rewrite():
     e = fxtool.load(str(SAMPLES / "oren_nayar.fx"))
     assert [(d.code, d.line) for d in lint.check(e, select=["H"])] == [("H001", 55), ("H001", 56), ("H002", 59)]
     assert all(d.code.startswith("N") for d in lint.check(e, select=["N"]))
+
+
+def _lint_stdin(data: bytes, *argv, cwd=None):
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    r = subprocess.run([sys.executable, "-m", "fxtool", "lint", "-", *argv], input=data, capture_output=True,
+                       env=env, cwd=cwd, timeout=60)
+    return r.returncode, r.stdout.decode(), r.stderr.decode()
+
+
+def test_standard_input_as_editors_use_it(tmp_path):
+    """`fxtool lint - --stdin-filename F`: F names the text for diagnostics, config and relative includes."""
+    (tmp_path / "inc.fxh").write_text("float4x4 wvp : WORLDVIEWPROJECTION;\n")
+    (tmp_path / "fxtool.toml").write_text('[lint]\nignore = ["N001"]\n')
+    src = (SAMPLES / "part1_naming.fx").read_text().replace("float4x4 wvp : WORLDVIEWPROJECTION;", '#include "inc.fxh"')
+    name = str(tmp_path / "buffer.fx")
+    rc, out, err = _lint_stdin(src.encode(), "--stdin-filename", name, "--output-format", "concise")
+    assert rc == 1, err
+    lines = out.splitlines()
+    # the include resolved next to the named file (wvp comes from it; a header's findings are its own)
+    assert "E0102" not in out and not any("'wvp'" in line for line in lines), out
+    assert any(f"{name}:4:10: N002" in line for line in lines), out
+    assert lines and all(line.startswith(name) for line in lines)
+    assert not any(" N001 " in line for line in lines)  # the configuration next to the named file applies
+    # --fix: the fixed buffer on stdout, what remains on stderr
+    rc, out, err = _lint_stdin((SAMPLES / "part1_naming.fx").read_bytes(), "--fix", "--stdin-filename", "b.fx")
+    code = "\n".join(line for line in out.splitlines() if not line.lstrip().startswith("//"))
+    assert "float4x4 object_to_clip : WORLDVIEWPROJECTION;" in code and "wvp" not in code
+    assert rc == 1 and " N001 " in err
+    # bad input: located diagnostic, exit 2
+    rc, out, err = _lint_stdin(b"float x\xff;")
+    assert rc == 2 and "<stdin>:1:8: E0004" in out

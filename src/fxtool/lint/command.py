@@ -18,7 +18,9 @@ def add_arguments(p) -> None:
     from ..cli import add_source_arguments
     from .output import FORMATS
     p.add_argument("paths", nargs="*", default=["."], metavar="PATH",
-                   help="files or folders (folders are walked for *.fx, *.fxh, *.hlsl)")
+                   help="files or folders (folders are walked for *.fx, *.fxh, *.hlsl); - reads standard input")
+    p.add_argument("--stdin-filename", metavar="PATH",
+                   help="the name of standard input's text: for diagnostics, configuration and includes")
     p.add_argument("--output-format", choices=FORMATS, default="text", help="output format (default: text)")
     p.add_argument("--statistics", action="store_true", help="print the number of findings per rule")
     p.add_argument("--select", action="append", metavar="CODES", help="rules to enable, by code or prefix")
@@ -40,10 +42,9 @@ def _validate(selectors, known) -> None:
 
 
 def run(args) -> int:
-    from .. import __version__
     from ..cli import defines_of
     from ..outfile import write_atomic
-    from . import engine, output, registry
+    from . import engine, registry
     from .config import ConfigCache, collect_files
     known = registry.all_rules()
     opts = engine.Options(select=_codes(args.select), ignore=_codes(args.ignore),
@@ -53,6 +54,8 @@ def run(args) -> int:
     if args.config and not os.path.isfile(args.config):
         raise FxError([Diagnostic("E0301", "configuration file not found", Span(args.config, 1, 1))])
     cache = ConfigCache(args.config)
+    if "-" in args.paths:
+        return _run_stdin(args, cache, opts)
     missing = [p for p in args.paths if not os.path.exists(p)]
     results = []
     for p in missing:
@@ -75,12 +78,45 @@ def run(args) -> int:
                     res = engine.lint_text(new, path, cfg, opts)
         results.append(res)
     failed = any(r.failed for r in results)
-    out = sys.stdout
     if args.diff:
-        out.write("".join(diffs))
+        sys.stdout.write("".join(diffs))
         n = len(diffs)
         sys.stderr.write(f"Would fix {n} file{'s' if n != 1 else ''}.\n" if n else "No fixes available.\n")
         return 2 if failed else (1 if diffs else 0)
+    return _report(args, results, fixed_total, failed)
+
+
+def _run_stdin(args, cache, opts) -> int:
+    """Editor mode, as ruff's: lint the text on standard input; with --fix print the fixed text instead."""
+    from ..front.pipeline import decode_source
+    from . import engine
+    if len(args.paths) != 1:
+        raise FxError([Diagnostic("E0302", "'-' (standard input) cannot be combined with other paths",
+                                  Span("<command line>", 1, 1))])
+    path = args.stdin_filename or "<stdin>"
+    cfg = cache.for_file(path if args.stdin_filename else os.path.join(os.getcwd(), "stdin.fx"))
+    try:
+        text = decode_source(sys.stdin.buffer.read(), path)
+    except FxError as e:
+        return _report(args, [engine.FileResult(path, e.diagnostics, failed=True)], 0, True)
+    res = engine.lint_text(text, path, cfg, opts)
+    if (args.fix or args.diff) and not res.failed:
+        new, n = engine.fix_text(text, path, cfg, opts)
+        if args.diff:
+            sys.stdout.write(engine.unified_diff(path, text, new) if n and new != text else "")
+            return 1 if n and new != text else 0
+        sys.stdout.write(new)  # the fixed buffer goes back to the editor; findings that remain go to stderr
+        res = engine.lint_text(new, path, cfg, opts)
+        from . import output
+        sys.stderr.write(output.render_concise([res]))
+        return 2 if res.failed else (1 if res.diagnostics and not args.exit_zero else 0)
+    return _report(args, [res], 0, res.failed)
+
+
+def _report(args, results, fixed_total, failed) -> int:
+    from .. import __version__
+    from . import output
+    out = sys.stdout
     fmt = args.output_format
     if args.statistics:
         out.write(output.render_statistics(results))
