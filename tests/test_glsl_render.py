@@ -460,3 +460,30 @@ def test_pixel_shader_depth_decides_visibility(gl_ctx):
         drawn = img[..., 3] == 1
         assert drawn.sum() > 300, backend
         assert (img[..., 0][drawn] == -1).all(), backend
+
+
+MIXED_COMPOUND = """
+float k;
+float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }
+float4 ps_main() : COLOR {
+    int i = 1; i += 0.75 + k; i *= 2.5;          // computed in float, converted back to int (HLSL)
+    float3 v = 1; v *= k; v += float4(1, 2, 3, 4);
+    float s = 2; s /= 2;
+    return float4(i, v.x, v.y, s);
+}
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+@pytest.mark.parametrize("target", ["110", "330", "300es"])
+def test_compound_assignment_with_a_converted_value(gl_ctx, target, tmp_path):
+    """`i += 0.75 + k` on an int: i = int(1 + 1.25) = 2, then i = int(2 * 2.5) = 5 (GLSL rejects `int += float`)."""
+    import subprocess
+    program = emit_pass(fxtool.loads(MIXED_COMPOUND, filename="mixed.fx"), "t", "p", target)
+    f = tmp_path / "s.frag"
+    f.write_text(program.fragment)
+    r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + program.fragment
+    if target == "330":
+        out = draw(gl_ctx, program, {"POSITION0": quad()}, {"k": 0.5}, size=(2, 2))[0]
+        np.testing.assert_allclose(out[0, 0], [5, 1.5, 2.5, 1])

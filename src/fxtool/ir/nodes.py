@@ -258,7 +258,9 @@ class Ternary(Expr):
 
 @dataclass(slots=True, eq=False)
 class Assign(Expr):
-    """`target op value`, op in = += -= *= /= %= &= |= ^= <<= >>=. `value` is converted to the target type."""
+    """`target op value`, op in = += -= *= /= %= &= |= ^= <<= >>=. For `=` the value is converted to the target
+    type; for a compound op it has the operation's type in the target's shape, whose base can differ
+    (`i += 0.5` on an int computes in float and converts the result back, as HLSL does)."""
     op: str
     target: Expr
     value: Expr

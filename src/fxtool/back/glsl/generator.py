@@ -965,6 +965,14 @@ class StageWriter:
             return f"{target} = matrixCompMult({target}, {self.expr(v)})", P_ASSIGN
         if op in ("&=", "|=", "^=", "<<=", ">>=") and not self.t.modern:
             raise self.unsupported(f"the operator '{op}'", e.span)
+        vt = e.value.type
+        if op != "=" and isinstance(tt, NumericType) and isinstance(vt, NumericType) and vt.base != tt.base:
+            # `i += 0.5` computes in float and converts back (HLSL); GLSL has no mixed-type compound assignment
+            if any(isinstance(n, (N.Assign, N.IncDec, N.Call)) for n in N.walk(e.target)):
+                raise self.unsupported(f"'{op}' with a converted value on a target with side effects", e.span)
+            wide = self.gtype(tt.with_base(vt.base), e.span)
+            inner = f"{wide}({self.expr(e.target)}) {op[:-1]} {self.expr(e.value, P_MUL + 1)}"
+            return f"{target} = {self.gtype(tt, e.span)}({inner})", P_ASSIGN
         value = self.operand(e.value, P_ASSIGN) if op != "=" else self.expr(e.value, P_ASSIGN)
         return f"{target} {op} {value}", P_ASSIGN
 
