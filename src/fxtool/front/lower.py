@@ -204,8 +204,6 @@ class Lowerer:
                     var.annotations = self.annotations(r)
                 elif r.data == "initializer":
                     init_node = r.children[0]
-            if "row_major" in mods or "column_major" in mods:
-                pass  # packing only; kept in storage for reflection
             if init_node is not None:
                 if isinstance(init_node, Tree) and init_node.data == "sampler_state":
                     var.states = [self.state(s, sampler=True) for s in init_node.children]
@@ -820,7 +818,7 @@ class Lowerer:
             return self.bad(sp)
         if op in ("&&", "||"):
             base = "bool"
-        elif op in ("&", "|", "^", "<<", ">>", "%") and op != "%":
+        elif op in ("&", "|", "^", "<<", ">>"):
             base = promote(lt.base, rt.base)
             if base not in ("int", "uint", "bool"):
                 self.error(E_TYPE, f"operator '{op}' needs integer operands, not '{lt}' and '{rt}'", sp)

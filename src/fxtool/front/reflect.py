@@ -23,10 +23,7 @@ def _value(v):
 
 
 def _expr_text(e: N.Expr) -> str:
-    src = None
-    for f in (e.span.file,):
-        src = f
-    return f"<expression at {src}:{e.span.line}:{e.span.col}>"
+    return f"<expression at {e.span.file}:{e.span.line}:{e.span.col}>"
 
 
 def _default(g: N.Variable):

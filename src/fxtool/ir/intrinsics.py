@@ -5,7 +5,7 @@ message. Parameter types are what each argument must be converted to; the loweri
 """
 from __future__ import annotations
 
-from .types import (BOOL, FLOAT, FLOAT4, INT, NumericType, SamplerType, Type, matrix, vector)
+from .types import BOOL, FLOAT, FLOAT4, VOID, NumericType, SamplerType, Type, matrix, vector
 
 # Component-wise float functions of one argument: T -> T (ints are converted to float).
 FLOAT_UNARY = frozenset("""sin cos tan asin acos atan sinh cosh tanh exp exp2 log log2 log10 sqrt rsqrt
@@ -20,9 +20,7 @@ ANY_TERNARY = frozenset(["clamp"])
 BOOL_UNARY = frozenset("isnan isinf isfinite".split())
 REDUCE_BOOL = frozenset("all any".split())
 
-TEXTURE_FUNCS = {
-    # name: (sampler dim, coordinate size, extra float args sizes)
-}
+TEXTURE_FUNCS = {}  # name: (sampler dim, coordinate size, sizes of the extra gradient arguments)
 for _dim, _n in (("1D", 1), ("2D", 2), ("3D", 3), ("CUBE", 3)):
     _p = "tex" + _dim
     TEXTURE_FUNCS[_p] = (_dim, _n, ())
@@ -184,7 +182,7 @@ def resolve(name: str, args: list):
     if name == "sincos":
         want(3)
         t = _num(args[0], 0).with_base("float")
-        return [t, t, t], SIMPLE_VOID, (1, 2)
+        return [t, t, t], VOID, (1, 2)
     if name in ("modf", "frexp"):
         want(2)
         t = _num(args[0], 0).with_base("float")
@@ -199,7 +197,7 @@ def resolve(name: str, args: list):
     if name == "clip":
         want(1)
         t = _num(args[0], 0)
-        return [t.with_base("float")], SIMPLE_VOID, ()
+        return [t.with_base("float")], VOID, ()
     if name in ("asfloat", "asint", "asuint"):
         want(1)
         t = _num(args[0], 0)
@@ -240,7 +238,3 @@ def _resolve_mul(a: NumericType, b: NumericType):
     k = min(a.cols, b.rows)
     return [matrix(base, a.rows, k), matrix(base, k, b.cols)], matrix(base, a.rows, b.cols), ()
 
-
-from .types import VOID as SIMPLE_VOID  # noqa: E402  (kept at the end: used only as a value above)
-
-__all__ = ["resolve", "is_intrinsic", "NAMES", "TEXTURE_FUNCS", "BOOL", "INT"]

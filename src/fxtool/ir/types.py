@@ -12,7 +12,7 @@ FLOAT_BASES = ("half", "float", "double")
 BASE_ALIASES = {"fixed": "half", "min16float": "half", "min10float": "half", "min16int": "int",
                 "min12int": "int", "min16uint": "uint", "dword": "uint"}
 
-SAMPLER_KINDS = ("sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE", "sampler_state")
+SAMPLER_KINDS = ("sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE")
 TEXTURE_KINDS = ("texture", "texture1D", "texture2D", "texture3D", "textureCUBE", "Texture",
                  "Texture1D", "Texture2D", "Texture3D", "TextureCube")
 
@@ -116,7 +116,7 @@ class StructType(Type):
 
 @dataclass(frozen=True, slots=True)
 class SamplerType(Type):
-    kind: str  # one of SAMPLER_KINDS without sampler_state
+    kind: str  # one of SAMPLER_KINDS
 
     @property
     def dim(self) -> str:
@@ -192,7 +192,7 @@ def _parse_builtin(name: str) -> Optional[Type]:
         return FLOAT4X4
     if name in ("vertexshader", "pixelshader", "VertexShader", "PixelShader"):
         return SHADER
-    if name in SAMPLER_KINDS and name != "sampler_state":
+    if name in SAMPLER_KINDS:
         return SamplerType(name)
     if name in TEXTURE_KINDS:
         return TextureType(name)
