@@ -31,9 +31,7 @@ def probe_factory(effect, entry: str, dtype: str, ports):
     import numpy as np
     try:
         shader = effect.compile_numpy(entry, dtype=dtype, nan_checks=True)
-    except Exception:  # no backend / no checked mode: the stress report says so
-        return None
-    if not hasattr(shader, "nan_source"):
+    except Exception:  # the entry does not compile in checked mode: the stress report says so
         return None
     ops = _ops_by_line(effect, entry)
 

@@ -122,7 +122,7 @@ class Lowerer:
 
     # ------------------------------------------------------------------ top level
     def lower(self, tree: Tree) -> N.Effect:
-        for pragma_span, text in getattr(self.pre, "pragmas", ()):
+        for pragma_span, text in self.pre.pragmas:
             t = text.replace(" ", "").lower()
             if t.startswith("pack_matrix("):
                 mode = t[len("pack_matrix("):].rstrip(")")
@@ -135,7 +135,7 @@ class Lowerer:
             if handler is not None:
                 handler(item)
         self.effect.warnings = self.warnings
-        self.effect.files = getattr(self.pre, "files", {})
+        self.effect.files = self.pre.files
         self.effect.source = self.pre
         if self.diags:
             raise FxError(sorted(self.diags, key=lambda d: (d.span.file != self.filename, d.span.file,

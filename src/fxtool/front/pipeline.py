@@ -42,9 +42,7 @@ def compile_effect(source: str, filename: str = "<string>", defines: Optional[Ma
                    include_dirs: Optional[Sequence[str]] = None):
     from . import lower, parser, preprocess
     pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []))
-    files = getattr(pre, "files", None)
-    if files is not None and filename not in files:
-        files[filename] = source
+    pre.files.setdefault(filename, source)
     # The parse tree is acyclic and short-lived: cyclic GC passes over its many small objects only cost time
     # (measured: about 2x on the whole front end).
     was_enabled = gc.isenabled()

@@ -114,7 +114,7 @@ def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
             import moderngl
             f = moderngl.LINEAR if linear else moderngl.NEAREST
             sampler.filter = (f, f)
-            glo = sampler.glo if hasattr(sampler, "glo") else sampler._glo
+            glo = sampler._glo  # moderngl exposes no public GL name for samplers
             for axis, mode in zip(_TEXTURE_WRAP, wraps):
                 _gl().glSamplerParameteri(glo, axis, mode)
             _gl().glSamplerParameterfv(glo, _TEXTURE_BORDER_COLOR, (ctypes.c_float * 4)(*border))

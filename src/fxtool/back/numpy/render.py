@@ -280,7 +280,7 @@ def interpolate(values, tris, lane_tri, bary, inv_w):
 
 def _writes_depth(effect, ps) -> bool:
     """Does the pixel shader entry write DEPTH (return semantic, out parameter or output struct field)?"""
-    fn = effect.function(ps.entry) if isinstance(getattr(ps, "entry", None), str) else None
+    fn = effect.function(ps.entry)
     if fn is None:
         return False
     sems = [fn.return_semantic] + [p.semantic for p in fn.params if p.direction != "in"]
