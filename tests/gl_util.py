@@ -6,7 +6,7 @@ import pytest
 
 def egl_context():
     """The library's shared headless EGL context (Mesa llvmpipe on CI); skip only when EGL is missing."""
-    from fxtool.back.glsl import mesa
+    from fxtool.run import mesa
     from fxtool.diagnostics import FxError
     try:
         return mesa.context()
@@ -20,8 +20,8 @@ def gl_ctx():
 
 
 def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
-    """fxtool.back.glsl.mesa.bind_samplers, with a mid-grey 2x2 texture for samplers the test gives none."""
-    from fxtool.back.glsl import mesa
+    """fxtool.run.mesa.bind_samplers, with a mid-grey 2x2 texture for samplers the test gives none."""
+    from fxtool.run import mesa
     full = dict(textures)
     for s in reflection["samplers"]:
         if s["name"] not in full and s.get("texture") not in full:
@@ -38,7 +38,7 @@ def draw(ctx, program, attributes: dict, uniforms: dict, textures=None, size=(8,
     (row 0 is the bottom row, as GL reads it)."""
     import moderngl
 
-    from fxtool.back.glsl import mesa
+    from fxtool.run import mesa
     refl = program.reflection
     prog = ctx.program(vertex_shader=program.vertex, fragment_shader=program.fragment)
     mesa.upload_uniforms(prog, refl, uniforms, strict=True)

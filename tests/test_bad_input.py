@@ -191,7 +191,7 @@ def test_fuzz_mutated_samples_never_crash(data):
 @settings(max_examples=100, deadline=None)
 @given(st.binary(max_size=400))
 def test_fuzz_random_bytes_through_decoder(blob):
-    from fxtool.front.pipeline import decode_source
+    from fxtool.source import decode_source
     try:
         fxtool.loads(decode_source(blob, "blob.fx"), "blob.fx")
     except fxtool.FxError as e:

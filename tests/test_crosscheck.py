@@ -118,8 +118,8 @@ def _interior(mask):
 
 @pytest.mark.parametrize("path,technique,pass_", _cases())
 def test_numpy_and_mesa_draw_the_same_pixels(gl, path, technique, pass_):
-    from fxtool.back.numpy.render_command import render
-    from fxtool.back.numpy.render import standard_matrices
+    from fxtool.run.render import render
+    from fxtool.run.render import standard_matrices
     e = fxtool.load(path)
     sets = {}
     if (path.name, technique) in EXTRA:

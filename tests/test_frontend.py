@@ -305,7 +305,7 @@ struct ps_in { float4 p : SV_Position; float2 uv : texcoord; float4 c : Color1; 
 float4 ps(ps_in input, bool front : SV_IsFrontFace) : SV_Target2 { return input.c; }
 float ps_depth(float4 pos : SV_POSITION, out float d : SV_Depth) : SV_TARGET { d = 0; return 0; }
 """)
-    from fxtool.front.lower import stage_semantic
+    from fxtool.ir.semantics import stage_semantic
     st = e.structs[0]
     assert [str(f.semantic) for f in st.fields] == ["POSITION0", "TEXCOORD0", "COLOR1"]
     assert str(stage_semantic(st.fields[0].semantic, "pixel", "in")) == "VPOS0"
@@ -319,7 +319,8 @@ def test_pragma_pack_matrix_and_defines(tmp_path):
     e = load(src)
     assert e.pack_matrix == "row_major"
     r = e.function("f").body.stmts[0].value
-    assert fxtool.front.lower.const_value(r) == 2
+    from fxtool.proc.constfold import const_value
+    assert const_value(r) == 2
 
 
 def test_include_and_defines_from_caller(tmp_path):

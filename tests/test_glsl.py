@@ -225,7 +225,7 @@ def test_cli_error_is_a_diagnostic(tmp_path, capsys):
 
 
 def test_cli_write_is_atomic(tmp_path, monkeypatch):
-    from fxtool.back.glsl import command
+    from fxtool.cli import glsl as command
     out = tmp_path / "o"
     out.mkdir()
     (out / "main.p0.vert").write_text("old")

@@ -410,7 +410,7 @@ def test_ddy_keeps_d3d_orientation(gl_ctx):
 
 
 def test_derivatives_match_the_numpy_renderer(gl_ctx):
-    from fxtool.back.numpy.render_command import render
+    from fxtool.run.render import render
     e = fxtool.loads(DERIVATIVES, filename="deriv.fx")
     a = render(e, size=(8, 8), mesh="quad")
     b = render(e, size=(8, 8), mesh="quad", backend="gl")
@@ -427,7 +427,7 @@ technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = co
 
 def test_vface_keeps_d3d_winding_in_the_renderer(gl_ctx):
     """D3D9's front faces are clockwise on screen: the quad mesh's are, in the NumPy renderer and in Mesa."""
-    from fxtool.back.numpy.render_command import render
+    from fxtool.run.render import render
     e = fxtool.loads(FACING, filename="facing.fx")
     a = render(e, size=(4, 4), mesh="quad")
     b = render(e, size=(4, 4), mesh="quad", backend="gl")
@@ -453,7 +453,7 @@ technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = co
 def test_pixel_shader_depth_decides_visibility(gl_ctx):
     """With DEPTH = 1 - z the far side of the sphere wins the depth test: only back faces (VFACE -1) show,
     in the NumPy renderer (which then shades hidden fragments too) and in Mesa."""
-    from fxtool.back.numpy.render_command import render
+    from fxtool.run.render import render
     e = fxtool.loads(INVERTED_DEPTH, filename="inverted.fx")
     for backend in ("numpy", "gl"):
         img = render(e, size=(32, 32), backend=backend)

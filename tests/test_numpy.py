@@ -558,7 +558,7 @@ def test_derivatives_inside_pixel_quads():
 def test_render_runs_pixel_quads_with_helper_lanes():
     """The renderer runs whole 2x2 quads: on a full-screen quad d(uv)/dpixel is exactly 1 / size."""
     import numpy as np
-    from fxtool.back.numpy.render_command import render
+    from fxtool.run.render import render
     src = """float4x4 object_to_clip : WORLDVIEWPROJECTION;
 float4 vs(float4 pos : POSITION, inout float2 uv : TEXCOORD0) : POSITION { return pos; }
 float4 ps(float2 uv : TEXCOORD0) : COLOR { return float4(ddx(uv.x) * 8, ddy(uv.y) * 6, 0, 1); }

@@ -110,7 +110,7 @@ def test_render_png_and_bad_arguments(tmp_path):
 
 def test_render_every_sample_pass_without_traceback(tmp_path):
     import fxtool as fx
-    from fxtool.back.numpy.render_command import render
+    from fxtool.run.render import render
     from conftest import all_samples
     drawn = 0
     for path in all_samples():
@@ -125,7 +125,7 @@ def test_render_every_sample_pass_without_traceback(tmp_path):
 
 def test_float64_mode_agrees_with_float32_on_every_sample_pass():
     import fxtool as fx
-    from fxtool.back.numpy.render_command import render
+    from fxtool.run.render import render
     from fxtool.proc.reach import reach
     from conftest import all_samples
     for path in all_samples():

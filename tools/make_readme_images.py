@@ -12,7 +12,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 
 import fxtool  # noqa: E402
-from fxtool.back.numpy.render_command import render  # noqa: E402
+from fxtool.run.render import render  # noqa: E402
 
 # Lambert with the same interface as samples/oren_nayar.fx (its vertex shader, the same uniforms).
 LAMBERT_PS = r"""

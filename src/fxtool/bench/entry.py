@@ -27,7 +27,7 @@ def find_entry(effect: N.Effect, name: str) -> N.Function:
 
 def entry_inputs(fn: N.Function, stage: str = "pixel") -> list:
     """The varying inputs of an entry (parameters and struct fields with semantics), in declaration order."""
-    from ..front.lower import stage_semantic
+    from ..ir.semantics import stage_semantic
     ports = []
     for p in fn.params:
         if p.is_uniform or p.direction == "out":
@@ -51,7 +51,7 @@ def entry_uniforms(effect: N.Effect, fn: N.Function) -> list:
 
 def default_value(var: N.Variable):
     """The initializer's constant value of a uniform, or None."""
-    from ..front.lower import const_value
+    from ..proc.constfold import const_value
     if var.init is None:
         return None
     try:

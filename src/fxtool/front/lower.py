@@ -9,8 +9,9 @@ from lark import Token, Tree
 from ..diagnostics import Diagnostic, FxError, Span
 from ..ir import intrinsics
 from ..ir import nodes as N
+from ..ir.semantics import parse_semantic
 from ..proc.flow import always_exits
-from ..proc.constfold import cast_scalar as _cast_literal, const_value  # noqa: F401 (re-exported)
+from ..proc.constfold import cast_scalar as _cast_literal, const_value
 from ..ir.types import (BOOL, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, SimpleType,
                         StructField, StructType, Type, parse_builtin, promote, vector)
 
@@ -22,8 +23,6 @@ PS_PROFILES = {"ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2
                "ps_3_sw", "ps_4_0", "ps_4_0_level_9_1", "ps_4_0_level_9_3", "ps_4_1", "ps_5_0"}
 
 # Direct3D 10 system-value names accepted for their DX9 equivalents, as fxc does for SM 2/3 profiles.
-SV_SEMANTICS = {"SV_TARGET": "COLOR", "SV_POSITION": "POSITION", "SV_DEPTH": "DEPTH", "SV_ISFRONTFACE": "VFACE"}
-
 SWIZZLE_SETS = ("xyzw", "rgba")
 
 # Error codes (documented in docs/diagnostics.md).
@@ -40,24 +39,6 @@ E_TECH_FUNCTION = "E0210"
 E_PROFILE = "E0211"
 E_CONST = "E0212"
 E_BAD_STMT = "E0213"
-
-
-def parse_semantic(text: str) -> N.Semantic:
-    """`texcoord1` → TEXCOORD1, `COLOR` → COLOR0, `SV_Target2` → COLOR2 (raw text kept)."""
-    up = text.upper()
-    i = len(up)
-    while i > 0 and up[i - 1].isdigit():
-        i -= 1
-    name, index = up[:i], int(up[i:]) if i < len(up) else 0
-    name = SV_SEMANTICS.get(name, name)
-    return N.Semantic(name, index, text)
-
-
-def stage_semantic(sem: N.Semantic, stage: str, direction: str) -> N.Semantic:
-    """The DX9 meaning of a semantic at a use: `SV_Position` read by a pixel shader is VPOS."""
-    if sem.name == "POSITION" and stage == "pixel" and direction == "in" and sem.raw.upper().startswith("SV_"):
-        return N.Semantic("VPOS", sem.index, sem.raw)
-    return sem
 
 
 class Lowerer:

@@ -8,7 +8,6 @@ import sys
 def pages() -> dict:
     """file name -> markdown text for every rule page and the index."""
     from . import registry
-    from .command_rule import render_doc
     rules = registry.all_rules()
     out = {f"{code}.md": render_doc(r) for code, r in rules.items()}
     lines = ["# fxtool lint rules", "",
@@ -66,6 +65,13 @@ as C100.
     - id: fxtool-lint        # or fxtool-lint-fix to apply the safe fixes
 ```
 """
+
+
+def render_doc(r) -> str:
+    """The rule's markdown page: title, fix availability, then the module docstring's sections."""
+    body = r.doc.split("\n", 1)[1].strip() if "\n" in r.doc else ""
+    fix = "Fix is always available." if r.fixable else "Fix is not available."
+    return f"# {r.name} ({r.code})\n\n{r.summary}\n\nCategory: {r.category}. {fix}\n\n{body}\n"
 
 
 def main(argv=None) -> int:

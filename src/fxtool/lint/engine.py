@@ -107,13 +107,13 @@ def _run_rules(effect, path: str, cfg, codes: set) -> list:
 
 
 def read_text(path: str) -> str:
-    from ..front.pipeline import read_source
+    from ..source import read_source
     return read_source(path)
 
 
 def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     """Lint source text that belongs to `path` (parse errors come back as error diagnostics)."""
-    from ..front.pipeline import compile_effect
+    from .. import loads as compile_effect
     codes = enabled_codes(cfg, opts, path)
     try:
         effect = compile_effect(text, path, opts.defines, opts.include_dirs)
@@ -222,7 +222,7 @@ def apply_fixes(text: str, fixes) -> tuple:
 def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> tuple:
     """Repeatedly lint and apply safe fixes until none apply. Returns (text, number of fixes applied).
     A round whose result no longer parses is discarded."""
-    from ..front.pipeline import compile_effect
+    from .. import loads as compile_effect
     total = 0
     for _ in range(max_rounds):
         res = lint_text(text, path, cfg, opts)

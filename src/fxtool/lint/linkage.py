@@ -1,7 +1,7 @@
 """Shader stage signatures for the correctness rules: the semantics a function writes (outputs) or reads (inputs)."""
 from __future__ import annotations
 
-from ..front.lower import stage_semantic
+from ..ir.semantics import stage_semantic
 from ..ir import nodes as N
 from .context import struct_of
 

@@ -10,7 +10,7 @@ import re
 from dataclasses import dataclass, field
 
 from ...diagnostics import Diagnostic, FxError, Span, UNKNOWN_SPAN
-from ...front.lower import stage_semantic
+from ...ir.semantics import stage_semantic
 from ...proc.constfold import static_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type

@@ -77,3 +77,4 @@ TARGETS = {
     "100es": Target("100es", 100, True),
     "300es": Target("300es", 300, True),
 }
+TARGET_NAMES = tuple(TARGETS)

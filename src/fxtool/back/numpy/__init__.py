@@ -73,7 +73,7 @@ def _key(v):
 
 def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None) -> str:
     """The generated Python module text for an entry point."""
-    from .codegen import ModuleGen
+    from .generator import ModuleGen
     fn = _find_entry(effect, entry)
     if dtype not in ("float32", "float64"):
         raise ValueError(f"dtype must be 'float32' or 'float64', not {dtype!r}")

@@ -1,0 +1,1427 @@
+"""Generates a readable Python/NumPy module from an entry point of the typed effect model.
+
+Straight-line HLSL becomes plain NumPy expressions on batch arrays. Control flow that depends on varying
+values runs under lane masks (both sides of an `if`; `return`/`discard`/`break` retire lanes; loops run
+while any lane is active); control flow on uniform values stays plain Python.
+"""
+from __future__ import annotations
+
+import builtins
+import keyword
+import re
+
+from ...diagnostics import Diagnostic, FxError
+from ...ir.semantics import stage_semantic
+from ...proc.constfold import const_value
+from ...ir import nodes as N
+from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
+from ...proc.reach import reach
+
+E_UNSUPPORTED = "E0501"
+E_ENTRY = "E0502"
+
+RESERVED = (set(keyword.kwlist) | set(getattr(keyword, "softkwlist", [])) | set(dir(builtins))
+            | {"np", "self", "shader", "run"})
+
+
+def py_name(name: str) -> str:
+    """An HLSL identifier as a Python identifier that cannot clash with keywords, builtins or generated names."""
+    if name.startswith("_"):
+        return "u" + name
+    if name in RESERVED:
+        return name + "_"
+    return name
+
+
+def rank(t) -> int:
+    if isinstance(t, NumericType):
+        return 2 if t.is_matrix else 1 if t.is_vector else 0
+    return 0
+
+
+def comp_shape(t) -> tuple:
+    if t.is_matrix:
+        return (t.rows, t.cols)
+    if t.is_vector:
+        return (t.cols,)
+    return ()
+
+
+def _root(e):
+    while isinstance(e, (N.Swizzle, N.MatrixSwizzle, N.Member, N.Index)):
+        e = e.base
+    return e.var if isinstance(e, N.VarRef) else None
+
+
+def _is_atomic(s: str) -> bool:
+    if s.startswith(("-", "~")):
+        return False
+    depth = 0
+    for ch in s:
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth -= 1
+        elif ch == " " and depth == 0:
+            return False
+    return True
+
+
+def paren(s: str) -> str:
+    return s if _is_atomic(s) else f"({s})"
+
+
+def _retires(node, loop_level=True):
+    """Does a statement contain return/discard (or break/continue targeting the enclosing loop)?"""
+    stack = [(node, False)]
+    while stack:
+        n, in_loop = stack.pop()
+        if isinstance(n, (N.Return, N.Discard)):
+            return True
+        if isinstance(n, (N.Break, N.Continue)) and not in_loop and loop_level:
+            return True
+        if isinstance(n, N.Stmt):
+            inner = in_loop or isinstance(n, (N.For, N.While, N.DoWhile))
+            for c in N.children(n):
+                if isinstance(c, N.Stmt):
+                    stack.append((c, inner))
+    return False
+
+
+def _has_continue(body):
+    stack = [body]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, N.Continue):
+            return True
+        if isinstance(n, (N.For, N.While, N.DoWhile)):
+            continue
+        stack.extend(c for c in N.children(n) if isinstance(c, N.Stmt))
+    return False
+
+
+class Analysis:
+    """Which variables may hold different values per lane (conservative: 'varying' is always safe)."""
+
+    def __init__(self, fn, is_entry, masked_start, varying_globals):
+        self.fn = fn
+        self.V = set()
+        self.vg = varying_globals
+        for p in fn.params:
+            if not (is_entry and "uniform" in p.storage):
+                self.V.add(id(p))
+        self.masked_start = masked_start
+        if fn.body is not None:
+            for _ in range(50):
+                before = len(self.V)
+                self.after_retire = masked_start
+                self.stmt(fn.body, masked_start)
+                if len(self.V) == before:
+                    break
+
+    def varying(self, e) -> bool:
+        for n in N.walk(e):
+            if isinstance(n, N.VarRef):
+                v = n.var
+                if id(v) in self.V or (v.kind == "global" and id(v) in self.vg):
+                    return True
+            elif isinstance(n, N.Call):
+                return True
+            elif isinstance(n, N.IntrinsicCall) and n.name.startswith("tex"):
+                return True
+        return False
+
+    def loop_masked(self, s, ctx) -> bool:
+        cond = s.cond
+        if cond is not None and self.varying(cond):
+            return True
+        if _has_continue(s.body):
+            return True
+        if ctx and _retires(s.body):
+            return True
+        return self._retire_under_varying(s.body)
+
+    def _retire_under_varying(self, body) -> bool:
+        stack = [(body, False)]
+        while stack:
+            n, var = stack.pop()
+            if isinstance(n, (N.Return, N.Discard, N.Break, N.Continue)) and var:
+                return True
+            if isinstance(n, N.If):
+                v2 = var or self.varying(n.cond)
+                stack.append((n.then, v2))
+                if n.otherwise is not None:
+                    stack.append((n.otherwise, v2))
+            elif isinstance(n, (N.For, N.While, N.DoWhile)):
+                v2 = var or (n.cond is not None and self.varying(n.cond))
+                stack.append((n.body, v2))
+            elif isinstance(n, N.Block):
+                stack.extend((c, var) for c in n.stmts)
+        return False
+
+    def mark(self, target, ctx, value_varying):
+        v = _root(target)
+        if v is None:
+            return
+        if ctx or value_varying or self._index_varying(target):
+            if v.kind == "global":
+                self.vg.add(id(v))
+            self.V.add(id(v))
+
+    def _index_varying(self, target):
+        e = target
+        while isinstance(e, (N.Swizzle, N.MatrixSwizzle, N.Member, N.Index)):
+            if isinstance(e, N.Index) and self.varying(e.index):
+                return True
+            e = e.base
+        return False
+
+    def exprs(self, e, ctx):
+        for n in N.walk(e):
+            if isinstance(n, N.Assign):
+                self.mark(n.target, ctx, self.varying(n.value) or (n.op != "=" and self.varying(n.target)))
+            elif isinstance(n, N.IncDec):
+                self.mark(n.target, ctx, self.varying(n.target))
+            elif isinstance(n, N.Call):
+                for a, p in zip(n.args, n.function.params):
+                    if p.direction != "in" and a is not None:
+                        self.mark(a, True, True)
+            elif isinstance(n, N.IntrinsicCall) and n.name in ("sincos", "modf", "frexp"):
+                vary = any(self.varying(a) for a in n.args[:1])
+                for a in n.args[1:]:
+                    self.mark(a, ctx, vary)
+
+    def stmt(self, s, ctx):
+        ctx = ctx or self.after_retire
+        if isinstance(s, N.Block):
+            for x in s.stmts:
+                self.stmt(x, ctx or self.after_retire)
+        elif isinstance(s, N.DeclStmt):
+            for v in s.vars:
+                if v.init is not None:
+                    self.exprs(v.init, ctx)
+                    if self.varying(v.init):
+                        self.V.add(id(v))
+        elif isinstance(s, N.ExprStmt):
+            self.exprs(s.expr, ctx)
+        elif isinstance(s, N.If):
+            self.exprs(s.cond, ctx)
+            c2 = ctx or self.varying(s.cond)
+            self.stmt(s.then, c2)
+            if s.otherwise is not None:
+                self.stmt(s.otherwise, c2)
+            if c2 and _retires(s, loop_level=False):
+                self.after_retire = True
+        elif isinstance(s, (N.For, N.While, N.DoWhile)):
+            if isinstance(s, N.For) and s.init is not None:
+                self.stmt(s.init, ctx)
+            masked = self.loop_masked(s, ctx)
+            c2 = ctx or masked
+            if s.cond is not None:
+                self.exprs(s.cond, c2)
+            self.stmt(s.body, c2)
+            if isinstance(s, N.For) and s.step is not None:
+                self.exprs(s.step, c2)
+            if c2 and _retires(s.body, loop_level=False):
+                self.after_retire = True
+        elif isinstance(s, N.Return):
+            if s.value is not None:
+                self.exprs(s.value, ctx)
+            if ctx:
+                self.after_retire = True
+        elif isinstance(s, N.Discard):
+            if ctx:
+                self.after_retire = True
+
+
+class Frame:
+    """A function or masked loop: `base` is the mask variable of its active lanes (None = all lanes)."""
+
+    def __init__(self, kind, base=None, lp=None, it=None, plain=False):
+        self.kind = kind  # "function" | "loop"
+        self.base = base
+        self.lp = lp
+        self.it = it
+        self.plain = plain  # a plain Python loop (uniform condition, no masked exits)
+
+
+class ModuleGen:
+    def __init__(self, effect, entry_fn, stage, args, dtype, nan_checks, binding_args=None):
+        self.effect = effect
+        self.entry = entry_fn
+        self.stage = stage
+        self.args = tuple(args)
+        self.binding_args = binding_args
+        self.dtype = dtype
+        self.nan = nan_checks
+        self.reach = reach(effect, [entry_fn])
+        self.top = []  # module-level lines (constants, struct classes)
+        self.consts = {}
+        self.names = {}  # id(Variable or Function or StructType) -> python name
+        self.taken = set()
+        self.sites = {}  # (file, line) -> id
+        self.site_list = [None]
+        self.discarders = self._discarders()
+        self.varying_globals = set()
+        self.written_globals = {}
+        self._scan_global_writes()
+
+    # ------------------------------------------------------------------ names
+    def alloc(self, base, taken):
+        name = py_name(base)
+        cand, k = name, 1
+        while cand in taken:
+            cand = f"{name}_{k}"
+            k += 1
+        taken.add(cand)
+        return cand
+
+    def global_name(self, obj, base):
+        if id(obj) not in self.names:
+            self.names[id(obj)] = self.alloc(base, self.taken)
+        return self.names[id(obj)]
+
+    def const(self, code):
+        """A module-level constant array (hoisted so it is built once)."""
+        if code not in self.consts:
+            name = f"_k{len(self.consts)}"
+            self.consts[code] = name
+            self.top.append(f"{name} = {code}")
+        return self.consts[code]
+
+    def site(self, span):
+        key = (span.file, span.line)
+        if key not in self.sites:
+            self.sites[key] = len(self.site_list)
+            text = ""
+            src = self.effect.files.get(span.file) if isinstance(self.effect.files, dict) else None
+            if src is not None:
+                lines = src.split("\n")
+                if 0 < span.line <= len(lines):
+                    text = lines[span.line - 1].strip()
+            self.site_list.append((span.file, span.line, text))
+        return self.sites[key]
+
+    # ------------------------------------------------------------------ types
+    def np_dtype(self, base):
+        if base == "bool":
+            return "np.bool_"
+        if base == "int":
+            return "np.int32"
+        if base == "uint":
+            return "np.uint32"
+        return "_dt"
+
+    def desc(self, t):
+        if isinstance(t, NumericType):
+            return f"('n', {comp_shape(t)!r}, {self.np_dtype(t.base)})"
+        if isinstance(t, StructType):
+            return self.struct_name(t)
+        if isinstance(t, ArrayType):
+            return f"('a', {t.size}, {self.desc(t.elem)})"
+        return "None"
+
+    def uniform_desc(self, t):
+        if isinstance(t, ArrayType) and isinstance(t.elem, NumericType):
+            return f"('u', {t.size}, {comp_shape(t.elem)!r}, {self.np_dtype(t.elem.base)})"
+        return self.desc(t)
+
+    def struct_name(self, st):
+        return self.global_name(st, st.name)
+
+    def zero(self, t):
+        if isinstance(t, NumericType):
+            if not comp_shape(t):
+                return {"bool": "False", "int": "0", "uint": "0"}.get(t.base, "0.0")
+            return self.const(f"np.zeros({comp_shape(t)!r}, {self.np_dtype(t.base)})")
+        if isinstance(t, StructType):
+            return f"{self.struct_name(t)}()"
+        if isinstance(t, ArrayType):
+            return f"_rt.zero({self.desc(t)})"
+        return "None"
+
+    # ------------------------------------------------------------------ pre-scans
+    def _discarders(self):
+        out = set()
+        fns = self.reach.functions
+        changed = True
+        while changed:
+            changed = False
+            for f in fns:
+                if id(f) in out or f.body is None:
+                    continue
+                for n in N.walk(f.body):
+                    if isinstance(n, N.Discard) or (isinstance(n, N.IntrinsicCall) and n.name == "clip") \
+                            or (isinstance(n, N.Call) and id(n.function) in out):
+                        out.add(id(f))
+                        changed = True
+                        break
+        return out
+
+    def _scan_global_writes(self):
+        for f in self.reach.functions:
+            if f.body is None:
+                continue
+            ws = set()
+            for n in N.walk(f.body):
+                tgt = None
+                if isinstance(n, (N.Assign, N.IncDec)):
+                    tgt = n.target
+                if tgt is not None:
+                    v = _root(tgt)
+                    if v is not None and v.kind == "global":
+                        ws.add(id(v))
+                        self.varying_globals.add(id(v))
+                if isinstance(n, N.Call):
+                    for a, p in zip(n.args, n.function.params):
+                        if p.direction != "in" and a is not None:
+                            v = _root(a)
+                            if v is not None and v.kind == "global":
+                                ws.add(id(v))
+                                self.varying_globals.add(id(v))
+            self.written_globals[id(f)] = ws
+
+    # ------------------------------------------------------------------ module
+    def generate(self) -> str:
+        eff = self.effect
+        entry = self.entry
+        # names: globals and functions first (they are visible in every function)
+        for g in self.reach.globals:
+            self.global_name(g, g.name)
+        for f in self.reach.functions:
+            self.global_name(f, f.name)
+        for p in entry.params:
+            if "uniform" in p.storage:
+                self.global_name(p, p.name)
+        for st in self.reach.structs:
+            self.struct_name(st)
+        self.taken |= {"inputs", "uniforms", "textures"}
+
+        body = []  # lines of _run
+        ind = "    "
+        # uniforms and globals, in declaration order (initializers may read earlier globals: preshaders)
+        gen_g = FunctionGen(self, None, False)
+        for g in self.reach.globals:
+            name = self.names[id(g)]
+            if isinstance(g.type, TextureType):
+                continue
+            if isinstance(g.type, SamplerType):
+                tex_name = g.texture.name if g.texture is not None else None
+                states = {}
+                for s in g.states:
+                    if isinstance(s.value, (str, int, float, bool, tuple)) and s.key != "texture":
+                        states[s.name] = s.value
+                ss = self.const(f"_rt.sampler_state({states!r})")
+                body.append(f"{ind}{name} = (_rt.texture(_T, {(g.name, tex_name)!r}, {g.type.dim!r}), {ss}, "
+                            f"{g.type.dim!r})")
+                continue
+            d = self.uniform_desc(g.type) if g.is_uniform else self.desc(g.type)
+            if g.is_uniform:
+                if g.init is not None:
+                    init = gen_g.expr_value(g.init)
+                    gen_g.flush_into(body, ind)
+                    default = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
+                else:
+                    default = f"_rt.missing_uniform({g.name!r})"
+                body.append(f"{ind}{name} = _rt.uniform(_U, {g.name!r}, {d}) if {g.name!r} in _U else {default}")
+            else:
+                if g.init is not None:
+                    init = gen_g.expr_value(g.init)
+                    gen_g.flush_into(body, ind)
+                    if isinstance(g.type, NumericType):
+                        init = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
+                    body.append(f"{ind}{name} = {init}")
+                else:
+                    body.append(f"{ind}{name} = {self.zero(g.type)}")
+        # entry uniform parameters: compile-time args, then the uniforms dict, then defaults
+        uparams = [p for p in entry.params if "uniform" in p.storage]
+        for i, p in enumerate(uparams):
+            name = self.names[id(p)]
+            d = self.uniform_desc(p.type)
+            if i < len(self.args):
+                body.append(f"{ind}{name} = _rt.convert_uniform({self.args[i]!r}, {d}, {p.name!r})")
+                continue
+            if self.binding_args is not None and i < len(self.binding_args):
+                a = self.binding_args[i]
+                cv = const_value(a)
+                if cv is not None:
+                    body.append(f"{ind}{name} = _rt.convert_uniform({cv!r}, {d}, {p.name!r})")
+                    continue
+                code = gen_g.expr_value(a)
+                gen_g.flush_into(body, ind)
+                body.append(f"{ind}{name} = {code}")
+                continue
+            default = (f"_rt.convert_uniform({gen_g.expr_value(p.init)}, {d}, {p.name!r})" if p.init is not None
+                       else f"_rt.missing_uniform({p.name!r})")
+            body.append(f"{ind}{name} = _rt.uniform(_U, {p.name!r}, {d}) if {p.name!r} in _U else {default}")
+        # functions
+        for f in self.reach.functions:
+            if f.body is None:
+                raise FxError([Diagnostic(E_UNSUPPORTED, f"function '{f.name}' is declared but never defined", f.span)])
+            fg = FunctionGen(self, f, f is entry)
+            body.extend(fg.generate_function(ind))
+        # the call of the entry: bind inputs, call, collect outputs
+        body.extend(self.entry_call(ind))
+
+        shown = re.sub(r"[^A-Za-z0-9_./:+\- ]", "?", str(eff.filename))  # never let input text shape the code
+        out = [f'"""Generated by fxtool from {shown}: entry point {entry.name} ({self.stage} shader), '
+               f'{self.dtype}{", NaN checks" if self.nan else ""}."""',
+               "import numpy as np", "", "from fxtool.back.numpy import runtime as _rt", "",
+               f"_dt = np.{self.dtype}", f"NAN_CHECKS = {self.nan}",
+               f"CAN_DISCARD = {id(entry) in self.discarders}", ""]
+        classes = []
+        for st in self.reach.structs:
+            fields = ", ".join(repr(py_field(f.name)) for f in st.fields)
+            descs = ", ".join(self.desc(f.type) for f in st.fields)
+            classes.append(f"class {self.struct_name(st)}(_rt.Struct):")
+            classes.append(f"    \"\"\"struct {st.name}\"\"\"")
+            classes.append(f"    __slots__ = _fields = ({fields}{',' if len(st.fields) == 1 else ''})")
+            classes.append(f"    _descs = ({descs}{',' if len(st.fields) == 1 else ''})")
+            classes.append("")
+        sites = [s for s in self.site_list[1:]]
+        out += classes
+        out += self.top
+        out += ["", f"NAN_SITES = {[None] + sites!r}  # id -> (file, line, source text)", "", "",
+                "def _run(_I, _U, _T, _n, _st):"]
+        out += body
+        out += ["", "",
+                "def shader(inputs, uniforms=None, textures=None, n=None, quads=False):",
+                "    \"\"\"Run the entry point over a batch: inputs by semantic, uniforms by name, textures by sampler.",
+                "    quads=True: every 4 lanes are a 2x2 pixel quad (x, y), (x+1, y), (x, y+1), (x+1, y+1), which",
+                "    gives ddx/ddy/fwidth their screen-space meaning; otherwise they are 0.\"\"\"",
+                "    inputs = inputs or {}",
+                "    _n = _rt.batch_size(inputs, n)",
+                "    _st = _rt.State(_n, NAN_CHECKS, quads)",
+                "    with np.errstate(all='ignore'):",
+                "        return _run(inputs, uniforms or {}, textures or {}, _n, _st)", ""]
+        return "\n".join(out)
+
+    def entry_call(self, ind):
+        entry = self.entry
+        lines = []
+        args = []
+        outs = []  # (param, index in returned tuple)
+        k = 1
+        for p in entry.params:
+            if "uniform" in p.storage:
+                args.append(self.names[id(p)])
+                continue
+            if p.direction in ("in", "inout"):
+                args.append(self.bind(p.type, p.semantic, p, p.name))
+            else:
+                args.append(self.zero(p.type))
+            if p.direction in ("out", "inout"):
+                outs.append((p, k))
+                k += 1
+        fname = self.names[id(entry)]
+        lines.append(f"{ind}_r = {fname}({', '.join(args)})")
+        results = []  # (semantic key, code, rank)
+        has_outs = any(p.direction != "in" for p in entry.params)
+        ret_code = "_r[0]" if has_outs else "_r"
+        if entry.return_type is not None and str(entry.return_type) != "void":
+            self.collect(entry.return_type, entry.return_semantic, ret_code, results, entry.span, "return value")
+        for p, i in outs:
+            self.collect(p.type, p.semantic, f"_r[{i}]", results, p.span, p.name)
+        lines.append(f"{ind}_out = {{")
+        for key, code, r in results:
+            lines.append(f"{ind}    {key!r}: _rt.full({code}, _n, {r}),")
+        lines.append(f"{ind}}}")
+        if id(entry) in self.discarders:
+            lines.append(f"{ind}_out['discarded'] = _st.discarded")
+        if self.nan:
+            lines.append(f"{ind}_out['nan_line'] = _st.nan_line")
+        lines.append(f"{ind}return _out")
+        return lines
+
+    def _sem_key(self, sem, direction):
+        s = stage_semantic(sem, self.stage, direction)
+        return str(s)
+
+    def bind(self, t, sem, where, name):
+        if isinstance(t, StructType):
+            parts = [self.bind(f.type, f.semantic, f, f"{name}.{f.name}") for f in t.fields]
+            return f"{self.struct_name(t)}({', '.join(parts)})"
+        if isinstance(t, NumericType):
+            if sem is None:
+                raise FxError([Diagnostic(E_ENTRY, f"entry input '{name}' has no semantic", where.span)])
+            key = self._sem_key(sem, "in")
+            # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
+            opt = ", optional=True" if self.stage == "pixel" and key.startswith("POSITION") else ""
+            return f"_rt.bind_input(_I, {key!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt})"
+        raise FxError([Diagnostic(E_UNSUPPORTED, f"entry input '{name}' of type '{t}' is not supported by the "
+                                  "NumPy backend", where.span)])
+
+    def collect(self, t, sem, code, results, span, name):
+        if isinstance(t, StructType):
+            for f in t.fields:
+                self.collect(f.type, f.semantic, f"{code}.{py_field(f.name)}", results, f.span, f"{name}.{f.name}")
+            return
+        if isinstance(t, NumericType):
+            if sem is None:
+                raise FxError([Diagnostic(E_ENTRY, f"entry output '{name}' has no semantic", span)])
+            results.append((self._sem_key(sem, "out"), code, rank(t)))
+            return
+        raise FxError([Diagnostic(E_UNSUPPORTED, f"entry output '{name}' of type '{t}' is not supported", span)])
+
+
+def py_field(name):
+    return py_name(name)
+
+
+# Screen-space derivatives: differences inside 2x2 pixel quads (runtime.ddx), 0 when the batch is not quads.
+_DERIVATIVES = {"ddx": "ddx", "ddx_coarse": "ddx", "ddx_fine": "ddx_fine", "ddy": "ddy", "ddy_coarse": "ddy",
+                "ddy_fine": "ddy_fine", "fwidth": "fwidth"}
+_FLOAT_UNARY_NP = {
+    "sin": "np.sin", "cos": "np.cos", "tan": "np.tan", "asin": "np.arcsin", "acos": "np.arccos", "atan": "np.arctan",
+    "sinh": "np.sinh", "cosh": "np.cosh", "tanh": "np.tanh", "exp": "np.exp", "exp2": "np.exp2", "log": "np.log",
+    "log2": "np.log2", "log10": "np.log10", "sqrt": "np.sqrt", "floor": "np.floor", "ceil": "np.ceil",
+    "trunc": "np.trunc", "abs": "np.abs", "isnan": "np.isnan", "isinf": "np.isinf", "isfinite": "np.isfinite",
+    "rsqrt": "_rt.rsqrt", "rcp": "_rt.rcp", "frac": "_rt.frac", "round": "_rt.round_", "saturate": "_rt.saturate",
+    "degrees": "_rt.degrees", "radians": "_rt.radians", "sign": "_rt.sign",
+    "transpose": "_rt.transpose", "determinant": "_rt.determinant",
+    "length": "_rt.length", "normalize": "_rt.normalize", "D3DCOLORtoUBYTE4": "_rt.d3dcolor_to_ubyte4",
+    "asfloat": "_rt.asfloat", "asint": "_rt.asint", "asuint": "_rt.asuint",
+}
+_BINARY_NP = {
+    "atan2": "np.arctan2", "pow": "np.power", "fmod": "np.fmod", "step": "_rt.step", "ldexp": "_rt.ldexp",
+    "min": "np.fmin", "max": "np.fmax", "dot": "_rt.dot", "distance": "_rt.distance", "cross": "_rt.cross",
+    "reflect": "_rt.reflect", "dst": "_rt.dst",
+}
+_TERNARY_NP = {"lerp": "_rt.lerp", "smoothstep": "_rt.smoothstep", "clamp": "_rt.clamp", "refract": "_rt.refract",
+               "faceforward": "_rt.faceforward", "lit": "_rt.lit"}
+
+
+class FunctionGen:
+    def __init__(self, mod: ModuleGen, fn, is_entry):
+        self.mod = mod
+        self.fn = fn
+        self.is_entry = is_entry
+        self.lines = []
+        self.depth = 0
+        self.tmp = 0
+        self.taken = set(mod.taken)
+        self.names = {}
+        self.frames = [Frame("function")]
+        self.conds = []  # condition mask parts of enclosing varying ifs (since the innermost frame)
+        self.mask = None
+        self.uses_live = False
+        self.uses_ret = False
+        self.masked_callee = fn is not None and not is_entry and id(fn) in mod.discarders
+        self.analysis = Analysis(fn, is_entry, self.masked_callee, mod.varying_globals) if fn is not None else None
+        self.outs = [p for p in fn.params if p.direction != "in"] if fn is not None else []
+        self.final_return = None
+
+    # ------------------------------------------------------------------ output
+    def emit(self, line):
+        self.lines.append("    " * self.depth + line)
+
+    def flush_into(self, body, ind):
+        for ln in self.lines:
+            body.append(ind + ln)
+        self.lines = []
+
+    def new_tmp(self, prefix="_t"):
+        self.tmp += 1
+        name = f"{prefix}{self.tmp}"
+        return name
+
+    def name_of(self, v):
+        if id(v) in self.names:
+            return self.names[id(v)]
+        if id(v) in self.mod.names:
+            return self.mod.names[id(v)]
+        n = self.mod.alloc(v.name, self.taken)
+        self.names[id(v)] = n
+        return n
+
+    def varying(self, e):
+        if self.analysis is None:
+            return False
+        return self.analysis.varying(e)
+
+    # ------------------------------------------------------------------ masks
+    def refresh_mask(self):
+        parts = []
+        base = self.frames[-1].base
+        if base is not None:
+            parts.append(base)
+        parts.extend(self.conds)
+        if not parts:
+            self.mask = None
+        elif len(parts) == 1 and re.fullmatch(r"\w+", parts[0]):
+            self.mask = parts[0]
+        else:
+            name = self.new_tmp("_m")
+            self.emit(f"{name} = {' & '.join(parts)}")
+            self.mask = name
+
+    def store_var(self, name, value, t, mask):
+        if mask is None:
+            self.emit(f"{name} = {value}")
+        elif isinstance(t, NumericType):
+            r = rank(t)
+            m = mask if r == 0 else f"{mask}[{', '.join(['...'] + ['None'] * r)}]"
+            self.emit(f"{name} = np.where({m}, {value}, {name})")
+        else:
+            self.emit(f"{name} = _rt.sel({mask}, {value}, {name}, {self.mod.desc(t)})")
+
+    # ------------------------------------------------------------------ functions
+    def generate_function(self, ind):
+        fn = self.fn
+        mod = self.mod
+        params = []
+        for p in fn.params:
+            if self.is_entry and "uniform" in p.storage:
+                params.append(self.mod.names[id(p)] if id(p) in mod.names else self.name_of(p))
+                self.names[id(p)] = params[-1]
+            else:
+                params.append(self.name_of(p))
+        if self.masked_callee:
+            params.append("_m")
+            self.frames[0].base = "_live"
+            self.uses_live = True
+        fname = mod.names[id(fn)]
+        self.emit(f"def {fname}({', '.join(params)}):")
+        self.depth += 1
+        self.emit(f'"""{fn.signature}"""')
+        writes = [mod.names[g] for g in mod.written_globals.get(id(fn), ()) if g in mod.names]
+        if writes:
+            self.emit(f"nonlocal {', '.join(sorted(writes))}")
+        header_at = len(self.lines)
+        for p in fn.params:
+            if p.direction == "out":
+                self.emit(f"{self.name_of(p)} = {mod.zero(p.type)}")
+        self.refresh_mask()
+        last = fn.body.stmts[-1] if fn.body.stmts else None
+        self.final_return = last if isinstance(last, N.Return) else None
+        self.block(fn.body)
+        if not isinstance(last, N.Return):  # falls off the end
+            self.emit(f"return {self.ret_tuple('_ret' if self.uses_ret else 'None')}")
+        init = []
+        if self.uses_live:
+            init.append("    " * self.depth + ("_live = _m" if self.masked_callee else "_live = _rt.ones(_n)"))
+        if self.uses_ret and str(fn.return_type) != "void":
+            init.append("    " * self.depth + f"_ret = {mod.zero(fn.return_type)}")
+        elif self.uses_ret:
+            init.append("    " * self.depth + "_ret = None")
+        self.lines[header_at:header_at] = init
+        self.depth -= 1
+        out = [ind + ln for ln in self.lines]
+        out.append("")
+        return out
+
+    def ret_tuple(self, value):
+        if not self.outs:
+            return value
+        return ", ".join([value] + [self.name_of(p) for p in self.outs])
+
+    # ------------------------------------------------------------------ statements
+    def block(self, s):
+        if isinstance(s, N.Block):
+            for x in s.stmts:
+                self.stmt(x)
+                if isinstance(x, (N.Return, N.Discard, N.Break, N.Continue)):
+                    break  # the rest of the block is unreachable
+        else:
+            self.stmt(s)
+
+    def body(self, s):
+        start = len(self.lines)
+        self.block(s)
+        if len(self.lines) == start:
+            self.emit("pass")
+
+    def stmt(self, s):
+        if isinstance(s, N.Block):
+            self.block(s)
+        elif isinstance(s, N.DeclStmt):
+            for v in s.vars:
+                name = self.name_of(v)
+                if v.init is None:
+                    self.emit(f"{name} = {self.mod.zero(v.type)}")
+                else:
+                    self.emit(f"{name} = {self.value_copy(v.init)}")
+        elif isinstance(s, N.ExprStmt):
+            self.expr_stmt(s.expr)
+        elif isinstance(s, N.If):
+            self.if_(s)
+        elif isinstance(s, (N.For, N.While, N.DoWhile)):
+            self.loop(s)
+        elif isinstance(s, N.Return):
+            self.return_(s)
+        elif isinstance(s, N.Discard):
+            self.discard(s)
+        elif isinstance(s, N.Break):
+            self.break_(s)
+        elif isinstance(s, N.Continue):
+            self.continue_(s)
+        else:
+            raise FxError([Diagnostic(E_UNSUPPORTED, f"statement '{type(s).__name__}' is not supported", s.span)])
+
+    def expr_stmt(self, e):
+        if isinstance(e, N.Assign):
+            self.assign(e)
+        elif isinstance(e, N.IncDec):
+            self.incdec(e, want_value=False)
+        elif isinstance(e, N.Binary) and e.op == ",":
+            self.expr_stmt(e.left)
+            self.expr_stmt(e.right)
+        elif isinstance(e, (N.Call, N.IntrinsicCall)):
+            code = self.expr(e)
+            if not re.fullmatch(r"\w+|_r\d+\[0\]", code):
+                self.emit(code)
+        else:
+            self.expr(e)  # evaluated for nested side effects only
+
+    def if_(self, s):
+        if not self.varying(s.cond):
+            c = self.expr(s.cond)
+            self.emit(f"if {c}:")
+            self.depth += 1
+            self.body(s.then)
+            self.depth -= 1
+            if s.otherwise is not None:
+                self.emit("else:")
+                self.depth += 1
+                self.body(s.otherwise)
+                self.depth -= 1
+            if _retires(s, loop_level=False) and self.mask is not None:
+                self.refresh_mask()
+            return
+        c = self.new_tmp("_c")
+        self.emit(f"{c} = _rt.as_mask({self.expr(s.cond)})")
+        saved_conds, saved_mask = list(self.conds), self.mask
+        self.conds = saved_conds + [c]
+        self.refresh_mask()
+        self.block(s.then)
+        if s.otherwise is not None:
+            self.conds = saved_conds + [f"~{c}"]
+            self.refresh_mask()
+            self.block(s.otherwise)
+        self.conds = saved_conds
+        if _retires(s, loop_level=True):
+            self.refresh_mask()
+        else:
+            self.mask = saved_mask
+
+    def loop(self, s):
+        ctx = self.mask is not None
+        masked = self.analysis.loop_masked(s, ctx)
+        if isinstance(s, N.For) and s.init is not None:
+            self.stmt(s.init)
+        guard = self.new_tmp("_g")
+        self.emit(f"{guard} = 0")
+        sp = s.span
+        limit = f"if {guard} > _rt.MAX_LOOP_ITERATIONS: _rt.loop_limit({sp.file!r}, {sp.line}, {sp.col})"
+        if not masked:
+            self.frames.append(Frame("loop", base=self.frames[-1].base, plain=True))
+            saved_conds = self.conds
+            if isinstance(s, N.DoWhile):
+                self.emit("while True:")
+                self.depth += 1
+                self.emit(f"{guard} += 1")
+                self.emit(limit)
+                self.body(s.body)
+                c = self.expr(s.cond)
+                self.emit(f"if not {paren(c)}:")
+                self.emit("    break")
+            else:
+                self.emit("while True:")
+                self.depth += 1
+                self.emit(f"{guard} += 1")
+                self.emit(limit)
+                if s.cond is not None:
+                    c = self.expr(s.cond)
+                    self.emit(f"if not {paren(c)}:")
+                    self.emit("    break")
+                self.body(s.body)
+                if isinstance(s, N.For) and s.step is not None:
+                    self.expr_stmt(s.step)
+            self.depth -= 1
+            self.frames.pop()
+            self.conds = saved_conds
+            if _retires(s.body, loop_level=False):
+                self.refresh_mask()
+            return
+        lp = self.new_tmp("_lp")
+        self.emit(f"{lp} = _rt.ones(_n)" if self.mask is None else f"{lp} = {self.mask}")
+        has_cont = _has_continue(s.body)
+        it = self.new_tmp("_it") if has_cont else None
+        frame = Frame("loop", base=lp, lp=lp, it=it)
+        saved_conds = self.conds
+        self.frames.append(frame)
+        self.conds = []
+        self.emit("while True:")
+        self.depth += 1
+        self.emit(f"{guard} += 1")
+        self.emit(limit)
+
+        def test_cond():
+            frame.base = lp
+            self.refresh_mask()
+            c = self.expr(s.cond)
+            if self.varying(s.cond):
+                self.emit(f"{lp} = {lp} & {paren(c)}")
+            else:
+                self.emit(f"if not {paren(c)}:")
+                self.emit("    break")
+
+        if not isinstance(s, N.DoWhile) and s.cond is not None:
+            test_cond()
+        self.emit(f"if not {lp}.any():")
+        self.emit("    break")
+        if it:
+            self.emit(f"{it} = {lp}")
+            frame.base = it
+        self.refresh_mask()
+        self.block(s.body)
+        frame.base = lp
+        self.refresh_mask()
+        if isinstance(s, N.For) and s.step is not None:
+            self.expr_stmt(s.step)
+        if isinstance(s, N.DoWhile):
+            test_cond()
+            self.emit(f"if not {lp}.any():")
+            self.emit("    break")
+        self.depth -= 1
+        self.frames.pop()
+        self.conds = saved_conds
+        self.refresh_mask()
+
+    def _retire_lanes(self, m):
+        """Lanes under mask `m` leave the function: update _live and every enclosing masked loop."""
+        self.uses_live = True
+        self.emit(f"_live = _live & ~{m}")
+        for f in self.frames[1:]:
+            if f.lp:
+                self.emit(f"{f.lp} = {f.lp} & ~{m}")
+            if f.it:
+                self.emit(f"{f.it} = {f.it} & ~{m}")
+        if self.frames[0].base is None:
+            self.frames[0].base = "_live"
+        for f in self.frames[1:]:
+            if f.plain and f.base is None:
+                f.base = "_live"
+
+    def return_(self, s):
+        m = self.mask
+        value = None
+        if s.value is not None:
+            value = self.expr(s.value) if m is None else self.value_copy(s.value)
+        if m is None:
+            self.emit(f"return {self.ret_tuple(value if value is not None else 'None')}")
+            return
+        self.uses_ret = True
+        if value is not None:
+            self.store_var("_ret", value, self.fn.return_type, m)
+        if s is self.final_return and len(self.frames) == 1 and not self.conds:
+            self.emit(f"return {self.ret_tuple('_ret')}")
+            return
+        self._retire_lanes(m)
+        self.emit("if not _live.any():")
+        self.emit(f"    return {self.ret_tuple('_ret')}")
+
+    def discard(self, s):
+        m = self.mask
+        self.emit(f"_st.discard({m})")
+        if m is None:
+            self.uses_ret = True
+            self.emit(f"return {self.ret_tuple('_ret')}")
+            return
+        self.uses_ret = True
+        self._retire_lanes(m)
+        self.emit("if not _live.any():")
+        self.emit(f"    return {self.ret_tuple('_ret')}")
+
+    def _loop_frame(self):
+        for f in reversed(self.frames):
+            if f.kind == "loop":
+                return f
+        return None
+
+    def break_(self, s):
+        f = self._loop_frame()
+        if f.plain:
+            self.emit("break")
+            return
+        m = self.mask
+        self.emit(f"{f.lp} = {f.lp} & ~{m}")
+        if f.it:
+            self.emit(f"{f.it} = {f.it} & ~{m}")
+
+    def continue_(self, s):
+        f = self._loop_frame()
+        if f.plain:
+            self.emit("continue")
+            return
+        self.emit(f"{f.it} = {f.it} & ~{self.mask}")
+
+    # ------------------------------------------------------------------ assignment
+    def value_copy(self, e):
+        """An expression's value for storing: structs and arrays are copied (value semantics)."""
+        code = self.expr(e)
+        t = e.type
+        if isinstance(t, (StructType, ArrayType)) and isinstance(e, (N.VarRef, N.Member, N.Index)):
+            return f"_rt.copy({self.mod.desc(t)}, {code})"
+        return code
+
+    def assign(self, e):
+        t = e.target.type
+        if e.op == "=":
+            value = self.value_copy(e.value)
+        else:
+            op = e.op[:-1]
+            cur = self.expr(e.target)
+            rhs = self.expr(e.value)
+            tgt_base = t.base if isinstance(t, NumericType) else "float"
+            val_base = e.value.type.base if isinstance(e.value.type, NumericType) else tgt_base
+            value = self.binop(op, cur, rhs, val_base, e.value.type, e)
+            if val_base != tgt_base:
+                value = self.convert_base(value, val_base, tgt_base)
+        self.store(e.target, value, self.mask)
+
+    def incdec(self, e, want_value):
+        cur = self.expr(e.target)
+        old = None
+        if want_value and not e.prefix:
+            old = self.new_tmp()
+            self.emit(f"{old} = {cur}")
+            cur = old
+        value = f"{paren(cur)} {'+' if e.op == '++' else '-'} 1"
+        self.store(e.target, value, self.mask)
+        if want_value:
+            return old if old else self.expr(e.target)
+        return None
+
+    def store(self, target, value, mask):
+        """Write `value` to an l-value under `mask`."""
+        t = target.type
+        if isinstance(target, N.VarRef):
+            self.store_var(self.name_of(target.var), value, t, mask)
+            return
+        if isinstance(target, N.Member):
+            base = self.expr(target.base)
+            self.store_var(f"{base}.{py_field(target.field.name)}", value, t, mask)
+            return
+        if isinstance(target, N.Swizzle):
+            bt = target.base.type
+            if bt.is_scalar:
+                self.store(target.base, value, mask)
+                return
+            cur = self.expr(target.base)
+            self.store(target.base, f"_rt.swz_set({cur}, {tuple(target.indices)!r}, {value})", mask)
+            return
+        if isinstance(target, N.MatrixSwizzle):
+            cur = self.expr(target.base)
+            self.store(target.base, f"_rt.mswz_set({cur}, {tuple(target.elements)!r}, {value})", mask)
+            return
+        if isinstance(target, N.Index):
+            bt = target.base.type
+            if isinstance(bt, NumericType):
+                cur = self.expr(target.base)
+                idx = self.expr(target.index)
+                self.store(target.base, f"_rt.vindex_set({cur}, {idx}, {value}, {rank(bt)})", mask)
+                return
+            # array (a Python list)
+            lst = self.expr(target.base)
+            cv = const_value(target.index)
+            if isinstance(cv, int) and not isinstance(cv, bool):
+                self.store_var(f"{lst}[{max(0, min(cv, bt.size - 1))}]", value, t, mask)
+                return
+            idx = self.expr(target.index)
+            if not self.varying(target.index):
+                self.store_var(f"{lst}[_rt.ci({idx}, {bt.size})]", value, t, mask)
+                return
+            val = self.new_tmp()
+            self.emit(f"{val} = {value}")
+            k = self.new_tmp("_k")
+            mk = self.new_tmp("_m")
+            self.emit(f"for {k} in range({bt.size}):")
+            self.depth += 1
+            cond = f"(np.clip({idx}, 0, {bt.size - 1}) == {k})"
+            self.emit(f"{mk} = {cond}" if mask is None else f"{mk} = {mask} & {cond}")
+            self.store_var(f"{lst}[{k}]", val, t, mk)
+            self.depth -= 1
+            return
+        raise FxError([Diagnostic(E_UNSUPPORTED, "unsupported assignment target", target.span)])
+
+    # ------------------------------------------------------------------ expressions
+    def expr_value(self, e):
+        return self.expr(e)
+
+    def chk(self, code, e):
+        """In NaN-check mode, record the first site where a float result is NaN/Inf."""
+        if not self.mod.nan or not isinstance(e.type, NumericType) or not e.type.is_float:
+            return code
+        if self.fn is None:
+            return code
+        site = self.mod.site(e.span)
+        return f"_rt.check(_st, {code}, {site}, {rank(e.type)}, {self.mask})"
+
+    def literal(self, v, t):
+        if isinstance(v, bool) or (isinstance(t, NumericType) and t.base == "bool"):
+            return "True" if v else "False"
+        if isinstance(t, NumericType) and t.base in ("int", "uint"):
+            v = int(v)
+            if t.base == "int":
+                v = (v + 2 ** 31) % 2 ** 32 - 2 ** 31
+            else:
+                v %= 2 ** 32
+            return str(v)
+        f = float(v)
+        if f != f:
+            return "np.nan"
+        if f in (float("inf"), float("-inf")):
+            return "np.inf" if f > 0 else "(-np.inf)"
+        return repr(f)
+
+    def const_array(self, v, t):
+        flat = list(v) if isinstance(v, tuple) else [v]
+        if t.base == "bool":
+            vals = [bool(x) for x in flat]
+        elif t.base in ("int", "uint"):
+            vals = [int(x) for x in flat]
+        else:
+            vals = [float(x) for x in flat]
+        shape = comp_shape(t)
+        code = f"np.array({vals!r}, {self.mod.np_dtype(t.base)})"
+        if len(shape) == 2:
+            code += f".reshape({shape!r})"
+        return self.mod.const(code)
+
+    def expr(self, e) -> str:
+        m = getattr(self, "x_" + type(e).__name__, None)
+        if m is None:
+            raise FxError([Diagnostic(E_UNSUPPORTED, f"expression '{type(e).__name__}' is not supported", e.span)])
+        return m(e)
+
+    def x_Literal(self, e):
+        return self.literal(e.value, e.type)
+
+    def x_VarRef(self, e):
+        v = e.var
+        if isinstance(v.type, TextureType):
+            raise FxError([Diagnostic(E_UNSUPPORTED, "textures are read through samplers", e.span)])
+        name = self.name_of(v)
+        if isinstance(v.type, ArrayType) and v.kind == "global" and v.is_uniform and isinstance(v.type.elem, NumericType):
+            return f"list({name})"  # a uniform ndarray used as a whole array value
+        return name
+
+    def _uniform_array(self, e):
+        return (isinstance(e, N.VarRef) and isinstance(e.var.type, ArrayType) and e.var.kind == "global"
+                and e.var.is_uniform and isinstance(e.var.type.elem, NumericType))
+
+    def x_Swizzle(self, e):
+        bt = e.base.type
+        b = self.expr(e.base)
+        idx = tuple(e.indices)
+        n = len(idx)
+        if bt.is_scalar:
+            return b if n == 1 else f"_rt.splat({b}, ({n},))"
+        if n == 1:
+            return f"{paren(b)}[..., {idx[0]}]"
+        if idx == tuple(range(idx[0], idx[0] + n)):
+            if idx[0] == 0 and n == bt.cols:
+                return b
+            return f"{paren(b)}[..., {idx[0]}:{idx[0] + n}]"
+        return f"{paren(b)}[..., {list(idx)!r}]"
+
+    def x_MatrixSwizzle(self, e):
+        b = self.expr(e.base)
+        els = tuple(e.elements)
+        if len(els) == 1:
+            return f"{paren(b)}[..., {els[0][0]}, {els[0][1]}]"
+        return f"_rt.mswz({b}, {els!r})"
+
+    def x_Member(self, e):
+        return f"{paren(self.expr(e.base))}.{py_field(e.field.name)}"
+
+    def x_Index(self, e):
+        bt = e.base.type
+        cv = const_value(e.index)
+        lit = isinstance(cv, int) and not isinstance(cv, bool)
+        if isinstance(bt, ArrayType):
+            if self._uniform_array(e.base):
+                b = self.name_of(e.base.var)
+                if lit:
+                    return f"{b}[{max(0, min(cv, bt.size - 1))}]"
+                if not self.varying(e.index):
+                    return f"{b}[_rt.ci({self.expr(e.index)}, {bt.size})]"
+                return f"_rt.uindex({b}, {self.expr(e.index)})"
+            b = self.expr(e.base)
+            if lit:
+                return f"{paren(b)}[{max(0, min(cv, bt.size - 1))}]"
+            i = self.expr(e.index)
+            if not self.varying(e.index):
+                return f"{paren(b)}[_rt.ci({i}, {bt.size})]"  # a uniform index into a local array
+            return f"_rt.gather({b}, {i}, {self.mod.desc(bt.elem)})"
+        b = self.expr(e.base)
+        if lit:
+            if bt.is_matrix:
+                return f"{paren(b)}[..., {cv}, :]"
+            return f"{paren(b)}[..., {cv}]"
+        return f"_rt.vindex({b}, {self.expr(e.index)}, {rank(bt)})"
+
+    def x_Unary(self, e):
+        x = self.expr(e.operand)
+        if e.op == "-":
+            return f"-{paren(x)}"
+        if e.op == "+":
+            return x
+        if e.op == "!":
+            return f"np.logical_not({x})"
+        return f"~{paren(x)}"
+
+    def operand(self, e):
+        """A binary operand: a splat becomes a broadcast (no copy) when the scalar is varying."""
+        if isinstance(e, N.Convert) and e.kind == "splat":
+            inner = self.expr(e.expr)
+            inner_t = e.expr.type
+            r = rank(e.type)
+            if isinstance(inner_t, NumericType) and inner_t.base != e.type.base:
+                inner = self.convert_base(inner, inner_t.base, e.type.base)
+            if not self.varying(e.expr) or r == 0:
+                return inner
+            return f"{paren(inner)}[{', '.join(['...'] + ['None'] * r)}]"
+        cv = const_value(e) if isinstance(e, (N.Construct, N.Convert)) else None
+        if isinstance(cv, tuple) and isinstance(e.type, NumericType):
+            return self.const_array(cv, e.type)
+        return self.expr(e)
+
+    def binop(self, op, a, b, base, t, e):
+        is_float = base in ("half", "float", "double")
+        if op == "/":
+            if not is_float:
+                return f"_rt.idiv({a}, {b})"
+            if self._pyconst(a) and self._pyconst(b):
+                return f"_rt.fdiv({a}, {b}, _dt)"
+            return self.chk(f"{paren(a)} / {paren(b)}", e)
+        if op == "%":
+            return self.chk(f"np.fmod({a}, {b})", e) if is_float else f"_rt.imod({a}, {b})"
+        if op == "&&":
+            return f"{paren(a)} & {paren(b)}"
+        if op == "||":
+            return f"{paren(a)} | {paren(b)}"
+        if op in ("+", "-", "*"):
+            return self.chk(f"{paren(a)} {op} {paren(b)}", e)
+        return f"{paren(a)} {op} {paren(b)}"
+
+    @staticmethod
+    def _pyconst(s):
+        return re.fullmatch(r"\(?-?[\d.e+\-]+\)?|True|False", s) is not None
+
+    def x_Binary(self, e):
+        if e.op == ",":
+            self.expr_stmt(e.left)
+            return self.expr(e.right)
+        base = e.left.type.base if isinstance(e.left.type, NumericType) else "float"
+        return self.binop(e.op, self.operand(e.left), self.operand(e.right), base, e.type, e)
+
+    def x_Ternary(self, e):
+        c = self.expr(e.cond)
+        a = self.expr(e.then)
+        b = self.expr(e.otherwise)
+        if isinstance(e.cond.type, NumericType) and e.cond.type.is_scalar:
+            if not self.varying(e.cond):
+                return f"({a} if {c} else {b})"
+            if not isinstance(e.type, NumericType):
+                return f"_rt.sel(_rt.as_mask({c}), {a}, {b}, {self.mod.desc(e.type)})"
+            r = rank(e.type)
+            if r:
+                c = f"{paren(c)}[{', '.join(['...'] + ['None'] * r)}]"
+        return f"np.where({c}, {a}, {b})"
+
+    def x_Assign(self, e):
+        self.assign(e)
+        return self.expr(e.target)
+
+    def x_IncDec(self, e):
+        return self.incdec(e, want_value=True)
+
+    def x_Call(self, e):
+        fn = e.function
+        args = []
+        for a, p in zip(e.args, fn.params):
+            if a is None:
+                args.append(self.mod.zero(p.type))
+            elif p.direction == "out":
+                args.append(self.mod.zero(p.type) if False else self.expr(a))
+            else:
+                args.append(self.value_copy(a) if p.direction == "in" else self.expr(a))
+        if id(fn) in self.mod.discarders:
+            args.append(self.mask if self.mask is not None else "_rt.ones(_n)")
+        call = f"{self.mod.names[id(fn)]}({', '.join(args)})"
+        outs = [(a, p) for a, p in zip(e.args, fn.params) if p.direction != "in"]
+        if not outs:
+            return self.chk(call, e)
+        r = self.new_tmp("_r")
+        self.emit(f"{r} = {call}")
+        for k, (a, p) in enumerate(outs, start=1):
+            self.store(a, f"{r}[{k}]", self.mask)
+        return f"{r}[0]"
+
+    def x_Construct(self, e):
+        t = e.type
+        cv = const_value(e)
+        if isinstance(cv, tuple):
+            return self.const_array(cv, t)
+        parts = []
+        for a in e.args:
+            parts.append(f"({self.expr(a)}, {rank(a.type)})")
+        dt = self.mod.np_dtype(t.base)
+        if t.is_matrix:
+            return f"_rt.mat({dt}, {t.rows}, {t.cols}, {', '.join(parts)})"
+        return f"_rt.vec({dt}, {', '.join(parts)})"
+
+    def convert_base(self, x, frm, to):
+        floats = ("half", "float", "double")
+        if frm == to or (frm in floats and to in floats):
+            return x
+        if to == "bool":
+            return f"_rt.to_bool({x})"
+        if to == "int":
+            return f"_rt.to_int({x})"
+        if to == "uint":
+            return f"_rt.to_int({x}, np.uint32)"
+        return f"_rt.to_float({x}, _dt)"
+
+    def x_Convert(self, e):
+        frm, to = e.expr.type, e.type
+        cv = const_value(e)
+        if cv is not None and isinstance(to, NumericType):
+            if isinstance(cv, tuple) or not to.is_scalar:
+                if not isinstance(cv, tuple):
+                    cv = (cv,) * to.components
+                return self.const_array(cv, to)
+            return self.literal(cv, to)
+        x = self.expr(e.expr)
+        if e.kind == "base":
+            return self.convert_base(x, frm.base, to.base)
+        if e.kind == "splat":
+            if isinstance(frm, NumericType) and frm.base != to.base:
+                x = self.convert_base(x, frm.base, to.base)
+            return f"_rt.splat({x}, {comp_shape(to)!r})"
+        if e.kind == "truncate":
+            if to.is_scalar:
+                return f"{paren(x)}[..., 0, 0]" if frm.is_matrix else f"{paren(x)}[..., 0]"
+            if to.is_vector:
+                return f"{paren(x)}[..., :{to.cols}]"
+            return f"{paren(x)}[..., :{to.rows}, :{to.cols}]"
+        if e.kind == "cast":
+            if isinstance(to, NumericType) and isinstance(frm, NumericType):
+                x2 = self.convert_base(x, frm.base, to.base)
+                return f"_rt.reshape_comp({x2}, {rank(frm)}, {comp_shape(to)!r})"
+            if isinstance(to, StructType):
+                return self._struct_fill(to, x)
+        raise FxError([Diagnostic(E_UNSUPPORTED, f"conversion from '{frm}' to '{to}' is not supported", e.span)])
+
+    def _struct_fill(self, st, x):
+        parts = []
+        for f in st.fields:
+            if isinstance(f.type, NumericType):
+                parts.append(f"_rt.splat({x}, {comp_shape(f.type)!r})" if comp_shape(f.type) else x)
+            elif isinstance(f.type, StructType):
+                parts.append(self._struct_fill(f.type, x))
+            else:
+                parts.append(self.mod.zero(f.type))
+        return f"{self.mod.struct_name(st)}({', '.join(parts)})"
+
+    def x_InitList(self, e):
+        elems = list(e.elems)
+        pos = [0]
+
+        def build(t):
+            if isinstance(t, ArrayType):
+                return "[" + ", ".join(build(t.elem) for _ in range(max(t.size, 1))) + "]"
+            if isinstance(t, StructType):
+                return f"{self.mod.struct_name(t)}({', '.join(build(f.type) for f in t.fields)})"
+            if isinstance(t, NumericType):
+                k = t.components
+                items = elems[pos[0]:pos[0] + k]
+                pos[0] += k
+                if t.is_scalar:
+                    return self.expr(items[0])
+                vals = [const_value(x) for x in items]
+                if all(v is not None and not isinstance(v, tuple) for v in vals):
+                    return self.const_array(tuple(vals), t)
+                parts = ", ".join(f"({self.expr(x)}, 0)" for x in items)
+                dt = self.mod.np_dtype(t.base)
+                if t.is_matrix:
+                    return f"_rt.mat({dt}, {t.rows}, {t.cols}, {parts})"
+                return f"_rt.vec({dt}, {parts})"
+            return "None"
+
+        return build(e.type)
+
+    def x_IntrinsicCall(self, e):
+        name = e.name
+        a = e.args
+        if name == "noise":
+            raise FxError([Diagnostic(E_UNSUPPORTED, "'noise' is not supported by the NumPy backend "
+                                      "(it has no defined result outside texture-shader profiles)", e.span)])
+        if name == "mul":
+            return self.chk(self.mul(e), e)
+        if name == "clip":
+            x = self.expr(a[0])
+            m = f"_rt.clip_mask({x}, {rank(a[0].type)})"
+            self.emit(f"_st.discard({m if self.mask is None else f'{self.mask} & {m}'})")
+            return "None"
+        if name in ("sincos", "modf", "frexp"):
+            x = self.expr(a[0])
+            if name == "sincos":
+                self.store(a[1], f"np.sin({x})", self.mask)
+                self.store(a[2], f"np.cos({x})", self.mask)
+                return "None"
+            r = self.new_tmp("_r")
+            self.emit(f"{r} = _rt.{name}({x})")
+            self.store(a[1], f"{r}[1]", self.mask)
+            return f"{r}[0]"
+        if name in ("all", "any"):
+            return f"_rt.{name}_({self.expr(a[0])}, {rank(a[0].type)})"
+        if name in ("mad", "fma"):
+            return self.chk(f"{paren(self.operand(a[0]))} * {paren(self.operand(a[1]))} + {paren(self.operand(a[2]))}", e)
+        if name.startswith("tex"):
+            return self.texture_call(e)
+        if name in _DERIVATIVES:
+            if not self.varying(a[0]):
+                return f"np.zeros_like({self.operand(a[0])})"  # a uniform value does not change across pixels
+            return self.chk(f"_rt.{_DERIVATIVES[name]}({self.operand(a[0])}, _st)", e)
+        args = [self.operand(x) for x in a]
+        if name in _FLOAT_UNARY_NP:
+            return self.chk(f"{_FLOAT_UNARY_NP[name]}({args[0]})", e)
+        if name in _BINARY_NP:
+            return self.chk(f"{_BINARY_NP[name]}({args[0]}, {args[1]})", e)
+        if name in _TERNARY_NP:
+            return self.chk(f"{_TERNARY_NP[name]}({', '.join(args)})", e)
+        raise FxError([Diagnostic(E_UNSUPPORTED, f"intrinsic '{name}' is not supported by the NumPy backend", e.span)])
+
+    def mul(self, e):
+        x, y = e.args
+        a, b = self.expr(x), self.expr(y)
+        tx, ty = x.type, y.type
+        if tx.is_scalar or ty.is_scalar:
+            if tx.is_scalar and not ty.is_scalar and self.varying(x):
+                a = f"{paren(a)}[{', '.join(['...'] + ['None'] * rank(ty))}]"
+            if ty.is_scalar and not tx.is_scalar and self.varying(y):
+                b = f"{paren(b)}[{', '.join(['...'] + ['None'] * rank(tx))}]"
+            return f"{paren(a)} * {paren(b)}"
+        if tx.is_vector and ty.is_vector:
+            return f"_rt.dot({a}, {b})"
+        if tx.is_vector:
+            return f"_rt.mul_vm({a}, {b})"
+        if ty.is_vector:
+            return f"_rt.mul_mv({a}, {b})"
+        return f"{paren(a)} @ {paren(b)}"
+
+    def texture_call(self, e):
+        name = e.name
+        s = self.expr(e.args[0])
+        c = self.expr(e.args[1])
+        ct = e.args[1].type
+        dim = next(d for d in ("1D", "2D", "3D", "CUBE") if name[3:].startswith(d))
+        k = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3}[dim]
+        if name.endswith("proj"):
+            c = f"{paren(c)}[..., :{k}] / {paren(c)}[..., 3:4]" if k > 1 else f"{paren(c)}[..., 0] / {paren(c)}[..., 3]"
+        elif ct.size > k:
+            c = f"{paren(c)}[..., :{k}]" if k > 1 else f"{paren(c)}[..., 0]"
+        return f"_rt.tex({s}, {c}, _dt)"

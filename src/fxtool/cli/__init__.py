@@ -1,0 +1,70 @@
+"""The `fxtool` command line: the lazy subcommand registry, error rendering and exit codes (see the README)."""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# subcommand -> module with add_arguments(parser) and run(args) -> int; imported only when used (fast start).
+COMMANDS = {
+    "reflect": ("fxtool.cli.reflect", "show an effect's techniques, passes, uniforms, samplers and functions"),
+    "lint": ("fxtool.cli.lint", "check naming convention, correctness and numerical hazards"),
+    "rule": ("fxtool.cli.rule", "print the documentation of a lint rule"),
+    "glsl": ("fxtool.cli.glsl", "transpile technique passes to GLSL programs with reflection JSON"),
+    "numpy": ("fxtool.cli.numpy", "print the generated NumPy module for an entry point"),
+    "render": ("fxtool.cli.render", "draw a pass to PNG/NPY with NumPy or Mesa"),
+    "bench": ("fxtool.cli.bench", "benchmark run time against error for BRDF variants"),
+    "stress": ("fxtool.cli.stress", "drive an entry point with adversarial inputs"),
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # usage errors exit 2, as argparse does, but without a traceback path
+        self.print_usage(sys.stderr)
+        sys.stderr.write(f"{self.prog}: error: {message}\n")
+        raise SystemExit(2)
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    parser = _Parser(prog="fxtool", description="Tools for DirectX 9 HLSL effect files (.fx/.fxh).")
+    parser.add_argument("--version", action="store_true", help="print the version and exit")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    # Only the chosen subcommand's module is imported, so `fxtool lint` never loads numpy.
+    chosen = next((a for a in argv if not a.startswith("-")), None)
+    for name, (module, help_) in COMMANDS.items():
+        sp = sub.add_parser(name, help=help_, description=help_)
+        if name == chosen:
+            mod = importlib.import_module(module)
+            mod.add_arguments(sp)
+            sp.set_defaults(_module=mod)
+    args = parser.parse_args(argv)
+    if args.version:
+        from .. import __version__
+        print(f"fxtool {__version__}")
+        return 0
+    if not getattr(args, "_module", None):
+        parser.print_help(sys.stderr)
+        return 2
+    from ..diagnostics import FxError
+    try:
+        return int(args._module.run(args) or 0)
+    except FxError as e:
+        from .common import print_diagnostics
+        print_diagnostics(e.diagnostics)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        return 0
+    except RecursionError:
+        sys.stderr.write("fxtool: error[E0003]: input nested too deeply\n")
+        return 2
+
+
+def entry() -> None:
+    sys.exit(main())
+
+
+if __name__ == "__main__":
+    entry()

@@ -1,0 +1,49 @@
+"""`fxtool bench SPEC.toml`: run time against error of shader variants on the NumPy and GL backends."""
+from __future__ import annotations
+
+import json
+import sys
+
+
+def add_arguments(p) -> None:
+    from .common import add_source_arguments
+    add_source_arguments(p)
+    p.add_argument("spec", help="benchmark spec (TOML)")
+    p.add_argument("--backend", choices=("numpy", "gl", "all"), default="numpy", help="backend(s) to time")
+    p.add_argument("--json", metavar="OUT", help="write the results as JSON")
+    p.add_argument("--plot", metavar="OUT.png", help="write a time-vs-max-error plot (Pareto front marked)")
+    p.add_argument("--samples", type=int, help="override the spec's sample count")
+    p.add_argument("--runs", type=int, help="override the spec's number of timed runs (>= 5 recommended)")
+    p.add_argument("--progress", action="store_true", default=None, help="force the progress bar on stderr")
+
+
+def run(args) -> int:
+    from .common import defines_of
+    import fxtool
+    from ..bench.core import run_bench
+    from ..bench.runners import make_runner_factory
+    from ..bench.entry import bind_sweep, entry_inputs, find_entry
+    from ..bench.report import Progress, bench_table, plot
+    from ..bench.spec import load_spec
+    spec = load_spec(args.spec)
+    if args.samples:
+        spec.samples = max(1, args.samples)
+    if args.runs:
+        spec.runs = max(1, args.runs)
+    effect = fxtool.load(spec.effect, defines={**spec.defines, **defines_of(args)}, include_dirs=args.include_dirs)
+    fns = [find_entry(effect, v.entry) for v in spec.variants] + [find_entry(effect, v.reference) for v in spec.variants]
+    ports = entry_inputs(fns[0])
+    sweep = bind_sweep(effect, fns, spec.uniforms)
+    backends = ("numpy", "gl") if args.backend == "all" else (args.backend,)
+    result = run_bench(spec, make_runner_factory(effect, spec), ports, sweep, backends,
+                       progress=Progress(args.progress))
+    print(bench_table(result))
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(result, f, indent=2)
+            f.write("\n")
+    if args.plot:
+        plot(result, args.plot)
+    if result["skipped"] and args.backend != "numpy":
+        sys.stderr.write(f"fxtool bench: {len(result['skipped'])} variant(s) skipped on gl (see table)\n")
+    return 0

@@ -1,0 +1,139 @@
+"""`fxtool lint`: lint effect files and folders; formats, selection, fixes, exit codes 0 clean / 1 findings / 2 errors."""
+from __future__ import annotations
+
+import os
+import sys
+
+from ..diagnostics import Diagnostic, FxError, Span
+
+
+def _codes(values) -> list:
+    out = []
+    for v in values or []:
+        out.extend(x.strip().upper() for x in v.split(",") if x.strip())
+    return out
+
+
+def add_arguments(p) -> None:
+    from .common import add_source_arguments
+    from ..lint.output import FORMATS
+    p.add_argument("paths", nargs="*", default=["."], metavar="PATH",
+                   help="files or folders (folders are walked for *.fx, *.fxh, *.hlsl); - reads standard input")
+    p.add_argument("--stdin-filename", metavar="PATH",
+                   help="the name of standard input's text: for diagnostics, configuration and includes")
+    p.add_argument("--output-format", choices=FORMATS, default="text", help="output format (default: text)")
+    p.add_argument("--statistics", action="store_true", help="print the number of findings per rule")
+    p.add_argument("--select", action="append", metavar="CODES", help="rules to enable, by code or prefix")
+    p.add_argument("--ignore", action="append", metavar="CODES", help="rules to disable, by code or prefix")
+    p.add_argument("--extend-select", action="append", metavar="CODES", help="rules to enable in addition")
+    p.add_argument("--fix", action="store_true", help="apply safe fixes in place")
+    p.add_argument("--diff", action="store_true", help="print the fixes as a unified diff, change nothing")
+    p.add_argument("--config", metavar="FILE", help="use this fxtool.toml / pyproject.toml")
+    p.add_argument("--color", choices=("auto", "always", "never"), default="auto", help="colour the text output")
+    p.add_argument("--exit-zero", action="store_true", help="exit 0 even when there are findings")
+    add_source_arguments(p)
+
+
+def _validate(selectors, known) -> None:
+    for s in selectors:
+        if s != "ALL" and not any(c.startswith(s) for c in known):
+            raise FxError([Diagnostic("E0300", f"unknown rule selector '{s}' (see `fxtool rule --all`)",
+                                      Span("<command line>", 1, 1))])
+
+
+def run(args) -> int:
+    from .common import defines_of
+    from ..outfile import write_atomic
+    from ..lint import engine, registry
+    from ..lint.config import ConfigCache, collect_files
+    known = registry.all_rules()
+    opts = engine.Options(select=_codes(args.select), ignore=_codes(args.ignore),
+                          extend_select=_codes(args.extend_select), defines=defines_of(args),
+                          include_dirs=list(args.include_dirs or []))
+    _validate(opts.select + opts.ignore + opts.extend_select, known)
+    if args.config and not os.path.isfile(args.config):
+        raise FxError([Diagnostic("E0301", "configuration file not found", Span(args.config, 1, 1))])
+    cache = ConfigCache(args.config)
+    if "-" in args.paths:
+        return _run_stdin(args, cache, opts)
+    missing = [p for p in args.paths if not os.path.exists(p)]
+    results = []
+    for p in missing:
+        results.append(engine.FileResult(p, [Diagnostic("E0006", "no such file or directory", Span(p, 1, 1))],
+                                         failed=True))
+    files = collect_files([p for p in args.paths if p not in missing], cache)
+    fixed_total = 0
+    diffs = []
+    for path in files:
+        cfg = cache.for_file(path)
+        res = engine.lint_file(path, cfg, opts)
+        if (args.fix or args.diff) and not res.failed and any(d.fix for d in res.diagnostics):
+            new, n = engine.fix_text(res.text, path, cfg, opts)
+            if n and new != res.text:
+                if args.diff:
+                    diffs.append(engine.unified_diff(path, res.text, new))
+                else:
+                    write_atomic(path, new)
+                    fixed_total += n
+                    res = engine.lint_text(new, path, cfg, opts)
+        results.append(res)
+    failed = any(r.failed for r in results)
+    if args.diff:
+        sys.stdout.write("".join(diffs))
+        n = len(diffs)
+        sys.stderr.write(f"Would fix {n} file{'s' if n != 1 else ''}.\n" if n else "No fixes available.\n")
+        return 2 if failed else (1 if diffs else 0)
+    return _report(args, results, fixed_total, failed)
+
+
+def _run_stdin(args, cache, opts) -> int:
+    """Editor mode, as ruff's: lint the text on standard input; with --fix print the fixed text instead."""
+    from ..source import decode_source
+    from ..lint import engine
+    if len(args.paths) != 1:
+        raise FxError([Diagnostic("E0302", "'-' (standard input) cannot be combined with other paths",
+                                  Span("<command line>", 1, 1))])
+    path = args.stdin_filename or "<stdin>"
+    cfg = cache.for_file(path if args.stdin_filename else os.path.join(os.getcwd(), "stdin.fx"))
+    try:
+        text = decode_source(sys.stdin.buffer.read(), path)
+    except FxError as e:
+        return _report(args, [engine.FileResult(path, e.diagnostics, failed=True)], 0, True)
+    res = engine.lint_text(text, path, cfg, opts)
+    if (args.fix or args.diff) and not res.failed:
+        new, n = engine.fix_text(text, path, cfg, opts)
+        if args.diff:
+            sys.stdout.write(engine.unified_diff(path, text, new) if n and new != text else "")
+            return 1 if n and new != text else 0
+        sys.stdout.write(new)  # the fixed buffer goes back to the editor; findings that remain go to stderr
+        res = engine.lint_text(new, path, cfg, opts)
+        from ..lint import output
+        sys.stderr.write(output.render_concise([res]))
+        return 2 if res.failed else (1 if res.diagnostics and not args.exit_zero else 0)
+    return _report(args, [res], 0, res.failed)
+
+
+def _report(args, results, fixed_total, failed) -> int:
+    from .. import __version__
+    from ..lint import output
+    out = sys.stdout
+    fmt = args.output_format
+    if args.statistics:
+        out.write(output.render_statistics(results))
+    elif fmt == "text":
+        color = args.color == "always" or (args.color == "auto" and out.isatty() and not os.environ.get("NO_COLOR"))
+        out.write(output.render_text(results, color))
+        out.write(output.summary(results, fixed_total))
+    elif fmt == "concise":
+        out.write(output.render_concise(results))
+    elif fmt == "json":
+        out.write(output.render_json(results))
+    elif fmt == "sarif":
+        out.write(output.render_sarif(results, __version__))
+    elif fmt == "github":
+        out.write(output.render_github(results))
+    if failed:
+        return 2
+    if args.exit_zero:
+        return 0
+    return 1 if any(r.diagnostics for r in results) else 0

@@ -1,0 +1,63 @@
+"""`fxtool render`: draw a technique pass on a quad or a lit sphere to PNG or NPY (NumPy rasterizer or Mesa)."""
+from __future__ import annotations
+
+
+def add_arguments(parser) -> None:
+    from .common import add_source_arguments
+    parser.add_argument("file", help="effect file (.fx)")
+    parser.add_argument("--technique", help="technique (default: the first)")
+    parser.add_argument("--pass", dest="pass_", metavar="PASS", help="pass name or index (default: the first)")
+    parser.add_argument("--size", default="256x256", help="WIDTHxHEIGHT (default 256x256)")
+    parser.add_argument("--mesh", default="sphere", choices=("sphere", "quad"))
+    parser.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=VALUE",
+                        help="set a uniform: a number, true/false, or comma-separated components")
+    parser.add_argument("--backend", default="numpy", choices=("numpy", "gl"))
+    parser.add_argument("--dtype", default="float32", choices=("float32", "float64"))
+    parser.add_argument("-o", dest="output", required=True, metavar="OUT", help="output .png or .npy")
+    add_source_arguments(parser)
+
+
+def _usage(msg):
+    from ..diagnostics import Diagnostic, FxError, Span
+    return FxError([Diagnostic("E0511", msg, Span("<command line>", 1, 1))])
+
+
+def parse_size(text):
+    parts = text.lower().split("x")
+    try:
+        w, h = (int(p) for p in parts)
+    except ValueError:
+        raise _usage(f"invalid --size {text!r} (expected WIDTHxHEIGHT, e.g. 256x256)") from None
+    if not (1 <= w <= 8192 and 1 <= h <= 8192):
+        raise _usage(f"--size {text!r} out of range (1..8192)")
+    return w, h
+
+
+def parse_set(text):
+    from .numpy import parse_value
+    name, eq, value = text.partition("=")
+    if not eq or not name.strip():
+        raise _usage(f"invalid --set {text!r} (expected NAME=VALUE)")
+    v = value.strip()
+    if "," in v and not v.startswith("("):
+        v = f"({v})"
+    return name.strip(), parse_value(v)
+
+
+def run(args) -> int:
+    from ..run.render import render, save_image
+    from .common import load_effect
+    effect = load_effect(args, args.file)
+    size = parse_size(args.size)
+    sets = dict(parse_set(s) for s in args.sets)
+    if not args.output.lower().endswith((".png", ".npy")):
+        raise _usage(f"output {args.output!r} must end in .png or .npy")
+    try:
+        image = render(effect, args.technique, args.pass_, size, args.mesh, sets, args.backend, args.dtype)
+    except ValueError as e:  # a shader input/uniform the defaults could not provide
+        raise _usage(str(e)) from None
+    try:
+        save_image(image, args.output)
+    except OSError as e:
+        raise _usage(f"cannot write {args.output}: {e.strerror or e}") from None
+    return 0

@@ -1,0 +1,202 @@
+"""`fxtool stress FILE --entry NAME`: adversarial inputs and a hill-climbing search for NaN/Inf/negative outputs
+and the largest float32 errors of one entry, with pasteable inputs; `--fail-on` for CI, `--from-lint` to replay
+the linter's numerical-hazard findings."""
+from __future__ import annotations
+
+import json
+import sys
+
+KIND_NAMES = ("nan", "inf", "negative", "hidden")
+
+
+def add_arguments(p) -> None:
+    from .common import add_source_arguments
+    add_source_arguments(p)
+    p.add_argument("file", help="effect file (.fx)")
+    p.add_argument("--entry", required=True, help="entry point (function) to drive")
+    p.add_argument("--spec", help="bench spec (TOML) giving input domains and uniform sweeps")
+    p.add_argument("--budget", type=int, default=4000, help="lanes for the random search (default 4000)")
+    p.add_argument("--dtype", default="float32", choices=("float32", "float64"), help="dtype under test")
+    p.add_argument("--fail-on", default="", metavar="KINDS",
+                   help="comma list of nan,inf,negative,hidden: exit 1 when any occurs (hidden = a NaN/Inf born "
+                        "inside the entry that a later saturate/min/max hides)")
+    p.add_argument("--json", metavar="OUT", help="write the report as JSON")
+    p.add_argument("--from-lint", action="store_true", help="try to reproduce the linter's hazard (H*) findings")
+    p.add_argument("--gl", action="store_true", help="also replay hidden NaNs on Mesa (GLSL 330) to see if they show")
+    p.add_argument("--seed", type=int, default=1, help="random seed")
+
+
+def default_domains(ports) -> dict:
+    """Without a spec: the first 3-vector input whose name says `normal` (else the first) is `unit`, other
+    3-vectors are hemispheres above it, scalars and other vectors range over [0, 1]."""
+    from ..bench.domains import Domain
+    vec3 = [p for p in ports if p.size == 3]
+    normal = next((p for p in vec3 if "normal" in p.name.lower()), vec3[0] if vec3 else None)
+    out = {}
+    for p in ports:
+        if p.semantic in ("POSITION0", "VPOS0"):
+            continue
+        if p is normal:
+            out[p.semantic] = Domain("unit")
+        elif p.size == 3 and normal is not None:
+            out[p.semantic] = Domain("hemisphere", of=normal.semantic)
+        else:
+            out[p.semantic] = Domain("range", lo=0.0, hi=1.0)
+    return out
+
+
+def lint_hazards(effect, path: str):
+    """The linter's numerical-hazard (H*) findings for the file: (list, source) or (None, why not)."""
+    from .. import lint
+    try:
+        diags = lint.check(effect, select=["H"])
+    except Exception as e:  # a broken rule must not stop the stress run
+        return None, f"fxtool.lint.check failed: {e}"
+    return [d for d in diags if d.code.startswith("H")], "fxtool.lint.check(select=['H'])"
+
+
+def entry_lines(effect, fn) -> set:
+    """(file, line) of every node in the entry's call tree."""
+    from ..ir import nodes as N
+    from ..proc.reach import reach
+    out = set()
+    for f in reach(effect, [fn]).functions:
+        if f.body is not None:
+            out.update((n.span.file, n.span.line) for n in N.walk(f.body))
+    return out
+
+
+def replay_lint(hazards, report: dict, lines: set) -> list:
+    """A hazard is confirmed when the checked run saw a NaN/Inf first born on its source lines (a lane reports only
+    its first birth, so a hazard behind an earlier one can stay unconfirmed). Findings outside the entry's call
+    tree cannot be driven from it and say so."""
+    import os
+    out = []
+    sites = report.get("hidden_nonfinite", [])
+    same = lambda a, b: os.path.abspath(a) == os.path.abspath(b)  # noqa: E731
+    for d in hazards:
+        lo, hi = d.span.line, max(d.span.line, d.span.end_line)
+        hit = [s for s in sites if lo <= s["line"] <= hi and same(s.get("file") or d.span.file, d.span.file)]
+        rec = {"code": d.code, "message": d.message, "file": d.span.file, "line": d.span.line,
+               "column": d.span.col, "confirmed": bool(hit)}
+        if hit:
+            ex = hit[0]["examples"][:1] or hit[0]["visible_examples"][:1] or [{}]
+            rec["evidence"] = {"site": f"{hit[0]['line']}:{hit[0]['column']}", "op": hit[0]["op"],
+                               "lanes": hit[0]["lanes"], "example": ex[0]}
+        elif not any(same(f, d.span.file) and lo <= ln <= hi for f, ln in lines):
+            rec["why_not"] = f"not in {report['entry']}'s call tree"
+        elif not report.get("checked_mode"):
+            rec["why_not"] = "the NumPy backend's checked mode (nan_checks) is unavailable"
+        else:
+            rec["why_not"] = "no adversarial or searched input produced a NaN/Inf on these lines"
+        out.append(rec)
+    return out
+
+
+def text_report(r: dict) -> str:
+    c = r["counts"]
+    lines = [f"stress {r['entry']} ({r['dtype']}) in {r['file']}: {r['lanes']} lanes "
+             f"({r['adversarial_lanes']} adversarial over {len(r['uniform_cases'])} uniform cases, "
+             f"{r['search_lanes']} searched)",
+             f"  outputs: {c['nan']} NaN, {c['inf']} Inf, {c['negative']} negative"]
+    for kind in ("nan", "inf", "negative"):
+        for ex in r["findings"][kind][:3]:
+            lines.append(f"  {kind} at {ex['case']} [{ex['uniform_case']}]: output {ex['output']}, "
+                         f"float64 {ex['reference']}")
+            lines.extend("      " + t for t in ex["test_case"].splitlines())
+    if r.get("most_negative"):
+        m = r["most_negative"]
+        lines.append(f"  most negative output {min(m['output'])!r} at {m['case']} [{m['uniform_case']}] "
+                     f"(float64 {m['reference']})")
+        lines.extend("      " + t for t in m["test_case"].splitlines())
+    if not r["checked_mode"]:
+        lines.append("  (no checked mode: NaN/Inf born inside the entry and hidden later cannot be located)")
+    for s in r["hidden_nonfinite"]:
+        targets = ", ".join(f"{k}: {v}" for k, v in s["targets"].items())
+        lines.append(f"  {s['kind']} born at {r['file']}:{s['line']}:{s['column']} in `{s['op'] or s['source']}` in "
+                     f"{s['lanes']} lanes, {s['hidden_lanes']} hidden in the output ({targets})")
+        if s["source"]:
+            lines.append(f"      {s['source'].strip()}")
+        for ex in s["examples"][:2]:
+            lines.append(f"      e.g. {ex['case']} [{ex['uniform_case']}] -> {ex['output']}")
+    lines.append("  largest errors against float64:")
+    for ex in r["largest_errors"][:3]:
+        lines.append(f"    {ex['abs_error']:.3e} at {ex['case']} [{ex['uniform_case']}]: output {ex['output']}, "
+                     f"float64 {ex['reference']}")
+        lines.extend("      " + t for t in ex["test_case"].splitlines())
+    if r.get("from_lint") is not None:
+        lines.append(f"  lint hazards ({r['lint_source']}):")
+        if not r["from_lint"]:
+            lines.append("    none reported")
+        for h in r["from_lint"]:
+            state = "confirmed" if h["confirmed"] else "not confirmed"
+            lines.append(f"    {h['code']} {h['file']}:{h['line']}:{h['column']} {state}: {h['message']}")
+            if h.get("evidence"):
+                lines.append(f"      {h['evidence']['lanes']} lanes, e.g. {h['evidence']['example'].get('case', '')}")
+            elif h.get("why_not"):
+                lines.append(f"      {h['why_not']}")
+    elif r.get("lint_source"):
+        lines.append(f"  --from-lint: {r['lint_source']}")
+    if r["fail_on"]:
+        lines.append(f"  fail-on {','.join(r['fail_on'])}: {'FAILED' if r['failed'] else 'ok'}")
+    return "\n".join(lines)
+
+
+def run(args) -> int:
+    import fxtool
+    from .common import defines_of
+    from ..diagnostics import Diagnostic, FxError, Span
+    from ..bench.checked import probe_factory
+    from ..bench.core import input_sizes
+    from ..bench.entry import bind_sweep, entry_inputs, find_entry, scalar_float_uniforms
+    from ..bench.report import Progress
+    from ..bench.runners import NumpyRunner
+    from ..bench.spec import load_spec
+    from ..bench.stress import run_stress
+    kinds = [k.strip().lower() for k in args.fail_on.split(",") if k.strip()]
+    bad = [k for k in kinds if k not in KIND_NAMES]
+    if bad:
+        raise FxError([Diagnostic("E0806", f"--fail-on: unknown kind(s) {', '.join(bad)} "
+                                           f"(use {', '.join(KIND_NAMES)})", Span("<command line>", 1, 1))])
+    if args.budget < 0:
+        raise FxError([Diagnostic("E0806", "--budget must be >= 0", Span("<command line>", 1, 1))])
+    spec = load_spec(args.spec) if args.spec else None
+    effect = fxtool.load(args.file, defines={**(spec.defines if spec else {}), **defines_of(args)},
+                         include_dirs=args.include_dirs)
+    fn = find_entry(effect, args.entry)
+    ports = entry_inputs(fn)
+    domains = dict(spec.inputs) if spec else default_domains(ports)
+    sizes = input_sizes(ports, domains, args.entry)
+    sweep = bind_sweep(effect, [fn], spec.uniforms if spec else {})
+    output, comps = (spec.output, spec.components) if spec else ("COLOR0", 0)
+    f32 = NumpyRunner(effect, args.entry, args.dtype, output, comps, ports=ports)
+    f64 = NumpyRunner(effect, args.entry, "float64", output, comps, ports=ports)
+    probe = probe_factory(effect, args.entry, args.dtype, ports)
+    gl = None
+    if args.gl:
+        try:
+            from ..run.gl import GLRunner
+            gl = GLRunner(effect, args.entry, output, comps, ports=ports, size=64)
+        except FxError as e:
+            sys.stderr.write(f"fxtool stress: --gl unavailable: {e.diagnostics[0].message}\n")
+    report = run_stress(f32, f64, domains, sizes, sweep, scalar_float_uniforms(effect, fn), args.budget,
+                        args.seed, probe=probe, gl=gl, progress=Progress(None))
+    report = {"schema": report.pop("schema"), "file": args.file, "entry": args.entry, **report}
+    report["fail_on"] = kinds
+    report["from_lint"] = None
+    report["lint_source"] = None
+    if args.from_lint:
+        hazards, source = lint_hazards(effect, args.file)
+        report["lint_source"] = source
+        if hazards is not None:
+            report["from_lint"] = replay_lint(hazards, report, entry_lines(effect, fn))
+    counts = dict(report["counts"])
+    counts["hidden"] = sum(s["hidden_lanes"] for s in report["hidden_nonfinite"])
+    report["failed"] = any(counts.get(k, 0) > 0 for k in kinds)
+    print(text_report(report))
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(report, f, indent=2)
+            f.write("\n")
+    return 1 if report["failed"] else 0
+

@@ -1,0 +1,436 @@
+"""Draws a technique pass (full-screen quad or lit unit sphere) with a small NumPy rasterizer, or in Mesa via GLSL.
+
+Conventions (D3D9): clip space is row-vector `pos_object * object_to_clip`, NDC y up, z in [0, 1]; image row 0
+is the top; VPOS is the integer pixel position (D3D9 pixel centres), origin top-left; TEXCOORD0 of the quad
+is (0, 0) at the top-left corner. VS outputs are interpolated perspective-correctly.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..diagnostics import Diagnostic, FxError, Span
+
+E_RENDER = "E0510"
+
+EYE_POS_WORLD = np.array([0.0, 0.0, -3.0])
+LIGHT_POS_WORLD = np.array([2.0, 3.0, -4.0])
+
+
+# --------------------------------------------------------------------------- meshes and cameras (D3D, left-handed)
+def look_at_lh(eye, at, up=(0.0, 1.0, 0.0)):
+    """world_to_view for the row-vector convention (D3DXMatrixLookAtLH)."""
+    eye, at, up = (np.asarray(x, np.float64) for x in (eye, at, up))
+    z = at - eye
+    z /= np.linalg.norm(z)
+    x = np.cross(up, z)
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    m = np.eye(4)
+    m[:3, 0], m[:3, 1], m[:3, 2] = x, y, z
+    m[3, :3] = [-x @ eye, -y @ eye, -z @ eye]
+    return m
+
+
+def perspective_fov_lh(fov_y, aspect, zn, zf):
+    """view_to_clip (D3DXMatrixPerspectiveFovLH): z in [0, w]."""
+    ys = 1.0 / np.tan(fov_y / 2)
+    m = np.zeros((4, 4))
+    m[0, 0], m[1, 1] = ys / aspect, ys
+    m[2, 2], m[2, 3] = zf / (zf - zn), 1.0
+    m[3, 2] = -zn * zf / (zf - zn)
+    return m
+
+
+def sphere_mesh(stacks=32, slices=48):
+    """Unit sphere: POSITION0 (w = 1), NORMAL0, TEXCOORD0, TANGENT0, BINORMAL0, and triangle indices."""
+    th = np.linspace(0, np.pi, stacks + 1)
+    ph = np.linspace(0, 2 * np.pi, slices + 1)
+    t, p = np.meshgrid(th, ph, indexing="ij")
+    normal = np.stack([np.sin(t) * np.cos(p), np.cos(t), np.sin(t) * np.sin(p)], -1).reshape(-1, 3)
+    uv = np.stack([p / (2 * np.pi), t / np.pi], -1).reshape(-1, 2)
+    tangent = np.stack([-np.sin(p), np.zeros_like(p), np.cos(p)], -1).reshape(-1, 3)
+    binormal = np.cross(normal, tangent)
+    idx = []
+    for i in range(stacks):
+        for j in range(slices):
+            a, b = i * (slices + 1) + j, (i + 1) * (slices + 1) + j
+            idx += [(a, a + 1, b), (a + 1, b + 1, b)]
+    pos = np.concatenate([normal, np.ones((len(normal), 1))], 1)
+    attrs = {"POSITION0": pos, "NORMAL0": normal, "TEXCOORD0": uv, "TANGENT0": tangent, "BINORMAL0": binormal}
+    return with_defaults(attrs), np.array(idx, np.int64)
+
+
+def with_defaults(attrs):
+    """Vertex colour white, and skinning inputs that bind every vertex fully to bone 0."""
+    n = len(attrs["POSITION0"])
+    attrs.setdefault("COLOR0", np.ones((n, 4)))
+    attrs.setdefault("BLENDWEIGHT0", np.tile([1.0, 0.0, 0.0, 0.0], (n, 1)))
+    attrs.setdefault("BLENDINDICES0", np.zeros((n, 4)))
+    attrs.setdefault("PSIZE0", np.ones(n))
+    return attrs
+
+
+def quad_mesh():
+    pos = np.array([[-1, 1, 0, 1], [1, 1, 0, 1], [-1, -1, 0, 1], [1, -1, 0, 1]], np.float64)
+    uv = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float64)
+    normal = np.tile([0.0, 0.0, -1.0], (4, 1))
+    attrs = {"POSITION0": pos, "NORMAL0": normal, "TEXCOORD0": uv, "TANGENT0": np.tile([1.0, 0, 0], (4, 1)),
+             "BINORMAL0": np.tile([0.0, 1, 0], (4, 1))}
+    return with_defaults(attrs), np.array([(0, 1, 2), (1, 3, 2)], np.int64)
+
+
+# --------------------------------------------------------------------------- default uniforms
+def standard_matrices(mesh, width, height):
+    """{semantic: matrix} for the standard transform semantics; the quad uses identities (clip = object)."""
+    if mesh == "quad":
+        world = view = proj = np.eye(4)
+    else:
+        world = np.eye(4)
+        view = look_at_lh(EYE_POS_WORLD, (0, 0, 0))
+        proj = perspective_fov_lh(np.radians(45.0), width / height, 0.1, 100.0)
+    m = {"WORLD": world, "VIEW": view, "PROJECTION": proj, "WORLDVIEW": world @ view,
+         "VIEWPROJECTION": view @ proj, "WORLDVIEWPROJECTION": world @ view @ proj}
+    for k in list(m):
+        inv = np.linalg.inv(m[k])
+        m[k + "INVERSE"] = inv
+        m[k + "TRANSPOSE"] = m[k].T
+        m[k + "INVERSETRANSPOSE"] = inv.T
+    return m
+
+
+# convention names (GUIDE section 6) -> semantic
+CONVENTION_NAMES = {"object_to_world": "WORLD", "world_to_view": "VIEW", "view_to_clip": "PROJECTION",
+                    "object_to_view": "WORLDVIEW", "world_to_clip": "VIEWPROJECTION",
+                    "object_to_clip": "WORLDVIEWPROJECTION", "world_to_object": "WORLDINVERSE",
+                    "view_to_world": "VIEWINVERSE", "clip_to_view": "PROJECTIONINVERSE",
+                    "view_to_object": "WORLDVIEWINVERSE", "clip_to_world": "VIEWPROJECTIONINVERSE",
+                    "clip_to_object": "WORLDVIEWPROJECTIONINVERSE"}
+
+
+def default_uniforms(effect, mesh="sphere", width=256, height=256):
+    """Values for uniforms that have no initializer: transforms by semantic or name, camera/light positions,
+    colour widgets white, UIMin/UIMax midpoints; the rest are left to the shader's own initializers."""
+    from ..ir.types import ArrayType, NumericType
+    mats = standard_matrices(mesh, width, height)
+    out = {}
+    for g in effect.uniforms:
+        t = g.type
+        if not isinstance(t, (NumericType, ArrayType)) or g.init is not None:
+            continue
+        sem = g.semantic.name if g.semantic is not None else ""
+        ann = {a.name.lower(): a.value for a in g.annotations}
+        lname = g.name.lower()
+        if isinstance(t, NumericType) and t.is_matrix:
+            key = sem if sem in mats else CONVENTION_NAMES.get(g.name)
+            m = mats.get(key, np.eye(4)) if key else np.eye(4)
+            out[g.name] = m[:t.rows, :t.cols]
+            continue
+        if isinstance(t, NumericType):
+            n = t.components
+            is_color = "COLOR" in sem or "color" in lname or "colour" in lname or \
+                str(ann.get("uiwidget", "")).lower() == "color"
+            if is_color:
+                v = np.ones(n)
+            elif any(w in sem for w in ("CAMERA", "EYE", "VIEWPOS")) or "eye" in lname or "camera" in lname:
+                v = np.append(EYE_POS_WORLD, 1.0)[:n]
+            elif "LIGHT" in sem or "light" in lname:
+                if "DIR" in sem or "dir" in lname:
+                    v = np.append(-LIGHT_POS_WORLD / np.linalg.norm(LIGHT_POS_WORLD), 0.0)[:n]
+                else:
+                    v = np.append(LIGHT_POS_WORLD, 1.0)[:n]
+            elif "uimin" in ann and "uimax" in ann:
+                v = np.full(n, (float(ann["uimin"]) + float(ann["uimax"])) / 2)
+            elif "TIME" in sem or "time" in lname:
+                v = np.zeros(n)
+            else:
+                v = np.zeros(n)
+            out[g.name] = v if n > 1 else v[0]
+            continue
+        # arrays: matrices identity, the rest zeros (the shader indexes them; the values are a placeholder)
+        elem = t.elem
+        if isinstance(elem, NumericType):
+            shape = (elem.rows, elem.cols) if elem.is_matrix else (elem.cols,) if elem.is_vector else ()
+            base = np.eye(4)[:elem.rows, :elem.cols] if elem.is_matrix else np.zeros(shape)
+            out[g.name] = np.broadcast_to(base, (t.size,) + shape).copy()
+    return out
+
+
+def default_textures(effect, size=64):
+    """A checkerboard for every 2D/3D sampler (its first row for 1D), coloured faces for cube samplers (by sampler name)."""
+    from ..ir.types import SamplerType
+    out = {}
+    yy, xx = np.mgrid[0:size, 0:size]
+    check = (((xx // 8) + (yy // 8)) % 2).astype(np.float64)
+    tex2d = np.stack([0.25 + 0.75 * check, 0.25 + 0.5 * check, 0.3 + 0.2 * check, np.ones_like(check)], -1)
+    faces = np.array([[1, .3, .3, 1], [.3, 1, 1, 1], [.3, 1, .3, 1], [1, .3, 1, 1], [.3, .3, 1, 1], [1, 1, .3, 1]])
+    for g in effect.globals:
+        if isinstance(g.type, SamplerType):
+            if g.type.dim == "CUBE":
+                out[g.name] = np.broadcast_to(faces[:, None, None, :], (6, size, size, 4)).copy()
+            elif g.type.dim == "3D":
+                out[g.name] = np.broadcast_to(tex2d, (4,) + tex2d.shape).copy()
+            elif g.type.dim == "1D":
+                out[g.name] = tex2d[0].copy()
+            else:
+                out[g.name] = tex2d
+    return out
+
+
+# --------------------------------------------------------------------------- rasterizer
+def screen_coords(pos_clip, width, height):
+    """Window x, y (D3D: y grows downward, pixel centres at +0.5) and NDC of clip-space positions."""
+    w = pos_clip[:, 3]
+    safe_w = np.where(np.abs(w) < 1e-12, 1e-12, w)
+    ndc = pos_clip[:, :3] / safe_w[:, None]
+    return (ndc[:, 0] + 1) * 0.5 * width, (1 - ndc[:, 1]) * 0.5 * height, ndc
+
+
+def rasterize(pos_clip, tris, width, height, fragments=None):
+    """Z-buffered coverage (D3D: 0 <= z <= 1): per pixel the index of the nearest triangle, -1 for none.
+    With a list as `fragments`, every covered (x, y, triangle) is also appended to it, hidden or not."""
+    w = pos_clip[:, 3]
+    sx, sy, ndc = screen_coords(pos_clip, width, height)
+    zbuf = np.full((height, width), np.inf)
+    tri_id = np.full((height, width), -1, np.int64)
+    for t, (a, b, c) in enumerate(tris):
+        if min(w[a], w[b], w[c]) <= 1e-9:
+            continue  # behind the eye (no clipping: the default camera sees the whole mesh)
+        xa, xb, xc, ya, yb, yc = sx[a], sx[b], sx[c], sy[a], sy[b], sy[c]
+        area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
+        if abs(area) < 1e-12:
+            continue
+        x0, x1 = int(max(np.floor(min(xa, xb, xc)), 0)), int(min(np.ceil(max(xa, xb, xc)), width))
+        y0, y1 = int(max(np.floor(min(ya, yb, yc)), 0)), int(min(np.ceil(max(ya, yb, yc)), height))
+        if x0 >= x1 or y0 >= y1:
+            continue
+        py, px = np.mgrid[y0:y1, x0:x1] + 0.5
+        l0 = ((xb - px) * (yc - py) - (xc - px) * (yb - py)) / area
+        l1 = ((xc - px) * (ya - py) - (xa - px) * (yc - py)) / area
+        l2 = 1 - l0 - l1
+        inside = (l0 >= 0) & (l1 >= 0) & (l2 >= 0)
+        z = l0 * ndc[a, 2] + l1 * ndc[b, 2] + l2 * ndc[c, 2]
+        zb = zbuf[y0:y1, x0:x1]
+        if fragments is not None:
+            fy, fx = np.nonzero(inside & (z >= 0) & (z <= 1))
+            fragments.append((fx + x0, fy + y0, np.full(len(fx), t)))
+        win = inside & (z < zb) & (z >= 0) & (z <= 1)
+        if not win.any():
+            continue
+        zb[win] = z[win]
+        tri_id[y0:y1, x0:x1][win] = t
+    return tri_id
+
+
+def quad_lanes(tri_id, pos_clip, tris, width, height):
+    """The pixel-shader lanes of a draw, as a GPU runs them: every 2x2 pixel quad with a covered pixel runs
+    whole, lanes in the order (x, y), (x+1, y), (x, y+1), (x+1, y+1); an uncovered lane is a helper on the
+    triangle of a covered pixel of its quad (its barycentrics extrapolate), so ddx/ddy see real neighbours.
+    Returns lane x, y, triangle, screen barycentrics, front-facing flag and the covered mask."""
+    qy, qx = np.nonzero(tri_id >= 0)
+    qw = (width + 1) // 2
+    quads = np.unique((qy // 2) * qw + qx // 2)
+    lane_x = ((quads % qw) * 2)[:, None] + np.array([0, 1, 0, 1])
+    lane_y = ((quads // qw) * 2)[:, None] + np.array([0, 0, 1, 1])
+    lane_x, lane_y = lane_x.ravel(), lane_y.ravel()
+    inside = (lane_x < width) & (lane_y < height)
+    lane_tri = np.where(inside, tri_id[np.minimum(lane_y, height - 1), np.minimum(lane_x, width - 1)], -1)
+    covered = lane_tri >= 0
+    by_quad = lane_tri.reshape(-1, 4)
+    helper_tri = by_quad[np.arange(len(by_quad)), np.argmax(by_quad >= 0, axis=1)]
+    lane_tri = np.where(covered, lane_tri, np.repeat(helper_tri, 4))
+    return (lane_x, lane_y, lane_tri, *_lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height),
+            covered)
+
+
+def fragment_lanes(fragments, pos_clip, tris, width, height):
+    """Like quad_lanes, for every fragment of every triangle (hidden ones too): quads are per triangle."""
+    fx, fy, ft = (np.concatenate(parts) for parts in zip(*fragments))
+    qw, qh = (width + 1) // 2, (height + 1) // 2
+    keys = np.unique((ft * qh + fy // 2) * qw + fx // 2)
+    lane_tri = np.repeat(keys // (qh * qw), 4)
+    q = keys % (qh * qw)
+    lane_x = (((q % qw) * 2)[:, None] + np.array([0, 1, 0, 1])).ravel()
+    lane_y = (((q // qw) * 2)[:, None] + np.array([0, 0, 1, 1])).ravel()
+    code = lambda t, x, y: (t * (height + 1) + y) * (width + 1) + x  # noqa: E731
+    covered = np.isin(code(lane_tri, lane_x, lane_y), code(ft, fx, fy))
+    return (lane_x, lane_y, lane_tri, *_lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height),
+            covered)
+
+
+def _lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height):
+    """Screen barycentrics of each lane's pixel centre in its triangle, and whether that triangle faces front
+    (clockwise on screen with y down, as D3D9 decides)."""
+    sx, sy, _ = screen_coords(pos_clip, width, height)
+    a, b, c = tris[lane_tri].T
+    px, py = lane_x + 0.5, lane_y + 0.5
+    area = (sx[b] - sx[a]) * (sy[c] - sy[a]) - (sx[c] - sx[a]) * (sy[b] - sy[a])
+    l0 = ((sx[b] - px) * (sy[c] - py) - (sx[c] - px) * (sy[b] - py)) / area
+    l1 = ((sx[c] - px) * (sy[a] - py) - (sx[a] - px) * (sy[c] - py)) / area
+    return np.stack([l0, l1, 1 - l0 - l1], -1), area > 0
+
+
+def interpolate(values, tris, lane_tri, bary, inv_w):
+    """Perspective-correct interpolation of per-vertex values at each lane: (lanes, k)."""
+    t = tris[lane_tri]
+    b = bary * inv_w[t]
+    b /= b.sum(-1, keepdims=True)
+    v = values.reshape(len(values), -1)
+    return np.einsum("nk,nkc->nc", b, v[t])
+
+
+def _writes_depth(effect, ps) -> bool:
+    """Does the pixel shader entry write DEPTH (return semantic, out parameter or output struct field)?"""
+    fn = effect.function(ps.entry)
+    if fn is None:
+        return False
+    sems = [fn.return_semantic] + [p.semantic for p in fn.params if p.direction != "in"]
+    sems += [f.semantic for f in getattr(fn.return_type, "fields", [])]
+    return any(s is not None and s.name == "DEPTH" for s in sems)
+
+
+def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None,
+                 vpos_origin="upper-left"):
+    """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0."""
+    width, height = size
+    vs, ps = shaders
+    attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
+    if vs is not None:
+        vout = vs(attrs, uniforms, textures)
+        pos_clip = np.asarray(vout.get("POSITION0"), np.float64)
+        varyings = {k: v for k, v in vout.items() if k not in ("POSITION0", "discarded")}
+    else:
+        pos_clip = attrs["POSITION0"]
+        varyings = dict(attrs)
+    image = np.zeros((height, width, 4), np.float32)
+    if ps is None:
+        return image
+    writes_depth = _writes_depth(effect, ps)
+    fragments = [] if writes_depth else None
+    tri_id = rasterize(pos_clip, tris, width, height, fragments)
+    if not (tri_id >= 0).any():
+        return image
+    if writes_depth:  # the shader's DEPTH takes part in the depth test: shade every fragment, hidden or not
+        xx, yy, lane_tri, bary, front, covered = fragment_lanes(fragments, pos_clip, tris, width, height)
+    else:
+        xx, yy, lane_tri, bary, front, covered = quad_lanes(tri_id, pos_clip, tris, width, height)
+    count = len(xx)
+    inv_w = 1.0 / np.where(np.abs(pos_clip[:, 3]) < 1e-12, 1e-12, pos_clip[:, 3])
+    ins = {}
+    for key, v in varyings.items():
+        v = np.asarray(v, np.float64)
+        ins[key] = interpolate(v, tris, lane_tri, bary, inv_w)
+    # D3D9's VPOS counts rows from the top; "lower-left" gives the GLSL backend's documented convention
+    vpos_y = yy if vpos_origin == "upper-left" else height - 1 - yy
+    ins["VPOS0"] = np.stack([xx, vpos_y], -1).astype(np.float64)
+    ins["VFACE0"] = np.where(front, 1.0, -1.0)
+    ins.setdefault("POSITION0", np.stack([xx + 0.5, yy + 0.5, np.zeros(count), np.ones(count)], -1))
+    out = ps(ins, uniforms, textures, quads=True)
+    color = out.get("COLOR0")
+    if color is None:
+        raise FxError([Diagnostic(E_RENDER, "the pixel shader writes no COLOR0", Span(effect.filename, 1, 1))])
+    color = np.asarray(color, np.float32)
+    keep = covered & ~out["discarded"] if "discarded" in out else covered  # helper lanes write nothing
+    if writes_depth:
+        # D3D's default ZFunc LessEqual over the written depth (clamped to the viewport's [0, 1]); the
+        # nearest fragment of each pixel wins, the earlier-drawn one on ties
+        depth = np.clip(np.asarray(out["DEPTH0"], np.float64).reshape(-1), 0.0, 1.0)
+        idx = np.nonzero(keep)[0]
+        idx = idx[np.lexsort((idx, depth[idx], yy[idx] * width + xx[idx]))]
+        first = np.ones(len(idx), bool)
+        first[1:] = (yy[idx] * width + xx[idx])[1:] != (yy[idx] * width + xx[idx])[:-1]
+        keep = np.zeros_like(keep)
+        keep[idx[first]] = True
+    image[yy[keep], xx[keep]] = color[keep]
+    return image
+
+
+def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), uniforms=None, textures=None):
+    """(H, W, 4) float image of a pass drawn by the GLSL backend in Mesa (moderngl, EGL), row 0 = top.
+    Everything is fed through the reflection (fxtool.run.mesa), as an application would."""
+    import moderngl
+
+    from ..back.glsl import emit_pass
+    from . import mesa
+    ctx = mesa.context()
+    width, height = size
+    prog_src = emit_pass(effect, technique, pass_name, target="330")
+    refl = prog_src.reflection
+    objects = []
+    try:
+        prog = ctx.program(vertex_shader=prog_src.vertex, fragment_shader=prog_src.fragment)
+        objects.append(prog)
+        attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
+        buffers = []
+        for a in refl.get("attributes", []):
+            if a["name"] not in prog:
+                continue
+            k = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4}.get(a["type"], 4)
+            data = np.asarray(attrs.get(a["semantic"], np.zeros((len(attrs["POSITION0"]), k))), np.float32)
+            data = np.ascontiguousarray(data[:, :k]) if data.shape[1] >= k else np.concatenate(
+                [data, np.tile(np.array([0, 0, 0, 1], np.float32)[data.shape[1]:k], (len(data), 1))], 1)
+            buffers.append((ctx.buffer(data.tobytes()), f"{k}f", a["name"]))
+        ibo = ctx.buffer(np.asarray(tris, np.int32).tobytes())
+        objects += [b for b, _, _ in buffers] + [ibo]
+        vao = ctx.vertex_array(prog, [(b, f, n) for b, f, n in buffers], index_buffer=ibo)
+        objects.append(vao)
+        mesa.upload_uniforms(prog, refl, dict(uniforms or {}))
+        objects += mesa.bind_samplers(ctx, prog, refl, textures or {})
+        fbo = ctx.framebuffer(color_attachments=[ctx.texture((width, height), 4, dtype="f4")],
+                              depth_attachment=ctx.depth_texture((width, height)))
+        objects += [fbo, *fbo.color_attachments, fbo.depth_attachment]
+        fbo.use()
+        fbo.clear(0, 0, 0, 0, depth=1.0)
+        # the shared context may carry another draw's state: set everything this draw relies on
+        ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
+        ctx.front_face = "cw"  # D3D9's front faces, as the reflection's convention says
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = "<"
+        vao.render(moderngl.TRIANGLES)
+        data = np.frombuffer(fbo.color_attachments[0].read(), np.float32).reshape(height, width, 4)
+        return data[::-1].copy()  # GL row 0 is the bottom
+    except moderngl.Error as e:
+        raise FxError([Diagnostic(E_RENDER, f"GL draw failed: {str(e).strip()[:500]}",
+                                  Span(effect.filename, 1, 1))]) from None
+    finally:
+        ctx.disable(moderngl.DEPTH_TEST)
+        ctx.front_face = "ccw"
+        for o in reversed(objects):
+            o.release()
+
+
+def save_image(image, path):
+    import numpy as np
+
+    from ..outfile import atomic_path
+    with atomic_path(path, keep_mode=False) as tmp:
+        if path.lower().endswith(".npy"):
+            with open(tmp, "wb") as f:  # a file object: np.save would append ".npy" to a name
+                np.save(f, image)
+            return
+        from PIL import Image
+        rgba = (np.clip(np.nan_to_num(image, nan=0.0), 0, 1) * 255 + 0.5).astype(np.uint8)
+        Image.fromarray(rgba, "RGBA").save(tmp, format="PNG")
+
+
+def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",
+           dtype="float32", textures=None, vpos_origin="upper-left"):
+    """Render a pass with defaults for unset uniforms and textures (`textures` replaces the default texture of
+    the samplers it names); returns the (H, W, 4) float image. `vpos_origin="lower-left"` makes the NumPy
+    backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left)."""
+    from ..back.numpy import find_pass
+    p = find_pass(effect, technique, pass_)
+    tech = next(t for t in effect.techniques if p in t.passes)
+    uniforms = default_uniforms(effect, mesh, *size)
+    uniforms.update(sets or {})
+    known = {g.name for g in effect.uniforms} | {q.name for b in (p.vertex_shader, p.pixel_shader) if b
+                                                 for q in b.function.params if "uniform" in q.storage}
+    for name in (sets or {}):
+        if name not in known:
+            raise FxError([Diagnostic("E0511", f"--set {name}: the effect has no uniform '{name}'",
+                                      Span("<command line>", 1, 1))])
+    textures = {**default_textures(effect), **(textures or {})}
+    if backend == "gl":
+        return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures)
+    from ..back.numpy import compile_pass
+    shaders = compile_pass(effect, tech.name, p.name, dtype=dtype)
+    return render_numpy(effect, shaders, mesh, size, uniforms, textures, vpos_origin)
