@@ -68,8 +68,9 @@ class FxError(Exception):
         super().__init__(format_short(first) if first else "fxtool error")
 
 
-def error(code: str, message: str, span: Span = UNKNOWN_SPAN) -> FxError:
-    return FxError([Diagnostic(code, message, span)])
+def error(code: str, message: str, span: Span = UNKNOWN_SPAN, **kw) -> FxError:
+    """The one way to build a one-diagnostic error: `raise error("E0200", "undeclared ...", span)`."""
+    return FxError([Diagnostic(code, message, span, **kw)])
 
 
 def format_short(d: Diagnostic) -> str:

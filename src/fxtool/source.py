@@ -1,7 +1,7 @@
 """Reading effect sources: bytes to text, with invalid UTF-8, NUL bytes and unreadable paths as diagnostics."""
 from __future__ import annotations
 
-from .diagnostics import Diagnostic, FxError, Span
+from .diagnostics import Span, error
 
 
 def decode_source(data: bytes, filename: str) -> str:
@@ -11,15 +11,15 @@ def decode_source(data: bytes, filename: str) -> str:
     except UnicodeDecodeError as e:
         line = data.count(b"\n", 0, e.start) + 1
         col = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
-        raise FxError([Diagnostic("E0004", f"invalid UTF-8 (byte 0x{data[e.start]:02x}); effect files must be UTF-8",
-                                  Span(filename, line, col))]) from None
+        raise error("E0004", f"invalid UTF-8 (byte 0x{data[e.start]:02x}); effect files must be UTF-8",
+                                  Span(filename, line, col)) from None
     if text.startswith("\ufeff"):
         text = text[1:]
     nul = text.find("\x00")
     if nul >= 0:
         line = text.count("\n", 0, nul) + 1
         col = nul - (text.rfind("\n", 0, nul) + 1) + 1
-        raise FxError([Diagnostic("E0005", "NUL byte in source (binary file?)", Span(filename, line, col))])
+        raise error("E0005", "NUL byte in source (binary file?)", Span(filename, line, col))
     return text
 
 
@@ -28,7 +28,7 @@ def read_source(path: str) -> str:
         with open(path, "rb") as f:
             data = f.read()
     except IsADirectoryError:
-        raise FxError([Diagnostic("E0006", "is a directory, not an effect file", Span(path, 1, 1))]) from None
+        raise error("E0006", "is a directory, not an effect file", Span(path, 1, 1)) from None
     except OSError as e:
-        raise FxError([Diagnostic("E0006", f"cannot read file: {e.strerror or e}", Span(path, 1, 1))]) from None
+        raise error("E0006", f"cannot read file: {e.strerror or e}", Span(path, 1, 1)) from None
     return decode_source(data, path)

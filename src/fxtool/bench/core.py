@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import statistics
 
-from ..diagnostics import Diagnostic, FxError
+from ..diagnostics import FxError, error
 from .adversarial import random_inputs
 from .stats import error_stats
 
@@ -28,8 +28,8 @@ def input_sizes(ports, domains: dict, where: str) -> dict:
         if p.semantic in domains:
             sizes[p.semantic] = p.size
         elif p.semantic not in ("POSITION0", "VPOS0"):
-            raise FxError([Diagnostic("E0805", f"{where}: input {p.name} : {p.semantic} has no domain in [inputs]",
-                                      p.span)])
+            raise error("E0805", f"{where}: input {p.name} : {p.semantic} has no domain in [inputs]",
+                                      p.span)
     for sem in domains:
         sizes.setdefault(sem, 3)
     return sizes

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Span, error
 from ..ir import nodes as N
 from ..ir.types import NumericType, StructType
 
@@ -20,8 +20,8 @@ def find_entry(effect: N.Effect, name: str) -> N.Function:
     fn = effect.function(name)
     if fn is None or fn.body is None:
         have = ", ".join(f.name for f in effect.functions if f.body is not None)
-        raise FxError([Diagnostic("E0802", f"no function '{name}' in {effect.filename} (defined: {have})",
-                                  Span(effect.filename, 1, 1))])
+        raise error("E0802", f"no function '{name}' in {effect.filename} (defined: {have})",
+                                  Span(effect.filename, 1, 1))
     return fn
 
 
@@ -69,8 +69,8 @@ def _shape_value(var: N.Variable, value, where: str):
     if a.size == 1 and k > 1:
         a = np.full(k, float(a.reshape(-1)[0]))
     if a.size != k:
-        raise FxError([Diagnostic("E0803", f"{where}: '{var.name}' is {t} ({k} components), got {a.size} value(s)",
-                                  var.span)])
+        raise error("E0803", f"{where}: '{var.name}' is {t} ({k} components), got {a.size} value(s)",
+                                  var.span)
     return a.reshape((t.rows, t.cols) if t.is_matrix else (k,) if k > 1 else ())
 
 
@@ -88,10 +88,10 @@ def bind_sweep(effect: N.Effect, fns: list, spec_uniforms: dict) -> list:
     for name, values in spec_uniforms.items():
         var = used.get(name) or effect.global_(name)
         if var is None or not var.is_uniform:
-            raise FxError([Diagnostic("E0803", f"uniforms: no uniform '{name}' in {effect.filename}",
-                                      Span(effect.filename, 1, 1))])
+            raise error("E0803", f"uniforms: no uniform '{name}' in {effect.filename}",
+                                      Span(effect.filename, 1, 1))
         if not isinstance(var.type, NumericType):
-            raise FxError([Diagnostic("E0803", f"uniforms: '{name}' is not numeric ({var.type})", var.span)])
+            raise error("E0803", f"uniforms: '{name}' is not numeric ({var.type})", var.span)
         k = var.type.components
         if k > 1 and len(values) == k and all(isinstance(v, float) for v in values):
             values = [values]  # `albedo = [0.8, 0.8, 0.8]`: one vector, not a sweep of scalars

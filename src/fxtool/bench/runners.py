@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import time
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Span, error
 
 
 class Runner:
@@ -31,8 +31,8 @@ def pick_output(result, key: str, components: int, where: str):
     import numpy as np
     if isinstance(result, dict):
         if key not in result:
-            raise FxError([Diagnostic("E0804", f"{where}: no output '{key}' (outputs: {', '.join(result)})",
-                                      Span("<bench>", 1, 1))])
+            raise error("E0804", f"{where}: no output '{key}' (outputs: {', '.join(result)})",
+                                      Span("<bench>", 1, 1))
         out = result[key]
     else:
         out = result

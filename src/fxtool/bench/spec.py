@@ -5,7 +5,7 @@ import itertools
 import os
 from dataclasses import dataclass, field
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import FxError, Span, error
 from .domains import order, parse_domain
 
 DEFAULT_SAMPLES = 1_000_000
@@ -43,7 +43,7 @@ class Spec:
 
 
 def _err(path: str, msg: str) -> FxError:
-    return FxError([Diagnostic("E0800", msg, Span(path, 1, 1))])
+    return error("E0800", msg, Span(path, 1, 1))
 
 
 def load_spec(path: str) -> Spec:

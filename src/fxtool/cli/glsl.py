@@ -21,7 +21,7 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     from .common import load_effect
-    from ..diagnostics import Diagnostic, FxError, Span
+    from ..diagnostics import Span, error
     from ..outfile import write_atomic
     from ..back.glsl.generator import emit_effect
     effect = load_effect(args, args.file)
@@ -47,6 +47,6 @@ def run(args) -> int:
             write_atomic(stem + ".frag", p.fragment)
             write_atomic(stem + ".json", json.dumps(p.reflection, indent=2) + "\n")
     except OSError as e:
-        raise FxError([Diagnostic("G0105", f"cannot write output: {e.strerror or e}",
-                                  Span(args.output, 1, 1))]) from None
+        raise error("G0105", f"cannot write output: {e.strerror or e}",
+                                  Span(args.output, 1, 1)) from None
     return status

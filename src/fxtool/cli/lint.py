@@ -4,7 +4,7 @@ from __future__ import annotations
 import os
 import sys
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Diagnostic, FxError, Span, error
 
 
 def _codes(values) -> list:
@@ -37,8 +37,8 @@ def add_arguments(p) -> None:
 def _validate(selectors, known) -> None:
     for s in selectors:
         if s != "ALL" and not any(c.startswith(s) for c in known):
-            raise FxError([Diagnostic("E0300", f"unknown rule selector '{s}' (see `fxtool rule --all`)",
-                                      Span("<command line>", 1, 1))])
+            raise error("E0300", f"unknown rule selector '{s}' (see `fxtool rule --all`)",
+                                      Span("<command line>", 1, 1))
 
 
 def run(args) -> int:
@@ -52,7 +52,7 @@ def run(args) -> int:
                           include_dirs=list(args.include_dirs or []))
     _validate(opts.select + opts.ignore + opts.extend_select, known)
     if args.config and not os.path.isfile(args.config):
-        raise FxError([Diagnostic("E0301", "configuration file not found", Span(args.config, 1, 1))])
+        raise error("E0301", "configuration file not found", Span(args.config, 1, 1))
     cache = ConfigCache(args.config)
     if "-" in args.paths:
         return _run_stdin(args, cache, opts)
@@ -91,8 +91,8 @@ def _run_stdin(args, cache, opts) -> int:
     from ..source import decode_source
     from ..lint import engine
     if len(args.paths) != 1:
-        raise FxError([Diagnostic("E0302", "'-' (standard input) cannot be combined with other paths",
-                                  Span("<command line>", 1, 1))])
+        raise error("E0302", "'-' (standard input) cannot be combined with other paths",
+                                  Span("<command line>", 1, 1))
     path = args.stdin_filename or "<stdin>"
     cfg = cache.for_file(path if args.stdin_filename else os.path.join(os.getcwd(), "stdin.fx"))
     try:

@@ -30,9 +30,9 @@ def parse_value(text: str):
         return v
     if isinstance(v, (tuple, list)) and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v):
         return tuple(v)
-    from ..diagnostics import Diagnostic, FxError, Span
-    raise FxError([Diagnostic("E0503", f"invalid --args value {text!r} (numbers, true/false or tuples)",
-                              Span("<command line>", 1, 1))])
+    from ..diagnostics import Span, error
+    raise error("E0503", f"invalid --args value {text!r} (numbers, true/false or tuples)",
+                              Span("<command line>", 1, 1))
 
 
 def run(args) -> int:

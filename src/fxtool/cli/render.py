@@ -18,8 +18,8 @@ def add_arguments(parser) -> None:
 
 
 def _usage(msg):
-    from ..diagnostics import Diagnostic, FxError, Span
-    return FxError([Diagnostic("E0511", msg, Span("<command line>", 1, 1))])
+    from ..diagnostics import Span, error
+    return error("E0511", msg, Span("<command line>", 1, 1))
 
 
 def parse_size(text):

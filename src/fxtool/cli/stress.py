@@ -145,7 +145,7 @@ def text_report(r: dict) -> str:
 def run(args) -> int:
     import fxtool
     from .common import defines_of
-    from ..diagnostics import Diagnostic, FxError, Span
+    from ..diagnostics import FxError, Span, error
     from ..bench.checked import probe_factory
     from ..bench.core import input_sizes
     from ..bench.entry import bind_sweep, entry_inputs, find_entry, scalar_float_uniforms
@@ -156,10 +156,10 @@ def run(args) -> int:
     kinds = [k.strip().lower() for k in args.fail_on.split(",") if k.strip()]
     bad = [k for k in kinds if k not in KIND_NAMES]
     if bad:
-        raise FxError([Diagnostic("E0806", f"--fail-on: unknown kind(s) {', '.join(bad)} "
-                                           f"(use {', '.join(KIND_NAMES)})", Span("<command line>", 1, 1))])
+        raise error("E0806", f"--fail-on: unknown kind(s) {', '.join(bad)} "
+                                           f"(use {', '.join(KIND_NAMES)})", Span("<command line>", 1, 1))
     if args.budget < 0:
-        raise FxError([Diagnostic("E0806", "--budget must be >= 0", Span("<command line>", 1, 1))])
+        raise error("E0806", "--budget must be >= 0", Span("<command line>", 1, 1))
     spec = load_spec(args.spec) if args.spec else None
     effect = fxtool.load(args.file, defines={**(spec.defines if spec else {}), **defines_of(args)},
                          include_dirs=args.include_dirs)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Span, error
 from ..ir.types import parse_builtin
 
 MAX_NESTING = 200  # deeper () [] {} nesting is rejected: later passes recurse, and no real shader comes close
@@ -111,8 +111,8 @@ def parse(pre) -> "object":
     try:
         return parser.parse(pre.text)
     except _TooDeep as e:
-        raise FxError([Diagnostic("E0003", f"nesting deeper than {MAX_NESTING} levels",
-                                  _tok_span(pre, e.tok))]) from None
+        raise error("E0003", f"nesting deeper than {MAX_NESTING} levels",
+                                  _tok_span(pre, e.tok)) from None
     except UnexpectedToken as e:
         tok = e.token
         expected = sorted(_EXPECT_NAMES.get(x, x.lower()) for x in (e.expected or ()) if not x.startswith("__"))
@@ -123,18 +123,18 @@ def parse(pre) -> "object":
             span = _end_span(pre)
         else:
             span = _tok_span(pre, tok)
-        raise FxError([Diagnostic("E0001", msg, span)]) from None
+        raise error("E0001", msg, span) from None
     except UnexpectedCharacters as e:
         ch = pre.text[e.pos_in_stream] if e.pos_in_stream < len(pre.text) else ""
         what = {'"': "unterminated string", "\x00": "NUL byte in source"}.get(ch)
         if ch.startswith("/") and pre.text.startswith("/*", e.pos_in_stream):
             what = "unterminated comment"
         msg = what or f"syntax error: unexpected character {ch!r}"
-        raise FxError([Diagnostic("E0002", msg, pre.span(e.line, e.column, e.line, e.column + 1))]) from None
+        raise error("E0002", msg, pre.span(e.line, e.column, e.line, e.column + 1)) from None
     except UnexpectedEOF:
-        raise FxError([Diagnostic("E0001", "syntax error: unexpected end of input", _end_span(pre))]) from None
+        raise error("E0001", "syntax error: unexpected end of input", _end_span(pre)) from None
     except UnexpectedInput as e:  # pragma: no cover - other lark errors
-        raise FxError([Diagnostic("E0001", f"syntax error: {e}", _end_span(pre))]) from None
+        raise error("E0001", f"syntax error: {e}", _end_span(pre)) from None
 
 
 def _tok_span(pre, tok) -> Span:

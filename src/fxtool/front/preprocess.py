@@ -7,7 +7,7 @@ import os
 import re
 from dataclasses import dataclass, field
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Diagnostic, FxError, Span, error
 
 # Include search (documented decision):
 #   #include "x"  -> the including file's folder, then each -I dir;
@@ -139,7 +139,7 @@ def preprocess(source: str, filename: str = "<string>", defines: dict[str, str] 
         # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start).
         bad = _unterminated_comment(source)
         if bad:
-            raise FxError([Diagnostic("E0104", "unterminated /* comment", Span(filename, bad[0], bad[1], bad[0], bad[1] + 2))])
+            raise error("E0104", "unterminated /* comment", Span(filename, bad[0], bad[1], bad[0], bad[1] + 2))
         return Preprocessed(source, {filename: source}, [], _name=filename)
     return _Run(source, filename, dict(defines or {}), list(include_dirs or [])).run()
 
@@ -225,16 +225,16 @@ class _Run:
     def run(self) -> Preprocessed:
         bad = _unterminated_comment(self.source)
         if bad:
-            raise FxError([Diagnostic("E0104", "unterminated /* comment",
-                                      Span(self.filename, bad[0], bad[1], bad[0], bad[1] + 2))])
+            raise error("E0104", "unterminated /* comment",
+                                      Span(self.filename, bad[0], bad[1], bad[0], bad[1] + 2))
         pp = None
         out = None
         try:
             pp = _preprocessor_class()(self)
             for name, value in self.defines.items():
                 if not _MACRO_NAME.match(name or ""):
-                    raise FxError([Diagnostic("E0100", f"invalid macro name {name!r} in defines",
-                                              Span("<command line>", 1, 1))])
+                    raise error("E0100", f"invalid macro name {name!r} in defines",
+                                              Span("<command line>", 1, 1))
                 pp.define(f"{name} {value}" if value else name)
             out = self.emit(pp.parsegen(_guard(self.source), self.filename, self.main_key), pp)
         except FxError:

@@ -7,7 +7,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Optional
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import FxError, Span, error
 from ..proc.spaces import DEFAULT_SPACES
 
 DEFAULT_STEMS = ("pos", "position", "normal", "tangent", "binormal", "bitangent", "light", "view", "eye", "dir",
@@ -82,7 +82,7 @@ def _codes(v, key, path) -> list:
 
 
 def _bad(path, msg) -> FxError:
-    return FxError([Diagnostic("E0301", f"invalid lint configuration: {msg}", Span(path, 1, 1))])
+    return error("E0301", f"invalid lint configuration: {msg}", Span(path, 1, 1))
 
 
 def _table(path: str) -> Optional[dict]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 import time
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import FxError, Span, error
 from ..bench.runners import Runner
 
 _VS = """#version 330
@@ -16,7 +16,7 @@ _SWIZZLE = {"float": ".x", "vec2": ".xy", "vec3": ".xyz", "vec4": ""}
 
 
 def _fail(msg: str, span=None) -> FxError:
-    return FxError([Diagnostic("E0807", f"gl backend: {msg}", span or Span("<gl>", 1, 1))])
+    return error("E0807", f"gl backend: {msg}", span or Span("<gl>", 1, 1))
 
 
 def shared_context():

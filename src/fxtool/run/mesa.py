@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import ctypes
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Span, error
 
 E_GL = "G0200"
 
@@ -31,8 +31,8 @@ def context():
             import moderngl
             _CTX = moderngl.create_standalone_context(backend="egl", require=330)
         except Exception as e:
-            raise FxError([Diagnostic(E_GL, f"cannot create a headless GL context (install moderngl and Mesa's "
-                                            f"libegl-mesa0 libgl1-mesa-dri): {e}", Span("<gl>", 1, 1))]) from None
+            raise error(E_GL, f"cannot create a headless GL context (install moderngl and Mesa's "
+                                            f"libegl-mesa0 libgl1-mesa-dri): {e}", Span("<gl>", 1, 1)) from None
     return _CTX
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Span, error
 
 E_RENDER = "E0510"
 
@@ -327,7 +327,7 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     out = ps(ins, uniforms, textures, quads=True)
     color = out.get("COLOR0")
     if color is None:
-        raise FxError([Diagnostic(E_RENDER, "the pixel shader writes no COLOR0", Span(effect.filename, 1, 1))])
+        raise error(E_RENDER, "the pixel shader writes no COLOR0", Span(effect.filename, 1, 1))
     color = np.asarray(color, np.float32)
     keep = covered & ~out["discarded"] if "discarded" in out else covered  # helper lanes write nothing
     if writes_depth:
@@ -389,8 +389,8 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
         data = np.frombuffer(fbo.color_attachments[0].read(), np.float32).reshape(height, width, 4)
         return data[::-1].copy()  # GL row 0 is the bottom
     except moderngl.Error as e:
-        raise FxError([Diagnostic(E_RENDER, f"GL draw failed: {str(e).strip()[:500]}",
-                                  Span(effect.filename, 1, 1))]) from None
+        raise error(E_RENDER, f"GL draw failed: {str(e).strip()[:500]}",
+                                  Span(effect.filename, 1, 1)) from None
     finally:
         ctx.disable(moderngl.DEPTH_TEST)
         ctx.front_face = "ccw"
@@ -426,8 +426,8 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
                                                  for q in b.function.params if "uniform" in q.storage}
     for name in (sets or {}):
         if name not in known:
-            raise FxError([Diagnostic("E0511", f"--set {name}: the effect has no uniform '{name}'",
-                                      Span("<command line>", 1, 1))])
+            raise error("E0511", f"--set {name}: the effect has no uniform '{name}'",
+                                      Span("<command line>", 1, 1))
     textures = {**default_textures(effect), **(textures or {})}
     if backend == "gl":
         return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures)

@@ -9,7 +9,7 @@ import os
 import re
 from dataclasses import dataclass, field
 
-from ...diagnostics import Diagnostic, FxError, Span, UNKNOWN_SPAN
+from ...diagnostics import FxError, Span, UNKNOWN_SPAN, error
 from ...ir.semantics import stage_semantic
 from ...proc.constfold import static_value
 from ...ir import nodes as N
@@ -51,7 +51,7 @@ VEC_CMP = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=": "gr
 
 
 def fail(code: str, message: str, span: Span = UNKNOWN_SPAN) -> FxError:
-    return FxError([Diagnostic(code, message, span or UNKNOWN_SPAN)])
+    return error(code, message, span or UNKNOWN_SPAN)
 
 
 @dataclass

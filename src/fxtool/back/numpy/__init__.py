@@ -8,7 +8,7 @@ source site whose result was NaN or Inf (0 = none); `shader.nan_source(id)` give
 """
 from __future__ import annotations
 
-from ...diagnostics import Diagnostic, FxError, Span
+from ...diagnostics import Span, error
 
 E_NO_ENTRY = "E0502"
 
@@ -44,8 +44,8 @@ def _find_entry(effect, entry):
     fn = effect.function(entry) if isinstance(entry, str) else entry
     if fn is None or fn.body is None:
         names = ", ".join(sorted({f.name for f in effect.functions if f.body is not None})) or "none"
-        raise FxError([Diagnostic(E_NO_ENTRY, f"no function '{entry}' to compile (defined: {names})",
-                                  Span(effect.filename, 1, 1))])
+        raise error(E_NO_ENTRY, f"no function '{entry}' to compile (defined: {names})",
+                                  Span(effect.filename, 1, 1))
     return fn
 
 
@@ -120,21 +120,21 @@ def _cache_for(effect):
 def find_pass(effect, technique=None, pass_=None):
     """The Pass named (or the first technique / first pass), raising FxError when missing."""
     if not effect.techniques:
-        raise FxError([Diagnostic(E_NO_ENTRY, "the effect has no technique", Span(effect.filename, 1, 1))])
+        raise error(E_NO_ENTRY, "the effect has no technique", Span(effect.filename, 1, 1))
     tech = effect.techniques[0] if technique is None else effect.technique(technique)
     if tech is None:
         names = ", ".join(t.name for t in effect.techniques)
-        raise FxError([Diagnostic(E_NO_ENTRY, f"no technique '{technique}' (techniques: {names})",
-                                  Span(effect.filename, 1, 1))])
+        raise error(E_NO_ENTRY, f"no technique '{technique}' (techniques: {names})",
+                                  Span(effect.filename, 1, 1))
     if not tech.passes:
-        raise FxError([Diagnostic(E_NO_ENTRY, f"technique '{tech.name}' has no pass", tech.span)])
+        raise error(E_NO_ENTRY, f"technique '{tech.name}' has no pass", tech.span)
     if pass_ is None:
         return tech.passes[0]
     for i, p in enumerate(tech.passes):
         if p.name == pass_ or str(i) == str(pass_):
             return p
     names = ", ".join(p.name for p in tech.passes)
-    raise FxError([Diagnostic(E_NO_ENTRY, f"no pass '{pass_}' in technique '{tech.name}' (passes: {names})", tech.span)])
+    raise error(E_NO_ENTRY, f"no pass '{pass_}' in technique '{tech.name}' (passes: {names})", tech.span)
 
 
 def compile_pass(effect, technique=None, pass_=None, dtype="float32", nan_checks=False):

@@ -10,7 +10,7 @@ import builtins
 import keyword
 import re
 
-from ...diagnostics import Diagnostic, FxError
+from ...diagnostics import error
 from ...ir.semantics import stage_semantic
 from ...proc.constfold import const_value
 from ...ir import nodes as N
@@ -457,7 +457,7 @@ class ModuleGen:
         # functions
         for f in self.reach.functions:
             if f.body is None:
-                raise FxError([Diagnostic(E_UNSUPPORTED, f"function '{f.name}' is declared but never defined", f.span)])
+                raise error(E_UNSUPPORTED, f"function '{f.name}' is declared but never defined", f.span)
             fg = FunctionGen(self, f, f is entry)
             body.extend(fg.generate_function(ind))
         # the call of the entry: bind inputs, call, collect outputs
@@ -543,13 +543,13 @@ class ModuleGen:
             return f"{self.struct_name(t)}({', '.join(parts)})"
         if isinstance(t, NumericType):
             if sem is None:
-                raise FxError([Diagnostic(E_ENTRY, f"entry input '{name}' has no semantic", where.span)])
+                raise error(E_ENTRY, f"entry input '{name}' has no semantic", where.span)
             key = self._sem_key(sem, "in")
             # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
             opt = ", optional=True" if self.stage == "pixel" and key.startswith("POSITION") else ""
             return f"_rt.bind_input(_I, {key!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt})"
-        raise FxError([Diagnostic(E_UNSUPPORTED, f"entry input '{name}' of type '{t}' is not supported by the "
-                                  "NumPy backend", where.span)])
+        raise error(E_UNSUPPORTED, f"entry input '{name}' of type '{t}' is not supported by the "
+                                  "NumPy backend", where.span)
 
     def collect(self, t, sem, code, results, span, name):
         if isinstance(t, StructType):
@@ -558,10 +558,10 @@ class ModuleGen:
             return
         if isinstance(t, NumericType):
             if sem is None:
-                raise FxError([Diagnostic(E_ENTRY, f"entry output '{name}' has no semantic", span)])
+                raise error(E_ENTRY, f"entry output '{name}' has no semantic", span)
             results.append((self._sem_key(sem, "out"), code, rank(t)))
             return
-        raise FxError([Diagnostic(E_UNSUPPORTED, f"entry output '{name}' of type '{t}' is not supported", span)])
+        raise error(E_UNSUPPORTED, f"entry output '{name}' of type '{t}' is not supported", span)
 
 
 def py_field(name):
@@ -756,7 +756,7 @@ class FunctionGen:
         elif isinstance(s, N.Continue):
             self.continue_(s)
         else:
-            raise FxError([Diagnostic(E_UNSUPPORTED, f"statement '{type(s).__name__}' is not supported", s.span)])
+            raise error(E_UNSUPPORTED, f"statement '{type(s).__name__}' is not supported", s.span)
 
     def expr_stmt(self, e):
         if isinstance(e, N.Assign):
@@ -1043,7 +1043,7 @@ class FunctionGen:
             self.store_var(f"{lst}[{k}]", val, t, mk)
             self.depth -= 1
             return
-        raise FxError([Diagnostic(E_UNSUPPORTED, "unsupported assignment target", target.span)])
+        raise error(E_UNSUPPORTED, "unsupported assignment target", target.span)
 
     # ------------------------------------------------------------------ expressions
     def expr_value(self, e):
@@ -1092,7 +1092,7 @@ class FunctionGen:
     def expr(self, e) -> str:
         m = getattr(self, "x_" + type(e).__name__, None)
         if m is None:
-            raise FxError([Diagnostic(E_UNSUPPORTED, f"expression '{type(e).__name__}' is not supported", e.span)])
+            raise error(E_UNSUPPORTED, f"expression '{type(e).__name__}' is not supported", e.span)
         return m(e)
 
     def x_Literal(self, e):
@@ -1101,7 +1101,7 @@ class FunctionGen:
     def x_VarRef(self, e):
         v = e.var
         if isinstance(v.type, TextureType):
-            raise FxError([Diagnostic(E_UNSUPPORTED, "textures are read through samplers", e.span)])
+            raise error(E_UNSUPPORTED, "textures are read through samplers", e.span)
         name = self.name_of(v)
         if isinstance(v.type, ArrayType) and v.kind == "global" and v.is_uniform and isinstance(v.type.elem, NumericType):
             return f"list({name})"  # a uniform ndarray used as a whole array value
@@ -1313,7 +1313,7 @@ class FunctionGen:
                 return f"_rt.reshape_comp({x2}, {rank(frm)}, {comp_shape(to)!r})"
             if isinstance(to, StructType):
                 return self._struct_fill(to, x)
-        raise FxError([Diagnostic(E_UNSUPPORTED, f"conversion from '{frm}' to '{to}' is not supported", e.span)])
+        raise error(E_UNSUPPORTED, f"conversion from '{frm}' to '{to}' is not supported", e.span)
 
     def _struct_fill(self, st, x):
         parts = []
@@ -1357,8 +1357,8 @@ class FunctionGen:
         name = e.name
         a = e.args
         if name == "noise":
-            raise FxError([Diagnostic(E_UNSUPPORTED, "'noise' is not supported by the NumPy backend "
-                                      "(it has no defined result outside texture-shader profiles)", e.span)])
+            raise error(E_UNSUPPORTED, "'noise' is not supported by the NumPy backend "
+                                      "(it has no defined result outside texture-shader profiles)", e.span)
         if name == "mul":
             return self.chk(self.mul(e), e)
         if name == "clip":
@@ -1393,7 +1393,7 @@ class FunctionGen:
             return self.chk(f"{_BINARY_NP[name]}({args[0]}, {args[1]})", e)
         if name in _TERNARY_NP:
             return self.chk(f"{_TERNARY_NP[name]}({', '.join(args)})", e)
-        raise FxError([Diagnostic(E_UNSUPPORTED, f"intrinsic '{name}' is not supported by the NumPy backend", e.span)])
+        raise error(E_UNSUPPORTED, f"intrinsic '{name}' is not supported by the NumPy backend", e.span)
 
     def mul(self, e):
         x, y = e.args
