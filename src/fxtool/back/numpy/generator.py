@@ -12,7 +12,7 @@ import re
 
 from ...diagnostics import error
 from ...ir.semantics import stage_semantic
-from ...proc.constfold import const_value
+from ...proc.constfold import const_value, static_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
 from ...proc.reach import reach
@@ -265,6 +265,7 @@ class ModuleGen:
         self.varying_globals = set()
         self.written_globals = {}
         self._scan_global_writes()
+        self._scan_computed_globals()
 
     # ------------------------------------------------------------------ names
     def alloc(self, base, taken):
@@ -381,6 +382,14 @@ class ModuleGen:
                                 self.varying_globals.add(id(v))
             self.written_globals[id(f)] = ws
 
+    def _scan_computed_globals(self):
+        """A global initialized by a function call (or from one that is) may hold one value per lane."""
+        for g in self.reach.globals:
+            if g.init is not None and any(
+                    isinstance(n, N.Call) or (isinstance(n, N.IntrinsicCall) and n.name.startswith("tex"))
+                    or (isinstance(n, N.VarRef) and id(n.var) in self.varying_globals) for n in N.walk(g.init)):
+                self.varying_globals.add(id(g))
+
     # ------------------------------------------------------------------ module
     def generate(self) -> str:
         eff = self.effect
@@ -399,8 +408,17 @@ class ModuleGen:
 
         body = []  # lines of _run
         ind = "    "
-        # uniforms and globals, in declaration order (initializers may read earlier globals: preshaders)
+        # functions first: a global's initializer may call any of them (they read globals only when called)
+        for f in self.reach.functions:
+            if f.body is None:
+                raise error(E_UNSUPPORTED, f"function '{f.name}' is declared but never defined", f.span)
+            fg = FunctionGen(self, f, f is entry)
+            body.extend(fg.generate_function(ind))
+        # uniforms and globals, in declaration order (initializers may read earlier globals: preshaders). A
+        # non-constant initializer runs once every global has its value or a zero, also in declaration order, so
+        # a function it calls may read globals declared after it (as when GLSL runs them at the top of main).
         gen_g = FunctionGen(self, None, False)
+        computed = []  # lines of the non-constant initializers
         for g in self.reach.globals:
             name = self.names[id(g)]
             if isinstance(g.type, TextureType):
@@ -416,23 +434,36 @@ class ModuleGen:
                             f"{g.type.dim!r})")
                 continue
             d = self.uniform_desc(g.type) if g.is_uniform else self.desc(g.type)
+            later = g.init is not None and static_value(g.init) is None
+            if later:
+                init = gen_g.expr_value(g.init)
+                if isinstance(g.type, NumericType):
+                    init = f"_rt.convert_static({init}, {d}, {g.name!r})"
+                at = ind
+                if g.is_uniform:  # a preshader: computed unless the caller passes it
+                    computed.append(f"{ind}if {g.name!r} not in _U:")
+                    at = ind + "    "
+                gen_g.flush_into(computed, at)
+                computed.append(f"{at}{name} = {init}")
             if g.is_uniform:
-                if g.init is not None:
+                if g.init is not None and not later:
                     init = gen_g.expr_value(g.init)
                     gen_g.flush_into(body, ind)
                     default = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
+                elif later:
+                    default = self.zero(g.type)
                 else:
                     default = f"_rt.missing_uniform({g.name!r})"
                 body.append(f"{ind}{name} = _rt.uniform(_U, {g.name!r}, {d}) if {g.name!r} in _U else {default}")
+            elif g.init is not None and not later:
+                init = gen_g.expr_value(g.init)
+                gen_g.flush_into(body, ind)
+                if isinstance(g.type, NumericType):
+                    init = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
+                body.append(f"{ind}{name} = {init}")
             else:
-                if g.init is not None:
-                    init = gen_g.expr_value(g.init)
-                    gen_g.flush_into(body, ind)
-                    if isinstance(g.type, NumericType):
-                        init = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
-                    body.append(f"{ind}{name} = {init}")
-                else:
-                    body.append(f"{ind}{name} = {self.zero(g.type)}")
+                body.append(f"{ind}{name} = {self.zero(g.type)}")
+        body.extend(computed)
         # entry uniform parameters: compile-time args, then the uniforms dict, then defaults
         uparams = [p for p in entry.params if "uniform" in p.storage]
         for i, p in enumerate(uparams):
@@ -454,12 +485,6 @@ class ModuleGen:
             default = (f"_rt.convert_uniform({gen_g.expr_value(p.init)}, {d}, {p.name!r})" if p.init is not None
                        else f"_rt.missing_uniform({p.name!r})")
             body.append(f"{ind}{name} = _rt.uniform(_U, {p.name!r}, {d}) if {p.name!r} in _U else {default}")
-        # functions
-        for f in self.reach.functions:
-            if f.body is None:
-                raise error(E_UNSUPPORTED, f"function '{f.name}' is declared but never defined", f.span)
-            fg = FunctionGen(self, f, f is entry)
-            body.extend(fg.generate_function(ind))
         # the call of the entry: bind inputs, call, collect outputs
         body.extend(self.entry_call(ind))
 

@@ -592,6 +592,14 @@ def uniform(uniforms, name, desc):
     return convert_uniform(v, desc, name)
 
 
+def convert_static(v, d, name):
+    """A computed global (static initializer, preshader) to its HLSL shape; unlike a uniform it may vary per lane."""
+    a = np.asarray(v, dtype=d[2])
+    if a.ndim > len(d[1]) and a.shape[1:] == d[1]:
+        return a
+    return convert_uniform(a, d, name)
+
+
 def convert_uniform(v, d, name):
     if isinstance(d, tuple) and d[0] == "n":
         a = np.asarray(v, dtype=d[2])
