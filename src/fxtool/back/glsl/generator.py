@@ -14,9 +14,9 @@ from ...ir.semantics import stage_semantic
 from ...proc.constfold import static_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
+from ...proc.namer import Namer, identifiers
 from ...proc.reach import reach
 from . import intrinsics as I
-from .keywords import is_reserved
 from .targets import TARGETS, Target
 
 # Diagnostic codes of the GLSL backend.
@@ -63,56 +63,6 @@ class GlslProgram:
     vertex: str
     fragment: str
     reflection: dict = field(default_factory=dict)
-
-
-# --------------------------------------------------------------------------- names
-class Namer:
-    """Deterministic GLSL names: HLSL names are kept unless reserved on the target or clashing with generated ones."""
-
-    def __init__(self, effect: N.Effect, target: str):
-        self.target = target
-        self.taken = set()  # every HLSL identifier of the effect: a new name must not capture one
-        for g in effect.globals:
-            self.taken.add(g.name)
-        for s in effect.structs:
-            self.taken.add(s.name)
-            self.taken.update(f.name for f in s.fields)
-        for f in effect.functions:
-            self.taken.add(f.name)
-            self.taken.update(p.name for p in f.params)
-            self.taken.update(v.name for v in f.locals)
-        self.names: dict = {}  # id(obj) -> glsl name
-        self.renamed: dict = {}  # hlsl name -> glsl name (for the reflection)
-
-    def legal(self, name: str) -> bool:
-        return not (is_reserved(name, self.target) or name.startswith(("fx_", "a_", "v_", "o_")))
-
-    def fresh(self, name: str) -> str:
-        if self.legal(name):
-            return name
-        if name in self.renamed:
-            return self.renamed[name]
-        base = name
-        if base.startswith(("gl_", "fx_", "a_", "v_", "o_")):
-            base = "h" + base
-        while "__" in base:
-            base = base.replace("__", "_")
-        base = base.strip("_") or "x"
-        cands = [base] if self.legal(base) and base not in self.taken else []
-        cands += [base + "_"] + [f"{base}_{i}" for i in range(1, 1000)]
-        for c in cands:
-            if self.legal(c) and c not in self.taken:
-                self.taken.add(c)
-                self.renamed[name] = c
-                return c
-        raise AssertionError(name)  # pragma: no cover
-
-    def of(self, obj, name: str) -> str:
-        key = id(obj)
-        n = self.names.get(key)
-        if n is None:
-            n = self.names[key] = self.fresh(name)
-        return n
 
 
 # --------------------------------------------------------------------------- shader interface
@@ -187,7 +137,7 @@ def _state_value(v):
 
 
 # --------------------------------------------------------------------------- the program builder
-class ProgramBuilder:
+class GlslGenerator:
     """Builds the GLSL program of one pass: interface, names, sampler units, both stages and the reflection."""
 
     def __init__(self, effect: N.Effect, technique: N.Technique, pass_: N.Pass, target: Target):
@@ -195,7 +145,7 @@ class ProgramBuilder:
         self.technique = technique
         self.pass_ = pass_
         self.target = target
-        self.namer = Namer(effect, target.name)
+        self.namer = Namer("glsl", identifiers(effect))
         self.vs = pass_.vertex_shader
         self.ps = pass_.pixel_shader
         if self.vs is None and self.ps is None:
@@ -231,15 +181,15 @@ class ProgramBuilder:
                 seen[s.semantic] = s
 
     def build(self) -> GlslProgram:
-        vs_writer = StageWriter(self, "vertex")
-        ps_writer = StageWriter(self, "pixel")
+        vs_writer = GlslStageWriter(self, "vertex")
+        ps_writer = GlslStageWriter(self, "pixel")
         vertex = vs_writer.program()
         fragment = ps_writer.program()
         return GlslProgram(self.technique.name, self.pass_.name, self.target.name, vertex, fragment,
                            self.reflection(vs_writer, ps_writer))
 
     # ------------------------------------------------------------------ reflection
-    def reflection(self, vsw: "StageWriter", psw: "StageWriter") -> dict:
+    def reflection(self, vs_writer: "GlslStageWriter", ps_writer: "GlslStageWriter") -> dict:
         t = self.target
         uniforms = []
         for g in self.effect.globals:
@@ -254,7 +204,7 @@ class ProgramBuilder:
             computed = is_preshader(g)
             entry = {
                 "name": g.name, "glsl_name": self.namer.of(g, g.name),
-                "type": vsw.type_decl(g.type, g.span, check=False), "hlsl_type": str(g.type),
+                "type": vs_writer.type_decl(g.type, g.span, check=False), "hlsl_type": str(g.type),
                 "semantic": str(g.semantic) if g.semantic else None,
                 "annotations": {a.name: _json_value(a.value) for a in g.annotations},
                 "default": _json_value(static_value(g.init)), "used": used, "upload": used and not computed,
@@ -270,18 +220,18 @@ class ProgramBuilder:
         for g in self.effect.globals:
             if id(g) in self.units:
                 samplers.append({"name": g.name, "glsl_name": self.namer.of(g, g.name),
-                                 "type": vsw.sampler_type(g), "unit": self.units[id(g)],
+                                 "type": vs_writer.sampler_type(g), "unit": self.units[id(g)],
                                  "texture": g.texture.name if g.texture is not None else None,
                                  "states": {s.name: _state_value(s.value) for s in g.states
                                             if s.key != "texture"}})
-        attributes = [{"semantic": s.semantic, "name": vsw.attr_name(s), "type": vsw.gtype(vsw.attr_type(s), s.span),
-                       "hlsl_type": str(s.type), "location": i} for i, s in enumerate(vsw.attributes)]
-        varyings = [{"semantic": s.semantic, "name": "v_" + s.semantic, "type": vsw.gtype(s.type, s.span),
+        attributes = [{"semantic": s.semantic, "name": vs_writer.attr_name(s), "type": vs_writer.gtype(vs_writer.attr_type(s), s.span),
+                       "hlsl_type": str(s.type), "location": i} for i, s in enumerate(vs_writer.attributes)]
+        varyings = [{"semantic": s.semantic, "name": "v_" + s.semantic, "type": vs_writer.gtype(s.type, s.span),
                      "hlsl_type": str(s.type)} for s in self.varyings]
         outputs = []
-        for s in psw.outputs:
+        for s in ps_writer.outputs:
             if s.name == "COLOR":
-                outputs.append({"semantic": s.semantic, "name": psw.color_target(s.index), "location": s.index})
+                outputs.append({"semantic": s.semantic, "name": ps_writer.color_target(s.index), "location": s.index})
             else:
                 outputs.append({"semantic": s.semantic, "name": "gl_FragDepth", "location": None})
         states = {s.name: _state_value(s.value) for s in self.pass_.states
@@ -297,7 +247,7 @@ class ProgramBuilder:
             "attribute_binding": ("layout(location) in the shader" if t.layout_locations else
                                   "bind each attribute name to its location with glBindAttribLocation before linking"),
             "sampler_binding": "set each sampler uniform to its unit",
-            "notes": vsw.notes + psw.notes,
+            "notes": vs_writer.notes + ps_writer.notes,
         }
 
 
@@ -307,15 +257,15 @@ def is_preshader(g: N.Variable) -> bool:
 
 
 # --------------------------------------------------------------------------- one stage
-class StageWriter:
+class GlslStageWriter:
     """Writes one stage (vertex or fragment) as GLSL source: a method per model node kind."""
 
-    def __init__(self, prog: ProgramBuilder, stage: str):
-        self.prog = prog
-        self.t = prog.target
+    def __init__(self, gen: GlslGenerator, stage: str):
+        self.gen = gen
+        self.t = gen.target
         self.stage = stage
-        self.namer = prog.namer
-        self.binding = prog.vs if stage == "vertex" else prog.ps
+        self.namer = gen.namer
+        self.binding = gen.vs if stage == "vertex" else gen.ps
         self.helpers: dict = {}  # key -> source, in first-use order
         self.extensions: list = []
         self.notes: list = []
@@ -324,14 +274,14 @@ class StageWriter:
         self.indent = 0
         self.lines: list = []
         self.specialized: dict = {}  # id(param) -> expr for the entry's uniform params
-        if stage == "vertex" and prog.vs:
+        if stage == "vertex" and gen.vs:
             seen = set()
-            for s in prog.vs_in:
+            for s in gen.vs_in:
                 if s.semantic not in seen:
                     seen.add(s.semantic)
                     self.attributes.append(s)
-        if stage == "pixel" and prog.ps:
-            self.outputs = [s for s in prog.ps_out]
+        if stage == "pixel" and gen.ps:
+            self.outputs = [s for s in gen.ps_out]
 
     # ------------------------------------------------------------------ utilities
     def note(self, text: str):
@@ -398,7 +348,7 @@ class StageWriter:
     def sampler_type(self, g: N.Variable) -> str:
         t = g.type
         if t.kind == "sampler":  # generic sampler: its dimension comes from the lookups that use it
-            for fn_reach in (self.prog.reach_vs, self.prog.reach_ps):
+            for fn_reach in (self.gen.reach_vs, self.gen.reach_ps):
                 if not fn_reach:
                     continue
                 for f in fn_reach.functions:
@@ -426,8 +376,8 @@ class StageWriter:
                 head.append("precision highp sampler3D;")
         entry = self.binding.function.name if self.binding else "(fixed function)"
         profile = self.binding.profile if self.binding else "none"
-        head.insert(1 + len(self.extensions), f"// fxtool: {os.path.basename(self.prog.effect.filename)}, technique "
-                    f"{self.prog.technique.name}, pass {self.prog.pass_.name}, {self.stage} shader {entry} ({profile})")
+        head.insert(1 + len(self.extensions), f"// fxtool: {os.path.basename(self.gen.effect.filename)}, technique "
+                    f"{self.gen.technique.name}, pass {self.gen.pass_.name}, {self.stage} shader {entry} ({profile})")
         out = head + [""]
         if self.helpers:
             out += list(self.helpers.values()) + [""]
@@ -435,8 +385,8 @@ class StageWriter:
         return "\n".join(out).rstrip() + "\n"
 
     def stage_body(self) -> list:
-        prog = self.prog
-        r = prog.reach_vs if self.stage == "vertex" else prog.reach_ps
+        gen = self.gen
+        r = gen.reach_vs if self.stage == "vertex" else gen.reach_ps
         fn = self.binding.function
         self.specialized = _entry_uniforms(self.binding)
         decls: list = []
@@ -452,7 +402,7 @@ class StageWriter:
                 continue
             name = self.namer.of(g, g.name)
             if isinstance(g.type, SamplerType):
-                decls.append(f"uniform {self.sampler_type(g)} {name};  // unit {prog.units[id(g)]}")
+                decls.append(f"uniform {self.sampler_type(g)} {name};  // unit {gen.units[id(g)]}")
                 continue
             if g.is_uniform and not is_preshader(g):
                 text = f"uniform {self.decl(g.type, name, g.span)}"
@@ -511,10 +461,10 @@ class StageWriter:
                     out.append(f"layout(location = {i}) in {ty} {self.attr_name(s)};")
                 else:
                     out.append(f"attribute {ty} {self.attr_name(s)};  // location {i}")
-            for s in self.prog.varyings:
+            for s in self.gen.varyings:
                 out.append(f"{self.varying_qual('out', s)} {self.gtype(s.type, s.span)} v_{s.semantic};")
         else:
-            for s in self.prog.varyings:
+            for s in self.gen.varyings:
                 out.append(f"{self.varying_qual('in', s)} {self.gtype(s.type, s.span)} v_{s.semantic};")
             for s in self.outputs:
                 if s.name == "COLOR":
@@ -545,7 +495,7 @@ class StageWriter:
         if s.name == "POSITION":
             self.note("a pixel shader POSITION input reads gl_FragCoord")
             return self.fit("gl_FragCoord", NumericType("float", 0, 4), s.type)
-        for v in self.prog.varyings:
+        for v in self.gen.varyings:
             if v.semantic == s.semantic:
                 return self.fit("v_" + s.semantic, v.type, s.type)
         self.note(f"pixel shader input {s.semantic} is not written by the vertex shader: it reads (0, 0, 0, 1)")
@@ -577,7 +527,7 @@ class StageWriter:
                 return [f"gl_Position = {self.fit(value, s.type.with_base('float'), NumericType('float', 0, 4))};"]
             if s.name == "PSIZE":
                 return [f"gl_PointSize = {self.fit(value, s.type, NumericType('float'))};"]
-            if any(v.semantic == s.semantic for v in self.prog.varyings):
+            if any(v.semantic == s.semantic for v in self.gen.varyings):
                 return [f"v_{s.semantic} = {value};"]
             return []  # the pixel shader never reads it
         if s.name == "COLOR":
@@ -630,7 +580,7 @@ class StageWriter:
         """A pass with `= NULL` for this stage: D3D9's fixed function, reduced to a pass-through."""
         if self.stage == "pixel":
             self.note("PixelShader = NULL: the fragment shader outputs the COLOR0 varying (or white)")
-            col = next((v for v in self.prog.varyings if v.semantic == "COLOR0"), None)
+            col = next((v for v in self.gen.varyings if v.semantic == "COLOR0"), None)
             decls = []
             if col:
                 decls.append(f"{self.varying_qual('in', col)} {self.gtype(col.type, col.span)} v_COLOR0;")
@@ -642,17 +592,17 @@ class StageWriter:
         self.note("VertexShader = NULL: the vertex shader passes POSITION0 (already in clip space) and every "
                   "pixel shader input through from attributes of the same semantic")
         pos = IoSlot("POSITION0", "POSITION", 0, NumericType("float", 0, 4), UNKNOWN_SPAN)
-        self.attributes = [pos] + [s for s in self.prog.ps_in if s.name not in ("VPOS", "VFACE", "POSITION")]
-        self.prog.varyings = [s for s in self.attributes[1:]]
+        self.attributes = [pos] + [s for s in self.gen.ps_in if s.name not in ("VPOS", "VFACE", "POSITION")]
+        self.gen.varyings = [s for s in self.attributes[1:]]
         decls = self.interface_decls()
         body = ["void main()", "{", "    gl_Position = a_POSITION0;", "    " + DEPTH_FIXUP]
-        body += [f"    v_{s.semantic} = a_{s.semantic};" for s in self.prog.varyings]
+        body += [f"    v_{s.semantic} = a_{s.semantic};" for s in self.gen.varyings]
         return decls + [""] + body + ["}"]
 
     # ------------------------------------------------------------------ functions and statements
     def function(self, fn: N.Function, is_entry: bool) -> list:
         if fn.body is None:
-            real = next((f for f in self.prog.effect.overloads(fn.name) if f.body is not None and
+            real = next((f for f in self.gen.effect.overloads(fn.name) if f.body is not None and
                          [str(p.type) for p in f.params] == [str(p.type) for p in fn.params]), None)
             if real is None:
                 raise fail(G_SELECT, f"function '{fn.name}' is declared but never defined", fn.span)
@@ -694,10 +644,10 @@ class StageWriter:
         return self.lines
 
     def stmt(self, s: N.Stmt):
-        m = getattr(self, "s_" + type(s).__name__)
+        m = getattr(self, "stmt_" + type(s).__name__)
         m(s)
 
-    def s_Block(self, s: N.Block):
+    def stmt_Block(self, s: N.Block):
         self.emit("{")
         self.indent += 1
         for x in s.stmts:
@@ -708,7 +658,7 @@ class StageWriter:
     def sub(self, s: N.Stmt):
         """A statement as the body of if/for/while: always braced."""
         if isinstance(s, N.Block):
-            self.s_Block(s)
+            self.stmt_Block(s)
         else:
             self.emit("{")
             self.indent += 1
@@ -716,7 +666,7 @@ class StageWriter:
             self.indent -= 1
             self.emit("}")
 
-    def s_DeclStmt(self, s: N.DeclStmt):
+    def stmt_DeclStmt(self, s: N.DeclStmt):
         for v in s.vars:
             name = self.namer.of(v, v.name)
             if v.init is None:
@@ -764,7 +714,7 @@ class StageWriter:
             return f"{self.gtype(t, span)}({', '.join(parts)})"
         raise self.unsupported(f"an initializer of type '{t}'", span)
 
-    def s_ExprStmt(self, s: N.ExprStmt):
+    def stmt_ExprStmt(self, s: N.ExprStmt):
         e = s.expr
         if isinstance(e, N.IntrinsicCall) and e.name == "clip":
             self.clip(e)
@@ -785,7 +735,7 @@ class StageWriter:
         else:
             self.emit(f"if (any(lessThan({self.expr(a)}, {self.gtype(a.type, a.span)}(0.0)))) discard;")
 
-    def s_If(self, s: N.If):
+    def stmt_If(self, s: N.If):
         self.emit(f"if ({self.expr(s.cond)})")
         self.sub(s.then)
         o = s.otherwise
@@ -799,7 +749,7 @@ class StageWriter:
                 self.sub(o)
                 o = None
 
-    def s_For(self, s: N.For):
+    def stmt_For(self, s: N.For):
         init = ""
         if isinstance(s.init, N.DeclStmt):
             parts = []
@@ -814,35 +764,35 @@ class StageWriter:
         self.emit(f"for ({init}; {cond}; {step})".replace("; )", ";)"))
         self.sub(s.body)
 
-    def s_While(self, s: N.While):
+    def stmt_While(self, s: N.While):
         self.emit(f"while ({self.expr(s.cond)})")
         self.sub(s.body)
 
-    def s_DoWhile(self, s: N.DoWhile):
+    def stmt_DoWhile(self, s: N.DoWhile):
         self.emit("do")
         self.sub(s.body)
         self.emit(f"while ({self.expr(s.cond)});")
 
-    def s_Break(self, s):
+    def stmt_Break(self, s):
         self.emit("break;")
 
-    def s_Continue(self, s):
+    def stmt_Continue(self, s):
         self.emit("continue;")
 
-    def s_Return(self, s: N.Return):
+    def stmt_Return(self, s: N.Return):
         self.emit(f"return {self.expr(s.value)};" if s.value is not None else "return;")
 
-    def s_Discard(self, s):
+    def stmt_Discard(self, s):
         if self.stage != "pixel":
             raise fail(G_STAGE, "discard is only valid in a pixel shader", s.span)
         self.emit("discard;")
 
     # ------------------------------------------------------------------ expressions
     def expr(self, e: N.Expr, prec: int = 0) -> str:
-        text, p = getattr(self, "x_" + type(e).__name__)(e)
+        text, p = getattr(self, "expr_" + type(e).__name__)(e)
         return f"({text})" if p < prec else text
 
-    def x_Literal(self, e: N.Literal):
+    def expr_Literal(self, e: N.Literal):
         t = e.type
         v = e.value
         if isinstance(t, NumericType) and t.base == "bool" or isinstance(v, bool):
@@ -853,36 +803,36 @@ class StageWriter:
             return (s, P_ATOM) if v >= 0 else (s, P_UNARY)
         return float_lit(float(v))
 
-    def x_VarRef(self, e: N.VarRef):
+    def expr_VarRef(self, e: N.VarRef):
         return self.namer.of(e.var, e.var.name), P_ATOM
 
-    def x_Swizzle(self, e: N.Swizzle):
+    def expr_Swizzle(self, e: N.Swizzle):
         bt = e.base.type
         if isinstance(bt, NumericType) and bt.is_scalar:
             base = self.expr(e.base)
             if len(e.indices) == 1:
-                return self.x_passthrough(e.base)
+                return self.expr_passthrough(e.base)
             return f"{self.gtype(e.type, e.span)}({base})", P_POST
         return f"{self.expr(e.base, P_POST)}.{''.join('xyzw'[i] for i in e.indices)}", P_POST
 
-    def x_MatrixSwizzle(self, e: N.MatrixSwizzle):
+    def expr_MatrixSwizzle(self, e: N.MatrixSwizzle):
         base = self.expr(e.base, P_POST)
         parts = [f"{base}[{r}][{c}]" for r, c in e.elements]
         if len(parts) == 1:
             return parts[0], P_POST
         return f"{self.gtype(e.type, e.span)}({', '.join(parts)})", P_POST
 
-    def x_Member(self, e: N.Member):
+    def expr_Member(self, e: N.Member):
         return f"{self.expr(e.base, P_POST)}.{self.namer.of(e.field, e.field.name)}", P_POST
 
-    def x_Index(self, e: N.Index):
+    def expr_Index(self, e: N.Index):
         idx = self.expr(e.index)
         it = e.index.type
         if isinstance(it, NumericType) and it.base not in ("int", "uint"):
             idx = f"int({idx})"
         return f"{self.expr(e.base, P_POST)}[{idx}]", P_POST
 
-    def x_Unary(self, e: N.Unary):
+    def expr_Unary(self, e: N.Unary):
         t = e.operand.type
         if e.op == "+":
             return self.expr(e.operand, P_UNARY), P_UNARY
@@ -899,7 +849,7 @@ class StageWriter:
             return self.expr(x.expr, prec)
         return self.expr(x, prec)
 
-    def x_Binary(self, e: N.Binary):
+    def expr_Binary(self, e: N.Binary):
         op = e.op
         lt = e.left.type
         vec = isinstance(lt, NumericType) and not lt.is_scalar
@@ -937,7 +887,7 @@ class StageWriter:
         self.use_helper("fx_fmod", ft)
         return f"{gt}(fx_fmod({ft}({self.expr(left)}), {ft}({self.expr(right)})))"
 
-    def x_Ternary(self, e: N.Ternary):
+    def expr_Ternary(self, e: N.Ternary):
         ct = e.cond.type
         if isinstance(ct, NumericType) and not ct.is_scalar:
             n = ct.cols
@@ -950,7 +900,7 @@ class StageWriter:
         return (f"{self.expr(e.cond, P_OR)} ? {self.expr(e.then, P_ASSIGN)} : {self.expr(e.otherwise, P_TERN)}",
                 P_TERN)
 
-    def x_Assign(self, e: N.Assign):
+    def expr_Assign(self, e: N.Assign):
         tt = e.target.type
         target = self.expr(e.target, P_UNARY)
         op = e.op
@@ -976,18 +926,18 @@ class StageWriter:
         value = self.operand(e.value, P_ASSIGN) if op != "=" else self.expr(e.value, P_ASSIGN)
         return f"{target} {op} {value}", P_ASSIGN
 
-    def x_IncDec(self, e: N.IncDec):
+    def expr_IncDec(self, e: N.IncDec):
         t = self.expr(e.target, P_POST)
         return (f"{e.op}{t}", P_UNARY) if e.prefix else (f"{t}{e.op}", P_POST)
 
-    def x_Call(self, e: N.Call):
+    def expr_Call(self, e: N.Call):
         fn = e.function
         if fn.body is None:
-            fn = next((f for f in self.prog.effect.overloads(fn.name) if f.body is not None and
+            fn = next((f for f in self.gen.effect.overloads(fn.name) if f.body is not None and
                        [str(p.type) for p in f.params] == [str(p.type) for p in fn.params]), fn)
         return f"{self.namer.of(fn, fn.name)}({', '.join(self.expr(a) for a in e.args)})", P_POST
 
-    def x_Construct(self, e: N.Construct):
+    def expr_Construct(self, e: N.Construct):
         parts = []
         for a in e.args:
             at = a.type
@@ -998,10 +948,10 @@ class StageWriter:
                 parts.append(self.expr(a))
         return f"{self.gtype(e.type, e.span)}({', '.join(parts)})", P_POST
 
-    def x_InitList(self, e: N.InitList):
+    def expr_InitList(self, e: N.InitList):
         return self.group(e.type, iter(e.elems), e.span), P_POST
 
-    def x_Convert(self, e: N.Convert):
+    def expr_Convert(self, e: N.Convert):
         frm, to = e.expr.type, e.type
         if isinstance(to, StructType):  # (S)0: every field from the scalar
             return self.struct_from_scalar(to, e.expr, e.span), P_POST
@@ -1010,7 +960,7 @@ class StageWriter:
         gto = self.gtype(to, e.span)
         if e.kind == "base":
             if self.gtype(frm, e.span) == gto:
-                return self.x_passthrough(e.expr)
+                return self.expr_passthrough(e.expr)
             return f"{gto}({self.expr(e.expr)})", P_POST
         if e.kind == "splat":
             x = self.expr(e.expr)
@@ -1036,8 +986,8 @@ class StageWriter:
             return f"{gto}({', '.join(f'{m}[{i}]' for i in range(frm.rows))})", P_POST
         return f"{gto}({self.expr(e.expr)})", P_POST
 
-    def x_passthrough(self, e: N.Expr):
-        return getattr(self, "x_" + type(e).__name__)(e)
+    def expr_passthrough(self, e: N.Expr):
+        return getattr(self, "expr_" + type(e).__name__)(e)
 
     def struct_from_scalar(self, t: Type, x: N.Expr, span: Span) -> str:
         xs = self.expr(x)
@@ -1068,7 +1018,7 @@ class StageWriter:
             self.use_helper("fx_trunc", gt)
         self.helper(f"{name}:{gt}", I.HELPERS[name].format(T=gt, TRUNC=trunc))
 
-    def x_IntrinsicCall(self, e: N.IntrinsicCall):
+    def expr_IntrinsicCall(self, e: N.IntrinsicCall):
         name = e.name
         args = e.args
         if name in I.RENAMED:
@@ -1092,7 +1042,7 @@ class StageWriter:
             return f"{I.INT_CAPABLE[name]}({', '.join(self.expr(a) for a in args)})", P_POST
         if name in I_TEX:
             return self.texture(e), P_POST
-        m = getattr(self, "i_" + name, None)
+        m = getattr(self, "intrinsic_" + name, None)
         if m is None:
             raise self.unsupported(f"the intrinsic '{name}'", e.span)
         return m(e)
@@ -1100,34 +1050,34 @@ class StageWriter:
     def a(self, e: N.IntrinsicCall, i: int, prec: int = 0) -> str:
         return self.expr(e.args[i], prec)
 
-    def i_saturate(self, e):
+    def intrinsic_saturate(self, e):
         return f"clamp({self.a(e, 0)}, 0.0, 1.0)", P_POST
 
-    def i_fmod(self, e):
+    def intrinsic_fmod(self, e):
         return self.modulo(e.args[0], e.args[1], e.type, e.span), P_POST
 
-    def i_round(self, e):
+    def intrinsic_round(self, e):
         self.use_helper("fx_round", self.gtype(e.type, e.span))
         return f"fx_round({self.a(e, 0)})", P_POST
 
-    def i_trunc(self, e):
+    def intrinsic_trunc(self, e):
         if self.t.modern:
             return f"trunc({self.a(e, 0)})", P_POST
         self.use_helper("fx_trunc", self.gtype(e.type, e.span))
         return f"fx_trunc({self.a(e, 0)})", P_POST
 
-    def i_rcp(self, e):
+    def intrinsic_rcp(self, e):
         return f"1.0 / {self.a(e, 0, P_MUL + 1)}", P_MUL
 
-    def i_mad(self, e):
+    def intrinsic_mad(self, e):
         return f"{self.a(e, 0, P_MUL)} * {self.a(e, 1, P_MUL + 1)} + {self.a(e, 2, P_ADD + 1)}", P_ADD
 
-    i_fma = i_mad
+    intrinsic_fma = intrinsic_mad
 
-    def i_ldexp(self, e):
+    def intrinsic_ldexp(self, e):
         return f"{self.a(e, 0, P_MUL)} * exp2({self.a(e, 1)})", P_MUL
 
-    def i_log10(self, e):
+    def intrinsic_log10(self, e):
         return f"log2({self.a(e, 0)}) * 0.30102999566398120", P_MUL
 
     def _hyper(self, e, fn):
@@ -1136,23 +1086,23 @@ class StageWriter:
         self.use_helper("fx_" + fn, self.gtype(e.type, e.span))
         return f"fx_{fn}({self.a(e, 0)})", P_POST
 
-    def i_sinh(self, e):
+    def intrinsic_sinh(self, e):
         return self._hyper(e, "sinh")
 
-    def i_cosh(self, e):
+    def intrinsic_cosh(self, e):
         return self._hyper(e, "cosh")
 
-    def i_tanh(self, e):
+    def intrinsic_tanh(self, e):
         return self._hyper(e, "tanh")
 
-    def i_isnan(self, e):
+    def intrinsic_isnan(self, e):
         t = e.args[0].type
         if self.t.modern:
             return f"isnan({self.a(e, 0)})", P_POST
         x = self.a(e, 0, P_POST)  # NaN is the only value unequal to itself
         return (f"!({x} == {x})", P_UNARY) if t.is_scalar else (f"notEqual({x}, {x})", P_POST)
 
-    def i_isinf(self, e):
+    def intrinsic_isinf(self, e):
         t = e.args[0].type
         if self.t.modern:
             return f"isinf({self.a(e, 0)})", P_POST
@@ -1161,7 +1111,7 @@ class StageWriter:
             return f"abs({x}) > {I.FLT_MAX}", P_REL
         return f"greaterThan(abs({x}), {self.gtype(t, e.span)}({I.FLT_MAX}))", P_POST
 
-    def i_isfinite(self, e):
+    def intrinsic_isfinite(self, e):
         t = e.args[0].type
         x = self.a(e, 0)  # NaN compares false, so |x| <= FLT_MAX is false for NaN and infinities
         if t.is_scalar:
@@ -1179,29 +1129,29 @@ class StageWriter:
             raise self.unsupported("all()/any() of a matrix", x.span)
         return f"notEqual({self.expr(x)}, {self.gtype(t, x.span)}({zero}))"
 
-    def i_all(self, e):
+    def intrinsic_all(self, e):
         x = e.args[0]
         return (self._as_bool(x), P_POST) if x.type.is_scalar else (f"all({self._as_bool(x)})", P_POST)
 
-    def i_any(self, e):
+    def intrinsic_any(self, e):
         x = e.args[0]
         return (self._as_bool(x), P_POST) if x.type.is_scalar else (f"any({self._as_bool(x)})", P_POST)
 
-    def i_dot(self, e):
+    def intrinsic_dot(self, e):
         t = e.args[0].type
         if t.base in ("int", "uint"):
             ft = self.gtype(t.with_base("float"), e.span)
             return f"{self.gtype(e.type, e.span)}(dot({ft}({self.a(e, 0)}), {ft}({self.a(e, 1)})))", P_POST
         return f"dot({self.a(e, 0)}, {self.a(e, 1)})", P_POST
 
-    def i_mul(self, e):
+    def intrinsic_mul(self, e):
         a, b = e.args
         at, bt = a.type, b.type
         if at.is_scalar or bt.is_scalar:
             if (at.is_matrix or bt.is_matrix) or True:
                 return f"{self.expr(a, P_MUL)} * {self.expr(b, P_MUL + 1)}", P_MUL
         if at.is_vector and bt.is_vector:
-            return self.i_dot(e)
+            return self.intrinsic_dot(e)
         if at.base not in ("float", "half", "double"):
             raise self.unsupported(f"mul() of '{at}' and '{bt}' (integer matrices)", e.span)
         if at.is_vector:  # row vector times matrix: GLSL M * v with M the transpose
@@ -1210,7 +1160,7 @@ class StageWriter:
             return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL
         return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL  # (AB)^T = B^T A^T
 
-    def i_transpose(self, e):
+    def intrinsic_transpose(self, e):
         t = e.args[0].type
         if self.t.transpose:
             return f"transpose({self.a(e, 0)})", P_POST
@@ -1219,43 +1169,43 @@ class StageWriter:
         self.helper(f"fx_transpose:{t.rows}", I.transpose_helper(t.rows))
         return f"fx_transpose({self.a(e, 0)})", P_POST
 
-    def i_determinant(self, e):
+    def intrinsic_determinant(self, e):
         t = e.args[0].type
         if self.t.determinant:
             return f"determinant({self.a(e, 0)})", P_POST
         self.helper(f"fx_determinant:{t.rows}", {2: I.DET2, 3: I.DET3, 4: I.DET4}[t.rows])
         return f"fx_determinant({self.a(e, 0)})", P_POST
 
-    def i_lit(self, e):
+    def intrinsic_lit(self, e):
         self.helper("fx_lit", I.HELPERS["fx_lit"].format())
         return f"fx_lit({', '.join(self.expr(a) for a in e.args)})", P_POST
 
-    def i_dst(self, e):
+    def intrinsic_dst(self, e):
         a, b = self.a(e, 0, P_POST), self.a(e, 1, P_POST)
         return f"vec4(1.0, {a}.y * {b}.y, {a}.z, {b}.w)", P_POST
 
-    def i_sincos(self, e):
+    def intrinsic_sincos(self, e):
         x = self.a(e, 0)
         return (f"{self.a(e, 1, P_ASSIGN + 1)} = sin({x}), {self.a(e, 2, P_ASSIGN + 1)} = cos({x})", P_COMMA)
 
-    def i_modf(self, e):
+    def intrinsic_modf(self, e):
         if self.t.modern:
             return f"modf({self.a(e, 0)}, {self.a(e, 1)})", P_POST
         self.use_helper("fx_modf", self.gtype(e.type, e.span))
         return f"fx_modf({self.a(e, 0)}, {self.a(e, 1)})", P_POST
 
-    def i_frexp(self, e):
+    def intrinsic_frexp(self, e):
         self.use_helper("fx_frexp", self.gtype(e.type, e.span))
         return f"fx_frexp({self.a(e, 0)}, {self.a(e, 1)})", P_POST
 
-    def i_D3DCOLORtoUBYTE4(self, e):
+    def intrinsic_D3DCOLORtoUBYTE4(self, e):
         # D3D9 colours are BGRA in memory: swap to RGBA and scale as fxc does (255.001953 survives truncation).
         return f"ivec4({self.a(e, 0, P_POST)}.zyxw * 255.001953)", P_POST
 
-    def i_clip(self, e):
+    def intrinsic_clip(self, e):
         raise fail(G_STAGE, "clip() must be used as a statement", e.span)
 
-    def i_sign(self, e):
+    def intrinsic_sign(self, e):
         t = e.args[0].type
         x = self.a(e, 0)
         if t.base in ("int", "uint") and not self.t.modern:
@@ -1280,16 +1230,16 @@ class StageWriter:
             return f"{self.gtype(e.type, e.span)}({self.a(e, 0)})", P_POST
         return f"{fn}({self.a(e, 0)})", P_POST
 
-    def i_asfloat(self, e):
+    def intrinsic_asfloat(self, e):
         return self._bits(e, "float")
 
-    def i_asint(self, e):
+    def intrinsic_asint(self, e):
         return self._bits(e, "int")
 
-    def i_asuint(self, e):
+    def intrinsic_asuint(self, e):
         return self._bits(e, "uint")
 
-    def i_noise(self, e):
+    def intrinsic_noise(self, e):
         raise self.unsupported("the intrinsic 'noise' (GLSL noise() returns 0 on every driver)", e.span)
 
     # ------------------------------------------------------------------ textures
@@ -1394,7 +1344,7 @@ def emit_pass(effect: N.Effect, technique_name: str, pass_name: str, target: str
     if p is None:
         names = ", ".join(x.name for x in tech.passes) or "none"
         raise fail(G_SELECT, f"technique '{tech.name}' has no pass '{pass_name}' (passes: {names})", tech.span)
-    return ProgramBuilder(effect, tech, p, t).build()
+    return GlslGenerator(effect, tech, p, t).build()
 
 
 def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=None, errors=None) -> list:
@@ -1418,7 +1368,7 @@ def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=Non
                 raise fail(G_SELECT, f"technique '{tech.name}' has no pass '{pass_}' (passes: {names})", tech.span)
         for p in passes:
             try:
-                out.append(ProgramBuilder(effect, tech, p, t).build())
+                out.append(GlslGenerator(effect, tech, p, t).build())
             except FxError as e:
                 if errors is None:
                     raise

@@ -73,12 +73,12 @@ def _key(v):
 
 def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None) -> str:
     """The generated Python module text for an entry point."""
-    from .generator import ModuleGen
+    from .generator import NumpyGenerator
     fn = _find_entry(effect, entry)
     if dtype not in ("float32", "float64"):
         raise ValueError(f"dtype must be 'float32' or 'float64', not {dtype!r}")
     stage = stage or infer_stage(effect, fn)
-    return ModuleGen(effect, fn, stage, args, dtype, nan_checks,
+    return NumpyGenerator(effect, fn, stage, args, dtype, nan_checks,
                      binding.args if binding is not None else None).generate()
 
 

@@ -6,8 +6,6 @@ while any lane is active); control flow on uniform values stays plain Python.
 """
 from __future__ import annotations
 
-import builtins
-import keyword
 import re
 
 from ...diagnostics import error
@@ -15,23 +13,13 @@ from ...ir.semantics import stage_semantic
 from ...proc.constfold import const_value, static_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
+from ...ir.intrinsics import TEXTURE_FUNCS
+from ...proc.namer import Namer
 from ...proc.reach import reach
+from . import intrinsics as I
 
 E_UNSUPPORTED = "E0501"
 E_ENTRY = "E0502"
-
-RESERVED = (set(keyword.kwlist) | set(getattr(keyword, "softkwlist", [])) | set(dir(builtins))
-            | {"np", "self", "shader", "run"})
-
-
-def py_name(name: str) -> str:
-    """An HLSL identifier as a Python identifier that cannot clash with keywords, builtins or generated names."""
-    if name.startswith("_"):
-        return "u" + name
-    if name in RESERVED:
-        return name + "_"
-    return name
-
 
 def rank(t) -> int:
     if isinstance(t, NumericType):
@@ -245,7 +233,9 @@ class Frame:
         self.plain = plain  # a plain Python loop (uniform condition, no masked exits)
 
 
-class ModuleGen:
+class NumpyGenerator:
+    """Builds the Python module of one entry point: names, uniforms and globals, every function, the entry call."""
+
     def __init__(self, effect, entry_fn, stage, args, dtype, nan_checks, binding_args=None):
         self.effect = effect
         self.entry = entry_fn
@@ -257,8 +247,7 @@ class ModuleGen:
         self.reach = reach(effect, [entry_fn])
         self.top = []  # module-level lines (constants, struct classes)
         self.consts = {}
-        self.names = {}  # id(Variable or Function or StructType) -> python name
-        self.taken = set()
+        self.namer = Namer("numpy")  # globals, functions, structs; each function writer has a child scope
         self.sites = {}  # (file, line) -> id
         self.site_list = [None]
         self.discarders = self._discarders()
@@ -268,19 +257,8 @@ class ModuleGen:
         self._scan_computed_globals()
 
     # ------------------------------------------------------------------ names
-    def alloc(self, base, taken):
-        name = py_name(base)
-        cand, k = name, 1
-        while cand in taken:
-            cand = f"{name}_{k}"
-            k += 1
-        taken.add(cand)
-        return cand
-
     def global_name(self, obj, base):
-        if id(obj) not in self.names:
-            self.names[id(obj)] = self.alloc(base, self.taken)
-        return self.names[id(obj)]
+        return self.namer.of(obj, base)
 
     def const(self, code):
         """A module-level constant array (hoisted so it is built once)."""
@@ -404,7 +382,6 @@ class ModuleGen:
                 self.global_name(p, p.name)
         for st in self.reach.structs:
             self.struct_name(st)
-        self.taken |= {"inputs", "uniforms", "textures"}
 
         body = []  # lines of _run
         ind = "    "
@@ -412,15 +389,15 @@ class ModuleGen:
         for f in self.reach.functions:
             if f.body is None:
                 raise error(E_UNSUPPORTED, f"function '{f.name}' is declared but never defined", f.span)
-            fg = FunctionGen(self, f, f is entry)
+            fg = NumpyFunctionWriter(self, f, f is entry)
             body.extend(fg.generate_function(ind))
         # uniforms and globals, in declaration order (initializers may read earlier globals: preshaders). A
         # non-constant initializer runs once every global has its value or a zero, also in declaration order, so
         # a function it calls may read globals declared after it (as when GLSL runs them at the top of main).
-        gen_g = FunctionGen(self, None, False)
+        globals_writer = NumpyFunctionWriter(self, None, False)
         computed = []  # lines of the non-constant initializers
         for g in self.reach.globals:
-            name = self.names[id(g)]
+            name = self.namer.names[id(g)]
             if isinstance(g.type, TextureType):
                 continue
             if isinstance(g.type, SamplerType):
@@ -436,19 +413,19 @@ class ModuleGen:
             d = self.uniform_desc(g.type) if g.is_uniform else self.desc(g.type)
             later = g.init is not None and static_value(g.init) is None
             if later:
-                init = gen_g.expr_value(g.init)
+                init = globals_writer.expr_value(g.init)
                 if isinstance(g.type, NumericType):
                     init = f"_rt.convert_static({init}, {d}, {g.name!r})"
                 at = ind
                 if g.is_uniform:  # a preshader: computed unless the caller passes it
                     computed.append(f"{ind}if {g.name!r} not in _U:")
                     at = ind + "    "
-                gen_g.flush_into(computed, at)
+                globals_writer.flush_into(computed, at)
                 computed.append(f"{at}{name} = {init}")
             if g.is_uniform:
                 if g.init is not None and not later:
-                    init = gen_g.expr_value(g.init)
-                    gen_g.flush_into(body, ind)
+                    init = globals_writer.expr_value(g.init)
+                    globals_writer.flush_into(body, ind)
                     default = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
                 elif later:
                     default = self.zero(g.type)
@@ -456,8 +433,8 @@ class ModuleGen:
                     default = f"_rt.missing_uniform({g.name!r})"
                 body.append(f"{ind}{name} = _rt.uniform(_U, {g.name!r}, {d}) if {g.name!r} in _U else {default}")
             elif g.init is not None and not later:
-                init = gen_g.expr_value(g.init)
-                gen_g.flush_into(body, ind)
+                init = globals_writer.expr_value(g.init)
+                globals_writer.flush_into(body, ind)
                 if isinstance(g.type, NumericType):
                     init = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
                 body.append(f"{ind}{name} = {init}")
@@ -467,7 +444,7 @@ class ModuleGen:
         # entry uniform parameters: compile-time args, then the uniforms dict, then defaults
         uparams = [p for p in entry.params if "uniform" in p.storage]
         for i, p in enumerate(uparams):
-            name = self.names[id(p)]
+            name = self.namer.names[id(p)]
             d = self.uniform_desc(p.type)
             if i < len(self.args):
                 body.append(f"{ind}{name} = _rt.convert_uniform({self.args[i]!r}, {d}, {p.name!r})")
@@ -478,11 +455,11 @@ class ModuleGen:
                 if cv is not None:
                     body.append(f"{ind}{name} = _rt.convert_uniform({cv!r}, {d}, {p.name!r})")
                     continue
-                code = gen_g.expr_value(a)
-                gen_g.flush_into(body, ind)
+                code = globals_writer.expr_value(a)
+                globals_writer.flush_into(body, ind)
                 body.append(f"{ind}{name} = {code}")
                 continue
-            default = (f"_rt.convert_uniform({gen_g.expr_value(p.init)}, {d}, {p.name!r})" if p.init is not None
+            default = (f"_rt.convert_uniform({globals_writer.expr_value(p.init)}, {d}, {p.name!r})" if p.init is not None
                        else f"_rt.missing_uniform({p.name!r})")
             body.append(f"{ind}{name} = _rt.uniform(_U, {p.name!r}, {d}) if {p.name!r} in _U else {default}")
         # the call of the entry: bind inputs, call, collect outputs
@@ -496,7 +473,7 @@ class ModuleGen:
                f"CAN_DISCARD = {id(entry) in self.discarders}", ""]
         classes = []
         for st in self.reach.structs:
-            fields = ", ".join(repr(py_field(f.name)) for f in st.fields)
+            fields = ", ".join(repr(self.namer.member(f.name)) for f in st.fields)
             descs = ", ".join(self.desc(f.type) for f in st.fields)
             classes.append(f"class {self.struct_name(st)}(_rt.Struct):")
             classes.append(f"    \"\"\"struct {st.name}\"\"\"")
@@ -529,7 +506,7 @@ class ModuleGen:
         k = 1
         for p in entry.params:
             if "uniform" in p.storage:
-                args.append(self.names[id(p)])
+                args.append(self.namer.names[id(p)])
                 continue
             if p.direction in ("in", "inout"):
                 args.append(self.bind(p.type, p.semantic, p, p.name))
@@ -538,7 +515,7 @@ class ModuleGen:
             if p.direction in ("out", "inout"):
                 outs.append((p, k))
                 k += 1
-        fname = self.names[id(entry)]
+        fname = self.namer.names[id(entry)]
         lines.append(f"{ind}_r = {fname}({', '.join(args)})")
         results = []  # (semantic key, code, rank)
         has_outs = any(p.direction != "in" for p in entry.params)
@@ -579,7 +556,7 @@ class ModuleGen:
     def collect(self, t, sem, code, results, span, name):
         if isinstance(t, StructType):
             for f in t.fields:
-                self.collect(f.type, f.semantic, f"{code}.{py_field(f.name)}", results, f.span, f"{name}.{f.name}")
+                self.collect(f.type, f.semantic, f"{code}.{self.namer.member(f.name)}", results, f.span, f"{name}.{f.name}")
             return
         if isinstance(t, NumericType):
             if sem is None:
@@ -589,50 +566,24 @@ class ModuleGen:
         raise error(E_UNSUPPORTED, f"entry output '{name}' of type '{t}' is not supported", span)
 
 
-def py_field(name):
-    return py_name(name)
+class NumpyFunctionWriter:
+    """Writes one function (or the global initializers) as Python: a method per model node kind."""
 
-
-# Screen-space derivatives: differences inside 2x2 pixel quads (runtime.ddx), 0 when the batch is not quads.
-_DERIVATIVES = {"ddx": "ddx", "ddx_coarse": "ddx", "ddx_fine": "ddx_fine", "ddy": "ddy", "ddy_coarse": "ddy",
-                "ddy_fine": "ddy_fine", "fwidth": "fwidth"}
-_FLOAT_UNARY_NP = {
-    "sin": "np.sin", "cos": "np.cos", "tan": "np.tan", "asin": "np.arcsin", "acos": "np.arccos", "atan": "np.arctan",
-    "sinh": "np.sinh", "cosh": "np.cosh", "tanh": "np.tanh", "exp": "np.exp", "exp2": "np.exp2", "log": "np.log",
-    "log2": "np.log2", "log10": "np.log10", "sqrt": "np.sqrt", "floor": "np.floor", "ceil": "np.ceil",
-    "trunc": "np.trunc", "abs": "np.abs", "isnan": "np.isnan", "isinf": "np.isinf", "isfinite": "np.isfinite",
-    "rsqrt": "_rt.rsqrt", "rcp": "_rt.rcp", "frac": "_rt.frac", "round": "_rt.round_", "saturate": "_rt.saturate",
-    "degrees": "_rt.degrees", "radians": "_rt.radians", "sign": "_rt.sign",
-    "transpose": "_rt.transpose", "determinant": "_rt.determinant",
-    "length": "_rt.length", "normalize": "_rt.normalize", "D3DCOLORtoUBYTE4": "_rt.d3dcolor_to_ubyte4",
-    "asfloat": "_rt.asfloat", "asint": "_rt.asint", "asuint": "_rt.asuint",
-}
-_BINARY_NP = {
-    "atan2": "np.arctan2", "pow": "np.power", "fmod": "np.fmod", "step": "_rt.step", "ldexp": "_rt.ldexp",
-    "min": "np.fmin", "max": "np.fmax", "dot": "_rt.dot", "distance": "_rt.distance", "cross": "_rt.cross",
-    "reflect": "_rt.reflect", "dst": "_rt.dst",
-}
-_TERNARY_NP = {"lerp": "_rt.lerp", "smoothstep": "_rt.smoothstep", "clamp": "_rt.clamp", "refract": "_rt.refract",
-               "faceforward": "_rt.faceforward", "lit": "_rt.lit"}
-
-
-class FunctionGen:
-    def __init__(self, mod: ModuleGen, fn, is_entry):
-        self.mod = mod
+    def __init__(self, gen: NumpyGenerator, fn, is_entry):
+        self.gen = gen
         self.fn = fn
         self.is_entry = is_entry
         self.lines = []
         self.depth = 0
         self.tmp = 0
-        self.taken = set(mod.taken)
-        self.names = {}
+        self.namer = gen.namer.scope()  # the function's locals
         self.frames = [Frame("function")]
         self.conds = []  # condition mask parts of enclosing varying ifs (since the innermost frame)
         self.mask = None
         self.uses_live = False
         self.uses_ret = False
-        self.masked_callee = fn is not None and not is_entry and id(fn) in mod.discarders
-        self.analysis = Analysis(fn, is_entry, self.masked_callee, mod.varying_globals) if fn is not None else None
+        self.masked_callee = fn is not None and not is_entry and id(fn) in gen.discarders
+        self.analysis = Analysis(fn, is_entry, self.masked_callee, gen.varying_globals) if fn is not None else None
         self.outs = [p for p in fn.params if p.direction != "in"] if fn is not None else []
         self.final_return = None
 
@@ -651,13 +602,7 @@ class FunctionGen:
         return name
 
     def name_of(self, v):
-        if id(v) in self.names:
-            return self.names[id(v)]
-        if id(v) in self.mod.names:
-            return self.mod.names[id(v)]
-        n = self.mod.alloc(v.name, self.taken)
-        self.names[id(v)] = n
-        return n
+        return self.namer.of(v, v.name)
 
     def varying(self, e):
         if self.analysis is None:
@@ -688,34 +633,33 @@ class FunctionGen:
             m = mask if r == 0 else f"{mask}[{', '.join(['...'] + ['None'] * r)}]"
             self.emit(f"{name} = np.where({m}, {value}, {name})")
         else:
-            self.emit(f"{name} = _rt.sel({mask}, {value}, {name}, {self.mod.desc(t)})")
+            self.emit(f"{name} = _rt.sel({mask}, {value}, {name}, {self.gen.desc(t)})")
 
     # ------------------------------------------------------------------ functions
     def generate_function(self, ind):
         fn = self.fn
-        mod = self.mod
+        gen = self.gen
         params = []
         for p in fn.params:
             if self.is_entry and "uniform" in p.storage:
-                params.append(self.mod.names[id(p)] if id(p) in mod.names else self.name_of(p))
-                self.names[id(p)] = params[-1]
+                params.append(self.name_of(p))  # named in the module scope
             else:
                 params.append(self.name_of(p))
         if self.masked_callee:
             params.append("_m")
             self.frames[0].base = "_live"
             self.uses_live = True
-        fname = mod.names[id(fn)]
+        fname = gen.namer.names[id(fn)]
         self.emit(f"def {fname}({', '.join(params)}):")
         self.depth += 1
         self.emit(f'"""{fn.signature}"""')
-        writes = [mod.names[g] for g in mod.written_globals.get(id(fn), ()) if g in mod.names]
+        writes = [gen.namer.names[g] for g in gen.written_globals.get(id(fn), ()) if g in gen.namer.names]
         if writes:
             self.emit(f"nonlocal {', '.join(sorted(writes))}")
         header_at = len(self.lines)
         for p in fn.params:
             if p.direction == "out":
-                self.emit(f"{self.name_of(p)} = {mod.zero(p.type)}")
+                self.emit(f"{self.name_of(p)} = {gen.zero(p.type)}")
         self.refresh_mask()
         last = fn.body.stmts[-1] if fn.body.stmts else None
         self.final_return = last if isinstance(last, N.Return) else None
@@ -726,7 +670,7 @@ class FunctionGen:
         if self.uses_live:
             init.append("    " * self.depth + ("_live = _m" if self.masked_callee else "_live = _rt.ones(_n)"))
         if self.uses_ret and str(fn.return_type) != "void":
-            init.append("    " * self.depth + f"_ret = {mod.zero(fn.return_type)}")
+            init.append("    " * self.depth + f"_ret = {gen.zero(fn.return_type)}")
         elif self.uses_ret:
             init.append("    " * self.depth + "_ret = None")
         self.lines[header_at:header_at] = init
@@ -757,31 +701,24 @@ class FunctionGen:
             self.emit("pass")
 
     def stmt(self, s):
-        if isinstance(s, N.Block):
-            self.block(s)
-        elif isinstance(s, N.DeclStmt):
-            for v in s.vars:
-                name = self.name_of(v)
-                if v.init is None:
-                    self.emit(f"{name} = {self.mod.zero(v.type)}")
-                else:
-                    self.emit(f"{name} = {self.value_copy(v.init)}")
-        elif isinstance(s, N.ExprStmt):
-            self.expr_stmt(s.expr)
-        elif isinstance(s, N.If):
-            self.if_(s)
-        elif isinstance(s, (N.For, N.While, N.DoWhile)):
-            self.loop(s)
-        elif isinstance(s, N.Return):
-            self.return_(s)
-        elif isinstance(s, N.Discard):
-            self.discard(s)
-        elif isinstance(s, N.Break):
-            self.break_(s)
-        elif isinstance(s, N.Continue):
-            self.continue_(s)
-        else:
+        m = getattr(self, "stmt_" + type(s).__name__, None)
+        if m is None:
             raise error(E_UNSUPPORTED, f"statement '{type(s).__name__}' is not supported", s.span)
+        m(s)
+
+    def stmt_Block(self, s):
+        self.block(s)
+
+    def stmt_DeclStmt(self, s):
+        for v in s.vars:
+            name = self.name_of(v)
+            if v.init is None:
+                self.emit(f"{name} = {self.gen.zero(v.type)}")
+            else:
+                self.emit(f"{name} = {self.value_copy(v.init)}")
+
+    def stmt_ExprStmt(self, s):
+        self.expr_stmt(s.expr)
 
     def expr_stmt(self, e):
         if isinstance(e, N.Assign):
@@ -798,7 +735,7 @@ class FunctionGen:
         else:
             self.expr(e)  # evaluated for nested side effects only
 
-    def if_(self, s):
+    def stmt_If(self, s):
         if not self.varying(s.cond):
             c = self.expr(s.cond)
             self.emit(f"if {c}:")
@@ -829,7 +766,7 @@ class FunctionGen:
         else:
             self.mask = saved_mask
 
-    def loop(self, s):
+    def stmt_For(self, s):
         ctx = self.mask is not None
         masked = self.analysis.loop_masked(s, ctx)
         if isinstance(s, N.For) and s.init is not None:
@@ -913,6 +850,8 @@ class FunctionGen:
         self.conds = saved_conds
         self.refresh_mask()
 
+    stmt_While = stmt_DoWhile = stmt_For
+
     def _retire_lanes(self, m):
         """Lanes under mask `m` leave the function: update _live and every enclosing masked loop."""
         self.uses_live = True
@@ -928,7 +867,7 @@ class FunctionGen:
             if f.plain and f.base is None:
                 f.base = "_live"
 
-    def return_(self, s):
+    def stmt_Return(self, s):
         m = self.mask
         value = None
         if s.value is not None:
@@ -946,7 +885,7 @@ class FunctionGen:
         self.emit("if not _live.any():")
         self.emit(f"    return {self.ret_tuple('_ret')}")
 
-    def discard(self, s):
+    def stmt_Discard(self, s):
         m = self.mask
         self.emit(f"_st.discard({m})")
         if m is None:
@@ -964,7 +903,7 @@ class FunctionGen:
                 return f
         return None
 
-    def break_(self, s):
+    def stmt_Break(self, s):
         f = self._loop_frame()
         if f.plain:
             self.emit("break")
@@ -974,7 +913,7 @@ class FunctionGen:
         if f.it:
             self.emit(f"{f.it} = {f.it} & ~{m}")
 
-    def continue_(self, s):
+    def stmt_Continue(self, s):
         f = self._loop_frame()
         if f.plain:
             self.emit("continue")
@@ -987,7 +926,7 @@ class FunctionGen:
         code = self.expr(e)
         t = e.type
         if isinstance(t, (StructType, ArrayType)) and isinstance(e, (N.VarRef, N.Member, N.Index)):
-            return f"_rt.copy({self.mod.desc(t)}, {code})"
+            return f"_rt.copy({self.gen.desc(t)}, {code})"
         return code
 
     def assign(self, e):
@@ -1026,7 +965,7 @@ class FunctionGen:
             return
         if isinstance(target, N.Member):
             base = self.expr(target.base)
-            self.store_var(f"{base}.{py_field(target.field.name)}", value, t, mask)
+            self.store_var(f"{base}.{self.gen.namer.member(target.field.name)}", value, t, mask)
             return
         if isinstance(target, N.Swizzle):
             bt = target.base.type
@@ -1076,11 +1015,11 @@ class FunctionGen:
 
     def chk(self, code, e):
         """In NaN-check mode, record the first site where a float result is NaN/Inf."""
-        if not self.mod.nan or not isinstance(e.type, NumericType) or not e.type.is_float:
+        if not self.gen.nan or not isinstance(e.type, NumericType) or not e.type.is_float:
             return code
         if self.fn is None:
             return code
-        site = self.mod.site(e.span)
+        site = self.gen.site(e.span)
         return f"_rt.check(_st, {code}, {site}, {rank(e.type)}, {self.mask})"
 
     def literal(self, v, t):
@@ -1109,21 +1048,21 @@ class FunctionGen:
         else:
             vals = [float(x) for x in flat]
         shape = comp_shape(t)
-        code = f"np.array({vals!r}, {self.mod.np_dtype(t.base)})"
+        code = f"np.array({vals!r}, {self.gen.np_dtype(t.base)})"
         if len(shape) == 2:
             code += f".reshape({shape!r})"
-        return self.mod.const(code)
+        return self.gen.const(code)
 
     def expr(self, e) -> str:
-        m = getattr(self, "x_" + type(e).__name__, None)
+        m = getattr(self, "expr_" + type(e).__name__, None)
         if m is None:
             raise error(E_UNSUPPORTED, f"expression '{type(e).__name__}' is not supported", e.span)
         return m(e)
 
-    def x_Literal(self, e):
+    def expr_Literal(self, e):
         return self.literal(e.value, e.type)
 
-    def x_VarRef(self, e):
+    def expr_VarRef(self, e):
         v = e.var
         if isinstance(v.type, TextureType):
             raise error(E_UNSUPPORTED, "textures are read through samplers", e.span)
@@ -1136,7 +1075,7 @@ class FunctionGen:
         return (isinstance(e, N.VarRef) and isinstance(e.var.type, ArrayType) and e.var.kind == "global"
                 and e.var.is_uniform and isinstance(e.var.type.elem, NumericType))
 
-    def x_Swizzle(self, e):
+    def expr_Swizzle(self, e):
         bt = e.base.type
         b = self.expr(e.base)
         idx = tuple(e.indices)
@@ -1151,17 +1090,17 @@ class FunctionGen:
             return f"{paren(b)}[..., {idx[0]}:{idx[0] + n}]"
         return f"{paren(b)}[..., {list(idx)!r}]"
 
-    def x_MatrixSwizzle(self, e):
+    def expr_MatrixSwizzle(self, e):
         b = self.expr(e.base)
         els = tuple(e.elements)
         if len(els) == 1:
             return f"{paren(b)}[..., {els[0][0]}, {els[0][1]}]"
         return f"_rt.mswz({b}, {els!r})"
 
-    def x_Member(self, e):
-        return f"{paren(self.expr(e.base))}.{py_field(e.field.name)}"
+    def expr_Member(self, e):
+        return f"{paren(self.expr(e.base))}.{self.gen.namer.member(e.field.name)}"
 
-    def x_Index(self, e):
+    def expr_Index(self, e):
         bt = e.base.type
         cv = const_value(e.index)
         lit = isinstance(cv, int) and not isinstance(cv, bool)
@@ -1179,7 +1118,7 @@ class FunctionGen:
             i = self.expr(e.index)
             if not self.varying(e.index):
                 return f"{paren(b)}[_rt.ci({i}, {bt.size})]"  # a uniform index into a local array
-            return f"_rt.gather({b}, {i}, {self.mod.desc(bt.elem)})"
+            return f"_rt.gather({b}, {i}, {self.gen.desc(bt.elem)})"
         b = self.expr(e.base)
         if lit:
             if bt.is_matrix:
@@ -1187,7 +1126,7 @@ class FunctionGen:
             return f"{paren(b)}[..., {cv}]"
         return f"_rt.vindex({b}, {self.expr(e.index)}, {rank(bt)})"
 
-    def x_Unary(self, e):
+    def expr_Unary(self, e):
         x = self.expr(e.operand)
         if e.op == "-":
             return f"-{paren(x)}"
@@ -1235,14 +1174,14 @@ class FunctionGen:
     def _pyconst(s):
         return re.fullmatch(r"\(?-?[\d.e+\-]+\)?|True|False", s) is not None
 
-    def x_Binary(self, e):
+    def expr_Binary(self, e):
         if e.op == ",":
             self.expr_stmt(e.left)
             return self.expr(e.right)
         base = e.left.type.base if isinstance(e.left.type, NumericType) else "float"
         return self.binop(e.op, self.operand(e.left), self.operand(e.right), base, e.type, e)
 
-    def x_Ternary(self, e):
+    def expr_Ternary(self, e):
         c = self.expr(e.cond)
         a = self.expr(e.then)
         b = self.expr(e.otherwise)
@@ -1250,32 +1189,32 @@ class FunctionGen:
             if not self.varying(e.cond):
                 return f"({a} if {c} else {b})"
             if not isinstance(e.type, NumericType):
-                return f"_rt.sel(_rt.as_mask({c}), {a}, {b}, {self.mod.desc(e.type)})"
+                return f"_rt.sel(_rt.as_mask({c}), {a}, {b}, {self.gen.desc(e.type)})"
             r = rank(e.type)
             if r:
                 c = f"{paren(c)}[{', '.join(['...'] + ['None'] * r)}]"
         return f"np.where({c}, {a}, {b})"
 
-    def x_Assign(self, e):
+    def expr_Assign(self, e):
         self.assign(e)
         return self.expr(e.target)
 
-    def x_IncDec(self, e):
+    def expr_IncDec(self, e):
         return self.incdec(e, want_value=True)
 
-    def x_Call(self, e):
+    def expr_Call(self, e):
         fn = e.function
         args = []
         for a, p in zip(e.args, fn.params):
             if a is None:
-                args.append(self.mod.zero(p.type))
+                args.append(self.gen.zero(p.type))
             elif p.direction == "out":
-                args.append(self.mod.zero(p.type) if False else self.expr(a))
+                args.append(self.gen.zero(p.type) if False else self.expr(a))
             else:
                 args.append(self.value_copy(a) if p.direction == "in" else self.expr(a))
-        if id(fn) in self.mod.discarders:
+        if id(fn) in self.gen.discarders:
             args.append(self.mask if self.mask is not None else "_rt.ones(_n)")
-        call = f"{self.mod.names[id(fn)]}({', '.join(args)})"
+        call = f"{self.gen.namer.names[id(fn)]}({', '.join(args)})"
         outs = [(a, p) for a, p in zip(e.args, fn.params) if p.direction != "in"]
         if not outs:
             return self.chk(call, e)
@@ -1285,7 +1224,7 @@ class FunctionGen:
             self.store(a, f"{r}[{k}]", self.mask)
         return f"{r}[0]"
 
-    def x_Construct(self, e):
+    def expr_Construct(self, e):
         t = e.type
         cv = const_value(e)
         if isinstance(cv, tuple):
@@ -1293,7 +1232,7 @@ class FunctionGen:
         parts = []
         for a in e.args:
             parts.append(f"({self.expr(a)}, {rank(a.type)})")
-        dt = self.mod.np_dtype(t.base)
+        dt = self.gen.np_dtype(t.base)
         if t.is_matrix:
             return f"_rt.mat({dt}, {t.rows}, {t.cols}, {', '.join(parts)})"
         return f"_rt.vec({dt}, {', '.join(parts)})"
@@ -1310,7 +1249,7 @@ class FunctionGen:
             return f"_rt.to_int({x}, np.uint32)"
         return f"_rt.to_float({x}, _dt)"
 
-    def x_Convert(self, e):
+    def expr_Convert(self, e):
         frm, to = e.expr.type, e.type
         cv = const_value(e)
         if cv is not None and isinstance(to, NumericType):
@@ -1348,10 +1287,10 @@ class FunctionGen:
             elif isinstance(f.type, StructType):
                 parts.append(self._struct_fill(f.type, x))
             else:
-                parts.append(self.mod.zero(f.type))
-        return f"{self.mod.struct_name(st)}({', '.join(parts)})"
+                parts.append(self.gen.zero(f.type))
+        return f"{self.gen.struct_name(st)}({', '.join(parts)})"
 
-    def x_InitList(self, e):
+    def expr_InitList(self, e):
         elems = list(e.elems)
         pos = [0]
 
@@ -1359,7 +1298,7 @@ class FunctionGen:
             if isinstance(t, ArrayType):
                 return "[" + ", ".join(build(t.elem) for _ in range(max(t.size, 1))) + "]"
             if isinstance(t, StructType):
-                return f"{self.mod.struct_name(t)}({', '.join(build(f.type) for f in t.fields)})"
+                return f"{self.gen.struct_name(t)}({', '.join(build(f.type) for f in t.fields)})"
             if isinstance(t, NumericType):
                 k = t.components
                 items = elems[pos[0]:pos[0] + k]
@@ -1370,7 +1309,7 @@ class FunctionGen:
                 if all(v is not None and not isinstance(v, tuple) for v in vals):
                     return self.const_array(tuple(vals), t)
                 parts = ", ".join(f"({self.expr(x)}, 0)" for x in items)
-                dt = self.mod.np_dtype(t.base)
+                dt = self.gen.np_dtype(t.base)
                 if t.is_matrix:
                     return f"_rt.mat({dt}, {t.rows}, {t.cols}, {parts})"
                 return f"_rt.vec({dt}, {parts})"
@@ -1378,47 +1317,69 @@ class FunctionGen:
 
         return build(e.type)
 
-    def x_IntrinsicCall(self, e):
+    def expr_IntrinsicCall(self, e):
         name = e.name
+        if name in I.RENAMED:
+            return self.chk(f"{I.RENAMED[name]}({', '.join(self.operand(x) for x in e.args)})", e)
+        if name in I.DERIVATIVES:
+            a = e.args[0]
+            if not self.varying(a):
+                return f"np.zeros_like({self.operand(a)})"  # a uniform value does not change across pixels
+            return self.chk(f"{I.DERIVATIVES[name]}({self.operand(a)}, _st)", e)
+        if name in TEXTURE_FUNCS:
+            return self.texture(e)
+        m = getattr(self, "intrinsic_" + name, None)
+        if m is None:
+            raise error(E_UNSUPPORTED, f"intrinsic '{name}' is not supported by the NumPy backend", e.span)
+        return m(e)
+
+    def intrinsic_noise(self, e):
+        raise error(E_UNSUPPORTED, "'noise' is not supported by the NumPy backend "
+                                   "(it has no defined result outside texture-shader profiles)", e.span)
+
+    def intrinsic_clip(self, e):
         a = e.args
-        if name == "noise":
-            raise error(E_UNSUPPORTED, "'noise' is not supported by the NumPy backend "
-                                      "(it has no defined result outside texture-shader profiles)", e.span)
-        if name == "mul":
-            return self.chk(self.mul(e), e)
-        if name == "clip":
-            x = self.expr(a[0])
-            m = f"_rt.clip_mask({x}, {rank(a[0].type)})"
-            self.emit(f"_st.discard({m if self.mask is None else f'{self.mask} & {m}'})")
-            return "None"
-        if name in ("sincos", "modf", "frexp"):
-            x = self.expr(a[0])
-            if name == "sincos":
-                self.store(a[1], f"np.sin({x})", self.mask)
-                self.store(a[2], f"np.cos({x})", self.mask)
-                return "None"
-            r = self.new_tmp("_r")
-            self.emit(f"{r} = _rt.{name}({x})")
-            self.store(a[1], f"{r}[1]", self.mask)
-            return f"{r}[0]"
-        if name in ("all", "any"):
-            return f"_rt.{name}_({self.expr(a[0])}, {rank(a[0].type)})"
-        if name in ("mad", "fma"):
-            return self.chk(f"{paren(self.operand(a[0]))} * {paren(self.operand(a[1]))} + {paren(self.operand(a[2]))}", e)
-        if name.startswith("tex"):
-            return self.texture_call(e)
-        if name in _DERIVATIVES:
-            if not self.varying(a[0]):
-                return f"np.zeros_like({self.operand(a[0])})"  # a uniform value does not change across pixels
-            return self.chk(f"_rt.{_DERIVATIVES[name]}({self.operand(a[0])}, _st)", e)
-        args = [self.operand(x) for x in a]
-        if name in _FLOAT_UNARY_NP:
-            return self.chk(f"{_FLOAT_UNARY_NP[name]}({args[0]})", e)
-        if name in _BINARY_NP:
-            return self.chk(f"{_BINARY_NP[name]}({args[0]}, {args[1]})", e)
-        if name in _TERNARY_NP:
-            return self.chk(f"{_TERNARY_NP[name]}({', '.join(args)})", e)
-        raise error(E_UNSUPPORTED, f"intrinsic '{name}' is not supported by the NumPy backend", e.span)
+        x = self.expr(a[0])
+        m = f"_rt.clip_mask({x}, {rank(a[0].type)})"
+        self.emit(f"_st.discard({m if self.mask is None else f'{self.mask} & {m}'})")
+        return "None"
+
+    def intrinsic_sincos(self, e):
+        a = e.args
+        x = self.expr(a[0])
+        self.store(a[1], f"np.sin({x})", self.mask)
+        self.store(a[2], f"np.cos({x})", self.mask)
+        return "None"
+
+    def _with_out(self, e, fn):
+        """An intrinsic with an out parameter: the runtime returns (result, out value)."""
+        a = e.args
+        x = self.expr(a[0])
+        r = self.new_tmp("_r")
+        self.emit(f"{r} = {fn}({x})")
+        self.store(a[1], f"{r}[1]", self.mask)
+        return f"{r}[0]"
+
+    def intrinsic_modf(self, e):
+        return self._with_out(e, "_rt.modf")
+
+    def intrinsic_frexp(self, e):
+        return self._with_out(e, "_rt.frexp")
+
+    def intrinsic_all(self, e):
+        return f"_rt.all_({self.expr(e.args[0])}, {rank(e.args[0].type)})"
+
+    def intrinsic_any(self, e):
+        return f"_rt.any_({self.expr(e.args[0])}, {rank(e.args[0].type)})"
+
+    def intrinsic_mad(self, e):
+        a = e.args
+        return self.chk(f"{paren(self.operand(a[0]))} * {paren(self.operand(a[1]))} + {paren(self.operand(a[2]))}", e)
+
+    intrinsic_fma = intrinsic_mad
+
+    def intrinsic_mul(self, e):
+        return self.chk(self.mul(e), e)
 
     def mul(self, e):
         x, y = e.args
@@ -1438,7 +1399,7 @@ class FunctionGen:
             return f"_rt.mul_mv({a}, {b})"
         return f"{paren(a)} @ {paren(b)}"
 
-    def texture_call(self, e):
+    def texture(self, e):
         name = e.name
         s = self.expr(e.args[0])
         c = self.expr(e.args[1])
