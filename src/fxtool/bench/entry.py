@@ -5,7 +5,9 @@ from dataclasses import dataclass
 
 from ..diagnostics import Span, error
 from ..ir import nodes as N
-from ..ir.types import NumericType, StructType
+from ..ir.types import NumericType
+from ..proc import select
+from ..proc.interface import interface
 
 
 @dataclass
@@ -17,30 +19,13 @@ class Port:
 
 
 def find_entry(effect: N.Effect, name: str) -> N.Function:
-    fn = effect.function(name)
-    if fn is None or fn.body is None:
-        have = ", ".join(f.name for f in effect.functions if f.body is not None)
-        raise error("E0802", f"no function '{name}' in {effect.filename} (defined: {have})",
-                                  Span(effect.filename, 1, 1))
-    return fn
+    return select.find_entry(effect, name, "E0802")
 
 
 def entry_inputs(fn: N.Function, stage: str = "pixel") -> list:
     """The varying inputs of an entry (parameters and struct fields with semantics), in declaration order."""
-    from ..ir.semantics import stage_semantic
-    ports = []
-    for p in fn.params:
-        if p.is_uniform or p.direction == "out":
-            continue
-        if isinstance(p.type, StructType):
-            for f in p.type.fields:
-                if f.semantic is not None and isinstance(f.type, NumericType):
-                    sem = stage_semantic(f.semantic, stage, "in")
-                    ports.append(Port(str(sem), f.type.components, f"{p.name}.{f.name}", f.span))
-        elif p.semantic is not None and isinstance(p.type, NumericType):
-            sem = stage_semantic(p.semantic, stage, "in")
-            ports.append(Port(str(sem), p.type.components, p.name, p.span))
-    return ports
+    return [Port(s.semantic, s.type.components, s.path, s.span) for s in interface(fn, stage).inputs
+            if s.sem is not None and isinstance(s.type, NumericType)]
 
 
 def entry_uniforms(effect: N.Effect, fn: N.Function) -> list:

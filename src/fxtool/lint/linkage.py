@@ -1,46 +1,35 @@
 """Shader stage signatures for the correctness rules: the semantics a function writes (outputs) or reads (inputs)."""
 from __future__ import annotations
 
-from ..ir.semantics import stage_semantic
 from ..ir import nodes as N
+from ..proc.interface import interface
 from .context import struct_of
 
 
-def _fields(t, prefix):
-    """(semantic, path, span) of every field with a semantic in a struct type (nested structs flattened)."""
-    st = struct_of(t)
-    if st is None:
-        return
-    for f in st.fields:
-        if f.semantic is not None:
-            yield f.semantic, f"{prefix}.{f.name}", f.span, f
-        elif struct_of(f.type) is not None:
-            yield from _fields(f.type, f"{prefix}.{f.name}")
+def _describe(fn: N.Function, s) -> str:
+    """How a message names a slot: `'pos'`, `return value of 'vs_main'`, `vs_out.normal_world`."""
+    if s.fields:
+        root = s.param.type if s.param is not None else fn.return_type
+        return ".".join([root.name] + [f.name for f in s.fields])
+    return f"'{s.param.name}'" if s.param is not None else f"return value of '{fn.name}'"
 
 
-def outputs(fn: N.Function):
+def _owner(fn: N.Function, s):
+    return s.fields[-1] if s.fields else s.param if s.param is not None else fn
+
+
+def outputs(fn: N.Function, stage: str):
     """(Semantic, description, span, owner) of everything a shader function outputs."""
-    if fn.return_semantic is not None:
-        yield fn.return_semantic, f"return value of '{fn.name}'", fn.span, fn
-    else:
-        yield from _fields(fn.return_type, getattr(fn.return_type, "name", "return"))
-    for p in fn.params:
-        if p.direction in ("out", "inout") and "uniform" not in p.storage:
-            if p.semantic is not None:
-                yield p.semantic, f"'{p.name}'", p.span, p
-            else:
-                yield from _fields(p.type, getattr(p.type, "name", p.name))
+    for s in interface(fn, stage).outputs:
+        if s.sem is not None:
+            yield s.sem, _describe(fn, s), s.span, _owner(fn, s)
 
 
 def inputs(fn: N.Function, stage: str):
     """(Semantic, description, span, owner, param) of every varying input of a shader function."""
-    for p in fn.params:
-        if p.direction in ("in", "inout") and "uniform" not in p.storage:
-            if p.semantic is not None:
-                yield stage_semantic(p.semantic, stage, "in"), f"'{p.name}'", p.span, p, p
-            else:
-                for sem, path, span, f in _fields(p.type, getattr(p.type, "name", p.name)):
-                    yield stage_semantic(sem, stage, "in"), path, span, f, p
+    for s in interface(fn, stage).inputs:
+        if s.sem is not None:
+            yield s.sem, _describe(fn, s), s.span, _owner(fn, s), s.param
 
 
 def read_fields(ctx, fn: N.Function, param: N.Variable):

@@ -8,6 +8,7 @@ import numpy as np
 
 from ..bench.entry import entry_inputs
 from ..ir.types import ArrayType, NumericType, SamplerType, StructType
+from ..proc.interface import interface
 from ..proc.reach import reach
 
 
@@ -60,9 +61,8 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
                 b.uniforms[g.name] = v
                 if g.init is not None:
                     b.optional.add(g.name)
-    bound = len(binding.args) if binding is not None else 0
-    for i, p in enumerate(q for q in fn.params if "uniform" in q.storage):
-        if i >= bound:
+    for p, arg in interface(fn, stage, binding.args if binding is not None else ()).uniforms:
+        if arg is None:
             b.uniforms[p.name] = _value(p.type, rng)
             if p.init is not None:
                 b.optional.add(p.name)

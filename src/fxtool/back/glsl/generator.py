@@ -10,12 +10,13 @@ import re
 from dataclasses import dataclass, field
 
 from ...diagnostics import FxError, Span, UNKNOWN_SPAN, error
-from ...ir.semantics import stage_semantic
 from ...proc.constfold import static_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
+from ...proc.interface import Slot, of_binding
 from ...proc.namer import Namer, identifiers
 from ...proc.reach import reach
+from ...proc.select import find_pass, find_technique
 from . import intrinsics as I
 from .targets import TARGETS, Target
 
@@ -66,55 +67,14 @@ class GlslProgram:
 
 
 # --------------------------------------------------------------------------- shader interface
-@dataclass
-class IoSlot:
-    """One semantic of an entry point's interface (a parameter, a struct field, or the return value)."""
-    semantic: str  # "TEXCOORD0"
-    name: str  # semantic name without index ("TEXCOORD")
-    index: int
-    type: NumericType
-    span: Span
-
-
-def _entry_uniforms(binding: N.ShaderBinding) -> dict:
-    """id(param) -> bound expression for the entry's `uniform` parameters (compile args, then defaults)."""
-    out = {}
-    uniforms = [p for p in binding.function.params if "uniform" in p.storage]
-    for i, p in enumerate(uniforms):
-        out[id(p)] = binding.args[i] if i < len(binding.args) else p.init
-    return out
-
-
-def _slots(t: Type, sem, stage: str, direction: str, span: Span, what: str) -> list:
-    """Flatten a parameter/return type with its semantic into IoSlots (struct fields carry their own)."""
-    if isinstance(t, StructType):
-        out = []
-        for f in t.fields:
-            out += _slots(f.type, f.semantic, stage, direction, f.span or span, f"field '{f.name}'")
-        return out
-    if sem is None:
-        raise fail(G_SEMANTIC, f"{what} of the {stage} shader entry needs a semantic", span)
-    if not isinstance(t, NumericType) or t.is_matrix:
-        raise fail(G_UNSUPPORTED, f"{what}: a '{t}' shader input/output is not supported (use vectors)", span)
-    s = stage_semantic(sem, stage, direction)
-    return [IoSlot(str(s), s.name, s.index, t, span)]
-
-
-def _interface(binding: N.ShaderBinding) -> tuple:
-    """(inputs, outputs) IoSlots of an entry point, in declaration order."""
-    fn = binding.function
-    stage = binding.stage
-    ins, outs = [], []
-    for p in fn.params:
-        if "uniform" in p.storage:
-            continue
-        if p.direction in ("in", "inout"):
-            ins += _slots(p.type, p.semantic, stage, "in", p.span, f"parameter '{p.name}'")
-        if p.direction in ("out", "inout"):
-            outs += _slots(p.type, p.semantic, stage, "out", p.span, f"parameter '{p.name}'")
-    if fn.return_type.hlsl != "void":
-        outs += _slots(fn.return_type, fn.return_semantic, stage, "out", fn.span, "the return value")
-    return ins, outs
+def _interface(binding: N.ShaderBinding):
+    """The entry's interface; every slot needs a semantic and a scalar or vector type."""
+    iface = of_binding(binding, require=G_SEMANTIC)
+    for s in iface.inputs + iface.outputs:
+        if not isinstance(s.type, NumericType) or s.type.is_matrix:
+            raise fail(G_UNSUPPORTED, f"{s.what}: a '{s.type}' shader input/output is not supported (use vectors)",
+                       s.span)
+    return iface
 
 
 # --------------------------------------------------------------------------- static values
@@ -150,8 +110,10 @@ class GlslGenerator:
         self.ps = pass_.pixel_shader
         if self.vs is None and self.ps is None:
             raise fail(G_SELECT, f"pass '{pass_.name}' of technique '{technique.name}' has no shaders", pass_.span)
-        self.vs_in, self.vs_out = _interface(self.vs) if self.vs else ([], [])
-        self.ps_in, self.ps_out = _interface(self.ps) if self.ps else ([], [])
+        self.vs_iface = _interface(self.vs) if self.vs else None
+        self.ps_iface = _interface(self.ps) if self.ps else None
+        self.vs_in, self.vs_out = (self.vs_iface.inputs, self.vs_iface.outputs) if self.vs else ([], [])
+        self.ps_in, self.ps_out = (self.ps_iface.inputs, self.ps_iface.outputs) if self.ps else ([], [])
         self.reach_vs = reach(effect, [self.vs.function]) if self.vs else None
         self.reach_ps = reach(effect, [self.ps.function]) if self.ps else None
         used = set()
@@ -269,8 +231,8 @@ class GlslStageWriter:
         self.helpers: dict = {}  # key -> source, in first-use order
         self.extensions: list = []
         self.notes: list = []
-        self.attributes: list = []  # IoSlots (vertex stage)
-        self.outputs: list = []  # IoSlots (pixel stage)
+        self.attributes: list = []  # Slots (vertex stage)
+        self.outputs: list = []  # Slots (pixel stage)
         self.indent = 0
         self.lines: list = []
         self.specialized: dict = {}  # id(param) -> expr for the entry's uniform params
@@ -388,7 +350,8 @@ class GlslStageWriter:
         gen = self.gen
         r = gen.reach_vs if self.stage == "vertex" else gen.reach_ps
         fn = self.binding.function
-        self.specialized = _entry_uniforms(self.binding)
+        iface = self.gen.vs_iface if self.stage == "vertex" else self.gen.ps_iface
+        self.specialized = {id(p): arg if arg is not None else p.init for p, arg in iface.uniforms}
         decls: list = []
         # Structs in dependency order.
         for s in r.structs:
@@ -430,10 +393,10 @@ class GlslStageWriter:
         return decls + [""] + funcs + main
 
     # ------------------------------------------------------------------ interface
-    def attr_name(self, s: IoSlot) -> str:
+    def attr_name(self, s: Slot) -> str:
         return "a_" + s.semantic
 
-    def attr_type(self, s: IoSlot) -> NumericType:
+    def attr_type(self, s: Slot) -> NumericType:
         return s.type.with_base("float")  # D3D9 vertex data arrives as floats
 
     def color_target(self, index: int) -> str:
@@ -442,7 +405,7 @@ class GlslStageWriter:
         return "gl_FragColor" if index == 0 and len([s for s in self.outputs if s.name == "COLOR"]) == 1 \
             else f"gl_FragData[{index}]"
 
-    def varying_qual(self, direction: str, s: IoSlot) -> str:
+    def varying_qual(self, direction: str, s: Slot) -> str:
         interp = ""
         if s.type.base in ("int", "uint", "bool"):
             if not self.t.modern:
@@ -483,7 +446,7 @@ class GlslStageWriter:
                                s.span)
         return out
 
-    def input_value(self, s: IoSlot) -> str:
+    def input_value(self, s: Slot) -> str:
         """GLSL expression for an entry input slot."""
         if self.stage == "vertex":
             src = self.attr_name(s)
@@ -521,7 +484,7 @@ class GlslStageWriter:
             return f"{self.gtype(t, t.span)}({', '.join(args)})"
         return self.input_value(slots.pop(0))
 
-    def store_output(self, s: IoSlot, value: str) -> list:
+    def store_output(self, s: Slot, value: str) -> list:
         if self.stage == "vertex":
             if s.name == "POSITION":
                 return [f"gl_Position = {self.fit(value, s.type.with_base('float'), NumericType('float', 0, 4))};"]
@@ -550,9 +513,9 @@ class GlslStageWriter:
         for g, name in init_in_main:
             self.assign_init(name, g.init, g.type, g.span)
         lines += self.lines
-        ins, outs = _interface(self.binding)
+        iface = self.gen.vs_iface if self.stage == "vertex" else self.gen.ps_iface
         args, post = [], []
-        in_slots, out_slots = list(ins), list(outs)
+        in_slots, out_slots = list(iface.inputs), list(iface.outputs)
         for i, p in enumerate(fn.params):
             if "uniform" in p.storage:
                 continue
@@ -591,7 +554,7 @@ class GlslStageWriter:
             return decls + ["", "void main()", "{", f"    {target} = {value};", "}"]
         self.note("VertexShader = NULL: the vertex shader passes POSITION0 (already in clip space) and every "
                   "pixel shader input through from attributes of the same semantic")
-        pos = IoSlot("POSITION0", "POSITION", 0, NumericType("float", 0, 4), UNKNOWN_SPAN)
+        pos = Slot(N.Semantic("POSITION", 0, "POSITION0"), NumericType("float", 0, 4), UNKNOWN_SPAN)
         self.attributes = [pos] + [s for s in self.gen.ps_in if s.name not in ("VPOS", "VFACE", "POSITION")]
         self.gen.varyings = [s for s in self.attributes[1:]]
         decls = self.interface_decls()
@@ -1336,15 +1299,8 @@ def target_of(name: str) -> Target:
 
 def emit_pass(effect: N.Effect, technique_name: str, pass_name: str, target: str = "330") -> GlslProgram:
     t = target_of(target)
-    tech = effect.technique(technique_name)
-    if tech is None:
-        names = ", ".join(x.name for x in effect.techniques) or "none"
-        raise fail(G_SELECT, f"no technique '{technique_name}' (techniques: {names})", Span(effect.filename, 1, 1))
-    p = next((x for x in tech.passes if x.name == pass_name), None)
-    if p is None:
-        names = ", ".join(x.name for x in tech.passes) or "none"
-        raise fail(G_SELECT, f"technique '{tech.name}' has no pass '{pass_name}' (passes: {names})", tech.span)
-    return GlslGenerator(effect, tech, p, t).build()
+    tech = find_technique(effect, technique_name, G_SELECT)
+    return GlslGenerator(effect, tech, find_pass(effect, tech, pass_name, G_SELECT), t).build()
 
 
 def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=None, errors=None) -> list:
@@ -1353,19 +1309,15 @@ def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=Non
     t = target_of(target)
     techs = effect.techniques
     if technique is not None:
-        tech = effect.technique(technique)
-        if tech is None:
-            names = ", ".join(x.name for x in effect.techniques) or "none"
-            raise fail(G_SELECT, f"no technique '{technique}' (techniques: {names})", Span(effect.filename, 1, 1))
-        techs = [tech]
+        techs = [find_technique(effect, technique, G_SELECT)]
     out = []
     for tech in techs:
-        passes = tech.passes
-        if pass_ is not None:
-            passes = [p for p in passes if p.name == pass_]
-            if not passes and technique is not None:
-                names = ", ".join(x.name for x in tech.passes) or "none"
-                raise fail(G_SELECT, f"technique '{tech.name}' has no pass '{pass_}' (passes: {names})", tech.span)
+        if pass_ is None:
+            passes = tech.passes
+        elif technique is not None:
+            passes = [find_pass(effect, tech, pass_, G_SELECT)]
+        else:  # a pass name across every technique
+            passes = [p for p in tech.passes if p.name == pass_]
         for p in passes:
             try:
                 out.append(GlslGenerator(effect, tech, p, t).build())

@@ -8,7 +8,8 @@ source site whose result was NaN or Inf (0 = none); `shader.nan_source(id)` give
 """
 from __future__ import annotations
 
-from ...diagnostics import Span, error
+from ...proc import select
+from ...proc.select import find_entry
 
 E_NO_ENTRY = "E0502"
 
@@ -40,15 +41,6 @@ class CompiledShader:
         return f"<CompiledShader {self.entry} ({self.stage}, {self.dtype})>"
 
 
-def _find_entry(effect, entry):
-    fn = effect.function(entry) if isinstance(entry, str) else entry
-    if fn is None or fn.body is None:
-        names = ", ".join(sorted({f.name for f in effect.functions if f.body is not None})) or "none"
-        raise error(E_NO_ENTRY, f"no function '{entry}' to compile (defined: {names})",
-                                  Span(effect.filename, 1, 1))
-    return fn
-
-
 def infer_stage(effect, fn) -> str:
     """'pixel' or 'vertex': from the techniques that bind the function, else from its output semantics."""
     for t in effect.techniques:
@@ -74,7 +66,7 @@ def _key(v):
 def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None) -> str:
     """The generated Python module text for an entry point."""
     from .generator import NumpyGenerator
-    fn = _find_entry(effect, entry)
+    fn = find_entry(effect, entry, E_NO_ENTRY)
     if dtype not in ("float32", "float64"):
         raise ValueError(f"dtype must be 'float32' or 'float64', not {dtype!r}")
     stage = stage or infer_stage(effect, fn)
@@ -86,7 +78,7 @@ def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, sta
     """Compile (once, then cached per effect, entry, args, dtype and options) an entry point to a CompiledShader."""
     if kw:
         raise TypeError(f"unexpected options: {', '.join(sorted(kw))}")
-    fn = _find_entry(effect, entry)
+    fn = find_entry(effect, entry, E_NO_ENTRY)
     stage = stage or infer_stage(effect, fn)
     cache = _cache_for(effect)
     key = (id(fn), tuple(_key(a) for a in args), dtype, bool(nan_checks), stage, id(binding) if binding else None)
@@ -119,22 +111,7 @@ def _cache_for(effect):
 
 def find_pass(effect, technique=None, pass_=None):
     """The Pass named (or the first technique / first pass), raising FxError when missing."""
-    if not effect.techniques:
-        raise error(E_NO_ENTRY, "the effect has no technique", Span(effect.filename, 1, 1))
-    tech = effect.techniques[0] if technique is None else effect.technique(technique)
-    if tech is None:
-        names = ", ".join(t.name for t in effect.techniques)
-        raise error(E_NO_ENTRY, f"no technique '{technique}' (techniques: {names})",
-                                  Span(effect.filename, 1, 1))
-    if not tech.passes:
-        raise error(E_NO_ENTRY, f"technique '{tech.name}' has no pass", tech.span)
-    if pass_ is None:
-        return tech.passes[0]
-    for i, p in enumerate(tech.passes):
-        if p.name == pass_ or str(i) == str(pass_):
-            return p
-    names = ", ".join(p.name for p in tech.passes)
-    raise error(E_NO_ENTRY, f"no pass '{pass_}' in technique '{tech.name}' (passes: {names})", tech.span)
+    return select.find_pass(effect, technique, pass_, E_NO_ENTRY)
 
 
 def compile_pass(effect, technique=None, pass_=None, dtype="float32", nan_checks=False):

@@ -9,11 +9,11 @@ from __future__ import annotations
 import re
 
 from ...diagnostics import error
-from ...ir.semantics import stage_semantic
 from ...proc.constfold import const_value, static_value
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
 from ...ir.intrinsics import TEXTURE_FUNCS
+from ...proc.interface import interface
 from ...proc.namer import Namer
 from ...proc.reach import reach
 from . import intrinsics as I
@@ -241,7 +241,7 @@ class NumpyGenerator:
         self.entry = entry_fn
         self.stage = stage
         self.args = tuple(args)
-        self.binding_args = binding_args
+        self.iface = interface(entry_fn, stage, binding_args or (), require=E_ENTRY)
         self.dtype = dtype
         self.nan = nan_checks
         self.reach = reach(effect, [entry_fn])
@@ -442,15 +442,14 @@ class NumpyGenerator:
                 body.append(f"{ind}{name} = {self.zero(g.type)}")
         body.extend(computed)
         # entry uniform parameters: compile-time args, then the uniforms dict, then defaults
-        uparams = [p for p in entry.params if "uniform" in p.storage]
-        for i, p in enumerate(uparams):
+        for i, (p, bound) in enumerate(self.iface.uniforms):
             name = self.namer.names[id(p)]
             d = self.uniform_desc(p.type)
             if i < len(self.args):
                 body.append(f"{ind}{name} = _rt.convert_uniform({self.args[i]!r}, {d}, {p.name!r})")
                 continue
-            if self.binding_args is not None and i < len(self.binding_args):
-                a = self.binding_args[i]
+            if bound is not None:
+                a = bound
                 cv = const_value(a)
                 if cv is not None:
                     body.append(f"{ind}{name} = _rt.convert_uniform({cv!r}, {d}, {p.name!r})")
@@ -502,31 +501,28 @@ class NumpyGenerator:
         entry = self.entry
         lines = []
         args = []
-        outs = []  # (param, index in returned tuple)
-        k = 1
+        inputs = list(self.iface.inputs)
+        k = 1  # out/inout values follow the return value in the returned tuple
+        returned = {}  # id(param) -> code of its value after the call
+        has_outs = any(p.direction != "in" for p in entry.params)
         for p in entry.params:
             if "uniform" in p.storage:
                 args.append(self.namer.names[id(p)])
                 continue
-            if p.direction in ("in", "inout"):
-                args.append(self.bind(p.type, p.semantic, p, p.name))
-            else:
-                args.append(self.zero(p.type))
+            args.append(self.bind(p.type, inputs) if p.direction in ("in", "inout") else self.zero(p.type))
             if p.direction in ("out", "inout"):
-                outs.append((p, k))
+                returned[id(p)] = f"_r[{k}]"
                 k += 1
         fname = self.namer.names[id(entry)]
         lines.append(f"{ind}_r = {fname}({', '.join(args)})")
-        results = []  # (semantic key, code, rank)
-        has_outs = any(p.direction != "in" for p in entry.params)
-        ret_code = "_r[0]" if has_outs else "_r"
-        if entry.return_type is not None and str(entry.return_type) != "void":
-            self.collect(entry.return_type, entry.return_semantic, ret_code, results, entry.span, "return value")
-        for p, i in outs:
-            self.collect(p.type, p.semantic, f"_r[{i}]", results, p.span, p.name)
         lines.append(f"{ind}_out = {{")
-        for key, code, r in results:
-            lines.append(f"{ind}    {key!r}: _rt.full({code}, _n, {r}),")
+        outs = self.iface.outputs
+        for s in [s for s in outs if s.param is None] + [s for s in outs if s.param is not None]:
+            if not isinstance(s.type, NumericType):
+                raise error(E_UNSUPPORTED, f"entry output '{s.path}' of type '{s.type}' is not supported", s.span)
+            code = returned[id(s.param)] if s.param is not None else "_r[0]" if has_outs else "_r"
+            code += "".join(f".{self.namer.member(f.name)}" for f in s.fields)
+            lines.append(f"{ind}    {s.semantic!r}: _rt.full({code}, _n, {rank(s.type)}),")
         lines.append(f"{ind}}}")
         if id(entry) in self.discarders:
             lines.append(f"{ind}_out['discarded'] = _st.discarded")
@@ -535,35 +531,17 @@ class NumpyGenerator:
         lines.append(f"{ind}return _out")
         return lines
 
-    def _sem_key(self, sem, direction):
-        s = stage_semantic(sem, self.stage, direction)
-        return str(s)
-
-    def bind(self, t, sem, where, name):
+    def bind(self, t, slots):
+        """The value of an input parameter (or field) of type `t`, from its interface slots (consumed in order)."""
         if isinstance(t, StructType):
-            parts = [self.bind(f.type, f.semantic, f, f"{name}.{f.name}") for f in t.fields]
-            return f"{self.struct_name(t)}({', '.join(parts)})"
-        if isinstance(t, NumericType):
-            if sem is None:
-                raise error(E_ENTRY, f"entry input '{name}' has no semantic", where.span)
-            key = self._sem_key(sem, "in")
-            # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
-            opt = ", optional=True" if self.stage == "pixel" and key.startswith("POSITION") else ""
-            return f"_rt.bind_input(_I, {key!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt})"
-        raise error(E_UNSUPPORTED, f"entry input '{name}' of type '{t}' is not supported by the "
-                                  "NumPy backend", where.span)
-
-    def collect(self, t, sem, code, results, span, name):
-        if isinstance(t, StructType):
-            for f in t.fields:
-                self.collect(f.type, f.semantic, f"{code}.{self.namer.member(f.name)}", results, f.span, f"{name}.{f.name}")
-            return
-        if isinstance(t, NumericType):
-            if sem is None:
-                raise error(E_ENTRY, f"entry output '{name}' has no semantic", span)
-            results.append((self._sem_key(sem, "out"), code, rank(t)))
-            return
-        raise error(E_UNSUPPORTED, f"entry output '{name}' of type '{t}' is not supported", span)
+            return f"{self.struct_name(t)}({', '.join(self.bind(f.type, slots) for f in t.fields)})"
+        s = slots.pop(0)
+        if not isinstance(t, NumericType):
+            raise error(E_UNSUPPORTED, f"entry input '{s.path}' of type '{t}' is not supported by the "
+                                       "NumPy backend", s.span)
+        # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
+        opt = ", optional=True" if self.stage == "pixel" and s.name == "POSITION" else ""
+        return f"_rt.bind_input(_I, {s.semantic!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt})"
 
 
 class NumpyFunctionWriter:

@@ -40,7 +40,7 @@ def check(ctx):
                     read.add(linkage.key(sem))
             elif fields is None or id(owner) in fields:
                 read.add(linkage.key(sem))
-        for sem, path, span, owner in linkage.outputs(vs.function):
+        for sem, path, span, owner in linkage.outputs(vs.function, "vertex"):
             if sem.name in SYSTEM or linkage.key(sem) in read:
                 continue
             k = (span, str(sem))

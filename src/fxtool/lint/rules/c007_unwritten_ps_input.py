@@ -30,7 +30,7 @@ def check(ctx):
         if vs is None or ps is None or id(p) in seen:
             continue
         seen.add(id(p))
-        written = {linkage.key(sem) for sem, *_ in linkage.outputs(vs.function)}
+        written = {linkage.key(sem) for sem, *_ in linkage.outputs(vs.function, "vertex")}
         for sem, path, span, owner, param in linkage.inputs(ps.function, "pixel"):
             if sem.name in SYSTEM or linkage.key(sem) in written:
                 continue

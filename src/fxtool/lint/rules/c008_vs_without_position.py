@@ -32,5 +32,5 @@ def check(ctx):
         if b.stage != "vertex" or id(fn) in seen:
             continue
         seen.add(id(fn))
-        if not any(sem.name in ("POSITION", "POSITIONT") for sem, *_ in linkage.outputs(fn)):
+        if not any(sem.name in ("POSITION", "POSITIONT") for sem, *_ in linkage.outputs(fn, "vertex")):
             yield ctx.diag("C008", f"vertex shader '{fn.name}' has no POSITION output", fn.span)

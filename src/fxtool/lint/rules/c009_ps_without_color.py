@@ -32,5 +32,5 @@ def check(ctx):
         if b.stage != "pixel" or id(fn) in seen:
             continue
         seen.add(id(fn))
-        if not any(sem.name == "COLOR" for sem, *_ in linkage.outputs(fn)):
+        if not any(sem.name == "COLOR" for sem, *_ in linkage.outputs(fn, "pixel")):
             yield ctx.diag("C009", f"pixel shader '{fn.name}' has no COLOR output", fn.span)

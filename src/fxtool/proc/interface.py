@@ -1,0 +1,99 @@
+"""An entry point's interface: its parameters and return value flattened into semantic slots, and its uniform parameters.
+
+The one flattener used by both backends, lint's stage linkage and bench. Struct types are flattened field by field
+(nested structs too); the semantic of a leaf is the field's, parameter's or return value's, with its meaning at
+this stage applied (`SV_Position` read by a pixel shader is VPOS). What to do with a slot that has no semantic, or a
+type a consumer cannot pass, is the consumer's decision (`require=` makes a missing semantic an error).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..diagnostics import UNKNOWN_SPAN, Span, error
+from ..ir import nodes as N
+from ..ir.semantics import stage_semantic
+from ..ir.types import StructType, Type
+
+
+@dataclass
+class Slot:
+    """One leaf of an entry point's interface: a parameter, a struct field, or the return value."""
+    sem: N.Semantic | None  # stage meaning applied; None when the declaration has no semantic
+    type: Type
+    span: Span
+    param: N.Variable | None = None  # the parameter it belongs to; None for the return value
+    fields: tuple = ()  # the struct fields from the parameter's (or return value's) type down to this leaf
+
+    @property
+    def semantic(self) -> str | None:
+        """`TEXCOORD0`."""
+        return str(self.sem) if self.sem is not None else None
+
+    @property
+    def name(self) -> str | None:
+        """The semantic's name without index (`TEXCOORD`)."""
+        return self.sem.name if self.sem is not None else None
+
+    @property
+    def index(self) -> int:
+        return self.sem.index if self.sem is not None else 0
+
+    @property
+    def path(self) -> str:
+        """`input.normal_world`, `return value.pos_clip`."""
+        root = self.param.name if self.param is not None else "return value"
+        return ".".join([root] + [f.name for f in self.fields])
+
+    @property
+    def what(self) -> str:
+        """How a diagnostic names the declaration: `field 'uv'`, `parameter 'pos'`, `the return value`."""
+        if self.fields:
+            return f"field '{self.fields[-1].name}'"
+        return f"parameter '{self.param.name}'" if self.param is not None else "the return value"
+
+
+@dataclass
+class Interface:
+    """Inputs (in/inout parameters) and outputs (out/inout parameters in order, then the return value) as slots,
+    and the uniform parameters with the compile arguments a pass binds to them (None: unbound, `param.init` is
+    the default)."""
+    function: N.Function
+    stage: str
+    inputs: list
+    outputs: list
+    uniforms: list  # [(parameter, the expression the pass binds to it, or None)]
+
+
+def _flatten(t: Type, sem, stage: str, direction: str, span: Span, param, fields: tuple, out: list):
+    if isinstance(t, StructType):
+        for f in t.fields:
+            _flatten(f.type, f.semantic, stage, direction, f.span or span, param, fields + (f,), out)
+        return
+    out.append(Slot(stage_semantic(sem, stage, direction) if sem is not None else None, t, span, param, fields))
+
+
+def interface(fn: N.Function, stage: str, args=(), require: str | None = None) -> Interface:
+    """The interface of `fn` as a `stage` ("vertex" | "pixel") entry; `args` are the expressions a pass binds to
+    its uniform parameters in order. With `require` (a diagnostic code) a slot without a semantic is an error."""
+    ins, outs, uniforms = [], [], []
+    for p in fn.params:
+        if "uniform" in p.storage:
+            i = len(uniforms)
+            uniforms.append((p, args[i] if i < len(args) else None))
+            continue
+        if p.direction in ("in", "inout"):
+            _flatten(p.type, p.semantic, stage, "in", p.span, p, (), ins)
+        if p.direction in ("out", "inout"):
+            _flatten(p.type, p.semantic, stage, "out", p.span, p, (), outs)
+    if fn.return_type.hlsl != "void":
+        _flatten(fn.return_type, fn.return_semantic, stage, "out", fn.span, None, (), outs)
+    if require is not None:
+        for s in ins + outs:
+            if s.sem is None:
+                raise error(require, f"{s.what} of the {stage} shader entry needs a semantic", s.span or UNKNOWN_SPAN)
+    return Interface(fn, stage, ins, outs, uniforms)
+
+
+def of_binding(binding: N.ShaderBinding, require: str | None = None) -> Interface:
+    """The interface of a pass's shader: its entry at its stage, with the compile arguments bound."""
+    return interface(binding.function, binding.stage, binding.args, require)
