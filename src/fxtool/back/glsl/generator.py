@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from ...diagnostics import FxError, Span, UNKNOWN_SPAN, error
 from ...proc.constfold import static_value
 from ...ir import nodes as N
+from ...ir.intrinsics import TEXTURE_FUNCS as I_TEX
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.interface import Slot, of_binding
 from ...proc.namer import Namer, identifiers
@@ -1111,17 +1112,14 @@ class GlslStageWriter:
         a, b = e.args
         at, bt = a.type, b.type
         if at.is_scalar or bt.is_scalar:
-            if (at.is_matrix or bt.is_matrix) or True:
-                return f"{self.expr(a, P_MUL)} * {self.expr(b, P_MUL + 1)}", P_MUL
+            return f"{self.expr(a, P_MUL)} * {self.expr(b, P_MUL + 1)}", P_MUL
         if at.is_vector and bt.is_vector:
             return self.intrinsic_dot(e)
         if at.base not in ("float", "half", "double"):
             raise self.unsupported(f"mul() of '{at}' and '{bt}' (integer matrices)", e.span)
-        if at.is_vector:  # row vector times matrix: GLSL M * v with M the transpose
-            return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL
-        if bt.is_vector:  # matrix times column vector: v * M
-            return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL
-        return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL  # (AB)^T = B^T A^T
+        # GLSL holds the transpose (module docstring), so the operands swap: v*M is M^T v, M*v is v M^T,
+        # and (AB)^T = B^T A^T
+        return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL
 
     def intrinsic_transpose(self, e):
         t = e.args[0].type
@@ -1268,9 +1266,6 @@ class GlslStageWriter:
         if kind == "lod":
             return f"{fn}Lod({sampler}, {c}.{swz}, {c}.w)"
         raise self.unsupported(f"{name}() in a vertex shader", e.span)
-
-
-from ...ir.intrinsics import TEXTURE_FUNCS as I_TEX  # noqa: E402
 
 
 def float_lit(v: float):

@@ -16,9 +16,6 @@ DERIVATIVES = {"ddx": "dFdx", "ddy": "dFdy", "ddx_coarse": "dFdx", "ddx_fine": "
 # Integer-capable built-ins that GLSL before 1.30 / ES 3.00 has only for floats.
 INT_CAPABLE = {"abs": "abs", "min": "min", "max": "max", "clamp": "clamp"}
 # Everything else has a method `intrinsic_<name>` on the stage writer (GlslStageWriter).
-SPECIAL = frozenset("""saturate fmod round trunc rcp mad fma ldexp log10 sinh cosh tanh isnan isinf isfinite all any
-    dot mul transpose determinant lit dst sincos modf frexp D3DCOLORtoUBYTE4 clip sign asfloat asint asuint
-    noise""".split())
 
 FLT_MAX = "3.4028235e38"
 

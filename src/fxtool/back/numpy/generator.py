@@ -1186,9 +1186,7 @@ class NumpyFunctionWriter:
         for a, p in zip(e.args, fn.params):
             if a is None:
                 args.append(self.gen.zero(p.type))
-            elif p.direction == "out":
-                args.append(self.gen.zero(p.type) if False else self.expr(a))
-            else:
+            else:  # an in argument is copied (value semantics); out/inout ones are the l-values written back
                 args.append(self.value_copy(a) if p.direction == "in" else self.expr(a))
         if id(fn) in self.gen.discarders:
             args.append(self.mask if self.mask is not None else "_rt.ones(_n)")
