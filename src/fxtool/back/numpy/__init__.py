@@ -11,7 +11,9 @@ from __future__ import annotations
 from ...proc import select
 from ...proc.select import find_entry
 
-E_NO_ENTRY = "E0502"
+# Diagnostic codes of the NumPy backend (docs/diagnostics.md).
+E_UNSUPPORTED = "E0501"  # a construct the backend does not support
+E_ENTRY = "E0502"  # no entry, technique or pass to compile; an entry input or output without a semantic
 
 
 class CompiledShader:
@@ -66,7 +68,7 @@ def _key(v):
 def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None) -> str:
     """The generated Python module text for an entry point."""
     from .generator import NumpyGenerator
-    fn = find_entry(effect, entry, E_NO_ENTRY)
+    fn = find_entry(effect, entry, E_ENTRY)
     if dtype not in ("float32", "float64"):
         raise ValueError(f"dtype must be 'float32' or 'float64', not {dtype!r}")
     stage = stage or infer_stage(effect, fn)
@@ -78,7 +80,7 @@ def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, sta
     """Compile (once, then cached per effect, entry, args, dtype and options) an entry point to a CompiledShader."""
     if kw:
         raise TypeError(f"unexpected options: {', '.join(sorted(kw))}")
-    fn = find_entry(effect, entry, E_NO_ENTRY)
+    fn = find_entry(effect, entry, E_ENTRY)
     stage = stage or infer_stage(effect, fn)
     cache = _cache_for(effect)
     key = (id(fn), tuple(_key(a) for a in args), dtype, bool(nan_checks), stage, id(binding) if binding else None)
@@ -111,7 +113,7 @@ def _cache_for(effect):
 
 def find_pass(effect, technique=None, pass_=None):
     """The Pass named (or the first technique / first pass), raising FxError when missing."""
-    return select.find_pass(effect, technique, pass_, E_NO_ENTRY)
+    return select.find_pass(effect, technique, pass_, E_ENTRY)
 
 
 def compile_pass(effect, technique=None, pass_=None, dtype="float32", nan_checks=False):

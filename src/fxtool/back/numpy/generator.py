@@ -16,10 +16,9 @@ from ...ir.intrinsics import TEXTURE_FUNCS
 from ...proc.interface import interface
 from ...proc.namer import Namer
 from ...proc.reach import reach
+from . import E_ENTRY, E_UNSUPPORTED
 from . import intrinsics as I
 
-E_UNSUPPORTED = "E0501"
-E_ENTRY = "E0502"
 
 def rank(t) -> int:
     if isinstance(t, NumericType):
