@@ -2,14 +2,31 @@
 
 Backends and lint rules read only these nodes. Every node has a `span` into the original source; every name
 is resolved to its declaration; implicit conversions are explicit `Convert` nodes.
+
+Traversal: `children(node)` and `walk(node)` (pre-order, no recursion) are the one way to go over the nodes;
+there is no visitor class. The consumers want different things from a node kind: the generators a value in
+their context (GLSL text with its precedence, NumPy code under the current lane mask), lint and the analyses
+a read-only scan. So each generator dispatches on the node's class name by one convention, methods
+`stmt_<Node>` / `expr_<Node>` (and `intrinsic_<name>`), and everything that only reads uses `walk`.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+import typing
 from typing import Any, Optional
 
-from ..diagnostics import Span
-from .types import Type
+from ..diagnostics import Diagnostic, Span
+from .types import StructField, StructType, Type
+
+# The values of the model's `kind`-like fields.
+Stage = typing.Literal["vertex", "pixel"]
+VariableKind = typing.Literal["global", "local", "param"]
+Direction = typing.Literal["in", "out", "inout"]
+ConvertKind = typing.Literal["splat", "truncate", "base", "cast"]
+UnaryOp = typing.Literal["-", "+", "!", "~"]
+BinaryOp = typing.Literal["+", "-", "*", "/", "%", "<", ">", "<=", ">=", "==", "!=", "&&", "||", "&", "|", "^",
+                          "<<", ">>", ","]
+AssignOp = typing.Literal["=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="]
 
 
 # --------------------------------------------------------------------------- semantics, annotations, states
@@ -35,10 +52,10 @@ class Annotation:
 @dataclass(slots=True, eq=False)
 class ShaderBinding:
     """`compile <profile> entry(args)` in a pass: `args` bind to the entry's `uniform` parameters in order."""
-    stage: str  # "vertex" | "pixel"
+    stage: Stage
     profile: str
-    function: "Function"
-    args: list  # list[Expr], already converted to the bound parameters' types
+    function: Function
+    args: list[Expr]  # already converted to the bound parameters' types
     span: Span
 
 
@@ -51,7 +68,7 @@ class StateAssignment:
     index: Optional[int]
     value: Any
     span: Span
-    expr: Optional["Expr"] = None  # the typed expression, when the value was an expression
+    expr: Optional[Expr] = None  # the typed expression, when the value was an expression
 
     @property
     def key(self) -> str:
@@ -64,17 +81,17 @@ class Variable:
     """A global, static global, local, or parameter. `kind` is "global" | "local" | "param"."""
     name: str
     type: Type
-    kind: str
+    kind: VariableKind
     span: Span
-    storage: frozenset = frozenset()  # "static", "uniform", "extern", "shared", "const", "volatile", "row_major", ...
+    storage: frozenset[str] = frozenset()  # "static", "uniform", "extern", "shared", "const", "volatile", "row_major", ...
     semantic: Optional[Semantic] = None
     register: Optional[str] = None
-    annotations: list = field(default_factory=list)
-    init: Optional["Expr"] = None
-    direction: str = "in"  # parameters: "in" | "out" | "inout"
-    states: list = field(default_factory=list)  # samplers: list[StateAssignment]
-    texture: Optional["Variable"] = None  # samplers: the bound texture variable
-    interpolation: tuple = ()
+    annotations: list[Annotation] = field(default_factory=list)
+    init: Optional[Expr] = None
+    direction: Direction = "in"  # parameters
+    states: list[StateAssignment] = field(default_factory=list)  # samplers
+    texture: Optional[Variable] = None  # samplers: the bound texture variable
+    interpolation: tuple[str, ...] = ()
 
     @property
     def is_uniform(self) -> bool:
@@ -95,12 +112,12 @@ class Variable:
 class Function:
     name: str
     return_type: Type
-    params: list  # list[Variable]
+    params: list[Variable]
     span: Span
     return_semantic: Optional[Semantic] = None
-    body: Optional["Block"] = None  # None for a forward declaration without definition
-    storage: frozenset = frozenset()
-    locals: list = field(default_factory=list)  # every local Variable declared in the body
+    body: Optional[Block] = None  # None for a forward declaration without definition
+    storage: frozenset[str] = frozenset()
+    locals: list[Variable] = field(default_factory=list)  # every local declared in the body
 
     @property
     def signature(self) -> str:
@@ -120,8 +137,8 @@ class Typedef:
 @dataclass(slots=True, eq=False)
 class Pass:
     name: str
-    annotations: list
-    states: list  # list[StateAssignment], shader bindings included
+    annotations: list[Annotation]
+    states: list[StateAssignment]  # shader bindings included
     span: Span
     vertex_shader: Optional[ShaderBinding] = None
     pixel_shader: Optional[ShaderBinding] = None
@@ -130,8 +147,8 @@ class Pass:
 @dataclass(slots=True, eq=False)
 class Technique:
     name: str
-    annotations: list
-    passes: list  # list[Pass]
+    annotations: list[Annotation]
+    passes: list[Pass]
     span: Span
 
 
@@ -139,14 +156,14 @@ class Technique:
 class Effect:
     """One effect file after preprocessing, parsing, lowering and type checking."""
     filename: str
-    globals: list  # list[Variable] in declaration order (uniforms, statics, textures, samplers)
-    structs: list  # list[StructType]
-    functions: list  # list[Function] (definitions and overloads, in order)
-    techniques: list  # list[Technique]
-    typedefs: list = field(default_factory=list)
-    pack_matrix: str = "column_major"  # from #pragma pack_matrix
-    warnings: list = field(default_factory=list)  # list[Diagnostic]
-    files: dict = field(default_factory=dict)  # file name -> original text (for diagnostics)
+    globals: list[Variable]  # in declaration order (uniforms, statics, textures, samplers)
+    structs: list[StructType]
+    functions: list[Function]  # definitions and overloads, in order
+    techniques: list[Technique]
+    typedefs: list[Typedef] = field(default_factory=list)
+    pack_matrix: typing.Literal["column_major", "row_major"] = "column_major"  # from #pragma pack_matrix
+    warnings: list[Diagnostic] = field(default_factory=list)
+    files: dict[str, str] = field(default_factory=dict)  # file name -> original text (for diagnostics)
     source: Any = None  # front.preprocess.Preprocessed
 
     def function(self, name: str) -> Optional[Function]:
@@ -205,7 +222,7 @@ class VarRef(Expr):
 class Swizzle(Expr):
     """Vector (or scalar) swizzle; `indices` are component numbers 0..3 (`.zyx` = (2, 1, 0))."""
     base: Expr
-    indices: tuple
+    indices: tuple[int, ...]
     text: str = ""
 
 
@@ -213,14 +230,14 @@ class Swizzle(Expr):
 class MatrixSwizzle(Expr):
     """`M._m01_m10` / `M._12`: `elements` are zero-based (row, col) pairs."""
     base: Expr
-    elements: tuple
+    elements: tuple[tuple[int, int], ...]
     text: str = ""
 
 
 @dataclass(slots=True, eq=False)
 class Member(Expr):
     base: Expr
-    field: Any  # types.StructField
+    field: StructField
 
     @property
     def name(self) -> str:
@@ -236,14 +253,14 @@ class Index(Expr):
 
 @dataclass(slots=True, eq=False)
 class Unary(Expr):
-    op: str  # "-" "+" "!" "~"
+    op: UnaryOp
     operand: Expr
 
 
 @dataclass(slots=True, eq=False)
 class Binary(Expr):
     """Operands already converted to a common type (comparison results are bool)."""
-    op: str  # + - * / % < > <= >= == != && || & | ^ << >>
+    op: BinaryOp
     left: Expr
     right: Expr
 
@@ -261,14 +278,14 @@ class Assign(Expr):
     """`target op value`, op in = += -= *= /= %= &= |= ^= <<= >>=. For `=` the value is converted to the target
     type; for a compound op it has the operation's type in the target's shape, whose base can differ
     (`i += 0.5` on an int computes in float and converts the result back, as HLSL does)."""
-    op: str
+    op: AssignOp
     target: Expr
     value: Expr
 
 
 @dataclass(slots=True, eq=False)
 class IncDec(Expr):
-    op: str  # "++" | "--"
+    op: typing.Literal["++", "--"]
     target: Expr
     prefix: bool
 
@@ -277,20 +294,20 @@ class IncDec(Expr):
 class Call(Expr):
     """A call of a user function; arguments converted to the parameter types (out/inout are l-values)."""
     function: Function
-    args: list
+    args: list[Expr]
 
 
 @dataclass(slots=True, eq=False)
 class IntrinsicCall(Expr):
     """A call of an HLSL intrinsic; `name` is the HLSL name (`mul`, `tex2Dlod`...), args converted."""
     name: str
-    args: list
+    args: list[Expr]
 
 
 @dataclass(slots=True, eq=False)
 class Construct(Expr):
     """`float4(v.xyz, 1)`: components in order; each arg is a numeric expression of the result's base type."""
-    args: list
+    args: list[Expr]
 
 
 @dataclass(slots=True, eq=False)
@@ -299,14 +316,14 @@ class Convert(Expr):
     matrix rows/cols), "base" (int/float/bool/half change, same shape), "cast" (an explicit C cast that is
     none of those, e.g. struct from scalar). `explicit` is True for C casts written in the source."""
     expr: Expr
-    kind: str
+    kind: ConvertKind
     explicit: bool = False
 
 
 @dataclass(slots=True, eq=False)
 class InitList(Expr):
     """`{a, b, c}` initializer, flattened into the target type's components or array elements."""
-    elems: list
+    elems: list[Expr]
 
 
 # --------------------------------------------------------------------------- statements
@@ -317,12 +334,12 @@ class Stmt:
 
 @dataclass(slots=True, eq=False)
 class Block(Stmt):
-    stmts: list
+    stmts: list[Stmt]
 
 
 @dataclass(slots=True, eq=False)
 class DeclStmt(Stmt):
-    vars: list  # list[Variable] (each with optional .init)
+    vars: list[Variable]  # each with an optional .init
 
 
 @dataclass(slots=True, eq=False)
@@ -335,7 +352,7 @@ class If(Stmt):
     cond: Expr  # bool scalar
     then: Stmt
     otherwise: Optional[Stmt]
-    attributes: tuple = ()
+    attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
 @dataclass(slots=True, eq=False)
@@ -344,21 +361,21 @@ class For(Stmt):
     cond: Optional[Expr]
     step: Optional[Expr]
     body: Stmt
-    attributes: tuple = ()
+    attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
 @dataclass(slots=True, eq=False)
 class While(Stmt):
     cond: Expr
     body: Stmt
-    attributes: tuple = ()
+    attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
 @dataclass(slots=True, eq=False)
 class DoWhile(Stmt):
     body: Stmt
     cond: Expr
-    attributes: tuple = ()
+    attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
 @dataclass(slots=True, eq=False)
@@ -411,14 +428,3 @@ def walk(node):
         n = stack.pop()
         yield n
         stack.extend(reversed(children(n)))
-
-
-class Visitor:
-    """Dispatch on node class name: define `visit_Binary(self, node)` etc.; `generic_visit` visits children."""
-
-    def visit(self, node):
-        return getattr(self, "visit_" + type(node).__name__, self.generic_visit)(node)
-
-    def generic_visit(self, node):
-        for c in children(node):
-            self.visit(c)
