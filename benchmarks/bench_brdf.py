@@ -18,7 +18,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "bench.json")
         cmd = [sys.executable, "-m", "fxtool", "bench", os.path.join(ROOT, "samples", "brdf", "bench.toml"),
-               "--backend", a.backend, "--json", out] + ([] if a.full else ["--samples", "20000"])
+               "--backend", a.backend, "--report", out] + ([] if a.full else ["--samples", "20000"])
         env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "src") + os.pathsep + os.environ.get("PYTHONPATH", ""))
         rc = subprocess.call(cmd, env=env, stdout=subprocess.DEVNULL)
         if rc:

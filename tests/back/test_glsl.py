@@ -240,7 +240,8 @@ def test_cli_write_is_atomic(tmp_path, monkeypatch):
 
 
 def test_cli_writes_every_pass_the_target_can_express(tmp_path, capsys):
-    """A pass 100es cannot express is a diagnostic (exit 2); the other passes are still written."""
+    """A pass 100es cannot express is a diagnostic; the other passes are still written (exit 1). When no
+    requested pass can be expressed, nothing is written (exit 2)."""
     src = tmp_path / "two.fx"
     src.write_text("""
 sampler2D s;
@@ -252,7 +253,11 @@ technique plain { pass p0 { VertexShader = compile vs_3_0 vs(); PixelShader = co
 """)
     out = tmp_path / "o"
     rc = cli_main(["glsl", str(src), "--target", "100es", "-o", str(out)])
-    assert rc == 2
+    assert rc == 1
     assert sorted(os.listdir(out)) == ["plain.p0.frag", "plain.p0.json", "plain.p0.vert"]
     err = capsys.readouterr().err
     assert err.count("error[G0102]") == 1 and f"{src}:4:55:" in err
+    only = tmp_path / "only"
+    assert cli_main(["glsl", str(src), "--target", "100es", "--technique", "lod", "--output", str(only)]) == 2
+    assert not only.exists()
+    assert "error[G0102]" in capsys.readouterr().err

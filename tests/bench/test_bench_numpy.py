@@ -98,7 +98,7 @@ def test_float32_precision_ordering(bench):
 
 def test_cli_writes_table_json_and_plot(tmp_path, capsys):
     out, png = tmp_path / "b.json", tmp_path / "b.png"
-    rc = main(["bench", SPEC, "--samples", "2000", "--runs", "5", "--json", str(out), "--plot", str(png)])
+    rc = main(["bench", SPEC, "--samples", "2000", "--runs", "5", "--report", str(out), "--plot", str(png)])
     assert rc == 0
     text = capsys.readouterr().out
     assert "ps_on_rewrite" in text and "max abs" in text

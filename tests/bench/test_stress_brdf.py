@@ -28,7 +28,7 @@ def _line_of(text: str, needle: str) -> int:
 
 def _stress(tmp_path, entry, *extra):
     out = tmp_path / f"{entry}.json"
-    rc = main(["stress", FX, "--entry", entry, "--spec", SPEC, "--budget", BUDGET, "--json", str(out), *extra])
+    rc = main(["stress", FX, "--entry", entry, "--spec", SPEC, "--budget", BUDGET, "--report", str(out), *extra])
     report = json.loads(out.read_text())
     jsonschema.validate(report, STRESS_SCHEMA)
     return rc, report
@@ -115,7 +115,7 @@ def test_bad_fail_on_kind_is_a_usage_error(capsys):
 
 def test_stress_without_spec_derives_domains(tmp_path, capsys):
     out = tmp_path / "r.json"
-    rc = main(["stress", FX, "--entry", "ps_lambert", "--budget", "500", "--json", str(out)])
+    rc = main(["stress", FX, "--entry", "ps_lambert", "--budget", "500", "--json", str(out)])  # old spelling of --report
     r = json.loads(out.read_text())
     assert rc == 0 and r["lanes"] > 500
     assert "largest errors" in capsys.readouterr().out

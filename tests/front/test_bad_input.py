@@ -155,7 +155,7 @@ def test_five_megabyte_file(tmp_path):
     p = tmp_path / "big.fx"
     p.write_text(src)
     assert p.stat().st_size > 4.5 * 1024 * 1024
-    r = run_cli("reflect", "--json", str(p))
+    r = run_cli("reflect", "--output-format", "json", str(p))
     assert r.returncode == 0, r.stderr[-2000:]
     assert r.stdout.count(b'"signature"') > 12000
 

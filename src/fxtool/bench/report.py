@@ -121,5 +121,9 @@ def plot(result: dict, path: str) -> None:
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside: it hid points
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    from ..outfile import atomic_path
+    try:
+        with atomic_path(path, keep_mode=False) as tmp:  # never half a PNG
+            fig.savefig(tmp)
+    finally:
+        plt.close(fig)

@@ -1,4 +1,8 @@
-"""The `fxtool` command line: the lazy subcommand registry, error rendering and exit codes (see the README)."""
+"""The `fxtool` command line: the lazy subcommand registry, error rendering and exit codes.
+
+Exit codes, every command (README, "Use"): 0 success; 1 the command ran and reports findings or some failed
+parts, the rest written; 2 nothing requested could be produced: unreadable input, bad usage, bad configuration,
+a missing optional package (an FxError that reaches main). Flags follow cli/common.py."""
 from __future__ import annotations
 
 import argparse

@@ -1,16 +1,15 @@
 """`fxtool bench SPEC.toml`: run time against error of shader variants on the NumPy and GL backends."""
 from __future__ import annotations
 
-import json
 import sys
 
 
 def add_arguments(p) -> None:
-    from .common import add_source_arguments
+    from .common import add_report, add_source_arguments
     add_source_arguments(p)
     p.add_argument("spec", help="benchmark spec (TOML)")
     p.add_argument("--backend", choices=("numpy", "gl", "all"), default="numpy", help="backend(s) to time")
-    p.add_argument("--json", metavar="OUT", help="write the results as JSON")
+    add_report(p)
     p.add_argument("--plot", metavar="OUT.png", help="write a time-vs-max-error plot (Pareto front marked)")
     p.add_argument("--samples", type=int, help="override the spec's sample count")
     p.add_argument("--runs", type=int, help="override the spec's number of timed runs (>= 5 recommended)")
@@ -18,7 +17,14 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from .common import defines_of
+    """Exit 0; 1 when variants were skipped on gl (the rest measured and written); 2 on bad input."""
+    from .common import check_output_path, defines_of, require_extra, write_report
+    if args.plot:
+        require_extra("plot", "--plot")
+    if args.backend != "numpy":
+        require_extra("gl", f"--backend {args.backend}")
+    check_output_path(args.report, "--report")
+    check_output_path(args.plot, "--plot")
     import fxtool
     from ..bench.core import run_bench
     from ..bench.runners import make_runner_factory
@@ -38,12 +44,11 @@ def run(args) -> int:
     result = run_bench(spec, make_runner_factory(effect, spec), ports, sweep, backends,
                        progress=Progress(args.progress))
     print(bench_table(result))
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(result, f, indent=2)
-            f.write("\n")
+    if args.report:
+        write_report(args.report, result)
     if args.plot:
         plot(result, args.plot)
-    if result["skipped"] and args.backend != "numpy":
+    if result["skipped"]:
         sys.stderr.write(f"fxtool bench: {len(result['skipped'])} variant(s) skipped on gl (see table)\n")
+        return 1
     return 0

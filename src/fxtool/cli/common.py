@@ -1,8 +1,26 @@
-"""Options and helpers shared by the subcommands: -D/-I, loading an effect, printing diagnostics, values."""
+"""Options and helpers shared by the subcommands: the flag convention (-D/-I, --output-format, -o/--output,
+--report), optional-package checks, loading an effect, printing diagnostics.
+
+Flag convention (every command): `--output-format` chooses what goes to standard output, `-o/--output` names a
+file or folder to write, `--report FILE` writes a machine-readable JSON report. Old spellings stay as hidden
+aliases (`hidden_alias`) so scripts keep working. Exit codes are in cli/__init__.py."""
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+
+from ..diagnostics import Span, error
+
+COMMAND_LINE = Span("<command line>", 1, 1)
+
+# optional feature -> (module to import, extra of pyproject.toml that installs it)
+EXTRAS = {"plot": ("matplotlib", "plot"), "image": ("PIL", "image"), "gl": ("moderngl", "gl")}
+
+
+def usage_error(code: str, message: str):
+    """An FxError located on the command line (exit 2): `raise usage_error("E0511", "...")`."""
+    return error(code, message, COMMAND_LINE)
 
 
 def add_source_arguments(p: argparse.ArgumentParser) -> None:
@@ -11,6 +29,57 @@ def add_source_arguments(p: argparse.ArgumentParser) -> None:
                    help="define a preprocessor macro")
     p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR",
                    help="add an include directory")
+
+
+def add_output_format(p: argparse.ArgumentParser, choices=("text", "json"), default: str = "text") -> None:
+    """--output-format: what the command prints on standard output."""
+    p.add_argument("--output-format", choices=choices, default=default,
+                   help=f"what to print on standard output (default: {default})")
+
+
+def add_output(p: argparse.ArgumentParser, metavar: str, help: str, required: bool = False) -> None:
+    """-o/--output: the file or folder the command writes (args.output)."""
+    p.add_argument("-o", "--output", dest="output", metavar=metavar, required=required, help=help)
+
+
+def add_report(p: argparse.ArgumentParser, what: str = "the results") -> None:
+    """--report FILE: a machine-readable JSON report (args.report); `--json FILE` is its old spelling."""
+    p.add_argument("--report", metavar="FILE", help=f"write {what} as JSON to FILE")
+    hidden_alias(p, "--json", dest="report", metavar="FILE")
+
+
+def hidden_alias(p: argparse.ArgumentParser, *flags: str, **kw) -> None:
+    """An old spelling kept working but left out of --help."""
+    p.add_argument(*flags, help=argparse.SUPPRESS, **kw)
+
+
+def require_extra(feature: str, what: str) -> None:
+    """Before any work: exit 2 with the extra to install when `what` (e.g. "--plot") needs a missing package."""
+    module, extra = EXTRAS[feature]
+    try:
+        __import__(module)
+    except ImportError:
+        raise usage_error("E0010", f"{what} needs the optional package '{module}', which cannot be imported: "
+                                   f"pip install 'fxtool[{extra}]'") from None
+
+
+def check_output_path(path: str | None, what: str) -> None:
+    """Before any work: the folder an output file goes into must exist (a long run must not end in E-nothing)."""
+    if path is None:
+        return
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise usage_error("E0011", f"{what} {path}: folder {folder} does not exist")
+
+
+def write_report(path: str, data) -> None:
+    """Write a JSON report atomically (never half a file)."""
+    import json
+    from ..outfile import write_atomic
+    try:
+        write_atomic(path, json.dumps(data, indent=2) + "\n")
+    except OSError as e:
+        raise error("E0011", f"cannot write report: {e.strerror or e}", Span(path, 1, 1)) from None
 
 
 def defines_of(args) -> dict:
@@ -34,5 +103,3 @@ def print_diagnostics(diags, stream=None, color=None) -> None:
     cache = SourceCache()
     for d in diags:
         stream.write(render(d, cache, color) + "\n")
-
-

@@ -9,13 +9,12 @@ from ..back.glsl.targets import TARGET_NAMES
 
 
 def add_arguments(parser) -> None:
-    from .common import add_source_arguments
+    from .common import add_output, add_source_arguments
     parser.add_argument("file", help="effect file (.fx)")
     parser.add_argument("--technique", help="only this technique (default: all)")
     parser.add_argument("--pass", dest="pass_", metavar="PASS", help="only this pass (default: all)")
     parser.add_argument("--target", default="330", choices=TARGET_NAMES, help="GLSL version (default 330)")
-    parser.add_argument("-o", dest="output", metavar="DIR",
-                        help="write DIR/<technique>.<pass>.vert/.frag/.json (default: print to stdout)")
+    add_output(parser, "DIR", "write DIR/<technique>.<pass>.vert/.frag/.json (default: print to stdout)")
     add_source_arguments(parser)
 
 
@@ -28,10 +27,12 @@ def run(args) -> int:
     errors: list = []
     programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors)
     status = 0
-    if errors:  # the other passes are still written; the run fails
+    if errors:  # a pass the target cannot express: the others are still written (exit 1), or none is (exit 2)
         from .common import print_diagnostics
         print_diagnostics(errors)
-        status = 2
+        if not programs:
+            return 2
+        status = 1
     if args.output is None:
         out = sys.stdout
         for p in programs:

@@ -5,6 +5,7 @@ import os
 import sys
 
 from ..diagnostics import Diagnostic, FxError, Span, error
+from .common import usage_error
 
 
 def _codes(values) -> list:
@@ -15,13 +16,13 @@ def _codes(values) -> list:
 
 
 def add_arguments(p) -> None:
-    from .common import add_source_arguments
+    from .common import add_output_format, add_source_arguments
     from ..lint.output import FORMATS
     p.add_argument("paths", nargs="*", default=["."], metavar="PATH",
                    help="files or folders (folders are walked for *.fx, *.fxh, *.hlsl); - reads standard input")
     p.add_argument("--stdin-filename", metavar="PATH",
                    help="the name of standard input's text: for diagnostics, configuration and includes")
-    p.add_argument("--output-format", choices=FORMATS, default="text", help="output format (default: text)")
+    add_output_format(p, FORMATS)
     p.add_argument("--statistics", action="store_true", help="print the number of findings per rule")
     p.add_argument("--select", action="append", metavar="CODES", help="rules to enable, by code or prefix")
     p.add_argument("--ignore", action="append", metavar="CODES", help="rules to disable, by code or prefix")
@@ -37,8 +38,7 @@ def add_arguments(p) -> None:
 def _validate(selectors, known) -> None:
     for s in selectors:
         if s != "ALL" and not any(c.startswith(s) for c in known):
-            raise error("E0300", f"unknown rule selector '{s}' (see `fxtool rule --all`)",
-                                      Span("<command line>", 1, 1))
+            raise usage_error("E0300", f"unknown rule selector '{s}' (see `fxtool rule --all`)")
 
 
 def run(args) -> int:
@@ -91,8 +91,7 @@ def _run_stdin(args, cache, opts) -> int:
     from ..source import decode_source
     from ..lint import engine
     if len(args.paths) != 1:
-        raise error("E0302", "'-' (standard input) cannot be combined with other paths",
-                                  Span("<command line>", 1, 1))
+        raise usage_error("E0302", "'-' (standard input) cannot be combined with other paths")
     path = args.stdin_filename or "<stdin>"
     cfg = cache.for_file(path if args.stdin_filename else os.path.join(os.getcwd(), "stdin.fx"))
     try:

@@ -30,9 +30,8 @@ def parse_value(text: str):
         return v
     if isinstance(v, (tuple, list)) and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v):
         return tuple(v)
-    from ..diagnostics import Span, error
-    raise error("E0503", f"invalid --args value {text!r} (numbers, true/false or tuples)",
-                              Span("<command line>", 1, 1))
+    from .common import usage_error
+    raise usage_error("E0503", f"invalid --args value {text!r} (numbers, true/false or tuples)")
 
 
 def run(args) -> int:

@@ -1,14 +1,14 @@
 """`fxtool reflect`: an effect's techniques, passes, uniforms, samplers and functions, as text or JSON."""
 from __future__ import annotations
 
-import json
 import sys
 
 
 def add_arguments(p) -> None:
-    from .common import add_source_arguments
+    from .common import add_output_format, add_source_arguments, hidden_alias
     p.add_argument("file", help="effect file (.fx)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of text")
+    add_output_format(p, ("text", "json"))
+    hidden_alias(p, "--json", dest="output_format", action="store_const", const="json")
     add_source_arguments(p)
 
 
@@ -19,5 +19,9 @@ def run(args) -> int:
     if effect.warnings:
         print_diagnostics(effect.warnings)
     d = effect_to_dict(effect)
-    sys.stdout.write((json.dumps(d, indent=2) if args.json else format_text(d)) + "\n")
+    if args.output_format == "json":
+        import json
+        sys.stdout.write(json.dumps(d, indent=2) + "\n")
+    else:
+        sys.stdout.write(format_text(d) + "\n")
     return 0

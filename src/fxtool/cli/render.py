@@ -3,7 +3,7 @@ from __future__ import annotations
 
 
 def add_arguments(parser) -> None:
-    from .common import add_source_arguments
+    from .common import add_output, add_source_arguments
     parser.add_argument("file", help="effect file (.fx)")
     parser.add_argument("--technique", help="technique (default: the first)")
     parser.add_argument("--pass", dest="pass_", metavar="PASS", help="pass name or index (default: the first)")
@@ -13,13 +13,13 @@ def add_arguments(parser) -> None:
                         help="set a uniform: a number, true/false, or comma-separated components")
     parser.add_argument("--backend", default="numpy", choices=("numpy", "gl"))
     parser.add_argument("--dtype", default="float32", choices=("float32", "float64"))
-    parser.add_argument("-o", dest="output", required=True, metavar="OUT", help="output .png or .npy")
+    add_output(parser, "OUT", "output .png or .npy", required=True)
     add_source_arguments(parser)
 
 
 def _usage(msg):
-    from ..diagnostics import Span, error
-    return error("E0511", msg, Span("<command line>", 1, 1))
+    from .common import usage_error
+    return usage_error("E0511", msg)
 
 
 def parse_size(text):
@@ -45,13 +45,18 @@ def parse_set(text):
 
 
 def run(args) -> int:
-    from ..run.render import render, save_image
-    from .common import load_effect
-    effect = load_effect(args, args.file)
-    size = parse_size(args.size)
-    sets = dict(parse_set(s) for s in args.sets)
+    from .common import check_output_path, load_effect, require_extra
     if not args.output.lower().endswith((".png", ".npy")):
         raise _usage(f"output {args.output!r} must end in .png or .npy")
+    if args.output.lower().endswith(".png"):
+        require_extra("image", "PNG output")
+    if args.backend == "gl":
+        require_extra("gl", "--backend gl")
+    check_output_path(args.output, "--output")
+    size = parse_size(args.size)
+    sets = dict(parse_set(s) for s in args.sets)
+    from ..run.render import render, save_image
+    effect = load_effect(args, args.file)
     try:
         image = render(effect, args.technique, args.pass_, size, args.mesh, sets, args.backend, args.dtype)
     except ValueError as e:  # a shader input/uniform the defaults could not provide

@@ -5,9 +5,10 @@ import sys
 
 
 def add_arguments(p) -> None:
+    from .common import add_output_format
     p.add_argument("code", nargs="?", metavar="CODE", help="rule code, e.g. N002")
     p.add_argument("--all", action="store_true", help="list every rule with its summary")
-    p.add_argument("--output-format", choices=("text", "json"), default="text")
+    add_output_format(p, ("text", "json"))
 
 
 def run(args) -> int:

@@ -3,14 +3,13 @@ and the largest float32 errors of one entry, with pasteable inputs; `--fail-on` 
 the linter's numerical-hazard findings."""
 from __future__ import annotations
 
-import json
 import sys
 
 KIND_NAMES = ("nan", "inf", "negative", "hidden")
 
 
 def add_arguments(p) -> None:
-    from .common import add_source_arguments
+    from .common import add_report, add_source_arguments
     add_source_arguments(p)
     p.add_argument("file", help="effect file (.fx)")
     p.add_argument("--entry", required=True, help="entry point (function) to drive")
@@ -20,7 +19,7 @@ def add_arguments(p) -> None:
     p.add_argument("--fail-on", default="", metavar="KINDS",
                    help="comma list of nan,inf,negative,hidden: exit 1 when any occurs (hidden = a NaN/Inf born "
                         "inside the entry that a later saturate/min/max hides)")
-    p.add_argument("--json", metavar="OUT", help="write the report as JSON")
+    add_report(p, "the report")
     p.add_argument("--from-lint", action="store_true", help="try to reproduce the linter's hazard (H*) findings")
     p.add_argument("--gl", action="store_true", help="also replay hidden NaNs on Mesa (GLSL 330) to see if they show")
     p.add_argument("--seed", type=int, default=1, help="random seed")
@@ -143,9 +142,12 @@ def text_report(r: dict) -> str:
 
 
 def run(args) -> int:
+    from .common import check_output_path, defines_of, require_extra, usage_error, write_report
+    if args.gl:
+        require_extra("gl", "--gl")
+    check_output_path(args.report, "--report")
     import fxtool
-    from .common import defines_of
-    from ..diagnostics import FxError, Span, error
+    from ..diagnostics import FxError
     from ..bench.checked import probe_factory
     from ..bench.core import input_sizes
     from ..bench.entry import bind_sweep, entry_inputs, find_entry, scalar_float_uniforms
@@ -156,10 +158,9 @@ def run(args) -> int:
     kinds = [k.strip().lower() for k in args.fail_on.split(",") if k.strip()]
     bad = [k for k in kinds if k not in KIND_NAMES]
     if bad:
-        raise error("E0806", f"--fail-on: unknown kind(s) {', '.join(bad)} "
-                                           f"(use {', '.join(KIND_NAMES)})", Span("<command line>", 1, 1))
+        raise usage_error("E0806", f"--fail-on: unknown kind(s) {', '.join(bad)} (use {', '.join(KIND_NAMES)})")
     if args.budget < 0:
-        raise error("E0806", "--budget must be >= 0", Span("<command line>", 1, 1))
+        raise usage_error("E0806", "--budget must be >= 0")
     spec = load_spec(args.spec) if args.spec else None
     effect = fxtool.load(args.file, defines={**(spec.defines if spec else {}), **defines_of(args)},
                          include_dirs=args.include_dirs)
@@ -194,9 +195,7 @@ def run(args) -> int:
     counts["hidden"] = sum(s["hidden_lanes"] for s in report["hidden_nonfinite"])
     report["failed"] = any(counts.get(k, 0) > 0 for k in kinds)
     print(text_report(report))
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(report, f, indent=2)
-            f.write("\n")
+    if args.report:
+        write_report(args.report, report)
     return 1 if report["failed"] else 0
 
