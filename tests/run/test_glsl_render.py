@@ -102,6 +102,11 @@ CASES = [
     # swizzle writes and matrix element writes
     ("swizzle_writes", "", "", "", "float4 v = 0; v.zx = float2(1, 2); float2x2 m = 0; m._12 = 5; m[1] = 3;"
      "return float4(v.x, v.z, m._12, m._21 + m._22);", (2, 1, 5, 6)),
+    # the comma operator gives its right operand: (0.5, 0.25) = 0.25, (a, k * 3) = 6; in a for's init and
+    # step the loop runs twice: a = 1 + 2, j = 3 - 2, i = 2
+    ("comma_operator", "float k = 2;\n", "", "", "float a = 1, b = 0; int i = 0, j = 0;"
+     "for (i = 0, j = 3; i < 2; i++, j--) { a += 1; } b = (a, k * 3);"
+     "return float4((0.5, 0.25), b, a + j, (float)i);", (0.25, 6, 4, 2)),
     # isinf/isfinite on a computed infinity (NaN generation is not promised by GLSL, so not tested here)
     ("isinf_isfinite", "float zero = 0;\n", "", "",
      "float inf = 1 / zero; return float4(isinf(inf), isinf(-2.0), isfinite(inf), isfinite(1.5));",

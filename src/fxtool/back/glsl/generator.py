@@ -47,7 +47,7 @@ P_COMMA, P_ASSIGN, P_TERN, P_OR, P_XOR, P_AND, P_BOR, P_BXOR, P_BAND, P_EQ, P_RE
     P_UNARY, P_POST, P_ATOM = range(1, 18)
 BIN_PREC = {"||": P_OR, "&&": P_AND, "|": P_BOR, "^": P_BXOR, "&": P_BAND, "==": P_EQ, "!=": P_EQ, "<": P_REL,
             ">": P_REL, "<=": P_REL, ">=": P_REL, "<<": P_SHIFT, ">>": P_SHIFT, "+": P_ADD, "-": P_ADD, "*": P_MUL,
-            "/": P_MUL, "%": P_MUL}
+            "/": P_MUL, "%": P_MUL, ",": P_COMMA}
 VEC_CMP = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=": "greaterThanEqual", "==": "equal",
            "!=": "notEqual"}
 
@@ -752,7 +752,7 @@ class GlslStageWriter:
         self.emit("discard;")
 
     # ------------------------------------------------------------------ expressions
-    def expr(self, e: N.Expr, prec: int = 0) -> str:
+    def expr(self, e: N.Expr, prec: int = P_ASSIGN) -> str:
         text, p = getattr(self, "expr_" + type(e).__name__)(e)
         return f"({text})" if p < prec else text
 
