@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
 
 import fxtool
 from fxtool.back.glsl import emit_pass
+
+from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
 
 # (id, globals, pixel shader's return value, uniforms set by the caller, expected float4)
 FORMS = [

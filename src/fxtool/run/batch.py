@@ -1,5 +1,6 @@
-"""A complete random batch for an entry point, read off the typed model: every varying input by semantic, every
-uniform and every texture the entry reaches (docs/numpy.md's calling convention), for robustness runs."""
+"""Robustness runs of NumPy shaders: a complete random batch for an entry point read off the typed model (every
+varying input by semantic, every uniform and texture it reaches), and a check that a call keeps the documented
+contract (docs/numpy.md: outputs of the documented shapes, or FxError, or a ValueError naming what is missing)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -7,6 +8,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..bench.entry import entry_inputs
+from ..diagnostics import FxError
+from ..ir.semantics import stage_semantic
 from ..ir.types import ArrayType, NumericType, SamplerType, StructType
 from ..proc.interface import interface
 from ..proc.reach import reach
@@ -18,6 +21,8 @@ class Batch:
     uniforms: dict = field(default_factory=dict)  # HLSL name -> value
     textures: dict = field(default_factory=dict)  # sampler name -> (…, 4) array
     n: int = 0
+    fn: object = None  # the entry (ir Function) and the stage it runs as
+    stage: str = "pixel"
     # the names a caller may leave out without a ValueError: uniforms with an initializer, POSITION of a pixel shader
     optional: set = field(default_factory=set)
 
@@ -46,7 +51,7 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
     """Inputs (uniform in [-1, 1], unit-free), uniforms (the reached globals and the entry's uniform parameters
     that `binding` does not set) and 4x4 textures (by sampler name) for `fn` run as `stage`."""
     rng = np.random.default_rng(seed)
-    b = Batch(n=n)
+    b = Batch(n=n, fn=fn, stage=stage)
     for port in entry_inputs(fn, stage):
         b.inputs[port.semantic] = rng.uniform(-1.0, 1.0, (n, port.size)).astype(np.float32)
         if stage == "pixel" and port.semantic.startswith("POSITION"):
@@ -67,3 +72,65 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
             if p.init is not None:
                 b.optional.add(p.name)
     return b
+
+
+def pass_entries(effect) -> list:
+    """The distinct (ShaderBinding, stage) of an effect's passes, in order."""
+    seen, out = set(), []
+    for t in effect.techniques:
+        for p in t.passes:
+            for b, stage in ((p.vertex_shader, "vertex"), (p.pixel_shader, "pixel")):
+                key = b and (id(b.function), stage, repr(b.args))
+                if b is not None and key not in seen:
+                    seen.add(key)
+                    out.append((b, stage))
+    return out
+
+
+def output_shapes(fn, stage) -> dict:
+    """Output key -> per-lane shape, read off the entry's return value and out parameters."""
+    out = {}
+
+    def add(t, sem):
+        if isinstance(t, StructType):
+            for f in t.fields:
+                add(f.type, f.semantic)
+        elif isinstance(t, NumericType) and sem is not None:
+            out[str(stage_semantic(sem, stage, "out"))] = (t.rows, t.cols) if t.is_matrix else \
+                (t.cols,) if t.is_vector else ()
+
+    if str(fn.return_type) != "void":
+        add(fn.return_type, fn.return_semantic)
+    for p in fn.params:
+        if p.direction != "in" and "uniform" not in p.storage:
+            add(p.type, p.semantic)
+    return out
+
+
+def check_run(shader, batch: Batch, missing=None, quads=False):
+    """Call `shader` on `batch` (without the input, uniform or texture named `missing`): None when it keeps the
+    contract, else (what went wrong, the exception or None)."""
+    parts = [batch.inputs, batch.uniforms, batch.textures]
+    if missing is not None:
+        parts = [{k: v for k, v in d.items() if k != missing} for d in parts]
+    try:
+        out = shader(*parts, n=batch.n, quads=quads)
+    except FxError:
+        return None
+    except ValueError as e:
+        if missing is not None and f"'{missing}'" in str(e):
+            return None
+        return (f"ValueError not naming {missing!r}: {e}" if missing else f"ValueError with nothing missing: {e}"), e
+    except Exception as e:  # noqa: BLE001 - an exception from inside generated code is what this looks for
+        return f"{type(e).__name__} escaped: {e}", e
+    if missing is not None and missing not in batch.optional:
+        return f"ran without {missing!r}, which has no default", None
+    want = output_shapes(batch.fn, batch.stage)
+    if shader.can_discard:
+        want["discarded"] = ()
+    if shader.namespace["NAN_CHECKS"]:
+        want["nan_line"] = ()
+    got = {k: np.shape(v) for k, v in out.items()}
+    if {k: s[1:] for k, s in got.items()} != want or any(s[:1] != (batch.n,) for s in got.values()):
+        return f"outputs {got}, expected (N, ...) of {want}", None
+    return None

@@ -1295,7 +1295,13 @@ class NumpyFunctionWriter:
     def expr_IntrinsicCall(self, e):
         name = e.name
         if name in I.RENAMED:
-            return self.chk(f"{I.RENAMED[name]}({', '.join(self.operand(x) for x in e.args)})", e)
+            args = [self.operand(x) for x in e.args]
+            k = I.VECTOR_ARGS.get(name, 0)
+            if k and all(rank(x.type) == 0 for x in e.args[:k]):  # scalars as 1-component vectors
+                args = [f"np.expand_dims({x}, -1)" if i < k else x for i, x in enumerate(args)]
+                if rank(e.type) == 0 and name not in ("dot", "length", "distance"):
+                    return self.chk(f"{I.RENAMED[name]}({', '.join(args)})[..., 0]", e)
+            return self.chk(f"{I.RENAMED[name]}({', '.join(args)})", e)
         if name in I.DERIVATIVES:
             a = e.args[0]
             if not self.varying(a):

@@ -1,0 +1,50 @@
+"""Reductions of what tools/fuzz.py found, each run by the NumPy backend and drawn by the GLSL backend in Mesa,
+against values derived by hand."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import fxtool
+from fxtool.back.glsl import emit_pass
+
+from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
+
+# (id, globals, pixel shader body, expected float4); the shader runs on a constant-uniform full-screen quad
+CASES = [
+    # vector intrinsics on scalars (a mutation turned normalize(float3(...)) into normalize((...))):
+    # u = -2: normalize = -1, length = 2, dot(u, 3) = -6, distance(u, 1.5) = 3.5, reflect(u, 1) = u - 2u = 2,
+    # faceforward(1, u, 1) = 1 (u * 1 < 0), refract(u, 1, .5): cos = 2, k = 1 - .25 (1 - 4) = 1.75,
+    # .5 u + (.5 * 2 - sqrt(1.75)) = -sqrt(1.75)
+    ("vector_intrinsics_on_scalars", "float u = -2;\n",
+     "return float4(normalize(u) + 10 * length(u), dot(u, 3.0) + 10 * distance(u, 1.5),"
+     " reflect(u, 1.0) + 10 * faceforward(1.0, u, 1.0), refract(u, 1.0, 0.5));",
+     (19, 29, 12, -np.sqrt(1.75))),
+]
+
+
+def _effect(globals_, body):
+    return (globals_ + "float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }\n"
+            f"float4 ps_main(float2 t : TEXCOORD0) : COLOR {{ {body} }}\n"
+            "technique t { pass p { VertexShader = compile vs_3_0 vs_main(); "
+            "PixelShader = compile ps_3_0 ps_main(); } }\n")
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
+def test_numpy_and_mesa_give_the_hand_derived_value(gl_ctx, case):
+    name, globals_, body, expected = case
+    effect = fxtool.loads(_effect(globals_, body), filename=f"{name}.fx")
+    want = np.tile(np.array(expected, np.float32), (4, 1))
+    got = effect.compile_numpy("ps_main")({"TEXCOORD0": np.zeros((4, 2))})["COLOR0"]
+    np.testing.assert_allclose(got, want, rtol=1e-6, atol=1e-6)
+    drawn = draw(gl_ctx, emit_pass(effect, "t", "p", "330"), {"POSITION0": quad()}, {}, size=(2, 2))[0]
+    np.testing.assert_allclose(drawn.reshape(-1, 4), want, rtol=1e-6, atol=1e-6)
+
+
+def test_vector_intrinsics_on_varying_scalars():
+    # per lane: normalize(x) is the sign, length(x) = |x|, dot(x, x) = x^2
+    text = _effect("", "float x = t.x; return float4(normalize(x), length(x), dot(x, x), distance(x, 0.0));")
+    ps = fxtool.loads(text, filename="varying_scalars.fx").compile_numpy("ps_main")
+    x = np.array([0.5, -0.25, 2.0, -3.0], np.float32)
+    out = ps({"TEXCOORD0": np.c_[x, np.zeros(4)]})["COLOR0"]
+    np.testing.assert_allclose(out, np.c_[np.sign(x), np.abs(x), x * x, np.abs(x)], rtol=1e-6)

@@ -1,0 +1,291 @@
+"""Mutation fuzzer: mutated samples and DX9 SDK corpus effects through load, lint, GLSL and NumPy, executed.
+
+Every input is a seed effect with 1-3 mutations (token deletion, swap, duplication, byte flip), chosen
+deterministically from --seed and the input's number. Each runs through `fxtool.loads`, the lint rules, the GLSL
+backend on a few targets, NumPy compilation of every pass entry, and a run of every entry that compiles on a few
+lanes: once with every input, uniform and texture it needs (fxtool.run.batch), once without one of them.
+Anything but FxError (and, for the run without something, a ValueError naming it) is a crash; an input that
+takes longer than --timeout is a hang. One reproducer per distinct crash goes to --out (the mutated text, and a
+.txt with the traceback, the seed effect and its macros). Not run in CI.
+
+    python3 tools/fuzz.py -n 20000 -j 2 --seed 1 --out out/fuzz     # prints counts; exit 1 on crashes/hangs
+    python3 tools/fuzz.py --replay out/fuzz/crash-0001.fx            # one file through the same pipeline
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import multiprocessing
+import os
+import random
+import re
+import signal
+import sys
+import time
+import traceback
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "src"))
+sys.path.insert(0, str(REPO / "tests"))
+
+TARGETS = ("330", "110", "300es")
+LANES = 4
+
+# identifiers, numbers, comments, strings, whitespace, then any single character
+_TOKEN = re.compile(r"//[^\n]*|/\*.*?\*/|\"(?:\\.|[^\"\\\n])*\"|\s+|[A-Za-z_]\w*"
+                    r"|(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?[fFhHlLuU]?|.", re.S)
+_FLIP_CHARS = "(){}[];,.:=+-*/<>!&|?^~#\"' \n0123456789abcdefxyzw_"
+
+
+class Hang(BaseException):
+    """The per-input timer ran out (a BaseException, so no `except Exception` in the code under test stops it)."""
+
+
+def seeds(paths):
+    """(path, defines) of the seed effects: the given files, or every sample and corpus effect."""
+    from helpers import all_samples, corpus_effects
+    if paths:
+        return [(Path(p), {}) for p in paths]
+    return [(p, {}) for p in all_samples()] + corpus_effects()
+
+
+def _kind(tok: str) -> str:
+    return "name" if tok[0].isalpha() or tok[0] == "_" else "number" if tok[0].isdigit() or tok[:2] == ".0" \
+        else "string" if tok[0] == '"' else "punct"
+
+
+def mutate(text: str, rng: random.Random) -> tuple:
+    """The text with 1-3 mutations, and their descriptions. Half the deletions and duplications take a whole
+    line (a statement, often still valid) and most swaps exchange tokens of one kind, so that a good share of
+    the inputs still load and reach the backends."""
+    done = []
+    for _ in range(rng.choices((1, 2, 3), (7, 2, 1))[0]):
+        toks = _TOKEN.findall(text)
+        real = [i for i, t in enumerate(toks) if not (t.isspace() or t.startswith(("//", "/*")))]
+        if len(real) < 2:
+            break
+        op = rng.choice(("delete", "swap", "duplicate", "flip"))
+        a = real[rng.randrange(len(real))]
+        if op in ("delete", "duplicate") and rng.random() < 0.5:
+            lines = text.split("\n")
+            k = rng.randrange(len(lines))
+            if op == "delete":
+                done.append(f"delete line {k + 1}")
+                del lines[k]
+            else:
+                j = min(len(lines), max(0, k + rng.randint(-5, 5)))
+                done.append(f"duplicate line {k + 1} before line {j + 1}")
+                lines.insert(j, lines[k])
+            text = "\n".join(lines)
+            continue
+        if op == "flip":
+            at = rng.randrange(len(toks[a]))
+            old = toks[a][at]
+            c = rng.choice(_FLIP_CHARS) if rng.random() < 0.7 else chr(ord(old) ^ (1 << rng.randrange(7)))
+            done.append(f"flip {toks[a]!r} at {at} to {c!r}")
+            toks[a] = toks[a][:at] + c + toks[a][at + 1:]
+        elif op == "delete":
+            done.append(f"delete {toks[a]!r}")
+            del toks[a]
+        elif op == "swap":
+            same = [i for i in real if _kind(toks[i]) == _kind(toks[a])]
+            b = rng.choice(same) if rng.random() < 0.7 else real[rng.randrange(len(real))]
+            done.append(f"swap {toks[a]!r} and {toks[b]!r}")
+            toks[a], toks[b] = toks[b], toks[a]
+        else:
+            k = real.index(a)
+            b = real[min(len(real) - 1, max(0, k + rng.randint(-8, 8)))]
+            done.append(f"duplicate {toks[a]!r}")
+            toks.insert(b, toks[a] + " ")
+        text = "".join(toks)
+    return text, done
+
+
+def _where(exc) -> str:
+    """The innermost frame of a traceback: the crash signature for de-duplication."""
+    tb = traceback.extract_tb(exc.__traceback__)
+    last = tb[-1] if tb else None
+    return f"{type(exc).__name__} at {Path(last.filename).name}:{last.lineno}" if last else type(exc).__name__
+
+
+def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts: dict, crashes: list):
+    """The whole pipeline on one input; counts go to `counts`, (phase, signature, detail) to `crashes`."""
+    import numpy as np
+
+    import fxtool
+    from fxtool import lint
+    from fxtool.back.glsl import emit_effect
+    from fxtool.back.numpy import compile_entry
+    from fxtool.diagnostics import FxError
+    from fxtool.run.batch import check_run, pass_entries, random_batch
+
+    def crash(phase, exc=None, message=None, context=""):
+        sig = f"{phase}: {_where(exc) if exc is not None else ' '.join(message.split()[:3])}"
+        detail = "".join(traceback.format_exception(exc)) if exc is not None else ""
+        crashes.append((phase, sig, f"{context}{message or ''}\n{detail}"))
+
+    try:
+        effect = fxtool.loads(text, filename=filename, defines=defines)
+    except FxError:
+        return
+    except Exception as e:  # noqa: BLE001 - a crash is what we look for
+        return crash("load", e)
+    counts["loaded"] += 1
+    try:
+        for d in lint.check(effect):
+            if d.code == "E0999":  # a rule raised; the engine turned it into this diagnostic
+                crash("lint", message=f"{d.code}: {d.message}")
+    except Exception as e:  # noqa: BLE001
+        crash("lint", e)
+    for target in TARGETS:
+        try:
+            emit_effect(effect, target, errors=[])
+        except FxError:
+            pass
+        except Exception as e:  # noqa: BLE001
+            crash("glsl", e, context=f"target {target}\n")
+    for binding, stage in pass_entries(effect):
+        nan_checks = rng.random() < 0.25
+        try:
+            shader = compile_entry(effect, binding.function, stage=stage, binding=binding, nan_checks=nan_checks)
+        except FxError:
+            continue
+        except Exception as e:  # noqa: BLE001
+            crash("numpy compile", e, context=f"entry {binding.function.name} ({stage})\n")
+            continue
+        counts["compiled"] += 1
+        try:
+            batch = random_batch(effect, binding.function, stage, LANES, binding, seed=rng.randrange(1 << 30))
+        except Exception as e:  # noqa: BLE001
+            crash("batch", e, context=f"entry {binding.function.name} ({stage})\n")
+            continue
+        counts["run"] += 1
+        with np.errstate(all="ignore"):
+            where = f"entry {binding.function.name} ({stage}{', checked, quads' if nan_checks else ''})\n"
+            problem = check_run(shader, batch, quads=nan_checks and stage == "pixel")
+            if problem:
+                crash("numpy run", problem[1], problem[0], where)
+            names = list(batch.inputs) + list(batch.uniforms) + list(batch.textures)
+            if names:
+                missing = rng.choice(names)
+                problem = check_run(shader, batch, missing=missing)
+                if problem:
+                    crash("numpy run, one missing", problem[1], problem[0], f"{where}without {missing!r}\n")
+
+
+def _input(i, seed, seed_list):
+    rng = random.Random(f"{seed}:{i}")
+    path, defines = seed_list[rng.randrange(len(seed_list))]
+    text, how = mutate(_read(path), rng)
+    return rng, path, defines, text, how
+
+
+_TEXTS = {}
+
+
+def _read(path):
+    if path not in _TEXTS:
+        _TEXTS[path] = Path(path).read_text(encoding="utf-8", errors="replace")
+    return _TEXTS[path]
+
+
+def _on_alarm(signum, frame):
+    raise Hang()
+
+
+def work(job):
+    """Worker: inputs [start, stop) of the run; returns counts and crash reports."""
+    start, stop, seed, seed_list, timeout = job
+    signal.signal(signal.SIGALRM, _on_alarm)
+    counts = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
+    reports = []
+    for i in range(start, stop):
+        rng, path, defines, text, how = _input(i, seed, seed_list)
+        crashes = []
+        counts["inputs"] += 1
+        signal.setitimer(signal.ITIMER_REAL, timeout)
+        try:
+            run_one(text, str(path), defines, rng, counts, crashes)
+        except Hang:
+            counts["hangs"] += 1
+            crashes.append(("hang", f"hang: over {timeout} s", traceback.format_exc()))
+        except RecursionError as e:
+            crashes.append(("recursion", f"recursion: {_where(e)}", traceback.format_exc()))
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+        for phase, sig, detail in crashes:
+            reports.append({"index": i, "phase": phase, "signature": sig, "detail": detail, "path": str(path),
+                            "defines": defines, "mutations": how, "text": text})
+    return counts, reports
+
+
+def write_reproducer(out: Path, k: int, rep: dict, seed: int) -> Path:
+    out.mkdir(parents=True, exist_ok=True)
+    stem = out / f"{'hang' if rep['phase'] == 'hang' else 'crash'}-{k:04d}"
+    # beside the seed effect's folder its includes would not resolve: the .txt names it
+    stem.with_suffix(".fx").write_text(rep["text"], encoding="utf-8")
+    defs = " ".join(f"-D{k}={v}" for k, v in rep["defines"].items())
+    stem.with_suffix(".txt").write_text(
+        f"{rep['signature']}\nseed effect: {rep['path']} {defs}\nfuzz seed {seed}, input {rep['index']}: "
+        f"{'; '.join(rep['mutations'])}\nreplay: python3 tools/fuzz.py --replay {stem.with_suffix('.fx')} "
+        f"--like {rep['path']} {defs}\n\n{rep['detail']}", encoding="utf-8")
+    return stem.with_suffix(".fx")
+
+
+def replay(path, like, defines):
+    """Run one file through the pipeline and print what crashed."""
+    counts = {"inputs": 1, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
+    crashes = []
+    run_one(Path(path).read_text(encoding="utf-8"), like or path, defines, random.Random(0), counts, crashes)
+    for phase, sig, detail in crashes:
+        print(f"--- {sig}\n{detail}")
+    print(_summary(counts, len(crashes), len({c[1] for c in crashes})))
+    return 1 if crashes else 0
+
+
+def _summary(c, crashes, distinct):
+    return (f"inputs {c['inputs']}, loaded {c['loaded']}, entries compiled {c['compiled']}, entries run {c['run']}, "
+            f"crashes {crashes} ({distinct} distinct), hangs {c['hangs']}")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="tools/fuzz.py", description=__doc__.split("\n")[0])
+    ap.add_argument("paths", nargs="*", help="seed effects (default: every sample and corpus effect)")
+    ap.add_argument("-n", "--inputs", type=int, default=1000)
+    ap.add_argument("-j", "--jobs", type=int, default=1)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--start", type=int, default=0, help="first input number (to resume or shard a run)")
+    ap.add_argument("--timeout", type=float, default=30.0, help="seconds per input before it counts as a hang")
+    ap.add_argument("--out", default="out/fuzz", help="folder for crash reproducers")
+    ap.add_argument("--replay", help="run this one file instead of fuzzing")
+    ap.add_argument("--like", help="with --replay: the seed effect's path (for includes and messages)")
+    ap.add_argument("-D", dest="defines", action="append", default=[], help="with --replay: NAME=VALUE")
+    a = ap.parse_args(argv)
+    if a.replay:
+        return replay(a.replay, a.like, dict((d.split("=", 1) + ["1"])[:2] for d in a.defines))
+    seed_list = seeds(a.paths)
+    chunk = 25
+    jobs = [(s, min(s + chunk, a.start + a.inputs), a.seed, seed_list, a.timeout)
+            for s in range(a.start, a.start + a.inputs, chunk)]
+    total = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
+    seen, crashes, written = {}, 0, []
+    t0 = time.time()
+    ctx = multiprocessing.get_context("fork")
+    with ctx.Pool(a.jobs, maxtasksperchild=20) as pool:
+        for counts, reports in pool.imap_unordered(work, jobs):
+            for k in total:
+                total[k] += counts[k]
+            for rep in reports:
+                crashes += rep["phase"] != "hang"
+                if rep["signature"] not in seen:
+                    seen[rep["signature"]] = write_reproducer(Path(a.out), len(seen) + 1, rep, a.seed)
+                    print(f"new: {rep['signature']} -> {seen[rep['signature']]}", flush=True)
+            if total["inputs"] % 1000 < chunk:
+                print(f"[{time.time() - t0:.0f} s] {_summary(total, crashes, len(seen))}", flush=True)
+    print(_summary(total, crashes, len(seen)))
+    return 1 if seen else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
