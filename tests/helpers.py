@@ -22,3 +22,12 @@ CORPUS_DEFINES = {"IrradianceVolume/PRT.fx": {"NUM_CLUSTERS": "1", "NUM_PCA": "2
 def corpus_effects():
     """Every DX9 SDK corpus effect as (path, defines), in path order."""
     return [(p, CORPUS_DEFINES.get(p.relative_to(CORPUS).as_posix(), {})) for p in sorted(CORPUS.rglob("*.fx"))]
+
+
+def pass_effect_text(globals_: str, params: str, args: str, body: str) -> str:
+    """A one-pass effect: `globals_`, a pass-through vertex shader and `float4 ps_main(params) : COLOR { body }`
+    compiled with `args`, as technique t, pass p."""
+    return (globals_ + "float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }\n"
+            f"float4 ps_main({params}) : COLOR {{ {body} }}\n"
+            "technique t { pass p { VertexShader = compile vs_3_0 vs_main(); "
+            f"PixelShader = compile ps_3_0 ps_main({args}); }} }}\n")

@@ -9,6 +9,7 @@ import fxtool
 from fxtool.back.glsl import emit_pass
 
 from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
+from helpers import pass_effect_text
 
 # (id, globals, pixel shader body, expected float4); the shader runs on a constant-uniform full-screen quad
 CASES = [
@@ -24,10 +25,7 @@ CASES = [
 
 
 def _effect(globals_, body):
-    return (globals_ + "float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }\n"
-            f"float4 ps_main(float2 t : TEXCOORD0) : COLOR {{ {body} }}\n"
-            "technique t { pass p { VertexShader = compile vs_3_0 vs_main(); "
-            "PixelShader = compile ps_3_0 ps_main(); } }\n")
+    return pass_effect_text(globals_, "float2 t : TEXCOORD0", "", body)
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])

@@ -13,6 +13,7 @@ from fxtool.back.glsl import emit_effect, emit_pass
 
 from gl_util import draw, gl_ctx, pixel_centres_ndc, quad  # noqa: F401  (gl_ctx is a fixture)
 from helpers import SAMPLES as _SAMPLES
+from helpers import pass_effect_text as _effect_text
 
 SAMPLES = str(_SAMPLES)
 
@@ -112,13 +113,6 @@ CASES = [
      "float inf = 1 / zero; return float4(isinf(inf), isinf(-2.0), isfinite(inf), isfinite(1.5));",
      (1, 0, 0, 1)),
 ]
-
-
-def _effect_text(globals_, params, args, body):
-    return (globals_ + "float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }\n"
-            f"float4 ps_main({params}) : COLOR {{ {body} }}\n"
-            "technique t { pass p { VertexShader = compile vs_3_0 vs_main(); "
-            f"PixelShader = compile ps_3_0 ps_main({args}); }} }}\n")
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])

@@ -10,6 +10,7 @@ import fxtool
 from fxtool.back.glsl import emit_pass
 
 from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
+from helpers import pass_effect_text
 
 # (id, globals, pixel shader's return value, uniforms set by the caller, expected float4)
 FORMS = [
@@ -49,10 +50,7 @@ FORMS = [
 
 
 def _effect(globals_, ret):
-    return (globals_ + "float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }\n"
-            f"float4 ps_main() : COLOR {{ return {ret}; }}\n"
-            "technique t { pass p { VertexShader = compile vs_3_0 vs_main(); "
-            "PixelShader = compile ps_3_0 ps_main(); } }\n")
+    return pass_effect_text(globals_, "", "", f"return {ret};")
 
 
 @pytest.mark.parametrize("form", FORMS, ids=[f[0] for f in FORMS])
