@@ -14,9 +14,7 @@ takes longer than --timeout is a hang. One reproducer per distinct crash goes to
 from __future__ import annotations
 
 import argparse
-import hashlib
 import multiprocessing
-import os
 import random
 import re
 import signal
@@ -269,7 +267,7 @@ def main(argv=None):
     jobs = [(s, min(s + chunk, a.start + a.inputs), a.seed, seed_list, a.timeout)
             for s in range(a.start, a.start + a.inputs, chunk)]
     total = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
-    seen, crashes, written = {}, 0, []
+    seen, crashes = {}, 0
     t0 = time.time()
     ctx = multiprocessing.get_context("fork")
     with ctx.Pool(a.jobs, maxtasksperchild=20) as pool:

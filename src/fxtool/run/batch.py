@@ -7,9 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..bench.entry import entry_inputs
 from ..diagnostics import FxError
-from ..ir.semantics import stage_semantic
 from ..ir.types import ArrayType, NumericType, SamplerType, StructType
 from ..proc.interface import interface
 from ..proc.reach import reach
@@ -27,9 +25,13 @@ class Batch:
     optional: set = field(default_factory=set)
 
 
+def _shape(t) -> tuple:
+    return (t.rows, t.cols) if t.is_matrix else (t.cols,) if t.is_vector else ()
+
+
 def _value(t, rng):
     if isinstance(t, NumericType):
-        shape = (t.rows, t.cols) if t.is_matrix else (t.cols,) if t.is_vector else ()
+        shape = _shape(t)
         if t.base == "bool":
             return rng.random(shape) < 0.5
         if t.base in ("int", "uint"):
@@ -52,10 +54,12 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
     that `binding` does not set) and 4x4 textures (by sampler name) for `fn` run as `stage`."""
     rng = np.random.default_rng(seed)
     b = Batch(n=n, fn=fn, stage=stage)
-    for port in entry_inputs(fn, stage):
-        b.inputs[port.semantic] = rng.uniform(-1.0, 1.0, (n, port.size)).astype(np.float32)
-        if stage == "pixel" and port.semantic.startswith("POSITION"):
-            b.optional.add(port.semantic)
+    face = interface(fn, stage, binding.args if binding is not None else ())
+    for slot in face.inputs:
+        if slot.sem is not None and isinstance(slot.type, NumericType):
+            b.inputs[slot.semantic] = rng.uniform(-1.0, 1.0, (n, slot.type.components)).astype(np.float32)
+            if stage == "pixel" and slot.name == "POSITION":
+                b.optional.add(slot.semantic)
     for g in reach(effect, [fn]).globals:
         if isinstance(g.type, SamplerType):
             shape = _TEXTURE_SHAPE.get(g.type.dim, (4, 4))
@@ -66,7 +70,7 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
                 b.uniforms[g.name] = v
                 if g.init is not None:
                     b.optional.add(g.name)
-    for p, arg in interface(fn, stage, binding.args if binding is not None else ()).uniforms:
+    for p, arg in face.uniforms:
         if arg is None:
             b.uniforms[p.name] = _value(p.type, rng)
             if p.init is not None:
@@ -88,23 +92,9 @@ def pass_entries(effect) -> list:
 
 
 def output_shapes(fn, stage) -> dict:
-    """Output key -> per-lane shape, read off the entry's return value and out parameters."""
-    out = {}
-
-    def add(t, sem):
-        if isinstance(t, StructType):
-            for f in t.fields:
-                add(f.type, f.semantic)
-        elif isinstance(t, NumericType) and sem is not None:
-            out[str(stage_semantic(sem, stage, "out"))] = (t.rows, t.cols) if t.is_matrix else \
-                (t.cols,) if t.is_vector else ()
-
-    if str(fn.return_type) != "void":
-        add(fn.return_type, fn.return_semantic)
-    for p in fn.params:
-        if p.direction != "in" and "uniform" not in p.storage:
-            add(p.type, p.semantic)
-    return out
+    """Output key -> per-lane shape, read off the entry's interface."""
+    return {s.semantic: _shape(s.type) for s in interface(fn, stage).outputs
+            if s.sem is not None and isinstance(s.type, NumericType)}
 
 
 def check_run(shader, batch: Batch, missing=None, quads=False):
