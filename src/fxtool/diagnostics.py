@@ -22,6 +22,12 @@ class Span:
 
 UNKNOWN_SPAN = Span("<unknown>", 1, 1)
 
+# Codes that more than one layer reports (docs/diagnostics.md); each other code lives in the module that reports it.
+E_NESTING = "E0003"  # input nested too deeply (the parser's limit, or a recursion limit in lint)
+E_UNREADABLE = "E0006"  # a file that cannot be read (source.py, and lint for a missing path)
+W_TRUNCATION = "W0001"  # implicit truncation (the front end warns, lint rule C010 reports it)
+W_LEGACY_FOR_SCOPE = "W0002"  # a for-init variable used after its loop (front end; lint rule C014)
+
 
 @dataclass(slots=True)
 class Fix:

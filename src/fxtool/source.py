@@ -1,7 +1,7 @@
 """Reading effect sources: bytes to text, with invalid UTF-8, NUL bytes and unreadable paths as diagnostics."""
 from __future__ import annotations
 
-from .diagnostics import Span, error
+from .diagnostics import E_UNREADABLE, Span, error
 
 
 def decode_source(data: bytes, filename: str) -> str:
@@ -28,7 +28,7 @@ def read_source(path: str) -> str:
         with open(path, "rb") as f:
             data = f.read()
     except IsADirectoryError:
-        raise error("E0006", "is a directory, not an effect file", Span(path, 1, 1)) from None
+        raise error(E_UNREADABLE, "is a directory, not an effect file", Span(path, 1, 1)) from None
     except OSError as e:
-        raise error("E0006", f"cannot read file: {e.strerror or e}", Span(path, 1, 1)) from None
+        raise error(E_UNREADABLE, f"cannot read file: {e.strerror or e}", Span(path, 1, 1)) from None
     return decode_source(data, path)

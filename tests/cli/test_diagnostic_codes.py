@@ -1,4 +1,5 @@
-"""Diagnostic codes: each is bound to one constant at most, and every code in src/ is listed once in docs/diagnostics.md."""
+"""Diagnostic codes: each is written in one module of src/ (others import its constant) and bound to one constant
+at most, and every code in src/ is listed once in docs/diagnostics.md."""
 import ast
 import re
 
@@ -41,6 +42,13 @@ def test_no_code_is_bound_to_two_constants():
         if name is not None:
             homes.setdefault(code, []).append(f"{path}:{line} {name}")
     assert {c: h for c, h in homes.items() if len(h) > 1} == {}
+
+
+def test_every_code_is_written_in_one_module():
+    modules = {}
+    for code, path, line, _ in _code_strings():
+        modules.setdefault(code, set()).add(str(path))
+    assert {c: sorted(m) for c, m in modules.items() if len(m) > 1} == {}
 
 
 def test_every_code_in_src_is_documented_once_and_every_documented_code_is_used():

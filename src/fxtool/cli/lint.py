@@ -4,7 +4,7 @@ from __future__ import annotations
 import os
 import sys
 
-from ..diagnostics import Diagnostic, FxError, Span, error
+from ..diagnostics import E_UNREADABLE, Diagnostic, FxError, Span, error
 from .common import usage_error
 
 
@@ -45,21 +45,21 @@ def run(args) -> int:
     from .common import defines_of
     from ..outfile import write_atomic
     from ..lint import engine, registry
-    from ..lint.config import ConfigCache, collect_files
+    from ..lint.config import E_CONFIG, ConfigCache, collect_files
     known = registry.all_rules()
     opts = engine.Options(select=_codes(args.select), ignore=_codes(args.ignore),
                           extend_select=_codes(args.extend_select), defines=defines_of(args),
                           include_dirs=list(args.include_dirs or []))
     _validate(opts.select + opts.ignore + opts.extend_select, known)
     if args.config and not os.path.isfile(args.config):
-        raise error("E0301", "configuration file not found", Span(args.config, 1, 1))
+        raise error(E_CONFIG, "configuration file not found", Span(args.config, 1, 1))
     cache = ConfigCache(args.config)
     if "-" in args.paths:
         return _run_stdin(args, cache, opts)
     missing = [p for p in args.paths if not os.path.exists(p)]
     results = []
     for p in missing:
-        results.append(engine.FileResult(p, [Diagnostic("E0006", "no such file or directory", Span(p, 1, 1))],
+        results.append(engine.FileResult(p, [Diagnostic(E_UNREADABLE, "no such file or directory", Span(p, 1, 1))],
                                          failed=True))
     files = collect_files([p for p in args.paths if p not in missing], cache)
     fixed_total = 0

@@ -18,8 +18,9 @@ def add_arguments(parser) -> None:
 
 
 def _usage(msg):
+    from ..run.render import E_OPTION
     from .common import usage_error
-    return usage_error("E0511", msg)
+    return usage_error(E_OPTION, msg)
 
 
 def parse_size(text):

@@ -6,7 +6,7 @@ from typing import Optional
 
 from lark import Token, Tree
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import W_LEGACY_FOR_SCOPE, W_TRUNCATION, Diagnostic, FxError, Span
 from ..ir import intrinsics
 from ..ir import nodes as N
 from ..ir.semantics import parse_semantic
@@ -84,7 +84,7 @@ class Lowerer:
                 # fxc's legacy scope: a for-init variable is still visible after its loop
                 if id(v) not in self.hoisted:
                     self.hoisted.add(id(v))
-                    self.warn("W0002", f"'{name}' is used after the for loop that declares it (legacy HLSL "
+                    self.warn(W_LEGACY_FOR_SCOPE, f"'{name}' is used after the for loop that declares it (legacy HLSL "
                                        "scope, which fxc accepts): the declaration is moved before the loop", v.span)
                 return v
         return None
@@ -1032,7 +1032,7 @@ class Lowerer:
                     self.error(E_TYPE, f"cannot convert '{frm}' to '{to}'", sp)
                     return self.bad(sp)
                 if shape_kind == "truncate" and not explicit and not quiet_truncate:
-                    self.warn("W0001", f"implicit truncation of '{frm}' to '{to}'", sp)
+                    self.warn(W_TRUNCATION, f"implicit truncation of '{frm}' to '{to}'", sp)
                 cur = N.Convert(NumericType(frm.base, to.rows, to.cols), sp, cur, shape_kind, explicit)
             if cur.type.base != to.base:
                 if isinstance(cur, N.Literal) and not explicit:

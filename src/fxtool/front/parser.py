@@ -4,7 +4,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from ..diagnostics import Span, error
+from ..diagnostics import E_NESTING, Span, error
 from ..ir.types import parse_builtin
 
 MAX_NESTING = 200  # deeper () [] {} nesting is rejected: later passes recurse, and no real shader comes close
@@ -111,7 +111,7 @@ def parse(pre) -> "object":
     try:
         return parser.parse(pre.text)
     except _TooDeep as e:
-        raise error("E0003", f"nesting deeper than {MAX_NESTING} levels",
+        raise error(E_NESTING, f"nesting deeper than {MAX_NESTING} levels",
                                   _tok_span(pre, e.tok)) from None
     except UnexpectedToken as e:
         tok = e.token

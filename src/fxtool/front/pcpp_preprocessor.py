@@ -11,8 +11,8 @@ import os
 from pcpp import Action, OutputDirective, Preprocessor
 from pcpp.parser import LexToken
 
-from .preprocess import (_BREAK, _DYNAMIC, _IDENT, _MAX_INCLUDE_DEPTH, _NO_NAME, _QQ, _RAW, _guard, _Pos, _Run,
-                         _unterminated_comment)
+from .preprocess import (E_COMMENT, E_INCLUDE_NOT_FOUND, E_PREPROCESSOR, _BREAK, _DYNAMIC, _IDENT, _MAX_INCLUDE_DEPTH,
+                         _NO_NAME, _QQ, _RAW, _guard, _Pos, _Run, _unterminated_comment)
 
 
 class FxPreprocessor(Preprocessor):
@@ -172,7 +172,7 @@ class FxPreprocessor(Preprocessor):
             where = run.pos(self.last_hash, self.lastdirective)  # "Misplaced #endif": point at its '#'
         else:
             where = (src, int(line), run.first_nonblank(src, int(line), getattr(line, "col", 1)), 0, 0)
-        run.diags_raw.append(("E0100", msg, where))
+        run.diags_raw.append((E_PREPROCESSOR, msg, where))
         self.return_code += 1
 
     def on_directive_handle(self, directive, toks, ifpassthru, precedingtoks):
@@ -184,7 +184,7 @@ class FxPreprocessor(Preprocessor):
             if name == "pragma":
                 raise OutputDirective(Action.IgnoreAndRemove)
             if name in ("ifdef", "ifndef", "if", "elif"):
-                self.run.error("E0100", f"#{name} with no {'macro name' if 'def' in name else 'expression'}",
+                self.run.error(E_PREPROCESSOR, f"#{name} with no {'macro name' if 'def' in name else 'expression'}",
                                *self.run.pos(self.last_hash, directive))
                 # give pcpp a false condition so its #if stack stays balanced
                 fake = copy.copy(directive)
@@ -210,10 +210,10 @@ class FxPreprocessor(Preprocessor):
     def _macro_name_ok(self, tokens, what):
         run = self.run
         if not tokens or tokens[0].value == _NO_NAME:
-            run.error("E0100", f"#{what} with no macro name", *run.pos(self.last_hash, self.lastdirective))
+            run.error(E_PREPROCESSOR, f"#{what} with no macro name", *run.pos(self.last_hash, self.lastdirective))
             return False
         if tokens[0].type != self.t_ID:
-            run.error("E0100", f"macro names must be identifiers (#{what} {tokens[0].value})",
+            run.error(E_PREPROCESSOR, f"macro names must be identifiers (#{what} {tokens[0].value})",
                       *run.pos(self.last_hash, tokens[0]))
             return False
         return True
@@ -231,7 +231,7 @@ class FxPreprocessor(Preprocessor):
         elif name == "line" or directive.type == self.t_INTEGER:  # also GCC's `# 12 "file"` marker
             self.line_directive_seen(hash_tok, [directive] + toks if name != "line" else toks, last)
         elif name != "warning":  # #warning has nowhere to go (Preprocessed carries no warnings)
-            run.error("E0100", f"unknown preprocessor directive '#{name}'", *run.pos(hash_tok, directive))
+            run.error(E_PREPROCESSOR, f"unknown preprocessor directive '#{name}'", *run.pos(hash_tok, directive))
         return True
 
     def line_directive_seen(self, hash_tok, toks, last):
@@ -243,7 +243,7 @@ class FxPreprocessor(Preprocessor):
         ok = bool(args) and args[0].type == self.t_INTEGER and str(args[0].value).isdigit() and len(args) <= 2 \
             and (len(args) == 1 or args[1].type == self.t_STRING)
         if not ok:
-            run.error("E0100", "malformed #line directive (expected #line NUMBER \"file\")", *where)
+            run.error(E_PREPROCESSOR, "malformed #line directive (expected #line NUMBER \"file\")", *where)
             return
         src = run.index.get(hash_tok.source, run.main)
         end_phys = int(max(t.lineno for t in toks + [hash_tok]))
@@ -263,13 +263,13 @@ class FxPreprocessor(Preprocessor):
         if tokens and tokens[0].value == "<":
             close = next((i for i, t in enumerate(tokens) if t.value == ">"), None)
             if close is None:
-                run.error("E0100", "malformed #include <...>: missing '>'", *where)
+                run.error(E_PREPROCESSOR, "malformed #include <...>: missing '>'", *where)
                 return
             name, angled = "".join(str(t.value) for t in tokens[1:close]), True
         elif tokens and tokens[0].type == self.t_STRING:
             name, angled = tokens[0].value[1:-1], False
         else:
-            run.error("E0100", "#include expects \"FILE\" or <FILE>", *where)
+            run.error(E_PREPROCESSOR, "#include expects \"FILE\" or <FILE>", *where)
             return
         name = name.replace(_QQ, "?")
         found = run.resolve(name, angled, self.source, where)
@@ -294,14 +294,14 @@ class FxPreprocessor(Preprocessor):
             with open(real, encoding="utf-8", errors="replace") as f:
                 data = f.read()
         except OSError as e:
-            run.error("E0102", f"cannot read include file '{name}': {e.strerror}", *where)
+            run.error(E_INCLUDE_NOT_FOUND, f"cannot read include file '{name}': {e.strerror}", *where)
             return
         if data.startswith("\ufeff"):
             data = data[1:]
         src = run.add_source(real, shown, data, (os.path.dirname(real), os.path.dirname(shown)))
         bad = _unterminated_comment(data)
         if bad:
-            run.error("E0104", "unterminated /* comment", src, bad[0], bad[1], bad[0], bad[1] + 2)
+            run.error(E_COMMENT, "unterminated /* comment", src, bad[0], bad[1], bad[0], bad[1] + 2)
             return
         run.stack.append(real)
         edge = copy.copy(hash_tok)

@@ -15,6 +15,11 @@ from ..diagnostics import Diagnostic, FxError, Span, error
 # A path may never resolve (after `..` and symlinks) outside the main file's folder and the -I dirs;
 # absolute paths are refused. For in-memory source ("<string>") the main folder is the current directory.
 
+# Diagnostic codes of the preprocessor (docs/diagnostics.md); front/pcpp_preprocessor.py reports them too.
+E_PREPROCESSOR = "E0100"  # bad directive, bad macro use, unterminated #if
+E_INCLUDE_NOT_FOUND = "E0102"
+E_COMMENT = "E0104"  # unterminated /* comment
+
 _DIRECTIVE_LINE = re.compile(r"^[ \t\f\v]*#", re.M)
 # Strings first so a "/*" inside one is not a comment; group 1 is an unterminated block comment.
 _COMMENT_SCAN = re.compile(r'"(?:\\.|[^"\\\n])*"|//[^\n]*|/\*.*?\*/|(/\*)', re.S)
@@ -136,7 +141,7 @@ def preprocess(source: str, filename: str = "<string>", defines: dict[str, str] 
         # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start).
         bad = _unterminated_comment(source)
         if bad:
-            raise error("E0104", "unterminated /* comment", Span(filename, bad[0], bad[1], bad[0], bad[1] + 2))
+            raise error(E_COMMENT, "unterminated /* comment", Span(filename, bad[0], bad[1], bad[0], bad[1] + 2))
         return Preprocessed(source, {filename: source}, [], _name=filename)
     return _Run(source, filename, dict(defines or {}), list(include_dirs or [])).run()
 
@@ -222,7 +227,7 @@ class _Run:
     def run(self) -> Preprocessed:
         bad = _unterminated_comment(self.source)
         if bad:
-            raise error("E0104", "unterminated /* comment",
+            raise error(E_COMMENT, "unterminated /* comment",
                                       Span(self.filename, bad[0], bad[1], bad[0], bad[1] + 2))
         pp = None
         out = None
@@ -231,7 +236,7 @@ class _Run:
             pp = FxPreprocessor(self)
             for name, value in self.defines.items():
                 if not _MACRO_NAME.match(name or ""):
-                    raise error("E0100", f"invalid macro name {name!r} in defines",
+                    raise error(E_PREPROCESSOR, f"invalid macro name {name!r} in defines",
                                               Span("<command line>", 1, 1))
                 pp.define(f"{name} {value}" if value else name)
             out = self.emit(pp.parsegen(_guard(self.source), self.filename, self.main_key), pp)
@@ -241,7 +246,7 @@ class _Run:
             d = getattr(pp, "last_hash", None)
             where = self.pos(d) if d is not None else (self.main, 1, 1, 0, 0)
             what = f"malformed #{pp.lastdirective.value} directive" if d is not None else "preprocessor failure"
-            self.diags_raw.append(("E0100", f"{what} (internal error: {type(e).__name__})", where))
+            self.diags_raw.append((E_PREPROCESSOR, f"{what} (internal error: {type(e).__name__})", where))
         if self.diags_raw:
             raise FxError([Diagnostic(code, msg, self.span_of(raw)) for code, msg, raw in self.diags_raw])
         text, homes, anchors = out
@@ -370,7 +375,7 @@ class _Run:
         """(real path, name as shown) of an include, or None after recording a diagnostic."""
         rel = name.replace("\\", "/")
         if not rel or "\x00" in rel:
-            self.error("E0100", "empty #include file name" if not rel else "NUL byte in #include file name", *where)
+            self.error(E_PREPROCESSOR, "empty #include file name" if not rel else "NUL byte in #include file name", *where)
             return None
         if os.path.isabs(rel) or _WIN_DRIVE.match(rel):
             self.error("E0105", f"include path '{name}' is absolute; only paths inside the include folders are allowed", *where)
@@ -391,7 +396,7 @@ class _Run:
         if escaped:
             self.error("E0105", f"include path '{name}' resolves outside the include folders", *where)
         else:
-            self.error("E0102", f"cannot find include file '{name}'", *where)
+            self.error(E_INCLUDE_NOT_FOUND, f"cannot find include file '{name}'", *where)
         return None
 
 

@@ -10,6 +10,8 @@ from typing import Optional
 from ..diagnostics import FxError, Span, error
 from ..proc.spaces import DEFAULT_SPACES
 
+E_CONFIG = "E0301"  # invalid or missing lint configuration
+
 DEFAULT_STEMS = ("pos", "position", "normal", "tangent", "binormal", "bitangent", "light", "view", "eye", "dir",
                  "direction", "halfway", "half")
 DEFAULT_EXCLUDE = (".git", ".hg", ".svn", "__pycache__", ".venv", "venv", "node_modules", "build", "dist")
@@ -82,7 +84,7 @@ def _codes(v, key, path) -> list:
 
 
 def _bad(path, msg) -> FxError:
-    return error("E0301", f"invalid lint configuration: {msg}", Span(path, 1, 1))
+    return error(E_CONFIG, f"invalid lint configuration: {msg}", Span(path, 1, 1))
 
 
 def _table(path: str) -> Optional[dict]:

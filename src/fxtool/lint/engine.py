@@ -6,7 +6,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Optional
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import E_NESTING, Diagnostic, FxError, Span
 from . import registry
 from .context import Context
 
@@ -120,11 +120,11 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     except FxError as e:
         return FileResult(path, list(e.diagnostics), failed=True, text=text)
     except RecursionError:
-        return FileResult(path, [Diagnostic("E0003", "input nested too deeply", Span(path, 1, 1))], True, text)
+        return FileResult(path, [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))], True, text)
     try:
         diags = run_rules(effect, path, cfg, codes)
     except RecursionError:
-        return FileResult(path, [Diagnostic("E0003", "input nested too deeply", Span(path, 1, 1))], True, text)
+        return FileResult(path, [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))], True, text)
     failed = any(d.code == INTERNAL for d in diags)
     diags = suppress(diags, text, path, codes)
     diags.sort(key=lambda d: (d.span.line, d.span.col, d.code))

@@ -10,7 +10,8 @@ import numpy as np
 
 from ..diagnostics import Span, error
 
-E_RENDER = "E0510"
+E_RENDER = "E0510"  # the pass cannot be drawn
+E_OPTION = "E0511"  # invalid render option
 
 EYE_POS_WORLD = np.array([0.0, 0.0, -3.0])
 LIGHT_POS_WORLD = np.array([2.0, 3.0, -4.0])
@@ -426,7 +427,7 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
                                                  for q in b.function.params if "uniform" in q.storage}
     for name in (sets or {}):
         if name not in known:
-            raise error("E0511", f"--set {name}: the effect has no uniform '{name}'",
+            raise error(E_OPTION, f"--set {name}: the effect has no uniform '{name}'",
                                       Span("<command line>", 1, 1))
     textures = {**default_textures(effect), **(textures or {})}
     if backend == "gl":

@@ -21,11 +21,12 @@ float3 pos_world = mul(input.pos_object, object_to_world).xyz;
 """
 from __future__ import annotations
 
+from ...diagnostics import W_TRUNCATION
 from ..registry import rule
 
 
 @rule("C010", "implicit-truncation")
 def check(ctx):
     for w in ctx.effect.warnings:
-        if w.code == "W0001":
+        if w.code == W_TRUNCATION:
             yield ctx.diag("C010", w.message, w.span)

@@ -24,11 +24,12 @@ return i;
 """
 from __future__ import annotations
 
+from ...diagnostics import W_LEGACY_FOR_SCOPE
 from ..registry import rule
 
 
 @rule("C014", "loop-variable-after-loop")
 def check(ctx):
     for w in ctx.effect.warnings:
-        if w.code == "W0002":
+        if w.code == W_LEGACY_FOR_SCOPE:
             yield ctx.diag("C014", w.message, w.span)
