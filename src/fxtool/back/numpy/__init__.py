@@ -10,10 +10,10 @@ from __future__ import annotations
 
 from ...proc import select
 from ...proc.select import find_entry
+from .generator import E_ENTRY, E_UNSUPPORTED, generate_source, infer_stage
 
-# Diagnostic codes of the NumPy backend (docs/diagnostics.md).
-E_UNSUPPORTED = "E0501"  # a construct the backend does not support
-E_ENTRY = "E0502"  # no entry, technique or pass to compile; an entry input or output without a semantic
+__all__ = ["E_ENTRY", "E_UNSUPPORTED", "CompiledShader", "compile_entry", "compile_pass", "find_pass",
+           "generate_source", "infer_stage"]
 
 
 class CompiledShader:
@@ -43,37 +43,12 @@ class CompiledShader:
         return f"<CompiledShader {self.entry} ({self.stage}, {self.dtype})>"
 
 
-def infer_stage(effect, fn) -> str:
-    """'pixel' or 'vertex': from the techniques that bind the function, else from its output semantics."""
-    for t in effect.techniques:
-        for p in t.passes:
-            if p.pixel_shader is not None and p.pixel_shader.function is fn:
-                return "pixel"
-            if p.vertex_shader is not None and p.vertex_shader.function is fn:
-                return "vertex"
-    sem = fn.return_semantic
-    if sem is not None and sem.name in ("COLOR", "DEPTH"):
-        return "pixel"
-    return "vertex"
-
-
 def _key(v):
     try:
         hash(v)
         return v
     except TypeError:
         return repr(v)
-
-
-def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None) -> str:
-    """The generated Python module text for an entry point."""
-    from .generator import NumpyGenerator
-    fn = find_entry(effect, entry, E_ENTRY)
-    if dtype not in ("float32", "float64"):
-        raise ValueError(f"dtype must be 'float32' or 'float64', not {dtype!r}")
-    stage = stage or infer_stage(effect, fn)
-    return NumpyGenerator(effect, fn, stage, args, dtype, nan_checks,
-                     binding.args if binding is not None else None).generate()
 
 
 def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None, **kw):

@@ -1,4 +1,4 @@
-"""Generates a readable Python/NumPy module from an entry point of the typed effect model.
+"""NumPy generator: turns one entry point of the typed effect model into a readable Python/NumPy module.
 
 Straight-line HLSL becomes plain NumPy expressions on batch arrays. Control flow that depends on varying
 values runs under lane masks (both sides of an `if`; `return`/`discard`/`break` retire lanes; loops run
@@ -16,8 +16,13 @@ from ...ir.intrinsics import TEXTURE_FUNCS
 from ...proc.interface import interface
 from ...proc.namer import Namer
 from ...proc.reach import reach
-from . import E_ENTRY, E_UNSUPPORTED
+from ...proc.select import find_entry
 from . import intrinsics as I
+
+
+# Diagnostic codes of the NumPy backend (docs/diagnostics.md).
+E_UNSUPPORTED = "E0501"  # a construct the backend does not support
+E_ENTRY = "E0502"  # no entry, technique or pass to compile; an entry input or output without a semantic
 
 
 def rank(t) -> int:
@@ -1392,3 +1397,28 @@ class NumpyFunctionWriter:
         elif ct.size > k:
             c = f"{paren(c)}[..., :{k}]" if k > 1 else f"{paren(c)}[..., 0]"
         return f"_rt.tex({s}, {c}, _dt)"
+
+
+# --------------------------------------------------------------------------- API
+def infer_stage(effect, fn) -> str:
+    """'pixel' or 'vertex': from the techniques that bind the function, else from its output semantics."""
+    for t in effect.techniques:
+        for p in t.passes:
+            if p.pixel_shader is not None and p.pixel_shader.function is fn:
+                return "pixel"
+            if p.vertex_shader is not None and p.vertex_shader.function is fn:
+                return "vertex"
+    sem = fn.return_semantic
+    if sem is not None and sem.name in ("COLOR", "DEPTH"):
+        return "pixel"
+    return "vertex"
+
+
+def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None) -> str:
+    """The generated Python module text for an entry point."""
+    fn = find_entry(effect, entry, E_ENTRY)
+    if dtype not in ("float32", "float64"):
+        raise ValueError(f"dtype must be 'float32' or 'float64', not {dtype!r}")
+    stage = stage or infer_stage(effect, fn)
+    return NumpyGenerator(effect, fn, stage, args, dtype, nan_checks,
+                          binding.args if binding is not None else None).generate()
