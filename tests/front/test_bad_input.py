@@ -13,9 +13,10 @@ from helpers import REPO, all_samples
 from synth import generated_effect as _generated_effect
 
 
-def run_cli(*args, input_bytes=None, cwd=None):
+def run_cli(*args, input_bytes=None, cwd=None, timeout=120):
+    """The CLI in a subprocess; `timeout` only turns a hang into a failure (no test asserts a duration)."""
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
-    return subprocess.run([sys.executable, "-m", "fxtool", *args], capture_output=True, timeout=120, env=env,
+    return subprocess.run([sys.executable, "-m", "fxtool", *args], capture_output=True, timeout=timeout, env=env,
                           cwd=cwd)
 
 
@@ -155,7 +156,7 @@ def test_five_megabyte_file(tmp_path):
     p = tmp_path / "big.fx"
     p.write_text(src)
     assert p.stat().st_size > 4.5 * 1024 * 1024
-    r = run_cli("reflect", "--output-format", "json", str(p))
+    r = run_cli("reflect", "--output-format", "json", str(p), timeout=900)  # seconds alone; minutes on a loaded machine
     assert r.returncode == 0, r.stderr[-2000:]
     assert r.stdout.count(b'"signature"') > 12000
 

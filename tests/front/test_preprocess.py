@@ -314,9 +314,7 @@ def test_symlink_out_of_the_folders_is_refused(tmp_path):
 def test_include_cycle_is_an_error_not_a_hang(tmp_path):
     write(tmp_path / "a.fxh", 'float a;\n#include "b.fxh"\n')
     write(tmp_path / "b.fxh", 'float b;\n  #include "a.fxh"\n')
-    start = time.perf_counter()
-    ds = diag('#include "a.fxh"\n', str(tmp_path / "m.fx"))
-    assert time.perf_counter() - start < 5
+    ds = diag('#include "a.fxh"\n', str(tmp_path / "m.fx"))  # returns: a cycle is detected, not followed
     (d,) = [d for d in ds if d.code == "E0103"]
     a, b = str(tmp_path / "a.fxh"), str(tmp_path / "b.fxh")
     assert d.message == f"include cycle: {a} -> {b} -> {a}"
@@ -408,9 +406,9 @@ def test_gcc_line_marker_is_a_line_directive():
 
 # -- performance -------------------------------------------------------------------------------------
 
-def test_large_file_is_fast():
+def _macro_heavy_source(n_lines):
     lines = ["#define SCALE 2.0", "#define MUL(a, b) ((a) * (b))", "#define USE_FOG 1"]
-    for i in range(20000):
+    for i in range(n_lines):
         k = i % 10
         if k == 0:
             lines.append(f"float4 f{i}(float3 pos_object : POSITION) : COLOR0 {{ // {i}")
@@ -422,9 +420,22 @@ def test_large_file_is_fast():
             lines.append("#if USE_FOG\n    v = lerp(v, fog, 0.5);\n#endif")
         else:
             lines.append(f"    float3 n{i} = normalize(mul(pos_object, (float3x3)object_to_world)) * {i}.0;")
-    src = "\n".join(lines) + "\n"
-    start = time.perf_counter()
-    pre = preprocess(src, "big.fx")
-    elapsed = time.perf_counter() - start
-    assert elapsed < 6, elapsed  # about 0.8 s on the development machine; generous for slow CI
+    return "\n".join(lines) + "\n"
+
+
+def test_large_file_is_linear_and_exact():
+    """A 20 000-line file with macros on many lines: cost per line stays flat from 2 500 lines (a ratio
+    measured in the same run, never a wall-clock bound), and locations stay exact at the end."""
+    def per_line(n):
+        src = _macro_heavy_source(n)
+        best = float("inf")
+        for _ in range(2):
+            start = time.perf_counter()
+            pre = preprocess(src, "big.fx")
+            best = min(best, time.perf_counter() - start)
+        return best / n, src, pre
+
+    small, _, _ = per_line(2500)
+    large, src, pre = per_line(20000)
+    assert large < small * 3, (small, large)
     assert pre.locate(*find(pre, "float v19995")) == ("big.fx", src.split("\n").index("    float v19995 = MUL(pos_object.x, SCALE) + 1.0;") + 1, 5)
