@@ -344,6 +344,7 @@ def test_include_and_defines_from_caller(tmp_path):
     ("float f() { return 1 +* 2; }", "E0001", 1, 23),
     ("float x = 1 $ 2;", "E0002", 1, 13),
     ('string s = "abc;\nfloat y;', "E0002", 1, 12),
+    ("static int k = 081;", "E0002", 1, 16),  # octal (leading 0) with a digit 8: found by tools/fuzz.py
     ("float f() { return 1; }\n/* never closed", "E0104", 2, 1),
 ])
 def test_syntax_errors(src, code, line, col):

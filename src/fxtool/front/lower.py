@@ -26,6 +26,7 @@ PS_PROFILES = {"ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2
 SWIZZLE_SETS = ("xyzw", "rgba")
 
 # Error codes (documented in docs/diagnostics.md).
+E_LITERAL = "E0002"  # lexical: here an octal literal with a digit 8 or 9 (the parser reports the others)
 E_UNDECLARED = "E0200"
 E_NO_FUNCTION = "E0201"
 E_NO_OVERLOAD = "E0202"
@@ -235,7 +236,14 @@ class Lowerer:
             return float(s.rstrip("fFhHlL"))
         if tok.type == "INT":
             s2 = s.rstrip("uUlL")
-            return int(s2, 16) if s2[:2] in ("0x", "0X") else int(s2, 8) if len(s2) > 1 and s2[0] == "0" else int(s2)
+            if s2[:2] in ("0x", "0X"):
+                return int(s2, 16)
+            if len(s2) > 1 and s2[0] == "0":  # octal, as in C
+                if "8" in s2 or "9" in s2:
+                    self.error(E_LITERAL, f"invalid digit in the octal literal '{s}'", self.span(tok))
+                    return 0
+                return int(s2, 8)
+            return int(s2)
         if tok.type == "BOOL_LIT":
             return s.lower() == "true"
         return s
