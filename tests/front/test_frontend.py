@@ -383,6 +383,7 @@ def test_syntax_errors(src, code, line, col):
     ("float4 f() { return float4(1, 2); }", "E0208", "'float4' needs 4 components, 2 given"),
     ("float f() { return tex2D(1, 2); }", "E0202", "must be a sampler"),
     ("float a[-1];", "E0212", "array size must be a positive integer constant"),
+    ("float f() { float a[]; a[0] = 1; return a[0]; }", "E0212", "array size must be given"),  # tools/fuzz.py
 ])
 def test_semantic_errors(src, code, needle):
     errs = errors(src)

@@ -293,7 +293,9 @@ class Lowerer:
         ty = base
         for d in reversed(dims.children):
             size = 0
-            if d is not None:
+            if d is None:  # `float a[]`: the model has no arrays of unknown size
+                self.error(E_CONST, "array size must be given (a positive integer constant)", self.span(dims))
+            else:
                 e = self.expr(d)
                 v = const_value(e)
                 if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v <= 0:
