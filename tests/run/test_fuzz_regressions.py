@@ -21,6 +21,13 @@ CASES = [
      "return float4(normalize(u) + 10 * length(u), dot(u, 3.0) + 10 * distance(u, 1.5),"
      " reflect(u, 1.0) + 10 * faceforward(1.0, u, 1.0), refract(u, 1.0, 0.5));",
      (19, 29, 12, -np.sqrt(1.75))),
+    # a varying scalar that still holds its literal initial value (the loop runs no iteration: count = 0)
+    # broadcast against a vector, in a mask and in a ?: condition: w = 1, c = (1, 2, 3), then c.xy = (7, 8)
+    # (a mutation changed skinning.fx's compile argument so that its bone loop ran no iteration)
+    ("varying_scalar_still_a_literal", "int count = 0;\n",
+     "float w = 1.0; for (int i = 0; i < count; i++) { w -= t.x; }"
+     "float3 c = w * float3(1, 2, 3); if (w > 0.5) c.xy = float2(7, 8) * w; return float4(c, w > 0.5 ? 1 : 0);",
+     (7, 8, 3, 1)),
 ]
 
 

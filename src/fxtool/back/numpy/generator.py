@@ -63,6 +63,13 @@ def paren(s: str) -> str:
     return s if _is_atomic(s) else f"({s})"
 
 
+def lanes(code: str, r: int) -> str:
+    """A per-lane scalar or mask (N,) against rank-r values: one trailing axis per component axis. Through
+    np.asarray, because a variable the analysis calls varying may still hold its Python initial value (a loop
+    that ran no iteration, a branch no lane took)."""
+    return f"np.asarray({code})[{', '.join(['...'] + ['None'] * r)}]"
+
+
 def _retires(node, loop_level=True):
     """Does a statement contain return/discard (or break/continue targeting the enclosing loop)?"""
     stack = [(node, False)]
@@ -612,7 +619,7 @@ class NumpyFunctionWriter:
             self.emit(f"{name} = {value}")
         elif isinstance(t, NumericType):
             r = rank(t)
-            m = mask if r == 0 else f"{mask}[{', '.join(['...'] + ['None'] * r)}]"
+            m = mask if r == 0 else lanes(mask, r)
             self.emit(f"{name} = np.where({m}, {value}, {name})")
         else:
             self.emit(f"{name} = _rt.sel({mask}, {value}, {name}, {self.gen.desc(t)})")
@@ -1128,7 +1135,7 @@ class NumpyFunctionWriter:
                 inner = self.convert_base(inner, inner_t.base, e.type.base)
             if not self.varying(e.expr) or r == 0:
                 return inner
-            return f"{paren(inner)}[{', '.join(['...'] + ['None'] * r)}]"
+            return lanes(inner, r)
         cv = const_value(e) if isinstance(e, (N.Construct, N.Convert)) else None
         if isinstance(cv, tuple) and isinstance(e.type, NumericType):
             return self.const_array(cv, e.type)
@@ -1174,7 +1181,7 @@ class NumpyFunctionWriter:
                 return f"_rt.sel(_rt.as_mask({c}), {a}, {b}, {self.gen.desc(e.type)})"
             r = rank(e.type)
             if r:
-                c = f"{paren(c)}[{', '.join(['...'] + ['None'] * r)}]"
+                c = lanes(c, r)
         return f"np.where({c}, {a}, {b})"
 
     def expr_Assign(self, e):
@@ -1373,9 +1380,9 @@ class NumpyFunctionWriter:
         tx, ty = x.type, y.type
         if tx.is_scalar or ty.is_scalar:
             if tx.is_scalar and not ty.is_scalar and self.varying(x):
-                a = f"{paren(a)}[{', '.join(['...'] + ['None'] * rank(ty))}]"
+                a = lanes(a, rank(ty))
             if ty.is_scalar and not tx.is_scalar and self.varying(y):
-                b = f"{paren(b)}[{', '.join(['...'] + ['None'] * rank(tx))}]"
+                b = lanes(b, rank(tx))
             return f"{paren(a)} * {paren(b)}"
         if tx.is_vector and ty.is_vector:
             return f"_rt.dot({a}, {b})"
