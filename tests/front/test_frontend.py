@@ -369,6 +369,7 @@ def test_syntax_errors(src, code, line, col):
     ("static const float k = 1; float f() { k = 2; return k; }", "E0207", "it is a constant"),
     ("float f() { float a; float a; return 1; }", "E0205", "redefinition of 'a'"),
     ("float x; float x;", "E0205", "redefinition of 'x'"),
+    ("struct s { float a; s inner; };", "E0200", "unknown type 's'"),  # a struct inside itself: tools/fuzz.py
     ("float f() { return 1; } float f() { return 2; }", "E0205", "redefinition of function"),
     ("float f(float a) { if (a > 0) return 1; }", "E0206", "must return a value on every path"),
     ("technique t { pass p { VertexShader = compile vs_3_0 nothing(); } }", "E0210", "'nothing' is not a defined function"),

@@ -132,7 +132,6 @@ class Lowerer:
         st = StructType(str(name_tok), [], self.span(name_tok))
         if st.name in self.types:
             self.error(E_REDEFINED, f"redefinition of type '{st.name}'", st.span)
-        self.types[st.name] = st
         seen = {}
         for fd in t.children[1:]:
             mods, type_node, decls = self._split_decl(fd.children)
@@ -146,6 +145,7 @@ class Lowerer:
                     self.error(E_REDEFINED, f"duplicate field '{f.name}' in struct '{st.name}'", f.span)
                 seen[f.name] = f
                 st.fields.append(f)
+        self.types[st.name] = st  # only now: inside its own definition the struct is incomplete, as in C
         self.effect.structs.append(st)
 
     def _split_decl(self, children):
