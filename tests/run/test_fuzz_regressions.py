@@ -28,6 +28,11 @@ CASES = [
      "float w = 1.0; for (int i = 0; i < count; i++) { w -= t.x; }"
      "float3 c = w * float3(1, 2, 3); if (w > 0.5) c.xy = float2(7, 8) * w; return float4(c, w > 0.5 ? 1 : 0);",
      (7, 8, 3, 1)),
+    # a scalar (uniform, constant or varying) splatted into a vector argument of dot/cross: dot((1 2 3), true)
+    # = 1 + 2 + 3, with 2: 12, with k = t.x + 2 = 2: 12; cross((1 2 3), (1 1 1)).x = 2 - 3
+    # (a mutation swapped a vector for TRUE in snow.fx's dot)
+    ("scalar_splat_into_dot_and_cross", "float3 v = {1, 2, 3};\n",
+     "float k = t.x + 2; return float4(dot(v, true), dot(v, 2.0), dot(v, k), cross(v, 1.0).x);", (6, 12, 12, -1)),
 ]
 
 

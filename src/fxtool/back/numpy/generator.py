@@ -1307,8 +1307,9 @@ class NumpyFunctionWriter:
     def expr_IntrinsicCall(self, e):
         name = e.name
         if name in I.RENAMED:
-            args = [self.operand(x) for x in e.args]
             k = I.VECTOR_ARGS.get(name, 0)
+            # vector arguments whole: as an operand a splat stays a scalar, which dot() would read as a vector
+            args = [self.expr(x) if i < k else self.operand(x) for i, x in enumerate(e.args)]
             if k and all(rank(x.type) == 0 for x in e.args[:k]):  # scalars as 1-component vectors
                 args = [f"np.expand_dims({x}, -1)" if i < k else x for i, x in enumerate(args)]
                 if rank(e.type) == 0 and name not in ("dot", "length", "distance"):

@@ -21,7 +21,8 @@ RENAMED = {
 }
 # Intrinsics on vectors (the last axis), with how many leading arguments are vectors: HLSL takes scalars there
 # too, which run as 1-component vectors.
-VECTOR_ARGS = {"dot": 2, "length": 1, "distance": 2, "normalize": 1, "reflect": 2, "refract": 2, "faceforward": 3}
+VECTOR_ARGS = {"dot": 2, "length": 1, "distance": 2, "normalize": 1, "reflect": 2, "refract": 2, "faceforward": 3,
+               "cross": 2}
 # Screen-space derivatives: differences inside 2x2 pixel quads (runtime.ddx), 0 when the batch is not quads.
 DERIVATIVES = {"ddx": "_rt.ddx", "ddx_coarse": "_rt.ddx", "ddx_fine": "_rt.ddx_fine", "ddy": "_rt.ddy",
                "ddy_coarse": "_rt.ddy", "ddy_fine": "_rt.ddy_fine", "fwidth": "_rt.fwidth"}
