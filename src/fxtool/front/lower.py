@@ -10,6 +10,7 @@ from ..diagnostics import W_LEGACY_FOR_SCOPE, W_TRUNCATION, Diagnostic, FxError,
 from ..ir import intrinsics
 from ..ir import nodes as N
 from ..ir.semantics import parse_semantic
+from .parser import E_LEXICAL
 from ..proc.flow import always_exits
 from ..proc.constfold import cast_scalar as _cast_literal, const_value
 from ..ir.types import (BOOL, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, SimpleType,
@@ -26,7 +27,6 @@ PS_PROFILES = {"ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2
 SWIZZLE_SETS = ("xyzw", "rgba")
 
 # Error codes (documented in docs/diagnostics.md).
-E_LITERAL = "E0002"  # lexical: here an octal literal with a digit 8 or 9 (the parser reports the others)
 E_UNDECLARED = "E0200"
 E_NO_FUNCTION = "E0201"
 E_NO_OVERLOAD = "E0202"
@@ -240,7 +240,7 @@ class Lowerer:
                 return int(s2, 16)
             if len(s2) > 1 and s2[0] == "0":  # octal, as in C
                 if "8" in s2 or "9" in s2:
-                    self.error(E_LITERAL, f"invalid digit in the octal literal '{s}'", self.span(tok))
+                    self.error(E_LEXICAL, f"invalid digit in the octal literal '{s}'", self.span(tok))
                     return 0
                 return int(s2, 8)
             return int(s2)

@@ -7,6 +7,8 @@ from pathlib import Path
 from ..diagnostics import E_NESTING, Span, error
 from ..ir.types import parse_builtin
 
+E_LEXICAL = "E0002"  # an unexpected character or unterminated string (lower.py: a bad octal literal)
+
 MAX_NESTING = 200  # deeper () [] {} nesting is rejected: later passes recurse, and no real shader comes close
 
 _PARSER = None
@@ -130,7 +132,7 @@ def parse(pre) -> "object":
         if ch.startswith("/") and pre.text.startswith("/*", e.pos_in_stream):
             what = "unterminated comment"
         msg = what or f"syntax error: unexpected character {ch!r}"
-        raise error("E0002", msg, pre.span(e.line, e.column, e.line, e.column + 1)) from None
+        raise error(E_LEXICAL, msg, pre.span(e.line, e.column, e.line, e.column + 1)) from None
     except UnexpectedEOF:
         raise error("E0001", "syntax error: unexpected end of input", _end_span(pre)) from None
     except UnexpectedInput as e:  # pragma: no cover - other lark errors
