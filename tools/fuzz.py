@@ -116,6 +116,7 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
     from fxtool.back.glsl import emit_effect
     from fxtool.back.numpy import compile_entry
     from fxtool.diagnostics import FxError
+    from fxtool.lint.engine import INTERNAL
     from fxtool.run.batch import check_run, pass_entries, random_batch
 
     def crash(phase, exc=None, message=None, context=""):
@@ -132,7 +133,7 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
     counts["loaded"] += 1
     try:
         for d in lint.check(effect):
-            if d.code == "E0999":  # a rule raised; the engine turned it into this diagnostic
+            if d.code == INTERNAL:  # a rule raised; the engine turned it into this diagnostic
                 crash("lint", message=f"{d.code}: {d.message}")
     except Exception as e:  # noqa: BLE001
         crash("lint", e)
@@ -226,8 +227,9 @@ def write_reproducer(out: Path, k: int, rep: dict, seed: int) -> Path:
     defs = " ".join(f"-D{k}={v}" for k, v in rep["defines"].items())
     stem.with_suffix(".txt").write_text(
         f"{rep['signature']}\nseed effect: {rep['path']} {defs}\nfuzz seed {seed}, input {rep['index']}: "
-        f"{'; '.join(rep['mutations'])}\nreplay: python3 tools/fuzz.py --replay {stem.with_suffix('.fx')} "
-        f"--like {rep['path']} {defs}\n\n{rep['detail']}", encoding="utf-8")
+        f"{'; '.join(rep['mutations'])}\nexactly again: python3 tools/fuzz.py --seed {seed} --start {rep['index']} -n 1"
+        f"\nthe file (edited, say): python3 tools/fuzz.py --replay {stem.with_suffix('.fx')} --like {rep['path']} "
+        f"{defs}\n\n{rep['detail']}", encoding="utf-8")
     return stem.with_suffix(".fx")
 
 
@@ -267,7 +269,7 @@ def main(argv=None):
     jobs = [(s, min(s + chunk, a.start + a.inputs), a.seed, seed_list, a.timeout)
             for s in range(a.start, a.start + a.inputs, chunk)]
     total = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
-    seen, crashes = {}, 0
+    seen, crashes, shown = {}, 0, 0
     t0 = time.time()
     ctx = multiprocessing.get_context("fork")
     with ctx.Pool(a.jobs, maxtasksperchild=20) as pool:
@@ -279,7 +281,8 @@ def main(argv=None):
                 if rep["signature"] not in seen:
                     seen[rep["signature"]] = write_reproducer(Path(a.out), len(seen) + 1, rep, a.seed)
                     print(f"new: {rep['signature']} -> {seen[rep['signature']]}", flush=True)
-            if total["inputs"] % 1000 < chunk:
+            if total["inputs"] // 1000 > shown:
+                shown = total["inputs"] // 1000
                 print(f"[{time.time() - t0:.0f} s] {_summary(total, crashes, len(seen))}", flush=True)
     print(_summary(total, crashes, len(seen)))
     return 1 if seen else 0
