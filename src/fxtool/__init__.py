@@ -13,7 +13,9 @@ def load(path, defines=None, include_dirs=None):
     return _load(path, defines, include_dirs)
 
 
-def loads(source: str, filename: str = "<string>", defines=None, include_dirs=None):
-    """Like `load`, for source text; `filename` is used in diagnostics and for relative includes."""
+def loads(source: str, filename: str = "<string>", defines=None, include_dirs=None, recover: bool = False):
+    """Like `load`, for source text; `filename` is used in diagnostics and for relative includes.
+    `recover=True` is lint mode: syntax and semantic errors do not raise but are listed in `effect.errors`
+    (a syntax error costs the top-level declaration it is in; an undeclared name gets an error type)."""
     from .front.pipeline import compile_effect
-    return compile_effect(source, filename, defines, include_dirs)
+    return compile_effect(source, filename, defines, include_dirs, recover)

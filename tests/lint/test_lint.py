@@ -191,11 +191,16 @@ def test_exit_codes_and_text_format():
     assert "\x1b[" in out
 
 
-def test_parse_errors_are_diagnostics_and_exit_2():
+def test_errors_are_findings_and_exit_1_unreadable_input_exit_2():
     broken = SAMPLES / "seed" / "part3_verbatim_broken.fx"
     rc, out, _ = run_cli("lint", "--output-format", "concise", str(broken))
-    assert rc == 2
-    assert out.startswith(f"{broken}:34:20: E0200 undeclared identifier 'light_world'")
+    assert rc == 1
+    # the error, and what the rest of the listing has: light_pos has no space suffix, light_color is unused
+    # (the listing reads light_world where it meant it)
+    assert out.splitlines() == [f"{broken}:4:8: N001 vector 'light_pos' ('pos') has no space suffix (_object, "
+                                "_world, _view, _clip, ...)",
+                                f"{broken}:5:8: C001 uniform 'light_color' is never used",
+                                f"{broken}:34:20: E0200 undeclared identifier 'light_world'"]
     rc, out, _ = run_cli("lint", "--output-format", "json", "does/not/exist.fx")
     assert rc == 2 and json.loads(out)[0]["code"] == "E0006"
     rc, _, err = run_cli("lint", "--select", "Q9", str(broken))
@@ -234,7 +239,7 @@ def _sarif_validator():
 def test_sarif_validates_against_the_2_1_0_schema():
     rc, out, _ = run_cli("lint", "--output-format", "sarif", rel(FIXTURES / "N005.fx"), rel(FIXTURES / "H002.fx"),
                          str(SAMPLES / "seed" / "part3_verbatim_broken.fx"), cwd=ROOT)
-    assert rc == 2
+    assert rc == 1
     log = json.loads(out)
     v = _sarif_validator()
     errors = list(v.iter_errors(log))

@@ -2,6 +2,7 @@
 implicit conversions explicit, resolves overloads and intrinsics, and collects semantic errors."""
 from __future__ import annotations
 
+import re
 from typing import Optional
 
 from lark import Token, Tree
@@ -13,10 +14,9 @@ from ..ir.semantics import parse_semantic
 from .parser import E_LEXICAL
 from ..proc.flow import always_exits
 from ..proc.constfold import cast_scalar as _cast_literal, const_value
-from ..ir.types import (BOOL, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, SimpleType,
+from ..ir.types import (BOOL, ERROR, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType,
                         StructField, StructType, Type, parse_builtin, promote, vector)
 
-ERROR = SimpleType("<error>")  # type of an expression that already produced a diagnostic (no cascades)
 
 VS_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_3_sw", "vs_4_0", "vs_4_0_level_9_1",
                "vs_4_0_level_9_3", "vs_4_1", "vs_5_0"}
@@ -40,11 +40,15 @@ E_TECH_FUNCTION = "E0210"
 E_PROFILE = "E0211"
 E_CONST = "E0212"
 E_BAD_STMT = "E0213"
+_UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
+_QUOTED = re.compile(r"'(\w+)'")
 
 
 class Lowerer:
-    def __init__(self, pre, filename: str):
+    def __init__(self, pre, filename: str, recover: bool = False, lost_names=frozenset()):
         self.pre = pre
+        self.recover = recover  # lint mode: errors go to effect.errors instead of raising
+        self.lost_names = lost_names  # declared by declarations lost to syntax errors (lint mode)
         self.filename = filename
         self.diags: list = []
         self.warnings: list = []
@@ -70,6 +74,10 @@ class Lowerer:
         return self.pre.span(m.line, m.column, m.end_line, m.end_column)
 
     def error(self, code: str, msg: str, span: Span, notes=()) -> None:
+        if code in _UNKNOWN_NAME and self.lost_names:
+            m = _QUOTED.search(msg)
+            if m and m.group(1) in self.lost_names:
+                return  # a follow-on error of the syntax error that lost the declaration
         self.diags.append(Diagnostic(code, msg, span, "error", list(notes)))
 
     def warn(self, code: str, msg: str, span: Span) -> None:
@@ -119,9 +127,10 @@ class Lowerer:
         self.effect.warnings = self.warnings
         self.effect.files = self.pre.files
         self.effect.source = self.pre
-        if self.diags:
-            raise FxError(sorted(self.diags, key=lambda d: (d.span.file != self.filename, d.span.file,
-                                                            d.span.line, d.span.col)))
+        diags = sorted(self.diags, key=lambda d: (d.span.file != self.filename, d.span.file, d.span.line, d.span.col))
+        if diags and not self.recover:
+            raise FxError(diags)
+        self.effect.errors = diags
         return self.effect
 
     def top_empty_decl(self, t):
@@ -532,7 +541,7 @@ class Lowerer:
         for e in elems:
             flat.extend(self.components(e))
         if any(e.type is ERROR for e in flat):
-            return self.bad(sp)
+            return self.bad(sp, *flat)
         leaves = list(_leaf_types(ty))
         if len(flat) != len(leaves):
             self.error(E_TYPE, f"initializer has {len(flat)} components, '{ty}' needs {len(leaves)}", sp)
@@ -656,8 +665,9 @@ class Lowerer:
         return N.ShaderBinding(stage or "vertex", profile, chosen, conv, sp)
 
     # ------------------------------------------------------------------ expressions
-    def bad(self, sp: Span) -> N.Expr:
-        return N.Literal(ERROR, sp, 0)
+    def bad(self, sp: Span, *parts) -> N.Expr:
+        """The expression of an error: type ERROR (no follow-on errors), keeping the operands that lowered."""
+        return N.Invalid(ERROR, sp, [p for p in parts if p is not None and not (isinstance(p, N.Invalid) and not p.parts)])
 
     def expr(self, t) -> N.Expr:
         if isinstance(t, Token):
@@ -710,7 +720,7 @@ class Lowerer:
         sp = _join(base.span, self.span(name_tok))
         bt = base.type
         if bt is ERROR:
-            return self.bad(sp)
+            return self.bad(sp, base)
         if isinstance(bt, StructType):
             f = bt.field(name)
             if f is None:
@@ -737,7 +747,7 @@ class Lowerer:
         idx = self.expr(t.children[1])
         sp = self.span(t)
         if base.type is ERROR or idx.type is ERROR:
-            return self.bad(sp)
+            return self.bad(sp, base, idx)
         bt = base.type
         if not (isinstance(idx.type, NumericType) and idx.type.is_scalar):
             self.error(E_TYPE, f"index must be a scalar, not '{idx.type}'", idx.span)
@@ -757,7 +767,7 @@ class Lowerer:
         e = self.expr(t.children[1])
         sp = self.span(t)
         if e.type is ERROR:
-            return self.bad(sp)
+            return self.bad(sp, e)
         if not isinstance(e.type, NumericType):
             self.error(E_TYPE, f"operator '{op}' needs a numeric operand, not '{e.type}'", sp)
             return self.bad(sp)
@@ -799,7 +809,7 @@ class Lowerer:
 
     def binary(self, op: str, left: N.Expr, right: N.Expr, sp: Span) -> N.Expr:
         if left.type is ERROR or right.type is ERROR:
-            return self.bad(sp)
+            return self.bad(sp, left, right)
         lt, rt = left.type, right.type
         if not (isinstance(lt, NumericType) and isinstance(rt, NumericType)):
             self.error(E_TYPE, f"operator '{op}' cannot combine '{lt}' and '{rt}'", sp)
@@ -841,7 +851,7 @@ class Lowerer:
         b = self.expr(t.children[2])
         sp = self.span(t)
         if ERROR in (cond.type, a.type, b.type):
-            return self.bad(sp)
+            return self.bad(sp, cond, a, b)
         if isinstance(a.type, NumericType) and isinstance(b.type, NumericType) and isinstance(cond.type, NumericType):
             shape = self.common_shape(a.type, b.type, sp, "?:")
             if shape is None:
@@ -863,8 +873,10 @@ class Lowerer:
         op = str(t.children[1])
         value = self.expr(t.children[2])
         sp = self.span(t)
-        if target.type is ERROR or value.type is ERROR:
-            return self.bad(sp)
+        if target.type is ERROR:
+            return self.bad(sp, value)
+        if value.type is ERROR:  # still a write of the target: no read-before-assign or unused-local cascades
+            return N.Assign(target.type, sp, op, target, value)
         self.check_lvalue(target)
         if op != "=":
             # `a op= b` types as `a = a op b`, converted back to the target type
@@ -917,7 +929,7 @@ class Lowerer:
         e = self.expr(t.children[2])
         sp = self.span(t)
         if ty is ERROR or e.type is ERROR:
-            return self.bad(sp)
+            return self.bad(sp, e)
         return self.convert(e, ty, explicit=True, span=sp)
 
     def x_construct(self, t):
@@ -925,7 +937,7 @@ class Lowerer:
         sp = self.span(t)
         args = [self.expr(a) for a in t.children[1].children if a is not None]
         if ty is ERROR or any(a.type is ERROR for a in args):
-            return self.bad(sp)
+            return self.bad(sp, *args)
         if not isinstance(ty, NumericType):
             self.error(E_TYPE, f"'{ty}' cannot be constructed with '(...)'", sp)
             return self.bad(sp)
@@ -950,7 +962,7 @@ class Lowerer:
         sp = self.span(t)
         args = [self.expr(a) for a in t.children[1].children if a is not None]
         if any(a.type is ERROR for a in args):
-            return self.bad(sp)
+            return self.bad(sp, *args)
         if name in self.functions:
             return self.user_call(name, args, sp, name_tok)
         if intrinsics.is_intrinsic(name):
@@ -958,7 +970,7 @@ class Lowerer:
                 params, result, outs = intrinsics.resolve(name, [a.type for a in args])
             except LookupError as err:
                 self.error(E_NO_OVERLOAD, f"no matching overload for '{name}': {err}", sp)
-                return self.bad(sp)
+                return self.bad(sp, *args)
             conv = []
             for i, (a, p) in enumerate(zip(args, params)):
                 if i in outs:
@@ -974,7 +986,7 @@ class Lowerer:
             self.error(E_TYPE, f"'{name}' is a variable, not a function", self.span(name_tok))
         else:
             self.error(E_NO_FUNCTION, f"undeclared function '{name}'", self.span(name_tok))
-        return self.bad(sp)
+        return self.bad(sp, *args)
 
     def user_call(self, name, args, sp, name_tok):
         best, best_cost, tie = None, None, False
@@ -995,7 +1007,7 @@ class Lowerer:
                            f"{len(args)} given", self.span(name_tok))
             else:
                 self.error(E_NO_OVERLOAD, f"no matching overload for '{name}({given})'; candidates: {sigs}", sp)
-            return self.bad(sp)
+            return self.bad(sp, *args)
         if tie:
             self.error(E_NO_OVERLOAD, f"ambiguous call to overloaded function '{name}'", sp)
         conv = []
@@ -1165,5 +1177,5 @@ def _unquote(s: str) -> str:
     return body.encode("latin-1", "backslashreplace").decode("unicode_escape")
 
 
-def lower(tree, pre, filename: str) -> N.Effect:
-    return Lowerer(pre, filename).lower(tree)
+def lower(tree, pre, filename: str, recover: bool = False, lost_names=frozenset()) -> N.Effect:
+    return Lowerer(pre, filename, recover, lost_names).lower(tree)

@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import os
+import re
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..diagnostics import E_NESTING, Span, error
@@ -30,8 +32,10 @@ class TypeNames:
     It also bounds nesting depth so that no later recursive pass can overflow the stack."""
     always_accept = ("IDENT",)
 
+    lost_types: frozenset = frozenset()  # struct and typedef names of declarations lost in recovery mode
+
     def process(self, stream):
-        declared: set = set()
+        declared: set = set(self.lost_types)
         after_struct = False
         in_typedef = False
         typedef_has_type = False
@@ -106,15 +110,141 @@ _EXPECT_NAMES = {"SEMICOLON": "';'", "RBRACE": "'}'", "RPAR": "')'", "LPAR": "'(
                  "COLON": "':'", "MORETHAN": "'>'", "STRUCT_NAME": "struct name"}
 
 
-def parse(pre) -> "object":
-    """Parse a front.preprocess.Preprocessed result; syntax errors raise FxError with original locations."""
+def parse(pre, recover: bool = False):
+    """Parse a front.preprocess.Preprocessed result; syntax errors raise FxError with original locations.
+
+    With `recover` (lint mode) a syntax error costs only the top-level declaration it is in: the text of that
+    declaration is blanked (newlines kept, so every position stays exact) and the rest parsed again, up to
+    MAX_RECOVERED errors. Returns (tree, diagnostics) then. Re-parsing with the failed declaration blanked was
+    chosen over Lark's interactive LALR recovery because getting back to a top-level parser state from inside
+    a function would mean rebuilding the state stack by hand, and because the post-lexer's knowledge of the
+    struct and typedef names declared earlier stays the same in every attempt. The names a lost declaration
+    may have declared (the words before its first '{' or '=') come back in `lost_names`, so that the lowerer
+    does not report their uses as undeclared; every word of them comes back in `lost_words` (what they may
+    have used)."""
+    if not recover:
+        try:
+            return _parse_text(pre, pre.text)
+        except _Failed as f:
+            raise f.err from None
+    text = pre.text
+    result = Recovered(None, [], set(), set())
+    try:
+        while True:
+            try:
+                result.tree = _parse_text(pre, text)
+                return result
+            except _Failed as f:
+                decls = _declarations(text)
+                i = next((k for k, d in enumerate(decls) if d[1] > f.offset), len(decls) - 1)
+                diag = f.diagnostic
+                if i > 0 and decls[i - 1][2] is not None:
+                    # the parser noticed only here that the declaration before left a '{' open: that one is lost
+                    i -= 1
+                    line, col = _line_col(text, decls[i][2])
+                    diag = error("E0001", "syntax error: this '{' is not closed before the next declaration",
+                                 pre.span(line, col, line, col + 1)).diagnostics[0]
+                result.diagnostics.append(diag)
+                if len(result.diagnostics) >= MAX_RECOVERED or not decls:
+                    return result
+                start, end = decls[i][0], decls[i][1]
+                lost = text[start:end]
+                lost_types = set(re.findall(r"\bstruct\s+([A-Za-z_]\w*)", lost))
+                lost_types.update(re.findall(r"\btypedef\b[^;]*?([A-Za-z_]\w*)\s*(?:\[[^\]]*\]\s*)*;", lost))
+                if lost_types:  # later uses must still lex as type names, or every use is another syntax error
+                    TypeNames.lost_types = TypeNames.lost_types | lost_types
+                result.lost_words.update(re.findall(r"[A-Za-z_]\w*", lost))
+                result.lost_names.update(re.findall(r"[A-Za-z_]\w*", re.split(r"[{=]", lost, maxsplit=1)[0]))
+                text = text[:start] + re.sub(r"[^\n]", " ", lost) + text[end:]
+    finally:
+        TypeNames.lost_types = frozenset()
+
+
+@dataclass
+class Recovered:
+    """What a parse in recovery mode gives: the tree of what parsed (None when nothing could), the syntax errors,
+    and the names the lost declarations may have declared."""
+    tree: object
+    diagnostics: list
+    lost_names: set
+    lost_words: set
+
+
+MAX_RECOVERED = 50
+
+
+class _Failed(Exception):
+    """A syntax error at a text offset (recovery mode's view of the FxError)."""
+
+    def __init__(self, err, offset: int):
+        self.err = err
+        self.diagnostic = err.diagnostics[0]
+        self.offset = offset
+
+
+def _line_col(text: str, offset: int) -> tuple:
+    line = text.count("\n", 0, offset) + 1
+    return line, offset - (text.rfind("\n", 0, offset) + 1) + 1
+
+
+_TOP_START = re.compile(r"(technique1?[01]?|struct|typedef|static|uniform|extern|shared|const)\b"
+                        r"|(?!return\b|else\b)[A-Za-z_]\w*\s+[A-Za-z_]\w*\s*\(")
+_LEXEME = re.compile(r'"(?:[^"\\\n]|\\.)*"?|[{}();]|\n')
+
+
+def _declarations(text: str) -> list:
+    """The top-level declarations of `text` as [start, end, unclosed] (`unclosed`: the offset of a '{' that the
+    declaration leaves open, or None). A declaration ends at a ';' or a '}' at brace depth 0 (with the ';'
+    after a struct); a line that starts in column 1 with a declaration's first words (`technique`, `struct`,
+    `float4 f(`) starts one even inside braces, so an unbalanced brace costs one declaration, not the rest of
+    the file. A piece that starts indented or with a brace belongs to the declaration before it: a stray '}'
+    inside a function must not make the rest of its body parse as globals."""
+    out = []
+    start, stack = 0, []
+
+    def close(end, unclosed=None):
+        nonlocal start
+        body = text[start:end]
+        k = start + len(body) - len(body.lstrip())  # its first character
+        indented = (k > 0 and text[k - 1] != "\n") or body.lstrip()[:1] in ("{", "}")
+        if out and body.strip() and indented:
+            out[-1][1] = end
+            if unclosed is not None:
+                out[-1][2] = unclosed
+        elif body.strip():
+            out.append([start, end, unclosed])
+        start = end
+
+    for m in _LEXEME.finditer(text):
+        ch, pos = m.group(), m.start()
+        if ch == "\n":
+            if stack and _TOP_START.match(text, pos + 1):
+                close(pos + 1, stack[-1])
+                stack = []
+        elif ch == "{":
+            stack.append(pos)
+        elif ch == "}":
+            if stack:
+                stack.pop()
+            if not stack:
+                j = pos + 1
+                while j < len(text) and text[j] in " \t\r\n":
+                    j += 1
+                close(j + 1 if j < len(text) and text[j] == ";" else pos + 1)
+        elif ch == ";" and not stack:
+            close(pos + 1)
+    close(len(text), stack[-1] if stack else None)
+    return out
+
+
+def _parse_text(pre, text: str):
     from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
     parser = get_parser()
     try:
-        return parser.parse(pre.text)
+        return parser.parse(text)
     except _TooDeep as e:
-        raise error(E_NESTING, f"nesting deeper than {MAX_NESTING} levels",
-                                  _tok_span(pre, e.tok)) from None
+        err = error(E_NESTING, f"nesting deeper than {MAX_NESTING} levels", _tok_span(pre, e.tok))
+        raise _Failed(err, e.tok.start_pos) from None
     except UnexpectedToken as e:
         tok = e.token
         expected = sorted(_EXPECT_NAMES.get(x, x.lower()) for x in (e.expected or ()) if not x.startswith("__"))
@@ -122,21 +252,22 @@ def parse(pre) -> "object":
         if expected and len(expected) <= 6:
             msg += ", expected " + " or ".join(expected)
         if tok is None or tok.type == "$END" or getattr(tok, "line", None) is None:
-            span = _end_span(pre)
+            span, offset = _end_span(pre), len(text.rstrip()) - 1
         else:
-            span = _tok_span(pre, tok)
-        raise error("E0001", msg, span) from None
+            span, offset = _tok_span(pre, tok), tok.start_pos
+        raise _Failed(error("E0001", msg, span), max(0, offset)) from None
     except UnexpectedCharacters as e:
-        ch = pre.text[e.pos_in_stream] if e.pos_in_stream < len(pre.text) else ""
+        ch = text[e.pos_in_stream] if e.pos_in_stream < len(text) else ""
         what = {'"': "unterminated string", "\x00": "NUL byte in source"}.get(ch)
-        if ch.startswith("/") and pre.text.startswith("/*", e.pos_in_stream):
+        if ch.startswith("/") and text.startswith("/*", e.pos_in_stream):
             what = "unterminated comment"
         msg = what or f"syntax error: unexpected character {ch!r}"
-        raise error(E_LEXICAL, msg, pre.span(e.line, e.column, e.line, e.column + 1)) from None
+        raise _Failed(error(E_LEXICAL, msg, pre.span(e.line, e.column, e.line, e.column + 1)), e.pos_in_stream) from None
     except UnexpectedEOF:
-        raise error("E0001", "syntax error: unexpected end of input", _end_span(pre)) from None
+        raise _Failed(error("E0001", "syntax error: unexpected end of input", _end_span(pre)),
+                      max(0, len(text.rstrip()) - 1)) from None
     except UnexpectedInput as e:  # pragma: no cover - other lark errors
-        raise error("E0001", f"syntax error: {e}", _end_span(pre)) from None
+        raise _Failed(error("E0001", f"syntax error: {e}", _end_span(pre)), len(text)) from None
 
 
 def _tok_span(pre, tok) -> Span:

@@ -5,11 +5,14 @@ import gc
 import os
 from typing import Mapping, Optional, Sequence
 
+from ..diagnostics import FxError
 from ..source import read_source
 
 
 def compile_effect(source: str, filename: str = "<string>", defines: Optional[Mapping[str, str]] = None,
-                   include_dirs: Optional[Sequence[str]] = None):
+                   include_dirs: Optional[Sequence[str]] = None, recover: bool = False):
+    """The Effect of `source`; FxError on any error. With `recover` (lint mode) syntax and semantic errors are
+    lowered past and listed in `effect.errors` (preprocessor errors still raise)."""
     from . import lower, parser, preprocess
     pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []))
     pre.files.setdefault(filename, source)
@@ -18,8 +21,16 @@ def compile_effect(source: str, filename: str = "<string>", defines: Optional[Ma
     was_enabled = gc.isenabled()
     gc.disable()
     try:
-        tree = parser.parse(pre)
-        return lower.lower(tree, pre, filename)
+        if not recover:
+            return lower.lower(parser.parse(pre), pre, filename)
+        parsed = parser.parse(pre, recover=True)
+        if parsed.tree is None:
+            raise FxError(parsed.diagnostics)
+        effect = lower.lower(parsed.tree, pre, filename, recover=True, lost_names=parsed.lost_names)
+        effect.lost_words = parsed.lost_words
+        effect.errors = sorted(parsed.diagnostics + effect.errors,
+                               key=lambda d: (d.span.file != filename, d.span.file, d.span.line, d.span.col))
+        return effect
     finally:
         if was_enabled:
             gc.enable()

@@ -163,6 +163,8 @@ class Effect:
     typedefs: list[Typedef] = field(default_factory=list)
     pack_matrix: typing.Literal["column_major", "row_major"] = "column_major"  # from #pragma pack_matrix
     warnings: list[Diagnostic] = field(default_factory=list)
+    errors: list[Diagnostic] = field(default_factory=list)  # only when loaded with recover=True (lint)
+    lost_words: set[str] = field(default_factory=set)  # identifiers in declarations lost to syntax errors (lint)
     files: dict[str, str] = field(default_factory=dict)  # file name -> original text (for diagnostics)
     source: Any = None  # front.preprocess.Preprocessed
 
@@ -211,6 +213,13 @@ class Expr:
 @dataclass(slots=True, eq=False)
 class Literal(Expr):
     value: Any  # bool | int | float
+
+
+@dataclass(slots=True, eq=False)
+class Invalid(Expr):
+    """An expression that has an error (type ERROR; only in lint mode's models): `parts` are its operands that
+    did lower, kept so that usage rules still see what they read."""
+    parts: list[Expr]
 
 
 @dataclass(slots=True, eq=False)
@@ -412,7 +421,8 @@ _CHILDREN = {
     Ternary: lambda n: [n.cond, n.then, n.otherwise], Assign: lambda n: [n.target, n.value],
     IncDec: lambda n: [n.target], Call: lambda n: list(n.args), IntrinsicCall: lambda n: list(n.args),
     Construct: lambda n: list(n.args), Convert: lambda n: [n.expr], InitList: lambda n: list(n.elems),
-    Block: lambda n: list(n.stmts), DeclStmt: lambda n: [v.init for v in n.vars if v.init is not None],
+    Invalid: lambda n: list(n.parts), Block: lambda n: list(n.stmts),
+    DeclStmt: lambda n: [v.init for v in n.vars if v.init is not None],
     ExprStmt: lambda n: [n.expr],
     If: lambda n: [n.cond, n.then] + ([n.otherwise] if n.otherwise else []),
     For: lambda n: [x for x in (n.init, n.cond, n.step, n.body) if x is not None],

@@ -149,6 +149,7 @@ class SimpleType(Type):
 VOID = SimpleType("void")
 STRING = SimpleType("string")
 SHADER = SimpleType("shader")
+ERROR = SimpleType("<error>")  # an expression that already has a diagnostic (lint mode lowers past errors)
 
 
 def scalar(base: str) -> NumericType:

@@ -75,6 +75,10 @@ class Context:
     def diag(self, code: str, message: str, span: Span, fix: Optional[Fix] = None) -> Diagnostic:
         return Diagnostic(code, message, span, "warning", fix=fix)
 
+    def maybe_used_where_lost(self, name: str) -> bool:
+        """Whether a declaration lost to a syntax error mentions `name`: usage rules then stay quiet about it."""
+        return name in self.effect.lost_words
+
     @property
     def defined_functions(self) -> list:
         return [f for f in self.effect.functions if f.body is not None]

@@ -30,9 +30,31 @@ USAGE = """
     fxtool lint [PATH ...] [--output-format text|concise|json|sarif|github] [--statistics]
                 [--select CODES] [--ignore CODES] [--extend-select CODES] [--fix | --diff] [--config FILE]
 
-Folders are walked for `*.fx`, `*.fxh`, `*.hlsl`. Exit status: 0 clean, 1 findings, 2 unreadable or unparsable
-input (reported as `E` diagnostics) or a usage error. Selectors are `ALL`, a category letter, a prefix (`C0`)
-or a code; the most specific one wins, and the command line applies over the configuration.
+Folders are walked for `*.fx`, `*.fxh`, `*.hlsl`. Exit status, as ruff's: 0 clean, 1 any finding (errors in the
+source included), 2 only for an unreadable file (missing, a directory, invalid UTF-8, NUL bytes), a bad
+configuration or a usage error. Selectors are `ALL`, a category letter, a prefix (`C0`) or a code; the most
+specific one wins, and the command line applies over the configuration.
+
+## Files with errors
+
+A file being edited usually has an error; the linter reports it and lints the rest. Errors in the source are
+findings with their `E` code (see [diagnostics](../diagnostics.md)), listed with the rules' findings, never
+suppressed by `noqa`, and counted for exit status 1; `fxtool lint -` (editor mode) gives all of them.
+
+- A semantic error (an undeclared name, a type mismatch) gives its expression an error type: nothing that
+  depends on it is reported again, and the rules that need types skip only that expression. What the
+  expression reads still counts as read (no unused-variable findings from it).
+- A syntax error costs the top-level declaration it is in: that declaration's text is blanked and the rest
+  parsed again (up to 50 errors). A declaration ends at a `;` or a closing `}` at brace depth 0; a line that
+  starts in column 1 with a declaration's first words (`technique`, `struct`, `float4 f(`) starts the next
+  one, and the indented lines after a stray `}` stay with the declaration they came from. Uses of what the
+  lost declaration declared are not reported as undeclared, and the usage rules (C001, C002, C004) stay quiet
+  about the names it mentions.
+- A preprocessor error (a missing `#include`) stops the file: it is the only finding.
+
+`--fix` applies fixes to a file with errors too, as long as the fixed text has the same errors. The library
+(`fxtool.load`, `fxtool.loads`) still raises `FxError` on any error; `fxtool.loads(..., recover=True)` is the
+lint mode, with the errors in `effect.errors`.
 
 ## Configuration
 

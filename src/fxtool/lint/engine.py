@@ -30,7 +30,7 @@ class Options:
 class FileResult:
     path: str
     diagnostics: list  # list[Diagnostic], sorted
-    failed: bool = False  # unreadable or unparsable
+    failed: bool = False  # unreadable, or a rule failed internally (errors in the source are findings)
     text: Optional[str] = None  # source text (for fixes)
     fixed: int = 0
 
@@ -112,23 +112,38 @@ def read_text(path: str) -> str:
 
 
 def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
-    """Lint source text that belongs to `path` (parse errors come back as error diagnostics)."""
-    from .. import loads as compile_effect
+    """Lint source text that belongs to `path`. Errors in it are findings (ruff's way): the front end lowers
+    past them (`recover=True`) and every rule runs on what could be lowered; only an internal error marks
+    the result failed."""
     codes = enabled_codes(cfg, opts, path)
     try:
-        effect = compile_effect(text, path, opts.defines, opts.include_dirs)
-    except FxError as e:
-        return FileResult(path, list(e.diagnostics), failed=True, text=text)
+        effect = _load(text, path, opts)
+    except FxError as e:  # the preprocessor failed, or no declaration parsed: nothing to run the rules on
+        return FileResult(path, list(e.diagnostics), text=text)
     except RecursionError:
-        return FileResult(path, [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))], True, text)
+        return FileResult(path, [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))], text=text)
     try:
         diags = run_rules(effect, path, cfg, codes)
     except RecursionError:
-        return FileResult(path, [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))], True, text)
+        return FileResult(path, effect.errors + [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))],
+                          text=text)
     failed = any(d.code == INTERNAL for d in diags)
-    diags = suppress(diags, text, path, codes)
-    diags.sort(key=lambda d: (d.span.line, d.span.col, d.code))
+    diags = suppress(diags, text, path, codes) + effect.errors  # errors cannot be suppressed with noqa
+    diags.sort(key=lambda d: (d.span.file != path, d.span.line, d.span.col, d.code))
     return FileResult(path, diags, failed=failed, text=text)
+
+
+def _load(text: str, path: str, opts: Options):
+    from .. import loads
+    return loads(text, path, opts.defines, opts.include_dirs, recover=True)
+
+
+def _errors(text: str, path: str, opts: Options):
+    """The front end's errors in `text` (sorted (code, message) pairs), or None when it cannot be lowered."""
+    try:
+        return sorted((d.code, d.message) for d in _load(text, path, opts).errors)
+    except (FxError, RecursionError):
+        return None
 
 
 def suppress(diags: list, text: str, path: str, codes: set) -> list:
@@ -221,8 +236,7 @@ def apply_fixes(text: str, fixes) -> tuple:
 
 def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> tuple:
     """Repeatedly lint and apply safe fixes until none apply. Returns (text, number of fixes applied).
-    A round whose result no longer parses is discarded."""
-    from .. import loads as compile_effect
+    A round whose result has other front-end errors than its input is discarded."""
     total = 0
     for _ in range(max_rounds):
         res = lint_text(text, path, cfg, opts)
@@ -232,9 +246,8 @@ def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> t
         new, n = apply_fixes(text, fixes)
         if n == 0 or new == text:
             break
-        try:
-            compile_effect(new, path, opts.defines, opts.include_dirs)
-        except (FxError, RecursionError):
+        before = _errors(text, path, opts)
+        if before is None or _errors(new, path, opts) != before:
             break
         text, total = new, total + n
     return text, total

@@ -25,9 +25,9 @@ def check(ctx):
     if not ctx.effect.techniques:
         return
     for g in ctx.effect.globals:
-        if not g.is_uniform or ctx.writes(g):
+        if not g.is_uniform or ctx.writes(g) or ctx.maybe_used_where_lost(g.name):
             continue
         reads = ctx.reads(g)
         # a texture read only by samplers that are themselves unused is unused too
-        if all(isinstance(r, N.Variable) and not ctx.reads(r) for r in reads):
+        if all(isinstance(r, N.Variable) and not ctx.reads(r) and not ctx.maybe_used_where_lost(r.name) for r in reads):
             yield ctx.diag("C001", f"uniform '{g.name}' is never used", g.span)

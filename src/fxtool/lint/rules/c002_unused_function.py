@@ -24,5 +24,5 @@ def check(ctx):
         return
     reach = ctx.reachable
     for fn in ctx.defined_functions:
-        if id(fn) not in reach:
+        if id(fn) not in reach and not ctx.maybe_used_where_lost(fn.name):
             yield ctx.diag("C002", f"function '{fn.name}' is never used by any technique pass", fn.span)

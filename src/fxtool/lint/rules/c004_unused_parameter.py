@@ -23,7 +23,7 @@ from ..registry import rule
 @rule("C004", "unused-parameter")
 def check(ctx):
     for fn in ctx.defined_functions:
-        if id(fn) in ctx.entries:
+        if id(fn) in ctx.entries or ctx.maybe_used_where_lost(fn.name):  # an entry of a lost technique
             continue
         for p in fn.params:
             if not ctx.reads(p) and not ctx.writes(p):
