@@ -101,3 +101,54 @@ technique t { pass p { VertexShader = compile vs_3_0 vs_main(); } }
     got, res = local_spaces(row)
     assert not res.column_vectors and got == {"pos_world": "world", "other": None, "object_to_view": None}
     assert [(f.kind, f.node.span.line) for f in res.findings] == [("matrix", 7)]
+
+
+# ---------------------------------------------------------------------------- N001 from inferred spaces
+INFERRED = Path(__file__).resolve().parent / "fixtures" / "spaces" / "inferred.fx"
+
+
+def test_n001_names_the_inferred_space_in_a_vs_and_the_ps_that_reads_it():
+    from fxtool.lint import engine
+    from fxtool.lint.config import Config
+    from test_lint_recovery import expected_markers
+    res = engine.lint_file(str(INFERRED), Config(), engine.Options(select=["N001"]))
+    assert sorted((d.span.line, d.code) for d in res.diagnostics) == expected_markers(INFERRED)
+    by_name = {d.message.split("'")[1]: d for d in res.diagnostics}
+    # locals (P through a function's return, L, H), struct fields (N, LightDir), a helper's parameter (p, from
+    # its one call) and the pixel shader's inputs that read the vertex shader's outputs (n, light)
+    assert {k: d.message.split("'")[3] for k, d in by_name.items()} == {
+        "N": "N_world", "LightDir": "LightDir_world", "p": "p_object", "P": "P_world", "n": "n_world",
+        "light": "light_world", "L": "L_world", "H": "H_world"}
+    assert by_name["LightDir"].message == "'LightDir' holds a world-space vector: name it 'LightDir_world'"
+    assert all(d.fix is not None for d in res.diagnostics)
+    # the fixes rename every use; the renamed effect compiles and has no N001 left
+    text = INFERRED.read_text()
+    fixed, n = engine.fix_text(text, str(INFERRED), Config(), engine.Options(select=["N001"]))
+    assert n == len(res.diagnostics)
+    assert "output.LightDir_world = light_pos_world - P_world;" in fixed
+    assert "float3 L_world = normalize(light_world);" in fixed
+    effect = fxtool.loads(fixed, "fixed.fx")
+    assert engine.lint_text(fixed, "fixed.fx", Config(), engine.Options(select=["N001"])).diagnostics == []
+    assert [f.name for f in effect.structs[1].fields] == ["pos_clip", "N_world", "LightDir_world", "to_eye_world", "uv"]
+
+
+def test_n001_keeps_the_name_heuristics_when_the_space_is_not_one():
+    src = """float4x4 object_to_world : WORLD;
+float4x4 world_to_view : VIEW;
+float3 dir_world;
+float3 f(float3 light_dir, float4 p_object, bool b)
+{
+   float3 v = mul(p_object, object_to_world).xyz;      // world here ...
+   if (b) v = mul(float4(v, 1), world_to_view).xyz;    // ... and view there: no single space
+   float3 tint = float3(1, 1, 1);
+   return v + tint + light_dir;
+}
+float4 ps_main() : COLOR0 { return float4(f(dir_world, float4(0, 0, 0, 1), true), 1); }
+technique t { pass p { PixelShader = compile ps_2_0 ps_main(); } }
+"""
+    from fxtool.lint import engine
+    from fxtool.lint.config import Config
+    res = engine.lint_text(src, "h.fx", Config(), engine.Options(select=["N001"]))
+    # light_dir: world from its one call; v: two spaces, and 'v' is no stem: nothing; tint: no space
+    assert [d.message for d in res.diagnostics] == ["'light_dir' holds a world-space vector: name it "
+                                                    "'light_dir_world'"]

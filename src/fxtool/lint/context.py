@@ -185,7 +185,27 @@ class Context:
     @cached_property
     def spaces(self):
         from ..proc import spaces
-        return spaces.analyze(self.effect, self.config.spaces)
+        return spaces.analyze(self.effect, self.config.spaces, self.stage_links, set(self.entries))
+
+    @cached_property
+    def stage_links(self) -> list:
+        """(vertex shader output, pixel shader input) pairs under the same semantic in some pass: struct
+        fields, parameters or (for an output semantic on the function) the vertex shader function."""
+        from . import linkage
+        out, seen = [], set()
+        for _, p, _ in self.bindings:
+            vs, ps = p.vertex_shader, p.pixel_shader
+            if vs is None or ps is None or id(p) in seen:
+                continue
+            seen.add(id(p))
+            written = {}
+            for sem, _, _, owner in linkage.outputs(vs.function, "vertex"):
+                written.setdefault(linkage.key(sem), owner)
+            for sem, _, _, owner, _ in linkage.inputs(ps.function, "pixel"):
+                src = written.get(linkage.key(sem))
+                if src is not None and src is not owner:
+                    out.append((src, owner))
+        return out
 
     @cached_property
     def ranges(self):
@@ -217,6 +237,22 @@ class Context:
             for node in self.usage.get(id(var), {}).get(kind, []):
                 if isinstance(node, N.VarRef):
                     spans.append(node.span)
+        return self._rename_edits(spans, var.name, new, message)
+
+    def field_rename_fix(self, struct: StructType, fld, new: str, message: str) -> Optional[Fix]:
+        """A fix renaming a struct field at its declaration and at every `x.field`, or None when that is not
+        safe (the struct has a field of the new name, or a use that does not read as the old name)."""
+        if any(f.name == new for f in struct.fields):
+            return None
+        spans = [fld.span]
+        for fn in self.defined_functions:
+            for n in N.walk(fn.body):
+                if isinstance(n, N.Member) and n.field is fld:
+                    sp = n.span
+                    spans.append(Span(sp.file, sp.end_line, sp.end_col - len(fld.name), sp.end_line, sp.end_col))
+        return self._rename_edits(spans, fld.name, new, message)
+
+    def _rename_edits(self, spans, old: str, new: str, message: str) -> Optional[Fix]:
         text = (self.effect.files or {}).get(self.filename)
         lines = text.splitlines() if isinstance(text, str) else None
         edits, seen = [], set()
@@ -225,11 +261,10 @@ class Context:
             if key in seen:
                 continue
             seen.add(key)
-            if sp.file != self.filename or sp.end_line != sp.line or sp.end_col - sp.col != len(var.name):
+            if sp.file != self.filename or sp.end_line != sp.line or sp.end_col - sp.col != len(old):
                 return None
             # the edit must replace the name as written (not, say, a macro that expands to it)
-            if lines is None or not (1 <= sp.line <= len(lines)) or \
-                    lines[sp.line - 1][sp.col - 1:sp.end_col - 1] != var.name:
+            if lines is None or not (1 <= sp.line <= len(lines)) or lines[sp.line - 1][sp.col - 1:sp.end_col - 1] != old:
                 return None
             edits.append((sp, new))
         return Fix(message, edits)

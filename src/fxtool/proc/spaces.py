@@ -65,6 +65,12 @@ class SpaceResult:
     column_vectors: bool = False
     space_of: dict = field(default_factory=dict)  # id(expr) -> space, for every vector expression with one
     returns: dict = field(default_factory=dict)  # id(Function) -> space of its return value
+    # id(unsuffixed local, parameter or struct field) -> (it, {space or None of each value stored in it})
+    stores: dict = field(default_factory=dict)
+    # id(parameter) -> (it, {space or None of each argument passed to it})
+    call_args: dict = field(default_factory=dict)
+    # id(unsuffixed local, parameter or struct field) -> (it, space): every value it holds is in that space
+    inferred: dict = field(default_factory=dict)
 
 
 def _is_constant(e) -> bool:
@@ -151,9 +157,10 @@ _describe = expr_text
 
 
 class _Analyzer:
-    def __init__(self, effect: N.Effect, spaces):
+    def __init__(self, effect: N.Effect, spaces, seeds=None):
         self.effect = effect
         self.spaces = tuple(spaces)
+        self.seeds = seeds or {}  # id(parameter or struct field) -> space known from outside the function
         self.result = SpaceResult()
         self.env: dict = {}  # unsuffixed local (or (local, field name)) -> space
         self.tenv: dict = {}  # unsuffixed matrix local -> (from, to)
@@ -168,6 +175,10 @@ class _Analyzer:
         if t is None and var.semantic is not None:
             t = SEMANTIC_TRANSFORMS.get(var.semantic.name)
         return t
+
+    def record(self, key, space) -> None:
+        """A value of `space` (None: unknown) is stored in an unsuffixed local, parameter or struct field."""
+        self.result.stores.setdefault(id(key), (key, set()))[1].add(space)
 
     def finding(self, kind, node, message):
         self.result.findings.append(SpaceFinding(kind, node, message))
@@ -203,6 +214,9 @@ class _Analyzer:
             if fn.body is None:
                 continue
             self.env, self.tenv, self.ret_spaces = {}, {}, []
+            for p in fn.params:
+                if id(p) in self.seeds:
+                    self.env[p] = self.seeds[id(p)]
             self.stmt(fn.body)
             spaces = set(self.ret_spaces)
             if len(spaces) == 1 and None not in spaces:
@@ -259,6 +273,8 @@ class _Analyzer:
         want = self.declared_space(var.name) if _is_vector(var.type) else None
         if want and sp and want != sp:
             self.finding("store", value, f"{sp}-space value '{_describe(value)}' stored in '{var.name}'")
+        if want is None and _is_vector(var.type):
+            self.record(var, sp)
         if want is None:
             if sp is None:
                 self.env.pop(var, None)
@@ -282,6 +298,10 @@ class _Analyzer:
         if name is None or not (_is_vector(base.type) or _is_vector(target.type)):
             return sp
         want = self.declared_space(name)
+        if want is None and _is_vector(base.type) and (e.op in ("=", "+=", "-=") or _is_vector(e.value.type)):
+            # a scalar component store (`v.w = 1`) or scaling (`v *= k`) keeps what the vector holds
+            if _is_vector(target.type) or e.op != "=":
+                self.record(base.var if isinstance(base, N.VarRef) else base.field, sp)
         if want is None and isinstance(base, N.Member) and isinstance(base.base, N.VarRef) and e.op == "=" \
                 and base is target:
             key = (base.base.var, base.field.name)
@@ -330,7 +350,7 @@ class _Analyzer:
             sp = self.declared_space(e.field.name)
             if sp is None and isinstance(e.base, N.VarRef):
                 sp = self.env.get((e.base.var, e.field.name))
-            return sp
+            return sp or self.seeds.get(id(e.field))
         if isinstance(e, (N.Swizzle, N.Convert)):
             inner = e.base if isinstance(e, N.Swizzle) else e.expr
             sp = self.expr(inner)
@@ -372,6 +392,16 @@ class _Analyzer:
         if isinstance(e, N.Call):
             for a, p in zip(e.args, e.function.params):
                 sa = self.expr(a)
+                if p.direction in ("out", "inout"):
+                    root = a
+                    while isinstance(root, (N.Swizzle, N.Index)):
+                        root = root.base
+                    if isinstance(root, N.VarRef) and _is_vector(root.type) and not self.declared_space(root.var.name):
+                        self.record(root.var, None)
+                    elif isinstance(root, N.Member) and _is_vector(root.type):
+                        self.record(root.field, None)
+                if p.direction != "out" and _is_vector(p.type):
+                    self.result.call_args.setdefault(id(p), (p, set()))[1].add(sa)
                 want = self.declared_space(p.name) if _is_vector(p.type) else None
                 if want and sa and want != sa and p.direction != "out":
                     self.finding("store", a, f"{sa}-space value '{_describe(a)}' passed as '{p.name}' of "
@@ -450,8 +480,64 @@ class _Analyzer:
         return None
 
 
-def analyze(effect: N.Effect, spaces=DEFAULT_SPACES) -> SpaceResult:
-    """Run the space analysis over every defined function (callees first, so returns flow to callers)."""
+def analyze(effect: N.Effect, spaces=DEFAULT_SPACES, links=(), entries=frozenset()) -> SpaceResult:
+    """Run the space analysis over every defined function (callees first, so returns flow to callers).
+
+    It also infers the space of unsuffixed vectors (`result.inferred`): a local, parameter or struct field
+    every stored value of which is in one space. Parameters of functions that are not entry points (ids in
+    `entries`) take the space that every call passes; `links` are (output, input) pairs of a pass (a vertex
+    shader's output and the pixel shader's input under the same semantic: struct fields or parameters), and
+    the input takes the output's space. These spaces from outside a function need a second run, which gives
+    the inferred spaces only: the findings are the first run's."""
     from .reach import reach
     order = reach(effect, [f for f in effect.functions if f.body is not None]).functions
-    return _Analyzer(effect, spaces).run(order)
+    result = _Analyzer(effect, spaces).run(order)
+    seeds: dict = {}
+    for _ in range(3):  # spaces from call sites and links can feed each other: a few rounds reach them
+        new = _seeds(result, links, entries, spaces)
+        if new == seeds:
+            break
+        seeds = new
+        later = _Analyzer(effect, spaces, seeds).run(order)
+        later.findings = result.findings
+        result = later
+    result.inferred = _single_spaces(result, seeds, spaces)
+    return result
+
+
+def _single(values):
+    return next(iter(values)) if len(values) == 1 and None not in values else None
+
+
+def _seeds(result: SpaceResult, links, entries, spaces) -> dict:
+    out = {}
+    for pid, (p, args) in result.call_args.items():
+        sp = _single(args)
+        if sp is not None and pid not in entries and name_space(p.name, spaces) is None:
+            out[pid] = sp
+    known = _single_spaces(result, out, spaces)
+    for src, dst in links:
+        if isinstance(src, N.Function):
+            sp = result.returns.get(id(src))
+        else:
+            sp = known.get(id(src), (None, None))[1] or name_space(src.name, spaces)
+        if sp is not None and name_space(dst.name, spaces) is None:
+            out[id(dst)] = sp
+    return out
+
+
+def _single_spaces(result: SpaceResult, seeds: dict, spaces) -> dict:
+    out = {}
+    for kid, (key, stored) in result.stores.items():
+        values = set(stored)
+        if kid in seeds:
+            values.add(seeds[kid])
+        elif getattr(key, "kind", None) == "param":
+            values.add(None)  # it also holds what it was called with
+        sp = _single(values)
+        if sp is not None:
+            out[kid] = (key, sp)
+    for kid, sp in seeds.items():
+        if kid not in result.stores:
+            out[kid] = (None, sp)
+    return out
