@@ -129,8 +129,11 @@ def test_seed_part1_naming_findings():
         (8, "N001", "pos"), (9, "N001", "normal"), (13, "N001", "pos"), (14, "N001", "normal"),
         (17, "N005", "IN"), (19, "N005", "OUT"), (25, "N001", "normal"),
     ]
-    fixes = {d.message.split("'")[1]: d.fix for d in res.diagnostics if d.fix}
-    assert set(fixes) == {"wvp", "world", "IN", "OUT"}
+    fixes = {(d.span.line, d.message.split("'")[1]): d.fix for d in res.diagnostics if d.fix}
+    # the output struct's fields and the pixel shader's input have spaces the analysis knows (clip from
+    # wvp's semantic, world from world's), so they are renamed; the inputs from the application are not
+    assert set(fixes) == {(3, "wvp"), (4, "world"), (17, "IN"), (19, "OUT"), (13, "pos"), (14, "normal"),
+                          (25, "normal")}
 
 
 def test_seed_oren_nayar_rewrite_hazards():
@@ -142,10 +145,12 @@ def test_seed_oren_nayar_rewrite_hazards():
     view_plane = next(i for i, t in enumerate(text, 1) if "view_plane = normalize" in t)
     division = next(i for i, t in enumerate(text, 1) if "/ max(cos_theta.x, cos_theta.y)" in t)
     assert got == [(light_plane, "H001"), (view_plane, "H001"), (division, "H002")]
-    # the rest of the file is conventional except the listing's own unsuffixed normal/light/view locals
+    # the rest of the file is conventional except the listing's own unsuffixed normal/light/view locals and
+    # the two projected vectors, all in world space (the inputs' suffixes say so)
     others = sorted((d.span.line, d.code) for d in lint(path).diagnostics if not d.code.startswith("H"))
-    assert [c for _, c in others] == ["N001"] * 3
-    assert [text[line - 1].split()[1] for line, _ in others] == ["normal", "light", "view"]
+    assert [c for _, c in others] == ["N001"] * 5
+    assert [text[line - 1].split()[1] for line, _ in others] == ["normal", "light", "view", "light_plane",
+                                                                 "view_plane"]
 
 
 def test_guarded_dot_form_is_not_flagged_but_the_unguarded_division_is():
@@ -277,7 +282,7 @@ def test_github_format_and_statistics():
     rc, out, _ = run_cli("lint", "--statistics", "--select", "N", rel(FIXTURES / "N001.fx"),
                          rel(FIXTURES / "N003.fx"), cwd=ROOT)
     # N003.fx also has `world : WORLD` (N002) and `wvp2` (N004)
-    assert out.splitlines() == ["7\tN001\t    vector-space-suffix", "4\tN003\t[*] matrix-abbreviation",
+    assert out.splitlines() == ["7\tN001\t[*] vector-space-suffix", "4\tN003\t[*] matrix-abbreviation",
                                 "1\tN002\t    matrix-semantic-name", "1\tN004\t    matrix-from-to-name"]
 
 
@@ -384,10 +389,15 @@ def test_fix_renames_every_reference_and_writes_atomically(tmp_path):
     expected = (before.replace("float4x4 wvp :", "float4x4 object_to_clip :")
                 .replace("float4x4 world :", "float4x4 object_to_world :")
                 .replace("VS_INPUT IN)", "VS_INPUT input)").replace("VS_OUTPUT OUT;", "VS_OUTPUT output;")
-                .replace("OUT.pos = mul(IN.pos, wvp);", "output.pos = mul(input.pos, object_to_clip);")
+                .replace("OUT.pos = mul(IN.pos, wvp);", "output.pos_clip = mul(input.pos, object_to_clip);")
                 .replace("OUT.normal = mul(IN.normal, (float3x3)world);",
-                         "output.normal = mul(input.normal, (float3x3)object_to_world);")
-                .replace("return OUT;", "return output;"))
+                         "output.normal_world = mul(input.normal, (float3x3)object_to_world);")
+                .replace("return OUT;", "return output;")
+                # the output fields' and the pixel shader input's spaces are known (N001 from inferred spaces)
+                .replace("float4 pos : POSITION;\n   float3 normal : TEXCOORD0;",
+                         "float4 pos_clip : POSITION;\n   float3 normal_world : TEXCOORD0;")
+                .replace("float3 normal : TEXCOORD0) : COLOR", "float3 normal_world : TEXCOORD0) : COLOR")
+                .replace("dot(normalize(normal), lightDir)", "dot(normalize(normal_world), lightDir)"))
     assert after == expected
     assert rc == 1 and " N002 " not in out and " N005 " not in out and " N001 " in out
     assert [f.name for f in tmp_path.iterdir()] == ["p1.fx"]  # no temp file left behind
