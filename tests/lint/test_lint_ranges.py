@@ -3,6 +3,7 @@ on random and adversarial inputs (soundness), hand-derived bounds (precision), a
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -202,3 +203,82 @@ def test_loops_widen_and_cost_is_linear():
     for evals, nodes in counts:
         assert evals <= 2 * nodes
     assert counts[2][0] / counts[0][0] < 4.5  # 4x the code costs about 4x the evaluations
+
+
+# ---------------------------------------------------------------------------- hazards through calls
+HELPERS = Path(__file__).resolve().parent / "fixtures" / "ranges" / "helper_calls.fx"
+
+
+def test_a_hazard_inside_a_helper_is_found_from_its_call_and_named_with_it():
+    from fxtool.lint import engine
+    from fxtool.lint.config import Config
+    from test_lint_recovery import expected_markers
+    res = engine.lint_file(str(HELPERS), Config(), engine.Options(select=["H"]))
+    assert sorted((d.span.line, d.code) for d in res.diagnostics) == expected_markers(HELPERS)
+    text = HELPERS.read_text().splitlines()
+    call_line = next(i for i, t in enumerate(text, 1) if "plane_dir(normal_world, light_world)" in t)
+    (d,) = res.diagnostics
+    assert d.message.endswith(f"reachable through the call 'plane_dir(normal_world, light_world)' at line {call_line}")
+    assert [(sp.line, msg.split("'")[1]) for sp, msg in d.notes] == [(call_line, "plane_dir")]
+    # the analysis without calls sees nothing there: parameters alone are unknown
+    effect = fxtool.load(str(HELPERS))
+    assert ranges.analyze_function(effect.function("plane_dir")).hazards == []
+
+
+def test_the_helper_hazard_is_real_and_the_guarded_caller_is_clean_in_numpy():
+    """Evaluate both entries (float64) where the analysis says NaN is reachable (l = n) and where the guard
+    keeps it away (dot(n, l) < 0.99, sampled up to the edge)."""
+    effect = fxtool.load(str(HELPERS))
+    rng = np.random.default_rng(5)
+    # l = n along the axes (normalize is exact there, so l - n * dot(n, l) is exactly 0): NaN in every lane
+    axes = np.repeat(np.eye(3) * np.array([[1.0], [-2.0], [0.5]]), 4, axis=0)
+    plane = effect.compile_numpy("ps_plane", dtype="float64")
+    out = plane({"TEXCOORD0": axes, "TEXCOORD1": axes.copy()}, {})["COLOR0"]
+    assert np.isnan(out[:, :3]).all()
+    n = rng.normal(size=(256, 3))
+    guarded = effect.compile_numpy("ps_guarded", dtype="float64")
+    # light directions at angles to n from 0 to 30 degrees: the guard lets through those past ~8.1 degrees
+    u = n / np.linalg.norm(n, axis=1, keepdims=True)
+    perp = np.cross(u, rng.normal(size=(256, 3)))
+    perp /= np.linalg.norm(perp, axis=1, keepdims=True)
+    angle = np.linspace(0, np.radians(30), 256)[:, None]
+    light = np.cos(angle) * u + np.sin(angle) * perp
+    view = rng.normal(size=(256, 3))
+    res = guarded({"TEXCOORD0": n, "TEXCOORD1": light, "TEXCOORD2": view}, {"roughness": 0.5})["COLOR0"]
+    taken = (u * light).sum(axis=1) < 0.99
+    assert taken.any() and (~taken).any() and np.isfinite(res[:, :3]).all()
+
+
+def test_a_guard_through_a_local_reaches_the_helper_and_a_write_drops_it():
+    src = """
+float3 plane_dir(float3 n, float3 l) { return normalize(l - n * saturate(dot(n, l))); }
+float4 ps_main(float3 n_in : TEXCOORD0, float3 l_in : TEXCOORD1) : COLOR0
+{
+   float3 n = normalize(n_in);
+   float3 l = normalize(l_in);
+   float3 d = 0;
+   float c = dot(n, l);
+   if (c < 0.5) {
+      d = plane_dir(n, l);          // guarded: dot(n, l) < 0.5
+      l = normalize(l_in + n_in);
+      d += plane_dir(n, l);         // l was written: the guard no longer holds
+   }
+   return float4(d, 1);
+}
+technique t { pass p { PixelShader = compile ps_3_0 ps_main(); } }
+"""
+    effect = fxtool.loads(src, "guard.fx")
+    (h,) = ranges.analyze(effect).hazards
+    assert h.kind == "normalize" and h.node.span.line == 2 and [c.span.line for c in h.via] == [12]
+
+
+def test_a_hand_written_reflection_keeps_the_length():
+    r = local_ranges("float3 refl = 2 * dot(v, n) * n - v;")[0]["refl"]
+    assert (r.len_lo, r.len_hi) == (1.0, 1.0)
+    rng = np.random.default_rng(2)
+    n = rng.normal(size=(1000, 3))
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    v = rng.normal(size=(1000, 3))
+    v /= np.linalg.norm(v, axis=1, keepdims=True)
+    refl = 2 * (v * n).sum(axis=1, keepdims=True) * n - v
+    assert np.allclose(np.linalg.norm(refl, axis=1), 1.0)

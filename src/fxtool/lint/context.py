@@ -79,6 +79,21 @@ class Context:
         """Whether a declaration lost to a syntax error mentions `name`: usage rules then stay quiet about it."""
         return name in self.effect.lost_words
 
+    def hazard_diag(self, code: str, message: str, hazard, span: Span) -> Diagnostic:
+        """A finding of a numerical hazard; one that only a call's argument ranges make reachable names
+        that call (and has a note per call of the chain)."""
+        if not hazard.via:
+            return self.diag(code, message, span)
+        from ..proc.spaces import expr_text
+        call = hazard.via[-1]
+        message += f", reachable through the call '{expr_text(call)}' at line {call.span.line}"
+        if hazard.others:
+            message += f" (and {hazard.others} other call{'s' if hazard.others > 1 else ''})"
+        d = self.diag(code, message, span)
+        d.notes = [(c.span, f"'{c.function.name}' called here with the argument ranges that reach it")
+                   for c in hazard.via]
+        return d
+
     @property
     def defined_functions(self) -> list:
         return [f for f in self.effect.functions if f.body is not None]

@@ -56,6 +56,17 @@ suppressed by `noqa`, and counted for exit status 1; `fxtool lint -` (editor mod
 (`fxtool.load`, `fxtool.loads`) still raises `FxError` on any error; `fxtool.loads(..., recover=True)` is the
 lint mode, with the errors in `effect.errors`.
 
+## Hazards through calls
+
+The `H` rules follow value ranges into user functions: at every call whose arguments have known ranges (unit
+vectors from `normalize`, `saturate`d factors, constants), the callee is analysed again with its parameters
+bound to them, up to 4 nested calls. A hazard that only such a call makes reachable is reported at the
+helper's line and names the call (`..., reachable through the call 'plane_dir(normal_world, light_world)' at
+line 35`, with a note per call of the chain; `(and N other calls)` when several reach it). A caller's guard
+travels with the arguments when it is a condition on `dot(a, b)` of two locals or parameters, directly or
+through a local initialised with it (`float c = dot(n, l); if (c < 0.99) ...`), and holds until either
+vector is written.
+
 ## Configuration
 
 The nearest `fxtool.toml` (keys at the top level or under `[lint]`) or `pyproject.toml` with

@@ -9,6 +9,12 @@ reaches 1, the triangle inequality only bounds the length below by 0 (it is 0 wh
 Hazards are recorded only where the analysis shows them: the operand is not `top` and its range contains the
 bad value. One pass per function in statement order; loop-carried variables are widened to top before the
 loop body, so the cost stays linear in the size of the function.
+
+Calls are analysed in context: at each call of a user function whose arguments have known ranges, the callee
+is analysed again with its parameters bound to them (to MAX_CALL_DEPTH nested calls; a context seen before is
+not analysed twice), and a hazard found only there is recorded with the chain of calls that reaches it
+(`Hazard.via`). Facts on `dot(a, b)` of two locals or parameters (from a condition such as `dot(n, l) < 0.99`,
+also through a local `d = dot(n, l)`) travel with the arguments, so a caller's guard reaches the helper.
 """
 from __future__ import annotations
 
@@ -94,14 +100,62 @@ def _imul(a: Range, b: Range) -> tuple:
 
 
 def _key(e):
-    """Environment key of a narrowable l-value: a local, `local.xy`, or `local.field`."""
+    """Environment key of a narrowable l-value: a local, `local.xy`, or `local.field`; and `dot(a, b)` of two
+    locals or parameters, ordered so that `dot(b, a)` has the same key."""
     if isinstance(e, N.VarRef) and e.var.kind in ("local", "param"):
         return e.var
     if isinstance(e, N.Swizzle) and isinstance(e.base, N.VarRef):
         return (e.base.var, "swizzle", e.indices)
     if isinstance(e, N.Member) and isinstance(e.base, N.VarRef):
         return (e.base.var, e.field.name)
+    if isinstance(e, N.IntrinsicCall) and e.name == "dot" and len(e.args) == 2:
+        a, b = (_plain_var(x) for x in e.args)
+        if a is not None and b is not None and a is not b:
+            return _dot_key(a, b)
     return None
+
+
+def _plain_var(e):
+    while isinstance(e, N.Convert) and e.kind == "base":
+        e = e.expr
+    return e.var if isinstance(e, N.VarRef) and e.var.kind in ("local", "param") else None
+
+
+def _dot_key(a, b) -> tuple:
+    return (a, "dot", b) if id(a) <= id(b) else (b, "dot", a)
+
+
+def _strip(e):
+    while isinstance(e, N.Convert) and e.kind in ("splat", "base"):
+        e = e.expr
+    return e
+
+
+def _reflection_normal(e: N.Binary):
+    """`n` of the hand-written reflection `2 * dot(v, n) * n - v` (any order of the factors), or None."""
+    v = e.right
+    left = _strip(e.left)
+    if not (isinstance(left, N.Binary) and left.op == "*"):
+        return None
+    for n, k in ((left.right, left.left), (left.left, left.right)):
+        k = _strip(k)
+        if not (isinstance(k, N.Binary) and k.op == "*"):
+            continue
+        for two, d in ((k.left, k.right), (k.right, k.left)):
+            two, d = _strip(two), _strip(d)
+            if isinstance(two, N.Literal) and two.value == 2 and isinstance(d, N.IntrinsicCall) and d.name == "dot":
+                x, y = d.args
+                if (same_expr(x, v) and same_expr(y, n)) or (same_expr(x, n) and same_expr(y, v)):
+                    return n
+    return None
+
+
+def _mentions(key, var) -> bool:
+    return isinstance(key, tuple) and (key[0] is var or (key[1] == "dot" and key[2] is var))
+
+
+MAX_CALL_DEPTH = 4
+MAX_CONTEXTS = 400  # analyses of callees in context per effect (a bound on the cost of deep call trees)
 
 
 def _zero_if(r: Range, flag: bool) -> Range:
@@ -133,6 +187,8 @@ class Hazard:
     node: object  # the call or division
     operand: object  # the offending operand expression
     range: Range
+    via: tuple = ()  # the calls (outermost first) whose argument ranges make it reachable; () in any context
+    others: int = 0  # how many more call chains reach it
 
 
 @dataclass
@@ -162,18 +218,53 @@ def _loop_written(stmt) -> set:
 
 
 class _Analyzer:
-    def __init__(self):
+    def __init__(self, shared=None, depth: int = 0):
         self.result = RangeResult()
         self.env: dict = {}
+        self.alias: dict = {}  # local -> the `dot(a, b)` key it was initialised with
+        self.depth = depth
+        # across the contexts of one analysis: context key -> hazards found there, and a budget
+        self.shared = shared if shared is not None else {"seen": {}, "budget": MAX_CONTEXTS}
 
     def hazard(self, kind, node, operand, r):
         self.result.hazards.append(Hazard(kind, node, operand, r))
 
     # ---------------------------------------------------------------- statements
-    def function(self, fn: N.Function):
-        self.env = {}
+    def function(self, fn: N.Function, env=None):
+        self.env = dict(env or {})
+        self.alias = {}
         if fn.body is not None:
             self.stmt(fn.body)
+
+    def in_context(self, call: N.Call, args: list) -> None:
+        """Analyse the callee with its parameters bound to the call's argument ranges; its hazards that need
+        this context are recorded with the call."""
+        fn = call.function
+        if fn.body is None or self.depth >= MAX_CALL_DEPTH:
+            return
+        env = {}
+        for p, a, r in zip(fn.params, call.args, args):
+            if p.direction != "out" and not r.top:
+                env[p] = r
+        params = {id(_plain_var(a)): p for p, a in zip(fn.params, call.args)
+                  if p.direction == "in" and _plain_var(a) is not None}
+        for k, r in self.env.items():
+            if isinstance(k, tuple) and k[1] == "dot" and id(k[0]) in params and id(k[2]) in params:
+                env[_dot_key(params[id(k[0])], params[id(k[2])])] = r
+        if not env:
+            return
+        key = (id(fn), tuple(sorted((((id(k), 0) if not isinstance(k, tuple) else (id(k[0]), id(k[2]))),
+                                     r.lo, r.hi, r.len_lo, r.len_hi) for k, r in env.items())))
+        seen = self.shared["seen"]
+        if key not in seen:
+            if self.shared["budget"] <= 0:
+                return
+            self.shared["budget"] -= 1
+            sub = _Analyzer(self.shared, self.depth + 1)
+            sub.function(fn, env)
+            seen[key] = sub.result.hazards
+        for h in seen[key]:
+            self.result.hazards.append(Hazard(h.kind, h.node, h.operand, h.range, (call,) + h.via))
 
     def stmt(self, s):
         if isinstance(s, N.Block):
@@ -182,6 +273,9 @@ class _Analyzer:
         elif isinstance(s, N.DeclStmt):
             for v in s.vars:
                 self.env[v] = self.expr(v.init) if v.init is not None else TOP
+                k = _key(v.init) if v.init is not None else None
+                if isinstance(k, tuple) and k[1] == "dot":
+                    self.alias[v] = k  # a guard on `d = dot(n, l)` is a guard on dot(n, l)
         elif isinstance(s, N.ExprStmt):
             self.expr(s.expr)
         elif isinstance(s, N.If):
@@ -206,8 +300,8 @@ class _Analyzer:
             for v in _loop_written(s.body) | (_loop_written(N.ExprStmt(s.span, s.step)) if
                                                isinstance(s, N.For) and s.step is not None else set()):
                 self.env[v] = TOP
-            self.env = {k: v for k, v in self.env.items() if not isinstance(k, tuple)
-                        or k[0] not in _loop_written(s.body)}
+            written = _loop_written(s.body)
+            self.env = {k: v for k, v in self.env.items() if not any(_mentions(k, w) for w in written)}
             if s.cond is not None:
                 self.expr(s.cond)
             self.stmt(s.body)
@@ -263,6 +357,8 @@ class _Analyzer:
             hi = min(hi, k.hi)
         if lo <= hi:
             self.env[key] = scalar(lo, hi)
+            if key in self.alias:
+                self.env[self.alias[key]] = scalar(lo, hi)
 
     # ---------------------------------------------------------------- expressions
     def expr(self, e) -> Range:
@@ -360,8 +456,8 @@ class _Analyzer:
             self.invalidate(e.target)
             return TOP
         if isinstance(e, N.Call):
-            for a in e.args:
-                self.expr(a)
+            args = [self.expr(a) for a in e.args]
+            self.in_context(e, args)
             for a, p in zip(e.args, e.function.params):
                 if p.direction != "in":
                     self.invalidate(a)
@@ -371,8 +467,9 @@ class _Analyzer:
         return TOP
 
     def _drop_parts(self, var):
-        for k in [k for k in self.env if isinstance(k, tuple) and k[0] is var]:
+        for k in [k for k in self.env if _mentions(k, var)]:
             del self.env[k]
+        self.alias.pop(var, None)
 
     def invalidate(self, target):
         while isinstance(target, (N.Swizzle, N.MatrixSwizzle, N.Index)):
@@ -408,6 +505,10 @@ class _Analyzer:
     # ---------------------------------------------------------------- arithmetic
     def binary(self, e: N.Binary, n: int) -> Range:
         a, b = self.expr(e.left), self.expr(e.right)
+        if e.op == "-" and n > 1 and not b.top:
+            normal = _reflection_normal(e)
+            if normal is not None and self.result.ranges.get(id(normal), TOP).unit:
+                return vec(-b.len_hi, b.len_hi, n, len_lo=b.len_lo, len_hi=b.len_hi)  # |2(v.n)n - v| = |v|
         if e.op in ("<", ">", "<=", ">=", "==", "!=", "&&", "||"):
             return BOOLS if n <= 1 else vec(0.0, 1.0, n)
         if e.op in ("/", "%"):
@@ -501,6 +602,9 @@ class _Analyzer:
             return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
         if name == "dot":
             a, b = rs
+            k = _key(e)
+            if k is not None and k in self.env:
+                return self.env[k]  # narrowed by a condition, here or at a call site
             if a.top or b.top:
                 return TOP
             p = _mul(a.len_hi, b.len_hi)
@@ -571,9 +675,22 @@ def analyze_function(fn: N.Function) -> RangeResult:
 
 
 def analyze(effect: N.Effect) -> RangeResult:
-    """Ranges and hazards of every defined function (each analysed on its own: parameters are unknown)."""
+    """Ranges and hazards of every defined function (each analysed on its own: parameters are unknown), and
+    the hazards that calls make reachable (see the module's docstring): one per operation, with the first
+    call chain in effect order."""
     a = _Analyzer()
     for fn in effect.functions:
         if fn.body is not None:
             a.function(fn)
+    out, first = [], {}
+    # a hazard found without a context needs no call to explain it: those first
+    for h in sorted(a.result.hazards, key=lambda h: bool(h.via)):
+        k = (id(h.node), h.kind)
+        if k not in first:
+            first[k] = h
+            out.append(h)
+        elif h.via and first[k].via:
+            first[k].others += 1
+    order = {id(h): i for i, h in enumerate(a.result.hazards)}
+    a.result.hazards = sorted(out, key=lambda h: order[id(h)])
     return a.result

@@ -32,5 +32,6 @@ def check(ctx):
     for h in ctx.ranges.hazards:
         if h.kind == "normalize":
             r = h.range
-            yield ctx.diag("H001", f"normalize of '{expr_text(h.operand)}' whose length can be 0 "
-                                   f"(length in [{r.len_lo:.6g}, {r.len_hi:.6g}])", h.node.span)
+            yield ctx.hazard_diag("H001", f"normalize of '{expr_text(h.operand)}' whose length can be 0 "
+                                   f"(length in [{r.len_lo:.6g}, {r.len_hi:.6g}])",
+                                  h, h.node.span)

@@ -30,5 +30,5 @@ from ...proc.spaces import expr_text
 def check(ctx):
     for h in ctx.ranges.hazards:
         if h.kind == "divide":
-            yield ctx.diag("H002", f"division by '{expr_text(h.operand)}' whose range {h.range} contains 0",
-                           h.operand.span)
+            yield ctx.hazard_diag("H002", f"division by '{expr_text(h.operand)}' whose range {h.range} contains 0",
+                                  h, h.operand.span)

@@ -29,5 +29,5 @@ from ...proc.spaces import expr_text
 def check(ctx):
     for h in ctx.ranges.hazards:
         if h.kind in ("acos", "asin"):
-            yield ctx.diag("H004", f"{h.kind} of '{expr_text(h.operand)}' whose range {h.range} leaves [-1, 1]",
-                           h.node.span)
+            yield ctx.hazard_diag("H004", f"{h.kind} of '{expr_text(h.operand)}' whose range {h.range} leaves [-1, 1]",
+                                  h, h.node.span)

@@ -29,5 +29,5 @@ from ...proc.spaces import expr_text
 def check(ctx):
     for h in ctx.ranges.hazards:
         if h.kind == "pow":
-            yield ctx.diag("H005", f"pow of '{expr_text(h.operand)}' whose range {h.range} can be negative",
-                           h.node.span)
+            yield ctx.hazard_diag("H005", f"pow of '{expr_text(h.operand)}' whose range {h.range} can be negative",
+                                  h, h.node.span)
