@@ -51,25 +51,35 @@ BENCH_SCHEMA = {
 
 _RECORD = {
     "type": "object", "additionalProperties": False,
-    "required": ["case", "uniform_case", "inputs", "uniforms", "output", "reference", "abs_error", "test_case"],
+    "required": ["case", "uniform_case", "inputs", "uniforms", "output", "reference", "abs_error", "test_case",
+                 "in_domain"],
     "properties": {"case": {"type": "string"}, "uniform_case": {"type": "string"}, "inputs": _LANE,
                    "uniforms": _LANE, "output": {"type": "array"}, "reference": {"type": "array"},
-                   "abs_error": _NUM, "test_case": {"type": "string"}},
+                   "abs_error": _NUM, "test_case": {"type": "string"}, "in_domain": {"type": "boolean"}},
 }
+
+_DOMAINS = {"type": "object", "additionalProperties": {
+    "type": "object", "additionalProperties": False, "required": ["domain", "source"],
+    "properties": {"domain": {"type": "string"}, "source": {"enum": ["spec", "annotation", "name", "default"]}}}}
+_COUNTS = {"type": "object", "additionalProperties": False, "required": ["nan", "inf", "negative"],
+           "properties": {k: {"type": "integer"} for k in ("nan", "inf", "negative")}}
 
 STRESS_SCHEMA = {
     "$schema": "https://json-schema.org/draft/2020-12/schema", "title": "fxtool stress report",
     "type": "object", "additionalProperties": False,
-    "required": ["schema", "file", "entry", "dtype", "budget", "seed", "adversarial_lanes", "search_lanes", "lanes",
-                 "uniform_cases", "counts", "findings", "largest_errors", "search_best", "most_negative",
-                 "hidden_nonfinite", "checked_mode", "fail_on", "failed", "from_lint", "lint_source"],
+    "required": ["schema", "file", "entry", "dtype", "budget", "seed", "domain", "adversarial_lanes", "search_lanes",
+                 "lanes", "lanes_in_domain", "uniform_cases", "counts", "counts_outside", "findings", "largest_errors",
+                 "search_best", "most_negative", "hidden_nonfinite", "checked_mode", "fail_on", "fail_on_outside",
+                 "failed", "from_lint", "lint_source"],
     "properties": {
         "schema": {"const": "fxtool.stress/1"}, "file": {"type": "string"}, "entry": {"type": "string"},
         "dtype": {"type": "string"}, "budget": {"type": "integer"}, "seed": {"type": "integer"},
+        "domain": {"type": "object", "additionalProperties": False, "required": ["inputs", "uniforms"],
+                   "properties": {"inputs": _DOMAINS, "uniforms": _DOMAINS}},
         "adversarial_lanes": {"type": "integer"}, "search_lanes": {"type": "integer"}, "lanes": {"type": "integer"},
+        "lanes_in_domain": {"type": "integer"},
         "uniform_cases": {"type": "array", "items": {"type": "string"}},
-        "counts": {"type": "object", "additionalProperties": False, "required": ["nan", "inf", "negative"],
-                   "properties": {k: {"type": "integer"} for k in ("nan", "inf", "negative")}},
+        "counts": _COUNTS, "counts_outside": _COUNTS,
         "findings": {"type": "object", "additionalProperties": False, "required": ["nan", "inf", "negative"],
                      "properties": {k: {"type": "array", "items": _RECORD} for k in ("nan", "inf", "negative")}},
         "largest_errors": {"type": "array", "items": _RECORD},
@@ -79,10 +89,11 @@ STRESS_SCHEMA = {
             "properties": {"uniforms": _LANE, "max_error": _NUM, "inputs": _LANE}}},
         "hidden_nonfinite": {"type": "array", "items": {
             "type": "object", "additionalProperties": False,
-            "required": ["file", "line", "column", "source", "op", "kind", "lanes", "hidden_lanes", "examples",
-                         "visible_examples", "targets"],
+            "required": ["file", "line", "column", "in_domain", "source", "op", "kind", "lanes", "hidden_lanes",
+                         "examples", "visible_examples", "targets"],
             "properties": {
                 "file": {"type": "string"}, "line": {"type": "integer"}, "column": {"type": "integer"},
+                "in_domain": {"type": "boolean"},
                 "source": {"type": "string"}, "op": {"type": "string"}, "kind": {"type": "string"},
                 "lanes": {"type": "integer"}, "hidden_lanes": {"type": "integer"},
                 "examples": {"type": "array", "items": {"type": "object", "required": ["case", "uniform_case",
@@ -90,9 +101,11 @@ STRESS_SCHEMA = {
                 "visible_examples": {"type": "array", "items": {"type": "object"}},
                 "targets": {"type": "object", "additionalProperties": {"type": "string"}}}}},
         "checked_mode": {"type": "boolean"}, "fail_on": {"type": "array", "items": {"type": "string"}},
+        "fail_on_outside": {"type": "boolean"},
         "failed": {"type": "boolean"},
         "from_lint": {"anyOf": [{"type": "null"}, {"type": "array", "items": {
-            "type": "object", "required": ["code", "message", "file", "line", "column", "confirmed"]}}]},
+            "type": "object", "required": ["code", "message", "file", "line", "column", "confirmed", "reproduced"],
+            "properties": {"reproduced": {"enum": ["inside", "outside", "no"]}}}}]},
         "lint_source": {"type": ["string", "null"]},
     },
 }

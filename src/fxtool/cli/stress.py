@@ -17,8 +17,10 @@ def add_arguments(p) -> None:
     p.add_argument("--budget", type=int, default=4000, help="lanes for the random search (default 4000)")
     p.add_argument("--dtype", default="float32", choices=("float32", "float64"), help="dtype under test")
     p.add_argument("--fail-on", default="", metavar="KINDS",
-                   help="comma list of nan,inf,negative,hidden: exit 1 when any occurs (hidden = a NaN/Inf born "
-                        "inside the entry that a later saturate/min/max hides)")
+                   help="comma list of nan,inf,negative,hidden: exit 1 when any occurs inside the declared domain "
+                        "(hidden = a NaN/Inf born inside the entry that a later saturate/min/max hides)")
+    p.add_argument("--fail-on-outside", action="store_true",
+                   help="--fail-on also judges the findings outside the declared domain")
     add_report(p, "the report")
     p.add_argument("--from-lint", action="store_true", help="try to reproduce the linter's hazard (H*) findings")
     p.add_argument("--gl", action="store_true", help="also replay hidden NaNs on Mesa (GLSL 330) to see if they show")
@@ -67,8 +69,9 @@ def entry_lines(effect, fn) -> set:
 
 def replay_lint(hazards, report: dict, lines: set) -> list:
     """A hazard is confirmed when the checked run saw a NaN/Inf first born on its source lines (a lane reports only
-    its first birth, so a hazard behind an earlier one can stay unconfirmed). Findings outside the entry's call
-    tree cannot be driven from it and say so."""
+    its first birth, so a hazard behind an earlier one can stay unconfirmed); `reproduced` says where: "inside"
+    the declared domain, "outside" it only, or "no". Findings outside the entry's call tree cannot be driven
+    from it and say so."""
     import os
     out = []
     sites = report.get("hidden_nonfinite", [])
@@ -76,12 +79,15 @@ def replay_lint(hazards, report: dict, lines: set) -> list:
     for d in hazards:
         lo, hi = d.span.line, max(d.span.line, d.span.end_line)
         hit = [s for s in sites if lo <= s["line"] <= hi and same(s.get("file") or d.span.file, d.span.file)]
+        hit.sort(key=lambda s: not s.get("in_domain", True))
         rec = {"code": d.code, "message": d.message, "file": d.span.file, "line": d.span.line,
-               "column": d.span.col, "confirmed": bool(hit)}
+               "column": d.span.col, "confirmed": bool(hit),
+               "reproduced": ("inside" if hit[0].get("in_domain", True) else "outside") if hit else "no"}
         if hit:
             ex = hit[0]["examples"][:1] or hit[0]["visible_examples"][:1] or [{}]
             rec["evidence"] = {"site": f"{hit[0]['line']}:{hit[0]['column']}", "op": hit[0]["op"],
-                               "lanes": hit[0]["lanes"], "example": ex[0]}
+                               "lanes": hit[0]["lanes"], "in_domain": hit[0].get("in_domain", True),
+                               "example": ex[0]}
         elif not any(same(f, d.span.file) and lo <= ln <= hi for f, ln in lines):
             rec["why_not"] = f"not in {report['entry']}'s call tree"
         elif not report.get("checked_mode"):
@@ -93,34 +99,43 @@ def replay_lint(hazards, report: dict, lines: set) -> list:
 
 
 def text_report(r: dict) -> str:
-    c = r["counts"]
     lines = [f"stress {r['entry']} ({r['dtype']}) in {r['file']}: {r['lanes']} lanes "
              f"({r['adversarial_lanes']} adversarial over {len(r['uniform_cases'])} uniform cases, "
-             f"{r['search_lanes']} searched)",
-             f"  outputs: {c['nan']} NaN, {c['inf']} Inf, {c['negative']} negative"]
-    for kind in ("nan", "inf", "negative"):
-        for ex in r["findings"][kind][:3]:
-            lines.append(f"  {kind} at {ex['case']} [{ex['uniform_case']}]: output {ex['output']}, "
-                         f"float64 {ex['reference']}")
-            lines.extend("      " + t for t in ex["test_case"].splitlines())
+             f"{r['search_lanes']} searched; {r['lanes_in_domain']} inside the declared domain)"]
+    dom = r.get("domain") or {"inputs": {}, "uniforms": {}}
+    lines.append("  domain: " + ", ".join(f"{k} {v['domain']} ({v['source']})" for part in ("inputs", "uniforms")
+                                          for k, v in dom[part].items()))
+    for inside in (True, False):
+        c = r["counts"] if inside else r["counts_outside"]
+        sites = [s for s in r["hidden_nonfinite"] if s["in_domain"] == inside]
+        lines.append("  inside the domain:" if inside else
+                     "  outside the domain (adversarial lanes beyond it; --fail-on-outside judges these):")
+        lines.append(f"    outputs: {c['nan']} NaN, {c['inf']} Inf, {c['negative']} negative")
+        for kind in ("nan", "inf", "negative"):
+            for ex in [e for e in r["findings"][kind] if e["in_domain"] == inside][:3]:
+                lines.append(f"    {kind} at {ex['case']} [{ex['uniform_case']}]: output {ex['output']}, "
+                             f"float64 {ex['reference']}")
+                lines.extend("        " + t for t in ex["test_case"].splitlines())
+        for s in sites:
+            targets = ", ".join(f"{k}: {v}" for k, v in s["targets"].items())
+            lines.append(f"    {s['kind']} born at {r['file']}:{s['line']}:{s['column']} in `{s['op'] or s['source']}` "
+                         f"in {s['lanes']} lanes, {s['hidden_lanes']} hidden in the output ({targets})")
+            if s["source"]:
+                lines.append(f"        {s['source'].strip()}")
+            for ex in s["examples"][:2]:
+                lines.append(f"        e.g. {ex['case']} [{ex['uniform_case']}] -> {ex['output']}")
     if r.get("most_negative"):
         m = r["most_negative"]
-        lines.append(f"  most negative output {min(m['output'])!r} at {m['case']} [{m['uniform_case']}] "
+        where = "" if m["in_domain"] else " (outside the domain)"
+        lines.append(f"  most negative output {min(m['output'])!r} at {m['case']} [{m['uniform_case']}]{where} "
                      f"(float64 {m['reference']})")
         lines.extend("      " + t for t in m["test_case"].splitlines())
     if not r["checked_mode"]:
         lines.append("  (no checked mode: NaN/Inf born inside the entry and hidden later cannot be located)")
-    for s in r["hidden_nonfinite"]:
-        targets = ", ".join(f"{k}: {v}" for k, v in s["targets"].items())
-        lines.append(f"  {s['kind']} born at {r['file']}:{s['line']}:{s['column']} in `{s['op'] or s['source']}` in "
-                     f"{s['lanes']} lanes, {s['hidden_lanes']} hidden in the output ({targets})")
-        if s["source"]:
-            lines.append(f"      {s['source'].strip()}")
-        for ex in s["examples"][:2]:
-            lines.append(f"      e.g. {ex['case']} [{ex['uniform_case']}] -> {ex['output']}")
     lines.append("  largest errors against float64:")
     for ex in r["largest_errors"][:3]:
-        lines.append(f"    {ex['abs_error']:.3e} at {ex['case']} [{ex['uniform_case']}]: output {ex['output']}, "
+        where = "" if ex["in_domain"] else " (outside the domain)"
+        lines.append(f"    {ex['abs_error']:.3e} at {ex['case']} [{ex['uniform_case']}]{where}: output {ex['output']}, "
                      f"float64 {ex['reference']}")
         lines.extend("      " + t for t in ex["test_case"].splitlines())
     if r.get("from_lint") is not None:
@@ -128,7 +143,8 @@ def text_report(r: dict) -> str:
         if not r["from_lint"]:
             lines.append("    none reported")
         for h in r["from_lint"]:
-            state = "confirmed" if h["confirmed"] else "not confirmed"
+            state = {"inside": "reproduced inside the domain", "outside": "reproduced only outside the domain",
+                     "no": "not reproduced"}[h["reproduced"]]
             lines.append(f"    {h['code']} {h['file']}:{h['line']}:{h['column']} {state}: {h['message']}")
             if h.get("evidence"):
                 lines.append(f"      {h['evidence']['lanes']} lanes, e.g. {h['evidence']['example'].get('case', '')}")
@@ -137,7 +153,8 @@ def text_report(r: dict) -> str:
     elif r.get("lint_source"):
         lines.append(f"  --from-lint: {r['lint_source']}")
     if r["fail_on"]:
-        lines.append(f"  fail-on {','.join(r['fail_on'])}: {'FAILED' if r['failed'] else 'ok'}")
+        scope = "inside and outside the domain" if r["fail_on_outside"] else "inside the domain"
+        lines.append(f"  fail-on {','.join(r['fail_on'])} ({scope}): {'FAILED' if r['failed'] else 'ok'}")
     return "\n".join(lines)
 
 
@@ -150,7 +167,8 @@ def run(args) -> int:
     from ..diagnostics import FxError
     from ..bench.checked import probe_factory
     from ..bench.core import input_sizes
-    from ..bench.entry import bind_sweep, entry_inputs, find_entry, scalar_float_uniforms
+    from ..bench.declared import declared_domains
+    from ..bench.entry import bind_sweep, entry_inputs, entry_uniforms, find_entry, scalar_float_uniforms
     from ..bench.report import Progress
     from ..bench.runners import NumpyRunner
     from ..bench.spec import load_spec
@@ -161,6 +179,8 @@ def run(args) -> int:
         raise usage_error("E0806", f"--fail-on: unknown kind(s) {', '.join(bad)} (use {', '.join(KIND_NAMES)})")
     if args.budget < 0:
         raise usage_error("E0806", "--budget must be >= 0")
+    if args.fail_on_outside and not kinds:
+        raise usage_error("E0806", "--fail-on-outside extends --fail-on KINDS, which is missing")
     spec = load_spec(args.spec) if args.spec else None
     effect = fxtool.load(args.file, defines={**(spec.defines if spec else {}), **defines_of(args)},
                          include_dirs=args.include_dirs)
@@ -180,10 +200,12 @@ def run(args) -> int:
             gl = GLRunner(effect, args.entry, output, comps, ports=ports, size=64)
         except FxError as e:
             sys.stderr.write(f"fxtool stress: --gl unavailable: {e.diagnostics[0].message}\n")
+    declared = declared_domains(ports, entry_uniforms(effect, fn), spec)
     report = run_stress(f32, f64, domains, sizes, sweep, scalar_float_uniforms(effect, fn), args.budget,
-                        args.seed, probe=probe, gl=gl, progress=Progress(None))
+                        args.seed, probe=probe, gl=gl, progress=Progress(None), declared=declared)
     report = {"schema": report.pop("schema"), "file": args.file, "entry": args.entry, **report}
     report["fail_on"] = kinds
+    report["fail_on_outside"] = bool(args.fail_on_outside)
     report["from_lint"] = None
     report["lint_source"] = None
     if args.from_lint:
@@ -191,8 +213,10 @@ def run(args) -> int:
         report["lint_source"] = source
         if hazards is not None:
             report["from_lint"] = replay_lint(hazards, report, entry_lines(effect, fn))
-    counts = dict(report["counts"])
-    counts["hidden"] = sum(s["hidden_lanes"] for s in report["hidden_nonfinite"])
+    judged = [s for s in report["hidden_nonfinite"] if s["in_domain"] or args.fail_on_outside]
+    counts = {k: report["counts"][k] + (report["counts_outside"][k] if args.fail_on_outside else 0)
+              for k in report["counts"]}
+    counts["hidden"] = sum(s["hidden_lanes"] for s in judged)
     report["failed"] = any(counts.get(k, 0) > 0 for k in kinds)
     print(text_report(report))
     if args.report:
