@@ -19,6 +19,7 @@ COMMANDS = {
     "render": ("fxtool.cli.render", "draw a pass to PNG/NPY with NumPy or Mesa"),
     "bench": ("fxtool.cli.bench", "benchmark run time against error for BRDF variants"),
     "stress": ("fxtool.cli.stress", "drive an entry point with adversarial inputs"),
+    "scene": ("fxtool.cli.scene", "build only what a scene manifest uses: specialised, in parallel, cached"),
 }
 
 

@@ -1,6 +1,8 @@
 """Constant folding over the typed model: the compile-time value of an expression, when it has one."""
 from __future__ import annotations
 
+import math
+
 from ..ir import nodes as N
 from ..ir.types import NumericType
 
@@ -42,9 +44,12 @@ def const_value(e: N.Expr):
                     return fn(a, b)
                 if e.op == "/":
                     return a / b if e.type.is_float else int(a / b)
-                if e.op == "%":
-                    return a % b
-            except (ZeroDivisionError, OverflowError):
+                if e.op == "%":  # C's remainder: the sign of the dividend (Python's % takes the divisor's)
+                    r = math.fmod(a, b)
+                    return r if e.type.is_float else int(r)
+                if e.op in ("&&", "||"):
+                    return (bool(a) and bool(b)) if e.op == "&&" else (bool(a) or bool(b))
+            except (ZeroDivisionError, OverflowError, ValueError):  # fmod(x, 0) is a ValueError
                 return None
         return None
     if isinstance(e, N.VarRef) and e.var.is_const and "static" in e.var.storage and e.var.init is not None:
