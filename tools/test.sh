@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Installs what the test suite needs (Debian packages for glslangValidator, SPIRV-Cross and Mesa's EGL
-# llvmpipe driver; the Python test extras) and runs the whole suite. Used by the README and by .ci/run.
+# Installs what the test suite needs (Debian packages for glslangValidator, SPIRV-Cross, make, ninja and Mesa's
+# EGL llvmpipe driver; the Python test extras) and runs the whole suite. Used by the README and by .ci/run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
 command -v glslangValidator >/dev/null 2>&1 || need_apt+=(glslang-tools)
 command -v spirv-cross >/dev/null 2>&1 || need_apt+=(spirv-cross)
+# make and ninja: the scene-build tests drive real rebuilds from fxtool's depfile
+command -v make >/dev/null 2>&1 || need_apt+=(make)
+command -v ninja >/dev/null 2>&1 || need_apt+=(ninja-build)
 compgen -G "/usr/lib/*/libEGL_mesa.so.0" >/dev/null || need_apt+=(libegl-mesa0 libegl1)
 compgen -G "/usr/lib/*/dri/swrast_dri.so" >/dev/null || compgen -G "/usr/lib/*/dri/libdril_dri.so" >/dev/null \
   || need_apt+=(libgl1-mesa-dri)

@@ -124,8 +124,10 @@ def test_excluded_count_is_inclusion_exclusion_and_representative_avoids_rules()
     brute = [dict(zip(axes, c)) for c in __import__("itertools").product(*axes.values())]
     bad = [c for c in brute if any(all(c[k] == v for k, v in r.items()) for r in rules)]
     assert excluded == len(bad)
-    assert all(not any(all(full[k] == v for k, v in r.items()) for r in rules) for _, full in kept)
-    assert [full["U"] for _, full in kept] == ["y", "y"]  # A=0 forbids U=x
+    full = [{**mentioned, **rep} for mentioned, rep in kept]
+    assert len(full) + excluded + merged == len(brute)
+    assert all(not any(all(c[k] == v for k, v in r.items()) for r in rules) for c in full)
+    assert [c["U"] for c in full] == ["y", "y"]  # A=0 forbids U=x
 
 
 def test_variant_names_are_readable_or_hashed():

@@ -99,11 +99,12 @@ def _plan(args) -> int:
 
 
 def _build(args) -> int:
+    import time
+
     from ..diagnostics import Span, error
     from ..scene import load, plan
     from ..scene.build import Options, build, write_report
     from ..scene.depfile import write as write_depfile
-    import time
     t0 = time.perf_counter()
     m = load(args.manifest)
     p = plan(m)
@@ -130,7 +131,7 @@ def _build(args) -> int:
         if word in ("built", "failed", "would build") or args.verbose:
             what = f"{rec['technique']}.{rec['pass']} {rec['target']}" if "technique" in rec else "(did not load)"
             extra = f" = {rec['same_as']}" if word == "same" else ""
-            w(f"[{word}] {rec['effect']} {_shown(rec['defines'])} {what}{extra}\n")
+            w(f"[{word}] {rec['effect']} {rec.get('variant', _shown(rec['defines']))} {what}{extra}\n")
     report_path = args.report or os.path.join(m.out, "scene-report.json")
     c = report["counts"]
     if not args.dry_run or args.report:

@@ -194,7 +194,7 @@ class _Specializer:
                                        otherwise=other)
         if isinstance(s, N.For):
             init, cond, step, body = self.stmt(s.init), self.expr(s.cond), self.expr(s.step), self.stmt(s.body)
-            if cond is not None and self.false_on_entry(init, cond):
+            if (cond is not None and self.false_on_entry(init, cond)) or self.breaks_on_entry(init, body):
                 self.folded += 1
                 return self.leftover(init)
             if (init, cond, step, body) == (s.init, s.cond, s.step, s.body):
@@ -223,6 +223,19 @@ class _Specializer:
         if isinstance(s, N.DeclStmt):
             return N.Block(s.span, [s])
         return s
+
+    def breaks_on_entry(self, init, body) -> bool:
+        """The body opens with `if (c) break;` (DX9's idiom for a uniform loop count) and c holds on entry."""
+        first = body.stmts[0] if isinstance(body, N.Block) and body.stmts else body
+        if not isinstance(first, N.If) or first.otherwise is not None:
+            return False
+        then = first.then.stmts[0] if isinstance(first.then, N.Block) and len(first.then.stmts) == 1 else first.then
+        if isinstance(first.cond, N.Literal):
+            return isinstance(then, N.Break) and bool(first.cond.value)
+        if not isinstance(then, N.Break):
+            return False
+        probe = N.Unary(first.cond.type, first.cond.span, "!", first.cond)
+        return self.false_on_entry(init, probe)
 
     def false_on_entry(self, init, cond) -> bool:
         """The loop condition is false before the first iteration (given the init's constant values)."""

@@ -44,7 +44,7 @@ def make_jobs(plan: Plan, verify: bool) -> tuple:
     for v in plan.variants:
         groups.setdefault((v.file, canonical(v.defines)), []).append(v)
     jobs, diags, sources = [], [], {}
-    for (f, _), variants in sorted(groups.items(), key=lambda kv: kv[0]):
+    for (f, _), variants in sorted(groups.items(), key=lambda kv: kv[0][0]):  # by file, then plan order
         if f not in sources:
             try:
                 with open(f, "rb") as fh:
@@ -67,7 +67,7 @@ def safe_run(job: Job) -> JobResult:
     """run_job, with an unexpected exception turned into a diagnosed failure of this job alone."""
     try:
         return run_job(job)
-    except (Exception, RecursionError) as e:  # noqa: BLE001 - one broken effect must not cost the build
+    except (Exception, RecursionError) as e:
         d = Diagnostic(E_INTERNAL, f"internal error while building {job.effect}: {type(e).__name__}: {e}",
                        Span(job.filename, 1, 1))
         return JobResult({job.filename: C.digest(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
@@ -86,7 +86,12 @@ def _run_all(jobs: list, n: int, progress) -> list:
                 progress(i + 1, len(jobs), j.effect)
         return results
     import multiprocessing
-    pool = multiprocessing.get_context().Pool(min(n, len(jobs)), initializer=_quiet_worker)
+    # Workers ignore Ctrl-C from birth (the terminal signals the whole group): the parent stops the pool.
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        pool = multiprocessing.get_context().Pool(min(n, len(jobs)), initializer=_quiet_worker)
+    finally:
+        signal.signal(signal.SIGINT, previous)
     try:
         done = 0
         for i, r in pool.imap_unordered(_indexed, list(enumerate(jobs)), chunksize=1):

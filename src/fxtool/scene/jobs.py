@@ -139,6 +139,7 @@ def _hash_file(path: str) -> str:
 
 
 def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
+    from ..proc.reach import pass_entries, reach
     from ..proc.specialize import operation_count, specialize
     secs = out.seconds
     for name, span in task.uniform_spans.items():
@@ -172,6 +173,9 @@ def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
                     problems = list(e.diagnostics)
                 secs["verify"] += time.perf_counter() - t2
             ops = None
+            if fixed:  # the fixed uniforms this pass reads (the reflection says they are not uploaded)
+                read = {g.name for g in reach(effect, pass_entries(p)).globals}
+                pass_fixed = {k: v for k, v in fixed.items() if k in read}
             for target in task.targets:
                 po = PassOut(ti, tech.name, p.name, target, {})
                 out.passes.append(po)
@@ -180,7 +184,7 @@ def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
                     continue
                 t1 = time.perf_counter()
                 try:
-                    po.files = _emit(spec, tech.name, sp, target, task, fixed, numpy_names)
+                    po.files = _emit(spec, tech.name, sp, target, task, pass_fixed if fixed else {}, numpy_names)
                     if ops is None:
                         ops = (operation_count(effect, p), operation_count(spec, sp))
                     po.ops_before, po.ops_after = ops

@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass, field
 
 from .manifest import GLSL_TARGETS, Manifest
-from .scan import Scan, scan
+from .scan import scan
 
 _SAFE = re.compile(r"[^A-Za-z0-9._=,+-]")
 MAX_NAME = 64
@@ -26,7 +26,7 @@ class Variant:
     """One preprocessed form of one effect file, with its fixed uniforms and the passes selected from it."""
     file: str  # absolute path
     effect: str  # relative to the manifest
-    defines: dict  # name -> value: everything the front end gets
+    rest: dict  # the values of the defines the effect never mentions (shared between variants)
     shown: dict  # the defines the effect mentions (name -> value, None = not defined): its identity
     uniforms: dict
     uniform_spans: dict
@@ -34,10 +34,12 @@ class Variant:
     selections: list = field(default_factory=list)  # [(technique globs, pass globs)]
     scanned: list = field(default_factory=list)  # [(technique, pass)] the text scan selects
 
-    def selects(self, technique: str, pass_: str) -> bool:
-        return any(any(fnmatch.fnmatchcase(technique, t) for t in ts) and any(fnmatch.fnmatchcase(pass_, p)
-                                                                             for p in ps)
-                   for ts, ps in self.selections)
+    @property
+    def defines(self) -> dict:
+        """Everything the front end gets: name -> value."""
+        d = dict(self.rest)
+        d.update((k, v) for k, v in self.shown.items() if v is not None)
+        return d
 
 
 @dataclass
@@ -75,7 +77,8 @@ def variant_name(shown: dict, uniforms: dict) -> str:
     safe = _SAFE.sub("-", raw)
     if safe == raw and len(raw) <= MAX_NAME and not raw.startswith("."):
         return raw
-    digest = hashlib.blake2b(canonical([shown, uniforms]).encode(), digest_size=5).hexdigest()
+    ident = repr((tuple(shown.items()), canonical(uniforms) if uniforms else ""))
+    digest = hashlib.blake2b(ident.encode(), digest_size=5).hexdigest()
     return safe[:MAX_NAME - 11].lstrip(".") + "~" + digest
 
 
@@ -125,7 +128,7 @@ def _representative(free: list, axes: dict, rules: list):
 
 
 def combinations(axes: dict, rules: list, mentions) -> tuple:
-    """(kept combinations as (mentioned part, full defines) pairs, excluded count, merged count)."""
+    """(kept combinations as (mentioned part, the free axes' values) pairs, excluded count, merged count)."""
     kept_axes = [n for n in axes if mentions(n)]
     free = [n for n in axes if not mentions(n)]
     total = 1
@@ -135,19 +138,38 @@ def combinations(axes: dict, rules: list, mentions) -> tuple:
     split = [({k: v for k, v in r.items() if k in kept_axes}, {k: v for k, v in r.items() if k not in kept_axes})
              for r in rules]
     kept = []
+    plain = [part for part, rest in split if not rest]  # rules on mentioned axes only
+    mixed = [(part, rest) for part, rest in split if rest]
+    rep0 = _representative(free, axes, [])  # shared by every combination no mixed rule touches
     for combo in itertools.product(*(axes[n] for n in kept_axes)):
         mentioned = dict(zip(kept_axes, combo))
-        relevant = [rest for part, rest in split if all(mentioned[k] == v for k, v in part.items())]
-        if any(not rest for rest in relevant):
+        if any(all(mentioned[k] == v for k, v in part.items()) for part in plain):
             continue
-        rep = _representative(free, axes, relevant)
-        if rep is None:
-            continue
-        kept.append((mentioned, {**mentioned, **rep}))
+        rep = rep0
+        if mixed:
+            relevant = [rest for part, rest in mixed if all(mentioned[k] == v for k, v in part.items())]
+            rep = _representative(free, axes, relevant) if relevant else rep0
+            if rep is None:
+                continue
+        kept.append((mentioned, rep))
     return kept, excluded, total - excluded - len(kept)
 
 
 def plan(manifest: Manifest) -> Plan:
+    """The variants to build: one per effect file, mentioned-define combination and fixed-uniform set."""
+    import gc
+    # Only acyclic records are made here, many of them: cyclic GC passes over them are pure cost (measured
+    # about a third of planning 10^4 variants).
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _plan(manifest)
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def _plan(manifest: Manifest) -> Plan:
     scans: dict = {}
     by_key: dict = {}
     counts = {"requested": 0, "excluded": 0, "merged": 0, "unique": 0}
@@ -177,12 +199,16 @@ def plan(manifest: Manifest) -> Plan:
             if excluded:
                 _skip(skipped, f"{effect}: [[effect]] #{entry.index + 1} exclude",
                       f"{excluded} define combination(s) excluded by the manifest")
-            for mentioned, defines in kept:
-                key = (f, canonical(mentioned), canonical(entry.uniforms))
+            ukey = canonical(entry.uniforms)
+            rest_of: dict = {}  # id(representative) -> its defined values, shared by the variants using it
+            for mentioned, rep in kept:
+                key = (f, tuple(mentioned.items()), ukey)
                 v = by_key.get(key)
                 if v is None:
-                    v = by_key[key] = Variant(f, effect, {k: x for k, x in defines.items() if x is not None},
-                                              mentioned, dict(entry.uniforms), dict(entry.uniform_spans),
+                    rest = rest_of.get(id(rep))
+                    if rest is None:
+                        rest = rest_of[id(rep)] = {k: x for k, x in rep.items() if x is not None}
+                    v = by_key[key] = Variant(f, effect, rest, mentioned, entry.uniforms, entry.uniform_spans,
                                               variant_name(mentioned, entry.uniforms))
                 v.selections.append((entry.techniques, entry.passes))
                 new = [tp for tp in selected if tp not in v.scanned]

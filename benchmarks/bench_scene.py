@@ -1,0 +1,217 @@
+"""Scene builds, measured in one run (medians of --runs): -j 1 against -j N on the DX9 SDK corpus and on a
+synthetic permutation-heavy effect, a no-change rebuild and a one-header edit as fractions of a full build,
+planning 10^4 variants out of 2^40 (time and peak memory), and operation counts before and after fixing
+loop-count and branch uniforms."""
+import argparse
+import os
+import shutil
+import statistics
+import sys
+import tempfile
+import textwrap
+import time
+import tracemalloc
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+sys.path.insert(0, os.path.join(ROOT, "src"))
+
+from fxtool.scene import load, plan
+from fxtool.scene.build import Options, build
+
+HEADER = """\
+float3 shade(float3 n, float3 l, float k) { return saturate(dot(n, l)) * k; }
+float3 fog(float3 c, float d) { return lerp(c, float3(0.5, 0.6, 0.7), saturate(d)); }
+"""
+SYNTH = """\
+#include "lib.fxh"
+float4x4 object_to_clip;
+float3 light_dir_world[8];
+int g_NumLights = 4;
+bool g_UseFog = true;
+float4 vs_main(float4 pos_object : POSITION, inout float3 normal_object : TEXCOORD0) : POSITION
+{ return mul(pos_object, object_to_clip); }
+float4 ps_main(float3 normal_world : TEXCOORD0) : COLOR
+{
+   float3 c = 0;
+   for (int i = 0; i < g_NumLights; i++) c += shade(normal_world, light_dir_world[i], 0.5);
+#if QUALITY > 1
+   c *= 1.5;
+#endif
+#ifdef RIM
+   c += pow(1 - saturate(normal_world.z), RIM);
+#endif
+#if defined(TONEMAP) && TONEMAP == 2
+   c = c / (1 + c);
+#elif defined(TONEMAP)
+   c = saturate(c);
+#endif
+   if (g_UseFog) c = fog(c, normal_world.y);
+   return float4(c, 1);
+}
+technique lit { pass p0 { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+technique lit_alpha { pass p0 { AlphaBlendEnable = true; VertexShader = compile vs_3_0 vs_main();
+                                PixelShader = compile ps_3_0 ps_main(); } }
+"""
+SYNTH_MANIFEST = """\
+[scene]
+targets = ["330"]
+out = "build"
+include_dirs = ["inc"]
+defines = { UNUSED_A = ["0", "1", "2"], UNUSED_B = [false, "1"] }
+[[effect]]
+path = "fx/*.fx"
+defines = { QUALITY = ["0", "1", "2"], RIM = [false, "2", "4"], TONEMAP = [false, "1", "2"] }
+exclude = [{ QUALITY = "0", RIM = "4" }]
+[[effect]]
+path = "fx/*.fx"
+techniques = ["lit"]
+uniforms = { g_NumLights = 2, g_UseFog = false }
+"""
+
+
+def median_time(fn, runs):
+    ts = []
+    for _ in range(runs):
+        t = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t)
+    return statistics.median(ts)
+
+
+def full_build(manifest, jobs, cache):
+    shutil.rmtree(cache, ignore_errors=True)
+    shutil.rmtree(os.path.join(os.path.dirname(manifest), "build"), ignore_errors=True)
+    return build(plan(load(manifest)), Options(jobs=jobs, cache_dir=cache))
+
+
+def rebuild(manifest, cache):
+    return build(plan(load(manifest)), Options(jobs=1, cache_dir=cache))
+
+
+def corpus_scene(d):
+    shutil.copytree(os.path.join(ROOT, "tests", "corpus", "dxsdk9", "Direct3D"), os.path.join(d, "Direct3D"))
+    m = os.path.join(d, "scene.toml")
+    with open(m, "w") as f:
+        f.write('[scene]\ntargets = ["330"]\nout = "build"\n[[effect]]\npath = "Direct3D/**/*.fx"\n')
+    return m
+
+
+def synth_scene(d, copies=4):
+    os.makedirs(os.path.join(d, "fx"))
+    os.makedirs(os.path.join(d, "inc"))
+    for i in range(copies):
+        with open(os.path.join(d, "fx", f"synth_{i}.fx"), "w") as f:
+            f.write(SYNTH.replace("0.5);", f"0.{i + 5});"))
+    with open(os.path.join(d, "inc", "lib.fxh"), "w") as f:
+        f.write(HEADER)
+    m = os.path.join(d, "scene.toml")
+    with open(m, "w") as f:
+        f.write(SYNTH_MANIFEST)
+    return m
+
+
+def measure_scene(name, manifest, header, runs, n):
+    cache = os.path.join(os.path.dirname(manifest), ".fxtool-cache")
+    outcome = full_build(manifest, 1, cache)
+    c = outcome.report["counts"]
+    t1 = median_time(lambda: full_build(manifest, 1, cache), runs)
+    tn = median_time(lambda: full_build(manifest, n, cache), runs)
+    full_build(manifest, 1, cache)
+    t0 = median_time(lambda: rebuild(manifest, cache), runs)
+    rows = [(name, f"outputs: {c['unique']} unique, {c['merged']} merged, {c['excluded']} excluded, "
+                   f"{c['failed']} failed, of {c['requested']} requested"),
+            (name, f"full build -j 1 {t1:.2f} s, -j {n} {tn:.2f} s: speed-up {t1 / tn:.2f}x"),
+            (name, f"no-change rebuild {t0 * 1000:.0f} ms = {100 * t0 / t1:.1f}% of a -j 1 full build (target <= 5%)")]
+    if header:
+        edits = []
+        for i in range(runs):
+            with open(header, "a") as f:
+                f.write(f"float unused_{i}_{time.time_ns()}(float x) {{ return x * 2; }}\n")
+            t = time.perf_counter()
+            r = rebuild(manifest, cache)
+            edits.append(time.perf_counter() - t)
+        te = statistics.median(edits)
+        rows.append((name, f"one edited header {te:.2f} s = {100 * te / t1:.1f}% of a full build "
+                           f"({r.report['counts']['emitted']} outputs re-emitted, "
+                           f"{r.report['cache']['jobs_run']} jobs re-parsed)"))
+    return rows
+
+
+def plan_big(d, mentioned, runs):
+    names = [f"D{i:02d}" for i in range(40)]
+    body = "".join(f"#ifdef {x}\n   c += {i};\n#endif\n" for i, x in enumerate(names[:mentioned]))
+    fx = os.path.join(d, f"big{mentioned}.fx")
+    with open(fx, "w") as f:
+        f.write("float4 ps_main() : COLOR\n{\n   float c = 0;\n" + body + "   return c;\n}\n"
+                "technique t { pass p0 { PixelShader = compile ps_3_0 ps_main(); } }\n")
+    m = os.path.join(d, f"big{mentioned}.toml")
+    with open(m, "w") as f:
+        f.write(textwrap.dedent(f"""\
+            [scene]
+            targets = ["330"]
+            [[effect]]
+            path = "big{mentioned}.fx"
+            defines = {{ {", ".join(f'{x} = [false, "1"]' for x in names)} }}
+            exclude = [{{ D00 = "1", D01 = "1" }}]
+        """))
+    t = median_time(lambda: plan(load(m)), runs)
+    tracemalloc.start()
+    p = plan(load(m))
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    return p, t, peak
+
+
+def ops_rows():
+    import fxtool
+    from fxtool.proc.specialize import operation_count, specialize
+    cases = [("samples/point_lights.fx", "pixel_lit", {"light_count_active": 0}),
+             ("samples/point_lights.fx", "pixel_lit", {"light_count_active": 2}),
+             ("samples/parallax_occlusion.fx", None, {"min_steps": 8, "max_steps": 8}),
+             ("benchmarks: synthetic", "lit", {"g_NumLights": 0, "g_UseFog": False}),
+             ("benchmarks: synthetic", "lit", {"g_NumLights": 2, "g_UseFog": True})]
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        synth = os.path.join(d, "synth.fx")
+        with open(synth, "w") as f:
+            f.write(SYNTH.replace('#include "lib.fxh"', HEADER))
+        for path, tech, fixed in cases:
+            effect = fxtool.load(synth if path.startswith("bench") else os.path.join(ROOT, path))
+            spec = specialize(effect, fixed)
+            for ti, t in enumerate(effect.techniques):
+                if tech not in (None, t.name):
+                    continue
+                for pi, p in enumerate(t.passes):
+                    before = operation_count(effect, p)
+                    after = operation_count(spec, spec.techniques[ti].passes[pi])
+                    shown = ", ".join(f"{k}={v}" for k, v in fixed.items())
+                    rows.append(f"  {path} {t.name}.{p.name} [{shown}]: {before} -> {after} operations")
+                break
+    return rows
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("-j", type=int, default=os.cpu_count() or 2, help="N for the -j N builds")
+    a = ap.parse_args()
+    print(f"median of {a.runs} runs; -j N with N = {a.j}; {os.cpu_count()} CPUs")
+    with tempfile.TemporaryDirectory() as d:
+        rows = measure_scene("DX9 SDK corpus (target 330)", corpus_scene(os.path.join(d, "corpus")), None, a.runs, a.j)
+        m = synth_scene(os.path.join(d, "synth"))
+        rows += measure_scene("synthetic permutations", m, os.path.join(d, "synth", "inc", "lib.fxh"), a.runs, a.j)
+        for name, text in rows:
+            print(f"  {name}: {text}")
+        small, ts, peak_small = plan_big(d, 7, a.runs)
+        big, tb, peak_big = plan_big(d, 14, a.runs)
+        for p, t, peak in ((small, ts, peak_small), (big, tb, peak_big)):
+            print(f"  plan: {len(p.variants)} variants kept of {p.counts['requested']} (2^40) in {t * 1000:.0f} ms "
+                  f"(target <= 1 s), peak {peak / 1024:.0f} KiB = {peak / len(p.variants):.0f} B per variant")
+    print("operation counts, before -> after fixing loop-count and branch uniforms:")
+    for r in ops_rows():
+        print(r)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
