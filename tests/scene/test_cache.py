@@ -252,3 +252,56 @@ def test_ninja_rebuilds_when_a_header_changes_and_not_otherwise(tmp_path):
     third = ninja()
     assert third.returncode == 0 and "no work to do" not in third.stdout
     assert "no work to do" in ninja().stdout
+
+
+def test_dry_run_says_what_it_would_build_and_writes_nothing(tmp_path, capsys):
+    scene(tmp_path)
+    assert main(["scene", "build", str(tmp_path / "scene.toml"), "--dry-run"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("[would build]") == 2 and not (tmp_path / "out dir").exists()
+    assert not (tmp_path / ".fxtool-cache").exists()
+    run(tmp_path)
+    capsys.readouterr()
+    assert main(["scene", "build", str(tmp_path / "scene.toml"), "--dry-run", "-v"]) == 0
+    out = capsys.readouterr().out
+    assert "[would build]" not in out and out.count("[cached]") == 2
+
+
+def test_no_progress_bar_when_piped(tmp_path):
+    scene(tmp_path)
+    env = dict(os.environ, PYTHONPATH=str(SRC))
+    r = subprocess.run([sys.executable, "-m", "fxtool", "scene", "build", str(tmp_path / "scene.toml"), "-j", "2"],
+                       env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "\r" not in r.stderr + r.stdout and "[built]" in r.stdout
+
+
+def test_progress_bar_on_a_terminal(tmp_path):
+    import pty
+    scene(tmp_path)
+    env = dict(os.environ, PYTHONPATH=str(SRC))
+    master, slave = pty.openpty()
+    p = subprocess.Popen([sys.executable, "-m", "fxtool", "scene", "build", str(tmp_path / "scene.toml"), "-j", "1"],
+                         env=env, stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    seen = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # the terminal closed with the process
+            break
+        if not chunk:
+            break
+        seen += chunk
+    os.close(master)
+    assert p.wait(timeout=120) == 0
+    assert b"\r[" in seen and b"1/1 fx/e.fx" in seen
+
+
+def test_crlf_and_bom_sources_are_cache_hits_on_a_no_change_rebuild(tmp_path):
+    scene(tmp_path)
+    for f in (tmp_path / "fx" / "e.fx", tmp_path / "inc" / "lib.fxh"):
+        f.write_bytes(b"\xef\xbb\xbf" + f.read_bytes().replace(b"\n", b"\r\n"))
+    status, first = run(tmp_path)
+    assert status == 0 and first["cache"]["jobs_run"] == 1
+    status, again = run(tmp_path)
+    assert again["cache"]["jobs_run"] == 0 and again["counts"]["cache_hits"] == 2

@@ -70,7 +70,7 @@ def safe_run(job: Job) -> JobResult:
     except (Exception, RecursionError) as e:
         d = Diagnostic(E_INTERNAL, f"internal error while building {job.effect}: {type(e).__name__}: {e}",
                        Span(job.filename, 1, 1))
-        return JobResult({job.filename: C.digest(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
+        return JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
 
 
 def _quiet_worker():
@@ -111,11 +111,6 @@ def _run_all(jobs: list, n: int, progress) -> list:
 def _indexed(item):
     i, job = item
     return i, safe_run(job)
-
-
-def _inputs_match(inputs: dict) -> bool:
-    from .jobs import _hash_file
-    return all(_hash_file(p) == h for p, h in inputs.items())
 
 
 def _replay(cache: C.Cache, entry: dict):
@@ -167,7 +162,7 @@ def build(plan: Plan, opts: Options) -> Outcome:
     keys = [j.key() for j in jobs]
     for i, j in enumerate(jobs):
         entry = cache.get("a", keys[i])
-        if entry is not None and _inputs_match(entry["inputs"]):
+        if entry is not None and C.inputs_unchanged(entry["inputs"]):
             r = _replay(cache, entry)
             if r is not None:
                 results[i], from_cache[i] = r, True

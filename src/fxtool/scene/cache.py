@@ -28,8 +28,30 @@ def key(*parts) -> str:
     return digest(json.dumps(parts, sort_keys=True, separators=(",", ":"), default=str).encode())
 
 
+def bytes_hash(data: bytes) -> str:
+    """The hash of an input read as bytes (the effect a job carries)."""
+    return "b:" + digest(data)
+
+
 def text_hash(text: str) -> str:
-    return digest(text.encode("utf-8"))
+    """The hash of an input as the preprocessor read it (an include: text, newlines translated, no BOM)."""
+    return "t:" + digest(text.encode("utf-8"))
+
+
+def file_hash(path: str, kind: str = "t") -> str:
+    """An input file's current hash, read the way its recorded hash was made ("" when unreadable)."""
+    try:
+        if kind == "b":
+            with open(path, "rb") as f:
+                return bytes_hash(f.read())
+        with open(path, encoding="utf-8", errors="replace") as f:
+            return text_hash(f.read().removeprefix("\ufeff"))
+    except OSError:
+        return ""
+
+
+def inputs_unchanged(inputs: dict) -> bool:
+    return all(file_hash(p, h[:1]) == h for p, h in inputs.items())
 
 
 def tool_fingerprint() -> str:

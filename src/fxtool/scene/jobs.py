@@ -113,29 +113,20 @@ def run_job(job: Job) -> JobResult:
         effect = compile_effect(text, job.filename, job.defines, job.include_dirs)
     except FxError as e:
         secs["parse"] = time.perf_counter() - t0
-        inputs = {job.filename: C.digest(job.source)}
+        inputs = {job.filename: C.bytes_hash(job.source)}
         for p in job.candidates:
-            inputs.setdefault(p, _hash_file(p))
+            inputs.setdefault(p, C.file_hash(p))
         # Where an include is missing the inputs are not known: such a failure is never replayed from cache.
         known = not any(d.code in ("E0102", "E0105", "E0006") for d in e.diagnostics)
         return JobResult(inputs, [], list(e.diagnostics), [], secs, loaded=False, cacheable=known)
     secs["parse"] = time.perf_counter() - t0
     files = effect.source.files if effect.source is not None else effect.files
     inputs = {os.path.abspath(p): C.text_hash(t) for p, t in files.items() if not p.startswith("<")}
-    inputs[job.filename] = C.digest(job.source)
+    inputs[job.filename] = C.bytes_hash(job.source)
     out = JobResult(inputs, [], [], [], secs)
     for ti, task in enumerate(job.tasks):
         _run_task(job, effect, ti, task, out)
     return out
-
-
-def _hash_file(path: str) -> str:
-    try:
-        with open(path, encoding="utf-8", errors="replace") as f:
-            text = f.read()
-    except OSError:
-        return ""
-    return C.text_hash(text.removeprefix("\ufeff"))
 
 
 def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
