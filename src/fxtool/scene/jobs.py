@@ -1,8 +1,8 @@
 """Job units of a scene build: self-contained, picklable (inputs by content, outputs as bytes), run anywhere.
 
-A job is one effect file under one set of defines: it is preprocessed and parsed once, then every variant
-that shares that preprocessed form (different fixed uniforms, different pass selections) is specialised and
-emitted from the same model. The job carries the effect's bytes; its includes are read from the include
+A job is one effect file under one set of defines: it is preprocessed and parsed once, by one worker, then
+every variant that shares that preprocessed form (different fixed uniforms, different pass selections) is
+specialised and emitted from the same model. Jobs are queued by effect file. The job carries the effect's bytes; its includes are read from the include
 folders named in the job (the front end reads them itself), and the files read come back with their hashes.
 
 Canonical form of a specialised pass (merging, cache level b): the deterministic text the backend emits for
