@@ -60,7 +60,7 @@ def samples_build(tmp_path_factory):
         techniques = ["pixel_lit"]
         uniforms = { light_count_active = 0, specular_power = 8 }
     """))
-    status = main(["scene", "build", str(root / "scene.toml"), "-j", "2"])
+    status = main(["scene", "build", str(root / "scene.toml"), "-j", "2", "--verify"])
     return root, status, report(root)
 
 
