@@ -103,7 +103,7 @@ def _build(args) -> int:
 
     from ..diagnostics import Span, error
     from ..scene import load, plan
-    from ..scene.build import Options, build, write_report
+    from ..scene.build import E_WRITE, Options, build, write_report
     from ..scene.depfile import write as write_depfile
     t0 = time.perf_counter()
     m = load(args.manifest)
@@ -141,7 +141,7 @@ def _build(args) -> int:
                 target = os.path.relpath(report_path) if not args.report else args.report
                 write_depfile(args.depfile, target, outcome.inputs)
         except OSError as e:
-            raise error("E0908", f"cannot write {e.filename or 'output'}: {e.strerror or e}",
+            raise error(E_WRITE, f"cannot write {e.filename or 'output'}: {e.strerror or e}",
                         Span(args.report or args.depfile or m.path, 1, 1)) from None
     w(f"scene: {c['requested']} requested, {c['excluded']} excluded, {c['merged']} merged, {c['unique']} unique: "
       f"{c['emitted']} emitted, {c['cache_hits']} from cache, {c['failed']} failed "
@@ -171,7 +171,8 @@ def _gc(args) -> int:
     from ..scene.cache import gc
     if not os.path.isdir(args.cache):
         from ..diagnostics import Span, error
-        raise error("E0908", "no such cache folder", Span(args.cache, 1, 1))
+        from ..scene.build import E_WRITE
+        raise error(E_WRITE, "no such cache folder", Span(args.cache, 1, 1))
     r = gc(args.cache, args.max_size)
     sys.stdout.write(f"gc: removed {r['removed']} of {r['entries']} entries, "
                      f"{r['bytes_before']} -> {r['bytes_after']} bytes\n")

@@ -131,12 +131,12 @@ def run_job(job: Job) -> JobResult:
 
 def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
     from ..proc.reach import pass_entries, reach
-    from ..proc.specialize import operation_count, specialize
+    from ..proc.specialize import E_FIXED, operation_count, specialize
     secs = out.seconds
     for name, span in task.uniform_spans.items():
         g = effect.global_(name)
         if g is None or not g.is_uniform:
-            out.diagnostics.append(Diagnostic("E0906", f"{job.effect} has no uniform '{name}' to fix (ignored)",
+            out.diagnostics.append(Diagnostic(E_FIXED, f"{job.effect} has no uniform '{name}' to fix (ignored)",
                                               span, "warning"))
     t0 = time.perf_counter()
     try:
