@@ -12,9 +12,10 @@ def atomic_path(path: str, keep_mode: bool = True):
     """Yield a temporary path in the target's folder; on success it replaces `path`, on error it is removed."""
     folder = os.path.dirname(os.path.abspath(path))
     ext = os.path.splitext(path)[1]  # writers such as PIL and np.save pick the format from the extension
-    fd, tmp = tempfile.mkstemp(prefix=".fxtool-", suffix=".tmp" + ext, dir=folder)
-    os.close(fd)
-    try:
+    tmp = None
+    try:  # from the temporary file's creation on: a Ctrl-C between two statements must not leave it behind
+        fd, tmp = tempfile.mkstemp(prefix=".fxtool-", suffix=".tmp" + ext, dir=folder)
+        os.close(fd)
         yield tmp
         if keep_mode:
             try:
@@ -23,9 +24,25 @@ def atomic_path(path: str, keep_mode: bool = True):
                 pass
         os.replace(tmp, path)
     except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
+        if tmp is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
         raise
+
+
+@contextlib.contextmanager
+def uninterrupted():
+    """Ctrl-C (SIGINT) waits until the block ends: wrap a short write so it is whole or absent, never torn."""
+    import signal
+    import threading
+    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)  # a pending Ctrl-C is raised here
 
 
 def write_atomic(path: str, text: str) -> None:

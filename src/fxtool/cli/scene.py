@@ -26,10 +26,11 @@ def _jobs(text: str) -> int:
 
 
 def add_arguments(parser) -> None:
+    from .common import add_output_format
     sub = parser.add_subparsers(dest="scene_command", metavar="{plan,build,gc}")
     p = sub.add_parser("plan", help="count and list the variants a manifest would build (emits nothing)")
     p.add_argument("manifest", help="scene manifest (TOML)")
-    p.add_argument("--output-format", choices=("text", "json"), default="text")
+    add_output_format(p)
     b = sub.add_parser("build", help="build the manifest's variants into its out folder")
     b.add_argument("manifest", help="scene manifest (TOML)")
     b.add_argument("-j", dest="jobs", type=_jobs, default=0, metavar="N",
@@ -103,7 +104,8 @@ def _build(args) -> int:
 
     from ..diagnostics import Span, error
     from ..scene import load, plan
-    from ..scene.build import E_WRITE, Options, build, write_report
+    from ..scene.build import E_WRITE, Options, build
+    from .common import write_report
     from ..scene.depfile import write as write_depfile
     t0 = time.perf_counter()
     m = load(args.manifest)
@@ -136,6 +138,7 @@ def _build(args) -> int:
     c = report["counts"]
     if not args.dry_run or args.report:
         try:
+            os.makedirs(os.path.dirname(os.path.abspath(report_path)), exist_ok=True)
             write_report(report_path, report)
             if args.depfile and not args.dry_run:
                 target = os.path.relpath(report_path) if not args.report else args.report

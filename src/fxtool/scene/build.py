@@ -1,20 +1,18 @@
 """`scene build`: plan, look up the cache, run the missing jobs in a process pool, write outputs and the report."""
 from __future__ import annotations
 
-import json
 import os
 import signal
 import time
 from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostic, Span
-from ..outfile import atomic_path
+from ..outfile import atomic_path, uninterrupted
 from . import cache as C
 from .jobs import Job, JobResult, PassOut, Task, diag_in, run_job
 from .plan import Plan, canonical, glsl_targets
 
 SCHEMA = "fxtool.scene/1"
-E_INTERNAL = "E0999"
 E_WRITE = "E0908"
 
 
@@ -68,7 +66,7 @@ def safe_run(job: Job) -> JobResult:
     try:
         return run_job(job)
     except (Exception, RecursionError) as e:
-        d = Diagnostic(E_INTERNAL, f"internal error while building {job.effect}: {type(e).__name__}: {e}",
+        d = Diagnostic("E0999", f"internal error while building {job.effect}: {type(e).__name__}: {e}",
                        Span(job.filename, 1, 1))
         return JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
 
@@ -143,9 +141,8 @@ def _write_bytes(path: str, data: bytes) -> bool:
     except OSError:
         pass
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as f:
-            f.write(data)
+    with uninterrupted(), atomic_path(path) as tmp, open(tmp, "wb") as f:
+        f.write(data)
     return True
 
 
@@ -287,10 +284,3 @@ def _report_diag(m, d: Diagnostic) -> dict:
         out["file"] = m.rel(out["file"])
     return out
 
-
-def write_report(path: str, report: dict) -> None:
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    with atomic_path(path) as tmp:
-        with open(tmp, "w", encoding="utf-8") as f:
-            json.dump(report, f, indent=2)
-            f.write("\n")

@@ -13,7 +13,7 @@ import hashlib
 import json
 import os
 
-from ..outfile import atomic_path
+from ..outfile import atomic_path, uninterrupted
 
 MAGIC = b"fxtool-scene-cache 1\n"
 _FINGERPRINT = None
@@ -120,11 +120,10 @@ class Cache:
         os.makedirs(os.path.dirname(path), exist_ok=True)
         tag = os.path.join(self.root, "CACHEDIR.TAG")
         if not os.path.exists(tag):
-            with atomic_path(tag, keep_mode=False) as tmp, open(tmp, "w") as f:
+            with uninterrupted(), atomic_path(tag, keep_mode=False) as tmp, open(tmp, "w") as f:
                 f.write("Signature: 8a477f597d28d172789f06886806bc55\n# fxtool scene cache; see `fxtool scene gc`\n")
-        with atomic_path(path, keep_mode=False) as tmp:
-            with open(tmp, "wb") as f:
-                f.write(MAGIC + digest(payload).encode("ascii") + b"\n\0" + payload)
+        with uninterrupted(), atomic_path(path, keep_mode=False) as tmp, open(tmp, "wb") as f:
+            f.write(MAGIC + digest(payload).encode("ascii") + b"\n\0" + payload)
 
 
 def parse_size(text: str):
