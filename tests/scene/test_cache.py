@@ -305,3 +305,14 @@ def test_crlf_and_bom_sources_are_cache_hits_on_a_no_change_rebuild(tmp_path):
     assert status == 0 and first["cache"]["jobs_run"] == 1
     status, again = run(tmp_path)
     assert again["cache"]["jobs_run"] == 0 and again["counts"]["cache_hits"] == 2
+
+
+def test_a_failure_from_a_missing_include_is_not_replayed_once_the_file_exists(tmp_path):
+    scene(tmp_path)
+    e = tmp_path / "fx" / "e.fx"
+    e.write_text('#include "late.fxh"\n' + e.read_text())
+    status, rep = run(tmp_path)
+    assert status == 2 and {d["code"] for d in rep["diagnostics"]} == {"E0102"}
+    (tmp_path / "inc" / "late.fxh").write_text("// now here\n")
+    status, rep = run(tmp_path)
+    assert status == 0 and rep["counts"]["emitted"] == 2

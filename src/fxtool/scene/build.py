@@ -6,7 +6,7 @@ import signal
 import time
 from dataclasses import dataclass, field
 
-from ..diagnostics import Diagnostic, Span
+from ..diagnostics import E_UNREADABLE, Diagnostic, Span
 from ..outfile import atomic_path, uninterrupted
 from . import cache as C
 from .jobs import Job, JobResult, PassOut, Task, diag_in, run_job
@@ -49,7 +49,7 @@ def make_jobs(plan: Plan, verify: bool) -> tuple:
                     sources[f] = fh.read()
             except OSError as e:
                 sources[f] = None
-                diags.append(Diagnostic("E0006", f"cannot read file: {e.strerror or e}", Span(f, 1, 1)))
+                diags.append(Diagnostic(E_UNREADABLE, f"cannot read file: {e.strerror or e}", Span(f, 1, 1)))
         if sources[f] is None:
             continue
         v0 = variants[0]
@@ -57,7 +57,7 @@ def make_jobs(plan: Plan, verify: bool) -> tuple:
         tasks = [Task(f"{stem}/{v.name}", v.shown, v.uniforms, v.uniform_spans, v.selections, m.targets,
                       target_in_name, list(v.scanned)) for v in variants]
         jobs.append(Job(v0.effect, f, sources[f], dict(v0.defines), list(m.include_dirs), tasks,
-                        sorted(plan.scans[f].files), verify))
+                        sorted(plan.scans[f].files), verify, not plan.scans[f].missing))
     return jobs, diags
 
 
@@ -65,8 +65,9 @@ def safe_run(job: Job) -> JobResult:
     """run_job, with an unexpected exception turned into a diagnosed failure of this job alone."""
     try:
         return run_job(job)
-    except (Exception, RecursionError) as e:
-        d = Diagnostic("E0999", f"internal error while building {job.effect}: {type(e).__name__}: {e}",
+    except (Exception, RecursionError) as e:  # one broken effect must not cost the build
+        from ..lint.engine import INTERNAL
+        d = Diagnostic(INTERNAL, f"internal error while building {job.effect}: {type(e).__name__}: {e}",
                        Span(job.filename, 1, 1))
         return JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
 

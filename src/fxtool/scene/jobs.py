@@ -46,6 +46,7 @@ class Job:
     tasks: list
     candidates: list = field(default_factory=list)  # files the text scan can include (cached load failures)
     verify: bool = False
+    includes_found: bool = True  # every #include the text scan saw resolved (a load failure may be cached)
 
     def key(self) -> str:
         """Cache level a: fxtool, every option, the effect's bytes and its defines."""
@@ -117,8 +118,7 @@ def run_job(job: Job) -> JobResult:
         for p in job.candidates:
             inputs.setdefault(p, C.file_hash(p))
         # Where an include is missing the inputs are not known: such a failure is never replayed from cache.
-        known = not any(d.code in ("E0102", "E0105", "E0006") for d in e.diagnostics)
-        return JobResult(inputs, [], list(e.diagnostics), [], secs, loaded=False, cacheable=known)
+        return JobResult(inputs, [], list(e.diagnostics), [], secs, loaded=False, cacheable=job.includes_found)
     secs["parse"] = time.perf_counter() - t0
     files = effect.source.files if effect.source is not None else effect.files
     inputs = {os.path.abspath(p): C.text_hash(t) for p, t in files.items() if not p.startswith("<")}
@@ -190,7 +190,7 @@ def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
 def _emit(spec, technique: str, p, target: str, task: Task, fixed: dict, numpy_names: dict) -> dict:
     """The files of one pass for one target, names relative to the task folder."""
     if target == "numpy":
-        from ..back.numpy import generate_source
+        from ..back.numpy import E_ENTRY, generate_source
         files = {}
         for b in (p.vertex_shader, p.pixel_shader):
             if b is None:
@@ -202,7 +202,7 @@ def _emit(spec, technique: str, p, target: str, task: Task, fixed: dict, numpy_n
             files[name] = data
         if not files:
             from ..diagnostics import error
-            raise error("G0101", f"pass '{p.name}' of technique '{technique}' has no shaders", p.span)
+            raise error(E_ENTRY, f"pass '{p.name}' of technique '{technique}' has no shaders", p.span)
         return files
     from ..back.glsl import emit_pass
     prog = emit_pass(spec, technique, p.name, target)

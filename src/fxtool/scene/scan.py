@@ -26,6 +26,7 @@ class Scan:
     files: list = field(default_factory=list)  # the effect and every include found, absolute paths
     identifiers: set = field(default_factory=set)
     everything: bool = False  # token pasting or a computed include: any define may matter
+    missing: bool = False  # an #include that resolves nowhere (the files a load reads are not all known)
     techniques: list = field(default_factory=list)  # [(technique, [pass, ...])] as written in the effect
 
     def mentions(self, name: str) -> bool:
@@ -60,7 +61,7 @@ def scan(path: str, include_dirs: list) -> Scan:
         for m in _INCLUDE.finditer(code):
             quoted, angled, other = m.groups()
             if other is not None:
-                s.everything = True  # #include MACRO: the file depends on the defines
+                s.everything = s.missing = True  # #include MACRO: the file depends on the defines
                 continue
             name = (quoted if quoted is not None else angled).replace("\\", "/")
             here = os.path.dirname(p)
@@ -70,6 +71,8 @@ def scan(path: str, include_dirs: list) -> Scan:
                 if os.path.isfile(cand):
                     todo.append(cand)
                     break
+            else:
+                s.missing = True
         s.identifiers.update(_IDENT.findall(_COMMENT_OR_STRING.sub(" ", text)))
         if p == os.path.abspath(path):
             s.techniques = techniques_of(code)
