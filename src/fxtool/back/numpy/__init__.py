@@ -29,10 +29,11 @@ class CompiledShader:
         self.nan_sites = namespace["NAN_SITES"]
         self.can_discard = namespace["CAN_DISCARD"]
 
-    def __call__(self, inputs, uniforms=None, textures=None, n=None, quads=False):
+    def __call__(self, inputs, uniforms=None, textures=None, n=None, quads=False, block=None):
         """quads=True: every 4 lanes are a 2x2 pixel quad (x, y), (x+1, y), (x, y+1), (x+1, y+1), which gives
-        ddx/ddy/fwidth their screen-space meaning (D3D9's coarse derivatives); otherwise they are 0."""
-        return self._fn(inputs, uniforms, textures, n, quads)
+        ddx/ddy/fwidth their screen-space meaning (D3D9's coarse derivatives); otherwise they are 0.
+        block: lanes per block (a multiple of 4; default runtime.BLOCK_LANES, docs/numpy.md)."""
+        return self._fn(inputs, uniforms, textures, n, quads, block)
 
     def nan_source(self, site_id):
         """(file, line, source text) of a `nan_line` value, or None for 0."""

@@ -497,15 +497,14 @@ class NumpyGenerator:
                 "def _run(_I, _U, _T, _n, _st):"]
         out += body
         out += ["", "",
-                "def shader(inputs, uniforms=None, textures=None, n=None, quads=False):",
+                "def shader(inputs, uniforms=None, textures=None, n=None, quads=False, block=None):",
                 "    \"\"\"Run the entry point over a batch: inputs by semantic, uniforms by name, textures by sampler.",
                 "    quads=True: every 4 lanes are a 2x2 pixel quad (x, y), (x+1, y), (x, y+1), (x+1, y+1), which",
-                "    gives ddx/ddy/fwidth their screen-space meaning; otherwise they are 0.\"\"\"",
-                "    inputs = inputs or {}",
-                "    _n = _rt.batch_size(inputs, n)",
-                "    _st = _rt.State(_n, NAN_CHECKS, quads)",
+                "    gives ddx/ddy/fwidth their screen-space meaning; otherwise they are 0. The lanes run in blocks",
+                "    of `block` lanes (default _rt.BLOCK_LANES) so that temporaries stay in cache.\"\"\"",
                 "    with np.errstate(all='ignore'):",
-                "        return _run(inputs, uniforms or {}, textures or {}, _n, _st)", ""]
+                "        return _rt.run_blocked(_run, inputs or {}, uniforms or {}, textures or {}, n, quads,",
+                "                               NAN_CHECKS, block)", ""]
         return "\n".join(out)
 
     def entry_call(self, ind):

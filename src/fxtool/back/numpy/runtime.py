@@ -586,6 +586,36 @@ def batch_size(inputs, n=None):
     return 1 if n is None else n
 
 
+BLOCK_LANES = 16384  # lanes per block: measured with benchmarks/bench_numpy.py --blocks (docs/numpy.md)
+
+
+def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=None):
+    """Run a generated `_run` over the batch in blocks of lanes, each block's outputs written into arrays
+    allocated once. Blocks are multiples of 4 lanes, so 2x2 quads stay whole; lanes see nothing of each other
+    outside a quad, so every lane computes exactly what one call over the whole batch computes."""
+    total = batch_size(inputs, n)
+    block = BLOCK_LANES if block is None else max(4, int(block) - int(block) % 4)
+    per_lane = {}
+    for k, v in inputs.items():
+        a = v if isinstance(v, np.ndarray) else np.asarray(v)
+        if a.ndim == 0 or a.shape[0] != total:
+            per_lane = None  # not a plain batch: one call, which reports the problem as it always has
+            break
+        per_lane[k] = a
+    if per_lane is None or total <= block or (quads and total % 4):
+        return run(inputs, uniforms, textures, total, State(total, nan_checks, quads))
+    out = None
+    for lo in range(0, total, block):
+        hi = min(lo + block, total)
+        part = run({k: a[lo:hi] for k, a in per_lane.items()}, uniforms, textures, hi - lo,
+                   State(hi - lo, nan_checks, quads))
+        if out is None:
+            out = {k: np.empty((total,) + v.shape[1:], v.dtype) for k, v in part.items()}
+        for k, v in part.items():
+            out[k][lo:hi] = v
+    return out
+
+
 def uniform(uniforms, name, desc):
     """Convert a uniform value to its HLSL shape (scalar (), vector (n,), matrix (R, C), arrays lead)."""
     v = uniforms[name]
