@@ -1,10 +1,16 @@
-"""Benchmark: generated NumPy for the seed's Oren-Nayar pixel shader against hand-written NumPy (time and peak memory).
+"""Benchmark: generated NumPy for Oren-Nayar (vector and guarded dot forms) against an expert's hand-written NumPy.
 
-Run: PYTHONPATH=src python benchmarks/bench_numpy.py [--full] [--repeat 5]
-Default 100 000 pixels (quick on a shared machine); --full uses 1 000 000. Reports medians of the runs and
-ratios measured in the same run, plus the overhead of a varying `if` executed under masks.
+Run: PYTHONPATH=src python benchmarks/bench_numpy.py [--sizes 10000,1000000,10000000] [--repeat 5] [--blocks]
+For samples/brdf/oren_nayar.fx `ps_on_rewrite` (vector form) and `ps_on_dot` (guarded dot form), float32, at each
+size: the median time of the runs and the peak memory (tracemalloc) of the generated shader and of the expert
+baseline, and their ratios, measured in the same run (interleaved, so machine load hits both alike). The
+baseline is fixed (issue 14): each input component a separate 1-D float32 array, dot products and normalize as
+sums of products with one reciprocal square root, np.clip / np.maximum for saturate / max, the output assembled
+once with np.empty((N, 4)) and column writes, no blocking. --blocks sweeps the lanes per block (4k-64k) at the
+largest size up to 10^6. Last, the overhead of a varying `if` executed under masks against `?:`.
 """
 import argparse
+import os
 import statistics
 import sys
 import time
@@ -16,35 +22,73 @@ import numpy as np
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 
-import fxtool  # noqa: E402
-from fxtool.back.numpy import compile_entry  # noqa: E402
+import fxtool
+from fxtool.back.numpy import compile_entry
+
+F = np.float32
 
 
-def hand_written(normal_world, light_world, view_world, roughness, albedo, light_color):
-    """The seed's listing (van Ouwerkerk's rewrite) in idiomatic vectorized NumPy, float32."""
-    def dot(a, b):  # faster than einsum or (a * b).sum(-1) for 3-vectors on large batches
-        return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+def _unit(x, y, z):
+    r = F(1) / np.sqrt(x * x + y * y + z * z)
+    return x * r, y * r, z * r
 
-    def normalize(v):
-        return v / np.sqrt(dot(v, v))[:, None]
 
-    normal = normalize(normal_world)
-    light = normalize(light_world)
-    view = normalize(view_world)
-    r2 = roughness * roughness
-    a = 1 - 0.5 * r2 / (r2 + 0.33)
-    b = 0.45 * r2 / (r2 + 0.09)
-    cos_i = np.fmin(np.fmax(dot(normal, light), 0), 1)
-    cos_r = np.fmin(np.fmax(dot(normal, view), 0), 1)
-    sin_theta = np.sqrt((1 - cos_i * cos_i) * (1 - cos_r * cos_r))
-    light_plane = normalize(light - cos_i[:, None] * normal)
-    view_plane = normalize(view - cos_r[:, None] * normal)
-    cos_phi = np.fmin(np.fmax(dot(light_plane, view_plane), 0), 1)
-    diffuse = cos_i * (a + b * (cos_phi * sin_theta / np.fmax(cos_i, cos_r)))
-    out = np.empty((len(diffuse), 4), np.float32)
-    out[:, :3] = (albedo * light_color) * diffuse[:, None]
+def _output(n, albedo, diffuse):
+    out = np.empty((n, 4), F)
+    out[:, 0] = albedo[0] * diffuse
+    out[:, 1] = albedo[1] * diffuse
+    out[:, 2] = albedo[2] * diffuse
     out[:, 3] = 1
     return out
+
+
+def expert_rewrite(normal_world, light_world, view_world, roughness, albedo):
+    """ps_on_rewrite (van Ouwerkerk's vector form) as a NumPy expert writes it."""
+    nx, ny, nz = _unit(normal_world[:, 0], normal_world[:, 1], normal_world[:, 2])
+    lx, ly, lz = _unit(light_world[:, 0], light_world[:, 1], light_world[:, 2])
+    vx, vy, vz = _unit(view_world[:, 0], view_world[:, 1], view_world[:, 2])
+    r2 = F(roughness) * F(roughness)
+    a = F(1) - F(0.5) * r2 / (r2 + F(0.33))
+    b = F(0.45) * r2 / (r2 + F(0.09))
+    cos_i = np.clip(nx * lx + ny * ly + nz * lz, 0, 1)
+    cos_r = np.clip(nx * vx + ny * vy + nz * vz, 0, 1)
+    sin_theta = np.sqrt((1 - cos_i * cos_i) * (1 - cos_r * cos_r))
+    px, py, pz = _unit(lx - cos_i * nx, ly - cos_i * ny, lz - cos_i * nz)
+    qx, qy, qz = _unit(vx - cos_r * nx, vy - cos_r * ny, vz - cos_r * nz)
+    cos_phi = np.clip(px * qx + py * qy + pz * qz, 0, 1)
+    diffuse = cos_i * (a + b * (cos_phi * sin_theta / np.maximum(cos_i, cos_r)))
+    return _output(len(diffuse), albedo, diffuse)
+
+
+def expert_dot(normal_world, light_world, view_world, roughness, albedo):
+    """ps_on_dot (the guarded dot form) as a NumPy expert writes it."""
+    def safe_unit(x, y, z):
+        r = F(1) / np.sqrt(np.maximum(x * x + y * y + z * z, F(1e-30)))
+        return x * r, y * r, z * r
+
+    nx, ny, nz = safe_unit(normal_world[:, 0], normal_world[:, 1], normal_world[:, 2])
+    lx, ly, lz = safe_unit(light_world[:, 0], light_world[:, 1], light_world[:, 2])
+    vx, vy, vz = safe_unit(view_world[:, 0], view_world[:, 1], view_world[:, 2])
+    n_dot_l = np.clip(nx * lx + ny * ly + nz * lz, 0, 1)
+    n_dot_v = np.clip(nx * vx + ny * vy + nz * vz, 0, 1)
+    s = lx * vx + ly * vy + lz * vz - n_dot_l * n_dot_v
+    t = np.maximum(np.maximum(n_dot_l, n_dot_v), F(1e-7))
+    sigma = min(F(roughness), F(1e3))
+    sigma2 = sigma * sigma
+    a = F(1) - F(0.5) * sigma2 / (sigma2 + F(0.33))
+    b = F(0.45) * sigma2 / (sigma2 + F(0.09))
+    diffuse = n_dot_l * (a + b * np.maximum(s, 0) / t)
+    return _output(len(diffuse), albedo, diffuse)
+
+
+FORMS = (("vector form", "ps_on_rewrite", expert_rewrite), ("guarded dot form", "ps_on_dot", expert_dot))
+
+
+def make_inputs(n, seed=0):
+    rng = np.random.default_rng(seed)
+    inputs = {k: rng.normal(size=(n, 3)).astype(F) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2")}
+    inputs["TEXCOORD1"][:, 2] = np.abs(inputs["TEXCOORD1"][:, 2]) + 0.1
+    return inputs
 
 
 BRANCHY = r"""
@@ -82,54 +126,81 @@ def measure(fn, repeat):
     return statistics.median(times), peak
 
 
+def timed(fn, repeat):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return times
+
+
+def peak_memory(fn):
+    tracemalloc.start()
+    fn()
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    return peak
+
+
+def compare(gen, base, repeat):
+    """(median time, peak) of gen and of base, the runs interleaved in rounds so that load hits both alike."""
+    tg, tb = [], []
+    for _ in range(2):
+        tg += timed(gen, (repeat + 1) // 2)
+        tb += timed(base, (repeat + 1) // 2)
+    return statistics.median(tg), peak_memory(gen), statistics.median(tb), peak_memory(base)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--full", action="store_true", help="1 000 000 pixels (default 100 000)")
-    ap.add_argument("--n", type=int, default=None, help="number of pixels")
+    ap.add_argument("--sizes", default="10000,1000000,10000000", help="lane counts, comma-separated")
     ap.add_argument("--repeat", type=int, default=5, help="runs per measurement (median reported)")
+    ap.add_argument("--blocks", action="store_true", help="also sweep the lanes per block, 4k-64k")
     args = ap.parse_args(argv)
-    n = args.n or (1_000_000 if args.full else 100_000)
-    rng = np.random.default_rng(0)
-    inputs = {k: rng.normal(size=(n, 3)).astype(np.float32) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2")}
-    inputs["TEXCOORD1"][:, 2] = np.abs(inputs["TEXCOORD1"][:, 2]) + 0.1
-    uniforms = {"roughness": 0.5}
-    effect = fxtool.load(REPO / "samples" / "oren_nayar.fx")
-    ps = compile_entry(effect, "ps_main")
-    albedo = np.full(3, 0.8, np.float32)
-    light_color = np.ones(3, np.float32)
-    r = np.float32(0.5)
+    sizes = [int(float(x)) for x in args.sizes.split(",")]
+    effect = fxtool.load(REPO / "samples" / "brdf" / "oren_nayar.fx")
+    uniforms = {"roughness": 0.5, "albedo": (0.8, 0.8, 0.8)}
+    albedo = np.full(3, 0.8, F)
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; float32; median of {args.repeat}")
+    for label, entry, expert in FORMS:
+        ps = compile_entry(effect, entry)
+        print(f"Oren-Nayar {label} ({entry}): generated vs expert NumPy")
+        for n in sizes:
+            inputs = make_inputs(n)
+            t0, t1, t2 = inputs["TEXCOORD0"], inputs["TEXCOORD1"], inputs["TEXCOORD2"]
 
-    def gen():
-        return ps(inputs, uniforms)["COLOR0"]
+            def gen():
+                return ps(inputs, uniforms)["COLOR0"]
 
-    def hand():
-        with np.errstate(all="ignore"):
-            return hand_written(inputs["TEXCOORD0"], inputs["TEXCOORD1"], inputs["TEXCOORD2"], r, albedo, light_color)
+            def base():
+                with np.errstate(all="ignore"):
+                    return expert(t0, t1, t2, 0.5, albedo)
 
-    with np.errstate(all="ignore"):
-        g, h = gen(), hand()
-        assert np.array_equal(np.isnan(g), np.isnan(h))  # NaN where both directions graze, in both
-        diff = np.nanmax(np.abs(g - h))
-    # interleave the measurements so machine load affects both alike
-    tg, mg = measure(gen, args.repeat)
-    th, mh = measure(hand, args.repeat)
-    tg2, _ = measure(gen, args.repeat)
-    th2, _ = measure(hand, args.repeat)
-    tg, th = min(tg, tg2), min(th, th2)
-    print(f"Oren-Nayar pixel shader (seed rewrite), float32, {n} pixels, median of {args.repeat}:")
-    print(f"  generated   {tg * 1e3:8.1f} ms   peak {mg / 2**20:7.1f} MiB")
-    print(f"  hand-written{th * 1e3:8.1f} ms   peak {mh / 2**20:7.1f} MiB")
-    print(f"  time ratio {tg / th:.2f}x (target <= 1.3x), memory ratio {mg / mh:.2f}x (target <= 2x), "
-          f"max |difference| {diff:.2e}")
+            g, h = gen(), base()
+            assert np.allclose(g, h, rtol=1e-4, atol=1e-5, equal_nan=True), "generated and expert disagree"
+            del g, h
+            tg, mg, tb, mb = compare(gen, base, args.repeat)
+            print(f"  {n:>9} lanes  generated {tg * 1e3:9.2f} ms {mg / 2**20:8.1f} MiB   expert {tb * 1e3:9.2f} ms "
+                  f"{mb / 2**20:8.1f} MiB   time {tg / tb:.2f}x  memory {mg / mb:.2f}x")
+        if args.blocks:
+            n = min(max(sizes), 1_000_000)
+            inputs = make_inputs(n)
+            row = []
+            for block in (4096, 8192, 16384, 32768, 65536, n):
+                row.append(f"{block}: {statistics.median(timed(lambda: ps(inputs, uniforms, block=block), args.repeat)) * 1e3:.1f} ms")
+            print(f"  lanes per block at {n} lanes: " + ", ".join(row))
+    print(f"(targets at 10^6 lanes: time <= 0.8x, memory <= 0.5x; load average now {os.getloadavg()[0]:.1f})")
 
+    n = min(sizes[-1], 1_000_000)
+    inputs = make_inputs(n)
     e2 = fxtool.loads(BRANCHY, filename="branchy.fx")
     pb = compile_entry(e2, "ps_branch")
     psel = compile_entry(e2, "ps_select")
     i2 = {"TEXCOORD0": inputs["TEXCOORD0"], "TEXCOORD1": inputs["TEXCOORD2"]}
     assert np.allclose(pb(i2)["COLOR0"], psel(i2)["COLOR0"])
-    tb, mb = measure(lambda: pb(i2), args.repeat)
-    ts, ms = measure(lambda: psel(i2), args.repeat)
-    print(f"Varying if under masks vs the same shader with ?: (select), {n} pixels:")
+    tb, mb, ts, ms = compare(lambda: pb(i2), lambda: psel(i2), args.repeat)
+    print(f"Varying if under masks vs the same shader with ?: (select), {n} lanes:")
     print(f"  masked if {tb * 1e3:8.1f} ms  peak {mb / 2**20:6.1f} MiB;  select {ts * 1e3:8.1f} ms  "
           f"peak {ms / 2**20:6.1f} MiB;  overhead {tb / ts:.2f}x")
     return 0

@@ -501,7 +501,7 @@ class NumpyGenerator:
                 "    \"\"\"Run the entry point over a batch: inputs by semantic, uniforms by name, textures by sampler.",
                 "    quads=True: every 4 lanes are a 2x2 pixel quad (x, y), (x+1, y), (x, y+1), (x+1, y+1), which",
                 "    gives ddx/ddy/fwidth their screen-space meaning; otherwise they are 0. The lanes run in blocks",
-                "    of `block` lanes (default _rt.BLOCK_LANES) so that temporaries stay in cache.\"\"\"",
+                "    of `block` lanes (default runtime.BLOCK_LANES) so that temporaries stay in cache.\"\"\"",
                 "    with np.errstate(all='ignore'):",
                 "        return _rt.run_blocked(_run, inputs or {}, uniforms or {}, textures or {}, n, quads,",
                 "                               NAN_CHECKS, block)", ""]

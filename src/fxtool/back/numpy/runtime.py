@@ -281,7 +281,8 @@ def round_(x):
 
 
 def saturate(x):
-    return np.fmin(np.fmax(x, 0.0), 1.0)  # fmax/fmin drop NaN: saturate(NaN) = 0
+    t = np.fmax(x, 0.0)  # fmax/fmin drop NaN: saturate(NaN) = 0
+    return np.fmin(t, 1.0, out=t) if type(t) is np.ndarray else np.fmin(t, 1.0)  # in place: a fresh array
 
 
 def clamp(x, lo, hi):
@@ -289,7 +290,8 @@ def clamp(x, lo, hi):
 
 
 def rsqrt(x):
-    return 1.0 / np.sqrt(x)
+    t = np.sqrt(x)
+    return np.divide(1.0, t, out=t) if type(t) is np.ndarray and t.dtype.kind == "f" else 1.0 / t
 
 
 def rcp(x):
@@ -332,9 +334,17 @@ def radians(x):
 def dot(a, b):
     """dot of (..., n) vectors; the component loop beats einsum for n <= 4 on large batches."""
     n = np.shape(a)[-1]
+    if type(a) is np.ndarray and a.ndim > 1:
+        p = a * b
+        if p.dtype.kind == "f" and p.dtype.itemsize >= 4:  # a BLAS row sum (BLAS has no float16)
+            return p @ np.ones(n, p.dtype)  # twice the speed of the component loop on (N, 3)
     out = a[..., 0] * b[..., 0]
+    inplace = type(out) is np.ndarray  # every product has out's shape and dtype, so += rounds as + does
     for k in range(1, n):
-        out = out + a[..., k] * b[..., k]
+        if inplace:
+            out += a[..., k] * b[..., k]
+        else:
+            out = out + a[..., k] * b[..., k]
     return out
 
 
@@ -347,7 +357,9 @@ def distance(a, b):
 
 
 def normalize(v):
-    return v / np.sqrt(dot(v, v))[..., None]
+    d = dot(v, v)
+    d = np.sqrt(d, out=d) if type(d) is np.ndarray else np.sqrt(d)
+    return v / d[..., None]
 
 
 def cross(a, b):
