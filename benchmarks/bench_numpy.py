@@ -179,7 +179,8 @@ def main(argv=None):
 
             g, h = gen(), base()
             both = np.isfinite(g) & np.isfinite(h)  # np.clip/np.maximum keep a NaN that HLSL's saturate/max drop
-            assert both.mean() > 0.999 and np.allclose(g[both], h[both], rtol=1e-4, atol=1e-5), "results disagree"
+            agree = np.isfinite(g) == np.isfinite(h)  # NaN where both directions graze, in both
+            assert agree.mean() > 0.9999 and np.allclose(g[both], h[both], rtol=1e-4, atol=1e-5), "results disagree"
             del g, h
             tg, mg, tb, mb = compare(gen, base, args.repeat)
             print(f"  {n:>9} lanes  generated {tg * 1e3:9.2f} ms {mg / 2**20:8.1f} MiB   expert {tb * 1e3:9.2f} ms "
