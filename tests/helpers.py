@@ -1,11 +1,17 @@
 """Paths and small helpers shared by the test modules (import as `from helpers import ...`)."""
+import difflib
+import os
 from pathlib import Path
+
+import pytest
 
 REPO = Path(__file__).resolve().parent.parent
 SAMPLES = REPO / "samples"
 SRC = REPO / "src"
 CORPUS = REPO / "tests" / "corpus" / "dxsdk9" / "Direct3D"
 BROKEN_SAMPLES = {"part3_verbatim_broken.fx"}
+# Snapshots (lint fixtures' .snap, the golden outputs of the backends) are rewritten instead of compared when set.
+UPDATE_SNAPSHOTS = os.environ.get("FXTOOL_UPDATE_SNAPSHOTS") == "1"
 
 
 def all_samples():
@@ -31,3 +37,24 @@ def pass_effect_text(globals_: str, params: str, args: str, body: str) -> str:
             f"float4 ps_main({params}) : COLOR {{ {body} }}\n"
             "technique t { pass p { VertexShader = compile vs_3_0 vs_main(); "
             f"PixelShader = compile ps_3_0 ps_main({args}); }} }}\n")
+
+
+def assert_snapshot(path: Path, text: str, test: str) -> None:
+    """Compare `text` with the checked-in snapshot `path`: a unified diff on failure, rewritten when
+    FXTOOL_UPDATE_SNAPSHOTS=1. `test` is the test file to name in the regeneration command."""
+    name = os.path.relpath(path, REPO)
+    if UPDATE_SNAPSHOTS:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+        return
+    again = (f"If the change is intended, regenerate and review the diff:\n"
+             f"    FXTOOL_UPDATE_SNAPSHOTS=1 python3 -m pytest -q {test} && git diff -- {os.path.dirname(name)}")
+    if not path.is_file():
+        pytest.fail(f"{name} is missing.\n{again}", pytrace=False)
+    old = path.read_text()
+    if old != text:
+        diff = "".join(difflib.unified_diff(old.splitlines(True), text.splitlines(True),
+                                            f"{name} (checked in)", f"{name} (emitted now)"))
+        if len(diff) > 20000:
+            diff = diff[:20000] + "\n... (diff cut at 20000 characters)\n"
+        pytest.fail(f"{name} differs from what is emitted now:\n{diff}\n{again}", pytrace=False)

@@ -17,12 +17,11 @@ import pytest
 from fxtool.cli import main
 from fxtool.lint import engine, output, registry
 from fxtool.lint.config import Config, ConfigCache, collect_files, matches_pattern
-from helpers import REPO
+from helpers import REPO, UPDATE_SNAPSHOTS as UPDATE, assert_snapshot
 
 ROOT = REPO
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 SAMPLES = ROOT / "samples"
-UPDATE = os.environ.get("FXTOOL_UPDATE_SNAPSHOTS") == "1"
 _EXPECT = re.compile(r"expect:\s*((?:[A-Z]\d{3}[\s,]*)+)")
 
 
@@ -104,9 +103,7 @@ def test_fixture_findings_match_hand_markers_and_snapshot(code):
     assert len(path.read_text().splitlines()) > len(got) + 10
     snap = FIXTURES / f"{code}.snap"
     text = output.render_concise([res])
-    if UPDATE:
-        snap.write_text(text)
-    assert text == snap.read_text()
+    assert_snapshot(snap, text, "tests/lint/test_lint.py")
 
 
 # ---------------------------------------------------------------------------- the seed listings

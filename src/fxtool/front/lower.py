@@ -1058,7 +1058,9 @@ class Lowerer:
                 cur = N.Convert(NumericType(frm.base, to.rows, to.cols), sp, cur, shape_kind, explicit)
             if cur.type.base != to.base:
                 if isinstance(cur, N.Literal) and not explicit:
-                    return N.Literal(to, sp, _cast_literal(cur.value, to.base))
+                    value = _cast_literal(cur.value, to.base)
+                    if value is not None:  # None: an infinite float to int, left to run time
+                        return N.Literal(to, sp, value)
                 cur = N.Convert(to, sp, cur, "base", explicit)
             return cur
         if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):

@@ -2,18 +2,37 @@
 from __future__ import annotations
 
 import math
+import operator as op
 
 from ..ir import nodes as N
 from ..ir.types import NumericType
 
 
+_OPS = {"+": op.add, "-": op.sub, "*": op.mul, "<": op.lt, ">": op.gt, "<=": op.le, ">=": op.ge,
+        "==": op.eq, "!=": op.ne}
+
+
 def cast_scalar(v, base: str):
-    """A Python number/bool converted as HLSL converts to `base`."""
+    """A Python number/bool converted as HLSL converts to `base` (integers are 32-bit and wrap), or None
+    for an infinite or NaN float converted to an integer (no defined value: left to run time)."""
     if base == "bool":
         return bool(v)
     if base in ("int", "uint"):
-        return int(v)
+        if isinstance(v, float) and not math.isfinite(v):
+            return None
+        return _wrap(int(v), base)
     return float(v)
+
+
+def _wrap(v: int, base: str) -> int:
+    v &= 0xFFFFFFFF
+    return v - (1 << 32) if base == "int" and v >= 1 << 31 else v
+
+
+def _int_div(a: int, b: int) -> int:
+    """C's integer division: the quotient truncated toward zero."""
+    q = abs(a) // abs(b)
+    return q if (a < 0) == (b < 0) else -q
 
 
 def const_value(e: N.Expr):
@@ -31,22 +50,21 @@ def const_value(e: N.Expr):
     if isinstance(e, N.Unary):
         v = const_value(e.operand)
         if isinstance(v, (int, float)):
-            return -v if e.op == "-" else v if e.op == "+" else (not v) if e.op == "!" else ~int(v)
+            return _typed(e, -v if e.op == "-" else v if e.op == "+" else (not v) if e.op == "!" else ~int(v))
         return None
     if isinstance(e, N.Binary):
         a, b = const_value(e.left), const_value(e.right)
         if isinstance(a, (int, float)) and isinstance(b, (int, float)):
             try:
-                import operator as op
-                fn = {"+": op.add, "-": op.sub, "*": op.mul, "<": op.lt, ">": op.gt, "<=": op.le, ">=": op.ge,
-                      "==": op.eq, "!=": op.ne}.get(e.op)
+                fn = _OPS.get(e.op)
                 if fn:
-                    return fn(a, b)
+                    return _typed(e, fn(a, b))
                 if e.op == "/":
-                    return a / b if e.type.is_float else int(a / b)
-                if e.op == "%":  # C's remainder: the sign of the dividend (Python's % takes the divisor's)
-                    r = math.fmod(a, b)
-                    return r if e.type.is_float else int(r)
+                    return a / b if e.type.is_float else _typed(e, _int_div(int(a), int(b)))
+                if e.op == "%":  # C's remainder: the sign of the dividend (fmod for floats)
+                    if e.type.is_float:
+                        return math.fmod(a, b)
+                    return _typed(e, int(a) - int(b) * _int_div(int(a), int(b)))
                 if e.op in ("&&", "||"):
                     return (bool(a) and bool(b)) if e.op == "&&" else (bool(a) or bool(b))
             except (ZeroDivisionError, OverflowError, ValueError):  # fmod(x, 0) is a ValueError
@@ -59,6 +77,12 @@ def const_value(e: N.Expr):
     return None
 
 
+def _typed(e: N.Expr, v):
+    """An integer result wrapped to the expression's 32-bit type (comparisons stay bool)."""
+    base = getattr(e.type, "base", None)
+    return _wrap(int(v), base) if base in ("int", "uint") and not isinstance(v, bool) else v
+
+
 def _flat(vals):
     """The components of constant parts in order, or None if one part is not constant."""
     if any(v is None for v in vals):
@@ -67,7 +91,6 @@ def _flat(vals):
     for v in vals:
         flat.extend(v if isinstance(v, tuple) else (v,))
     return tuple(flat)
-
 
 
 def static_value(e):
@@ -79,7 +102,8 @@ def static_value(e):
     if isinstance(e, N.Convert) and e.kind == "base" and isinstance(e.type, NumericType):
         v = static_value(e.expr)
         if isinstance(v, tuple):
-            return tuple(cast_scalar(x, e.type.base) for x in v)
+            vals = tuple(cast_scalar(x, e.type.base) for x in v)
+            return None if None in vals else vals
     v = const_value(e)
     if isinstance(v, (tuple, bool, int, float)):
         return v

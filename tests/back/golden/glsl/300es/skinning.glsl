@@ -1,0 +1,184 @@
+// ==== skinned_2_bones.p0.vert
+#version 300 es
+// fxtool: skinning.fx, technique skinned_2_bones, pass p0, vertex shader vs_skin (vs_2_0)
+precision highp float;
+precision highp int;
+
+struct vs_out {
+    vec4 pos_clip;
+    vec2 uv_texture;
+    vec3 normal_world;
+};
+struct vs_in {
+    vec4 pos_object;
+    vec3 blend_weights;
+    vec4 blend_indices;
+    vec3 normal_object;
+    vec2 uv_texture;
+};
+uniform mat4x3 bones[26];
+uniform mat4 object_to_clip;
+uniform mat4 object_to_world;
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec3 a_BLENDWEIGHT0;
+layout(location = 2) in vec4 a_BLENDINDICES0;
+layout(location = 3) in vec3 a_NORMAL0;
+layout(location = 4) in vec2 a_TEXCOORD0;
+out vec2 v_TEXCOORD0;
+out vec3 v_TEXCOORD1;
+
+vs_out vs_skin(vs_in input_)
+{
+    // compile-time arguments of the pass
+    const int bone_count = 2;
+    vs_out output_;
+    ivec4 indices = ivec4(input_.blend_indices.zyxw * 255.001953);
+    vec3 pos_object = vec3(0.0);
+    vec3 normal_object = vec3(0.0);
+    float last_weight = 1.0;
+    for (int i = 0; i < bone_count - 1; i++)
+    {
+        float weight = input_.blend_weights[i];
+        last_weight -= weight;
+        pos_object += bones[indices[i]] * input_.pos_object * weight;
+        normal_object += mat3(bones[indices[i]]) * input_.normal_object * weight;
+    }
+    pos_object += bones[indices[bone_count - 1]] * input_.pos_object * last_weight;
+    normal_object += mat3(bones[indices[bone_count - 1]]) * input_.normal_object * last_weight;
+    output_.pos_clip = object_to_clip * vec4(pos_object, 1.0);
+    output_.normal_world = mat3(object_to_world) * normal_object;
+    output_.uv_texture = input_.uv_texture;
+    return output_;
+}
+
+void main()
+{
+    vs_out fx_result = vs_skin(vs_in(a_POSITION0, a_BLENDWEIGHT0, a_BLENDINDICES0, a_NORMAL0, a_TEXCOORD0));
+    gl_Position = fx_result.pos_clip;
+    v_TEXCOORD0 = fx_result.uv_texture;
+    v_TEXCOORD1 = fx_result.normal_world;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;  // D3D clip-space z [0, w] -> GL [-w, w]
+}
+// ==== skinned_2_bones.p0.frag
+#version 300 es
+// fxtool: skinning.fx, technique skinned_2_bones, pass p0, pixel shader ps_main (ps_2_0)
+precision highp float;
+precision highp int;
+
+struct ps_in {
+    vec2 uv_texture;
+    vec3 normal_world;
+};
+uniform vec3 light_world;
+uniform vec3 light_color;
+uniform vec3 ambient_color;
+uniform sampler2D skin_sampler;  // unit 0
+in vec2 v_TEXCOORD0;
+in vec3 v_TEXCOORD1;
+layout(location = 0) out vec4 o_COLOR0;
+
+vec4 ps_main(ps_in input_)
+{
+    vec3 normal_world = normalize(input_.normal_world);
+    float n_dot_l = clamp(dot(normal_world, normalize(light_world)), 0.0, 1.0);
+    vec4 albedo = texture(skin_sampler, input_.uv_texture);
+    return vec4(albedo.xyz * (ambient_color + light_color * n_dot_l), albedo.w);
+}
+
+void main()
+{
+    vec4 fx_result = ps_main(ps_in(v_TEXCOORD0, v_TEXCOORD1));
+    o_COLOR0 = fx_result;
+}
+// ==== skinned_4_bones.p0.vert
+#version 300 es
+// fxtool: skinning.fx, technique skinned_4_bones, pass p0, vertex shader vs_skin (vs_2_0)
+precision highp float;
+precision highp int;
+
+struct vs_out {
+    vec4 pos_clip;
+    vec2 uv_texture;
+    vec3 normal_world;
+};
+struct vs_in {
+    vec4 pos_object;
+    vec3 blend_weights;
+    vec4 blend_indices;
+    vec3 normal_object;
+    vec2 uv_texture;
+};
+uniform mat4x3 bones[26];
+uniform mat4 object_to_clip;
+uniform mat4 object_to_world;
+layout(location = 0) in vec4 a_POSITION0;
+layout(location = 1) in vec3 a_BLENDWEIGHT0;
+layout(location = 2) in vec4 a_BLENDINDICES0;
+layout(location = 3) in vec3 a_NORMAL0;
+layout(location = 4) in vec2 a_TEXCOORD0;
+out vec2 v_TEXCOORD0;
+out vec3 v_TEXCOORD1;
+
+vs_out vs_skin(vs_in input_)
+{
+    // compile-time arguments of the pass
+    const int bone_count = 4;
+    vs_out output_;
+    ivec4 indices = ivec4(input_.blend_indices.zyxw * 255.001953);
+    vec3 pos_object = vec3(0.0);
+    vec3 normal_object = vec3(0.0);
+    float last_weight = 1.0;
+    for (int i = 0; i < bone_count - 1; i++)
+    {
+        float weight = input_.blend_weights[i];
+        last_weight -= weight;
+        pos_object += bones[indices[i]] * input_.pos_object * weight;
+        normal_object += mat3(bones[indices[i]]) * input_.normal_object * weight;
+    }
+    pos_object += bones[indices[bone_count - 1]] * input_.pos_object * last_weight;
+    normal_object += mat3(bones[indices[bone_count - 1]]) * input_.normal_object * last_weight;
+    output_.pos_clip = object_to_clip * vec4(pos_object, 1.0);
+    output_.normal_world = mat3(object_to_world) * normal_object;
+    output_.uv_texture = input_.uv_texture;
+    return output_;
+}
+
+void main()
+{
+    vs_out fx_result = vs_skin(vs_in(a_POSITION0, a_BLENDWEIGHT0, a_BLENDINDICES0, a_NORMAL0, a_TEXCOORD0));
+    gl_Position = fx_result.pos_clip;
+    v_TEXCOORD0 = fx_result.uv_texture;
+    v_TEXCOORD1 = fx_result.normal_world;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;  // D3D clip-space z [0, w] -> GL [-w, w]
+}
+// ==== skinned_4_bones.p0.frag
+#version 300 es
+// fxtool: skinning.fx, technique skinned_4_bones, pass p0, pixel shader ps_main (ps_2_0)
+precision highp float;
+precision highp int;
+
+struct ps_in {
+    vec2 uv_texture;
+    vec3 normal_world;
+};
+uniform vec3 light_world;
+uniform vec3 light_color;
+uniform vec3 ambient_color;
+uniform sampler2D skin_sampler;  // unit 0
+in vec2 v_TEXCOORD0;
+in vec3 v_TEXCOORD1;
+layout(location = 0) out vec4 o_COLOR0;
+
+vec4 ps_main(ps_in input_)
+{
+    vec3 normal_world = normalize(input_.normal_world);
+    float n_dot_l = clamp(dot(normal_world, normalize(light_world)), 0.0, 1.0);
+    vec4 albedo = texture(skin_sampler, input_.uv_texture);
+    return vec4(albedo.xyz * (ambient_color + light_color * n_dot_l), albedo.w);
+}
+
+void main()
+{
+    vec4 fx_result = ps_main(ps_in(v_TEXCOORD0, v_TEXCOORD1));
+    o_COLOR0 = fx_result;
+}
