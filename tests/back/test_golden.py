@@ -9,12 +9,12 @@ import os
 from pathlib import Path
 
 import pytest
+from helpers import REPO, UPDATE_SNAPSHOTS, all_samples, assert_snapshot
 
 import fxtool
 from fxtool.back.glsl import TARGET_NAMES, emit_pass
 from fxtool.back.numpy import generate_source
 from fxtool.diagnostics import FxError, format_short
-from helpers import REPO, UPDATE_SNAPSHOTS, all_samples, assert_snapshot
 
 GOLDEN = Path(__file__).resolve().parent / "golden"
 THIS = "tests/back/test_golden.py"

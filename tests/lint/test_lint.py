@@ -13,11 +13,12 @@ from contextlib import redirect_stderr, redirect_stdout
 from pathlib import Path
 
 import pytest
+from helpers import REPO, assert_snapshot
+from helpers import UPDATE_SNAPSHOTS as UPDATE
 
 from fxtool.cli import main
 from fxtool.lint import engine, output, registry
 from fxtool.lint.config import Config, ConfigCache, collect_files, matches_pattern
-from helpers import REPO, UPDATE_SNAPSHOTS as UPDATE, assert_snapshot
 
 ROOT = REPO
 FIXTURES = Path(__file__).resolve().parent / "fixtures"

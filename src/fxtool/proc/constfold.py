@@ -7,7 +7,6 @@ import operator as op
 from ..ir import nodes as N
 from ..ir.types import NumericType
 
-
 _OPS = {"+": op.add, "-": op.sub, "*": op.mul, "<": op.lt, ">": op.gt, "<=": op.le, ">=": op.ge,
         "==": op.eq, "!=": op.ne}
 
