@@ -1,18 +1,56 @@
-"""A non-editable install ships the grammar as package data and runs from outside the source tree."""
+"""Packaging: the wheel holds every subpackage and the grammar, carries the version from fxtool.__version__,
+and, installed outside the source tree, finds its grammar; the core import stays light."""
 import os
+import re
 import subprocess
 import sys
+import zipfile
 
-from helpers import REPO, SAMPLES
+import pytest
+from helpers import REPO, SAMPLES, SRC
 
 
-def test_non_editable_install_finds_grammar(tmp_path):
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory):
+    """The wheel pip builds from the working tree (once per test run)."""
+    out = tmp_path_factory.mktemp("wheel")
+    r = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation",
+                        "-w", str(out), str(REPO)], capture_output=True, text=True, timeout=300, cwd=out)
+    assert r.returncode == 0, r.stderr[-3000:]
+    (path,) = out.glob("fxtool-*.whl")
+    return path
+
+
+def test_wheel_holds_every_subpackage_and_the_grammar(wheel):
+    names = set(zipfile.ZipFile(wheel).namelist())
+    sources = sorted(os.path.relpath(os.path.join(d, f), SRC).replace(os.sep, "/")
+                     for d, _, files in os.walk(SRC / "fxtool", followlinks=True)  # grammars/ is a link
+                     for f in files if f.endswith(".py"))
+    assert len(sources) > 50
+    assert [s for s in sources if s not in names] == []
+    packages = {os.path.dirname(s) for s in sources}
+    # a folder without __init__.py would be a namespace package, which packages.find leaves out
+    assert sorted(p for p in packages if f"{p}/__init__.py" not in names) == []
+    assert {"fxtool/run", "fxtool/cli", "fxtool/back/numpy", "fxtool/lint/rules", "fxtool/grammars"} <= packages
+    grammar = zipfile.ZipFile(wheel).read("fxtool/grammars/fx.lark").decode()
+    assert grammar == (REPO / "grammars" / "fx.lark").read_text()
+
+
+def test_version_is_written_once(wheel):
+    import fxtool
+    meta = zipfile.ZipFile(wheel).read(f"fxtool-{fxtool.__version__}.dist-info/METADATA").decode()
+    assert f"\nVersion: {fxtool.__version__}\n" in meta
+    text = (REPO / "pyproject.toml").read_text()
+    assert re.search(r'(?m)^dynamic = \["version"\]', text) and not re.search(r'(?m)^version = "', text)
+
+
+def test_installed_wheel_finds_grammar(tmp_path, wheel):
     target = tmp_path / "site"
-    r = subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--no-build-isolation",
-                        "--target", str(target), str(REPO)], capture_output=True, text=True, timeout=300,
-                       cwd=tmp_path)
+    r = subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", str(target),
+                        str(wheel)], capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert r.returncode == 0, r.stderr[-3000:]
     assert (target / "fxtool" / "grammars" / "fx.lark").is_file()
+    assert not (target / "fxtool" / "grammars").is_symlink()
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     env["PYTHONPATH"] = str(target)
     env["XDG_CACHE_HOME"] = str(tmp_path / "cache")  # a fresh parser cache: the grammar is really read

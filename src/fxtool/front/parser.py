@@ -16,13 +16,10 @@ MAX_NESTING = 200  # deeper () [] {} nesting is rejected: later passes recurse, 
 _PARSER = None
 
 
-def grammar_path() -> Path:
-    """The grammar shipped as package data (fxtool.grammars), or the source tree's grammars/ folder."""
-    here = Path(__file__).resolve().parent.parent
-    for cand in (here / "grammars" / "fx.lark", here.parent.parent / "grammars" / "fx.lark"):
-        if cand.is_file():
-            return cand
-    raise FileNotFoundError("fxtool grammar fx.lark not found")
+def grammar_text() -> str:
+    """fx.lark, the package data of fxtool.grammars (the top-level grammars/ folder; src/fxtool/grammars links to it)."""
+    from importlib.resources import files
+    return files("fxtool.grammars").joinpath("fx.lark").read_text(encoding="utf-8")
 
 
 class TypeNames:
@@ -83,7 +80,7 @@ def get_parser():
     global _PARSER
     if _PARSER is None:
         from lark import Lark
-        text = grammar_path().read_text(encoding="utf-8")
+        text = grammar_text()
         cache_dir = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "fxtool"
         cache = True
         try:
