@@ -1,5 +1,5 @@
 // Oren-Nayar diffuse with van Ouwerkerk's rewrite: the seed's listing verbatim in the pixel shader (only
-// the input reads adapted), roughness as an annotated uniform. See GUIDE section 7 for its accuracy.
+// the input reads adapted), roughness as an annotated uniform. Its accuracy: docs/design.md.
 float4x4 object_to_world : WORLD;
 float4x4 object_to_clip : WORLDVIEWPROJECTION;
 float3 light_pos_world < string UIName = "Light position"; string Space = "World"; > = float3(0, 10, -10);

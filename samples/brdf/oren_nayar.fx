@@ -2,7 +2,7 @@
 // `fxtool stress`: normal, direction to light and direction to eye (world space, TEXCOORD0..2), and the
 // uniforms `roughness` and `albedo`. Every entry returns float4(albedo * diffuse, 1) where `diffuse` is
 // cos(theta_i) * (the model's BRDF times pi / albedo), i.e. the quantity the seed's listing calls `diffuse`.
-// Formulas: GUIDE.md section 7; Fujii 2012 ("A tiny improvement of Oren-Nayar reflectance model");
+// Formulas: docs/design.md (Oren-Nayar); Fujii 2012 ("A tiny improvement of Oren-Nayar reflectance model");
 // Portsmouth et al., JCGT 2025 ("EON: A practical energy-preserving rough diffuse BRDF").
 
 // 1: Application inputs

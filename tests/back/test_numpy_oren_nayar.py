@@ -106,7 +106,7 @@ def test_random_directions_against_float64_reference(effects, roughness):
     got_rw = run(effects["rewrite"], n, l, v, roughness)
     got_an = run(effects["angle"], n, l, v, roughness)
     assert np.abs(got_rw[:, 0] - ref_rw).max() < 2e-5
-    assert np.abs(got_an[:, 0] - ref_an).max() < 2e-4  # acos/tan lose more in float32 (GUIDE section 7)
+    assert np.abs(got_an[:, 0] - ref_an).max() < 2e-4  # acos/tan lose more in float32 (docs/design.md, Oren-Nayar accuracy)
     # float64 mode reproduces the float64 reference; float32 agrees with it within float32 accuracy
     got64 = run(effects["rewrite"], n, l, v, roughness, dtype="float64")
     np.testing.assert_allclose(got64[:, 0], ref_rw, rtol=1e-12, atol=1e-12)

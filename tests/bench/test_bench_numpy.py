@@ -88,7 +88,7 @@ def test_error_figures_agree_with_independent_float64(bench, entry):
 
 
 def test_float32_precision_ordering(bench):
-    """Sanity, not constants (GUIDE section 7): the dot form is the most accurate qualitative form."""
+    """Sanity, not constants (docs/design.md, Oren-Nayar accuracy): the dot form is the most accurate qualitative form."""
     _, res, _ = bench
     e = {r["entry"]: r["errors"]["max_abs"] for r in res["results"]}
     assert e["ps_on_dot"] < 1e-6

@@ -277,11 +277,11 @@ def test_include_search_order(tmp_path):
 
 
 def test_include_through_macro_and_nested_relative(tmp_path):
-    write(tmp_path / "sub" / "a.fxh", '#include "../shared.fxh"\nfloat a;\n')
-    write(tmp_path / "shared.fxh", "float shared;\n")
+    write(tmp_path / "sub" / "a.fxh", '#include "../common.fxh"\nfloat a;\n')
+    write(tmp_path / "common.fxh", "float shared;\n")
     pre = preprocess('#define HDR "sub/a.fxh"\n#include HDR\n', str(tmp_path / "m.fx"))
     assert code_lines(pre) == ["float shared;", "float a;"]
-    assert pre.locate(*find(pre, "shared"))[0] == str(tmp_path / "shared.fxh")
+    assert pre.locate(*find(pre, "shared"))[0] == str(tmp_path / "common.fxh")
 
 
 def test_include_escaping_the_folders_is_refused_and_never_read(tmp_path, monkeypatch):

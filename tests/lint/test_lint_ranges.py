@@ -41,7 +41,7 @@ def unit(rng, k):
 
 
 def directions(seed=1, k=20000):
-    """Random unit vectors plus the adversarial cases of GUIDE section 7: l = v = n, l = n, l = -v, near-normal."""
+    """Random unit vectors plus the adversarial cases of the Oren-Nayar forms (docs/design.md): l = v = n, l = n, l = -v, near-normal."""
     rng = np.random.default_rng(seed)
     n, l, v = unit(rng, k), unit(rng, k), unit(rng, k)
     l[:100] = n[:100]

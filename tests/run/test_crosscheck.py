@@ -19,7 +19,7 @@ from helpers import all_samples
 SIZE = (48, 48)
 RTOL, ATOL = 1e-5, 1e-6
 # Passes within float32 accuracy but not within 1e-5: Mesa's acos/tan/pow are not correctly rounded and the
-# angle forms amplify it (GUIDE section 7 measures 6e-5 for the angle form against float64). Bound: absolute.
+# angle forms amplify it (docs/design.md: the angle form's float32 error against float64). Bound: absolute.
 LOOSER = {("oren_nayar.fx", "on_angle"): 3e-4, ("oren_nayar_angle.fx", "oren_nayar_angle"): 3e-4,
           ("oren_nayar.fx", "eon_exact"): 5e-5,
           # the detail map is read at uv * DETAIL_SCALE (8): the coordinates' rounding difference grows with it

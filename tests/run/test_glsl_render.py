@@ -198,7 +198,7 @@ def test_part3_diffuse_lit_quad(gl_ctx):
 
 # --------------------------------------------------------------------------- Oren-Nayar at known angles
 def _oren_nayar_angles(n, l, v, sigma):
-    """The qualitative 1994 model in angle form (GUIDE §7), float64: cos(theta_i) (A + B max(0, cos(dphi))
+    """The qualitative 1994 model in angle form (docs/design.md), float64: cos(theta_i) (A + B max(0, cos(dphi))
     sin(alpha) tan(beta)); an independent formulation of the seed's vector rewrite."""
     theta_i = np.arccos(np.clip(np.sum(n * l, -1), -1, 1))
     theta_r = np.arccos(np.clip(np.sum(n * v, -1), -1, 1))

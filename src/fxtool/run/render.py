@@ -99,7 +99,7 @@ def standard_matrices(mesh, width, height):
     return m
 
 
-# convention names (GUIDE section 6) -> semantic
+# convention names (docs/design.md, the naming convention) -> semantic
 CONVENTION_NAMES = {"object_to_world": "WORLD", "world_to_view": "VIEW", "view_to_clip": "PROJECTION",
                     "object_to_view": "WORLDVIEW", "world_to_clip": "VIEWPROJECTION",
                     "object_to_clip": "WORLDVIEWPROJECTION", "world_to_object": "WORLDINVERSE",

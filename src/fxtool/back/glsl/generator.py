@@ -1,6 +1,6 @@
 """GLSL generator: turns one technique pass of the typed effect model into a vertex + fragment program and reflection.
 
-Matrix convention (GUIDE §4): an HLSL `floatRxC` becomes a GLSL `matRxC` holding the transpose, so GLSL column i
+Matrix convention (docs/design.md): an HLSL `floatRxC` becomes a GLSL `matRxC` holding the transpose, so GLSL column i
 is HLSL row i; then `mul(v, M)` is `M * v`, `mul(M, v)` is `v * M`, `M[i]` and constructors keep their order.
 """
 from __future__ import annotations
