@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The main job on the samples: install fxtool, lint every sample, transpile every technique pass of every
-# sample to GLSL 330 (validated by glslangValidator when it is installed) and render the Oren-Nayar sample.
+# The main job on the samples: install fxtool (into the active virtual environment, else .venv/ in the clone),
+# lint every sample, transpile every technique pass of every sample to GLSL 330 (validated by glslangValidator
+# when it is installed) and render the Oren-Nayar sample.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-python3 -m pip install -q --disable-pip-version-check '.[image]' || exit 2
+. tools/venv.sh  # PY: the active virtual environment's python, or .venv/ (created when missing)
+"$PY" -m pip install -q --disable-pip-version-check '.[image]' || exit 2
 out=out
 mkdir -p "$out/glsl"
 
@@ -32,4 +34,6 @@ fxtool reflect samples/seed/part3_verbatim_broken.fx && status=1
 echo
 echo "== fxtool render samples/oren_nayar.fx -> $out/oren_nayar.png"
 fxtool render samples/oren_nayar.fx --mesh sphere --size 256x256 -o "$out/oren_nayar.png" || status=1
+echo
+echo "fxtool is installed in $VIRTUAL_ENV; to use it from your shell: source $VIRTUAL_ENV/bin/activate"
 exit $status

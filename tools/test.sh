@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what the test suite needs (Debian packages for glslangValidator, SPIRV-Cross, make, ninja and Mesa's
-# EGL llvmpipe driver; the Python test extras) and runs the whole suite. Used by the README and by .ci/run.
+# EGL llvmpipe driver; the Python test extras, into the active virtual environment or else .venv/) and runs the
+# whole suite. Used by the README and by .ci/run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -22,12 +23,13 @@ if [ ${#need_apt[@]} -gt 0 ]; then
   fi
 fi
 
-python3 -m pip install -q --disable-pip-version-check -e '.[test]'
+. tools/venv.sh  # PY: the active virtual environment's python, or .venv/ (created when missing)
+"$PY" -m pip install -q --disable-pip-version-check -e '.[test]'
 
 # In CI the real-driver checks must run, not skip: fail here if a tool they need is missing.
 if [ "${CI:-}" = "true" ]; then
   command -v glslangValidator >/dev/null || { echo "tools/test.sh: glslangValidator missing in CI" >&2; exit 1; }
-  python3 -c 'import moderngl; moderngl.create_standalone_context(backend="egl", require=330).release()' \
+  "$PY" -c 'import moderngl; moderngl.create_standalone_context(backend="egl", require=330).release()' \
     || { echo "tools/test.sh: no headless GL 3.3 context (Mesa EGL) in CI" >&2; exit 1; }
 fi
-exec python3 -m pytest -q "$@"
+exec "$PY" -m pytest -q "$@"
