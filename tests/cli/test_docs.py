@@ -45,12 +45,14 @@ def test_relative_links_in_readme_and_docs_resolve():
 
 
 def test_design_doc_names_the_homes_the_readme_promises():
-    """README's "How it is built" sends readers to docs/design.md for conventions: the sections must exist."""
+    """README's "How it is built" sends readers to docs/design.md for conventions: the sections must exist, and
+    every module either names exists."""
     design = (REPO / "docs" / "design.md").read_text()
     for heading in ("## Where each concept lives", "## Matrices and `mul`", "## Clip space and depth",
                     "## VPOS, VFACE and front faces", "## NumPy calling conventions", "## The naming convention",
                     "## Oren–Nayar: the facts the tests rely on", "## Accepted language"):
         assert heading in design, heading
-    for path in re.findall(r"`((?:cli|lint|ir|back|proc|run|front|bench)/[\w/<>]+\.py)`", design):
-        if "<" not in path:
-            assert (REPO / "src" / "fxtool" / path).is_file(), path
+    readme = (REPO / "README.md").read_text()
+    named = re.findall(r"`((?:cli|lint|ir|back|proc|run|front|bench)/[\w/<>]+\.py)`", design + readme)
+    assert len(named) > 30
+    assert [p for p in named if "<" not in p and not (REPO / "src" / "fxtool" / p).is_file()] == []
