@@ -17,17 +17,23 @@ def atomic_path(path: str, keep_mode: bool = True):
         fd, tmp = tempfile.mkstemp(prefix=".fxtool-", suffix=".tmp" + ext, dir=folder)
         os.close(fd)
         yield tmp
-        if keep_mode:
-            try:
-                os.chmod(tmp, os.stat(path).st_mode & 0o7777)
-            except OSError:
-                pass
+        os.chmod(tmp, _target_mode(path, keep_mode))  # mkstemp makes 0600; outputs are ordinary files
         os.replace(tmp, path)
     except BaseException:
         if tmp is not None:
             with contextlib.suppress(OSError):
                 os.unlink(tmp)
         raise
+
+
+def _target_mode(path: str, keep_mode: bool) -> int:
+    """The existing file's mode when kept, else what open() would give a new file (0666 less the umask)."""
+    if keep_mode:
+        with contextlib.suppress(OSError):
+            return os.stat(path).st_mode & 0o7777
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
 
 
 @contextlib.contextmanager

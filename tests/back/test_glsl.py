@@ -239,6 +239,22 @@ def test_cli_write_is_atomic(tmp_path, monkeypatch):
     assert sorted(os.listdir(out)) == ["main.p0.vert"]  # no temporary files left behind
 
 
+def test_cli_outputs_get_ordinary_file_modes(tmp_path):
+    """New outputs get 0666 less the umask, as open() gives (the atomic temporary is 0600); a rewritten
+    output keeps its mode."""
+    out = tmp_path / "o"
+    old_umask = os.umask(0o022)
+    try:
+        assert cli_main(["glsl", os.path.join(SAMPLES, "seed", "part3_diffuse.fx"), "-o", str(out)]) == 0
+        assert {oct(p.stat().st_mode & 0o777) for p in out.iterdir()} == {oct(0o644)}
+        vert = next(out.glob("*.vert"))
+        vert.chmod(0o640)
+        assert cli_main(["glsl", os.path.join(SAMPLES, "seed", "part3_diffuse.fx"), "-o", str(out)]) == 0
+        assert vert.stat().st_mode & 0o777 == 0o640
+    finally:
+        os.umask(old_umask)
+
+
 def test_cli_writes_every_pass_the_target_can_express(tmp_path, capsys):
     """A pass 100es cannot express is a diagnostic; the other passes are still written (exit 1). When no
     requested pass can be expressed, nothing is written (exit 2)."""
