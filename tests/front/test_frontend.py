@@ -358,7 +358,7 @@ def test_syntax_errors(src, code, line, col):
     ("float g(float a, float b) { return a; } float f() { return g(1); }", "E0208", "takes 2 arguments, 1 given"),
     ("float g(float3x3 a) { return 1; } float f() { return g(true ? 1 : 2, 1); }", "E0208", "takes 1 argument"),
     ("float g(float a) { return a; } float g(int a) { return a; } float f(sampler2D s) { return g(s); }", "E0202", "no matching overload"),
-    ("float f() { return dot(1); }", "E0202", "'dot' takes 2 arguments"),
+    ("float f() { return dot(1); }", "E0208", "'dot' takes 2 arguments"),
     ("float f(float3 v) { return v.xw; }", "E0203", "invalid swizzle '.xw' on 'float3'"),
     ("float f(float4 v) { return v.xg; }", "E0203", "invalid swizzle"),
     ("float f(float4x4 m) { return m._m44; }", "E0203", "invalid matrix swizzle"),
@@ -428,7 +428,7 @@ def test_missing_return_analysis_through_loops():
     ("matrix<float, 4> m;", "E0001"),                                        # matrix<> needs rows and cols
     ("typedef float;", "E0001"),                                             # typedef without a name
     ("float f() { [unroll( for (;;) {} return 1; }", "E0001"),               # broken attribute
-    ("float3 v = {1, 2};", "E0204"),                                         # initializer component count
+    ("float3 v = {1, 2};", "E0208"),                                         # initializer component count
     ("float f(float x : ) { return x; }", "E0001"),                          # semantic without a name
     ("struct s { float a : POSITION };", "E0001"),                           # field without ';'
     ("float4 f(float4 v) { return v.; }", "E0001"),                          # member without a name

@@ -40,6 +40,10 @@ E_TECH_FUNCTION = "E0210"
 E_PROFILE = "E0211"
 E_CONST = "E0212"
 E_BAD_STMT = "E0213"
+E_RECURSION = "E0220"
+E_VS_DISCARD = "E0221"
+E_DIV_ZERO = "E0222"
+E_SWITCH_BREAK = "E0223"
 _UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
 _QUOTED = re.compile(r"'(\w+)'")
 
@@ -58,6 +62,8 @@ class Lowerer:
         self.effect = N.Effect(filename, [], [], [], [])
         self.func: Optional[N.Function] = None
         self.loop_depth = 0
+        self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
+        self.temps = 0
         self.hoisted: set = set()  # ids of for-init variables used after their loop
 
     # ------------------------------------------------------------------ utilities
@@ -124,6 +130,8 @@ class Lowerer:
             handler = getattr(self, "top_" + item.data, None)
             if handler is not None:
                 handler(item)
+        self.check_recursion()
+        self.check_vertex_discards()
         self.effect.warnings = self.warnings
         self.effect.files = self.pre.files
         self.effect.source = self.pre
@@ -132,6 +140,45 @@ class Lowerer:
             raise FxError(diags)
         self.effect.errors = diags
         return self.effect
+
+    def check_recursion(self):
+        """HLSL has no recursion (every call is inlined): a function that can reach itself is an error."""
+        calls = {id(f): [n for n in N.walk(f.body) if isinstance(n, N.Call)] for f in self.effect.functions
+                 if f.body is not None}
+        state: dict = {}  # id -> 1 on the stack, 2 done
+        reported: set = set()
+
+        def visit(f):
+            state[id(f)] = 1
+            for c in calls.get(id(f), ()):
+                g = c.function
+                if state.get(id(g)) == 1:
+                    if id(c) not in reported:
+                        reported.add(id(c))
+                        self.error(E_RECURSION, f"recursive call to '{g.name}' (HLSL functions cannot recurse)",
+                                   c.span)
+                elif id(g) not in state:
+                    visit(g)
+            state[id(f)] = 2
+
+        for f in self.effect.functions:
+            if f.body is not None and id(f) not in state:
+                visit(f)
+
+    def check_vertex_discards(self):
+        """`discard` and `clip` exist only in pixel shaders: a vertex shader that reaches one is an error."""
+        seen: set = set()
+        for tech in self.effect.techniques:
+            for ps in tech.passes:
+                b = ps.vertex_shader
+                if b is None or b.function is None or id(b.function) in seen:
+                    continue
+                seen.add(id(b.function))
+                site = _find_discard(b.function, set())
+                if site is not None:
+                    what = "discard" if isinstance(site, N.Discard) else "clip"
+                    self.error(E_VS_DISCARD, f"'{what}' in vertex shader '{b.function.name}' (only pixel shaders "
+                                             "can discard)", site.span)
 
     def top_empty_decl(self, t):
         pass
@@ -156,6 +203,18 @@ class Lowerer:
                 st.fields.append(f)
         self.types[st.name] = st  # only now: inside its own definition the struct is incomplete, as in C
         self.effect.structs.append(st)
+
+    def top_struct_var_decl(self, t: Tree):
+        """`struct S { ... } s;`: the struct, then variables of it."""
+        sdef, decls = t.children[0], t.children[1:]
+        self.top_struct_def(sdef)
+        self.top_var_decl(Tree("var_decl", [_type_token(sdef), *decls], t.meta))
+
+    def top_buffer_decl(self, t: Tree):
+        """`cbuffer`/`tbuffer` blocks: fxc accepts them for SM 2/3 and their members are plain uniforms."""
+        for c in t.children:
+            if isinstance(c, Tree) and c.data == "var_decl":
+                self.top_var_decl(c)
 
     def _split_decl(self, children):
         mods = []
@@ -203,6 +262,7 @@ class Lowerer:
                             var.texture = s.value
                 else:
                     var.init = self.initializer(init_node, ty)
+                    var.type = _sized(ty, var.init)
             elif "const" in mods and "static" in mods:
                 self.error(E_CONST, f"static const '{var.name}' needs an initializer", var.span)
             self.declare(var)
@@ -411,6 +471,14 @@ class Lowerer:
             return self.block(t)
         if d == "local_decl":
             return self.local_decl(t)
+        if d == "local_struct":
+            self.top_struct_def(t.children[0])
+            return None
+        if d == "local_struct_decl":
+            self.top_struct_def(t.children[0])
+            return self.local_decl(Tree("local_decl", [_type_token(t.children[0]), *t.children[1:]], t.meta))
+        if d == "switch_stmt":
+            return self.switch(t)
         if d == "expr_stmt":
             return N.ExprStmt(sp, self.expr(t.children[0]))
         if d == "empty_stmt":
@@ -433,8 +501,10 @@ class Lowerer:
             cond = self.condition(t.children[2]) if t.children[2] is not None else None
             step = self.expr(t.children[3]) if t.children[3] is not None else None
             self.loop_depth += 1
+            outer_switch, self.switch_depth = self.switch_depth, 0
             body = self.sub_stmt(t.children[4])
             self.loop_depth -= 1
+            self.switch_depth = outer_switch
             self.scopes.pop()
             if isinstance(init, N.DeclStmt):
                 for v in init.vars:
@@ -444,16 +514,22 @@ class Lowerer:
             attrs = self.attributes(t.children[0])
             cond = self.condition(t.children[1])
             self.loop_depth += 1
+            outer_switch, self.switch_depth = self.switch_depth, 0
             body = self.sub_stmt(t.children[2])
             self.loop_depth -= 1
+            self.switch_depth = outer_switch
             return N.While(sp, cond, body, attrs)
         if d == "do_stmt":
             attrs = self.attributes(t.children[0])
             self.loop_depth += 1
+            outer_switch, self.switch_depth = self.switch_depth, 0
             body = self.sub_stmt(t.children[1])
             self.loop_depth -= 1
+            self.switch_depth = outer_switch
             return N.DoWhile(sp, body, self.condition(t.children[2]), attrs)
         if d in ("break_stmt", "continue_stmt"):
+            if d == "break_stmt" and self.switch_depth:
+                return N.Break(sp)  # ends the innermost switch (see switch)
             if self.loop_depth == 0:
                 self.error(E_BAD_STMT, f"'{d[:-5]}' outside a loop", sp)
             return N.Break(sp) if d == "break_stmt" else N.Continue(sp)
@@ -472,6 +548,83 @@ class Lowerer:
         if d == "discard_stmt":
             return N.Discard(sp)
         raise AssertionError(d)
+
+    def temp(self, ty: Type, init: N.Expr, sp: Span) -> N.Variable:
+        """A compiler temporary local, `fx_tmpN` (a plain name, as GLSL and Python need one)."""
+        self.temps += 1
+        var = N.Variable(f"fx_tmp{self.temps}", ty, "local", sp, frozenset(), init=init)
+        if self.func is not None:
+            self.func.locals.append(var)
+        return var
+
+    def switch(self, t: Tree) -> N.Stmt:
+        """`switch` lowered to an if-chain with C fall-through: a flag `go` turns on at the matching label (or at
+        `default` when no label matches) and stays on through later groups until a `break` ends the switch.
+        Each group runs under `if (go)`; a group that ends in `break` switches the rest off."""
+        sp = self.span(t)
+        sel = self.expr(t.children[1])
+        if sel.type is ERROR:
+            return None
+        if not (isinstance(sel.type, NumericType) and sel.type.is_scalar):
+            self.error(E_TYPE, f"switch selector must be a scalar, not '{sel.type}'", sel.span)
+            return None
+        sel = self.convert(sel, INT)
+        groups = []  # [labels (int values or "default"), statements]
+        self.switch_depth += 1
+        self.scopes.append({})
+        for item in t.children[2:]:
+            if isinstance(item, Tree) and item.data in ("case_label", "default_label"):
+                if not groups or groups[-1][1]:
+                    groups.append([[], []])
+                if item.data == "default_label":
+                    groups[-1][0].append("default")
+                    continue
+                e = self.expr(item.children[0])
+                v = const_value(e)
+                if e.type is not ERROR and not isinstance(v, (int, float)):
+                    self.error(E_CONST, "case label must be a constant", e.span)
+                    continue
+                groups[-1][0].append(int(v) if v is not None else 0)
+            elif groups:
+                s = self.stmt(item)
+                if s is not None:
+                    groups[-1][1].append(s)
+            else:
+                self.error(E_BAD_STMT, "statement in a switch before any case label", self.span(item))
+        self.scopes.pop()
+        self.switch_depth -= 1
+        labels = [x for g in groups for x in g[0] if x != "default"]
+        if len(set(labels)) != len(labels):
+            self.error(E_REDEFINED, "duplicate case label in switch", sp)
+        sel_var = self.temp(INT, sel, sp)
+        go_var = self.temp(BOOL, N.Literal(BOOL, sp, False), sp)
+        ref = lambda v: N.VarRef(v.type, sp, v)  # noqa: E731
+        set_go = lambda value: N.ExprStmt(sp, N.Assign(BOOL, sp, "=", ref(go_var), N.Literal(BOOL, sp, value)))  # noqa: E731
+
+        def equals(values):
+            cond = None
+            for c in values:
+                test = N.Binary(BOOL, sp, "==", ref(sel_var), N.Literal(INT, sp, c))
+                cond = test if cond is None else N.Binary(BOOL, sp, "||", cond, test)
+            return cond
+
+        out = [N.DeclStmt(sp, [sel_var, go_var])]
+        for values, stmts in groups:
+            cond = equals([v for v in values if v != "default"])
+            if "default" in values:
+                none = equals(labels)
+                default = N.Literal(BOOL, sp, True) if none is None else N.Unary(BOOL, sp, "!", none)
+                cond = default if cond is None else N.Binary(BOOL, sp, "||", cond, default)
+            out.append(N.If(sp, cond, set_go(True), None))
+            ends = bool(stmts) and isinstance(stmts[-1], N.Break)
+            if ends:
+                stmts = stmts[:-1] + [set_go(False)]
+            for s in stmts:
+                for node in _switch_breaks(s):
+                    self.error(E_SWITCH_BREAK, "'break' inside a switch case must be its last statement "
+                                               "(an earlier break is not supported)", node.span)
+            out.append(N.If(sp, ref(go_var), N.Block(sp, stmts), None))
+        return N.Block(sp, out)
 
     def sub_stmt(self, t) -> N.Stmt:
         """A statement that forms its own scope (if/loop bodies)."""
@@ -509,6 +662,7 @@ class Lowerer:
             init = [r for r in rest if r is not None and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
             if init:
                 var.init = self.initializer(init[-1], ty)
+                var.type = _sized(ty, var.init)
             elif "const" in mods:
                 self.error(E_CONST, f"const '{var.name}' needs an initializer", var.span)
             self.declare(var)  # after the initializer, so `float x = x;` reads an outer x (C would read the new one)
@@ -542,17 +696,28 @@ class Lowerer:
             flat.extend(self.components(e))
         if any(e.type is ERROR for e in flat):
             return self.bad(sp, *flat)
+        if isinstance(ty, ArrayType) and ty.size == 0:
+            # `float a[] = {...}`: the size comes from the initializer (whole elements only)
+            per = len(list(_leaf_types(ty.elem)))
+            if per and flat and len(flat) % per == 0:
+                ty = ArrayType(ty.elem, len(flat) // per)
         leaves = list(_leaf_types(ty))
         if len(flat) != len(leaves):
-            self.error(E_TYPE, f"initializer has {len(flat)} components, '{ty}' needs {len(leaves)}", sp)
+            self.error(E_ARGS, f"initializer has {len(flat)} components, '{ty}' needs {len(leaves)}", sp)
             return self.bad(sp)
         return N.InitList(ty, sp, [self.convert(e, lt) for e, lt in zip(flat, leaves)])
 
     def components(self, e: N.Expr) -> list:
-        """Scalar components of a numeric expression (for initializer lists), as typed sub-expressions."""
+        """Scalar components of an expression (initializer lists, aggregate casts and constructors): vectors,
+        matrices row by row, struct fields and array elements in order, as typed sub-expressions."""
         t = e.type
         if isinstance(e, N.InitList):
             return list(e.elems)
+        if isinstance(t, StructType):
+            return [c for f in t.fields for c in self.components(N.Member(f.type, e.span, e, f))]
+        if isinstance(t, ArrayType):
+            return [c for i in range(t.size) for c in self.components(
+                N.Index(t.elem, e.span, e, N.Literal(INT, e.span, i)))]
         if not isinstance(t, NumericType) or t.is_scalar:
             return [e]
         if t.is_vector:
@@ -795,6 +960,7 @@ class Lowerer:
         sp = self.span(t)
         if target.type is ERROR:
             return self.bad(sp)
+        target = self.cast_target(target)
         self.check_lvalue(target)
         if not isinstance(target.type, NumericType):
             self.error(E_TYPE, f"operator '{op}' needs a numeric operand", sp)
@@ -831,6 +997,9 @@ class Lowerer:
                 base = "int"
         ot = NumericType(base, *shape)
         left, right = self.convert(left, ot), self.convert(right, ot)
+        if op in ("/", "%") and base in ("int", "uint") and _has_zero(const_value(right)):
+            self.error(E_DIV_ZERO, f"integer {'division' if op == '/' else 'modulo'} by constant zero", right.span)
+            return self.bad(sp)
         rtype = ot.with_base("bool") if op in ("<", ">", "<=", ">=", "==", "!=", "&&", "||") else ot
         return N.Binary(rtype, sp, op, left, right)
 
@@ -877,6 +1046,7 @@ class Lowerer:
             return self.bad(sp, value)
         if value.type is ERROR:  # still a write of the target: no read-before-assign or unused-local cascades
             return N.Assign(target.type, sp, op, target, value)
+        target = self.cast_target(target)
         self.check_lvalue(target)
         if op != "=":
             # `a op= b` types as `a = a op b`, converted back to the target type
@@ -896,6 +1066,20 @@ class Lowerer:
         left = self.expr(t.children[0])
         right = self.expr(t.children[1])
         return N.Binary(right.type, self.span(t), ",", left, right)
+
+    def cast_target(self, e: N.Expr) -> N.Expr:
+        """A cast used as an l-value writes through to what it casts: `(float3)v4 = x` is `v4.xyz = x`,
+        `(float)i = x` writes `i` (the value converts to its type)."""
+        while isinstance(e, N.Convert) and e.explicit:
+            inner, t = e.expr, e.type
+            if e.kind == "base" or (isinstance(t, NumericType) and _same_type(t, inner.type)):
+                e = inner
+            elif e.kind == "truncate" and isinstance(inner.type, NumericType) and inner.type.is_vector:
+                n = t.size
+                e = N.Swizzle(vector(inner.type.base, n), e.span, inner, tuple(range(n)), "xyzw"[:n])
+            else:
+                break
+        return e
 
     def check_lvalue(self, e: N.Expr) -> bool:
         root = e
@@ -938,6 +1122,8 @@ class Lowerer:
         args = [self.expr(a) for a in t.children[1].children if a is not None]
         if ty is ERROR or any(a.type is ERROR for a in args):
             return self.bad(sp, *args)
+        # struct and array arguments take part with their components, in order (fxc flattens them)
+        args = [c for a in args for c in (self.components(a) if _aggregate(a.type) and _flat_numeric(a.type) else [a])]
         if not isinstance(ty, NumericType):
             self.error(E_TYPE, f"'{ty}' cannot be constructed with '(...)'", sp)
             return self.bad(sp)
@@ -968,12 +1154,16 @@ class Lowerer:
         if intrinsics.is_intrinsic(name):
             try:
                 params, result, outs = intrinsics.resolve(name, [a.type for a in args])
+            except intrinsics.ArgumentCount as err:
+                self.error(E_ARGS, str(err), sp)
+                return self.bad(sp)
             except LookupError as err:
                 self.error(E_NO_OVERLOAD, f"no matching overload for '{name}': {err}", sp)
                 return self.bad(sp, *args)
             conv = []
             for i, (a, p) in enumerate(zip(args, params)):
                 if i in outs:
+                    a = self.cast_target(a)
                     self.check_lvalue(a)
                     if not _same_type(a.type, p):
                         self.error(E_TYPE, f"out argument {i + 1} of '{name}' must be '{p}', not '{a.type}'", a.span)
@@ -1013,6 +1203,7 @@ class Lowerer:
         conv = []
         for a, p in zip(args, best.params):
             if p.direction in ("out", "inout"):
+                a = self.cast_target(a)
                 self.check_lvalue(a)
                 conv.append(a)
             else:
@@ -1067,6 +1258,12 @@ class Lowerer:
             return e
         if isinstance(to, StructType) and explicit and isinstance(frm, NumericType) and frm.is_scalar:
             return N.Convert(to, sp, e, "cast", True)
+        if explicit and (_aggregate(frm) or _aggregate(to)) and _flat_numeric(frm) and _flat_numeric(to):
+            # fxc flattens both sides and copies component by component; a smaller target truncates
+            flat = self.components(e)
+            leaves = list(_leaf_types(to))
+            if len(flat) >= len(leaves):
+                return N.InitList(to, sp, [self.convert(c, lt) for c, lt in zip(flat, leaves)])
         self.error(E_TYPE, f"cannot convert '{frm}' to '{to}'", sp)
         return self.bad(sp)
 
@@ -1101,6 +1298,64 @@ def _shape_conversion(frm: NumericType, to: NumericType, explicit: bool) -> Opti
     if frm.components == to.components:
         return "cast"  # float4 <-> float2x2 reinterpretation, row by row
     return None
+
+
+def _type_token(struct_def: Tree) -> Token:
+    """A TYPE_NAME token naming the struct a `struct S { ... }` definition declares."""
+    name = struct_def.children[0]
+    return Token("TYPE_NAME", str(name), name.start_pos, name.line, name.column, name.end_line, name.end_column,
+                 name.end_pos)
+
+
+def _find_discard(fn: N.Function, done: set):
+    """The first `discard` or `clip` that a call of `fn` can reach, or None."""
+    if id(fn) in done or fn.body is None:
+        return None
+    done.add(id(fn))
+    for n in N.walk(fn.body):
+        if isinstance(n, N.Discard) or (isinstance(n, N.IntrinsicCall) and n.name == "clip"):
+            return n
+        if isinstance(n, N.Call):
+            found = _find_discard(n.function, done)
+            if found is not None:
+                return found
+    return None
+
+
+def _switch_breaks(s):
+    """`break` statements of a switch case that would end the switch (not those of loops inside it)."""
+    if isinstance(s, N.Break):
+        yield s
+    elif isinstance(s, N.Block):
+        for x in s.stmts:
+            yield from _switch_breaks(x)
+    elif isinstance(s, N.If):
+        yield from _switch_breaks(s.then)
+        if s.otherwise is not None:
+            yield from _switch_breaks(s.otherwise)
+
+
+def _has_zero(v) -> bool:
+    """A constant value (scalar or tuple of components) with a zero component."""
+    if isinstance(v, tuple):
+        return any(_has_zero(x) for x in v)
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and v == 0
+
+
+def _sized(declared: Type, init: N.Expr) -> Type:
+    """The declared type, with an unsized outer array dimension taken from its initializer."""
+    if isinstance(declared, ArrayType) and declared.size == 0 and isinstance(init.type, ArrayType):
+        return init.type
+    return declared
+
+
+def _aggregate(t: Type) -> bool:
+    return isinstance(t, (StructType, ArrayType))
+
+
+def _flat_numeric(t: Type) -> bool:
+    """A type made only of numeric leaves (what fxc's flattening casts accept)."""
+    return all(isinstance(lt, NumericType) for lt in _leaf_types(t))
 
 
 def _same_type(a: Type, b: Type) -> bool:

@@ -36,6 +36,10 @@ NAMES = (FLOAT_UNARY | ANY_UNARY | FLOAT_BINARY | ANY_BINARY | FLOAT_TERNARY | A
          | REDUCE_BOOL | frozenset(TEXTURE_FUNCS) | OTHER) - frozenset(["abort", "errorf", "printf"])
 
 
+class ArgumentCount(LookupError):
+    """An intrinsic called with the wrong number of arguments."""
+
+
 def is_intrinsic(name: str) -> bool:
     return name in NAMES
 
@@ -97,7 +101,7 @@ def resolve(name: str, args: list):
 
     def want(k):
         if n != k:
-            raise LookupError(f"'{name}' takes {k} argument{'s' if k != 1 else ''}, {n} given")
+            raise ArgumentCount(f"'{name}' takes {k} argument{'s' if k != 1 else ''}, {n} given")
 
     if name in FLOAT_UNARY or name in BOOL_UNARY or name in ANY_UNARY:
         want(1)

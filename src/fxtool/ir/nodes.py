@@ -104,6 +104,15 @@ class Variable:
     def is_const(self) -> bool:
         return "const" in self.storage
 
+    def register_number(self, letter: str) -> Optional[int]:
+        """N of an explicit `register(<letter>N)` (`register(ps_3_0, s2)` included), else None."""
+        if not self.register:
+            return None
+        reg = self.register.split(",")[-1].strip().lower()
+        if reg[:1] == letter and reg[1:].isdigit():
+            return int(reg[1:])
+        return None
+
     def __repr__(self) -> str:
         return f"Variable({self.name}: {self.type}, {self.kind})"
 

@@ -205,6 +205,8 @@ def _parse_builtin(name: str) -> Optional[Type]:
                 return scalar(real)
             if len(rest) == 1 and rest in "1234":
                 return vector(real, int(rest))  # float1 behaves as a scalar
+            if rest == "1x1":
+                return scalar(real)  # float1x1 behaves as a scalar, like float1
             if len(rest) == 3 and rest[0] in "1234" and rest[1] == "x" and rest[2] in "1234":
                 return matrix(real, int(rest[0]), int(rest[2]))
     return None

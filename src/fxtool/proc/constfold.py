@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 import operator as op
+import struct
 
 from ..ir import nodes as N
 from ..ir.types import NumericType
@@ -34,6 +35,14 @@ def _int_div(a: int, b: int) -> int:
     return q if (a < 0) == (b < 0) else -q
 
 
+def f32(x: float) -> float:
+    """`x` rounded to float32, as SM 2/3 hardware holds every value (beyond the float32 range: infinity)."""
+    try:
+        return struct.unpack("f", struct.pack("f", x))[0]
+    except OverflowError:
+        return math.copysign(math.inf, x)
+
+
 def const_value(e: N.Expr):
     """Compile-time value of an expression (Python number/bool or tuple), or None."""
     if isinstance(e, N.Literal):
@@ -54,20 +63,26 @@ def const_value(e: N.Expr):
     if isinstance(e, N.Binary):
         a, b = const_value(e.left), const_value(e.right)
         if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+            # float arithmetic folds in float32, as it runs (double stays double); `%` has the sign of the
+            # dividend (fmod), integer `/` truncates toward zero
+            single = isinstance(e.type, NumericType) and e.type.base in ("float", "half")
+            if single or (isinstance(e.left.type, NumericType) and e.left.type.base in ("float", "half")):
+                a, b = (f32(a), f32(b)) if not isinstance(a, bool) and not isinstance(b, bool) else (a, b)
             try:
                 fn = _OPS.get(e.op)
                 if fn:
-                    return _typed(e, fn(a, b))
-                if e.op == "/":
-                    return a / b if e.type.is_float else _typed(e, _int_div(int(a), int(b)))
-                if e.op == "%":  # C's remainder: the sign of the dividend (fmod for floats)
-                    if e.type.is_float:
-                        return math.fmod(a, b)
-                    return _typed(e, int(a) - int(b) * _int_div(int(a), int(b)))
-                if e.op in ("&&", "||"):
-                    return (bool(a) and bool(b)) if e.op == "&&" else (bool(a) or bool(b))
+                    v = _typed(e, fn(a, b))
+                elif e.op == "/":
+                    v = a / b if e.type.is_float else _typed(e, _int_div(int(a), int(b)))
+                elif e.op == "%":  # C's remainder: the sign of the dividend (fmod for floats)
+                    v = math.fmod(a, b) if e.type.is_float else _typed(e, int(a) - int(b) * _int_div(int(a), int(b)))
+                elif e.op in ("&&", "||"):
+                    v = (bool(a) and bool(b)) if e.op == "&&" else (bool(a) or bool(b))
+                else:
+                    return None
             except (ZeroDivisionError, OverflowError, ValueError):  # fmod(x, 0) is a ValueError
                 return None
+            return f32(v) if single and isinstance(v, float) else v
         return None
     if isinstance(e, N.VarRef) and e.var.is_const and "static" in e.var.storage and e.var.init is not None:
         return const_value(e.var.init)

@@ -47,7 +47,7 @@ def effect_to_dict(effect: N.Effect) -> dict:
         rec = {"name": g.name, "type": str(g.type), "semantic": sem(g.semantic), "annotations": ann(g.annotations),
                "line": g.span.line}
         if tname == "SamplerType":
-            rec.update(texture=g.texture.name if g.texture else None,
+            rec.update(texture=g.texture.name if g.texture else None, register=g.register,
                        states={s.name: _value(s.value) for s in g.states})
             rec.pop("semantic")
             samplers.append(rec)

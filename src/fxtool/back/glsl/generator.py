@@ -122,11 +122,17 @@ class GlslGenerator:
             if r:
                 used.update(id(g) for g in r.globals)
         self.used_globals = used
-        # Sampler units: one per sampler used by the pass, in declaration order, shared by both stages.
+        # Sampler units: one per sampler used by the pass, shared by both stages; an explicit register(sN) is
+        # unit N, the others take the free units in declaration order.
         self.units = {}
-        for g in effect.globals:
-            if isinstance(g.type, SamplerType) and id(g) in used:
-                self.units[id(g)] = len(self.units)
+        samplers = [g for g in effect.globals if isinstance(g.type, SamplerType) and id(g) in used]
+        for g in samplers:
+            if g.register_number("s") is not None:
+                self.units[id(g)] = g.register_number("s")
+        free = (u for u in range(len(samplers) + len(self.units)) if u not in self.units.values())
+        for g in samplers:
+            if id(g) not in self.units:
+                self.units[id(g)] = next(free)
         self._check_duplicates()
         # Varyings: VS outputs the PS reads (POSITION and PSIZE go to built-ins).
         ps_reads = {s.semantic for s in self.ps_in}
@@ -171,6 +177,7 @@ class GlslGenerator:
                 "semantic": str(g.semantic) if g.semantic else None,
                 "annotations": {a.name: _json_value(a.value) for a in g.annotations},
                 "default": _json_value(static_value(g.init)), "used": used, "upload": used and not computed,
+                "register": g.register,
             }
             if computed:
                 reads = sorted({n.var.name for n in N.walk(g.init) if isinstance(n, N.VarRef)

@@ -1,0 +1,273 @@
+"""HLSL as fxc compiles it for shader models 2 and 3, rule by rule: each case is a pixel shader body with the value
+it must return, run by the NumPy backend and, where marked, drawn through the GLSL backend in Mesa.
+
+No fxc is available, so every expected value is worked out by hand from the documented rule quoted beside the
+case (the HLSL language reference and the Direct3D 9 shader-model documentation, in our own words)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import fxtool
+from fxtool.back.glsl import emit_pass
+
+from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
+
+GL = True  # also drawn through GLSL in Mesa
+NP = False  # NumPy backend only (the reason is given beside the case)
+
+# (id, globals and helpers, pixel shader body, expected float4, warnings expected, GL subset)
+CASES = [
+    # ---------------------------------------------------------------- 1. conversions
+    # A cast between componentwise-compatible types flattens both sides and copies in order: float4 -> struct
+    # {float a; float2 b; float c} gives a = 1, b = (2, 3), c = 4.
+    ("cast_vector_to_struct", "struct S { float a; float2 b; float c; };\n",
+     "S s = (S)float4(1, 2, 3, 4); return float4(s.a, s.b, s.c);", (1, 2, 3, 4), (), GL),
+    # ... and back: a struct flattened into a float4 in field order.
+    ("cast_struct_to_vector", "struct S { float a; float2 b; float c; };\n",
+     "S s; s.a = 5; s.b = float2(6, 7); s.c = 8; return (float4)s;", (5, 6, 7, 8), (), GL),
+    # An array flattens in element order; casting to a smaller type keeps the leading components (truncation).
+    ("cast_array_to_vector_truncates", "",
+     "float a[6] = { 1, 2, 3, 4, 5, 6 }; float3 v = (float3)a; return float4(v, 0);", (1, 2, 3, 0), (), GL),
+    # struct -> smaller struct: the first components of the flattened source.
+    ("cast_struct_to_smaller_struct", "struct Big { float2 p; float2 q; }; struct Small { float x; float3 y; };\n"
+     "struct Tiny { float2 t; };\n",
+     "Big b; b.p = float2(1, 2); b.q = float2(3, 4); Tiny t = (Tiny)b; Small s = (Small)b;"
+     "return float4(t.t, s.y.z, s.x);", (1, 2, 4, 1), (), GL),
+    # Assigning a float4 to a float3 keeps x, y, z and warns about implicit truncation (fxc's X3206).
+    ("assign_truncation_warns", "", "float3 t = float4(1, 2, 3, 4); return float4(t, 9);", (1, 2, 3, 9),
+     ("W0001",), GL),
+    # The same rule for arguments: a float4 passed to a float2 parameter is truncated, with the warning.
+    ("argument_truncation_warns", "float sum2(float2 v) { return v.x + v.y; }\n",
+     "return sum2(float4(1, 2, 30, 40));", (3, 3, 3, 3), ("W0001",), GL),
+    # ... and for returns: a float3 function returning a float4 value.
+    ("return_truncation_warns", "float3 f() { return float4(7, 8, 9, 10); }\n",
+     "return float4(f(), 0);", (7, 8, 9, 0), ("W0001",), GL),
+    # A scalar converts to any vector by replication (no warning).
+    ("scalar_splat", "", "float4 v = 2.5; return v;", (2.5, 2.5, 2.5, 2.5), (), GL),
+
+    # ---------------------------------------------------------------- 2. initializers
+    # Brace lists are flattened and regrouped: a flat list fills float4 a[2] element by element.
+    ("init_flat_array_of_vectors", "", "float4 a[2] = { 1, 2, 3, 4, 5, 6, 7, 8 }; return a[1] - a[0];",
+     (4, 4, 4, 4), (), GL),
+    # Nested braces mean the same as the flat list.
+    ("init_nested_braces", "", "float2 a[2] = { {1, 2}, {3, 4} }; return float4(a[0], a[1]);", (1, 2, 3, 4), (), GL),
+    # Vectors inside a brace list contribute all their components: S s = {v, 1, 2} with v a float4.
+    ("init_struct_from_vector_and_scalars", "struct S { float4 p; float a; float b; };\n",
+     "float4 v = float4(9, 8, 7, 6); S s = { v, 1, 2 }; return float4(s.p.w, s.p.x, s.a, s.b);", (6, 9, 1, 2), (),
+     GL),
+    # An array declared without a size takes it from its initializer: three elements.
+    ("init_implicit_array_size", "", "float a[] = { 4, 5, 6 }; return float4(a[0], a[1], a[2], 0);",
+     (4, 5, 6, 0), (), GL),
+    # ... counting whole elements: eight scalars for float4 b[] make two elements.
+    ("init_implicit_size_of_vectors", "static const float4 b[] = { 1, 2, 3, 4, 5, 6, 7, 8 };\n",
+     "return b[1];", (5, 6, 7, 8), (), GL),
+    # Constructors take components from any mix of pieces: a swizzle, a matrix element, a literal.
+    ("constructor_mixed_pieces", "",
+     "float4 v = float4(1, 2, 3, 4); float3x3 m = { 1, 2, 3, 4, 5, 6, 7, 8, 9 };"
+     "return float4(v.xy, m[0].z, 1);", (1, 2, 3, 1), (), GL),
+    # A matrix argument contributes its components row by row; a struct argument field by field.
+    ("constructor_from_matrix", "", "return float4(float2x2(1, 2, 3, 4));", (1, 2, 3, 4), (), GL),
+    ("constructor_from_struct", "struct P { float a; float2 b; };\n",
+     "P p = { 1, 2, 3 }; return float4(p, 4);", (1, 2, 3, 4), (), GL),
+    # Array sizes are constant expressions, static const values included: N * 2 = 4 elements.
+    ("array_size_from_static_const", "static const int N = 2;\n",
+     "float a[N * 2] = { 1, 2, 3, 4 }; return float4(a[3], a[0], 0, 0);", (4, 1, 0, 0), (), GL),
+
+    # ---------------------------------------------------------------- 3. l-values
+    # A cast used as an assignment target writes through to the cast variable: (float3)v = ... sets v.xyz.
+    ("cast_lvalue_writes_through", "", "float4 v = 0; (float3)v = float3(1, 2, 3); return v;", (1, 2, 3, 0), (), GL),
+    # ... also with a compound assignment.
+    ("cast_lvalue_compound", "", "float4 v = 5; (float2)v += float2(1, 2); return v;", (6, 7, 5, 5), (), GL),
+    # ... and as an out argument: the callee writes three components, w keeps its value.
+    ("cast_lvalue_out_argument", "void f(out float3 a) { a = float3(7, 8, 9); }\n",
+     "float4 v = 1; f((float3)v); return v;", (7, 8, 9, 1), (), GL),
+    # out/inout arguments are copied out when the function returns, in parameter order: with the same
+    # variable twice, the last parameter's value wins (a = 1 + 10 = 11, then b = 1 * 2 = 2).
+    ("inout_copy_out_order", "void f(inout float a, inout float b) { a = a + 10; b = b * 2; }\n",
+     "float x = 1; f(x, x); return float4(x, 0, 0, 0);", (2, 0, 0, 0), (), GL),
+    # inout copies in before the call: the callee sees the caller's value.
+    ("inout_copies_in", "void twice(inout float2 v) { v *= 2; }\n",
+     "float2 v = float2(3, 4); twice(v); return float4(v, 0, 0);", (6, 8, 0, 0), (), GL),
+    # An `in` parameter is a local copy: writing it changes nothing in the caller.
+    ("write_to_in_param", "float g(float a) { a = a * 2; return a; }\n",
+     "float x = 3; float y = g(x); return float4(x, y, 0, 0);", (3, 6, 0, 0), (), GL),
+
+    # ---------------------------------------------------------------- 4. shapes
+    # Binary operators between vectors of different sizes use the smaller size (with the truncation warning).
+    ("smaller_vector_wins", "", "float3 a = float3(1, 2, 3); float2 b = float2(10, 20);"
+     "float2 c = a + b; return float4(c, 0, 0);", (11, 22, 0, 0), ("W0001",), GL),
+    # A scalar operand is replicated against vectors and matrices.
+    ("scalar_with_vector_and_matrix", "", "float2x2 m = float2x2(1, 2, 3, 4) * 2; float2 v = 10 - float2(1, 2);"
+     "return float4(m._11, m._22, v);", (2, 8, 9, 8), (), GL),
+    # `*` between matrices is componentwise (mul() is the matrix product).
+    ("matrix_star_componentwise", "", "float2x2 a = float2x2(1, 2, 3, 4); float2x2 p = a * a;"
+     "return float4(p[0], p[1]);", (1, 4, 9, 16), (), GL),
+    # float1 and float1x1 behave as scalars: they replicate against a float3.
+    ("float1_as_scalar", "", "float1 a = 2; float1x1 m = 3; return float4(a * float3(1, 2, 3), m);",
+     (2, 4, 6, 3), (), GL),
+    # Comparisons of vectors give bool vectors, componentwise; (float4) of them is 1 or 0.
+    ("comparison_bool_vector", "", "bool4 b = float4(1, 5, 3, 0) < float4(2, 2, 3, 1); return (float4)b;",
+     (1, 0, 0, 1), (), GL),
+    # ?: with a vector condition selects per component.
+    ("ternary_componentwise", "", "float4 c = float4(1, 0, -1, 0); return c ? float4(1, 2, 3, 4) : float4(5, 6, 7, 8);",
+     (1, 6, 3, 8), (), GL),
+
+    # ---------------------------------------------------------------- 5. numbers
+    # Integer division truncates toward zero (SM2/3 computes it in floats, then truncates): -7 / 2 = -3.
+    ("int_division_negative", "int a = -7; int b = 2;\n", "return float4(a / b, -a / b, 7 / -2, 0);",
+     (-3, 3, -3, 0), (), GL),
+    # Integer % keeps the sign of the dividend: -7 % 2 = -1, 7 % -2 = 1.
+    ("int_modulo_negative", "int a = -7; int b = 2;\n", "return float4(a % b, -a % -b, 7 % -2, 9 % 4);",
+     (-1, 1, 1, 1), (), GL),
+    # % on floats is fmod (sign of x): 5.5 % 2 = 1.5, -5.5 % 2 = -1.5.
+    ("float_modulo", "float x = 5.5;\n", "return float4(x % 2, -x % 2, fmod(-7.5, 2), fmod(7.5, -2));",
+     (1.5, -1.5, -1.5, 1.5), (), GL),
+    # round halves away from zero, trunc goes toward zero, frac(x) = x - floor(x) is never negative.
+    ("round_trunc_frac_negative", "float a = -2.5; float b = -2.7; float c = -1.25;\n",
+     "return float4(round(a), trunc(b), frac(c), round(-a));", (-3, -2, 0.75, 3), (), GL),
+    # Every ordered comparison with NaN is false, != is true (IEEE 754, which D3D9 hardware follows).
+    ("nan_comparisons", "float zero = 0;\n",
+     "float n = zero / zero; return float4(n == n, n != n, n < 1, n >= 1);", (0, 1, 0, 0), (), NP),
+    # bool conversions: any non-zero is true, true is 1.
+    ("bool_conversions", "float h = 0.5; float z = 0; int k = -3;\n",
+     "bool a = h; bool b = z; bool c = k; return float4(a, b, c, (float)true + (float)false);", (1, 0, 1, 1), (), GL),
+    # Constant folding computes in float32 as run time does: 16777216 + 1 is 16777216 in float32.
+    ("fold_in_float32", "static const float big = 16777216.0;\n",
+     "return float4((big + 1.0) - big, (16777216.0 + 1.0) - 16777216.0, 0, 0);", (0, 0, 0, 0), (), GL),
+
+    # ---------------------------------------------------------------- 6. functions
+    # Overloads: an exact match beats a conversion (1 is int: f(int) is chosen).
+    ("overload_exact_beats_conversion", "float f(int x) { return 1; } float f(float x) { return 2; }\n",
+     "return float4(f(1), f(1.0), 0, 0);", (1, 2, 0, 0), (), GL),
+    # ... an exact shape beats a replication (float beats float2 for a scalar argument).
+    ("overload_exact_beats_splat", "float f(float x) { return 1; } float f(float2 x) { return 2; }\n",
+     "return float4(f(1.0), f(float2(1, 1)), 0, 0);", (1, 2, 0, 0), (), GL),
+    # ... and a same-shape conversion beats a truncation (int3 -> float3 rather than float2).
+    ("overload_conversion_beats_truncation", "float f(float3 x) { return 3; } float f(float2 x) { return 2; }\n",
+     "return float4(f(int3(1, 2, 3)), 0, 0, 0);", (3, 0, 0, 0), (), GL),
+    # A user function with an intrinsic's name and signature takes its place.
+    ("user_function_overrides_intrinsic", "float length(float3 v) { return 42; }\n",
+     "return float4(length(float3(3, 4, 0)), 0, 0, 0);", (42, 0, 0, 0), (), GL),
+    # Array parameters are passed by value.
+    ("array_parameter", "float sum(float a[3]) { a[0] = 100; return a[0] + a[1] + a[2]; }\n",
+     "float a[3] = { 1, 2, 3 }; return float4(sum(a), a[0], 0, 0);", (105, 1, 0, 0), (), GL),
+    # `inline` is accepted (every HLSL call is inlined anyway).
+    ("inline_function", "inline float twice(float x) { return 2 * x; }\n",
+     "return float4(twice(4), 0, 0, 0);", (8, 0, 0, 0), (), GL),
+
+    # ---------------------------------------------------------------- 7. declarations
+    # cbuffer members are plain uniforms in SM2/3 (fxc flattens the block into the global constants).
+    ("cbuffer_members", "cbuffer lights : register(b0) { float k = 3; float2 q = { 4, 5 }; };\n",
+     "return float4(k, q, 0);", (3, 4, 5, 0), (), GL),
+    ("tbuffer_members", "tbuffer extra { float t = 7; }\n", "return float4(t, 0, 0, 0);", (7, 0, 0, 0), (), GL),
+    # A struct defined and declared in one statement (locally here: a global would be a uniform).
+    ("struct_and_variable_in_one_statement", "",
+     "struct T { float a; float b; } t; t.a = 1; t.b = 2; return float4(t.a, t.b, 0, 0);", (1, 2, 0, 0), (), GL),
+    ("struct_variable_with_initializer", "",
+     "struct U { float a; float2 b; } u = { 5, 6, 7 }; return float4(u.a, u.b, 0);", (5, 6, 7, 0), (), GL),
+    # switch: the matching case runs, falls through the next until a break (2 then += 3 = 5).
+    ("switch_fall_through", "int x = 2;\n",
+     "float r = 0; switch (x) { case 1: r = 1; break; case 2: r = 2; case 3: r += 3; break; default: r = 9; }"
+     "return float4(r, 0, 0, 0);", (5, 0, 0, 0), (), GL),
+    # ... default runs when nothing matches, and falls through too (9 + 3 = 12).
+    ("switch_default_in_the_middle", "int x = 7;\n",
+     "float r = 0; switch (x) { case 1: r = 1; break; default: r = 9; case 3: r += 3; break; }"
+     "return float4(r, 0, 0, 0);", (12, 0, 0, 0), (), GL),
+    # ... continue inside a switch continues the enclosing loop: i=0: 1+100, i=1: skip, i=2,3: 10+100 each.
+    ("switch_in_loop_continue", "",
+     "float r = 0; [loop] for (int i = 0; i < 4; i++) { [branch] switch (i) { case 0: r += 1; break;"
+     "case 1: continue; default: r += 10; } r += 100; } return float4(r, 0, 0, 0);", (321, 0, 0, 0), (), GL),
+    # precise, row_major/column_major (register packing only), snorm/unorm (range hints) change no value here.
+    ("modifiers_keep_values", "row_major float2x2 R = { 1, 2, 3, 4 }; column_major float2x2 C = { 1, 2, 3, 4 };\n",
+     "precise float p = 0.5; snorm float s = -0.5; unorm float u = 0.25;"
+     "return float4(mul(float2(1, 0), R).y, mul(float2(0, 1), C).x, p + s, u);", (2, 3, 0, 0.25), (), GL),
+    # Loop and branch attributes are hints: the value is the same.
+    ("attributes_are_hints", "",
+     "float s = 0; [unroll] for (int i = 0; i < 3; i++) { [flatten] if (i > 0) s += i; } [unroll(2)] while (s < 5)"
+     "{ s += 1; } return float4(s, 0, 0, 0);", (5, 0, 0, 0), (), GL),
+    # A typedef can name an array type.
+    ("typedef_of_array", "typedef float3 triple[2];\n",
+     "triple t = { 1, 2, 3, 4, 5, 6 }; return float4(t[1], t[0].x);", (4, 5, 6, 1), (), GL),
+
+    # ---------------------------------------------------------------- 8. intrinsics
+    # determinant of a diagonal 3x3 is the product of the diagonal; of rows (1 2)(3 4) is 1*4 - 2*3.
+    ("determinant", "", "return float4(determinant(float3x3(2, 0, 0, 0, 3, 0, 0, 0, 4)),"
+     "determinant(float2x2(1, 2, 3, 4)), determinant(float4x4(1,0,0,0, 0,2,0,0, 0,0,1,0, 0,0,0,5)), 0);",
+     (24, -2, 10, 0), (), GL),
+    # transpose of a 2x3 is the 3x2 whose rows are the columns: rows (1 4)(2 5)(3 6).
+    ("transpose_non_square", "", "float2x3 m = { 1, 2, 3, 4, 5, 6 }; float3x2 t = transpose(m);"
+     "return float4(t[2], t[0]);", (3, 6, 1, 4), (), GL),
+    # dot/length/distance/normalize on scalars: product, |x|, |a - b|, sign.
+    ("geometric_on_scalars", "", "return float4(dot(2.0, 3.0), length(-3.0), distance(1.0, 4.0), normalize(-2.0));",
+     (6, 3, 3, -1), (), GL),
+    # ... and on float1.
+    ("geometric_on_float1", "", "float1 a = 3; float1 b = -4;"
+     "return float4(dot(a, b), length(b), normalize(a), distance(a, b));", (-12, 4, 1, 7), (), GL),
+    # mul of every shape pair (row-vector convention): scalar*scalar, scalar*vector, vector*scalar,
+    # vector.vector (dot), vector*matrix, matrix*vector, matrix*matrix, scalar*matrix.
+    ("mul_scalar_forms", "", "float2x2 m = mul(2, float2x2(1, 2, 3, 4));"
+     "return float4(mul(2, 3), mul(2, float2(1, 5)).y, mul(float3(1, 2, 3), 2).z, m._22);", (6, 10, 6, 8), (), GL),
+    ("mul_vector_matrix_forms", "float2x3 A = { 1, 2, 3, 4, 5, 6 };\n",
+     "float3 vm = mul(float2(1, 1), A); float2 mv = mul(A, float3(1, 0, 1));"
+     "return float4(mul(float3(1, 2, 3), float3(4, 5, 6)), vm.z, mv);", (32, 9, 4, 10), (), GL),
+    ("mul_matrix_matrix", "float2x3 A = { 1, 2, 3, 4, 5, 6 };\n",
+     "float2x2 p = mul(A, float3x2(1, 0, 0, 1, 2, 3)); return float4(p[0], p[1]);", (7, 11, 16, 23), (), GL),
+    # lit(n.l, n.h, m) = (1, max(n.l, 0), n.l < 0 || n.h < 0 ? 0 : n.h^m, 1).
+    ("lit", "", "return lit(0.5, 0.8, 2);", (1, 0.5, 0.64, 1), (), GL),
+    # dst(a, b) = (1, a.y * b.y, a.z, b.w).
+    ("dst", "", "return dst(float4(1, 2, 3, 4), float4(5, 6, 7, 8));", (1, 12, 3, 8), (), GL),
+    # faceforward(n, i, ng) = dot(i, ng) < 0 ? n : -n.
+    ("faceforward", "", "return float4(faceforward(float2(1, 2), float2(0, 1), float2(0, 1)),"
+     "faceforward(float2(1, 2), float2(0, -1), float2(0, 1)));", (-1, -2, 1, 2), (), GL),
+    # refract(i, n, eta): k = 1 - eta^2 (1 - (n.i)^2); eta i - (eta n.i + sqrt k) n; eta = 1 passes straight.
+    # With i = (0.6, -0.8), n = (0, 1), eta = 0.5: n.i = -0.8, k = 1 - 0.25 * 0.36 = 0.91,
+    # result = (0.3, -0.4) - (-0.4 + sqrt(0.91)) (0, 1) = (0.3, -sqrt(0.91)).
+    ("refract", "", "return float4(refract(float2(0.6, -0.8), float2(0, 1), 0.5),"
+     "refract(float2(0.6, -0.8), float2(0, 1), 1.0));", (0.3, -math.sqrt(0.91), 0.6, -0.8), (), GL),
+    # modf splits into a fraction and an integer part with the sign of x; frexp(x) = m * 2^e, m in [0.5, 1).
+    ("modf_frexp_out_params", "", "float ip; float f = modf(-2.5, ip); float e; float m = frexp(12.0, e);"
+     "return float4(f, ip, m, e);", (-0.5, -2, 0.75, 4), (), NP),  # GLSL 330 has no frexp
+    ("modf_vector", "", "float2 ip; float2 f = modf(float2(3.25, -1.5), ip); return float4(f, ip);",
+     (0.25, -0.5, 3, -1), (), GL),
+    # sincos writes sin and cos of its argument to the two out parameters.
+    ("sincos", "", "float2 s, c; sincos(float2(0, 0.5), s, c); return float4(s.y, c.y, s.x, c.x);",
+     (math.sin(0.5), math.cos(0.5), 0, 1), (), GL),
+    # D3DCOLORtoUBYTE4 swizzles to BGRA and scales by 255 (truncating): (0.2, 0.4, 0.6, 1) -> (153, 102, 51, 255).
+    ("d3dcolor_to_ubyte4", "", "return (float4)D3DCOLORtoUBYTE4(float4(0.2, 0.4, 0.6, 1.0));",
+     (153, 102, 51, 255), (), GL),
+]
+
+VS = "float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }\n"
+TECHNIQUE = ("technique t { pass p { VertexShader = compile vs_3_0 vs_main(); "
+             "PixelShader = compile ps_3_0 ps_main(); } }\n")
+
+
+def effect_text(globals_, body, params=""):
+    return f"{globals_}{VS}float4 ps_main({params}) : COLOR {{ {body} }}\n{TECHNIQUE}"
+
+
+@pytest.fixture(scope="module")
+def effects():
+    return {c[0]: fxtool.loads(effect_text(c[1], c[2]), filename=f"{c[0]}.fx") for c in CASES}
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
+def test_numpy_computes_the_rule(effects, case):
+    name, _, _, expected, warnings, _ = case
+    effect = effects[name]
+    assert sorted({w.code for w in effect.warnings}) == sorted(set(warnings))
+    out = effect.compile_numpy("ps_main")({}, n=1)["COLOR0"]
+    np.testing.assert_allclose(out[0], np.array(expected, dtype=np.float32), rtol=1e-6, atol=1e-6)
+
+
+GL_CASES = [c for c in CASES if c[5]]
+
+
+@pytest.mark.parametrize("case", GL_CASES, ids=[c[0] for c in GL_CASES])
+def test_glsl_draws_the_rule(gl_ctx, effects, case):
+    program = emit_pass(effects[case[0]], "t", "p", "330")
+    out = draw(gl_ctx, program, {"POSITION0": quad()}, {}, size=(2, 2))[0]
+    np.testing.assert_allclose(out[0, 0], np.array(case[3], dtype=np.float32), rtol=1e-5, atol=1e-5)
