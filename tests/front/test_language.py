@@ -271,3 +271,127 @@ def test_glsl_draws_the_rule(gl_ctx, effects, case):
     program = emit_pass(effects[case[0]], "t", "p", "330")
     out = draw(gl_ctx, program, {"POSITION0": quad()}, {}, size=(2, 2))[0]
     np.testing.assert_allclose(out[0, 0], np.array(case[3], dtype=np.float32), rtol=1e-5, atol=1e-5)
+
+
+# ---------------------------------------------------------------- 9. pixel-shader inputs
+# D3D9: VPOS is the pixel's integer position (its centre minus 0.5), VFACE is positive on front (clockwise)
+# faces and negative on back faces, and a pixel shader input register that no vertex shader output feeds
+# reads (0, 0, 0, 1).
+PS_INPUTS_FX = VS + """
+float4 ps_vpos(float2 p : VPOS) : COLOR { return float4(p, 0, 1); }
+float4 ps_vface(float f : VFACE) : COLOR { return float4(f > 0 ? 1 : -1, 0, 0, 1); }
+float4 ps_unfed(float4 t : TEXCOORD3, float2 u : TEXCOORD5) : COLOR { return float4(t.zw, u + 7); }
+technique vpos { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_vpos(); } }
+technique vface { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_vface(); } }
+technique unfed { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_unfed(); } }
+"""
+
+
+@pytest.fixture(scope="module")
+def ps_inputs():
+    return fxtool.loads(PS_INPUTS_FX, filename="ps_inputs.fx")
+
+
+def test_vpos_and_vface_in_numpy(ps_inputs):
+    vpos = ps_inputs.compile_numpy("ps_vpos")({"VPOS0": np.array([[3.0, 5.0], [0.0, 1.0]])})["COLOR0"]
+    np.testing.assert_array_equal(vpos, [[3, 5, 0, 1], [0, 1, 0, 1]])
+    vface = ps_inputs.compile_numpy("ps_vface")({"VFACE0": np.array([1.0, -1.0])})["COLOR0"]
+    np.testing.assert_array_equal(vface[:, 0], [1, -1])
+
+
+def test_vpos_in_mesa(gl_ctx, ps_inputs):
+    # The GLSL backend documents a bottom-left VPOS origin (gl_FragCoord.xy - 0.5): pixel (x, y) of GL's
+    # bottom-up image reads (x, y).
+    out = draw(gl_ctx, emit_pass(ps_inputs, "vpos", "p", "330"), {"POSITION0": quad()}, {}, size=(4, 3))[0]
+    ys, xs = np.mgrid[0:3, 0:4]
+    np.testing.assert_array_equal(out[..., 0], xs)
+    np.testing.assert_array_equal(out[..., 1], ys)
+
+
+def test_vface_in_mesa(gl_ctx, ps_inputs):
+    # D3D9's front faces are clockwise: with glFrontFace(GL_CW), as the reflection asks, quad() (counter-
+    # clockwise on screen) is a back face and its reversed copy a front face.
+    program = emit_pass(ps_inputs, "vface", "p", "330")
+    gl_ctx.front_face = "cw"
+    try:
+        back = draw(gl_ctx, program, {"POSITION0": quad()}, {}, size=(2, 2))[0]
+        front = draw(gl_ctx, program, {"POSITION0": quad()[::-1].copy()}, {}, size=(2, 2))[0]
+    finally:
+        gl_ctx.front_face = "ccw"
+    assert (back[..., 0] == -1).all() and (front[..., 0] == 1).all()
+
+
+def test_unfed_inputs_read_0001_in_a_linked_pass(gl_ctx, ps_inputs):
+    from fxtool.back.numpy import compile_pass
+    # t = (0, 0, 0, 1) -> t.zw = (0, 1); u = (0, 0) -> u + 7 = (7, 7)
+    expected = [0, 1, 7, 7]
+    _, ps = compile_pass(ps_inputs, "unfed", "p")
+    np.testing.assert_array_equal(ps({}, n=2)["COLOR0"], [expected, expected])
+    out = draw(gl_ctx, emit_pass(ps_inputs, "unfed", "p", "330"), {"POSITION0": quad()}, {}, size=(2, 2))[0]
+    np.testing.assert_array_equal(out.reshape(-1, 4), [expected] * 4)
+
+
+def test_direct_call_with_a_missing_input_names_it(ps_inputs):
+    ps = ps_inputs.compile_numpy("ps_unfed")
+    with pytest.raises(ValueError, match="TEXCOORD3"):
+        ps({"TEXCOORD5": np.zeros((1, 2))})
+    d3d9 = ps_inputs.compile_numpy("ps_unfed", missing="d3d9")
+    # the given input is used, the missing one reads (0, 0, 0, 1)
+    np.testing.assert_array_equal(d3d9({"TEXCOORD5": np.array([[1.0, 2.0]])})["COLOR0"], [[0, 1, 8, 9]])
+    with pytest.raises(ValueError, match="missing"):
+        ps_inputs.compile_numpy("ps_unfed", missing="zeros")
+
+
+# ---------------------------------------------------------------- 8. every texture form
+# Point-sampled textures, sampled at texel centres: texel (row r, column c) of the 2D texture is (c, r, 0.25, 1)
+# (row 0 is v = 0). tex2Dlod/tex2Dbias take (u, v, 0, lod or bias): level 0 is the only level here, so the
+# texel is the same; tex2Dproj divides the coordinates by w first; tex2Dgrad and the four-argument tex2D take
+# explicit derivatives. The 1D texture's texel c is (c, 0.5, 0, 1); the 3D texture's texel (slice s, r, c) is
+# (c, r, s, 1); cube face k (D3D order +X, -X, +Y, -Y, +Z, -Z) is one texel (k / 10, 0, 0, 1), read at the
+# face's centre direction.
+TEX_FX = VS + "".join(
+    f"texture t{d}; sampler{d} s{d} = sampler_state {{ Texture = <t{d}>; MinFilter = Point; MagFilter = Point;"
+    " MipFilter = None; AddressU = Clamp; AddressV = Clamp; AddressW = Clamp; };\n"
+    for d in ("1D", "2D", "3D", "CUBE"))
+TEXTURES = {
+    "s2D": np.array([[(c, r, 0.25, 1) for c in range(2)] for r in range(2)], np.float32),
+    "s1D": np.array([[(c, 0.5, 0, 1) for c in range(2)]], np.float32),
+    "s3D": np.array([[[(c, r, s, 1) for c in range(2)] for r in range(2)] for s in range(2)], np.float32),
+    "sCUBE": np.array([[[(k / 10, 0, 0, 1)]] for k in range(6)], np.float32),
+}
+TEX_CASES = [
+    ("tex2D", "tex2D(s2D, float2(0.75, 0.25))", (1, 0, 0.25, 1)),
+    ("tex2Dlod", "tex2Dlod(s2D, float4(0.25, 0.75, 0, 0))", (0, 1, 0.25, 1)),
+    ("tex2Dbias", "tex2Dbias(s2D, float4(0.75, 0.75, 0, 1))", (1, 1, 0.25, 1)),
+    ("tex2Dproj", "tex2Dproj(s2D, float4(1.5, 0.5, 0, 2))", (1, 0, 0.25, 1)),
+    ("tex2Dgrad", "tex2Dgrad(s2D, float2(0.25, 0.25), float2(0, 0), float2(0, 0))", (0, 0, 0.25, 1)),
+    ("tex2D_derivatives", "tex2D(s2D, float2(0.75, 0.75), float2(0, 0), float2(0, 0))", (1, 1, 0.25, 1)),
+    ("tex1D", "tex1D(s1D, 0.75)", (1, 0.5, 0, 1)),
+    ("tex1Dlod", "tex1Dlod(s1D, float4(0.25, 0, 0, 0))", (0, 0.5, 0, 1)),
+    ("tex1Dproj", "tex1Dproj(s1D, float4(1.5, 0, 0, 2))", (1, 0.5, 0, 1)),
+    ("tex3D", "tex3D(s3D, float3(0.75, 0.25, 0.75))", (1, 0, 1, 1)),
+    ("tex3Dlod", "tex3Dlod(s3D, float4(0.25, 0.75, 0.25, 0))", (0, 1, 0, 1)),
+    ("tex3Dbias", "tex3Dbias(s3D, float4(0.75, 0.75, 0.75, 0))", (1, 1, 1, 1)),
+    ("texCUBE_pos_x", "texCUBE(sCUBE, float3(1, 0, 0))", (0, 0, 0, 1)),
+    ("texCUBE_neg_y", "texCUBE(sCUBE, float3(0, -2, 0))", (0.3, 0, 0, 1)),
+    ("texCUBElod_neg_z", "texCUBElod(sCUBE, float4(0, 0, -1, 0))", (0.5, 0, 0, 1)),
+    ("texCUBEbias_pos_z", "texCUBEbias(sCUBE, float4(0, 0, 3, 0))", (0.4, 0, 0, 1)),
+]
+
+
+@pytest.fixture(scope="module")
+def tex_effect():
+    body = "".join(f"float4 ps_{n}() : COLOR {{ return {expr}; }}\n" for n, expr, _ in TEX_CASES)
+    techs = "".join(f"technique {n} {{ pass p {{ VertexShader = compile vs_3_0 vs_main(); "
+                    f"PixelShader = compile ps_3_0 ps_{n}(); }} }}\n" for n, _, _ in TEX_CASES)
+    return fxtool.loads(TEX_FX + body + techs, filename="textures.fx")
+
+
+@pytest.mark.parametrize("case", TEX_CASES, ids=[c[0] for c in TEX_CASES])
+def test_texture_forms(gl_ctx, tex_effect, case):
+    name, _, expected = case
+    out = tex_effect.compile_numpy(f"ps_{name}")({}, {}, TEXTURES, n=1)["COLOR0"]
+    np.testing.assert_allclose(out[0], expected, atol=1e-6)
+    drawn = draw(gl_ctx, emit_pass(tex_effect, name, "p", "330"), {"POSITION0": quad()}, {}, TEXTURES,
+                 size=(2, 2))[0]
+    np.testing.assert_allclose(drawn[0, 0], expected, atol=1e-6)

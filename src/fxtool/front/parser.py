@@ -244,6 +244,10 @@ def _parse_text(pre, text: str):
         raise _Failed(err, e.tok.start_pos) from None
     except UnexpectedToken as e:
         tok = e.token
+        unknown = _unknown_type_before(pre, text, tok)
+        if unknown is not None:
+            from .lower import E_UNDECLARED
+            raise _Failed(error(E_UNDECLARED, f"unknown type '{unknown[0]}'", unknown[1]), tok.start_pos) from None
         expected = sorted(_EXPECT_NAMES.get(x, x.lower()) for x in (e.expected or ()) if not x.startswith("__"))
         msg = f"syntax error: unexpected {_describe(tok)}"
         if expected and len(expected) <= 6:
@@ -265,6 +269,28 @@ def _parse_text(pre, text: str):
                       max(0, len(text.rstrip()) - 1)) from None
     except UnexpectedInput as e:  # pragma: no cover - other lark errors
         raise _Failed(error("E0001", f"syntax error: {e}", _end_span(pre)), len(text)) from None
+
+
+_DECL_START = re.compile(r"(?:^|[;{}(,]|\b(?:static|const|uniform|extern|in|out|inout))\s*([A-Za-z_]\w*)\s+$")
+_KEYWORDS = {"return", "if", "else", "for", "while", "do", "struct", "typedef", "break", "continue", "discard",
+             "switch", "case", "default", "technique", "pass"}
+
+
+def _unknown_type_before(pre, text, tok):
+    """`colour4 c = ...;`: a declaration whose type is not a known type parses as two identifiers in a row; name
+    the first (fxc reports an unknown identifier there) instead of a bare syntax error. (name, span) or None."""
+    if tok is None or tok.type != "IDENT" or getattr(tok, "start_pos", None) is None:
+        return None
+    m = _DECL_START.search(text, max(0, tok.start_pos - 200), tok.start_pos)
+    if m is None or m.group(1) in _KEYWORDS:
+        return None
+    after = text[tok.end_pos:tok.end_pos + 40].lstrip()
+    if not after or after[0] not in ";=,[:)":
+        return None
+    start = m.start(1)
+    line = text.count("\n", 0, start) + 1
+    col = start - (text.rfind("\n", 0, start) + 1) + 1
+    return m.group(1), pre.span(line, col, line, col + len(m.group(1)))
 
 
 def _tok_span(pre, tok) -> Span:

@@ -19,8 +19,9 @@ __all__ = ["E_ENTRY", "E_UNSUPPORTED", "CompiledShader", "compile_entry", "compi
 class CompiledShader:
     """A compiled entry point: call it with a batch; `.source` is the generated module text."""
 
-    def __init__(self, source, namespace, entry, stage, dtype):
+    def __init__(self, source, namespace, entry, stage, dtype, missing="error"):
         self.source = source
+        self.missing = missing
         self._fn = namespace["shader"]
         self.namespace = namespace
         self.entry = entry
@@ -33,6 +34,9 @@ class CompiledShader:
         """quads=True: every 4 lanes are a 2x2 pixel quad (x, y), (x+1, y), (x, y+1), (x+1, y+1), which gives
         ddx/ddy/fwidth their screen-space meaning (D3D9's coarse derivatives); otherwise they are 0.
         block: lanes per block (a multiple of 4; default runtime.BLOCK_LANES, docs/numpy.md)."""
+        if self.missing == "d3d9":
+            from .runtime import D3D9Inputs
+            inputs = D3D9Inputs(inputs or {}, n)
         return self._fn(inputs, uniforms, textures, n, quads, block)
 
     def nan_source(self, site_id):
@@ -52,14 +56,20 @@ def _key(v):
         return repr(v)
 
 
-def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None, **kw):
-    """Compile (once, then cached per effect, entry, args, dtype and options) an entry point to a CompiledShader."""
+def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None,
+                  missing="error", **kw):
+    """Compile (once, then cached per effect, entry, args, dtype and options) an entry point to a CompiledShader.
+    missing="error": calling it without one of its inputs is a ValueError naming the input; missing="d3d9": a
+    missing input reads D3D9's default (0, 0, 0, 1), as a pixel shader input no vertex shader output feeds."""
     if kw:
         raise TypeError(f"unexpected options: {', '.join(sorted(kw))}")
+    if missing not in ("error", "d3d9"):
+        raise ValueError(f"missing must be 'error' or 'd3d9', not {missing!r}")
     fn = find_entry(effect, entry, E_ENTRY)
     stage = stage or infer_stage(effect, fn)
     cache = _cache_for(effect)
-    key = (id(fn), tuple(_key(a) for a in args), dtype, bool(nan_checks), stage, id(binding) if binding else None)
+    key = (id(fn), tuple(_key(a) for a in args), dtype, bool(nan_checks), stage, id(binding) if binding else None,
+           missing)
     hit = cache.get(key)
     if hit is not None:
         return hit
@@ -67,7 +77,7 @@ def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, sta
     namespace = {"__name__": f"fxtool_generated_{fn.name}"}
     # Only our own generated text is compiled; no input text is ever evaluated.
     exec(compile(source, f"<fxtool numpy {effect.filename}:{fn.name}>", "exec"), namespace)
-    shader = CompiledShader(source, namespace, fn.name, stage, dtype)
+    shader = CompiledShader(source, namespace, fn.name, stage, dtype, missing)
     cache[key] = shader
     return shader
 
@@ -93,10 +103,12 @@ def find_pass(effect, technique=None, pass_=None):
 
 
 def compile_pass(effect, technique=None, pass_=None, dtype="float32", nan_checks=False):
-    """(vertex shader, pixel shader) of a technique pass, compile arguments bound; None where the pass has none."""
+    """(vertex shader, pixel shader) of a technique pass, compile arguments bound; None where the pass has none.
+    The pixel shader of a linked pass reads D3D9's (0, 0, 0, 1) for inputs the vertex shader does not write."""
     p = find_pass(effect, technique, pass_)
     out = []
     for b, stage in ((p.vertex_shader, "vertex"), (p.pixel_shader, "pixel")):
+        missing = "d3d9" if stage == "pixel" and p.vertex_shader is not None else "error"
         out.append(None if b is None else compile_entry(effect, b.function, dtype=dtype, nan_checks=nan_checks,
-                                                        stage=stage, binding=b))
+                                                        stage=stage, binding=b, missing=missing))
     return tuple(out)

@@ -579,6 +579,26 @@ def bind_input(inputs, key, comps, rank, dtype, optional=False):
     return np.concatenate([a, np.broadcast_to(fill, (a.shape[0], k - a.shape[1]))], axis=1)
 
 
+class D3D9Inputs(dict):
+    """Inputs where a missing semantic reads D3D9's default register value (0, 0, 0, 1)."""
+
+    def __init__(self, inputs, n=None):
+        super().__init__(inputs)
+        self.n = batch_size(inputs, n)
+
+    def __contains__(self, key):
+        return True
+
+    def __bool__(self):  # `inputs or {}` must keep the defaults even when nothing is given
+        return True
+
+    def __getitem__(self, key):
+        for k in _key_variants(key):
+            if dict.__contains__(self, k):
+                return dict.__getitem__(self, k)
+        return np.tile(np.array([0.0, 0.0, 0.0, 1.0]), (self.n, 1))
+
+
 def _key_variants(key):
     yield key
     base = key.rstrip("0123456789")
