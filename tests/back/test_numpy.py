@@ -223,7 +223,7 @@ def test_control_flow_matches_per_lane_reference():
 def test_uniform_control_flow_stays_plain_python():
     src = generate_source(load_text(CONTROL_SRC), "ps_main")
     # the loop over the uniform `steps` is a plain while loop without masks
-    loop = src[src.index("\n        t = 0.0"):src.index("\n        idx =")]
+    loop = src[src.index("\n        t = _dt(0.0)"):src.index("\n        idx =")]
     assert "np.where" not in loop and "if not (j < steps):" in loop
     straight = generate_source(fxtool.load(SAMPLES / "oren_nayar.fx"), "ps_main")
     assert "np.where" not in straight and "_live" not in straight

@@ -35,6 +35,13 @@ INVALID = [
     ("too_few_arguments", "float f(float a, float b) { return a; }\n" + PS.format("return f(1);"), "E0208", 2),
     ("intrinsic_argument_count", PS.format("return lerp(0, 1);"), "E0208", 1),
     ("intrinsic_too_many", PS.format("return saturate(1, 2);"), "E0208", 1),
+    # ---- ambiguous calls: overloads that each need a conversion of the same rank tie
+    ("ambiguous_int_or_uint", "float f(int x) { return 1; }\nfloat f(uint x) { return 2; }\n" + PS.format("return f(1.5);"),
+     "E0202", 3),
+    ("ambiguous_crossed_parameters", "float f(float x, int y) { return 1; }\nfloat f(int x, float y) { return 2; }\n"
+     + PS.format("return f(1, 1);"), "E0202", 3),
+    ("ambiguous_int_or_bool", "float f(int x) { return 1; }\nfloat f(bool x) { return 2; }\n" + PS.format("return f(0.5);"),
+     "E0202", 3),
     # ---- assignment to const: a const variable keeps its initial value
     ("assign_const_local", PS.format("const float k = 1; k = 2; return k;"), "E0207", 1),
     ("assign_static_const_global", "static const float k = 1;\n" + PS.format("k += 1; return k;"), "E0207", 2),

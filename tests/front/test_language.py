@@ -210,6 +210,8 @@ CASES = [
     # vector.vector (dot), vector*matrix, matrix*vector, matrix*matrix, scalar*matrix.
     ("mul_scalar_forms", "", "float2x2 m = mul(2, float2x2(1, 2, 3, 4));"
      "return float4(mul(2, 3), mul(2, float2(1, 5)).y, mul(float3(1, 2, 3), 2).z, m._22);", (6, 10, 6, 8), (), GL),
+    ("mul_matrix_scalar", "", "float2x2 m = mul(float2x2(1, 2, 3, 4), 3); return float4(m[0], m[1]);",
+     (3, 6, 9, 12), (), GL),
     ("mul_vector_matrix_forms", "float2x3 A = { 1, 2, 3, 4, 5, 6 };\n",
      "float3 vm = mul(float2(1, 1), A); float2 mv = mul(A, float3(1, 0, 1));"
      "return float4(mul(float3(1, 2, 3), float3(4, 5, 6)), vm.z, mv);", (32, 9, 4, 10), (), GL),
@@ -395,3 +397,55 @@ def test_texture_forms(gl_ctx, tex_effect, case):
     drawn = draw(gl_ctx, emit_pass(tex_effect, name, "p", "330"), {"POSITION0": quad()}, {}, TEXTURES,
                  size=(2, 2))[0]
     np.testing.assert_allclose(drawn[0, 0], expected, atol=1e-6)
+
+
+# ---------------------------------------------------------------- 7. registers and interpolation modifiers
+REGISTERS_FX = VS + """
+float4 tint : register(c4);
+texture ta; texture tb;
+sampler2D first = sampler_state { Texture = <ta>; MinFilter = Point; MagFilter = Point; };
+sampler2D second : register(s0) = sampler_state { Texture = <tb>; MinFilter = Point; MagFilter = Point; };
+float4 ps_main() : COLOR { return tex2D(first, float2(0.25, 0.25)) + 10 * tex2D(second, float2(0.25, 0.25)) + tint; }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+def test_explicit_registers_are_honoured(gl_ctx):
+    from fxtool.proc.reflect import effect_to_dict
+    effect = fxtool.loads(REGISTERS_FX, filename="registers.fx")
+    refl = effect_to_dict(effect)
+    assert {u["name"]: u["register"] for u in refl["uniforms"]}["tint"] == "c4"
+    assert {s["name"]: s["register"] for s in refl["samplers"]} == {"first": None, "second": "s0"}
+    program = emit_pass(effect, "t", "p", "330")
+    # register(s0) takes unit 0; the sampler without a register takes the next free unit
+    assert {s["name"]: s["unit"] for s in program.reflection["samplers"]} == {"first": 1, "second": 0}
+    assert {u["name"]: u["register"] for u in program.reflection["uniforms"]}["tint"] == "c4"
+    textures = {"ta": np.full((2, 2, 4), 0.125, np.float32), "tb": np.full((2, 2, 4), 0.25, np.float32)}
+    tint = (1, 2, 3, 4)
+    # 0.125 + 10 * 0.25 + tint: drawn through the units of the reflection, and in NumPy
+    expected = np.array(tint) + 2.625
+    out = draw(gl_ctx, program, {"POSITION0": quad()}, {"tint": tint}, textures, size=(2, 2))[0]
+    np.testing.assert_allclose(out[0, 0], expected, atol=1e-6)
+    got = effect.compile_numpy("ps_main")({}, {"tint": tint}, textures, n=1)["COLOR0"][0]
+    np.testing.assert_allclose(got, expected, atol=1e-6)
+
+
+INTERP_FX = """
+struct vs_out { float4 pos : POSITION; nointerpolation float4 flat_id : TEXCOORD1; float2 uv : TEXCOORD0; };
+vs_out vs_main(float4 pos : POSITION) { vs_out o; o.pos = pos; o.flat_id = 5; o.uv = pos.xy; return o; }
+float4 ps_main(centroid float2 uv : TEXCOORD0, nointerpolation float4 flat_id : TEXCOORD1) : COLOR
+{ return float4(uv, flat_id.x, 1); }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+def test_interpolation_modifiers_keep_values(gl_ctx):
+    # Interpolation modifiers change how a varying is interpolated, not its value at a pixel centre inside a
+    # triangle: uv is the pixel centre's position, the constant stays 5.
+    effect = fxtool.loads(INTERP_FX, filename="interp.fx")
+    out = draw(gl_ctx, emit_pass(effect, "t", "p", "330"), {"POSITION0": quad()}, {}, size=(2, 2))[0]
+    np.testing.assert_allclose(out[..., 0], [[-0.5, 0.5], [-0.5, 0.5]], atol=1e-6)
+    np.testing.assert_allclose(out[..., 1], [[-0.5, -0.5], [0.5, 0.5]], atol=1e-6)
+    np.testing.assert_allclose(out[..., 2], 5)
+    got = effect.compile_numpy("ps_main")({"TEXCOORD0": [[0.25, 0.5]], "TEXCOORD1": [[5, 5, 5, 5]]})["COLOR0"]
+    np.testing.assert_allclose(got, [[0.25, 0.5, 5, 1]])

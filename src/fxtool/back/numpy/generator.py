@@ -274,7 +274,7 @@ class NumpyGenerator:
     def const(self, code):
         """A module-level constant array (hoisted so it is built once)."""
         if code not in self.consts:
-            name = f"_k{len(self.consts)}"
+            name = f"_K{len(self.consts)}"
             self.consts[code] = name
             self.top.append(f"{name} = {code}")
         return self.consts[code]
@@ -294,12 +294,10 @@ class NumpyGenerator:
 
     # ------------------------------------------------------------------ types
     def np_dtype(self, base):
+        """Array dtype of a scalar base. int and uint are floats holding whole numbers: SM 2/3 hardware has no
+        integer registers, so their values round and overflow as floats do (docs/numpy.md)."""
         if base == "bool":
             return "np.bool_"
-        if base == "int":
-            return "np.int32"
-        if base == "uint":
-            return "np.uint32"
         return "_dt"
 
     def desc(self, t):
@@ -1013,19 +1011,14 @@ class NumpyFunctionWriter:
     def literal(self, v, t):
         if isinstance(v, bool) or (isinstance(t, NumericType) and t.base == "bool"):
             return "True" if v else "False"
-        if isinstance(t, NumericType) and t.base in ("int", "uint"):
-            v = int(v)
-            if t.base == "int":
-                v = (v + 2 ** 31) % 2 ** 32 - 2 ** 31
-            else:
-                v %= 2 ** 32
-            return str(v)
-        f = float(v)
+        f = float(int(v)) if isinstance(t, NumericType) and t.base in ("int", "uint") else float(v)
         if f != f:
             return "np.nan"
         if f in (float("inf"), float("-inf")):
             return "np.inf" if f > 0 else "(-np.inf)"
-        return repr(f)
+        # a typed scalar, so that arithmetic on constants rounds as the shader's dtype does (a Python float
+        # would compute in float64); ints are whole-number floats, as SM 2/3 holds them
+        return f"_dt({f!r})"
 
     def const_array(self, v, t):
         flat = list(v) if isinstance(v, tuple) else [v]
@@ -1122,7 +1115,7 @@ class NumpyFunctionWriter:
             return x
         if e.op == "!":
             return f"np.logical_not({x})"
-        return f"~{paren(x)}"
+        return f"_rt.bitwise_not({x})"
 
     def operand(self, e):
         """A binary operand: a splat becomes a broadcast (no copy) when the scalar is varying."""
@@ -1156,6 +1149,8 @@ class NumpyFunctionWriter:
             return f"{paren(a)} | {paren(b)}"
         if op in ("+", "-", "*"):
             return self.chk(f"{paren(a)} {op} {paren(b)}", e)
+        if op in ("&", "|", "^", "<<", ">>"):
+            return f"_rt.bitwise({op!r}, {a}, {b})"  # on the whole numbers the float-held ints carry
         return f"{paren(a)} {op} {paren(b)}"
 
     @staticmethod
@@ -1229,10 +1224,8 @@ class NumpyFunctionWriter:
             return x
         if to == "bool":
             return f"_rt.to_bool({x})"
-        if to == "int":
-            return f"_rt.to_int({x})"
-        if to == "uint":
-            return f"_rt.to_int({x}, np.uint32)"
+        if to in ("int", "uint"):
+            return f"_rt.to_int({x}, _dt)" if frm in floats else f"_rt.to_float({x}, _dt)"
         return f"_rt.to_float({x}, _dt)"
 
     def expr_Convert(self, e):
@@ -1325,6 +1318,12 @@ class NumpyFunctionWriter:
         if m is None:
             raise error(E_UNSUPPORTED, f"intrinsic '{name}' is not supported by the NumPy backend", e.span)
         return m(e)
+
+    def _reinterpret(self, e):
+        """asfloat/asint/asuint: the runtime needs the argument's base (ints are held as whole-number floats)."""
+        return f"_rt.{e.name}({self.operand(e.args[0])}, {e.args[0].type.base!r})"
+
+    intrinsic_asfloat = intrinsic_asint = intrinsic_asuint = _reinterpret
 
     def intrinsic_noise(self, e):
         raise error(E_UNSUPPORTED, "'noise' is not supported by the NumPy backend "

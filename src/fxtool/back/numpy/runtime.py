@@ -223,17 +223,15 @@ def uindex(arr, i):
     n = arr.shape[0]
     if np.ndim(i) == 0:
         return arr[ci(i, n)]
-    return arr[np.clip(np.asarray(i), 0, n - 1)]
+    return arr[np.clip(np.asarray(i), 0, n - 1).astype(np.intp)]
 
 
 # --------------------------------------------------------------------------- conversions and arithmetic
-def to_int(x, dtype=np.int32):
+def to_int(x, dtype):
+    """float -> int as SM 2/3 converts: truncation toward zero, the result still a float (NaN reads 0)."""
     x = np.asarray(x)
     if x.dtype.kind == "f":
-        x = np.trunc(np.nan_to_num(x, nan=0.0, posinf=2147483647.0, neginf=-2147483648.0))
-        if dtype == np.uint32:
-            return np.clip(x, 0, 4294967295).astype(dtype)
-        return np.clip(x, -2147483648, 2147483647).astype(dtype)
+        return np.trunc(np.nan_to_num(x, nan=0.0, posinf=np.inf, neginf=-np.inf)).astype(dtype)
     return x.astype(dtype)
 
 
@@ -246,20 +244,38 @@ def to_bool(x):
 
 
 def idiv(a, b):
-    """Integer division truncating toward zero; x / 0 gives 0 here (undefined in HLSL)."""
+    """Integer division as SM 2/3 computes it: a float division truncated toward zero; x / 0 gives 0 here
+    (undefined in HLSL)."""
     a, b = np.asarray(a), np.asarray(b)
-    dt = np.result_type(a, b)
     safe = np.where(b == 0, 1, b)
-    q = np.abs(a) // np.abs(safe)
-    q = np.where((a < 0) != (safe < 0), -q, q) if dt.kind == "i" else q
-    return np.where(b == 0, 0, q).astype(dt)
+    return np.where(b == 0, 0, np.trunc(a / safe)).astype(np.result_type(a, b))
 
 
 def imod(a, b):
-    """Integer % with the sign of the dividend (C semantics)."""
+    """Integer % with the sign of the dividend (C semantics), computed in floats as SM 2/3 does."""
     a, b = np.asarray(a), np.asarray(b)
     safe = np.where(b == 0, 1, b)
     return np.where(b == 0, 0, np.fmod(a, safe)).astype(np.result_type(a, b))
+
+
+_BITWISE = {"&": np.bitwise_and, "|": np.bitwise_or, "^": np.bitwise_xor, "<<": np.left_shift,
+            ">>": np.right_shift}
+
+
+def bitwise(op, a, b):
+    """A bitwise operator on ints held as whole-number floats: computed on int32 values, returned as floats."""
+    a, b = np.asarray(a), np.asarray(b)
+    dt = np.result_type(a, b)
+    ia = np.trunc(np.nan_to_num(a)).astype(np.int64).astype(np.int32)
+    ib = np.trunc(np.nan_to_num(b)).astype(np.int64).astype(np.int32)
+    if op in ("<<", ">>"):
+        ib = ib & 31
+    return _BITWISE[op](ia, ib).astype(dt)
+
+
+def bitwise_not(a):
+    a = np.asarray(a)
+    return (~np.trunc(np.nan_to_num(a)).astype(np.int64).astype(np.int32)).astype(a.dtype)
 
 
 def fdiv(a, b, dtype):
@@ -299,7 +315,7 @@ def rcp(x):
 
 
 def sign(x):
-    return np.sign(x).astype(np.int32)
+    return np.sign(x)
 
 
 def step(y, x):
@@ -434,22 +450,28 @@ def frexp(x):
 
 
 def d3dcolor_to_ubyte4(c):
-    return to_int(np.asarray(c)[..., [2, 1, 0, 3]] * 255.001953)
+    c = np.asarray(c)
+    return to_int(c[..., [2, 1, 0, 3]] * 255.001953, c.dtype)
 
 
-def asfloat(x):
+def asfloat(x, base):
+    """Bit reinterpretation; `base` is the argument's HLSL base (ints are held as whole-number floats)."""
     x = np.asarray(x)
-    return x.astype(np.int32 if x.dtype.kind != "u" else np.uint32).view(np.float32) if x.dtype.kind in "iu" else x.astype(np.float32)
+    if base in ("int", "uint"):
+        return x.astype(np.int64).astype(np.uint32 if base == "uint" else np.int32).view(np.float32)
+    return x.astype(np.float32)
 
 
-def asint(x):
+def asint(x, base):
     x = np.asarray(x)
-    return x.astype(np.float32).view(np.int32) if x.dtype.kind == "f" else x.astype(np.int32)
+    return x.astype(np.float32).view(np.int32).astype(np.float64) if base not in ("int", "uint") else x
 
 
-def asuint(x):
+def asuint(x, base):
     x = np.asarray(x)
-    return x.astype(np.float32).view(np.uint32) if x.dtype.kind == "f" else x.astype(np.uint32)
+    if base == "int":
+        return x.astype(np.int64).astype(np.int32).view(np.uint32).astype(np.float64)
+    return x.astype(np.float32).view(np.uint32).astype(np.float64) if base != "uint" else x
 
 
 def isnan(x):
