@@ -206,6 +206,10 @@ CASES = [
     # ... and on float1.
     ("geometric_on_float1", "", "float1 a = 3; float1 b = -4;"
      "return float4(dot(a, b), length(b), normalize(a), distance(a, b));", (-12, 4, 1, 7), (), GL),
+    # A scalar argument of dot/distance against a vector is replicated to the vector's size: dot(v, 1) sums v.
+    ("geometric_scalar_with_vector", "", "float a[2] = { 1, 2 }; float4 v = float4(1, 2, 3, 4);"
+     "return float4(dot(v, 1), dot(a[1], float2(3, 4)), distance(float2(3, 4), 0), length(float2(a[0], 0)));",
+     (10, 14, 5, 1), (), GL),
     # mul of every shape pair (row-vector convention): scalar*scalar, scalar*vector, vector*scalar,
     # vector.vector (dot), vector*matrix, matrix*vector, matrix*matrix, scalar*matrix.
     ("mul_scalar_forms", "", "float2x2 m = mul(2, float2x2(1, 2, 3, 4));"

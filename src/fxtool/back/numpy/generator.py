@@ -256,6 +256,10 @@ class NumpyGenerator:
         self.dtype = dtype
         self.nan = nan_checks
         self.reach = reach(effect, [entry_fn])
+        for a in binding_args or ():  # a pass's compile arguments may name uniforms the entry never reads
+            for n in N.walk(a):
+                if isinstance(n, N.VarRef) and n.var.kind == "global" and n.var not in self.reach.globals:
+                    self.reach.globals.append(n.var)
         self.top = []  # module-level lines (constants, struct classes)
         self.consts = {}
         self.namer = Namer("numpy")  # globals, functions, structs; each function writer has a child scope
