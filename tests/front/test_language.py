@@ -119,6 +119,13 @@ CASES = [
     # Integer division truncates toward zero (SM2/3 computes it in floats, then truncates): -7 / 2 = -3.
     ("int_division_negative", "int a = -7; int b = 2;\n", "return float4(a / b, -a / b, 7 / -2, 0);",
      (-3, 3, -3, 0), (), GL),
+    # ... also as a compound assignment, on vectors, and on values whose quotient is inexact in float32
+    # (SM2/3 divides in floats): 1000001 / 3 = 333333.67 -> 333333.
+    ("int_division_forms", "int a = -9; int2 v = int2(7, -7); int big = 1000001;\n",
+     "int q = a; q /= 2; int2 w = v / int2(-2, 2); return float4(q, w, big / 3 - 333000);", (-4, -3, -3, 333), (), GL),
+    # SM2/3 holds ints in float32 registers: 16777217 is 16777216, and INT_MAX + 1 does not wrap (2^31).
+    ("int_large_values", "int i = 16777217; int m = 2147483647;\n",
+     "return float4(i - 16777216, (m + 1) / 1024.0 - 2097152, 0, 0);", (0, 0, 0, 0), (), NP),  # GLSL ints are int32
     # Integer % keeps the sign of the dividend: -7 % 2 = -1, 7 % -2 = 1.
     ("int_modulo_negative", "int a = -7; int b = 2;\n", "return float4(a % b, -a % -b, 7 % -2, 9 % 4);",
      (-1, 1, 1, 1), (), GL),

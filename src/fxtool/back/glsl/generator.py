@@ -837,6 +837,8 @@ class GlslStageWriter:
             raise self.unsupported(f"the bitwise operator '{op}'", e.span)
         if op == "%":
             return self.modulo(e.left, e.right, e.type, e.span), P_POST
+        if op == "/" and isinstance(lt, NumericType) and lt.base in ("int", "uint") and not lt.is_matrix:
+            return self.int_division(e.left, e.right, e.type, e.span), P_POST
         if op == "*" and isinstance(lt, NumericType) and lt.is_matrix:
             for a, b in ((e.left, e.right), (e.right, e.left)):
                 if isinstance(b, N.Convert) and b.kind == "splat":
@@ -846,6 +848,12 @@ class GlslStageWriter:
         if op in ("==", "!=", "<", ">", "<=", ">=", "&&", "||"):
             return f"{self.expr(e.left, p)} {op} {self.expr(e.right, p + 1)}", p
         return f"{self.operand(e.left, p)} {op} {self.operand(e.right, p + 1)}", p
+
+    def int_division(self, left: N.Expr, right: N.Expr, t: NumericType, span: Span) -> str:
+        """Integer `/` in the float form SM 2/3 runs (ints are floats there): the float quotient truncated toward
+        zero (GLSL's int() conversion), whatever the target's integer division does with negative operands."""
+        ft = self.gtype(t.with_base("float"), span)
+        return f"{self.gtype(t, span)}({ft}({self.expr(left)}) / {ft}({self.expr(right)}))"
 
     def modulo(self, left: N.Expr, right: N.Expr, t: NumericType, span: Span) -> str:
         if t.is_matrix:
@@ -879,6 +887,9 @@ class GlslStageWriter:
             raise self.unsupported("an assignment to a multi-element matrix swizzle", e.span)
         if op == "%=":
             return f"{target} = {self.modulo(e.target, e.value, tt, e.span)}", P_ASSIGN
+        if op == "/=" and isinstance(tt, NumericType) and tt.base in ("int", "uint") and not tt.is_matrix \
+                and isinstance(e.value.type, NumericType) and e.value.type.base == tt.base:
+            return f"{target} = {self.int_division(e.target, e.value, tt, e.span)}", P_ASSIGN
         if op == "*=" and isinstance(tt, NumericType) and tt.is_matrix:
             v = e.value
             if isinstance(v, N.Convert) and v.kind == "splat":
