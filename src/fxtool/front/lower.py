@@ -263,6 +263,8 @@ class Lowerer:
                 else:
                     var.init = self.initializer(init_node, ty)
                     var.type = _sized(ty, var.init)
+            elif _unsized(ty):
+                self.error(E_CONST, f"array '{var.name}' needs a size or an initializer", var.span)
             elif "const" in mods and "static" in mods:
                 self.error(E_CONST, f"static const '{var.name}' needs an initializer", var.span)
             self.declare(var)
@@ -663,6 +665,8 @@ class Lowerer:
             if init:
                 var.init = self.initializer(init[-1], ty)
                 var.type = _sized(ty, var.init)
+            elif _unsized(ty):
+                self.error(E_CONST, f"array '{var.name}' needs a size or an initializer", var.span)
             elif "const" in mods:
                 self.error(E_CONST, f"const '{var.name}' needs an initializer", var.span)
             self.declare(var)  # after the initializer, so `float x = x;` reads an outer x (C would read the new one)
@@ -1347,6 +1351,10 @@ def _sized(declared: Type, init: N.Expr) -> Type:
     if isinstance(declared, ArrayType) and declared.size == 0 and isinstance(init.type, ArrayType):
         return init.type
     return declared
+
+
+def _unsized(t: Type) -> bool:
+    return isinstance(t, ArrayType) and t.size == 0
 
 
 def _aggregate(t: Type) -> bool:
