@@ -240,7 +240,7 @@ class Lowerer:
         base = self.type_of(type_node)
         for d in decls:
             name_tok, dims, *rest = d.children
-            ty = self.array_type(base, dims)
+            ty = self.array_type(base, dims, sized_by_initializer=True)
             var = N.Variable(str(name_tok), ty, "global", self.span(name_tok), frozenset(mods))
             init_node = None
             for r in rest:
@@ -264,7 +264,8 @@ class Lowerer:
                     var.init = self.initializer(init_node, ty)
                     var.type = _sized(ty, var.init)
             elif _unsized(ty):
-                self.error(E_CONST, f"array '{var.name}' needs a size or an initializer", var.span)
+                self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
+                           var.span)
             elif "const" in mods and "static" in mods:
                 self.error(E_CONST, f"static const '{var.name}' needs an initializer", var.span)
             self.declare(var)
@@ -358,13 +359,16 @@ class Lowerer:
             return ERROR
         return ty
 
-    def array_type(self, base: Type, dims: Optional[Tree]) -> Type:
+    def array_type(self, base: Type, dims: Optional[Tree], sized_by_initializer: bool = False) -> Type:
+        """`sized_by_initializer`: a variable's outer `[]` may be empty, its initializer gives the size."""
         if dims is None or not dims.children:
             return base
         ty = base
-        for d in reversed(dims.children):
+        for k, d in reversed(list(enumerate(dims.children))):
             size = 0
-            if d is None:  # `float a[]`: the model has no arrays of unknown size
+            if d is None and k == 0 and sized_by_initializer:
+                pass  # size 0 until the initializer sets it (an unsized variable without one is E0212)
+            elif d is None:  # `float a[]`: the model has no arrays of unknown size
                 self.error(E_CONST, "array size must be given (a positive integer constant)", self.span(dims))
             else:
                 e = self.expr(d)
@@ -659,14 +663,15 @@ class Lowerer:
         out = []
         for d in decls:
             name_tok, dims, *rest = d.children
-            ty = self.array_type(base, dims)
+            ty = self.array_type(base, dims, sized_by_initializer=True)
             var = N.Variable(str(name_tok), ty, "local", self.span(name_tok), frozenset(mods))
             init = [r for r in rest if r is not None and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
             if init:
                 var.init = self.initializer(init[-1], ty)
                 var.type = _sized(ty, var.init)
             elif _unsized(ty):
-                self.error(E_CONST, f"array '{var.name}' needs a size or an initializer", var.span)
+                self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
+                           var.span)
             elif "const" in mods:
                 self.error(E_CONST, f"const '{var.name}' needs an initializer", var.span)
             self.declare(var)  # after the initializer, so `float x = x;` reads an outer x (C would read the new one)
