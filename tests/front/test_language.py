@@ -460,3 +460,10 @@ def test_interpolation_modifiers_keep_values(gl_ctx):
     np.testing.assert_allclose(out[..., 2], 5)
     got = effect.compile_numpy("ps_main")({"TEXCOORD0": [[0.25, 0.5]], "TEXCOORD1": [[5, 5, 5, 5]]})["COLOR0"]
     np.testing.assert_allclose(got, [[0.25, 0.5, 5, 1]])
+
+
+def test_d3d9_defaults_hold_in_every_block(ps_inputs):
+    # a batch larger than one block (the runtime runs lanes in blocks): each block still reads (0, 0, 0, 1)
+    d3d9 = ps_inputs.compile_numpy("ps_unfed", missing="d3d9")
+    out = d3d9({"TEXCOORD5": np.ones((10, 2))}, block=4)["COLOR0"]
+    np.testing.assert_array_equal(out, np.tile([0, 1, 8, 8], (10, 1)))

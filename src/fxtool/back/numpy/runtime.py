@@ -661,8 +661,10 @@ def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=Non
     out = None
     for lo in range(0, total, block):
         hi = min(lo + block, total)
-        part = run({k: a[lo:hi] for k, a in per_lane.items()}, uniforms, textures, hi - lo,
-                   State(hi - lo, nan_checks, quads))
+        sliced = {k: a[lo:hi] for k, a in per_lane.items()}
+        if isinstance(inputs, D3D9Inputs):  # missing inputs keep their D3D9 defaults in every block
+            sliced = D3D9Inputs(sliced, hi - lo)
+        part = run(sliced, uniforms, textures, hi - lo, State(hi - lo, nan_checks, quads))
         if out is None:
             out = {k: np.empty((total,) + v.shape[1:], v.dtype) for k, v in part.items()}
         for k, v in part.items():
