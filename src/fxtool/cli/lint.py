@@ -32,6 +32,8 @@ def add_arguments(p) -> None:
     p.add_argument("--config", metavar="FILE", help="use this fxtool.toml / pyproject.toml")
     p.add_argument("--color", choices=("auto", "always", "never"), default="auto", help="colour the text output")
     p.add_argument("--exit-zero", action="store_true", help="exit 0 even when there are findings")
+    p.add_argument("-j", "--jobs", type=int, metavar="N",
+                   help="lint N files at a time in worker processes (default: one per CPU; -j 1: no workers)")
     add_source_arguments(p)
 
 
@@ -43,8 +45,9 @@ def _validate(selectors, known) -> None:
 
 def run(args) -> int:
     from .common import defines_of
-    from ..outfile import write_atomic
     from ..lint import engine, registry
+    if args.jobs is not None and args.jobs < 1:
+        raise usage_error("E0303", f"-j {args.jobs}: the number of jobs must be at least 1")
     from ..lint.config import E_CONFIG, ConfigCache, collect_files
     known = registry.all_rules()
     opts = engine.Options(select=_codes(args.select), ignore=_codes(args.ignore),
@@ -62,20 +65,13 @@ def run(args) -> int:
         results.append(engine.FileResult(p, [Diagnostic(E_UNREADABLE, "no such file or directory", Span(p, 1, 1))],
                                          failed=True))
     files = collect_files([p for p in args.paths if p not in missing], cache)
+    job = (args.config, opts, args.fix, args.diff)
     fixed_total = 0
     diffs = []
-    for path in files:
-        cfg = cache.for_file(path)
-        res = engine.lint_file(path, cfg, opts)
-        if (args.fix or args.diff) and not res.failed and any(d.fix for d in res.diagnostics):
-            new, n = engine.fix_text(res.text, path, cfg, opts)
-            if n and new != res.text:
-                if args.diff:
-                    diffs.append(engine.unified_diff(path, res.text, new))
-                else:
-                    write_atomic(path, new)
-                    fixed_total += n
-                    res = engine.lint_text(new, path, cfg, opts)
+    for res, n, diff in _lint_all(files, job, _jobs(args.jobs, len(files)), cache):
+        fixed_total += n
+        if diff:
+            diffs.append(diff)
         results.append(res)
     failed = any(r.failed for r in results)
     if args.diff:
@@ -84,6 +80,72 @@ def run(args) -> int:
         sys.stderr.write(f"Would fix {n} file{'s' if n != 1 else ''}.\n" if n else "No fixes available.\n")
         return 2 if failed else (1 if diffs else 0)
     return _report(args, results, fixed_total, failed)
+
+
+def _jobs(requested, n_files: int) -> int:
+    """Worker processes to use: never more than files, none for a single file."""
+    if requested is None:
+        try:
+            requested = len(os.sched_getaffinity(0))
+        except AttributeError:  # not on Linux
+            requested = os.cpu_count() or 1
+    return max(1, min(requested, n_files))
+
+
+_JOB = None  # (config path, engine.Options, fix, diff) of this process's lint run
+_CACHE = None  # its lint.config.ConfigCache
+
+
+def _init_worker(job, cache=None) -> None:
+    global _JOB, _CACHE
+    _JOB, _CACHE = job, cache
+
+
+def _lint_one(path: str):
+    """Lint one file (and fix or diff it): (FileResult, fixes applied, diff text). Runs in a worker or in-process."""
+    global _CACHE
+    from ..lint import engine
+    from ..lint.config import ConfigCache
+    from ..outfile import write_atomic
+    config, opts, fix, diff = _JOB
+    if _CACHE is None:
+        _CACHE = ConfigCache(config)
+    cfg = _CACHE.for_file(path)
+    res = engine.lint_file(path, cfg, opts)
+    if (fix or diff) and not res.failed and any(d.fix for d in res.diagnostics):
+        new, n = engine.fix_text(res.text, path, cfg, opts)
+        if n and new != res.text:
+            if diff:
+                return res, 0, engine.unified_diff(path, res.text, new)
+            write_atomic(path, new)
+            return engine.lint_text(new, path, cfg, opts), n, ""
+    return res, 0, ""
+
+
+def _lint_all(files: list, job, jobs: int, cache=None) -> list:
+    """Every file's (result, fixes, diff), in the order of `files` whatever the number of workers."""
+    if jobs <= 1:
+        _init_worker(job, cache)
+        return [_lint_one(f) for f in files]
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+    # fork: workers start with fxtool already imported; elsewhere the platform's default start method
+    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else None
+    # the biggest files first, so that no worker is left with a big one at the end
+    order = sorted(range(len(files)), key=lambda i: -_size(files[i]))
+    out: list = [None] * len(files)
+    with ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context(method), initializer=_init_worker,
+                             initargs=(job,)) as pool:
+        for i, r in zip(order, pool.map(_lint_one, [files[i] for i in order], chunksize=2)):
+            out[i] = r
+    return out
+
+
+def _size(path: str) -> int:
+    try:
+        return os.path.getsize(path)
+    except OSError:
+        return 0
 
 
 def _run_stdin(args, cache, opts) -> int:
