@@ -1,7 +1,8 @@
 """Front-end speed: warm preprocess+parse+lower+typecheck against Lark's bare LALR parse of the same text,
-and cold `fxtool reflect` against glslangValidator compiling the same shaders. Ratios are measured in one run.
+and cold `fxtool reflect` / `fxtool glsl` (the console script of a fresh venv) against glslangValidator compiling
+the same shaders, with the floor (interpreter start, imports, parser load). Ratios are measured in one run.
 
-    python benchmarks/bench_frontend.py [--lines 20000] [--runs 5]
+    python benchmarks/bench_frontend.py [--lines 20000] [--runs 5] [--cold-only]
 """
 from __future__ import annotations
 
@@ -67,41 +68,123 @@ def strip_effect(src: str) -> str:
     return src[: src.find("technique")] if "technique" in src else src
 
 
-def cold_against_glslang(subcommand: list, runs: int, target: str = "") -> None:
-    """Cold `fxtool <subcommand> samples/oren_nayar.fx` against glslangValidator compiling the same VS and PS."""
-    sample = REPO / "samples" / "oren_nayar.fx"
-    env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
-    env.pop("PYTHONDONTWRITEBYTECODE", None)  # as installed: compiled modules are cached after the first run
-    cmd = [sys.executable, "-m", "fxtool", *subcommand, str(sample)]
-    subprocess.run(cmd, capture_output=True, env=env)  # the parser cache exists after this
-    t_fx = median_time(lambda: subprocess.run(cmd, capture_output=True, env=env), runs)
-    print(f"cold `fxtool {' '.join(subcommand)} {sample.relative_to(REPO)}`: {t_fx * 1e3:.0f} ms (median of {runs})")
+_VENV = None
+
+
+def installed_fxtool() -> Path:
+    """The bin folder of a fresh virtual environment with fxtool installed from this tree (not editable), as a
+    user has it after `pip install`; built once per run. Runtime dependencies found here are linked into it (the
+    benchmark needs no network)."""
+    global _VENV
+    if _VENV is None:
+        import atexit
+        import importlib
+        d = Path(tempfile.mkdtemp(prefix="fxtool-venv-"))
+        atexit.register(shutil.rmtree, d, True)
+        subprocess.run([sys.executable, "-m", "venv", str(d)], check=True, capture_output=True)
+        py = str(d / "bin" / "python")
+        # the wheel is built by this interpreter's pip (a bare venv lacks `wheel`), then installed as users do
+        subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "-w",
+                        str(d / "dist"), str(REPO)], check=True, capture_output=True, env=_clean_env(), cwd=d)
+        subprocess.run([py, "-m", "pip", "install", "-q", "--no-deps", "--no-index",
+                        *map(str, (d / "dist").glob("fxtool-*.whl"))], check=True, capture_output=True,
+                       env=_clean_env(), cwd=d)
+        site = Path(subprocess.run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                                   check=True, capture_output=True, text=True).stdout.strip())
+        for name in ("pcpp", "lark"):
+            mod = importlib.import_module(name)
+            os.symlink(Path(mod.__file__).parent, site / name)
+        _VENV = d / "bin"
+    return _VENV
+
+
+def _clean_env() -> dict:
+    """The environment of a user's shell: no PYTHONPATH, compiled modules cached (PYTHONDONTWRITEBYTECODE unset)."""
+    return {k: v for k, v in os.environ.items() if k not in ("PYTHONDONTWRITEBYTECODE", "PYTHONPATH")}
+
+
+def run_times(cmds: list, runs: int, env=None) -> tuple:
+    """Median wall and CPU (user + system, of the child processes) seconds of running `cmds` one after another.
+    CPU time is less disturbed than wall time on a shared machine; both are printed."""
+    import resource
+
+    def once():
+        r0, t0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
+        for c in cmds:
+            subprocess.run(c, capture_output=True, env=env, cwd=REPO)
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return time.perf_counter() - t0, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    once()  # compiled modules and the OS file cache warm, as for a user's second run
+    walls, cpus = zip(*(once() for _ in range(runs)))
+    return statistics.median(walls), statistics.median(cpus)
+
+
+def glslang_cmds(sample: Path, folder: str):
+    """glslangValidator compiling the sample's VS and PS to SPIR-V (two processes), or None when not installed."""
     glslang = shutil.which("glslangValidator")
     if not glslang:
-        print("  glslangValidator not installed: no comparison")
-        return
-    with tempfile.TemporaryDirectory() as d:
-        hlsl = Path(d) / "oren_nayar.hlsl"
-        hlsl.write_text(strip_effect(sample.read_text()))
-        cmds = [[glslang, "-D", "-V", "-S", stage, "-e", entry, "-o", str(Path(d) / f"{stage}.spv"), str(hlsl)]
-                for stage, entry in (("vert", "vs_main"), ("frag", "ps_main"))]
+        return None
+    hlsl = Path(folder) / "oren_nayar.hlsl"
+    hlsl.write_text(strip_effect(sample.read_text()))
+    return [[glslang, "-D", "-V", "-S", stage, "-e", entry, "-o", str(Path(folder) / f"{stage}.spv"), str(hlsl)]
+            for stage, entry in (("vert", "vs_main"), ("frag", "ps_main"))]
 
-        def both():
-            for c in cmds:
-                subprocess.run(c, check=True, capture_output=True)
-        both()
-        t_gl = median_time(both, runs)
-    print(f"  glslangValidator, HLSL front end, VS + PS to SPIR-V: {t_gl * 1e3:.0f} ms")
-    print(f"  ratio fxtool / glslangValidator: {t_fx / t_gl:.2f}x   {target}")
+
+def _shim():
+    """`fxtool` as a version manager's shim on PATH (pyenv puts its own bin first for the processes it starts)."""
+    for d in os.environ.get("PATH", "").split(os.pathsep):
+        if Path(d).name == "shims" and (Path(d) / "fxtool").is_file():
+            return str(Path(d) / "fxtool")
+    return None
+
+
+def cold_against_glslang(subcommands: list, runs: int, target: str = "target <= 1.5x") -> None:
+    """Cold `fxtool <subcommand> samples/oren_nayar.fx` against glslangValidator compiling the same VS and PS: the
+    console script of a fresh venv (how users run it), `python -m fxtool` from the source tree, and the `fxtool`
+    on PATH when that is a version manager's shim (reported apart: the shim's own time is not fxtool's)."""
+    sample = REPO / "samples" / "oren_nayar.fx"
+    bin_ = installed_fxtool()
+    env = _clean_env()
+    py = str(bin_ / "python")
+    print(f"cold start on {sample.relative_to(REPO)} (medians of {runs}; load average {os.getloadavg()[0]:.1f} on "
+          f"{os.cpu_count()} CPUs; wall ms / CPU ms):")
+    with tempfile.TemporaryDirectory() as d:
+        gl = glslang_cmds(sample, d)
+        base = run_times(gl, runs) if gl else None
+        if base:
+            print(f"  {'glslangValidator, HLSL front end, VS + PS':46s} {base[0] * 1e3:6.0f} / {base[1] * 1e3:4.0f}")
+    mods = "import fxtool.cli.reflect, fxtool.cli.common, fxtool.front.pipeline, fxtool.front.lower, fxtool.proc.reflect"
+    floor = [("floor: python -c pass (venv interpreter)", [py, "-c", "pass"]),
+             ("floor: + import reflect's modules", [py, "-c", mods]),
+             ("floor: + load the parser", [py, "-c", mods + "; from fxtool.front.parser import get_parser; "
+                                           "get_parser()"])]
+    for label, cmd in floor:
+        w, c = run_times([cmd], runs, env)
+        print(f"  {label:46s} {w * 1e3:6.0f} / {c * 1e3:4.0f}")
+    shim = _shim()
+    for sub in subcommands:
+        ways = [("venv console script", [str(bin_ / "fxtool"), *sub, str(sample)], env),
+                ("python -m fxtool, source tree", [sys.executable, "-m", "fxtool", *sub, str(sample)],
+                 dict(env, PYTHONPATH=str(REPO / "src")))]
+        if shim:
+            ways.append((f"{shim} (version manager's shim)", [shim, *sub, str(sample)], env))
+        print(f"  fxtool {' '.join(sub)}:")
+        for label, cmd, e in ways:
+            w, c = run_times([cmd], runs, e)
+            ratio = f"{w / base[0]:5.2f}x wall, {c / base[1]:5.2f}x CPU" if base else ""
+            mark = f"   {target}" if label.startswith("venv") else ""
+            print(f"    {label:44s} {w * 1e3:6.0f} / {c * 1e3:4.0f}   {ratio}{mark}")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--lines", type=int, default=20000)
     ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--cold-only", action="store_true", help="only the cold start against glslangValidator")
     args = ap.parse_args()
-    warm(args)
-    cold_against_glslang(["reflect"], args.runs, "target <= 3x")
+    if not args.cold_only:
+        warm(args)
+    cold_against_glslang([["reflect"], ["glsl"]], args.runs)
 
 
 if __name__ == "__main__":

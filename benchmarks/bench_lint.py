@@ -1,13 +1,22 @@
-"""Lint speed: linting (front end + every rule and analysis) against the front end alone on the same inputs,
-and cold `fxtool lint FILE` against glslangValidator on the same file. Ratios are measured in one run.
+"""Lint speed: linting (front end + every rule and analysis) against the front end alone on the same inputs;
+cold `fxtool lint FILE` (the console script of a fresh venv) against glslangValidator on the same file; and
+`fxtool lint -j 1` against the default (a worker per CPU) on the DX9 SDK corpus copied four times. Ratios are
+measured in one run.
 
     python benchmarks/bench_lint.py            # samples + a generated 5 000-line effect, 3 runs
     python benchmarks/bench_lint.py --full     # samples + a generated 20 000-line effect, 5 runs
+    python benchmarks/bench_lint.py --only parallel|cold|warm
 """
 from __future__ import annotations
 
 import argparse
+import os
+import shutil
+import statistics
+import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
@@ -21,7 +30,8 @@ from fxtool.lint.config import Config  # noqa: E402
 from bench_frontend import cold_against_glslang, median_time  # noqa: E402
 from synth import effect_of_lines  # noqa: E402
 
-
+CORPUS = REPO / "tests" / "corpus" / "dxsdk9"
+HOST_MACROS = ["-DNUM_CLUSTERS=1", "-DNUM_PCA=24", "-DMATRIX_PALETTE_SIZE_DEFAULT=35"]
 
 
 def inputs(lines: int) -> list:
@@ -63,16 +73,55 @@ def warm(args) -> None:
     print(f"  ratio lint / front end: {t_lint / t_front:.2f}x   target <= 1.5x")
 
 
+def parallel(args) -> None:
+    """`fxtool lint TREE -j 1` against the default number of workers; TREE is the corpus copied four times."""
+    load0 = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory() as d:
+        for i in range(4):
+            shutil.copytree(CORPUS, Path(d) / f"copy{i}")
+        n = sum(1 for p in Path(d).rglob("*") if p.suffix.lower() in (".fx", ".fxh"))
+        env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
+        base = [sys.executable, "-m", "fxtool", "lint", d, *HOST_MACROS, "--output-format", "concise"]
+
+        def once(extra):
+            import resource
+            r0, t = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
+            r = subprocess.run(base + extra, capture_output=True, env=env)
+            wall, r1 = time.perf_counter() - t, resource.getrusage(resource.RUSAGE_CHILDREN)
+            return wall, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime, r.stdout
+        out1, outn = once(["-j", "1"])[2], once([])[2]
+        assert out1 == outn, "the parallel run reported other findings"
+        serial, par = [], []
+        for _ in range(args.runs):  # interleaved, so a change of load hits both alike
+            serial.append(once(["-j", "1"])[:2])
+            par.append(once([])[:2])
+    ts, tp = statistics.median(w for w, _ in serial), statistics.median(w for w, _ in par)
+    cs, cp = statistics.median(c for _, c in serial), statistics.median(c for _, c in par)
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    print(f"lint of the DX9 SDK corpus copied 4 times ({n} files), median of {args.runs}, {cpus} CPUs, "
+          f"load average {load0:.1f} before, {os.getloadavg()[0]:.1f} after (other users of the machine):")
+    print(f"  -j 1                {ts:7.2f} s wall, {cs:6.2f} s CPU   (walls: {', '.join(f'{t:.2f}' for t, _ in serial)})")
+    print(f"  default (-j {cpus})       {tp:7.2f} s wall, {cp:6.2f} s CPU   (walls: {', '.join(f'{t:.2f}' for t, _ in par)})")
+    print(f"  speed-up (wall): {ts / tp:.2f}x   target >= 1.7x on 2 CPUs (same findings checked); "
+          f"CPU spent by the pool: {cp / cs:.2f}x the serial run's")
+    print("  (on a loaded machine the wall ratio says little: the run's processes share its CPU allowance)")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--full", action="store_true", help="the issue's size: a 20 000-line effect, 5 runs")
     ap.add_argument("--lines", type=int, default=None)
     ap.add_argument("--runs", type=int, default=None)
+    ap.add_argument("--only", choices=("warm", "cold", "parallel"), help="run one of the three parts")
     args = ap.parse_args()
     args.lines = args.lines or (20000 if args.full else 5000)
     args.runs = args.runs or (5 if args.full else 3)
-    warm(args)
-    cold_against_glslang(["lint", "--output-format", "concise"], args.runs)
+    if args.only in (None, "warm"):
+        warm(args)
+    if args.only in (None, "cold"):
+        cold_against_glslang([["lint", "--output-format", "concise"]], args.runs)
+    if args.only in (None, "parallel"):
+        parallel(args)
 
 
 if __name__ == "__main__":
