@@ -1,10 +1,8 @@
-"""Builds (once, cached) the Lark LALR parser for grammars/fx.lark and parses preprocessed effect text to a tree."""
+"""Loads (once) the LALR parser generated from grammars/fx.lark and parses preprocessed effect text to a tree."""
 from __future__ import annotations
 
-import os
 import re
 from dataclasses import dataclass
-from pathlib import Path
 
 from ..diagnostics import E_NESTING, Span, error
 from ..ir.types import parse_builtin
@@ -77,23 +75,96 @@ class _TooDeep(Exception):
 
 
 def get_parser():
+    """The LALR parser: the standalone module generated from grammars/fx.lark (tools/gen_parser.py), so a cold start
+    neither imports lark nor builds or unpickles a parser."""
     global _PARSER
     if _PARSER is None:
-        from lark import Lark
-        text = grammar_text()
-        cache_dir = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "fxtool"
-        cache = True
-        try:
-            cache_dir.mkdir(parents=True, exist_ok=True)
-            import hashlib
-            import lark
-            digest = hashlib.sha256((text + lark.__version__).encode()).hexdigest()[:16]
-            cache = str(cache_dir / f"fx-lalr-{digest}.cache")
-        except OSError:
-            pass
-        _PARSER = Lark(text, parser="lalr", lexer="contextual", postlex=TypeNames(), propagate_positions=True,
-                       maybe_placeholders=True, cache=cache, start="start")
+        from .fx_parser import Lark_StandAlone
+        parser = Lark_StandAlone(postlex=TypeNames())
+        share_root_scanner(parser.parser.lexer.lexer)
+        _PARSER = parser
     return _PARSER
+
+
+def build_lark_parser():
+    """A parser built by the lark library from grammars/fx.lark itself (tests check the shipped one against it)."""
+    from lark import Lark
+    return Lark(grammar_text(), parser="lalr", lexer="contextual", postlex=TypeNames(),
+                propagate_positions=True, maybe_placeholders=True, start="start")
+
+
+class _KeywordRetype:
+    """A state's keyword callback without a regex: the keyword strings it may turn an identifier into."""
+    __slots__ = ("types",)
+
+    def __init__(self, types: dict):
+        self.types = types
+
+    def __call__(self, tok):
+        t = self.types.get(tok.value)
+        if t is not None:
+            tok.type = t
+        return tok
+
+
+def share_root_scanner(ctx) -> None:
+    """Let the contextual lexer's per-state lexers match with the root lexer's one compiled regex.
+
+    Lark's contextual lexer compiles one alternation regex per parser state on first use (dozens for a typical
+    effect, most of a cold parse). A regex alternation takes the first alternative that matches, and a state's
+    alternatives are the root's restricted to the terminals the state accepts, in the same order, plus keywords
+    the root folds into a terminal the state lacks (`=` into ASSIGN_OP). So when the root matches terminal T, the
+    state has T, and none of those extra keywords before T starts the text there, the state's own regex would
+    have found the same match. Otherwise the state falls back to its own regex (built lazily, as Lark does).
+    States this cannot cover (flagged or regex extras, user callbacks) keep Lark's own matching."""
+    from .fx_parser import PatternStr
+    root = ctx.root_lexer
+    root_scanner = root.scanner  # compiles the root regex, sets root.callback
+    root_types = root_scanner.allowed_types
+    # keyword folding computed once on the root: terminal -> the keyword terminals it may become
+    folds = {name: cb.scanner.terminals for name, cb in root.callback.items() if hasattr(cb, "scanner")}
+    if len(folds) != len(root.callback):
+        return  # a callback other than keyword folding: keep Lark's matching everywhere
+    seen = set()
+    for lexer in ctx.lexers.values():
+        if id(lexer) in seen or lexer.user_callbacks:
+            continue
+        seen.add(id(lexer))
+        names = {t.name for t in lexer.terminals}
+        callback, embedded, ok = {}, set(), True
+        for re_name, keywords in folds.items():
+            if re_name not in names:
+                continue
+            kept = [k for k in keywords if k.name in names]
+            if any(not isinstance(k.pattern, PatternStr) or k.pattern.flags for k in kept):
+                ok = False
+                break
+            if kept:
+                callback[re_name] = _KeywordRetype({k.pattern.value: k.name for k in kept})
+                embedded.update(k.name for k in kept)
+        scan = [t for t in lexer.terminals if t.name not in embedded]  # the state's alternatives, in order
+        extras = [t for t in scan if t.name not in root_types]
+        if not ok or any(not isinstance(t.pattern, PatternStr) or t.pattern.flags for t in extras):
+            continue
+        before, shadows = {}, []  # terminal -> the extra keyword strings ahead of it in the state's order
+        for t in scan:
+            if t.name in root_types:
+                before[t.name] = tuple(shadows)
+            else:
+                shadows.append(t.pattern.value)
+        lexer.callback = callback
+        lexer.match = _shared_match(root_scanner.match, before, lexer)
+
+
+def _shared_match(root_match, before, lexer):
+    def match(text, pos):
+        res = root_match(text, pos)
+        if res is not None:
+            ahead = before.get(res[1])
+            if ahead is not None and not any(text.text.startswith(s, pos, text.end) for s in ahead):
+                return res
+        return lexer.scanner.match(text, pos)  # the state's own regex (building it also resets its callbacks)
+    return match
 
 
 def _describe(tok) -> str:
@@ -235,7 +306,7 @@ def _declarations(text: str) -> list:
 
 
 def _parse_text(pre, text: str):
-    from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+    from .fx_parser import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
     parser = get_parser()
     try:
         return parser.parse(text)
