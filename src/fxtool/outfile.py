@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import contextlib
 import os
-import tempfile
 
 
 @contextlib.contextmanager
 def atomic_path(path: str, keep_mode: bool = True):
     """Yield a temporary path in the target's folder; on success it replaces `path`, on error it is removed."""
+    import tempfile  # here, not at import: it pulls in shutil, random, bz2, lzma (cold start)
     folder = os.path.dirname(os.path.abspath(path))
     ext = os.path.splitext(path)[1]  # writers such as PIL and np.save pick the format from the extension
     tmp = None

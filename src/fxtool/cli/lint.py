@@ -106,7 +106,6 @@ def _lint_one(path: str):
     global _CACHE
     from ..lint import engine
     from ..lint.config import ConfigCache
-    from ..outfile import write_atomic
     config, opts, fix, diff = _JOB
     if _CACHE is None:
         _CACHE = ConfigCache(config)
@@ -117,6 +116,7 @@ def _lint_one(path: str):
         if n and new != res.text:
             if diff:
                 return res, 0, engine.unified_diff(path, res.text, new)
+            from ..outfile import write_atomic
             write_atomic(path, new)
             return engine.lint_text(new, path, cfg, opts), n, ""
     return res, 0, ""

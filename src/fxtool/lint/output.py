@@ -1,7 +1,6 @@
 """Lint output formats: text (with source line and caret), concise, json, sarif (2.1.0), github, statistics."""
 from __future__ import annotations
 
-import json
 import os
 from collections import Counter
 
@@ -94,6 +93,7 @@ def render_json(results) -> str:
                 "end_location": {"row": sp.end_line, "column": sp.end_col},
                 "fix": _fix_json(d), "url": DOCS_URL.format(code=d.code) if registry.get(d.code) else None,
             })
+    import json  # only the json and sarif formats need it (cold start)
     return json.dumps(items, indent=2) + "\n"
 
 
@@ -150,6 +150,7 @@ def sarif(results, version: str) -> dict:
 
 
 def render_sarif(results, version: str) -> str:
+    import json
     return json.dumps(sarif(results, version), indent=2) + "\n"
 
 

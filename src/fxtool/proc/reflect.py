@@ -1,8 +1,6 @@
 """Effect reflection: techniques, passes, uniforms, samplers and functions as a JSON-ready dict, and as text."""
 from __future__ import annotations
 
-import json
-
 from ..ir import nodes as N
 from .constfold import const_value, static_value
 
@@ -97,7 +95,10 @@ def format_text(d: dict) -> str:
     out = [f"effect {d['file']}"]
 
     def fmt(v):
-        return json.dumps(v) if not isinstance(v, str) else v
+        if isinstance(v, str):
+            return v
+        import json  # only for non-string annotation values
+        return json.dumps(v)
 
     for t in d["techniques"]:
         out.append(f"technique {t['name']}" + (f"  {fmt(t['annotations'])}" if t["annotations"] else ""))
