@@ -167,6 +167,7 @@ def cold_against_glslang(subcommands: list, runs: int, target: str = "target <= 
                 ("python -m fxtool, source tree", [sys.executable, "-m", "fxtool", *sub, str(sample)],
                  dict(env, PYTHONPATH=str(REPO / "src")))]
         if shim:
+            # the shim starts the fxtool installed for its interpreter, which may be another checkout
             ways.append((f"{shim} (version manager's shim)", [shim, *sub, str(sample)], env))
         print(f"  fxtool {' '.join(sub)}:")
         for label, cmd, e in ways:
