@@ -19,15 +19,24 @@ def all_samples():
     return sorted(p for p in SAMPLES.rglob("*.fx") if p.name not in BROKEN_SAMPLES)
 
 
-# Macros the SDK's host applications pass to D3DX for three corpus effects (tests/corpus/README.md).
+# Macros the SDK's host applications pass to D3DX for three corpus effects (tests/corpus/README.md); skin.vsh
+# is the include of MultiAnimation.fx that reads its macro.
 CORPUS_DEFINES = {"IrradianceVolume/PRT.fx": {"NUM_CLUSTERS": "1", "NUM_PCA": "24"},
                   "PRTDemo/prt.fx": {"NUM_CLUSTERS": "1", "NUM_PCA": "24"},
-                  "MultiAnimation/MultiAnimation.fx": {"MATRIX_PALETTE_SIZE_DEFAULT": "35"}}
+                  "MultiAnimation/MultiAnimation.fx": {"MATRIX_PALETTE_SIZE_DEFAULT": "35"},
+                  "MultiAnimation/skin.vsh": {"MATRIX_PALETTE_SIZE_DEFAULT": "35"}}
+
+
+def corpus_defines(path) -> dict:
+    """The host macros one corpus file (a path, or relative to CORPUS) needs ({} for most)."""
+    p = Path(path)
+    rel = p.relative_to(CORPUS).as_posix() if p.is_absolute() else p.as_posix()
+    return dict(CORPUS_DEFINES.get(rel, {}))
 
 
 def corpus_effects():
     """Every DX9 SDK corpus effect as (path, defines), in path order."""
-    return [(p, CORPUS_DEFINES.get(p.relative_to(CORPUS).as_posix(), {})) for p in sorted(CORPUS.rglob("*.fx"))]
+    return [(p, corpus_defines(p)) for p in sorted(CORPUS.rglob("*.fx"))]
 
 
 def pass_effect_text(globals_: str, params: str, args: str, body: str) -> str:
@@ -58,3 +67,8 @@ def assert_snapshot(path: Path, text: str, test: str) -> None:
         if len(diff) > 20000:
             diff = diff[:20000] + "\n... (diff cut at 20000 characters)\n"
         pytest.fail(f"{name} differs from what is emitted now:\n{diff}\n{again}", pytrace=False)
+
+
+def corpus_plain():
+    """Every plain vertex/pixel shader file of the corpus."""
+    return sorted(p for p in CORPUS.rglob("*") if p.suffix.lower() in (".vsh", ".psh"))

@@ -93,7 +93,7 @@ sampler2D lower_case = sampler_state { texture = (diffuse_tex); addressu = mirro
     s = g["diffuse_sampler"]
     assert isinstance(s.type, SamplerType) and s.texture is g["diffuse_tex"]
     st = {x.key: x.value for x in s.states}
-    assert st["minfilter"] == "Linear" and st["addressv"] == "CLAMP" and st["bordercolor"] == 0xFF00FF00
+    assert st["minfilter"] == "Linear" and st["addressv"] == "Clamp" and st["bordercolor"] == 0xFF00FF00
     assert st["maxanisotropy"] == 4
     assert g["lower_case"].texture is g["diffuse_tex"]
     assert [str(v.type) for v in (g["s0"], g["s1"], g["s3"], g["sc"])] == ["sampler", "sampler1D", "sampler3D",

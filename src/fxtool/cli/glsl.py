@@ -10,8 +10,12 @@ from ..back.glsl.targets import TARGET_NAMES
 
 def add_arguments(parser) -> None:
     from .common import add_output, add_source_arguments
-    parser.add_argument("file", help="effect file (.fx)")
+    parser.add_argument("file", help="effect file (.fx), or a plain shader file (.vsh/.psh/.hlsl) with --vs/--ps")
     parser.add_argument("--technique", help="only this technique (default: all)")
+    parser.add_argument("--vs", metavar="ENTRY", help="plain shader file: the vertex shader entry (writes ENTRY.vert)")
+    parser.add_argument("--ps", metavar="ENTRY", help="plain shader file: the pixel shader entry (writes ENTRY.frag)")
+    parser.add_argument("--vs-profile", default="vs_3_0", metavar="PROFILE", help="with --vs (default vs_3_0)")
+    parser.add_argument("--ps-profile", default="ps_3_0", metavar="PROFILE", help="with --ps (default ps_3_0)")
     parser.add_argument("--pass", dest="pass_", metavar="PASS", help="only this pass (default: all)")
     parser.add_argument("--target", default="330", choices=TARGET_NAMES, help="GLSL version (default 330)")
     add_output(parser, "DIR", "write DIR/<technique>.<pass>.vert/.frag/.json (default: print to stdout)")
@@ -24,6 +28,14 @@ def run(args) -> int:
     from ..outfile import write_atomic
     from ..back.glsl.generator import emit_effect
     effect = load_effect(args, args.file)
+    if args.vs or args.ps:
+        return _run_stages(args, effect)
+    if not effect.techniques:
+        from ..proc.entries import stage_entries
+        found = ", ".join(f"--{'vs' if st == 'vertex' else 'ps'} {f.name}" for f, st in stage_entries(effect))
+        raise error("G0101", "no techniques in this file: name its entries with --vs ENTRY and/or --ps ENTRY"
+                    + (f" (stage entries: {found})" if found else " (it has no stage entry)"),
+                    Span(args.file, 1, 1))
     errors: list = []
     programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors)
     status = 0
@@ -51,3 +63,31 @@ def run(args) -> int:
         raise error("G0105", f"cannot write output: {e.strerror or e}",
                                   Span(args.output, 1, 1)) from None
     return status
+
+
+def _run_stages(args, effect) -> int:
+    """`--vs A` writes A.vert + A.json, `--ps B` writes B.frag + B.json, both write A.vert, B.frag, A.B.json."""
+    from ..diagnostics import Span, error
+    from ..outfile import write_atomic
+    from ..back.glsl.generator import emit_stages
+    for flag, prefix, value in (("--vs-profile", "vs_", args.vs_profile), ("--ps-profile", "ps_", args.ps_profile)):
+        if not value.startswith(prefix):
+            raise error("E0211", f"{flag} {value!r} is not a {prefix[:2]} profile", Span("<command line>", 1, 1))
+    prog = emit_stages(effect, args.vs, args.ps, args.target, args.vs_profile, args.ps_profile)
+    files = []
+    if args.vs:
+        files.append((f"{args.vs}.vert", prog.vertex))
+    if args.ps:
+        files.append((f"{args.ps}.frag", prog.fragment))
+    files.append((".".join(x for x in (args.vs, args.ps) if x) + ".json", json.dumps(prog.reflection, indent=2) + "\n"))
+    if args.output is None:
+        for name, text in files:
+            sys.stdout.write(f"// ===== {name}\n{text}")
+        return 0
+    try:
+        os.makedirs(args.output, exist_ok=True)
+        for name, text in files:
+            write_atomic(os.path.join(args.output, name), text)
+    except OSError as e:
+        raise error("G0105", f"cannot write output: {e.strerror or e}", Span(args.output, 1, 1)) from None
+    return 0

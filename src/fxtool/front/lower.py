@@ -8,14 +8,13 @@ from typing import Optional
 from .fx_parser import Token, Tree
 
 from ..diagnostics import W_LEGACY_FOR_SCOPE, W_TRUNCATION, Diagnostic, FxError, Span
-from ..ir import intrinsics
+from ..ir import intrinsics, states
 from ..ir import nodes as N
 from ..ir.semantics import parse_semantic
 from .parser import E_LEXICAL
 from ..proc.flow import always_exits
-from ..proc.constfold import cast_scalar as _cast_literal, const_value
-from ..ir.types import (BOOL, ERROR, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType,
-                        StructField, StructType, Type, parse_builtin, promote, vector)
+from ..proc.constfold import cast_scalar as _cast_literal, const_value, static_value
+from ..ir.types import (BOOL, ERROR, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, StructField, StructType, TextureType, Type, parse_builtin, promote, vector)
 
 
 VS_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_3_sw", "vs_4_0", "vs_4_0_level_9_1",
@@ -46,6 +45,7 @@ E_DIV_ZERO = "E0222"
 E_SWITCH_BREAK = "E0223"
 _UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
 _QUOTED = re.compile(r"'(\w+)'")
+E_STATE = "E0214"
 
 
 class Lowerer:
@@ -55,7 +55,7 @@ class Lowerer:
         self.lost_names = lost_names  # declared by declarations lost to syntax errors (lint mode)
         self.filename = filename
         self.diags: list = []
-        self.warnings: list = []
+        self.warnings: list = list(getattr(pre, "warnings", []))
         self.scopes: list = [{}]
         self.types: dict = {}  # struct and typedef names -> Type
         self.functions: dict = {}  # name -> list[Function]
@@ -65,6 +65,9 @@ class Lowerer:
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
         self.temps = 0
         self.hoisted: set = set()  # ids of for-init variables used after their loop
+        self.written_uniforms: dict = {}  # id -> uniform globals that functions write (W0004)
+        # plain shader files (.vsh/.psh/.hlsl) are not effects: a write to a uniform is an error there
+        self.plain_file = filename.lower().endswith((".vsh", ".psh", ".hlsl", ".vs", ".ps"))
 
     # ------------------------------------------------------------------ utilities
     def span(self, node) -> Span:
@@ -132,6 +135,7 @@ class Lowerer:
                 handler(item)
         self.check_recursion()
         self.check_vertex_discards()
+        self.copy_written_uniforms()
         self.effect.warnings = self.warnings
         self.effect.files = self.pre.files
         self.effect.source = self.pre
@@ -179,6 +183,25 @@ class Lowerer:
                     what = "discard" if isinstance(site, N.Discard) else "clip"
                     self.error(E_VS_DISCARD, f"'{what}' in vertex shader '{b.function.name}' (only pixel shaders "
                                              "can discard)", site.span)
+
+    def copy_written_uniforms(self) -> None:
+        """Each uniform a function writes (W0004) gets a static copy initialized from it; the functions read
+        and write the copy, so every backend sees ordinary static globals."""
+        if not self.written_uniforms:
+            return
+        copies = {}
+        for v in self.written_uniforms.values():
+            name = v.name + "_copy"
+            while self.lookup(name) is not None or name in self.functions:
+                name += "_"
+            c = N.Variable(name, v.type, "global", v.span, frozenset({"static"}))
+            c.init = N.VarRef(v.type, v.span, v)
+            copies[id(v)] = c
+            self.effect.globals.insert(self.effect.globals.index(v) + 1, c)
+        for f in self.effect.functions:
+            for n in N.walk(f.body) if f.body is not None else ():
+                if isinstance(n, N.VarRef) and id(n.var) in copies:
+                    n.var = copies[id(n.var)]
 
     def top_empty_decl(self, t):
         pass
@@ -254,9 +277,11 @@ class Lowerer:
                     var.annotations = self.annotations(r)
                 elif r.data == "initializer":
                     init_node = r.children[0]
-            if init_node is not None:
+            if init_node is not None and ty.hlsl.startswith("shader"):
+                self.shader_global(var, init_node)
+            elif init_node is not None:
                 if isinstance(init_node, Tree) and init_node.data == "sampler_state":
-                    var.states = [self.state(s, sampler=True) for s in init_node.children]
+                    var.states = [self.state(s, sampler=True) for s in init_node.children if isinstance(s, Tree)]
                     for s in var.states:
                         if s.key == "texture" and isinstance(s.value, N.Variable):
                             var.texture = s.value
@@ -271,36 +296,58 @@ class Lowerer:
             self.declare(var)
             self.effect.globals.append(var)
 
+    def shader_global(self, var: N.Variable, node) -> None:
+        """`VertexShader vs = compile vs_2_0 f();` or an array of them: the bindings, for passes to select."""
+        items = [c for c in node.children if c is not None] if node.data == "init_list" else [node]
+        size = var.type.size if isinstance(var.type, ArrayType) else None
+        for it in items:
+            if isinstance(it, Tree) and it.data == "compile_value":
+                profile = str(it.children[1])
+                stage = "vertex" if profile in VS_PROFILES else "pixel" if profile in PS_PROFILES else None
+                var.shaders.append(self.shader_binding(it, stage, self.span(it)))
+            elif isinstance(it, Tree) and it.data == "asm_value":
+                var.shaders.append(N.AsmShader(None, self.span(it)))
+            elif isinstance(it, Tree) and it.data == "name" and str(it.children[0]).upper() == "NULL":
+                var.shaders.append(None)
+            else:
+                self.error(E_TYPE, f"'{var.name}' must be initialized with 'compile <profile> <function>(...)'",
+                           self.span(it))
+        if size and len(items) != size:
+            self.error(E_ARGS, f"'{var.name}' has {size} elements, {len(items)} shaders given", var.span)
+
     def annotations(self, t: Tree) -> list:
         out = []
         for a in t.children:
             mods, type_node, rest = self._split_decl(a.children)
             name_tok, dims, value = rest
-            out.append(N.Annotation(self.type_of(type_node), str(name_tok), self.annotation_value(value),
-                                    self.span(name_tok)))
+            ty = self.array_type(self.type_of(type_node), dims)
+            out.append(N.Annotation(ty, str(name_tok), self.annotation_value(value, ty), self.span(name_tok)))
         return out
 
-    def annotation_value(self, v):
-        if isinstance(v, Token):
-            if v.type == "IDENT":
-                return str(v)
-            return self.literal_value(v)
-        if v.data == "string_lit":
-            return "".join(_unquote(str(s)) for s in v.children)
-        if v.data == "neg_number":
-            val = self.annotation_value(v.children[1])
-            return -val if str(v.children[0]) == "-" else val
-        if v.data == "bool_lit":
-            return str(v.children[0]).lower() == "true"
-        if v.data == "annotation_ident":
-            return str(v.children[0])
-        if v.data in ("float_lit", "int_lit"):
-            return self.literal_value(v.children[0])
-        if v.data == "annotation_list":
-            return tuple(self.annotation_value(c) for c in v.children)
-        if v.data == "annotation_ctor":
-            return tuple(self.annotation_value(c) for c in v.children[1:])
-        return None
+    def annotation_value(self, v, ty: Type):
+        """An annotation's value, evaluated: a string, number, bool or tuple. A bare undeclared name is kept as
+        its text (`string Object = PointLight0;`), as the D3DX effect compiler does."""
+        node = v
+        while isinstance(node, Tree) and node.data == "expr_value":
+            node = node.children[0]
+        if isinstance(node, Tree) and node.data == "name" and self.lookup(str(node.children[0])) is None:
+            return str(node.children[0])
+        if isinstance(node, Tree) and node.data == "init_list":
+            e = self.init_list(node, ty) if not _is_string(ty) else None
+            if e is None:
+                return tuple(self.annotation_value(c, STRING) for c in node.children if c is not None)
+        else:
+            e = self.expr(node)
+        if e.type is ERROR:
+            return None
+        if e.type == STRING:
+            return e.value if isinstance(e, N.Literal) else None
+        if isinstance(ty, NumericType) and isinstance(e.type, NumericType):
+            e = self.convert(e, ty, explicit=True)
+        val = static_value(e)
+        if val is None:
+            self.error(E_CONST, "annotation value must be a constant expression", e.span)
+        return val
 
     def literal_value(self, tok: Token):
         s = str(tok)
@@ -486,7 +533,11 @@ class Lowerer:
         if d == "switch_stmt":
             return self.switch(t)
         if d == "expr_stmt":
-            return N.ExprStmt(sp, self.expr(t.children[0]))
+            node = t.children[0]
+            if isinstance(node, Tree) and node.data == "assign" and isinstance(node.children[0], Tree) \
+                    and node.children[0].data == "construct":
+                return self.construct_assign(node, sp)
+            return N.ExprStmt(sp, self.expr(node))
         if d == "empty_stmt":
             return None
         if d == "if_stmt":
@@ -632,6 +683,42 @@ class Lowerer:
             out.append(N.If(sp, ref(go_var), N.Block(sp, stmts), None))
         return N.Block(sp, out)
 
+    def construct_assign(self, node: Tree, sp: Span) -> N.Stmt:
+        """`float4(a, b) = value;` (fxc accepts a constructor of l-values as a target): a temporary holds the
+        value, then each argument is assigned its components, in order."""
+        target, op_tok, value_node = node.children
+        if str(op_tok) != "=":
+            self.error(E_LVALUE, f"'{op_tok}' on a constructor target: only '=' can spread a value", sp)
+            return N.ExprStmt(sp, self.bad(sp))
+        ty = self.type_of(target.children[0])
+        parts = [self.expr(a) for a in target.children[1].children if a is not None]
+        value = self.expr(value_node)
+        if ty is ERROR or value.type is ERROR or any(p.type is ERROR for p in parts):
+            return N.ExprStmt(sp, self.bad(sp))
+        if not isinstance(ty, NumericType) or not all(isinstance(p.type, NumericType) for p in parts):
+            self.error(E_TYPE, "a constructor target must build a numeric vector from numeric l-values", sp)
+            return N.ExprStmt(sp, self.bad(sp))
+        total = sum(p.type.components for p in parts)
+        if total != ty.components:
+            self.error(E_ARGS, f"'{ty}' needs {ty.components} components, {total} given", sp)
+            return N.ExprStmt(sp, self.bad(sp))
+        if not all(self.check_lvalue(p) for p in parts):
+            return N.ExprStmt(sp, self.bad(sp))
+        tmp = N.Variable(f"spread_{len(self.func.locals) if self.func else 0}", ty, "local", sp)
+        tmp.init = self.convert(value, ty)
+        if self.func is not None:
+            self.func.locals.append(tmp)
+        out: list = [N.DeclStmt(sp, [tmp])]
+        at = 0
+        for p in parts:
+            n = p.type.components
+            src = N.VarRef(ty, sp, tmp)
+            piece = N.Swizzle(vector(ty.base, n), sp, src,
+                              tuple(range(at, at + n)), "xyzw"[at:at + n])
+            out.append(N.ExprStmt(sp, N.Assign(p.type, sp, "=", p, self.convert(piece, p.type))))
+            at += n
+        return N.Block(sp, out)
+
     def sub_stmt(self, t) -> N.Stmt:
         """A statement that forms its own scope (if/loop bodies)."""
         self.scopes.append({})
@@ -738,6 +825,10 @@ class Lowerer:
     def top_technique(self, t: Tree):
         ch = [c for c in t.children[1:]]
         name = next((str(c) for c in ch if isinstance(c, Token) and c.type == "IDENT"), f"technique{len(self.effect.techniques)}")
+        if str(t.children[0]) in ("technique10", "technique11"):
+            self.warn("W0005", f"{t.children[0]} '{name}' skipped: Direct3D 10/11 techniques are not built for "
+                               "DX9", self.span(t.children[0]))
+            return
         ann = next((self.annotations(c) for c in ch if isinstance(c, Tree) and c.data == "annotations"), [])
         tech = N.Technique(name, ann, [], self.span(t.children[0]))
         names = set()
@@ -758,12 +849,23 @@ class Lowerer:
         ann = next((self.annotations(c) for c in ch if isinstance(c, Tree) and c.data == "annotations"), [])
         ps = N.Pass(name, ann, [], self.span(p.children[0]))
         for s in ch:
+            if isinstance(s, Tree) and s.data == "call_state":
+                self.error(E_STATE, f"'{s.children[0]}(...)' is Direct3D 10/11 pass syntax (use technique10 or "
+                           "technique11 for it)", self.span(s.children[0]))
             if isinstance(s, Tree) and s.data == "state":
                 st = self.state(s)
                 ps.states.append(st)
                 if st.key in ("vertexshader", "pixelshader"):
-                    if isinstance(st.value, N.ShaderBinding) or st.value is None:
-                        setattr(ps, "vertex_shader" if st.key == "vertexshader" else "pixel_shader", st.value)
+                    stage = "vertex" if st.key == "vertexshader" else "pixel"
+                    v = st.value
+                    if isinstance(v, N.ShaderChoice):
+                        ps.choices[stage] = v
+                        v = v.chosen
+                    if isinstance(v, N.AsmShader):
+                        ps.asm[stage] = v
+                        v = None
+                    if isinstance(v, N.ShaderBinding) or v is None:
+                        setattr(ps, stage + "_shader", v)
                     else:
                         self.error(E_TYPE, f"'{st.name}' must be 'compile <profile> <function>(...)' or NULL", st.span)
         return ps
@@ -774,28 +876,124 @@ class Lowerer:
         sp = self.span(name_tok)
         idx = int(index) if index is not None else None
         st = N.StateAssignment(name, idx, None, sp)
+        stage = {"vertexshader": "vertex", "pixelshader": "pixel"}.get(name.lower())
         if value.data == "compile_value":
-            stage = {"vertexshader": "vertex", "pixelshader": "pixel"}.get(name.lower())
             st.value = self.shader_binding(value, stage, sp)
+            return st
+        if value.data == "asm_value":
+            st.value = N.AsmShader(stage or "vertex", self.span(value))
             return st
         if value.data == "ref_value":
             st.value = self.state_ref(value.children[0])
+            if value.children[1] is not None and st.value is not None:  # `<g_vLightPos[0]>`: one element
+                var = st.value
+                st.expr = N.Index(var.type.elem if isinstance(var.type, ArrayType) else var.type, sp,
+                                  N.VarRef(var.type, sp, var), N.Literal(INT, sp, int(value.children[1])))
+            return st
+        if value.data == "type_value":  # an enum name that is also a type keyword (ColorArg1 = Texture)
+            st.value = self.enum_word(name, value.children[0])
             return st
         node = value.children[0]
+        if stage is not None:
+            st.value = self.shader_value(node, stage)
+            return st
+        words = self.state_words(name, node)
+        if words is not None:
+            st.value = words
+            return st
         if isinstance(node, Tree) and node.data == "name":
             tok = node.children[0]
+            if str(tok).upper() == "NULL":
+                st.value = None
+                return st
             var = self.lookup(str(tok))
-            if var is None:
-                st.value = None if str(tok).upper() == "NULL" else str(tok)  # enum-like: SrcAlpha, Linear, None
-            else:
+            if var is not None:
                 st.value = var
                 st.expr = N.VarRef(var.type, self.span(tok), var)
-            return st
+                return st
         e = self.expr(node)
         st.expr = e
         v = const_value(e)
+        if isinstance(e, N.VarRef):  # `(g_ref)`: a uniform reference
+            v = e.var
         st.value = v if v is not None else e
         return st
+
+    def enum_word(self, state: str, tok: Token):
+        """An enum-like word of a state (`SrcAlpha`, `D3DBLEND_SRCALPHA`): its canonical name; unknown words are
+        kept as written."""
+        hit = states.enum_value(state, str(tok))
+        if hit is None:
+            return None if str(tok).upper() == "NULL" else str(tok)
+        if isinstance(hit[0], bool):
+            return hit[0]
+        return hit[1] if states.is_mask_state(state) else hit[0]
+
+    def state_words(self, state: str, node):
+        """The value of a state written with enum/flag names (`Red | Green`, `(SRCALPHA)`, `Texture|Complement`),
+        or None when the value is not made of names the state knows (then it is an ordinary expression)."""
+        terms = []
+
+        def collect(n):
+            if isinstance(n, Tree) and n.data == "binop" and str(n.children[1]) in ("|", "+"):
+                return collect(n.children[0]) and collect(n.children[2])
+            if isinstance(n, Tree) and n.data == "name" and self.lookup(str(n.children[0])) is None:
+                terms.append(n.children[0])
+                return True
+            if isinstance(n, Tree) and n.data == "int_lit" and len(terms) + 1 > 1:
+                terms.append(n.children[0])
+                return True
+            return False
+
+        if not collect(node) or not terms:
+            return None
+        if len(terms) == 1:
+            return self.enum_word(state, terms[0])
+        t = states.state_type(state)
+        total = 0
+        for tok in terms:
+            hit = None if tok.type == "INT" else states.enum_value(state, str(tok))
+            if tok.type == "INT":
+                total |= self.literal_value(tok)
+            elif hit is None or isinstance(hit[0], bool):
+                self.error(E_STATE, f"'{tok}' is not a value of state '{state}'"
+                           + (f" ({t})" if t else ""), self.span(tok))
+                return str(tok)
+            else:
+                total |= hit[1]
+        if states.is_mask_state(state) or t is None:
+            return total
+        return states.flag_text(state, total) or total
+
+    def shader_value(self, node, stage: str):
+        """`VertexShader = (vs)` / `(vsArray[i])` / NULL: the binding, or a ShaderChoice for an indexed array."""
+        inner = node
+        if isinstance(inner, Tree) and inner.data == "name" and str(inner.children[0]).upper() == "NULL":
+            return None
+        e = self.expr(node)
+        if e.type is ERROR:
+            return None
+        base = e.base if isinstance(e, N.Index) else e
+        var = base.var if isinstance(base, N.VarRef) else None
+        if var is None or not var.shaders:
+            self.error(E_TYPE, f"a {stage} shader state must be 'compile <profile> <function>(...)', a shader "
+                       "variable, or NULL", e.span)
+            return None
+        for b in var.shaders:
+            if b is not None and b.stage not in (None, stage):
+                self.error(E_PROFILE, f"'{var.name}' holds a {b.stage} shader, not a {stage} shader", e.span)
+                return None
+        if isinstance(e, N.VarRef):
+            if isinstance(var.type, ArrayType):
+                self.error(E_TYPE, f"'{var.name}' is an array of shaders: select one with an index", e.span)
+                return None
+            return var.shaders[0]
+        choice = N.ShaderChoice(stage, var, e.index, list(var.shaders), e.span)
+        choice.chosen = choice.select({})
+        if choice.chosen is None:
+            self.error(E_CONST, f"index of '{var.name}' is not a constant or a variable with an initial value "
+                       f"in 0..{len(var.shaders) - 1}", e.index.span)
+        return choice
 
     def state_ref(self, tok: Token):
         var = self.lookup(str(tok))
@@ -834,8 +1032,12 @@ class Lowerer:
         uniforms = [p for p in chosen.params if "uniform" in p.storage]
         conv = [self.convert(a, p.type) for a, p in zip(args, uniforms)]
         for a in conv:
-            if a.type is not ERROR and const_value(a) is None and not _is_uniform_ref(a):
-                self.error(E_CONST, "compile argument must be a constant or a uniform", a.span)
+            # constants, uniforms, expressions of them and calls (`f(star_scale())`) are evaluated where the
+            # shader runs; an argument must not write anything
+            bad = next((n for n in N.walk(a) if isinstance(n, (N.Assign, N.IncDec))), None)
+            if a.type is not ERROR and bad is not None:
+                self.error(E_CONST, "a compile argument cannot assign (it is evaluated when the shader runs)",
+                           bad.span)
         return N.ShaderBinding(stage or "vertex", profile, chosen, conv, sp)
 
     # ------------------------------------------------------------------ expressions
@@ -1106,6 +1308,15 @@ class Lowerer:
                 break
         if isinstance(root, N.VarRef):
             v = root.var
+            if not v.is_const and v.kind == "global" and v.is_uniform and self.func is not None \
+                    and not isinstance(v.type, (SamplerType, TextureType)) and not self.plain_file:
+                # D3DX9's backwards-compatibility mode: the function writes a per-invocation copy
+                if id(v) not in self.written_uniforms:
+                    self.written_uniforms[id(v)] = v
+                    self.warn("W0004", f"'{v.name}' is a uniform (a non-static global) written by a function: "
+                                       "each shader invocation writes its own copy, as the D3DX9 effect "
+                                       "compiler does (declare it static to say so)", e.span)
+                return True
             if v.is_const or (v.kind == "global" and v.is_uniform):
                 what = "a constant" if v.is_const else "a uniform"
                 self.error(E_LVALUE, f"cannot assign to '{v.name}': it is {what}", e.span)
@@ -1123,7 +1334,19 @@ class Lowerer:
         sp = self.span(t)
         if ty is ERROR or e.type is ERROR:
             return self.bad(sp, e)
+        if isinstance(ty, ArrayType) and isinstance(e.type, NumericType) and not _same_type(ty, e.type):
+            return self.array_cast(e, ty, sp)
         return self.convert(e, ty, explicit=True, span=sp)
+
+    def array_cast(self, e: N.Expr, ty: ArrayType, sp: Span) -> N.Expr:
+        """`(float[4])v`, `(int[4])v`: fxc reinterprets a vector's (or matrix's) components as array elements."""
+        leaves = list(_leaf_types(ty))
+        comps = self.components(e)
+        if len(leaves) != len(comps) or not all(isinstance(t, NumericType) for t in leaves):
+            self.error(E_TYPE, f"cannot cast '{e.type}' to '{ty}' ({len(comps)} components, {len(leaves)} "
+                       "elements)", sp)
+            return self.bad(sp)
+        return N.InitList(ty, sp, [self.convert(c, lt, explicit=True) for c, lt in zip(comps, leaves)])
 
     def x_construct(self, t):
         ty = self.type_of(t.children[0])
@@ -1379,14 +1602,12 @@ def _same_type(a: Type, b: Type) -> bool:
     return a == b
 
 
+def _is_string(t: Type) -> bool:
+    return t == STRING or (isinstance(t, ArrayType) and t.elem == STRING)
+
+
 def _is_void(t: Type) -> bool:
     return t is VOID
-
-
-def _is_uniform_ref(e: N.Expr) -> bool:
-    while isinstance(e, N.Convert):
-        e = e.expr
-    return isinstance(e, N.VarRef) and e.var.is_uniform
 
 
 def _swizzle_indices(name: str, size: int) -> Optional[tuple]:

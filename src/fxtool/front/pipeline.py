@@ -3,10 +3,32 @@ from __future__ import annotations
 
 import gc
 import os
+import re
 from typing import Mapping, Optional, Sequence
 
 from ..diagnostics import FxError
 from ..source import read_source
+
+
+# The version token that opens a D3D shader-assembly file (`vs.1.1`, `ps_2_0`), after comments and blank lines.
+_ASM_VERSION = re.compile(r"(?:vs|ps)[._](?:1[._][1-4x]|[23][._][0-9x]|[23][._]sw)\b", re.I)
+
+
+def _asm_version(source: str):
+    """The match of an assembly version token at the file's first non-comment text, or None (linear scan)."""
+    i, n = 0, len(source)
+    while i < n:
+        if source[i].isspace():
+            i += 1
+        elif source.startswith(("//", ";"), i):
+            j = source.find("\n", i)
+            i = n if j < 0 else j + 1
+        elif source.startswith("/*", i):
+            j = source.find("*/", i + 2)
+            i = n if j < 0 else j + 2
+        else:
+            return _ASM_VERSION.match(source, i)
+    return None
 
 
 def compile_effect(source: str, filename: str = "<string>", defines: Optional[Mapping[str, str]] = None,
@@ -14,6 +36,13 @@ def compile_effect(source: str, filename: str = "<string>", defines: Optional[Ma
     """The Effect of `source`; FxError on any error. With `recover` (lint mode) syntax and semantic errors are
     lowered past and listed in `effect.errors` (preprocessor errors still raise)."""
     from . import lower, parser, preprocess
+    m = _asm_version(source)
+    if m:
+        line = source.count("\n", 0, m.start()) + 1
+        col = m.start() - (source.rfind("\n", 0, m.start()) + 1) + 1
+        from ..diagnostics import Span, error
+        raise error("E0007", f"'{m.group()}': this is a shader-assembly file; fxtool reads HLSL only",
+                    Span(filename, line, col, line, col + len(m.group())))
     pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []))
     pre.files.setdefault(filename, source)
     # The parse tree is acyclic and short-lived: cyclic GC passes over its many small objects only cost time

@@ -14,6 +14,7 @@ from ..diagnostics import Diagnostic, FxError, Span, error
 #                    so effect libraries use either spelling).
 # A path may never resolve (after `..` and symlinks) outside the main file's folder and the -I dirs;
 # absolute paths are refused. For in-memory source ("<string>") the main folder is the current directory.
+# Backslashes are folder separators; a name that matches a file only ignoring case is used with W0003.
 
 # Diagnostic codes of the preprocessor (docs/diagnostics.md); front/pcpp_preprocessor.py reports them too.
 E_PREPROCESSOR = "E0100"  # bad directive, bad macro use, unterminated #if
@@ -85,6 +86,7 @@ class Preprocessed:
     _map: _LineMap | None = field(default=None, repr=False)
     _name: str = field(default="", repr=False)
     _text_lines: list | None = field(default=None, repr=False)
+    warnings: list = field(default_factory=list)  # Diagnostics (W0003: an include found only ignoring case)
 
     def _where(self, line: int, col: int) -> tuple[str, int, int, int]:
         """(file, line, col, width): width is 1 for a real character, the macro name's length inside an expansion."""
@@ -174,6 +176,7 @@ class _Run:
         self.files: dict[str, str] = {}
         self.pragmas_raw: list = []
         self.diags_raw: list = []            # (code, message, raw position)
+        self.warns_raw: list = []            # warnings, same form
         self.stack: list[str] = []           # real paths of files being included, outermost first
         if filename.startswith("<"):
             self.main_key, main_dir, main_disp = filename, os.path.realpath(os.getcwd()), ""
@@ -251,7 +254,9 @@ class _Run:
             raise FxError([Diagnostic(code, msg, self.span_of(raw)) for code, msg, raw in self.diags_raw])
         text, homes, anchors = out
         pragmas = [(self.span_of(raw), t) for raw, t in self.pragmas_raw]
-        return Preprocessed(text, self.files, pragmas, homes, anchors, self.map, self.filename)
+        pre = Preprocessed(text, self.files, pragmas, homes, anchors, self.map, self.filename)
+        pre.warnings = [Diagnostic(code, msg, self.span_of(raw), "warning") for code, msg, raw in self.warns_raw]
+        return pre
 
     def pos(self, tok, end_tok=None):
         """Raw position of a token (or from one token to the end of another) on its physical lines."""
@@ -391,6 +396,16 @@ class _Run:
                     continue
                 if os.path.isfile(real):
                     return real, os.path.normpath(os.path.join(shown_dir, rel))
+                fixed = _case_fold_path(real_dir, rel)
+                if fixed is not None:
+                    real = os.path.realpath(os.path.join(real_dir, fixed))
+                    if not any(_inside(real, root) for root in self.roots):
+                        escaped = True
+                        continue
+                    # Windows file systems ignore case and effect files rely on it
+                    self.warns_raw.append(("W0003", f"include '{name}' matches '{fixed}' only when case is "
+                                           "ignored (Windows file systems do; this one does not)", where))
+                    return real, os.path.normpath(os.path.join(shown_dir, fixed))
             except (OSError, ValueError):  # e.g. a name too long for the file system
                 continue
         if escaped:
@@ -398,6 +413,25 @@ class _Run:
         else:
             self.error(E_INCLUDE_NOT_FOUND, f"cannot find include file '{name}'", *where)
         return None
+
+
+def _case_fold_path(folder: str, rel: str):
+    """`rel` under `folder` with each component matched ignoring case (one match each), or None."""
+    parts = [p for p in rel.split("/") if p not in ("", ".")]
+    cur, out = folder, []
+    for i, part in enumerate(parts):
+        if part == "..":
+            cur, out = os.path.dirname(cur), out + [part]
+            continue
+        try:
+            names = [n for n in os.listdir(cur) if n.lower() == part.lower()]
+        except OSError:
+            return None
+        if len(names) != 1:
+            return None
+        cur = os.path.join(cur, names[0])
+        out.append(names[0])
+    return "/".join(out) if os.path.isfile(cur) else None
 
 
 def _guard(text: str) -> str:

@@ -197,6 +197,14 @@ def _parse_builtin(name: str) -> Optional[Type]:
         return SamplerType(name)
     if name in TEXTURE_KINDS:
         return TextureType(name)
+    # fxc takes the DX9 sampler and texture keywords in any case (SAMPLER2D, TEXTURECUBE)
+    low = name.lower()
+    for kind in SAMPLER_KINDS:
+        if kind.lower() == low:
+            return SamplerType(kind)
+    for kind in TEXTURE_KINDS:
+        if kind.lower() == low:
+            return TextureType(kind)
     for base in SCALAR_BASES + tuple(BASE_ALIASES):
         if name.startswith(base):
             rest = name[len(base):]

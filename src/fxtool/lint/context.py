@@ -116,6 +116,10 @@ class Context:
         out: dict = {}
         for _, _, b in self.bindings:
             out.setdefault(id(b.function), set()).add(b.stage)
+        if not self.effect.techniques:  # a plain shader file: its stage entries (proc.entries)
+            from ..proc.entries import stage_entries
+            for fn, stage in stage_entries(self.effect):
+                out.setdefault(id(fn), set()).add(stage)
         return out
 
     # ---------------------------------------------------------------- usage

@@ -27,8 +27,9 @@ def _struct_deps(t: Type, out: list, seen: set):
         out.append(t)
 
 
-def reach(effect: N.Effect, entries) -> Reach:
-    """Everything reachable from the given entry functions."""
+def reach(effect: N.Effect, entries, roots=()) -> Reach:
+    """Everything reachable from the given entry functions and from `roots`, further expressions the entries
+    need (a pass's compile arguments: `compile vs_2_0 f(WorldXf)` reads WorldXf)."""
     r = Reach()
     done: set = set()
     used_globals: set = set()
@@ -76,12 +77,19 @@ def reach(effect: N.Effect, entries) -> Reach:
 
     for e in entries:
         visit_fn(e)
+    for x in roots:
+        scan(x)
     r.globals = [g for g in effect.globals if id(g) in used_globals]
     r.samplers = [g for g in r.globals if g.type.__class__.__name__ == "SamplerType"]
     seen: set = set()
     for t in types:
         _struct_deps(t, r.structs, seen)
     return r
+
+
+def binding_reach(effect: N.Effect, binding: N.ShaderBinding) -> Reach:
+    """What one compiled shader needs: its entry function and its compile arguments."""
+    return reach(effect, [binding.function], binding.args)
 
 
 def pass_entries(p: N.Pass) -> list:

@@ -10,13 +10,29 @@ def _value(v):
     if isinstance(v, N.Variable):
         return {"ref": v.name}
     if isinstance(v, N.ShaderBinding):
-        return {"compile": v.profile, "entry": v.function.name, "args": [const_value(a) for a in v.args]}
+        return {"compile": v.profile, "entry": v.function.name, "args": [_value(a) for a in v.args]}
+    if isinstance(v, N.Index) and isinstance(v.base, N.VarRef) and const_value(v.index) is not None:
+        return {"ref": v.base.var.name, "index": const_value(v.index)}
     if isinstance(v, N.Expr):
-        c = const_value(v)
-        return c if c is not None else {"expr": _expr_text(v)}
+        while isinstance(v, N.Convert) and const_value(v) is None:
+            v = v.expr
+        if isinstance(v, N.VarRef):
+            return {"ref": v.var.name}
+        c = static_value(v)
+        if c is not None:
+            return list(c) if isinstance(c, tuple) else c
+        return {"expr": _expr_text(v),
+                "reads": sorted({n.var.name for n in N.walk(v) if isinstance(n, N.VarRef)})}
     if isinstance(v, tuple):
         return list(v)
     return v
+
+
+def _state(s: N.StateAssignment):
+    """A state's evaluated value; `<arr[1]>` keeps its element index."""
+    if isinstance(s.expr, N.Index):
+        return _value(s.expr)
+    return _value(s.value)
 
 
 def _expr_text(e: N.Expr) -> str:
@@ -46,7 +62,7 @@ def effect_to_dict(effect: N.Effect) -> dict:
                "line": g.span.line}
         if tname == "SamplerType":
             rec.update(texture=g.texture.name if g.texture else None, register=g.register,
-                       states={s.name: _value(s.value) for s in g.states})
+                       states={s.name: _state(s) for s in g.states})
             rec.pop("semantic")
             samplers.append(rec)
         elif tname == "TextureType":
@@ -62,7 +78,12 @@ def effect_to_dict(effect: N.Effect) -> dict:
     def binding(b):
         if b is None:
             return None
-        return {"profile": b.profile, "entry": b.function.name, "args": [const_value(a) for a in b.args]}
+        return {"profile": b.profile, "entry": b.function.name, "args": [_value(a) for a in b.args]}
+
+    def choice(c: N.ShaderChoice):
+        return {"array": c.array.name, "index": _value(c.index), "chosen": c.index_value({}),
+                "choices": [binding(b) if isinstance(b, N.ShaderBinding) else
+                            ("asm" if isinstance(b, N.AsmShader) else None) for b in c.choices]}
 
     techniques = []
     for t in effect.techniques:
@@ -71,9 +92,13 @@ def effect_to_dict(effect: N.Effect) -> dict:
             passes.append({
                 "name": p.name, "annotations": ann(p.annotations),
                 "vertex_shader": binding(p.vertex_shader), "pixel_shader": binding(p.pixel_shader),
-                "states": {s.name + (f"[{s.index}]" if s.index is not None else ""): _value(s.value)
+                "states": {s.name + (f"[{s.index}]" if s.index is not None else ""): _state(s)
                            for s in p.states if s.key not in ("vertexshader", "pixelshader")},
             })
+            if p.choices:
+                passes[-1]["shader_choices"] = {stage + "_shader": choice(c) for stage, c in p.choices.items()}
+            if p.asm:
+                passes[-1]["assembly"] = sorted(stage + "_shader" for stage in p.asm)
         techniques.append({"name": t.name, "annotations": ann(t.annotations), "passes": passes})
 
     functions = []
@@ -86,7 +111,9 @@ def effect_to_dict(effect: N.Effect) -> dict:
         })
     structs = [{"name": s.name, "fields": [{"name": f.name, "type": str(f.type), "semantic": sem(f.semantic)}
                                            for f in s.fields]} for s in effect.structs]
-    return {"file": effect.filename, "pack_matrix": effect.pack_matrix, "techniques": techniques,
+    from .entries import stage_entries
+    entries = [{"name": f.name, "stage": stage} for f, stage in stage_entries(effect)] if not techniques else []
+    return {"file": effect.filename, "pack_matrix": effect.pack_matrix, "techniques": techniques, "entries": entries,
             "uniforms": uniforms, "statics": statics, "textures": textures, "samplers": samplers,
             "structs": structs, "functions": functions}
 
@@ -111,6 +138,10 @@ def format_text(d: dict) -> str:
                     out.append(f"    {stage.replace('_', ' ')}: {b['entry']}({args})  [{b['profile']}]")
             for k, v in p["states"].items():
                 out.append(f"    {k} = {fmt(v)}")
+    if d.get("entries"):
+        out.append("stage entries (no techniques)")
+        for e in d["entries"]:
+            out.append(f"  {e['stage']} shader {e['name']}")
     if d["uniforms"]:
         out.append("uniforms")
         for u in d["uniforms"]:

@@ -5,6 +5,7 @@ is HLSL row i; then `mul(v, M)` is `M * v`, `mul(M, v)` is `v * M`, `M[i]` and c
 """
 from __future__ import annotations
 
+import dataclasses
 import os
 import re
 from dataclasses import dataclass, field
@@ -16,7 +17,7 @@ from ...ir.intrinsics import TEXTURE_FUNCS as I_TEX
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.interface import Slot, of_binding
 from ...proc.namer import Namer, identifiers
-from ...proc.reach import reach
+from ...proc.reach import binding_reach
 from ...proc.select import find_pass, find_technique
 from . import intrinsics as I
 from .targets import TARGETS, Target
@@ -27,6 +28,7 @@ G_SELECT = "G0101"  # unknown technique or pass
 G_UNSUPPORTED = "G0102"  # the target cannot express a construct
 G_SEMANTIC = "G0103"  # missing or unusable semantic on a shader input/output
 G_STAGE = "G0104"  # construct not allowed in this stage (discard in a vertex shader...)
+G_ASM = "G0106"  # shader assembly (asm blocks, vs.1.1 files)
 
 MATRIX_CONVENTION = ("An HLSL floatRxC is a GLSL matRxC (R columns of C rows) holding the transpose: GLSL column i "
                      "is HLSL row i. Upload a matrix as the HLSL rows in order (row 0 first, the HLSL value's "
@@ -69,8 +71,19 @@ class GlslProgram:
 
 # --------------------------------------------------------------------------- shader interface
 def _interface(binding: N.ShaderBinding):
-    """The entry's interface; every slot needs a semantic and a scalar or vector type."""
+    """The entry's interface; every slot needs a semantic and a scalar or vector type. An array of vectors
+    (`float2 uv[5] : TEXCOORD1`) takes one slot per element with consecutive semantics, as in D3D9."""
     iface = of_binding(binding, require=G_SEMANTIC)
+    for slots in (iface.inputs, iface.outputs):
+        flat = []
+        for s in slots:
+            t = s.type
+            if isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and not t.elem.is_matrix and t.size:
+                flat += [dataclasses.replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k), type=t.elem)
+                         for k in range(t.size)]
+            else:
+                flat.append(s)
+        slots[:] = flat
     for s in iface.inputs + iface.outputs:
         if not isinstance(s.type, NumericType) or s.type.is_matrix:
             raise fail(G_UNSUPPORTED, f"{s.what}: a '{s.type}' shader input/output is not supported (use vectors)",
@@ -109,14 +122,21 @@ class GlslGenerator:
         self.namer = Namer("glsl", identifiers(effect))
         self.vs = pass_.vertex_shader
         self.ps = pass_.pixel_shader
+        for stage, asm in pass_.asm.items():
+            raise fail(G_ASM, f"the {stage} shader of pass '{pass_.name}' is shader assembly (asm {{ }}): "
+                       "fxtool translates HLSL only", asm.span)
+        for stage, ch in pass_.choices.items():
+            if getattr(pass_, stage + "_shader") is None:
+                raise fail(G_SELECT, f"'{ch.array.name}[...]' selects no {stage} shader for the index value "
+                           f"{ch.index_value({})!r} (the array has {len(ch.choices)} elements)", ch.span)
         if self.vs is None and self.ps is None:
             raise fail(G_SELECT, f"pass '{pass_.name}' of technique '{technique.name}' has no shaders", pass_.span)
         self.vs_iface = _interface(self.vs) if self.vs else None
         self.ps_iface = _interface(self.ps) if self.ps else None
         self.vs_in, self.vs_out = (self.vs_iface.inputs, self.vs_iface.outputs) if self.vs else ([], [])
         self.ps_in, self.ps_out = (self.ps_iface.inputs, self.ps_iface.outputs) if self.ps else ([], [])
-        self.reach_vs = reach(effect, [self.vs.function]) if self.vs else None
-        self.reach_ps = reach(effect, [self.ps.function]) if self.ps else None
+        self.reach_vs = binding_reach(effect, self.vs) if self.vs else None
+        self.reach_ps = binding_reach(effect, self.ps) if self.ps else None
         used = set()
         for r in (self.reach_vs, self.reach_ps):
             if r:
@@ -490,6 +510,11 @@ class GlslStageWriter:
         if isinstance(t, StructType):
             args = [self.build_input(f.type, f.semantic, slots) for f in t.fields]
             return f"{self.gtype(t, t.span)}({', '.join(args)})"
+        if isinstance(t, ArrayType):
+            if not self.t.array_constructors:
+                raise self.unsupported("an array shader input (no array constructors)", slots[0].span)
+            args = [self.input_value(slots.pop(0)) for _ in range(t.size)]
+            return f"{self.type_decl(t, slots[0].span if slots else UNKNOWN_SPAN)}({', '.join(args)})"
         return self.input_value(slots.pop(0))
 
     def store_output(self, s: Slot, value: str) -> list:
@@ -510,6 +535,11 @@ class GlslStageWriter:
             out = []
             for f in t.fields:
                 out += self.scatter_output(f.type, f.semantic, f"{access}.{self.namer.of(f, f.name)}", slots)
+            return out
+        if isinstance(t, ArrayType):
+            out = []
+            for k in range(t.size):
+                out += self.store_output(slots.pop(0), f"{access}[{k}]")
             return out
         return self.store_output(slots.pop(0), access)
 
@@ -583,9 +613,14 @@ class GlslStageWriter:
         params = []
         consts = []
         for p in fn.params:
+            value = self.specialized.get(id(p)) if is_entry and "uniform" in p.storage else None
+            if isinstance(value, N.VarRef) and isinstance(p.type, ArrayType) and value.var.kind == "global":
+                # an array argument that is a global: read the global itself (targets without array
+                # assignment cannot copy it, and nothing can write a uniform parameter)
+                self.namer.names[id(p)] = self.namer.of(value.var, value.var.name)
+                continue
             pname = self.namer.of(p, p.name)
             if is_entry and "uniform" in p.storage:
-                value = self.specialized.get(id(p))
                 if value is None:
                     raise fail(G_SEMANTIC, f"uniform parameter '{p.name}' has no compile argument", p.span)
                 q = "const " if static_value(value) is not None else ""
@@ -822,6 +857,8 @@ class GlslStageWriter:
 
     def expr_Binary(self, e: N.Binary):
         op = e.op
+        if op == ",":  # always parenthesized: in an argument list a bare comma would split the argument
+            return f"({self.expr(e.left, P_ASSIGN)}, {self.expr(e.right, P_ASSIGN)})", P_ATOM
         lt = e.left.type
         vec = isinstance(lt, NumericType) and not lt.is_scalar
         if op in VEC_CMP and vec:
@@ -1282,6 +1319,10 @@ class GlslStageWriter:
                 return f"{fn}Lod({sampler}, {c}.{swz}, {c}.w)"
             return f"{fn}GradARB({sampler}, {xy}, {self.a(e, 2)}, {self.a(e, 3)})"
         if kind == "lod":
+            if not self.t.es:
+                # GLSL 1.10/1.20 list *Lod for vertex shaders, but glslang wants the extension named; `enable`
+                # keeps drivers that build it in from failing
+                self.need_ext("#extension GL_ARB_shader_texture_lod : enable")
             return f"{fn}Lod({sampler}, {c}.{swz}, {c}.w)"
         raise self.unsupported(f"{name}() in a vertex shader", e.span)
 
@@ -1314,6 +1355,27 @@ def emit_pass(effect: N.Effect, technique_name: str, pass_name: str, target: str
     t = target_of(target)
     tech = find_technique(effect, technique_name, G_SELECT)
     return GlslGenerator(effect, tech, find_pass(effect, tech, pass_name, G_SELECT), t).build()
+
+
+def emit_stages(effect: N.Effect, vs=None, ps=None, target: str = "330", vs_profile: str = "vs_3_0",
+                ps_profile: str = "ps_3_0") -> GlslProgram:
+    """A plain shader file's entries as one program (`vs`, `ps`: entry names; the missing stage is the
+    pass-through one): the pass a technique would have written. Technique name "", pass name "vs.ps"."""
+    bindings = {}
+    for stage, name, profile in (("vertex", vs, vs_profile), ("pixel", ps, ps_profile)):
+        if name is None:
+            continue
+        fn = effect.function(name)
+        if fn is None or fn.body is None:
+            names = ", ".join(sorted({f.name for f in effect.functions if f.body is not None})) or "none"
+            raise fail(G_SELECT, f"no function '{name}' (functions: {names})", Span(effect.filename, 1, 1))
+        bindings[stage] = N.ShaderBinding(stage, profile, fn, [], fn.span)
+    if not bindings:
+        raise fail(G_SELECT, "no entry given (--vs ENTRY and/or --ps ENTRY)", Span(effect.filename, 1, 1))
+    span = next(iter(bindings.values())).span
+    p = N.Pass(".".join(x for x in (vs, ps) if x), [], [], span, bindings.get("vertex"), bindings.get("pixel"))
+    tech = N.Technique("", [], [p], span)
+    return GlslGenerator(effect, tech, p, target_of(target)).build()
 
 
 def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=None, errors=None) -> list:

@@ -1195,6 +1195,10 @@ class NumpyFunctionWriter:
         for a, p in zip(e.args, fn.params):
             if a is None:
                 args.append(self.gen.zero(p.type))
+            elif p.direction == "in" and isinstance(p.type, NumericType) and not self.varying(a):
+                # a literal or uniform becomes an array, so the callee's per-lane indexing (x[..., None],
+                # swizzles) works on it as on a per-lane value
+                args.append(f"np.asarray({self.expr(a)}, {self.gen.np_dtype(p.type.base)})")
             else:  # an in argument is copied (value semantics); out/inout ones are the l-values written back
                 args.append(self.value_copy(a) if p.direction == "in" else self.expr(a))
         if id(fn) in self.gen.discarders:

@@ -1,0 +1,187 @@
+"""Corpus report: how much of the DX9 SDK corpus (tests/corpus/dxsdk9) loads, lints and becomes linked GLSL.
+
+For every effect: does it load; how many of its passes become GLSL 330 that glslangValidator accepts and that
+links in Mesa (moderngl EGL) with gl_Position written; how many passes are written on 100es. For every plain
+shader file (.vsh/.psh): which stage entries transpile and validate, or the diagnostic. Prints a per-file table
+and the summary line `effects L/T load, passes P/Q link`.
+
+    python tools/corpus_report.py [--failures] [--json OUT]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from collections import Counter
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(REPO, "src"))
+sys.path.insert(0, os.path.join(REPO, "tests"))
+
+from helpers import CORPUS, corpus_defines, corpus_effects, corpus_plain  # noqa: E402
+
+
+def glslang_errors(source: str, stage: str, workdir: str) -> str:
+    """glslangValidator's complaint about one stage, '' when it accepts it."""
+    path = os.path.join(workdir, f"shader.{stage}")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(source)
+    r = subprocess.run(["glslangValidator", path], capture_output=True, text=True)
+    return "" if r.returncode == 0 else (r.stdout + r.stderr).strip()
+
+
+def link_errors(ctx, vertex: str, fragment: str) -> str:
+    """'' when the pair links in Mesa and the vertex shader writes gl_Position, else why not."""
+    if "gl_Position =" not in vertex:
+        return "the vertex shader does not write gl_Position"
+    try:
+        ctx.program(vertex_shader=vertex, fragment_shader=fragment).release()
+    except Exception as e:  # moderngl raises its own Error with the driver log
+        return f"Mesa: {str(e).strip()[:300]}"
+    return ""
+
+
+def check_program(ctx, program, workdir: str) -> str:
+    """'' when the program validates and links, else the first reason it does not."""
+    for stage, src in (("vert", program.vertex), ("frag", program.fragment)):
+        err = glslang_errors(src, stage, workdir)
+        if err:
+            return f"glslang {stage}: {err[:300]}"
+    return link_errors(ctx, program.vertex, program.fragment)
+
+
+def _first(diags) -> str:
+    d = diags[0]
+    return f"{d.code} {os.path.basename(d.span.file)}:{d.span.line}: {d.message}"
+
+
+def report_effect(ctx, path: str, workdir: str) -> dict:
+    import fxtool
+    from fxtool.back.glsl import emit_effect
+    from fxtool.diagnostics import FxError
+    rel = os.path.relpath(path, CORPUS)
+    row = {"file": rel, "loads": False, "passes": 0, "linked": 0, "es100": 0, "failures": []}
+    try:
+        effect = fxtool.load(path, defines=corpus_defines(path))
+    except FxError as e:
+        row["failures"].append(("load", _first(e.diagnostics)))
+        return row
+    except Exception as e:  # a crash is a defect to fix, reported as such
+        row["failures"].append(("load", f"CRASH {type(e).__name__}: {e}"))
+        return row
+    row["loads"] = True
+    row["passes"] = sum(len(t.passes) for t in effect.techniques)
+    for target in ("330", "100es"):
+        errors: list = []
+        try:
+            programs = emit_effect(effect, target, errors=errors)
+        except FxError:
+            programs = []
+        except Exception as e:
+            row["failures"].append((target, f"CRASH {type(e).__name__}: {e}"))
+            continue
+        if target == "100es":
+            row["es100"] = len(programs)
+            continue
+        for d in errors:
+            row["failures"].append((target, _first([d])))
+        for p in programs:
+            why = check_program(ctx, p, workdir)
+            if why:
+                row["failures"].append((target, f"{p.technique}.{p.pass_name}: {why}"))
+            else:
+                row["linked"] += 1
+    return row
+
+
+def report_plain(path: str, workdir: str) -> dict:
+    """A plain shader file: every stage entry to GLSL 330 and glslangValidator, or its diagnostic."""
+    import fxtool
+    from fxtool.diagnostics import FxError
+    rel = os.path.relpath(path, CORPUS)
+    row = {"file": rel, "entries": 0, "ok": 0, "failures": []}
+    from fxtool.back.glsl import emit_stages
+    from fxtool.proc.entries import stage_entries
+    try:
+        effect = fxtool.load(path, defines=corpus_defines(path))
+        entries = stage_entries(effect)
+    except FxError as e:
+        row["failures"].append(("plain", _first(e.diagnostics)))
+        return row
+    except Exception as e:
+        row["failures"].append(("plain", f"CRASH {type(e).__name__}: {e}"))
+        return row
+    if not entries:
+        row["note"] = "no stage entry (an include)"
+    for fn, stage in entries:
+        row["entries"] += 1
+        try:
+            prog = emit_stages(effect, **{"vs" if stage == "vertex" else "ps": fn.name})
+        except FxError as e:
+            row["failures"].append(("plain", _first(e.diagnostics)))
+            continue
+        src = prog.vertex if stage == "vertex" else prog.fragment
+        err = glslang_errors(src, "vert" if stage == "vertex" else "frag", workdir)
+        if err:
+            row["failures"].append(("plain", f"{fn.name}: glslang {err[:200]}"))
+        else:
+            row["ok"] += 1
+    return row
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--failures", action="store_true", help="list every failure under the table")
+    ap.add_argument("--json", metavar="OUT", help="write the rows as JSON")
+    args = ap.parse_args(argv)
+    from fxtool.run import mesa
+    ctx = mesa.context()
+    rows, plain = [], []
+    with tempfile.TemporaryDirectory() as workdir:
+        for path, _ in corpus_effects():
+            rows.append(report_effect(ctx, str(path), workdir))
+        for path in corpus_plain():
+            plain.append(report_plain(str(path), workdir))
+    width = max(len(r["file"]) for r in rows + plain)
+    print(f"{'file':<{width}}  load  linked/passes  100es")
+    for r in rows:
+        print(f"{r['file']:<{width}}  {'yes' if r['loads'] else 'NO':<4}  {r['linked']:>6}/{r['passes']:<6}  "
+              f"{r['es100']:>5}")
+    for r in plain:
+        state = r.get("note") or (r["failures"][0][1][:60] if r["failures"] and not r["entries"] else "")
+        print(f"{r['file']:<{width}}  plain {r['ok']:>5}/{r['entries']:<6} entries  {state}")
+    loaded = sum(r["loads"] for r in rows)
+    # a file that does not load still has its passes: count them from the source so Q stays the corpus's total
+    total = sum(r["passes"] if r["loads"] else _count_passes(os.path.join(CORPUS, r["file"])) for r in rows)
+    linked = sum(r["linked"] for r in rows)
+    es = sum(r["es100"] for r in rows)
+    pe = sum(r["entries"] for r in plain)
+    po = sum(r["ok"] for r in plain)
+    if args.failures:
+        kinds = Counter()
+        for r in rows + plain:
+            for where, why in r["failures"]:
+                print(f"  {r['file']} [{where}] {why}")
+                kinds[why.split(" ")[0] if not why.startswith("CRASH") else why[:60]] += 1
+        print("by kind:", ", ".join(f"{k} x{n}" for k, n in kinds.most_common()))
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump({"effects": rows, "plain": plain}, f, indent=1)
+    print(f"effects {loaded}/{len(rows)} load, passes {linked}/{total} link "
+          f"({es} written on 100es; plain shader entries {po}/{pe} validate)")
+    return 0
+
+
+def _count_passes(path: str) -> int:
+    """Passes of an effect that does not load, by counting `pass` blocks in its (unpreprocessed) text."""
+    import re
+    with open(path, encoding="utf-8", errors="replace") as f:
+        text = re.sub(r"//[^\n]*|/\*.*?\*/", "", f.read(), flags=re.S)
+    return len(re.findall(r"\bpass\b\s*\w*\s*(<[^>]*>)?\s*\{", text))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
