@@ -60,7 +60,7 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
             b.inputs[slot.semantic] = rng.uniform(-1.0, 1.0, (n, slot.type.components)).astype(np.float32)
             if stage == "pixel" and slot.name == "POSITION":
                 b.optional.add(slot.semantic)
-    for g in reach(effect, [fn]).globals:
+    for g in reach(effect, [fn], binding.args if binding is not None else ()).globals:  # compile args read too
         if isinstance(g.type, SamplerType):
             shape = _TEXTURE_SHAPE.get(g.type.dim, (4, 4))
             b.textures[g.name] = rng.uniform(0.0, 1.0, shape + (4,)).astype(np.float32)
