@@ -11,6 +11,7 @@ import pytest
 import fxtool
 from fxtool.back.glsl import emit_pass
 from fxtool.diagnostics import FxError
+from fxtool.proc.select import select_shaders
 from gl_util import egl_context
 from helpers import CORPUS, corpus_defines, corpus_effects, corpus_plain
 
@@ -253,9 +254,9 @@ def test_shader_variables_and_array_selection():
     effect = fxtool.loads(SHADER_ARRAY, "arr.fx")
     a, b = effect.techniques[0].passes
     assert const_value(a.vertex_shader.args[0]) == 2.0 and const_value(b.vertex_shader.args[0]) == 3.0
-    effect.select_shaders({"n": 0})
+    select_shaders(effect, {"n": 0})
     assert const_value(a.vertex_shader.args[0]) == 1.0
-    effect.select_shaders({"n": 5})  # out of range: no shader, diagnosed when the pass is built
+    select_shaders(effect, {"n": 5})  # out of range: no shader, diagnosed when the pass is built
     with pytest.raises(FxError) as err:
         emit_pass(effect, "t", "a", "330")
     assert err.value.diagnostics[0].code == "G0101"

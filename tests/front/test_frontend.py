@@ -296,7 +296,8 @@ technique10 other { pass p { VertexShader = compile vs_3_0 vs(); PixelShader = c
     assert st["alphablendenable"] is True and st["srcblend"] == "SrcAlpha" and st["cullmode"] == "None"
     assert st["zwriteenable"] is False and st["colorwriteenable"] == 7 and st["texture"] is None
     assert t.passes[1].name == "p1" and t.passes[1].pixel_shader is None
-    assert e.techniques[1].passes[0].pixel_shader.args[0].value == 2
+    # a technique10 block is skipped when building DX9, with warning W0005 (docs/diagnostics.md)
+    assert [t.name for t in e.techniques] == ["main"] and any(w.code == "W0005" for w in e.warnings)
 
 
 def test_semantics_normalised_and_d3d10_names_accepted():
@@ -365,7 +366,6 @@ def test_syntax_errors(src, code, line, col):
     ("struct s { float a; }; float f(s v) { return v.b; }", "E0203", "has no field 'b'"),
     ("float f(float4 v) { v.xx = 1; return 1; }", "E0207", "repeats a component"),
     ("float f(float a) { (a + 1) = 2; return a; }", "E0207", "not an l-value"),
-    ("float u; float f() { u = 2; return u; }", "E0207", "it is a uniform"),
     ("static const float k = 1; float f() { k = 2; return k; }", "E0207", "it is a constant"),
     ("float f() { float a; float a; return 1; }", "E0205", "redefinition of 'a'"),
     ("float x; float x;", "E0205", "redefinition of 'x'"),
@@ -389,6 +389,14 @@ def test_syntax_errors(src, code, line, col):
 def test_semantic_errors(src, code, needle):
     errs = errors(src)
     assert any(c == code and needle in m for c, _, _, m in errs), errs
+
+
+def test_uniform_write_is_an_error_in_a_shader_file_and_a_warning_in_an_effect():
+    src = "float u; float f() { u = 2; return u; }"
+    with pytest.raises(fxtool.FxError) as ei:
+        fxtool.loads(src, "t.hlsl")
+    assert [d.code for d in ei.value.diagnostics] == ["E0207"]
+    assert any(w.code == "W0004" for w in load(src).warnings)
 
 
 def test_several_errors_reported_in_order_with_locations():

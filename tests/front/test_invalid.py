@@ -114,9 +114,10 @@ INVALID = [
 ]
 
 
-def diagnostics(src):
+def diagnostics(src, filename="invalid.hlsl"):
+    """Rejections as fxc gives them for a plain shader file (an effect file turns a uniform write into W0004)."""
     try:
-        fxtool.loads(src, filename="invalid.fx")
+        fxtool.loads(src, filename=filename)
     except FxError as e:
         return e.diagnostics
     return []

@@ -33,7 +33,8 @@ def run(args) -> int:
     if not effect.techniques:
         from ..proc.entries import stage_entries
         found = ", ".join(f"--{'vs' if st == 'vertex' else 'ps'} {f.name}" for f, st in stage_entries(effect))
-        raise error("G0101", "no techniques in this file: name its entries with --vs ENTRY and/or --ps ENTRY"
+        from ..back.glsl.generator import G_SELECT
+        raise error(G_SELECT, "no techniques in this file: name its entries with --vs ENTRY and/or --ps ENTRY"
                     + (f" (stage entries: {found})" if found else " (it has no stage entry)"),
                     Span(args.file, 1, 1))
     errors: list = []
@@ -70,9 +71,10 @@ def _run_stages(args, effect) -> int:
     from ..diagnostics import Span, error
     from ..outfile import write_atomic
     from ..back.glsl.generator import emit_stages
+    from ..front.lower import E_PROFILE
     for flag, prefix, value in (("--vs-profile", "vs_", args.vs_profile), ("--ps-profile", "ps_", args.ps_profile)):
         if not value.startswith(prefix):
-            raise error("E0211", f"{flag} {value!r} is not a {prefix[:2]} profile", Span("<command line>", 1, 1))
+            raise error(E_PROFILE, f"{flag} {value!r} is not a {prefix[:2]} profile", Span("<command line>", 1, 1))
     prog = emit_stages(effect, args.vs, args.ps, args.target, args.vs_profile, args.ps_profile)
     files = []
     if args.vs:

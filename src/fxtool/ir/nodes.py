@@ -77,28 +77,6 @@ class ShaderChoice:
     span: Span
     chosen: Any = None  # the element selected with the initial values
 
-    def index_value(self, values: dict):
-        """The index for `values` (name -> number, e.g. from --set), or None if it is not known at build time."""
-        from ..proc.constfold import const_value, static_value
-        e = self.index
-        while isinstance(e, Convert):
-            e = e.expr
-        if isinstance(e, VarRef) and e.var.name in values:
-            v = values[e.var.name]
-        elif isinstance(e, VarRef) and e.var.kind == "global" and e.var.init is not None:
-            v = static_value(e.var.init)
-        else:
-            v = const_value(e)
-        if isinstance(v, (list, tuple)) and len(v) == 1:
-            v = v[0]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or v != int(v):
-            return None
-        return int(v)
-
-    def select(self, values: dict):
-        i = self.index_value(values)
-        return self.choices[i] if i is not None and 0 <= i < len(self.choices) else None
-
 
 @dataclass(slots=True, eq=False)
 class StateAssignment:
@@ -196,12 +174,6 @@ class Pass:
     choices: dict = field(default_factory=dict)  # stage -> ShaderChoice, where a shader array is indexed
     asm: dict = field(default_factory=dict)  # stage -> AsmShader, where the pass uses shader assembly
 
-    def select_shaders(self, values: dict) -> None:
-        """Rebind the indexed shader arrays' choices for `values` (unknown or out-of-range index: unset)."""
-        for stage, ch in self.choices.items():
-            b = ch.select(values)
-            setattr(self, stage + "_shader", b if isinstance(b, ShaderBinding) else None)
-
 
 @dataclass(slots=True, eq=False)
 class Technique:
@@ -245,12 +217,6 @@ class Effect:
             if g.name == name:
                 return g
         return None
-
-    def select_shaders(self, values: dict) -> None:
-        """Choose the indexed shader arrays' elements of every pass for `values` (see ShaderChoice)."""
-        for t in self.techniques:
-            for p in t.passes:
-                p.select_shaders(values)
 
     def technique(self, name: str) -> Optional[Technique]:
         for t in self.techniques:

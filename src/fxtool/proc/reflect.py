@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from ..ir import nodes as N
 from .constfold import const_value, static_value
+from .select import choice_index
 
 
 def _value(v):
@@ -81,7 +82,7 @@ def effect_to_dict(effect: N.Effect) -> dict:
         return {"profile": b.profile, "entry": b.function.name, "args": [_value(a) for a in b.args]}
 
     def choice(c: N.ShaderChoice):
-        return {"array": c.array.name, "index": _value(c.index), "chosen": c.index_value({}),
+        return {"array": c.array.name, "index": _value(c.index), "chosen": choice_index(c, {}),
                 "choices": [binding(b) if isinstance(b, N.ShaderBinding) else
                             ("asm" if isinstance(b, N.AsmShader) else None) for b in c.choices]}
 

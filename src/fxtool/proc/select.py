@@ -1,4 +1,5 @@
-"""Selecting what to compile: an entry point, a technique or a pass by name, with the caller's diagnostic code."""
+"""Selecting what to compile: an entry point, a technique or a pass by name, with the caller's diagnostic code;
+the element of an indexed shader array (`VertexShader = (vsArray[n]);`) for given values."""
 from __future__ import annotations
 
 from ..diagnostics import Span, error
@@ -43,3 +44,38 @@ def find_pass(effect: N.Effect, technique, pass_, code: str) -> N.Pass:
             return p
     raise error(code, f"technique '{tech.name}' has no pass '{pass_}' (passes: {_names(p.name for p in tech.passes)})",
                 tech.span)
+
+
+def choice_index(choice: N.ShaderChoice, values: dict):
+    """The index of a shader-array choice for `values` (name -> number, e.g. from --set), or None if it is not
+    known at build time."""
+    from .constfold import const_value, static_value
+    e = choice.index
+    while isinstance(e, N.Convert):
+        e = e.expr
+    if isinstance(e, N.VarRef) and e.var.name in values:
+        v = values[e.var.name]
+    elif isinstance(e, N.VarRef) and e.var.kind == "global" and e.var.init is not None:
+        v = static_value(e.var.init)
+    else:
+        v = const_value(e)
+    if isinstance(v, (list, tuple)) and len(v) == 1:
+        v = v[0]
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or v != int(v):
+        return None
+    return int(v)
+
+
+def choose(choice: N.ShaderChoice, values: dict):
+    """The array element `values` select (None when the index is unknown or out of range)."""
+    i = choice_index(choice, values)
+    return choice.choices[i] if i is not None and 0 <= i < len(choice.choices) else None
+
+
+def select_shaders(effect: N.Effect, values: dict) -> None:
+    """Rebind every pass's indexed shader arrays for `values` (unknown or out-of-range index: unset)."""
+    for t in effect.techniques:
+        for p in t.passes:
+            for stage, ch in p.choices.items():
+                b = choose(ch, values)
+                setattr(p, stage + "_shader", b if isinstance(b, N.ShaderBinding) else None)
