@@ -1,12 +1,15 @@
 """Mutation fuzzer: mutated samples and DX9 SDK corpus effects through load, lint, GLSL and NumPy, executed.
 
-Every input is a seed effect with 1-3 mutations (token deletion, swap, duplication, byte flip), chosen
-deterministically from --seed and the input's number. Each runs through `fxtool.loads`, the lint rules, the GLSL
-backend on a few targets, NumPy compilation of every pass entry, and a run of every entry that compiles on a few
-lanes: once with every input, uniform and texture it needs (fxtool.run.batch), once without one of them.
+Every input is a seed (a sample, a corpus effect or a corpus plain shader file) with 1-3 mutations (token
+deletion, swap, duplication, byte flip), chosen deterministically from --seed and the input's number; for one
+input in two whose seed includes a header of its own folder, the header is mutated instead (the seed's folder
+is copied to a scratch folder with the mutated header in it). Each runs through `fxtool.loads`, the lint rules,
+the GLSL backend on a few targets, NumPy compilation of every pass entry (of a plain file: every stage entry, and
+its GLSL), and a run of every entry that compiles on a few lanes: once with every input, uniform and texture it
+needs (fxtool.run.batch), once without one of them.
 Anything but FxError (and, for the run without something, a ValueError naming it) is a crash; an input that
 takes longer than --timeout is a hang. One reproducer per distinct crash goes to --out (the mutated text, and a
-.txt with the traceback, the seed effect and its macros). Not run in CI.
+.txt with the traceback, the seed effect and its macros; a mutated header goes beside it as crash-NNNN-NAME). Not run in CI.
 
     python3 tools/fuzz.py -n 20000 -j 2 --seed 1 --out out/fuzz     # prints counts; exit 1 on crashes/hangs
     python3 tools/fuzz.py --replay out/fuzz/crash-0001.fx            # one file through the same pipeline
@@ -17,8 +20,10 @@ import argparse
 import multiprocessing
 import random
 import re
+import shutil
 import signal
 import sys
+import tempfile
 import time
 import traceback
 from pathlib import Path
@@ -32,7 +37,7 @@ LANES = 4
 
 # identifiers, numbers, comments, strings, whitespace, then any single character
 _TOKEN = re.compile(r"//[^\n]*|/\*.*?\*/|\"(?:\\.|[^\"\\\n])*\"|\s+|[A-Za-z_]\w*"
-                    r"|(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?[fFhHlLuU]?|.", re.S)
+                    r"|(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?[fFhHlLuU]?|.", re.DOTALL)
 _FLIP_CHARS = "(){}[];,.:=+-*/<>!&|?^~#\"' \n0123456789abcdefxyzw_"
 
 
@@ -41,11 +46,24 @@ class Hang(BaseException):
 
 
 def seeds(paths):
-    """(path, defines) of the seed effects: the given files, or every sample and corpus effect."""
-    from helpers import all_samples, corpus_effects
+    """(path, defines) of the seeds: the given files, or every sample, corpus effect and corpus plain file."""
+    from helpers import all_samples, corpus_effects, corpus_plain
     if paths:
         return [(Path(p), {}) for p in paths]
-    return [(p, {}) for p in all_samples()] + corpus_effects()
+    return [(p, {}) for p in all_samples()] + corpus_effects() + [(p, {}) for p in corpus_plain()]
+
+
+_INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', re.MULTILINE)
+
+
+def own_headers(path: Path, text: str) -> list:
+    """The headers `text` includes that lie in its own folder (the ones a scratch copy of the folder carries)."""
+    out = []
+    for name in _INCLUDE.findall(text):
+        h = (path.parent / name.replace("\\", "/"))
+        if h.is_file() and h.resolve().parent == path.parent.resolve():
+            out.append(h)
+    return sorted(set(out))
 
 
 def _kind(tok: str) -> str:
@@ -131,6 +149,8 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
     except Exception as e:  # noqa: BLE001 - a crash is what we look for
         return crash("load", e)
     counts["loaded"] += 1
+    if not effect.techniques:
+        return run_plain(effect, rng, counts, crash)
     try:
         for d in lint.check(effect):
             if d.code == INTERNAL:  # a rule raised; the engine turned it into this diagnostic
@@ -173,11 +193,67 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
                     crash("numpy run, one missing", problem[1], problem[0], f"{where}without {missing!r}\n")
 
 
+def run_plain(effect, rng, counts, crash):
+    """A plain shader file: each stage entry through NumPy (compiled, run) and GLSL 330 (alone)."""
+    import numpy as np
+
+    from fxtool.back.glsl.generator import emit_stages
+    from fxtool.back.numpy import compile_entry
+    from fxtool.diagnostics import FxError
+    from fxtool.proc.entries import stage_entries
+    from fxtool.run.batch import check_run, random_batch
+
+    for fn, stage in stage_entries(effect):
+        where = f"entry {fn.name} ({stage})\n"
+        try:
+            emit_stages(effect, **{"vs" if stage == "vertex" else "ps": fn.name})
+        except FxError:
+            pass
+        except Exception as e:  # noqa: BLE001
+            crash("glsl", e, context=where)
+        try:
+            shader = compile_entry(effect, fn, stage=stage)
+        except FxError:
+            continue
+        except Exception as e:  # noqa: BLE001
+            crash("numpy compile", e, context=where)
+            continue
+        counts["compiled"] += 1
+        try:
+            batch = random_batch(effect, fn, stage, LANES, None, seed=rng.randrange(1 << 30))
+        except Exception as e:  # noqa: BLE001
+            crash("batch", e, context=where)
+            continue
+        counts["run"] += 1
+        with np.errstate(all="ignore"):
+            problem = check_run(shader, batch)
+            if problem:
+                crash("numpy run", problem[1], problem[0], where)
+
+
 def _input(i, seed, seed_list):
+    """(rng, seed path, defines, root text, {header path: mutated text}, mutations) of input i."""
     rng = random.Random(f"{seed}:{i}")
     path, defines = seed_list[rng.randrange(len(seed_list))]
-    text, how = mutate(_read(path), rng)
-    return rng, path, defines, text, how
+    text = _read(path)
+    headers = own_headers(Path(path), text) if rng.random() < 0.5 else []
+    if headers:
+        h = rng.choice(headers)
+        mutated, how = mutate(_read(h), rng)
+        return rng, path, defines, text, {h.name: mutated}, [f"in {h.name}: {m}" for m in how]
+    mutated, how = mutate(text, rng)
+    return rng, path, defines, mutated, {}, how
+
+
+def _scratch(path: Path, text: str, headers: dict, folder: Path) -> Path:
+    """`path`'s folder copied into `folder` (emptied first), `text` as the root and `headers` written over
+    their originals: the root's path there."""
+    shutil.rmtree(folder, ignore_errors=True)
+    shutil.copytree(path.parent, folder, ignore=shutil.ignore_patterns("*.png", "*.dds", "*.x", "*.jpg", "*.bmp"))
+    for name, t in headers.items():
+        (folder / name).write_text(t, encoding="utf-8")
+    (folder / path.name).write_text(text, encoding="utf-8")
+    return folder / path.name
 
 
 _TEXTS = {}
@@ -199,13 +275,15 @@ def work(job):
     signal.signal(signal.SIGALRM, _on_alarm)
     counts = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
     reports = []
+    scratch = Path(tempfile.mkdtemp(prefix="fxtool-fuzz-"))
     for i in range(start, stop):
-        rng, path, defines, text, how = _input(i, seed, seed_list)
+        rng, path, defines, text, headers, how = _input(i, seed, seed_list)
         crashes = []
         counts["inputs"] += 1
+        filename = str(_scratch(Path(path), text, headers, scratch / "seed")) if headers else str(path)
         signal.setitimer(signal.ITIMER_REAL, timeout)
         try:
-            run_one(text, str(path), defines, rng, counts, crashes)
+            run_one(text, filename, defines, rng, counts, crashes)
         except Hang:
             counts["hangs"] += 1
             crashes.append(("hang", f"hang: over {timeout} s", traceback.format_exc()))
@@ -215,7 +293,8 @@ def work(job):
             signal.setitimer(signal.ITIMER_REAL, 0)
         for phase, sig, detail in crashes:
             reports.append({"index": i, "phase": phase, "signature": sig, "detail": detail, "path": str(path),
-                            "defines": defines, "mutations": how, "text": text})
+                            "defines": defines, "mutations": how, "text": text, "headers": headers})
+    shutil.rmtree(scratch, ignore_errors=True)
     return counts, reports
 
 
@@ -224,6 +303,8 @@ def write_reproducer(out: Path, k: int, rep: dict, seed: int) -> Path:
     stem = out / f"{'hang' if rep['phase'] == 'hang' else 'crash'}-{k:04d}"
     # beside the seed effect's folder its includes would not resolve: the .txt names it
     stem.with_suffix(".fx").write_text(rep["text"], encoding="utf-8")
+    for name, t in rep["headers"].items():  # a mutated header: beside the reproducer, under its own name
+        (out / f"{stem.name}-{name}").write_text(t, encoding="utf-8")
     defs = " ".join(f"-D{k}={v}" for k, v in rep["defines"].items())
     stem.with_suffix(".txt").write_text(
         f"{rep['signature']}\nseed effect: {rep['path']} {defs}\nfuzz seed {seed}, input {rep['index']}: "
