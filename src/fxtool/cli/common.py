@@ -82,6 +82,48 @@ def write_report(path: str, data) -> None:
         raise error("E0011", f"cannot write report: {e.strerror or e}", Span(path, 1, 1)) from None
 
 
+SET_HELP = ("a uniform's value, a number, true/false or comma-separated components (repeatable). It selects "
+            "the shader an indexed shader array builds (vsArray[NAME]); glsl, reflect and numpy build with "
+            "the uniform fixed to the value (folded as a constant), render draws with it")
+
+
+def add_set_argument(p: argparse.ArgumentParser) -> None:
+    """--set NAME=VALUE (args.sets), one meaning on every command (proc.select.set_values)."""
+    p.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=VALUE", help=SET_HELP)
+
+
+def parse_value(text: str, code: str, what: str):
+    """A value from the command line: literal numbers, booleans and tuples only (never evaluated)."""
+    import ast
+    t = text.strip()
+    if t.lower() in ("true", "false"):
+        return t.lower() == "true"
+    try:
+        v = ast.literal_eval(t)
+    except (ValueError, SyntaxError, MemoryError, RecursionError):
+        v = None
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return v
+    if isinstance(v, (tuple, list)) and v and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v):
+        return tuple(v)
+    raise usage_error(code, f"invalid {what} value {text!r} (numbers, true/false or tuples)")
+
+
+def sets_of(args) -> dict:
+    """The --set options as {name: value}: `NAME=1`, `NAME=true`, `NAME=1,0,0` or `NAME=(1,0,0)`."""
+    from ..proc.select import E_SET
+    out = {}
+    for text in getattr(args, "sets", []) or []:
+        name, eq, value = text.partition("=")
+        if not eq or not name.strip().isidentifier():
+            raise usage_error(E_SET, f"invalid --set {text!r} (expected NAME=VALUE)")
+        v = value.strip()
+        if "," in v and not v.startswith("("):
+            v = f"({v})"
+        out[name.strip()] = parse_value(v, E_SET, f"--set {name.strip()}")
+    return out
+
+
 def defines_of(args) -> dict:
     out = {}
     for d in getattr(args, "defines", []) or []:

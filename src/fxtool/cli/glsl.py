@@ -9,7 +9,7 @@ from ..back.glsl.targets import TARGET_NAMES
 
 
 def add_arguments(parser) -> None:
-    from .common import add_output, add_source_arguments
+    from .common import add_output, add_set_argument, add_source_arguments
     parser.add_argument("file", help="effect file (.fx), or a plain shader file (.vsh/.psh/.hlsl) with --vs/--ps")
     parser.add_argument("--technique", help="only this technique (default: all)")
     parser.add_argument("--vs", metavar="ENTRY", help="plain shader file: the vertex shader entry (writes ENTRY.vert)")
@@ -18,18 +18,22 @@ def add_arguments(parser) -> None:
     parser.add_argument("--ps-profile", default="ps_3_0", metavar="PROFILE", help="with --ps (default ps_3_0)")
     parser.add_argument("--pass", dest="pass_", metavar="PASS", help="only this pass (default: all)")
     parser.add_argument("--target", default="330", choices=TARGET_NAMES, help="GLSL version (default 330)")
+    add_set_argument(parser)
     add_output(parser, "DIR", "write DIR/<technique>.<pass>.vert/.frag/.json (default: print to stdout)")
     add_source_arguments(parser)
 
 
 def run(args) -> int:
-    from .common import load_effect
+    from .common import COMMAND_LINE, load_effect, sets_of
     from ..diagnostics import Span, error
     from ..outfile import write_atomic
     from ..back.glsl.generator import emit_effect
-    effect = load_effect(args, args.file)
+    from ..proc.select import set_values
+    sets = sets_of(args)
+    loaded = load_effect(args, args.file)
+    effect = set_values(loaded, sets, COMMAND_LINE)
     if args.vs or args.ps:
-        return _run_stages(args, effect)
+        return _run_stages(args, effect, sets)
     if not effect.techniques:
         from ..proc.entries import stage_entries
         found = ", ".join(f"--{'vs' if st == 'vertex' else 'ps'} {f.name}" for f, st in stage_entries(effect))
@@ -39,6 +43,14 @@ def run(args) -> int:
                     Span(args.file, 1, 1))
     errors: list = []
     programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors)
+    if sets:  # what the application no longer uploads, as scene builds say it
+        from ..back.glsl.generator import G_SELECT
+        from ..proc.select import find_pass
+        from ..proc.specialize import fixed_read_by
+        for p in programs:
+            fixed = fixed_read_by(loaded, find_pass(loaded, p.technique, p.pass_name, G_SELECT), sets)
+            if fixed:
+                p.reflection["fixed_uniforms"] = fixed
     status = 0
     if errors:  # a pass the target cannot express: the others are still written (exit 1), or none is (exit 2)
         from .common import print_diagnostics
@@ -66,7 +78,7 @@ def run(args) -> int:
     return status
 
 
-def _run_stages(args, effect) -> int:
+def _run_stages(args, effect, sets) -> int:
     """`--vs A` writes A.vert + A.json, `--ps B` writes B.frag + B.json, both write A.vert, B.frag, A.B.json."""
     from ..diagnostics import Span, error
     from ..outfile import write_atomic
@@ -76,6 +88,8 @@ def _run_stages(args, effect) -> int:
         if not value.startswith(prefix):
             raise error(E_PROFILE, f"{flag} {value!r} is not a {prefix[:2]} profile", Span("<command line>", 1, 1))
     prog = emit_stages(effect, args.vs, args.ps, args.target, args.vs_profile, args.ps_profile)
+    if sets:
+        prog.reflection["fixed_uniforms"] = sets
     files = []
     if args.vs:
         files.append((f"{args.vs}.vert", prog.vertex))

@@ -3,14 +3,13 @@ from __future__ import annotations
 
 
 def add_arguments(parser) -> None:
-    from .common import add_output, add_source_arguments
+    from .common import add_output, add_set_argument, add_source_arguments
     parser.add_argument("file", help="effect file (.fx)")
     parser.add_argument("--technique", help="technique (default: the first)")
     parser.add_argument("--pass", dest="pass_", metavar="PASS", help="pass name or index (default: the first)")
     parser.add_argument("--size", default="256x256", help="WIDTHxHEIGHT (default 256x256)")
     parser.add_argument("--mesh", default="sphere", choices=("sphere", "quad"))
-    parser.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=VALUE",
-                        help="set a uniform: a number, true/false, or comma-separated components")
+    add_set_argument(parser)
     parser.add_argument("--backend", default="numpy", choices=("numpy", "gl"))
     parser.add_argument("--dtype", default="float32", choices=("float32", "float64"))
     add_output(parser, "OUT", "output .png or .npy", required=True)
@@ -34,19 +33,8 @@ def parse_size(text):
     return w, h
 
 
-def parse_set(text):
-    from .numpy import parse_value
-    name, eq, value = text.partition("=")
-    if not eq or not name.strip():
-        raise _usage(f"invalid --set {text!r} (expected NAME=VALUE)")
-    v = value.strip()
-    if "," in v and not v.startswith("("):
-        v = f"({v})"
-    return name.strip(), parse_value(v)
-
-
 def run(args) -> int:
-    from .common import check_output_path, load_effect, require_extra
+    from .common import check_output_path, load_effect, require_extra, sets_of
     if not args.output.lower().endswith((".png", ".npy")):
         raise _usage(f"output {args.output!r} must end in .png or .npy")
     if args.output.lower().endswith(".png"):
@@ -55,7 +43,7 @@ def run(args) -> int:
         require_extra("gl", "--backend gl")
     check_output_path(args.output, "--output")
     size = parse_size(args.size)
-    sets = dict(parse_set(s) for s in args.sets)
+    sets = sets_of(args)
     from ..run.render import render, save_image
     effect = load_effect(args, args.file)
     try:

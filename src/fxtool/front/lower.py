@@ -14,7 +14,7 @@ from ..ir.semantics import parse_semantic
 from .parser import E_LEXICAL
 from ..proc.flow import always_exits
 from ..proc.constfold import cast_scalar as _cast_literal, const_value, static_value
-from ..proc.select import choose
+from ..proc.select import select_choice
 from ..ir.types import (BOOL, ERROR, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, StructField, StructType, TextureType, Type, parse_builtin, promote, vector)
 
 
@@ -990,8 +990,7 @@ class Lowerer:
                 return None
             return var.shaders[0]
         choice = N.ShaderChoice(stage, var, e.index, list(var.shaders), e.span)
-        choice.chosen = choose(choice, {})
-        if choice.chosen is None:
+        if select_choice(choice, {}) is None:
             self.error(E_CONST, f"index of '{var.name}' is not a constant or a variable with an initial value "
                        f"in 0..{len(var.shaders) - 1}", e.index.span)
         return choice

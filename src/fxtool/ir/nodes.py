@@ -75,7 +75,9 @@ class ShaderChoice:
     index: "Expr"
     choices: list  # list[ShaderBinding | AsmShader | None], the array's elements
     span: Span
-    chosen: Any = None  # the element selected with the initial values
+    chosen: Any = None  # the element selected (proc.select.select_choice): initial values, or values set
+    value: Optional[int] = None  # the index value that selected it (None: not known at build time)
+    chosen_by: str = ""  # "initial value" (of the index variable), "constant" (the index expression), or "set"
 
 
 @dataclass(slots=True, eq=False)

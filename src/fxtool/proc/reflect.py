@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from ..ir import nodes as N
 from .constfold import const_value, static_value
-from .select import choice_index
 
 
 def _value(v):
@@ -49,7 +48,24 @@ def _default(g: N.Variable):
     return {"preshader": True, "reads": sorted({n.var.name for n in N.walk(g.init) if isinstance(n, N.VarRef)})}
 
 
-def effect_to_dict(effect: N.Effect) -> dict:
+def _binding(b):
+    if b is None:
+        return None
+    return {"profile": b.profile, "entry": b.function.name, "args": [_value(a) for a in b.args]}
+
+
+def shader_choices(p: N.Pass) -> dict:
+    """A pass's indexed shader arrays: every element, the one built (`chosen`, the index value) and why
+    (`chosen_by`: "set", "initial value" of the index variable, or "constant"), keyed like the bindings."""
+    return {stage + "_shader": {"array": c.array.name, "index": _value(c.index), "chosen": c.value,
+                                "chosen_by": c.chosen_by,
+                                "choices": [_binding(b) if isinstance(b, N.ShaderBinding) else
+                                            ("asm" if isinstance(b, N.AsmShader) else None) for b in c.choices]}
+            for stage, c in p.choices.items()}
+
+
+def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
+    """The reflection; `fixed`: the uniforms --set fixed (name -> value), listed under `fixed_uniforms`."""
     def ann(lst):
         return {a.name: _value(a.value) for a in lst}
 
@@ -76,28 +92,18 @@ def effect_to_dict(effect: N.Effect) -> dict:
             rec.update(default=_default(g), const=g.is_const)
             statics.append(rec)
 
-    def binding(b):
-        if b is None:
-            return None
-        return {"profile": b.profile, "entry": b.function.name, "args": [_value(a) for a in b.args]}
-
-    def choice(c: N.ShaderChoice):
-        return {"array": c.array.name, "index": _value(c.index), "chosen": choice_index(c, {}),
-                "choices": [binding(b) if isinstance(b, N.ShaderBinding) else
-                            ("asm" if isinstance(b, N.AsmShader) else None) for b in c.choices]}
-
     techniques = []
     for t in effect.techniques:
         passes = []
         for p in t.passes:
             passes.append({
                 "name": p.name, "annotations": ann(p.annotations),
-                "vertex_shader": binding(p.vertex_shader), "pixel_shader": binding(p.pixel_shader),
+                "vertex_shader": _binding(p.vertex_shader), "pixel_shader": _binding(p.pixel_shader),
                 "states": {s.name + (f"[{s.index}]" if s.index is not None else ""): _state(s)
                            for s in p.states if s.key not in ("vertexshader", "pixelshader")},
             })
             if p.choices:
-                passes[-1]["shader_choices"] = {stage + "_shader": choice(c) for stage, c in p.choices.items()}
+                passes[-1]["shader_choices"] = shader_choices(p)
             if p.asm:
                 passes[-1]["assembly"] = sorted(stage + "_shader" for stage in p.asm)
         techniques.append({"name": t.name, "annotations": ann(t.annotations), "passes": passes})
@@ -114,9 +120,12 @@ def effect_to_dict(effect: N.Effect) -> dict:
                                            for f in s.fields]} for s in effect.structs]
     from .entries import stage_entries
     entries = [{"name": f.name, "stage": stage} for f, stage in stage_entries(effect)] if not techniques else []
-    return {"file": effect.filename, "pack_matrix": effect.pack_matrix, "techniques": techniques, "entries": entries,
-            "uniforms": uniforms, "statics": statics, "textures": textures, "samplers": samplers,
-            "structs": structs, "functions": functions}
+    out = {"file": effect.filename, "pack_matrix": effect.pack_matrix, "techniques": techniques, "entries": entries,
+           "uniforms": uniforms, "statics": statics, "textures": textures, "samplers": samplers,
+           "structs": structs, "functions": functions}
+    if fixed:
+        out["fixed_uniforms"] = {k: list(v) if isinstance(v, tuple) else v for k, v in fixed.items()}
+    return out
 
 
 def format_text(d: dict) -> str:
@@ -128,6 +137,9 @@ def format_text(d: dict) -> str:
         import json  # only for non-string annotation values
         return json.dumps(v)
 
+    def call(b):
+        return f"{b['entry']}({', '.join(fmt(a) for a in b['args'])})  [{b['profile']}]"
+
     for t in d["techniques"]:
         out.append(f"technique {t['name']}" + (f"  {fmt(t['annotations'])}" if t["annotations"] else ""))
         for p in t["passes"]:
@@ -135,8 +147,12 @@ def format_text(d: dict) -> str:
             for stage in ("vertex_shader", "pixel_shader"):
                 b = p[stage]
                 if b:
-                    args = ", ".join(fmt(a) for a in b["args"])
-                    out.append(f"    {stage.replace('_', ' ')}: {b['entry']}({args})  [{b['profile']}]")
+                    out.append(f"    {stage.replace('_', ' ')}: {call(b)}")
+                ch = p.get("shader_choices", {}).get(stage)
+                if ch:
+                    index = ch["index"]["ref"] if isinstance(ch["index"], dict) and "ref" in ch["index"] else "..."
+                    out.append(f"      = {ch['array']}[{index}], index {ch['chosen']} ({ch['chosen_by']}) of: "
+                               + "; ".join(call(c) if isinstance(c, dict) else str(c) for c in ch["choices"]))
             for k, v in p["states"].items():
                 out.append(f"    {k} = {fmt(v)}")
     if d.get("entries"):
@@ -154,6 +170,10 @@ def format_text(d: dict) -> str:
             if u["annotations"]:
                 line += f"  {fmt(u['annotations'])}"
             out.append(line)
+    if d.get("fixed_uniforms"):
+        out.append("fixed uniforms (--set: folded as constants)")
+        for k, v in d["fixed_uniforms"].items():
+            out.append(f"  {k} = {fmt(v)}")
     if d["statics"]:
         out.append("statics")
         for u in d["statics"]:

@@ -1,9 +1,12 @@
 """Selecting what to compile: an entry point, a technique or a pass by name, with the caller's diagnostic code;
-the element of an indexed shader array (`VertexShader = (vsArray[n]);`) for given values."""
+the element of an indexed shader array (`VertexShader = (vsArray[n]);`) for given values; `--set` values."""
 from __future__ import annotations
 
 from ..diagnostics import Span, error
 from ..ir import nodes as N
+
+E_SET = "E0012"  # a --set NAME=VALUE that cannot be used (no such uniform, a value that does not fit, an index
+#                  outside its shader array)
 
 
 def _names(items) -> str:
@@ -46,6 +49,14 @@ def find_pass(effect: N.Effect, technique, pass_, code: str) -> N.Pass:
                 tech.span)
 
 
+def index_name(choice: N.ShaderChoice):
+    """The variable a shader-array index reads (`vsArray[CurNumBones]` -> "CurNumBones"), or None."""
+    e = choice.index
+    while isinstance(e, N.Convert):
+        e = e.expr
+    return e.var.name if isinstance(e, N.VarRef) else None
+
+
 def choice_index(choice: N.ShaderChoice, values: dict):
     """The index of a shader-array choice for `values` (name -> number, e.g. from --set), or None if it is not
     known at build time."""
@@ -72,10 +83,66 @@ def choose(choice: N.ShaderChoice, values: dict):
     return choice.choices[i] if i is not None and 0 <= i < len(choice.choices) else None
 
 
+def select_choice(choice: N.ShaderChoice, values: dict):
+    """Record on `choice` the element `values` select, the index value and why (set, initial value, constant);
+    returns the element (None: unknown or out of range)."""
+    name = index_name(choice)
+    choice.value = choice_index(choice, values)
+    choice.chosen = choose(choice, values)
+    choice.chosen_by = "set" if name in values else "initial value" if name is not None else "constant"
+    return choice.chosen
+
+
 def select_shaders(effect: N.Effect, values: dict) -> None:
     """Rebind every pass's indexed shader arrays for `values` (unknown or out-of-range index: unset)."""
     for t in effect.techniques:
         for p in t.passes:
             for stage, ch in p.choices.items():
-                b = choose(ch, values)
+                b = select_choice(ch, values)
                 setattr(p, stage + "_shader", b if isinstance(b, N.ShaderBinding) else None)
+
+
+def set_values(effect: N.Effect, values: dict, span: Span, fold: bool = True, also=()) -> N.Effect:
+    """The effect as `--set NAME=VALUE` makes it, the same on every command: each indexed shader array whose
+    index reads NAME builds the element VALUE selects, and the uniform NAME has the value VALUE. With `fold`
+    (glsl, reflect, numpy) the uniforms set become constants (proc.specialize) and the result is a new Effect;
+    without it (render, which uploads the value at draw time) only the shaders are selected. Selection
+    rebinds `effect`'s passes in place. Names in `also` are accepted and left to the caller (render: an
+    entry's uniform parameters). Errors (E0012 at `span`): no such uniform, a value that does not fit it, an
+    index outside its array."""
+    from .specialize import flat_value, specialize
+    for name, value in values.items():
+        if name in also:
+            continue
+        g = effect.global_(name)
+        if g is None or not g.is_uniform:
+            known = _names(sorted(v.name for v in effect.globals if v.is_uniform and _numeric(v.type)))
+            what = f"'{name}' is static (the application cannot set it)" if g is not None else \
+                f"the effect has no uniform '{name}'"
+            raise error(E_SET, f"--set {name}: {what} (uniforms: {known})", span)
+        flat_value(g.type, value, name, span, code=E_SET, given="--set")
+        for t in effect.techniques:
+            for p in t.passes:
+                for ch in p.choices.values():
+                    if index_name(ch) != name:
+                        continue
+                    i = choice_index(ch, values)
+                    if i is None or not 0 <= i < len(ch.choices):
+                        raise error(E_SET, f"--set {name}={_text(value)}: '{ch.array.name}[{name}]' in pass "
+                                    f"'{t.name}.{p.name}' needs an index in 0..{len(ch.choices) - 1}", span)
+    if any(index_name(ch) in values for t in effect.techniques for p in t.passes for ch in p.choices.values()):
+        select_shaders(effect, values)
+    if not fold:
+        return effect
+    return specialize(effect, {k: v for k, v in values.items() if k not in also}, {k: span for k in values})
+
+
+def _numeric(t) -> bool:
+    from ..ir.types import ArrayType, NumericType
+    while isinstance(t, ArrayType):
+        t = t.elem
+    return isinstance(t, NumericType)
+
+
+def _text(v) -> str:
+    return ",".join(str(x) for x in v) if isinstance(v, (list, tuple)) else str(v)

@@ -27,8 +27,9 @@ def const_value(e):
     return constfold.const_value(e)
 
 
-def flat_value(t, value, name: str, span: Span) -> tuple:
-    """A manifest value (number, bool, list, list of rows) as the flat components of type `t`."""
+def flat_value(t, value, name: str, span: Span, code: str = E_FIXED, given: str = "the manifest") -> tuple:
+    """A manifest value (number, bool, list, list of rows) as the flat components of type `t`; a value that does
+    not fit is FxError `code` (`given` names where the value came from)."""
     def flatten(v):
         if isinstance(v, (list, tuple)):
             out = []
@@ -42,16 +43,16 @@ def flat_value(t, value, name: str, span: Span) -> tuple:
     else:
         elem, n = t, 1
     if not isinstance(elem, NumericType):
-        raise error(E_FIXED, f"uniform '{name}' is {t}: only numeric uniforms can be fixed", span)
+        raise error(code, f"uniform '{name}' is {t}: only numeric uniforms can be fixed", span)
     k = elem.components * n
     if len(comps) == 1 and k > 1 and not isinstance(t, ArrayType):
         comps = comps * k  # a scalar for a vector or matrix fills it, as HLSL's splat does
     if len(comps) != k:
-        raise error(E_FIXED, f"uniform '{name}' is {t} ({k} components), the manifest gives {len(comps)}", span)
+        raise error(code, f"uniform '{name}' is {t} ({k} components), {given} gives {len(comps)}", span)
     out = []
     for c in comps:
         if elem.base in ("int", "uint") and isinstance(c, float) and not c.is_integer():
-            raise error(E_FIXED, f"uniform '{name}' is {t}: {c} is not an integer", span)
+            raise error(code, f"uniform '{name}' is {t}: {c} is not an integer", span)
         out.append(constfold.cast_scalar(c, elem.base))
     return tuple(out)
 
@@ -326,6 +327,14 @@ def _binding(sp: _Specializer, b):
     if fn is b.function and args is b.args:
         return b
     return dataclasses.replace(b, function=fn, args=list(args))
+
+
+def fixed_read_by(effect: N.Effect, p: N.Pass, fixed: dict) -> dict:
+    """The fixed values (name -> value) a pass reads or selects its shaders with: the reflection lists them as
+    `fixed_uniforms`, values the application no longer uploads."""
+    from .select import index_name
+    read = {g.name for g in reach(effect, pass_entries(p)).globals} | {index_name(c) for c in p.choices.values()}
+    return {k: list(v) if isinstance(v, tuple) else v for k, v in fixed.items() if k in read}
 
 
 def operation_count(effect: N.Effect, p: N.Pass) -> int:

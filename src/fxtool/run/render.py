@@ -419,16 +419,16 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
     the samplers it names); returns the (H, W, 4) float image. `vpos_origin="lower-left"` makes the NumPy
     backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left)."""
     from ..back.numpy import find_pass
+    from ..proc.select import set_values
     p = find_pass(effect, technique, pass_)
     tech = next(t for t in effect.techniques if p in t.passes)
+    # --set means what it means on glsl/reflect/numpy (it selects indexed shader arrays, the value must fit the
+    # uniform), but the value is uploaded at draw time; the entries' uniform parameters can be set too
+    params = {q.name for t in effect.techniques for ps in t.passes for b in (ps.vertex_shader, ps.pixel_shader)
+              if b for q in b.function.params if "uniform" in q.storage and effect.global_(q.name) is None}
+    set_values(effect, sets or {}, Span("<command line>", 1, 1), fold=False, also=params)
     uniforms = default_uniforms(effect, mesh, *size)
     uniforms.update(sets or {})
-    known = {g.name for g in effect.uniforms} | {q.name for b in (p.vertex_shader, p.pixel_shader) if b
-                                                 for q in b.function.params if "uniform" in q.storage}
-    for name in (sets or {}):
-        if name not in known:
-            raise error(E_OPTION, f"--set {name}: the effect has no uniform '{name}'",
-                                      Span("<command line>", 1, 1))
     textures = {**default_textures(effect), **(textures or {})}
     if backend == "gl":
         return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures)

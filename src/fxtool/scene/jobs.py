@@ -130,8 +130,7 @@ def run_job(job: Job) -> JobResult:
 
 
 def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
-    from ..proc.reach import pass_entries, reach
-    from ..proc.specialize import E_FIXED, operation_count, specialize
+    from ..proc.specialize import E_FIXED, fixed_read_by, operation_count, specialize
     secs = out.seconds
     for name, span in task.uniform_spans.items():
         g = effect.global_(name)
@@ -165,8 +164,7 @@ def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
                 secs["verify"] += time.perf_counter() - t2
             ops = None
             if fixed:  # the fixed uniforms this pass reads (the reflection says they are not uploaded)
-                read = {g.name for g in reach(effect, pass_entries(p)).globals}
-                pass_fixed = {k: v for k, v in fixed.items() if k in read}
+                pass_fixed = fixed_read_by(effect, p, fixed)
             for target in task.targets:
                 po = PassOut(ti, tech.name, p.name, target, {})
                 out.passes.append(po)

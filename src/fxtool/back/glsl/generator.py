@@ -17,8 +17,8 @@ from ...ir.intrinsics import TEXTURE_FUNCS as I_TEX
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.interface import Slot, of_binding
 from ...proc.namer import Namer, identifiers
-from ...proc.select import choice_index
 from ...proc.reach import binding_reach
+from ...proc.reflect import shader_choices
 from ...proc.select import find_pass, find_technique
 from . import intrinsics as I
 from .targets import TARGETS, Target
@@ -129,7 +129,7 @@ class GlslGenerator:
         for stage, ch in pass_.choices.items():
             if getattr(pass_, stage + "_shader") is None:
                 raise fail(G_SELECT, f"'{ch.array.name}[...]' selects no {stage} shader for the index value "
-                           f"{choice_index(ch, {})!r} (the array has {len(ch.choices)} elements)", ch.span)
+                           f"{ch.value!r} (the array has {len(ch.choices)} elements)", ch.span)
         if self.vs is None and self.ps is None:
             raise fail(G_SELECT, f"pass '{pass_.name}' of technique '{technique.name}' has no shaders", pass_.span)
         self.vs_iface = _interface(self.vs) if self.vs else None
@@ -239,6 +239,7 @@ class GlslGenerator:
                                   "bind each attribute name to its location with glBindAttribLocation before linking"),
             "sampler_binding": "set each sampler uniform to its unit",
             "notes": vs_writer.notes + ps_writer.notes,
+            **({"shader_choices": shader_choices(self.pass_)} if self.pass_.choices else {}),
         }
 
 
