@@ -31,6 +31,8 @@ def flat_value(t, value, name: str, span: Span, code: str = E_FIXED, given: str 
     """A manifest value (number, bool, list, list of rows) as the flat components of type `t`; a value that does
     not fit is FxError `code` (`given` names where the value came from)."""
     def flatten(v):
+        if hasattr(v, "tolist"):  # a NumPy array or scalar (render's library callers pass them)
+            v = v.tolist()
         if isinstance(v, (list, tuple)):
             out = []
             for x in v:
