@@ -63,13 +63,6 @@ def paren(s: str) -> str:
     return s if _is_atomic(s) else f"({s})"
 
 
-def lanes(code: str, r: int) -> str:
-    """A per-lane scalar or mask (N,) against rank-r values: one trailing axis per component axis. Through
-    np.asarray, because a variable the analysis calls varying may still hold its Python initial value (a loop
-    that ran no iteration, a branch no lane took)."""
-    return f"np.asarray({code})[{', '.join(['...'] + ['None'] * r)}]"
-
-
 def _retires(node, loop_level=True):
     """Does a statement contain return/discard (or break/continue targeting the enclosing loop)?"""
     stack = [(node, False)]
@@ -325,7 +318,7 @@ class NumpyGenerator:
         if isinstance(t, NumericType):
             if not comp_shape(t):
                 return {"bool": "False", "int": "0", "uint": "0"}.get(t.base, "0.0")
-            return self.const(f"np.zeros({comp_shape(t)!r}, {self.np_dtype(t.base)})")
+            return self.const(f"np.zeros({comp_shape(t) + (1,)!r}, {self.np_dtype(t.base)})")
         if isinstance(t, StructType):
             return f"{self.struct_name(t)}()"
         if isinstance(t, ArrayType):
@@ -619,9 +612,7 @@ class NumpyFunctionWriter:
         if mask is None:
             self.emit(f"{name} = {value}")
         elif isinstance(t, NumericType):
-            r = rank(t)
-            m = mask if r == 0 else lanes(mask, r)
-            self.emit(f"{name} = np.where({m}, {value}, {name})")
+            self.emit(f"{name} = np.where({mask}, {value}, {name})")  # the lane axis is last: masks broadcast
         else:
             self.emit(f"{name} = _rt.sel({mask}, {value}, {name}, {self.gen.desc(t)})")
 
@@ -1032,10 +1023,8 @@ class NumpyFunctionWriter:
             vals = [int(x) for x in flat]
         else:
             vals = [float(x) for x in flat]
-        shape = comp_shape(t)
-        code = f"np.array({vals!r}, {self.gen.np_dtype(t.base)})"
-        if len(shape) == 2:
-            code += f".reshape({shape!r})"
+        # components first, then a lane axis of 1 that broadcasts against any batch
+        code = f"np.array({vals!r}, {self.gen.np_dtype(t.base)}).reshape({comp_shape(t) + (1,)!r})"
         return self.gen.const(code)
 
     def expr(self, e) -> str:
@@ -1068,18 +1057,18 @@ class NumpyFunctionWriter:
         if bt.is_scalar:
             return b if n == 1 else f"_rt.splat({b}, ({n},))"
         if n == 1:
-            return f"{paren(b)}[..., {idx[0]}]"
+            return f"{paren(b)}[{idx[0]}]"
         if idx == tuple(range(idx[0], idx[0] + n)):
             if idx[0] == 0 and n == bt.cols:
                 return b
-            return f"{paren(b)}[..., {idx[0]}:{idx[0] + n}]"
-        return f"{paren(b)}[..., {list(idx)!r}]"
+            return f"{paren(b)}[{idx[0]}:{idx[0] + n}]"  # a view
+        return f"{paren(b)}[{list(idx)!r}]"
 
     def expr_MatrixSwizzle(self, e):
         b = self.expr(e.base)
         els = tuple(e.elements)
         if len(els) == 1:
-            return f"{paren(b)}[..., {els[0][0]}, {els[0][1]}]"
+            return f"{paren(b)}[{els[0][0]}, {els[0][1]}]"
         return f"_rt.mswz({b}, {els!r})"
 
     def expr_Member(self, e):
@@ -1106,9 +1095,7 @@ class NumpyFunctionWriter:
             return f"_rt.gather({b}, {i}, {self.gen.desc(bt.elem)})"
         b = self.expr(e.base)
         if lit:
-            if bt.is_matrix:
-                return f"{paren(b)}[..., {cv}, :]"
-            return f"{paren(b)}[..., {cv}]"
+            return f"{paren(b)}[{cv}]"  # a component, or a matrix row
         return f"_rt.vindex({b}, {self.expr(e.index)}, {rank(bt)})"
 
     def expr_Unary(self, e):
@@ -1129,9 +1116,7 @@ class NumpyFunctionWriter:
             r = rank(e.type)
             if isinstance(inner_t, NumericType) and inner_t.base != e.type.base:
                 inner = self.convert_base(inner, inner_t.base, e.type.base)
-            if not self.varying(e.expr) or r == 0:
-                return inner
-            return lanes(inner, r)
+            return inner  # a scalar broadcasts against (components..., lanes) as it is
         cv = const_value(e) if isinstance(e, (N.Construct, N.Convert)) else None
         if isinstance(cv, tuple) and isinstance(e.type, NumericType):
             return self.const_array(cv, e.type)
@@ -1177,9 +1162,6 @@ class NumpyFunctionWriter:
                 return f"({a} if {c} else {b})"
             if not isinstance(e.type, NumericType):
                 return f"_rt.sel(_rt.as_mask({c}), {a}, {b}, {self.gen.desc(e.type)})"
-            r = rank(e.type)
-            if r:
-                c = lanes(c, r)
         return f"np.where({c}, {a}, {b})"
 
     def expr_Assign(self, e):
@@ -1196,7 +1178,7 @@ class NumpyFunctionWriter:
             if a is None:
                 args.append(self.gen.zero(p.type))
             elif p.direction == "in" and isinstance(p.type, NumericType) and not self.varying(a):
-                # a literal or uniform becomes an array, so the callee's per-lane indexing (x[..., None],
+                # a literal or uniform becomes an array, so the callee's component indexing (x[0],
                 # swizzles) works on it as on a per-lane value
                 args.append(f"np.asarray({self.expr(a)}, {self.gen.np_dtype(p.type.base)})")
             else:  # an in argument is copied (value semantics); out/inout ones are the l-values written back
@@ -1254,10 +1236,10 @@ class NumpyFunctionWriter:
             return f"_rt.splat({x}, {comp_shape(to)!r})"
         if e.kind == "truncate":
             if to.is_scalar:
-                return f"{paren(x)}[..., 0, 0]" if frm.is_matrix else f"{paren(x)}[..., 0]"
+                return f"{paren(x)}[0, 0]" if frm.is_matrix else f"{paren(x)}[0]"
             if to.is_vector:
-                return f"{paren(x)}[..., :{to.cols}]"
-            return f"{paren(x)}[..., :{to.rows}, :{to.cols}]"
+                return f"{paren(x)}[:{to.cols}]"
+            return f"{paren(x)}[:{to.rows}, :{to.cols}]"
         if e.kind == "cast":
             if isinstance(to, NumericType) and isinstance(frm, NumericType):
                 x2 = self.convert_base(x, frm.base, to.base)
@@ -1311,9 +1293,9 @@ class NumpyFunctionWriter:
             # vector arguments whole: as an operand a splat stays a scalar, which dot() would read as a vector
             args = [self.expr(x) if i < k else self.operand(x) for i, x in enumerate(e.args)]
             if k and all(rank(x.type) == 0 for x in e.args[:k]):  # scalars as 1-component vectors
-                args = [f"np.expand_dims({x}, -1)" if i < k else x for i, x in enumerate(args)]
+                args = [f"_rt.as_vector({x})" if i < k else x for i, x in enumerate(args)]
                 if rank(e.type) == 0 and name not in ("dot", "length", "distance"):
-                    return self.chk(f"{I.RENAMED[name]}({', '.join(args)})[..., 0]", e)
+                    return self.chk(f"{I.RENAMED[name]}({', '.join(args)})[0]", e)
             return self.chk(f"{I.RENAMED[name]}({', '.join(args)})", e)
         if name in I.DERIVATIVES:
             a = e.args[0]
@@ -1386,10 +1368,6 @@ class NumpyFunctionWriter:
         a, b = self.expr(x), self.expr(y)
         tx, ty = x.type, y.type
         if tx.is_scalar or ty.is_scalar:
-            if tx.is_scalar and not ty.is_scalar and self.varying(x):
-                a = lanes(a, rank(ty))
-            if ty.is_scalar and not tx.is_scalar and self.varying(y):
-                b = lanes(b, rank(tx))
             return f"{paren(a)} * {paren(b)}"
         if tx.is_vector and ty.is_vector:
             return f"_rt.dot({a}, {b})"
@@ -1397,7 +1375,7 @@ class NumpyFunctionWriter:
             return f"_rt.mul_vm({a}, {b})"
         if ty.is_vector:
             return f"_rt.mul_mv({a}, {b})"
-        return f"{paren(a)} @ {paren(b)}"
+        return f"_rt.mul_mm({a}, {b})"
 
     def texture(self, e):
         name = e.name
@@ -1407,9 +1385,9 @@ class NumpyFunctionWriter:
         dim = next(d for d in ("1D", "2D", "3D", "CUBE") if name[3:].startswith(d))
         k = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3}[dim]
         if name.endswith("proj"):
-            c = f"{paren(c)}[..., :{k}] / {paren(c)}[..., 3:4]" if k > 1 else f"{paren(c)}[..., 0] / {paren(c)}[..., 3]"
+            c = f"{paren(c)}[:{k}] / {paren(c)}[3:4]" if k > 1 else f"{paren(c)}[0] / {paren(c)}[3]"
         elif ct.size > k:
-            c = f"{paren(c)}[..., :{k}]" if k > 1 else f"{paren(c)}[..., 0]"
+            c = f"{paren(c)}[:{k}]" if k > 1 else f"{paren(c)}[0]"
         return f"_rt.tex({s}, {c}, _dt)"
 
 

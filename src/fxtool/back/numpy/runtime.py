@@ -1,7 +1,8 @@
 """Runtime helpers for generated NumPy shader modules: HLSL semantics (mul, fmod, round, saturate...), binding, sampling.
 
-Representation: a varying value has a leading batch axis (N, ...), a uniform one has none; numeric
-components trail (vector (..., n), matrix (..., rows, cols)). min/max/clamp/saturate follow the D3D10+
+Representation (components first, docs/numpy.md): a vector is (n, lanes), a matrix (rows, cols, lanes), a
+scalar (lanes,); a value that is the same for every lane has a lane axis of 1 (a scalar may be 0-d), so it
+broadcasts. `v[0]` is a contiguous row, and a scalar broadcasts against a vector as it is. min/max/clamp/saturate follow the D3D10+
 IEEE 754-2008 rules: a NaN operand yields the other operand, saturate(NaN) = 0.
 """
 from __future__ import annotations
@@ -50,7 +51,7 @@ class Struct:
 # Descriptors: ('n', shape, dtype) numeric; a Struct subclass; ('a', size, desc) array (a Python list).
 def zero(d):
     if isinstance(d, tuple) and d[0] == "n":
-        return np.zeros(d[1], d[2])
+        return np.zeros(d[1] + (1,) if d[1] else (), d[2])
     if isinstance(d, tuple) and d[0] == "a":
         return [zero(d[2]) for _ in range(d[1])]
     return d()
@@ -65,12 +66,11 @@ def copy(d, v):
 
 
 def sel(mask, new, old, d):
-    """`new` where `mask` (a batch-shaped bool array) else `old`, for any value kind."""
+    """`new` where `mask` (a lanes-shaped bool array) else `old`, for any value kind."""
     if mask is None:
         return copy(d, new)
     if isinstance(d, tuple) and d[0] == "n":
-        m = mask.reshape(mask.shape + (1,) * len(d[1]))
-        return np.where(m, new, old)
+        return np.where(mask, new, old)  # the lane axis is last: the mask broadcasts
     if isinstance(d, tuple) and d[0] == "a":
         return [sel(mask, a, b, d[2]) for a, b in zip(new, old)]
     out = object.__new__(type(old))
@@ -88,114 +88,112 @@ def ones(n):
 
 
 def full(v, n, rank):
-    """Broadcast a value to batch size n (outputs are always (N, ...))."""
+    """An output value (components..., lanes) broadcast to n lanes, as the (n, components...) view the caller
+    sees (lanes first); run_blocked copies it into the output array."""
     v = np.asarray(v)
-    shape = (n,) + v.shape[v.ndim - rank:] if rank else (n,)
-    return np.ascontiguousarray(np.broadcast_to(v, shape))
+    comps = v.shape[:rank] if rank else ()
+    return np.moveaxis(np.broadcast_to(v, comps + (n,)), -1, 0)
 
 
 def splat(x, shape):
     """A scalar repeated to a vector/matrix shape (a full array, so components can be read)."""
     x = np.asarray(x)
-    return np.broadcast_to(x.reshape(x.shape + (1,) * len(shape)), x.shape + shape)
+    return np.broadcast_to(x, shape + (x.shape or (1,)))
+
+
+def as_vector(x):
+    """A scalar as a 1-component vector (1, lanes), for the vector intrinsics HLSL also takes scalars to."""
+    x = np.asarray(x)
+    return x.reshape((1,) + (x.shape or (1,)))
 
 
 def vec(dtype, *parts):
-    """Constructor `float4(v.xyz, 1)`: parts are (value, number of components as a flat count)."""
-    batch = np.broadcast_shapes(*[np.shape(p)[:np.ndim(p) - r] for p, r in parts])
-    total = sum(int(np.prod(np.shape(p)[np.ndim(p) - r:])) if r else 1 for p, r in parts)
-    out = np.empty(batch + (total,), dtype)
+    """Constructor `float4(v.xyz, 1)`: parts are (value, rank); components lead, the lane axis is last."""
+    shapes = [np.shape(p) for p, _ in parts]
+    batch = np.broadcast_shapes(*[s[r:] for s, (_, r) in zip(shapes, parts)]) or (1,)
+    total = sum(int(np.prod(s[:r])) for s, (_, r) in zip(shapes, parts))
+    out = np.empty((total,) + batch, dtype)
     i = 0
-    for p, r in parts:
+    for s, (p, r) in zip(shapes, parts):
         if r == 0:
-            out[..., i] = p
+            out[i] = p
             i += 1
         else:
-            p = np.asarray(p)
-            k = int(np.prod(p.shape[p.ndim - r:]))
-            out[..., i:i + k] = p.reshape(p.shape[:p.ndim - r] + (k,))
+            k = int(np.prod(s[:r]))
+            out[i:i + k] = np.reshape(p, (k,) + s[r:])
             i += k
     return out
 
 
 def mat(dtype, rows, cols, *parts):
     v = vec(dtype, *parts)
-    return v.reshape(v.shape[:-1] + (rows, cols))
+    return v.reshape((rows, cols) + v.shape[1:])
 
 
 def swz_set(v, idx, x):
     """`v.xz = x`: a new vector with components `idx` replaced."""
     v = np.asarray(v)
     x = np.asarray(x)
-    batch = np.broadcast_shapes(v.shape[:-1], x.shape[:-1] if len(idx) > 1 else x.shape)
-    out = np.array(np.broadcast_to(v, batch + v.shape[-1:]), dtype=np.result_type(v, x) if v.dtype != x.dtype else v.dtype)
+    batch = np.broadcast_shapes(v.shape[1:], x.shape[1:] if len(idx) > 1 else x.shape)
+    out = np.array(np.broadcast_to(v, v.shape[:1] + batch))
     if len(idx) == 1:
-        out[..., idx[0]] = x
+        out[idx[0]] = x
     else:
-        out[..., list(idx)] = x
-    return out.astype(v.dtype, copy=False)
+        out[list(idx)] = x
+    return out
 
 
 def mswz(m, elements):
     """Matrix swizzle read `M._m00_m11`."""
     if len(elements) == 1:
         r, c = elements[0]
-        return m[..., r, c]
-    return np.stack([m[..., r, c] for r, c in elements], axis=-1)
+        return m[r, c]
+    return m[[r for r, _ in elements], [c for _, c in elements]]
 
 
 def mswz_set(m, elements, x):
     m = np.asarray(m)
     x = np.asarray(x)
-    xb = x.shape if len(elements) == 1 else x.shape[:-1]
-    out = np.array(np.broadcast_to(m, np.broadcast_shapes(m.shape[:-2], xb) + m.shape[-2:]))
+    xb = x.shape if len(elements) == 1 else x.shape[1:]
+    out = np.array(np.broadcast_to(m, m.shape[:2] + np.broadcast_shapes(m.shape[2:], xb)))
     for k, (r, c) in enumerate(elements):
-        out[..., r, c] = x if len(elements) == 1 else x[..., k]
+        out[r, c] = x if len(elements) == 1 else x[k]
     return out
 
 
 def ci(i, n):
     """A uniform index clamped into range (out-of-range reads are undefined in HLSL)."""
-    i = int(i)
+    i = np.asarray(i)
+    i = int(i.reshape(-1)[0]) if i.ndim else int(i)  # a uniform value may carry a lane axis of 1
     return 0 if i < 0 else n - 1 if i >= n else i
-
-
-def is_uniform_index(i):
-    return np.ndim(i) == 0
 
 
 def vindex(v, i, rank):
     """`v[i]` on a vector (rank 1) or a matrix row (rank 2), with a uniform or a varying index."""
     v = np.asarray(v)
-    axis = v.ndim - rank
-    n = v.shape[axis]
+    n = v.shape[0]
     if np.ndim(i) == 0:
-        return np.take(v, ci(i, n), axis=axis)
-    i = np.clip(np.asarray(i), 0, n - 1).astype(np.intp)
-    batch = np.broadcast_shapes(v.shape[:axis], i.shape)
-    vb = np.broadcast_to(v, batch + v.shape[axis:])
-    ib = np.broadcast_to(i, batch).reshape(batch + (1,) * rank)
-    return np.take_along_axis(vb, ib, axis=len(batch)).squeeze(len(batch))
+        return v[ci(i, n)]
+    i = np.clip(np.asarray(i), 0, n - 1)
+    out = v[0]
+    for k in range(1, n):
+        out = np.where(i == k, v[k], out)
+    return out
 
 
 def vindex_set(v, i, x, rank):
     """`v[i] = x` on a vector or matrix row, uniform or varying index: a new value."""
     v = np.asarray(v)
     x = np.asarray(x)
-    axis = v.ndim - rank
-    n = v.shape[axis]
-    xb = x.shape[:x.ndim - (rank - 1)] if rank > 1 else x.shape
-    batch = np.broadcast_shapes(v.shape[:axis], xb, np.shape(i))
-    out = np.array(np.broadcast_to(v, batch + v.shape[axis:]))
+    n = v.shape[0]
+    batch = np.broadcast_shapes(v.shape[rank:], x.shape[rank - 1:], np.shape(i))
+    out = np.array(np.broadcast_to(v, v.shape[:rank] + batch))
     if np.ndim(i) == 0:
-        idx = (Ellipsis, ci(i, n)) + (slice(None),) * (rank - 1)
-        out[idx] = x
+        out[ci(i, n)] = x
         return out
     i = np.clip(np.asarray(i), 0, n - 1)
     for k in range(n):
-        idx = (Ellipsis, k) + (slice(None),) * (rank - 1)
-        m = (i == k).reshape(np.shape(i) + (1,) * (rank - 1))
-        out[idx] = np.where(m, x, out[idx])
+        out[k] = np.where(i == k, x, out[k])
     return out
 
 
@@ -204,26 +202,20 @@ def gather(lst, i, d):
     n = len(lst)
     if np.ndim(i) == 0:
         return lst[ci(i, n)]
-    if not (isinstance(d, tuple) and d[0] == "n"):
-        i = np.clip(np.asarray(i), 0, n - 1)
-        out = lst[0]
-        for k in range(1, n):
-            out = sel(i == k, lst[k], out, d)
-        return out
-    rank = len(d[1])
     i = np.clip(np.asarray(i), 0, n - 1)
     out = lst[0]
     for k in range(1, n):
-        out = np.where((i == k).reshape(i.shape + (1,) * rank), lst[k], out)
+        out = sel(i == k, lst[k], out, d)
     return out
 
 
 def uindex(arr, i):
-    """`a[i]` on a uniform array (an ndarray with a leading count axis), uniform or varying index."""
+    """`a[i]` on a uniform array (an ndarray (count, components..., 1)), uniform or varying index."""
     n = arr.shape[0]
     if np.ndim(i) == 0:
         return arr[ci(i, n)]
-    return arr[np.clip(np.asarray(i), 0, n - 1).astype(np.intp)]
+    picked = arr[np.clip(np.asarray(i), 0, n - 1).astype(np.intp)]  # (lanes, components..., 1)
+    return np.moveaxis(picked[..., 0], 0, -1)
 
 
 # --------------------------------------------------------------------------- conversions and arithmetic
@@ -348,19 +340,14 @@ def radians(x):
 
 
 def dot(a, b):
-    """dot of (..., n) vectors; the component loop beats einsum for n <= 4 on large batches."""
-    n = np.shape(a)[-1]
-    if type(a) is np.ndarray and a.ndim > 1:
-        p = a * b
-        if p.dtype.kind == "f" and p.dtype.itemsize >= 4:  # a BLAS row sum (BLAS has no float16)
-            return p @ np.ones(n, p.dtype)  # twice the speed of the component loop on (N, 3)
-    out = a[..., 0] * b[..., 0]
+    """dot of (n, lanes...) vectors as a sum of products of contiguous component rows, added in order."""
+    out = a[0] * b[0]
     inplace = type(out) is np.ndarray  # every product has out's shape and dtype, so += rounds as + does
-    for k in range(1, n):
+    for k in range(1, len(a)):
         if inplace:
-            out += a[..., k] * b[..., k]
+            out += a[k] * b[k]
         else:
-            out = out + a[..., k] * b[..., k]
+            out = out + a[k] * b[k]
     return out
 
 
@@ -375,68 +362,85 @@ def distance(a, b):
 def normalize(v):
     d = dot(v, v)
     d = np.sqrt(d, out=d) if type(d) is np.ndarray else np.sqrt(d)
-    return v / d[..., None]
+    return v / d
 
 
 def cross(a, b):
     a, b = np.broadcast_arrays(a, b)
-    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
-                     a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
-                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
+    return np.stack([a[1] * b[2] - a[2] * b[1],
+                     a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
 
 
 def reflect(i, n):
-    return i - 2.0 * dot(n, i)[..., None] * n
+    return i - 2.0 * dot(n, i) * n
 
 
 def refract(i, n, eta):
     cosi = dot(-i, n)
     k = 1.0 - eta * eta * (1.0 - cosi * cosi)
-    eta_v = np.asarray(eta)[..., None]
-    r = eta_v * i + (eta * cosi - np.sqrt(np.fmax(k, 0.0)))[..., None] * n
-    return np.where((k < 0)[..., None], 0.0, r).astype(np.result_type(i, n))
+    r = eta * i + (eta * cosi - np.sqrt(np.fmax(k, 0.0))) * n
+    return np.where(k < 0, 0.0, r).astype(np.result_type(i, n))
 
 
 def faceforward(n, i, ng):
-    return np.where((dot(i, ng) < 0)[..., None], n, -n)
+    return np.where(dot(i, ng) < 0, n, -n)
+
+
+def _fixed(m):
+    """A matrix (R, C, 1) that is the same for every lane, as (R, C); None when it varies per lane."""
+    return m[..., 0] if np.ndim(m) == 3 and np.shape(m)[2] == 1 else None
 
 
 def mul_vm(v, m):
-    """mul(row vector, matrix)."""
-    if np.ndim(m) == 2:
-        return v @ m
-    return np.einsum("...i,...ij->...j", v, m)
+    """mul(row vector, matrix): out[j] = sum_i v[i] m[i, j]."""
+    f = _fixed(m)
+    if f is not None:
+        return f.T @ v
+    out = v[0] * m[0]
+    for i in range(1, len(v)):
+        out = out + v[i] * m[i]
+    return out
 
 
 def mul_mv(m, v):
-    """mul(matrix, column vector)."""
-    if np.ndim(m) == 2:
-        return v @ m.T
-    return np.einsum("...ij,...j->...i", m, v)
+    """mul(matrix, column vector): out[i] = sum_j m[i, j] v[j]."""
+    f = _fixed(m)
+    if f is not None:
+        return f @ v
+    out = m[:, 0] * v[0]
+    for j in range(1, len(v)):
+        out = out + m[:, j] * v[j]
+    return out
 
 
 def mul_mm(a, b):
-    return np.matmul(a, b)
+    fa, fb = _fixed(a), _fixed(b)
+    if fa is not None and fb is not None:
+        return (fa @ fb)[..., None]
+    return np.einsum("ik...,kj...->ij...", a, b)
 
 
 def transpose(m):
-    return np.swapaxes(m, -1, -2)
+    return np.swapaxes(m, 0, 1)
 
 
 def determinant(m):
-    return np.linalg.det(m).astype(np.asarray(m).dtype)
+    m = np.asarray(m)
+    return np.linalg.det(np.moveaxis(m, -1, 0)).astype(m.dtype)
 
 
 def lit(n_dot_l, n_dot_h, m):
     n_dot_l, n_dot_h, m = np.broadcast_arrays(n_dot_l, n_dot_h, m)
     spec = np.where((n_dot_l < 0) | (n_dot_h < 0), 0.0, np.power(np.fmax(n_dot_h, 0.0), m))
     one = np.ones_like(n_dot_l)
-    return np.stack([one, np.fmax(n_dot_l, 0.0), spec, one], axis=-1).astype(n_dot_l.dtype)
+    out = np.stack([one, np.fmax(n_dot_l, 0.0), spec, one]).astype(n_dot_l.dtype)
+    return out if out.ndim > 1 else out[:, None]
 
 
 def dst(a, b):
     a, b = np.broadcast_arrays(a, b)
-    return np.stack([np.ones_like(a[..., 0]), a[..., 1] * b[..., 1], a[..., 2], b[..., 3]], axis=-1)
+    return np.stack([np.ones_like(a[0]), a[1] * b[1], a[2], b[3]])
 
 
 def modf(x):
@@ -451,7 +455,7 @@ def frexp(x):
 
 def d3dcolor_to_ubyte4(c):
     c = np.asarray(c)
-    return to_int(c[..., [2, 1, 0, 3]] * 255.001953, c.dtype)
+    return to_int(c[[2, 1, 0, 3]] * 255.001953, c.dtype)
 
 
 def asfloat(x, base):
@@ -479,11 +483,11 @@ def isnan(x):
 
 
 def any_(x, rank):
-    return np.any(x != 0, axis=tuple(range(-rank, 0))) if rank else np.asarray(x) != 0
+    return np.any(x != 0, axis=tuple(range(rank))) if rank else np.asarray(x) != 0
 
 
 def all_(x, rank):
-    return np.all(x != 0, axis=tuple(range(-rank, 0))) if rank else np.asarray(x) != 0
+    return np.all(x != 0, axis=tuple(range(rank))) if rank else np.asarray(x) != 0
 
 
 def _quad_diff(x, st, right, below, fine):
@@ -492,14 +496,15 @@ def _quad_diff(x, st, right, below, fine):
     x = np.asarray(x)
     if not st.quads:
         return np.zeros_like(x)  # lanes without a pixel layout have no neighbours
-    q = x.reshape((-1, 4) + x.shape[1:])
+    x = np.broadcast_to(x, x.shape[:-1] + (st.n,))  # a value the analysis calls varying may not vary
+    q = x.reshape(x.shape[:-1] + (-1, 4))  # (components..., quads, 4)
     d = np.empty_like(q)
     if right:
-        d[:, 0] = d[:, 1] = q[:, 1] - q[:, 0]
-        d[:, 2] = d[:, 3] = (q[:, 3] - q[:, 2]) if fine else (q[:, 1] - q[:, 0])
+        d[..., 0] = d[..., 1] = q[..., 1] - q[..., 0]
+        d[..., 2] = d[..., 3] = (q[..., 3] - q[..., 2]) if fine else (q[..., 1] - q[..., 0])
     if below:
-        d[:, 0] = d[:, 2] = q[:, 2] - q[:, 0]
-        d[:, 1] = d[:, 3] = (q[:, 3] - q[:, 1]) if fine else (q[:, 2] - q[:, 0])
+        d[..., 0] = d[..., 2] = q[..., 2] - q[..., 0]
+        d[..., 1] = d[..., 3] = (q[..., 3] - q[..., 1]) if fine else (q[..., 2] - q[..., 0])
     return d.reshape(x.shape)
 
 
@@ -527,7 +532,7 @@ def fwidth(x, st):
 def clip_mask(x, rank):
     """Lanes that `clip(x)` discards: any component < 0."""
     x = np.asarray(x)
-    return np.any(x < 0, axis=tuple(range(-rank, 0))) if rank else x < 0
+    return np.any(x < 0, axis=tuple(range(rank))) if rank else x < 0
 
 
 # --------------------------------------------------------------------------- state of one invocation
@@ -557,7 +562,7 @@ def check(st, v, site, rank, mask):
         return v
     bad = ~np.isfinite(a)
     if rank:
-        bad = bad.any(axis=tuple(range(-rank, 0)))
+        bad = bad.any(axis=tuple(range(rank)))
     if not bad.any():
         return v
     bad = np.broadcast_to(bad, (st.n,))
@@ -570,7 +575,8 @@ def check(st, v, site, rank, mask):
 
 # --------------------------------------------------------------------------- binding inputs and uniforms
 def bind_input(inputs, key, comps, rank, dtype, optional=False):
-    """Fetch a varying input by semantic key (`TEXCOORD0`; `NORMAL` accepted for index 0), as (N, k).
+    """Fetch a varying input by semantic key (`TEXCOORD0`; `NORMAL` accepted for index 0), given as (N, k),
+    as the components-first (k, N) array the generated code works on (one contiguous row per component).
     Missing trailing components take D3D's defaults (0, 0, 0, 1); extra ones are dropped."""
     v = None
     for k in _key_variants(key):
@@ -578,7 +584,7 @@ def bind_input(inputs, key, comps, rank, dtype, optional=False):
             v = inputs[k]
             break
     if v is None and optional:
-        return np.zeros(comps, dtype)
+        return np.zeros(comps + (1,), dtype)
     if v is None:
         raise ValueError(f"missing shader input '{key}' (given: {', '.join(sorted(inputs)) or 'none'})")
     a = np.asarray(v, dtype=dtype)
@@ -589,16 +595,17 @@ def bind_input(inputs, key, comps, rank, dtype, optional=False):
             raise ValueError(f"input '{key}' must have shape (N,), not {a.shape}")
         return a
     if rank == 2:
-        return a.reshape(a.shape[0], *comps)
+        return np.ascontiguousarray(np.moveaxis(a.reshape(a.shape[0], *comps), 0, -1))
     if a.ndim == 1:
         a = a[:, None]
     if a.ndim != 2:
         raise ValueError(f"input '{key}' must have shape (N, {comps[0]}), not {a.shape}")
     k = comps[0]
-    if a.shape[1] >= k:
-        return a[:, :k]
-    fill = np.array([0, 0, 0, 1], dtype=dtype)[a.shape[1]:k]
-    return np.concatenate([a, np.broadcast_to(fill, (a.shape[0], k - a.shape[1]))], axis=1)
+    out = np.empty((k, a.shape[0]), dtype)
+    have = min(k, a.shape[1])
+    out[:have] = a[:, :have].T  # the transpose, once per block
+    out[have:] = np.array([0, 0, 0, 1], dtype=dtype)[have:k, None]
+    return out
 
 
 class D3D9Inputs(dict):
@@ -657,7 +664,8 @@ def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=Non
             break
         per_lane[k] = a
     if per_lane is None or total <= block or (quads and total % 4):
-        return run(inputs, uniforms, textures, total, State(total, nan_checks, quads))
+        part = run(inputs, uniforms, textures, total, State(total, nan_checks, quads))
+        return {k: np.ascontiguousarray(v) for k, v in part.items()}
     out = None
     for lo in range(0, total, block):
         hi = min(lo + block, total)
@@ -668,12 +676,13 @@ def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=Non
         if out is None:
             out = {k: np.empty((total,) + v.shape[1:], v.dtype) for k, v in part.items()}
         for k, v in part.items():
-            out[k][lo:hi] = v
+            out[k][lo:hi] = v  # (lanes, components...) views of the block's values: written by column
     return out
 
 
 def uniform(uniforms, name, desc):
-    """Convert a uniform value to its HLSL shape (scalar (), vector (n,), matrix (R, C), arrays lead)."""
+    """Convert a uniform value from its HLSL shape (scalar (), vector (n,), matrix (R, C), arrays lead) to the
+    generated code's: components first, then a lane axis of 1 (scalars stay 0-d)."""
     v = uniforms[name]
     return convert_uniform(v, desc, name)
 
@@ -681,33 +690,38 @@ def uniform(uniforms, name, desc):
 def convert_static(v, d, name):
     """A computed global (static initializer, preshader) to its HLSL shape; unlike a uniform it may vary per lane."""
     a = np.asarray(v, dtype=d[2])
-    if a.ndim > len(d[1]) and a.shape[1:] == d[1]:
-        return a
+    if a.ndim == len(d[1]) + 1 and a.shape[:-1] == d[1]:
+        return a  # already (components..., lanes)
     return convert_uniform(a, d, name)
 
 
 def convert_uniform(v, d, name):
     if isinstance(d, tuple) and d[0] == "n":
         a = np.asarray(v, dtype=d[2])
+        if d[1] and a.shape == d[1] + (1,):
+            return a  # an initializer the generated code computed: already lane-last
         if a.shape != d[1]:
             if a.ndim == 1 and a.size == int(np.prod(d[1])):  # flat values, row by row
-                return a.reshape(d[1])
-            if a.ndim == 0:
-                return np.broadcast_to(a, d[1]).copy()
-            raise ValueError(f"uniform '{name}' must have shape {d[1]}, not {a.shape}")
-        return a
+                a = a.reshape(d[1])
+            elif a.ndim == 0:
+                a = np.broadcast_to(a, d[1]).copy()
+            else:
+                raise ValueError(f"uniform '{name}' must have shape {d[1]}, not {a.shape}")
+        return a[..., None] if d[1] else a
     if isinstance(d, tuple) and d[0] == "u":  # uniform numeric array: (count, ...) ndarray
         a = np.asarray(v, dtype=d[3])
         want = (d[1],) + d[2]
+        if a.shape == want + (1,):
+            return a  # computed by the generated code
         if a.shape != want:
             if a.ndim == 1 and a.size == int(np.prod(want)):
-                return a.reshape(want)
+                return a.reshape(want)[..., None]
             if a.ndim >= 1 and a.shape[0] < d[1] and a.shape[1:] == d[2]:  # fewer elements given: zero-fill
                 out = np.zeros(want, d[3])
                 out[:a.shape[0]] = a
-                return out
+                return out[..., None]
             raise ValueError(f"uniform '{name}' must have shape {want}, not {a.shape}")
-        return a
+        return a[..., None]  # (count, components..., 1): an element is a value of the lane-last layout
     if isinstance(d, tuple) and d[0] == "a":
         return [convert_uniform(x, d[2], f"{name}[{i}]") for i, x in enumerate(v)]
     obj = object.__new__(d)
@@ -846,16 +860,16 @@ def sample_cube(tex, direction, state, dtype):
 
 
 def tex(s, coords, dtype):
-    """Sample a sampler value (texture array, normalised state, dimension) at coordinates (..., d)."""
-    c = np.asarray(coords)
-    if s[2] == "1D":
-        c = c[..., None]
+    """Sample a sampler value (texture array, normalised state, dimension) at coordinates (d, lanes): a
+    (4, lanes) colour. The samplers work lanes first."""
+    c = as_vector(coords) if s[2] == "1D" else np.asarray(coords)
+    c = np.moveaxis(c, 0, -1)
     if s[2] == "CUBE":
-        return sample_cube(s[0], c, s[1], dtype)
-    return sample(s[0], c, s[1], dtype)
+        return np.moveaxis(sample_cube(s[0], c, s[1], dtype), -1, 0)
+    return np.moveaxis(sample(s[0], c, s[1], dtype), -1, 0)
 
 
 def reshape_comp(x, from_rank, shape):
     """float4 <-> float2x2 reinterpretation, row by row."""
     x = np.asarray(x)
-    return x.reshape(x.shape[:x.ndim - from_rank] + shape)
+    return x.reshape(shape + x.shape[from_rank:])
