@@ -75,3 +75,29 @@ def test_blocks_keep_quads_whole_and_round_to_4():
     assert np.array_equal(ps({"TEXCOORD0": uv}, quads=True, block=6)["COLOR0"], whole)
     q = uv.reshape(10, 4, 2)
     assert np.allclose(whole[1::4, 0], q[:, 1, 0] ** 2 - q[:, 0, 0] ** 2)  # ddx from the quad's top row
+
+
+@pytest.mark.parametrize("path", all_samples(), ids=[p.relative_to(REPO).as_posix() for p in all_samples()])
+def test_batches_as_small_as_a_vector_equal_the_same_lanes_of_a_large_one(path):
+    """Inside a block a float3 is (3, lanes) and a uniform float3 (3, 1): a value that lost its lane axis would
+    still broadcast when the batch has 1, 3 or 4 lanes, silently mixing components and lanes. Those batches
+    give exactly the first lanes of a 260-lane batch."""
+    effect = fxtool.load(str(path))
+    compared = 0
+    for binding, stage in pass_entries(effect):
+        fn = binding.function
+        batch = random_batch(effect, fn, stage, LANES, binding)
+        try:
+            shader = compile_entry(effect, fn, stage=stage, binding=binding)
+            whole = shader(batch.inputs, batch.uniforms, batch.textures, n=LANES)
+        except FxError:
+            continue
+        for n in (1, 3, 4):
+            part = shader({k: np.asarray(v)[:n] for k, v in batch.inputs.items()}, batch.uniforms,
+                          batch.textures, n=n)
+            assert part.keys() == whole.keys(), fn.name
+            for k in whole:
+                assert _same(part[k], whole[k][:n]), f"{fn.name} ({stage}), {n} lanes: {k} differs"
+        compared += 1
+    if not compared:
+        pytest.skip("no entry compiles to NumPy")

@@ -387,16 +387,10 @@ def faceforward(n, i, ng):
     return np.where(dot(i, ng) < 0, n, -n)
 
 
-def _fixed(m):
-    """A matrix (R, C, 1) that is the same for every lane, as (R, C); None when it varies per lane."""
-    return m[..., 0] if np.ndim(m) == 3 and np.shape(m)[2] == 1 else None
-
-
+# mul as sums of products added in order, on rows of the lane-last layout. Not BLAS: its kernels round
+# differently for different lane counts, and a lane's result must not depend on the size of its block.
 def mul_vm(v, m):
     """mul(row vector, matrix): out[j] = sum_i v[i] m[i, j]."""
-    f = _fixed(m)
-    if f is not None:
-        return f.T @ v
     out = v[0] * m[0]
     for i in range(1, len(v)):
         out = out + v[i] * m[i]
@@ -405,9 +399,6 @@ def mul_vm(v, m):
 
 def mul_mv(m, v):
     """mul(matrix, column vector): out[i] = sum_j m[i, j] v[j]."""
-    f = _fixed(m)
-    if f is not None:
-        return f @ v
     out = m[:, 0] * v[0]
     for j in range(1, len(v)):
         out = out + m[:, j] * v[j]
@@ -415,10 +406,11 @@ def mul_mv(m, v):
 
 
 def mul_mm(a, b):
-    fa, fb = _fixed(a), _fixed(b)
-    if fa is not None and fb is not None:
-        return (fa @ fb)[..., None]
-    return np.einsum("ik...,kj...->ij...", a, b)
+    """mul(matrix, matrix): out[i, j] = sum_k a[i, k] b[k, j]."""
+    out = a[:, 0, None] * b[0][None]
+    for k in range(1, np.shape(b)[0]):
+        out = out + a[:, k, None] * b[k][None]
+    return out
 
 
 def transpose(m):
