@@ -46,6 +46,10 @@ VPOS_CONVENTION = ("VPOS is gl_FragCoord.xy - 0.5: the D3D9 integer pixel positi
                    "D3D9 treats clockwise triangles as front-facing (its default CullMode = CCW culls the others), "
                    "so call glFrontFace(GL_CW) to keep VFACE and the CullMode states' D3D meaning.")
 
+# *Lod / *Grad on GLSL 1.10/1.20 (desktop): ARB_shader_texture_lod
+LOD_REQUIRE = "#extension GL_ARB_shader_texture_lod : require"
+LOD_ENABLE = "#extension GL_ARB_shader_texture_lod : enable"
+
 P_COMMA, P_ASSIGN, P_TERN, P_OR, P_XOR, P_AND, P_BOR, P_BXOR, P_BAND, P_EQ, P_REL, P_SHIFT, P_ADD, P_MUL, \
     P_UNARY, P_POST, P_ATOM = range(1, 18)
 BIN_PREC = {"||": P_OR, "&&": P_AND, "|": P_BOR, "^": P_BXOR, "&": P_BAND, "==": P_EQ, "!=": P_EQ, "<": P_REL,
@@ -1316,17 +1320,22 @@ class GlslStageWriter:
         if frag:  # lod and grad in a fragment shader need ARB_shader_texture_lod (desktop only)
             if self.t.es:
                 raise self.unsupported(f"{name}() in a fragment shader (needs GL_EXT_shader_texture_lod)", e.span)
-            self.need_ext("#extension GL_ARB_shader_texture_lod : require")
+            self.need_ext(LOD_REQUIRE)
             if kind == "lod":
                 return f"{fn}Lod({sampler}, {c}.{swz}, {c}.w)"
             return f"{fn}GradARB({sampler}, {xy}, {self.a(e, 2)}, {self.a(e, 3)})"
         if kind == "lod":
-            if not self.t.es:
+            if not self.t.es and LOD_REQUIRE not in self.extensions:
                 # GLSL 1.10/1.20 list *Lod for vertex shaders, but glslang wants the extension named; `enable`
                 # keeps drivers that build it in from failing
-                self.need_ext("#extension GL_ARB_shader_texture_lod : enable")
+                self.need_ext(LOD_ENABLE)
             return f"{fn}Lod({sampler}, {c}.{swz}, {c}.w)"
-        raise self.unsupported(f"{name}() in a vertex shader", e.span)
+        if not self.t.es:  # *GradARB is the extension's own, in vertex shaders as in fragment shaders
+            self.extensions = [x for x in self.extensions if x != LOD_ENABLE]
+            self.need_ext(LOD_REQUIRE)
+            return f"{fn}GradARB({sampler}, {xy}, {self.a(e, 2)}, {self.a(e, 3)})"
+        raise self.unsupported(f"{name}() in a vertex shader (GL_EXT_shader_texture_lod is for fragment shaders)",
+                               e.span)
 
 
 def float_lit(v: float):
