@@ -1,11 +1,12 @@
 """Diagnostics as data: source spans, diagnostic records, FxError, and the text renderer used at the CLI edge."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Iterable, Optional
 
+from .record import field, record
 
-@dataclass(frozen=True, slots=True)
+
+@record(frozen=True, slots=True)
 class Span:
     """A location in an original source file (1-based line and column; end is exclusive)."""
     file: str
@@ -29,14 +30,14 @@ W_TRUNCATION = "W0001"  # implicit truncation (the front end warns, lint rule C0
 W_LEGACY_FOR_SCOPE = "W0002"  # a for-init variable used after its loop (front end; lint rule C014)
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class Fix:
     """A text edit that repairs a diagnostic: replace span with `replacement`."""
     message: str
     edits: list  # list[tuple[Span, str]]
 
 
-@dataclass(slots=True)
+@record(slots=True)
 class Diagnostic:
     code: str
     message: str

@@ -15,8 +15,7 @@ can receive. Each input's and uniform's domain comes from the first of:
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
+from ..record import field, record
 from .domains import Domain
 
 DEFAULT_BOUND = 1e4
@@ -25,7 +24,7 @@ DIRECTION_WORDS = frozenset(["normal", "dir", "direction", "light", "view", "eye
                              "bitangent"])
 
 
-@dataclass
+@record
 class Declared:
     """semantic -> (Domain, source) for inputs, uniform name -> (Domain, source); source is "spec",
     "annotation", "name" or "default"."""

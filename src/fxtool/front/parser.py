@@ -2,10 +2,10 @@
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 
 from ..diagnostics import E_NESTING, Span, error
 from ..ir.types import parse_builtin
+from ..record import record
 
 E_LEXICAL = "E0002"  # an unexpected character or unterminated string (lower.py: a bad octal literal)
 
@@ -228,7 +228,7 @@ def parse(pre, recover: bool = False):
         TypeNames.lost_types = frozenset()
 
 
-@dataclass
+@record
 class Recovered:
     """What a parse in recovery mode gives: the tree of what parsed (None when nothing could), the syntax errors,
     and the names the lost declarations may have declared."""

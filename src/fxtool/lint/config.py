@@ -4,11 +4,11 @@ from __future__ import annotations
 import fnmatch
 import os
 import re
-from dataclasses import dataclass, field
 from typing import Optional
 
 from ..diagnostics import FxError, Span, error
 from ..proc.spaces import DEFAULT_SPACES
+from ..record import field, record
 
 E_CONFIG = "E0301"  # invalid or missing lint configuration
 
@@ -21,7 +21,7 @@ _KEYS = {"select", "ignore", "extend-select", "per-file-ignores", "exclude", "ex
          "vector-stems", "extend-vector-stems"}
 
 
-@dataclass
+@record
 class Config:
     root: Optional[str] = None  # folder of the config file (patterns are relative to it)
     path: Optional[str] = None

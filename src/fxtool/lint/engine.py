@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import gc
 import re
-from dataclasses import dataclass, field
 from typing import Optional
 
 from ..diagnostics import E_NESTING, Diagnostic, FxError, Span
+from ..record import field, record
 from . import registry
 from .context import Context
 
@@ -17,7 +17,7 @@ UNUSED_NOQA = "C100"
 INTERNAL = "E0999"
 
 
-@dataclass
+@record
 class Options:
     select: list = field(default_factory=list)  # from the command line; empty = from config
     ignore: list = field(default_factory=list)
@@ -26,7 +26,7 @@ class Options:
     include_dirs: list = field(default_factory=list)
 
 
-@dataclass
+@record
 class FileResult:
     path: str
     diagnostics: list  # list[Diagnostic], sorted
@@ -35,7 +35,7 @@ class FileResult:
     fixed: int = 0
 
 
-@dataclass
+@record
 class Noqa:
     line: int
     col: int

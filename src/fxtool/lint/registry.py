@@ -3,8 +3,9 @@ from __future__ import annotations
 
 import importlib
 import sys
-from dataclasses import dataclass
 from typing import Callable
+
+from ..record import record
 
 # Rule modules, one per rule (fxtool.lint.rules.<module>); imported on first use of the registry.
 RULE_MODULES = (
@@ -22,7 +23,7 @@ RULE_MODULES = (
 CATEGORIES = {"N": "naming", "S": "spaces", "C": "correctness", "H": "numerical hazards"}
 
 
-@dataclass
+@record
 class Rule:
     code: str
     name: str

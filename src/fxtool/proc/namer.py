@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import builtins
 import keyword
-from dataclasses import dataclass
+from ..record import record
 
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Rules:
     """What a target reserves and how new names are formed."""
     target: str

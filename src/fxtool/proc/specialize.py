@@ -10,8 +10,8 @@ keeps one side, and a loop whose condition is false on entry is removed.
 from __future__ import annotations
 
 import copy
-import dataclasses
 
+from .. import record
 from ..diagnostics import Span, error
 from ..ir import nodes as N
 from ..ir.types import ArrayType, NumericType
@@ -131,8 +131,8 @@ class _Specializer:
                 return nv.init  # a local const of a fixed value folds like the value
             return N.VarRef(e.type, e.span, nv)
         changes = {}
-        for f in dataclasses.fields(e):
-            old = getattr(e, f.name)
+        for name in record.field_names(e):
+            old = getattr(e, name)
             if isinstance(old, N.Expr):
                 new = self.expr(old)
             elif isinstance(old, list):
@@ -142,7 +142,7 @@ class _Specializer:
             else:
                 continue
             if new is not old:
-                changes[f.name] = new
+                changes[name] = new
         if not changes:
             return e
         ne = copy.copy(e)
@@ -193,7 +193,7 @@ class _Specializer:
             then, other = self.stmt(s.then), self.stmt(s.otherwise)
             if cond is s.cond and then is s.then and other is s.otherwise:
                 return s
-            return dataclasses.replace(s, cond=cond, then=then if then is not None else N.Block(s.span, []),
+            return record.replace(s, cond=cond, then=then if then is not None else N.Block(s.span, []),
                                        otherwise=other)
         if isinstance(s, N.For):
             init, cond, step, body = self.stmt(s.init), self.expr(s.cond), self.expr(s.step), self.stmt(s.body)
@@ -202,7 +202,7 @@ class _Specializer:
                 return self.leftover(init)
             if (init, cond, step, body) == (s.init, s.cond, s.step, s.body):
                 return s
-            return dataclasses.replace(s, init=init, cond=cond, step=step,
+            return record.replace(s, init=init, cond=cond, step=step,
                                        body=body if body is not None else N.Block(s.span, []))
         if isinstance(s, N.While):
             cond = self.expr(s.cond)
@@ -212,12 +212,12 @@ class _Specializer:
             body = self.stmt(s.body)
             if cond is s.cond and body is s.body:
                 return s
-            return dataclasses.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
+            return record.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
         if isinstance(s, N.DoWhile):
             cond, body = self.expr(s.cond), self.stmt(s.body)
             if cond is s.cond and body is s.body:
                 return s
-            return dataclasses.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
+            return record.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
         return s  # break, continue, discard
 
     def branch(self, s):
@@ -313,13 +313,13 @@ def _technique(sp: _Specializer, t: N.Technique) -> N.Technique:
         if vs is p.vertex_shader and ps is p.pixel_shader:
             passes.append(p)
             continue
-        states = [dataclasses.replace(s, value=vs if s.value is p.vertex_shader else ps)
+        states = [record.replace(s, value=vs if s.value is p.vertex_shader else ps)
                   if isinstance(s.value, N.ShaderBinding) and s.value in (p.vertex_shader, p.pixel_shader) else s
                   for s in p.states]
-        passes.append(dataclasses.replace(p, vertex_shader=vs, pixel_shader=ps, states=states))
+        passes.append(record.replace(p, vertex_shader=vs, pixel_shader=ps, states=states))
     if all(a is b for a, b in zip(passes, t.passes)):
         return t
-    return dataclasses.replace(t, passes=passes)
+    return record.replace(t, passes=passes)
 
 
 def _binding(sp: _Specializer, b):
@@ -328,7 +328,7 @@ def _binding(sp: _Specializer, b):
     fn, args = sp.function(b.function), sp.exprs(b.args)
     if fn is b.function and args is b.args:
         return b
-    return dataclasses.replace(b, function=fn, args=list(args))
+    return record.replace(b, function=fn, args=list(args))
 
 
 def fixed_read_by(effect: N.Effect, p: N.Pass, fixed: dict) -> dict:

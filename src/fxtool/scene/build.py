@@ -4,10 +4,10 @@ from __future__ import annotations
 import os
 import signal
 import time
-from dataclasses import dataclass, field
 
 from ..diagnostics import E_UNREADABLE, Diagnostic, Span
 from ..outfile import atomic_path, uninterrupted
+from ..record import field, record
 from . import cache as C
 from .jobs import Job, JobResult, PassOut, Task, diag_in, run_job
 from .plan import Plan, canonical, glsl_targets
@@ -16,7 +16,7 @@ SCHEMA = "fxtool.scene/1"
 E_WRITE = "E0908"
 
 
-@dataclass
+@record
 class Options:
     jobs: int = 0  # 0: the CPU count
     cache_dir: str = ""
@@ -25,7 +25,7 @@ class Options:
     progress: object = None  # callable(done, total, label) or None
 
 
-@dataclass
+@record
 class Outcome:
     report: dict
     inputs: list  # every file read, absolute, sorted (the depfile's prerequisites)

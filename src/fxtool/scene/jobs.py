@@ -17,13 +17,13 @@ import fnmatch
 import json
 import os
 import time
-from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostic, FxError, Span
+from ..record import field, record
 from . import cache as C
 
 
-@dataclass
+@record
 class Task:
     """One variant of the job's preprocessed form: its output folder, fixed uniforms and pass selection."""
     folder: str  # output folder relative to OUT: <effect without extension>/<variant>
@@ -36,7 +36,7 @@ class Task:
     scanned: list = field(default_factory=list)  # [(technique, pass)] the planner's text scan selects
 
 
-@dataclass
+@record
 class Job:
     effect: str  # relative to the manifest
     filename: str  # absolute: diagnostics, and the folder includes are searched from first
@@ -55,7 +55,7 @@ class Job:
                                          for t in self.tasks], self.verify)
 
 
-@dataclass
+@record
 class PassOut:
     task: int
     technique: str
@@ -74,7 +74,7 @@ class PassOut:
                 "ops_after": self.ops_after, "diagnostics": [_diag_out(d) for d in self.diagnostics]}
 
 
-@dataclass
+@record
 class JobResult:
     inputs: dict  # absolute path -> text hash: every file the front end read
     passes: list  # list[PassOut]

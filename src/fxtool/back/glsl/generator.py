@@ -5,10 +5,8 @@ is HLSL row i; then `mul(v, M)` is `M * v`, `mul(M, v)` is `v * M`, `M[i]` and c
 """
 from __future__ import annotations
 
-import dataclasses
 import os
 import re
-from dataclasses import dataclass, field
 
 from ...diagnostics import FxError, Span, UNKNOWN_SPAN, error
 from ...proc.constfold import static_value
@@ -20,6 +18,7 @@ from ...proc.namer import Namer, identifiers
 from ...proc.reach import binding_reach
 from ...proc.reflect import shader_choices
 from ...proc.select import find_pass, find_technique
+from ...record import field, record, replace
 from . import intrinsics as I
 from .targets import TARGETS, Target
 
@@ -63,7 +62,7 @@ def fail(code: str, message: str, span: Span = UNKNOWN_SPAN) -> FxError:
     return error(code, message, span or UNKNOWN_SPAN)
 
 
-@dataclass
+@record
 class GlslProgram:
     """One pass as GLSL: vertex and fragment source and the reflection dictionary (see README of the backend)."""
     technique: str
@@ -84,7 +83,7 @@ def _interface(binding: N.ShaderBinding):
         for s in slots:
             t = s.type
             if isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and not t.elem.is_matrix and t.size:
-                flat += [dataclasses.replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k), type=t.elem)
+                flat += [replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k), type=t.elem)
                          for k in range(t.size)]
             else:
                 flat.append(s)

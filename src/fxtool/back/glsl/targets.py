@@ -1,10 +1,10 @@
 """GLSL targets (110, 120, 330, 100es, 300es) and the table of language features each one has."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ...record import record
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Target:
     name: str
     version: int
