@@ -4,9 +4,9 @@
     python tools/gen_parser.py --check    # exit 1 when the grammar changed since the file was generated
 
 grammars/fx.lark stays the source of truth: the file is Lark's standalone generator output (MPL-2.0, its notice
-kept at the top) for that grammar, with the edits in `EDITS` applied so that loading it imports neither the
-optional `regex` module nor `logging` (both cost start-up time and the parser needs neither). The file records the
-grammar's SHA-256; tests check that it matches grammars/fx.lark and that the shipped parser and a Lark parser
+kept at the top) for that grammar, with the edits in `EDITS` applied so that loading it imports none of the
+optional `regex` module, `logging`, `dataclasses` and `inspect` (all cost start-up time and the parser needs none).
+The file records the grammar's SHA-256; tests check that it matches grammars/fx.lark and that the shipped parser and a Lark parser
 built from the grammar give the same trees on every sample and corpus effect.
 """
 from __future__ import annotations
@@ -38,6 +38,27 @@ EDITS = [
      "# fxtool: pickle, zlib and base64 serve only Lark's cache files and compressed data, which this file never uses\n"),
     ("try:\n    import regex\n    _has_regex = True\nexcept ImportError:\n    _has_regex = False\n",
      "_has_regex = False  # fxtool: the grammar needs only `re`; importing `regex` costs start-up time\n"),
+    ("from dataclasses import dataclass\n", ""),
+    ("@dataclass(frozen=True)\nclass TextSlice(Generic[AnyStr]):\n    #--\n    text: AnyStr\n    start: int\n    end: int\n\n"
+     "    def __post_init__(self):\n",
+     "class TextSlice(Generic[AnyStr]):\n"
+     "    #-- fxtool: a plain class, not a frozen dataclass (importing dataclasses costs start-up time)\n"
+     "    text: AnyStr\n    start: int\n    end: int\n\n"
+     "    def __repr__(self):\n"
+     "        return f'TextSlice(text={self.text!r}, start={self.start!r}, end={self.end!r})'\n\n"
+     "    def __init__(self, text, start, end):\n"
+     "        self.text, self.start, self.end = text, start, end\n"),
+    ("    def deserialize(cls: Type[_T], data: Dict[str, Any], memo: Dict[int, Any]) -> _T:\n"
+     "        namespace = getattr(cls, '__serialize_namespace__', [])\n",
+     "    def deserialize(cls: Type[_T], data: Dict[str, Any], memo: Dict[int, Any]) -> _T:\n"
+     "        if '@' in data:  # fxtool: a reference first (most calls), before building the namespace\n"
+     "            return memo[data['@']]\n"
+     "        namespace = getattr(cls, '__serialize_namespace__', [])\n"),
+    ("from inspect import getmembers, getmro\n", ""),
+    ("    def _apply_v_args(cls, visit_wrapper):\n        mro = getmro(cls)\n",
+     "    def _apply_v_args(cls, visit_wrapper):\n"
+     "        from inspect import getmembers, getmro  # fxtool: imported where used (start-up time)\n"
+     "        mro = getmro(cls)\n"),
 ]
 
 

@@ -71,17 +71,22 @@ def test_shipped_parser_gives_the_lark_library_trees(lark_parser):
 
 
 def test_every_state_lexer_shares_the_root_scanner_or_keeps_its_own_correctly():
-    """Where the patch applies, a state's own scanner gives the same match as the shared one at every offset of a
-    real effect."""
+    """Where the patch applies, a state's own scanner gives the same match as the shared one at every third offset
+    of a real effect and at every offset of a run of operators."""
     p = parser.get_parser()
     ctx = p.parser.lexer.lexer
+    # a real effect, and every operator and punctuation run next to each other (the keywords a state keeps
+    # apart from the root's folded terminals: = and ASSIGN_OP, < and REL_OP, - and UNARY_OP / ADD_OP)
+    effect = next(t for f, t in _texts() if f.endswith("oren_nayar.fx"))
+    text = effect + "\n= == += <= << <<= < > >= >> >>= - -- -= + ++ ! != ~ & && | || ^ * / % ? : ; , . ( ) [ ] { } -1 +.5 "
+    sl = fx_parser.TextSlice(text, 0, len(text))
+    for lx in ctx.lexers.values():
+        lx.match(sl, 0)  # a state's lexer is set up on its first match
     patched = {id(lx): lx for lx in ctx.lexers.values() if "match" in vars(lx)}
     assert patched, "the shared-scanner patch applied to no state"
-    text = next(t for f, t in _texts() if f.endswith("oren_nayar.fx"))
-    sl = fx_parser.TextSlice(text, 0, len(text))
     for lx in patched.values():
         own = lx.scanner  # Lark's own regex for this state
-        for pos in range(0, len(text), 7):
+        for pos in [*range(0, len(effect), 3), *range(len(effect), len(text))]:
             shared = lx.match(sl, pos)
             assert shared == own.match(sl, pos) or shared is None and own.match(sl, pos) is None, pos
 

@@ -273,7 +273,6 @@ class MissingVariableError(LarkError):
 
 
 import sys, re
-from dataclasses import dataclass
 from typing import Generic, AnyStr
 
 class _SilentLogger:  # fxtool: Lark logs nothing at CRITICAL; importing logging costs start-up time
@@ -342,6 +341,8 @@ class Serialize:
 
     @classmethod
     def deserialize(cls: Type[_T], data: Dict[str, Any], memo: Dict[int, Any]) -> _T:
+        if '@' in data:  # fxtool: a reference first (most calls), before building the namespace
+            return memo[data['@']]
         namespace = getattr(cls, '__serialize_namespace__', [])
         namespace = {c.__name__:c for c in namespace}
 
@@ -435,14 +436,17 @@ def get_regexp_width(expr: str) -> Union[Tuple[int, int], List[int]]:
                 return 0, int(MAXWIDTH)
 
 
-@dataclass(frozen=True)
 class TextSlice(Generic[AnyStr]):
-    #--
+    #-- fxtool: a plain class, not a frozen dataclass (importing dataclasses costs start-up time)
     text: AnyStr
     start: int
     end: int
 
-    def __post_init__(self):
+    def __repr__(self):
+        return f'TextSlice(text={self.text!r}, start={self.start!r}, end={self.end!r})'
+
+    def __init__(self, text, start, end):
+        self.text, self.start, self.end = text, start, end
         if not isinstance(self.text, (str, bytes)):
             raise TypeError("text must be str or bytes")
 
@@ -608,7 +612,6 @@ class Tree(Generic[_Leaf_T]):
 
 
 from functools import wraps, update_wrapper
-from inspect import getmembers, getmro
 
 _Return_T = TypeVar('_Return_T')
 _Return_V = TypeVar('_Return_V')
@@ -634,6 +637,7 @@ class _Decoratable:
 
     @classmethod
     def _apply_v_args(cls, visit_wrapper):
+        from inspect import getmembers, getmro  # fxtool: imported where used (start-up time)
         mro = getmro(cls)
         assert mro[0] is cls
         libmembers = {name for _cls in mro[1:] for name, _ in getmembers(_cls)}
