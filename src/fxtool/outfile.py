@@ -9,13 +9,11 @@ import os
 @contextlib.contextmanager
 def atomic_path(path: str, keep_mode: bool = True):
     """Yield a temporary path in the target's folder; on success it replaces `path`, on error it is removed."""
-    import tempfile  # here, not at import: it pulls in shutil, random, bz2, lzma (cold start)
     folder = os.path.dirname(os.path.abspath(path))
     ext = os.path.splitext(path)[1]  # writers such as PIL and np.save pick the format from the extension
     tmp = None
     try:  # from the temporary file's creation on: a Ctrl-C between two statements must not leave it behind
-        fd, tmp = tempfile.mkstemp(prefix=".fxtool-", suffix=".tmp" + ext, dir=folder)
-        os.close(fd)
+        tmp = _create_temporary(folder, ext)
         yield tmp
         os.chmod(tmp, _target_mode(path, keep_mode))  # mkstemp makes 0600; outputs are ordinary files
         os.replace(tmp, path)
@@ -24,6 +22,20 @@ def atomic_path(path: str, keep_mode: bool = True):
             with contextlib.suppress(OSError):
                 os.unlink(tmp)
         raise
+
+
+def _create_temporary(folder: str, ext: str) -> str:
+    """A new empty file `.fxtool-<random>.tmp<ext>` in `folder`, mode 0600, created exclusively (as
+    tempfile.mkstemp makes it; tempfile is not imported: it pulls in shutil, random, bz2, lzma at a cold start)."""
+    for _ in range(100):
+        name = os.path.join(folder, f".fxtool-{os.urandom(6).hex()}.tmp{ext}")
+        try:
+            fd = os.open(name, os.O_RDWR | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0), 0o600)
+        except FileExistsError:
+            continue
+        os.close(fd)
+        return name
+    raise FileExistsError(f"no unused temporary file name in {folder}")
 
 
 def _target_mode(path: str, keep_mode: bool) -> int:

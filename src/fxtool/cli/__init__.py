@@ -57,9 +57,10 @@ def main(argv=None) -> int:
     parser = _Parser(prog="fxtool", description="Tools for DirectX 9 HLSL effect files (.fx/.fxh).")
     parser.add_argument("--version", action="store_true", help="print the version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    # Only the chosen subcommand's module is imported, so `fxtool lint` never loads numpy.
+    # Only the chosen subcommand's module is imported, so `fxtool lint` never loads numpy; and only its parser is
+    # made (each argparse parser costs start-up time), all of them when there is none to list them in the help.
     chosen = next((a for a in argv if not a.startswith("-")), None)
-    for name, (module, help_) in COMMANDS.items():
+    for name, (module, help_) in COMMANDS.items() if chosen not in COMMANDS else [(chosen, COMMANDS[chosen])]:
         sp = sub.add_parser(name, help=help_, description=help_)
         if name == chosen:
             mod = importlib.import_module(module)

@@ -88,15 +88,20 @@ def _bad(path, msg) -> FxError:
 
 
 def _table(path: str) -> Optional[dict]:
-    import tomllib
     try:
         with open(path, "rb") as f:
-            data = tomllib.load(f)
+            raw = f.read()
     except OSError:
         return None
-    except tomllib.TOMLDecodeError as e:
+    pyproject = os.path.basename(path) == "pyproject.toml"
+    if pyproject and b"fxtool" not in raw:
+        return None  # no [tool.fxtool] table: not read as TOML (tomllib costs start-up time), as when it has none
+    import tomllib
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
         raise _bad(path, str(e)) from None
-    if os.path.basename(path) == "pyproject.toml":
+    if pyproject:
         t = data.get("tool", {}).get("fxtool", {})
         return t.get("lint") if isinstance(t, dict) and "lint" in t else None
     if isinstance(data.get("lint"), dict):
