@@ -92,8 +92,10 @@ def test_every_state_lexer_shares_the_root_scanner_or_keeps_its_own_correctly():
 
 
 def test_loading_an_effect_imports_neither_lark_nor_regex():
-    code = ("import sys, fxtool; fxtool.load(sys.argv[1]); "
-            "print([m for m in ('lark', 'regex', 'logging', 'pickle') if m in sys.modules])")
+    """Nor dataclasses or inspect (the shipped file's edits; fxtool's own classes are records)."""
+    code = ("import sys; before = set(sys.modules); import fxtool; fxtool.load(sys.argv[1]); "
+            "print([m for m in ('lark', 'regex', 'logging', 'pickle', 'dataclasses', 'inspect') "
+            "if m in sys.modules and m not in before])")
     env = dict(os.environ, PYTHONPATH=str(SRC))
     sample = str(next(p for p in all_samples() if p.name == "oren_nayar.fx"))
     r = subprocess.run([sys.executable, "-c", code, sample], capture_output=True, text=True, env=env, timeout=60)
