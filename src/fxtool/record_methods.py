@@ -693,16 +693,20 @@ def _m42(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
 # fxtool.ir.nodes.ShaderChoice
 def _m43(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     d_chosen = d[5]
-    def __init__(self, stage, array, index, choices, span, chosen=d_chosen):
+    d_value = d[6]
+    d_chosen_by = d[7]
+    def __init__(self, stage, array, index, choices, span, chosen=d_chosen, value=d_value, chosen_by=d_chosen_by):
         self.stage = stage
         self.array = array
         self.index = index
         self.choices = choices
         self.span = span
         self.chosen = chosen
+        self.value = value
+        self.chosen_by = chosen_by
     @recursive_repr
     def __repr__(self):
-        return f"{self.__class__.__qualname__}(stage={self.stage!r}, array={self.array!r}, index={self.index!r}, choices={self.choices!r}, span={self.span!r}, chosen={self.chosen!r})"
+        return f"{self.__class__.__qualname__}(stage={self.stage!r}, array={self.array!r}, index={self.index!r}, choices={self.choices!r}, span={self.span!r}, chosen={self.chosen!r}, value={self.value!r}, chosen_by={self.chosen_by!r})"
     return {'__init__': __init__, '__repr__': __repr__}
 
 # fxtool.ir.nodes.StateAssignment
@@ -1636,7 +1640,7 @@ METHODS = {
     'fxtool.ir.nodes.Return': ((False, True, False, False, (('span', '', True), ('value', '', True))), _m40),
     'fxtool.ir.nodes.Semantic': ((True, True, True, False, (('name', '', True), ('index', 'default', True), ('raw', 'default', True))), _m41),
     'fxtool.ir.nodes.ShaderBinding': ((False, True, False, False, (('stage', '', True), ('profile', '', True), ('function', '', True), ('args', '', True), ('span', '', True))), _m42),
-    'fxtool.ir.nodes.ShaderChoice': ((False, True, False, False, (('stage', '', True), ('array', '', True), ('index', '', True), ('choices', '', True), ('span', '', True), ('chosen', 'default', True))), _m43),
+    'fxtool.ir.nodes.ShaderChoice': ((False, True, False, False, (('stage', '', True), ('array', '', True), ('index', '', True), ('choices', '', True), ('span', '', True), ('chosen', 'default', True), ('value', 'default', True), ('chosen_by', 'default', True))), _m43),
     'fxtool.ir.nodes.StateAssignment': ((False, True, False, False, (('name', '', True), ('index', '', True), ('value', '', True), ('span', '', True), ('expr', 'default', True))), _m44),
     'fxtool.ir.nodes.Stmt': ((False, True, False, False, (('span', '', True),)), _m45),
     'fxtool.ir.nodes.Swizzle': ((False, True, False, False, (('type', '', True), ('span', '', True), ('base', '', True), ('indices', '', True), ('text', 'default', True))), _m46),
