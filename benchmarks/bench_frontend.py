@@ -103,7 +103,7 @@ def _clean_env() -> dict:
     return {k: v for k, v in os.environ.items() if k not in ("PYTHONDONTWRITEBYTECODE", "PYTHONPATH")}
 
 
-def run_times(cmds: list, runs: int, env=None) -> tuple:
+def run_times(cmds: list, runs: int, env=None, cwd=REPO) -> tuple:
     """Median wall and CPU (user + system, of the child processes) seconds of running `cmds` one after another.
     CPU time is less disturbed than wall time on a shared machine; both are printed."""
     import resource
@@ -111,7 +111,7 @@ def run_times(cmds: list, runs: int, env=None) -> tuple:
     def once():
         r0, t0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
         for c in cmds:
-            subprocess.run(c, capture_output=True, env=env, cwd=REPO)
+            subprocess.run(c, capture_output=True, env=env, cwd=cwd)
         r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         return time.perf_counter() - t0, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
     once()  # compiled modules and the OS file cache warm, as for a user's second run
@@ -139,27 +139,37 @@ def _shim():
 
 
 def cold_against_glslang(subcommands: list, runs: int, target: str = "target <= 1.5x") -> None:
-    """Cold `fxtool <subcommand> samples/oren_nayar.fx` against glslangValidator compiling the same VS and PS: the
-    console script of a fresh venv (how users run it), `python -m fxtool` from the source tree, and the `fxtool`
-    on PATH when that is a version manager's shim (reported apart: the shim's own time is not fxtool's)."""
-    sample = REPO / "samples" / "oren_nayar.fx"
+    """Cold `fxtool <subcommand> oren_nayar.fx` against glslangValidator compiling the same VS and PS: the console
+    script of a fresh venv (how users run it), `python -m fxtool` from the source tree, and the `fxtool` on PATH
+    when that is a version manager's shim (reported apart: the shim's own time is not fxtool's). Everything runs
+    in an empty temporary folder holding a copy of samples/oren_nayar.fx, as a user's effect with no
+    configuration file above it (inside this repository, lint would read fxtool's own pyproject.toml)."""
     bin_ = installed_fxtool()
     env = _clean_env()
     py = str(bin_ / "python")
-    print(f"cold start on {sample.relative_to(REPO)} (medians of {runs}; load average {os.getloadavg()[0]:.1f} on "
+    print(f"cold start on samples/oren_nayar.fx (medians of {runs}; load average {os.getloadavg()[0]:.1f} on "
           f"{os.cpu_count()} CPUs; wall ms / CPU ms):")
-    with tempfile.TemporaryDirectory() as d:
-        gl = glslang_cmds(sample, d)
-        base = run_times(gl, runs) if gl else None
-        if base:
-            print(f"  {'glslangValidator, HLSL front end, VS + PS':46s} {base[0] * 1e3:6.0f} / {base[1] * 1e3:4.0f}")
+    d = tempfile.mkdtemp(prefix="fxtool-cold-")
+    try:
+        _cold_in(Path(d), subcommands, runs, target, bin_, env, py)
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def _cold_in(d: Path, subcommands: list, runs: int, target: str, bin_: Path, env: dict, py: str) -> None:
+    sample = d / "oren_nayar.fx"
+    shutil.copy(REPO / "samples" / "oren_nayar.fx", sample)
+    gl = glslang_cmds(sample, str(d))
+    base = run_times(gl, runs, cwd=d) if gl else None
+    if base:
+        print(f"  {'glslangValidator, HLSL front end, VS + PS':46s} {base[0] * 1e3:6.0f} / {base[1] * 1e3:4.0f}")
     mods = "import fxtool.cli.reflect, fxtool.cli.common, fxtool.front.pipeline, fxtool.front.lower, fxtool.proc.reflect"
     floor = [("floor: python -c pass (venv interpreter)", [py, "-c", "pass"]),
              ("floor: + import reflect's modules", [py, "-c", mods]),
              ("floor: + load the parser", [py, "-c", mods + "; from fxtool.front.parser import get_parser; "
                                            "get_parser()"])]
     for label, cmd in floor:
-        w, c = run_times([cmd], runs, env)
+        w, c = run_times([cmd], runs, env, cwd=d)
         print(f"  {label:46s} {w * 1e3:6.0f} / {c * 1e3:4.0f}")
     shim = _shim()
     for sub in subcommands:
@@ -171,7 +181,7 @@ def cold_against_glslang(subcommands: list, runs: int, target: str = "target <= 
             ways.append((f"{shim} (version manager's shim)", [shim, *sub, str(sample)], env))
         print(f"  fxtool {' '.join(sub)}:")
         for label, cmd, e in ways:
-            w, c = run_times([cmd], runs, e)
+            w, c = run_times([cmd], runs, e, cwd=d)
             ratio = f"{w / base[0]:5.2f}x wall, {c / base[1]:5.2f}x CPU" if base else ""
             mark = f"   {target}" if label.startswith("venv") else ""
             print(f"    {label:44s} {w * 1e3:6.0f} / {c * 1e3:4.0f}   {ratio}{mark}")
