@@ -17,7 +17,7 @@ from helpers import CORPUS, corpus_defines, corpus_effects, corpus_plain
 
 GLSLANG = shutil.which("glslangValidator")
 EFFECTS = [p.relative_to(CORPUS).as_posix() for p, _ in corpus_effects()]
-# Passes with no programmable stage at all: D3D9's fixed function, diagnosed (G0101), not linked.
+# Passes with no programmable stage at all: D3D9's fixed function, diagnosed (G0107), not linked.
 FIXED_FUNCTION_ONLY = {("ConfigSystem/main.fx", "FFRenderScene", "P0")}
 
 
@@ -68,7 +68,7 @@ def test_every_pass_links_on_330(effects, tmp_path, rel):
         if (rel, tech, pass_name) in FIXED_FUNCTION_ONLY:
             with pytest.raises(FxError) as err:
                 emit_pass(effect, tech, pass_name, "330")
-            assert err.value.diagnostics[0].code == "G0101" and err.value.diagnostics[0].span.line > 1
+            assert err.value.diagnostics[0].code == "G0107" and err.value.diagnostics[0].span.line > 1
             continue
         prog = emit_pass(effect, tech, pass_name, "330")
         for stage, src in (("vert", prog.vertex), ("frag", prog.fragment)):

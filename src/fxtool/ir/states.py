@@ -62,14 +62,43 @@ _STATE_TYPES = {
 _PREFIXES = {"D3DCOLORWRITEENABLE": ("D3DCOLORWRITEENABLE_",), "D3DTADDRESS": ("D3DTADDRESS_", "D3DTADDRESS"),
              "D3DTSS_TCI": ("D3DTSS_TCI_",)}
 
-# Fixed-function states: a pass that sets one uses the D3D9 fixed-function pipeline for that part.
-FIXED_FUNCTION = {"colorop", "alphaop", "colorarg0", "colorarg1", "colorarg2", "alphaarg0", "alphaarg1",
-                  "alphaarg2", "resultarg", "texcoordindex", "texturetransformflags", "lighting", "worldtransform",
-                  "viewtransform", "projectiontransform", "texturetransform", "materialdiffuse", "materialambient",
-                  "materialspecular", "materialemissive", "materialpower", "lightenable", "lighttype",
-                  "lightdiffuse", "lightspecular", "lightambient", "lightposition", "lightdirection", "fogenable",
-                  "fogcolor", "fogstart", "fogend", "fogdensity", "texturefactor", "ambient", "specularenable",
-                  "normalizenormals", "colorvertex", "localviewer"}
+# Fixed-function states (lower case), by the stage they drive where a pass has no shader for it, and what for.
+# A state can drive both stages (fog: per vertex or per pixel; specular: computed by lighting, added after
+# texture blending).
+_FOG = ("fogenable", "fogcolor", "fogstart", "fogend", "fogdensity")
+FIXED_FUNCTION = {
+    "vertex": {
+        "transforms": ("worldtransform", "viewtransform", "projectiontransform", "vertexblend",
+                       "indexedvertexblendenable", "tweenfactor"),
+        "lighting": ("lighting", "ambient", "colorvertex", "localviewer", "normalizenormals", "specularenable",
+                     "diffusematerialsource", "specularmaterialsource", "ambientmaterialsource",
+                     "emissivematerialsource", "materialdiffuse", "materialambient", "materialspecular",
+                     "materialemissive", "materialpower", "lightenable", "lighttype", "lightdiffuse",
+                     "lightspecular", "lightambient", "lightposition", "lightdirection", "lightrange",
+                     "lightfalloff", "lightattenuation0", "lightattenuation1", "lightattenuation2", "lighttheta",
+                     "lightphi"),
+        "texture_coordinates": ("texcoordindex", "texturetransformflags", "texturetransform"),
+        "fog": _FOG + ("fogvertexmode", "rangefogenable"),
+        "points": ("pointsize", "pointsize_min", "pointsize_max", "pointscaleenable", "pointscale_a",
+                   "pointscale_b", "pointscale_c", "pointspriteenable"),
+        "clipping": ("clipping", "clipplaneenable", "clipplane"),
+    },
+    "pixel": {
+        "texture_stages": ("colorop", "colorarg0", "colorarg1", "colorarg2", "alphaop", "alphaarg0", "alphaarg1",
+                           "alphaarg2", "resultarg", "texturefactor", "constant", "bumpenvmat00", "bumpenvmat01",
+                           "bumpenvmat10", "bumpenvmat11", "bumpenvlscale", "bumpenvloffset"),
+        "textures": ("texture", "minfilter", "magfilter", "mipfilter", "addressu", "addressv", "addressw",
+                     "bordercolor", "maxanisotropy", "mipmaplodbias", "maxmiplevel", "srgbtexture"),
+        "fog": _FOG + ("fogtablemode",),
+        "shading": ("shademode", "specularenable"),
+    },
+}
+
+
+def fixed_function_group(stage: str, state: str) -> Optional[str]:
+    """What a state does for a stage's fixed function (`"lighting"` for LightType in "vertex"), or None."""
+    key = state.lower()
+    return next((g for g, names in FIXED_FUNCTION[stage].items() if key in names), None)
 
 
 def state_type(state: str) -> Optional[str]:

@@ -64,6 +64,67 @@ def shader_choices(p: N.Pass) -> dict:
             for stage, c in p.choices.items()}
 
 
+# What the application supplies for a stage a pass leaves to D3D9's fixed function (schema: docs/design.md).
+FIXED_FUNCTION_SUPPLIES = {
+    "vertex": ("D3D9 fixed-function vertex processing: the application transforms each vertex to clip space "
+               "(the transforms states, or vertices given already transformed), lights it into COLOR0/COLOR1 "
+               "(the lighting states) and makes the texture coordinates (texture_coordinates), producing the "
+               "outputs listed"),
+    "pixel": ("D3D9 fixed-function texture blending: each texture stage n combines Texture[n] with the "
+              "interpolated diffuse and specular colours as its ColorOp/ColorArg and AlphaOp/AlphaArg states say, "
+              "then fog is applied; the result is COLOR0"),
+}
+FIXED_FUNCTION_CAUSES = {
+    "null": "{state} = NULL in the pass",
+    "unset": ("the pass sets no {state}: the device's shader when the pass begins (D3DX keeps what an earlier "
+              "pass set; none: fixed function)"),
+}
+
+
+def fixed_function(p: N.Pass) -> dict:
+    """Each stage of `p` without a programmable shader (D3D9's fixed function), keyed "vertex"/"pixel": `cause`,
+    `application_supplies`, `outputs` (the semantics that stage must produce for the other one) and `states` (the
+    pass's fixed-function states that drive it, grouped: transforms, lighting, texture_stages, ...). Stages
+    with an asm shader or an indexed shader array are not fixed function (they are diagnosed where built)."""
+    from ..ir.states import fixed_function_group
+    from .interface import of_binding
+    out = {}
+    keys = {s.key for s in p.states}
+    for stage, state in (("vertex", "VertexShader"), ("pixel", "PixelShader")):
+        if getattr(p, stage + "_shader") is not None or stage in p.asm or stage in p.choices:
+            continue
+        groups: dict = {}
+        for s in p.states:
+            g = fixed_function_group(stage, s.name)
+            if g is not None:
+                groups.setdefault(g, {})[s.name + (f"[{s.index}]" if s.index is not None else "")] = _state(s)
+        if stage == "pixel":
+            outputs = ["COLOR0"]
+        elif p.pixel_shader is not None:
+            ins = of_binding(p.pixel_shader).inputs
+            outputs = ["POSITION0"] + [x.semantic for x in ins if x.sem is not None and
+                                       x.sem.name not in ("VPOS", "VFACE", "POSITION")]
+        else:  # for fixed-function texture blending: the colours and each stage's texture coordinates
+            outputs = ["POSITION0", "COLOR0"] + (["COLOR1"] if "specularenable" in keys else [])
+            outputs += [f"TEXCOORD{n}" for n in _texture_coordinate_sets(p)]
+        cause = FIXED_FUNCTION_CAUSES["null" if state.lower() in keys else "unset"].format(state=state)
+        out[stage] = {"cause": cause, "application_supplies": FIXED_FUNCTION_SUPPLIES[stage],
+                      "outputs": list(dict.fromkeys(outputs)), "states": groups}
+    return out
+
+
+def _texture_coordinate_sets(p: N.Pass) -> list:
+    """The texture coordinate sets a pass's fixed-function texture stages read: TexCoordIndex[n] (its low
+    bits), stage n where it is not set."""
+    from ..ir.states import fixed_function_group
+    stages = sorted({s.index or 0 for s in p.states if fixed_function_group("pixel", s.name) in
+                     ("texture_stages", "textures")})
+    index = {s.index or 0: s.value for s in p.states if s.key == "texcoordindex"}
+    sets = [index[n] & 0xFFFF if isinstance(index.get(n), int) and not isinstance(index.get(n), bool) else n
+            for n in stages]
+    return sorted(set(sets))
+
+
 def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
     """The reflection; `fixed`: the uniforms --set fixed (name -> value), listed under `fixed_uniforms`."""
     def ann(lst):
@@ -106,6 +167,9 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
                 passes[-1]["shader_choices"] = shader_choices(p)
             if p.asm:
                 passes[-1]["assembly"] = sorted(stage + "_shader" for stage in p.asm)
+            ff = fixed_function(p)
+            if ff:
+                passes[-1]["fixed_function"] = ff
         techniques.append({"name": t.name, "annotations": ann(t.annotations), "passes": passes})
 
     functions = []
@@ -153,6 +217,11 @@ def format_text(d: dict) -> str:
                     index = ch["index"]["ref"] if isinstance(ch["index"], dict) and "ref" in ch["index"] else "..."
                     out.append(f"      = {ch['array']}[{index}], index {ch['chosen']} ({ch['chosen_by']}) of: "
                                + "; ".join(call(c) if isinstance(c, dict) else str(c) for c in ch["choices"]))
+            for stage, ff in p.get("fixed_function", {}).items():
+                out.append(f"    {stage} stage: fixed function ({ff['cause']}); the application supplies "
+                           + ", ".join(ff["outputs"]))
+                for group, states in ff["states"].items():
+                    out.append(f"      {group}: " + ", ".join(states))
             for k, v in p["states"].items():
                 out.append(f"    {k} = {fmt(v)}")
     if d.get("entries"):

@@ -16,7 +16,7 @@ from ...ir.types import ArrayType, NumericType, SamplerType, StructType, Texture
 from ...proc.interface import Slot, of_binding
 from ...proc.namer import Namer, identifiers
 from ...proc.reach import binding_reach
-from ...proc.reflect import shader_choices
+from ...proc.reflect import fixed_function, shader_choices
 from ...proc.select import find_pass, find_technique
 from ...record import field, record, replace
 from . import intrinsics as I
@@ -29,6 +29,13 @@ G_UNSUPPORTED = "G0102"  # the target cannot express a construct
 G_SEMANTIC = "G0103"  # missing or unusable semantic on a shader input/output
 G_STAGE = "G0104"  # construct not allowed in this stage (discard in a vertex shader...)
 G_ASM = "G0106"  # shader assembly (asm blocks, vs.1.1 files)
+G_FIXED = "G0107"  # a pass with no programmable stage (fixed function only)
+# What the GLSL written for a fixed-function stage does (the reflection's fixed_function.<stage>.glsl_stand_in)
+STAND_IN = {"vertex": "the vertex shader written passes the POSITION0 attribute through as the clip-space "
+                      "position and every pixel-shader input from the attribute of the same semantic: feed "
+                      "those attributes with what the fixed function would compute (the outputs listed)",
+            "pixel": "the fragment shader written outputs the COLOR0 varying (white without one): the "
+                     "texture-stage blending is not reproduced"}
 
 MATRIX_CONVENTION = ("An HLSL floatRxC is a GLSL matRxC (R columns of C rows) holding the transpose: GLSL column i "
                      "is HLSL row i. Upload a matrix as the HLSL rows in order (row 0 first, the HLSL value's "
@@ -134,7 +141,9 @@ class GlslGenerator:
                 raise fail(G_SELECT, f"'{ch.array.name}[...]' selects no {stage} shader for the index value "
                            f"{ch.value!r} (the array has {len(ch.choices)} elements)", ch.span)
         if self.vs is None and self.ps is None:
-            raise fail(G_SELECT, f"pass '{pass_.name}' of technique '{technique.name}' has no shaders", pass_.span)
+            raise fail(G_FIXED, f"pass '{pass_.name}' of technique '{technique.name}' has no programmable stage "
+                       "(D3D9 fixed function only): no GLSL to write; `fxtool reflect` lists the fixed-function "
+                       "states the application draws it with", pass_.span)
         self.vs_iface = _interface(self.vs) if self.vs else None
         self.ps_iface = _interface(self.ps) if self.ps else None
         self.vs_in, self.vs_out = (self.vs_iface.inputs, self.vs_iface.outputs) if self.vs else ([], [])
@@ -230,6 +239,7 @@ class GlslGenerator:
                 outputs.append({"semantic": s.semantic, "name": "gl_FragDepth", "location": None})
         states = {s.name: _state_value(s.value) for s in self.pass_.states
                   if s.key not in ("vertexshader", "pixelshader")}
+        fixed = fixed_function(self.pass_)
         return {
             "target": t.name, "version": t.directive, "technique": self.technique.name, "pass": self.pass_.name,
             "vertex_entry": self.vs.function.name if self.vs else None,
@@ -243,6 +253,8 @@ class GlslGenerator:
             "sampler_binding": "set each sampler uniform to its unit",
             "notes": vs_writer.notes + ps_writer.notes,
             **({"shader_choices": shader_choices(self.pass_)} if self.pass_.choices else {}),
+            **({"fixed_function": {st: dict(ff, glsl_stand_in=STAND_IN[st]) for st, ff in fixed.items()}}
+               if fixed else {}),
         }
 
 
