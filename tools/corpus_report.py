@@ -2,8 +2,10 @@
 
 For every effect: does it load; how many of its passes become GLSL 330 that glslangValidator accepts and that
 links in Mesa (moderngl EGL) with gl_Position written; how many passes are written on 100es. For every plain
-shader file (.vsh/.psh): which stage entries transpile and validate, or the diagnostic. Prints a per-file table
-and the summary line `effects L/T load, passes P/Q link`.
+shader file (.vsh/.psh): which stage entries transpile and validate, or the diagnostic. Prints a per-file table,
+the summary line `effects L/T load, passes P/Q link`, and every construct still unsupported per target (330,
+100es; also effects that do not load and plain files), grouped by diagnostic code and construct from the
+diagnostics themselves, with the number of corpus files and passes that use it.
 
     python tools/corpus_report.py [--failures] [--json OUT]
 """
@@ -60,10 +62,10 @@ def _first(diags) -> str:
 
 def report_effect(ctx, path: str, workdir: str) -> dict:
     import fxtool
-    from fxtool.back.glsl import emit_effect
+    from fxtool.back.glsl import emit_pass
     from fxtool.diagnostics import FxError
     rel = os.path.relpath(path, CORPUS)
-    row = {"file": rel, "loads": False, "passes": 0, "linked": 0, "es100": 0, "failures": []}
+    row = {"file": rel, "loads": False, "passes": 0, "linked": 0, "es100": 0, "failures": [], "unsupported": []}
     try:
         effect = fxtool.load(path, defines=corpus_defines(path))
     except FxError as e:
@@ -75,26 +77,66 @@ def report_effect(ctx, path: str, workdir: str) -> dict:
     row["loads"] = True
     row["passes"] = sum(len(t.passes) for t in effect.techniques)
     for target in ("330", "100es"):
-        errors: list = []
-        try:
-            programs = emit_effect(effect, target, errors=errors)
-        except FxError:
-            programs = []
-        except Exception as e:
-            row["failures"].append((target, f"CRASH {type(e).__name__}: {e}"))
-            continue
-        if target == "100es":
-            row["es100"] = len(programs)
-            continue
-        for d in errors:
-            row["failures"].append((target, _first([d])))
-        for p in programs:
-            why = check_program(ctx, p, workdir)
-            if why:
-                row["failures"].append((target, f"{p.technique}.{p.pass_name}: {why}"))
-            else:
-                row["linked"] += 1
+        for tech in effect.techniques:
+            for p in tech.passes:
+                where = f"{tech.name}.{p.name}"
+                try:
+                    prog = emit_pass(effect, tech.name, p.name, target)
+                except FxError as e:
+                    for d in e.diagnostics:
+                        row["failures"].append((target, _first([d])))
+                        row["unsupported"].append((target, d.code, reason(d.message), where))
+                    continue
+                except Exception as e:
+                    row["failures"].append((target, f"{where}: CRASH {type(e).__name__}: {e}"))
+                    row["unsupported"].append((target, "CRASH", type(e).__name__, where))
+                    continue
+                if target == "100es":
+                    row["es100"] += 1
+                    continue
+                why = check_program(ctx, prog, workdir)
+                if why:
+                    row["failures"].append((target, f"{where}: {why}"))
+                    row["unsupported"].append((target, "REJECTED", why.split(":")[0], where))
+                else:
+                    row["linked"] += 1
     return row
+
+
+def reason(message: str) -> str:
+    """A diagnostic message as the construct it names: without the target (`... cannot be expressed in GLSL
+    100es`), the explanation after a colon, and the names of passes, techniques and entries ('…'); the types
+    a G0102 names stay (`the non-square matrix type 'float4x3'`)."""
+    import re
+    m = re.match(r"(.*) cannot be expressed in GLSL \S+$", message)
+    if m:
+        return m.group(1)
+    parts = message.split(": ")
+    head = parts[1] if re.fullmatch(r"'[^']*'", parts[0]) and len(parts) > 1 else parts[0]  # `'vs.1.1': this is`
+    return re.sub(r"'[^']*'", "'…'", head)
+
+
+def unsupported_table(rows, plain) -> list:
+    """(target, code, construct, files, passes) for every diagnostic kind the corpus gives, most passes first:
+    per GLSL target the passes not written (or rejected by glslangValidator/Mesa), `load` for effects that do
+    not load, `plain` for plain shader files."""
+    groups: dict = {}
+    for r in rows:
+        for target, code, why, where in r["unsupported"]:
+            g = groups.setdefault((target, code, why), [set(), set()])
+            g[0].add(r["file"])
+            g[1].add((r["file"], where))
+        for kind, why in r["failures"]:
+            if kind == "load":
+                code, _, msg = why.partition(" ")
+                groups.setdefault(("load", code, reason(msg.partition(": ")[2] or msg)), [set(), set()])[0].add(r["file"])
+    for r in plain:
+        for _, why in r["failures"]:
+            code, _, msg = why.partition(" ")
+            groups.setdefault(("plain", code, reason(msg.partition(": ")[2] or msg)), [set(), set()])[0].add(r["file"])
+    order = {"330": 0, "100es": 1, "load": 2, "plain": 3}
+    return sorted(((t, c, w, len(f), len(p)) for (t, c, w), (f, p) in groups.items()),
+                  key=lambda x: (order.get(x[0], 9), -x[4], -x[3], x[1], x[2]))
 
 
 def report_plain(path: str, workdir: str) -> dict:
@@ -167,9 +209,19 @@ def main(argv=None) -> int:
                 print(f"  {r['file']} [{where}] {why}")
                 kinds[why.split(" ")[0] if not why.startswith("CRASH") else why[:60]] += 1
         print("by kind:", ", ".join(f"{k} x{n}" for k, n in kinds.most_common()))
+    table = unsupported_table(rows, plain)
+    print("\nunsupported constructs (grouped from the diagnostics; corpus files and passes using each):")
+    cw = max([len(w) for _, _, w, _, _ in table] + [9])
+    print(f"  {'target':<6}  {'code':<8}  {'construct':<{cw}}  files  passes")
+    for target, code, why, files, passes in table:
+        print(f"  {target:<6}  {code:<8}  {why:<{cw}}  {files:>5}  {passes if target in ('330', '100es') else '':>6}")
+    if not table:
+        print("  none")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
-            json.dump({"effects": rows, "plain": plain}, f, indent=1)
+            json.dump({"effects": rows, "plain": plain, "unsupported": [
+                {"target": t, "code": c, "construct": w, "files": nf, "passes": np_} for t, c, w, nf, np_ in table]},
+                f, indent=1)
     print(f"effects {loaded}/{len(rows)} load, passes {linked}/{total} link "
           f"({es} written on 100es; plain shader entries {po}/{pe} validate)")
     return 0

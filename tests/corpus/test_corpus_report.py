@@ -1,0 +1,79 @@
+"""tools/corpus_report.py's section of unsupported constructs: grouped from the diagnostics the passes give (code
+and construct), with the files and passes counted, per target. Checked on a few corpus files against what
+emit_pass itself raises for each pass."""
+import importlib.util
+import shutil
+
+import pytest
+
+import fxtool
+from fxtool.back.glsl import emit_pass
+from fxtool.diagnostics import FxError
+from gl_util import egl_context
+from helpers import CORPUS, REPO, corpus_defines
+
+FILES = ["ConfigSystem/main.fx", "SkinnedMesh/skinnedmesh.fx", "DepthOfField/DepthOfField.fx"]
+PLAIN = ["SkinnedMesh/skinmesh1.vsh", "SkinnedMesh/skinmesh2.vsh", "HLSLwithoutEffects/HLSLwithoutEffects.vsh"]
+
+
+@pytest.fixture(scope="module")
+def report():
+    spec = importlib.util.spec_from_file_location("corpus_report_tool", REPO / "tools" / "corpus_report.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.fixture(scope="module")
+def table(report, tmp_path_factory):
+    if shutil.which("glslangValidator") is None:
+        pytest.skip("glslangValidator not installed")
+    work = str(tmp_path_factory.mktemp("report"))
+    rows = [report.report_effect(egl_context(), str(CORPUS / f), work) for f in FILES]
+    plain = [report.report_plain(str(CORPUS / f), work) for f in PLAIN]
+    return report.unsupported_table(rows, plain)
+
+
+def _expected(report):
+    """(target, code, construct) -> (files, passes), from emit_pass on every pass of FILES."""
+    out: dict = {}
+    for rel in FILES:
+        effect = fxtool.load(CORPUS / rel, defines=corpus_defines(rel))
+        for t in effect.techniques:
+            for p in t.passes:
+                for target in ("330", "100es"):
+                    try:
+                        emit_pass(effect, t.name, p.name, target)
+                    except FxError as e:
+                        for d in e.diagnostics:
+                            f, ps = out.setdefault((target, d.code, report.reason(d.message)), (set(), set()))
+                            f.add(rel)
+                            ps.add((rel, t.name, p.name))
+    return {k: (len(f), len(p)) for k, (f, p) in out.items()}
+
+
+def test_unsupported_constructs_are_counted_from_the_diagnostics(report, table):
+    got = {(t, c, w): (f, p) for t, c, w, f, p in table if t in ("330", "100es")}
+    assert got == _expected(report)
+    # what these files hold, by hand: FFRenderScene.P0 has no shader (both targets); skinnedmesh's bone palette
+    # and DepthOfField's float4x3 are non-square matrices, which 100es cannot declare
+    assert got[("330", "G0107", "pass '…' of technique '…' has no programmable stage (D3D9 fixed function only)")] \
+        == (1, 1)
+    files, passes = got[("100es", "G0102", "the non-square matrix type 'float4x3'")]
+    assert files == 2 and passes >= 2
+
+
+def test_plain_files_and_order(table):
+    plain = [r for r in table if r[0] == "plain"]
+    assert plain == [("plain", "E0007", "this is a shader-assembly file; fxtool reads HLSL only", 2, 0)]
+    order = [r[0] for r in table]
+    assert order == sorted(order, key=["330", "100es", "load", "plain"].index)
+    per_target = [r for r in table if r[0] == "100es"]
+    assert [r[4] for r in per_target] == sorted((r[4] for r in per_target), reverse=True)
+
+
+def test_reason(report):
+    assert report.reason("the non-square matrix type 'float4x3' cannot be expressed in GLSL 100es") \
+        == "the non-square matrix type 'float4x3'"
+    assert report.reason("pass 'P0' of technique 'X' has no programmable stage (fixed): more") \
+        == "pass '…' of technique '…' has no programmable stage (fixed)"
