@@ -139,7 +139,7 @@ def test_renaming_is_deterministic_and_reflected():
 
 def test_compile_arguments_specialize_the_entry():
     p = emit_pass(fxtool.load(os.path.join(SAMPLES, "point_lights.fx")), "vertex_lit_1", "p0")
-    assert "const int light_count = 1;" in p.vertex
+    assert "const float light_count = 1.0;" in p.vertex  # SM 2/3 ints are floats
     assert "const bool use_specular = true;" in p.vertex
 
 

@@ -11,6 +11,7 @@ from fxtool.diagnostics import FxError
 
 PS = "float4 main() : COLOR {{ {} }}\n"
 VS_PASS = ("\ntechnique t {{ pass p {{ VertexShader = compile vs_3_0 {}(); }} }}\n")
+PS_PASS = ("technique t {{ pass p {{ PixelShader = compile {} {}(); }} }}\n")
 
 # (id, source, expected code, 1-based line of the diagnostic)
 INVALID = [
@@ -106,6 +107,18 @@ INVALID = [
      "E0222", 1),
     ("int_compound_division_by_zero", PS.format("int a = 3; a /= 0; return a;"), "E0222", 1),
     ("int_division_by_folded_zero", "static const int Z = 2 - 2;\n" + PS.format("return 4 / Z;"), "E0222", 2),
+    # ---- bitwise operators need SM 4 integers: fxc rejects them for SM 1-3 targets ("bitwise operations not
+    # supported on legacy targets"); the profile is the compile statement's
+    ("bitwise_and_in_ps_3_0", "float4 ps(float4 c : COLOR0) : COLOR {\n int a = (int)c.x; return a & 3; }\n"
+     + PS_PASS.format("ps_3_0", "ps"), "E0224", 2),
+    ("shift_in_helper_of_vs_2_0", "int twice(int x) {\n return x << 1; }\n"
+     "float4 vs(float4 p : POSITION) : POSITION { return p * twice(2); }\n" + VS_PASS.format("vs"), "E0224", 2),
+    ("bitwise_not_in_ps_2_0", "float4 ps(float4 c : COLOR0) : COLOR {\n return ~(int)c.x; }\n"
+     + PS_PASS.format("ps_2_0", "ps"), "E0224", 2),
+    ("compound_or_in_ps_2_a", "float4 ps(float4 c : COLOR0) : COLOR { int m = 1;\n m |= 4; return m; }\n"
+     + PS_PASS.format("ps_2_a", "ps"), "E0224", 2),
+    ("xor_in_compile_argument", "float4 ps(uniform int k) : COLOR { return k; }\n"
+     "technique t { pass p {\n PixelShader = compile ps_3_0 ps(5 ^ 1); } }\n", "E0224", 3),
     # ---- type mismatches
     ("no_conversion_struct_to_float", "struct S { float a; };\n" + PS.format("S s = { 1 }; float f = s; return f;"),
      "E0204", 2),
@@ -137,3 +150,20 @@ def test_every_rejection_class_has_three_cases():
     for _, _, code, _ in INVALID:
         counts[code] = counts.get(code, 0) + 1
     assert all(n >= 3 for n in counts.values()), counts
+
+
+BITWISE_PS = "float4 ps(float4 c : COLOR0) : COLOR { int a = (int)c.x; return (a & 3) + (a << 1); }\n"
+
+
+def test_bitwise_operators_compile_for_sm4_profiles():
+    """The same code is accepted where the profile has integers (ps_4_0), and a plain shader file, which has
+    no profile of its own, loads; `fxtool glsl --ps` then checks it against --ps-profile (default ps_3_0)."""
+    fxtool.loads(BITWISE_PS + PS_PASS.format("ps_4_0", "ps"), filename="sm4.fx")
+    from fxtool.back.glsl.generator import emit_stages
+    plain = fxtool.loads(BITWISE_PS, filename="plain.hlsl")
+    with pytest.raises(FxError) as e:
+        emit_stages(plain, ps="ps")
+    assert [d.code for d in e.value.diagnostics] == ["E0224"] and e.value.diagnostics[0].span.line == 1
+    assert " & " in emit_stages(plain, ps="ps", ps_profile="ps_4_0").fragment
+    # (6 & 3) + (6 << 1) = 2 + 12
+    assert plain.compile_numpy("ps")({"COLOR0": [[6.0, 0, 0, 0]]})["COLOR0"][0][0] == 14

@@ -124,8 +124,22 @@ CASES = [
     ("int_division_forms", "int a = -9; int2 v = int2(7, -7); int big = 1000001;\n",
      "int q = a; q /= 2; int2 w = v / int2(-2, 2); return float4(q, w, big / 3 - 333000);", (-4, -3, -3, 333), (), GL),
     # SM2/3 holds ints in float32 registers: 16777217 is 16777216, and INT_MAX + 1 does not wrap (2^31).
+    # (the GLSL backend holds ints in floats too, so Mesa draws the same values: docs/language.md)
     ("int_large_values", "int i = 16777217; int m = 2147483647;\n",
-     "return float4(i - 16777216, (m + 1) / 1024.0 - 2097152, 0, 0);", (0, 0, 0, 0), (), NP),  # GLSL ints are int32
+     "return float4(i - 16777216, (m + 1) / 1024.0 - 2097152, 0, 0);", (0, 0, 0, 0), (), GL),
+    # ... and overflow does not wrap: (2^31 - 1) * 2 is 2^32 (float32), 2^31 + 2^31 too; an int32 would wrap to -2.
+    ("int_overflow_does_not_wrap", "int m = 2147483647;\n",
+     "int p = m * 2; int s = m + m; return float4(p / 65536.0 / 65536.0, s / 65536.0 / 65536.0, p > 0, 0);",
+     (1, 1, 1, 0), (), GL),
+    # Division of large values divides the float32 operands and rounds the quotient to float32 before truncating:
+    # 33554433 is 33554432 (2^25), / 3 = 11184810.67, which rounds to 11184811 (float32 spacing 1 above 2^23);
+    # -33554435 is -33554436 (spacing 4 there), / 1000 = -33554.436 -> -33554; a + 1 rounds back to 2^25.
+    ("int_division_large", "int a = 33554433; int b = -33554435;\n",
+     "return float4(a / 3 - 11184000, b / 1000, (a + 1) / 2 - 16777000, 0);", (811, -33554, 216, 0), (), GL),
+    # % of large negatives keeps the dividend's sign: fmod(-33554436, 1000) = -436, fmod(-16777217 -> -16777216,
+    # 7) = -16777216 + 7 * 2396745 = -1.
+    ("int_modulo_large_negative", "int a = -33554435; int b = -16777217;\n",
+     "return float4(a % 1000, b % 7, (-a) % -1000, 0);", (-436, -1, 436, 0), (), GL),
     # Integer % keeps the sign of the dividend: -7 % 2 = -1, 7 % -2 = 1.
     ("int_modulo_negative", "int a = -7; int b = 2;\n", "return float4(a % b, -a % -b, 7 % -2, 9 % 4);",
      (-1, 1, 1, 1), (), GL),
@@ -187,6 +201,25 @@ CASES = [
     ("switch_in_loop_continue", "",
      "float r = 0; [loop] for (int i = 0; i < 4; i++) { [branch] switch (i) { case 0: r += 1; break;"
      "case 1: continue; default: r += 10; } r += 100; } return float4(r, 0, 0, 0);", (321, 0, 0, 0), (), GL),
+    # A `break` ends the switch wherever it stands in a case: a taken early break skips the rest of its case and
+    # the fall-through (r = 1), ...
+    ("switch_early_break_taken", "int x = 1;\n",
+     "float r = 0; switch (x) { case 1: r = 1; if (r > 0) break; r = 5; case 2: r += 10; break; }"
+     "return float4(r, 0, 0, 0);", (1, 0, 0, 0), (), GL),
+    # ... one not taken lets the case go on and fall through: 1 + 5, then case 2's + 10 = 16.
+    ("switch_early_break_not_taken", "int x = 1; float y = 0;\n",
+     "float r = 0; switch (x) { case 1: r = 1; if (y > 0) break; r += 5; case 2: r += 10; break; default: r = 100; }"
+     "return float4(r, 0, 0, 0);", (16, 0, 0, 0), (), GL),
+    # ... a break nested in a block of `default` (x = 7: 9 + 1, no fall-through; x = 4: 9 + 2, then case 3's + 3).
+    ("switch_nested_break_in_default", "int x = 7; int z = 4;\n",
+     "float r = 0; float q = 0;"
+     "switch (x) { case 1: r = 1; break; default: r = 9; { if (x > 5) { r += 1; break; } r += 2; } case 3: r += 3; }"
+     "switch (z) { case 1: q = 1; break; default: q = 9; { if (z > 5) { q += 1; break; } q += 2; } case 3: q += 3; }"
+     "return float4(r, q, 0, 0);", (10, 14, 0, 0), (), GL),
+    # ... while a break inside a loop in a case ends the loop only: 3 iterations, then + 100.
+    ("switch_loop_break_is_the_loops", "int x = 2;\n",
+     "float r = 0; switch (x) { case 2: for (int i = 0; i < 10; i++) { if (i == 3) break; r += 1; } r += 100;"
+     "break; case 3: r = -1; } return float4(r, 0, 0, 0);", (103, 0, 0, 0), (), GL),
     # precise, row_major/column_major (register packing only), snorm/unorm (range hints) change no value here.
     ("modifiers_keep_values", "row_major float2x2 R = { 1, 2, 3, 4 }; column_major float2x2 C = { 1, 2, 3, 4 };\n",
      "precise float p = 0.5; snorm float s = -0.5; unorm float u = 0.25;"

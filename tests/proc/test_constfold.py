@@ -1,5 +1,6 @@
-"""proc/constfold: compile-time values of small expressions, expectations computed by hand from HLSL's rules
-(32-bit integers that wrap, C's truncating division and remainder, fmod for float %)."""
+"""proc/constfold: compile-time values of small expressions, expectations computed by hand from HLSL's rules as
+SM 2/3 runs them (ints are float32 values: no wrap, rounding above 2^24; division truncated toward zero, the
+remainder with the dividend's sign, fmod for float %)."""
 import pytest
 
 import fxtool
@@ -23,9 +24,18 @@ CASES = [
     ("static const int v = 7 % -3;", 1),
     ("static const float v = -7.5 % 2;", -1.5),  # fmod(-7.5, 2)
     ("static const float v = 7.5 % 2;", 1.5),
-    ("static const int v = 2147483647 + 1;", -2147483648),  # 32-bit wrap
-    ("static const uint v = 0 - 1;", 4294967295),           # int -1 converted to uint
-    ("static const uint v = -(uint)1;", 4294967295),
+    # SM 2/3 has no integers: an int is a float32 register, so INT_MAX is 2^31 and INT_MAX + 1 does not wrap
+    ("static const int v = 2147483647 + 1;", 2147483648),
+    ("static const int v = 2147483647 * 2;", 4294967296),
+    ("static const int v = 16777217;", 16777216),           # 2^24 + 1 is not a float32
+    ("static const int v = 16777216 + 1;", 16777216),       # float32 addition rounds to even
+    ("static const int v = 16777215 + 1;", 16777216),       # exact below 2^24
+    ("static const int v = 1000001 / 3;", 333333),          # 333333.67 truncated
+    ("static const int v = -16777219 / 2;", -8388610),      # -16777220 (float32) / 2
+    ("static const uint v = 0 - 1;", -1),                   # a uint is a float register too: no wrap
+    ("static const uint v = -(uint)1;", -1),
+    ("static const int v = 5 & 3;", 1),                      # bitwise operators work on 32-bit integers
+    ("static const int v = 1 << 33;", 2),                    # the shift count is taken mod 32
     ("static const int v = ~5;", -6),
     ("static const bool v = 2 < 3;", True),
     ("static const bool v = 2 == 3;", False),
@@ -51,6 +61,7 @@ def test_folds_by_hand(src, expected):
     "static float s = 1; static const float v = s + 1;",   # static but not const: code may change it
     "static const float v = 1.0 / 0;",
     "static const int v = (int)(1e300 * 1e300);",           # an infinite float has no int value
+    "static const int v = 2000000000 * 2000000000 * 2000000000 * 2000000000 * 2000000000;",  # float32 overflow
 ])
 def test_not_constant(src):
     assert folded(src)["v"] == (None, None)
@@ -64,7 +75,7 @@ def test_initializer_lists_fold_only_in_static_value():
 
 def test_cast_scalar():
     assert cast_scalar(3.7, "int") == 3 and cast_scalar(-3.7, "int") == -3
-    assert cast_scalar(-1, "uint") == 4294967295 and cast_scalar(4294967296 + 5, "int") == 5
+    assert cast_scalar(-1, "uint") == -1 and cast_scalar(4294967296 + 5, "int") == 4294967296
     assert cast_scalar(0, "bool") is False and cast_scalar(2, "float") == 2.0
     assert cast_scalar(float("inf"), "int") is None and cast_scalar(float("nan"), "uint") is None
 
@@ -90,3 +101,17 @@ def test_fold_agrees_with_the_numpy_runtime():
                             f"static const int m = a % b; static const int d = a / b;"
                             f"static const float f = {float(a)} % {float(b)};")
         assert row[0] == folded_row["m"][0] and row[1] == folded_row["d"][0] and row[2] == folded_row["f"][0]
+
+
+def test_large_ints_fold_as_the_numpy_runtime_computes():
+    """Folding and the NumPy runtime agree where float32 ints round: the same expressions on uniforms."""
+    import numpy as np
+    exprs = ["a + 1", "a * 3", "a / 3", "a % 7", "-a / 2"]
+    src = ("int a;\nfloat4 ps_main() : COLOR { return float4(" + ", ".join(exprs[:4]) + "); }\n"
+           "float4 ps_neg() : COLOR { return " + exprs[4] + "; }\n")
+    e = fxtool.loads(src, filename="big.fx")
+    for a in (16777217, 16777219, 2147483647, -33554435):
+        got = list(e.compile_numpy("ps_main")({}, {"a": a}, n=1)["COLOR0"][0])
+        got.append(e.compile_numpy("ps_neg")({}, {"a": a}, n=1)["COLOR0"][0][0])
+        folded_vals = [folded(f"static const int a = {a}; static const int v = {x};")["v"][0] for x in exprs]
+        assert folded_vals == got, (a, folded_vals, got)

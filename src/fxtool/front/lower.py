@@ -13,7 +13,8 @@ from ..ir import nodes as N
 from ..ir.semantics import parse_semantic
 from .parser import E_LEXICAL
 from ..proc.flow import always_exits
-from ..proc.constfold import cast_scalar as _cast_literal, const_value, static_value
+from ..proc.constfold import cast_scalar as _cast_literal, const_value, dword_value, static_value
+from ..proc.profiles import first_reachable, profile_error
 from ..proc.select import select_choice
 from ..ir.types import (BOOL, ERROR, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, StructField, StructType, TextureType, Type, parse_builtin, promote, vector)
 
@@ -43,7 +44,6 @@ E_BAD_STMT = "E0213"
 E_RECURSION = "E0220"
 E_VS_DISCARD = "E0221"
 E_DIV_ZERO = "E0222"
-E_SWITCH_BREAK = "E0223"
 _UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
 _QUOTED = re.compile(r"'(\w+)'")
 E_STATE = "E0214"
@@ -65,6 +65,7 @@ class Lowerer:
         self.loop_depth = 0
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
         self.temps = 0
+        self.bindings: list = []  # every compile <profile> entry(...), checked against its profile at the end
         self.hoisted: set = set()  # ids of for-init variables used after their loop
         self.written_uniforms: dict = {}  # id -> uniform globals that functions write (W0004)
         # plain shader files (.vsh/.psh/.hlsl) are not effects: a write to a uniform is an error there
@@ -136,6 +137,7 @@ class Lowerer:
                 handler(item)
         self.check_recursion()
         self.check_vertex_discards()
+        self.check_profiles()
         self.copy_written_uniforms()
         self.effect.warnings = self.warnings
         self.effect.files = self.pre.files
@@ -179,11 +181,24 @@ class Lowerer:
                 if b is None or b.function is None or id(b.function) in seen:
                     continue
                 seen.add(id(b.function))
-                site = _find_discard(b.function, set())
+                site = first_reachable(b.function, _is_discard)
                 if site is not None:
                     what = "discard" if isinstance(site, N.Discard) else "clip"
                     self.error(E_VS_DISCARD, f"'{what}' in vertex shader '{b.function.name}' (only pixel shaders "
                                              "can discard)", site.span)
+
+    def check_profiles(self):
+        """What each `compile <profile> entry(...)` cannot compile for its profile (proc/profiles.py)."""
+        seen: set = set()
+        for b in self.bindings:
+            key = (id(b.function), b.profile)
+            if key in seen:
+                continue
+            seen.add(key)
+            err = profile_error(b.function, b.profile, b.args)
+            if err is not None and not any(d.span == err.diagnostics[0].span and d.code == err.diagnostics[0].code
+                                           for d in self.diags):
+                self.diags.extend(err.diagnostics)
 
     def copy_written_uniforms(self) -> None:
         """Each uniform a function writes (W0004) gets a static copy initialized from it; the functions read
@@ -345,7 +360,7 @@ class Lowerer:
             return e.value if isinstance(e, N.Literal) else None
         if isinstance(ty, NumericType) and isinstance(e.type, NumericType):
             e = self.convert(e, ty, explicit=True)
-        val = static_value(e)
+        val = dword_value(e) if isinstance(e.type, NumericType) and e.type.is_scalar else static_value(e)
         if val is None:
             self.error(E_CONST, "annotation value must be a constant expression", e.span)
         return val
@@ -618,7 +633,8 @@ class Lowerer:
     def switch(self, t: Tree) -> N.Stmt:
         """`switch` lowered to an if-chain with C fall-through: a flag `go` turns on at the matching label (or at
         `default` when no label matches) and stays on through later groups until a `break` ends the switch.
-        Each group runs under `if (go)`; a group that ends in `break` switches the rest off."""
+        Each group runs under `if (go)`; a `break` switches `go` off, and what follows a statement that can
+        break runs under `if (go)` too (an early break skips the rest of its case and the later groups)."""
         sp = self.span(t)
         sel = self.expr(t.children[1])
         if sel.type is ERROR:
@@ -674,13 +690,7 @@ class Lowerer:
                 default = N.Literal(BOOL, sp, True) if none is None else N.Unary(BOOL, sp, "!", none)
                 cond = default if cond is None else N.Binary(BOOL, sp, "||", cond, default)
             out.append(N.If(sp, cond, set_go(True), None))
-            ends = bool(stmts) and isinstance(stmts[-1], N.Break)
-            if ends:
-                stmts = stmts[:-1] + [set_go(False)]
-            for s in stmts:
-                for node in _switch_breaks(s):
-                    self.error(E_SWITCH_BREAK, "'break' inside a switch case must be its last statement "
-                                               "(an earlier break is not supported)", node.span)
+            stmts = _lower_breaks(stmts, lambda: set_go(False), lambda: ref(go_var))
             out.append(N.If(sp, ref(go_var), N.Block(sp, stmts), None))
         return N.Block(sp, out)
 
@@ -914,7 +924,7 @@ class Lowerer:
                 return st
         e = self.expr(node)
         st.expr = e
-        v = const_value(e)
+        v = dword_value(e)
         if isinstance(e, N.VarRef):  # `(g_ref)`: a uniform reference
             v = e.var
         st.value = v if v is not None else e
@@ -1038,7 +1048,9 @@ class Lowerer:
             if a.type is not ERROR and bad is not None:
                 self.error(E_CONST, "a compile argument cannot assign (it is evaluated when the shader runs)",
                            bad.span)
-        return N.ShaderBinding(stage or "vertex", profile, chosen, conv, sp)
+        binding = N.ShaderBinding(stage or "vertex", profile, chosen, conv, sp)
+        self.bindings.append(binding)
+        return binding
 
     # ------------------------------------------------------------------ expressions
     def bad(self, sp: Span, *parts) -> N.Expr:
@@ -1539,19 +1551,8 @@ def _type_token(struct_def: Tree) -> Token:
                  name.end_pos)
 
 
-def _find_discard(fn: N.Function, done: set):
-    """The first `discard` or `clip` that a call of `fn` can reach, or None."""
-    if id(fn) in done or fn.body is None:
-        return None
-    done.add(id(fn))
-    for n in N.walk(fn.body):
-        if isinstance(n, N.Discard) or (isinstance(n, N.IntrinsicCall) and n.name == "clip"):
-            return n
-        if isinstance(n, N.Call):
-            found = _find_discard(n.function, done)
-            if found is not None:
-                return found
-    return None
+def _is_discard(n) -> bool:
+    return isinstance(n, N.Discard) or (isinstance(n, N.IntrinsicCall) and n.name == "clip")
 
 
 def _switch_breaks(s):
@@ -1565,6 +1566,36 @@ def _switch_breaks(s):
         yield from _switch_breaks(s.then)
         if s.otherwise is not None:
             yield from _switch_breaks(s.otherwise)
+
+
+def _lower_breaks(stmts: list, stop, go) -> list:
+    """A switch case's statements with each `break` that ends the switch replaced by `stop()` (go = false):
+    what follows a break is dropped, what follows a statement that may break runs under `if (go())`."""
+    out = []
+    for i, s in enumerate(stmts):
+        if isinstance(s, N.Break):
+            out.append(stop())
+            return out
+        if next(_switch_breaks(s), None) is None:
+            out.append(s)
+            continue
+        out.append(_lower_break_stmt(s, stop, go))
+        rest = _lower_breaks(stmts[i + 1:], stop, go)
+        if rest:
+            out.append(N.If(s.span, go(), N.Block(s.span, rest), None))
+        return out
+    return out
+
+
+def _lower_break_stmt(s, stop, go):
+    if isinstance(s, N.Break):
+        return stop()
+    if isinstance(s, N.Block):
+        return N.Block(s.span, _lower_breaks(s.stmts, stop, go))
+    if isinstance(s, N.If):
+        otherwise = None if s.otherwise is None else _lower_break_stmt(s.otherwise, stop, go)
+        return N.If(s.span, s.cond, _lower_break_stmt(s.then, stop, go), otherwise, s.attributes)
+    return s
 
 
 def _has_zero(v) -> bool:

@@ -1,4 +1,7 @@
-"""Constant folding over the typed model: the compile-time value of an expression, when it has one."""
+"""Constant folding over the typed model: the compile-time value of an expression, when it has one.
+
+Folding gives what SM 2/3 run time gives (docs/language.md): every value is a float32, `int` and `uint` included
+(whole numbers that round above 2^24 and never wrap); only the bitwise operators work on 32-bit integers."""
 from __future__ import annotations
 
 import math
@@ -8,31 +11,32 @@ import struct
 from ..ir import nodes as N
 from ..ir.types import NumericType
 
+F32_BASES = ("float", "half", "int", "uint")
 _OPS = {"+": op.add, "-": op.sub, "*": op.mul, "<": op.lt, ">": op.gt, "<=": op.le, ">=": op.ge,
         "==": op.eq, "!=": op.ne}
 
 
 def cast_scalar(v, base: str):
-    """A Python number/bool converted as HLSL converts to `base` (integers are 32-bit and wrap), or None
-    for an infinite or NaN float converted to an integer (no defined value: left to run time)."""
+    """A Python number/bool converted as SM 2/3 converts to `base`: an int or uint is the float32 value
+    truncated toward zero (a Python int, never wrapped); None for an infinite or NaN value converted to an
+    integer (left to run time)."""
     if base == "bool":
         return bool(v)
     if base in ("int", "uint"):
-        if isinstance(v, float) and not math.isfinite(v):
-            return None
-        return _wrap(int(v), base)
+        return _whole(v)
     return float(v)
 
 
-def _wrap(v: int, base: str) -> int:
+def _whole(v):
+    """`v` as an SM 2/3 integer: float32, truncated toward zero; None where that is infinite or NaN."""
+    x = f32(float(v))
+    return int(x) if math.isfinite(x) else None
+
+
+def _int32(v: int) -> int:
+    """The two's-complement 32-bit value of an integer (the bitwise operators, SM 4 integers)."""
     v &= 0xFFFFFFFF
-    return v - (1 << 32) if base == "int" and v >= 1 << 31 else v
-
-
-def _int_div(a: int, b: int) -> int:
-    """C's integer division: the quotient truncated toward zero."""
-    q = abs(a) // abs(b)
-    return q if (a < 0) == (b < 0) else -q
+    return v - (1 << 32) if v >= 1 << 31 else v
 
 
 def f32(x: float) -> float:
@@ -46,7 +50,9 @@ def f32(x: float) -> float:
 def const_value(e: N.Expr):
     """Compile-time value of an expression (Python number/bool or tuple), or None."""
     if isinstance(e, N.Literal):
-        return None if not isinstance(e.type, NumericType) else e.value
+        if not isinstance(e.type, NumericType):
+            return None
+        return _whole(e.value) if e.type.base in ("int", "uint") and not isinstance(e.value, bool) else e.value
     if isinstance(e, N.Convert) and e.kind == "base":
         v = const_value(e.expr)
         if v is None or isinstance(v, tuple):
@@ -58,24 +64,28 @@ def const_value(e: N.Expr):
     if isinstance(e, N.Unary):
         v = const_value(e.operand)
         if isinstance(v, (int, float)):
-            return _typed(e, -v if e.op == "-" else v if e.op == "+" else (not v) if e.op == "!" else ~int(v))
+            if e.op == "~":
+                return _typed(e, ~_int32(int(v)))
+            return _typed(e, -v if e.op == "-" else v if e.op == "+" else not v)
         return None
     if isinstance(e, N.Binary):
         a, b = const_value(e.left), const_value(e.right)
         if isinstance(a, (int, float)) and isinstance(b, (int, float)):
-            # float arithmetic folds in float32, as it runs (double stays double); `%` has the sign of the
-            # dividend (fmod), integer `/` truncates toward zero
+            # arithmetic folds in float32, as it runs, ints included (double stays double); `%` has the sign of
+            # the dividend (fmod), integer `/` truncates the float quotient toward zero
             single = isinstance(e.type, NumericType) and e.type.base in ("float", "half")
-            if single or (isinstance(e.left.type, NumericType) and e.left.type.base in ("float", "half")):
+            if single or (isinstance(e.left.type, NumericType) and e.left.type.base in F32_BASES):
                 a, b = (f32(a), f32(b)) if not isinstance(a, bool) and not isinstance(b, bool) else (a, b)
             try:
                 fn = _OPS.get(e.op)
                 if fn:
                     v = _typed(e, fn(a, b))
                 elif e.op == "/":
-                    v = a / b if e.type.is_float else _typed(e, _int_div(int(a), int(b)))
-                elif e.op == "%":  # C's remainder: the sign of the dividend (fmod for floats)
-                    v = math.fmod(a, b) if e.type.is_float else _typed(e, int(a) - int(b) * _int_div(int(a), int(b)))
+                    v = a / b if e.type.is_float else _typed(e, math.trunc(f32(a / b)))
+                elif e.op == "%":  # the sign of the dividend (fmod, exact: ints too)
+                    v = math.fmod(a, b) if e.type.is_float else _typed(e, math.fmod(a, b))
+                elif e.op in ("&", "|", "^", "<<", ">>"):
+                    v = _typed(e, _bitwise(e.op, _int32(int(a)), _int32(int(b))))
                 elif e.op in ("&&", "||"):
                     v = (bool(a) and bool(b)) if e.op == "&&" else (bool(a) or bool(b))
                 else:
@@ -91,10 +101,33 @@ def const_value(e: N.Expr):
     return None
 
 
+def dword_value(e: N.Expr):
+    """The value of a render-state or annotation expression: a literal (through conversions and a sign) as
+    written, since the effect framework keeps DWORDs exact; anything else folds as const_value does."""
+    x, sign = e, 1
+    while isinstance(x, N.Convert) and x.kind == "base" or isinstance(x, N.Unary) and x.op in "+-":
+        if isinstance(x, N.Unary):
+            sign = -sign if x.op == "-" else sign
+            x = x.operand
+        else:
+            x = x.expr
+    if isinstance(x, N.Literal) and isinstance(x.value, int) and not isinstance(x.value, bool) \
+            and isinstance(e.type, NumericType) and e.type.base in ("int", "uint"):
+        return sign * x.value
+    return const_value(e)
+
+
 def _typed(e: N.Expr, v):
-    """An integer result wrapped to the expression's 32-bit type (comparisons stay bool)."""
+    """An integer result as SM 2/3 holds it: a whole float32 (comparisons stay bool); None if not finite."""
     base = getattr(e.type, "base", None)
-    return _wrap(int(v), base) if base in ("int", "uint") and not isinstance(v, bool) else v
+    return _whole(v) if base in ("int", "uint") and not isinstance(v, bool) else v
+
+
+def _bitwise(op: str, a: int, b: int) -> int:
+    if op in ("<<", ">>"):
+        b &= 31
+        return _int32(a << b) if op == "<<" else a >> b
+    return {"&": a & b, "|": a | b, "^": a ^ b}[op]
 
 
 def _flat(vals):

@@ -2,6 +2,10 @@
 
 Matrix convention (docs/design.md): an HLSL `floatRxC` becomes a GLSL `matRxC` holding the transpose, so GLSL column i
 is HLSL row i; then `mul(v, M)` is `M * v`, `mul(M, v)` is `v * M`, `M[i]` and constructors keep their order.
+
+Integers (docs/language.md): SM 2/3 has none, an HLSL `int`/`uint` lives in a float register. The generator emits
+them as GLSL `float`/`vecN` holding whole numbers, so division, modulo, values above 2^24 and overflow behave as
+D3D9 computes them (and as the NumPy backend does); a conversion to int is `trunc`, an index is `int(...)`.
 """
 from __future__ import annotations
 
@@ -15,6 +19,7 @@ from ...ir.intrinsics import TEXTURE_FUNCS as I_TEX
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.interface import Slot, of_binding
 from ...proc.namer import Namer, identifiers
+from ...proc.profiles import profile_error
 from ...proc.reach import binding_reach
 from ...proc.reflect import fixed_function, shader_choices
 from ...proc.select import find_pass, find_technique
@@ -63,6 +68,15 @@ BIN_PREC = {"||": P_OR, "&&": P_AND, "|": P_BOR, "^": P_BXOR, "&": P_BAND, "==":
             "/": P_MUL, "%": P_MUL, ",": P_COMMA}
 VEC_CMP = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=": "greaterThanEqual", "==": "equal",
            "!=": "notEqual"}
+
+
+def _glsl_key(t: Type) -> str:
+    """A parameter type as GLSL overloading sees it (int, uint, half and double are all float there)."""
+    if isinstance(t, ArrayType):
+        return f"{_glsl_key(t.elem)}[{t.size}]"
+    if isinstance(t, NumericType) and t.base in ("int", "uint", "half", "double"):
+        return str(t.with_base("float"))
+    return str(t)
 
 
 def fail(code: str, message: str, span: Span = UNKNOWN_SPAN) -> FxError:
@@ -167,11 +181,30 @@ class GlslGenerator:
             if id(g) not in self.units:
                 self.units[id(g)] = next(free)
         self._check_duplicates()
+        self._name_colliding_overloads()
         # Varyings: VS outputs the PS reads (POSITION and PSIZE go to built-ins).
         ps_reads = {s.semantic for s in self.ps_in}
         self.varyings = [s for s in self.vs_out if s.name not in ("POSITION", "PSIZE") and
                          (s.semantic in ps_reads if self.ps else s.name == "COLOR")]
         self.notes: list = []
+
+    def _name_colliding_overloads(self):
+        """Overloads that differ only where GLSL sees the same type (`f(int)` and `f(float)`: ints are floats)
+        get distinct names; the first keeps the HLSL name."""
+        seen = {}
+        for f in self.effect.functions:
+            if f.body is None:
+                continue
+            key = (f.name, tuple(_glsl_key(p.type) for p in f.params))
+            if key not in seen:
+                seen[key] = f
+                continue
+            for i in range(1, 10000):
+                cand = f"{f.name}_{i}"
+                if self.namer.legal(cand) and cand not in self.namer.taken:
+                    self.namer.taken.add(cand)
+                    self.namer.names[id(f)] = cand
+                    break
 
     def _check_duplicates(self):
         for slots, what in ((self.vs_in, "vertex shader input"), (self.vs_out, "vertex shader output"),
@@ -319,10 +352,8 @@ class GlslStageWriter:
                 if t.rows != t.cols and not self.t.non_square and check:
                     raise self.unsupported(f"the non-square matrix type '{t}'", span)
                 return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
-            if base in ("half", "double"):
-                base = "float"
-            if base == "uint" and not self.t.modern:
-                base = "int"  # no unsigned type before GLSL 1.30 / ES 3.00
+            if base in ("half", "double", "int", "uint"):
+                base = "float"  # SM 2/3 integers are floats (module docstring)
             prefix = {"float": "vec", "int": "ivec", "uint": "uvec", "bool": "bvec"}[base]
             return base if t.is_scalar else f"{prefix}{t.cols}"
         if isinstance(t, StructType):
@@ -334,6 +365,25 @@ class GlslStageWriter:
         if isinstance(t, ArrayType):
             return self.gtype(t.elem, span, check)
         raise self.unsupported(f"the type '{t}'", span)
+
+    def itype(self, t: NumericType) -> str:
+        """The GLSL integer type of an int/uint value, for the bitwise operators of the targets that have them."""
+        base = "uint" if t.base == "uint" else "int"
+        return base if t.is_scalar else f"{base[0]}vec{t.cols}"
+
+    def truncate(self, text: str, t: NumericType) -> str:
+        """float -> int as D3D9 converts: truncation toward zero, the result still a float."""
+        if self.t.modern:
+            return f"trunc({text})"
+        self.use_helper("fx_trunc", self.gtype(t, UNKNOWN_SPAN))
+        return f"fx_trunc({text})"
+
+    def converted(self, text: str, frm: NumericType, to: NumericType, span: Span) -> str:
+        """`text` (of type `frm`) converted to the base of `to` (same shape)."""
+        if to.base in ("int", "uint") and frm.base in ("float", "half", "double"):
+            return self.truncate(text, to)
+        gto = self.gtype(to, span)
+        return text if self.gtype(frm, span) == gto else f"{gto}({text})"
 
     def type_decl(self, t: Type, span: Span, check: bool = True) -> str:
         """GLSL type with array suffix as used in reflection (`mat4x3[26]`)."""
@@ -452,10 +502,10 @@ class GlslStageWriter:
 
     def varying_qual(self, direction: str, s: Slot) -> str:
         interp = ""
-        if s.type.base in ("int", "uint", "bool"):
-            if not self.t.modern:
-                raise self.unsupported(f"the integer varying {s.semantic}", s.span)
-            interp = "flat "
+        if s.type.base == "bool" and not self.t.modern:
+            raise self.unsupported(f"the bool varying {s.semantic}", s.span)
+        if s.type.base in ("int", "uint", "bool") and self.t.modern:
+            interp = "flat "  # D3D9 interpolates the float, but a constant must arrive unchanged
         if self.t.modern:
             return interp + direction
         return "varying"
@@ -517,9 +567,10 @@ class GlslStageWriter:
         elif frm.size < to.size:
             pad = ["0.0", "0.0", "0.0", "1.0"][frm.size:to.size]
             text = f"vec{to.size}({text}, {', '.join(pad)})"
-        gt = self.gtype(to, UNKNOWN_SPAN)
-        if to.base not in ("float", "half", "double"):
-            text = f"{gt}({text})"
+        if to.base in ("int", "uint"):
+            return self.truncate(text, to)
+        if to.base == "bool":
+            text = f"{self.gtype(to, UNKNOWN_SPAN)}({text})"
         return text
 
     def build_input(self, t: Type, sem, slots: list) -> str:
@@ -820,10 +871,6 @@ class GlslStageWriter:
         v = e.value
         if isinstance(t, NumericType) and t.base == "bool" or isinstance(v, bool):
             return ("true" if v else "false"), P_ATOM
-        if isinstance(t, NumericType) and t.base in ("int", "uint"):
-            v = int(v)
-            s = str(v) + ("u" if t.base == "uint" and self.t.modern and v >= 0 else "")
-            return (s, P_ATOM) if v >= 0 else (s, P_UNARY)
         return float_lit(float(v))
 
     def expr_VarRef(self, e: N.VarRef):
@@ -849,10 +896,10 @@ class GlslStageWriter:
         return f"{self.expr(e.base, P_POST)}.{self.namer.of(e.field, e.field.name)}", P_POST
 
     def expr_Index(self, e: N.Index):
-        idx = self.expr(e.index)
-        it = e.index.type
-        if isinstance(it, NumericType) and it.base not in ("int", "uint"):
-            idx = f"int({idx})"
+        if isinstance(e.index, N.Literal) and isinstance(e.index.value, (int, float)):
+            idx = str(int(e.index.value))
+        else:
+            idx = f"int({self.expr(e.index)})"
         return f"{self.expr(e.base, P_POST)}[{idx}]", P_POST
 
     def expr_Unary(self, e: N.Unary):
@@ -861,8 +908,10 @@ class GlslStageWriter:
             return self.expr(e.operand, P_UNARY), P_UNARY
         if e.op == "!" and isinstance(t, NumericType) and not t.is_scalar:
             return f"not({self.expr(e.operand)})", P_POST
-        if e.op == "~" and not self.t.modern:
-            raise self.unsupported("the bitwise operator '~'", e.span)
+        if e.op == "~":
+            if not self.t.modern:
+                raise self.unsupported("the bitwise operator '~'", e.span)
+            return f"{self.gtype(e.type, e.span)}(~{self.itype(t)}({self.expr(e.operand)}))", P_POST
         return f"{e.op}{self.expr(e.operand, P_UNARY)}", P_UNARY
 
     def operand(self, x: N.Expr, prec: int) -> str:
@@ -887,8 +936,8 @@ class GlslStageWriter:
             a, b = self.expr(e.left, P_POST), self.expr(e.right, P_POST)
             comps = [f"{a}.{c} {op} {b}.{c}" for c in "xyzw"[:n]]
             return f"bvec{n}({', '.join(comps)})", P_POST
-        if op in ("&", "|", "^", "<<", ">>") and not self.t.modern:
-            raise self.unsupported(f"the bitwise operator '{op}'", e.span)
+        if op in ("&", "|", "^", "<<", ">>"):
+            return self.bitwise(op, e.left, e.right, e.type, e.span), P_POST
         if op == "%":
             return self.modulo(e.left, e.right, e.type, e.span), P_POST
         if op == "/" and isinstance(lt, NumericType) and lt.base in ("int", "uint") and not lt.is_matrix:
@@ -904,10 +953,19 @@ class GlslStageWriter:
         return f"{self.operand(e.left, p)} {op} {self.operand(e.right, p + 1)}", p
 
     def int_division(self, left: N.Expr, right: N.Expr, t: NumericType, span: Span) -> str:
-        """Integer `/` in the float form SM 2/3 runs (ints are floats there): the float quotient truncated toward
-        zero (GLSL's int() conversion), whatever the target's integer division does with negative operands."""
-        ft = self.gtype(t.with_base("float"), span)
-        return f"{self.gtype(t, span)}({ft}({self.expr(left)}) / {ft}({self.expr(right)}))"
+        """Integer `/` as SM 2/3 runs it (ints are floats there): the float quotient truncated toward zero."""
+        return self.truncate(f"{self.operand(left, P_MUL)} / {self.operand(right, P_MUL + 1)}", t)
+
+    def bitwise(self, op: str, left: N.Expr, right: N.Expr, t: NumericType, span: Span) -> str:
+        """A bitwise operator (SM 4 integers; the targets before GLSL 1.30 / ES 3.00 have none): computed on the
+        GLSL integers of the whole-number floats."""
+        if not self.t.modern:
+            raise self.unsupported(f"the bitwise operator '{op}'", span)
+        a = f"{self.itype(left.type)}({self.expr(left)})"
+        b = f"{self.itype(right.type)}({self.expr(right)})"
+        if op in ("<<", ">>") and left.type.base != right.type.base:
+            b = f"{self.itype(right.type.with_base(left.type.base))}({b})"
+        return f"{self.gtype(t, span)}({a} {op} {b})"
 
     def modulo(self, left: N.Expr, right: N.Expr, t: NumericType, span: Span) -> str:
         if t.is_matrix:
@@ -949,16 +1007,18 @@ class GlslStageWriter:
             if isinstance(v, N.Convert) and v.kind == "splat":
                 return f"{target} *= {self.expr(v.expr, P_ASSIGN)}", P_ASSIGN
             return f"{target} = matrixCompMult({target}, {self.expr(v)})", P_ASSIGN
-        if op in ("&=", "|=", "^=", "<<=", ">>=") and not self.t.modern:
-            raise self.unsupported(f"the operator '{op}'", e.span)
+        if op in ("&=", "|=", "^=", "<<=", ">>="):
+            if any(isinstance(n, (N.Assign, N.IncDec, N.Call)) for n in N.walk(e.target)):
+                raise self.unsupported(f"'{op}' on a target with side effects", e.span)
+            return f"{target} = {self.bitwise(op[:-1], e.target, e.value, tt, e.span)}", P_ASSIGN
         vt = e.value.type
         if op != "=" and isinstance(tt, NumericType) and isinstance(vt, NumericType) and vt.base != tt.base:
             # `i += 0.5` computes in float and converts back (HLSL); GLSL has no mixed-type compound assignment
             if any(isinstance(n, (N.Assign, N.IncDec, N.Call)) for n in N.walk(e.target)):
                 raise self.unsupported(f"'{op}' with a converted value on a target with side effects", e.span)
-            wide = self.gtype(tt.with_base(vt.base), e.span)
-            inner = f"{wide}({self.expr(e.target)}) {op[:-1]} {self.expr(e.value, P_MUL + 1)}"
-            return f"{target} = {self.gtype(tt, e.span)}({inner})", P_ASSIGN
+            wide = tt.with_base(vt.base)
+            inner = f"{self.converted(self.expr(e.target), tt, wide, e.span)} {op[:-1]} {self.expr(e.value, P_MUL + 1)}"
+            return f"{target} = {self.converted(inner, wide, tt, e.span)}", P_ASSIGN
         value = self.operand(e.value, P_ASSIGN) if op != "=" else self.expr(e.value, P_ASSIGN)
         return f"{target} {op} {value}", P_ASSIGN
 
@@ -995,9 +1055,9 @@ class GlslStageWriter:
             raise self.unsupported(f"a conversion from '{frm}' to '{to}'", e.span)
         gto = self.gtype(to, e.span)
         if e.kind == "base":
-            if self.gtype(frm, e.span) == gto:
+            if self.gtype(frm, e.span) == gto and not (to.base in ("int", "uint") and frm.is_float):
                 return self.expr_passthrough(e.expr)
-            return f"{gto}({self.expr(e.expr)})", P_POST
+            return self.converted(self.expr(e.expr), frm, to, e.span), P_POST
         if e.kind == "splat":
             x = self.expr(e.expr)
             if to.is_matrix:
@@ -1037,8 +1097,7 @@ class GlslStageWriter:
                     raise self.unsupported("an array constructor", span)
                 return f"{self.type_decl(ft, span)}({', '.join(build(ft.elem) for _ in range(ft.size))})"
             if isinstance(ft, NumericType):
-                s = xs if self.gtype(src, span) == self.gtype(NumericType(ft.base), span) else \
-                    f"{self.gtype(NumericType(ft.base), span)}({xs})"
+                s = self.converted(xs, src, NumericType(ft.base), span)
                 if ft.is_scalar:
                     return s
                 if ft.is_matrix:
@@ -1233,7 +1292,7 @@ class GlslStageWriter:
 
     def intrinsic_D3DCOLORtoUBYTE4(self, e):
         # D3D9 colours are BGRA in memory: swap to RGBA and scale as fxc does (255.001953 survives truncation).
-        return f"ivec4({self.a(e, 0, P_POST)}.zyxw * 255.001953)", P_POST
+        return self.truncate(f"{self.a(e, 0, P_POST)}.zyxw * 255.001953", e.type), P_POST
 
     def intrinsic_clip(self, e):
         raise fail(G_STAGE, "clip() must be used as a statement", e.span)
@@ -1254,14 +1313,15 @@ class GlslStageWriter:
         if not self.t.modern:
             raise self.unsupported(f"the intrinsic '{e.name}'", e.span)
         if target_base == "float":
-            fn = "uintBitsToFloat" if t.base == "uint" else "intBitsToFloat"
             if t.base not in ("int", "uint"):
                 return f"{self.gtype(e.type, e.span)}({self.a(e, 0)})", P_POST
-        elif t.is_float:
+            fn = "uintBitsToFloat" if t.base == "uint" else "intBitsToFloat"
+            return f"{fn}({self.itype(t)}({self.a(e, 0)}))", P_POST
+        if t.is_float:
             fn = "floatBitsToInt" if target_base == "int" else "floatBitsToUint"
-        else:
-            return f"{self.gtype(e.type, e.span)}({self.a(e, 0)})", P_POST
-        return f"{fn}({self.a(e, 0)})", P_POST
+            return f"{self.gtype(e.type, e.span)}({fn}({self.a(e, 0)}))", P_POST
+        # int <-> uint: the same bits, read as the other type
+        return f"{self.gtype(e.type, e.span)}({self.itype(e.type)}({self.itype(t)}({self.a(e, 0)})))", P_POST
 
     def intrinsic_asfloat(self, e):
         return self._bits(e, "float")
@@ -1391,6 +1451,9 @@ def emit_stages(effect: N.Effect, vs=None, ps=None, target: str = "330", vs_prof
         if fn is None or fn.body is None:
             names = ", ".join(sorted({f.name for f in effect.functions if f.body is not None})) or "none"
             raise fail(G_SELECT, f"no function '{name}' (functions: {names})", Span(effect.filename, 1, 1))
+        err = profile_error(fn, profile)  # a plain file's profile is the caller's (--vs-profile, --ps-profile)
+        if err is not None:
+            raise err
         bindings[stage] = N.ShaderBinding(stage, profile, fn, [], fn.span)
     if not bindings:
         raise fail(G_SELECT, "no entry given (--vs ENTRY and/or --ps ENTRY)", Span(effect.filename, 1, 1))

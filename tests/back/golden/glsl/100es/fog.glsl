@@ -128,15 +128,15 @@ varying float v_TEXCOORD1;
 vec4 ps_pixel_fog(ps_in input_)
 {
     // compile-time arguments of the pass
-    const int fog_mode = 0;
+    const float fog_mode = 0.0;
     vec3 normal_world = normalize(input_.normal_world);
     vec3 color = albedo * clamp(dot(normal_world, normalize(light_world)), 0.0, 1.0);
     float visibility;
-    if (fog_mode == 0)
+    if (fog_mode == 0.0)
     {
         visibility = (fog_end - input_.depth_view) / (fog_end - fog_start);
     }
-    else if (fog_mode == 1)
+    else if (fog_mode == 1.0)
     {
         visibility = exp(-fog_density * input_.depth_view);
     }
@@ -218,15 +218,15 @@ varying float v_TEXCOORD1;
 vec4 ps_pixel_fog(ps_in input_)
 {
     // compile-time arguments of the pass
-    const int fog_mode = 1;
+    const float fog_mode = 1.0;
     vec3 normal_world = normalize(input_.normal_world);
     vec3 color = albedo * clamp(dot(normal_world, normalize(light_world)), 0.0, 1.0);
     float visibility;
-    if (fog_mode == 0)
+    if (fog_mode == 0.0)
     {
         visibility = (fog_end - input_.depth_view) / (fog_end - fog_start);
     }
-    else if (fog_mode == 1)
+    else if (fog_mode == 1.0)
     {
         visibility = exp(-fog_density * input_.depth_view);
     }
@@ -308,15 +308,15 @@ varying float v_TEXCOORD1;
 vec4 ps_pixel_fog(ps_in input_)
 {
     // compile-time arguments of the pass
-    const int fog_mode = 2;
+    const float fog_mode = 2.0;
     vec3 normal_world = normalize(input_.normal_world);
     vec3 color = albedo * clamp(dot(normal_world, normalize(light_world)), 0.0, 1.0);
     float visibility;
-    if (fog_mode == 0)
+    if (fog_mode == 0.0)
     {
         visibility = (fog_end - input_.depth_view) / (fog_end - fog_start);
     }
-    else if (fog_mode == 1)
+    else if (fog_mode == 1.0)
     {
         visibility = exp(-fog_density * input_.depth_view);
     }

@@ -60,7 +60,7 @@ uniform float active_;
 uniform float lambda;
 uniform vec3 hgl_tint;
 uniform float rim_width;
-uniform int np;
+uniform float np;
 uniform sampler2D filter_;  // unit 0
 varying vec2 v_TEXCOORD0;
 varying vec3 v_TEXCOORD1;
@@ -70,9 +70,9 @@ float len(vec3 v)
     return sqrt(dot(v, v));
 }
 
-float def(float x, int class_)
+float def(float x, float class_)
 {
-    return floor(x * float(class_)) / float(class_);
+    return floor(x * class_) / class_;
 }
 
 float fract_(float x)

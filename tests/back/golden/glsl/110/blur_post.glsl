@@ -50,11 +50,11 @@ vec4 ps_blur(ps_in input_)
     // compile-time arguments of the pass
     const vec2 direction = vec2(1.0, 0.0);
     vec4 color = texture2DLod(source_sampler, vec4(input_.uv_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture, 0.0, blur_lod).w) * blur_weights[0];
-    for (int i = 1; i < 5; ++i)
+    for (float i = 1.0; i < 5.0; ++i)
     {
-        vec2 offset_texture = direction * texel_size * (float(i) * blur_radius);
-        color += texture2DLod(source_sampler, vec4(input_.uv_texture + offset_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture + offset_texture, 0.0, blur_lod).w) * blur_weights[i];
-        color += texture2DLod(source_sampler, vec4(input_.uv_texture - offset_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture - offset_texture, 0.0, blur_lod).w) * blur_weights[i];
+        vec2 offset_texture = direction * texel_size * (i * blur_radius);
+        color += texture2DLod(source_sampler, vec4(input_.uv_texture + offset_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture + offset_texture, 0.0, blur_lod).w) * blur_weights[int(i)];
+        color += texture2DLod(source_sampler, vec4(input_.uv_texture - offset_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture - offset_texture, 0.0, blur_lod).w) * blur_weights[int(i)];
     }
     return color;
 }
@@ -121,11 +121,11 @@ vec4 ps_blur(ps_in input_)
     // compile-time arguments of the pass
     const vec2 direction = vec2(0.0, 1.0);
     vec4 color = texture2DLod(source_sampler, vec4(input_.uv_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture, 0.0, blur_lod).w) * blur_weights[0];
-    for (int i = 1; i < 5; ++i)
+    for (float i = 1.0; i < 5.0; ++i)
     {
-        vec2 offset_texture = direction * texel_size * (float(i) * blur_radius);
-        color += texture2DLod(source_sampler, vec4(input_.uv_texture + offset_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture + offset_texture, 0.0, blur_lod).w) * blur_weights[i];
-        color += texture2DLod(source_sampler, vec4(input_.uv_texture - offset_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture - offset_texture, 0.0, blur_lod).w) * blur_weights[i];
+        vec2 offset_texture = direction * texel_size * (i * blur_radius);
+        color += texture2DLod(source_sampler, vec4(input_.uv_texture + offset_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture + offset_texture, 0.0, blur_lod).w) * blur_weights[int(i)];
+        color += texture2DLod(source_sampler, vec4(input_.uv_texture - offset_texture, 0.0, blur_lod).xy, vec4(input_.uv_texture - offset_texture, 0.0, blur_lod).w) * blur_weights[int(i)];
     }
     return color;
 }

@@ -53,7 +53,7 @@ uniform float active_ = 1.0;
 uniform float lambda = 0.8;
 uniform vec3 hgl_tint = vec3(1.0, 0.9, 0.8);
 uniform float rim_width = 0.3;
-uniform int np = 3;
+uniform float np = 3.0;
 uniform sampler2D filter_;  // unit 0
 varying vec2 v_TEXCOORD0;
 varying vec3 v_TEXCOORD1;
@@ -63,9 +63,9 @@ float len(vec3 v)
     return sqrt(dot(v, v));
 }
 
-float def(float x, int class_)
+float def(float x, float class_)
 {
-    return floor(x * float(class_)) / float(class_);
+    return floor(x * class_) / class_;
 }
 
 float fract_(float x)

@@ -108,9 +108,9 @@ vec4 ps_receiver(ps_in input_)
     vec4 pos_shadow_texture = input_.pos_shadow_texture;
     float depth_receiver = pos_shadow_texture.z / pos_shadow_texture.w - depth_bias;
     float lit_fraction = 0.0;
-    for (int i = 0; i < 4; i++)
+    for (float i = 0.0; i < 4.0; i++)
     {
-        vec4 offset_texture = vec4(pcf_offsets[i] * shadow_texel_size * pos_shadow_texture.w, 0.0, 0.0);
+        vec4 offset_texture = vec4(pcf_offsets[int(i)] * shadow_texel_size * pos_shadow_texture.w, 0.0, 0.0);
         float depth_occluder = texture2DProj(shadow_sampler, (pos_shadow_texture + offset_texture)).x;
         lit_fraction += depth_receiver <= depth_occluder ? 0.25 : 0.0;
     }

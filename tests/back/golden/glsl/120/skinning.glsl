@@ -2,6 +2,8 @@
 #version 120
 // fxtool: skinning.fx, technique skinned_2_bones, pass p0, vertex shader vs_skin (vs_2_0)
 
+vec4 fx_trunc(vec4 x) { return sign(x) * floor(abs(x)); }
+
 struct vs_out {
     vec4 pos_clip;
     vec2 uv_texture;
@@ -28,21 +30,21 @@ varying vec3 v_TEXCOORD1;
 vs_out vs_skin(vs_in input_)
 {
     // compile-time arguments of the pass
-    const int bone_count = 2;
+    const float bone_count = 2.0;
     vs_out output_;
-    ivec4 indices = ivec4(input_.blend_indices.zyxw * 255.001953);
+    vec4 indices = fx_trunc(input_.blend_indices.zyxw * 255.001953);
     vec3 pos_object = vec3(0.0);
     vec3 normal_object = vec3(0.0);
     float last_weight = 1.0;
-    for (int i = 0; i < bone_count - 1; i++)
+    for (float i = 0.0; i < bone_count - 1.0; i++)
     {
-        float weight = input_.blend_weights[i];
+        float weight = input_.blend_weights[int(i)];
         last_weight -= weight;
-        pos_object += bones[indices[i]] * input_.pos_object * weight;
-        normal_object += mat3(bones[indices[i]]) * input_.normal_object * weight;
+        pos_object += bones[int(indices[int(i)])] * input_.pos_object * weight;
+        normal_object += mat3(bones[int(indices[int(i)])]) * input_.normal_object * weight;
     }
-    pos_object += bones[indices[bone_count - 1]] * input_.pos_object * last_weight;
-    normal_object += mat3(bones[indices[bone_count - 1]]) * input_.normal_object * last_weight;
+    pos_object += bones[int(indices[int(bone_count - 1.0)])] * input_.pos_object * last_weight;
+    normal_object += mat3(bones[int(indices[int(bone_count - 1.0)])]) * input_.normal_object * last_weight;
     output_.pos_clip = object_to_clip * vec4(pos_object, 1.0);
     output_.normal_world = mat3(object_to_world) * normal_object;
     output_.uv_texture = input_.uv_texture;
@@ -89,6 +91,8 @@ void main()
 #version 120
 // fxtool: skinning.fx, technique skinned_4_bones, pass p0, vertex shader vs_skin (vs_2_0)
 
+vec4 fx_trunc(vec4 x) { return sign(x) * floor(abs(x)); }
+
 struct vs_out {
     vec4 pos_clip;
     vec2 uv_texture;
@@ -115,21 +119,21 @@ varying vec3 v_TEXCOORD1;
 vs_out vs_skin(vs_in input_)
 {
     // compile-time arguments of the pass
-    const int bone_count = 4;
+    const float bone_count = 4.0;
     vs_out output_;
-    ivec4 indices = ivec4(input_.blend_indices.zyxw * 255.001953);
+    vec4 indices = fx_trunc(input_.blend_indices.zyxw * 255.001953);
     vec3 pos_object = vec3(0.0);
     vec3 normal_object = vec3(0.0);
     float last_weight = 1.0;
-    for (int i = 0; i < bone_count - 1; i++)
+    for (float i = 0.0; i < bone_count - 1.0; i++)
     {
-        float weight = input_.blend_weights[i];
+        float weight = input_.blend_weights[int(i)];
         last_weight -= weight;
-        pos_object += bones[indices[i]] * input_.pos_object * weight;
-        normal_object += mat3(bones[indices[i]]) * input_.normal_object * weight;
+        pos_object += bones[int(indices[int(i)])] * input_.pos_object * weight;
+        normal_object += mat3(bones[int(indices[int(i)])]) * input_.normal_object * weight;
     }
-    pos_object += bones[indices[bone_count - 1]] * input_.pos_object * last_weight;
-    normal_object += mat3(bones[indices[bone_count - 1]]) * input_.normal_object * last_weight;
+    pos_object += bones[int(indices[int(bone_count - 1.0)])] * input_.pos_object * last_weight;
+    normal_object += mat3(bones[int(indices[int(bone_count - 1.0)])]) * input_.normal_object * last_weight;
     output_.pos_clip = object_to_clip * vec4(pos_object, 1.0);
     output_.normal_world = mat3(object_to_world) * normal_object;
     output_.uv_texture = input_.uv_texture;

@@ -32,7 +32,7 @@ const vec3 LUMA_WEIGHTS = vec3(0.2126, 0.7152, 0.0722);
 uniform mat3x4 color_matrix;
 uniform float saturation;
 uniform float exposure;
-const uint posterize_levels = 31u;
+const float posterize_levels = 31.0;
 const float vignette_strength = 0.5;
 const float epsilon = 0.001;
 const bool use_vignette = true;
@@ -76,9 +76,9 @@ vec4 ps_main(vec2 uv_texture)
     }
     else
     {
-        for (uint channel = 0u; channel < 3u; ++channel)
+        for (float channel = 0.0; channel < 3.0; ++channel)
         {
-            mapped[channel] = floor(mapped[channel] * float(posterize_levels) + 0.5) / float(posterize_levels);
+            mapped[int(channel)] = floor(mapped[int(channel)] * posterize_levels + 0.5) / posterize_levels;
         }
     }
     if (use_vignette)
@@ -128,7 +128,7 @@ const vec3 LUMA_WEIGHTS = vec3(0.2126, 0.7152, 0.0722);
 uniform mat3x4 color_matrix;
 uniform float saturation;
 uniform float exposure;
-const uint posterize_levels = 31u;
+const float posterize_levels = 31.0;
 const float vignette_strength = 0.5;
 const float epsilon = 0.001;
 const bool use_vignette = true;
@@ -172,9 +172,9 @@ vec4 ps_main(vec2 uv_texture)
     }
     else
     {
-        for (uint channel = 0u; channel < 3u; ++channel)
+        for (float channel = 0.0; channel < 3.0; ++channel)
         {
-            mapped[channel] = floor(mapped[channel] * float(posterize_levels) + 0.5) / float(posterize_levels);
+            mapped[int(channel)] = floor(mapped[int(channel)] * posterize_levels + 0.5) / posterize_levels;
         }
     }
     if (use_vignette)

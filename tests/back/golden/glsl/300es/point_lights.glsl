@@ -42,7 +42,7 @@ float blinn_phong(vec3 normal_world, vec3 light_world, vec3 view_world, float po
 vs_out_gouraud vs_main(vs_in input_)
 {
     // compile-time arguments of the pass
-    const int light_count = 1;
+    const float light_count = 1.0;
     const bool use_specular = true;
     vs_out_gouraud output_;
     vec4 pos_world = object_to_world * input_.pos_object;
@@ -51,16 +51,16 @@ vs_out_gouraud vs_main(vs_in input_)
     output_.pos_clip = object_to_clip * input_.pos_object;
     output_.diffuse = vec4(ambient_color, 1.0);
     output_.specular = vec4(0.0);
-    for (int i = 0; i < light_count; i++)
+    for (float i = 0.0; i < light_count; i++)
     {
-        vec3 light_world = light_pos_world[i] - pos_world.xyz;
-        float falloff = distance_falloff(length(light_world), light_radius[i]);
+        vec3 light_world = light_pos_world[int(i)] - pos_world.xyz;
+        float falloff = distance_falloff(length(light_world), light_radius[int(i)]);
         light_world = normalize(light_world);
-        output_.diffuse.xyz += light_color[i] * (clamp(dot(normal_world, light_world), 0.0, 1.0) * falloff);
+        output_.diffuse.xyz += light_color[int(i)] * (clamp(dot(normal_world, light_world), 0.0, 1.0) * falloff);
         if (use_specular)
         {
             float specular = blinn_phong(normal_world, light_world, view_world, specular_power);
-            output_.specular.xyz += light_color[i] * (specular * falloff);
+            output_.specular.xyz += light_color[int(i)] * (specular * falloff);
         }
     }
     return output_;
@@ -139,7 +139,7 @@ float blinn_phong(vec3 normal_world, vec3 light_world, vec3 view_world, float po
 vs_out_gouraud vs_main(vs_in input_)
 {
     // compile-time arguments of the pass
-    const int light_count = 4;
+    const float light_count = 4.0;
     const bool use_specular = false;
     vs_out_gouraud output_;
     vec4 pos_world = object_to_world * input_.pos_object;
@@ -148,16 +148,16 @@ vs_out_gouraud vs_main(vs_in input_)
     output_.pos_clip = object_to_clip * input_.pos_object;
     output_.diffuse = vec4(ambient_color, 1.0);
     output_.specular = vec4(0.0);
-    for (int i = 0; i < light_count; i++)
+    for (float i = 0.0; i < light_count; i++)
     {
-        vec3 light_world = light_pos_world[i] - pos_world.xyz;
-        float falloff = distance_falloff(length(light_world), light_radius[i]);
+        vec3 light_world = light_pos_world[int(i)] - pos_world.xyz;
+        float falloff = distance_falloff(length(light_world), light_radius[int(i)]);
         light_world = normalize(light_world);
-        output_.diffuse.xyz += light_color[i] * (clamp(dot(normal_world, light_world), 0.0, 1.0) * falloff);
+        output_.diffuse.xyz += light_color[int(i)] * (clamp(dot(normal_world, light_world), 0.0, 1.0) * falloff);
         if (use_specular)
         {
             float specular = blinn_phong(normal_world, light_world, view_world, specular_power);
-            output_.specular.xyz += light_color[i] * (specular * falloff);
+            output_.specular.xyz += light_color[int(i)] * (specular * falloff);
         }
     }
     return output_;
@@ -246,7 +246,7 @@ uniform vec3 eye_pos_world;
 uniform vec3 light_pos_world[4];
 uniform vec3 light_color[4];
 uniform float light_radius[4];
-uniform int light_count_active;
+uniform float light_count_active;
 uniform vec3 albedo;
 uniform float specular_power;
 in vec3 v_TEXCOORD0;
@@ -271,22 +271,22 @@ vec4 ps_per_pixel(ps_in input_)
     vec3 normal_world = normalize(input_.normal_world);
     vec3 view_world = normalize(eye_pos_world - input_.pos_world);
     vec3 color = ambient_color * albedo;
-    for (int i = 0; i < 4; i++)
+    for (float i = 0.0; i < 4.0; i++)
     {
         if (i >= light_count_active)
         {
             break;
         }
-        vec3 light_world = light_pos_world[i] - input_.pos_world;
+        vec3 light_world = light_pos_world[int(i)] - input_.pos_world;
         float dist = length(light_world);
-        if (dist >= light_radius[i])
+        if (dist >= light_radius[int(i)])
         {
             continue;
         }
         light_world /= dist;
-        float falloff = distance_falloff(dist, light_radius[i]);
+        float falloff = distance_falloff(dist, light_radius[int(i)]);
         float specular = blinn_phong(normal_world, light_world, view_world, specular_power);
-        color += light_color[i] * (albedo * clamp(dot(normal_world, light_world), 0.0, 1.0) + specular) * falloff;
+        color += light_color[int(i)] * (albedo * clamp(dot(normal_world, light_world), 0.0, 1.0) + specular) * falloff;
     }
     return vec4(color, 1.0);
 }

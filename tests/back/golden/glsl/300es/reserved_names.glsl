@@ -57,7 +57,7 @@ uniform float active_;
 uniform float lambda;
 uniform vec3 hgl_tint;
 uniform float rim_width;
-uniform int np;
+uniform float np;
 uniform sampler2D filter_;  // unit 0
 in vec2 v_TEXCOORD0;
 in vec3 v_TEXCOORD1;
@@ -68,9 +68,9 @@ float len(vec3 v)
     return sqrt(dot(v, v));
 }
 
-float def(float x, int class_)
+float def(float x, float class_)
 {
-    return floor(x * float(class_)) / float(class_);
+    return floor(x * class_) / class_;
 }
 
 float fract_(float x)

@@ -30,21 +30,21 @@ out vec3 v_TEXCOORD1;
 vs_out vs_skin(vs_in input_)
 {
     // compile-time arguments of the pass
-    const int bone_count = 2;
+    const float bone_count = 2.0;
     vs_out output_;
-    ivec4 indices = ivec4(input_.blend_indices.zyxw * 255.001953);
+    vec4 indices = trunc(input_.blend_indices.zyxw * 255.001953);
     vec3 pos_object = vec3(0.0);
     vec3 normal_object = vec3(0.0);
     float last_weight = 1.0;
-    for (int i = 0; i < bone_count - 1; i++)
+    for (float i = 0.0; i < bone_count - 1.0; i++)
     {
-        float weight = input_.blend_weights[i];
+        float weight = input_.blend_weights[int(i)];
         last_weight -= weight;
-        pos_object += bones[indices[i]] * input_.pos_object * weight;
-        normal_object += mat3(bones[indices[i]]) * input_.normal_object * weight;
+        pos_object += bones[int(indices[int(i)])] * input_.pos_object * weight;
+        normal_object += mat3(bones[int(indices[int(i)])]) * input_.normal_object * weight;
     }
-    pos_object += bones[indices[bone_count - 1]] * input_.pos_object * last_weight;
-    normal_object += mat3(bones[indices[bone_count - 1]]) * input_.normal_object * last_weight;
+    pos_object += bones[int(indices[int(bone_count - 1.0)])] * input_.pos_object * last_weight;
+    normal_object += mat3(bones[int(indices[int(bone_count - 1.0)])]) * input_.normal_object * last_weight;
     output_.pos_clip = object_to_clip * vec4(pos_object, 1.0);
     output_.normal_world = mat3(object_to_world) * normal_object;
     output_.uv_texture = input_.uv_texture;
@@ -122,21 +122,21 @@ out vec3 v_TEXCOORD1;
 vs_out vs_skin(vs_in input_)
 {
     // compile-time arguments of the pass
-    const int bone_count = 4;
+    const float bone_count = 4.0;
     vs_out output_;
-    ivec4 indices = ivec4(input_.blend_indices.zyxw * 255.001953);
+    vec4 indices = trunc(input_.blend_indices.zyxw * 255.001953);
     vec3 pos_object = vec3(0.0);
     vec3 normal_object = vec3(0.0);
     float last_weight = 1.0;
-    for (int i = 0; i < bone_count - 1; i++)
+    for (float i = 0.0; i < bone_count - 1.0; i++)
     {
-        float weight = input_.blend_weights[i];
+        float weight = input_.blend_weights[int(i)];
         last_weight -= weight;
-        pos_object += bones[indices[i]] * input_.pos_object * weight;
-        normal_object += mat3(bones[indices[i]]) * input_.normal_object * weight;
+        pos_object += bones[int(indices[int(i)])] * input_.pos_object * weight;
+        normal_object += mat3(bones[int(indices[int(i)])]) * input_.normal_object * weight;
     }
-    pos_object += bones[indices[bone_count - 1]] * input_.pos_object * last_weight;
-    normal_object += mat3(bones[indices[bone_count - 1]]) * input_.normal_object * last_weight;
+    pos_object += bones[int(indices[int(bone_count - 1.0)])] * input_.pos_object * last_weight;
+    normal_object += mat3(bones[int(indices[int(bone_count - 1.0)])]) * input_.normal_object * last_weight;
     output_.pos_clip = object_to_clip * vec4(pos_object, 1.0);
     output_.normal_world = mat3(object_to_world) * normal_object;
     output_.uv_texture = input_.uv_texture;

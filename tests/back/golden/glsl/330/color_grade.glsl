@@ -27,7 +27,7 @@ const vec3 LUMA_WEIGHTS = vec3(0.2126, 0.7152, 0.0722);
 uniform mat3x4 color_matrix = mat3x4(1.05, -0.03, -0.02, 0.01, -0.02, 1.02, 0.0, 0.0, -0.01, -0.04, 1.05, 0.02);
 uniform float saturation = 1.1;
 uniform float exposure = 1.0;
-const uint posterize_levels = 31u;
+const float posterize_levels = 31.0;
 const float vignette_strength = 0.5;
 const float epsilon = 0.001;
 const bool use_vignette = true;
@@ -71,9 +71,9 @@ vec4 ps_main(vec2 uv_texture)
     }
     else
     {
-        for (uint channel = 0u; channel < 3u; ++channel)
+        for (float channel = 0.0; channel < 3.0; ++channel)
         {
-            mapped[channel] = floor(mapped[channel] * float(posterize_levels) + 0.5) / float(posterize_levels);
+            mapped[int(channel)] = floor(mapped[int(channel)] * posterize_levels + 0.5) / posterize_levels;
         }
     }
     if (use_vignette)
@@ -118,7 +118,7 @@ const vec3 LUMA_WEIGHTS = vec3(0.2126, 0.7152, 0.0722);
 uniform mat3x4 color_matrix = mat3x4(1.05, -0.03, -0.02, 0.01, -0.02, 1.02, 0.0, 0.0, -0.01, -0.04, 1.05, 0.02);
 uniform float saturation = 1.1;
 uniform float exposure = 1.0;
-const uint posterize_levels = 31u;
+const float posterize_levels = 31.0;
 const float vignette_strength = 0.5;
 const float epsilon = 0.001;
 const bool use_vignette = true;
@@ -162,9 +162,9 @@ vec4 ps_main(vec2 uv_texture)
     }
     else
     {
-        for (uint channel = 0u; channel < 3u; ++channel)
+        for (float channel = 0.0; channel < 3.0; ++channel)
         {
-            mapped[channel] = floor(mapped[channel] * float(posterize_levels) + 0.5) / float(posterize_levels);
+            mapped[int(channel)] = floor(mapped[int(channel)] * posterize_levels + 0.5) / posterize_levels;
         }
     }
     if (use_vignette)

@@ -63,7 +63,7 @@ struct ps_in {
 uniform float height_scale = 0.04;
 uniform float min_steps = 8.0;
 uniform float max_steps = 32.0;
-const int refine_steps = 4;
+const float refine_steps = 4.0;
 uniform sampler2D color_sampler;  // unit 0
 uniform sampler2D height_sampler;  // unit 1
 in vec2 v_TEXCOORD0;
@@ -76,13 +76,13 @@ vec4 ps_main(ps_in input_)
     vec3 view_tangent = normalize(input_.view_tangent);
     vec2 ddx_texture = dFdx(input_.uv_texture);
     vec2 ddy_texture = -dFdy(input_.uv_texture);
-    int step_count = int(mix(max_steps, min_steps, clamp(view_tangent.z, 0.0, 1.0)));
-    float layer_step = 1.0 / float(step_count);
+    float step_count = trunc(mix(max_steps, min_steps, clamp(view_tangent.z, 0.0, 1.0)));
+    float layer_step = 1.0 / step_count;
     vec2 delta_texture = -view_tangent.xy / max(view_tangent.z, 0.1) * height_scale * layer_step;
     vec2 uv_texture = input_.uv_texture;
     float layer_height = 1.0;
     float surface_height = textureLod(height_sampler, vec4(uv_texture, 0.0, 0.0).xy, vec4(uv_texture, 0.0, 0.0).w).x;
-    int step_index = 0;
+    float step_index = 0.0;
     while (step_index < step_count)
     {
         if (surface_height >= layer_height)
@@ -96,7 +96,7 @@ vec4 ps_main(ps_in input_)
     }
     vec2 delta = delta_texture;
     float delta_height = layer_step;
-    int refine_index = 0;
+    float refine_index = 0.0;
     do
     {
         delta *= 0.5;
