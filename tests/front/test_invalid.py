@@ -66,6 +66,12 @@ INVALID = [
     ("repeated_swizzle_target_3", PS.format("float4 v = 0; v.xyx = 1; return v;"), "E0207", 1),
     ("repeated_swizzle_out_argument", "void f(out float2 a) { a = 0; }\n" + PS.format("float4 v = 0; f(v.yy); return v;"),
      "E0207", 2),
+    # a cast is a target only where what it casts is one
+    ("cast_of_expression_target", PS.format("float4 v = 0; (float4)(v + 1) = 2; return v;"), "E0207", 1),
+    ("struct_cast_of_uniform_target", "struct L { float2 a; float2 b; };\nL light;\n"
+     + PS.format("(float4)light = 0; return 0;"), "E0207", 3),
+    ("matrix_cast_of_constant_target", "static const float2x2 K = { 1, 2, 3, 4 };\n"
+     + PS.format("(float4)K = 0; return 0;"), "E0207", 2),
     # ---- array sizes must be compile-time constants
     ("array_size_from_local", PS.format("int n = 3; float a[n]; return 0;"), "E0212", 1),
     ("array_size_from_uniform", "int count;\n" + PS.format("float a[count]; return 0;"), "E0212", 2),
@@ -124,6 +130,9 @@ INVALID = [
      "E0204", 2),
     ("cast_to_bigger_type", PS.format("float2 v = 0; float4 w = (float4)v; return w;"), "E0204", 1),
     ("return_in_void", "void f() { return 1; }\n" + PS.format("return 0;"), "E0204", 1),
+    # a compound assignment cannot spread over a struct (there is no `+` of structs)
+    ("compound_assign_to_struct_cast", "struct S { float2 p; float2 q; };\n"
+     + PS.format("float4 v = 0; S t = { 1, 2, 3, 4 }; (S)v += t; return v;"), "E0204", 2),
 ]
 
 

@@ -15,6 +15,9 @@ from fxtool.back.glsl import emit_pass
 
 from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
 
+# a function with a side effect (it counts its calls), returning a struct of four components
+MAKE = ("static float calls = 0; struct P { float2 a; float2 b; };\n"
+        "P make(float x) { calls += 1; P p; p.a = float2(x, x + 1); p.b = float2(x + 2, x + 3); return p; }\n")
 GL = True  # also drawn through GLSL in Mesa
 NP = False  # NumPy backend only (the reason is given beside the case)
 
@@ -47,6 +50,18 @@ CASES = [
      "return float4(f(), 0);", (7, 8, 9, 0), ("W0001",), GL),
     # A scalar converts to any vector by replication (no warning).
     ("scalar_splat", "", "float4 v = 2.5; return v;", (2.5, 2.5, 2.5, 2.5), (), GL),
+
+    # A flattening cast evaluates its operand once (fxc copies the value, then its components): make() runs once
+    # per cast, and a[i++] increments i once.
+    ("flattening_cast_calls_once", MAKE,
+     "float4 v = (float4)make(1); return float4(v.xw, calls, 0);", (1, 4, 1, 0), (), GL),
+    ("flattening_cast_increments_once", "struct S { float2 p; float2 q; };\n",
+     "float4 a[2] = { 1, 2, 3, 4, 5, 6, 7, 8 }; int i = 0; S s = (S)a[i++]; return float4(s.p.x, s.q.y, i, 0);",
+     (1, 4, 1, 0), (), GL),
+    ("constructor_struct_argument_calls_once", MAKE,
+     "float4 v = float4(make(5)); return float4(v.x, v.w, calls, 0);", (5, 8, 1, 0), (), GL),
+    ("initializer_vector_calls_once", "static float n = 0; float2 next() { n += 1; return float2(n, 10 * n); }\n",
+     "float4 v = { next(), next() }; return float4(v.xyz, v.w + n);", (1, 10, 2, 22), (), GL),
 
     # ---------------------------------------------------------------- 2. initializers
     # Brace lists are flattened and regrouped: a flat list fills float4 a[2] element by element.
@@ -84,6 +99,26 @@ CASES = [
     # ... and as an out argument: the callee writes three components, w keeps its value.
     ("cast_lvalue_out_argument", "void f(out float3 a) { a = float3(7, 8, 9); }\n",
      "float4 v = 1; f((float3)v); return v;", (7, 8, 9, 1), (), GL),
+    # Flattening casts as targets write through the flattened components of what they cast, in order (the cast
+    # rule of item 1 run backwards): (float4)s fills s's fields, ...
+    ("cast_lvalue_struct", "struct S { float a; float2 b; float c; };\n",
+     "S s; s.a = 0; s.b = 0; s.c = 0; (float4)s = float4(1, 2, 3, 4); return float4(s.a, s.b, s.c);",
+     (1, 2, 3, 4), (), GL),
+    # ... (float4)m of a float2x2 its rows (row-major, as the r-value cast reads them), and back,
+    ("cast_lvalue_matrix_as_vector", "",
+     "float2x2 m = 0; (float4)m = float4(1, 2, 3, 4); return float4(m[0], m[1]);", (1, 2, 3, 4), (), GL),
+    ("cast_lvalue_vector_as_matrix", "",
+     "float4 v = 0; (float2x2)v = float2x2(5, 6, 7, 8); return v;", (5, 6, 7, 8), (), GL),
+    # ... a matrix truncation its upper-left part (as (float2x2)m3 reads it), the rest unchanged,
+    ("cast_lvalue_matrix_truncation", "",
+     "float3x3 m = 9; (float2x2)m = float2x2(1, 2, 3, 4); return float4(m._m00, m._m01, m._m11, m._m02 + m._m22);",
+     (1, 2, 4, 18), (), GL),
+    # ... an array its elements, and a vector cast to a struct its components in field order.
+    ("cast_lvalue_array", "",
+     "float a[4] = { 0, 0, 0, 0 }; (float4)a = float4(1, 2, 3, 4); return float4(a[3], a[2], a[1], a[0]);",
+     (4, 3, 2, 1), (), GL),
+    ("cast_lvalue_vector_as_struct", "struct S { float2 p; float2 q; };\n",
+     "float4 v = 0; S t = { 1, 2, 3, 4 }; (S)v = t; return v;", (1, 2, 3, 4), (), GL),
     # out/inout arguments are copied out when the function returns, in parameter order: with the same
     # variable twice, the last parameter's value wins (a = 1 + 10 = 11, then b = 1 * 2 = 2).
     ("inout_copy_out_order", "void f(inout float a, inout float b) { a = a + 10; b = b * 2; }\n",

@@ -66,6 +66,7 @@ class Lowerer:
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
         self.temps = 0
         self.bindings: list = []  # every compile <profile> entry(...), checked against its profile at the end
+        self.pending: list = []  # temporaries the statement being lowered needs declared before it (components)
         self.hoisted: set = set()  # ids of for-init variables used after their loop
         self.written_uniforms: dict = {}  # id -> uniform globals that functions write (W0004)
         # plain shader files (.vsh/.psh/.hlsl) are not effects: a write to a uniform is an error there
@@ -513,9 +514,7 @@ class Lowerer:
             self.scopes.append({})
         stmts = []
         for c in t.children:
-            s = self.stmt(c)
-            if s is not None:
-                stmts.append(s)
+            stmts.extend(self.stmts(c))
         if self.hoisted:
             stmts = self.hoist_loop_vars(stmts)
         if new_scope:
@@ -533,7 +532,23 @@ class Lowerer:
             out.append(s)
         return out
 
+    def stmts(self, t) -> list:
+        """A statement, preceded by the declaration of the temporaries its expressions need (components)."""
+        outer, self.pending = self.pending, []
+        try:
+            s = self._stmt(t)
+            temps = self.pending
+        finally:
+            self.pending = outer
+        out = [N.DeclStmt(self.span(t), temps)] if temps else []
+        return out + ([s] if s is not None else [])
+
     def stmt(self, t) -> Optional[N.Stmt]:
+        """A statement in a place that holds one (its temporaries' declaration in a block with it)."""
+        out = self.stmts(t)
+        return out[0] if len(out) == 1 else N.Block(self.span(t), out) if out else None
+
+    def _stmt(self, t) -> Optional[N.Stmt]:
         d = t.data
         sp = self.span(t)
         if d == "block":
@@ -660,9 +675,7 @@ class Lowerer:
                     continue
                 groups[-1][0].append(int(v) if v is not None else 0)
             elif groups:
-                s = self.stmt(item)
-                if s is not None:
-                    groups[-1][1].append(s)
+                groups[-1][1].extend(self.stmts(item))
             else:
                 self.error(E_BAD_STMT, "statement in a switch before any case label", self.span(item))
         self.scopes.pop()
@@ -820,6 +833,17 @@ class Lowerer:
         t = e.type
         if isinstance(e, N.InitList):
             return list(e.elems)
+        if self.func is not None and _splits(t) and any(isinstance(n, (N.Call, N.Assign, N.IncDec))
+                                                         for n in N.walk(e)):
+            # `(float4)f(x)`, `(S)a[i++]`: evaluated once, into a temporary the first component assigns
+            self.temps += 1
+            tmp = N.Variable(f"fx_tmp{self.temps}", t, "local", e.span, frozenset())
+            self.func.locals.append(tmp)
+            self.pending.append(tmp)
+            comps = self.components(N.VarRef(t, e.span, tmp))
+            first = comps[0]
+            comps[0] = N.Binary(first.type, e.span, ",", N.Assign(t, e.span, "=", N.VarRef(t, e.span, tmp), e), first)
+            return comps
         if isinstance(t, StructType):
             return [c for f in t.fields for c in self.components(N.Member(f.type, e.span, e, f))]
         if isinstance(t, ArrayType):
@@ -1270,6 +1294,9 @@ class Lowerer:
         if value.type is ERROR:  # still a write of the target: no read-before-assign or unused-local cascades
             return N.Assign(target.type, sp, op, target, value)
         target = self.cast_target(target)
+        parts = self.cast_parts(target)
+        if parts is not None:
+            return self.spread_assign(target.type, parts, op, value, sp)
         self.check_lvalue(target)
         if op != "=":
             # `a op= b` types as `a = a op b`, converted back to the target type
@@ -1303,6 +1330,49 @@ class Lowerer:
             else:
                 break
         return e
+
+    def cast_parts(self, e: N.Expr) -> Optional[list]:
+        """The l-values behind a flattening cast used as a target, one per component of the cast type in
+        flattened order (`(float4)s` -> s's fields, `(float2x2)v4` -> v4.x..w, `(float2x2)m3x3` -> the upper-left
+        2x2), or None for an expression that is no such cast."""
+        if isinstance(e, N.InitList):  # struct, array and mixed casts (convert/array_cast flatten into one)
+            parts = []
+            for x in e.elems:
+                while isinstance(x, N.Convert) and x.kind == "base":
+                    x = x.expr
+                parts.append(x)
+            return parts
+        if isinstance(e, N.Convert) and e.explicit and isinstance(e.type, NumericType) \
+                and isinstance(e.expr.type, NumericType):
+            frm, to = e.expr.type, e.type
+            if e.kind == "cast":  # same number of components, another shape: row-major order both ways
+                return self.components(e.expr)
+            if e.kind == "truncate" and frm.is_matrix and to.is_matrix:
+                return [N.MatrixSwizzle(NumericType(frm.base), e.span, e.expr, ((r, c),), f"_m{r}{c}")
+                        for r in range(to.rows) for c in range(to.cols)]
+        return None
+
+    def spread_assign(self, ty: Type, parts: list, op: str, value: N.Expr, sp: Span) -> N.Expr:
+        """`(T)x op= value` through the flattened components of x: the value, converted to T, goes into a
+        temporary, then each part takes (or combines with) its component; the expression's value is the
+        temporary."""
+        if not all(self.check_lvalue(p) for p in parts):
+            return self.bad(sp, value)
+        if self.func is None:
+            self.error(E_LVALUE, "a cast target outside a function", sp)
+            return self.bad(sp, value)
+        if op != "=" and not isinstance(ty, NumericType):
+            self.error(E_TYPE, f"'{op}' on a cast to '{ty}': only '=' can spread a struct or array", sp)
+            return self.bad(sp, value)
+        self.temps += 1
+        tmp = N.Variable(f"fx_tmp{self.temps}", ty, "local", sp, frozenset())
+        self.func.locals.append(tmp)
+        self.pending.append(tmp)
+        ref = N.VarRef(ty, sp, tmp)
+        out: N.Expr = N.Assign(ty, sp, "=", ref, self.convert(value, ty))
+        for p, c in zip(parts, self.components(N.VarRef(ty, sp, tmp))):
+            out = N.Binary(p.type, sp, ",", out, N.Assign(p.type, sp, op, p, self.convert(c, p.type)))
+        return N.Binary(ty, sp, ",", out, N.VarRef(ty, sp, tmp))
 
     def check_lvalue(self, e: N.Expr) -> bool:
         root = e
@@ -1549,6 +1619,13 @@ def _type_token(struct_def: Tree) -> Token:
     name = struct_def.children[0]
     return Token("TYPE_NAME", str(name), name.start_pos, name.line, name.column, name.end_line, name.end_column,
                  name.end_pos)
+
+
+def _splits(t: Type) -> bool:
+    """Whether `components` splits a value of type `t` into more than one part."""
+    if isinstance(t, (StructType, ArrayType)):
+        return len(list(_leaf_types(t))) > 1
+    return isinstance(t, NumericType) and t.components > 1
 
 
 def _is_discard(n) -> bool:
