@@ -255,6 +255,11 @@ CASES = [
     ("switch_loop_break_is_the_loops", "int x = 2;\n",
      "float r = 0; switch (x) { case 2: for (int i = 0; i < 10; i++) { if (i == 3) break; r += 1; } r += 100;"
      "break; case 3: r = -1; } return float4(r, 0, 0, 0);", (103, 0, 0, 0), (), GL),
+    # The cases of a switch share one scope (C): a variable declared in one case is seen by the next, which
+    # falls through from it (t = 2, + 1; a[1] = 5).
+    ("switch_case_declaration_seen_by_later_case", "int x = 1;\n",
+     "float r = 0; float q = 0; switch (x) { case 1: float t = 2; float a[2] = { 4, 5 }; case 2: t += 1; r = t;"
+     "q = a[1]; break; } return float4(r, q, 0, 0);", (3, 5, 0, 0), (), GL),
     # precise, row_major/column_major (register packing only), snorm/unorm (range hints) change no value here.
     ("modifiers_keep_values", "row_major float2x2 R = { 1, 2, 3, 4 }; column_major float2x2 C = { 1, 2, 3, 4 };\n",
      "precise float p = 0.5; snorm float s = -0.5; unorm float u = 0.25;"

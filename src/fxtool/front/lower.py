@@ -637,10 +637,10 @@ class Lowerer:
             return N.Discard(sp)
         raise AssertionError(d)
 
-    def temp(self, ty: Type, init: N.Expr, sp: Span) -> N.Variable:
+    def temp(self, ty: Type, init: Optional[N.Expr], sp: Span) -> N.Variable:
         """A compiler temporary local, `fx_tmpN` (a plain name, as GLSL and Python need one)."""
         self.temps += 1
-        var = N.Variable(f"fx_tmp{self.temps}", ty, "local", sp, frozenset(), init=init)
+        var = N.Variable(f"fx_tmp{self.temps}", ty, "local", sp, frozenset(), init=init, synthetic=True)
         if self.func is not None:
             self.func.locals.append(var)
         return var
@@ -696,6 +696,9 @@ class Lowerer:
             return cond
 
         out = [N.DeclStmt(sp, [sel_var, go_var])]
+        # the cases share one scope (C): their declarations move before the chain, initializers stay in place
+        for g in groups:
+            g[1] = [x for st in g[1] for x in self.hoist_case_decl(st, out[0])]
         for values, stmts in groups:
             cond = equals([v for v in values if v != "default"])
             if "default" in values:
@@ -706,6 +709,19 @@ class Lowerer:
             stmts = _lower_breaks(stmts, lambda: set_go(False), lambda: ref(go_var))
             out.append(N.If(sp, ref(go_var), N.Block(sp, stmts), None))
         return N.Block(sp, out)
+
+    def hoist_case_decl(self, st: N.Stmt, decl: N.DeclStmt) -> list:
+        """A declaration of a switch case moved to `decl` (so a later case sees it), leaving the assignments of
+        its initializers; const declarations stay (they need their initializer)."""
+        if not isinstance(st, N.DeclStmt) or any(v.is_const for v in st.vars):
+            return [st]
+        out = []
+        for v in st.vars:
+            decl.vars.append(v)
+            if v.init is not None:
+                init, v.init = v.init, None
+                out.append(N.ExprStmt(st.span, N.Assign(v.type, st.span, "=", N.VarRef(v.type, st.span, v), init)))
+        return out
 
     def construct_assign(self, node: Tree, sp: Span) -> N.Stmt:
         """`float4(a, b) = value;` (fxc accepts a constructor of l-values as a target): a temporary holds the
@@ -728,7 +744,7 @@ class Lowerer:
             return N.ExprStmt(sp, self.bad(sp))
         if not all(self.check_lvalue(p) for p in parts):
             return N.ExprStmt(sp, self.bad(sp))
-        tmp = N.Variable(f"spread_{len(self.func.locals) if self.func else 0}", ty, "local", sp)
+        tmp = N.Variable(f"spread_{len(self.func.locals) if self.func else 0}", ty, "local", sp, synthetic=True)
         tmp.init = self.convert(value, ty)
         if self.func is not None:
             self.func.locals.append(tmp)
@@ -836,9 +852,7 @@ class Lowerer:
         if self.func is not None and _splits(t) and any(isinstance(n, (N.Call, N.Assign, N.IncDec))
                                                          for n in N.walk(e)):
             # `(float4)f(x)`, `(S)a[i++]`: evaluated once, into a temporary the first component assigns
-            self.temps += 1
-            tmp = N.Variable(f"fx_tmp{self.temps}", t, "local", e.span, frozenset())
-            self.func.locals.append(tmp)
+            tmp = self.temp(t, None, e.span)
             self.pending.append(tmp)
             comps = self.components(N.VarRef(t, e.span, tmp))
             first = comps[0]
@@ -1364,9 +1378,7 @@ class Lowerer:
         if op != "=" and not isinstance(ty, NumericType):
             self.error(E_TYPE, f"'{op}' on a cast to '{ty}': only '=' can spread a struct or array", sp)
             return self.bad(sp, value)
-        self.temps += 1
-        tmp = N.Variable(f"fx_tmp{self.temps}", ty, "local", sp, frozenset())
-        self.func.locals.append(tmp)
+        tmp = self.temp(ty, None, sp)
         self.pending.append(tmp)
         ref = N.VarRef(ty, sp, tmp)
         out: N.Expr = N.Assign(ty, sp, "=", ref, self.convert(value, ty))

@@ -114,6 +114,7 @@ class Variable:
     texture: Optional[Variable] = None  # samplers: the bound texture variable
     shaders: list = field(default_factory=list)  # VertexShader/PixelShader globals: their compiled shaders
     interpolation: tuple[str, ...] = ()
+    synthetic: bool = False  # a temporary the front end made (switch flags, flattened casts), not a declaration
 
     @property
     def is_uniform(self) -> bool:

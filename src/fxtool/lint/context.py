@@ -244,7 +244,8 @@ class Context:
             for p in fn.params:
                 yield p.name, p.type, p.semantic, p.span, p
             for v in fn.locals:
-                yield v.name, v.type, v.semantic, v.span, v
+                if not v.synthetic:  # the front end's temporaries are not the user's declarations
+                    yield v.name, v.type, v.semantic, v.span, v
 
     def rename_fix(self, var: N.Variable, new: str, message: str) -> Optional[Fix]:
         """A fix renaming `var` at its declaration and every reference, or None when that is not safe: a
