@@ -105,7 +105,6 @@ def test_fold_agrees_with_the_numpy_runtime():
 
 def test_large_ints_fold_as_the_numpy_runtime_computes():
     """Folding and the NumPy runtime agree where float32 ints round: the same expressions on uniforms."""
-    import numpy as np
     exprs = ["a + 1", "a * 3", "a / 3", "a % 7", "-a / 2"]
     src = ("int a;\nfloat4 ps_main() : COLOR { return float4(" + ", ".join(exprs[:4]) + "); }\n"
            "float4 ps_neg() : COLOR { return " + exprs[4] + "; }\n")
