@@ -9,6 +9,8 @@ import pytest
 import fxtool
 from fxtool.diagnostics import FxError
 
+from gl_util import gl_ctx  # noqa: F401  (a fixture)
+
 PS = "float4 main() : COLOR {{ {} }}\n"
 VS_PASS = ("\ntechnique t {{ pass p {{ VertexShader = compile vs_3_0 {}(); }} }}\n")
 PS_PASS = ("technique t {{ pass p {{ PixelShader = compile {} {}(); }} }}\n")
@@ -161,18 +163,26 @@ def test_every_rejection_class_has_three_cases():
     assert all(n >= 3 for n in counts.values()), counts
 
 
-BITWISE_PS = "float4 ps(float4 c : COLOR0) : COLOR { int a = (int)c.x; return (a & 3) + (a << 1); }\n"
+BITWISE_PS = ("float4 ps(float4 c : COLOR0) : COLOR { int a = (int)c.x;"
+              " return float4((a & 3) + (a << 1), a ^ 5, ~a, a >> 1); }\n")
 
 
-def test_bitwise_operators_compile_for_sm4_profiles():
+def test_bitwise_operators_compile_for_sm4_profiles(gl_ctx):
     """The same code is accepted where the profile has integers (ps_4_0), and a plain shader file, which has
     no profile of its own, loads; `fxtool glsl --ps` then checks it against --ps-profile (default ps_3_0)."""
-    fxtool.loads(BITWISE_PS + PS_PASS.format("ps_4_0", "ps"), filename="sm4.fx")
+    import numpy as np
     from fxtool.back.glsl.generator import emit_stages
+    from gl_util import draw, quad
+    fxtool.loads(BITWISE_PS + PS_PASS.format("ps_4_0", "ps"), filename="sm4.fx")
     plain = fxtool.loads(BITWISE_PS, filename="plain.hlsl")
     with pytest.raises(FxError) as e:
         emit_stages(plain, ps="ps")
     assert [d.code for d in e.value.diagnostics] == ["E0224"] and e.value.diagnostics[0].span.line == 1
-    assert " & " in emit_stages(plain, ps="ps", ps_profile="ps_4_0").fragment
-    # (6 & 3) + (6 << 1) = 2 + 12
-    assert plain.compile_numpy("ps")({"COLOR0": [[6.0, 0, 0, 0]]})["COLOR0"][0][0] == 14
+    # SM 4 integers are 32-bit two's complement: a = 6: (6 & 3) + (6 << 1) = 14, 6 ^ 5 = 3, ~6 = -7, 6 >> 1 = 3
+    expected = [14, 3, -7, 3]
+    assert list(plain.compile_numpy("ps")({"COLOR0": [[6.0, 0, 0, 0]]})["COLOR0"][0]) == expected
+    q = quad()
+    program = emit_stages(plain, ps="ps", ps_profile="ps_4_0")
+    out = draw(gl_ctx, program, {"POSITION0": q, "COLOR0": np.tile([6.0, 0, 0, 1], (len(q), 1)).astype(np.float32)},
+               {}, size=(2, 2))[0]
+    assert list(out[0, 0]) == expected
