@@ -59,8 +59,8 @@ def test_every_choice_of_a_corpus_shader_array_validates_and_links(tmp_path, rel
         ch = refl["shader_choices"]["vertex_shader"]
         assert (ch["chosen"], ch["chosen_by"]) == (n, "set") and len(ch["choices"]) == 4
         assert refl["fixed_uniforms"] == {"CurNumBones": n}
-        # element n compiles its entry with n + 1 bones: the loop bound the GLSL keeps
-        assert f"NumBones = {n + 1};" in vert or f"iNumBones = {n + 1};" in vert, vert
+        # element n compiles its entry with n + 1 bones: the loop bound the GLSL keeps (an SM 2/3 int is a float)
+        assert f"NumBones = {n + 1}.0;" in vert or f"iNumBones = {n + 1}.0;" in vert, vert
         built.add(vert)
     assert len(built) == 4  # four different programs
     if rel == SKINNED:  # without --set: the initial value 2, said so
