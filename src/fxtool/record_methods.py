@@ -817,7 +817,8 @@ def _m52(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     d_texture = d[11]
     f_shaders = f[12]
     d_interpolation = d[13]
-    def __init__(self, name, type, kind, span, storage=d_storage, semantic=d_semantic, register=d_register, annotations=MISSING, init=d_init, direction=d_direction, states=MISSING, texture=d_texture, shaders=MISSING, interpolation=d_interpolation):
+    d_synthetic = d[14]
+    def __init__(self, name, type, kind, span, storage=d_storage, semantic=d_semantic, register=d_register, annotations=MISSING, init=d_init, direction=d_direction, states=MISSING, texture=d_texture, shaders=MISSING, interpolation=d_interpolation, synthetic=d_synthetic):
         self.name = name
         self.type = type
         self.kind = kind
@@ -832,9 +833,10 @@ def _m52(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
         self.texture = texture
         self.shaders = f_shaders() if shaders is MISSING else shaders
         self.interpolation = interpolation
+        self.synthetic = synthetic
     @recursive_repr
     def __repr__(self):
-        return f"{self.__class__.__qualname__}(name={self.name!r}, type={self.type!r}, kind={self.kind!r}, span={self.span!r}, storage={self.storage!r}, semantic={self.semantic!r}, register={self.register!r}, annotations={self.annotations!r}, init={self.init!r}, direction={self.direction!r}, states={self.states!r}, texture={self.texture!r}, shaders={self.shaders!r}, interpolation={self.interpolation!r})"
+        return f"{self.__class__.__qualname__}(name={self.name!r}, type={self.type!r}, kind={self.kind!r}, span={self.span!r}, storage={self.storage!r}, semantic={self.semantic!r}, register={self.register!r}, annotations={self.annotations!r}, init={self.init!r}, direction={self.direction!r}, states={self.states!r}, texture={self.texture!r}, shaders={self.shaders!r}, interpolation={self.interpolation!r}, synthetic={self.synthetic!r})"
     return {'__init__': __init__, '__repr__': __repr__}
 
 # fxtool.ir.nodes.While
@@ -1649,7 +1651,7 @@ METHODS = {
     'fxtool.ir.nodes.Typedef': ((False, True, False, False, (('name', '', True), ('type', '', True), ('span', '', True))), _m49),
     'fxtool.ir.nodes.Unary': ((False, True, False, False, (('type', '', True), ('span', '', True), ('op', '', True), ('operand', '', True))), _m50),
     'fxtool.ir.nodes.VarRef': ((False, True, False, False, (('type', '', True), ('span', '', True), ('var', '', True))), _m51),
-    'fxtool.ir.nodes.Variable': ((False, True, False, False, (('name', '', True), ('type', '', True), ('kind', '', True), ('span', '', True), ('storage', 'default', True), ('semantic', 'default', True), ('register', 'default', True), ('annotations', 'factory', True), ('init', 'default', True), ('direction', 'default', True), ('states', 'factory', True), ('texture', 'default', True), ('shaders', 'factory', True), ('interpolation', 'default', True))), _m52),
+    'fxtool.ir.nodes.Variable': ((False, True, False, False, (('name', '', True), ('type', '', True), ('kind', '', True), ('span', '', True), ('storage', 'default', True), ('semantic', 'default', True), ('register', 'default', True), ('annotations', 'factory', True), ('init', 'default', True), ('direction', 'default', True), ('states', 'factory', True), ('texture', 'default', True), ('shaders', 'factory', True), ('interpolation', 'default', True), ('synthetic', 'default', True))), _m52),
     'fxtool.ir.nodes.While': ((False, True, False, False, (('span', '', True), ('cond', '', True), ('body', '', True), ('attributes', 'default', True))), _m53),
     'fxtool.ir.types.ArrayType': ((True, True, True, False, (('elem', '', True), ('size', '', True))), _m54),
     'fxtool.ir.types.NumericType': ((True, True, True, False, (('base', '', True), ('rows', 'default', True), ('cols', 'default', True))), _m55),
