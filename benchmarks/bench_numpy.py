@@ -6,7 +6,7 @@ size: the median time of the runs and the peak memory (tracemalloc) of the gener
 baseline, and their ratios, measured in the same run (interleaved, so machine load hits both alike). The
 baseline is fixed (issue 14): each input component a separate 1-D float32 array, dot products and normalize as
 sums of products with one reciprocal square root, np.clip / np.maximum for saturate / max, the output assembled
-once with np.empty((N, 4)) and column writes, no blocking. --blocks sweeps the lanes per block (4k-64k) at the
+once with np.empty((N, 4)) and column writes, no blocking. --blocks sweeps the lanes per block (4k-128k) at the
 largest size up to 10^6. Last, the overhead of a varying `if` executed under masks against `?:`.
 """
 import argparse
@@ -156,7 +156,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sizes", default="10000,1000000,10000000", help="lane counts, comma-separated")
     ap.add_argument("--repeat", type=int, default=5, help="runs per measurement (median reported)")
-    ap.add_argument("--blocks", action="store_true", help="also sweep the lanes per block, 4k-64k")
+    ap.add_argument("--blocks", action="store_true", help="also sweep the lanes per block, 4k-128k")
     args = ap.parse_args(argv)
     sizes = [int(float(x)) for x in args.sizes.split(",")]
     effect = fxtool.load(REPO / "samples" / "brdf" / "oren_nayar.fx")
@@ -189,7 +189,7 @@ def main(argv=None):
             n = min(max(sizes), 1_000_000)
             inputs = make_inputs(n)
             row = []
-            for block in (4096, 8192, 16384, 32768, 65536, n):
+            for block in (4096, 8192, 16384, 32768, 65536, 131072, n):
                 row.append(f"{block}: {statistics.median(timed(lambda ps=ps, i=inputs, b=block: ps(i, uniforms, block=b), args.repeat)) * 1e3:.1f} ms")
             print(f"  lanes per block at {n} lanes: " + ", ".join(row))
     print(f"(targets at 10^6 lanes: time <= 0.8x, memory <= 0.5x; load average now {os.getloadavg()[0]:.1f})")

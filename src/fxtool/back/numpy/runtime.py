@@ -88,11 +88,28 @@ def ones(n):
 
 
 def full(v, n, rank):
-    """An output value (components..., lanes) broadcast to n lanes, as the (n, components...) view the caller
-    sees (lanes first); run_blocked copies it into the output array."""
+    """An output value broadcast to n lanes, still components first (components..., n): run_blocked writes it
+    into the (N, components...) output array."""
     v = np.asarray(v)
     comps = v.shape[:rank] if rank else ()
-    return np.moveaxis(np.broadcast_to(v, comps + (n,)), -1, 0)
+    return np.broadcast_to(v, comps + (n,))
+
+
+def _store(dst, v):
+    """Write a components-first value (components..., lanes) into lanes-first `dst` (lanes, components...),
+    one component at a time: contiguous reads and one strided write each, several times faster than
+    assigning the transposed view."""
+    if v.ndim == 1:
+        dst[...] = v
+        return
+    for idx in np.ndindex(v.shape[:-1]):
+        dst[(slice(None),) + idx] = v[idx]
+
+
+def _lanes_first(v):
+    out = np.empty(v.shape[-1:] + v.shape[:-1], v.dtype)
+    _store(out, v)
+    return out
 
 
 def splat(x, shape):
@@ -639,7 +656,7 @@ def batch_size(inputs, n=None):
     return 1 if n is None else n
 
 
-BLOCK_LANES = 16384  # lanes per block: measured with benchmarks/bench_numpy.py --blocks (docs/numpy.md)
+BLOCK_LANES = 65536  # lanes per block: measured with benchmarks/bench_numpy.py --blocks (docs/numpy.md)
 
 
 def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=None):
@@ -657,7 +674,7 @@ def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=Non
         per_lane[k] = a
     if per_lane is None or total <= block or (quads and total % 4):
         part = run(inputs, uniforms, textures, total, State(total, nan_checks, quads))
-        return {k: np.ascontiguousarray(v) for k, v in part.items()}
+        return {k: _lanes_first(v) for k, v in part.items()}
     out = None
     for lo in range(0, total, block):
         hi = min(lo + block, total)
@@ -666,9 +683,9 @@ def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=Non
             sliced = D3D9Inputs(sliced, hi - lo)
         part = run(sliced, uniforms, textures, hi - lo, State(hi - lo, nan_checks, quads))
         if out is None:
-            out = {k: np.empty((total,) + v.shape[1:], v.dtype) for k, v in part.items()}
+            out = {k: np.empty((total,) + v.shape[:-1], v.dtype) for k, v in part.items()}
         for k, v in part.items():
-            out[k][lo:hi] = v  # (lanes, components...) views of the block's values: written by column
+            _store(out[k][lo:hi], v)
     return out
 
 
