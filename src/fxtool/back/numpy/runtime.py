@@ -7,6 +7,8 @@ IEEE 754-2008 rules: a NaN operand yields the other operand, saturate(NaN) = 0.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ...diagnostics import Diagnostic, FxError, Span
@@ -101,9 +103,12 @@ def _store(dst, v):
     assigning the transposed view."""
     if v.ndim == 1:
         dst[...] = v
-        return
-    for idx in np.ndindex(v.shape[:-1]):
-        dst[(slice(None),) + idx] = v[idx]
+    elif v.ndim == 2:
+        for c in range(v.shape[0]):
+            dst[:, c] = v[c]
+    else:
+        for idx in np.ndindex(v.shape[:-1]):
+            dst[(slice(None),) + idx] = v[idx]
 
 
 def _lanes_first(v):
@@ -127,16 +132,16 @@ def as_vector(x):
 def vec(dtype, *parts):
     """Constructor `float4(v.xyz, 1)`: parts are (value, rank); components lead, the lane axis is last."""
     shapes = [np.shape(p) for p, _ in parts]
-    batch = np.broadcast_shapes(*[s[r:] for s, (_, r) in zip(shapes, parts)]) or (1,)
-    total = sum(int(np.prod(s[:r])) for s, (_, r) in zip(shapes, parts))
-    out = np.empty((total,) + batch, dtype)
+    # every part's lane shape is (), (1,) or (lanes,): the widest is the result's (plain Python: this runs per block)
+    lanes = max((s[r] for s, (_, r) in zip(shapes, parts) if len(s) > r), default=1)
+    out = np.empty((sum(math.prod(s[:r]) for s, (_, r) in zip(shapes, parts)), lanes), dtype)
     i = 0
     for s, (p, r) in zip(shapes, parts):
         if r == 0:
             out[i] = p
             i += 1
         else:
-            k = int(np.prod(s[:r]))
+            k = math.prod(s[:r])
             out[i:i + k] = np.reshape(p, (k,) + s[r:])
             i += k
     return out
