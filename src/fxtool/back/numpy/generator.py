@@ -1109,11 +1109,10 @@ class NumpyFunctionWriter:
         return f"_rt.bitwise_not({x})"
 
     def operand(self, e):
-        """A binary operand: a splat becomes a broadcast (no copy) when the scalar is varying."""
+        """A binary operand: a splat stays the scalar, which broadcasts (no copy) against the other operand."""
         if isinstance(e, N.Convert) and e.kind == "splat":
             inner = self.expr(e.expr)
             inner_t = e.expr.type
-            r = rank(e.type)
             if isinstance(inner_t, NumericType) and inner_t.base != e.type.base:
                 inner = self.convert_base(inner, inner_t.base, e.type.base)
             return inner  # a scalar broadcasts against (components..., lanes) as it is
