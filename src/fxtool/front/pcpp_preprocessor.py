@@ -291,13 +291,10 @@ class FxPreprocessor(Preprocessor):
             run.error("E0103", f"#include nested more than {_MAX_INCLUDE_DEPTH} levels deep", *where)
             return
         try:
-            with open(real, encoding="utf-8", errors="replace") as f:
-                data = f.read()
+            data = run.fs.read_text(real)
         except OSError as e:
             run.error(E_INCLUDE_NOT_FOUND, f"cannot read include file '{name}': {e.strerror}", *where)
             return
-        if data.startswith("\ufeff"):
-            data = data[1:]
         src = run.add_source(real, shown, data, (os.path.dirname(real), os.path.dirname(shown)))
         bad = _unterminated_comment(data)
         if bad:

@@ -32,9 +32,10 @@ def _asm_version(source: str):
 
 
 def compile_effect(source: str, filename: str = "<string>", defines: Optional[Mapping[str, str]] = None,
-                   include_dirs: Optional[Sequence[str]] = None, recover: bool = False):
+                   include_dirs: Optional[Sequence[str]] = None, recover: bool = False, fs=None):
     """The Effect of `source`; FxError on any error. With `recover` (lint mode) syntax and semantic errors are
-    lowered past and listed in `effect.errors` (preprocessor errors still raise)."""
+    lowered past and listed in `effect.errors` (preprocessor errors still raise). `fs` is where includes are
+    read from (front.includefs; the real file system by default)."""
     from . import lower, parser, preprocess
     m = _asm_version(source)
     if m:
@@ -43,7 +44,7 @@ def compile_effect(source: str, filename: str = "<string>", defines: Optional[Ma
         from ..diagnostics import Span, error
         raise error("E0007", f"'{m.group()}': this is a shader-assembly file; fxtool reads HLSL only",
                     Span(filename, line, col, line, col + len(m.group())))
-    pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []))
+    pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []), fs)
     pre.files.setdefault(filename, source)
     # The parse tree is acyclic and short-lived: cyclic GC passes over its many small objects only cost time
     # (measured: about 2x on the whole front end).

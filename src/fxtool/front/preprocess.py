@@ -137,15 +137,17 @@ class Preprocessed:
 
 
 def preprocess(source: str, filename: str = "<string>", defines: dict[str, str] | None = None,
-               include_dirs: list[str] | None = None) -> Preprocessed:
-    """Preprocess effect source; raise FxError with diagnostics (never print, never leak a traceback)."""
+               include_dirs: list[str] | None = None, fs=None) -> Preprocessed:
+    """Preprocess effect source; raise FxError with diagnostics (never print, never leak a traceback).
+
+    `fs` is where included files are read from (front.includefs; the real file system by default)."""
     if not defines and not _DIRECTIVE_LINE.search(source):
         # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start).
         bad = _unterminated_comment(source)
         if bad:
             raise error(E_COMMENT, "unterminated /* comment", Span(filename, bad[0], bad[1], bad[0], bad[1] + 2))
         return Preprocessed(source, {filename: source}, [], _name=filename)
-    return _Run(source, filename, dict(defines or {}), list(include_dirs or [])).run()
+    return _Run(source, filename, dict(defines or {}), list(include_dirs or []), fs).run()
 
 
 def _unterminated_comment(text: str):
@@ -167,7 +169,11 @@ def _inside(path: str, root: str) -> bool:
 class _Run:
     """State of one preprocess() call: sources seen, diagnostics, and the output being built."""
 
-    def __init__(self, source, filename, defines, include_dirs):
+    def __init__(self, source, filename, defines, include_dirs, fs=None):
+        if fs is None:
+            from .includefs import OsFS
+            fs = OsFS()
+        self.fs = fs
         self.source, self.filename, self.defines = source, filename, defines
         self.map = _LineMap()
         self.index: dict[str, int] = {}      # pcpp source key (real path) -> source index
@@ -179,11 +185,11 @@ class _Run:
         self.warns_raw: list = []            # warnings, same form
         self.stack: list[str] = []           # real paths of files being included, outermost first
         if filename.startswith("<"):
-            self.main_key, main_dir, main_disp = filename, os.path.realpath(os.getcwd()), ""
+            self.main_key, main_dir, main_disp = filename, fs.realpath(os.getcwd()), ""
         else:
-            self.main_key = os.path.realpath(filename)
+            self.main_key = fs.realpath(filename)
             main_dir, main_disp = os.path.dirname(self.main_key), os.path.dirname(filename)
-        self.idirs = [(os.path.realpath(d), d) for d in include_dirs]
+        self.idirs = [(fs.realpath(d), d) for d in include_dirs]
         self.roots = [main_dir] + [r for r, _ in self.idirs]
         self.main = self.add_source(self.main_key, filename, source, (main_dir, main_disp))
         self.stack.append(self.main_key)
@@ -390,15 +396,15 @@ class _Run:
         escaped = False
         for real_dir, shown_dir in candidates:
             try:
-                real = os.path.realpath(os.path.join(real_dir, rel))
+                real = self.fs.realpath(os.path.join(real_dir, rel))
                 if not any(_inside(real, root) for root in self.roots):
                     escaped = True  # never even look at it
                     continue
-                if os.path.isfile(real):
+                if self.fs.isfile(real):
                     return real, os.path.normpath(os.path.join(shown_dir, rel))
-                fixed = _case_fold_path(real_dir, rel)
+                fixed = _case_fold_path(self.fs, real_dir, rel)
                 if fixed is not None:
-                    real = os.path.realpath(os.path.join(real_dir, fixed))
+                    real = self.fs.realpath(os.path.join(real_dir, fixed))
                     if not any(_inside(real, root) for root in self.roots):
                         escaped = True
                         continue
@@ -415,7 +421,7 @@ class _Run:
         return None
 
 
-def _case_fold_path(folder: str, rel: str):
+def _case_fold_path(fs, folder: str, rel: str):
     """`rel` under `folder` with each component matched ignoring case (one match each), or None."""
     parts = [p for p in rel.split("/") if p not in ("", ".")]
     cur, out = folder, []
@@ -424,14 +430,14 @@ def _case_fold_path(folder: str, rel: str):
             cur, out = os.path.dirname(cur), out + [part]
             continue
         try:
-            names = [n for n in os.listdir(cur) if n.lower() == part.lower()]
+            names = [n for n in fs.listdir(cur) if n.lower() == part.lower()]
         except OSError:
             return None
         if len(names) != 1:
             return None
         cur = os.path.join(cur, names[0])
         out.append(names[0])
-    return "/".join(out) if os.path.isfile(cur) else None
+    return "/".join(out) if fs.isfile(cur) else None
 
 
 def _guard(text: str) -> str:

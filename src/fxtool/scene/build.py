@@ -1,6 +1,7 @@
 """`scene build`: plan, look up the cache, run the missing jobs in a process pool, write outputs and the report."""
 from __future__ import annotations
 
+import dataclasses
 import os
 import signal
 import time
@@ -9,7 +10,7 @@ from ..diagnostics import E_UNREADABLE, Diagnostic, Span
 from ..outfile import atomic_path, uninterrupted
 from ..record import field, record
 from . import cache as C
-from .jobs import Job, JobResult, PassOut, Task, diag_in, run_job
+from .jobs import Form, Job, JobResult, PassOut, Task, diag_in, form_key, infer, run_job
 from .plan import Plan, canonical, glsl_targets
 
 SCHEMA = "fxtool.scene/1"
@@ -34,34 +35,90 @@ class Outcome:
     log: list = field(default_factory=list)  # (status word, record) in build order
 
 
-def make_jobs(plan: Plan, verify: bool) -> tuple:
-    """(jobs, diagnostics): one job per effect file and preprocessed form, tasks in plan order."""
+@dataclass
+class Unit:
+    """One form of one effect file in build order: the job that holds its inputs, and its result."""
+    job: Job
+    form: Form
+    result: JobResult = None
+    from_cache: bool = False
+
+
+def _pack(f: str, scanned: list, include_dirs: list, forms: list, scan_missing: bool) -> tuple:
+    """(files, aliases, shown): the bytes of every file the effect can include, by real path.
+
+    The text scan's files suffice when every #include it saw resolved; otherwise (a computed `#include MACRO`,
+    an include found only ignoring case) each form is preprocessed here once, recording what it reads."""
+    files, shown, aliases = {}, {}, {}
+    roots = [os.path.dirname(f)] + list(include_dirs)
+    for p in scanned:
+        real = os.path.realpath(p)
+        try:
+            with open(real, "rb") as fh:
+                files[real] = fh.read()
+        except OSError:
+            continue
+        shown.setdefault(real, p)
+        for r in roots:  # where a symlink sits between an include folder and the file
+            if p.startswith(r.rstrip(os.sep) + os.sep):
+                formed = os.path.normpath(os.path.join(os.path.realpath(r), os.path.relpath(p, r)))
+                if formed != real:
+                    aliases[formed] = real
+    for p in [f] + list(include_dirs):
+        if os.path.normpath(p) != os.path.realpath(p):
+            aliases[os.path.normpath(p)] = os.path.realpath(p)
+    if scan_missing:
+        from ..diagnostics import FxError
+        from ..front.includefs import RecordingFS
+        from ..front.preprocess import preprocess
+        from ..source import decode_source
+        text = decode_source(files.get(os.path.realpath(f), b""), f)
+        for form in forms:
+            rec = RecordingFS()
+            try:
+                preprocess(text, f, dict(form.defines), list(include_dirs), fs=rec)
+            except FxError:
+                pass
+            for real, data in rec.read.items():
+                files.setdefault(real, data)
+                shown.setdefault(real, real)
+    return files, aliases, shown
+
+
+def make_units(plan: Plan, verify: bool) -> tuple:
+    """(units, diagnostics): a form per effect file and preprocessed form, in plan order by file; the forms of a
+    file share one Job (the same packed inputs)."""
     m = plan.manifest
     groups: dict = {}
     target_in_name = len(glsl_targets(m)) > 1
     for v in plan.variants:
-        groups.setdefault((v.file, canonical(v.defines)), []).append(v)
-    jobs, diags, sources = [], [], {}
-    for (f, _), variants in sorted(groups.items(), key=lambda kv: kv[0][0]):  # by file, then plan order
-        if f not in sources:
-            try:
-                with open(f, "rb") as fh:
-                    sources[f] = fh.read()
-            except OSError as e:
-                sources[f] = None
-                diags.append(Diagnostic(E_UNREADABLE, f"cannot read file: {e.strerror or e}", Span(f, 1, 1)))
-        if sources[f] is None:
+        groups.setdefault(v.file, {}).setdefault(canonical(v.defines), []).append(v)
+    units, diags = [], []
+    for f in sorted(groups):
+        try:
+            with open(f, "rb") as fh:
+                source = fh.read()
+        except OSError as e:
+            diags.append(Diagnostic(E_UNREADABLE, f"cannot read file: {e.strerror or e}", Span(f, 1, 1)))
             continue
-        v0 = variants[0]
-        stem = os.path.splitext(v0.effect)[0]
-        tasks = [Task(f"{stem}/{v.name}", v.shown, v.uniforms, v.uniform_spans, v.selections, m.targets,
-                      target_in_name, list(v.scanned)) for v in variants]
-        jobs.append(Job(v0.effect, f, sources[f], dict(v0.defines), list(m.include_dirs), tasks,
-                        sorted(plan.scans[f].files), verify, not plan.scans[f].missing))
-    return jobs, diags
+        forms = []
+        for variants in groups[f].values():
+            v0 = variants[0]
+            stem = os.path.splitext(v0.effect)[0]
+            tasks = [Task(f"{stem}/{v.name}", v.shown, v.uniforms, v.uniform_spans, v.selections, m.targets,
+                          target_in_name, list(v.scanned)) for v in variants]
+            form = Form(dict(v0.defines), tasks)
+            form.key = form_key(f, source, list(m.include_dirs), form, verify)
+            forms.append(form)
+        s = plan.scans[f]
+        files, aliases, shown = _pack(f, s.files, m.include_dirs, forms, s.missing)
+        job = Job(next(iter(groups[f].values()))[0].effect, f, source, list(m.include_dirs),
+                  forms, files, aliases, shown, verify, not s.missing)
+        units.extend(Unit(job, form) for form in forms)
+    return units, diags
 
 
-def safe_run(job: Job) -> JobResult:
+def safe_run(job: Job) -> list:
     """run_job, with an unexpected exception turned into a diagnosed failure of this job alone."""
     try:
         return run_job(job)
@@ -69,42 +126,67 @@ def safe_run(job: Job) -> JobResult:
         from ..lint.engine import INTERNAL
         d = Diagnostic(INTERNAL, f"internal error while building {job.effect}: {type(e).__name__}: {e}",
                        Span(job.filename, 1, 1))
-        return JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
+        return [JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
+                for _ in job.forms]
 
 
 def _quiet_worker():
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops the pool
 
 
-def _run_all(jobs: list, n: int, progress) -> list:
-    results = [None] * len(jobs)
-    if n <= 1 or len(jobs) <= 1:
-        for i, j in enumerate(jobs):
-            results[i] = safe_run(j)
+def split_jobs(units: list, n: int) -> list:
+    """The forms to run as Jobs: one per effect file, cut into pieces where a pool of `n` would otherwise
+    idle (about 2n jobs in all, a file's forms kept together as far as that allows: a worker then loads
+    a file's first form and can answer the others from it). Biggest first."""
+    by_job: dict = {}
+    for u in units:
+        by_job.setdefault(id(u.job), (u.job, []))[1].append(u)
+    total = len(units)
+    want = 2 * n if n > 1 else 1
+    out = []
+    for job, us in by_job.values():
+        pieces = min(len(us), max(1, -(-len(us) * want // total))) if n > 1 else 1
+        size = -(-len(us) // pieces)
+        for k in range(0, len(us), size):
+            part = us[k:k + size]
+            out.append((dataclasses.replace(job, forms=[u.form for u in part]), part))
+    out.sort(key=lambda jp: -len(jp[0].source) * len(jp[1]))
+    return out
+
+
+def _run_all(pieces: list, n: int, progress) -> None:
+    """Run every (job, units) piece and store each form's result on its unit."""
+    total = sum(len(us) for _, us in pieces)
+    done = 0
+    if n <= 1 or len(pieces) <= 1:
+        for job, us in pieces:
+            for u, r in zip(us, safe_run(job)):
+                u.result = r
+            done += len(us)
             if progress:
-                progress(i + 1, len(jobs), j.effect)
-        return results
+                progress(done, total, job.effect)
+        return
     import multiprocessing
     # Workers ignore Ctrl-C from birth (the terminal signals the whole group): the parent stops the pool.
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
-        pool = multiprocessing.get_context().Pool(min(n, len(jobs)), initializer=_quiet_worker)
+        pool = multiprocessing.get_context().Pool(min(n, len(pieces)), initializer=_quiet_worker)
     finally:
         signal.signal(signal.SIGINT, previous)
     try:
-        done = 0
-        for i, r in pool.imap_unordered(_indexed, list(enumerate(jobs)), chunksize=1):
-            results[i] = r
-            done += 1
+        for i, rs in pool.imap_unordered(_indexed, [(i, job) for i, (job, _) in enumerate(pieces)], chunksize=1):
+            job, us = pieces[i]
+            for u, r in zip(us, rs):
+                u.result = r
+            done += len(us)
             if progress:
-                progress(done, len(jobs), jobs[i].effect)
+                progress(done, total, job.effect)
         pool.close()
     except BaseException:
         pool.terminate()
         raise
     finally:
         pool.join()
-    return results
 
 
 def _indexed(item):
@@ -123,13 +205,14 @@ def _replay(cache: C.Cache, entry: dict):
                 return None
             files = {k: v.encode("utf-8") for k, v in blob["files"].items()}
         passes.append(PassOut(rec["task"], rec["technique"], rec["pass"], rec["target"], files, rec["content"],
-                              rec["ops_before"], rec["ops_after"], [diag_in(d) for d in rec["diagnostics"]]))
+                              rec["ops_before"], rec["ops_after"], [diag_in(d) for d in rec["diagnostics"]],
+                              rec.get("influence")))
     return JobResult(entry["inputs"], passes, [diag_in(d) for d in entry["diagnostics"]], entry["skipped"], {},
-                     loaded=entry["loaded"])
+                     loaded=entry["loaded"], parsed=entry.get("parsed", True))
 
 
 def _entry_of(r: JobResult) -> dict:
-    return {"inputs": r.inputs, "passes": [p.record() for p in r.passes],
+    return {"inputs": r.inputs, "passes": [p.record() for p in r.passes], "parsed": r.parsed,
             "diagnostics": [d.to_dict() for d in r.diagnostics], "skipped": r.skipped, "loaded": r.loaded}
 
 
@@ -152,46 +235,55 @@ def build(plan: Plan, opts: Options) -> Outcome:
     t_start = time.perf_counter()
     seconds = {}
     cache = C.Cache(opts.cache_dir, writable=not opts.dry_run)
-    jobs, diags = make_jobs(plan, opts.verify)
-    # ---- cache lookups
+    units, diags = make_units(plan, opts.verify)
+    # ---- cache lookups, then forms answered by a cached form of the same effect (scene.influence)
     t0 = time.perf_counter()
-    results: list = [None] * len(jobs)
-    from_cache = [False] * len(jobs)
-    keys = [j.key() for j in jobs]
-    for i, j in enumerate(jobs):
-        entry = cache.get("a", keys[i])
+    for u in units:
+        entry = cache.get("a", u.form.key)
         if entry is not None and C.inputs_unchanged(entry["inputs"]):
             r = _replay(cache, entry)
             if r is not None:
-                results[i], from_cache[i] = r, True
+                u.result, u.from_cache = r, True
+    known: dict = {}
+    for u in units:
+        if u.from_cache:
+            known.setdefault(id(u.job), []).append((u.form, u.result))
+    for u in units:
+        if u.result is None and id(u.job) in known:
+            u.result = infer(u.form, known[id(u.job)])
     seconds["cache"] = time.perf_counter() - t0
-    todo = [i for i in range(len(jobs)) if results[i] is None]
+    todo = [u for u in units if u.result is None]
     # ---- run what the cache does not have
     t0 = time.perf_counter()
     if not opts.dry_run:
         n = opts.jobs or os.cpu_count() or 1
-        ran = _run_all([jobs[i] for i in todo], n, opts.progress)
-        for i, r in zip(todo, ran):
-            results[i] = r
+        _run_all(split_jobs(todo, n), n, opts.progress)
     seconds["build"] = time.perf_counter() - t0
     # ---- outputs
     t0 = time.perf_counter()
-    outcome = _assemble(plan, jobs, results, from_cache, cache, opts, diags)
+    outcome = _assemble(plan, units, cache, opts, diags)
     seconds["write"] = time.perf_counter() - t0
     if not opts.dry_run:
-        for i in todo:
-            r = results[i]
-            if r.cacheable:
-                cache.put("a", keys[i], _entry_of(r))
+        for u in units:
+            if not u.from_cache and u.result is not None and u.result.cacheable:
+                cache.put("a", u.form.key, _entry_of(u.result))
     seconds["total"] = time.perf_counter() - t_start
     outcome.report["seconds"] = {k: round(v, 4) for k, v in seconds.items()}
+    ran = [u for u in todo if u.result is not None]
     outcome.report["cache"] = {"folder": os.path.relpath(opts.cache_dir, m.root).replace(os.sep, "/"),
-                               "corrupt_entries": cache.corrupt, "jobs_from_cache": sum(from_cache),
-                               "jobs_run": 0 if opts.dry_run else len(todo)}
+                               "corrupt_entries": cache.corrupt, "jobs_from_cache": sum(u.from_cache for u in units),
+                               "jobs_run": len(ran)}
+    # forms: define sets built; parsed: loaded by the front end in this run; answered: taken from a form that
+    # agrees on every name their passes depend on, without a parse
+    outcome.report["work"] = {"forms": len(units), "from_cache": sum(u.from_cache for u in units),
+                              "parsed": sum(1 for u in units if not u.from_cache and u.result is not None
+                                            and u.result.parsed),
+                              "answered": sum(1 for u in units if not u.from_cache and u.result is not None
+                                              and not u.result.parsed)}
     return outcome
 
 
-def _assemble(plan: Plan, jobs, results, from_cache, cache: C.Cache, opts: Options, diags) -> Outcome:
+def _assemble(plan: Plan, units, cache: C.Cache, opts: Options, diags) -> Outcome:
     m = plan.manifest
     outputs, log, inputs = [], [], {m.path}
     skipped = list(plan.skipped)
@@ -199,10 +291,11 @@ def _assemble(plan: Plan, jobs, results, from_cache, cache: C.Cache, opts: Optio
               "merged": plan.counts["merged"], "unique": 0, "emitted": 0, "cache_hits": 0, "failed": 0}
     by_content: dict = {}
     written = 0
-    for ji, (job, r) in enumerate(zip(jobs, results)):
+    for u in units:
+        job, form, r = u.job, u.form, u.result
         inputs.add(job.filename)
         if r is None:  # dry run, not in the cache
-            for task in job.tasks:
+            for task in form.tasks:
                 for t, p in task.scanned:
                     for target in task.targets:
                         rec = _record(m, job, task, t, p, target, None)
@@ -216,15 +309,15 @@ def _assemble(plan: Plan, jobs, results, from_cache, cache: C.Cache, opts: Optio
             if s not in skipped:
                 skipped.append(s)
         if not r.loaded:
-            n = sum(len(t.scanned) for t in job.tasks) * len(m.targets) or 1
+            n = sum(len(t.scanned) for t in form.tasks) * len(m.targets) or 1
             counts["requested"] += n
             counts["failed"] += n
-            rec = {"effect": job.effect, "defines": job.tasks[0].shown, "failed": True,
+            rec = {"effect": job.effect, "defines": form.tasks[0].shown, "failed": True,
                    "diagnostics": [d.code for d in r.diagnostics]}
             log.append(("failed", rec))
             continue
         for po in r.passes:
-            task = job.tasks[po.task]
+            task = form.tasks[po.task]
             counts["requested"] += 1
             rec = _record(m, job, task, po.technique, po.pass_, po.target, po)
             if po.diagnostics:
@@ -243,7 +336,7 @@ def _assemble(plan: Plan, jobs, results, from_cache, cache: C.Cache, opts: Optio
                 continue
             by_content[po.content] = rec
             counts["unique"] += 1
-            if from_cache[ji]:
+            if u.from_cache:
                 cached = True
             else:
                 cached = cache.get("b", po.content) is not None

@@ -1,9 +1,11 @@
 """Job units of a scene build: self-contained, picklable (inputs by content, outputs as bytes), run anywhere.
 
-A job is one effect file under one set of defines: it is preprocessed and parsed once, by one worker, then
-every variant that shares that preprocessed form (different fixed uniforms, different pass selections) is
-specialised and emitted from the same model. Jobs are queued by effect file. The job carries the effect's bytes; its includes are read from the include
-folders named in the job (the front end reads them itself), and the files read come back with their hashes.
+A job is one effect file and some of its define sets (forms), with the bytes of the effect and of every file
+it can include, read before dispatch: a worker preprocesses from them and never opens a file, so a job can
+run in any process or on any machine. Each form is preprocessed and parsed once; every variant that shares it
+(different fixed uniforms, different pass selections) is specialised and emitted from the same model. A form
+whose passes depend only on names an earlier form gives the same values (scene.influence) is not loaded at
+all: its outputs are that form's.
 
 Canonical form of a specialised pass (merging, cache level b): the deterministic text the backend emits for
 it, with the target. It is correct by construction (two passes merge exactly when their outputs are
@@ -37,22 +39,38 @@ class Task:
 
 
 @record
+class Form:
+    """One define set of the job's effect, with the variants (tasks) built from it."""
+    defines: dict
+    tasks: list
+    key: str = ""  # cache level a (set by the planner of the build)
+
+
+@record
 class Job:
+    """One effect file and some of its define sets: everything a worker needs, by content.
+
+    `files` holds the effect's includes (real path -> bytes, read before dispatch), so a worker preprocesses
+    from them (front.includefs.PackedFS) and never opens a file; `aliases` maps a path as the preprocessor
+    forms it to the real path where a symlink sits in between; `shown` names each packed file as the build
+    reports it (the inputs of a failed load)."""
     effect: str  # relative to the manifest
     filename: str  # absolute: diagnostics, and the folder includes are searched from first
     source: bytes
-    defines: dict
     include_dirs: list
-    tasks: list
-    candidates: list = field(default_factory=list)  # files the text scan can include (cached load failures)
+    forms: list  # list[Form]
+    files: dict = field(default_factory=dict)
+    aliases: dict = field(default_factory=dict)
+    shown: dict = field(default_factory=dict)
     verify: bool = False
     includes_found: bool = True  # every #include the text scan saw resolved (a load failure may be cached)
 
-    def key(self) -> str:
-        """Cache level a: fxtool, every option, the effect's bytes and its defines."""
-        return C.key("a", C.tool_fingerprint(), self.filename, C.digest(self.source), self.defines,
-                     self.include_dirs, [[t.folder, t.shown, t.uniforms, t.selections, t.targets, t.target_in_name]
-                                         for t in self.tasks], self.verify)
+
+def form_key(effect_file: str, source: bytes, include_dirs: list, form: Form, verify: bool) -> str:
+    """Cache level a: fxtool, every option, the effect's bytes and its defines."""
+    return C.key("a", C.tool_fingerprint(), effect_file, C.digest(source), form.defines, include_dirs,
+                 [[t.folder, t.shown, t.uniforms, t.selections, t.targets, t.target_in_name] for t in form.tasks],
+                 verify)
 
 
 @record
@@ -66,12 +84,14 @@ class PassOut:
     ops_before: int = 0
     ops_after: int = 0
     diagnostics: list = field(default_factory=list)  # errors: the output failed
+    influence: list = None  # the names whose values can change this pass (scene.influence), sorted
 
     def record(self) -> dict:
         """What cache level a keeps of it (its files live under level b)."""
         return {"task": self.task, "technique": self.technique, "pass": self.pass_, "target": self.target,
                 "names": sorted(self.files), "content": self.content, "ops_before": self.ops_before,
-                "ops_after": self.ops_after, "diagnostics": [_diag_out(d) for d in self.diagnostics]}
+                "ops_after": self.ops_after, "diagnostics": [_diag_out(d) for d in self.diagnostics],
+                "influence": self.influence}
 
 
 @record
@@ -83,6 +103,7 @@ class JobResult:
     seconds: dict
     loaded: bool = True
     cacheable: bool = True
+    parsed: bool = True  # False: taken from another define set that agrees on every name its passes depend on
 
 
 def _diag_out(d: Diagnostic) -> dict:
@@ -103,20 +124,75 @@ def selects(selections, technique: str, pass_: str) -> bool:
                for ts, ps in selections)
 
 
-def run_job(job: Job) -> JobResult:
-    """Load the effect once, then specialise and emit every selected pass of every task."""
+def run_job(job: Job) -> list:
+    """A JobResult per form: each form is loaded once, unless an earlier one already answers it (infer)."""
+    from ..front.includefs import PackedFS
+    fs = PackedFS(job.files, job.aliases)
+    results: list = []
+    for form in job.forms:
+        r = infer(form, list(zip(job.forms, results)))
+        results.append(r if r is not None else run_form(job, form, fs))
+    return results
+
+
+def _task_sig(t: Task) -> str:
+    return C.key(t.uniforms, t.selections, list(t.targets), t.target_in_name)
+
+
+def infer(form: Form, known: list):
+    """The result of `form` taken from a known (form, result) of the same effect and inputs whose every pass
+    depends only on names both define sets agree on, or None (the form must be loaded)."""
+    from .influence import agrees
+    sigs = [_task_sig(t) for t in form.tasks]
+    for other, r in known:
+        if not r.loaded or not r.passes:
+            continue
+        index = {}
+        for i, t in enumerate(other.tasks):
+            index.setdefault(_task_sig(t), i)
+        if any(s not in index for s in sigs):
+            continue
+        ok, memo = True, {}
+        for po in r.passes:
+            if po.influence is None:
+                ok = False
+                break
+            k = id(po.influence)
+            if k not in memo:
+                memo[k] = agrees(frozenset(po.influence), other.defines, form.defines)
+            if not memo[k]:
+                ok = False
+                break
+        if not ok:
+            continue
+        by_task: dict = {}
+        for po in r.passes:
+            by_task.setdefault(po.task, []).append(po)
+        passes = []
+        for ti, s in enumerate(sigs):
+            for po in by_task.get(index[s], ()):
+                passes.append(PassOut(ti, po.technique, po.pass_, po.target, po.files, po.content, po.ops_before,
+                                      po.ops_after, list(po.diagnostics), po.influence))
+        return JobResult(r.inputs, passes, list(r.diagnostics), list(r.skipped), {}, loaded=True,
+                         cacheable=r.cacheable, parsed=False)
+    return None
+
+
+def run_form(job: Job, form: Form, fs=None) -> JobResult:
+    """Load the effect once under the form's defines, then specialise and emit every selected pass of every task."""
+    from ..front.includefs import decode_include
     from ..front.pipeline import compile_effect
     from ..source import decode_source
     secs = {"parse": 0.0, "specialise": 0.0, "emit": 0.0, "verify": 0.0}
     t0 = time.perf_counter()
     try:
         text = decode_source(job.source, job.filename)
-        effect = compile_effect(text, job.filename, job.defines, job.include_dirs)
+        effect = compile_effect(text, job.filename, form.defines, job.include_dirs, fs=fs)
     except FxError as e:
         secs["parse"] = time.perf_counter() - t0
         inputs = {job.filename: C.bytes_hash(job.source)}
-        for p in job.candidates:
-            inputs.setdefault(p, C.file_hash(p))
+        for real, data in job.files.items():
+            inputs.setdefault(job.shown.get(real, real), C.text_hash(decode_include(data)))
         # Where an include is missing the inputs are not known: such a failure is never replayed from cache.
         return JobResult(inputs, [], list(e.diagnostics), [], secs, loaded=False, cacheable=job.includes_found)
     secs["parse"] = time.perf_counter() - t0
@@ -124,12 +200,26 @@ def run_job(job: Job) -> JobResult:
     inputs = {os.path.abspath(p): C.text_hash(t) for p, t in files.items() if not p.startswith("<")}
     inputs[job.filename] = C.bytes_hash(job.source)
     out = JobResult(inputs, [], [], [], secs)
-    for ti, task in enumerate(job.tasks):
-        _run_task(job, effect, ti, task, out)
+    influence: dict = {}
+    for ti, task in enumerate(form.tasks):
+        _run_task(job, form, effect, ti, task, out, influence)
     return out
 
 
-def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
+def _influence(effect, form: Form, tech, p, memo: dict) -> list:
+    """The pass's influence (computed once per form and pass), or None where the analysis fails."""
+    k = id(p)
+    if k not in memo:
+        from .influence import pass_influence
+        texts = memo.setdefault("texts", {})
+        try:
+            memo[k] = sorted(pass_influence(effect, tech, p, form.defines, texts))
+        except Exception:  # pragma: no cover - the analysis is an optimisation: without it the form is parsed
+            memo[k] = None
+    return memo[k]
+
+
+def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult, influence: dict):
     from ..proc.specialize import E_FIXED, fixed_read_by, operation_count, specialize
     secs = out.seconds
     for name, span in task.uniform_spans.items():
@@ -165,8 +255,9 @@ def _run_task(job: Job, effect, ti: int, task: Task, out: JobResult):
             ops = None
             if fixed:  # the fixed uniforms this pass reads (the reflection says they are not uploaded)
                 pass_fixed = fixed_read_by(effect, p, fixed)
+            names = _influence(effect, form, tech, p, influence)
             for target in task.targets:
-                po = PassOut(ti, tech.name, p.name, target, {})
+                po = PassOut(ti, tech.name, p.name, target, {}, influence=names)
                 out.passes.append(po)
                 if problems:
                     po.diagnostics = problems

@@ -37,7 +37,7 @@ class Scan:
 def _read(path: str):
     try:
         with open(path, encoding="utf-8", errors="replace") as f:
-            return f.read()
+            return f.read().removeprefix("\ufeff")  # as the front end reads it: a BOM is no text
     except OSError:
         return None
 
