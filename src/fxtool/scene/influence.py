@@ -38,11 +38,11 @@ def _blank(m):
 
 
 class _Region:
-    __slots__ = ("start", "end", "tested", "names", "hazard", "arm_depth")
+    __slots__ = ("start", "end", "tested", "names", "top", "hazard", "arm_depth")
 
     def __init__(self, start):
         self.start, self.end = start, None
-        self.tested, self.names = set(), set()
+        self.tested, self.names, self.top = set(), set(), set()  # top: what a top-level declaration can name
         self.hazard = False
         self.arm_depth = [0, 0, 0]
 
@@ -57,6 +57,7 @@ class FileText:
         self.defines: list = []  # (name, identifiers of the body)
         code_lines = list(lines)
         stack: list = []
+        self.depth, self.skewed = 0, False  # brace depth at the current line; skewed: it cannot be trusted
         i = 0
         while i < len(lines):
             m = _DIRECTIVE.match(lines[i])
@@ -83,16 +84,17 @@ class FileText:
                 r = stack[-1]
                 r.tested |= idents
                 if any(r.arm_depth):
-                    r.hazard = True
+                    r.hazard = self.skewed = True
                 r.arm_depth = [0, 0, 0]
             elif name == "endif" and stack:
                 r = stack.pop()
                 r.end = line
                 if any(r.arm_depth):
-                    r.hazard = True
+                    r.hazard = self.skewed = True
                 self.regions.append(r)
                 for outer in stack:
                     outer.names |= r.names
+                    outer.top |= r.top
                     outer.hazard |= r.hazard
             else:
                 if name in ("define", "undef"):
@@ -100,6 +102,7 @@ class FileText:
                     if mm:
                         for r in stack:
                             r.names.add(mm.group())
+                            r.top.add(mm.group())
                         if name == "define":
                             self.defines.append((mm.group(), idents - {mm.group()}))
                 elif name in _HAZARD_DIRECTIVES or name == "":
@@ -109,21 +112,33 @@ class FileText:
         for r in stack:  # unterminated
             r.end, r.hazard = len(lines), True
             self.regions.append(r)
+            self.skewed = True
+        if self.skewed or self.depth != 0:
+            for r in self.regions:  # brace depth unknown: any name a region's text declares may be top level
+                r.top = r.names
         self.lines = code_lines
         self.code = "\n".join(code_lines)
         self.starts = [0]
         for ln in code_lines:
             self.starts.append(self.starts[-1] + len(ln) + 1)
 
-    @staticmethod
-    def _count(stack, line):
+    def _count(self, stack, line):
+        depth = self.depth
+        self.depth += line.count("{") - line.count("}")
+        if self.depth < 0:
+            self.skewed = True
         if not stack:
             return
         words = set(_IDENT.findall(line))
-        declared = set(_DECLARED.findall(line))
+        declared, top = set(), set()
+        for m in _DECLARED.finditer(line):
+            declared.add(m.group(1))
+            if depth + line.count("{", 0, m.start()) - line.count("}", 0, m.start()) <= 0:
+                top.add(m.group(1))
         hazard = bool(words & _STRUCTURE)
         for r in stack:
             r.names |= declared
+            r.top |= top
             r.hazard |= hazard
             for k, (o, c) in enumerate(zip(_OPEN, _CLOSE)):
                 r.arm_depth[k] += line.count(o) - line.count(c)
@@ -207,7 +222,7 @@ def pass_influence(effect, technique, p, defines: dict, texts: dict) -> set:
         for fname, t in texts.items():
             spans = covered.get(fname, ())
             for k, r in enumerate(t.regions):
-                if (fname, k) not in done_regions and (r.hazard or (r.names & used) or _overlaps(spans, r.start, r.end)):
+                if (fname, k) not in done_regions and (r.hazard or (r.top & used) or _overlaps(spans, r.start, r.end)):
                     done_regions.add((fname, k))
                     used |= r.tested
                     changed = True
