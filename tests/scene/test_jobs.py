@@ -228,3 +228,44 @@ def test_corpus_effects_with_defines_answered_by_one_parse(tmp_path):
             want = {".vert": prog.vertex, ".frag": prog.fragment}.get(os.path.splitext(f)[1])
             if want is not None:
                 assert (tmp_path / f).read_text() == want
+
+
+# ---------------------------------------------------------------- stale outputs
+
+def test_a_manifest_change_removes_the_outputs_the_scene_no_longer_produces_and_nothing_else(tmp_path):
+    _split_scene(tmp_path, ["a", "b"])
+    status, first = _build(tmp_path)
+    assert status == 0
+    old = {f for o in first["outputs"] for f in o["files"]}
+    keep = tmp_path / "build" / "e" / "mine.txt"  # a file of the user's among the outputs
+    keep.write_text("not fxtool's")
+    outside = tmp_path / "notes.txt"
+    outside.write_text("listed by a doctored report")
+    toml = (tmp_path / "scene.toml").read_text()
+    (tmp_path / "scene.toml").write_text(toml.replace('["a", "b"]', '["a"]').replace('SHADOW = [false, "1"], ', ""))
+    # a report that lists a file outside OUT must not make the build delete it
+    doctored = dict(first, outputs=first["outputs"] + [dict(first["outputs"][0], files=["notes.txt"])])
+    (tmp_path / "build" / "scene-report.json").write_text(json.dumps(doctored))
+    status, rep = main(["scene", "build", str(tmp_path / "scene.toml"), "-j", "1", "--dry-run"]), None
+    assert status == 0 and all((tmp_path / f).is_file() for f in old)  # a dry run removes nothing
+    status, rep = _build(tmp_path)
+    assert status == 0
+    new = {f for o in rep["outputs"] for f in o["files"]}
+    assert sorted(rep["removed"]) == sorted(old - new) and rep["removed"]
+    assert all(not (tmp_path / f).exists() for f in old - new)
+    assert all((tmp_path / f).is_file() for f in new)
+    assert keep.read_text() == "not fxtool's" and outside.is_file()
+    # folders the removal emptied are gone, the others stay
+    assert not any(p.is_dir() and not any(p.iterdir()) for p in (tmp_path / "build").rglob("*"))
+    status, again = _build(tmp_path)
+    assert again["removed"] == []
+
+
+def test_the_old_outputs_of_a_pass_that_fails_now_are_kept(tmp_path):
+    _split_scene(tmp_path, ["a"])
+    _, first = _build(tmp_path)
+    q2 = {f for o in first["outputs"] if o["defines"]["QUALITY"] == "2" for f in o["files"]}
+    (tmp_path / "e.fx").write_text(SPLIT_FX.replace("c *= 2;", "c *= undefined_name;"))
+    status, rep = _build(tmp_path)
+    assert status == 1 and rep["counts"]["failed"] == 8  # QUALITY=2 does not load now
+    assert rep["removed"] == [] and q2 and all((tmp_path / f).is_file() for f in q2)

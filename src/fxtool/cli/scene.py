@@ -103,7 +103,7 @@ def _build(args) -> int:
 
     from ..diagnostics import Span, error
     from ..scene import load, plan
-    from ..scene.build import E_WRITE, Options, build
+    from ..scene.build import E_WRITE, Options, build, remove_outputs, stale_outputs
     from .common import write_report
     from ..scene.depfile import write as write_depfile
     t0 = time.perf_counter()
@@ -134,6 +134,16 @@ def _build(args) -> int:
             extra = f" = {rec['same_as']}" if word == "same" else ""
             w(f"[{word}] {rec['effect']} {rec.get('variant', _shown(rec['defines']))} {what}{extra}\n")
     report_path = args.report or os.path.join(m.out, "scene-report.json")
+    # Outputs the previous build listed and this one no longer produces (a manifest change) go.
+    stale = stale_outputs(m, _previous_report(report_path), outcome)
+    if args.dry_run:
+        report["removed"] = []
+        for p in stale:
+            w(f"[would remove] {m.rel(p)}\n")
+    else:
+        report["removed"] = remove_outputs(m, stale)
+        for rel in report["removed"]:
+            w(f"[removed] {rel}\n")
     c = report["counts"]
     if not args.dry_run or args.report:
         try:
@@ -150,6 +160,16 @@ def _build(args) -> int:
       f"({report['seconds']['total'] + t_plan:.2f} s)" + ("" if args.dry_run and not args.report else
                                                           f"; report {os.path.relpath(report_path)}") + "\n")
     return outcome.status
+
+
+def _previous_report(path: str):
+    """The report an earlier build left at `path`, or None (missing, unreadable, not JSON)."""
+    import json
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
 
 
 def _progress_bar():

@@ -378,3 +378,51 @@ def _report_diag(m, d: Diagnostic) -> dict:
         out["file"] = m.rel(out["file"])
     return out
 
+
+
+def stale_outputs(m, previous: dict, outcome: Outcome) -> list:
+    """Files the previous report listed that this build no longer produces, as absolute paths: only files
+    inside OUT, never one an output of this build lists, and never the old files of a pass or effect that
+    failed this time (it is still wanted; its old output is all there is)."""
+    if not isinstance(previous, dict) or previous.get("schema") != SCHEMA:
+        return []
+    outputs = outcome.report["outputs"]
+    now = {f for o in outputs for f in o.get("files", ())}
+    failed_passes = {(o["effect"], o.get("variant"), o.get("technique"), o.get("pass"), o.get("target"))
+                     for o in outputs if o.get("failed")}
+    failed_effects = {rec["effect"] for word, rec in outcome.log if word == "failed" and "technique" not in rec}
+    out_root = os.path.realpath(m.out)
+    stale = []
+    for o in previous.get("outputs", ()):
+        if not isinstance(o, dict):
+            continue
+        ident = (o.get("effect"), o.get("variant"), o.get("technique"), o.get("pass"), o.get("target"))
+        if ident in failed_passes or o.get("effect") in failed_effects:
+            continue
+        for f in o.get("files") or ():
+            if not isinstance(f, str) or f in now:
+                continue
+            p = os.path.realpath(os.path.join(m.root, f))
+            if p.startswith(out_root + os.sep) and os.path.isfile(p) and p not in stale:
+                stale.append(p)
+    return sorted(stale)
+
+
+def remove_outputs(m, paths: list) -> list:
+    """Delete `paths` and the folders under OUT they leave empty; the paths removed, relative to the manifest."""
+    out_root = os.path.realpath(m.out)
+    removed = []
+    for p in paths:
+        try:
+            os.unlink(p)
+        except OSError:
+            continue
+        removed.append(m.rel(p))
+        d = os.path.dirname(p)
+        while d.startswith(out_root + os.sep):
+            try:
+                os.rmdir(d)  # only when empty
+            except OSError:
+                break
+            d = os.path.dirname(d)
+    return removed
