@@ -16,6 +16,8 @@ from fxtool.cli import main
 from fxtool.scene import load, plan
 from fxtool.scene.build import make_units, safe_run, split_jobs
 
+GLSLANG = shutil.which("glslangValidator")
+
 EFFECT = """\
 #include "local.fxh"
 #include <lib.fxh>
@@ -269,3 +271,39 @@ def test_the_old_outputs_of_a_pass_that_fails_now_are_kept(tmp_path):
     status, rep = _build(tmp_path)
     assert status == 1 and rep["counts"]["failed"] == 8  # QUALITY=2 does not load now
     assert rep["removed"] == [] and q2 and all((tmp_path / f).is_file() for f in q2)
+
+
+# ---------------------------------------------------------------- output layout with several targets
+
+def test_output_layout_with_several_targets(tmp_path):
+    _scene(tmp_path)
+    toml = (tmp_path / "scene.toml").read_text().replace('targets = ["330", "numpy"]',
+                                                          'targets = ["120", "330", "300es", "numpy"]')
+    (tmp_path / "scene.toml").write_text(toml.replace("uniforms = { tint = [1, 0.5, 0.25, 1] }\n", ""))
+    status = main(["scene", "build", str(tmp_path / "scene.toml"), "-j", "1"])
+    assert status == 0
+    variant = tmp_path / "build" / "shaders" / "fx" / "e" / "default"
+    assert sorted(p.name for p in variant.iterdir()) == sorted(
+        [f"lit.p0.{t}.{x}" for t in ("120", "330", "300es") for x in ("vert", "frag", "json")]
+        + ["ps_main.py", "vs_main.py"])
+    effect = fxtool.load(str(tmp_path / "fx" / "e.fx"), include_dirs=[str(tmp_path / "inc")])
+    for t in ("120", "330", "300es"):  # each file is what `fxtool glsl --target` writes, and compiles
+        prog = emit_pass(effect, "lit", "p0", t)
+        assert (variant / f"lit.p0.{t}.vert").read_text() == prog.vertex
+        assert (variant / f"lit.p0.{t}.frag").read_text() == prog.fragment
+        assert json.loads((variant / f"lit.p0.{t}.json").read_text()) == json.loads(json.dumps(prog.reflection))
+        if GLSLANG:
+            for ext in ("vert", "frag"):
+                r = subprocess.run([GLSLANG, str(variant / f"lit.p0.{t}.{ext}")], capture_output=True, text=True)
+                assert r.returncode == 0, r.stdout
+    ns: dict = {}
+    exec(compile((variant / "ps_main.py").read_text(), "ps_main.py", "exec"), ns)  # a loadable module
+
+
+def test_a_single_glsl_target_keeps_the_plain_names(tmp_path):
+    _scene(tmp_path)
+    toml = (tmp_path / "scene.toml").read_text().replace('targets = ["330", "numpy"]', 'targets = ["300es"]')
+    (tmp_path / "scene.toml").write_text(toml)
+    assert main(["scene", "build", str(tmp_path / "scene.toml"), "-j", "1"]) == 0
+    variant = tmp_path / "build" / "shaders" / "fx" / "e" / "tint=1_0.5_0.25_1"
+    assert sorted(p.name for p in variant.iterdir()) == ["lit.p0.frag", "lit.p0.json", "lit.p0.vert"]
