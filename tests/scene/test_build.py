@@ -228,3 +228,64 @@ def test_a_fixed_value_that_does_not_fit_fails_that_variant(tmp_path, capsys):
     assert build(tmp_path) == 2
     err = capsys.readouterr().err
     assert "error[E0906]" in err and "scene.toml:6:" in err and "Traceback" not in err
+
+
+@pytest.mark.skipif(GLSLANG is None, reason="glslangValidator not installed")
+@pytest.mark.parametrize("lights, unrolled", [(1, True), (2, True), (3, False)])
+def test_a_loop_with_a_small_constant_trip_count_is_unrolled_when_that_does_not_grow_it(tmp_path, lights, unrolled):
+    from gl_util import draw, egl_context
+
+    import fxtool
+    from fxtool.back.glsl import GlslProgram, emit_pass
+    fold_scene(tmp_path, f"{{ g_NumLights = {lights} }}")
+    assert build(tmp_path, "--verify") == 0  # NumPy: the unrolled pass against the loop, random inputs
+    rec = report(tmp_path)["outputs"][0]
+    files = _files(tmp_path, rec)
+    frag = files["frag"].read_text()
+    # the loop body is 2 operations (+=, *), its condition and step 1 each: n copies never exceed 4
+    assert (re.search(r"\bfor\b", frag) is None) == unrolled, frag
+    if unrolled:
+        assert all(f"g_LightColor[{i}]" in frag for i in range(lights)) and f"g_LightColor[{lights}]" not in frag
+    r = subprocess.run([GLSLANG, str(files["frag"])], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout
+    ctx = egl_context()
+    spec = GlslProgram("lit", "p0", "330", files["vert"].read_text(), frag, json.loads(files["json"].read_text()))
+    orig = emit_pass(fxtool.load(str(tmp_path / "fold.fx")), "lit", "p0", "330")
+    tri = np.array([[-1, -1, 0, 1], [3, -1, 0, 1], [-1, 3, 0, 1]], dtype=np.float32)
+    uv = np.array([[0.1, 0.2], [0.9, 0.3], [0.2, 0.8]], dtype=np.float32)
+    colors = np.array([[0.1, 0.2, 0.3], [0.4, 0.5, 0.6], [0.7, 0.8, 0.9], [0.2, 0.1, 0.0]])
+    base = {"tint": np.array([0.1, 0.2, 0.3, 0.4]), "g_LightColor": colors, "g_Gain": 0.5}
+    got = draw(ctx, spec, {"POSITION0": tri, "TEXCOORD0": uv}, base)[0]
+    want = draw(ctx, orig, {"POSITION0": tri, "TEXCOORD0": uv}, dict(base, g_NumLights=lights))[0]
+    assert np.abs(got - want).max() < 1e-6
+
+
+def test_unrolling_keeps_loops_it_cannot_unroll():
+    from fxtool.front.pipeline import compile_effect
+    from fxtool.ir import nodes as N
+    from fxtool.proc.specialize import operation_count, specialize
+    src = """\
+        int n = 4;
+        float4 tint;
+        float4 ps_main(float2 uv : TEXCOORD0) : COLOR
+        {
+           float4 c = 0;
+           for (int i = 0; i < n; i++) { c += tint; }
+           [loop] for (int j = 0; j < n; j++) { c.x += j; }
+           for (int k = 0; k < n; k++) { if (c.x > 2) break; c += uv.x; }
+           for (int m = 0; m < n; m++) { c += m; m += 0; }
+           for (int q = 0; q < n; q += 2) { c.y -= q; }
+           return c;
+        }
+        technique t { pass p0 { PixelShader = compile ps_3_0 ps_main(); } }
+    """
+    effect = compile_effect(textwrap.dedent(src))
+    for value, loops in ((4, 4), (2, 3), (0, 0)):
+        spec = specialize(effect, {"n": value})
+        body = spec.function("ps_main").body
+        fors = [s for s in N.walk(body) if isinstance(s, N.For)]
+        # n = 4: the first loop would grow (4 x 1 > 1 + 2), [loop], break and a write to the index keep theirs,
+        # the step-2 loop has 2 trips of 1 operation (<= 3): unrolled. n = 2: the first unrolls too.
+        assert len(fors) == loops, (value, [f.init.vars[0].name for f in fors])
+        p = spec.techniques[0].passes[0]
+        assert operation_count(spec, p) <= operation_count(effect, effect.techniques[0].passes[0])

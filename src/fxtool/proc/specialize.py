@@ -5,7 +5,8 @@ not touch (the input is never modified). A fixed scalar, vector or matrix unifor
 and removed from the globals, so backends neither declare nor upload it; a fixed array becomes a
 `static const` array (a dynamic index may still read it). Only expressions that read a fixed value are
 folded (proc.constfold), so the rest of the code stays as written; an `if` or `?:` whose condition folds
-keeps one side, and a loop whose condition is false on entry is removed.
+keeps one side, a loop whose condition is false on entry is removed, and a loop with a small constant trip
+count is unrolled where that does not grow the code (UNROLL_MAX_TRIPS).
 """
 from __future__ import annotations
 
@@ -20,6 +21,10 @@ from .reach import pass_entries, reach
 
 E_FIXED = "E0906"  # a fixed value that does not fit its uniform
 OPS = (N.Unary, N.Binary, N.Ternary, N.Assign, N.IncDec, N.Call, N.IntrinsicCall)
+# A loop whose trip count is a constant n <= UNROLL_MAX_TRIPS is unrolled when its n copies (the index a
+# constant in each, folded) hold no more operations than the loop with its condition and step: the code
+# never grows. A `[loop]` attribute, a break/continue/return in the body or a write to the index keep it.
+UNROLL_MAX_TRIPS = 8
 
 
 def const_value(e):
@@ -202,6 +207,10 @@ class _Specializer:
                 return self.leftover(init)
             if (init, cond, step, body) == (s.init, s.cond, s.step, s.body):
                 return s
+            unrolled = self.unroll(s, init, cond, step, body)
+            if unrolled is not None:
+                self.folded += 1
+                return unrolled
             return record.replace(s, init=init, cond=cond, step=step,
                                        body=body if body is not None else N.Block(s.span, []))
         if isinstance(s, N.While):
@@ -219,6 +228,40 @@ class _Specializer:
                 return s
             return record.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
         return s  # break, continue, discard
+
+    def unroll(self, loop, init, cond, step, body):
+        """The loop as a block of body copies, one per iteration with the index a constant, or None."""
+        if "loop" in loop.attributes or cond is None or body is None:
+            return None
+        if not isinstance(init, N.DeclStmt) or len(init.vars) != 1 or init.vars[0].init is None:
+            return None
+        v = init.vars[0]
+        if not (isinstance(v.type, NumericType) and v.type.is_scalar and v.type.base in ("int", "uint")):
+            return None
+        start = constfold.const_value(v.init)
+        if start is None or _writes(body, v) or any(isinstance(n, (N.Break, N.Continue, N.Return))
+                                                   for n in N.walk(body)):
+            return None
+        delta = _step(step, v)
+        if delta is None:
+            return None
+        values, i = [], start
+        while True:
+            probe = _Specializer(self.effect, {id(v): literal(v.type, i, v.span)}).expr(cond)
+            if not isinstance(probe, N.Literal):
+                return None
+            if not probe.value:
+                break
+            values.append(i)
+            if len(values) > UNROLL_MAX_TRIPS:
+                return None
+            i = constfold.cast_scalar(i + delta, v.type.base)
+        copies = [_Specializer(self.effect, {id(v): literal(v.type, x, v.span)}).stmt(body) for x in values]
+        copies = [c if isinstance(c, N.Block) else N.Block(loop.span, [c]) for c in copies if c is not None]
+        size = sum(_ops(c) for c in copies)
+        if size > _ops(body) + _ops(cond) + (_ops(step) if step is not None else 0):
+            return None
+        return N.Block(loop.span, copies)
 
     def branch(self, s):
         """The kept side of a folded `if`, transformed; a declaration keeps a block of its own (its scope)."""
@@ -264,6 +307,38 @@ class _Specializer:
                           for n in N.walk(v.init))
             return N.Block(init.span, [init]) if effects else None
         return init
+
+
+def _ops(node) -> int:
+    return sum(1 for n in N.walk(node) if isinstance(n, OPS))
+
+
+def _is_var(e, v) -> bool:
+    return isinstance(e, N.VarRef) and e.var is v
+
+
+def _writes(body, v) -> bool:
+    """`body` may change `v`: an assignment or ++/-- on it, or passed to an out/inout parameter."""
+    for n in N.walk(body):
+        if isinstance(n, (N.Assign, N.IncDec)):
+            if any(_is_var(x, v) for x in N.walk(n.target)):
+                return True
+        elif isinstance(n, N.Call):
+            for p, a in zip(n.function.params, n.args):
+                if p.direction != "in" and any(_is_var(x, v) for x in N.walk(a)):
+                    return True
+    return False
+
+
+def _step(step, v):
+    """The constant the loop step adds to `v` (`i++`, `--i`, `i += 2`, `i -= 1`), or None."""
+    if isinstance(step, N.IncDec) and _is_var(step.target, v):
+        return 1 if step.op == "++" else -1
+    if isinstance(step, N.Assign) and _is_var(step.target, v) and step.op in ("+=", "-="):
+        k = constfold.const_value(step.value)
+        if isinstance(k, (int, float)) and not isinstance(k, bool) and float(k).is_integer() and k:
+            return int(k) if step.op == "+=" else -int(k)
+    return None
 
 
 def specialize(effect: N.Effect, fixed: dict, spans=None) -> N.Effect:
