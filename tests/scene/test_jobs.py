@@ -307,3 +307,30 @@ def test_a_single_glsl_target_keeps_the_plain_names(tmp_path):
     assert main(["scene", "build", str(tmp_path / "scene.toml"), "-j", "1"]) == 0
     variant = tmp_path / "build" / "shaders" / "fx" / "e" / "tint=1_0.5_0.25_1"
     assert sorted(p.name for p in variant.iterdir()) == ["lit.p0.frag", "lit.p0.json", "lit.p0.vert"]
+
+
+# ---------------------------------------------------------------- an edited header
+
+def test_editing_a_shared_corpus_header_rebuilds_only_the_passes_whose_code_changed(tmp_path):
+    shutil.copytree(CORPUS / "MultiAnimation", tmp_path / "MultiAnimation")
+    (tmp_path / "scene.toml").write_text('[scene]\ntargets = ["330"]\nout = "build"\n'
+                                         '[[effect]]\npath = "MultiAnimation/MultiAnimation.fx"\n')
+    status, first = _build(tmp_path)
+    assert status == 0
+    passes = {(o["technique"], o["pass"]) for o in first["outputs"]}
+    assert passes == {("RenderScene", "p0"), ("Skinning20", "p0")}
+    before = {o["technique"]: (tmp_path / o["files"][0]).stat().st_mtime_ns for o in first["outputs"]}
+    header = tmp_path / "MultiAnimation" / "skin.vsh"
+    header.write_text(header.read_text().replace("float fLastWeight = 1.0;", "float fLastWeight = 0.5;"))
+    status, rep = _build(tmp_path)
+    assert status == 0
+    assert rep["work"]["parsed"] == 1  # the effect that includes it
+    rebuilt = {o["technique"] for o in rep["outputs"] if not o["cached"]}
+    assert rebuilt == {"Skinning20"} and rep["counts"]["emitted"] == 1 and rep["counts"]["cache_hits"] == 1
+    after = {o["technique"]: (tmp_path / o["files"][0]).stat().st_mtime_ns for o in rep["outputs"]}
+    assert after["RenderScene"] == before["RenderScene"]  # its files are not even rewritten
+    vert = next(f for o in rep["outputs"] if o["technique"] == "Skinning20" for f in o["files"] if f.endswith(".vert"))
+    assert "0.5" in (tmp_path / vert).read_text()
+    header.write_text(header.read_text() + "\n// a comment\n")  # no code changes: nothing is re-emitted
+    status, rep = _build(tmp_path)
+    assert status == 0 and rep["counts"]["emitted"] == 0 and rep["counts"]["cache_hits"] == 2
