@@ -1,5 +1,6 @@
 """Scene builds, measured in one run (medians of --runs): -j 1 against -j N on the DX9 SDK corpus and on a
-synthetic permutation-heavy effect, a no-change rebuild and a one-header edit as fractions of a full build,
+synthetic permutation-heavy effect (wall and CPU time, with the load average), a no-change rebuild and a
+one-header edit as fractions of a full build (with the outputs re-emitted and the define sets parsed),
 planning 10^4 variants out of 2^40 (time and peak memory), and operation counts before and after fixing
 loop-count and branch uniforms."""
 import argparse
@@ -7,6 +8,7 @@ import os
 import shutil
 import statistics
 import sys
+import resource
 import tempfile
 import textwrap
 import time
@@ -21,7 +23,9 @@ from fxtool.scene.build import Options, build
 HEADER = """\
 float3 shade(float3 n, float3 l, float k) { return saturate(dot(n, l)) * k; }
 float3 fog(float3 c, float d) { return lerp(c, float3(0.5, 0.6, 0.7), saturate(d)); }
+float alpha_of(float3 n) { return saturate(n.z * 0.75); }
 """
+HEADER_EDIT = ("n.z * 0.75", "n.z * 0.8")  # alpha_of: only the lit_alpha passes call it
 SYNTH = """\
 #include "lib.fxh"
 float4x4 object_to_clip;
@@ -30,7 +34,7 @@ int g_NumLights = 4;
 bool g_UseFog = true;
 float4 vs_main(float4 pos_object : POSITION, inout float3 normal_object : TEXCOORD0) : POSITION
 { return mul(pos_object, object_to_clip); }
-float4 ps_main(float3 normal_world : TEXCOORD0) : COLOR
+float3 lit_color(float3 normal_world)
 {
    float3 c = 0;
    for (int i = 0; i < g_NumLights; i++) c += shade(normal_world, light_dir_world[i], 0.5);
@@ -46,11 +50,20 @@ float4 ps_main(float3 normal_world : TEXCOORD0) : COLOR
    c = saturate(c);
 #endif
    if (g_UseFog) c = fog(c, normal_world.y);
-   return float4(c, 1);
+   return c;
+}
+float4 ps_main(float3 normal_world : TEXCOORD0) : COLOR { return float4(lit_color(normal_world), 1); }
+float4 ps_alpha(float3 normal_world : TEXCOORD0) : COLOR
+{
+   float a = alpha_of(normal_world);
+#if ALPHA_TEST
+   clip(a - 0.5);
+#endif
+   return float4(lit_color(normal_world), a);
 }
 technique lit { pass p0 { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
 technique lit_alpha { pass p0 { AlphaBlendEnable = true; VertexShader = compile vs_3_0 vs_main();
-                                PixelShader = compile ps_3_0 ps_main(); } }
+                                PixelShader = compile ps_3_0 ps_alpha(); } }
 """
 SYNTH_MANIFEST = """\
 [scene]
@@ -65,6 +78,7 @@ exclude = [{ QUALITY = "0", RIM = "4" }]
 [[effect]]
 path = "fx/*.fx"
 techniques = ["lit"]
+defines = { QUALITY = ["0", "1", "2"], ALPHA_TEST = ["0", "1"] }
 uniforms = { g_NumLights = 2, g_UseFog = false }
 """
 
@@ -76,6 +90,22 @@ def median_time(fn, runs):
         fn()
         ts.append(time.perf_counter() - t)
     return statistics.median(ts)
+
+
+def cpu_seconds() -> float:
+    """CPU time of this process and of its reaped children (the pool's workers)."""
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def median_wall_cpu(fn, runs):
+    walls, cpus = [], []
+    for _ in range(runs):
+        c, t = cpu_seconds(), time.perf_counter()
+        fn()
+        walls.append(time.perf_counter() - t)
+        cpus.append(cpu_seconds() - c)
+    return statistics.median(walls), statistics.median(cpus)
 
 
 def full_build(manifest, jobs, cache):
@@ -113,27 +143,36 @@ def synth_scene(d, copies=4):
 def measure_scene(name, manifest, header, runs, n):
     cache = os.path.join(os.path.dirname(manifest), ".fxtool-cache")
     outcome = full_build(manifest, 1, cache)
-    c = outcome.report["counts"]
-    t1 = median_time(lambda: full_build(manifest, 1, cache), runs)
-    tn = median_time(lambda: full_build(manifest, n, cache), runs)
+    c, w = outcome.report["counts"], outcome.report["work"]
+    load0 = os.getloadavg()[0]
+    t1, c1 = median_wall_cpu(lambda: full_build(manifest, 1, cache), runs)
+    tn, cn = median_wall_cpu(lambda: full_build(manifest, n, cache), runs)
+    load1 = os.getloadavg()[0]
     full_build(manifest, 1, cache)
     t0 = median_time(lambda: rebuild(manifest, cache), runs)
     rows = [(name, f"outputs: {c['unique']} unique, {c['merged']} merged, {c['excluded']} excluded, "
-                   f"{c['failed']} failed, of {c['requested']} requested"),
-            (name, f"full build -j 1 {t1:.2f} s, -j {n} {tn:.2f} s: speed-up {t1 / tn:.2f}x"),
+                   f"{c['failed']} failed, of {c['requested']} requested; define sets: {w['forms']}, "
+                   f"{w['parsed']} parsed, {w['answered']} answered without a parse"),
+            (name, f"full build -j 1 {t1:.2f} s (CPU {c1:.2f} s), -j {n} {tn:.2f} s (CPU {cn:.2f} s): "
+                   f"speed-up {t1 / tn:.2f}x, CPU ratio {cn / c1:.2f} (1-min load average {load0:.2f} before, "
+                   f"{load1:.2f} after)"),
             (name, f"no-change rebuild {t0 * 1000:.0f} ms = {100 * t0 / t1:.1f}% of a -j 1 full build (target <= 5%)")]
     if header:
-        edits = []
+        edits, text = [], open(header).read()
+        old, new = HEADER_EDIT
         for i in range(runs):
-            with open(header, "a") as f:
-                f.write(f"float unused_{i}_{time.time_ns()}(float x) {{ return x * 2; }}\n")
+            with open(header, "w") as f:  # alternate the edit: each run changes the code of the same passes
+                f.write(text.replace(old, new) if i % 2 == 0 else text)
             t = time.perf_counter()
             r = rebuild(manifest, cache)
             edits.append(time.perf_counter() - t)
         te = statistics.median(edits)
-        rows.append((name, f"one edited header {te:.2f} s = {100 * te / t1:.1f}% of a full build "
-                           f"({r.report['counts']['emitted']} outputs re-emitted, "
-                           f"{r.report['cache']['jobs_run']} jobs re-parsed)"))
+        rc, total = r.report["counts"], len([o for o in r.report["outputs"] if not o.get("failed")])
+        rows.append((name, f"one edited header (a function only lit_alpha calls) {te:.2f} s = {100 * te / t1:.1f}% "
+                           f"of a full build: {rc['emitted']} of {total} outputs re-emitted "
+                           f"({rc['unique']} unique; the rest same_as or from cache), "
+                           f"{r.report['work']['parsed']} define sets parsed, "
+                           f"{r.report['work']['answered']} answered"))
     return rows
 
 
@@ -195,7 +234,8 @@ def main() -> int:
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("-j", type=int, default=os.cpu_count() or 2, help="N for the -j N builds")
     a = ap.parse_args()
-    print(f"median of {a.runs} runs; -j N with N = {a.j}; {os.cpu_count()} CPUs")
+    print(f"median of {a.runs} runs; -j N with N = {a.j}; {os.cpu_count()} CPUs; "
+          f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     with tempfile.TemporaryDirectory() as d:
         rows = measure_scene("DX9 SDK corpus (target 330)", corpus_scene(os.path.join(d, "corpus")), None, a.runs, a.j)
         m = synth_scene(os.path.join(d, "synth"))

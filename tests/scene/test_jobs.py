@@ -181,7 +181,7 @@ def test_answered_define_sets_come_back_from_the_cache_and_a_new_value_is_answer
     (tmp_path / "scene.toml").write_text(toml)
     status, rep = _build(tmp_path)
     assert status == 0
-    assert rep["work"] == {"forms": 24, "from_cache": 16, "parsed": 0, "answered": 8}
+    assert rep["work"] == {"forms": 24, "from_cache": 16, "edits_not_reaching": 0, "parsed": 0, "answered": 8}
 
 
 def test_a_hazard_in_a_region_makes_its_test_count_for_every_pass(tmp_path):
@@ -334,3 +334,25 @@ def test_editing_a_shared_corpus_header_rebuilds_only_the_passes_whose_code_chan
     header.write_text(header.read_text() + "\n// a comment\n")  # no code changes: nothing is re-emitted
     status, rep = _build(tmp_path)
     assert status == 0 and rep["counts"]["emitted"] == 0 and rep["counts"]["cache_hits"] == 2
+
+
+def test_a_header_edit_that_reaches_none_of_a_define_sets_passes_needs_no_parse(tmp_path):
+    shutil.copytree(CORPUS / "MultiAnimation", tmp_path / "MultiAnimation")
+    (tmp_path / "scene.toml").write_text('[scene]\ntargets = ["330"]\nout = "build"\n[[effect]]\n'
+                                         'path = "MultiAnimation/MultiAnimation.fx"\ntechniques = ["RenderScene"]\n')
+    _build(tmp_path)
+    header = tmp_path / "MultiAnimation" / "skin.vsh"
+    original = header.read_text()
+    header.write_text(original.replace("float fLastWeight = 1.0;", "float fLastWeight = 0.5;"))
+    status, rep = _build(tmp_path)  # VS_Skin: only Skinning20 calls it
+    assert status == 0
+    assert rep["work"]["parsed"] == 0 and rep["work"]["edits_not_reaching"] == 1
+    assert rep["counts"]["cache_hits"] == 1 and rep["counts"]["emitted"] == 0
+    status, rep = _build(tmp_path)  # the entry now records the new hash: a plain hit
+    assert rep["work"]["edits_not_reaching"] == 0 and rep["work"]["from_cache"] == 1
+    # what RenderScene does reach: the include guard's directives, any new directive
+    for edit in (original.replace("#define VS_SKIN_VSH", "#define VS_SKIN_VSH\n#define EXTRA 1"),
+                 original.replace("float4x3 amPalette", "static const float unused_k = 1;\nfloat4x3 amPalette")):
+        header.write_text(edit)
+        status, rep = _build(tmp_path)
+        assert status == 0 and rep["work"]["parsed"] == 1, edit[:40]

@@ -42,6 +42,7 @@ class Unit:
     form: Form
     result: JobResult = None
     from_cache: bool = False
+    revalidated: bool = False  # from cache although an include changed: the change reaches none of its passes
 
 
 def _pack(f: str, scanned: list, include_dirs: list, forms: list, scan_missing: bool) -> tuple:
@@ -208,12 +209,39 @@ def _replay(cache: C.Cache, entry: dict):
                               rec["ops_before"], rec["ops_after"], [diag_in(d) for d in rec["diagnostics"]],
                               rec.get("influence")))
     return JobResult(entry["inputs"], passes, [diag_in(d) for d in entry["diagnostics"]], entry["skipped"], {},
-                     loaded=entry["loaded"], parsed=entry.get("parsed", True))
+                     loaded=entry["loaded"], parsed=entry.get("parsed", True), names=entry.get("names"),
+                     fingerprints=entry.get("fingerprints"))
 
 
 def _entry_of(r: JobResult) -> dict:
     return {"inputs": r.inputs, "passes": [p.record() for p in r.passes], "parsed": r.parsed,
-            "diagnostics": [d.to_dict() for d in r.diagnostics], "skipped": r.skipped, "loaded": r.loaded}
+            "diagnostics": [d.to_dict() for d in r.diagnostics], "skipped": r.skipped, "loaded": r.loaded,
+            "names": r.names, "fingerprints": r.fingerprints}
+
+
+def _still_valid(entry: dict):
+    """The current input hashes of a level-a entry whose changed inputs are all includes whose change reaches
+    none of its passes (the same scene.influence.fingerprint for the names they depend on), or None."""
+    fps, names = entry.get("fingerprints"), entry.get("names")
+    if not fps or names is None:
+        return None
+    from ..front.includefs import OsFS
+    from .influence import fingerprint
+    names = set(names)
+    fresh = {}
+    for p, h in entry["inputs"].items():
+        cur = C.file_hash(p, h[:1])
+        if cur != h:
+            if not cur or p not in fps or h[:1] != "t":
+                return None
+            try:
+                text = OsFS().read_text(p)
+            except OSError:
+                return None
+            if fingerprint(text, names) != fps[p]:
+                return None
+        fresh[p] = cur
+    return fresh
 
 
 def _write_bytes(path: str, data: bytes) -> bool:
@@ -240,10 +268,18 @@ def build(plan: Plan, opts: Options) -> Outcome:
     t0 = time.perf_counter()
     for u in units:
         entry = cache.get("a", u.form.key)
-        if entry is not None and C.inputs_unchanged(entry["inputs"]):
-            r = _replay(cache, entry)
-            if r is not None:
-                u.result, u.from_cache = r, True
+        if entry is None:
+            continue
+        fresh = None
+        if not C.inputs_unchanged(entry["inputs"]):
+            fresh = _still_valid(entry)
+            if fresh is None:
+                continue
+        r = _replay(cache, entry)
+        if r is not None:
+            u.result, u.from_cache = r, True
+            if fresh is not None:
+                r.inputs, u.revalidated = fresh, True
     known: dict = {}
     for u in units:
         if u.from_cache:
@@ -265,7 +301,7 @@ def build(plan: Plan, opts: Options) -> Outcome:
     seconds["write"] = time.perf_counter() - t0
     if not opts.dry_run:
         for u in units:
-            if not u.from_cache and u.result is not None and u.result.cacheable:
+            if (not u.from_cache or u.revalidated) and u.result is not None and u.result.cacheable:
                 cache.put("a", u.form.key, _entry_of(u.result))
     seconds["total"] = time.perf_counter() - t_start
     outcome.report["seconds"] = {k: round(v, 4) for k, v in seconds.items()}
@@ -273,9 +309,11 @@ def build(plan: Plan, opts: Options) -> Outcome:
     outcome.report["cache"] = {"folder": os.path.relpath(opts.cache_dir, m.root).replace(os.sep, "/"),
                                "corrupt_entries": cache.corrupt, "jobs_from_cache": sum(u.from_cache for u in units),
                                "jobs_run": len(ran)}
-    # forms: define sets built; parsed: loaded by the front end in this run; answered: taken from a form that
-    # agrees on every name their passes depend on, without a parse
+    # forms: define sets built; from_cache: replayed (edits_not_reaching: of those, with an edited include
+    # whose change reaches none of their passes); parsed: loaded by the front end in this run; answered: taken
+    # from a form that agrees on every name their passes depend on, without a parse
     outcome.report["work"] = {"forms": len(units), "from_cache": sum(u.from_cache for u in units),
+                              "edits_not_reaching": sum(u.revalidated for u in units),
                               "parsed": sum(1 for u in units if not u.from_cache and u.result is not None
                                             and u.result.parsed),
                               "answered": sum(1 for u in units if not u.from_cache and u.result is not None

@@ -55,6 +55,7 @@ class FileText:
         lines = text.split("\n")
         self.regions: list = []
         self.defines: list = []  # (name, identifiers of the body)
+        self.directives: list = []  # (line, the directive's text, continuations joined)
         code_lines = list(lines)
         stack: list = []
         self.depth, self.skewed = 0, False  # brace depth at the current line; skewed: it cannot be trusted
@@ -72,6 +73,7 @@ class FileText:
                 body = body[:-1] + " " + lines[i]
             for k in range(first, i + 1):
                 code_lines[k] = ""
+            self.directives.append((first + 1, " ".join(body.split())))
             m = _DIRECTIVE.match(body)
             name, rest = m.group(1) or "", m.group(2)
             idents = set(_IDENT.findall(rest))
@@ -170,6 +172,66 @@ class FileText:
 
     def identifiers(self, first: int, last: int) -> set:
         return set(_IDENT.findall("\n".join(self.lines[first - 1:last])))
+
+    def statements(self):
+        """(first line, text, names declared at its top level) of each top-level declaration, in order: up to a
+        `;` at depth 0, or a `}` back at depth 0 that no `;` follows (a function body, a technique)."""
+        code, n = self.code, len(self.code)
+        start = depth = 0
+        i = 0
+        while i < n:
+            c = code[i]
+            end = None
+            if c in _OPEN:
+                depth += 1
+            elif c in _CLOSE:
+                depth = max(0, depth - 1)
+                if depth == 0 and c == "}":
+                    j = i + 1
+                    while j < n and code[j].isspace():
+                        j += 1
+                    if j >= n or code[j] != ";":
+                        end = i + 1
+            elif c == ";" and depth == 0:
+                end = i + 1
+            if end is not None or i == n - 1:
+                end = end or n
+                text = code[start:end]
+                if text.strip():
+                    first = start + len(text) - len(text.lstrip())
+                    yield self.line_of(first), " ".join(text.split()), set(_DECLARED.findall(_top_level(text)))
+                start = end
+            i += 1
+
+
+def _top_level(text: str) -> str:
+    """`text` with everything inside braces blanked (what remains declares the statement's names)."""
+    out, depth = [], 0
+    for c in text:
+        if c == "{":
+            depth += 1
+            out.append(c if depth == 1 else " ")
+        elif c == "}":
+            depth -= 1
+            out.append(c if depth == 0 else " ")
+        else:
+            out.append(c if depth == 0 else " ")
+    return "".join(out)
+
+
+def fingerprint(text: str, names) -> str:
+    """A hash of what of an included file can reach passes that depend only on `names`: every directive, and
+    every top-level declaration that declares one of them, with its line. Equal fingerprints of the old and the
+    new text of an edited header mean those passes compile the same (no parse needed to know)."""
+    import hashlib
+    t = FileText(text)
+    h = hashlib.blake2b(digest_size=20)
+    for line, d in t.directives:
+        h.update(f"#{line}:{d}\n".encode())
+    for line, stmt, declared in t.statements():
+        if declared & names:
+            h.update(f"{line}:{stmt}\n".encode())
+    return h.hexdigest()
 
 
 def _overlaps(spans: list, start: int, end: int) -> bool:

@@ -104,6 +104,8 @@ class JobResult:
     loaded: bool = True
     cacheable: bool = True
     parsed: bool = True  # False: taken from another define set that agrees on every name its passes depend on
+    names: list = None  # every name the passes depend on (their influence, together), sorted
+    fingerprints: dict = None  # include (absolute) -> scene.influence.fingerprint of its text for `names`
 
 
 def _diag_out(d: Diagnostic) -> dict:
@@ -174,7 +176,7 @@ def infer(form: Form, known: list):
                 passes.append(PassOut(ti, po.technique, po.pass_, po.target, po.files, po.content, po.ops_before,
                                       po.ops_after, list(po.diagnostics), po.influence))
         return JobResult(r.inputs, passes, list(r.diagnostics), list(r.skipped), {}, loaded=True,
-                         cacheable=r.cacheable, parsed=False)
+                         cacheable=r.cacheable, parsed=False, names=r.names, fingerprints=r.fingerprints)
     return None
 
 
@@ -203,6 +205,13 @@ def run_form(job: Job, form: Form, fs=None) -> JobResult:
     influence: dict = {}
     for ti, task in enumerate(form.tasks):
         _run_task(job, form, effect, ti, task, out, influence)
+    sets = [v for k, v in influence.items() if k != "texts"]
+    if sets and all(v is not None for v in sets):
+        from .influence import fingerprint
+        names = set().union(*sets)
+        out.names = sorted(names)
+        out.fingerprints = {os.path.abspath(p): fingerprint(t, names) for p, t in files.items()
+                            if not p.startswith("<") and os.path.abspath(p) != job.filename}
     return out
 
 
