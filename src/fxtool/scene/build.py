@@ -168,10 +168,13 @@ def _run_all(pieces: list, n: int, progress) -> None:
                 progress(done, total, job.effect)
         return
     import multiprocessing
+    ctx = multiprocessing.get_context()
+    if ctx.get_start_method() == "fork":
+        _preload()  # forked workers inherit the loaded front end and backends instead of each loading them
     # Workers ignore Ctrl-C from birth (the terminal signals the whole group): the parent stops the pool.
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
-        pool = multiprocessing.get_context().Pool(min(n, len(pieces)), initializer=_quiet_worker)
+        pool = ctx.Pool(min(n, len(pieces)), initializer=_quiet_worker)
     finally:
         signal.signal(signal.SIGINT, previous)
     try:
@@ -188,6 +191,15 @@ def _run_all(pieces: list, n: int, progress) -> None:
         raise
     finally:
         pool.join()
+
+
+def _preload():
+    """Import what every job uses and build the parser, once, in the parent."""
+    from ..back import glsl  # noqa: F401
+    from ..front import lower, pcpp_preprocessor, pipeline  # noqa: F401
+    from ..front.parser import get_parser
+    from ..proc import reach, specialize  # noqa: F401
+    get_parser()
 
 
 def _indexed(item):
