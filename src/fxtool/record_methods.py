@@ -1401,35 +1401,77 @@ def _m77(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
         return NotImplemented
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
-# fxtool.scene.jobs.Job
+# fxtool.scene.build.Unit
 def _m78(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
-    f_candidates = f[6]
-    d_verify = d[7]
-    d_includes_found = d[8]
-    def __init__(self, effect, filename, source, defines, include_dirs, tasks, candidates=MISSING, verify=d_verify, includes_found=d_includes_found):
+    d_result = d[2]
+    d_from_cache = d[3]
+    d_revalidated = d[4]
+    def __init__(self, job, form, result=d_result, from_cache=d_from_cache, revalidated=d_revalidated):
+        self.job = job
+        self.form = form
+        self.result = result
+        self.from_cache = from_cache
+        self.revalidated = revalidated
+    @recursive_repr
+    def __repr__(self):
+        return f"{self.__class__.__qualname__}(job={self.job!r}, form={self.form!r}, result={self.result!r}, from_cache={self.from_cache!r}, revalidated={self.revalidated!r})"
+    def __eq__(self, other):
+        if other.__class__ is self.__class__:
+            return (self.job, self.form, self.result, self.from_cache, self.revalidated, ) == (other.job, other.form, other.result, other.from_cache, other.revalidated, )
+        return NotImplemented
+    return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
+
+# fxtool.scene.jobs.Form
+def _m79(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+    d_key = d[2]
+    def __init__(self, defines, tasks, key=d_key):
+        self.defines = defines
+        self.tasks = tasks
+        self.key = key
+    @recursive_repr
+    def __repr__(self):
+        return f"{self.__class__.__qualname__}(defines={self.defines!r}, tasks={self.tasks!r}, key={self.key!r})"
+    def __eq__(self, other):
+        if other.__class__ is self.__class__:
+            return (self.defines, self.tasks, self.key, ) == (other.defines, other.tasks, other.key, )
+        return NotImplemented
+    return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
+
+# fxtool.scene.jobs.Job
+def _m80(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+    f_files = f[5]
+    f_aliases = f[6]
+    f_shown = f[7]
+    d_verify = d[8]
+    d_includes_found = d[9]
+    def __init__(self, effect, filename, source, include_dirs, forms, files=MISSING, aliases=MISSING, shown=MISSING, verify=d_verify, includes_found=d_includes_found):
         self.effect = effect
         self.filename = filename
         self.source = source
-        self.defines = defines
         self.include_dirs = include_dirs
-        self.tasks = tasks
-        self.candidates = f_candidates() if candidates is MISSING else candidates
+        self.forms = forms
+        self.files = f_files() if files is MISSING else files
+        self.aliases = f_aliases() if aliases is MISSING else aliases
+        self.shown = f_shown() if shown is MISSING else shown
         self.verify = verify
         self.includes_found = includes_found
     @recursive_repr
     def __repr__(self):
-        return f"{self.__class__.__qualname__}(effect={self.effect!r}, filename={self.filename!r}, source={self.source!r}, defines={self.defines!r}, include_dirs={self.include_dirs!r}, tasks={self.tasks!r}, candidates={self.candidates!r}, verify={self.verify!r}, includes_found={self.includes_found!r})"
+        return f"{self.__class__.__qualname__}(effect={self.effect!r}, filename={self.filename!r}, source={self.source!r}, include_dirs={self.include_dirs!r}, forms={self.forms!r}, files={self.files!r}, aliases={self.aliases!r}, shown={self.shown!r}, verify={self.verify!r}, includes_found={self.includes_found!r})"
     def __eq__(self, other):
         if other.__class__ is self.__class__:
-            return (self.effect, self.filename, self.source, self.defines, self.include_dirs, self.tasks, self.candidates, self.verify, self.includes_found, ) == (other.effect, other.filename, other.source, other.defines, other.include_dirs, other.tasks, other.candidates, other.verify, other.includes_found, )
+            return (self.effect, self.filename, self.source, self.include_dirs, self.forms, self.files, self.aliases, self.shown, self.verify, self.includes_found, ) == (other.effect, other.filename, other.source, other.include_dirs, other.forms, other.files, other.aliases, other.shown, other.verify, other.includes_found, )
         return NotImplemented
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
 # fxtool.scene.jobs.JobResult
-def _m79(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+def _m81(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     d_loaded = d[5]
     d_cacheable = d[6]
-    def __init__(self, inputs, passes, diagnostics, skipped, seconds, loaded=d_loaded, cacheable=d_cacheable):
+    d_parsed = d[7]
+    d_names = d[8]
+    d_fingerprints = d[9]
+    def __init__(self, inputs, passes, diagnostics, skipped, seconds, loaded=d_loaded, cacheable=d_cacheable, parsed=d_parsed, names=d_names, fingerprints=d_fingerprints):
         self.inputs = inputs
         self.passes = passes
         self.diagnostics = diagnostics
@@ -1437,22 +1479,26 @@ def _m79(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
         self.seconds = seconds
         self.loaded = loaded
         self.cacheable = cacheable
+        self.parsed = parsed
+        self.names = names
+        self.fingerprints = fingerprints
     @recursive_repr
     def __repr__(self):
-        return f"{self.__class__.__qualname__}(inputs={self.inputs!r}, passes={self.passes!r}, diagnostics={self.diagnostics!r}, skipped={self.skipped!r}, seconds={self.seconds!r}, loaded={self.loaded!r}, cacheable={self.cacheable!r})"
+        return f"{self.__class__.__qualname__}(inputs={self.inputs!r}, passes={self.passes!r}, diagnostics={self.diagnostics!r}, skipped={self.skipped!r}, seconds={self.seconds!r}, loaded={self.loaded!r}, cacheable={self.cacheable!r}, parsed={self.parsed!r}, names={self.names!r}, fingerprints={self.fingerprints!r})"
     def __eq__(self, other):
         if other.__class__ is self.__class__:
-            return (self.inputs, self.passes, self.diagnostics, self.skipped, self.seconds, self.loaded, self.cacheable, ) == (other.inputs, other.passes, other.diagnostics, other.skipped, other.seconds, other.loaded, other.cacheable, )
+            return (self.inputs, self.passes, self.diagnostics, self.skipped, self.seconds, self.loaded, self.cacheable, self.parsed, self.names, self.fingerprints, ) == (other.inputs, other.passes, other.diagnostics, other.skipped, other.seconds, other.loaded, other.cacheable, other.parsed, other.names, other.fingerprints, )
         return NotImplemented
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
 # fxtool.scene.jobs.PassOut
-def _m80(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+def _m82(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     d_content = d[5]
     d_ops_before = d[6]
     d_ops_after = d[7]
     f_diagnostics = f[8]
-    def __init__(self, task, technique, pass_, target, files, content=d_content, ops_before=d_ops_before, ops_after=d_ops_after, diagnostics=MISSING):
+    d_influence = d[9]
+    def __init__(self, task, technique, pass_, target, files, content=d_content, ops_before=d_ops_before, ops_after=d_ops_after, diagnostics=MISSING, influence=d_influence):
         self.task = task
         self.technique = technique
         self.pass_ = pass_
@@ -1462,17 +1508,18 @@ def _m80(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
         self.ops_before = ops_before
         self.ops_after = ops_after
         self.diagnostics = f_diagnostics() if diagnostics is MISSING else diagnostics
+        self.influence = influence
     @recursive_repr
     def __repr__(self):
-        return f"{self.__class__.__qualname__}(task={self.task!r}, technique={self.technique!r}, pass_={self.pass_!r}, target={self.target!r}, files={self.files!r}, content={self.content!r}, ops_before={self.ops_before!r}, ops_after={self.ops_after!r}, diagnostics={self.diagnostics!r})"
+        return f"{self.__class__.__qualname__}(task={self.task!r}, technique={self.technique!r}, pass_={self.pass_!r}, target={self.target!r}, files={self.files!r}, content={self.content!r}, ops_before={self.ops_before!r}, ops_after={self.ops_after!r}, diagnostics={self.diagnostics!r}, influence={self.influence!r})"
     def __eq__(self, other):
         if other.__class__ is self.__class__:
-            return (self.task, self.technique, self.pass_, self.target, self.files, self.content, self.ops_before, self.ops_after, self.diagnostics, ) == (other.task, other.technique, other.pass_, other.target, other.files, other.content, other.ops_before, other.ops_after, other.diagnostics, )
+            return (self.task, self.technique, self.pass_, self.target, self.files, self.content, self.ops_before, self.ops_after, self.diagnostics, self.influence, ) == (other.task, other.technique, other.pass_, other.target, other.files, other.content, other.ops_before, other.ops_after, other.diagnostics, other.influence, )
         return NotImplemented
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
 # fxtool.scene.jobs.Task
-def _m81(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+def _m83(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     f_scanned = f[7]
     def __init__(self, folder, shown, uniforms, uniform_spans, selections, targets, target_in_name, scanned=MISSING):
         self.folder = folder
@@ -1493,7 +1540,7 @@ def _m81(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
 # fxtool.scene.manifest.Entry
-def _m82(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+def _m84(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     f_uniform_spans = f[9]
     def __init__(self, index, pattern, files, techniques, passes, axes, excludes, uniforms, span, uniform_spans=MISSING):
         self.index = index
@@ -1516,7 +1563,7 @@ def _m82(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
 # fxtool.scene.manifest.Manifest
-def _m83(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+def _m85(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     d_text = d[6]
     def __init__(self, path, root, targets, out, include_dirs, entries, text=d_text):
         self.path = path
@@ -1536,7 +1583,7 @@ def _m83(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
 # fxtool.scene.plan.Plan
-def _m84(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+def _m86(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     def __init__(self, manifest, variants, counts, skipped, scans):
         self.manifest = manifest
         self.variants = variants
@@ -1553,7 +1600,7 @@ def _m84(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
 # fxtool.scene.plan.Variant
-def _m85(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+def _m87(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     f_selections = f[7]
     f_scanned = f[8]
     def __init__(self, file, effect, rest, shown, uniforms, uniform_spans, name, selections=MISSING, scanned=MISSING):
@@ -1576,7 +1623,7 @@ def _m85(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     return {'__init__': __init__, '__repr__': __repr__, '__eq__': __eq__}
 
 # fxtool.scene.scan.Scan
-def _m86(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
+def _m88(cls, d, f, MISSING, FrozenInstanceError, recursive_repr):
     f_files = f[0]
     f_identifiers = f[1]
     d_everything = d[2]
@@ -1677,13 +1724,15 @@ METHODS = {
     'fxtool.run.batch.Batch': ((False, False, True, False, (('inputs', 'factory', True), ('uniforms', 'factory', True), ('textures', 'factory', True), ('n', 'default', True), ('fn', 'default', True), ('stage', 'default', True), ('optional', 'factory', True))), _m75),
     'fxtool.scene.build.Options': ((False, False, True, False, (('jobs', 'default', True), ('cache_dir', 'default', True), ('verify', 'default', True), ('dry_run', 'default', True), ('progress', 'default', True))), _m76),
     'fxtool.scene.build.Outcome': ((False, False, True, False, (('report', '', True), ('inputs', '', True), ('status', '', True), ('diagnostics', 'factory', True), ('log', 'factory', True))), _m77),
-    'fxtool.scene.jobs.Job': ((False, False, True, False, (('effect', '', True), ('filename', '', True), ('source', '', True), ('defines', '', True), ('include_dirs', '', True), ('tasks', '', True), ('candidates', 'factory', True), ('verify', 'default', True), ('includes_found', 'default', True))), _m78),
-    'fxtool.scene.jobs.JobResult': ((False, False, True, False, (('inputs', '', True), ('passes', '', True), ('diagnostics', '', True), ('skipped', '', True), ('seconds', '', True), ('loaded', 'default', True), ('cacheable', 'default', True))), _m79),
-    'fxtool.scene.jobs.PassOut': ((False, False, True, False, (('task', '', True), ('technique', '', True), ('pass_', '', True), ('target', '', True), ('files', '', True), ('content', 'default', True), ('ops_before', 'default', True), ('ops_after', 'default', True), ('diagnostics', 'factory', True))), _m80),
-    'fxtool.scene.jobs.Task': ((False, False, True, False, (('folder', '', True), ('shown', '', True), ('uniforms', '', True), ('uniform_spans', '', True), ('selections', '', True), ('targets', '', True), ('target_in_name', '', True), ('scanned', 'factory', True))), _m81),
-    'fxtool.scene.manifest.Entry': ((False, False, True, False, (('index', '', True), ('pattern', '', True), ('files', '', True), ('techniques', '', True), ('passes', '', True), ('axes', '', True), ('excludes', '', True), ('uniforms', '', True), ('span', '', True), ('uniform_spans', 'factory', True))), _m82),
-    'fxtool.scene.manifest.Manifest': ((False, False, True, False, (('path', '', True), ('root', '', True), ('targets', '', True), ('out', '', True), ('include_dirs', '', True), ('entries', '', True), ('text', 'default', True))), _m83),
-    'fxtool.scene.plan.Plan': ((False, False, True, False, (('manifest', '', True), ('variants', '', True), ('counts', '', True), ('skipped', '', True), ('scans', '', True))), _m84),
-    'fxtool.scene.plan.Variant': ((False, False, True, False, (('file', '', True), ('effect', '', True), ('rest', '', True), ('shown', '', True), ('uniforms', '', True), ('uniform_spans', '', True), ('name', '', True), ('selections', 'factory', True), ('scanned', 'factory', True))), _m85),
-    'fxtool.scene.scan.Scan': ((False, False, True, False, (('files', 'factory', True), ('identifiers', 'factory', True), ('everything', 'default', True), ('missing', 'default', True), ('techniques', 'factory', True))), _m86),
+    'fxtool.scene.build.Unit': ((False, False, True, False, (('job', '', True), ('form', '', True), ('result', 'default', True), ('from_cache', 'default', True), ('revalidated', 'default', True))), _m78),
+    'fxtool.scene.jobs.Form': ((False, False, True, False, (('defines', '', True), ('tasks', '', True), ('key', 'default', True))), _m79),
+    'fxtool.scene.jobs.Job': ((False, False, True, False, (('effect', '', True), ('filename', '', True), ('source', '', True), ('include_dirs', '', True), ('forms', '', True), ('files', 'factory', True), ('aliases', 'factory', True), ('shown', 'factory', True), ('verify', 'default', True), ('includes_found', 'default', True))), _m80),
+    'fxtool.scene.jobs.JobResult': ((False, False, True, False, (('inputs', '', True), ('passes', '', True), ('diagnostics', '', True), ('skipped', '', True), ('seconds', '', True), ('loaded', 'default', True), ('cacheable', 'default', True), ('parsed', 'default', True), ('names', 'default', True), ('fingerprints', 'default', True))), _m81),
+    'fxtool.scene.jobs.PassOut': ((False, False, True, False, (('task', '', True), ('technique', '', True), ('pass_', '', True), ('target', '', True), ('files', '', True), ('content', 'default', True), ('ops_before', 'default', True), ('ops_after', 'default', True), ('diagnostics', 'factory', True), ('influence', 'default', True))), _m82),
+    'fxtool.scene.jobs.Task': ((False, False, True, False, (('folder', '', True), ('shown', '', True), ('uniforms', '', True), ('uniform_spans', '', True), ('selections', '', True), ('targets', '', True), ('target_in_name', '', True), ('scanned', 'factory', True))), _m83),
+    'fxtool.scene.manifest.Entry': ((False, False, True, False, (('index', '', True), ('pattern', '', True), ('files', '', True), ('techniques', '', True), ('passes', '', True), ('axes', '', True), ('excludes', '', True), ('uniforms', '', True), ('span', '', True), ('uniform_spans', 'factory', True))), _m84),
+    'fxtool.scene.manifest.Manifest': ((False, False, True, False, (('path', '', True), ('root', '', True), ('targets', '', True), ('out', '', True), ('include_dirs', '', True), ('entries', '', True), ('text', 'default', True))), _m85),
+    'fxtool.scene.plan.Plan': ((False, False, True, False, (('manifest', '', True), ('variants', '', True), ('counts', '', True), ('skipped', '', True), ('scans', '', True))), _m86),
+    'fxtool.scene.plan.Variant': ((False, False, True, False, (('file', '', True), ('effect', '', True), ('rest', '', True), ('shown', '', True), ('uniforms', '', True), ('uniform_spans', '', True), ('name', '', True), ('selections', 'factory', True), ('scanned', 'factory', True))), _m87),
+    'fxtool.scene.scan.Scan': ((False, False, True, False, (('files', 'factory', True), ('identifiers', 'factory', True), ('everything', 'default', True), ('missing', 'default', True), ('techniques', 'factory', True))), _m88),
 }

@@ -1,14 +1,13 @@
 """`scene build`: plan, look up the cache, run the missing jobs in a process pool, write outputs and the report."""
 from __future__ import annotations
 
-import dataclasses
 import os
 import signal
 import time
 
 from ..diagnostics import E_UNREADABLE, Diagnostic, Span
 from ..outfile import atomic_path, uninterrupted
-from ..record import field, record
+from ..record import field, record, replace
 from . import cache as C
 from .jobs import Form, Job, JobResult, PassOut, Task, diag_in, form_key, infer, run_job
 from .plan import Plan, canonical, glsl_targets
@@ -35,7 +34,7 @@ class Outcome:
     log: list = field(default_factory=list)  # (status word, record) in build order
 
 
-@dataclass
+@record
 class Unit:
     """One form of one effect file in build order: the job that holds its inputs, and its result."""
     job: Job
@@ -150,7 +149,7 @@ def split_jobs(units: list, n: int) -> list:
         size = -(-len(us) // pieces)
         for k in range(0, len(us), size):
             part = us[k:k + size]
-            out.append((dataclasses.replace(job, forms=[u.form for u in part]), part))
+            out.append((replace(job, forms=[u.form for u in part]), part))
     out.sort(key=lambda jp: -len(jp[0].source) * len(jp[1]))
     return out
 
