@@ -208,7 +208,9 @@ def ops_rows():
              ("samples/point_lights.fx", "pixel_lit", {"light_count_active": 2}),
              ("samples/parallax_occlusion.fx", None, {"min_steps": 8, "max_steps": 8}),
              ("benchmarks: synthetic", "lit", {"g_NumLights": 0, "g_UseFog": False}),
-             ("benchmarks: synthetic", "lit", {"g_NumLights": 2, "g_UseFog": True})]
+             ("benchmarks: synthetic", "lit", {"g_NumLights": 1, "g_UseFog": True}),
+             ("benchmarks: synthetic", "lit", {"g_NumLights": 2, "g_UseFog": True}),
+             ("benchmarks: synthetic", "lit", {"g_NumLights": 3, "g_UseFog": True})]
     rows = []
     with tempfile.TemporaryDirectory() as d:
         synth = os.path.join(d, "synth.fx")
