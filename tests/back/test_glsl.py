@@ -22,10 +22,7 @@ GLSLANG = shutil.which("glslangValidator")
 UNSUPPORTED = {
     ("blur_post.fx", "100es"): "tex2Dlod() in a fragment shader",
     ("parallax_occlusion.fx", "100es"): "tex2Dlod() in a fragment shader",
-    ("color_grade.fx", "110"): "non-square matrix type 'float3x4'",
-    ("color_grade.fx", "100es"): "non-square matrix type 'float3x4'",
-    ("skinning.fx", "110"): "non-square matrix type 'float4x3'",
-    ("skinning.fx", "100es"): "non-square matrix type 'float4x3'",
+    ("color_grade.fx", "100es"): "3D textures",
     ("gbuffer_mrt.fx", "100es"): "output COLOR1 (multiple render targets)",
     ("sphere_impostor.fx", "100es"): "output DEPTH",
 }
@@ -170,11 +167,14 @@ VS = "float4 vs_main(float4 pos : POSITION) : POSITION { return pos; }\n"
 TECH = "technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }"
 
 
-def test_diagnostic_non_square_on_110():
-    d = _diag("float3x2 m;\n" + VS + "float4 ps_main() : COLOR { return float4(mul(float3(1,1,1), m), 0, 1); }\n"
-              + TECH, "110")
-    assert (d.code, d.span.line, d.span.col) == ("G0102", 1, 10)
-    assert "non-square matrix type 'float3x2'" in d.message
+def test_diagnostic_array_out_parameter_on_110():
+    # non-square matrices are emulated there now (tests/back/test_glsl_non_square.py); array out parameters,
+    # which LocalDeformablePRT.fx uses, need GLSL 1.20 or ES 1.00
+    text = (VS + "void fill(out float4 v[2]) { v[0] = 1; v[1] = 0; }\n"
+            "float4 ps_main() : COLOR { float4 v[2]; fill(v); return v[0]; }\n" + TECH)
+    d = _diag(text, "110")
+    assert (d.code, d.span.line) == ("G0102", 2) and "array out parameter 'v'" in d.message
+    emit_pass(fxtool.loads(text, filename="ok.fx"), "t", "p", "100es")
 
 
 def test_diagnostic_tex2dlod_in_100es_fragment():
@@ -218,9 +218,9 @@ def test_cli_stdout_and_selection(capsys):
 
 
 def test_cli_error_is_a_diagnostic(tmp_path, capsys):
-    rc = cli_main(["glsl", os.path.join(SAMPLES, "skinning.fx"), "--target", "110", "-o", str(tmp_path / "o")])
+    rc = cli_main(["glsl", os.path.join(SAMPLES, "gbuffer_mrt.fx"), "--target", "100es", "-o", str(tmp_path / "o")])
     err = capsys.readouterr().err
-    assert rc == 2 and "error[G0102]" in err and "skinning.fx:6:10" in err
+    assert rc == 2 and "error[G0102]" in err and "gbuffer_mrt.fx:38:18" in err
     assert not (tmp_path / "o").exists() or not os.listdir(tmp_path / "o")
 
 

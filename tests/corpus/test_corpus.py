@@ -81,8 +81,10 @@ def test_every_pass_links_on_330(effects, tmp_path, rel):
 @pytest.mark.skipif(GLSLANG is None, reason="glslangValidator not installed (Debian glslang-tools)")
 @pytest.mark.parametrize("rel", EFFECTS)
 def test_every_pass_tried_on_100es(effects, tmp_path, rel):
-    """Written and valid, or diagnosed with a code and a location: one pass never costs the others."""
+    """Written, valid and linked in Mesa, or diagnosed with a code and a location: one pass never costs the
+    others."""
     effect = effects[rel]
+    ctx = egl_context()
     for tech, pass_name in _passes(effect):
         try:
             prog = emit_pass(effect, tech, pass_name, "100es")
@@ -93,6 +95,7 @@ def test_every_pass_tried_on_100es(effects, tmp_path, rel):
         for stage, src in (("vert", prog.vertex), ("frag", prog.fragment)):
             errors = _validate(tmp_path, src, stage)
             assert not errors, f"{tech}.{pass_name}.{stage} (100es):\n{errors}\n{src}"
+        ctx.program(vertex_shader=prog.vertex, fragment_shader=prog.fragment).release()
 
 
 # --------------------------------------------------------------------------- plain shader files
@@ -260,3 +263,85 @@ def test_shader_variables_and_array_selection():
     with pytest.raises(FxError) as err:
         emit_pass(effect, "t", "a", "330")
     assert err.value.diagnostics[0].code == "G0101"
+
+
+# --------------------------------------------------------------------------- 110 / 100es emulation, drawn
+def _array_input(p) -> bool:
+    from fxtool.back.glsl.generator import has_array
+    return any(has_array(prm.type) for b in (p.vertex_shader, p.pixel_shader) if b is not None
+               for prm in b.function.params if "uniform" not in prm.storage)
+
+
+def _non_square(effect, p) -> bool:
+    """A value of a non-square matrix type anywhere in the code the pass runs."""
+    from fxtool.ir import nodes as N
+    from fxtool.ir.types import NumericType
+    from fxtool.proc.reach import binding_reach
+    for b in (p.vertex_shader, p.pixel_shader):
+        if b is None:
+            continue
+        for f in binding_reach(effect, b).functions:
+            for n in N.walk(f.body) if f.body else ():
+                t = getattr(n, "type", None)
+                if isinstance(n, N.Expr) and isinstance(t, NumericType) and t.is_matrix and t.rows != t.cols:
+                    return True
+    return False
+
+
+def _emulated_passes(effect):
+    """Passes written on 100es that use a non-square matrix or take an array shader input: what the emulation
+    (back/glsl/matrices.py, element-by-element array inputs) made writable there."""
+    out = []
+    for t in effect.techniques:
+        for p in t.passes:
+            try:
+                emit_pass(effect, t.name, p.name, "100es")
+            except FxError:
+                continue
+            if _non_square(effect, p) or _array_input(p):
+                out.append((t.name, p.name))
+    return out
+
+
+def test_emulated_passes_draw_as_on_330(effects):
+    """Each pass of _emulated_passes drawn in Mesa on 110 and 100es gives the 330 pixels (the 330 program has
+    mat4x3 and array constructors). Non-square uniforms get deterministic random values within 0.2 of the
+    identity, float vectors without an initializer values in [0, 1) (the PRT coefficients are 0 by default:
+    black), every sampler a random texture of the dimension it is used with."""
+    checked = sum(_draw_on_every_target(effects[rel]) for rel in EFFECTS)
+    assert checked >= 15  # the 10 non-square and 5 array-input passes of the corpus newly written on 100es
+
+
+def _draw_on_every_target(effect) -> int:
+    import numpy as np
+    from fxtool.ir.types import ArrayType, NumericType
+    from fxtool.run.render import render
+    passes = _emulated_passes(effect)
+    rng = np.random.default_rng(3)
+    sets = {}
+    for g in effect.uniforms:  # float vectors and non-square matrices without initializers; the rest defaults
+        n = g.type.size if isinstance(g.type, ArrayType) else None
+        base = g.type.elem if n else g.type
+        if not isinstance(base, NumericType) or not base.is_float or g.init is not None:
+            continue
+        lead = (n,) if n else ()
+        if base.is_matrix and base.rows != base.cols:
+            sets[g.name] = np.eye(base.rows, base.cols) + rng.uniform(-0.2, 0.2, lead + (base.rows, base.cols))
+        elif not base.is_matrix:
+            sets[g.name] = rng.uniform(0, 1, lead + ((base.cols,) if base.cols else ()))
+    for tech, pass_name in passes:
+        # a texture of the dimension each sampler is used with (a generic `sampler` takes its lookups')
+        shapes = {"samplerCube": (6, 8, 8, 4), "sampler3D": (4, 8, 8, 4), "sampler1D": (8, 4)}
+        textures = {u["name"]: rng.uniform(0, 1, shapes.get(u["type"], (8, 8, 4)))
+                    for u in emit_pass(effect, tech, pass_name, "330").reflection["samplers"]}
+        ref = render(effect, tech, pass_name, size=(32, 32), sets=sets, backend="gl", target="330", textures=textures)
+        assert (np.abs(ref).sum(-1) > 0).sum() > 20, f"{tech}.{pass_name} draws (almost) nothing"
+        for target in ("100es", "110"):
+            try:
+                img = render(effect, tech, pass_name, size=(32, 32), sets=sets, backend="gl", target=target,
+                             textures=textures)
+            except FxError as e:  # 110 has no array out parameters (G0102), ES 1.00 has them
+                assert target == "110" and e.diagnostics[0].code == "G0102", e
+                continue
+            np.testing.assert_allclose(img, ref, rtol=1e-4, atol=1e-5, err_msg=f"{tech}.{pass_name} {target}")
+    return len(passes)

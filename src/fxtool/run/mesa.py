@@ -50,7 +50,8 @@ def _int_type(glsl_type: str) -> bool:
 def upload_uniforms(prog, reflection: dict, values: dict, strict: bool = False) -> None:
     """Set every uniform the reflection says to upload, from `values[hlsl name]` or the reflection's default.
     Matrices are HLSL (rows, cols) arrays uploaded row after row with transpose = false, as the reflection's
-    convention says; arrays have a leading count axis. `strict`: a uniform with no value is a KeyError."""
+    convention says (a non-square one with layout "columns", on 110/100es, column after column); arrays have
+    a leading count axis. `strict`: a uniform with no value is a KeyError."""
     import numpy as np
     for u in reflection["uniforms"]:
         if not u.get("upload", u.get("used", True)):
@@ -60,7 +61,11 @@ def upload_uniforms(prog, reflection: dict, values: dict, strict: bool = False) 
             raise KeyError(f"no value for uniform '{u['name']}' ({u.get('hlsl_type', u['type'])})")
         if v is None or u["glsl_name"] not in prog:
             continue  # no value to give, or the linker dropped it
-        arr = np.ascontiguousarray(np.asarray(v, dtype=np.int32 if _int_type(u["type"]) else np.float32))
+        arr = np.asarray(v, dtype=np.int32 if _int_type(u["type"]) else np.float32)
+        if u.get("layout") == "columns":  # non-square matrices on 110/100es: each matrix's columns in order
+            rows, cols = (int(x) for x in u["hlsl_type"].split("[")[0][-3:].split("x"))
+            arr = np.swapaxes(arr.reshape(-1, rows, cols), -1, -2)
+        arr = np.ascontiguousarray(arr)
         target = prog[u["glsl_name"]]
         data = arr.tobytes()
         size = target.array_length * target.dimension * 4  # the linker may shorten an array to its last used element

@@ -345,16 +345,18 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     return image
 
 
-def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), uniforms=None, textures=None):
+def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), uniforms=None, textures=None,
+              target="330"):
     """(H, W, 4) float image of a pass drawn by the GLSL backend in Mesa (moderngl, EGL), row 0 = top.
-    Everything is fed through the reflection (fxtool.run.mesa), as an application would."""
+    Everything is fed through the reflection (fxtool.run.mesa), as an application would; Mesa's GL 3.3+
+    context also compiles the 110, 120 and 100es targets."""
     import moderngl
 
     from ..back.glsl import emit_pass
     from . import mesa
     ctx = mesa.context()
     width, height = size
-    prog_src = emit_pass(effect, technique, pass_name, target="330")
+    prog_src = emit_pass(effect, technique, pass_name, target=target)
     refl = prog_src.reflection
     objects = []
     try:
@@ -414,10 +416,11 @@ def save_image(image, path):
 
 
 def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",
-           dtype="float32", textures=None, vpos_origin="upper-left"):
+           dtype="float32", textures=None, vpos_origin="upper-left", target="330"):
     """Render a pass with defaults for unset uniforms and textures (`textures` replaces the default texture of
     the samplers it names); returns the (H, W, 4) float image. `vpos_origin="lower-left"` makes the NumPy
-    backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left)."""
+    backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left).
+    `target`: the GLSL target drawn with backend="gl"."""
     from ..back.numpy import find_pass
     from ..proc.select import set_values
     p = find_pass(effect, technique, pass_)
@@ -431,7 +434,7 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
     uniforms.update(sets or {})
     textures = {**default_textures(effect), **(textures or {})}
     if backend == "gl":
-        return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures)
+        return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures, target)
     from ..back.numpy import compile_pass
     shaders = compile_pass(effect, tech.name, p.name, dtype=dtype)
     return render_numpy(effect, shaders, mesh, size, uniforms, textures, vpos_origin)

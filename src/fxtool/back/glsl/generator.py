@@ -25,6 +25,7 @@ from ...proc.reflect import fixed_function, shader_choices
 from ...proc.select import find_pass, find_technique
 from ...record import field, record, replace
 from . import intrinsics as I
+from . import matrices as M
 from .targets import TARGETS, Target
 
 # Diagnostic codes of the GLSL backend.
@@ -169,6 +170,14 @@ class GlslGenerator:
             if r:
                 used.update(id(g) for g in r.globals)
         self.used_globals = used
+        # Non-square uniform matrices on targets without matCxR: id(global) -> (rows, cols, array size or None)
+        self.columns = {}
+        if not target.non_square:
+            for g in effect.globals:
+                if id(g) in used and g.is_uniform and not is_preshader(g):
+                    shape = column_shape(g.type)
+                    if shape is not None:
+                        self.columns[id(g)] = shape
         # Sampler units: one per sampler used by the pass, shared by both stages; an explicit register(sN) is
         # unit N, the others take the free units in declaration order.
         self.units = {}
@@ -224,6 +233,22 @@ class GlslGenerator:
                            self.reflection(vs_writer, ps_writer))
 
     # ------------------------------------------------------------------ reflection
+    def matrix_upload(self, g: N.Variable, t: NumericType) -> dict:
+        """How a matrix uniform is uploaded here, and the D3D9 constant registers it takes (for comparison)."""
+        count = g.type.size if isinstance(g.type, ArrayType) else 1
+        packing = next((p for p in ("row_major", "column_major") if p in g.storage), self.effect.pack_matrix)
+        out = {"d3d9_registers": (t.rows if packing == "row_major" else t.cols) * count, "d3d9_packing": packing}
+        if id(g) in self.columns:
+            out["layout"] = "columns"
+            out["type"] = f"vec{t.rows}[{t.cols * count}]"
+            out["vectors"] = t.cols * count
+            out["upload_as"] = (f"{t.cols * count} vec{t.rows}: for each matrix k, its column j "
+                                f"(M[0][j] .. M[{t.rows - 1}][j]) at element {t.cols}*k+j")
+        else:
+            out["layout"] = "rows"
+            out["vectors"] = t.rows * count  # GLSL column i = HLSL row i: one vector location each
+        return out
+
     def reflection(self, vs_writer: "GlslStageWriter", ps_writer: "GlslStageWriter") -> dict:
         t = self.target
         uniforms = []
@@ -245,6 +270,8 @@ class GlslGenerator:
                 "default": _json_value(static_value(g.init)), "used": used, "upload": used and not computed,
                 "register": g.register,
             }
+            if isinstance(base, NumericType) and base.is_matrix:
+                entry.update(self.matrix_upload(g, base))
             if computed:
                 reads = sorted({n.var.name for n in N.walk(g.init) if isinstance(n, N.VarRef)
                                 and n.var.kind == "global"})
@@ -279,7 +306,8 @@ class GlslGenerator:
             "pixel_entry": self.ps.function.name if self.ps else None,
             "attributes": attributes, "uniforms": uniforms, "varyings": varyings, "outputs": outputs,
             "samplers": samplers, "states": states, "renamed": dict(sorted(self.namer.renamed.items())),
-            "matrix_convention": MATRIX_CONVENTION, "vpos_convention": VPOS_CONVENTION,
+            "matrix_convention": MATRIX_CONVENTION + ("" if t.non_square else " " + NON_SQUARE_CONVENTION),
+            "vpos_convention": VPOS_CONVENTION,
             "depth_convention": DEPTH_CONVENTION,
             "attribute_binding": ("layout(location) in the shader" if t.layout_locations else
                                   "bind each attribute name to its location with glBindAttribLocation before linking"),
@@ -289,6 +317,32 @@ class GlslGenerator:
             **({"fixed_function": {st: dict(ff, glsl_stand_in=STAND_IN[st]) for st, ff in fixed.items()}}
                if fixed else {}),
         }
+
+
+def column_shape(t: Type):
+    """(rows, cols, array size or None) of a non-square matrix or a one-dimensional array of them."""
+    n = None
+    if isinstance(t, ArrayType) and isinstance(t.elem, NumericType):
+        n, t = t.size, t.elem
+    if isinstance(t, NumericType) and t.is_matrix and t.rows != t.cols and t.is_float:
+        return t.rows, t.cols, n
+    return None
+
+
+NON_SQUARE_CONVENTION = (
+    "Targets without non-square matrices (110, 100es) keep a uniform floatRxC (R != C, or an array of them) as an "
+    "array of C vecR per matrix: element C*k + j is column j of matrix k (M[0][j] .. M[R-1][j]), the layout of "
+    "D3D9's default column_major packing, so a float4x3 takes 3 vec4 (D3D9 takes 3 constant registers). Upload "
+    "each matrix transposed (its columns in order, R floats each) with glUniform{R}fv. Inside the shaders a "
+    "non-square value is a padded matN (N = max(R, C)) holding the transpose in its top-left corner; a "
+    "non-square member of a uniform struct is such a matN: upload the HLSL rows padded with zeros to N, then N - R "
+    "zero rows.")
+
+
+def has_array(t: Type) -> bool:
+    if isinstance(t, ArrayType):
+        return True
+    return isinstance(t, StructType) and any(has_array(f.type) for f in t.fields)
 
 
 def is_preshader(g: N.Variable) -> bool:
@@ -342,6 +396,97 @@ class GlslStageWriter:
     def emit(self, line: str = ""):
         self.lines.append(("    " * self.indent + line) if line else "")
 
+    # ------------------------------------------------------------------ non-square matrices on 110 / 100es
+    def emulated(self, t) -> bool:
+        """A non-square matrix type on a target without matCxR (back/glsl/matrices.py)."""
+        return isinstance(t, NumericType) and t.is_matrix and t.rows != t.cols and not self.t.non_square
+
+    def use(self, helper) -> str:
+        name, text = helper
+        self.helper(text, text)  # keyed by the text: the overloads of one name are separate helpers
+        return name
+
+    def column_texts(self, e: N.Expr):
+        """The column vectors of a uniform matrix kept in the column form (the variable, or an element of the
+        array), or None for any other expression."""
+        var = index = None
+        if isinstance(e, N.VarRef):
+            var = e.var
+        elif isinstance(e, N.Index) and isinstance(e.base, N.VarRef):
+            var, index = e.base.var, e.index
+        shape = self.gen.columns.get(id(var)) if var is not None else None
+        if shape is None or (index is None) != (shape[2] is None):
+            return None
+        _, c, _ = shape
+        name = self.namer.of(var, var.name)
+        if index is None:
+            return [f"{name}[{j}]" for j in range(c)]
+        k = static_value(index)
+        if isinstance(k, (int, float)) and not isinstance(k, bool):
+            return [f"{name}[{c * int(k) + j}]" for j in range(c)]
+        if not M.pure(index):
+            raise self.unsupported("an index with side effects into a non-square uniform matrix array", e.span)
+        idx = self.index_text(index)
+        return [f"{name}[{c} * {idx} + {j}]" for j in range(c)]
+
+    def column_view(self, e: N.Expr):
+        """column_texts of a uniform in the column form, or of its truncation ((float3x3)bones[i]): the
+        columns kept, each cut to the rows kept."""
+        if isinstance(e, N.Convert) and e.kind == "truncate" and e.type.is_matrix:
+            cols = self.column_texts(e.expr)
+            if cols is None:
+                return None
+            return [M.head(c, e.type.rows, e.expr.type.rows) for c in cols[:e.type.cols]]
+        return self.column_texts(e)
+
+    def matrix_rows(self, e: N.Expr, r: int = 0, c: int = 0) -> list:
+        """The first r HLSL rows of a matrix expression, each cut to c components (default: all)."""
+        t = e.type
+        r, c = r or t.rows, c or t.cols
+        cols = self.column_texts(e)
+        if cols is not None:
+            return [f"{cols[0]}.{M.SWZ[i]}" if c == 1 else
+                    f"vec{c}({', '.join(f'{cols[j]}.{M.SWZ[i]}' for j in range(c))})" for i in range(r)]
+        if r > 1 and not M.pure(e):
+            raise self.unsupported("a matrix expression with side effects taken apart row by row", e.span)
+        m = self.expr(e, P_POST)
+        width = M.side(t.rows, t.cols) if self.emulated(t) else t.cols
+        return [M.head(f"{m}[{i}]", c, width) for i in range(r)]
+
+    def build_matrix(self, t: NumericType, pieces: list, span: Span) -> str:
+        """A matrix of type t from (text, components, node) pieces in HLSL row-major order."""
+        if not self.emulated(t):
+            return f"{self.gtype(t, span)}({', '.join(p[0] for p in pieces)})"
+        rows, cur, fill = [], [], 0
+        for text, size, node in pieces:
+            off = 0
+            while off < size:
+                take = min(size - off, t.cols - fill)
+                if take == size:
+                    cur.append(text)
+                else:  # the piece spans rows: its components are read one swizzle per row
+                    if node is not None and not M.pure(node):
+                        raise self.unsupported("a constructor argument with side effects that spans matrix rows",
+                                               span)
+                    cur.append(f"{text}.{M.SWZ[off:off + take]}")
+                off += take
+                fill += take
+                if fill == t.cols:
+                    rows.append(cur[0] if len(cur) == 1 and take == t.cols else f"vec{t.cols}({', '.join(cur)})")
+                    cur, fill = [], 0
+        return M.from_rows(rows, t.rows, t.cols)
+
+    def pieces(self, args) -> list:
+        """Constructor arguments as (text, components, node), matrices row by row."""
+        out = []
+        for a in args:
+            at = a.type
+            if isinstance(at, NumericType) and at.is_matrix:
+                out += [(row, at.cols, None) for row in self.matrix_rows(a)]
+            else:
+                out.append((self.expr(a, P_POST), at.size if isinstance(at, NumericType) else 1, a))
+        return out
+
     # ------------------------------------------------------------------ types
     def gtype(self, t: Type, span: Span, check: bool = True) -> str:
         if isinstance(t, NumericType):
@@ -349,8 +494,8 @@ class GlslStageWriter:
             if t.is_matrix:
                 if base not in ("float", "half", "double") and check:
                     raise self.unsupported(f"the {base} matrix type '{t}'", span)
-                if t.rows != t.cols and not self.t.non_square and check:
-                    raise self.unsupported(f"the non-square matrix type '{t}'", span)
+                if t.rows != t.cols and not self.t.non_square:
+                    return f"mat{M.side(t.rows, t.cols)}"  # padded (back/glsl/matrices.py)
                 return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
             if base in ("half", "double", "int", "uint"):
                 base = "float"  # SM 2/3 integers are floats (module docstring)
@@ -425,8 +570,10 @@ class GlslStageWriter:
         head += self.extensions
         if self.t.es:
             if self.stage == "pixel" and self.t.version < 300:
-                head += ["#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;", "#else",
-                         "precision mediump float;", "#endif"]
+                # samplers default to lowp in ES 1.00 fragment shaders, and Mesa then returns texels at
+                # reduced precision: highp where the stage has it, as D3D9 samples float textures
+                head += ["#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;", "precision highp sampler2D;",
+                         "precision highp samplerCube;", "#else", "precision mediump float;", "#endif"]
             else:
                 head += ["precision highp float;", "precision highp int;"]
             if self.t.version >= 300 and any("sampler3D" in ln for ln in body):
@@ -461,6 +608,10 @@ class GlslStageWriter:
             name = self.namer.of(g, g.name)
             if isinstance(g.type, SamplerType):
                 decls.append(f"uniform {self.sampler_type(g)} {name};  // unit {gen.units[id(g)]}")
+                continue
+            if id(g) in gen.columns:
+                rows, cols, n = gen.columns[id(g)]
+                decls.append(f"uniform vec{rows} {name}[{cols * (n or 1)}];  // {g.type}: {cols} columns per matrix")
                 continue
             if g.is_uniform and not is_preshader(g):
                 text = f"uniform {self.decl(g.type, name, g.span)}"
@@ -585,6 +736,20 @@ class GlslStageWriter:
             return f"{self.type_decl(t, slots[0].span if slots else UNKNOWN_SPAN)}({', '.join(args)})"
         return self.input_value(slots.pop(0))
 
+    def assign_input(self, t: Type, access: str, slots: list) -> list:
+        """Statements that fill `access` (an entry parameter's local) from its input slots, leaf by leaf."""
+        if isinstance(t, StructType):
+            out = []
+            for f in t.fields:
+                out += self.assign_input(f.type, f"{access}.{self.namer.of(f, f.name)}", slots)
+            return out
+        if isinstance(t, ArrayType):
+            out = []
+            for k in range(t.size):
+                out += self.assign_input(t.elem, f"{access}[{k}]", slots)
+            return out
+        return [f"{access} = {self.input_value(slots.pop(0))};"]
+
     def store_output(self, s: Slot, value: str) -> list:
         if self.stage == "vertex":
             if s.name == "POSITION":
@@ -625,7 +790,13 @@ class GlslStageWriter:
         for i, p in enumerate(fn.params):
             if "uniform" in p.storage:
                 continue
-            if p.direction == "in":
+            if p.direction == "in" and not self.t.array_constructors and has_array(p.type):
+                # no array constructors (110, 100es): a local filled element by element
+                tmp = f"fx_arg{i}"
+                lines.append(f"    {self.decl(p.type, tmp, p.span)};")
+                lines += ["    " + x for x in self.assign_input(p.type, tmp, in_slots)]
+                args.append(tmp)
+            elif p.direction == "in":
                 args.append(self.build_input(p.type, p.semantic, in_slots))
             else:
                 tmp = f"fx_arg{i}"
@@ -686,6 +857,8 @@ class GlslStageWriter:
                 # an array argument that is a global: read the global itself (targets without array
                 # assignment cannot copy it, and nothing can write a uniform parameter)
                 self.namer.names[id(p)] = self.namer.of(value.var, value.var.name)
+                if id(value.var) in self.gen.columns:
+                    self.gen.columns[id(p)] = self.gen.columns[id(value.var)]
                 continue
             pname = self.namer.of(p, p.name)
             if is_entry and "uniform" in p.storage:
@@ -697,6 +870,8 @@ class GlslStageWriter:
             if isinstance(p.type, StructType) or isinstance(p.type, ArrayType) or isinstance(p.type, NumericType) \
                     or isinstance(p.type, SamplerType):
                 qual = {"in": "", "out": "out ", "inout": "inout "}[p.direction]
+                if qual and isinstance(p.type, ArrayType) and not self.t.array_out_params:
+                    raise self.unsupported(f"the array {p.direction} parameter '{p.name}'", p.span)
                 params.append(qual + self.decl(p.type, pname, p.span))
             else:
                 raise self.unsupported(f"a parameter of type '{p.type}'", p.span)
@@ -753,6 +928,11 @@ class GlslStageWriter:
 
     def assign_init(self, name: str, init: N.Expr, t: Type, span: Span):
         if isinstance(t, ArrayType) and not self.t.array_constructors:
+            if isinstance(init, N.VarRef):  # a copy (a written uniform's, W0004): element by element
+                for i in range(t.size):
+                    index = N.Literal(NumericType("int"), span, i)
+                    self.assign_init(f"{name}[{i}]", N.Index(t.elem, span, init, index), t.elem, span)
+                return
             if not isinstance(init, N.InitList):
                 raise self.unsupported("an array assignment", span)
             for path, text in self.flat_init(t, iter(init.elems), name, span):
@@ -785,6 +965,8 @@ class GlslStageWriter:
             parts = [self.expr(next(it)) for _ in range(t.components)]
             if t.is_scalar:
                 return parts[0]
+            if self.emulated(t):
+                return self.build_matrix(t, [(p, 1, None) for p in parts], span)
             return f"{self.gtype(t, span)}({', '.join(parts)})"
         raise self.unsupported(f"an initializer of type '{t}'", span)
 
@@ -874,6 +1056,13 @@ class GlslStageWriter:
         return float_lit(float(v))
 
     def expr_VarRef(self, e: N.VarRef):
+        if id(e.var) in self.gen.columns:
+            cols = self.column_texts(e)
+            if cols is None:
+                raise self.unsupported(f"the non-square uniform matrix array '{e.var.name}' used as a whole "
+                                       "(index it)", e.span)
+            t = e.type
+            return f"{self.use(M.load(t.rows, t.cols))}({', '.join(cols)})", P_POST
         return self.namer.of(e.var, e.var.name), P_ATOM
 
     def expr_Swizzle(self, e: N.Swizzle):
@@ -886,8 +1075,12 @@ class GlslStageWriter:
         return f"{self.expr(e.base, P_POST)}.{''.join('xyzw'[i] for i in e.indices)}", P_POST
 
     def expr_MatrixSwizzle(self, e: N.MatrixSwizzle):
-        base = self.expr(e.base, P_POST)
-        parts = [f"{base}[{r}][{c}]" for r, c in e.elements]
+        cols = self.column_texts(e.base)
+        if cols is not None:
+            parts = [f"{cols[c]}.{M.SWZ[r]}" for r, c in e.elements]
+        else:
+            base = self.expr(e.base, P_POST)
+            parts = [f"{base}[{r}][{c}]" for r, c in e.elements]
         if len(parts) == 1:
             return parts[0], P_POST
         return f"{self.gtype(e.type, e.span)}({', '.join(parts)})", P_POST
@@ -895,12 +1088,33 @@ class GlslStageWriter:
     def expr_Member(self, e: N.Member):
         return f"{self.expr(e.base, P_POST)}.{self.namer.of(e.field, e.field.name)}", P_POST
 
+    def index_text(self, index: N.Expr) -> str:
+        """An index as a GLSL int (SM 2/3 ints are floats in the GLSL this backend writes)."""
+        if isinstance(index, N.Literal) and isinstance(index.value, (int, float)):
+            return str(int(index.value))
+        return f"int({self.expr(index)})"
+
     def expr_Index(self, e: N.Index):
-        if isinstance(e.index, N.Literal) and isinstance(e.index.value, (int, float)):
-            idx = str(int(e.index.value))
-        else:
-            idx = f"int({self.expr(e.index)})"
-        return f"{self.expr(e.base, P_POST)}[{idx}]", P_POST
+        bt = e.base.type
+        if self.gen.columns:
+            cols = self.column_texts(e)
+            if cols is not None:  # an element of a uniform matrix array in the column form, as a value
+                return f"{self.use(M.load(e.type.rows, e.type.cols))}({', '.join(cols)})", P_POST
+            cols = self.column_texts(e.base) if isinstance(bt, NumericType) and bt.is_matrix else None
+            if cols is not None:  # row i of it: component i of every column
+                k = static_value(e.index)
+                if isinstance(k, (int, float)) and not isinstance(k, bool):
+                    parts = [f"{c}.{M.SWZ[int(k)]}" for c in cols]
+                else:
+                    if not M.pure(e.index):
+                        raise self.unsupported("an index with side effects into a non-square uniform matrix",
+                                               e.span)
+                    parts = [f"{c}[{self.index_text(e.index)}]" for c in cols]
+                return f"vec{len(cols)}({', '.join(parts)})", P_POST
+        text = f"{self.expr(e.base, P_POST)}[{self.index_text(e.index)}]"
+        if self.emulated(bt):  # row i of a padded matrix: its first C components
+            return M.head(text, bt.cols, M.side(bt.rows, bt.cols)), P_POST
+        return text, P_POST
 
     def expr_Unary(self, e: N.Unary):
         t = e.operand.type
@@ -1034,12 +1248,13 @@ class GlslStageWriter:
         return f"{self.namer.of(fn, fn.name)}({', '.join(self.expr(a) for a in e.args)})", P_POST
 
     def expr_Construct(self, e: N.Construct):
+        if self.emulated(e.type):
+            return self.build_matrix(e.type, self.pieces(e.args), e.span), P_POST
         parts = []
         for a in e.args:
             at = a.type
             if isinstance(at, NumericType) and at.is_matrix:
-                m = self.expr(a, P_POST)
-                parts += [f"{m}[{i}]" for i in range(at.rows)]  # GLSL column i = HLSL row i
+                parts += self.matrix_rows(a)  # GLSL column i = HLSL row i
             else:
                 parts.append(self.expr(a))
         return f"{self.gtype(e.type, e.span)}({', '.join(parts)})", P_POST
@@ -1060,10 +1275,22 @@ class GlslStageWriter:
             return self.converted(self.expr(e.expr), frm, to, e.span), P_POST
         if e.kind == "splat":
             x = self.expr(e.expr)
+            if self.emulated(to):  # every column of the padded matrix, padding included
+                n = M.side(to.rows, to.cols)
+                return f"{gto}({', '.join([f'vec{n}({x})'] * n)})", P_POST
             if to.is_matrix:
                 col = f"vec{to.cols}({x})"
                 return f"{gto}({', '.join([col] * to.rows)})", P_POST
             return f"{gto}({x})", P_POST
+        if e.kind == "truncate" and frm.is_matrix and (self.emulated(frm) or self.emulated(to)
+                                                        or self.column_texts(e.expr) is not None):
+            if to.is_matrix:
+                rows = self.matrix_rows(e.expr, to.rows, to.cols)
+                return (M.from_rows(rows, to.rows, to.cols) if self.emulated(to) else f"{gto}({', '.join(rows)})",
+                        P_POST)
+            if to.cols > frm.cols:
+                raise self.unsupported(f"a truncation of '{frm}' to '{to}' across rows", e.span)
+            return self.matrix_rows(e.expr, 1, to.size)[0], P_POST
         if e.kind == "truncate":
             if to.is_scalar:
                 if frm.is_matrix:
@@ -1077,6 +1304,10 @@ class GlslStageWriter:
             cols = [f"{m}[{i}].{'xyzw'[:to.cols]}" for i in range(to.rows)]
             return f"{gto}({', '.join(cols)})", P_POST
         # "cast": same component count, different shape (float4 <-> float2x2): row-major order both ways
+        if self.emulated(to) or self.emulated(frm) or self.column_texts(e.expr) is not None:
+            if to.is_matrix:
+                return self.build_matrix(to, self.pieces([e.expr]), e.span), P_POST
+            return f"{gto}({', '.join(self.matrix_rows(e.expr))})", P_POST
         if frm.is_matrix:
             m = self.expr(e.expr, P_POST)
             return f"{gto}({', '.join(f'{m}[{i}]' for i in range(frm.rows))})", P_POST
@@ -1248,14 +1479,36 @@ class GlslStageWriter:
             return self.intrinsic_dot(e)
         if at.base not in ("float", "half", "double"):
             raise self.unsupported(f"mul() of '{at}' and '{bt}' (integer matrices)", e.span)
+        if self.emulated(at) or self.emulated(bt) or (
+                self.gen.columns and self.column_view(b if at.is_vector else a) is not None):
+            return self.mul_non_square(a, b), P_POST
         # GLSL holds the transpose (module docstring), so the operands swap: v*M is M^T v, M*v is v M^T,
         # and (AB)^T = B^T A^T
         return f"{self.expr(b, P_MUL)} * {self.expr(a, P_MUL + 1)}", P_MUL
+
+    def mul_non_square(self, a: N.Expr, b: N.Expr) -> str:
+        """mul() with a non-square operand on 110/100es: a helper per shape; a uniform in the column form
+        passes its columns (mul(v, M) is then one dot product per column, as a D3D9 vs_1_1 skinning shader)."""
+        at, bt = a.type, b.type
+        if at.is_vector or bt.is_vector:
+            m, v = (b, a) if at.is_vector else (a, b)
+            cols = self.column_view(m)
+            helper = (M.mul_vector_matrix if at.is_vector else M.mul_matrix_vector)(m.type.rows, m.type.cols,
+                                                                                  cols is not None)
+            margs = cols if cols is not None else [self.expr(m)]
+            args = [self.expr(v)] + margs if at.is_vector else margs + [self.expr(v)]
+            return f"{self.use(helper)}({', '.join(args)})"
+        return f"{self.use(M.mul_matrix_matrix(at.rows, at.cols, bt.cols))}({self.expr(a)}, {self.expr(b)})"
 
     def intrinsic_transpose(self, e):
         t = e.args[0].type
         if self.t.transpose:
             return f"transpose({self.a(e, 0)})", P_POST
+        if self.emulated(t):
+            cols = self.column_texts(e.args[0])
+            if cols is not None:  # the columns are the rows of the transpose
+                return M.from_rows(cols, t.cols, t.rows), P_POST
+            return f"{self.use(M.transpose(t.rows, t.cols))}({self.a(e, 0)})", P_POST
         if t.rows != t.cols:
             raise self.unsupported(f"transpose of '{t}'", e.span)
         self.helper(f"fx_transpose:{t.rows}", I.transpose_helper(t.rows))

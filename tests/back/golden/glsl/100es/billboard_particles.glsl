@@ -49,6 +49,8 @@ void main()
 // fxtool: billboard_particles.fx, technique billboards, pass p0, pixel shader ps_billboard (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -112,6 +114,8 @@ void main()
 // fxtool: billboard_particles.fx, technique debug_points, pass p0, pixel shader ps_point (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

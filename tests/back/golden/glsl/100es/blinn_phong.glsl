@@ -55,6 +55,8 @@ void main()
 // fxtool: blinn_phong.fx, technique blinn_phong_lit, pass p0, pixel shader ps_main (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -163,6 +165,8 @@ void main()
 // fxtool: blinn_phong.fx, technique blinn_phong_pow, pass p0, pixel shader ps_main (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

@@ -49,6 +49,8 @@ void main()
 // fxtool: oren_nayar.fx, technique on_angle, pass p0, pixel shader ps_on_angle (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -140,6 +142,8 @@ void main()
 // fxtool: oren_nayar.fx, technique on_rewrite, pass p0, pixel shader ps_on_rewrite (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -231,6 +235,8 @@ void main()
 // fxtool: oren_nayar.fx, technique on_dot, pass p0, pixel shader ps_on_dot (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -325,6 +331,8 @@ void main()
 // fxtool: oren_nayar.fx, technique on_fujii, pass p0, pixel shader ps_on_fujii (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -413,6 +421,8 @@ void main()
 // fxtool: oren_nayar.fx, technique eon_exact, pass p0, pixel shader ps_eon_exact (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -526,6 +536,8 @@ void main()
 // fxtool: oren_nayar.fx, technique eon_approx, pass p0, pixel shader ps_eon_approx (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -639,6 +651,8 @@ void main()
 // fxtool: oren_nayar.fx, technique lambert, pass p0, pixel shader ps_lambert (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

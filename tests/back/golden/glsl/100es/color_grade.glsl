@@ -1,4 +1,4 @@
 // ==== grade_posterize.p0: not expressible on 100es
-// samples/color_grade.fx:5:10: error[G0102]: the non-square matrix type 'float3x4' cannot be expressed in GLSL 100es
+// samples/color_grade.fx:53:16: error[G0102]: tex3D: 3D textures cannot be expressed in GLSL 100es
 // ==== grade_lut.p0: not expressible on 100es
-// samples/color_grade.fx:5:10: error[G0102]: the non-square matrix type 'float3x4' cannot be expressed in GLSL 100es
+// samples/color_grade.fx:53:16: error[G0102]: tex3D: 3D textures cannot be expressed in GLSL 100es

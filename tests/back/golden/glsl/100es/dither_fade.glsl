@@ -38,6 +38,8 @@ void main()
 // fxtool: dither_fade.fx, technique lod_fade, pass p0, pixel shader ps_main (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -116,6 +118,8 @@ void main()
 // fxtool: dither_fade.fx, technique lod_fade_inverted, pass p0, pixel shader ps_main (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

@@ -47,6 +47,8 @@ void main()
 // fxtool: fog.fx, technique fog_fixed_function, pass p0, pixel shader ps_vertex_color (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -108,6 +110,8 @@ void main()
 // fxtool: fog.fx, technique fog_linear, pass p0, pixel shader ps_pixel_fog (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -198,6 +202,8 @@ void main()
 // fxtool: fog.fx, technique fog_exp, pass p0, pixel shader ps_pixel_fog (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -288,6 +294,8 @@ void main()
 // fxtool: fog.fx, technique fog_exp2, pass p0, pixel shader ps_pixel_fog (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

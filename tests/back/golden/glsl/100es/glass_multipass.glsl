@@ -46,6 +46,8 @@ void main()
 // fxtool: glass_multipass.fx, technique glass, pass back_faces, pixel shader ps_main (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -125,6 +127,8 @@ void main()
 // fxtool: glass_multipass.fx, technique glass, pass front_faces, pixel shader ps_main (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

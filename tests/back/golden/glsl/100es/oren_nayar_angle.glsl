@@ -49,6 +49,8 @@ void main()
 // fxtool: oren_nayar_angle.fx, technique oren_nayar_angle, pass p0, pixel shader ps_main (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

@@ -79,6 +79,8 @@ void main()
 // fxtool: point_lights.fx, technique vertex_lit_1, pass p0, pixel shader ps_gouraud (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -178,6 +180,8 @@ void main()
 // fxtool: point_lights.fx, technique vertex_lit_4_diffuse, pass p0, pixel shader ps_gouraud (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -240,6 +244,8 @@ void main()
 // fxtool: point_lights.fx, technique pixel_lit, pass p0, pixel shader ps_per_pixel (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

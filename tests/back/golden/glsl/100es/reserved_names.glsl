@@ -44,6 +44,8 @@ void main()
 // fxtool: reserved_names.fx, technique with, pass as, pixel shader ps_main (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

@@ -31,6 +31,8 @@ void main()
 // fxtool: part2_white.fx, technique main, pass p0, pixel shader ps_main (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

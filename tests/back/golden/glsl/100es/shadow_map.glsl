@@ -37,6 +37,8 @@ void main()
 // fxtool: shadow_map.fx, technique shadow_depth, pass p0, pixel shader ps_depth (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -99,6 +101,8 @@ void main()
 // fxtool: shadow_map.fx, technique shadow_receiver, pass p0, pixel shader ps_receiver (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

@@ -44,6 +44,8 @@ void main()
 // fxtool: textured.fx, technique textured, pass p0, pixel shader ps_main (ps_2_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif

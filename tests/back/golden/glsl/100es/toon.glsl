@@ -29,6 +29,8 @@ void main()
 // fxtool: toon.fx, technique toon, pass outline, pixel shader ps_outline (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -91,6 +93,8 @@ void main()
 // fxtool: toon.fx, technique toon, pass shade, pixel shader ps_main (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
@@ -194,6 +198,8 @@ void main()
 // fxtool: toon.fx, technique toon_ramp, pass shade, pixel shader ps_main (ps_3_0)
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+precision highp sampler2D;
+precision highp samplerCube;
 #else
 precision mediump float;
 #endif
