@@ -29,7 +29,7 @@ const vec3 LUMA_WEIGHTS = vec3(0.2126, 0.7152, 0.0722);
 uniform vec3 color_matrix[4];  // float3x4: 4 columns per matrix
 uniform float saturation;
 uniform float exposure;
-const int posterize_levels = 31;
+const float posterize_levels = 31.0;
 const float vignette_strength = 0.5;
 const float epsilon = 0.001;
 const bool use_vignette = true;
@@ -72,9 +72,9 @@ vec4 ps_main(vec2 uv_texture)
     }
     else
     {
-        for (int channel = 0; channel < 3; ++channel)
+        for (float channel = 0.0; channel < 3.0; ++channel)
         {
-            mapped[channel] = floor(mapped[channel] * float(posterize_levels) + 0.5) / float(posterize_levels);
+            mapped[int(channel)] = floor(mapped[int(channel)] * posterize_levels + 0.5) / posterize_levels;
         }
     }
     if (use_vignette)
@@ -121,7 +121,7 @@ const vec3 LUMA_WEIGHTS = vec3(0.2126, 0.7152, 0.0722);
 uniform vec3 color_matrix[4];  // float3x4: 4 columns per matrix
 uniform float saturation;
 uniform float exposure;
-const int posterize_levels = 31;
+const float posterize_levels = 31.0;
 const float vignette_strength = 0.5;
 const float epsilon = 0.001;
 const bool use_vignette = true;
@@ -164,9 +164,9 @@ vec4 ps_main(vec2 uv_texture)
     }
     else
     {
-        for (int channel = 0; channel < 3; ++channel)
+        for (float channel = 0.0; channel < 3.0; ++channel)
         {
-            mapped[channel] = floor(mapped[channel] * float(posterize_levels) + 0.5) / float(posterize_levels);
+            mapped[int(channel)] = floor(mapped[int(channel)] * posterize_levels + 0.5) / posterize_levels;
         }
     }
     if (use_vignette)

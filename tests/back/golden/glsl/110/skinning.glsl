@@ -2,6 +2,7 @@
 #version 110
 // fxtool: skinning.fx, technique skinned_2_bones, pass p0, vertex shader vs_skin (vs_2_0)
 
+vec4 fx_trunc(vec4 x) { return sign(x) * floor(abs(x)); }
 vec3 fx_mul_v_4x3(vec4 v, vec4 c0, vec4 c1, vec4 c2) { return vec3(dot(v, c0), dot(v, c1), dot(v, c2)); }
 vec3 fx_mul_v_3x3(vec3 v, vec3 c0, vec3 c1, vec3 c2) { return vec3(dot(v, c0), dot(v, c1), dot(v, c2)); }
 
@@ -31,21 +32,21 @@ varying vec3 v_TEXCOORD1;
 vs_out vs_skin(vs_in input_)
 {
     // compile-time arguments of the pass
-    const int bone_count = 2;
+    const float bone_count = 2.0;
     vs_out output_;
-    ivec4 indices = ivec4(input_.blend_indices.zyxw * 255.001953);
+    vec4 indices = fx_trunc(input_.blend_indices.zyxw * 255.001953);
     vec3 pos_object = vec3(0.0);
     vec3 normal_object = vec3(0.0);
     float last_weight = 1.0;
-    for (int i = 0; i < bone_count - 1; i++)
+    for (float i = 0.0; i < bone_count - 1.0; i++)
     {
-        float weight = input_.blend_weights[i];
+        float weight = input_.blend_weights[int(i)];
         last_weight -= weight;
-        pos_object += fx_mul_v_4x3(input_.pos_object, bones[3 * indices[i] + 0], bones[3 * indices[i] + 1], bones[3 * indices[i] + 2]) * weight;
-        normal_object += fx_mul_v_3x3(input_.normal_object, bones[3 * indices[i] + 0].xyz, bones[3 * indices[i] + 1].xyz, bones[3 * indices[i] + 2].xyz) * weight;
+        pos_object += fx_mul_v_4x3(input_.pos_object, bones[3 * int(indices[int(i)]) + 0], bones[3 * int(indices[int(i)]) + 1], bones[3 * int(indices[int(i)]) + 2]) * weight;
+        normal_object += fx_mul_v_3x3(input_.normal_object, bones[3 * int(indices[int(i)]) + 0].xyz, bones[3 * int(indices[int(i)]) + 1].xyz, bones[3 * int(indices[int(i)]) + 2].xyz) * weight;
     }
-    pos_object += fx_mul_v_4x3(input_.pos_object, bones[3 * indices[bone_count - 1] + 0], bones[3 * indices[bone_count - 1] + 1], bones[3 * indices[bone_count - 1] + 2]) * last_weight;
-    normal_object += fx_mul_v_3x3(input_.normal_object, bones[3 * indices[bone_count - 1] + 0].xyz, bones[3 * indices[bone_count - 1] + 1].xyz, bones[3 * indices[bone_count - 1] + 2].xyz) * last_weight;
+    pos_object += fx_mul_v_4x3(input_.pos_object, bones[3 * int(indices[int(bone_count - 1.0)]) + 0], bones[3 * int(indices[int(bone_count - 1.0)]) + 1], bones[3 * int(indices[int(bone_count - 1.0)]) + 2]) * last_weight;
+    normal_object += fx_mul_v_3x3(input_.normal_object, bones[3 * int(indices[int(bone_count - 1.0)]) + 0].xyz, bones[3 * int(indices[int(bone_count - 1.0)]) + 1].xyz, bones[3 * int(indices[int(bone_count - 1.0)]) + 2].xyz) * last_weight;
     output_.pos_clip = object_to_clip * vec4(pos_object, 1.0);
     output_.normal_world = mat3(object_to_world[0].xyz, object_to_world[1].xyz, object_to_world[2].xyz) * normal_object;
     output_.uv_texture = input_.uv_texture;
@@ -92,6 +93,7 @@ void main()
 #version 110
 // fxtool: skinning.fx, technique skinned_4_bones, pass p0, vertex shader vs_skin (vs_2_0)
 
+vec4 fx_trunc(vec4 x) { return sign(x) * floor(abs(x)); }
 vec3 fx_mul_v_4x3(vec4 v, vec4 c0, vec4 c1, vec4 c2) { return vec3(dot(v, c0), dot(v, c1), dot(v, c2)); }
 vec3 fx_mul_v_3x3(vec3 v, vec3 c0, vec3 c1, vec3 c2) { return vec3(dot(v, c0), dot(v, c1), dot(v, c2)); }
 
@@ -121,21 +123,21 @@ varying vec3 v_TEXCOORD1;
 vs_out vs_skin(vs_in input_)
 {
     // compile-time arguments of the pass
-    const int bone_count = 4;
+    const float bone_count = 4.0;
     vs_out output_;
-    ivec4 indices = ivec4(input_.blend_indices.zyxw * 255.001953);
+    vec4 indices = fx_trunc(input_.blend_indices.zyxw * 255.001953);
     vec3 pos_object = vec3(0.0);
     vec3 normal_object = vec3(0.0);
     float last_weight = 1.0;
-    for (int i = 0; i < bone_count - 1; i++)
+    for (float i = 0.0; i < bone_count - 1.0; i++)
     {
-        float weight = input_.blend_weights[i];
+        float weight = input_.blend_weights[int(i)];
         last_weight -= weight;
-        pos_object += fx_mul_v_4x3(input_.pos_object, bones[3 * indices[i] + 0], bones[3 * indices[i] + 1], bones[3 * indices[i] + 2]) * weight;
-        normal_object += fx_mul_v_3x3(input_.normal_object, bones[3 * indices[i] + 0].xyz, bones[3 * indices[i] + 1].xyz, bones[3 * indices[i] + 2].xyz) * weight;
+        pos_object += fx_mul_v_4x3(input_.pos_object, bones[3 * int(indices[int(i)]) + 0], bones[3 * int(indices[int(i)]) + 1], bones[3 * int(indices[int(i)]) + 2]) * weight;
+        normal_object += fx_mul_v_3x3(input_.normal_object, bones[3 * int(indices[int(i)]) + 0].xyz, bones[3 * int(indices[int(i)]) + 1].xyz, bones[3 * int(indices[int(i)]) + 2].xyz) * weight;
     }
-    pos_object += fx_mul_v_4x3(input_.pos_object, bones[3 * indices[bone_count - 1] + 0], bones[3 * indices[bone_count - 1] + 1], bones[3 * indices[bone_count - 1] + 2]) * last_weight;
-    normal_object += fx_mul_v_3x3(input_.normal_object, bones[3 * indices[bone_count - 1] + 0].xyz, bones[3 * indices[bone_count - 1] + 1].xyz, bones[3 * indices[bone_count - 1] + 2].xyz) * last_weight;
+    pos_object += fx_mul_v_4x3(input_.pos_object, bones[3 * int(indices[int(bone_count - 1.0)]) + 0], bones[3 * int(indices[int(bone_count - 1.0)]) + 1], bones[3 * int(indices[int(bone_count - 1.0)]) + 2]) * last_weight;
+    normal_object += fx_mul_v_3x3(input_.normal_object, bones[3 * int(indices[int(bone_count - 1.0)]) + 0].xyz, bones[3 * int(indices[int(bone_count - 1.0)]) + 1].xyz, bones[3 * int(indices[int(bone_count - 1.0)]) + 2].xyz) * last_weight;
     output_.pos_clip = object_to_clip * vec4(pos_object, 1.0);
     output_.normal_world = mat3(object_to_world[0].xyz, object_to_world[1].xyz, object_to_world[2].xyz) * normal_object;
     output_.uv_texture = input_.uv_texture;
