@@ -12,7 +12,8 @@ from fxtool.diagnostics import FxError
 from gl_util import egl_context
 from helpers import CORPUS, REPO, corpus_defines
 
-FILES = ["ConfigSystem/main.fx", "SkinnedMesh/skinnedmesh.fx", "DepthOfField/DepthOfField.fx"]
+FILES = ["ConfigSystem/main.fx", "SkinnedMesh/skinnedmesh.fx", "DepthOfField/DepthOfField.fx",
+         "PixelMotionBlur/PixelMotionBlur.fx"]
 PLAIN = ["SkinnedMesh/skinmesh1.vsh", "SkinnedMesh/skinmesh2.vsh", "HLSLwithoutEffects/HLSLwithoutEffects.vsh"]
 
 
@@ -55,12 +56,15 @@ def _expected(report):
 def test_unsupported_constructs_are_counted_from_the_diagnostics(report, table):
     got = {(t, c, w): (f, p) for t, c, w, f, p in table if t in ("330", "100es")}
     assert got == _expected(report)
-    # what these files hold, by hand: FFRenderScene.P0 has no shader (both targets); skinnedmesh's bone palette
-    # and DepthOfField's float4x3 are non-square matrices, which 100es cannot declare
+    # what these files hold, by hand: FFRenderScene.P0 has no shader (both targets); WorldWithVelocityMRT.P0
+    # writes COLOR0 and COLOR1, which 100es cannot; skinnedmesh's bone palette and DepthOfField's float4x3 and
+    # array inputs are emulated there (docs/design.md), so they give no diagnostic
     assert got[("330", "G0107", "pass '…' of technique '…' has no programmable stage (D3D9 fixed function only)")] \
         == (1, 1)
-    files, passes = got[("100es", "G0102", "the non-square matrix type 'float4x3'")]
-    assert files == 2 and passes >= 2
+    assert got[("100es", "G0102", "the pixel shader output COLOR1 (multiple render targets)")] == (1, 1)
+    fixed = "pass '…' of technique '…' has no programmable stage (D3D9 fixed function only)"
+    assert set(got) == {("330", "G0107", fixed), ("100es", "G0107", fixed),
+                        ("100es", "G0102", "the pixel shader output COLOR1 (multiple render targets)")}
 
 
 def test_plain_files_and_order(table):
