@@ -161,8 +161,8 @@ def measure_scene(name, manifest, header, runs, n):
         edits, text = [], open(header).read()
         old, new = HEADER_EDIT
         for i in range(runs):
-            with open(header, "w") as f:  # alternate the edit: each run changes the code of the same passes
-                f.write(text.replace(old, new) if i % 2 == 0 else text)
+            with open(header, "w") as f:  # a new value each run: the same passes change, to code not in the cache
+                f.write(text.replace(old, f"{new}{i + 1}"))
             t = time.perf_counter()
             r = rebuild(manifest, cache)
             edits.append(time.perf_counter() - t)
@@ -172,7 +172,8 @@ def measure_scene(name, manifest, header, runs, n):
                            f"of a full build: {rc['emitted']} of {total} outputs re-emitted "
                            f"({rc['unique']} unique; the rest same_as or from cache), "
                            f"{r.report['work']['parsed']} define sets parsed, "
-                           f"{r.report['work']['answered']} answered"))
+                           f"{r.report['work']['edits_not_reaching']} replayed (the edit reaches none of their "
+                           f"passes), {r.report['work']['answered']} answered"))
     return rows
 
 
