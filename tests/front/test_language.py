@@ -119,6 +119,17 @@ CASES = [
      (4, 3, 2, 1), (), GL),
     ("cast_lvalue_vector_as_struct", "struct S { float2 p; float2 q; };\n",
      "float4 v = 0; S t = { 1, 2, 3, 4 }; (S)v = t; return v;", (1, 2, 3, 4), (), GL),
+    # ... and as out/inout arguments: the callee's value is copied into the components when it returns (an
+    # inout one copies them in first): void f writes s's fields; g doubles m's rows (2, 4, 6, 8) and returns
+    # v.x + v.w = 10; h writes a's three elements.
+    ("cast_lvalue_struct_out_argument",
+     "struct S { float2 a; float2 b; };\nvoid f(out float4 v) { v = float4(1, 2, 3, 4); }\n",
+     "S s; s.a = 0; s.b = 0; f((float4)s); return float4(s.a, s.b);", (1, 2, 3, 4), (), GL),
+    ("cast_lvalue_matrix_inout_argument", "float g(inout float4 v) { v = v * 2; return v.x + v.w; }\n",
+     "float2x2 m = float2x2(1, 2, 3, 4); float r = g((float4)m); return float4(m[0].y, m[1].x, m[1].y, r);",
+     (4, 6, 8, 10), (), GL),
+    ("cast_lvalue_array_out_argument", "void h(out float3 v) { v = float3(7, 8, 9); }\n",
+     "float a[3] = { 0, 0, 0 }; h((float3)a); return float4(a[0], a[1], a[2], 0);", (7, 8, 9, 0), (), GL),
     # out/inout arguments are copied out when the function returns, in parameter order: with the same
     # variable twice, the last parameter's value wins (a = 1 + 10 = 11, then b = 1 * 2 = 2).
     ("inout_copy_out_order", "void f(inout float a, inout float b) { a = a + 10; b = b * 2; }\n",

@@ -1527,17 +1527,43 @@ class Lowerer:
         if tie:
             self.error(E_NO_OVERLOAD, f"ambiguous call to overloaded function '{name}'", sp)
         conv = []
+        before, after = [], []  # copy-in and copy-out through the temporaries of flattening-cast arguments
         for a, p in zip(args, best.params):
             if p.direction in ("out", "inout"):
                 a = self.cast_target(a)
-                self.check_lvalue(a)
-                conv.append(a)
+                parts = self.cast_parts(a) if self.func is not None else None
+                if parts is None:
+                    self.check_lvalue(a)
+                    conv.append(a)
+                    continue
+                # `f((float4)s)`: the callee writes a temporary, copied into s's components when it returns
+                if not all(self.check_lvalue(x) for x in parts):
+                    return self.bad(sp, *args)
+                tmp = self.temp(a.type, None, a.span)
+                self.pending.append(tmp)
+                if p.direction == "inout":
+                    before.append(N.Assign(a.type, a.span, "=", N.VarRef(a.type, a.span, tmp), a))
+                after += [N.Assign(x.type, a.span, "=", x, self.convert(c, x.type))
+                          for x, c in zip(parts, self.components(N.VarRef(a.type, a.span, tmp)))]
+                conv.append(N.VarRef(a.type, a.span, tmp))
             else:
                 conv.append(self.convert(a, p.type))
         # default parameter values fill the rest
         for p in best.params[len(args):]:
             conv.append(p.init)
-        return N.Call(best.return_type, sp, best, conv)
+        call = N.Call(best.return_type, sp, best, conv)
+        if not before and not after:
+            return call
+        steps = before + [call] + after
+        if not _is_void(best.return_type):
+            result = self.temp(best.return_type, None, sp)
+            self.pending.append(result)
+            steps[len(before)] = N.Assign(result.type, sp, "=", N.VarRef(result.type, sp, result), call)
+            steps.append(N.VarRef(result.type, sp, result))
+        out = steps[0]
+        for x in steps[1:]:
+            out = N.Binary(x.type, sp, ",", out, x)
+        return out
 
     def match_cost(self, f: N.Function, args) -> Optional[int]:
         params = f.params
