@@ -52,7 +52,12 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def main(argv=None) -> int:
+# the commands that load effects: a fresh process builds the parser during start-up (see _start_up)
+LOADS_EFFECTS = {"reflect", "lint", "glsl", "numpy", "render", "bench", "stress"}
+
+
+def main(argv=None, fresh_process: bool = False) -> int:
+    """Run one command; `fresh_process` (the console script, `python -m fxtool`) adds the start-up treatment."""
     argv = sys.argv[1:] if argv is None else argv
     parser = _Parser(prog="fxtool", description="Tools for DirectX 9 HLSL effect files (.fx/.fxh).")
     parser.add_argument("--version", action="store_true", help="print the version and exit")
@@ -74,6 +79,8 @@ def main(argv=None) -> int:
     if not getattr(args, "_module", None):
         parser.print_help(sys.stderr)
         return 2
+    if fresh_process:
+        _start_up(args.command, args._module)
     from ..diagnostics import FxError
     try:
         return int(args._module.run(args) or 0)
@@ -90,8 +97,31 @@ def main(argv=None) -> int:
         return 2
 
 
+def _start_up(command: str, module) -> None:
+    """The end of a fresh process's start-up: the front end imported and the parser built (for a command that loads
+    effects), and the modules the command's `start_up()` imports, with the cyclic garbage collector off (`entry`
+    turned it off); then everything made so far is frozen (gc.freeze) and collection turned back on. Start-up makes
+    ~30k container objects that live until exit (modules, classes, the parser's tables): collecting them, and walking
+    them again in later collections, is wasted work (~15 ms of a cold `fxtool lint`). Not done for `main` called as
+    a function: the caller's objects are not ours to freeze."""
+    import gc
+    try:
+        if command in LOADS_EFFECTS:
+            from ..front import pipeline  # noqa: F401 - imported here, with collection off
+            from ..front.parser import get_parser
+            get_parser()
+        if hasattr(module, "start_up"):
+            module.start_up()
+    finally:
+        gc.freeze()
+        gc.enable()
+
+
 def entry() -> None:
-    sys.exit(main())
+    """The console script and `python -m fxtool`: a fresh process."""
+    import gc
+    gc.disable()  # until _start_up: see there
+    sys.exit(main(fresh_process=True))
 
 
 if __name__ == "__main__":

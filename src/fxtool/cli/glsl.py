@@ -23,6 +23,11 @@ def add_arguments(parser) -> None:
     add_source_arguments(parser)
 
 
+def start_up() -> None:
+    """The modules run() needs, imported during a fresh process's start-up (cli._start_up)."""
+    from ..back.glsl import generator  # noqa: F401
+
+
 def run(args) -> int:
     from .common import COMMAND_LINE, load_effect, sets_of
     from ..diagnostics import Span, error

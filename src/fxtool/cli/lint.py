@@ -43,6 +43,12 @@ def _validate(selectors, known) -> None:
             raise usage_error("E0300", f"unknown rule selector '{s}' (see `fxtool rule --all`)")
 
 
+def start_up() -> None:
+    """The modules run() needs, imported during a fresh process's start-up (cli._start_up)."""
+    from ..lint import engine, registry  # noqa: F401
+    registry.all_rules()
+
+
 def run(args) -> int:
     from .common import defines_of
     from ..lint import engine, registry

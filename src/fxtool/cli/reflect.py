@@ -13,6 +13,11 @@ def add_arguments(p) -> None:
     add_source_arguments(p)
 
 
+def start_up() -> None:
+    """The modules run() needs, imported during a fresh process's start-up (cli._start_up)."""
+    from ..proc import reflect  # noqa: F401
+
+
 def run(args) -> int:
     from ..proc.reflect import effect_to_dict, format_text
     from ..proc.select import set_values
