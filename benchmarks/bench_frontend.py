@@ -163,11 +163,14 @@ def _cold_in(d: Path, subcommands: list, runs: int, target: str, bin_: Path, env
     base = run_times(gl, runs, cwd=d) if gl else None
     if base:
         print(f"  {'glslangValidator, HLSL front end, VS + PS':46s} {base[0] * 1e3:6.0f} / {base[1] * 1e3:4.0f}")
-    mods = "import fxtool.cli.reflect, fxtool.cli.common, fxtool.front.pipeline, fxtool.front.lower, fxtool.proc.reflect"
+    # the floor as fxtool's start-up runs it (cli._start_up: collection off, then what it made frozen); the rest of
+    # a command's time is its work on the effect (preprocess, parse, lower, check, output)
+    mods = ("import gc; gc.disable(); import fxtool.cli.reflect, fxtool.cli.common, fxtool.front.pipeline, "
+            "fxtool.front.lower, fxtool.proc.reflect")
     floor = [("floor: python -c pass (venv interpreter)", [py, "-c", "pass"]),
-             ("floor: + import reflect's modules", [py, "-c", mods]),
-             ("floor: + load the parser", [py, "-c", mods + "; from fxtool.front.parser import get_parser; "
-                                           "get_parser()"])]
+             ("floor: + import reflect's modules", [py, "-c", mods + "; gc.freeze(); gc.enable()"]),
+             ("floor: + build the parser", [py, "-c", mods + "; from fxtool.front.parser import get_parser; "
+                                            "get_parser(); gc.freeze(); gc.enable()"])]
     for label, cmd in floor:
         w, c = run_times([cmd], runs, env, cwd=d)
         print(f"  {label:46s} {w * 1e3:6.0f} / {c * 1e3:4.0f}")
