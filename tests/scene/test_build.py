@@ -289,3 +289,27 @@ def test_unrolling_keeps_loops_it_cannot_unroll():
         assert len(fors) == loops, (value, [f.init.vars[0].name for f in fors])
         p = spec.techniques[0].passes[0]
         assert operation_count(spec, p) <= operation_count(effect, effect.techniques[0].passes[0])
+
+
+def test_a_fixed_shader_array_index_builds_the_element_it_selects(tmp_path):
+    """`uniforms = { CurNumBones = 0 }` means what --set CurNumBones=0 means: vsArray[0] = VShade(1) is built."""
+    import shutil
+    from helpers import CORPUS
+    shutil.copy(CORPUS / "SkinnedMesh" / "skinnedmesh.fx", tmp_path / "skinned.fx")
+    for n, uniforms in ((0, "{ CurNumBones = 0 }"), (2, "{}")):  # fixed; the initial value 2
+        (tmp_path / "scene.toml").write_text(textwrap.dedent(f"""\
+            [scene]
+            targets = ["330"]
+            out = "build{n}"
+            defines = {{ MATRIX_PALETTE_SIZE_DEFAULT = "35" }}
+            [[effect]]
+            path = "skinned.fx"
+            uniforms = {uniforms}
+        """))
+        assert build(tmp_path) == 0
+        files = _files(tmp_path, report(tmp_path, f"build{n}")["outputs"][0])
+        assert f"NumBones = {n + 1}.0;" in files["vert"].read_text()  # an SM 2/3 int is a GLSL float
+        refl = json.loads(files["json"].read_text())
+        ch = refl["shader_choices"]["vertex_shader"]
+        assert (ch["chosen"], ch["chosen_by"]) == ((0, "set") if uniforms != "{}" else (2, "initial value"))
+        assert refl.get("fixed_uniforms") == ({"CurNumBones": 0} if uniforms != "{}" else None)

@@ -236,6 +236,8 @@ def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult,
         if g is None or not g.is_uniform:
             out.diagnostics.append(Diagnostic(E_FIXED, f"{job.effect} has no uniform '{name}' to fix (ignored)",
                                               span, "warning"))
+    from ..proc.select import select_shaders
+    select_shaders(effect, task.uniforms)  # a fixed shader-array index builds the element it selects, as --set
     t0 = time.perf_counter()
     try:
         spec = specialize(effect, task.uniforms, task.uniform_spans)
