@@ -1,4 +1,5 @@
-"""Shared helpers for GL tests: an EGL moderngl context fixture and a driver that draws a pass through its reflection."""
+"""Shared helpers for GL tests: an EGL moderngl context fixture, a driver that draws a pass through its reflection,
+and the NumPy-vs-Mesa cross-check's textures and pixel comparison (tests/run/test_crosscheck*.py)."""
 from __future__ import annotations
 
 import numpy as np
@@ -78,3 +79,100 @@ def pixel_centres_ndc(width: int, height: int) -> tuple:
     xs = (np.arange(width) + 0.5) / width * 2 - 1
     ys = (np.arange(height) + 0.5) / height * 2 - 1
     return np.meshgrid(xs, ys)
+
+
+# --------------------------------------------------------------------------- NumPy-vs-Mesa cross-check
+# Textures are smooth functions (periodic in u and v, continuous across cube faces), so a lookup turns the
+# last-bit differences of the two paths' texture coordinates into equally small colour differences; a
+# point-sampled lookup (or a cube lookup near a face edge: D3D9 filters each face on its own) can still land on
+# the neighbouring texel where a coordinate sits on a boundary, and is allowed that on a few pixels.
+TEXELS = 32
+POINT_FLIP_PIXELS = 0.02  # pixels (a fraction) where jumping lookups (env_map: two a pixel) differ, by <= a texel step
+TEXEL_STEP = 2 * np.pi * 0.4 / TEXELS  # largest difference between neighbouring texels of the smooth textures
+SAMPLER_DIMS = {"sampler1D": "1D", "sampler2D": "2D", "sampler3D": "3D", "samplerCube": "CUBE"}
+
+
+def _smooth(u, v, w=0.0):
+    """Four channels of smooth periodic functions of texture coordinates in [0, 1]."""
+    k = 2 * np.pi
+    return np.stack([0.5 + 0.4 * np.sin(k * u) * np.cos(k * v), 0.5 + 0.4 * np.cos(k * (u + w)),
+                     0.5 + 0.4 * np.sin(k * (v + w)), 0.75 + 0.2 * np.cos(k * (u - v))], -1)
+
+
+def smooth_textures(effect, dims=None):
+    """A smooth texture per sampler of the effect, in the NumPy backend's layout (row 0 = v 0). `dims`: sampler
+    name -> "1D"/"2D"/"3D"/"CUBE" where the declared type does not say (a generic `sampler` takes the dimension
+    of its lookups; SAMPLER_DIMS maps a GLSL reflection's sampler types)."""
+    from fxtool.ir.types import SamplerType
+    c = (np.arange(TEXELS) + 0.5) / TEXELS
+    out = {}
+    for g in effect.globals:
+        if not isinstance(g.type, SamplerType):
+            continue
+        dim = (dims or {}).get(g.name, g.type.dim)
+        if dim == "1D":
+            out[g.name] = _smooth(c, 0.25 * c)
+        elif dim == "3D":
+            w, v, u = np.meshgrid(c, c, c, indexing="ij")
+            out[g.name] = _smooth(u, v, w)
+        elif dim == "CUBE":
+            # each texel holds a smooth function of its direction, so neighbouring faces meet continuously
+            v, u = np.meshgrid(2 * c - 1, 2 * c - 1, indexing="ij")
+            one = np.ones_like(u)
+            dirs = [(one, -v, -u), (-one, -v, u), (u, one, v), (u, -one, -v), (u, -v, one), (-u, -v, -one)]
+            faces = []
+            for x, y, z in dirs:
+                n = np.sqrt(x * x + y * y + z * z)
+                faces.append(np.stack([0.5 + 0.4 * x / n, 0.5 + 0.4 * y / n, 0.5 + 0.4 * z / n, one], -1))
+            out[g.name] = np.stack(faces)
+        else:
+            v, u = np.meshgrid(c, c, indexing="ij")
+            out[g.name] = _smooth(u, v)
+    return out
+
+
+def discontinuous_lookups(reflection) -> bool:
+    """Point filtering, and D3D9's per-face cube filtering, make a lookup jump where a coordinate crosses a
+    texel boundary or a cube face edge."""
+    return any(s["type"] == "samplerCube" or any(str(v).lower() in ("point", "none") for k, v in s["states"].items()
+                                                  if k.lower() in ("magfilter", "minfilter"))
+               for s in reflection["samplers"])
+
+
+def interior(mask):
+    """The covered pixels whose four neighbours are covered too (edges: the rasterizers may break ties apart)."""
+    m = mask.copy()
+    m[1:, :] &= mask[:-1, :]
+    m[:-1, :] &= mask[1:, :]
+    m[:, 1:] &= mask[:, :-1]
+    m[:, :-1] &= mask[:, 1:]
+    return m
+
+
+def drawn_pixels(a, b) -> int:
+    """Interior pixels both images cover."""
+    return int((interior(np.abs(a).sum(-1) > 0) & interior(np.abs(b).sum(-1) > 0)).sum())
+
+
+def assert_same_pixels(a, b, reflection, bound=None, rtol=1e-5, atol=1e-6):
+    """The NumPy image `a` and the Mesa image `b` of one pass agree: coverage apart from edges, NaN where the
+    other has NaN, the rest within rtol/atol (or within the absolute `bound`); with discontinuous lookups a few
+    pixels may differ by up to one texel step."""
+    cov_a = np.abs(a).sum(-1) > 0
+    cov_b = np.abs(b).sum(-1) > 0
+    both = interior(cov_a) & interior(cov_b)
+    assert both.sum() > 100, "the pass draws (almost) nothing"
+    assert (cov_a != cov_b).sum() <= 0.05 * cov_a.sum()  # coverage differs only along edges
+    x, y = a[both], b[both]
+    finite = np.isfinite(x) & np.isfinite(y)
+    assert np.array_equal(np.isnan(x), np.isnan(y))
+    if bound is not None:
+        assert np.abs(x - y)[finite].max() <= bound
+        return
+    if discontinuous_lookups(reflection):
+        off = ~np.isclose(x, y, rtol=rtol, atol=atol).all(-1)
+        assert off.mean() <= POINT_FLIP_PIXELS, f"{off.mean():.2%} of pixels differ"
+        assert np.abs(x - y)[finite].max() <= TEXEL_STEP
+        x, y = x[~off], y[~off]
+        finite = np.isfinite(x) & np.isfinite(y)
+    np.testing.assert_allclose(x[finite], y[finite], rtol=rtol, atol=atol)

@@ -93,3 +93,17 @@ def binding_reach(effect: N.Effect, binding: N.ShaderBinding) -> Reach:
 
 def pass_entries(p: N.Pass) -> list:
     return [b.function for b in (p.vertex_shader, p.pixel_shader) if b is not None]
+
+
+def sampler_dim(g: N.Variable, functions) -> str:
+    """A sampler global's dimension ("1D", "2D", "3D", "CUBE"): the declared one, or for a generic `sampler` that
+    of the first lookup in `functions` that samples it (texCUBE(s, ...) makes it a cube sampler)."""
+    from ..ir.intrinsics import TEXTURE_FUNCS
+    if g.type.kind != "sampler":
+        return g.type.dim
+    for f in functions:
+        for n in N.walk(f.body) if f.body else ():
+            if (isinstance(n, N.IntrinsicCall) and n.name in TEXTURE_FUNCS and n.args
+                    and isinstance(n.args[0], N.VarRef) and n.args[0].var is g):
+                return TEXTURE_FUNCS[n.name][0]
+    return g.type.dim

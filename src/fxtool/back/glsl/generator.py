@@ -20,7 +20,7 @@ from ...ir.types import ArrayType, NumericType, SamplerType, StructType, Texture
 from ...proc.interface import Slot, of_binding
 from ...proc.namer import Namer, identifiers
 from ...proc.profiles import profile_error
-from ...proc.reach import binding_reach
+from ...proc.reach import binding_reach, sampler_dim
 from ...proc.reflect import fixed_function, shader_choices
 from ...proc.select import find_pass, find_technique
 from ...record import field, record, replace
@@ -548,17 +548,9 @@ class GlslStageWriter:
         return f"{self.gtype(t, span)} {name}{dims}"
 
     def sampler_type(self, g: N.Variable) -> str:
-        t = g.type
-        if t.kind == "sampler":  # generic sampler: its dimension comes from the lookups that use it
-            for fn_reach in (self.gen.reach_vs, self.gen.reach_ps):
-                if not fn_reach:
-                    continue
-                for f in fn_reach.functions:
-                    for n in N.walk(f.body) if f.body else ():
-                        if (isinstance(n, N.IntrinsicCall) and n.name in I_TEX and n.args
-                                and isinstance(n.args[0], N.VarRef) and n.args[0].var is g):
-                            return self.gtype(SamplerType("sampler" + I_TEX[n.name][0]), g.span)
-        return self.gtype(t, g.span)
+        functions = [f for r in (self.gen.reach_vs, self.gen.reach_ps) if r for f in r.functions]
+        dim = sampler_dim(g, functions)  # a generic sampler takes the dimension of its lookups
+        return self.gtype(SamplerType("sampler" + dim), g.span)
 
     # ------------------------------------------------------------------ program
     def program(self) -> str:

@@ -15,7 +15,7 @@ from ...ir.types import ArrayType, NumericType, SamplerType, StructType, Texture
 from ...ir.intrinsics import TEXTURE_FUNCS
 from ...proc.interface import interface
 from ...proc.namer import Namer
-from ...proc.reach import reach
+from ...proc.reach import reach, sampler_dim
 from ...proc.select import find_entry
 from . import intrinsics as I
 
@@ -413,8 +413,8 @@ class NumpyGenerator:
                     if isinstance(s.value, (str, int, float, bool, tuple)) and s.key != "texture":
                         states[s.name] = s.value
                 ss = self.const(f"_rt.sampler_state({states!r})")
-                body.append(f"{ind}{name} = (_rt.texture(_T, {(g.name, tex_name)!r}, {g.type.dim!r}), {ss}, "
-                            f"{g.type.dim!r})")
+                dim = sampler_dim(g, self.reach.functions)  # a generic sampler: its lookups' dimension
+                body.append(f"{ind}{name} = (_rt.texture(_T, {(g.name, tex_name)!r}, {dim!r}), {ss}, {dim!r})")
                 continue
             d = self.uniform_desc(g.type) if g.is_uniform else self.desc(g.type)
             later = g.init is not None and static_value(g.init) is None
