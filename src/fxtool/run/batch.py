@@ -8,7 +8,7 @@ import numpy as np
 from ..diagnostics import FxError
 from ..ir.types import ArrayType, NumericType, SamplerType, StructType
 from ..proc.interface import interface
-from ..proc.reach import reach
+from ..proc.reach import reach, sampler_dim
 from ..record import field, record
 
 
@@ -59,9 +59,10 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
             b.inputs[slot.semantic] = rng.uniform(-1.0, 1.0, (n, slot.type.components)).astype(np.float32)
             if stage == "pixel" and slot.name == "POSITION":
                 b.optional.add(slot.semantic)
-    for g in reach(effect, [fn], binding.args if binding is not None else ()).globals:  # compile args read too
+    reached = reach(effect, [fn], binding.args if binding is not None else ())
+    for g in reached.globals:  # compile args read too
         if isinstance(g.type, SamplerType):
-            shape = _TEXTURE_SHAPE.get(g.type.dim, (4, 4))
+            shape = _TEXTURE_SHAPE.get(sampler_dim(g, reached.functions), (4, 4))
             b.textures[g.name] = rng.uniform(0.0, 1.0, shape + (4,)).astype(np.float32)
         elif g.is_uniform:
             v = _value(g.type, rng)
