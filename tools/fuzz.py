@@ -127,15 +127,12 @@ def _where(exc) -> str:
 
 def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts: dict, crashes: list):
     """The whole pipeline on one input; counts go to `counts`, (phase, signature, detail) to `crashes`."""
-    import numpy as np
-
     import fxtool
     from fxtool import lint
     from fxtool.back.glsl import emit_effect
-    from fxtool.back.numpy import compile_entry
     from fxtool.diagnostics import FxError
     from fxtool.lint.engine import INTERNAL
-    from fxtool.run.batch import check_run, pass_entries, random_batch
+    from fxtool.run.batch import pass_entries
 
     def crash(phase, exc=None, message=None, context=""):
         sig = f"{phase}: {_where(exc) if exc is not None else ' '.join(message.split()[:3])}"
@@ -149,14 +146,14 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
     except Exception as e:  # noqa: BLE001 - a crash is what we look for
         return crash("load", e)
     counts["loaded"] += 1
-    if not effect.techniques:
-        return run_plain(effect, rng, counts, crash)
     try:
         for d in lint.check(effect):
             if d.code == INTERNAL:  # a rule raised; the engine turned it into this diagnostic
                 crash("lint", message=f"{d.code}: {d.message}")
     except Exception as e:  # noqa: BLE001
         crash("lint", e)
+    if not effect.techniques:
+        return run_plain(effect, rng, counts, crash)
     for target in TARGETS:
         try:
             emit_effect(effect, target, errors=[])
@@ -165,70 +162,59 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
         except Exception as e:  # noqa: BLE001
             crash("glsl", e, context=f"target {target}\n")
     for binding, stage in pass_entries(effect):
-        nan_checks = rng.random() < 0.25
-        try:
-            shader = compile_entry(effect, binding.function, stage=stage, binding=binding, nan_checks=nan_checks)
-        except FxError:
-            continue
-        except Exception as e:  # noqa: BLE001
-            crash("numpy compile", e, context=f"entry {binding.function.name} ({stage})\n")
-            continue
-        counts["compiled"] += 1
-        try:
-            batch = random_batch(effect, binding.function, stage, LANES, binding, seed=rng.randrange(1 << 30))
-        except Exception as e:  # noqa: BLE001
-            crash("batch", e, context=f"entry {binding.function.name} ({stage})\n")
-            continue
-        counts["run"] += 1
-        with np.errstate(all="ignore"):
-            where = f"entry {binding.function.name} ({stage}{', checked, quads' if nan_checks else ''})\n"
-            problem = check_run(shader, batch, quads=nan_checks and stage == "pixel")
-            if problem:
-                crash("numpy run", problem[1], problem[0], where)
-            names = list(batch.inputs) + list(batch.uniforms) + list(batch.textures)
-            if names:
-                missing = rng.choice(names)
-                problem = check_run(shader, batch, missing=missing)
-                if problem:
-                    crash("numpy run, one missing", problem[1], problem[0], f"{where}without {missing!r}\n")
+        run_entry(effect, binding.function, stage, binding, rng, counts, crash)
 
 
 def run_plain(effect, rng, counts, crash):
-    """A plain shader file: each stage entry through NumPy (compiled, run) and GLSL 330 (alone)."""
-    import numpy as np
-
+    """A plain shader file: each stage entry through GLSL 330 (alone) and NumPy."""
     from fxtool.back.glsl.generator import emit_stages
-    from fxtool.back.numpy import compile_entry
     from fxtool.diagnostics import FxError
     from fxtool.proc.entries import stage_entries
-    from fxtool.run.batch import check_run, random_batch
 
     for fn, stage in stage_entries(effect):
-        where = f"entry {fn.name} ({stage})\n"
         try:
             emit_stages(effect, **{"vs" if stage == "vertex" else "ps": fn.name})
         except FxError:
             pass
         except Exception as e:  # noqa: BLE001
-            crash("glsl", e, context=where)
-        try:
-            shader = compile_entry(effect, fn, stage=stage)
-        except FxError:
-            continue
-        except Exception as e:  # noqa: BLE001
-            crash("numpy compile", e, context=where)
-            continue
-        counts["compiled"] += 1
-        try:
-            batch = random_batch(effect, fn, stage, LANES, None, seed=rng.randrange(1 << 30))
-        except Exception as e:  # noqa: BLE001
-            crash("batch", e, context=where)
-            continue
-        counts["run"] += 1
-        with np.errstate(all="ignore"):
-            problem = check_run(shader, batch)
+            crash("glsl", e, context=f"entry {fn.name} ({stage})\n")
+        run_entry(effect, fn, stage, None, rng, counts, crash)
+
+
+def run_entry(effect, fn, stage, binding, rng, counts, crash):
+    """One entry compiled to NumPy (a quarter of them checked) and run: with a complete random batch, then without
+    one of its inputs, uniforms or textures."""
+    import numpy as np
+
+    from fxtool.back.numpy import compile_entry
+    from fxtool.diagnostics import FxError
+    from fxtool.run.batch import check_run, random_batch
+
+    nan_checks = rng.random() < 0.25
+    where = f"entry {fn.name} ({stage})\n"
+    try:
+        shader = compile_entry(effect, fn, stage=stage, binding=binding, nan_checks=nan_checks)
+    except FxError:
+        return
+    except Exception as e:  # noqa: BLE001
+        return crash("numpy compile", e, context=where)
+    counts["compiled"] += 1
+    try:
+        batch = random_batch(effect, fn, stage, LANES, binding, seed=rng.randrange(1 << 30))
+    except Exception as e:  # noqa: BLE001
+        return crash("batch", e, context=where)
+    counts["run"] += 1
+    with np.errstate(all="ignore"):
+        where = f"entry {fn.name} ({stage}{', checked, quads' if nan_checks else ''})\n"
+        problem = check_run(shader, batch, quads=nan_checks and stage == "pixel")
+        if problem:
+            crash("numpy run", problem[1], problem[0], where)
+        names = list(batch.inputs) + list(batch.uniforms) + list(batch.textures)
+        if names:
+            missing = rng.choice(names)
+            problem = check_run(shader, batch, missing=missing)
             if problem:
-                crash("numpy run", problem[1], problem[0], where)
+                crash("numpy run, one missing", problem[1], problem[0], f"{where}without {missing!r}\n")
 
 
 def _input(i, seed, seed_list):
