@@ -70,9 +70,11 @@ def report_effect(ctx, path: str, workdir: str) -> dict:
         effect = fxtool.load(path, defines=corpus_defines(path))
     except FxError as e:
         row["failures"].append(("load", _first(e.diagnostics)))
+        row["unsupported"].append(("load", e.diagnostics[0].code, reason(e.diagnostics[0].message), None))
         return row
     except Exception as e:  # a crash is a defect to fix, reported as such
         row["failures"].append(("load", f"CRASH {type(e).__name__}: {e}"))
+        row["unsupported"].append(("load", "CRASH", type(e).__name__, None))
         return row
     row["loads"] = True
     row["passes"] = sum(len(t.passes) for t in effect.techniques)
@@ -121,19 +123,12 @@ def unsupported_table(rows, plain) -> list:
     per GLSL target the passes not written (or rejected by glslangValidator/Mesa), `load` for effects that do
     not load, `plain` for plain shader files."""
     groups: dict = {}
-    for r in rows:
+    for r in rows + plain:
         for target, code, why, where in r["unsupported"]:
             g = groups.setdefault((target, code, why), [set(), set()])
             g[0].add(r["file"])
-            g[1].add((r["file"], where))
-        for kind, why in r["failures"]:
-            if kind == "load":
-                code, _, msg = why.partition(" ")
-                groups.setdefault(("load", code, reason(msg.partition(": ")[2] or msg)), [set(), set()])[0].add(r["file"])
-    for r in plain:
-        for _, why in r["failures"]:
-            code, _, msg = why.partition(" ")
-            groups.setdefault(("plain", code, reason(msg.partition(": ")[2] or msg)), [set(), set()])[0].add(r["file"])
+            if where is not None:
+                g[1].add((r["file"], where))
     order = {"330": 0, "100es": 1, "load": 2, "plain": 3}
     return sorted(((t, c, w, len(f), len(p)) for (t, c, w), (f, p) in groups.items()),
                   key=lambda x: (order.get(x[0], 9), -x[4], -x[3], x[1], x[2]))
@@ -144,7 +139,7 @@ def report_plain(path: str, workdir: str) -> dict:
     import fxtool
     from fxtool.diagnostics import FxError
     rel = os.path.relpath(path, CORPUS)
-    row = {"file": rel, "entries": 0, "ok": 0, "failures": []}
+    row = {"file": rel, "entries": 0, "ok": 0, "failures": [], "unsupported": []}
     from fxtool.back.glsl import emit_stages
     from fxtool.proc.entries import stage_entries
     try:
@@ -152,9 +147,11 @@ def report_plain(path: str, workdir: str) -> dict:
         entries = stage_entries(effect)
     except FxError as e:
         row["failures"].append(("plain", _first(e.diagnostics)))
+        row["unsupported"].append(("plain", e.diagnostics[0].code, reason(e.diagnostics[0].message), None))
         return row
     except Exception as e:
         row["failures"].append(("plain", f"CRASH {type(e).__name__}: {e}"))
+        row["unsupported"].append(("plain", "CRASH", type(e).__name__, None))
         return row
     if not entries:
         row["note"] = "no stage entry (an include)"
@@ -164,11 +161,13 @@ def report_plain(path: str, workdir: str) -> dict:
             prog = emit_stages(effect, **{"vs" if stage == "vertex" else "ps": fn.name})
         except FxError as e:
             row["failures"].append(("plain", _first(e.diagnostics)))
+            row["unsupported"].append(("plain", e.diagnostics[0].code, reason(e.diagnostics[0].message), fn.name))
             continue
         src = prog.vertex if stage == "vertex" else prog.fragment
         err = glslang_errors(src, "vert" if stage == "vertex" else "frag", workdir)
         if err:
             row["failures"].append(("plain", f"{fn.name}: glslang {err[:200]}"))
+            row["unsupported"].append(("plain", "REJECTED", err.split(":")[0], fn.name))
         else:
             row["ok"] += 1
     return row
