@@ -18,6 +18,12 @@ def decode_include(data: bytes) -> str:
     return text.removeprefix("\ufeff")
 
 
+def read_text(path: str) -> str:
+    """An include's text as the front end reads it: UTF-8 (undecodable bytes replaced), a BOM is no text."""
+    with open(path, encoding="utf-8", errors="replace") as f:
+        return f.read().removeprefix("\ufeff")
+
+
 class OsFS:
     """The real file system."""
 
@@ -31,8 +37,7 @@ class OsFS:
         return os.listdir(folder)
 
     def read_text(self, path: str) -> str:
-        with open(path, encoding="utf-8", errors="replace") as f:
-            return f.read().removeprefix("\ufeff")
+        return read_text(path)
 
 
 class RecordingFS(OsFS):

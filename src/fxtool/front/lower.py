@@ -849,8 +849,7 @@ class Lowerer:
         t = e.type
         if isinstance(e, N.InitList):
             return list(e.elems)
-        if self.func is not None and _splits(t) and any(isinstance(n, (N.Call, N.Assign, N.IncDec))
-                                                         for n in N.walk(e)):
+        if self.func is not None and _splits(t) and N.has_effects(e):
             # `(float4)f(x)`, `(S)a[i++]`: evaluated once, into a temporary the first component assigns
             tmp = self.temp(t, None, e.span)
             self.pending.append(tmp)

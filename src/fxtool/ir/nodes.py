@@ -472,3 +472,8 @@ def walk(node):
         n = stack.pop()
         yield n
         stack.extend(reversed(children(n)))
+
+
+def has_effects(e) -> bool:
+    """An assignment, increment or user call inside `e`: its text may not be repeated or dropped."""
+    return any(isinstance(n, (Assign, IncDec, Call)) for n in walk(e))

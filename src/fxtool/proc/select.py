@@ -77,18 +77,12 @@ def choice_index(choice: N.ShaderChoice, values: dict):
     return int(v)
 
 
-def choose(choice: N.ShaderChoice, values: dict):
-    """The array element `values` select (None when the index is unknown or out of range)."""
-    i = choice_index(choice, values)
-    return choice.choices[i] if i is not None and 0 <= i < len(choice.choices) else None
-
-
 def select_choice(choice: N.ShaderChoice, values: dict):
     """Record on `choice` the element `values` select, the index value and why (set, initial value, constant);
     returns the element (None: unknown or out of range)."""
     name = index_name(choice)
-    choice.value = choice_index(choice, values)
-    choice.chosen = choose(choice, values)
+    i = choice.value = choice_index(choice, values)
+    choice.chosen = choice.choices[i] if i is not None and 0 <= i < len(choice.choices) else None
     choice.chosen_by = "set" if name in values else "initial value" if name is not None else "constant"
     return choice.chosen
 

@@ -303,8 +303,7 @@ class _Specializer:
         if init is None:
             return None
         if isinstance(init, N.DeclStmt):
-            effects = any(isinstance(n, (N.Call, N.Assign, N.IncDec)) for v in init.vars if v.init is not None
-                          for n in N.walk(v.init))
+            effects = any(N.has_effects(v.init) for v in init.vars if v.init is not None)
             return N.Block(init.span, [init]) if effects else None
         return init
 

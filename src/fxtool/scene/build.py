@@ -5,7 +5,7 @@ import os
 import signal
 import time
 
-from ..diagnostics import E_UNREADABLE, Diagnostic, Span
+from ..diagnostics import E_UNREADABLE, Diagnostic, FxError, Span
 from ..outfile import atomic_path, uninterrupted
 from ..record import field, record, replace
 from . import cache as C
@@ -44,8 +44,9 @@ class Unit:
     revalidated: bool = False  # from cache although an include changed: the change reaches none of its passes
 
 
-def _pack(f: str, scanned: list, include_dirs: list, forms: list, scan_missing: bool) -> tuple:
-    """(files, aliases, shown): the bytes of every file the effect can include, by real path.
+def _pack(f: str, source: bytes, scanned: list, include_dirs: list, forms: list, scan_missing: bool) -> tuple:
+    """(files, aliases, shown): the bytes of every file the effect (`source`, read from `f`) can include, by real
+    path.
 
     The text scan's files suffice when every #include it saw resolved; otherwise (a computed `#include MACRO`,
     an include found only ignoring case) each form is preprocessed here once, recording what it reads."""
@@ -68,15 +69,13 @@ def _pack(f: str, scanned: list, include_dirs: list, forms: list, scan_missing: 
         if os.path.normpath(p) != os.path.realpath(p):
             aliases[os.path.normpath(p)] = os.path.realpath(p)
     if scan_missing:
-        from ..diagnostics import FxError
         from ..front.includefs import RecordingFS
         from ..front.preprocess import preprocess
         from ..source import decode_source
-        text = decode_source(files.get(os.path.realpath(f), b""), f)
         for form in forms:
             rec = RecordingFS()
-            try:
-                preprocess(text, f, dict(form.defines), list(include_dirs), fs=rec)
+            try:  # an undecodable or broken effect fails its own job later, not the build
+                preprocess(decode_source(source, f), f, dict(form.defines), list(include_dirs), fs=rec)
             except FxError:
                 pass
             for real, data in rec.read.items():
@@ -111,8 +110,8 @@ def make_units(plan: Plan, verify: bool) -> tuple:
             form.key = form_key(f, source, list(m.include_dirs), form, verify)
             forms.append(form)
         s = plan.scans[f]
-        files, aliases, shown = _pack(f, s.files, m.include_dirs, forms, s.missing)
-        job = Job(next(iter(groups[f].values()))[0].effect, f, source, list(m.include_dirs),
+        files, aliases, shown = _pack(f, source, s.files, m.include_dirs, forms, s.missing)
+        job = Job(v0.effect, f, source, list(m.include_dirs),
                   forms, files, aliases, shown, verify, not s.missing)
         units.extend(Unit(job, form) for form in forms)
     return units, diags

@@ -13,6 +13,7 @@ import hashlib
 import json
 import os
 
+from ..front.includefs import read_text
 from ..outfile import atomic_path, uninterrupted
 
 MAGIC = b"fxtool-scene-cache 1\n"
@@ -44,8 +45,7 @@ def file_hash(path: str, kind: str = "t") -> str:
         if kind == "b":
             with open(path, "rb") as f:
                 return bytes_hash(f.read())
-        with open(path, encoding="utf-8", errors="replace") as f:
-            return text_hash(f.read().removeprefix("\ufeff"))
+        return text_hash(read_text(path))
     except OSError:
         return ""
 

@@ -23,7 +23,8 @@ from __future__ import annotations
 import bisect
 import re
 
-_BLANK = re.compile(r'//[^\n]*|/\*.*?(?:\*/|\Z)|"(?:\\.|[^"\\\n])*"', re.S)
+from .scan import COMMENT_OR_STRING
+
 _IDENT = re.compile(r"[A-Za-z_]\w*")
 _DIRECTIVE = re.compile(r"[ \t]*#[ \t]*([A-Za-z_]\w*)?(.*)")
 # An identifier that a declaration could introduce: followed by ( ; = [ : , { < (at the region's own depth).
@@ -51,7 +52,7 @@ class FileText:
     """One source file, read for the analysis: code with directive lines blanked, regions, #defines."""
 
     def __init__(self, text: str):
-        text = _BLANK.sub(_blank, text.replace("\r\n", "\n").replace("\r", "\n"))
+        text = COMMENT_OR_STRING.sub(_blank, text.replace("\r\n", "\n").replace("\r", "\n"))
         lines = text.split("\n")
         self.regions: list = []
         self.defines: list = []  # (name, identifiers of the body)

@@ -10,9 +10,10 @@ from __future__ import annotations
 import os
 import re
 
+from ..front.includefs import read_text
 from ..record import field, record
 
-_COMMENT_OR_STRING = re.compile(r'//[^\n]*|/\*.*?(?:\*/|\Z)|"(?:\\.|[^"\\\n])*"', re.S)
+COMMENT_OR_STRING = re.compile(r'//[^\n]*|/\*.*?(?:\*/|\Z)|"(?:\\.|[^"\\\n])*"', re.S)
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?(?:\*/|\Z)", re.S)
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]*(?:"([^"\n]*)"|<([^>\n]*)>|(\S+))', re.M)
@@ -36,8 +37,7 @@ class Scan:
 
 def _read(path: str):
     try:
-        with open(path, encoding="utf-8", errors="replace") as f:
-            return f.read().removeprefix("\ufeff")  # as the front end reads it: a BOM is no text
+        return read_text(path)
     except OSError:
         return None
 
@@ -74,7 +74,7 @@ def scan(path: str, include_dirs: list) -> Scan:
                     break
             else:
                 s.missing = True
-        s.identifiers.update(_IDENT.findall(_COMMENT_OR_STRING.sub(" ", text)))
+        s.identifiers.update(_IDENT.findall(COMMENT_OR_STRING.sub(" ", text)))
         if p == os.path.abspath(path):
             s.techniques = techniques_of(code)
     return s

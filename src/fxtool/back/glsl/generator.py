@@ -424,7 +424,7 @@ class GlslStageWriter:
         k = static_value(index)
         if isinstance(k, (int, float)) and not isinstance(k, bool):
             return [f"{name}[{c * int(k) + j}]" for j in range(c)]
-        if not M.pure(index):
+        if N.has_effects(index):
             raise self.unsupported("an index with side effects into a non-square uniform matrix array", e.span)
         idx = self.index_text(index)
         return [f"{name}[{c} * {idx} + {j}]" for j in range(c)]
@@ -447,7 +447,7 @@ class GlslStageWriter:
         if cols is not None:
             return [f"{cols[0]}.{M.SWZ[i]}" if c == 1 else
                     f"vec{c}({', '.join(f'{cols[j]}.{M.SWZ[i]}' for j in range(c))})" for i in range(r)]
-        if r > 1 and not M.pure(e):
+        if r > 1 and N.has_effects(e):
             raise self.unsupported("a matrix expression with side effects taken apart row by row", e.span)
         m = self.expr(e, P_POST)
         width = M.side(t.rows, t.cols) if self.emulated(t) else t.cols
@@ -465,7 +465,7 @@ class GlslStageWriter:
                 if take == size:
                     cur.append(text)
                 else:  # the piece spans rows: its components are read one swizzle per row
-                    if node is not None and not M.pure(node):
+                    if node is not None and N.has_effects(node):
                         raise self.unsupported("a constructor argument with side effects that spans matrix rows",
                                                span)
                     cur.append(f"{text}.{M.SWZ[off:off + take]}")
@@ -1098,7 +1098,7 @@ class GlslStageWriter:
                 if isinstance(k, (int, float)) and not isinstance(k, bool):
                     parts = [f"{c}.{M.SWZ[int(k)]}" for c in cols]
                 else:
-                    if not M.pure(e.index):
+                    if N.has_effects(e.index):
                         raise self.unsupported("an index with side effects into a non-square uniform matrix",
                                                e.span)
                     parts = [f"{c}[{self.index_text(e.index)}]" for c in cols]
@@ -1214,13 +1214,13 @@ class GlslStageWriter:
                 return f"{target} *= {self.expr(v.expr, P_ASSIGN)}", P_ASSIGN
             return f"{target} = matrixCompMult({target}, {self.expr(v)})", P_ASSIGN
         if op in ("&=", "|=", "^=", "<<=", ">>="):
-            if any(isinstance(n, (N.Assign, N.IncDec, N.Call)) for n in N.walk(e.target)):
+            if N.has_effects(e.target):
                 raise self.unsupported(f"'{op}' on a target with side effects", e.span)
             return f"{target} = {self.bitwise(op[:-1], e.target, e.value, tt, e.span)}", P_ASSIGN
         vt = e.value.type
         if op != "=" and isinstance(tt, NumericType) and isinstance(vt, NumericType) and vt.base != tt.base:
             # `i += 0.5` computes in float and converts back (HLSL); GLSL has no mixed-type compound assignment
-            if any(isinstance(n, (N.Assign, N.IncDec, N.Call)) for n in N.walk(e.target)):
+            if N.has_effects(e.target):
                 raise self.unsupported(f"'{op}' with a converted value on a target with side effects", e.span)
             wide = tt.with_base(vt.base)
             inner = f"{self.converted(self.expr(e.target), tt, wide, e.span)} {op[:-1]} {self.expr(e.value, P_MUL + 1)}"
@@ -1379,10 +1379,7 @@ class GlslStageWriter:
         return f"fx_round({self.a(e, 0)})", P_POST
 
     def intrinsic_trunc(self, e):
-        if self.t.modern:
-            return f"trunc({self.a(e, 0)})", P_POST
-        self.use_helper("fx_trunc", self.gtype(e.type, e.span))
-        return f"fx_trunc({self.a(e, 0)})", P_POST
+        return self.truncate(self.a(e, 0), e.type), P_POST
 
     def intrinsic_rcp(self, e):
         return f"1.0 / {self.a(e, 0, P_MUL + 1)}", P_MUL

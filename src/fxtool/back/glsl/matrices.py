@@ -8,7 +8,6 @@ form: C `vecR` per matrix, HLSL column j as vector j, like D3D9's default column
 """
 from __future__ import annotations
 
-from ...ir import nodes as N
 
 SWZ = "xyzw"
 
@@ -32,11 +31,6 @@ def from_rows(rows: list, r: int, c: int) -> str:
     cols = [row if c == n else f"vec{n}({row}, {', '.join(['0.0'] * (n - c))})" for row in rows]
     cols += [f"vec{n}(0.0)"] * (n - r)
     return f"mat{n}({', '.join(cols)})"
-
-
-def pure(e: N.Expr) -> bool:
-    """No assignment, increment or user call inside: the text may be repeated."""
-    return not any(isinstance(n, (N.Assign, N.IncDec, N.Call)) for n in N.walk(e))
 
 
 # --------------------------------------------------------------------------- helper functions (name, source)
