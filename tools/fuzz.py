@@ -2,14 +2,14 @@
 
 Every input is a seed (a sample, a corpus effect or a corpus plain shader file) with 1-3 mutations (token
 deletion, swap, duplication, byte flip), chosen deterministically from --seed and the input's number; for one
-input in two whose seed includes a header of its own folder, the header is mutated instead (the seed's folder
-is copied to a scratch folder with the mutated header in it). Each runs through `fxtool.loads`, the lint rules,
-the GLSL backend on a few targets, NumPy compilation of every pass entry (of a plain file: every stage entry, and
-its GLSL), and a run of every entry that compiles on a few lanes: once with every input, uniform and texture it
-needs (fxtool.run.batch), once without one of them.
-Anything but FxError (and, for the run without something, a ValueError naming it) is a crash; an input that
-takes longer than --timeout is a hang. One reproducer per distinct crash goes to --out (the mutated text, and a
-.txt with the traceback, the seed effect and its macros; a mutated header goes beside it as crash-NNNN-NAME). Not run in CI.
+input in two whose seed includes a header beside it, that header is mutated instead (read through a file system
+that gives the mutated text for it). Each runs through the front end, the lint rules, the GLSL backend on a few
+targets, NumPy compilation of every pass entry (of a plain file: every stage entry, and its GLSL), and a run of
+every entry that compiles on a few lanes: once with every input, uniform and texture it needs
+(fxtool.run.batch), once without one of them. Anything but FxError (and, for the run without something, a
+ValueError naming it) is a crash; an input that takes longer than --timeout is a hang. One reproducer per
+distinct crash goes to --out (the mutated text, and a .txt with the traceback, the seed effect and its macros;
+a mutated header goes beside it as crash-NNNN-NAME). Not run in CI.
 
     python3 tools/fuzz.py -n 20000 -j 2 --seed 1 --out out/fuzz     # prints counts; exit 1 on crashes/hangs
     python3 tools/fuzz.py --replay out/fuzz/crash-0001.fx            # one file through the same pipeline
@@ -20,10 +20,8 @@ import argparse
 import multiprocessing
 import random
 import re
-import shutil
 import signal
 import sys
-import tempfile
 import time
 import traceback
 from pathlib import Path
@@ -57,13 +55,9 @@ _INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', re.MULTILINE)
 
 
 def own_headers(path: Path, text: str) -> list:
-    """The headers `text` includes that lie in its own folder (the ones a scratch copy of the folder carries)."""
-    out = []
-    for name in _INCLUDE.findall(text):
-        h = (path.parent / name.replace("\\", "/"))
-        if h.is_file() and h.resolve().parent == path.parent.resolve():
-            out.append(h)
-    return sorted(set(out))
+    """The headers `text` includes that resolve beside it."""
+    found = (path.parent / name.replace("\\", "/") for name in _INCLUDE.findall(text))
+    return sorted({h for h in found if h.is_file()})
 
 
 def _kind(tok: str) -> str:
@@ -125,10 +119,13 @@ def _where(exc) -> str:
     return f"{type(exc).__name__} at {Path(last.filename).name}:{last.lineno}" if last else type(exc).__name__
 
 
-def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts: dict, crashes: list):
-    """The whole pipeline on one input; counts go to `counts`, (phase, signature, detail) to `crashes`."""
-    import fxtool
+def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts: dict, crashes: list,
+            headers=None):
+    """The whole pipeline on one input (`headers`: real path -> text read instead of that file); counts go to
+    `counts`, (phase, signature, detail) to `crashes`."""
     from fxtool import lint
+    from fxtool.front.includefs import OsFS
+    from fxtool.front.pipeline import compile_effect
     from fxtool.back.glsl import emit_effect
     from fxtool.diagnostics import FxError
     from fxtool.lint.engine import INTERNAL
@@ -140,7 +137,7 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
         crashes.append((phase, sig, f"{context}{message or ''}\n{detail}"))
 
     try:
-        effect = fxtool.loads(text, filename=filename, defines=defines)
+        effect = compile_effect(text, filename, defines, fs=_Overlay(headers) if headers else OsFS())
     except FxError:
         return
     except Exception as e:  # noqa: BLE001 - a crash is what we look for
@@ -226,20 +223,24 @@ def _input(i, seed, seed_list):
     if headers:
         h = rng.choice(headers)
         mutated, how = mutate(_read(h), rng)
-        return rng, path, defines, text, {h.name: mutated}, [f"in {h.name}: {m}" for m in how]
+        return rng, path, defines, text, {str(h.resolve()): mutated}, [f"in {h.name}: {m}" for m in how]
     mutated, how = mutate(text, rng)
     return rng, path, defines, mutated, {}, how
 
 
-def _scratch(path: Path, text: str, headers: dict, folder: Path) -> Path:
-    """`path`'s folder copied into `folder` (emptied first), `text` as the root and `headers` written over
-    their originals: the root's path there."""
-    shutil.rmtree(folder, ignore_errors=True)
-    shutil.copytree(path.parent, folder, ignore=shutil.ignore_patterns("*.png", "*.dds", "*.x", "*.jpg", "*.bmp"))
-    for name, t in headers.items():
-        (folder / name).write_text(t, encoding="utf-8")
-    (folder / path.name).write_text(text, encoding="utf-8")
-    return folder / path.name
+class _Overlay:
+    """The real file system, with the mutated text of some files (real path -> text) read instead of theirs."""
+
+    def __init__(self, texts: dict):
+        from fxtool.front.includefs import OsFS
+        self.os, self.texts = OsFS(), texts
+
+    def __getattr__(self, name):
+        return getattr(self.os, name)
+
+    def read_text(self, path: str) -> str:
+        real = self.os.realpath(path)
+        return self.texts[real] if real in self.texts else self.os.read_text(path)
 
 
 _TEXTS = {}
@@ -261,15 +262,13 @@ def work(job):
     signal.signal(signal.SIGALRM, _on_alarm)
     counts = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
     reports = []
-    scratch = Path(tempfile.mkdtemp(prefix="fxtool-fuzz-"))
     for i in range(start, stop):
         rng, path, defines, text, headers, how = _input(i, seed, seed_list)
         crashes = []
         counts["inputs"] += 1
-        filename = str(_scratch(Path(path), text, headers, scratch / "seed")) if headers else str(path)
         signal.setitimer(signal.ITIMER_REAL, timeout)
         try:
-            run_one(text, filename, defines, rng, counts, crashes)
+            run_one(text, str(path), defines, rng, counts, crashes, headers)
         except Hang:
             counts["hangs"] += 1
             crashes.append(("hang", f"hang: over {timeout} s", traceback.format_exc()))
@@ -280,7 +279,6 @@ def work(job):
         for phase, sig, detail in crashes:
             reports.append({"index": i, "phase": phase, "signature": sig, "detail": detail, "path": str(path),
                             "defines": defines, "mutations": how, "text": text, "headers": headers})
-    shutil.rmtree(scratch, ignore_errors=True)
     return counts, reports
 
 
@@ -289,8 +287,8 @@ def write_reproducer(out: Path, k: int, rep: dict, seed: int) -> Path:
     stem = out / f"{'hang' if rep['phase'] == 'hang' else 'crash'}-{k:04d}"
     # beside the seed effect's folder its includes would not resolve: the .txt names it
     stem.with_suffix(".fx").write_text(rep["text"], encoding="utf-8")
-    for name, t in rep["headers"].items():  # a mutated header: beside the reproducer, under its own name
-        (out / f"{stem.name}-{name}").write_text(t, encoding="utf-8")
+    for real, t in rep["headers"].items():  # a mutated header: beside the reproducer, under its own name
+        (out / f"{stem.name}-{Path(real).name}").write_text(t, encoding="utf-8")
     defs = " ".join(f"-D{k}={v}" for k, v in rep["defines"].items())
     stem.with_suffix(".txt").write_text(
         f"{rep['signature']}\nseed effect: {rep['path']} {defs}\nfuzz seed {seed}, input {rep['index']}: "
