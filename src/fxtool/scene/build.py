@@ -230,28 +230,32 @@ def _entry_of(r: JobResult) -> dict:
 
 
 def _still_valid(entry: dict):
-    """The current input hashes of a level-a entry whose changed inputs are all includes whose change reaches
-    none of its passes (the same scene.influence.fingerprint for the names they depend on), or None."""
-    fps, names = entry.get("fingerprints"), entry.get("names")
-    if not fps or names is None:
-        return None
-    from ..front.includefs import OsFS
-    from .influence import fingerprint
-    names = set(names)
-    fresh = {}
+    """(hashes, changed): the current input hashes of a level-a entry and whether any differs from the recorded
+    ones, in one pass that reads each input once; None when an input changed that is not an include whose
+    change reaches none of its passes (the same scene.influence.fingerprint for the names they depend on)."""
+    from ..front.includefs import read_text
+    fps, names = entry.get("fingerprints") or {}, entry.get("names")
+    names = set(names) if names is not None else None
+    fresh, changed = {}, False
     for p, h in entry["inputs"].items():
-        cur = C.file_hash(p, h[:1])
-        if cur != h:
-            if not cur or p not in fps or h[:1] != "t":
-                return None
+        text = None
+        if h[:1] == "t":
             try:
-                text = OsFS().read_text(p)
+                text = read_text(p)
             except OSError:
                 return None
+            cur = C.text_hash(text)
+        else:
+            cur = C.file_hash(p, h[:1])
+        if cur != h:
+            if text is None or p not in fps or names is None:
+                return None
+            from .influence import fingerprint
             if fingerprint(text, names) != fps[p]:
                 return None
+            changed = True
         fresh[p] = cur
-    return fresh
+    return fresh, changed
 
 
 def _write_bytes(path: str, data: bytes) -> bool:
@@ -280,16 +284,14 @@ def build(plan: Plan, opts: Options) -> Outcome:
         entry = cache.get("a", u.form.key)
         if entry is None:
             continue
-        fresh = None
-        if not C.inputs_unchanged(entry["inputs"]):
-            fresh = _still_valid(entry)
-            if fresh is None:
-                continue
+        valid = _still_valid(entry)
+        if valid is None:
+            continue
         r = _replay(cache, entry)
         if r is not None:
             u.result, u.from_cache = r, True
-            if fresh is not None:
-                r.inputs, u.revalidated = fresh, True
+            if valid[1]:
+                r.inputs, u.revalidated = valid[0], True
     known: dict = {}
     for u in units:
         if u.from_cache:

@@ -50,10 +50,6 @@ def file_hash(path: str, kind: str = "t") -> str:
         return ""
 
 
-def inputs_unchanged(inputs: dict) -> bool:
-    return all(file_hash(p, h[:1]) == h for p, h in inputs.items())
-
-
 def tool_fingerprint() -> str:
     """fxtool's version and a hash of its own sources and grammar: a new fxtool never reuses old outputs."""
     global _FINGERPRINT
