@@ -219,12 +219,12 @@ def _replay(cache: C.Cache, entry: dict):
                               rec["ops_before"], rec["ops_after"], [diag_in(d) for d in rec["diagnostics"]],
                               rec.get("influence")))
     return JobResult(entry["inputs"], passes, [diag_in(d) for d in entry["diagnostics"]], entry["skipped"], {},
-                     loaded=entry["loaded"], parsed=entry.get("parsed", True), names=entry.get("names"),
+                     loaded=entry["loaded"], names=entry.get("names"),
                      fingerprints=entry.get("fingerprints"))
 
 
 def _entry_of(r: JobResult) -> dict:
-    return {"inputs": r.inputs, "passes": [p.record() for p in r.passes], "parsed": r.parsed,
+    return {"inputs": r.inputs, "passes": [p.record() for p in r.passes],
             "diagnostics": [d.to_dict() for d in r.diagnostics], "skipped": r.skipped, "loaded": r.loaded,
             "names": r.names, "fingerprints": r.fingerprints}
 
