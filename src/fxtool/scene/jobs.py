@@ -202,10 +202,11 @@ def run_form(job: Job, form: Form, fs=None) -> JobResult:
     inputs = {os.path.abspath(p): C.text_hash(t) for p, t in files.items() if not p.startswith("<")}
     inputs[job.filename] = C.bytes_hash(job.source)
     out = JobResult(inputs, [], [], [], secs)
-    influence: dict = {}
+    influence: dict = {}  # id(pass) -> its influence (None: the analysis failed)
+    texts: dict = {}  # file -> scene.influence.FileText, shared by the passes' analyses
     for ti, task in enumerate(form.tasks):
-        _run_task(job, form, effect, ti, task, out, influence)
-    sets = [v for k, v in influence.items() if k != "texts"]
+        _run_task(job, form, effect, ti, task, out, influence, texts)
+    sets = list(influence.values())
     if sets and all(v is not None for v in sets):
         from .influence import fingerprint
         names = set().union(*sets)
@@ -215,12 +216,12 @@ def run_form(job: Job, form: Form, fs=None) -> JobResult:
     return out
 
 
-def _influence(effect, form: Form, tech, p, memo: dict) -> list:
-    """The pass's influence (computed once per form and pass), or None where the analysis fails."""
+def _influence(effect, form: Form, tech, p, memo: dict, texts: dict) -> list:
+    """The pass's influence (computed once per form and pass, in `memo` by id(pass)), or None where the analysis
+    fails; `texts` caches the FileText of each file."""
     k = id(p)
     if k not in memo:
         from .influence import pass_influence
-        texts = memo.setdefault("texts", {})
         try:
             memo[k] = sorted(pass_influence(effect, tech, p, form.defines, texts))
         except Exception:  # pragma: no cover - the analysis is an optimisation: without it the form is parsed
@@ -228,7 +229,7 @@ def _influence(effect, form: Form, tech, p, memo: dict) -> list:
     return memo[k]
 
 
-def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult, influence: dict):
+def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult, influence: dict, texts: dict):
     from ..proc.specialize import E_FIXED, fixed_read_by, operation_count, specialize
     secs = out.seconds
     for name, span in task.uniform_spans.items():
@@ -266,7 +267,7 @@ def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult,
             ops = None
             if fixed:  # the fixed uniforms this pass reads (the reflection says they are not uploaded)
                 pass_fixed = fixed_read_by(effect, p, fixed)
-            names = _influence(effect, form, tech, p, influence)
+            names = _influence(effect, form, tech, p, influence, texts)
             for target in task.targets:
                 po = PassOut(ti, tech.name, p.name, target, {}, influence=names)
                 out.passes.append(po)
