@@ -250,8 +250,8 @@ def _still_valid(entry: dict):
         if cur != h:
             if text is None or p not in fps or names is None:
                 return None
-            from .influence import fingerprint
-            if fingerprint(text, names) != fps[p]:
+            from .influence import FileText, fingerprint
+            if fingerprint(FileText(text), names) != fps[p]:
                 return None
             changed = True
         fresh[p] = cur

@@ -220,12 +220,11 @@ def _top_level(text: str) -> str:
     return "".join(out)
 
 
-def fingerprint(text: str, names) -> str:
-    """A hash of what of an included file can reach passes that depend only on `names`: every directive, and
-    every top-level declaration that declares one of them, with its line. Equal fingerprints of the old and the
-    new text of an edited header mean those passes compile the same (no parse needed to know)."""
+def fingerprint(t: FileText, names) -> str:
+    """A hash of what of an included file (`t`, its FileText) can reach passes that depend only on `names`: every
+    directive, and every top-level declaration that declares one of them, with its line. Equal fingerprints of
+    the old and the new text of an edited header mean those passes compile the same (no parse needed to know)."""
     import hashlib
-    t = FileText(text)
     h = hashlib.blake2b(digest_size=20)
     for line, d in t.directives:
         h.update(f"#{line}:{d}\n".encode())

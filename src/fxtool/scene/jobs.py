@@ -211,7 +211,8 @@ def run_form(job: Job, form: Form, fs=None) -> JobResult:
         from .influence import fingerprint
         names = set().union(*sets)
         out.names = sorted(names)
-        out.fingerprints = {os.path.abspath(p): fingerprint(t, names) for p, t in files.items()
+        # every file has its FileText in `texts`: each (successful) pass_influence builds them all
+        out.fingerprints = {os.path.abspath(p): fingerprint(texts[p], names) for p in files
                             if not p.startswith("<") and os.path.abspath(p) != job.filename}
     return out
 
