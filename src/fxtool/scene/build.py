@@ -49,7 +49,8 @@ def _pack(f: str, source: bytes, scanned: list, include_dirs: list, forms: list,
     path.
 
     The text scan's files suffice when every #include it saw resolved; otherwise (a computed `#include MACRO`,
-    an include found only ignoring case) each form is preprocessed here once, recording what it reads."""
+    an include found only ignoring case) each form is preprocessed here once, recording what it reads. That
+    costs a second preprocess per form (here in the parent, then again in the worker that builds it)."""
     files, shown, aliases = {}, {}, {}
     roots = [os.path.dirname(f)] + list(include_dirs)
     for p in scanned:
