@@ -1096,7 +1096,7 @@ class NumpyFunctionWriter:
         b = self.expr(e.base)
         if lit:
             return f"{paren(b)}[{cv}]"  # a component, or a matrix row
-        return f"_rt.vindex({b}, {self.expr(e.index)}, {rank(bt)})"
+        return f"_rt.vindex({b}, {self.expr(e.index)})"
 
     def expr_Unary(self, e):
         x = self.expr(e.operand)

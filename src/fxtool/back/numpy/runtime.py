@@ -190,7 +190,7 @@ def ci(i, n):
     return 0 if i < 0 else n - 1 if i >= n else i
 
 
-def vindex(v, i, rank):
+def vindex(v, i):
     """`v[i]` on a vector (rank 1) or a matrix row (rank 2), with a uniform or a varying index."""
     v = np.asarray(v)
     n = v.shape[0]
