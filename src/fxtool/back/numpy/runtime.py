@@ -93,8 +93,7 @@ def full(v, n, rank):
     """An output value broadcast to n lanes, still components first (components..., n): run_blocked writes it
     into the (N, components...) output array."""
     v = np.asarray(v)
-    comps = v.shape[:rank] if rank else ()
-    return np.broadcast_to(v, comps + (n,))
+    return np.broadcast_to(v, v.shape[:rank] + (n,))
 
 
 def _store(dst, v):
