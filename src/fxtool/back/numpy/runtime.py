@@ -105,9 +105,8 @@ def _store(dst, v):
     elif v.ndim == 2:
         for c in range(v.shape[0]):
             dst[:, c] = v[c]
-    else:
-        for idx in np.ndindex(v.shape[:-1]):
-            dst[(slice(None),) + idx] = v[idx]
+    else:  # a matrix: its components flattened, as a vector's (dst is a fresh C-contiguous array or rows of one)
+        _store(dst.reshape(len(dst), -1), v.reshape(-1, v.shape[-1]))
 
 
 def _lanes_first(v):
