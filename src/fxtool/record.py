@@ -143,14 +143,20 @@ def _recursive_repr(fn):
     return wrapper
 
 
+def _dataclass_field(f):
+    """A record Field as the dataclasses.field with the same default, default_factory and repr."""
+    import dataclasses
+    return dataclasses.field(default=dataclasses.MISSING if f.default is MISSING else f.default,
+                             default_factory=dataclasses.MISSING if f.default_factory is MISSING else f.default_factory,
+                             repr=f.repr)
+
+
 def _fallback(cls, fields: list, frozen: bool, slots: bool, eq: bool):
     """The class made by dataclasses itself (record_methods.py is out of date for it)."""
     import dataclasses
     for name, f in fields:
         if name in cls.__dict__ and isinstance(cls.__dict__[name], Field):
-            setattr(cls, name, dataclasses.field(default=f.default if f.default is not MISSING else dataclasses.MISSING,
-                                                 default_factory=f.default_factory if f.default_factory is not MISSING
-                                                 else dataclasses.MISSING, repr=f.repr))
+            setattr(cls, name, _dataclass_field(f))
     made = dataclasses.dataclass(frozen=frozen, slots=slots, eq=eq)(cls)
     made.__record_fields__ = dict(fields)
     FALLBACKS.append(f"{made.__module__}.{made.__qualname__}")
@@ -172,10 +178,7 @@ class _DataclassFields:
         ns = {"__annotations__": {}}
         for name, f in owner.__record_fields__.items():
             ns["__annotations__"][name] = ann.get(name, "object")
-            ns[name] = dataclasses.field(
-                default=dataclasses.MISSING if f.default is MISSING else f.default,
-                default_factory=dataclasses.MISSING if f.default_factory is MISSING else f.default_factory,
-                repr=f.repr)
+            ns[name] = _dataclass_field(f)
         twin = dataclasses.dataclass(frozen=self.frozen, eq=self.eq)(type(owner.__name__, (), ns))
         fields = twin.__dataclass_fields__
         type.__setattr__(owner, "__dataclass_fields__", fields)
