@@ -1,5 +1,6 @@
 """NumPy backend: HLSL semantics, control flow under masks, textures, NaN checks, checked against hand-written references."""
 import math
+import re
 
 import numpy as np
 import pytest
@@ -279,6 +280,15 @@ def test_missing_inputs_and_uniforms_are_clear_errors():
         ps({"TEXCOORD0": np.ones((2, 3))}, {"light_color": [1, 1, 1]})
     with pytest.raises(ValueError, match="light_color"):
         ps({"TEXCOORD0": np.ones((2, 3)), "TEXCOORD1": np.ones((2, 3))}, {})
+
+
+def test_a_uniform_of_the_wrong_shape_is_rejected_even_in_the_lane_last_layout():
+    e = fxtool.load(SAMPLES / "seed" / "part3_diffuse.fx")
+    ps = compile_entry(e, "ps_main")
+    inputs = {"TEXCOORD0": np.ones((2, 3)), "TEXCOORD1": np.ones((2, 3))}
+    for shape in [(2,), (3, 1)]:  # (3, 1) is the runtime's own layout, never a user's float3
+        with pytest.raises(ValueError, match=rf"uniform 'light_color' must have shape \(3,\), not {re.escape(str(shape))}"):
+            ps(inputs, {"light_color": np.ones(shape)})
 
 
 def test_position_input_takes_d3d_defaults_for_missing_components():

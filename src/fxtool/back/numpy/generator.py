@@ -432,7 +432,7 @@ class NumpyGenerator:
                 if g.init is not None and not later:
                     init = globals_writer.expr_value(g.init)
                     globals_writer.flush_into(body, ind)
-                    default = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
+                    default = f"_rt.convert_static({init}, {d}, {g.name!r})"
                 elif later:
                     default = self.zero(g.type)
                 else:
@@ -442,7 +442,7 @@ class NumpyGenerator:
                 init = globals_writer.expr_value(g.init)
                 globals_writer.flush_into(body, ind)
                 if isinstance(g.type, NumericType):
-                    init = f"_rt.convert_uniform({init}, {d}, {g.name!r})"
+                    init = f"_rt.convert_static({init}, {d}, {g.name!r})"
                 body.append(f"{ind}{name} = {init}")
             else:
                 body.append(f"{ind}{name} = {self.zero(g.type)}")
@@ -464,7 +464,7 @@ class NumpyGenerator:
                 globals_writer.flush_into(body, ind)
                 body.append(f"{ind}{name} = {code}")
                 continue
-            default = (f"_rt.convert_uniform({globals_writer.expr_value(p.init)}, {d}, {p.name!r})" if p.init is not None
+            default = (f"_rt.convert_static({globals_writer.expr_value(p.init)}, {d}, {p.name!r})" if p.init is not None
                        else f"_rt.missing_uniform({p.name!r})")
             body.append(f"{ind}{name} = _rt.uniform(_U, {p.name!r}, {d}) if {p.name!r} in _U else {default}")
         # the call of the entry: bind inputs, call, collect outputs

@@ -700,18 +700,31 @@ def uniform(uniforms, name, desc):
 
 
 def convert_static(v, d, name):
-    """A computed global (static initializer, preshader) to its HLSL shape; unlike a uniform it may vary per lane."""
-    a = np.asarray(v, dtype=d[2])
-    if a.ndim == len(d[1]) + 1 and a.shape[:-1] == d[1]:
-        return a  # already (components..., lanes)
-    return convert_uniform(a, d, name)
+    """A value the generated code computed (an initializer, a preshader) to its HLSL shape: one already in the
+    lane-last layout (components..., lanes) is kept as it is, per field and element; others as a uniform."""
+    if isinstance(d, tuple) and d[0] == "n":
+        a = np.asarray(v, dtype=d[2])
+        if a.ndim == len(d[1]) + 1 and a.shape[:-1] == d[1]:
+            return a
+        return convert_uniform(a, d, name)
+    if isinstance(d, tuple) and d[0] == "u":
+        a = np.asarray(v, dtype=d[3])
+        if a.ndim == len(d[2]) + 2 and a.shape[:-1] == (d[1],) + d[2]:
+            return a
+        return convert_uniform(a, d, name)
+    if isinstance(d, tuple) and d[0] == "a":
+        return [convert_static(x, d[2], f"{name}[{i}]") for i, x in enumerate(v)]
+    if isinstance(v, dict):
+        return convert_uniform(v, d, name)
+    obj = object.__new__(d)
+    for f, fd in zip(d._fields, d._descs):
+        setattr(obj, f, convert_static(getattr(v, f), fd, f"{name}.{f}"))
+    return obj
 
 
 def convert_uniform(v, d, name):
     if isinstance(d, tuple) and d[0] == "n":
         a = np.asarray(v, dtype=d[2])
-        if d[1] and a.shape == d[1] + (1,):
-            return a  # an initializer the generated code computed: already lane-last
         if a.shape != d[1]:
             if a.ndim == 1 and a.size == int(np.prod(d[1])):  # flat values, row by row
                 a = a.reshape(d[1])
@@ -723,8 +736,6 @@ def convert_uniform(v, d, name):
     if isinstance(d, tuple) and d[0] == "u":  # uniform numeric array: (count, ...) ndarray
         a = np.asarray(v, dtype=d[3])
         want = (d[1],) + d[2]
-        if a.shape == want + (1,):
-            return a  # computed by the generated code
         if a.shape != want:
             if a.ndim == 1 and a.size == int(np.prod(want)):
                 return a.reshape(want)[..., None]
