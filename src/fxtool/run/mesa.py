@@ -63,7 +63,9 @@ def upload_uniforms(prog, reflection: dict, values: dict, strict: bool = False) 
             continue  # no value to give, or the linker dropped it
         arr = np.asarray(v, dtype=np.int32 if _int_type(u["type"]) else np.float32)
         if u.get("layout") == "columns":  # non-square matrices on 110/100es: each matrix's columns in order
-            rows, cols = (int(x) for x in u["hlsl_type"].split("[")[0][-3:].split("x"))
+            from ..ir.types import parse_builtin
+            mt = parse_builtin(u["hlsl_type"].split("[")[0].strip())
+            rows, cols = mt.rows, mt.cols
             arr = np.swapaxes(arr.reshape(-1, rows, cols), -1, -2)
         arr = np.ascontiguousarray(arr)
         target = prog[u["glsl_name"]]
