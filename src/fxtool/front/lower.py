@@ -744,10 +744,7 @@ class Lowerer:
             return N.ExprStmt(sp, self.bad(sp))
         if not all(self.check_lvalue(p) for p in parts):
             return N.ExprStmt(sp, self.bad(sp))
-        tmp = N.Variable(f"spread_{len(self.func.locals) if self.func else 0}", ty, "local", sp, synthetic=True)
-        tmp.init = self.convert(value, ty)
-        if self.func is not None:
-            self.func.locals.append(tmp)
+        tmp = self.temp(ty, self.convert(value, ty), sp)
         out: list = [N.DeclStmt(sp, [tmp])]
         at = 0
         for p in parts:
