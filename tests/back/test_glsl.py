@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 
@@ -132,6 +133,24 @@ def test_renaming_is_deterministic_and_reflected():
     glsl_names = {u["name"]: u["glsl_name"] for u in a.reflection["uniforms"]}
     assert glsl_names == {"input": ren["input"], "sample": ren["sample"]}
     assert f"uniform float {ren['input']}" in a.fragment
+
+
+@pytest.mark.skipif(GLSLANG is None, reason="glslangValidator not installed (Debian glslang-tools)")
+@pytest.mark.parametrize("fname", ["gl_scale", "my__scale"])
+def test_int_float_overloads_with_an_illegal_glsl_name_get_distinct_names(tmp_path, fname):
+    """`f(int)` and `f(float)` are one GLSL signature (ints are floats): the second is numbered even when the
+    HLSL name must itself be renamed (a gl_ prefix, a `__`)."""
+    text = f"""float {fname}(int x) {{ return x * 2; }}
+    float {fname}(float x) {{ return x * 3; }}
+    float4 vs_main(float4 pos : POSITION) : POSITION {{ return pos; }}
+    float4 ps_main(float u : TEXCOORD0) : COLOR {{ int i = 2; return {fname}(i) + {fname}(u); }}
+    technique t {{ pass p {{ VertexShader = compile vs_2_0 vs_main(); PixelShader = compile ps_2_0 ps_main(); }} }}"""
+    for target in TARGET_NAMES:
+        p = emit_pass(fxtool.loads(text), "t", "p", target)
+        for stage, src in (("vert", p.vertex), ("frag", p.fragment)):
+            errors = validate(tmp_path, src, stage)
+            assert not errors, f"{stage} ({target}):\n{errors}\n{src}"
+        assert not re.search(rf"\b{fname}\b", p.fragment)
 
 
 def test_compile_arguments_specialize_the_entry():

@@ -116,14 +116,20 @@ class Namer:
             return name
         if not r.unique and name in self.renamed:
             return self.renamed[name]
-        stem = self._stem(name)
-        cands = [stem] if self.legal(stem) else [stem + "_"]
+        c = self.numbered(name)
+        if not r.unique:
+            self.renamed[name] = c
+        return c
+
+    def numbered(self, name: str, plain: bool = True) -> str:
+        """A new name from `name` (made legal on the target first): the legal stem itself when `plain`, else or
+        if taken `stem_1`, `stem_2`...; the first that clashes with nothing taken, which is taken from now on."""
+        stem = name if self.legal(name) else self._stem(name)
+        cands = ([stem] if self.legal(stem) else [stem + "_"]) if plain else []
         cands += [f"{stem}_{i}" for i in range(1, 10000)]
         for c in cands:
             if self.legal(c) and c not in self.taken:
                 self.taken.add(c)
-                if not r.unique:
-                    self.renamed[name] = c
                 return c
         raise AssertionError(name)  # pragma: no cover
 

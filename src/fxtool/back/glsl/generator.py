@@ -208,12 +208,7 @@ class GlslGenerator:
             if key not in seen:
                 seen[key] = f
                 continue
-            for i in range(1, 10000):
-                cand = f"{f.name}_{i}"
-                if self.namer.legal(cand) and cand not in self.namer.taken:
-                    self.namer.taken.add(cand)
-                    self.namer.names[id(f)] = cand
-                    break
+            self.namer.names[id(f)] = self.namer.numbered(f.name, plain=False)
 
     def _check_duplicates(self):
         for slots, what in ((self.vs_in, "vertex shader input"), (self.vs_out, "vertex shader output"),
