@@ -52,10 +52,6 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-# the commands that load effects: a fresh process builds the parser during start-up (see _start_up)
-LOADS_EFFECTS = {"reflect", "lint", "glsl", "numpy", "render", "bench", "stress"}
-
-
 def main(argv=None, fresh_process: bool = False) -> int:
     """Run one command; `fresh_process` (the console script, `python -m fxtool`) adds the start-up treatment."""
     argv = sys.argv[1:] if argv is None else argv
@@ -80,7 +76,7 @@ def main(argv=None, fresh_process: bool = False) -> int:
         parser.print_help(sys.stderr)
         return 2
     if fresh_process:
-        _start_up(args.command, args._module)
+        _start_up(args._module)
     from ..diagnostics import FxError
     try:
         return int(args._module.run(args) or 0)
@@ -97,19 +93,15 @@ def main(argv=None, fresh_process: bool = False) -> int:
         return 2
 
 
-def _start_up(command: str, module) -> None:
-    """The end of a fresh process's start-up: the front end imported and the parser built (for a command that loads
-    effects), and the modules the command's `start_up()` imports, with the cyclic garbage collector off (`entry`
+def _start_up(module) -> None:
+    """The end of a fresh process's start-up: the command's `start_up()` (a command that loads effects imports the
+    front end and builds the parser there, common.warm_front_end), with the cyclic garbage collector off (`entry`
     turned it off); then everything made so far is frozen (gc.freeze) and collection turned back on. Start-up makes
     ~30k container objects that live until exit (modules, classes, the parser's tables): collecting them, and walking
     them again in later collections, is wasted work (~15 ms of a cold `fxtool lint`). Not done for `main` called as
     a function: the caller's objects are not ours to freeze."""
     import gc
     try:
-        if command in LOADS_EFFECTS:
-            from ..front import pipeline  # noqa: F401 - imported here, with collection off
-            from ..front.parser import get_parser
-            get_parser()
         if hasattr(module, "start_up"):
             module.start_up()
     finally:

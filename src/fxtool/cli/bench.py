@@ -16,6 +16,12 @@ def add_arguments(p) -> None:
     p.add_argument("--progress", action="store_true", default=None, help="force the progress bar on stderr")
 
 
+def start_up() -> None:
+    """The front end, imported and its parser built during a fresh process's start-up (cli._start_up)."""
+    from .common import warm_front_end
+    warm_front_end()
+
+
 def run(args) -> int:
     """Exit 0; 1 when variants were skipped on gl (the rest measured and written); 2 on bad input."""
     from .common import check_output_path, defines_of, require_extra, write_report

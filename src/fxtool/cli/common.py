@@ -23,6 +23,14 @@ def usage_error(code: str, message: str):
     return error(code, message, COMMAND_LINE)
 
 
+def warm_front_end() -> None:
+    """Start-up of a command that loads effects (called first from its `start_up()`): the front end imported and
+    the parser built during a fresh process's start-up (cli._start_up), with collection off, so both are frozen."""
+    from ..front import pipeline  # noqa: F401
+    from ..front.parser import get_parser
+    get_parser()
+
+
 def add_source_arguments(p: argparse.ArgumentParser) -> None:
     """-D and -I, shared by every subcommand that loads effects."""
     p.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VAL]",

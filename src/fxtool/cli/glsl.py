@@ -25,6 +25,8 @@ def add_arguments(parser) -> None:
 
 def start_up() -> None:
     """The modules run() needs, imported during a fresh process's start-up (cli._start_up)."""
+    from .common import warm_front_end
+    warm_front_end()
     from ..back.glsl import generator  # noqa: F401
 
 

@@ -45,6 +45,8 @@ def _validate(selectors, known) -> None:
 
 def start_up() -> None:
     """The modules run() needs, imported during a fresh process's start-up (cli._start_up)."""
+    from .common import warm_front_end
+    warm_front_end()
     from ..lint import engine, registry  # noqa: F401
     registry.all_rules()
 

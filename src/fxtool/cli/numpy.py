@@ -17,6 +17,12 @@ def add_arguments(parser) -> None:
     add_source_arguments(parser)
 
 
+def start_up() -> None:
+    """The front end, imported and its parser built during a fresh process's start-up (cli._start_up)."""
+    from .common import warm_front_end
+    warm_front_end()
+
+
 def run(args) -> int:
     from .common import COMMAND_LINE, load_effect, parse_value, sets_of
     from ..back.numpy import generate_source

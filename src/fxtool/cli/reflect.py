@@ -15,6 +15,8 @@ def add_arguments(p) -> None:
 
 def start_up() -> None:
     """The modules run() needs, imported during a fresh process's start-up (cli._start_up)."""
+    from .common import warm_front_end
+    warm_front_end()
     from ..proc import reflect  # noqa: F401
 
 

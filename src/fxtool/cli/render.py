@@ -33,6 +33,12 @@ def parse_size(text):
     return w, h
 
 
+def start_up() -> None:
+    """The front end, imported and its parser built during a fresh process's start-up (cli._start_up)."""
+    from .common import warm_front_end
+    warm_front_end()
+
+
 def run(args) -> int:
     from .common import check_output_path, load_effect, require_extra, sets_of
     if not args.output.lower().endswith((".png", ".npy")):

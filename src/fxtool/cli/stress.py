@@ -158,6 +158,12 @@ def text_report(r: dict) -> str:
     return "\n".join(lines)
 
 
+def start_up() -> None:
+    """The front end, imported and its parser built during a fresh process's start-up (cli._start_up)."""
+    from .common import warm_front_end
+    warm_front_end()
+
+
 def run(args) -> int:
     from .common import check_output_path, defines_of, require_extra, usage_error, write_report
     if args.gl:
