@@ -101,3 +101,36 @@ def test_batches_as_small_as_a_vector_equal_the_same_lanes_of_a_large_one(path):
         compared += 1
     if not compared:
         pytest.skip("no entry compiles to NumPy")
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64, np.int32])
+def test_select_picks_the_same_bits_as_where(dtype):
+    """runtime.select blends bits for many lanes; it must return exactly np.where's values and dtype, NaN payloads,
+    signed zeros and infinities included, for every broadcast the generated code makes."""
+    from fxtool.back.numpy import runtime as rt
+    rng = np.random.default_rng(7)
+    n = 3 * rt._SELECT_MIN
+    special = np.array([np.nan, -0.0, 0.0, np.inf, -np.inf, 1e-45, -1.5], np.float64)
+    def values(shape):
+        if np.dtype(dtype).kind == "i":
+            return rng.integers(-2**31, 2**31 - 1, size=shape, dtype=np.int64).astype(dtype)
+        v = rng.normal(size=shape).astype(dtype)
+        flat = v.reshape(-1)
+        k = min(len(special), (flat.size + 4) // 5)
+        flat[:k * 5:5] = special[:k].astype(dtype)
+        return v
+    lane_mask = rng.random(n) < 0.5
+    cases = [
+        (lane_mask, values(n), values(n)),                   # scalar per lane
+        (lane_mask, values((3, n)), values((3, n))),         # vector under a per-lane mask
+        (rng.random((3, n)) < 0.5, values((3, n)), values((3, n))),  # component-wise ?:
+        (lane_mask, values((3, n)), values((3, 1))),         # against a uniform
+        (lane_mask, values(n), dtype(2)),                    # against a constant
+        (lane_mask, 0.0 if np.dtype(dtype).kind == "f" else 0, values(n)),  # a Python literal
+        (lane_mask, values((1,)), values((3, n))),
+    ]
+    for mask, a, b in cases:
+        want = np.where(mask, a, b)
+        got = rt.select(mask, a, b)
+        assert got.dtype == want.dtype and got.shape == want.shape
+        assert got.tobytes() == want.tobytes()

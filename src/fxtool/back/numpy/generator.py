@@ -612,7 +612,7 @@ class NumpyFunctionWriter:
         if mask is None:
             self.emit(f"{name} = {value}")
         elif isinstance(t, NumericType):
-            self.emit(f"{name} = np.where({mask}, {value}, {name})")  # the lane axis is last: masks broadcast
+            self.emit(f"{name} = _rt.select({mask}, {value}, {name})")  # the lane axis is last: masks broadcast
         else:
             self.emit(f"{name} = _rt.sel({mask}, {value}, {name}, {self.gen.desc(t)})")
 
@@ -1161,7 +1161,7 @@ class NumpyFunctionWriter:
                 return f"({a} if {c} else {b})"
             if not isinstance(e.type, NumericType):
                 return f"_rt.sel(_rt.as_mask({c}), {a}, {b}, {self.gen.desc(e.type)})"
-        return f"np.where({c}, {a}, {b})"
+        return f"_rt.select({c}, {a}, {b})"
 
     def expr_Assign(self, e):
         self.assign(e)

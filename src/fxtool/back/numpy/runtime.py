@@ -72,7 +72,7 @@ def sel(mask, new, old, d):
     if mask is None:
         return copy(d, new)
     if isinstance(d, tuple) and d[0] == "n":
-        return np.where(mask, new, old)  # the lane axis is last: the mask broadcasts
+        return select(mask, new, old)  # the lane axis is last: the mask broadcasts
     if isinstance(d, tuple) and d[0] == "a":
         return [sel(mask, a, b, d[2]) for a, b in zip(new, old)]
     out = object.__new__(type(old))
@@ -317,6 +317,30 @@ def clamp(x, lo, hi):
     return np.fmin(np.fmax(x, lo), hi)
 
 
+# np.where branches per element (4-5 ns each on a mask that is not coherent, still 1.4x a bitwise blend on one
+# that is): for many lanes the operands' bits are blended under an all-ones/all-zeros mask instead, which picks
+# exactly the chosen operand's bits as np.where does (bench_numpy.py's masked-if shader: 1.9x faster at 10^6 lanes).
+_SELECT_MIN = 2048  # mask elements: below this np.where's one call is cheaper
+_BITS = {4: np.int32, 8: np.int64}
+
+
+def select(mask, a, b):
+    """np.where(mask, a, b) for numeric operands."""
+    if np.size(mask) < _SELECT_MIN:
+        return np.where(mask, a, b)
+    dtype = np.result_type(a, b)
+    ints = _BITS.get(dtype.itemsize) if dtype.kind in "fiu" else None
+    if ints is None or np.result_type(mask) != np.bool_:
+        return np.where(mask, a, b)
+    ai = np.asarray(a, dtype).view(ints)
+    bi = np.asarray(b, dtype).view(ints)
+    m = np.negative(np.asarray(mask).view(np.int8), dtype=ints)  # True -> all ones, False -> 0
+    r = np.bitwise_xor(ai, bi)
+    r = np.bitwise_and(r, m, out=r) if r.shape == np.broadcast_shapes(r.shape, m.shape) else r & m
+    r ^= bi
+    return r.view(dtype)
+
+
 def rsqrt(x):
     t = np.sqrt(x)
     return np.divide(1.0, t, out=t) if type(t) is np.ndarray and t.dtype.kind == "f" else 1.0 / t
@@ -400,11 +424,11 @@ def refract(i, n, eta):
     cosi = dot(-i, n)
     k = 1.0 - eta * eta * (1.0 - cosi * cosi)
     r = eta * i + (eta * cosi - np.sqrt(np.fmax(k, 0.0))) * n
-    return np.where(k < 0, 0.0, r).astype(np.result_type(i, n))
+    return select(k < 0, 0.0, r).astype(np.result_type(i, n))
 
 
 def faceforward(n, i, ng):
-    return np.where(dot(i, ng) < 0, n, -n)
+    return select(dot(i, ng) < 0, n, -n)
 
 
 # mul as sums of products added in order, on rows of the lane-last layout. Not BLAS: its kernels round
