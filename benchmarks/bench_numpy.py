@@ -7,7 +7,8 @@ baseline, and their ratios, measured in the same run (interleaved, so machine lo
 baseline is fixed (issue 14): each input component a separate 1-D float32 array, dot products and normalize as
 sums of products with one reciprocal square root, np.clip / np.maximum for saturate / max, the output assembled
 once with np.empty((N, 4)) and column writes, no blocking. --blocks sweeps the lanes per block (4k-128k) at the
-largest size up to 10^6. Last, the overhead of a varying `if` executed under masks against `?:`.
+largest size up to 10^6. For the dot form, the generated code is also timed against `blocked_dot`, the same
+shader blocked and in place by hand: the best blocked NumPy does here. Last, the overhead of a varying `if` executed under masks against `?:`.
 """
 import argparse
 import os
@@ -79,6 +80,60 @@ def expert_dot(normal_world, light_world, view_world, roughness, albedo):
     b = F(0.45) * sigma2 / (sigma2 + F(0.09))
     diffuse = n_dot_l * (a + b * np.maximum(s, 0) / t)
     return _output(len(diffuse), albedo, diffuse)
+
+
+def blocked_dot(normal_world, light_world, view_world, roughness, albedo, block=65536):
+    """ps_on_dot written by hand the way blocked NumPy is best written: the generated code's block size, each input
+    transposed once per block, products accumulated into reused buffers, every step in place, each output
+    component written once. Not a baseline of the issue's: it shows how far the generated code is from the best
+    that blocked NumPy does on this machine."""
+    n_all = len(normal_world)
+    out = np.empty((n_all, 4), F)
+    sigma = min(F(roughness), F(1e3))
+    sigma2 = sigma * sigma
+    a = F(1) - F(0.5) * sigma2 / (sigma2 + F(0.33))
+    b = F(0.45) * sigma2 / (sigma2 + F(0.09))
+
+    def dot(u, v, acc, tmp):
+        np.multiply(u[0], v[0], out=acc)
+        np.multiply(u[1], v[1], out=tmp)
+        acc += tmp
+        np.multiply(u[2], v[2], out=tmp)
+        acc += tmp
+        return acc
+
+    for lo in range(0, n_all, block):
+        hi = min(lo + block, n_all)
+        n = hi - lo
+        tmp = np.empty(n, F)
+        units = []
+        for src in (normal_world, light_world, view_world):
+            v = np.empty((3, n), F)
+            v[...] = src[lo:hi].T
+            d = dot(v, v, np.empty(n, F), tmp)
+            np.fmax(d, F(1e-30), out=d)
+            np.sqrt(d, out=d)
+            np.divide(F(1), d, out=d)
+            v *= d
+            units.append(v)
+        nw, lw, vw = units
+        n_dot_l = dot(nw, lw, np.empty(n, F), tmp)
+        np.fmin(np.fmax(n_dot_l, F(0), out=n_dot_l), F(1), out=n_dot_l)
+        n_dot_v = dot(nw, vw, np.empty(n, F), tmp)
+        np.fmin(np.fmax(n_dot_v, F(0), out=n_dot_v), F(1), out=n_dot_v)
+        s = dot(lw, vw, np.empty(n, F), tmp)
+        s -= np.multiply(n_dot_l, n_dot_v, out=tmp)
+        t = np.fmax(np.fmax(n_dot_l, n_dot_v, out=tmp), F(1e-7), out=tmp)
+        np.fmax(F(0), s, out=s)
+        s *= b
+        s /= t
+        s += a
+        s *= n_dot_l
+        o = out[lo:hi]
+        for c in range(3):
+            np.multiply(albedo[c], s, out=o[:, c])
+        o[:, 3] = 1
+    return out
 
 
 FORMS = (("vector form", "ps_on_rewrite", expert_rewrite), ("guarded dot form", "ps_on_dot", expert_dot))
@@ -185,6 +240,15 @@ def main(argv=None):
             tg, mg, tb, mb = compare(gen, base, args.repeat)
             print(f"  {n:>9} lanes  generated {tg * 1e3:9.2f} ms {mg / 2**20:8.1f} MiB   expert {tb * 1e3:9.2f} ms "
                   f"{mb / 2**20:8.1f} MiB   time {tg / tb:.2f}x  memory {mg / mb:.2f}x")
+            if expert is expert_dot and n > 65536:
+                def hand(t0=t0, t1=t1, t2=t2):
+                    with np.errstate(all="ignore"):
+                        return blocked_dot(t0, t1, t2, 0.5, albedo)
+                h = hand()
+                assert np.allclose(h[np.isfinite(h)], gen()[np.isfinite(h)], rtol=1e-5, atol=1e-6), "blocked disagrees"
+                tg2, _, th, _ = compare(gen, hand, args.repeat)
+                print(f"  {'':>9}        generated {tg2 * 1e3:9.2f} ms against hand-written blocked NumPy {th * 1e3:9.2f} ms"
+                      f"   time {tg2 / th:.2f}x")
         if args.blocks:
             n = min(max(sizes), 1_000_000)
             inputs = make_inputs(n)
