@@ -8,7 +8,8 @@ baseline is fixed (issue 14): each input component a separate 1-D float32 array,
 sums of products with one reciprocal square root, np.clip / np.maximum for saturate / max, the output assembled
 once with np.empty((N, 4)) and column writes, no blocking. --blocks sweeps the lanes per block (4k-128k) at the
 largest size up to 10^6. For the dot form, the generated code is also timed against `blocked_dot`, the same
-shader blocked and in place by hand: the best blocked NumPy does here. Last, the overhead of a varying `if` executed under masks against `?:`.
+shader blocked and in place by hand: the best blocked NumPy does here. Last, the overhead of a varying `if`
+executed under masks against `?:`.
 """
 import argparse
 import os
@@ -247,8 +248,8 @@ def main(argv=None):
                 h = hand()
                 assert np.allclose(h[np.isfinite(h)], gen()[np.isfinite(h)], rtol=1e-5, atol=1e-6), "blocked disagrees"
                 tg2, _, th, _ = compare(gen, hand, args.repeat)
-                print(f"  {'':>9}        generated {tg2 * 1e3:9.2f} ms against hand-written blocked NumPy {th * 1e3:9.2f} ms"
-                      f"   time {tg2 / th:.2f}x")
+                print(f"  {'':>9}        generated {tg2 * 1e3:9.2f} ms against hand-written blocked NumPy "
+                      f"{th * 1e3:9.2f} ms   time {tg2 / th:.2f}x")
         if args.blocks:
             n = min(max(sizes), 1_000_000)
             inputs = make_inputs(n)
