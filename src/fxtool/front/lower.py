@@ -14,7 +14,8 @@ from ..ir.semantics import parse_semantic
 from .parser import E_LEXICAL
 from ..proc.flow import always_exits
 from ..proc.constfold import cast_scalar as _cast_literal, const_value, dword_value, static_value
-from ..proc.profiles import first_reachable, profile_error
+from ..proc.profiles import profile_error
+from ..proc.reach import first_reachable
 from ..proc.select import select_choice
 from ..ir.types import (BOOL, ERROR, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, StructField, StructType, TextureType, Type, parse_builtin, promote, vector)
 
@@ -191,14 +192,15 @@ class Lowerer:
     def check_profiles(self):
         """What each `compile <profile> entry(...)` cannot compile for its profile (proc/profiles.py)."""
         seen: set = set()
+        reported: set = set()  # (code, span): bindings of one entry share its sites
         for b in self.bindings:
             key = (id(b.function), b.profile)
             if key in seen:
                 continue
             seen.add(key)
             err = profile_error(b.function, b.profile, b.args)
-            if err is not None and not any(d.span == err.diagnostics[0].span and d.code == err.diagnostics[0].code
-                                           for d in self.diags):
+            if err is not None and (err.diagnostics[0].code, err.diagnostics[0].span) not in reported:
+                reported.add((err.diagnostics[0].code, err.diagnostics[0].span))
                 self.diags.extend(err.diagnostics)
 
     def copy_written_uniforms(self) -> None:

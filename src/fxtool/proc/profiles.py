@@ -5,6 +5,7 @@ from typing import Optional
 
 from ..diagnostics import FxError, error
 from ..ir import nodes as N
+from .reach import first_reachable
 
 E_LEGACY_BITWISE = "E0224"  # a bitwise operator reachable from an entry compiled for an SM 1-3 profile
 
@@ -14,22 +15,6 @@ BITWISE_OPS = frozenset({"&", "|", "^", "~", "<<", ">>", "&=", "|=", "^=", "<<="
 def legacy_profile(profile: str) -> bool:
     """SM 1-3 profiles, the 4_0_level_9_x ones included (they compile to SM 2 bytecode): integers are floats."""
     return profile.startswith(("vs_1_", "vs_2_", "vs_3_", "ps_1_", "ps_2_", "ps_3_")) or "_level_9_" in profile
-
-
-def first_reachable(fn: N.Function, pred, done: Optional[set] = None):
-    """The first node for which `pred` holds in `fn` or in a function it calls (depth first), or None."""
-    done = set() if done is None else done
-    if id(fn) in done or fn.body is None:
-        return None
-    done.add(id(fn))
-    for n in N.walk(fn.body):
-        if pred(n):
-            return n
-        if isinstance(n, N.Call):
-            found = first_reachable(n.function, pred, done)
-            if found is not None:
-                return found
-    return None
 
 
 def _bitwise(n) -> bool:

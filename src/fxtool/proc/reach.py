@@ -86,6 +86,22 @@ def reach(effect: N.Effect, entries, roots=()) -> Reach:
     return r
 
 
+def first_reachable(fn: N.Function, pred, done=None):
+    """The first node for which `pred` holds in `fn` or in a function it calls (depth first), or None."""
+    done = set() if done is None else done
+    if id(fn) in done or fn.body is None:
+        return None
+    done.add(id(fn))
+    for n in N.walk(fn.body):
+        if pred(n):
+            return n
+        if isinstance(n, N.Call):
+            found = first_reachable(n.function, pred, done)
+            if found is not None:
+                return found
+    return None
+
+
 def binding_reach(effect: N.Effect, binding: N.ShaderBinding) -> Reach:
     """What one compiled shader needs: its entry function and its compile arguments."""
     return reach(effect, [binding.function], binding.args)
