@@ -109,7 +109,7 @@ def test_select_picks_the_same_bits_as_where(dtype):
     signed zeros and infinities included, for every broadcast the generated code makes."""
     from fxtool.back.numpy import runtime as rt
     rng = np.random.default_rng(7)
-    n = 3 * rt._SELECT_MIN
+    n = 3 * rt._MANY
     special = np.array([np.nan, -0.0, 0.0, np.inf, -np.inf, 1e-45, -1.5], np.float64)
     def values(shape):
         if np.dtype(dtype).kind == "i":

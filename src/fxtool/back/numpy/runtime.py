@@ -14,6 +14,7 @@ import numpy as np
 from ...diagnostics import Diagnostic, FxError, Span
 
 MAX_LOOP_ITERATIONS = 65536
+_MANY = 2048  # elements: from here on per-element work outweighs a NumPy call's overhead (about 1 us)
 
 
 class ShaderError(FxError):
@@ -92,7 +93,10 @@ def ones(n):
 def full(v, n, rank):
     """An output value broadcast to n lanes, still components first (components..., n): run_blocked writes it
     into the (N, components...) output array."""
-    v = np.asarray(v)
+    if type(v) is not np.ndarray:
+        v = np.asarray(v)
+    if v.shape[rank:] == (n,):
+        return v
     return np.broadcast_to(v, v.shape[:rank] + (n,))
 
 
@@ -129,19 +133,23 @@ def as_vector(x):
 
 def vec(dtype, *parts):
     """Constructor `float4(v.xyz, 1)`: parts are (value, rank); components lead, the lane axis is last."""
-    shapes = [np.shape(p) for p, _ in parts]
-    # every part's lane shape is (), (1,) or (lanes,): the widest is the result's (plain Python: this runs per block)
-    lanes = max((s[r] for s, (_, r) in zip(shapes, parts) if len(s) > r), default=1)
-    out = np.empty((sum(math.prod(s[:r]) for s, (_, r) in zip(shapes, parts)), lanes), dtype)
+    # plain Python: this runs per block, and every part's lane shape is (), (1,) or (lanes,)
+    lanes, rows, shaped = 1, 0, []
+    for p, r in parts:
+        s = p.shape if type(p) is np.ndarray else np.shape(p)
+        k = 1 if r == 0 else s[0] if r == 1 else math.prod(s[:r])
+        if len(s) > r and s[r] > lanes:
+            lanes = s[r]
+        shaped.append((p, r, k, s))
+        rows += k
+    out = np.empty((rows, lanes), dtype)
     i = 0
-    for s, (p, r) in zip(shapes, parts):
+    for p, r, k, s in shaped:
         if r == 0:
             out[i] = p
-            i += 1
         else:
-            k = math.prod(s[:r])
-            out[i:i + k] = np.reshape(p, (k,) + s[r:])
-            i += k
+            out[i:i + k] = p if r == 1 else np.reshape(p, (k,) + s[r:])
+        i += k
     return out
 
 
@@ -320,13 +328,12 @@ def clamp(x, lo, hi):
 # np.where branches per element (4-5 ns each on a mask that is not coherent, still 1.4x a bitwise blend on one
 # that is): for many lanes the operands' bits are blended under an all-ones/all-zeros mask instead, which picks
 # exactly the chosen operand's bits as np.where does (bench_numpy.py's masked-if shader: 1.9x faster at 10^6 lanes).
-_SELECT_MIN = 2048  # mask elements: below this np.where's one call is cheaper
 _BITS = {4: np.int32, 8: np.int64}
 
 
 def select(mask, a, b):
     """np.where(mask, a, b) for numeric operands."""
-    if np.size(mask) < _SELECT_MIN:
+    if np.size(mask) < _MANY:
         return np.where(mask, a, b)
     dtype = np.result_type(a, b)
     ints = _BITS.get(dtype.itemsize) if dtype.kind in "fiu" else None
@@ -610,6 +617,9 @@ def check(st, v, site, rank, mask):
 
 
 # --------------------------------------------------------------------------- binding inputs and uniforms
+_D3D9_DEFAULT = np.array([0.0, 0.0, 0.0, 1.0])  # an input register's value where the vertex data has no component
+
+
 def bind_input(inputs, key, comps, rank, dtype, optional=False):
     """Fetch a varying input by semantic key (`TEXCOORD0`; `NORMAL` accepted for index 0), given as (N, k),
     as the components-first (k, N) array the generated code works on (one contiguous row per component).
@@ -640,7 +650,8 @@ def bind_input(inputs, key, comps, rank, dtype, optional=False):
     out = np.empty((k, a.shape[0]), dtype)
     have = min(k, a.shape[1])
     out[:have] = a[:, :have].T  # the transpose, once per block
-    out[have:] = np.array([0, 0, 0, 1], dtype=dtype)[have:k, None]
+    if have < k:
+        out[have:] = _D3D9_DEFAULT[have:k, None]
     return out
 
 
