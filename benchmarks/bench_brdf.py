@@ -26,7 +26,8 @@ def main() -> int:
         res = json.load(open(out))
     print(f"{res['samples']} samples, median of {res['runs']} runs; speed = reference time / variant time")
     for r in res["results"]:
-        print(f"  {r['backend']:6} {r['entry']:15} {r['speed_vs_reference']:.2f}x  max abs {r['errors']['max_abs']:.2e}")
+        print(f"  {r['backend']:6} {r['entry']:15} {r['speed_vs_reference']:.2f}x  "
+              f"max abs {r['errors']['max_abs']:.2e}")
     return 0
 
 

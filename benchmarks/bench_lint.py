@@ -100,8 +100,11 @@ def parallel(args) -> None:
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     print(f"lint of the DX9 SDK corpus copied 4 times ({n} files), median of {args.runs}, {cpus} CPUs, "
           f"load average {load0:.1f} before, {os.getloadavg()[0]:.1f} after (other users of the machine):")
-    print(f"  -j 1                {ts:7.2f} s wall, {cs:6.2f} s CPU   (walls: {', '.join(f'{t:.2f}' for t, _ in serial)})")
-    print(f"  default (-j {cpus})       {tp:7.2f} s wall, {cp:6.2f} s CPU   (walls: {', '.join(f'{t:.2f}' for t, _ in par)})")
+    def walls(runs):
+        return ", ".join(f"{t:.2f}" for t, _ in runs)
+
+    print(f"  -j 1                {ts:7.2f} s wall, {cs:6.2f} s CPU   (walls: {walls(serial)})")
+    print(f"  default (-j {cpus})       {tp:7.2f} s wall, {cp:6.2f} s CPU   (walls: {walls(par)})")
     print(f"  speed-up (wall): {ts / tp:.2f}x   target >= 1.7x on 2 CPUs (same findings checked); "
           f"CPU spent by the pool: {cp / cs:.2f}x the serial run's")
     print("  (on a loaded machine the wall ratio says little: the run's processes share its CPU allowance)")

@@ -24,8 +24,8 @@ import numpy as np
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 
-import fxtool
-from fxtool.back.numpy import compile_entry
+import fxtool  # noqa: E402
+from fxtool.back.numpy import compile_entry  # noqa: E402
 
 F = np.float32
 
@@ -255,7 +255,8 @@ def main(argv=None):
             inputs = make_inputs(n)
             row = []
             for block in (4096, 8192, 16384, 32768, 65536, 131072, n):
-                row.append(f"{block}: {statistics.median(timed(lambda ps=ps, i=inputs, b=block: ps(i, uniforms, block=b), args.repeat)) * 1e3:.1f} ms")
+                t = statistics.median(timed(lambda ps=ps, i=inputs, b=block: ps(i, uniforms, block=b), args.repeat))
+                row.append(f"{block}: {t * 1e3:.1f} ms")
             print(f"  lanes per block at {n} lanes: " + ", ".join(row))
     print(f"(targets at 10^6 lanes: time <= 0.8x, memory <= 0.5x; load average now {os.getloadavg()[0]:.1f})")
 

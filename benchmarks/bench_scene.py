@@ -17,8 +17,8 @@ import tracemalloc
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 sys.path.insert(0, os.path.join(ROOT, "src"))
 
-from fxtool.scene import load, plan
-from fxtool.scene.build import Options, build
+from fxtool.scene import load, plan  # noqa: E402
+from fxtool.scene.build import Options, build  # noqa: E402
 
 HEADER = """\
 float3 shade(float3 n, float3 l, float k) { return saturate(dot(n, l)) * k; }

@@ -11,13 +11,13 @@ def _unit(v):
 
 def angles(normal, light, view):
     """Zenith angles theta_i, theta_r and cos(phi_i - phi_r) from a tangent frame of the normal."""
-    n, l, v = _unit(normal), _unit(light), _unit(view)
+    n, light, v = _unit(normal), _unit(light), _unit(view)
     helper = np.where(np.abs(n[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
     t1 = _unit(np.cross(n, helper))
     t2 = np.cross(n, t1)
-    cos_i = np.clip(np.sum(n * l, axis=1), -1, 1)
+    cos_i = np.clip(np.sum(n * light, axis=1), -1, 1)
     cos_r = np.clip(np.sum(n * v, axis=1), -1, 1)
-    phi_i = np.arctan2(np.sum(l * t2, axis=1), np.sum(l * t1, axis=1))
+    phi_i = np.arctan2(np.sum(light * t2, axis=1), np.sum(light * t1, axis=1))
     phi_r = np.arctan2(np.sum(v * t2, axis=1), np.sum(v * t1, axis=1))
     return np.arccos(cos_i), np.arccos(cos_r), np.cos(phi_i - phi_r)
 

@@ -1,5 +1,6 @@
-"""Shared helpers for GL tests: an EGL moderngl context fixture, a driver that draws a pass through its reflection,
-and the NumPy-vs-Mesa cross-check's textures and pixel comparison (tests/run/test_crosscheck*.py)."""
+"""Shared helpers for GL tests: the EGL moderngl context (conftest.py's gl_ctx fixture holds it), a driver that
+draws a pass through its reflection, and the NumPy-vs-Mesa cross-check's textures and pixel comparison
+(tests/run/test_crosscheck*.py)."""
 from __future__ import annotations
 
 import numpy as np
@@ -13,11 +14,6 @@ def egl_context():
         return mesa.context()
     except FxError as e:  # pragma: no cover - CI installs moderngl and Mesa
         pytest.skip(e.diagnostics[0].message)
-
-
-@pytest.fixture(scope="session")
-def gl_ctx():
-    return egl_context()
 
 
 def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:

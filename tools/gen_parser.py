@@ -6,8 +6,8 @@
 grammars/fx.lark stays the source of truth: the file is Lark's standalone generator output (MPL-2.0, its notice
 kept at the top) for that grammar, with the edits in `EDITS` applied so that loading it imports none of the
 optional `regex` module, `logging`, `dataclasses` and `inspect` (all cost start-up time and the parser needs none).
-The file records the grammar's SHA-256; tests check that it matches grammars/fx.lark and that the shipped parser and a Lark parser
-built from the grammar give the same trees on every sample and corpus effect.
+The file records the grammar's SHA-256; tests check that it matches grammars/fx.lark and that the shipped parser and a
+Lark parser built from the grammar give the same trees on every sample and corpus effect.
 """
 from __future__ import annotations
 
@@ -35,11 +35,13 @@ EDITS = [
      "logger = _SilentLogger()\n"),
     ("logger.setLevel(logging.CRITICAL)\n", ""),
     ("import pickle, zlib, base64\n",
-     "# fxtool: pickle, zlib and base64 serve only Lark's cache files and compressed data, which this file never uses\n"),
+     "# fxtool: pickle, zlib and base64 serve only Lark's cache files and compressed data, "
+     "which this file never uses\n"),
     ("try:\n    import regex\n    _has_regex = True\nexcept ImportError:\n    _has_regex = False\n",
      "_has_regex = False  # fxtool: the grammar needs only `re`; importing `regex` costs start-up time\n"),
     ("from dataclasses import dataclass\n", ""),
-    ("@dataclass(frozen=True)\nclass TextSlice(Generic[AnyStr]):\n    #--\n    text: AnyStr\n    start: int\n    end: int\n\n"
+    ("@dataclass(frozen=True)\nclass TextSlice(Generic[AnyStr]):\n"
+     "    #--\n    text: AnyStr\n    start: int\n    end: int\n\n"
      "    def __post_init__(self):\n",
      "class TextSlice(Generic[AnyStr]):\n"
      "    #-- fxtool: a plain class, not a frozen dataclass (importing dataclasses costs start-up time)\n"

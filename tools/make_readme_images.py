@@ -40,8 +40,8 @@ def main(argv=None):
     size = (args.size, args.size)
     panels = []
     for r in (0.0, 0.5, 1.0):
-        panels.append((f"Oren-Nayar, roughness {r:g}",
-                       render(effect, size=size, sets={"roughness": r, "light_pos_world": LIGHT}, backend=args.backend)))
+        sets = {"roughness": r, "light_pos_world": LIGHT}
+        panels.append((f"Oren-Nayar, roughness {r:g}", render(effect, size=size, sets=sets, backend=args.backend)))
     panels.append(("Lambert", render(lambert, "lambert", size=size, sets={"light_pos_world": LIGHT},
                                      backend=args.backend)))
     pad, label = 8, 18

@@ -113,7 +113,8 @@ def render(d: Diagnostic, sources: Optional[SourceCache] = None, color: bool = F
     head = format_short(d)
     if color:
         c = {"error": "31", "warning": "33"}.get(d.severity, "36")
-        head = f"\x1b[1m{d.span.file}:{d.span.line}:{d.span.col}:\x1b[0m \x1b[1;{c}m{d.severity}[{d.code}]\x1b[0m: {d.message}"
+        head = (f"\x1b[1m{d.span.file}:{d.span.line}:{d.span.col}:\x1b[0m "
+                f"\x1b[1;{c}m{d.severity}[{d.code}]\x1b[0m: {d.message}")
     out = [head]
     text = sources.line(d.span.file, d.span.line)
     if text is not None:

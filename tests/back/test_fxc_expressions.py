@@ -8,7 +8,7 @@ import pytest
 
 import fxtool
 from fxtool.back.glsl import emit_pass
-from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
+from gl_util import draw, quad
 
 CASES = [
     # (a = 3, b = 4, a + b) = 7; f((a, c)) passes c; the comma's left side runs first

@@ -1,4 +1,4 @@
-"""NumPy backend: HLSL semantics, control flow under masks, textures, NaN checks, checked against hand-written references."""
+"""NumPy backend: HLSL semantics, control flow under masks, textures, NaN checks, against hand-written references."""
 import math
 import re
 
@@ -287,7 +287,8 @@ def test_a_uniform_of_the_wrong_shape_is_rejected_even_in_the_lane_last_layout()
     ps = compile_entry(e, "ps_main")
     inputs = {"TEXCOORD0": np.ones((2, 3)), "TEXCOORD1": np.ones((2, 3))}
     for shape in [(2,), (3, 1)]:  # (3, 1) is the runtime's own layout, never a user's float3
-        with pytest.raises(ValueError, match=rf"uniform 'light_color' must have shape \(3,\), not {re.escape(str(shape))}"):
+        message = rf"uniform 'light_color' must have shape \(3,\), not {re.escape(str(shape))}"
+        with pytest.raises(ValueError, match=message):
             ps(inputs, {"light_color": np.ones(shape)})
 
 
@@ -302,11 +303,15 @@ def test_position_input_takes_d3d_defaults_for_missing_components():
 # --------------------------------------------------------------------------- textures
 TEX_FX = r"""
 texture tex0;
-sampler2D s_point = sampler_state { Texture = <tex0>; MinFilter = Point; MagFilter = Point; AddressU = Wrap; AddressV = Wrap; };
-sampler2D s_linear = sampler_state { Texture = <tex0>; MinFilter = Linear; MagFilter = Linear; AddressU = Clamp; AddressV = Clamp; };
+sampler2D s_point = sampler_state { Texture = <tex0>; MinFilter = Point; MagFilter = Point;
+                                    AddressU = Wrap; AddressV = Wrap; };
+sampler2D s_linear = sampler_state { Texture = <tex0>; MinFilter = Linear; MagFilter = Linear;
+                                     AddressU = Clamp; AddressV = Clamp; };
 sampler2D s_mirror = sampler_state { Texture = <tex0>; MagFilter = Point; AddressU = Mirror; AddressV = Mirror; };
-sampler2D s_border = sampler_state { Texture = <tex0>; MagFilter = Point; AddressU = Border; AddressV = Border; BorderColor = 0xFF0000FF; };
-struct vs_out { float4 a : TEXCOORD0; float4 b : TEXCOORD1; float4 c : TEXCOORD2; float4 d : TEXCOORD3; float4 p : POSITION; };
+sampler2D s_border = sampler_state { Texture = <tex0>; MagFilter = Point; AddressU = Border; AddressV = Border;
+                                     BorderColor = 0xFF0000FF; };
+struct vs_out { float4 a : TEXCOORD0; float4 b : TEXCOORD1; float4 c : TEXCOORD2; float4 d : TEXCOORD3;
+                float4 p : POSITION; };
 vs_out vs_main(float2 uv : TEXCOORD0)
 {
    vs_out o;
@@ -330,7 +335,10 @@ def test_texture_filtering_and_addressing():
     uv = np.array([[0.25, 0.25], [0.75, 0.25], [0.25, 0.75], [1.25, 0.75], [0.5, 0.5], [-0.25, 0.25], [0.0, 0.0],
                    [1.6, 0.25]])
     out = sh({"TEXCOORD0": uv}, textures={"tex0": tex})
-    red = lambda k: out[k][:, 0].round(5).tolist()
+
+    def red(k):
+        return out[k][:, 0].round(5).tolist()
+
     assert red("TEXCOORD0") == [0, 1, 10, 10, 11, 1, 0, 1]  # point + wrap: 1.25 -> 0.25, -0.25 -> 0.75
     # linear + clamp: at the centre (0.5, 0.5) the four texels average; at texel centres they are exact
     assert red("TEXCOORD1") == [0, 1, 10, 11, 5.5, 0, 0, 1]
@@ -420,7 +428,7 @@ def test_runaway_loop_is_a_diagnostic_not_a_hang():
         sh({"TEXCOORD0": np.array([0.0, 3.0])})
 
 
-# --------------------------------------------------------------------------- structs, arrays, out intrinsics, discard in helpers
+# ---------------------------------------------------------------- structs, arrays, out intrinsics, discard in helpers
 STRUCTS_SRC = r"""
 struct pair { float2 p; float q; };
 struct holder { pair inner; float w[2]; };
@@ -478,25 +486,31 @@ float4 ps_main(float4 a : TEXCOORD0, float4 b : TEXCOORD1) : COLOR
 
 def structs_reference(a, b):
     """The shader above for one lane, in plain Python."""
-    hp = [a[0], a[1]]; hq = 0.0; w = [1.0, 2.0]
-    if a[2] > 0: hq = a[2]; w[1] = 5.0
-    else: hp[1] = -1.0
+    hp, hq, w = [a[0], a[1]], 0.0, [1.0, 2.0]
+    if a[2] > 0:
+        hq, w[1] = a[2], 5.0
+    else:
+        hp[1] = -1.0
     pairs = [(list(hp), hq), ([b[0], b[1]], 7.0), ([0.0, 0.0], 8.0)]
     k = int(abs(b[2]) * 2.99)
     ch = pairs[k]
     m01, m23 = a[0], a[1]
-    v = [0.0]*4; v[k] = 3.0; v[0] *= 2; v[1] *= 2
-    f = -1.0
-    for i in range(4):
-        if a[i] > 0.25: f = float(i); break
-    j = 0; acc = 0.0
-    while True:
-        acc += a[3]; j += 1
-        if not (acc < 1 and j < 20): break
+    v = [0.0] * 4
+    v[k] = 3.0
+    v[0], v[1] = 2 * v[0], 2 * v[1]
+    f = next((float(i) for i in range(4) if a[i] > 0.25), -1.0)
+    j, acc = 0, 0.0
+    while True:  # do { ... } while (acc < 1 && j < 20)
+        acc += a[3]
+        j += 1
+        if not (acc < 1 and j < 20):
+            break
     s = (j << 2) | 1
     u = 3
     sn, cs = math.sin(b[3]), math.cos(b[3])
-    x = b[3] * 3; ip = math.trunc(x); fr = x - ip
+    x = b[3] * 3
+    ip = math.trunc(x)
+    fr = x - ip
     counter = 1 + a[0]
     t = pairs[0] if a[0] > 0 else pairs[2]
     disc = b[0] > 0.9 or b[0] + 0.9 < 0

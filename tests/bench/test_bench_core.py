@@ -101,17 +101,17 @@ def test_adversarial_lanes_contain_the_named_cases():
     inputs, labels = A.adversarial_inputs(DOMAINS, {}, np.random.default_rng(0))
     assert len(labels) == len(inputs["TEXCOORD0"]) > 500
     idx = {lab: i for i, lab in enumerate(labels)}
-    n, l, v = (inputs[k] for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
+    n, light, v = (inputs[k] for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
     i = idx["TEXCOORD0=z, TEXCOORD1=normal, TEXCOORD2=normal"]
-    assert (n[i] == l[i]).all() and (l[i] == v[i]).all()
+    assert (n[i] == light[i]).all() and (light[i] == v[i]).all()
     i = idx["TEXCOORD0=tilted, TEXCOORD1=grazing_t1, TEXCOORD2=grazing_-t1"]
-    assert np.allclose(l[i], -v[i]) and abs(float(np.dot(n[i].astype(float), l[i]))) < 1e-6
+    assert np.allclose(light[i], -v[i]) and abs(float(np.dot(n[i].astype(float), light[i]))) < 1e-6
     i = idx["TEXCOORD0=z, TEXCOORD1=grazing_t1, TEXCOORD2=grazing_t2"]
-    assert abs(float(np.dot(l[i], v[i]))) < 1e-7 and abs(float(n[i] @ l[i])) < 1e-7
+    assert abs(float(np.dot(light[i], v[i]))) < 1e-7 and abs(float(n[i] @ light[i])) < 1e-7
     i = idx["TEXCOORD0=z, TEXCOORD1=normal+1ulp, TEXCOORD2=zero"]
-    assert np.linalg.norm(l[i].astype(np.float64)) == 1 + 2 ** -23 and not v[i].any()
+    assert np.linalg.norm(light[i].astype(np.float64)) == 1 + 2 ** -23 and not v[i].any()
     i = idx["TEXCOORD0=z, TEXCOORD1=off_normal_1e-7, TEXCOORD2=denormal"]
-    ln, nn = l[i].astype(float), n[i].astype(float)
+    ln, nn = light[i].astype(float), n[i].astype(float)
     ang = math.atan2(np.linalg.norm(np.cross(ln, nn)), ln @ nn)
     assert 0 < ang < 1e-6
     assert 0 < abs(v[i]).max() < np.finfo(np.float32).tiny
@@ -148,10 +148,11 @@ def test_climb_finds_a_narrow_peak_random_sampling_misses():
 def _f32_dot_form(inputs, uniforms):
     """The guarded dot form computed in float32 NumPy: a stand-in for a backend-compiled variant."""
     f = np.float32
-    n, l, v = (inputs[k] / np.linalg.norm(inputs[k], axis=1, keepdims=True) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
-    nl = np.clip(np.sum(n * l, axis=1), 0, 1)
+    n, light, v = (inputs[k] / np.linalg.norm(inputs[k], axis=1, keepdims=True)
+                   for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
+    nl = np.clip(np.sum(n * light, axis=1), 0, 1)
     nv = np.clip(np.sum(n * v, axis=1), 0, 1)
-    s = np.sum(l * v, axis=1) - nl * nv
+    s = np.sum(light * v, axis=1) - nl * nv
     r2 = uniforms["roughness"] * uniforms["roughness"]
     a = f(1) - f(0.5) * r2 / (r2 + f(0.33))
     b = f(0.45) * r2 / (r2 + f(0.09))
@@ -201,13 +202,13 @@ def test_hand_references_agree_with_each_other():
     """The angle-form reference and the dot identity s = l.v - (n.l)(n.v) = cos dphi sin ti sin tr, in float64."""
     rng = np.random.default_rng(11)
     s = D.sample(DOMAINS, {}, 2000, rng)
-    n, l, v = s["TEXCOORD0"], s["TEXCOORD1"], s["TEXCOORD2"]
-    ti, tr, cos_dphi = angles(n, l, v)
-    dot_s = np.sum(l * v, axis=1) - np.sum(n * l, axis=1) * np.sum(n * v, axis=1)
+    n, light, v = s["TEXCOORD0"], s["TEXCOORD1"], s["TEXCOORD2"]
+    ti, tr, cos_dphi = angles(n, light, v)
+    dot_s = np.sum(light * v, axis=1) - np.sum(n * light, axis=1) * np.sum(n * v, axis=1)
     assert np.allclose(dot_s, cos_dphi * np.sin(ti) * np.sin(tr), atol=1e-12)
-    nl, nv = np.sum(n * l, axis=1), np.sum(n * v, axis=1)
+    nl, nv = np.sum(n * light, axis=1), np.sum(n * v, axis=1)
     dot_form = nl * (1 - 0.5 * 0.25 / 0.58 + 0.45 * 0.25 / 0.34 * np.maximum(0, dot_s) / np.maximum(nl, nv))
-    assert np.allclose(qualitative_on(n, l, v, 0.5), dot_form, atol=1e-10)
+    assert np.allclose(qualitative_on(n, light, v, 0.5), dot_form, atol=1e-10)
 
 
 def test_climb_respects_a_small_budget():

@@ -1,6 +1,5 @@
 """The bench `gl` backend: GLSL of each BRDF entry drawn in Mesa with per-pixel inputs from float textures,
 checked against the hand-written float64 references (pixels, not strings)."""
-import os
 
 import numpy as np
 import pytest
@@ -44,19 +43,19 @@ def _runner(effect, entry, ctx, size=64):
 def test_gl_matches_hand_float64_reference(effect, ctx, entry, model, tol):
     rng = np.random.default_rng(7)
     inputs = random_inputs(DOMAINS, {}, 5000, rng)  # 5000 lanes: not a multiple of the 64-wide target
-    n, l, v = (inputs[k].astype(np.float64) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
+    n, light, v = (inputs[k].astype(np.float64) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
     albedo = np.array([0.8, 0.6, 0.4])
     for rough in (0.0, 0.5, 1.0):
         out = _runner(effect, entry, ctx).evaluate(inputs, {"roughness": rough, "albedo": albedo})
         assert out.shape == (5000, 3)
         if model == "on":
-            ref = qualitative_on(n, l, v, rough)[:, None] * albedo
+            ref = qualitative_on(n, light, v, rough)[:, None] * albedo
         elif model == "fujii":
-            ref = fujii_on(n, l, v, rough)[:, None] * albedo
+            ref = fujii_on(n, light, v, rough)[:, None] * albedo
         elif model == "eon":
-            ref = eon(n, l, v, rough, albedo)
+            ref = eon(n, light, v, rough, albedo)
         else:
-            ref = lambert(n, l)[:, None] * albedo
+            ref = lambert(n, light)[:, None] * albedo
         err = np.abs(out - ref).max()
         assert err < tol, (entry, rough, err)
         assert err > 0 or model == "lambert" or rough == 0.0  # float32 really ran (not the float64 values)

@@ -34,15 +34,15 @@ def bench():
 
 
 def _hand_reference(model, inputs, u):
-    n, l, v = (inputs[k].astype(np.float64) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
+    n, light, v = (inputs[k].astype(np.float64) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
     rough, albedo = float(u["roughness"]), np.asarray(u["albedo"], np.float64)
     if model == "on":
-        return qualitative_on(n, l, v, rough)[:, None] * albedo
+        return qualitative_on(n, light, v, rough)[:, None] * albedo
     if model == "fujii":
-        return fujii_on(n, l, v, rough)[:, None] * albedo
+        return fujii_on(n, light, v, rough)[:, None] * albedo
     if model == "eon":
-        return eon(n, l, v, rough, albedo)
-    return lambert(n, l)[:, None] * albedo
+        return eon(n, light, v, rough, albedo)
+    return lambert(n, light)[:, None] * albedo
 
 
 MODELS = {"ps_on_dot": "on", "ps_on_angle": "on", "ps_on_rewrite": "on", "ps_on_fujii": "fujii",
@@ -88,7 +88,8 @@ def test_error_figures_agree_with_independent_float64(bench, entry):
 
 
 def test_float32_precision_ordering(bench):
-    """Sanity, not constants (docs/design.md, Oren-Nayar accuracy): the dot form is the most accurate qualitative form."""
+    """Sanity, not constants (docs/design.md, Oren-Nayar accuracy): the dot form is the most accurate qualitative
+    form."""
     _, res, _ = bench
     e = {r["entry"]: r["errors"]["max_abs"] for r in res["results"]}
     assert e["ps_on_dot"] < 1e-6

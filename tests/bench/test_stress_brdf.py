@@ -58,9 +58,9 @@ def test_rewrite_nan_in_normalize_at_l_equals_n_is_found_and_located(rewrite):
     cases = [ex for ex in site["examples"] if "TEXCOORD1=normal," in ex["case"] + ","]
     assert cases, [ex["case"] for ex in site["examples"]]
     inputs, uniforms = _case(cases[0]["test_case"])
-    n, l = inputs["TEXCOORD0"][0], inputs["TEXCOORD1"][0]
+    n, light = inputs["TEXCOORD0"][0], inputs["TEXCOORD1"][0]
     # by hand, in float32: l = n, so light - saturate(n.l) * n is exactly zero and normalize divides 0 by 0
-    nf, lf = n / np.sqrt(np.float32(n @ n)), l / np.sqrt(np.float32(l @ l))
+    nf, lf = n / np.sqrt(np.float32(n @ n)), light / np.sqrt(np.float32(light @ light))
     plane = lf - np.clip(np.float32(nf @ lf), 0, 1) * nf
     assert not plane.any()
     with np.errstate(invalid="ignore"):
@@ -74,10 +74,10 @@ def test_rewrite_nan_outputs_fail_ci(tmp_path):
     for ex in r["findings"]["nan"]:
         assert "nan" in ex["output"]  # JSON writes non-finite floats as strings
         inputs, _ = _case(ex["test_case"])
-        n, l, v = (inputs[k][0] for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
-        lengths = [float(np.float32(x @ x)) for x in (n, l, v)]
+        n, light, v = (inputs[k][0] for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
+        lengths = [float(np.float32(x @ x)) for x in (n, light, v)]
         with np.errstate(invalid="ignore", divide="ignore"):
-            nf, lf, vf = (x / np.sqrt(np.float32(x @ x)) for x in (n, l, v))
+            nf, lf, vf = (x / np.sqrt(np.float32(x @ x)) for x in (n, light, v))
             cos_max = max(np.clip(nf @ lf, 0, 1), np.clip(nf @ vf, 0, 1))
         # by hand: a zero-length (or underflowing) input, or both directions grazing: 0 / max(0, 0)
         assert min(lengths) == 0 or cos_max == 0, ex["case"]
@@ -89,12 +89,12 @@ def test_angle_form_goes_negative_at_grazing(tmp_path):
     m = r["most_negative"]
     assert min(m["output"]) < -0.01
     inputs, uniforms = _case(m["test_case"])
-    n, l, v = (inputs[k].astype(np.float64) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
-    nl = float((n @ l.T)[0, 0]) / np.linalg.norm(n) / np.linalg.norm(l)
+    n, light, v = (inputs[k].astype(np.float64) for k in ("TEXCOORD0", "TEXCOORD1", "TEXCOORD2"))
+    nl = float((n @ light.T)[0, 0]) / np.linalg.norm(n) / np.linalg.norm(light)
     nv = float((n @ v.T)[0, 0]) / np.linalg.norm(n) / np.linalg.norm(v)
     assert abs(nl) < 1e-6 and abs(nv) < 1e-6  # both directions graze
     # the model itself is not negative there (hand float64, clamped to the hemisphere like the shader)
-    exact = qualitative_on(n, np.where(nl < 0, l - 2 * nl * n, l), np.where(nv < 0, v - 2 * nv * n, v),
+    exact = qualitative_on(n, np.where(nl < 0, light - 2 * nl * n, light), np.where(nv < 0, v - 2 * nv * n, v),
                            float(uniforms["roughness"]))
     assert exact[0] >= 0
 
@@ -115,7 +115,8 @@ def test_bad_fail_on_kind_is_a_usage_error(capsys):
 
 def test_stress_without_spec_derives_domains(tmp_path, capsys):
     out = tmp_path / "r.json"
-    rc = main(["stress", FX, "--entry", "ps_lambert", "--budget", "500", "--json", str(out)])  # old spelling of --report
+    # --json: the old spelling of --report
+    rc = main(["stress", FX, "--entry", "ps_lambert", "--budget", "500", "--json", str(out)])
     r = json.loads(out.read_text())
     assert rc == 0 and r["lanes"] > 500
     assert "largest errors" in capsys.readouterr().out

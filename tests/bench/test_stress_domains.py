@@ -52,13 +52,13 @@ def test_lane_membership_unit_hemisphere_range():
     one = np.float32(1.0)
     n = np.array([[0, 0, 1], [0, 0, np.nextafter(one, np.float32(2))], [0, 0, 0], [0, 0, 1e-40], [0, 0, 1]],
                  np.float32)
-    l = np.array([[0, 0, 1], [1, 0, 0], [0, 0, 1], [0, 0, 1], [0, 0.6, -0.8]], np.float32)
+    light = np.array([[0, 0, 1], [1, 0, 0], [0, 0, 1], [0, 0, 1], [0, 0.6, -0.8]], np.float32)
     s = np.array([[0.5], [1.0], [0.5], [0.5], [0.0]], np.float32)
     # a unit normal (also 1 ulp long), a grazing light, in-range scalars: inside; zero or denormal normals and
     # a light below the horizon: outside
-    assert dec.lanes_inside({"N": n, "L": l, "S": s}, {"k": 0.5}, 5).tolist() == [True, True, False, False, False]
-    assert not dec.lanes_inside({"N": n, "L": l, "S": s}, {"k": 1e20}, 5).any()
-    assert not dec.lanes_inside({"N": n, "L": l, "S": s + 2}, {"k": 0.5}, 5).any()
+    assert dec.lanes_inside({"N": n, "L": light, "S": s}, {"k": 0.5}, 5).tolist() == [True, True, False, False, False]
+    assert not dec.lanes_inside({"N": n, "L": light, "S": s}, {"k": 1e20}, 5).any()
+    assert not dec.lanes_inside({"N": n, "L": light, "S": s + 2}, {"k": 0.5}, 5).any()
 
 
 @pytest.fixture(scope="module")
@@ -114,8 +114,8 @@ def test_rewrite_fails_on_the_nan_born_in_normalize_inside_the_domain(rewrite):
     site = next(s for s in r["hidden_nonfinite"] if s["line"] == light_plane and s["in_domain"])
     ns = {}
     exec(site["examples"][0]["test_case"], {}, ns)
-    n, l = (np.array(ns["inputs"][k][0], np.float64) for k in ("TEXCOORD0", "TEXCOORD1"))
-    assert abs(np.linalg.norm(n) - 1) < 1e-6 and abs(np.linalg.norm(l) - 1) < 1e-6 and n @ l >= 0
+    n, light = (np.array(ns["inputs"][k][0], np.float64) for k in ("TEXCOORD0", "TEXCOORD1"))
+    assert abs(np.linalg.norm(n) - 1) < 1e-6 and abs(np.linalg.norm(light) - 1) < 1e-6 and n @ light >= 0
     assert r["domain"]["inputs"]["TEXCOORD1"] == {"domain": "hemisphere:TEXCOORD0", "source": "spec"}
     assert r["domain"]["uniforms"]["roughness"] == {"domain": "[0.0, 1.0]", "source": "spec"}
 
@@ -152,7 +152,8 @@ def test_bench_and_stress_agree_on_the_spec_domains(tmp_path):
     # a spec written another way that bench accepts (lower-case semantics, range strings) means the same
     alt = tmp_path / "alt.toml"
     alt.write_text(f'effect = "{FX}"\nreference = "ps_lambert"\n[inputs]\ntexcoord0 = "unit"\n'
-                   'texcoord1 = "hemisphere:texcoord0"\ntexcoord2 = "range:0:1"\n[uniforms]\nalbedo = [0.5, 0.5, 0.5]\n')
+                   'texcoord1 = "hemisphere:texcoord0"\ntexcoord2 = "range:0:1"\n'
+                   '[uniforms]\nalbedo = [0.5, 0.5, 0.5]\n')
     rc, r = _stress(tmp_path, FX, "ps_lambert", "--spec", str(alt))
     assert r["domain"]["inputs"]["TEXCOORD1"] == {"domain": "hemisphere:TEXCOORD0", "source": "spec"}
     assert r["domain"]["uniforms"]["albedo"] == {"domain": "[0.5, 0.5]", "source": "spec"}

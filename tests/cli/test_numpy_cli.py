@@ -24,8 +24,8 @@ def test_numpy_command_prints_a_self_contained_module(tmp_path):
     ns = {}
     exec(compile(src, "printed.py", "exec"), ns)  # the printed text, as a user would save and import it
     n = np.array([[0.0, 0.0, 2.0], [0.0, 1.0, 0.0]])
-    l = np.array([[0.0, 0.6, 0.8], [0.0, -1.0, 0.0]])
-    out = ns["shader"]({"TEXCOORD0": n, "TEXCOORD1": l}, {"light_color": [1.0, 0.5, 0.25]})
+    light = np.array([[0.0, 0.6, 0.8], [0.0, -1.0, 0.0]])
+    out = ns["shader"]({"TEXCOORD0": n, "TEXCOORD1": light}, {"light_color": [1.0, 0.5, 0.25]})
     # result = light_color * saturate(dot(normalize(n), normalize(l))), alpha 1
     np.testing.assert_allclose(out["COLOR0"], [[0.8, 0.4, 0.2, 1.0], [0.0, 0.0, 0.0, 1.0]], rtol=1e-6)
 

@@ -35,7 +35,8 @@ def test_verbatim_part3_listing_fails_with_undeclared_light_world():
 
 def test_reflect_json_of_part3_fixed():
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
-    r = subprocess.run([sys.executable, "-m", "fxtool", "reflect", "--output-format", "json", str(SAMPLES / "seed" / "part3_diffuse.fx")],
+    r = subprocess.run([sys.executable, "-m", "fxtool", "reflect", "--output-format", "json",
+                        str(SAMPLES / "seed" / "part3_diffuse.fx")],
                        capture_output=True, env=env, timeout=60)
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)

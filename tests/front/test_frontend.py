@@ -138,7 +138,8 @@ float4 ps(vs_out input) : COLOR { return float4(input.normal_world, 1); }
 float k(void) { return 1; }
 """ + PS)
     vs = e.function("vs")
-    assert isinstance(vs.return_type, StructType) and vs.return_type.fields[1].semantic == N.Semantic("TEXCOORD", 0, "TEXCOORD0")
+    assert isinstance(vs.return_type, StructType)
+    assert vs.return_type.fields[1].semantic == N.Semantic("TEXCOORD", 0, "TEXCOORD0")
     p = e.techniques[0].passes[0]
     assert p.vertex_shader.function is vs and p.pixel_shader.function is e.function("ps")
     assert e.function("k").params == []
@@ -264,7 +265,8 @@ def test_texture_intrinsics_all_forms():
 sampler1D s1; sampler2D s2; sampler3D s3; samplerCUBE sc;
 float4 ps(float4 uv : TEXCOORD0) : COLOR {
     return tex1D(s1, uv.x) + tex1Dlod(s1, uv) + tex1Dbias(s1, uv) + tex1Dproj(s1, uv) + tex1Dgrad(s1, uv.x, 0, 0)
-         + tex2D(s2, uv.xy) + tex2Dlod(s2, uv) + tex2Dbias(s2, uv) + tex2Dproj(s2, uv) + tex2Dgrad(s2, uv.xy, uv.xy, uv.zw)
+         + tex2D(s2, uv.xy) + tex2Dlod(s2, uv) + tex2Dbias(s2, uv) + tex2Dproj(s2, uv)
+         + tex2Dgrad(s2, uv.xy, uv.xy, uv.zw)
          + tex2D(s2, uv.xy, uv.xy, uv.zw)
          + tex3D(s3, uv.xyz) + tex3Dlod(s3, uv) + tex3Dproj(s3, uv) + tex3Dgrad(s3, uv.xyz, uv.xyz, uv.xyz)
          + texCUBE(sc, uv.xyz) + texCUBElod(sc, uv) + texCUBEbias(sc, uv) + texCUBEproj(sc, uv);
@@ -326,7 +328,8 @@ def test_pragma_pack_matrix_and_defines(tmp_path):
 
 def test_include_and_defines_from_caller(tmp_path):
     (tmp_path / "inc").mkdir()
-    (tmp_path / "inc" / "common.fxh").write_text("#ifndef COMMON\n#define COMMON\nfloat twice(float x) { return 2 * x; }\n#endif\n")
+    (tmp_path / "inc" / "common.fxh").write_text("#ifndef COMMON\n#define COMMON\n"
+                                                 "float twice(float x) { return 2 * x; }\n#endif\n")
     (tmp_path / "main.fx").write_text('#include "common.fxh"\n#include <common.fxh>\n'
                                       "float f() { return twice(VALUE); }\n")
     e = fxtool.load(str(tmp_path / "main.fx"), defines={"VALUE": "21"}, include_dirs=[str(tmp_path / "inc")])
@@ -358,7 +361,8 @@ def test_syntax_errors(src, code, line, col):
     ("float f() { return g(1); }", "E0201", "undeclared function 'g'"),
     ("float g(float a, float b) { return a; } float f() { return g(1); }", "E0208", "takes 2 arguments, 1 given"),
     ("float g(float3x3 a) { return 1; } float f() { return g(true ? 1 : 2, 1); }", "E0208", "takes 1 argument"),
-    ("float g(float a) { return a; } float g(int a) { return a; } float f(sampler2D s) { return g(s); }", "E0202", "no matching overload"),
+    ("float g(float a) { return a; } float g(int a) { return a; } float f(sampler2D s) { return g(s); }", "E0202",
+     "no matching overload"),
     ("float f() { return dot(1); }", "E0208", "'dot' takes 2 arguments"),
     ("float f(float3 v) { return v.xw; }", "E0203", "invalid swizzle '.xw' on 'float3'"),
     ("float f(float4 v) { return v.xg; }", "E0203", "invalid swizzle"),
@@ -372,10 +376,15 @@ def test_syntax_errors(src, code, line, col):
     ("struct s { float a; s inner; };", "E0200", "unknown type 's'"),  # a struct inside itself: tools/fuzz.py
     ("float f() { return 1; } float f() { return 2; }", "E0205", "redefinition of function"),
     ("float f(float a) { if (a > 0) return 1; }", "E0206", "must return a value on every path"),
-    ("technique t { pass p { VertexShader = compile vs_3_0 nothing(); } }", "E0210", "'nothing' is not a defined function"),
-    ("float4 v() : POSITION { return 0; } technique t { pass p { VertexShader = compile vs_9_9 v(); } }", "E0211", "unknown shader profile 'vs_9_9'"),
-    ("float4 v() : POSITION { return 0; } technique t { pass p { PixelShader = compile vs_3_0 v(); } }", "E0211", "not a pixel shader profile"),
-    ("float4 v(uniform int k) : POSITION { return k; } technique t { pass p { VertexShader = compile vs_3_0 v(1, 2); } }", "E0208", "1 uniform parameter, 2 compile arguments"),
+    ("technique t { pass p { VertexShader = compile vs_3_0 nothing(); } }", "E0210",
+     "'nothing' is not a defined function"),
+    ("float4 v() : POSITION { return 0; } technique t { pass p { VertexShader = compile vs_9_9 v(); } }", "E0211",
+     "unknown shader profile 'vs_9_9'"),
+    ("float4 v() : POSITION { return 0; } technique t { pass p { PixelShader = compile vs_3_0 v(); } }", "E0211",
+     "not a pixel shader profile"),
+    ("float4 v(uniform int k) : POSITION { return k; } "
+     "technique t { pass p { VertexShader = compile vs_3_0 v(1, 2); } }", "E0208",
+     "1 uniform parameter, 2 compile arguments"),
     ("float2 f(float4x4 m) { float2 r = m; return r; }", "E0204", "cannot convert 'float4x4' to 'float2'"),
     ("float4 f(float2 a) { float4 r = a; return r; }", "E0204", "cannot convert 'float2' to 'float4'"),
     ("float f(sampler2D s) { return s + 1; }", "E0204", "cannot combine"),
@@ -401,7 +410,7 @@ def test_uniform_write_is_an_error_in_a_shader_file_and_a_warning_in_an_effect()
 
 def test_several_errors_reported_in_order_with_locations():
     errs = errors("float f() {\n  float a = b;\n  float c = d.x;\n  return e;\n}\n")
-    assert [(c, l, col) for c, l, col, _ in errs] == [("E0200", 2, 13), ("E0200", 3, 13), ("E0200", 4, 10)]
+    assert [(c, line, col) for c, line, col, _ in errs] == [("E0200", 2, 13), ("E0200", 3, 13), ("E0200", 4, 10)]
 
 
 def test_errors_do_not_cascade():

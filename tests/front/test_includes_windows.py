@@ -7,7 +7,8 @@ import pytest
 import fxtool
 from fxtool.diagnostics import FxError
 
-MAIN = "#include <include\\\\noise_2d.fxh>\n#include \"Include\\\\Colors.FXH\"\nfloat4 f() : COLOR { return noise_value + tint; }\n"
+MAIN = ("#include <include\\\\noise_2d.fxh>\n#include \"Include\\\\Colors.FXH\"\n"
+        "float4 f() : COLOR { return noise_value + tint; }\n")
 
 
 def _tree(tmp_path):

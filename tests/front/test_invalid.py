@@ -9,7 +9,6 @@ import pytest
 import fxtool
 from fxtool.diagnostics import FxError
 
-from gl_util import gl_ctx  # noqa: F401  (a fixture)
 
 PS = "float4 main() : COLOR {{ {} }}\n"
 VS_PASS = ("\ntechnique t {{ pass p {{ VertexShader = compile vs_3_0 {}(); }} }}\n")
@@ -39,12 +38,12 @@ INVALID = [
     ("intrinsic_argument_count", PS.format("return lerp(0, 1);"), "E0208", 1),
     ("intrinsic_too_many", PS.format("return saturate(1, 2);"), "E0208", 1),
     # ---- ambiguous calls: overloads that each need a conversion of the same rank tie
-    ("ambiguous_int_or_uint", "float f(int x) { return 1; }\nfloat f(uint x) { return 2; }\n" + PS.format("return f(1.5);"),
-     "E0202", 3),
+    ("ambiguous_int_or_uint", "float f(int x) { return 1; }\nfloat f(uint x) { return 2; }\n"
+     + PS.format("return f(1.5);"), "E0202", 3),
     ("ambiguous_crossed_parameters", "float f(float x, int y) { return 1; }\nfloat f(int x, float y) { return 2; }\n"
      + PS.format("return f(1, 1);"), "E0202", 3),
-    ("ambiguous_int_or_bool", "float f(int x) { return 1; }\nfloat f(bool x) { return 2; }\n" + PS.format("return f(0.5);"),
-     "E0202", 3),
+    ("ambiguous_int_or_bool", "float f(int x) { return 1; }\nfloat f(bool x) { return 2; }\n"
+     + PS.format("return f(0.5);"), "E0202", 3),
     # ---- assignment to const: a const variable keeps its initial value
     ("assign_const_local", PS.format("const float k = 1; k = 2; return k;"), "E0207", 1),
     ("assign_static_const_global", "static const float k = 1;\n" + PS.format("k += 1; return k;"), "E0207", 2),
@@ -66,8 +65,8 @@ INVALID = [
     # a swizzle that repeats a component is no assignment target
     ("repeated_swizzle_target", PS.format("float4 v = 0; v.xx = 1; return v;"), "E0207", 1),
     ("repeated_swizzle_target_3", PS.format("float4 v = 0; v.xyx = 1; return v;"), "E0207", 1),
-    ("repeated_swizzle_out_argument", "void f(out float2 a) { a = 0; }\n" + PS.format("float4 v = 0; f(v.yy); return v;"),
-     "E0207", 2),
+    ("repeated_swizzle_out_argument", "void f(out float2 a) { a = 0; }\n"
+     + PS.format("float4 v = 0; f(v.yy); return v;"), "E0207", 2),
     # a cast is a target only where what it casts is one
     ("cast_of_expression_target", PS.format("float4 v = 0; (float4)(v + 1) = 2; return v;"), "E0207", 1),
     ("struct_cast_of_uniform_target", "struct L { float2 a; float2 b; };\nL light;\n"
@@ -90,8 +89,9 @@ INVALID = [
     # (reported at the call that closes the cycle, searching from the first declared function: g)
     ("mutual_recursion", "float g(float x);\nfloat f(float x) { return g(x); }\nfloat g(float x) {\n return f(x); }\n"
      + PS.format("return f(1);"), "E0220", 2),
-    ("recursion_through_three", "float c(float x);\nfloat a(float x) { return c(x); }\nfloat b(float x) {\n return a(x); }\n"
-     "float c(float x) { return b(x); }\n" + PS.format("return a(1);"), "E0220", 2),
+    ("recursion_through_three", "float c(float x);\nfloat a(float x) { return c(x); }\n"
+     "float b(float x) {\n return a(x); }\nfloat c(float x) { return b(x); }\n" + PS.format("return a(1);"),
+     "E0220", 2),
     ("recursion_in_a_branch", "float f(float x) { if (x > 0) {\n return f(x - 1); } return 0; }\n"
      + PS.format("return f(3);"), "E0220", 2),
     # ---- constructors take exactly the components of their type

@@ -13,7 +13,7 @@ import pytest
 import fxtool
 from fxtool.back.glsl import emit_pass
 
-from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
+from gl_util import draw, quad
 
 # a function with a side effect (it counts its calls), returning a struct of four components
 MAKE = ("static float calls = 0; struct P { float2 a; float2 b; };\n"

@@ -78,7 +78,8 @@ def test_every_state_lexer_shares_the_root_scanner_or_keeps_its_own_correctly():
     # a real effect, and every operator and punctuation run next to each other (the keywords a state keeps
     # apart from the root's folded terminals: = and ASSIGN_OP, < and REL_OP, - and UNARY_OP / ADD_OP)
     effect = next(t for f, t in _texts() if f.endswith("oren_nayar.fx"))
-    text = effect + "\n= == += <= << <<= < > >= >> >>= - -- -= + ++ ! != ~ & && | || ^ * / % ? : ; , . ( ) [ ] { } -1 +.5 "
+    text = effect + ("\n= == += <= << <<= < > >= >> >>= - -- -= + ++ ! != ~ & && | || ^ * / % ? : ; , . ( ) [ ] { } "
+                     "-1 +.5 ")
     sl = fx_parser.TextSlice(text, 0, len(text))
     for lx in ctx.lexers.values():
         lx.match(sl, 0)  # a state's lexer is set up on its first match

@@ -199,7 +199,8 @@ def test_malformed_line_directive():
 # -- comments ----------------------------------------------------------------------------------------
 
 def test_comments_survive_in_text_but_not_inside_directives():
-    src = "#define SCALE 2.0 // scale factor\n#define OFS /* c */ 1\nfloat x = SCALE * OFS; // keep me\n/* multi\n   line */ float y;\n"
+    src = ("#define SCALE 2.0 // scale factor\n#define OFS /* c */ 1\nfloat x = SCALE * OFS; // keep me\n"
+           "/* multi\n   line */ float y;\n")
     pre = preprocess(src, "m.fx")
     assert code_lines(pre) == ["float x = 2.0 * 1; // keep me", "/* multi", "   line */ float y;"]
     assert pre.locate(*find(pre, "float y")) == ("m.fx", 5, 12)
@@ -372,7 +373,8 @@ MALFORMED = [
     "#if\n#endif\n", "#ifdef\n#endif\n", "#ifndef\n#endif\n", "#elif\n", "#else\n", "#define\n", "#undef\n",
     "#define 1 2\n", "#include\n", "#include foo\n", "#include <foo\n", '#include ""\n', "#if !\n#endif\n",
     "#if !defined\n#endif\n", "#if (1\n#endif\n", '#if "a"\n#endif\n', "#if 1.5\n#endif\n", "#define F(x\n",
-    "#define F(1) x\n", "#define G(x) x\nG(\n", "#line\n", '#line 1 "a" b\n', "#\n", "#pragma\n", "# 12 \"g.fx\"\nfloat a;\n",
+    "#define F(1) x\n", "#define G(x) x\nG(\n", "#line\n", '#line 1 "a" b\n', "#\n", "#pragma\n",
+    "# 12 \"g.fx\"\nfloat a;\n",
     "#if 1/0\n#endif\n", "#define A A\nA\n", "#define A B\n#define B A\nA B\n", "#if defined(\n#endif\n",
 ]
 
@@ -438,4 +440,5 @@ def test_large_file_is_linear_and_exact():
     small, _, _ = per_line(2500)
     large, src, pre = per_line(20000)
     assert large < small * 3, (small, large)
-    assert pre.locate(*find(pre, "float v19995")) == ("big.fx", src.split("\n").index("    float v19995 = MUL(pos_object.x, SCALE) + 1.0;") + 1, 5)
+    line = src.split("\n").index("    float v19995 = MUL(pos_object.x, SCALE) + 1.0;") + 1
+    assert pre.locate(*find(pre, "float v19995")) == ("big.fx", line, 5)

@@ -41,17 +41,18 @@ def unit(rng, k):
 
 
 def directions(seed=1, k=20000):
-    """Random unit vectors plus the adversarial cases of the Oren-Nayar forms (docs/design.md): l = v = n, l = n, l = -v, near-normal."""
+    """Random unit vectors plus the adversarial cases of the Oren-Nayar forms (docs/design.md): light = v = n,
+    light = n, light = -v, near-normal."""
     rng = np.random.default_rng(seed)
-    n, l, v = unit(rng, k), unit(rng, k), unit(rng, k)
-    l[:100] = n[:100]
+    n, light, v = unit(rng, k), unit(rng, k), unit(rng, k)
+    light[:100] = n[:100]
     v[:50] = n[:50]
-    v[100:200] = -l[100:200]
+    v[100:200] = -light[100:200]
     eps = 1e-4 * unit(rng, 100)
-    l[200:300] = (n[200:300] + eps) / np.linalg.norm(n[200:300] + eps, axis=1, keepdims=True)
+    light[200:300] = (n[200:300] + eps) / np.linalg.norm(n[200:300] + eps, axis=1, keepdims=True)
     c = rng.normal(scale=2.0, size=k)
     c[:10] = [0, 1, -1, 1 + 1e-7, 1e-30, 3, -3, 0.5, 1e6, -1e6]
-    return n, l, v, c
+    return n, light, v, c
 
 
 def dot(a, b):
@@ -73,14 +74,14 @@ def test_oren_nayar_rewrite_ranges_are_sound_and_tight():
    float s = dot(l, v) - dot(n, l) * dot(n, v);
    float guarded = max(max(dot(n, l), dot(n, v)), 1e-6);
 """)
-    n, l, v, _ = directions()
-    cos_theta = np.clip(np.stack([dot(n, l), dot(n, v)], axis=1), 0, 1)
+    n, light, v, _ = directions()
+    cos_theta = np.clip(np.stack([dot(n, light), dot(n, v)], axis=1), 0, 1)
     cos2 = cos_theta * cos_theta
     sin_theta = np.sqrt((1 - cos2[:, 0]) * (1 - cos2[:, 1]))
-    raw = l - cos_theta[:, :1] * n
+    raw = light - cos_theta[:, :1] * n
     length = np.linalg.norm(raw, axis=1)
     denom = cos_theta.max(axis=1)
-    s = dot(l, v) - dot(n, l) * dot(n, v)
+    s = dot(light, v) - dot(n, light) * dot(n, v)
     assert inside(cos_theta, rs["cos_theta"]) and (rs["cos_theta"].lo, rs["cos_theta"].hi) == (0, 1)
     assert inside(cos2, rs["cos_theta2"]) and (rs["cos_theta2"].lo, rs["cos_theta2"].hi) == (0, 1)
     assert inside(sin_theta, rs["sin_theta"])
@@ -103,9 +104,9 @@ def test_projection_onto_plane_and_halfway_can_be_zero_but_offsets_cannot():
    float3 offset = n * 0.5 + float3(2, 0, 0);
    float3 shifted = l - n * 0.5;
 """)
-    n, l, v, _ = directions(seed=2)
-    for name, values in (("plane", l - n * dot(n, l)[:, None]), ("halfway", l + v),
-                         ("offset", n * 0.5 + np.array([2.0, 0, 0])), ("shifted", l - n * 0.5)):
+    n, light, v, _ = directions(seed=2)
+    for name, values in (("plane", light - n * dot(n, light)[:, None]), ("halfway", light + v),
+                         ("offset", n * 0.5 + np.array([2.0, 0, 0])), ("shifted", light - n * 0.5)):
         length = np.linalg.norm(values, axis=1)
         r = rs[name]
         assert np.all(length >= r.len_lo - 1e-9) and np.all(length <= r.len_hi + 1e-9), name
@@ -128,10 +129,10 @@ def test_scalar_domains_against_numpy():
    float lo_bound = max(c, 1e-6);
    float sel = c > 0 ? s : -s;
 """)
-    n, l, _, c = directions(seed=3)
+    n, light, _, c = directions(seed=3)
     s = np.clip(c, 0, 1)
     checks = {"one_minus_c2": 1 - c * c, "sq": c * c, "s": s, "bounded": s * 2 - 1,
-              "ac": np.arccos(np.clip(dot(n, l), -1, 1)), "wide": dot(n, l) * 1.5, "sum_sq": 1 + c * c,
+              "ac": np.arccos(np.clip(dot(n, light), -1, 1)), "wide": dot(n, light) * 1.5, "sum_sq": 1 + c * c,
               "clamped": np.clip(c, -0.25, 0.75), "lo_bound": np.maximum(c, 1e-6), "sel": np.where(c > 0, s, -s)}
     for name, values in checks.items():
         assert inside(values, rs[name]), name

@@ -12,7 +12,7 @@ import fxtool
 from fxtool.back.glsl import emit_pass
 from fxtool.cli import main
 from fxtool.proc.reflect import effect_to_dict, fixed_function
-from gl_util import draw, gl_ctx, quad  # noqa: F401 (gl_ctx: a fixture)
+from gl_util import draw, quad
 from helpers import CORPUS, corpus_defines
 
 

@@ -8,7 +8,7 @@ import pytest
 import fxtool
 from fxtool.back.glsl import emit_pass
 
-from gl_util import draw, gl_ctx, quad  # noqa: F401  (gl_ctx is a fixture)
+from gl_util import draw, quad
 from helpers import pass_effect_text
 
 # (id, globals, pixel shader body, expected float4); the shader runs on a constant-uniform full-screen quad

@@ -11,7 +11,7 @@ import pytest
 import fxtool
 from fxtool.back.glsl import emit_effect, emit_pass
 
-from gl_util import draw, gl_ctx, pixel_centres_ndc, quad  # noqa: F401  (gl_ctx is a fixture)
+from gl_util import draw, pixel_centres_ndc, quad
 from helpers import SAMPLES as _SAMPLES
 from helpers import pass_effect_text as _effect_text
 
@@ -197,12 +197,12 @@ def test_part3_diffuse_lit_quad(gl_ctx):
 
 
 # --------------------------------------------------------------------------- Oren-Nayar at known angles
-def _oren_nayar_angles(n, l, v, sigma):
+def _oren_nayar_angles(n, light, v, sigma):
     """The qualitative 1994 model in angle form (docs/design.md), float64: cos(theta_i) (A + B max(0, cos(dphi))
     sin(alpha) tan(beta)); an independent formulation of the seed's vector rewrite."""
-    theta_i = np.arccos(np.clip(np.sum(n * l, -1), -1, 1))
+    theta_i = np.arccos(np.clip(np.sum(n * light, -1), -1, 1))
     theta_r = np.arccos(np.clip(np.sum(n * v, -1), -1, 1))
-    lp = l - np.sum(n * l, -1, keepdims=True) * n
+    lp = light - np.sum(n * light, -1, keepdims=True) * n
     vp = v - np.sum(n * v, -1, keepdims=True) * n
     cos_dphi = np.sum(lp * vp, -1) / (np.linalg.norm(lp, axis=-1) * np.linalg.norm(vp, axis=-1))
     s2 = sigma * sigma
@@ -251,7 +251,8 @@ sampler2D clamp_sampler = sampler_state { Texture = <ramp_map>; MinFilter = Poin
    AddressU = Clamp; AddressV = Clamp; };
 float u_offset = 0;
 struct vs_out { float4 pos_clip : POSITION; float2 uv_texture : TEXCOORD0; };
-vs_out vs_main(float4 pos : POSITION, float2 uv : TEXCOORD0) { vs_out o; o.pos_clip = pos; o.uv_texture = uv; return o; }
+vs_out vs_main(float4 pos : POSITION, float2 uv : TEXCOORD0)
+{ vs_out o; o.pos_clip = pos; o.uv_texture = uv; return o; }
 float4 ps_wrap(float2 uv : TEXCOORD0) : COLOR { return tex2D(wrap_sampler, uv + float2(u_offset, 0)); }
 float4 ps_clamp(float2 uv : TEXCOORD0) : COLOR { return tex2D(clamp_sampler, uv + float2(u_offset, 0)); }
 technique wrap { pass p0 { VertexShader = compile vs_2_0 vs_main(); PixelShader = compile ps_2_0 ps_wrap(); } }

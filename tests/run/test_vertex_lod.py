@@ -10,7 +10,7 @@ import pytest
 
 import fxtool
 from fxtool.back.glsl import emit_pass
-from gl_util import draw, gl_ctx, quad  # noqa: F401 (gl_ctx: a fixture)
+from gl_util import draw, quad
 
 GLSLANG = shutil.which("glslangValidator")
 LOD_FX = """

@@ -20,7 +20,8 @@ float4 ps_main(float2 uv : TEXCOORD0) : COLOR
    return tint;
 #endif
 }
-technique Ocean_hi { pass p0 { PixelShader = compile ps_2_0 ps_main(); } pass p1 { PixelShader = compile ps_2_0 ps_main(); } }
+technique Ocean_hi { pass p0 { PixelShader = compile ps_2_0 ps_main(); }
+                     pass p1 { PixelShader = compile ps_2_0 ps_main(); } }
 technique Other { pass p0 { PixelShader = compile ps_2_0 ps_main(); } }
 """
 
@@ -64,8 +65,8 @@ def test_plan_merges_never_mentioned_defines_and_counts_exactly(tmp_path):
 
 
 def test_a_define_mentioned_only_by_an_include_is_kept(tmp_path):
-    m = write_scene(tmp_path, BASE.replace("SHADOWS = [", "SHADOWS_X = [").replace("SHADOWS = \"0\"", "SHADOWS_X = \"0\""),
-                    header="#define FOG_SCALE 2\n#ifdef SHADOWS_X\n#endif\n")
+    manifest = BASE.replace("SHADOWS = [", "SHADOWS_X = [").replace("SHADOWS = \"0\"", "SHADOWS_X = \"0\"")
+    m = write_scene(tmp_path, manifest, header="#define FOG_SCALE 2\n#ifdef SHADOWS_X\n#endif\n")
     p = plan(load(str(m)))
     assert len(p.variants) == 3  # FOG x SHADOWS_X, minus the excluded one
 

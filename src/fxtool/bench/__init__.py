@@ -1,1 +1,1 @@
-"""Benchmarks (`fxtool bench`) and adversarial stress tests (`fxtool stress`) of shader entries run on the NumPy and GL backends."""
+"""Benchmarks (`fxtool bench`) and adversarial stress tests (`fxtool stress`) of shader entries, NumPy and GL."""

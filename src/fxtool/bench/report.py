@@ -50,7 +50,8 @@ def _short(v):
 
 def markdown_table(result: dict) -> str:
     """The same table as GitHub markdown (for docs/bench.md and the README)."""
-    lines = ["| backend | entry | ns/sample | speed vs reference | max abs | max rel | p99.9 abs | ULP median | ULP max | NaN | Inf |",
+    lines = ["| backend | entry | ns/sample | speed vs reference | max abs | max rel | p99.9 abs "
+             "| ULP median | ULP max | NaN | Inf |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in result["results"]:
         e = r["errors"]
@@ -103,7 +104,8 @@ def plot(result: dict, path: str) -> None:
                    label=f"{backend}: vs {result['reference']} (float64)")
         if other:
             ax.scatter([r["time_per_sample_s"] * 1e9 for r in other], [r["errors"]["max_abs"] for r in other],
-                       marker=m, s=45, facecolors="none", edgecolors=c, label=f"{backend}: other models, vs own exact form")
+                       marker=m, s=45, facecolors="none", edgecolors=c,
+                       label=f"{backend}: other models, vs own exact form")
         for r in rows:
             ref = "" if r["reference"] == result["reference"] else f" (vs {r['reference']})"
             ax.annotate(f"{r['entry']}{ref}", (r["time_per_sample_s"] * 1e9, r["errors"]["max_abs"]),

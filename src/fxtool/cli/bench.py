@@ -43,7 +43,8 @@ def run(args) -> int:
     if args.runs:
         spec.runs = max(1, args.runs)
     effect = fxtool.load(spec.effect, defines={**spec.defines, **defines_of(args)}, include_dirs=args.include_dirs)
-    fns = [find_entry(effect, v.entry) for v in spec.variants] + [find_entry(effect, v.reference) for v in spec.variants]
+    fns = [find_entry(effect, v.entry) for v in spec.variants]
+    fns += [find_entry(effect, v.reference) for v in spec.variants]
     ports = entry_inputs(fns[0])
     sweep = bind_sweep(effect, fns, spec.uniforms)
     backends = ("numpy", "gl") if args.backend == "all" else (args.backend,)

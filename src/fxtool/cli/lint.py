@@ -1,4 +1,4 @@
-"""`fxtool lint`: lint effect files and folders; formats, selection, fixes, exit codes 0 clean / 1 findings / 2 errors."""
+"""`fxtool lint`: lint effect files and folders; formats, selection, fixes, exit 0 clean / 1 findings / 2 errors."""
 from __future__ import annotations
 
 import os

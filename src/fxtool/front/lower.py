@@ -17,7 +17,8 @@ from ..proc.constfold import cast_scalar as _cast_literal, const_value, dword_va
 from ..proc.profiles import profile_error
 from ..proc.reach import first_reachable
 from ..proc.select import select_choice
-from ..ir.types import (BOOL, ERROR, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, StructField, StructType, TextureType, Type, parse_builtin, promote, vector)
+from ..ir.types import (BOOL, ERROR, INT, STRING, UINT, VOID, ArrayType, NumericType, SamplerType, StructField,
+                        StructType, TextureType, Type, parse_builtin, promote, vector)
 
 
 VS_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_3_sw", "vs_4_0", "vs_4_0_level_9_1",
@@ -482,7 +483,8 @@ class Lowerer:
                            [(prev.span, "first defined here")])
             target = prev
             if body_node is not None:
-                prev.params, prev.span, prev.return_semantic = fn.params, fn.span, fn.return_semantic or prev.return_semantic
+                prev.params, prev.span = fn.params, fn.span
+                prev.return_semantic = fn.return_semantic or prev.return_semantic
         else:
             overloads.append(fn)
             self.effect.functions.append(fn)
@@ -503,7 +505,8 @@ class Lowerer:
         storage = frozenset(m for m in mods if m in ("uniform", "const"))
         var = N.Variable(str(name_tok), ty, "param", self.span(name_tok), storage, direction=direction)
         var.semantic = self.semantic_of([x for x in tail if isinstance(x, Tree) and x.data != "expr"])
-        default = [x for x in tail if x is not None and not (isinstance(x, Tree) and x.data in ("semantic", "register", "packoffset"))]
+        default = [x for x in tail if x is not None
+                   and not (isinstance(x, Tree) and x.data in ("semantic", "register", "packoffset"))]
         if default:
             var.init = self.convert(self.expr(default[-1]), ty)
         var.interpolation = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
@@ -791,7 +794,8 @@ class Lowerer:
             name_tok, dims, *rest = d.children
             ty = self.array_type(base, dims, sized_by_initializer=True)
             var = N.Variable(str(name_tok), ty, "local", self.span(name_tok), frozenset(mods))
-            init = [r for r in rest if r is not None and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
+            init = [r for r in rest if r is not None
+                    and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
             if init:
                 var.init = self.initializer(init[-1], ty)
                 var.type = _sized(ty, var.init)
@@ -871,7 +875,8 @@ class Lowerer:
     # ------------------------------------------------------------------ techniques and states
     def top_technique(self, t: Tree):
         ch = [c for c in t.children[1:]]
-        name = next((str(c) for c in ch if isinstance(c, Token) and c.type == "IDENT"), f"technique{len(self.effect.techniques)}")
+        name = next((str(c) for c in ch if isinstance(c, Token) and c.type == "IDENT"),
+                    f"technique{len(self.effect.techniques)}")
         if str(t.children[0]) in ("technique10", "technique11"):
             self.warn("W0005", f"{t.children[0]} '{name}' skipped: Direct3D 10/11 techniques are not built for "
                                "DX9", self.span(t.children[0]))
@@ -1091,7 +1096,8 @@ class Lowerer:
     # ------------------------------------------------------------------ expressions
     def bad(self, sp: Span, *parts) -> N.Expr:
         """The expression of an error: type ERROR (no follow-on errors), keeping the operands that lowered."""
-        return N.Invalid(ERROR, sp, [p for p in parts if p is not None and not (isinstance(p, N.Invalid) and not p.parts)])
+        return N.Invalid(ERROR, sp,
+                         [p for p in parts if p is not None and not (isinstance(p, N.Invalid) and not p.parts)])
 
     def expr(self, t) -> N.Expr:
         if isinstance(t, Token):
@@ -1320,7 +1326,8 @@ class Lowerer:
                     and value.type.components > target.type.components:
                 value = self.convert(value, NumericType(value.type.base, target.type.rows, target.type.cols))
             value = self.convert(value, target.type if not isinstance(target.type, NumericType)
-                                 else target.type.with_base(value.type.base) if isinstance(value.type, NumericType) else target.type)
+                                 else target.type.with_base(value.type.base) if isinstance(value.type, NumericType)
+                                 else target.type)
             return N.Assign(target.type, sp, op, target, value)
         return N.Assign(target.type, sp, op, target, self.convert(value, target.type))
 
@@ -1389,7 +1396,8 @@ class Lowerer:
         while True:
             if isinstance(root, N.Swizzle):
                 if len(set(root.indices)) != len(root.indices):
-                    self.error(E_LVALUE, f"swizzle '.{root.text}' repeats a component and cannot be assigned", root.span)
+                    self.error(E_LVALUE, f"swizzle '.{root.text}' repeats a component and cannot be assigned",
+                               root.span)
                     return False
                 root = root.base
             elif isinstance(root, N.MatrixSwizzle):

@@ -15,7 +15,8 @@ _PARSER = None
 
 
 def grammar_text() -> str:
-    """fx.lark, the package data of fxtool.grammars (the top-level grammars/ folder; src/fxtool/grammars links to it)."""
+    """fx.lark, the package data of fxtool.grammars (the top-level grammars/ folder; src/fxtool/grammars links
+    to it)."""
     from importlib.resources import files
     return files("fxtool.grammars").joinpath("fx.lark").read_text(encoding="utf-8")
 
@@ -389,7 +390,8 @@ def _parse_text(pre, text: str):
         if ch.startswith("/") and text.startswith("/*", e.pos_in_stream):
             what = "unterminated comment"
         msg = what or f"syntax error: unexpected character {ch!r}"
-        raise _Failed(error(E_LEXICAL, msg, pre.span(e.line, e.column, e.line, e.column + 1)), e.pos_in_stream) from None
+        raise _Failed(error(E_LEXICAL, msg, pre.span(e.line, e.column, e.line, e.column + 1)),
+                      e.pos_in_stream) from None
     except UnexpectedEOF:
         raise _Failed(error("E0001", "syntax error: unexpected end of input", _end_span(pre)),
                       max(0, len(text.rstrip()) - 1)) from None

@@ -46,7 +46,8 @@ class FxPreprocessor(Preprocessor):
 
         def make(typ, value, ln, col):
             tok = LexToken()
-            tok.type, tok.value, tok.lineno, tok.lexpos, tok.source = typ, value, _Pos(ln, col), starts[ln - 1] + col - 1, abssource
+            tok.type, tok.value, tok.source = typ, value, abssource
+            tok.lineno, tok.lexpos = _Pos(ln, col), starts[ln - 1] + col - 1
             return tok
 
         n = len(lines)

@@ -1,4 +1,4 @@
-"""C preprocessor front for effect files: runs pcpp and maps every position of its output back to the original file, line and column."""
+"""C preprocessor front for effect files: runs pcpp, maps every position of its output back to file, line, column."""
 from __future__ import annotations
 
 import bisect
@@ -386,10 +386,12 @@ class _Run:
         """(real path, name as shown) of an include, or None after recording a diagnostic."""
         rel = name.replace("\\", "/")
         if not rel or "\x00" in rel:
-            self.error(E_PREPROCESSOR, "empty #include file name" if not rel else "NUL byte in #include file name", *where)
+            self.error(E_PREPROCESSOR, "empty #include file name" if not rel else "NUL byte in #include file name",
+                       *where)
             return None
         if os.path.isabs(rel) or _WIN_DRIVE.match(rel):
-            self.error("E0105", f"include path '{name}' is absolute; only paths inside the include folders are allowed", *where)
+            self.error("E0105", f"include path '{name}' is absolute; only paths inside the include folders are "
+                       "allowed", *where)
             return None
         here = self.dirs[self.index.get(includer_key, self.main)]
         candidates = self.idirs + [here] if angled else [here] + self.idirs

@@ -104,7 +104,7 @@ class Variable:
     type: Type
     kind: VariableKind
     span: Span
-    storage: frozenset[str] = frozenset()  # "static", "uniform", "extern", "shared", "const", "volatile", "row_major", ...
+    storage: frozenset[str] = frozenset()  # "static", "uniform", "extern", "shared", "const", "row_major", ...
     semantic: Optional[Semantic] = None
     register: Optional[str] = None
     annotations: list[Annotation] = field(default_factory=list)

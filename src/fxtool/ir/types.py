@@ -121,7 +121,8 @@ class SamplerType(Type):
 
     @property
     def dim(self) -> str:
-        return {"sampler": "2D", "sampler1D": "1D", "sampler2D": "2D", "sampler3D": "3D", "samplerCUBE": "CUBE"}[self.kind]
+        dims = {"sampler": "2D", "sampler1D": "1D", "sampler2D": "2D", "sampler3D": "3D", "samplerCUBE": "CUBE"}
+        return dims[self.kind]
 
     @property
     def hlsl(self) -> str:

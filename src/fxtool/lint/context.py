@@ -284,7 +284,8 @@ class Context:
             if sp.file != self.filename or sp.end_line != sp.line or sp.end_col - sp.col != len(old):
                 return None
             # the edit must replace the name as written (not, say, a macro that expands to it)
-            if lines is None or not (1 <= sp.line <= len(lines)) or lines[sp.line - 1][sp.col - 1:sp.end_col - 1] != old:
+            if (lines is None or not (1 <= sp.line <= len(lines))
+                    or lines[sp.line - 1][sp.col - 1:sp.end_col - 1] != old):
                 return None
             edits.append((sp, new))
         return Fix(message, edits)

@@ -1,1 +1,1 @@
-"""Analyses and model-to-model passes shared by every consumer: reachability per pass, constant folding, value ranges, spaces."""
+"""Analyses and model-to-model passes shared by every consumer: reachability, constant folding, value ranges, spaces."""

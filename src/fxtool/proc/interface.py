@@ -1,4 +1,4 @@
-"""An entry point's interface: its parameters and return value flattened into semantic slots, and its uniform parameters.
+"""An entry point's interface: parameters and return value flattened into semantic slots, and its uniform parameters.
 
 The one flattener used by both backends, lint's stage linkage and bench. Struct types are flattened field by field
 (nested structs too); the semantic of a leaf is the field's, parameter's or return value's, with its meaning at

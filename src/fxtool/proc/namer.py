@@ -1,4 +1,4 @@
-"""Identifier naming for the backends: HLSL names are kept unless the target reserves them, else renamed deterministically.
+"""Backend identifier naming: HLSL names are kept unless the target reserves them, else renamed deterministically.
 
 One algorithm for every target; what differs is the target's table (`RULES`): its reserved words, the prefixes
 kept for generated names, and whether every name must be distinct. GLSL overloads functions and scopes locals,

@@ -157,7 +157,8 @@ def default_uniforms(effect, mesh="sphere", width=256, height=256):
 
 
 def default_textures(effect, size=64):
-    """A checkerboard for every 2D/3D sampler (its first row for 1D), coloured faces for cube samplers (by sampler name)."""
+    """A checkerboard for every 2D/3D sampler (its first row for 1D), coloured faces for cube samplers, by sampler
+    name."""
     from ..ir.types import SamplerType
     out = {}
     yy, xx = np.mgrid[0:size, 0:size]

@@ -417,7 +417,8 @@ def _assemble(plan: Plan, units, cache: C.Cache, opts: Options, diags) -> Outcom
 
 def _record(m, job: Job, task: Task, technique, pass_, target, po) -> dict:
     key = C.key("output", job.effect, task.folder, technique, pass_, target)[:16]
-    return {"effect": job.effect, "defines": task.shown, "uniforms": task.uniforms, "variant": task.folder.rsplit("/", 1)[-1],
+    return {"effect": job.effect, "defines": task.shown, "uniforms": task.uniforms,
+            "variant": task.folder.rsplit("/", 1)[-1],
             "technique": technique, "pass": pass_, "target": target, "files": [], "key": key, "same_as": None,
             "cached": False, "ops_before": po.ops_before if po else None, "ops_after": po.ops_after if po else None,
             "content": po.content if po else None}

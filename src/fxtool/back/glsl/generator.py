@@ -282,7 +282,8 @@ class GlslGenerator:
                                  "texture": g.texture.name if g.texture is not None else None,
                                  "states": {s.name: _state_value(s.value) for s in g.states
                                             if s.key != "texture"}})
-        attributes = [{"semantic": s.semantic, "name": vs_writer.attr_name(s), "type": vs_writer.gtype(vs_writer.attr_type(s), s.span),
+        attributes = [{"semantic": s.semantic, "name": vs_writer.attr_name(s),
+                       "type": vs_writer.gtype(vs_writer.attr_type(s), s.span),
                        "hlsl_type": str(s.type), "location": i} for i, s in enumerate(vs_writer.attributes)]
         varyings = [{"semantic": s.semantic, "name": "v_" + s.semantic, "type": vs_writer.gtype(s.type, s.span),
                      "hlsl_type": str(s.type)} for s in self.varyings]

@@ -493,7 +493,8 @@ class NumpyGenerator:
         out += body
         out += ["", "",
                 "def shader(inputs, uniforms=None, textures=None, n=None, quads=False, block=None):",
-                "    \"\"\"Run the entry point over a batch: inputs by semantic, uniforms by name, textures by sampler.",
+                "    \"\"\"Run the entry point over a batch: inputs by semantic, uniforms by name, "
+                "textures by sampler.",
                 "    quads=True: every 4 lanes are a 2x2 pixel quad (x, y), (x+1, y), (x, y+1), (x+1, y+1), which",
                 "    gives ddx/ddy/fwidth their screen-space meaning; otherwise they are 0. The lanes run in blocks",
                 "    of `block` lanes (default runtime.BLOCK_LANES) so that temporaries stay in cache.\"\"\"",
@@ -1041,7 +1042,8 @@ class NumpyFunctionWriter:
         if isinstance(v.type, TextureType):
             raise error(E_UNSUPPORTED, "textures are read through samplers", e.span)
         name = self.name_of(v)
-        if isinstance(v.type, ArrayType) and v.kind == "global" and v.is_uniform and isinstance(v.type.elem, NumericType):
+        if (isinstance(v.type, ArrayType) and v.kind == "global" and v.is_uniform
+                and isinstance(v.type.elem, NumericType)):
             return f"list({name})"  # a uniform ndarray used as a whole array value
         return name
 

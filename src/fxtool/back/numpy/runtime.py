@@ -1,9 +1,9 @@
-"""Runtime helpers for generated NumPy shader modules: HLSL semantics (mul, fmod, round, saturate...), binding, sampling.
+"""Runtime helpers for generated NumPy modules: HLSL semantics (mul, fmod, round, saturate...), binding, sampling.
 
 Representation (components first, docs/numpy.md): a vector is (n, lanes), a matrix (rows, cols, lanes), a
 scalar (lanes,); a value that is the same for every lane has a lane axis of 1 (a scalar may be 0-d), so it
-broadcasts. `v[0]` is a contiguous row, and a scalar broadcasts against a vector as it is. min/max/clamp/saturate follow the D3D10+
-IEEE 754-2008 rules: a NaN operand yields the other operand, saturate(NaN) = 0.
+broadcasts. `v[0]` is a contiguous row, and a scalar broadcasts against a vector as it is. min/max/clamp/saturate
+follow the D3D10+ IEEE 754-2008 rules: a NaN operand yields the other operand, saturate(NaN) = 0.
 """
 from __future__ import annotations
 
@@ -884,7 +884,8 @@ def sample(tex, coords, state, dtype):
             idx.append(ix)
             if ins is not None:
                 inside = ins if inside is None else inside & ins
-        texel = tex[tuple(reversed(idx))] if len(spatial) == d else tex[(0,) * (len(spatial) - d) + tuple(reversed(idx))]
+        at = tuple(reversed(idx))
+        texel = tex[at] if len(spatial) == d else tex[(0,) * (len(spatial) - d) + at]
         if inside is not None:
             texel = np.where(inside[:, None], texel, border)
         out += np.asarray(weight)[..., None] * texel if np.ndim(weight) else weight * texel

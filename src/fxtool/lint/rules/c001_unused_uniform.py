@@ -2,7 +2,8 @@
 
 ## What it does
 Reports uniform globals that no function, initializer, sampler state, shader binding or pass state refers
-to; a texture bound only to unused samplers is unused too. Files without techniques (`.fxh` libraries) are not checked: their users are elsewhere.
+to; a texture bound only to unused samplers is unused too. Files without techniques (`.fxh` libraries) are not
+checked: their users are elsewhere.
 
 ## Why is this bad?
 The application keeps setting a parameter that does nothing; usually it was meant to be used (a typo picked

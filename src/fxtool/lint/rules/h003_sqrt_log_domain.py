@@ -29,5 +29,6 @@ def check(ctx):
     for h in ctx.ranges.hazards:
         if h.kind in ("sqrt", "rsqrt", "log"):
             bad = "negative" if h.kind == "sqrt" else "<= 0"
-            yield ctx.hazard_diag("H003", f"{h.node.name} of '{expr_text(h.operand)}' whose range {h.range} can be {bad}",
+            yield ctx.hazard_diag("H003",
+                                  f"{h.node.name} of '{expr_text(h.operand)}' whose range {h.range} can be {bad}",
                                   h, h.node.span)
