@@ -113,10 +113,10 @@ def test_a_fresh_process_freezes_its_start_up_and_collects_again_afterwards(tmp_
             "    print(plain, gc.isenabled(), gc.get_freeze_count(), seen, file=sys.stderr)\n"
             "    gc.disable()\n"
             "    fresh = c.main(['reflect', sys.argv[1]], fresh_process=True)\n"
-            "print(fresh, gc.isenabled(), seen[0], seen[1][0], seen[1][1] > 20000, file=sys.stderr)\n")
+            "print(fresh, gc.isenabled(), seen[0], seen[1][0], seen[1][1] > 10000, file=sys.stderr)\n")
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
     r = subprocess.run([sys.executable, "-c", code, str(sample)], capture_output=True, text=True, env=env,
                        cwd=tmp_path, timeout=120)
     lines = r.stderr.strip().splitlines()
     assert lines[-2] == "0 True 0 []", r.stderr  # a plain call: collection on, nothing frozen, no start-up step
-    assert lines[-1] == "0 True False True True", r.stderr  # off during start-up, on after it, >20k frozen
+    assert lines[-1] == "0 True False True True", r.stderr  # off during start-up, on after it, >10k frozen

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 from typing import Optional
 
-from .fx_parser import Token, Tree
+from .lalr import Token, Tree
 
 from ..diagnostics import W_LEGACY_FOR_SCOPE, W_TRUNCATION, Diagnostic, FxError, Span
 from ..ir import intrinsics, states

@@ -76,14 +76,13 @@ class _TooDeep(Exception):
 
 
 def get_parser():
-    """The LALR parser: the standalone module generated from grammars/fx.lark (tools/gen_parser.py), so a cold start
-    neither imports lark nor builds or unpickles a parser."""
+    """The LALR parser: front/lalr.py running the tables generated from grammars/fx.lark (tools/gen_parser.py), so
+    a cold start neither imports lark nor builds a Lark parser."""
     global _PARSER
     if _PARSER is None:
-        from .fx_parser import Lark_StandAlone
-        parser = Lark_StandAlone(postlex=TypeNames())
-        share_root_scanner(parser.parser.lexer.lexer)
-        _PARSER = parser
+        from . import fx_parser
+        from .lalr import Parser
+        _PARSER = Parser(fx_parser, TypeNames())
     return _PARSER
 
 
@@ -92,135 +91,6 @@ def build_lark_parser():
     from lark import Lark
     return Lark(grammar_text(), parser="lalr", lexer="contextual", postlex=TypeNames(),
                 propagate_positions=True, maybe_placeholders=True, start="start")
-
-
-class _KeywordRetype:
-    """A state's keyword callback without a regex: the keyword strings it may turn an identifier into."""
-    __slots__ = ("types",)
-
-    def __init__(self, types: dict):
-        self.types = types
-
-    def __call__(self, tok):
-        t = self.types.get(tok.value)
-        if t is not None:
-            tok.type = t
-        return tok
-
-
-def share_root_scanner(ctx) -> None:
-    """Let the contextual lexer's per-state lexers match with the root lexer's one compiled regex.
-
-    Lark's contextual lexer compiles one alternation regex per parser state on first use (dozens for a typical
-    effect, most of a cold parse). A regex alternation takes the first alternative that matches, and a state's
-    alternatives are the root's restricted to the terminals the state accepts, in the same order, plus keywords
-    the root folds into a terminal the state lacks (`=` into ASSIGN_OP). So when the root matches terminal T, the
-    state has T, and none of those extra keywords before T starts the text there, the state's own regex would
-    have found the same match. Otherwise the state falls back to its own regex (built lazily, as Lark does).
-    States this cannot cover (flagged or regex extras, user callbacks) keep Lark's own matching. Each state's
-    lexer is set up on its first match: a parse meets a fraction of the ~150 states, and a cold start pays for
-    each one it sets up."""
-    from .fx_parser import PatternStr
-    root = ctx.root_lexer
-    root_scanner = root.scanner  # compiles the root regex, sets root.callback
-    # keyword folding computed once on the root: terminal -> the keyword terminals it may become
-    folds = {name: cb.scanner.terminals for name, cb in root.callback.items() if hasattr(cb, "scanner")}
-    if len(folds) != len(root.callback):
-        return  # a callback other than keyword folding: keep Lark's matching everywhere
-    seen = set()
-    for lexer in ctx.lexers.values():
-        if id(lexer) in seen or lexer.user_callbacks:
-            continue
-        seen.add(id(lexer))
-        lexer.match = _first_match(lexer, root_scanner, folds, PatternStr)
-
-
-def _first_match(lexer, root_scanner, folds, PatternStr):
-    def first(text, pos):
-        del lexer.match  # back to Lark's own matching, unless _share installs the shared one
-        _share(lexer, root_scanner, folds, PatternStr)
-        return lexer.match(text, pos)
-    return first
-
-
-def _share(lexer, root_scanner, folds, PatternStr) -> None:
-    """Install the shared match on one state's lexer, where it gives that state's matches."""
-    root_types = root_scanner.allowed_types
-    names = {t.name for t in lexer.terminals}
-    callback, embedded = {}, set()
-    for re_name, keywords in folds.items():
-        if re_name not in names:
-            continue
-        kept = [k for k in keywords if k.name in names]
-        if any(not isinstance(k.pattern, PatternStr) or k.pattern.flags for k in kept):
-            return
-        if kept:
-            callback[re_name] = _KeywordRetype({k.pattern.value: k.name for k in kept})
-            embedded.update(k.name for k in kept)
-    scan = [t for t in lexer.terminals if t.name not in embedded]  # the state's alternatives, in order
-    extras = [t for t in scan if t.name not in root_types]
-    if any(not isinstance(t.pattern, PatternStr) or t.pattern.flags for t in extras):
-        return
-    before, shadows = {}, []  # terminal -> the extra keyword strings ahead of it in the state's order
-    for t in scan:
-        if t.name in root_types:
-            before[t.name] = tuple(shadows)
-        else:
-            shadows.append(t.pattern.value)
-    # the state's alternatives in order: (name, the string) for plain strings, (name, None) for regexes
-    order = tuple((t.name, t.pattern.value if isinstance(t.pattern, PatternStr) and not t.pattern.flags else None)
-                  for t in scan)
-    lexer.callback = callback
-    lexer.match = _shared_match(root_scanner, before, order, lexer)
-
-
-def _root_regexes(root_scanner) -> tuple:
-    """The root's order of alternatives (name -> rank), and each regex alternative alone, compiled on first use
-    (one small regex, shared by every state, where the state's own alternation would be compiled per state)."""
-    cached = getattr(root_scanner, "_fxtool_single", None)
-    if cached is None:
-        rank = {t.name: i for i, t in enumerate(root_scanner.terminals)}
-        defs = {t.name: t for t in root_scanner.terminals}
-        compiled = {}
-
-        def single(name):
-            r = compiled.get(name)
-            if r is None:
-                r = compiled[name] = re.compile(defs[name].pattern.to_regexp(), root_scanner.g_regex_flags)
-            return r
-        cached = root_scanner._fxtool_single = (rank, single)
-    return cached
-
-
-def _shared_match(root_scanner, before, order, lexer):
-    root_match = root_scanner.match
-    rank, single = _root_regexes(root_scanner)
-
-    def match(text, pos):
-        res = root_match(text, pos)
-        if res is None:
-            return lexer.scanner.match(text, pos)
-        ahead = before.get(res[1])
-        if ahead is not None and not any(text.text.startswith(s, pos, text.end) for s in ahead):
-            return res
-        # The root matched T, which the state lacks or an extra keyword shadows. The state's first alternative
-        # that matches here is its match (a regex alternation takes the first alternative that matches, and
-        # an alternative's match is its own regex's): strings are tested directly; a regex of the root's ahead
-        # of T does not match (the root took the first that does); T matches as the root found; a regex after
-        # T is tried alone.
-        t_rank = rank[res[1]]
-        for name, string in order:
-            if string is not None:
-                if text.text.startswith(string, pos, text.end):
-                    return string, name
-            elif name == res[1]:
-                return res
-            elif rank[name] > t_rank:
-                m = single(name).match(text.text, pos, text.end)
-                if m:
-                    return m.group(0), name
-        return lexer.scanner.match(text, pos)  # the state's own regex (building it also resets its callbacks)
-    return match
 
 
 def _describe(tok) -> str:
@@ -362,7 +232,7 @@ def _declarations(text: str) -> list:
 
 
 def _parse_text(pre, text: str):
-    from .fx_parser import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+    from .lalr import UnexpectedCharacters, UnexpectedToken
     parser = get_parser()
     try:
         return parser.parse(text)
@@ -392,11 +262,6 @@ def _parse_text(pre, text: str):
         msg = what or f"syntax error: unexpected character {ch!r}"
         raise _Failed(error(E_LEXICAL, msg, pre.span(e.line, e.column, e.line, e.column + 1)),
                       e.pos_in_stream) from None
-    except UnexpectedEOF:
-        raise _Failed(error("E0001", "syntax error: unexpected end of input", _end_span(pre)),
-                      max(0, len(text.rstrip()) - 1)) from None
-    except UnexpectedInput as e:  # pragma: no cover - other lark errors
-        raise _Failed(error("E0001", f"syntax error: {e}", _end_span(pre)), len(text)) from None
 
 
 _DECL_START = re.compile(r"(?:^|[;{}(,]|\b(?:static|const|uniform|extern|in|out|inout))\s*([A-Za-z_]\w*)\s+$")
