@@ -88,7 +88,8 @@ def test_every_state_lexer_matches_as_larks_own(lark_parser):
     p = parser.get_parser()
     ctx = lark_parser.parser.lexer.lexer
     effect = next(t for f, t in _texts() if f.endswith("oren_nayar.fx"))
-    text = effect + "\n= == += <= << <<= < > >= >> >>= - -- -= + ++ ! != ~ & && | || ^ * / % ? : ; , . ( ) [ ] { } -1 +.5 "
+    text = effect + ("\n= == += <= << <<= < > >= >> >>= - -- -= + ++ ! != ~ & && | || ^ * / % ? : ; , . ( ) [ ] { } "
+                     "-1 +.5 ")
     sl = TextSlice(text, 0, len(text))
     offsets = [*range(0, len(effect), 3), *range(len(effect), len(text))]
     # the two parsers number their states differently: a state's lexer is known by the terminals it accepts

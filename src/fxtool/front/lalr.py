@@ -64,7 +64,8 @@ class UnexpectedToken(UnexpectedInput):
         self.expected = expected
 
     def __str__(self):
-        return f"Unexpected token {self.token!r} at line {self.line}, column {self.column}.\n" + _expected(self.expected)
+        where = f"Unexpected token {self.token!r} at line {self.line}, column {self.column}.\n"
+        return where + _expected(self.expected)
 
 
 def _expected(names) -> str:
