@@ -24,7 +24,7 @@ sys.path.insert(0, str(REPO / "benchmarks"))
 
 import fxtool  # noqa: E402
 from fxtool.front import parser, preprocess  # noqa: E402
-from synth import effect_of_lines  # noqa: E402
+from synth import effect_of_lines, macro_heavy_source  # noqa: E402
 
 
 def median_time(fn, runs: int) -> float:
@@ -60,6 +60,10 @@ def warm(args) -> None:
     print(f"  fxtool front end (all stages)  {t_front * 1e3:8.0f} ms  {n / t_front:8.0f} lines/s")
     print(f"  ratio front end / bare parse:  {t_front / t_bare:.2f}x (GC on baseline), "
           f"{t_front / t_bare_nogc:.2f}x (GC off baseline)   target <= 2x")
+    # the preprocessor's cost per line stays flat with file size (a macro on many lines, as tests/front/test_preprocess)
+    per_line = {k: median_time(lambda k=k, s=macro_heavy_source(k): preprocess.preprocess(s, "big.fx"), args.runs) / k
+                for k in (2500, 20000)}
+    print(f"  preprocess per line, 20000 against 2500 lines: {per_line[20000] / per_line[2500]:.2f}x   target ~1x")
 
 
 def strip_effect(src: str) -> str:

@@ -20,3 +20,21 @@ float3 shade_{i}(float3 normal_world, float3 view_world, float k)
 
 def effect_of_lines(n_lines: int) -> str:
     return generated_effect(max(1, n_lines // 10))
+
+
+def macro_heavy_source(n_lines: int) -> str:
+    """A function every 10 lines, a function-like macro on many lines and an #if block: preprocessor load."""
+    lines = ["#define SCALE 2.0", "#define MUL(a, b) ((a) * (b))", "#define USE_FOG 1"]
+    for i in range(n_lines):
+        k = i % 10
+        if k == 0:
+            lines.append(f"float4 f{i}(float3 pos_object : POSITION) : COLOR0 {{ // {i}")
+        elif k == 9:
+            lines.append("}")
+        elif k == 5:
+            lines.append(f"    float v{i} = MUL(pos_object.x, SCALE) + 1.0;")
+        elif k == 6:
+            lines.append("#if USE_FOG\n    v = lerp(v, fog, 0.5);\n#endif")
+        else:
+            lines.append(f"    float3 n{i} = normalize(mul(pos_object, (float3x3)object_to_world)) * {i}.0;")
+    return "\n".join(lines) + "\n"

@@ -3,7 +3,6 @@ import builtins
 import os
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -11,6 +10,7 @@ import pytest
 from fxtool.diagnostics import FxError, Span
 from fxtool.front.preprocess import Preprocessed, preprocess
 from helpers import REPO
+from synth import macro_heavy_source
 
 SRC = str(REPO / "src")
 
@@ -408,37 +408,10 @@ def test_gcc_line_marker_is_a_line_directive():
 
 # -- performance -------------------------------------------------------------------------------------
 
-def _macro_heavy_source(n_lines):
-    lines = ["#define SCALE 2.0", "#define MUL(a, b) ((a) * (b))", "#define USE_FOG 1"]
-    for i in range(n_lines):
-        k = i % 10
-        if k == 0:
-            lines.append(f"float4 f{i}(float3 pos_object : POSITION) : COLOR0 {{ // {i}")
-        elif k == 9:
-            lines.append("}")
-        elif k == 5:
-            lines.append(f"    float v{i} = MUL(pos_object.x, SCALE) + 1.0;")
-        elif k == 6:
-            lines.append("#if USE_FOG\n    v = lerp(v, fog, 0.5);\n#endif")
-        else:
-            lines.append(f"    float3 n{i} = normalize(mul(pos_object, (float3x3)object_to_world)) * {i}.0;")
-    return "\n".join(lines) + "\n"
-
-
-def test_large_file_is_linear_and_exact():
-    """A 20 000-line file with macros on many lines: cost per line stays flat from 2 500 lines (a ratio
-    measured in the same run, never a wall-clock bound), and locations stay exact at the end."""
-    def per_line(n):
-        src = _macro_heavy_source(n)
-        best = float("inf")
-        for _ in range(2):
-            start = time.perf_counter()
-            pre = preprocess(src, "big.fx")
-            best = min(best, time.perf_counter() - start)
-        return best / n, src, pre
-
-    small, _, _ = per_line(2500)
-    large, src, pre = per_line(20000)
-    assert large < small * 3, (small, large)
+def test_large_file_keeps_exact_locations():
+    """A 20 000-line file with macros on many lines: locations stay exact at the end (its cost per line against a
+    2 500-line file is measured by benchmarks/bench_frontend.py, not asserted here: tests never time)."""
+    src = macro_heavy_source(20000)
+    pre = preprocess(src, "big.fx")
     line = src.split("\n").index("    float v19995 = MUL(pos_object.x, SCALE) + 1.0;") + 1
     assert pre.locate(*find(pre, "float v19995")) == ("big.fx", line, 5)
