@@ -64,6 +64,9 @@ def warm(args) -> None:
     per_line = {k: median_time(lambda k=k, s=macro_heavy_source(k): preprocess.preprocess(s, "big.fx"), args.runs) / k
                 for k in (2500, 20000)}
     print(f"  preprocess per line, 20000 against 2500 lines: {per_line[20000] / per_line[2500]:.2f}x   target ~1x")
+    fronts = {k: median_time(lambda s=effect_of_lines(k): fxtool.loads(s, "bench.fx"), args.runs) / k
+              for k in (1000, 8000)}
+    print(f"  front end per line, 8000 against 1000 lines: {fronts[8000] / fronts[1000]:.2f}x   target ~1x")
 
 
 def strip_effect(src: str) -> str:

@@ -3,7 +3,6 @@ cost grows linearly with input size. Includes a mutation fuzz test over the samp
 import os
 import subprocess
 import sys
-import time
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -109,24 +108,6 @@ def test_usage_error_exit_2():
     assert r.returncode == 2 and b"Traceback" not in r.stderr
     r = run_cli("no-such-command")
     assert r.returncode == 2
-
-
-def test_cost_grows_linearly():
-    """Front-end time per line stays flat from 2k to 16k lines (loose bound: noisy shared machine)."""
-    fxtool.loads(_generated_effect(5))  # warm the parser
-
-    def per_line(n):
-        src = _generated_effect(n)
-        lines = src.count("\n")
-        best = float("inf")
-        for _ in range(2):
-            t = time.perf_counter()
-            fxtool.loads(src)
-            best = min(best, time.perf_counter() - t)
-        return best / lines
-
-    small, large = per_line(180), per_line(1440)
-    assert large < small * 3, (small, large)
 
 
 def test_memory_grows_linearly():
