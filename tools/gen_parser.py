@@ -68,6 +68,19 @@ def _shared(scan, root_types):
     return before, tuple((t.name, string(t)) for t in scan)
 
 
+def stored_regex(pattern: str) -> tuple:
+    """What re.compile(pattern) hands the regex engine, for lalr.compile_stored (as re._compiler.compile makes it)."""
+    from fxtool.front.lalr import sre_key
+    parsed = re._parser.parse(pattern, 0)
+    groupindex = parsed.state.groupdict
+    indexgroup = [None] * parsed.state.groups
+    for name, i in groupindex.items():
+        indexgroup[i] = name
+    code = tuple(int(c) for c in re._compiler._code(parsed, 0))  # plain ints (re's opcodes are named ints)
+    return (sre_key(), pattern, parsed.state.flags, code, parsed.state.groups - 1, tuple(groupindex.items()),
+            tuple(indexgroup))
+
+
 def tables() -> dict:
     """The literals of fx_parser.py, read off the parser the lark library builds from the grammar."""
     import lark
@@ -78,6 +91,7 @@ def tables() -> dict:
         PropagatePositions,
     )
     sys.path.insert(0, str(REPO / "src"))
+    from fxtool.front.lalr import _alternation as alternation
     from fxtool.front.parser import build_lark_parser
     lp = build_lark_parser()
     front = lp.parser
@@ -127,9 +141,11 @@ def tables() -> dict:
     ignore = root.ignore_types
     if any(name in ignore for _, retype, _ in lexers for name in retype) or ignore & set(root.callback):
         raise SystemExit("gen_parser: an ignored terminal has a callback")
+    root_regex = alternation(tuple(t.name for t in root_scan), terminals)
     return {"LARK_VERSION": lark.__version__, "START": table.start_states["start"], "END": table.end_states["start"],
             "TERMINALS": terminals, "IGNORE": tuple(sorted(ignore)), "NEWLINES": tuple(sorted(root.newline_types)),
             "ROOT": tuple(t.name for t in root_scan), "ROOT_RETYPE": _plain_keywords(root.callback, "root"),
+            "ROOT_SRE": stored_regex(root_regex),
             "LEXERS": tuple(lexers), "STATE_LEXER": tuple(state_lexer), "RULES": tuple(rules),
             "STATES": tuple(states)}
 
@@ -141,6 +157,8 @@ COMMENTS = {
     "NEWLINES": "terminals whose text may hold newlines (line counting)",
     "ROOT": "the root lexer's alternatives in Lark's order (priority, length, name), keywords folded out",
     "ROOT_RETYPE": "the root lexer's keyword folding: terminal -> {keyword text: keyword terminal}",
+    "ROOT_SRE": ("the root lexer's regex as this generator's interpreter compiled it (lalr.compile_stored: used by "
+                 "an interpreter with the same regex engine, compiled again by any other)"),
     "LEXERS": ("each distinct state lexer: (its alternatives in order, its keyword folding, (before, order) for the "
                "shared root match or None)"),
     "STATE_LEXER": "parser state -> its lexer (index into LEXERS)",

@@ -1,7 +1,7 @@
 """Diagnostics as data: source spans, diagnostic records, FxError, and the text renderer used at the CLI edge."""
 from __future__ import annotations
 
-from typing import Iterable, Optional
+from collections.abc import Iterable
 
 from .record import field, record
 
@@ -44,7 +44,7 @@ class Diagnostic:
     span: Span = UNKNOWN_SPAN
     severity: str = "error"  # "error" | "warning" | "note"
     notes: list = field(default_factory=list)  # list[tuple[Span, str]]
-    fix: Optional[Fix] = None
+    fix: Fix | None = None
 
     @property
     def file(self) -> str:
@@ -93,7 +93,7 @@ class SourceCache:
     def add(self, name: str, text: str) -> None:
         self._texts[name] = text.splitlines()
 
-    def line(self, name: str, line: int) -> Optional[str]:
+    def line(self, name: str, line: int) -> str | None:
         lines = self._texts.get(name)
         if lines is None:
             try:
@@ -107,7 +107,7 @@ class SourceCache:
         return None
 
 
-def render(d: Diagnostic, sources: Optional[SourceCache] = None, color: bool = False) -> str:
+def render(d: Diagnostic, sources: SourceCache | None = None, color: bool = False) -> str:
     """`file:line:col: severity[CODE]: message`, then the source line and a caret under the span."""
     sources = sources or SourceCache()
     head = format_short(d)

@@ -111,6 +111,29 @@ def test_every_state_lexer_matches_as_larks_own(lark_parser):
     assert shared, "no state lexer reads the root regex's match"
 
 
+def test_the_stored_root_regex_is_what_re_compiles():
+    """fx_parser.ROOT_SRE, the root lexer's regex program as tools/gen_parser.py's interpreter compiled it: on an
+    interpreter with the same regex engine it is the program re.compile makes (compiled patterns compare their
+    programs), and with another engine the pattern is compiled again."""
+    import re
+
+    from fxtool.front import lalr
+    pattern = lalr._alternation(fx_parser.ROOT, fx_parser.TERMINALS)
+    stored = fx_parser.ROOT_SRE
+    assert stored[1] == pattern
+    if stored[0] == lalr.sre_key():
+        assert lalr.compile_stored(pattern, stored) == re.compile(pattern)
+        assert parser.get_parser()._root == re.compile(pattern)
+    other = ((0, 0, 0, 0), *stored[1:3], (), *stored[4:])  # another engine's key, an empty program
+    assert lalr.compile_stored(pattern, other) == re.compile(pattern)
+    if stored[0] == lalr.sre_key():  # the comparison sees the program: the last alternative, ';', made '@'
+        code, literal = stored[3], int(re._constants.LITERAL)
+        i = max(k for k in range(len(code) - 1) if code[k:k + 2] == (literal, ord(";")))
+        damaged = (*stored[:3], code[:i + 1] + (ord("@"),) + code[i + 2:], *stored[4:])
+        assert lalr.compile_stored(pattern, damaged) != re.compile(pattern)
+        assert lalr.compile_stored(pattern, damaged).match("@").lastgroup == "SEMICOLON"
+
+
 def test_loading_an_effect_imports_neither_lark_nor_regex():
     """Nor dataclasses or inspect (the shipped file's edits; fxtool's own classes are records)."""
     code = ("import sys; before = set(sys.modules); import fxtool; fxtool.load(sys.argv[1]); "

@@ -13,6 +13,7 @@ and compiles one regular expression.
     at https://mozilla.org/MPL/2.0/.  (Lark: https://github.com/lark-parser/lark, Erez Shinan)
 """
 import re
+import sys
 
 
 class LarkError(Exception):
@@ -163,6 +164,23 @@ class Token(str):
     __hash__ = str.__hash__
 
 
+def sre_key() -> tuple:
+    """What a compiled regex program depends on: the interpreter's minor version and its regex engine's format."""
+    import _sre
+    return (*sys.version_info[:2], _sre.MAGIC, _sre.CODESIZE)
+
+
+def compile_stored(pattern: str, stored):
+    """re.compile(pattern), skipping the regex compiler (pure Python, ~5 ms for the root lexer's alternation) when
+    `stored` holds the program re compiled for it on an interpreter with this sre_key(): (key, pattern, flags,
+    code, groups, groupindex, indexgroup), as tools/gen_parser.py writes them; otherwise compiled here."""
+    if stored is not None and stored[0] == sre_key() and stored[1] == pattern:
+        import _sre
+        _key, _pattern, flags, code, groups, groupindex, indexgroup = stored
+        return _sre.compile(pattern, flags, list(code), groups, dict(groupindex), indexgroup)
+    return re.compile(pattern)
+
+
 def _alternation(names, regexps) -> str:
     return '|'.join(f'(?P<{n}>{regexps[n]})' for n in names)
 
@@ -196,7 +214,7 @@ class Parser:
     def __init__(self, tables, postlex=None):
         self.tables = tables
         self.postlex = postlex
-        self._root = re.compile(_alternation(tables.ROOT, tables.TERMINALS))
+        self._root = compile_stored(_alternation(tables.ROOT, tables.TERMINALS), tables.ROOT_SRE)
         self._rank = {name: i for i, name in enumerate(tables.ROOT)}
         self._single = {}
         self._scanners = [None] * len(tables.LEXERS)
@@ -410,35 +428,36 @@ def _tree_builder(rule):
     return build
 
 
-def _first_meta(children):
-    for c in children:
-        if isinstance(c, Tree):
-            if not c.meta.empty:
-                return c.meta
-        elif isinstance(c, Token):
-            return c
-    return None
-
-
 def _propagate_positions(res_meta, children) -> None:
-    """Lark's PropagatePositions: a tree spans its first to its last positioned child."""
-    first_meta = _first_meta(children)
-    if first_meta is not None:
-        if not hasattr(res_meta, 'line'):
-            res_meta.line = getattr(first_meta, 'container_line', first_meta.line)
-            res_meta.column = getattr(first_meta, 'container_column', first_meta.column)
-            res_meta.start_pos = getattr(first_meta, 'container_start_pos', first_meta.start_pos)
-            res_meta.empty = False
-        res_meta.container_line = getattr(first_meta, 'container_line', first_meta.line)
-        res_meta.container_column = getattr(first_meta, 'container_column', first_meta.column)
-        res_meta.container_start_pos = getattr(first_meta, 'container_start_pos', first_meta.start_pos)
-    last_meta = _first_meta(reversed(children))
-    if last_meta is not None:
-        if not hasattr(res_meta, 'end_line'):
-            res_meta.end_line = getattr(last_meta, 'container_end_line', last_meta.end_line)
-            res_meta.end_column = getattr(last_meta, 'container_end_column', last_meta.end_column)
-            res_meta.end_pos = getattr(last_meta, 'container_end_pos', last_meta.end_pos)
-            res_meta.empty = False
-        res_meta.container_end_line = getattr(last_meta, 'container_end_line', last_meta.end_line)
-        res_meta.container_end_column = getattr(last_meta, 'container_end_column', last_meta.end_column)
-        res_meta.container_end_pos = getattr(last_meta, 'container_end_pos', last_meta.end_pos)
+    """Lark's PropagatePositions: a tree spans its first to its last positioned child (a token, or a tree that
+    covers any). Lark reads a child tree's `container_*` positions where it has them, else its own: every tree
+    this builder positions gets both at once, so those are read directly (and a token's own)."""
+    for c in children:
+        if isinstance(c, Token):
+            line, column, start_pos = c.line, c.column, c.start_pos
+            break
+        if isinstance(c, Tree):
+            m = c.meta
+            if not m.empty:
+                line, column, start_pos = m.container_line, m.container_column, m.container_start_pos
+                break
+    else:
+        return  # no positioned child (so no last one either)
+    if not hasattr(res_meta, 'line'):
+        res_meta.line, res_meta.column, res_meta.start_pos = line, column, start_pos
+        res_meta.empty = False
+    res_meta.container_line, res_meta.container_column, res_meta.container_start_pos = line, column, start_pos
+    for c in reversed(children):
+        if isinstance(c, Token):
+            end_line, end_column, end_pos = c.end_line, c.end_column, c.end_pos
+            break
+        if isinstance(c, Tree):
+            m = c.meta
+            if not m.empty:
+                end_line, end_column, end_pos = m.container_end_line, m.container_end_column, m.container_end_pos
+                break
+    if not hasattr(res_meta, 'end_line'):
+        res_meta.end_line, res_meta.end_column, res_meta.end_pos = end_line, end_column, end_pos
+        res_meta.empty = False
+    res_meta.container_end_line, res_meta.container_end_column, res_meta.container_end_pos = (
+        end_line, end_column, end_pos)

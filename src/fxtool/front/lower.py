@@ -3,7 +3,6 @@ implicit conversions explicit, resolves overloads and intrinsics, and collects s
 from __future__ import annotations
 
 import re
-from typing import Optional
 
 from .lalr import Token, Tree
 
@@ -63,7 +62,7 @@ class Lowerer:
         self.types: dict = {}  # struct and typedef names -> Type
         self.functions: dict = {}  # name -> list[Function]
         self.effect = N.Effect(filename, [], [], [], [])
-        self.func: Optional[N.Function] = None
+        self.func: N.Function | None = None
         self.loop_depth = 0
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
         self.temps = 0
@@ -97,7 +96,7 @@ class Lowerer:
     def warn(self, code: str, msg: str, span: Span) -> None:
         self.warnings.append(Diagnostic(code, msg, span, "warning"))
 
-    def lookup(self, name: str) -> Optional[N.Variable]:
+    def lookup(self, name: str) -> N.Variable | None:
         for scope in reversed(self.scopes):
             v = scope.get(name)
             if v is not None:
@@ -426,7 +425,7 @@ class Lowerer:
             return ERROR
         return ty
 
-    def array_type(self, base: Type, dims: Optional[Tree], sized_by_initializer: bool = False) -> Type:
+    def array_type(self, base: Type, dims: Tree | None, sized_by_initializer: bool = False) -> Type:
         """`sized_by_initializer`: a variable's outer `[]` may be empty, its initializer gives the size."""
         if dims is None or not dims.children:
             return base
@@ -448,7 +447,7 @@ class Lowerer:
             ty = ArrayType(ty, size)
         return ty
 
-    def semantic_of(self, parts) -> Optional[N.Semantic]:
+    def semantic_of(self, parts) -> N.Semantic | None:
         sem = None
         for p in parts:
             if isinstance(p, Tree) and p.data == "semantic":
@@ -548,12 +547,12 @@ class Lowerer:
         out = [N.DeclStmt(self.span(t), temps)] if temps else []
         return out + ([s] if s is not None else [])
 
-    def stmt(self, t) -> Optional[N.Stmt]:
+    def stmt(self, t) -> N.Stmt | None:
         """A statement in a place that holds one (its temporaries' declaration in a block with it)."""
         out = self.stmts(t)
         return out[0] if len(out) == 1 else N.Block(self.span(t), out) if out else None
 
-    def _stmt(self, t) -> Optional[N.Stmt]:
+    def _stmt(self, t) -> N.Stmt | None:
         d = t.data
         sp = self.span(t)
         if d == "block":
@@ -642,7 +641,7 @@ class Lowerer:
             return N.Discard(sp)
         raise AssertionError(d)
 
-    def temp(self, ty: Type, init: Optional[N.Expr], sp: Span) -> N.Variable:
+    def temp(self, ty: Type, init: N.Expr | None, sp: Span) -> N.Variable:
         """A compiler temporary local, `fx_tmpN` (a plain name, as GLSL and Python need one)."""
         self.temps += 1
         var = N.Variable(f"fx_tmp{self.temps}", ty, "local", sp, frozenset(), init=init, synthetic=True)
@@ -1052,7 +1051,7 @@ class Lowerer:
             self.error(E_UNDECLARED, f"undeclared identifier '{tok}'", self.span(tok))
         return var
 
-    def shader_binding(self, value: Tree, stage: Optional[str], sp: Span):
+    def shader_binding(self, value: Tree, stage: str | None, sp: Span):
         _, profile_tok, fn_tok, args_node = value.children
         profile = str(profile_tok)
         if profile not in VS_PROFILES and profile not in PS_PROFILES:
@@ -1350,7 +1349,7 @@ class Lowerer:
                 break
         return e
 
-    def cast_parts(self, e: N.Expr) -> Optional[list]:
+    def cast_parts(self, e: N.Expr) -> list | None:
         """The l-values behind a flattening cast used as a target, one per component of the cast type in
         flattened order (`(float4)s` -> s's fields, `(float2x2)v4` -> v4.x..w, `(float2x2)m3x3` -> the upper-left
         2x2), or None for an expression that is no such cast."""
@@ -1571,7 +1570,7 @@ class Lowerer:
             out = N.Binary(x.type, sp, ",", out, x)
         return out
 
-    def match_cost(self, f: N.Function, args) -> Optional[int]:
+    def match_cost(self, f: N.Function, args) -> int | None:
         params = f.params
         required = sum(1 for p in params if p.init is None)
         if not (required <= len(args) <= len(params)):
@@ -1585,7 +1584,7 @@ class Lowerer:
         return cost
 
     # ------------------------------------------------------------------ conversions
-    def convert(self, e: N.Expr, to: Type, explicit: bool = False, span: Optional[Span] = None,
+    def convert(self, e: N.Expr, to: Type, explicit: bool = False, span: Span | None = None,
                 quiet_truncate: bool = False) -> N.Expr:
         frm = e.type
         sp = span or e.span
@@ -1627,7 +1626,7 @@ class Lowerer:
 
 
 # ---------------------------------------------------------------------- helpers
-def conversion_cost(frm: Type, to: Type) -> Optional[int]:
+def conversion_cost(frm: Type, to: Type) -> int | None:
     if _same_type(frm, to):
         return 0
     if isinstance(frm, NumericType) and isinstance(to, NumericType):
@@ -1644,7 +1643,7 @@ def conversion_cost(frm: Type, to: Type) -> Optional[int]:
     return None
 
 
-def _shape_conversion(frm: NumericType, to: NumericType, explicit: bool) -> Optional[str]:
+def _shape_conversion(frm: NumericType, to: NumericType, explicit: bool) -> str | None:
     if frm.is_scalar:
         return "splat"
     if to.is_scalar:
@@ -1762,7 +1761,7 @@ def _is_void(t: Type) -> bool:
     return t is VOID
 
 
-def _swizzle_indices(name: str, size: int) -> Optional[tuple]:
+def _swizzle_indices(name: str, size: int) -> tuple | None:
     if not 1 <= len(name) <= 4:
         return None
     for letters in SWIZZLE_SETS:
@@ -1774,7 +1773,7 @@ def _swizzle_indices(name: str, size: int) -> Optional[tuple]:
     return None
 
 
-def _matrix_swizzle(name: str, rows: int, cols: int) -> Optional[tuple]:
+def _matrix_swizzle(name: str, rows: int, cols: int) -> tuple | None:
     """`_m00_m11` (zero-based) or `_11_22` (one-based) → ((0, 0), (1, 1))."""
     if not name.startswith("_"):
         return None

@@ -4,7 +4,7 @@ from __future__ import annotations
 import gc
 import os
 import re
-from typing import Mapping, Optional, Sequence
+from collections.abc import Mapping, Sequence
 
 from ..diagnostics import FxError
 from ..source import read_source
@@ -31,8 +31,8 @@ def _asm_version(source: str):
     return None
 
 
-def compile_effect(source: str, filename: str = "<string>", defines: Optional[Mapping[str, str]] = None,
-                   include_dirs: Optional[Sequence[str]] = None, recover: bool = False, fs=None):
+def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str, str] | None = None,
+                   include_dirs: Sequence[str] | None = None, recover: bool = False, fs=None):
     """The Effect of `source`; FxError on any error. With `recover` (lint mode) syntax and semantic errors are
     lowered past and listed in `effect.errors` (preprocessor errors still raise). `fs` is where includes are
     read from (front.includefs; the real file system by default)."""

@@ -12,21 +12,25 @@ a read-only scan. So each generator dispatches on the node's class name by one c
 from __future__ import annotations
 
 from ..record import record, field
-import typing
-from typing import Any, Optional
 
 from ..diagnostics import Diagnostic, Span
 from .types import StructField, StructType, Type
 
-# The values of the model's `kind`-like fields.
-Stage = typing.Literal["vertex", "pixel"]
-VariableKind = typing.Literal["global", "local", "param"]
-Direction = typing.Literal["in", "out", "inout"]
-ConvertKind = typing.Literal["splat", "truncate", "base", "cast"]
-UnaryOp = typing.Literal["-", "+", "!", "~"]
-BinaryOp = typing.Literal["+", "-", "*", "/", "%", "<", ">", "<=", ">=", "==", "!=", "&&", "||", "&", "|", "^",
-                          "<<", ">>", ","]
-AssignOp = typing.Literal["=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="]
+TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing, which costs start-up time
+if TYPE_CHECKING:
+    from typing import Any, Literal
+
+    # The values of the model's `kind`-like fields.
+    Stage = Literal["vertex", "pixel"]
+    VariableKind = Literal["global", "local", "param"]
+    Direction = Literal["in", "out", "inout"]
+    ConvertKind = Literal["splat", "truncate", "base", "cast"]
+    UnaryOp = Literal["-", "+", "!", "~"]
+    BinaryOp = Literal["+", "-", "*", "/", "%", "<", ">", "<=", ">=", "==", "!=", "&&", "||", "&", "|", "^",
+                       "<<", ">>", ","]
+    AssignOp = Literal["=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="]
+    StepOp = Literal["++", "--"]
+    PackMatrix = Literal["column_major", "row_major"]
 
 
 # --------------------------------------------------------------------------- semantics, annotations, states
@@ -62,7 +66,7 @@ class ShaderBinding:
 @record(slots=True, eq=False)
 class AsmShader:
     """`asm { ... }` or a shader-assembly file: kept so that the pass using it can be diagnosed."""
-    stage: Optional[str]
+    stage: str | None
     span: Span
 
 
@@ -76,7 +80,7 @@ class ShaderChoice:
     choices: list  # list[ShaderBinding | AsmShader | None], the array's elements
     span: Span
     chosen: Any = None  # the element selected (proc.select.select_choice): initial values, or values set
-    value: Optional[int] = None  # the index value that selected it (None: not known at build time)
+    value: int | None = None  # the index value that selected it (None: not known at build time)
     chosen_by: str = ""  # "initial value" (of the index variable), "constant" (the index expression), or "set"
 
 
@@ -86,10 +90,10 @@ class StateAssignment:
     (str for enum-like identifiers, bool, int, float, tuple), a Variable (texture reference),
     a ShaderBinding, or None for NULL."""
     name: str
-    index: Optional[int]
+    index: int | None
     value: Any
     span: Span
-    expr: Optional[Expr] = None  # the typed expression, when the value was an expression
+    expr: Expr | None = None  # the typed expression, when the value was an expression
 
     @property
     def key(self) -> str:
@@ -105,13 +109,13 @@ class Variable:
     kind: VariableKind
     span: Span
     storage: frozenset[str] = frozenset()  # "static", "uniform", "extern", "shared", "const", "row_major", ...
-    semantic: Optional[Semantic] = None
-    register: Optional[str] = None
+    semantic: Semantic | None = None
+    register: str | None = None
     annotations: list[Annotation] = field(default_factory=list)
-    init: Optional[Expr] = None
+    init: Expr | None = None
     direction: Direction = "in"  # parameters
     states: list[StateAssignment] = field(default_factory=list)  # samplers
-    texture: Optional[Variable] = None  # samplers: the bound texture variable
+    texture: Variable | None = None  # samplers: the bound texture variable
     shaders: list = field(default_factory=list)  # VertexShader/PixelShader globals: their compiled shaders
     interpolation: tuple[str, ...] = ()
     synthetic: bool = False  # a temporary the front end made (switch flags, flattened casts), not a declaration
@@ -127,7 +131,7 @@ class Variable:
     def is_const(self) -> bool:
         return "const" in self.storage
 
-    def register_number(self, letter: str) -> Optional[int]:
+    def register_number(self, letter: str) -> int | None:
         """N of an explicit `register(<letter>N)` (`register(ps_3_0, s2)` included), else None."""
         if not self.register:
             return None
@@ -146,8 +150,8 @@ class Function:
     return_type: Type
     params: list[Variable]
     span: Span
-    return_semantic: Optional[Semantic] = None
-    body: Optional[Block] = None  # None for a forward declaration without definition
+    return_semantic: Semantic | None = None
+    body: Block | None = None  # None for a forward declaration without definition
     storage: frozenset[str] = frozenset()
     locals: list[Variable] = field(default_factory=list)  # every local declared in the body
 
@@ -172,8 +176,8 @@ class Pass:
     annotations: list[Annotation]
     states: list[StateAssignment]  # shader bindings included
     span: Span
-    vertex_shader: Optional[ShaderBinding] = None
-    pixel_shader: Optional[ShaderBinding] = None
+    vertex_shader: ShaderBinding | None = None
+    pixel_shader: ShaderBinding | None = None
     choices: dict = field(default_factory=dict)  # stage -> ShaderChoice, where a shader array is indexed
     asm: dict = field(default_factory=dict)  # stage -> AsmShader, where the pass uses shader assembly
 
@@ -195,14 +199,14 @@ class Effect:
     functions: list[Function]  # definitions and overloads, in order
     techniques: list[Technique]
     typedefs: list[Typedef] = field(default_factory=list)
-    pack_matrix: typing.Literal["column_major", "row_major"] = "column_major"  # from #pragma pack_matrix
+    pack_matrix: PackMatrix = "column_major"  # from #pragma pack_matrix
     warnings: list[Diagnostic] = field(default_factory=list)
     errors: list[Diagnostic] = field(default_factory=list)  # only when loaded with recover=True (lint)
     lost_words: set[str] = field(default_factory=set)  # identifiers in declarations lost to syntax errors (lint)
     files: dict[str, str] = field(default_factory=dict)  # file name -> original text (for diagnostics)
     source: Any = None  # front.preprocess.Preprocessed
 
-    def function(self, name: str) -> Optional[Function]:
+    def function(self, name: str) -> Function | None:
         """The (first) defined function of that name."""
         for f in self.functions:
             if f.name == name and f.body is not None:
@@ -215,13 +219,13 @@ class Effect:
     def overloads(self, name: str) -> list:
         return [f for f in self.functions if f.name == name]
 
-    def global_(self, name: str) -> Optional[Variable]:
+    def global_(self, name: str) -> Variable | None:
         for g in self.globals:
             if g.name == name:
                 return g
         return None
 
-    def technique(self, name: str) -> Optional[Technique]:
+    def technique(self, name: str) -> Technique | None:
         for t in self.techniques:
             if t.name == name:
                 return t
@@ -328,7 +332,7 @@ class Assign(Expr):
 
 @record(slots=True, eq=False)
 class IncDec(Expr):
-    op: typing.Literal["++", "--"]
+    op: StepOp
     target: Expr
     prefix: bool
 
@@ -394,15 +398,15 @@ class ExprStmt(Stmt):
 class If(Stmt):
     cond: Expr  # bool scalar
     then: Stmt
-    otherwise: Optional[Stmt]
+    otherwise: Stmt | None
     attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
 @record(slots=True, eq=False)
 class For(Stmt):
-    init: Optional[Stmt]
-    cond: Optional[Expr]
-    step: Optional[Expr]
+    init: Stmt | None
+    cond: Expr | None
+    step: Expr | None
     body: Stmt
     attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
@@ -433,7 +437,7 @@ class Continue(Stmt):
 
 @record(slots=True, eq=False)
 class Return(Stmt):
-    value: Optional[Expr]
+    value: Expr | None
 
 
 @record(slots=True, eq=False)

@@ -2,7 +2,6 @@
 a state as an effect writes it (enum names in any case, with or without their `D3D…_` prefix; flag sums)."""
 from __future__ import annotations
 
-from typing import Optional
 
 # Enum types: canonical spelling (as the D3DX effect documentation writes them) -> D3D9 value.
 _ENUMS = {
@@ -95,18 +94,18 @@ FIXED_FUNCTION = {
 }
 
 
-def fixed_function_group(stage: str, state: str) -> Optional[str]:
+def fixed_function_group(stage: str, state: str) -> str | None:
     """What a state does for a stage's fixed function (`"lighting"` for LightType in "vertex"), or None."""
     key = state.lower()
     return next((g for g, names in FIXED_FUNCTION[stage].items() if key in names), None)
 
 
-def state_type(state: str) -> Optional[str]:
+def state_type(state: str) -> str | None:
     """The enum or flag type a state takes (`SrcBlend` -> `D3DBLEND`), or None."""
     return _STATE_TYPES.get(state.lower())
 
 
-def _lookup(table: dict, type_name: str, word: str) -> Optional[tuple]:
+def _lookup(table: dict, type_name: str, word: str) -> tuple | None:
     """(canonical name, value) of `word` in one enum/flag type, in any case, with or without its prefix."""
     w = word.upper()
     for p in _PREFIXES.get(type_name, ()) + (type_name + "_",):
@@ -119,7 +118,7 @@ def _lookup(table: dict, type_name: str, word: str) -> Optional[tuple]:
     return None
 
 
-def enum_value(state: str, word: str) -> Optional[tuple]:
+def enum_value(state: str, word: str) -> tuple | None:
     """(canonical name, D3D value) of an enum/flag name written for `state`, or None if it is none of its names.
     Boolean words (`TRUE`, `false`) are Python bools for every state."""
     t = state_type(state)
@@ -138,7 +137,7 @@ def is_mask_state(state: str) -> bool:
     return state_type(state) == "D3DCOLORWRITEENABLE"
 
 
-def flag_text(state: str, value: int) -> Optional[str]:
+def flag_text(state: str, value: int) -> str | None:
     """A flag state's value as its names joined by `|` (`Texture|Complement`), or None if no names cover it."""
     t = state_type(state)
     table = FLAGS.get(t, {})

@@ -1,7 +1,6 @@
 """HLSL types of the typed effect model: scalars, vectors, matrices, arrays, structs, samplers, textures."""
 from __future__ import annotations
 
-from typing import Optional
 
 from ..record import field, record
 
@@ -90,7 +89,7 @@ class ArrayType(Type):
 class StructField:
     name: str
     type: Type
-    semantic: Optional["object"]  # ir.nodes.Semantic
+    semantic: object | None  # ir.nodes.Semantic
     span: "object"
     interpolation: tuple = ()
 
@@ -105,7 +104,7 @@ class StructType(Type):
     def hlsl(self) -> str:
         return self.name
 
-    def field(self, name: str) -> Optional[StructField]:
+    def field(self, name: str) -> StructField | None:
         for f in self.fields:
             if f.name == name:
                 return f
@@ -171,7 +170,7 @@ FLOAT2, FLOAT3, FLOAT4 = vector("float", 2), vector("float", 3), vector("float",
 FLOAT4X4 = matrix("float", 4, 4)
 
 
-def parse_builtin(name: str) -> Optional[Type]:
+def parse_builtin(name: str) -> Type | None:
     """The type named by a builtin HLSL type keyword (`float3`, `half4x4`, `sampler2D`...), or None."""
     t = _BUILTIN_CACHE.get(name)
     if t is not None or name in _BUILTIN_CACHE:
@@ -184,7 +183,7 @@ def parse_builtin(name: str) -> Optional[Type]:
 _BUILTIN_CACHE: dict = {}
 
 
-def _parse_builtin(name: str) -> Optional[Type]:
+def _parse_builtin(name: str) -> Type | None:
     if name == "void":
         return VOID
     if name == "string":

@@ -4,7 +4,6 @@ from __future__ import annotations
 import fnmatch
 import os
 import re
-from typing import Optional
 
 from ..diagnostics import FxError, Span, error
 from ..proc.spaces import DEFAULT_SPACES
@@ -23,8 +22,8 @@ _KEYS = {"select", "ignore", "extend-select", "per-file-ignores", "exclude", "ex
 
 @record
 class Config:
-    root: Optional[str] = None  # folder of the config file (patterns are relative to it)
-    path: Optional[str] = None
+    root: str | None = None  # folder of the config file (patterns are relative to it)
+    path: str | None = None
     select: list = field(default_factory=lambda: ["ALL"])
     ignore: list = field(default_factory=list)
     extend_select: list = field(default_factory=list)
@@ -87,7 +86,7 @@ def _bad(path, msg) -> FxError:
     return error(E_CONFIG, f"invalid lint configuration: {msg}", Span(path, 1, 1))
 
 
-def _table(path: str) -> Optional[dict]:
+def _table(path: str) -> dict | None:
     try:
         with open(path, "rb") as f:
             raw = f.read()
@@ -109,7 +108,7 @@ def _table(path: str) -> Optional[dict]:
     return data
 
 
-def find_config(start: str) -> Optional[str]:
+def find_config(start: str) -> str | None:
     """The nearest fxtool.toml, or pyproject.toml with [tool.fxtool.lint], at or above `start`."""
     d = os.path.abspath(start if os.path.isdir(start) else os.path.dirname(os.path.abspath(start)))
     while True:
@@ -123,7 +122,7 @@ def find_config(start: str) -> Optional[str]:
         d = parent
 
 
-def load_config(path: Optional[str]) -> Config:
+def load_config(path: str | None) -> Config:
     if path is None:
         return Config()
     t = _table(path)
@@ -159,7 +158,7 @@ def load_config(path: Optional[str]) -> Config:
 class ConfigCache:
     """One Config per config file, looked up per linted file."""
 
-    def __init__(self, explicit: Optional[str] = None):
+    def __init__(self, explicit: str | None = None):
         self.explicit = explicit
         self._by_path: dict = {}
 

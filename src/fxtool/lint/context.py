@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from functools import cached_property
-from typing import Optional
 
 from ..diagnostics import Diagnostic, Fix, Span
 from ..ir import nodes as N
@@ -12,7 +11,7 @@ from ..ir.types import ArrayType, NumericType, StructType
 INTRINSIC_OUT_ARGS = {"sincos": (1, 2), "modf": (1,), "frexp": (1,)}
 
 
-def lvalue_root(e) -> Optional[N.Expr]:
+def lvalue_root(e) -> N.Expr | None:
     """The VarRef (or Member of a non-variable) at the root of an l-value like `a.b[i].xy`."""
     while isinstance(e, (N.Swizzle, N.MatrixSwizzle, N.Index, N.Member)):
         e = e.base
@@ -72,7 +71,7 @@ class Context:
         """Diagnostics are reported only for the linted file (not for what it includes)."""
         return span.file == self.filename
 
-    def diag(self, code: str, message: str, span: Span, fix: Optional[Fix] = None) -> Diagnostic:
+    def diag(self, code: str, message: str, span: Span, fix: Fix | None = None) -> Diagnostic:
         return Diagnostic(code, message, span, "warning", fix=fix)
 
     def maybe_used_where_lost(self, name: str) -> bool:
@@ -247,7 +246,7 @@ class Context:
                 if not v.synthetic:  # the front end's temporaries are not the user's declarations
                     yield v.name, v.type, v.semantic, v.span, v
 
-    def rename_fix(self, var: N.Variable, new: str, message: str) -> Optional[Fix]:
+    def rename_fix(self, var: N.Variable, new: str, message: str) -> Fix | None:
         """A fix renaming `var` at its declaration and every reference, or None when that is not safe: a
         reference outside this file, a name already in use, or text that does not read as the old name."""
         if self.name_in_use(new, var):
@@ -259,7 +258,7 @@ class Context:
                     spans.append(node.span)
         return self._rename_edits(spans, var.name, new, message)
 
-    def field_rename_fix(self, struct: StructType, fld, new: str, message: str) -> Optional[Fix]:
+    def field_rename_fix(self, struct: StructType, fld, new: str, message: str) -> Fix | None:
         """A fix renaming a struct field at its declaration and at every `x.field`, or None when that is not
         safe (the struct has a field of the new name, or a use that does not read as the old name)."""
         if any(f.name == new for f in struct.fields):
@@ -272,7 +271,7 @@ class Context:
                     spans.append(Span(sp.file, sp.end_line, sp.end_col - len(fld.name), sp.end_line, sp.end_col))
         return self._rename_edits(spans, fld.name, new, message)
 
-    def _rename_edits(self, spans, old: str, new: str, message: str) -> Optional[Fix]:
+    def _rename_edits(self, spans, old: str, new: str, message: str) -> Fix | None:
         text = (self.effect.files or {}).get(self.filename)
         lines = text.splitlines() if isinstance(text, str) else None
         edits, seen = [], set()
@@ -312,7 +311,7 @@ def is_matrix(t) -> bool:
     return isinstance(t, NumericType) and t.is_matrix
 
 
-def struct_of(t) -> Optional[StructType]:
+def struct_of(t) -> StructType | None:
     while isinstance(t, ArrayType):
         t = t.elem
     return t if isinstance(t, StructType) else None

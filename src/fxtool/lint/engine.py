@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import gc
 import re
-from typing import Optional
 
 from ..diagnostics import E_NESTING, Diagnostic, FxError, Span
 from ..record import field, record
@@ -31,7 +30,7 @@ class FileResult:
     path: str
     diagnostics: list  # list[Diagnostic], sorted
     failed: bool = False  # unreadable, or a rule failed internally (errors in the source are findings)
-    text: Optional[str] = None  # source text (for fixes)
+    text: str | None = None  # source text (for fixes)
     fixed: int = 0
 
 
@@ -39,7 +38,7 @@ class FileResult:
 class Noqa:
     line: int
     col: int
-    codes: Optional[list]  # None = every code
+    codes: list | None  # None = every code
     used: set = field(default_factory=set)
     file_wide: bool = False
 

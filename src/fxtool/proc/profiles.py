@@ -1,7 +1,6 @@
 """What a shader profile accepts beyond the shared language: SM 1-3 profiles have no integer (bitwise) operations."""
 from __future__ import annotations
 
-from typing import Optional
 
 from ..diagnostics import FxError, error
 from ..ir import nodes as N
@@ -21,7 +20,7 @@ def _bitwise(n) -> bool:
     return isinstance(n, (N.Binary, N.Unary, N.Assign)) and n.op in BITWISE_OPS
 
 
-def profile_error(fn: N.Function, profile: str, args=()) -> Optional[FxError]:
+def profile_error(fn: N.Function, profile: str, args=()) -> FxError | None:
     """The error of entry `fn` (with its compile arguments) compiled for `profile`, or None: fxc rejects the
     bitwise operators for legacy targets (they need SM 4 integers)."""
     if not legacy_profile(profile):

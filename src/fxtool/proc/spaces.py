@@ -9,7 +9,6 @@ name of another space) and "mix" (arithmetic mixing two spaces). One pass per fu
 from __future__ import annotations
 
 import re
-from typing import Optional
 
 from ..ir import nodes as N
 from ..ir.types import NumericType
@@ -35,13 +34,13 @@ _SAME_SPACE_ARGS = {"reflect": (0, 1), "refract": (0, 1), "lerp": (0, 1), "min":
 _SCALAR_PAIR = frozenset(["dot", "distance"])
 
 
-def name_space(name: str, spaces=DEFAULT_SPACES) -> Optional[str]:
+def name_space(name: str, spaces=DEFAULT_SPACES) -> str | None:
     """The space a name declares by its suffix (`pos_world` → world, `light_view2` → view), or None."""
     m = _SPACE_SUFFIX.search(name.lower())
     return m.group(1) if m and m.group(1) in spaces else None
 
 
-def matrix_transform(name: str, spaces=DEFAULT_SPACES) -> Optional[tuple]:
+def matrix_transform(name: str, spaces=DEFAULT_SPACES) -> tuple | None:
     """(from, to) of a matrix named `<from>_to_<to>` (`object_to_world3x3` too); a part that is not a known
     space is None, so `bone_to_object` is (None, "object")."""
     m = _MATRIX_NAME.search(name.lower())
@@ -167,10 +166,10 @@ class _Analyzer:
         self.ret_spaces: list = []
 
     # ---------------------------------------------------------------- names
-    def declared_space(self, name: str) -> Optional[str]:
+    def declared_space(self, name: str) -> str | None:
         return name_space(name, self.spaces)
 
-    def var_transform(self, var: N.Variable) -> Optional[tuple]:
+    def var_transform(self, var: N.Variable) -> tuple | None:
         t = matrix_transform(var.name, self.spaces)
         if t is None and var.semantic is not None:
             t = SEMANTIC_TRANSFORMS.get(var.semantic.name)
@@ -198,7 +197,7 @@ class _Analyzer:
                         col += 1
         self.result.column_vectors = col > row
 
-    def _static_transform(self, e) -> Optional[tuple]:
+    def _static_transform(self, e) -> tuple | None:
         while isinstance(e, N.Convert):
             e = e.expr
         if isinstance(e, N.VarRef):
@@ -322,14 +321,14 @@ class _Analyzer:
         return want or sp
 
     # ---------------------------------------------------------------- expressions
-    def space_ref(self, e) -> Optional[str]:
+    def space_ref(self, e) -> str | None:
         if isinstance(e, N.VarRef):
             if not _is_vector(e.var.type):
                 return None
             return self.declared_space(e.var.name) or self.env.get(e.var)
         return None
 
-    def expr(self, e) -> Optional[str]:
+    def expr(self, e) -> str | None:
         sp = self._expr(e)
         if sp is not None:
             self.result.space_of[id(e)] = sp
@@ -340,7 +339,7 @@ class _Analyzer:
             self.finding("mix", node, f"'{_describe(node)}' {what} {sa} space ('{_describe(a)}') and "
                                       f"{sb} space ('{_describe(b)}')")
 
-    def _expr(self, e) -> Optional[str]:
+    def _expr(self, e) -> str | None:
         if isinstance(e, N.VarRef):
             return self.space_ref(e)
         if isinstance(e, N.Member):
@@ -411,7 +410,7 @@ class _Analyzer:
             self.expr(c)
         return None
 
-    def intrinsic(self, e: N.IntrinsicCall) -> Optional[str]:
+    def intrinsic(self, e: N.IntrinsicCall) -> str | None:
         name = e.name
         if name == "mul" and len(e.args) == 2:
             a, b = e.args
@@ -439,7 +438,7 @@ class _Analyzer:
             self._mix(e, e.args[0], e.args[1], sps[0], sps[1])
         return None
 
-    def apply(self, call, matrix, vector) -> Optional[str]:
+    def apply(self, call, matrix, vector) -> str | None:
         t = self.transform(matrix)
         sv = self.expr(vector)
         if t is None:
@@ -450,7 +449,7 @@ class _Analyzer:
                                          f"{sv}-space '{_describe(vector)}'")
         return to
 
-    def transform(self, e) -> Optional[tuple]:
+    def transform(self, e) -> tuple | None:
         """(from, to) of a matrix expression, or None."""
         if isinstance(e, N.Convert):
             return self.transform(e.expr)
