@@ -181,9 +181,10 @@ def _line_col(text: str, offset: int) -> tuple:
     return line, offset - (text.rfind("\n", 0, offset) + 1) + 1
 
 
-_TOP_START = re.compile(r"(technique1?[01]?|struct|typedef|static|uniform|extern|shared|const)\b"
-                        r"|(?!return\b|else\b)[A-Za-z_]\w*\s+[A-Za-z_]\w*\s*\(")
-_LEXEME = re.compile(r'"(?:[^"\\\n]|\\.)*"?|[{}();]|\n')
+# patterns for error reporting and recovery, compiled on first use (re caches them): a clean parse needs none
+_TOP_START = (r"(technique1?[01]?|struct|typedef|static|uniform|extern|shared|const)\b"
+              r"|(?!return\b|else\b)[A-Za-z_]\w*\s+[A-Za-z_]\w*\s*\(")
+_LEXEME = r'"(?:[^"\\\n]|\\.)*"?|[{}();]|\n'
 
 
 def _declarations(text: str) -> list:
@@ -209,10 +210,11 @@ def _declarations(text: str) -> list:
             out.append([start, end, unclosed])
         start = end
 
-    for m in _LEXEME.finditer(text):
+    top_start = re.compile(_TOP_START)
+    for m in re.finditer(_LEXEME, text):
         ch, pos = m.group(), m.start()
         if ch == "\n":
-            if stack and _TOP_START.match(text, pos + 1):
+            if stack and top_start.match(text, pos + 1):
                 close(pos + 1, stack[-1])
                 stack = []
         elif ch == "{":
@@ -264,7 +266,8 @@ def _parse_text(pre, text: str):
                       e.pos_in_stream) from None
 
 
-_DECL_START = re.compile(r"(?:^|[;{}(,]|\b(?:static|const|uniform|extern|in|out|inout))\s*([A-Za-z_]\w*)\s+$")
+# compiled on first use, as the patterns above
+_DECL_START = r"(?:^|[;{}(,]|\b(?:static|const|uniform|extern|in|out|inout))\s*([A-Za-z_]\w*)\s+$"
 _KEYWORDS = {"return", "if", "else", "for", "while", "do", "struct", "typedef", "break", "continue", "discard",
              "switch", "case", "default", "technique", "pass"}
 
@@ -274,7 +277,7 @@ def _unknown_type_before(pre, text, tok):
     the first (fxc reports an unknown identifier there) instead of a bare syntax error. (name, span) or None."""
     if tok is None or tok.type != "IDENT" or getattr(tok, "start_pos", None) is None:
         return None
-    m = _DECL_START.search(text, max(0, tok.start_pos - 200), tok.start_pos)
+    m = re.compile(_DECL_START).search(text, max(0, tok.start_pos - 200), tok.start_pos)
     if m is None or m.group(1) in _KEYWORDS:
         return None
     after = text[tok.end_pos:tok.end_pos + 40].lstrip()
