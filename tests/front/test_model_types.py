@@ -1,7 +1,10 @@
 """The typed model: every field annotation of ir/nodes.py resolves, and the models built from every sample and
 loadable corpus effect hold what the annotations say (kinds among their Literal values, list elements of the
 element type)."""
+import ast
 import dataclasses
+import inspect
+import types
 import typing
 
 import pytest
@@ -16,10 +19,24 @@ NODE_CLASSES = [c for c in vars(N).values() if isinstance(c, type) and dataclass
                 and c.__module__ == N.__name__]
 
 
+def _type_checking_names(module) -> dict:
+    """What `module` defines under `if TYPE_CHECKING:` (ir/nodes.py keeps its Literal aliases there, as importing
+    typing costs start-up time), for typing.get_type_hints."""
+    tree = ast.parse(inspect.getsource(module))
+    block = next(n for n in tree.body if isinstance(n, ast.If) and getattr(n.test, "id", None) == "TYPE_CHECKING")
+    ns: dict = {}
+    exec(compile(ast.Module(block.body, []), module.__file__, "exec"), ns)
+    return ns
+
+
+def hints_of(cls) -> dict:
+    return typing.get_type_hints(cls, localns=_type_checking_names(N))
+
+
 def test_every_annotation_resolves():
     assert len(NODE_CLASSES) > 30
     for cls in NODE_CLASSES:
-        typing.get_type_hints(cls)
+        hints_of(cls)
 
 
 def _check(value, hint, where, problems):
@@ -29,7 +46,7 @@ def _check(value, hint, where, problems):
     if origin is typing.Literal:
         if value not in args:
             problems.append(f"{where}: {value!r} not in {args}")
-    elif origin is typing.Union:
+    elif origin in (typing.Union, types.UnionType):
         if value is None and type(None) in args:
             return
         inner = [a for a in args if a is not type(None)]
@@ -104,7 +121,7 @@ def models():
 
 def test_models_hold_what_the_annotations_say(models):
     assert len(models) > 40
-    hints = {cls: typing.get_type_hints(cls) for cls in NODE_CLASSES}
+    hints = {cls: hints_of(cls) for cls in NODE_CLASSES}
     problems, seen = [], set()
     for path, effect in models:
         for obj in _objects(effect):
