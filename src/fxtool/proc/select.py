@@ -104,6 +104,8 @@ def set_values(effect: N.Effect, values: dict, span: Span, fold: bool = True, al
     rebinds `effect`'s passes in place. Names in `also` are accepted and left to the caller (render: an
     entry's uniform parameters). Errors (E0012 at `span`): no such uniform, a value that does not fit it, an
     index outside its array."""
+    if not values:
+        return effect  # nothing set: nothing to select or fold (and no proc.specialize to import)
     from .specialize import flat_value, specialize
     for name, value in values.items():
         if name in also:
