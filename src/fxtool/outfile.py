@@ -2,26 +2,42 @@
 crash or a bad input never leaves half a file behind."""
 from __future__ import annotations
 
-import contextlib
 import os
 
 
-@contextlib.contextmanager
-def atomic_path(path: str, keep_mode: bool = True):
-    """Yield a temporary path in the target's folder; on success it replaces `path`, on error it is removed."""
-    folder = os.path.dirname(os.path.abspath(path))
-    ext = os.path.splitext(path)[1]  # writers such as PIL and np.save pick the format from the extension
-    tmp = None
-    try:  # from the temporary file's creation on: a Ctrl-C between two statements must not leave it behind
-        tmp = _create_temporary(folder, ext)
-        yield tmp
-        os.chmod(tmp, _target_mode(path, keep_mode))  # mkstemp makes 0600; outputs are ordinary files
-        os.replace(tmp, path)
-    except BaseException:
-        if tmp is not None:
-            with contextlib.suppress(OSError):
-                os.unlink(tmp)
-        raise
+class atomic_path:
+    """`with atomic_path(path) as tmp:` a temporary path in the target's folder; on success it replaces `path`, on
+    error it is removed. (A class, not a contextlib.contextmanager: contextlib is not imported at a cold start.)"""
+
+    def __init__(self, path: str, keep_mode: bool = True):
+        self.path, self.keep_mode, self.tmp = path, keep_mode, None
+
+    def __enter__(self) -> str:
+        folder = os.path.dirname(os.path.abspath(self.path))
+        ext = os.path.splitext(self.path)[1]  # writers such as PIL and np.save pick the format from the extension
+        self.tmp = _create_temporary(folder, ext)
+        return self.tmp
+
+    def __exit__(self, exc_type, exc, tb) -> bool:
+        # from the temporary file's creation on, whatever happens (a Ctrl-C included) it is renamed or removed
+        try:
+            if exc_type is None:
+                # the temporary file is 0600 (as mkstemp makes it); an output is an ordinary file
+                os.chmod(self.tmp, _target_mode(self.path, self.keep_mode))
+                os.replace(self.tmp, self.path)
+                return False
+        except BaseException:
+            self._remove()
+            raise
+        self._remove()
+        return False
+
+    def _remove(self) -> None:
+        if self.tmp is not None:
+            try:
+                os.unlink(self.tmp)
+            except OSError:
+                pass
 
 
 def _create_temporary(folder: str, ext: str) -> str:
@@ -41,26 +57,31 @@ def _create_temporary(folder: str, ext: str) -> str:
 def _target_mode(path: str, keep_mode: bool) -> int:
     """The existing file's mode when kept, else what open() would give a new file (0666 less the umask)."""
     if keep_mode:
-        with contextlib.suppress(OSError):
+        try:
             return os.stat(path).st_mode & 0o7777
+        except OSError:
+            pass
     umask = os.umask(0)
     os.umask(umask)
     return 0o666 & ~umask
 
 
-@contextlib.contextmanager
-def uninterrupted():
-    """Ctrl-C (SIGINT) waits until the block ends: wrap a short write so it is whole or absent, never torn."""
-    import signal
-    import threading
-    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)  # a pending Ctrl-C is raised here
+class uninterrupted:
+    """`with uninterrupted():` Ctrl-C (SIGINT) waits until the block ends: wrap a short write so it is whole or
+    absent, never torn."""
+
+    def __enter__(self):
+        import signal
+        import threading
+        self.old = None
+        if hasattr(signal, "pthread_sigmask") and threading.current_thread() is threading.main_thread():
+            self.old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+
+    def __exit__(self, exc_type, exc, tb) -> bool:
+        if self.old is not None:
+            import signal
+            signal.pthread_sigmask(signal.SIG_SETMASK, self.old)  # a pending Ctrl-C is raised here
+        return False
 
 
 def write_atomic(path: str, text: str) -> None:

@@ -80,7 +80,8 @@ def test_core_import_is_light():
 def test_cold_commands_import_only_what_they_use(tmp_path, command):
     """What a cold `fxtool reflect|lint|glsl` of one effect does not import: dataclasses/inspect (records are
     precompiled), tempfile/shutil (atomic writes make their own temporary file), tomllib (no configuration),
-    typing (annotations are never evaluated), numpy, lark, pcpp (the sample needs no macro expansion). Run
+    typing (annotations are never evaluated), contextlib (atomic writes are plain classes), copy (nothing set with
+    --set: no specialized copy), numpy, lark, pcpp (the sample needs no macro expansion). Run
     without site (-S): a site .pth file's imports (an editable install's finder imports typing) would hide
     fxtool's own."""
     import shutil
@@ -89,8 +90,9 @@ def test_cold_commands_import_only_what_they_use(tmp_path, command):
     args = [command, str(sample)] + (["-o", str(tmp_path / "out")] if command == "glsl" else [])
     # (what the interpreter's own start-up imported, such as a site .pth file's, is not counted)
     code = ("import sys; before = set(sys.modules); from fxtool.cli import main; rc = main(sys.argv[1:]); "
-            "bad = [m for m in ('dataclasses', 'inspect', 'tempfile', 'shutil', 'tomllib', 'typing', 'numpy', "
-            "'lark', 'pcpp') if m in sys.modules and m not in before]; print(rc, bad, file=sys.stderr)")
+            "bad = [m for m in ('dataclasses', 'inspect', 'tempfile', 'shutil', 'tomllib', 'typing', 'contextlib', "
+            "'copy', 'numpy', 'lark', 'pcpp') if m in sys.modules and m not in before]; "
+            "print(rc, bad, file=sys.stderr)")
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
     r = subprocess.run([sys.executable, "-S", "-c", code, *args], capture_output=True, text=True, env=env,
                        cwd=tmp_path, timeout=120)
