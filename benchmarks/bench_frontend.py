@@ -1,6 +1,7 @@
-"""Front-end speed: warm preprocess+parse+lower+typecheck against Lark's bare LALR parse of the same text,
-and cold `fxtool reflect` / `fxtool glsl` (the console script of a fresh venv) against glslangValidator compiling
-the same shaders, with the floor (interpreter start, imports, parser load). Ratios are measured in one run.
+"""Front-end speed: warm preprocess+parse+lower+typecheck against Lark's bare LALR parse of the same text (the lark
+library's parser for grammars/fx.lark), and cold `fxtool reflect` / `fxtool glsl` (the console script of a fresh
+venv) against glslangValidator compiling the same shaders, with the floor (interpreter start, imports, parser load).
+Ratios are measured in one run.
 
     python benchmarks/bench_frontend.py [--lines 20000] [--runs 5] [--cold-only]
 """
@@ -36,8 +37,13 @@ def median_time(fn, runs: int) -> float:
     return statistics.median(times)
 
 
-def bare_parse(text: str, gc_off: bool):
-    p = parser.get_parser()
+def lark_parser():
+    """The baseline: the LALR parser the lark library builds from grammars/fx.lark (fxtool's own runtime, front/lalr.py,
+    runs the same tables; lark is a test dependency, not a runtime one)."""
+    return parser.build_lark_parser()
+
+
+def bare_parse(p, text: str, gc_off: bool):
     if gc_off:
         gc.disable()
     try:
@@ -51,8 +57,9 @@ def warm(args) -> None:
     n = src.count("\n")
     pre = preprocess.preprocess(src, "bench.fx", {}, [])
     fxtool.loads(src, "bench.fx")  # build/load the parser once
-    t_bare = median_time(lambda: bare_parse(pre.text, False), args.runs)
-    t_bare_nogc = median_time(lambda: bare_parse(pre.text, True), args.runs)
+    lp = lark_parser()
+    t_bare = median_time(lambda: bare_parse(lp, pre.text, False), args.runs)
+    t_bare_nogc = median_time(lambda: bare_parse(lp, pre.text, True), args.runs)
     t_front = median_time(lambda: fxtool.loads(src, "bench.fx"), args.runs)
     print(f"warm front end on a generated {n}-line effect (median of {args.runs}):")
     print(f"  bare Lark LALR parse (GC on)   {t_bare * 1e3:8.0f} ms  {n / t_bare:8.0f} lines/s")
