@@ -117,20 +117,26 @@ def _clean_env() -> dict:
     return {k: v for k, v in os.environ.items() if k not in ("PYTHONDONTWRITEBYTECODE", "PYTHONPATH")}
 
 
-def run_times(cmds: list, runs: int, env=None, cwd=REPO) -> tuple:
-    """Median wall and CPU (user + system, of the child processes) seconds of running `cmds` one after another.
-    CPU time is less disturbed than wall time on a shared machine; both are printed."""
+def run_times(jobs: list, runs: int, cwd=REPO) -> list:
+    """Median wall and CPU (user + system, of the child processes) seconds of each job, a (commands run one after
+    another, environment) pair. The jobs take turns, one run of each per round, so that a change in the machine's
+    load during the benchmark reaches the baseline and the commands alike (measured one after the other, a busy
+    minute on a shared machine moved a ratio by 0.3). CPU time is less disturbed than wall time; both are printed."""
     import resource
 
-    def once():
+    def once(cmds, env):
         r0, t0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
         for c in cmds:
             subprocess.run(c, capture_output=True, env=env, cwd=cwd)
         r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         return time.perf_counter() - t0, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
-    once()  # compiled modules and the OS file cache warm, as for a user's second run
-    walls, cpus = zip(*(once() for _ in range(runs)))
-    return statistics.median(walls), statistics.median(cpus)
+    for cmds, env in jobs:
+        once(cmds, env)  # compiled modules and the OS file cache warm, as for a user's second run
+    times = [[] for _ in jobs]
+    for _ in range(runs):
+        for i, (cmds, env) in enumerate(jobs):
+            times[i].append(once(cmds, env))
+    return [(statistics.median(w for w, _ in t), statistics.median(c for _, c in t)) for t in times]
 
 
 def glslang_cmds(sample: Path, folder: str):
@@ -161,8 +167,8 @@ def cold_against_glslang(subcommands: list, runs: int, target: str = "target <= 
     bin_ = installed_fxtool()
     env = _clean_env()
     py = str(bin_ / "python")
-    print(f"cold start on samples/oren_nayar.fx (medians of {runs}; load average {os.getloadavg()[0]:.1f} on "
-          f"{os.cpu_count()} CPUs; wall ms / CPU ms):")
+    print(f"cold start on samples/oren_nayar.fx (medians of {runs}, interleaved; load average "
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs; wall ms / CPU ms):")
     d = tempfile.mkdtemp(prefix="fxtool-cold-")
     try:
         _cold_in(Path(d), subcommands, runs, target, bin_, env, py)
@@ -174,34 +180,39 @@ def _cold_in(d: Path, subcommands: list, runs: int, target: str, bin_: Path, env
     sample = d / "oren_nayar.fx"
     shutil.copy(REPO / "samples" / "oren_nayar.fx", sample)
     gl = glslang_cmds(sample, str(d))
-    base = run_times(gl, runs, cwd=d) if gl else None
-    if base:
-        print(f"  {'glslangValidator, HLSL front end, VS + PS':46s} {base[0] * 1e3:6.0f} / {base[1] * 1e3:4.0f}")
     # the floor as fxtool's start-up runs it (cli._start_up: collection off, then what it made frozen); the rest of
     # a command's time is its work on the effect (preprocess, parse, lower, check, output)
     mods = ("import gc; gc.disable(); import fxtool.cli.reflect, fxtool.cli.common, fxtool.front.pipeline, "
             "fxtool.front.lower, fxtool.proc.reflect")
-    floor = [("floor: python -c pass (venv interpreter)", [py, "-c", "pass"]),
-             ("floor: + import reflect's modules", [py, "-c", mods + "; gc.freeze(); gc.enable()"]),
-             ("floor: + build the parser", [py, "-c", mods + "; from fxtool.front.parser import get_parser; "
-                                            "get_parser(); gc.freeze(); gc.enable()"])]
-    for label, cmd in floor:
-        w, c = run_times([cmd], runs, env, cwd=d)
-        print(f"  {label:46s} {w * 1e3:6.0f} / {c * 1e3:4.0f}")
+    rows = [("floor: python -c pass (venv interpreter)", [py, "-c", "pass"], env),
+            ("floor: + import reflect's modules", [py, "-c", mods + "; gc.freeze(); gc.enable()"], env),
+            ("floor: + build the parser", [py, "-c", mods + "; from fxtool.front.parser import get_parser; "
+                                           "get_parser(); gc.freeze(); gc.enable()"], env)]
     shim = _shim()
     for sub in subcommands:
-        ways = [("venv console script", [str(bin_ / "fxtool"), *sub, str(sample)], env),
-                ("python -m fxtool, source tree", [sys.executable, "-m", "fxtool", *sub, str(sample)],
-                 dict(env, PYTHONPATH=str(REPO / "src")))]
+        rows.append((f"fxtool {' '.join(sub)}:", None, None))
+        rows.append(("venv console script", [str(bin_ / "fxtool"), *sub, str(sample)], env))
+        rows.append(("python -m fxtool, source tree", [sys.executable, "-m", "fxtool", *sub, str(sample)],
+                     dict(env, PYTHONPATH=str(REPO / "src"))))
         if shim:
             # the shim starts the fxtool installed for its interpreter, which may be another checkout
-            ways.append((f"{shim} (version manager's shim)", [shim, *sub, str(sample)], env))
-        print(f"  fxtool {' '.join(sub)}:")
-        for label, cmd, e in ways:
-            w, c = run_times([cmd], runs, e, cwd=d)
-            ratio = f"{w / base[0]:5.2f}x wall, {c / base[1]:5.2f}x CPU" if base else ""
-            mark = f"   {target}" if label.startswith("venv") else ""
-            print(f"    {label:44s} {w * 1e3:6.0f} / {c * 1e3:4.0f}   {ratio}{mark}")
+            rows.append((f"{shim} (version manager's shim)", [shim, *sub, str(sample)], env))
+    jobs = ([(gl, None)] if gl else []) + [([cmd], e) for _, cmd, e in rows if cmd is not None]
+    times = iter(run_times(jobs, runs, cwd=d))
+    base = next(times) if gl else None
+    if base:
+        print(f"  {'glslangValidator, HLSL front end, VS + PS':46s} {base[0] * 1e3:6.0f} / {base[1] * 1e3:4.0f}")
+    for label, cmd, _ in rows:
+        if cmd is None:
+            print(f"  {label}")
+            continue
+        w, c = next(times)
+        if label.startswith("floor"):
+            print(f"  {label:46s} {w * 1e3:6.0f} / {c * 1e3:4.0f}")
+            continue
+        ratio = f"{w / base[0]:5.2f}x wall, {c / base[1]:5.2f}x CPU" if base else ""
+        mark = f"   {target}" if label.startswith("venv") else ""
+        print(f"    {label:44s} {w * 1e3:6.0f} / {c * 1e3:4.0f}   {ratio}{mark}")
 
 
 def main() -> None:
