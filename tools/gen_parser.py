@@ -71,12 +71,17 @@ def _shared(scan, root_types):
 def stored_regex(pattern: str) -> tuple:
     """What re.compile(pattern) hands the regex engine, for lalr.compile_stored (as re._compiler.compile makes it)."""
     from fxtool.front.lalr import sre_key
-    parsed = re._parser.parse(pattern, 0)
+    try:
+        from re import _compiler, _parser
+    except ImportError:  # Python 3.10
+        import sre_compile as _compiler
+        import sre_parse as _parser
+    parsed = _parser.parse(pattern, 0)
     groupindex = parsed.state.groupdict
     indexgroup = [None] * parsed.state.groups
     for name, i in groupindex.items():
         indexgroup[i] = name
-    code = tuple(int(c) for c in re._compiler._code(parsed, 0))  # plain ints (re's opcodes are named ints)
+    code = tuple(int(c) for c in _compiler._code(parsed, 0))  # plain ints (re's opcodes are named ints)
     return (sre_key(), pattern, parsed.state.flags, code, parsed.state.groups - 1, tuple(groupindex.items()),
             tuple(indexgroup))
 
