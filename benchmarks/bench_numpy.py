@@ -7,7 +7,8 @@ baseline, and their ratios, measured in the same run (interleaved, so machine lo
 baseline is fixed (issue 14): each input component a separate 1-D float32 array, dot products and normalize as
 sums of products with one reciprocal square root, np.clip / np.maximum for saturate / max, the output assembled
 once with np.empty((N, 4)) and column writes, no blocking. --blocks sweeps the lanes per block (4k-128k) at the
-largest size up to 10^6. --no-page-faults runs both sides with glibc keeping freed memory (see keep_freed_memory).
+largest size up to 10^6. --no-page-faults runs both sides with glibc keeping freed memory
+(fxtool.bench.runners.keep_freed_memory).
 For the dot form, the generated code is also timed against `blocked_dot`, the same shader blocked and in place by
 hand: the best blocked NumPy does here. Last, the overhead of a varying `if` executed under masks against `?:`.
 """
@@ -26,6 +27,7 @@ sys.path.insert(0, str(REPO / "src"))
 
 import fxtool  # noqa: E402
 from fxtool.back.numpy import compile_entry  # noqa: E402
+from fxtool.bench.runners import keep_freed_memory  # noqa: E402
 
 F = np.float32
 
@@ -208,20 +210,6 @@ def compare(gen, base, repeat):
     return statistics.median(tg), peak_memory(gen), statistics.median(tb), peak_memory(base)
 
 
-def keep_freed_memory():
-    """Make glibc's malloc keep what is freed (M_TRIM_THRESHOLD) and serve blocks up to 32 MiB from the heap
-    (M_MMAP_THRESHOLD). By default, whether a call's temporaries page-fault depends on what the process freed
-    before (glibc's thresholds adapt), which moves the 10^6-lane expert between ~55 and ~110 ms from one run to the
-    next; with this, both sides run in the state most favourable to the unblocked expert."""
-    import ctypes
-    import ctypes.util
-    libc = ctypes.CDLL(ctypes.util.find_library("c"))
-    m_trim_threshold, m_mmap_threshold = -1, -3
-    if not (libc.mallopt(m_trim_threshold, 2**30) and libc.mallopt(m_mmap_threshold, 32 * 2**20)):
-        raise SystemExit("--no-page-faults: mallopt failed (not glibc?)")
-    print("allocator: glibc keeps freed memory, no mmap below 32 MiB (--no-page-faults)")
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sizes", default="10000,1000000,10000000", help="lane counts, comma-separated")
@@ -232,7 +220,9 @@ def main(argv=None):
                          "its temporaries again on every call")
     args = ap.parse_args(argv)
     if args.no_page_faults:
-        keep_freed_memory()
+        if not keep_freed_memory():
+            raise SystemExit("--no-page-faults: mallopt failed (not glibc?)")
+        print("allocator: glibc keeps freed memory, no mmap below 32 MiB (--no-page-faults)")
     sizes = [int(float(x)) for x in args.sizes.split(",")]
     effect = fxtool.load(REPO / "samples" / "brdf" / "oren_nayar.fx")
     uniforms = {"roughness": 0.5, "albedo": (0.8, 0.8, 0.8)}

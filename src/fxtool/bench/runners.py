@@ -6,6 +6,23 @@ import time
 from ..diagnostics import Span, error
 
 
+def keep_freed_memory() -> bool:
+    """Make this process's glibc malloc keep what is freed (M_TRIM_THRESHOLD 1 GiB) and serve blocks up to 32 MiB
+    from the heap (M_MMAP_THRESHOLD). By default glibc adapts both thresholds to what the process freed before,
+    so whether a timed call page-faults its temporaries in again depends on the heap's history: one shader's
+    time at 10^4 lanes moved 2x with nothing but the heap's layout changed. Process-wide, so only the bench
+    command and the benchmarks call it. False where the C library has no mallopt (not glibc)."""
+    import ctypes
+    import ctypes.util
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        mallopt = libc.mallopt
+    except (OSError, AttributeError):
+        return False
+    m_trim_threshold, m_mmap_threshold = -1, -3
+    return bool(mallopt(m_trim_threshold, 2**30)) and bool(mallopt(m_mmap_threshold, 32 * 2**20))
+
+
 class Runner:
     """evaluate(inputs, uniforms) -> (N, c) float array of the chosen output; time(batches, runs) -> (seconds per
     run, lanes per run). `inputs` maps semantics to (N, k) arrays, `uniforms` names to arrays."""

@@ -33,7 +33,7 @@ def run(args) -> int:
     check_output_path(args.plot, "--plot")
     import fxtool
     from ..bench.core import run_bench
-    from ..bench.runners import make_runner_factory
+    from ..bench.runners import keep_freed_memory, make_runner_factory
     from ..bench.entry import bind_sweep, entry_inputs, find_entry
     from ..bench.report import Progress, bench_table, plot
     from ..bench.spec import load_spec
@@ -48,6 +48,7 @@ def run(args) -> int:
     ports = entry_inputs(fns[0])
     sweep = bind_sweep(effect, fns, spec.uniforms)
     backends = ("numpy", "gl") if args.backend == "all" else (args.backend,)
+    keep_freed_memory()  # timings independent of what the process freed before (bench.runners)
     result = run_bench(spec, make_runner_factory(effect, spec), ports, sweep, backends,
                        progress=Progress(args.progress))
     print(bench_table(result))
