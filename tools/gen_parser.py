@@ -1,7 +1,8 @@
 """Regenerate src/fxtool/front/fx_parser.py, the shipped LALR tables, from grammars/fx.lark.
 
     python tools/gen_parser.py            # rewrite the file
-    python tools/gen_parser.py --check    # exit 1 when the grammar changed since the file was generated
+    python tools/gen_parser.py --check    # exit 1 when the shipped file is not what this tool generates now
+    python tools/gen_parser.py --print    # write the file's text to stdout instead
 
 grammars/fx.lark stays the source of truth. The lark library builds its LALR parser for the grammar (the options
 of fxtool.front.parser.build_lark_parser: contextual lexer, positions, placeholders, the TypeNames post-lexer) and
@@ -10,6 +11,11 @@ alternatives in Lark's order, its keyword folding, whether the root regex's matc
 tree builder. src/fxtool/front/lalr.py runs them with Lark's algorithms, so loading the parser builds almost no
 objects. The file records the grammar's SHA-256; tests check that it matches grammars/fx.lark and that the shipped
 parser and the lark-built one give the same trees and errors on every sample and corpus effect.
+
+The output is reproducible, so that a grammar edit shows in fx_parser.py as a reviewable diff: Lark numbers its
+parse states by object identity, and this tool renumbers them breadth-first from the start state. --check
+regenerates the file and compares texts; ROOT_SRE, the regex program of the interpreter that generated the file,
+is left out of the comparison when this interpreter's regex engine is another (lalr.sre_key).
 """
 from __future__ import annotations
 
@@ -17,6 +23,7 @@ import argparse
 import hashlib
 import re
 import sys
+from collections import deque
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
@@ -28,12 +35,28 @@ def grammar_digest(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
-def shipped_digest() -> str | None:
-    """The grammar digest the shipped file was generated from (read as text: importing it is not needed)."""
-    if not OUT.is_file():
+_ROOT_SRE = re.compile(r"^ROOT_SRE = \(\n    (.*?),\n.*?^\)\n", re.MULTILINE | re.DOTALL)
+_DIGEST = re.compile(r"^GRAMMAR_SHA256 = '([0-9a-f]+)'$", re.MULTILINE)
+_LARK = re.compile(r"^LARK_VERSION = .*$", re.MULTILINE)
+
+
+def check(shipped: str | None, generated: str) -> str | None:
+    """Why the shipped fx_parser.py text is not `generated` (what this tool makes now), or None when it is."""
+    if shipped is None:
+        return "MISSING (run tools/gen_parser.py)"
+    if shipped == generated:
         return None
-    m = re.search(r"^GRAMMAR_SHA256 = '([0-9a-f]+)'$", OUT.read_text(encoding="utf-8"), re.MULTILINE)
-    return m.group(1) if m else None
+    digest = _DIGEST.search(shipped)
+    if digest is None or digest.group(1) != _DIGEST.search(generated).group(1):
+        return "OUT OF DATE: grammars/fx.lark changed (run tools/gen_parser.py)"
+    lark = _LARK.search(shipped)
+    if lark is None or lark.group(0) != _LARK.search(generated).group(0):
+        return f"OUT OF DATE: generated with another lark ({lark and lark.group(0)}; run tools/gen_parser.py)"
+    ours, theirs = _ROOT_SRE.search(generated), _ROOT_SRE.search(shipped)
+    if theirs is not None and theirs.group(1) != ours.group(1):  # another interpreter's regex program
+        if _ROOT_SRE.sub("", shipped) == _ROOT_SRE.sub("", generated):
+            return None
+    return "OUT OF DATE: not what tools/gen_parser.py generates from the grammar (run it, review the diff)"
 
 
 def _plain_keywords(callback, where: str) -> dict:
@@ -46,8 +69,8 @@ def _plain_keywords(callback, where: str) -> dict:
         kws = cb.scanner.terminals
         if any(not isinstance(k.pattern, PatternStr) or k.pattern.flags for k in kws):
             raise SystemExit(f"gen_parser: {where}: {name} folds a keyword with flags or a regex")
-        out[name] = {k.pattern.value: k.name for k in kws}
-    return out
+        out[name] = {k.pattern.value: k.name for k in sorted(kws, key=lambda k: k.pattern.value)}
+    return dict(sorted(out.items()))
 
 
 def _shared(scan, root_types):
@@ -65,7 +88,7 @@ def _shared(scan, root_types):
             before[t.name] = tuple(shadows)
         else:
             shadows.append(t.pattern.value)
-    return before, tuple((t.name, string(t)) for t in scan)
+    return dict(sorted(before.items())), tuple((t.name, string(t)) for t in scan)
 
 
 def stored_regex(pattern: str) -> tuple:
@@ -84,6 +107,30 @@ def stored_regex(pattern: str) -> tuple:
     code = tuple(int(c) for c in _compiler._code(parsed, 0))  # plain ints (re's opcodes are named ints)
     return (sre_key(), pattern, parsed.state.flags, code, parsed.state.groups - 1, tuple(groupindex.items()),
             tuple(indexgroup))
+
+
+def _is_shift(action) -> bool:
+    return str(action) == "Shift"
+
+
+def canonical_states(table) -> list:
+    """Lark's parse states in the order fx_parser.py numbers them: breadth-first from the start states (by start
+    symbol), each state's shifts and gotos in the order of their symbols' names. Lark numbers its states by where
+    their item sets fall in sets of objects, which changes from run to run; this order is the automaton's own."""
+    starts = [table.start_states[name] for name in sorted(table.start_states)]
+    order, seen = [], set()
+    queue = deque(dict.fromkeys(starts))
+    seen.update(queue)
+    while queue:
+        state = queue.popleft()
+        order.append(state)
+        for _sym, (action, arg) in sorted(table.states[state].items(), key=lambda item: str(item[0])):
+            if _is_shift(action) and arg not in seen:
+                seen.add(arg)
+                queue.append(arg)
+    if seen != set(table.states):
+        raise SystemExit(f"gen_parser: {len(set(table.states) - seen)} parse states are not reachable from the start")
+    return order
 
 
 def tables() -> dict:
@@ -107,21 +154,21 @@ def tables() -> dict:
     root_scan = root.scanner.terminals
     root_types = {t.name for t in root_scan}
     terminals = {t.name: t.pattern.to_regexp() for t in root_scan}
-    lexers, lexer_index, state_lexer = [], {}, []
     table = front.parser._parse_table
-    n_states = len(table.states)
-    if sorted(table.states) != list(range(n_states)):
-        raise SystemExit("gen_parser: parse states are not numbered 0..n-1")
-    for state in range(n_states):
+    order = canonical_states(table)
+    number = {state: i for i, state in enumerate(order)}
+    lexers, lexer_index, state_lexer = [], {}, []
+    for state in order:
         lx = ctx.lexers[state]
-        if id(lx) not in lexer_index:
-            scan = lx.scanner.terminals
-            for t in scan:
-                terminals.setdefault(t.name, t.pattern.to_regexp())
-            lexer_index[id(lx)] = len(lexers)
-            lexers.append((tuple(t.name for t in scan), _plain_keywords(lx.callback, f"state {state}"),
-                           _shared(scan, root_types)))
-        state_lexer.append(lexer_index[id(lx)])
+        scan = lx.scanner.terminals
+        for t in scan:
+            terminals.setdefault(t.name, t.pattern.to_regexp())
+        spec = (tuple(t.name for t in scan), _plain_keywords(lx.callback, f"state {state}"), _shared(scan, root_types))
+        key = repr(spec)  # Lark builds one lexer per set of symbols a state accepts, so equal ones recur
+        if key not in lexer_index:
+            lexer_index[key] = len(lexers)
+            lexers.append(spec)
+        state_lexer.append(lexer_index[key])
     rule_index, rules = {}, []
     for rule, chain in lp._parse_tree_builder.rule_builders:
         include, nones_after, expand1 = None, None, False
@@ -138,17 +185,18 @@ def tables() -> dict:
         rule_index[rule] = len(rules)
         rules.append((str(rule.origin.name), len(rule.expansion), str(name), expand1, include, nones_after))
     states = []
-    for state in range(n_states):
+    for state in order:
         acts = {}
-        for sym, (action, arg) in table.states[state].items():
-            acts[str(sym)] = arg if str(action) == "Shift" else ~rule_index[arg]
+        for sym, (action, arg) in sorted(table.states[state].items(), key=lambda item: str(item[0])):
+            acts[str(sym)] = number[arg] if _is_shift(action) else ~rule_index[arg]
         states.append(acts)
     ignore = root.ignore_types
     if any(name in ignore for _, retype, _ in lexers for name in retype) or ignore & set(root.callback):
         raise SystemExit("gen_parser: an ignored terminal has a callback")
     root_regex = alternation(tuple(t.name for t in root_scan), terminals)
-    return {"LARK_VERSION": lark.__version__, "START": table.start_states["start"], "END": table.end_states["start"],
-            "TERMINALS": terminals, "IGNORE": tuple(sorted(ignore)), "NEWLINES": tuple(sorted(root.newline_types)),
+    return {"LARK_VERSION": lark.__version__, "START": number[table.start_states["start"]],
+            "END": number[table.end_states["start"]], "TERMINALS": dict(sorted(terminals.items())),
+            "IGNORE": tuple(sorted(ignore)), "NEWLINES": tuple(sorted(root.newline_types)),
             "ROOT": tuple(t.name for t in root_scan), "ROOT_RETYPE": _plain_keywords(root.callback, "root"),
             "ROOT_SRE": stored_regex(root_regex),
             "LEXERS": tuple(lexers), "STATE_LEXER": tuple(state_lexer), "RULES": tuple(rules),
@@ -166,17 +214,19 @@ COMMENTS = {
                  "an interpreter with the same regex engine, compiled again by any other)"),
     "LEXERS": ("each distinct state lexer: (its alternatives in order, its keyword folding, (before, order) for the "
                "shared root match or None)"),
-    "STATE_LEXER": "parser state -> its lexer (index into LEXERS)",
+    "STATE_LEXER": "parser state -> its lexer (index into LEXERS, numbered in order of first use)",
     "RULES": ("rule -> (symbol it reduces to, length, tree name, ?rule (expand one child), children kept "
               "((index, splice), ...) or with placeholders ((index, splice, Nones before), ...) or None, Nones "
               "after (None: no placeholders))"),
-    "STATES": "parser state -> {symbol: shift to state (>= 0) or reduce by rule ~value (< 0)}",
+    "STATES": ("parser state (numbered breadth-first from START, symbols in name order) -> {symbol: shift to state "
+               "(>= 0) or reduce by rule ~value (< 0)}"),
 }
 
 
 def generate() -> str:
-    """fx_parser.py for grammars/fx.lark. Lark numbers states and tokens in an order that varies from run to run
-    (sets of objects), so two runs differ in text but not in meaning; the file records the grammar's digest."""
+    """fx_parser.py for grammars/fx.lark: the same text on every run for the same grammar, lark version and
+    interpreter (states in canonical_states' order, every dict in sorted order, lexers in order of first use; only
+    ROOT_SRE depends on the interpreter)."""
     t = tables()
     grammar = GRAMMAR.read_text(encoding="utf-8")
     out = [('"""The LALR(1) tables for grammars/fx.lark that front/lalr.py runs: generated by tools/gen_parser.py '
@@ -201,9 +251,16 @@ def main() -> int:
     ap.add_argument("--print", action="store_true", help="print the file instead of writing it")
     args = ap.parse_args()
     if args.check:
-        same = shipped_digest() == grammar_digest(GRAMMAR.read_text(encoding="utf-8"))
-        print(f"{OUT.relative_to(REPO)}: {'up to date' if same else 'OUT OF DATE (run tools/gen_parser.py)'}")
-        return 0 if same else 1
+        shipped = OUT.read_text(encoding="utf-8") if OUT.is_file() else None
+        try:
+            problem, note = check(shipped, generate()), ""
+        except ImportError:  # without lark only the grammar can be compared
+            digest = shipped and _DIGEST.search(shipped)
+            same = bool(digest) and digest.group(1) == grammar_digest(GRAMMAR.read_text(encoding="utf-8"))
+            problem = None if same else "OUT OF DATE: grammars/fx.lark changed (run tools/gen_parser.py)"
+            note = " (lark is not installed: only the grammar's digest compared)"
+        print(f"{OUT.relative_to(REPO)}: {problem or 'up to date'}{note}")
+        return 1 if problem else 0
     code = generate()
     if args.print:
         sys.stdout.write(code)

@@ -2,12 +2,13 @@
 in sync with grammars/fx.lark: generated from the same text, and giving the trees (and errors) of a parser that the
 lark library builds from the grammar, on every sample and corpus effect; each state's lexer matches as Lark's."""
 import hashlib
+import re
 import os
 import subprocess
 import sys
 
 import pytest
-from helpers import CORPUS, SRC, all_samples
+from helpers import CORPUS, REPO, SRC, all_samples
 
 from fxtool.front import fx_parser, parser, preprocess
 
@@ -144,3 +145,50 @@ def test_loading_an_effect_imports_neither_lark_nor_regex():
     r = subprocess.run([sys.executable, "-c", code, sample], capture_output=True, text=True, env=env, timeout=60)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"
+
+
+def _generator():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("gen_parser", REPO / "tools" / "gen_parser.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module")
+def generated():
+    """tools/gen_parser.py --print under two hash seeds (Lark's state numbering follows object identity and set
+    order, which both change with it)."""
+    pytest.importorskip("lark")
+    outs = []
+    for seed in ("0", "4242"):
+        env = dict(os.environ, PYTHONHASHSEED=seed)
+        r = subprocess.run([sys.executable, str(REPO / "tools" / "gen_parser.py"), "--print"], capture_output=True,
+                           text=True, env=env, timeout=120)
+        assert r.returncode == 0, r.stderr
+        outs.append(r.stdout)
+    return outs
+
+
+def test_the_generator_writes_the_same_file_on_every_run(generated):
+    first, second = generated
+    assert "\nSTATES = (\n" in first
+    assert first == second
+    assert _generator().check((SRC / "fxtool" / "front" / "fx_parser.py").read_text(encoding="utf-8"), first) is None
+
+
+def test_check_compares_the_whole_file_but_another_interpreters_regex_program(generated):
+    text = generated[0]
+    check = _generator().check
+    start = re.search(r"^START, END = (\d+), (\d+)$", text, re.MULTILINE)
+    assert check(text.replace(start.group(0), f"START, END = {start.group(2)}, {start.group(1)}"), text)
+    key = re.search(r"^ROOT_SRE = \(\n    (\(.*\)),$", text, re.MULTILINE).group(1)
+    program = re.search(r"^    (\(\d+, \d+, .*\)),$", text, re.MULTILINE).group(1)
+    damaged = text.replace(program, "(0, 1, 2)")
+    assert check(damaged, text)  # this interpreter's own program must be the one it compiles
+    assert check(damaged.replace(key, "('otherpython', 0, 0, 0, 0)"), text) is None
+    assert check(text.replace("LARK_VERSION = '", "LARK_VERSION = '0"), text)
+    assert check(None, text)
+    r = subprocess.run([sys.executable, str(REPO / "tools" / "gen_parser.py"), "--check"], capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 0 and "up to date" in r.stdout, r.stdout + r.stderr

@@ -165,9 +165,10 @@ class Token(str):
 
 
 def sre_key() -> tuple:
-    """What a compiled regex program depends on: the interpreter's minor version and its regex engine's format."""
+    """What a compiled regex program depends on: the interpreter (implementation and minor version) and its regex
+    engine's format (another implementation may show CPython's numbers for a different engine)."""
     import _sre
-    return (*sys.version_info[:2], _sre.MAGIC, _sre.CODESIZE)
+    return (sys.implementation.name, *sys.version_info[:2], _sre.MAGIC, _sre.CODESIZE)
 
 
 def compile_stored(pattern: str, stored):
