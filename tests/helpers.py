@@ -1,5 +1,6 @@
 """Paths and small helpers shared by the test modules (import as `from helpers import ...`)."""
 import difflib
+import importlib.util
 import os
 from pathlib import Path
 
@@ -12,6 +13,14 @@ CORPUS = REPO / "tests" / "corpus" / "dxsdk9" / "Direct3D"
 BROKEN_SAMPLES = {"part3_verbatim_broken.fx"}
 # Snapshots (lint fixtures' .snap, the golden outputs of the backends) are rewritten instead of compared when set.
 UPDATE_SNAPSHOTS = os.environ.get("FXTOOL_UPDATE_SNAPSHOTS") == "1"
+
+
+def load_tool(name: str):
+    """tools/NAME.py as a module (tools/ is not a package)."""
+    spec = importlib.util.spec_from_file_location(f"{name}_tool", REPO / "tools" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def all_samples():

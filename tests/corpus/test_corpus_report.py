@@ -1,7 +1,6 @@
 """tools/corpus_report.py's section of unsupported constructs: grouped from the diagnostics the passes give (code
 and construct), with the files and passes counted, per target. Checked on a few corpus files against what
 emit_pass itself raises for each pass."""
-import importlib.util
 import shutil
 
 import pytest
@@ -10,7 +9,7 @@ import fxtool
 from fxtool.back.glsl import emit_pass
 from fxtool.diagnostics import FxError
 from gl_util import egl_context
-from helpers import CORPUS, REPO, corpus_defines
+from helpers import CORPUS, corpus_defines, load_tool
 
 FILES = ["ConfigSystem/main.fx", "SkinnedMesh/skinnedmesh.fx", "DepthOfField/DepthOfField.fx",
          "PixelMotionBlur/PixelMotionBlur.fx"]
@@ -19,10 +18,7 @@ PLAIN = ["SkinnedMesh/skinmesh1.vsh", "SkinnedMesh/skinmesh2.vsh", "HLSLwithoutE
 
 @pytest.fixture(scope="module")
 def report():
-    spec = importlib.util.spec_from_file_location("corpus_report_tool", REPO / "tools" / "corpus_report.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_tool("corpus_report")
 
 
 @pytest.fixture(scope="module")

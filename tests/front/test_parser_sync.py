@@ -8,7 +8,7 @@ import subprocess
 import sys
 
 import pytest
-from helpers import CORPUS, REPO, SRC, all_samples
+from helpers import CORPUS, REPO, SRC, all_samples, load_tool
 
 from fxtool.front import fx_parser, parser, preprocess
 
@@ -147,14 +147,6 @@ def test_loading_an_effect_imports_neither_lark_nor_regex():
     assert r.stdout.strip() == "[]"
 
 
-def _generator():
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("gen_parser", REPO / "tools" / "gen_parser.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.fixture(scope="module")
 def generated():
     """tools/gen_parser.py --print under two hash seeds (Lark's state numbering follows object identity and set
@@ -174,12 +166,13 @@ def test_the_generator_writes_the_same_file_on_every_run(generated):
     first, second = generated
     assert "\nSTATES = (\n" in first
     assert first == second
-    assert _generator().check((SRC / "fxtool" / "front" / "fx_parser.py").read_text(encoding="utf-8"), first) is None
+    shipped = (SRC / "fxtool" / "front" / "fx_parser.py").read_text(encoding="utf-8")
+    assert load_tool("gen_parser").check(shipped, first) is None
 
 
 def test_check_compares_the_whole_file_but_another_interpreters_regex_program(generated):
     text = generated[0]
-    check = _generator().check
+    check = load_tool("gen_parser").check
     start = re.search(r"^START, END = (\d+), (\d+)$", text, re.MULTILINE)
     assert check(text.replace(start.group(0), f"START, END = {start.group(2)}, {start.group(1)}"), text)
     key = re.search(r"^ROOT_SRE = \(\n    (\(.*\)),$", text, re.MULTILINE).group(1)
