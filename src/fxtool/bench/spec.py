@@ -47,13 +47,13 @@ def _err(path: str, msg: str) -> FxError:
 
 
 def load_spec(path: str) -> Spec:
-    import tomllib
+    from ..tomlfile import TOMLDecodeError, loads
     try:
         with open(path, "rb") as f:
-            data = tomllib.load(f)
+            data = loads(f.read().decode("utf-8"))
     except OSError as e:
         raise _err(path, f"cannot read spec: {e.strerror or e}") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+    except (TOMLDecodeError, UnicodeDecodeError) as e:
         raise _err(path, f"spec is not valid TOML: {e}") from None
     return parse_spec(data, path)
 

@@ -95,10 +95,10 @@ def _table(path: str) -> dict | None:
     pyproject = os.path.basename(path) == "pyproject.toml"
     if pyproject and b"fxtool" not in raw:
         return None  # no [tool.fxtool] table: not read as TOML (tomllib costs start-up time), as when it has none
-    import tomllib
+    from ..tomlfile import TOMLDecodeError, loads
     try:
-        data = tomllib.loads(raw.decode("utf-8"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+        data = loads(raw.decode("utf-8"))
+    except (TOMLDecodeError, UnicodeDecodeError) as e:
         raise _bad(path, str(e)) from None
     if pyproject:
         t = data.get("tool", {}).get("fxtool", {})

@@ -147,14 +147,10 @@ def _uniform(name, v, where: Span):
 
 def parse(text: str, path: str) -> Manifest:
     """A manifest from its text; `path` (absolute) names it in diagnostics and anchors relative paths."""
-    import sys
-    if sys.version_info >= (3, 11):
-        import tomllib
-    else:  # pragma: no cover - Python 3.10
-        import tomli as tomllib
+    from ..tomlfile import TOMLDecodeError, loads
     try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
+        data = loads(text)
+    except TOMLDecodeError as e:
         m = re.search(r"\(at line (\d+), column (\d+)\)", str(e))
         last = text.splitlines() or [""]
         line, col = (int(m.group(1)), int(m.group(2))) if m else (len(last), len(last[-1]) + 1)
