@@ -42,7 +42,11 @@ for key, cls in classes.items():
     required = [p for p in sig.parameters.values() if p.default is p.empty]
     make = lambda: cls(*[i + 1 for i in range(len(required))])
     a = attempt(make)
-    info = {"params": params, "made": a[0], "slots": cls.__dict__.get("__slots__"),
+    slots = cls.__dict__.get("__slots__")
+    if slots is not None:  # Python 3.10's dataclasses repeat a base class's slots; 3.11+ and records do not
+        inherited = {n for b in cls.__mro__[1:] for n in b.__dict__.get("__slots__", ())}
+        slots = [n for n in slots if n not in inherited]
+    info = {"params": params, "made": a[0], "slots": slots,
             "match_args": list(cls.__match_args__), "hash_none": cls.__hash__ is None,
             "fields": [f.name for f in dataclasses.fields(cls)], "is_dataclass": dataclasses.is_dataclass(cls)}
     if a[0] == "ok":

@@ -7,7 +7,10 @@ from helpers import REPO
 
 CHILD = r"""
 import sys, types
-import tomllib as real
+try:
+    import tomllib as real
+except ModuleNotFoundError:  # Python 3.10: the backport is the real one
+    import tomli as real
 callers = set()
 tomli = types.ModuleType("tomli")
 tomli.TOMLDecodeError = real.TOMLDecodeError

@@ -67,7 +67,10 @@ def _check(value, hint, where, problems):
     elif origin is dict:
         if not isinstance(value, dict):
             problems.append(f"{where}: not a dict")
-    elif isinstance(hint, type) and not isinstance(value, hint):
+    elif origin is not None:  # another generic (Sequence[...], Mapping[...]): its class only
+        if isinstance(origin, type) and not isinstance(value, origin):
+            problems.append(f"{where}: {type(value).__name__} is not a {origin.__name__}")
+    elif isinstance(hint, type) and not isinstance(value, hint):  # (on 3.10 list[int] passes isinstance(_, type))
         problems.append(f"{where}: {type(value).__name__} is not a {hint.__name__}")
 
 
