@@ -1,7 +1,6 @@
 """What a shader profile accepts beyond the shared language: SM 1-3 profiles have no integer (bitwise) operations."""
 from __future__ import annotations
 
-
 from ..diagnostics import FxError, error
 from ..ir import nodes as N
 from .reach import first_reachable
