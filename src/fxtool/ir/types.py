@@ -227,3 +227,10 @@ def is_numeric(t: Type) -> bool:
 
 def promote(a: str, b: str) -> str:
     return a if RANK[a] >= RANK[b] else b
+
+
+def struct_of(t: Type) -> StructType | None:
+    """The struct a type is, or holds arrays of (`S[4]` -> S); None for every other type."""
+    while isinstance(t, ArrayType):
+        t = t.elem
+    return t if isinstance(t, StructType) else None

@@ -5,7 +5,7 @@ from functools import cached_property
 
 from ..diagnostics import Diagnostic, Fix, Span
 from ..ir import nodes as N
-from ..ir.types import ArrayType, NumericType, StructType
+from ..ir.types import NumericType, StructType
 
 # Intrinsics whose arguments at these indices are written (out parameters).
 INTRINSIC_OUT_ARGS = {"sincos": (1, 2), "modf": (1,), "frexp": (1,)}
@@ -309,9 +309,3 @@ def is_float_vector(t) -> bool:
 
 def is_matrix(t) -> bool:
     return isinstance(t, NumericType) and t.is_matrix
-
-
-def struct_of(t) -> StructType | None:
-    while isinstance(t, ArrayType):
-        t = t.elem
-    return t if isinstance(t, StructType) else None

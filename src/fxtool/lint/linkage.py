@@ -2,8 +2,8 @@
 from __future__ import annotations
 
 from ..ir import nodes as N
+from ..ir.types import struct_of
 from ..proc.interface import interface
-from .context import struct_of
 
 
 def _describe(fn: N.Function, s) -> str:

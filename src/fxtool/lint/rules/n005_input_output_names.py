@@ -23,7 +23,7 @@ vs_out vs_main(vs_in input) { vs_out output; output.pos_clip = mul(input.pos_obj
 """
 from __future__ import annotations
 
-from ..context import struct_of
+from ...ir.types import struct_of
 from ..registry import rule
 
 _SHORT = {"in": "input", "IN": "input", "In": "input", "i": "input",
