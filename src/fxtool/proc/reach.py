@@ -26,6 +26,14 @@ def _struct_deps(t: Type, out: list, seen: set):
         out.append(t)
 
 
+def index_name(choice: N.ShaderChoice):
+    """The variable a shader-array index reads (`vsArray[CurNumBones]` -> "CurNumBones"), or None."""
+    e = choice.index
+    while isinstance(e, N.Convert):
+        e = e.expr
+    return e.var.name if isinstance(e, N.VarRef) else None
+
+
 def reach(effect: N.Effect, entries, roots=()) -> Reach:
     """Everything reachable from the given entry functions and from `roots`, further expressions the entries
     need (a pass's compile arguments: `compile vs_2_0 f(WorldXf)` reads WorldXf)."""

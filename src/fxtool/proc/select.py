@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..diagnostics import Span, error
 from ..ir import nodes as N
+from .reach import index_name
 
 E_SET = "E0012"  # a --set NAME=VALUE that cannot be used (no such uniform, a value that does not fit, an index
 #                  outside its shader array)
@@ -47,14 +48,6 @@ def find_pass(effect: N.Effect, technique, pass_, code: str) -> N.Pass:
             return p
     raise error(code, f"technique '{tech.name}' has no pass '{pass_}' (passes: {_names(p.name for p in tech.passes)})",
                 tech.span)
-
-
-def index_name(choice: N.ShaderChoice):
-    """The variable a shader-array index reads (`vsArray[CurNumBones]` -> "CurNumBones"), or None."""
-    e = choice.index
-    while isinstance(e, N.Convert):
-        e = e.expr
-    return e.var.name if isinstance(e, N.VarRef) else None
 
 
 def choice_index(choice: N.ShaderChoice, values: dict):

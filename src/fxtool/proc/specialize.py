@@ -17,7 +17,7 @@ from ..diagnostics import Span, error
 from ..ir import nodes as N
 from ..ir.types import ArrayType, NumericType
 from . import constfold
-from .reach import pass_entries, reach
+from .reach import index_name, pass_entries, reach
 
 E_FIXED = "E0906"  # a fixed value that does not fit its uniform
 OPS = (N.Unary, N.Binary, N.Ternary, N.Assign, N.IncDec, N.Call, N.IntrinsicCall)
@@ -408,7 +408,6 @@ def _binding(sp: _Specializer, b):
 def fixed_read_by(effect: N.Effect, p: N.Pass, fixed: dict) -> dict:
     """The fixed values (name -> value) a pass reads or selects its shaders with: the reflection lists them as
     `fixed_uniforms`, values the application no longer uploads."""
-    from .select import index_name
     read = {g.name for g in reach(effect, pass_entries(p)).globals} | {index_name(c) for c in p.choices.values()}
     return {k: list(v) if isinstance(v, tuple) else v for k, v in fixed.items() if k in read}
 
