@@ -19,7 +19,7 @@ DOMAINS = {"TEXCOORD0": D.Domain("unit"), "TEXCOORD1": D.Domain("hemisphere", "T
 
 @pytest.fixture(scope="module")
 def ctx():
-    from fxtool.run.gl import shared_context
+    from fxtool.bench.gl import shared_context
     try:
         return shared_context()
     except FxError as e:
@@ -32,7 +32,7 @@ def effect():
 
 
 def _runner(effect, entry, ctx, size=64):
-    from fxtool.run.gl import GLRunner
+    from fxtool.bench.gl import GLRunner
     return GLRunner(effect, entry, "COLOR0", 3, ports=entry_inputs(find_entry(effect, entry)), size=size, context=ctx)
 
 
@@ -69,6 +69,6 @@ def test_gl_time_draws_full_targets(effect, ctx):
 
 
 def test_gl_rejects_an_entry_without_a_pass(effect, ctx):
-    from fxtool.run.gl import GLRunner
+    from fxtool.bench.gl import GLRunner
     with pytest.raises(FxError, match="no technique pass"):
         GLRunner(effect, "safe_normalize", context=ctx)

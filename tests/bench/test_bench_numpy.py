@@ -9,7 +9,7 @@ import pytest
 
 import fxtool
 from brdf_reference import eon, fujii_on, lambert, qualitative_on
-from fxtool.bench.runners import make_runner_factory
+from fxtool.bench.core import make_runner_factory
 from fxtool.bench.core import run_bench
 from fxtool.bench.entry import bind_sweep, entry_inputs, find_entry
 from fxtool.bench.schema import BENCH_SCHEMA

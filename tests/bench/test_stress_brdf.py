@@ -142,7 +142,7 @@ def test_gl_target_replays_the_hidden_nan(tmp_path):
     from fxtool.diagnostics import FxError
     try:
         import fxtool
-        from fxtool.run.gl import GLRunner
+        from fxtool.bench.gl import GLRunner
         GLRunner(fxtool.load(FX), "ps_on_rewrite", size=8)
     except FxError as e:
         pytest.skip(f"gl backend unavailable: {e}")

@@ -131,3 +131,24 @@ def pareto(points: list) -> list:
         if not any((t2 <= t and e2 <= e) and (t2 < t or e2 < e) for j, (t2, e2) in enumerate(points) if j != i):
             front.append(i)
     return front
+
+
+def make_runner_factory(effect, spec, gl_context=None):
+    """(backend, entry, dtype) -> Runner, caching compiled entries."""
+    from .entry import entry_inputs, find_entry
+    from .runners import NumpyRunner
+    cache = {}
+
+    def make(backend, entry, dtype):
+        key = (backend, entry, dtype)
+        if key not in cache:
+            fn = find_entry(effect, entry)
+            ports = entry_inputs(fn)
+            if backend == "numpy":
+                cache[key] = NumpyRunner(effect, entry, dtype, spec.output, spec.components, ports=ports)
+            else:
+                from .gl import GLRunner
+                cache[key] = GLRunner(effect, entry, spec.output, spec.components, ports=ports, size=spec.gl_size,
+                                      context=gl_context)
+        return cache[key]
+    return make

@@ -6,7 +6,7 @@ import re
 import time
 
 from ..diagnostics import FxError, Span, error
-from ..bench.runners import Runner
+from .runners import Runner
 
 _VS = """#version 330
 in vec2 fxbench_pos;
@@ -21,7 +21,7 @@ def _fail(msg: str, span=None) -> FxError:
 
 def shared_context():
     """The library's one headless Mesa context (fxtool.run.mesa), as a bench error when missing."""
-    from . import mesa
+    from ..run import mesa
     try:
         return mesa.context()
     except FxError as e:  # no moderngl, no EGL, no Mesa: the caller reports and skips

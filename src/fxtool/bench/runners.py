@@ -115,23 +115,3 @@ class NumpyRunner(Runner):
                     self.shader(inputs, {k: np.asarray(v, dtype=self.dtype) for k, v in uniforms.items()})
             times.append(time.perf_counter() - t0)
         return times, lanes
-
-
-def make_runner_factory(effect, spec, gl_context=None):
-    """(backend, entry, dtype) -> Runner, caching compiled entries."""
-    from .entry import entry_inputs, find_entry
-    cache = {}
-
-    def make(backend, entry, dtype):
-        key = (backend, entry, dtype)
-        if key not in cache:
-            fn = find_entry(effect, entry)
-            ports = entry_inputs(fn)
-            if backend == "numpy":
-                cache[key] = NumpyRunner(effect, entry, dtype, spec.output, spec.components, ports=ports)
-            else:
-                from ..run.gl import GLRunner
-                cache[key] = GLRunner(effect, entry, spec.output, spec.components, ports=ports, size=spec.gl_size,
-                                      context=gl_context)
-        return cache[key]
-    return make

@@ -33,7 +33,8 @@ def run(args) -> int:
     check_output_path(args.plot, "--plot")
     import fxtool
     from ..bench.core import run_bench
-    from ..bench.runners import keep_freed_memory, make_runner_factory
+    from ..bench.core import make_runner_factory
+    from ..bench.runners import keep_freed_memory
     from ..bench.entry import bind_sweep, entry_inputs, find_entry
     from ..bench.report import Progress, bench_table, plot
     from ..bench.spec import load_spec

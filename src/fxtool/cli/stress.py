@@ -202,7 +202,7 @@ def run(args) -> int:
     gl = None
     if args.gl:
         try:
-            from ..run.gl import GLRunner
+            from ..bench.gl import GLRunner
             gl = GLRunner(effect, args.entry, output, comps, ports=ports, size=64)
         except FxError as e:
             sys.stderr.write(f"fxtool stress: --gl unavailable: {e.diagnostics[0].message}\n")
