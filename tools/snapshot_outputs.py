@@ -1,12 +1,11 @@
 """Snapshot of what every command prints and writes for every sample and corpus effect, to compare two trees.
 
 A refactoring must not change behaviour: run this before and after, then `diff -r BEFORE AFTER`. For each effect
-(samples/, tests/corpus/dxsdk9, and ../shared/corpus/{nvidia,monogame} where present, with their host defines) it
-records, in-process through `fxtool.cli.main`: `lint --output-format json`, `reflect --output-format json`,
+(samples/ and the three corpora in tests/corpus/, with their host defines) it records, in-process through `fxtool.cli.main`: `lint --output-format json`, `reflect --output-format json`,
 `glsl -o` on every target (the files written and what was printed) and `numpy --entry E` for every shader entry the
 passes compile. Exit codes and stderr are kept; a Python exception is written as CRASH with its type.
 
-    python tools/snapshot_outputs.py OUT_DIR [--only SUBSTRING] [--no-shared]
+    python tools/snapshot_outputs.py OUT_DIR [--only SUBSTRING] [--sdk-only]
 """
 from __future__ import annotations
 
@@ -21,7 +20,7 @@ import traceback
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(REPO, "src"))
-SHARED = os.path.join(os.path.dirname(REPO), "shared", "corpus")
+CORPORA = os.path.join(REPO, "tests", "corpus")
 TARGETS = ("110", "120", "330", "100es", "300es")
 DXSDK_DEFINES = {"IrradianceVolume/PRT.fx": ["NUM_CLUSTERS=1", "NUM_PCA=24"],
                  "PRTDemo/prt.fx": ["NUM_CLUSTERS=1", "NUM_PCA=24"],
@@ -29,21 +28,21 @@ DXSDK_DEFINES = {"IrradianceVolume/PRT.fx": ["NUM_CLUSTERS=1", "NUM_PCA=24"],
 MONOGAME_DEFINES = ["MGFX=1", "GLSL=1", "OPENGL=1"]
 
 
-def effects(no_shared: bool):
+def effects(sdk_only: bool):
     """(label, path, defines) for every effect file to snapshot."""
     out = []
     for root, _, files in os.walk(os.path.join(REPO, "samples")):
         out += [("samples/" + os.path.relpath(os.path.join(root, f), os.path.join(REPO, "samples")),
                  os.path.join(root, f), []) for f in files if f.endswith(".fx")]
-    sdk = os.path.join(REPO, "tests", "corpus", "dxsdk9", "Direct3D")
+    sdk = os.path.join(CORPORA, "dxsdk9", "Direct3D")
     for root, _, files in os.walk(sdk):
         for f in files:
             if f.endswith(".fx"):
                 rel = os.path.relpath(os.path.join(root, f), sdk).replace(os.sep, "/")
                 out.append(("dxsdk9/" + rel, os.path.join(root, f), DXSDK_DEFINES.get(rel, [])))
-    if not no_shared:
+    if not sdk_only:
         for lib, defines in (("nvidia", []), ("monogame", MONOGAME_DEFINES)):
-            base = os.path.join(SHARED, lib)
+            base = os.path.join(CORPORA, lib)
             for root, _, files in os.walk(base):
                 for f in files:
                     if f.endswith(".fx"):
@@ -114,10 +113,10 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out_dir")
     ap.add_argument("--only", default="", help="only effects whose label contains this")
-    ap.add_argument("--no-shared", action="store_true", help="leave out ../shared/corpus")
+    ap.add_argument("--sdk-only", action="store_true", help="samples and the DX9 SDK corpus only")
     args = ap.parse_args()
     os.chdir(REPO)
-    todo = [e for e in effects(args.no_shared) if args.only in e[0]]
+    todo = [e for e in effects(args.sdk_only) if args.only in e[0]]
     for i, (label, path, defines) in enumerate(todo):
         print(f"[{i + 1}/{len(todo)}] {label}", file=sys.stderr, flush=True)
         snapshot(label, path, defines, args.out_dir)
