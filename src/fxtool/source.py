@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from .diagnostics import E_UNREADABLE, Span, error
+from .codes import E_NUL, E_UTF8
 
 
 def decode_source(data: bytes, filename: str) -> str:
@@ -11,7 +12,7 @@ def decode_source(data: bytes, filename: str) -> str:
     except UnicodeDecodeError as e:
         line = data.count(b"\n", 0, e.start) + 1
         col = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
-        raise error("E0004", f"invalid UTF-8 (byte 0x{data[e.start]:02x}); effect files must be UTF-8",
+        raise error(E_UTF8, f"invalid UTF-8 (byte 0x{data[e.start]:02x}); effect files must be UTF-8",
                                   Span(filename, line, col)) from None
     if text.startswith("\ufeff"):
         text = text[1:]
@@ -19,7 +20,7 @@ def decode_source(data: bytes, filename: str) -> str:
     if nul >= 0:
         line = text.count("\n", 0, nul) + 1
         col = nul - (text.rfind("\n", 0, nul) + 1) + 1
-        raise error("E0005", "NUL byte in source (binary file?)", Span(filename, line, col))
+        raise error(E_NUL, "NUL byte in source (binary file?)", Span(filename, line, col))
     return text
 
 

@@ -1,27 +1,36 @@
-"""Diagnostic codes: each is written in one module of src/ (others import its constant) and bound to one constant
-at most, and every code in src/ is listed once in docs/diagnostics.md."""
+"""Diagnostic codes: one registry (fxtool/codes.py) binds each code to one constant with its severity and meaning;
+no other module of src/ writes a code, every registered code is used, and docs/diagnostics.md lists exactly the
+registered codes, once each."""
 import ast
 import re
 
 from helpers import REPO, SRC
 
+from fxtool import codes
+
 CODE = re.compile(r"[EGW]\d{4}\Z")  # lint rules have their own codes (C001, N001, H001: docs/rules/)
+REGISTRY_FILE = SRC / "fxtool" / "codes.py"
 
 
 def _code_strings():
-    """(code, file, line, constant name or None) of every string literal in src/ that is a diagnostic code."""
+    """(code, file, line) of every string literal in src/ that is exactly a diagnostic code."""
     out = []
     for path in sorted((SRC / "fxtool").rglob("*.py")):
         tree = ast.parse(path.read_text(), str(path))
-        bound = {}
-        for node in ast.walk(tree):
-            if isinstance(node, ast.Assign) and isinstance(node.value, ast.Constant) and len(node.targets) == 1 \
-                    and isinstance(node.targets[0], ast.Name):
-                bound[id(node.value)] = node.targets[0].id
         for node in ast.walk(tree):
             if isinstance(node, ast.Constant) and isinstance(node.value, str) and CODE.match(node.value):
-                out.append((node.value, path.relative_to(SRC), node.lineno, bound.get(id(node))))
+                out.append((node.value, path.relative_to(SRC), node.lineno))
     return out
+
+
+def _names_used_outside_the_registry():
+    names = set()
+    for path in sorted((SRC / "fxtool").rglob("*.py")):
+        if path != REGISTRY_FILE:
+            names |= {n.id for n in ast.walk(ast.parse(path.read_text())) if isinstance(n, ast.Name)}
+            names |= {a.name for n in ast.walk(ast.parse(path.read_text())) if isinstance(n, ast.ImportFrom)
+                      for a in n.names}
+    return names
 
 
 def _documented():
@@ -30,30 +39,41 @@ def _documented():
     return {c: rows.count(c) for c in rows}
 
 
-def test_the_scan_sees_codes_and_their_constants():
-    found = _code_strings()
-    assert ("G0103", "G_SEMANTIC") in {(c, name) for c, _, _, name in found}
-    assert len({c for c, *_ in found}) > 40
+def test_the_registry_binds_each_code_to_one_constant_with_its_severity():
+    assert len(codes.REGISTRY) > 70
+    for code, entry in codes.REGISTRY.items():
+        assert entry.code == code and getattr(codes, entry.name) == code
+        assert entry.severity == ("warning" if code.startswith("W") else "error")
+        assert entry.meaning and "\n" not in entry.meaning
+    assert codes.describe("G0103").name == "G_SEMANTIC"
+    assert codes.describe("C001") is None
 
 
-def test_no_code_is_bound_to_two_constants():
-    homes = {}
-    for code, path, line, name in _code_strings():
-        if name is not None:
-            homes.setdefault(code, []).append(f"{path}:{line} {name}")
-    assert {c: h for c, h in homes.items() if len(h) > 1} == {}
+def test_the_scan_sees_code_literals():
+    found = {(c, str(p)) for c, p, _ in _code_strings()}
+    assert ("E0200", "fxtool/codes.py") in found
 
 
-def test_every_code_is_written_in_one_module():
-    modules = {}
-    for code, path, line, _ in _code_strings():
-        modules.setdefault(code, set()).add(str(path))
-    assert {c: sorted(m) for c, m in modules.items() if len(m) > 1} == {}
+def test_no_module_but_the_registry_writes_a_code():
+    elsewhere = [f"{p}:{line}: {c}" for c, p, line in _code_strings() if SRC / p != REGISTRY_FILE]
+    assert elsewhere == []
 
 
-def test_every_code_in_src_is_documented_once_and_every_documented_code_is_used():
-    used = {c for c, *_ in _code_strings()}
+def test_every_registered_code_is_used():
+    used = _names_used_outside_the_registry()
+    assert sorted(e.name for e in codes.REGISTRY.values() if e.name not in used) == []
+
+
+def test_docs_list_exactly_the_registered_codes_once():
     documented = _documented()
-    assert sorted(used - set(documented)) == []
-    assert sorted(set(documented) - used) == []
+    assert sorted(set(codes.REGISTRY) - set(documented)) == []
+    assert sorted(set(documented) - set(codes.REGISTRY)) == []
     assert {c: n for c, n in documented.items() if n > 1} == {}
+
+
+def test_warnings_are_documented_in_the_warnings_table():
+    text = (REPO / "docs" / "diagnostics.md").read_text()
+    warnings = text[text.index("Warnings ("):]
+    warnings = warnings[:warnings.index("\n\n", warnings.index("| W"))]
+    listed = set(re.findall(r"^\| (W\d{4}) \|", warnings, re.M))
+    assert listed == {c for c in codes.REGISTRY if c.startswith("W")}

@@ -8,6 +8,7 @@ import statistics
 from ..diagnostics import FxError, error
 from .adversarial import random_inputs
 from .stats import error_stats
+from ..codes import E_BENCH_INPUT
 
 SCHEMA = "fxtool.bench/1"
 
@@ -28,7 +29,7 @@ def input_sizes(ports, domains: dict, where: str) -> dict:
         if p.semantic in domains:
             sizes[p.semantic] = p.size
         elif p.semantic not in ("POSITION0", "VPOS0"):
-            raise error("E0805", f"{where}: input {p.name} : {p.semantic} has no domain in [inputs]",
+            raise error(E_BENCH_INPUT, f"{where}: input {p.name} : {p.semantic} has no domain in [inputs]",
                                       p.span)
     for sem in domains:
         sizes.setdefault(sem, 3)

@@ -7,6 +7,7 @@ import time
 
 from ..diagnostics import FxError, Span, error
 from .runners import Runner
+from ..codes import E_GL_RUN
 
 _VS = """#version 330
 in vec2 fxbench_pos;
@@ -16,7 +17,7 @@ _SWIZZLE = {"float": ".x", "vec2": ".xy", "vec3": ".xyz", "vec4": ""}
 
 
 def _fail(msg: str, span=None) -> FxError:
-    return error("E0807", f"gl backend: {msg}", span or Span("<gl>", 1, 1))
+    return error(E_GL_RUN, f"gl backend: {msg}", span or Span("<gl>", 1, 1))
 
 
 def shared_context():

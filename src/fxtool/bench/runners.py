@@ -4,6 +4,7 @@ from __future__ import annotations
 import time
 
 from ..diagnostics import Span, error
+from ..codes import E_BENCH_OUTPUT
 
 
 def keep_freed_memory() -> bool:
@@ -48,7 +49,7 @@ def pick_output(result, key: str, components: int, where: str):
     import numpy as np
     if isinstance(result, dict):
         if key not in result:
-            raise error("E0804", f"{where}: no output '{key}' (outputs: {', '.join(result)})",
+            raise error(E_BENCH_OUTPUT, f"{where}: no output '{key}' (outputs: {', '.join(result)})",
                                       Span("<bench>", 1, 1))
         out = result[key]
     else:

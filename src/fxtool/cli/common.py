@@ -11,6 +11,7 @@ import os
 import sys
 
 from ..diagnostics import Span, error
+from ..codes import E_MISSING_PACKAGE, E_OUTPUT
 
 COMMAND_LINE = Span("<command line>", 1, 1)
 
@@ -19,7 +20,7 @@ EXTRAS = {"plot": ("matplotlib", "plot"), "image": ("PIL", "image"), "gl": ("mod
 
 
 def usage_error(code: str, message: str):
-    """An FxError located on the command line (exit 2): `raise usage_error("E0511", "...")`."""
+    """An FxError located on the command line (exit 2): `raise usage_error(E_OPTION, "...")`."""
     return error(code, message, COMMAND_LINE)
 
 
@@ -67,7 +68,7 @@ def require_extra(feature: str, what: str) -> None:
     try:
         __import__(module)
     except ImportError:
-        raise usage_error("E0010", f"{what} needs the optional package '{module}', which cannot be imported: "
+        raise usage_error(E_MISSING_PACKAGE, f"{what} needs the optional package '{module}', which cannot be imported: "
                                    f"pip install 'fxtool[{extra}]'") from None
 
 
@@ -77,7 +78,7 @@ def check_output_path(path: str | None, what: str) -> None:
         return
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
-        raise usage_error("E0011", f"{what} {path}: folder {folder} does not exist")
+        raise usage_error(E_OUTPUT, f"{what} {path}: folder {folder} does not exist")
 
 
 def write_report(path: str, data) -> None:
@@ -87,7 +88,7 @@ def write_report(path: str, data) -> None:
     try:
         write_atomic(path, json.dumps(data, indent=2) + "\n")
     except OSError as e:
-        raise error("E0011", f"cannot write report: {e.strerror or e}", Span(path, 1, 1)) from None
+        raise error(E_OUTPUT, f"cannot write report: {e.strerror or e}", Span(path, 1, 1)) from None
 
 
 SET_HELP = ("a uniform's value, a number, true/false or comma-separated components (repeatable). It selects "
@@ -119,7 +120,7 @@ def parse_value(text: str, code: str, what: str):
 
 def sets_of(args) -> dict:
     """The --set options as {name: value}: `NAME=1`, `NAME=true`, `NAME=1,0,0` or `NAME=(1,0,0)`."""
-    from ..proc.select import E_SET
+    from ..codes import E_SET
     out = {}
     for text in getattr(args, "sets", []) or []:
         name, eq, value = text.partition("=")

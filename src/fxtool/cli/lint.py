@@ -6,6 +6,7 @@ import sys
 
 from ..diagnostics import E_UNREADABLE, Diagnostic, FxError, Span, error
 from .common import usage_error
+from ..codes import E_JOBS, E_SELECTOR, E_STDIN_MIXED
 
 
 def _codes(values) -> list:
@@ -40,7 +41,7 @@ def add_arguments(p) -> None:
 def _validate(selectors, known) -> None:
     for s in selectors:
         if s != "ALL" and not any(c.startswith(s) for c in known):
-            raise usage_error("E0300", f"unknown rule selector '{s}' (see `fxtool rule --all`)")
+            raise usage_error(E_SELECTOR, f"unknown rule selector '{s}' (see `fxtool rule --all`)")
 
 
 def start_up() -> None:
@@ -55,7 +56,7 @@ def run(args) -> int:
     from .common import defines_of
     from ..lint import engine, registry
     if args.jobs is not None and args.jobs < 1:
-        raise usage_error("E0303", f"-j {args.jobs}: the number of jobs must be at least 1")
+        raise usage_error(E_JOBS, f"-j {args.jobs}: the number of jobs must be at least 1")
     from ..lint.config import E_CONFIG, ConfigCache, collect_files
     known = registry.all_rules()
     opts = engine.Options(select=_codes(args.select), ignore=_codes(args.ignore),
@@ -161,7 +162,7 @@ def _run_stdin(args, cache, opts) -> int:
     from ..source import decode_source
     from ..lint import engine
     if len(args.paths) != 1:
-        raise usage_error("E0302", "'-' (standard input) cannot be combined with other paths")
+        raise usage_error(E_STDIN_MIXED, "'-' (standard input) cannot be combined with other paths")
     path = args.stdin_filename or "<stdin>"
     cfg = cache.for_file(path if args.stdin_filename else os.path.join(os.getcwd(), "stdin.fx"))
     try:

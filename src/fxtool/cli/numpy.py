@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import sys
 
+from ..codes import E_ARGS_VALUE
+
 
 def add_arguments(parser) -> None:
     from .common import add_set_argument, add_source_arguments
@@ -28,7 +30,7 @@ def run(args) -> int:
     from ..back.numpy import generate_source
     from ..proc.select import set_values
     sets = sets_of(args)
-    values = tuple(parse_value(a, "E0503", "--args") for a in args.args)
+    values = tuple(parse_value(a, E_ARGS_VALUE, "--args") for a in args.args)
     effect = set_values(load_effect(args, args.file), sets, COMMAND_LINE)
     src = generate_source(effect, args.entry, values, args.dtype, args.nan_checks, args.stage)
     sys.stdout.write(src)

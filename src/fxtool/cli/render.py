@@ -17,7 +17,7 @@ def add_arguments(parser) -> None:
 
 
 def _usage(msg):
-    from ..run.render import E_OPTION
+    from ..codes import E_OPTION
     from .common import usage_error
     return usage_error(E_OPTION, msg)
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import sys
 
+from ..codes import E_STRESS_OPTION
+
 KIND_NAMES = ("nan", "inf", "negative", "hidden")
 
 
@@ -182,11 +184,11 @@ def run(args) -> int:
     kinds = [k.strip().lower() for k in args.fail_on.split(",") if k.strip()]
     bad = [k for k in kinds if k not in KIND_NAMES]
     if bad:
-        raise usage_error("E0806", f"--fail-on: unknown kind(s) {', '.join(bad)} (use {', '.join(KIND_NAMES)})")
+        raise usage_error(E_STRESS_OPTION, f"--fail-on: unknown kind(s) {', '.join(bad)} (use {', '.join(KIND_NAMES)})")
     if args.budget < 0:
-        raise usage_error("E0806", "--budget must be >= 0")
+        raise usage_error(E_STRESS_OPTION, "--budget must be >= 0")
     if args.fail_on_outside and not kinds:
-        raise usage_error("E0806", "--fail-on-outside extends --fail-on KINDS, which is missing")
+        raise usage_error(E_STRESS_OPTION, "--fail-on-outside extends --fail-on KINDS, which is missing")
     spec = load_spec(args.spec) if args.spec else None
     effect = fxtool.load(args.file, defines={**(spec.defines if spec else {}), **defines_of(args)},
                          include_dirs=args.include_dirs)

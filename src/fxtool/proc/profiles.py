@@ -4,8 +4,8 @@ from __future__ import annotations
 from ..diagnostics import FxError, error
 from ..ir import nodes as N
 from .reach import first_reachable
+from ..codes import E_LEGACY_BITWISE
 
-E_LEGACY_BITWISE = "E0224"  # a bitwise operator reachable from an entry compiled for an SM 1-3 profile
 
 BITWISE_OPS = frozenset({"&", "|", "^", "~", "<<", ">>", "&=", "|=", "^=", "<<=", ">>="})
 

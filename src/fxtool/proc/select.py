@@ -4,10 +4,8 @@ from __future__ import annotations
 
 from ..diagnostics import Span, error
 from ..ir import nodes as N
+from ..codes import E_SET
 from .reach import index_name
-
-E_SET = "E0012"  # a --set NAME=VALUE that cannot be used (no such uniform, a value that does not fit, an index
-#                  outside its shader array)
 
 
 def _names(items) -> str:

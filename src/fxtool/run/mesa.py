@@ -6,8 +6,8 @@ from __future__ import annotations
 import ctypes
 
 from ..diagnostics import Span, error
+from ..codes import G_NO_CONTEXT
 
-E_GL = "G0200"
 
 _CTX = None
 _GL = None  # libOpenGL, for the few calls moderngl does not wrap (mirrored addressing, 1D textures)
@@ -31,7 +31,7 @@ def context():
             import moderngl
             _CTX = moderngl.create_standalone_context(backend="egl", require=330)
         except Exception as e:
-            raise error(E_GL, f"cannot create a headless GL context (install moderngl and Mesa's "
+            raise error(G_NO_CONTEXT, f"cannot create a headless GL context (install moderngl and Mesa's "
                                             f"libegl-mesa0 libgl1-mesa-dri): {e}", Span("<gl>", 1, 1)) from None
     return _CTX
 

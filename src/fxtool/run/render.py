@@ -9,9 +9,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..diagnostics import Span, error
+from ..codes import E_RENDER
 
-E_RENDER = "E0510"  # the pass cannot be drawn
-E_OPTION = "E0511"  # invalid render option
 
 EYE_POS_WORLD = np.array([0.0, 0.0, -3.0])
 LIGHT_POS_WORLD = np.array([2.0, 3.0, -4.0])

@@ -10,8 +10,8 @@ from ..diagnostics import Diagnostic
 from ..ir import nodes as N
 from ..ir.types import ArrayType
 from ..proc.reach import reach
+from ..codes import E_VERIFY
 
-E_VERIFY = "E0909"
 LANES = 64
 RTOL = 2e-5  # relative: a few hundred float32 ulps, what a folded double constant can shift downstream
 ATOL = 1e-5
