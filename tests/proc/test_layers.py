@@ -61,3 +61,85 @@ def test_package_does_not_import_forbidden_layers(package):
                         (str(f.relative_to(PKG)), mod) not in ALLOWED:
                     bad.append(f"{f.relative_to(PKG)} imports fxtool.{mod}")
     assert bad == []
+
+
+def module_of(dotted: str):
+    """The file of fxtool module `dotted` ("proc.spaces" -> proc/spaces.py, "proc" -> proc/__init__.py), or None
+    when the name is not a module (an attribute of one)."""
+    base = PKG.joinpath(*dotted.split(".")) if dotted else PKG
+    if base.with_suffix(".py").is_file():
+        return base.with_suffix(".py")
+    if (base / "__init__.py").is_file():
+        return base / "__init__.py"
+    return None
+
+
+def import_graph():
+    """Module file -> the module files it imports, every import statement counted (inside functions too, and
+    `from .pkg import module` as an import of that module); the packages a module is in are left out."""
+    graph = {}
+    for path in sorted(PKG.rglob("*.py")):
+        rel = path.relative_to(PKG).with_suffix("")
+        package = list(rel.parts[:-1])
+        targets = set()
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            names = []
+            if isinstance(node, ast.Import):
+                names = [a.name[len("fxtool."):] for a in node.names if a.name.startswith("fxtool.")]
+            elif isinstance(node, ast.ImportFrom) and (node.level or (node.module or "").startswith("fxtool")):
+                if node.level:
+                    mod = ".".join(package[:len(package) - node.level + 1] + ([node.module] if node.module else []))
+                else:
+                    mod = node.module[len("fxtool."):] if node.module != "fxtool" else ""
+                names = [mod] + [f"{mod}.{a.name}" if mod else a.name for a in node.names]
+            for name in names:
+                target = module_of(name)
+                # a package's own __init__ is imported before any of its modules: no edge back to it
+                if target is not None and target != path and not (target.name == "__init__.py" and
+                                                                   target.parent in path.parents):
+                    targets.add(target)
+        graph[path] = targets
+    return graph
+
+
+def cycles(graph) -> list:
+    """The strongly connected components with more than one module (Tarjan), each as sorted relative paths."""
+    index, low, stack, on_stack, out = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                out.append(sorted(str(c.relative_to(PKG)) for c in component))
+
+    for v in graph:
+        if v not in index:
+            visit(v)
+    return sorted(out)
+
+
+def test_the_cycle_finder_sees_a_loop_through_a_function_local_import():
+    a, b, c = PKG / "a.py", PKG / "b.py", PKG / "c.py"
+    assert cycles({a: {b}, b: {a}, c: {a}}) == [["a.py", "b.py"]]
+    graph = import_graph()
+    assert PKG / "front" / "lower" / "__init__.py" in graph.get(PKG / "front" / "pipeline.py", ()) or \
+        PKG / "front" / "lower.py" in graph.get(PKG / "front" / "pipeline.py", ())
+
+
+def test_no_import_loops():
+    assert cycles(import_graph()) == []
