@@ -157,3 +157,20 @@ def test_bench_and_stress_agree_on_the_spec_domains(tmp_path):
     rc, r = _stress(tmp_path, FX, "ps_lambert", "--spec", str(alt))
     assert r["domain"]["inputs"]["TEXCOORD1"] == {"domain": "hemisphere:TEXCOORD0", "source": "spec"}
     assert r["domain"]["uniforms"]["albedo"] == {"domain": "[0.5, 0.5]", "source": "spec"}
+
+
+@pytest.mark.parametrize("effect, entry, held", [
+    ("HDRFormats/HDRFormats.fx", "BloomPS", {"uniforms": ["g_avSampleOffsets", "g_avSampleWeights"],
+                                            "textures": ["s0"]}),
+    ("BasicHLSL/BasicHLSL.fx", "RenderScenePS", {"uniforms": ["bTexture"], "textures": ["MeshTextureSampler"]}),
+])
+def test_an_entry_with_textures_and_unset_uniforms_runs_with_them_held_fixed(tmp_path, capsys, effect, entry,
+                                                                            held):
+    from helpers import CORPUS
+    rc, report = _stress(tmp_path, str(CORPUS / effect), entry)
+    assert rc == 0
+    assert report["held_fixed"] == held
+    assert report["lanes"] > 0 and report["counts"]["nan"] == 0
+    # the texture is sampled: outputs differ between lanes (a missing texture would have raised)
+    assert report["largest_errors"] and len({tuple(e["output"]) for e in report["largest_errors"]}) > 1
+    assert "held fixed (random, seed 0; not searched): " in capsys.readouterr().out

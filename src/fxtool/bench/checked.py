@@ -34,6 +34,8 @@ def probe_factory(effect, entry: str, dtype: str, ports):
     except Exception:  # the entry does not compile in checked mode: the stress report says so
         return None
     ops = _ops_by_line(effect, entry)
+    from .runners import fill_values
+    fill_uniforms, textures = fill_values(effect, entry)
 
     def probe(inputs, uniforms):
         n = len(next(iter(inputs.values())))
@@ -41,7 +43,8 @@ def probe_factory(effect, entry: str, dtype: str, ports):
         for p in ports:
             ins.setdefault(p.semantic, np.zeros((n, p.size), dtype))
         with np.errstate(all="ignore"):
-            res = shader(ins, {k: np.asarray(v, dtype=dtype) for k, v in uniforms.items()})
+            res = shader(ins, {k: np.asarray(v, dtype=dtype) for k, v in {**fill_uniforms, **uniforms}.items()},
+                         textures)
         ids = res.get("nan_line") if isinstance(res, dict) else None
         if ids is None:
             return None

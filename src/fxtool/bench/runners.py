@@ -24,6 +24,17 @@ def keep_freed_memory() -> bool:
     return bool(mallopt(m_trim_threshold, 2**30)) and bool(mallopt(m_mmap_threshold, 32 * 2**20))
 
 
+def fill_values(effect, entry: str) -> tuple:
+    """(uniforms, textures) for what a bench or stress run of `entry` does not set itself: every uniform it
+    reaches that has no initializer (values in [-1, 1]) and a smooth random 4x4 texture per sampler, the same on
+    every call (seed 0), so that the float32 run, its float64 reference and the checked probe see the same ones."""
+    from ..back.numpy import infer_stage
+    from ..run.batch import random_batch
+    fn = effect.function(entry)
+    batch = random_batch(effect, fn, infer_stage(effect, fn), n=1)
+    return {k: v for k, v in batch.uniforms.items() if k not in batch.optional}, batch.textures
+
+
 class Runner:
     """evaluate(inputs, uniforms) -> (N, c) float array of the chosen output; time(batches, runs) -> (seconds per
     run, lanes per run). `inputs` maps semantics to (N, k) arrays, `uniforms` names to arrays."""
@@ -85,6 +96,7 @@ class NumpyRunner(Runner):
         self.shader = effect.compile_numpy(entry, dtype=dtype, nan_checks=nan_checks)
         self.ports = ports or []
         self.last_result = None
+        self.fill_uniforms, self.textures = fill_values(effect, entry)
 
     def _inputs(self, inputs):
         import numpy as np
@@ -95,24 +107,27 @@ class NumpyRunner(Runner):
                 out[p.semantic] = np.zeros((n, p.size), dtype=self.dtype)
         return out
 
+    def _uniforms(self, uniforms):
+        import numpy as np
+        return {k: np.asarray(v, dtype=self.dtype) for k, v in {**self.fill_uniforms, **uniforms}.items()}
+
     def call(self, inputs, uniforms):
         import numpy as np
-        ucast = {k: np.asarray(v, dtype=self.dtype) for k, v in uniforms.items()}
         with np.errstate(all="ignore"):
-            self.last_result = self.shader(self._inputs(inputs), ucast)
+            self.last_result = self.shader(self._inputs(inputs), self._uniforms(uniforms), self.textures)
         return self.last_result
 
     def evaluate(self, inputs, uniforms):
         return pick_output(self.call(inputs, uniforms), self.output, self.components, self.entry)
 
     def time(self, batches, runs):
-        prepared = [(self._inputs(i), u) for i, u in batches]
+        prepared = [(self._inputs(i), self._uniforms(u)) for i, u in batches]
         import numpy as np
         times, lanes = [], sum(len(next(iter(b[0].values()))) for b in prepared)
         for _ in range(runs):
             t0 = time.perf_counter()
             with np.errstate(all="ignore"):
                 for inputs, uniforms in prepared:
-                    self.shader(inputs, {k: np.asarray(v, dtype=self.dtype) for k, v in uniforms.items()})
+                    self.shader(inputs, uniforms, self.textures)
             times.append(time.perf_counter() - t0)
         return times, lanes

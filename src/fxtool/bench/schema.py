@@ -70,9 +70,12 @@ STRESS_SCHEMA = {
     "required": ["schema", "file", "entry", "dtype", "budget", "seed", "domain", "adversarial_lanes", "search_lanes",
                  "lanes", "lanes_in_domain", "uniform_cases", "counts", "counts_outside", "findings", "largest_errors",
                  "search_best", "most_negative", "hidden_nonfinite", "checked_mode", "fail_on", "fail_on_outside",
-                 "failed", "from_lint", "lint_source"],
+                 "failed", "from_lint", "lint_source", "held_fixed"],
     "properties": {
         "schema": {"const": "fxtool.stress/1"}, "file": {"type": "string"}, "entry": {"type": "string"},
+        "held_fixed": {"type": "object", "additionalProperties": False, "required": ["uniforms", "textures"],
+                       "properties": {k: {"type": "array", "items": {"type": "string"}}
+                                      for k in ("uniforms", "textures")}},
         "dtype": {"type": "string"}, "budget": {"type": "integer"}, "seed": {"type": "integer"},
         "domain": {"type": "object", "additionalProperties": False, "required": ["inputs", "uniforms"],
                    "properties": {"inputs": _DOMAINS, "uniforms": _DOMAINS}},

@@ -107,6 +107,10 @@ def text_report(r: dict) -> str:
     dom = r.get("domain") or {"inputs": {}, "uniforms": {}}
     lines.append("  domain: " + ", ".join(f"{k} {v['domain']} ({v['source']})" for part in ("inputs", "uniforms")
                                           for k, v in dom[part].items()))
+    held = r.get("held_fixed") or {}
+    if held.get("uniforms") or held.get("textures"):
+        lines.append("  held fixed (random, seed 0; not searched): " + "; ".join(
+            f"{part} {', '.join(held[part])}" for part in ("uniforms", "textures") if held.get(part)))
     for inside in (True, False):
         c = r["counts"] if inside else r["counts_outside"]
         sites = [s for s in r["hidden_nonfinite"] if s["in_domain"] == inside]
@@ -212,6 +216,10 @@ def run(args) -> int:
     report = run_stress(f32, f64, domains, sizes, sweep, scalar_float_uniforms(effect, fn), args.budget,
                         args.seed, probe=probe, gl=gl, progress=Progress(None), declared=declared)
     report = {"schema": report.pop("schema"), "file": args.file, "entry": args.entry, **report}
+    # uniforms without an initializer and textures that nothing sweeps: the runners fill them (bench.runners)
+    swept = {name for case in sweep for name in case}
+    report["held_fixed"] = {"uniforms": sorted(k for k in f32.fill_uniforms if k not in swept),
+                            "textures": sorted(f32.textures)}
     report["fail_on"] = kinds
     report["fail_on_outside"] = bool(args.fail_on_outside)
     report["from_lint"] = None
