@@ -1,9 +1,10 @@
 """Snapshot of what every command prints and writes for every sample and corpus effect, to compare two trees.
 
 A refactoring must not change behaviour: run this before and after, then `diff -r BEFORE AFTER`. For each effect
-(samples/ and the three corpora in tests/corpus/, with their host defines) it records, in-process through `fxtool.cli.main`: `lint --output-format json`, `reflect --output-format json`,
-`glsl -o` on every target (the files written and what was printed) and `numpy --entry E` for every shader entry the
-passes compile. Exit codes and stderr are kept; a Python exception is written as CRASH with its type.
+(samples/ and the three corpora in tests/corpus/, with their host defines) it records, in-process through
+`fxtool.cli.main`: `lint --output-format json`, `reflect --output-format json`, `glsl -o` on every target (the
+files written and what was printed) and `numpy --entry E` for every shader entry the passes compile. Exit codes
+and stderr are kept; a Python exception is written as CRASH with its type.
 
     python tools/snapshot_outputs.py OUT_DIR [--only SUBSTRING] [--sdk-only]
 """
