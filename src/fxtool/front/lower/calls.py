@@ -1,0 +1,178 @@
+"""Lowering of calls and conversions: which function a call names, user overloads (copy-in/copy-out), conversions."""
+from __future__ import annotations
+
+from ...diagnostics import W_TRUNCATION, Span
+from ...ir import intrinsics
+from ...ir import nodes as N
+from ...ir.types import ERROR, NumericType, SamplerType, StructType, Type
+from ...proc.constfold import cast_scalar as _cast_literal
+from .codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE
+from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
+
+
+class CallLowering:
+    """Calls, overload resolution and conversions (implicit, explicit, and what each costs an overload)."""
+
+    def expr_call(self, t):
+        """`name(args)`: a user function (overloads), an intrinsic (intrinsics.py), or an error."""
+        name_tok = t.children[0]
+        name = str(name_tok)
+        sp = self.span(t)
+        args = [self.expr(a) for a in t.children[1].children if a is not None]
+        if any(a.type is ERROR for a in args):
+            return self.bad(sp, *args)
+        if name in self.functions:
+            return self.user_call(name, args, sp, name_tok)
+        if intrinsics.is_intrinsic(name):
+            return self.call_intrinsic(name, args, sp)
+        var = self.lookup(name)
+        if var is not None:
+            self.error(E_TYPE, f"'{name}' is a variable, not a function", self.span(name_tok))
+        else:
+            self.error(E_NO_FUNCTION, f"undeclared function '{name}'", self.span(name_tok))
+        return self.bad(sp, *args)
+
+    def user_call(self, name, args, sp, name_tok):
+        best, best_cost, tie = None, None, False
+        for f in self.functions[name]:
+            cost = self.match_cost(f, args)
+            if cost is None:
+                continue
+            if best_cost is None or cost < best_cost:
+                best, best_cost, tie = f, cost, False
+            elif cost == best_cost:
+                tie = True
+        if best is None:
+            sigs = "; ".join(f.signature for f in self.functions[name])
+            given = ", ".join(str(a.type) for a in args)
+            if len(self.functions[name]) == 1 and len(args) != len(self.functions[name][0].params):
+                f = self.functions[name][0]
+                self.error(E_ARGS, f"'{name}' takes {len(f.params)} argument{'s' if len(f.params) != 1 else ''}, "
+                           f"{len(args)} given", self.span(name_tok))
+            else:
+                self.error(E_NO_OVERLOAD, f"no matching overload for '{name}({given})'; candidates: {sigs}", sp)
+            return self.bad(sp, *args)
+        if tie:
+            self.error(E_NO_OVERLOAD, f"ambiguous call to overloaded function '{name}'", sp)
+        conv = []
+        before, after = [], []  # copy-in and copy-out through the temporaries of flattening-cast arguments
+        for a, p in zip(args, best.params):
+            if p.direction in ("out", "inout"):
+                a = self.cast_target(a)
+                parts = self.cast_parts(a) if self.func is not None else None
+                if parts is None:
+                    self.check_lvalue(a)
+                    conv.append(a)
+                    continue
+                # `f((float4)s)`: the callee writes a temporary, copied into s's components when it returns
+                if not all(self.check_lvalue(x) for x in parts):
+                    return self.bad(sp, *args)
+                tmp = self.temp(a.type, None, a.span)
+                self.pending.append(tmp)
+                if p.direction == "inout":
+                    before.append(N.Assign(a.type, a.span, "=", N.VarRef(a.type, a.span, tmp), a))
+                after += [N.Assign(x.type, a.span, "=", x, self.convert(c, x.type))
+                          for x, c in zip(parts, self.components(N.VarRef(a.type, a.span, tmp)))]
+                conv.append(N.VarRef(a.type, a.span, tmp))
+            else:
+                conv.append(self.convert(a, p.type))
+        # default parameter values fill the rest
+        for p in best.params[len(args):]:
+            conv.append(p.init)
+        call = N.Call(best.return_type, sp, best, conv)
+        if not before and not after:
+            return call
+        steps = before + [call] + after
+        if not is_void(best.return_type):
+            result = self.temp(best.return_type, None, sp)
+            self.pending.append(result)
+            steps[len(before)] = N.Assign(result.type, sp, "=", N.VarRef(result.type, sp, result), call)
+            steps.append(N.VarRef(result.type, sp, result))
+        out = steps[0]
+        for x in steps[1:]:
+            out = N.Binary(x.type, sp, ",", out, x)
+        return out
+
+    def match_cost(self, f: N.Function, args) -> int | None:
+        params = f.params
+        required = sum(1 for p in params if p.init is None)
+        if not (required <= len(args) <= len(params)):
+            return None
+        cost = 0
+        for a, p in zip(args, params):
+            c = conversion_cost(a.type, p.type)
+            if c is None or (p.direction != "in" and c != 0):
+                return None
+            cost += c
+        return cost
+
+    def convert(self, e: N.Expr, to: Type, explicit: bool = False, span: Span | None = None,
+                quiet_truncate: bool = False) -> N.Expr:
+        frm = e.type
+        sp = span or e.span
+        if frm is ERROR or to is ERROR or same_type(frm, to):
+            return e
+        if isinstance(frm, NumericType) and isinstance(to, NumericType):
+            cur = e
+            if frm.is_scalar and not to.is_scalar and frm.base != to.base:
+                # change the base on the scalar first (folds literals), then splat
+                cur = self.convert(e, NumericType(to.base), explicit, span)
+                frm = cur.type
+            if (frm.rows, frm.cols) != (to.rows, to.cols):
+                shape_kind = _shape_conversion(frm, to, explicit)
+                if shape_kind is None:
+                    self.error(E_TYPE, f"cannot convert '{frm}' to '{to}'", sp)
+                    return self.bad(sp)
+                if shape_kind == "truncate" and not explicit and not quiet_truncate:
+                    self.warn(W_TRUNCATION, f"implicit truncation of '{frm}' to '{to}'", sp)
+                cur = N.Convert(NumericType(frm.base, to.rows, to.cols), sp, cur, shape_kind, explicit)
+            if cur.type.base != to.base:
+                if isinstance(cur, N.Literal) and not explicit:
+                    value = _cast_literal(cur.value, to.base)
+                    if value is not None:  # None: an infinite float to int, left to run time
+                        return N.Literal(to, sp, value)
+                cur = N.Convert(to, sp, cur, "base", explicit)
+            return cur
+        if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
+            return e
+        if isinstance(to, StructType) and explicit and isinstance(frm, NumericType) and frm.is_scalar:
+            return N.Convert(to, sp, e, "cast", True)
+        if explicit and (is_aggregate(frm) or is_aggregate(to)) and flat_numeric(frm) and flat_numeric(to):
+            # fxc flattens both sides and copies component by component; a smaller target truncates
+            flat = self.components(e)
+            leaves = list(leaf_types(to))
+            if len(flat) >= len(leaves):
+                return N.InitList(to, sp, [self.convert(c, lt) for c, lt in zip(flat, leaves)])
+        self.error(E_TYPE, f"cannot convert '{frm}' to '{to}'", sp)
+        return self.bad(sp)
+
+
+def conversion_cost(frm: Type, to: Type) -> int | None:
+    if same_type(frm, to):
+        return 0
+    if isinstance(frm, NumericType) and isinstance(to, NumericType):
+        if (frm.rows, frm.cols) == (to.rows, to.cols):
+            return 1 if frm.is_float == to.is_float else 2
+        kind = _shape_conversion(frm, to, False)
+        if kind == "splat":
+            return 3
+        if kind == "truncate":
+            return 4
+        return None
+    if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
+        return 1
+    return None
+
+
+def _shape_conversion(frm: NumericType, to: NumericType, explicit: bool) -> str | None:
+    if frm.is_scalar:
+        return "splat"
+    if to.is_scalar:
+        return "truncate"
+    if frm.is_vector and to.is_vector:
+        return "truncate" if to.cols < frm.cols else None
+    if frm.is_matrix and to.is_matrix:
+        return "truncate" if to.rows <= frm.rows and to.cols <= frm.cols else None
+    if frm.components == to.components:
+        return "cast"  # float4 <-> float2x2 reinterpretation, row by row
+    return None

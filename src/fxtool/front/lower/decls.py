@@ -1,0 +1,314 @@
+"""Lowering of declarations and types: globals, structs, typedefs, buffers, functions, parameters and locals."""
+from __future__ import annotations
+
+from ...ir import nodes as N
+from ...ir.semantics import parse_semantic
+from ...ir.types import ERROR, STRING, ArrayType, NumericType, StructField, StructType, Type, parse_builtin, vector
+from ...proc.constfold import const_value, dword_value, static_value
+from ...proc.flow import always_exits
+from ..lalr import Token, Tree
+from .codes import E_CONST, E_NO_RETURN, E_REDEFINED, E_TYPE, E_UNDECLARED
+from .util import is_void, type_token
+
+
+class DeclLowering:
+    """Declarations and types: the `top_<rule>` handlers (techniques: effect.py), annotations, types, array types,
+    semantics, parameters, locals and their initializers."""
+
+    def top_empty_decl(self, t):
+        pass
+
+    def top_struct_def(self, t: Tree):
+        name_tok = t.children[0]
+        st = StructType(str(name_tok), [], self.span(name_tok))
+        if st.name in self.types:
+            self.error(E_REDEFINED, f"redefinition of type '{st.name}'", st.span)
+        seen = {}
+        for fd in t.children[1:]:
+            mods, type_node, decls = self._split_decl(fd.children)
+            base = self.type_of(type_node)
+            interp = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
+            for d in decls:
+                ftype = self.array_type(base, d.children[1])
+                sem = self.semantic_of(d.children[2:])
+                f = StructField(str(d.children[0]), ftype, sem, self.span(d.children[0]), interp)
+                if f.name in seen:
+                    self.error(E_REDEFINED, f"duplicate field '{f.name}' in struct '{st.name}'", f.span)
+                seen[f.name] = f
+                st.fields.append(f)
+        self.types[st.name] = st  # only now: inside its own definition the struct is incomplete, as in C
+        self.effect.structs.append(st)
+
+    def top_struct_var_decl(self, t: Tree):
+        """`struct S { ... } s;`: the struct, then variables of it."""
+        sdef, decls = t.children[0], t.children[1:]
+        self.top_struct_def(sdef)
+        self.top_var_decl(Tree("var_decl", [type_token(sdef), *decls], t.meta))
+
+    def top_buffer_decl(self, t: Tree):
+        """`cbuffer`/`tbuffer` blocks: fxc accepts them for SM 2/3 and their members are plain uniforms."""
+        for c in t.children:
+            if isinstance(c, Tree) and c.data == "var_decl":
+                self.top_var_decl(c)
+
+    def _split_decl(self, children):
+        mods = []
+        i = 0
+        while i < len(children) and isinstance(children[i], Token) and children[i].type in ("MODIFIER", "PARAM_MOD"):
+            mods.append(str(children[i]))
+            i += 1
+        return mods, children[i], children[i + 1:]
+
+    def top_typedef_decl(self, t: Tree):
+        mods, type_node, rest = self._split_decl(t.children)
+        base = self.type_of(type_node)
+        for i in range(0, len(rest), 2):
+            name = str(rest[i])
+            ty = self.array_type(base, rest[i + 1])
+            if name in self.types:
+                self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
+            self.types[name] = ty
+            self.effect.typedefs.append(N.Typedef(name, ty, self.span(rest[i])))
+
+    def top_var_decl(self, t: Tree):
+        mods, type_node, decls = self._split_decl(t.children)
+        base = self.type_of(type_node)
+        for d in decls:
+            name_tok, dims, *rest = d.children
+            ty = self.array_type(base, dims, sized_by_initializer=True)
+            var = N.Variable(str(name_tok), ty, "global", self.span(name_tok), frozenset(mods))
+            init_node = None
+            for r in rest:
+                if r is None:
+                    continue
+                if r.data == "semantic":
+                    var.semantic = parse_semantic(str(r.children[0]))
+                elif r.data == "register":
+                    var.register = ",".join(str(c) for c in r.children if c is not None)
+                elif r.data == "annotations":
+                    var.annotations = self.annotations(r)
+                elif r.data == "initializer":
+                    init_node = r.children[0]
+            if init_node is not None and ty.hlsl.startswith("shader"):
+                self.shader_global(var, init_node)
+            elif init_node is not None:
+                if isinstance(init_node, Tree) and init_node.data == "sampler_state":
+                    var.states = [self.state(s, sampler=True) for s in init_node.children if isinstance(s, Tree)]
+                    for s in var.states:
+                        if s.key == "texture" and isinstance(s.value, N.Variable):
+                            var.texture = s.value
+                else:
+                    var.init = self.initializer(init_node, ty)
+                    var.type = _sized(ty, var.init)
+            elif _unsized(ty):
+                self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
+                           var.span)
+            elif "const" in mods and "static" in mods:
+                self.error(E_CONST, f"static const '{var.name}' needs an initializer", var.span)
+            self.declare(var)
+            self.effect.globals.append(var)
+
+    def annotations(self, t: Tree) -> list:
+        out = []
+        for a in t.children:
+            mods, type_node, rest = self._split_decl(a.children)
+            name_tok, dims, value = rest
+            ty = self.array_type(self.type_of(type_node), dims)
+            out.append(N.Annotation(ty, str(name_tok), self.annotation_value(value, ty), self.span(name_tok)))
+        return out
+
+    def annotation_value(self, v, ty: Type):
+        """An annotation's value, evaluated: a string, number, bool or tuple. A bare undeclared name is kept as
+        its text (`string Object = PointLight0;`), as the D3DX effect compiler does."""
+        node = v
+        while isinstance(node, Tree) and node.data == "expr_value":
+            node = node.children[0]
+        if isinstance(node, Tree) and node.data == "name" and self.lookup(str(node.children[0])) is None:
+            return str(node.children[0])
+        if isinstance(node, Tree) and node.data == "init_list":
+            e = self.init_list(node, ty) if not _is_string(ty) else None
+            if e is None:
+                return tuple(self.annotation_value(c, STRING) for c in node.children if c is not None)
+        else:
+            e = self.expr(node)
+        if e.type is ERROR:
+            return None
+        if e.type == STRING:
+            return e.value if isinstance(e, N.Literal) else None
+        if isinstance(ty, NumericType) and isinstance(e.type, NumericType):
+            e = self.convert(e, ty, explicit=True)
+        val = dword_value(e) if isinstance(e.type, NumericType) and e.type.is_scalar else static_value(e)
+        if val is None:
+            self.error(E_CONST, "annotation value must be a constant expression", e.span)
+        return val
+
+    def type_of(self, t) -> Type:
+        if isinstance(t, Token):
+            return self.named_type(t)
+        d = t.data
+        if d == "type":
+            return self.named_type(t.children[0])
+        if d == "vector_type":
+            b = self.named_type(t.children[0])
+            n = int(t.children[1])
+            if isinstance(b, NumericType) and b.is_scalar and 1 <= n <= 4:
+                return vector(b.base, n)
+            self.error(E_TYPE, "invalid vector type", self.span(t))
+            return ERROR
+        if d == "matrix_type":
+            b = self.named_type(t.children[0])
+            r, c = int(t.children[1]), int(t.children[2])
+            if isinstance(b, NumericType) and b.is_scalar and 1 <= r <= 4 and 1 <= c <= 4:
+                return NumericType(b.base, r, c)
+            self.error(E_TYPE, "invalid matrix type", self.span(t))
+            return ERROR
+        if d == "vector_default":
+            return vector("float", 4)
+        if d == "matrix_default":
+            return NumericType("float", 4, 4)
+        if d == "struct_ref":
+            return self.named_type(t.children[0])
+        raise AssertionError(d)
+
+    def named_type(self, tok: Token) -> Type:
+        name = str(tok)
+        ty = self.types.get(name)
+        if ty is None:
+            ty = parse_builtin(name)
+        if ty is None:
+            self.error(E_UNDECLARED, f"unknown type '{name}'", self.span(tok))
+            return ERROR
+        return ty
+
+    def array_type(self, base: Type, dims: Tree | None, sized_by_initializer: bool = False) -> Type:
+        """`sized_by_initializer`: a variable's outer `[]` may be empty, its initializer gives the size."""
+        if dims is None or not dims.children:
+            return base
+        ty = base
+        for k, d in reversed(list(enumerate(dims.children))):
+            size = 0
+            if d is None and k == 0 and sized_by_initializer:
+                pass  # size 0 until the initializer sets it (an unsized variable without one is E0212)
+            elif d is None:  # `float a[]`: the model has no arrays of unknown size
+                self.error(E_CONST, "array size must be given (a positive integer constant)", self.span(dims))
+            else:
+                e = self.expr(d)
+                v = const_value(e)
+                if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v <= 0:
+                    if e.type is not ERROR:
+                        self.error(E_CONST, "array size must be a positive integer constant", e.span)
+                else:
+                    size = int(v)
+            ty = ArrayType(ty, size)
+        return ty
+
+    def semantic_of(self, parts) -> N.Semantic | None:
+        sem = None
+        for p in parts:
+            if isinstance(p, Tree) and p.data == "semantic":
+                sem = parse_semantic(str(p.children[0]))
+        return sem
+
+    def top_function(self, t: Tree):
+        mods, type_node, rest = self._split_decl(t.children)
+        name_tok, params_node, *tail = rest
+        ret = self.type_of(type_node)
+        body_node = tail[-1] if tail and isinstance(tail[-1], Tree) and tail[-1].data == "block" else None
+        sem = self.semantic_of(tail)
+        name = str(name_tok)
+        fn = N.Function(name, ret, [], self.span(name_tok), sem, None, frozenset(mods))
+        if name in self.scopes[0]:
+            self.error(E_REDEFINED, f"'{name}' is already declared as a variable", fn.span)
+        self.scopes.append({})
+        if params_node.data == "params":
+            for p in params_node.children:
+                if p is None:
+                    continue
+                fn.params.append(self.param(p))
+        elif params_node.data == "void_params" and str(params_node.children[0]) != "void":
+            self.error(E_TYPE, f"parameter of type '{params_node.children[0]}' needs a name", self.span(params_node))
+        # Link to an earlier declaration with the same parameter types.
+        overloads = self.functions.setdefault(name, [])
+        prev = next((f for f in overloads if [str(p.type) for p in f.params] == [str(p.type) for p in fn.params]), None)
+        if prev is not None:
+            if prev.body is not None and body_node is not None:
+                self.error(E_REDEFINED, f"redefinition of function '{fn.signature}'", fn.span,
+                           [(prev.span, "first defined here")])
+            target = prev
+            if body_node is not None:
+                prev.params, prev.span = fn.params, fn.span
+                prev.return_semantic = fn.return_semantic or prev.return_semantic
+        else:
+            overloads.append(fn)
+            self.effect.functions.append(fn)
+            target = fn
+        if body_node is not None:
+            self.func = target
+            target.body = self.block(body_node, new_scope=False)
+            if not is_void(ret) and ret is not ERROR and not always_exits(target.body):
+                self.error(E_NO_RETURN, f"function '{name}' must return a value on every path", fn.span)
+            self.func = None
+        self.scopes.pop()
+
+    def param(self, p: Tree) -> N.Variable:
+        mods, type_node, rest = self._split_decl(p.children)
+        name_tok, dims, *tail = rest
+        ty = self.array_type(self.type_of(type_node), dims)
+        direction = "inout" if "inout" in mods or {"in", "out"} <= set(mods) else "out" if "out" in mods else "in"
+        storage = frozenset(m for m in mods if m in ("uniform", "const"))
+        var = N.Variable(str(name_tok), ty, "param", self.span(name_tok), storage, direction=direction)
+        var.semantic = self.semantic_of([x for x in tail if isinstance(x, Tree) and x.data != "expr"])
+        default = [x for x in tail if x is not None
+                   and not (isinstance(x, Tree) and x.data in ("semantic", "register", "packoffset"))]
+        if default:
+            var.init = self.convert(self.expr(default[-1]), ty)
+        var.interpolation = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
+        self.declare(var)
+        return var
+
+    def local_decl(self, t: Tree) -> N.DeclStmt:
+        mods, type_node, decls = self._split_decl(t.children)
+        base = self.type_of(type_node)
+        out = []
+        for d in decls:
+            name_tok, dims, *rest = d.children
+            ty = self.array_type(base, dims, sized_by_initializer=True)
+            var = N.Variable(str(name_tok), ty, "local", self.span(name_tok), frozenset(mods))
+            init = [r for r in rest if r is not None
+                    and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
+            if init:
+                var.init = self.initializer(init[-1], ty)
+                var.type = _sized(ty, var.init)
+            elif _unsized(ty):
+                self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
+                           var.span)
+            elif "const" in mods:
+                self.error(E_CONST, f"const '{var.name}' needs an initializer", var.span)
+            self.declare(var)  # after the initializer, so `float x = x;` reads an outer x (C would read the new one)
+            if self.func is not None:
+                self.func.locals.append(var)
+            out.append(var)
+        return N.DeclStmt(self.span(t), out)
+
+    def initializer(self, node, ty: Type) -> N.Expr:
+        if isinstance(node, Tree) and node.data == "init_list":
+            return self.init_list(node, ty)
+        if isinstance(node, Tree) and node.data == "sampler_state":
+            self.error(E_TYPE, "sampler_state is only valid for a global sampler", self.span(node))
+            return self.bad(self.span(node))
+        return self.convert(self.expr(node), ty)
+
+
+def _is_string(t: Type) -> bool:
+    return t == STRING or (isinstance(t, ArrayType) and t.elem == STRING)
+
+
+def _sized(declared: Type, init: N.Expr) -> Type:
+    """The declared type, with an unsized outer array dimension taken from its initializer."""
+    if isinstance(declared, ArrayType) and declared.size == 0 and isinstance(init.type, ArrayType):
+        return init.type
+    return declared
+
+
+def _unsized(t: Type) -> bool:
+    return isinstance(t, ArrayType) and t.size == 0

@@ -1,0 +1,34 @@
+"""Lowering of intrinsic calls: the overload ir/intrinsics.py resolves, with arguments converted or checked."""
+from __future__ import annotations
+
+from ...diagnostics import Span
+from ...ir import intrinsics
+from ...ir import nodes as N
+from .codes import E_ARGS, E_NO_OVERLOAD, E_TYPE
+from .util import same_type
+
+
+class IntrinsicLowering:
+    """Intrinsic calls (`mul`, `tex2D`, `sincos`, ...), as ir/intrinsics.py types them."""
+
+    def call_intrinsic(self, name: str, args: list, sp: Span) -> N.Expr:
+        """A call of the intrinsic `name` with lowered arguments (none of type ERROR)."""
+        try:
+            params, result, outs = intrinsics.resolve(name, [a.type for a in args])
+        except intrinsics.ArgumentCount as err:
+            self.error(E_ARGS, str(err), sp)
+            return self.bad(sp)
+        except LookupError as err:
+            self.error(E_NO_OVERLOAD, f"no matching overload for '{name}': {err}", sp)
+            return self.bad(sp, *args)
+        conv = []
+        for i, (a, p) in enumerate(zip(args, params)):
+            if i in outs:
+                a = self.cast_target(a)
+                self.check_lvalue(a)
+                if not same_type(a.type, p):
+                    self.error(E_TYPE, f"out argument {i + 1} of '{name}' must be '{p}', not '{a.type}'", a.span)
+                conv.append(a)
+            else:
+                conv.append(self.convert(a, p, quiet_truncate=name == "mul"))
+        return N.IntrinsicCall(result, sp, name, conv)

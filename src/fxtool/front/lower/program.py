@@ -1,0 +1,217 @@
+"""The Lowerer assembled from its seam mixins, with scopes, diagnostics, the whole-program checks and `lower()`."""
+from __future__ import annotations
+
+import re
+
+from ...diagnostics import W_LEGACY_FOR_SCOPE, Diagnostic, FxError, Span
+from ...ir import nodes as N
+from ...ir.types import ERROR, Type
+from ...proc.profiles import profile_error
+from ...proc.reach import first_reachable
+from ..lalr import Token, Tree
+from .codes import E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD
+from .calls import CallLowering
+from .decls import DeclLowering
+from .effect import EffectLowering
+from .exprs import ExprLowering
+from .intrinsics import IntrinsicLowering
+from .stmts import StmtLowering
+
+# names of these errors are quoted in the message: a name lost to a syntax error (lint mode) reports nothing
+_UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
+_QUOTED = re.compile(r"'(\w+)'")
+
+
+class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicLowering, EffectLowering):
+    """Lowers one parse tree: the seam mixins hold the `top_`, `stmt_` and `expr_` handlers, this class the state
+    they share (scopes, the function being lowered, pending temporaries) and the whole-program checks."""
+
+    def __init__(self, pre, filename: str, recover: bool = False, lost_names=frozenset()):
+        self.preprocessed = pre
+        self.recover = recover  # lint mode: errors go to effect.errors instead of raising
+        self.lost_names = lost_names  # declared by declarations lost to syntax errors (lint mode)
+        self.filename = filename
+        self.diags: list = []
+        self.warnings: list = list(getattr(pre, "warnings", []))
+        self.scopes: list = [{}]
+        self.types: dict = {}  # struct and typedef names -> Type
+        self.functions: dict = {}  # name -> list[Function]
+        self.effect = N.Effect(filename, [], [], [], [])
+        self.func: N.Function | None = None
+        self.loop_depth = 0
+        self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
+        self.temp_count = 0
+        self.bindings: list = []  # every compile <profile> entry(...), checked against its profile at the end
+        self.pending: list = []  # temporaries the statement being lowered needs declared before it (components)
+        self.hoisted: set = set()  # ids of for-init variables used after their loop
+        self.written_uniforms: dict = {}  # id -> uniform globals that functions write (W0004)
+        # plain shader files (.vsh/.psh/.hlsl) are not effects: a write to a uniform is an error there
+        self.plain_file = filename.lower().endswith((".vsh", ".psh", ".hlsl", ".vs", ".ps"))
+
+    def span(self, node) -> Span:
+        if isinstance(node, Token):
+            return self.preprocessed.span(node.line, node.column, node.end_line or node.line,
+                                          node.end_column or node.column + len(node.value))
+        m = node.meta
+        if getattr(m, "empty", True):
+            for c in node.children:
+                if isinstance(c, (Tree, Token)):
+                    return self.span(c)
+            return Span(self.filename, 1, 1)
+        return self.preprocessed.span(m.line, m.column, m.end_line, m.end_column)
+
+    def error(self, code: str, msg: str, span: Span, notes=()) -> None:
+        if code in _UNKNOWN_NAME and self.lost_names:
+            m = _QUOTED.search(msg)
+            if m and m.group(1) in self.lost_names:
+                return  # a follow-on error of the syntax error that lost the declaration
+        self.diags.append(Diagnostic(code, msg, span, "error", list(notes)))
+
+    def warn(self, code: str, msg: str, span: Span) -> None:
+        self.warnings.append(Diagnostic(code, msg, span, "warning"))
+
+    def lookup(self, name: str) -> N.Variable | None:
+        for scope in reversed(self.scopes):
+            v = scope.get(name)
+            if v is not None:
+                return v
+            v = scope.get(("loop", name))
+            if v is not None:
+                # fxc's legacy scope: a for-init variable is still visible after its loop
+                if id(v) not in self.hoisted:
+                    self.hoisted.add(id(v))
+                    self.warn(W_LEGACY_FOR_SCOPE, f"'{name}' is used after the for loop that declares it (legacy HLSL "
+                                       "scope, which fxc accepts): the declaration is moved before the loop", v.span)
+                return v
+        return None
+
+    def declare(self, var: N.Variable) -> None:
+        scope = self.scopes[-1]
+        old = scope.get(var.name)
+        if old is not None:
+            self.error(E_REDEFINED, f"redefinition of '{var.name}'", var.span,
+                       [(old.span, f"'{var.name}' was first declared here")])
+            return
+        if len(self.scopes) == 1 and var.name in self.functions:
+            self.error(E_REDEFINED, f"'{var.name}' is already declared as a function", var.span)
+            return
+        scope[var.name] = var
+
+    def temp(self, ty: Type, init: N.Expr | None, sp: Span) -> N.Variable:
+        """A compiler temporary local, `fx_tmpN` (a plain name, as GLSL and Python need one)."""
+        self.temp_count += 1
+        var = N.Variable(f"fx_tmp{self.temp_count}", ty, "local", sp, frozenset(), init=init, synthetic=True)
+        if self.func is not None:
+            self.func.locals.append(var)
+        return var
+
+    def bad(self, sp: Span, *parts) -> N.Expr:
+        """The expression of an error: type ERROR (no follow-on errors), keeping the operands that lowered."""
+        return N.Invalid(ERROR, sp,
+                         [p for p in parts if p is not None and not (isinstance(p, N.Invalid) and not p.parts)])
+
+    def lower(self, tree: Tree) -> N.Effect:
+        for pragma_span, text in self.preprocessed.pragmas:
+            t = text.replace(" ", "").lower()
+            if t.startswith("pack_matrix("):
+                mode = t[len("pack_matrix("):].rstrip(")")
+                if mode in ("row_major", "column_major"):
+                    self.effect.pack_matrix = mode
+        for item in tree.children:
+            if not isinstance(item, Tree):
+                continue
+            handler = getattr(self, "top_" + item.data, None)
+            if handler is not None:
+                handler(item)
+        self.check_recursion()
+        self.check_vertex_discards()
+        self.check_profiles()
+        self.copy_written_uniforms()
+        self.effect.warnings = self.warnings
+        self.effect.files = self.preprocessed.files
+        self.effect.source = self.preprocessed
+        diags = sorted(self.diags, key=lambda d: (d.span.file != self.filename, d.span.file, d.span.line, d.span.col))
+        if diags and not self.recover:
+            raise FxError(diags)
+        self.effect.errors = diags
+        return self.effect
+
+    def check_recursion(self):
+        """HLSL has no recursion (every call is inlined): a function that can reach itself is an error."""
+        calls = {id(f): [n for n in N.walk(f.body) if isinstance(n, N.Call)] for f in self.effect.functions
+                 if f.body is not None}
+        state: dict = {}  # id -> 1 on the stack, 2 done
+        reported: set = set()
+
+        def visit(f):
+            state[id(f)] = 1
+            for c in calls.get(id(f), ()):
+                g = c.function
+                if state.get(id(g)) == 1:
+                    if id(c) not in reported:
+                        reported.add(id(c))
+                        self.error(E_RECURSION, f"recursive call to '{g.name}' (HLSL functions cannot recurse)",
+                                   c.span)
+                elif id(g) not in state:
+                    visit(g)
+            state[id(f)] = 2
+
+        for f in self.effect.functions:
+            if f.body is not None and id(f) not in state:
+                visit(f)
+
+    def check_vertex_discards(self):
+        """`discard` and `clip` exist only in pixel shaders: a vertex shader that reaches one is an error."""
+        seen: set = set()
+        for tech in self.effect.techniques:
+            for ps in tech.passes:
+                b = ps.vertex_shader
+                if b is None or b.function is None or id(b.function) in seen:
+                    continue
+                seen.add(id(b.function))
+                site = first_reachable(b.function, _is_discard)
+                if site is not None:
+                    what = "discard" if isinstance(site, N.Discard) else "clip"
+                    self.error(E_VS_DISCARD, f"'{what}' in vertex shader '{b.function.name}' (only pixel shaders "
+                                             "can discard)", site.span)
+
+    def check_profiles(self):
+        """What each `compile <profile> entry(...)` cannot compile for its profile (proc/profiles.py)."""
+        seen: set = set()
+        reported: set = set()  # (code, span): bindings of one entry share its sites
+        for b in self.bindings:
+            key = (id(b.function), b.profile)
+            if key in seen:
+                continue
+            seen.add(key)
+            err = profile_error(b.function, b.profile, b.args)
+            if err is not None and (err.diagnostics[0].code, err.diagnostics[0].span) not in reported:
+                reported.add((err.diagnostics[0].code, err.diagnostics[0].span))
+                self.diags.extend(err.diagnostics)
+
+    def copy_written_uniforms(self) -> None:
+        """Each uniform a function writes (W0004) gets a static copy initialized from it; the functions read
+        and write the copy, so every backend sees ordinary static globals."""
+        if not self.written_uniforms:
+            return
+        copies = {}
+        for v in self.written_uniforms.values():
+            name = v.name + "_copy"
+            while self.lookup(name) is not None or name in self.functions:
+                name += "_"
+            c = N.Variable(name, v.type, "global", v.span, frozenset({"static"}))
+            c.init = N.VarRef(v.type, v.span, v)
+            copies[id(v)] = c
+            self.effect.globals.insert(self.effect.globals.index(v) + 1, c)
+        for f in self.effect.functions:
+            for n in N.walk(f.body) if f.body is not None else ():
+                if isinstance(n, N.VarRef) and id(n.var) in copies:
+                    n.var = copies[id(n.var)]
+
+
+def _is_discard(n) -> bool:
+    return isinstance(n, N.Discard) or (isinstance(n, N.IntrinsicCall) and n.name == "clip")
+
+
+def lower(tree, pre, filename: str, recover: bool = False, lost_names=frozenset()) -> N.Effect:
+    return Lowerer(pre, filename, recover, lost_names).lower(tree)

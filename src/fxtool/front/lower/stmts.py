@@ -1,0 +1,345 @@
+"""Lowering of statements: blocks and scopes, if/for/while/do, `switch` with its breaks, and hoisting."""
+from __future__ import annotations
+
+from ...diagnostics import Span
+from ...ir import nodes as N
+from ...ir.types import BOOL, ERROR, INT, VOID, NumericType, vector
+from ...proc.constfold import const_value
+from ..lalr import Tree
+from .codes import E_ARGS, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_TYPE
+from .util import is_void, type_token
+
+
+class StmtLowering:
+    """Statements: the `stmt_<rule>` handlers, blocks and scopes, `switch` as an if-chain, and the hoisting of
+    legacy-scoped loop variables and case declarations."""
+
+    def block(self, t: Tree, new_scope: bool = True) -> N.Block:
+        if new_scope:
+            self.scopes.append({})
+        stmts = []
+        for c in t.children:
+            stmts.extend(self.stmts(c))
+        if self.hoisted:
+            stmts = self.hoist_loop_vars(stmts)
+        if new_scope:
+            self.scopes.pop()
+        return N.Block(self.span(t), stmts)
+
+    def hoist_loop_vars(self, stmts: list) -> list:
+        """Legacy scope made standard: a loop whose init variable is used after it is declared before it."""
+        out = []
+        for s in stmts:
+            if isinstance(s, N.For) and isinstance(s.init, N.DeclStmt) \
+                    and any(id(v) in self.hoisted for v in s.init.vars):
+                out.append(s.init)
+                s.init = None
+            out.append(s)
+        return out
+
+    def stmts(self, t) -> list:
+        """A statement, preceded by the declaration of the temporaries its expressions need (components)."""
+        outer, self.pending = self.pending, []
+        try:
+            handler = getattr(self, "stmt_" + t.data, None)
+            if handler is None:
+                raise AssertionError(t.data)
+            s = handler(t)
+            temps = self.pending
+        finally:
+            self.pending = outer
+        out = [N.DeclStmt(self.span(t), temps)] if temps else []
+        return out + ([s] if s is not None else [])
+
+    def stmt(self, t) -> N.Stmt | None:
+        """A statement in a place that holds one (its temporaries' declaration in a block with it)."""
+        out = self.stmts(t)
+        return out[0] if len(out) == 1 else N.Block(self.span(t), out) if out else None
+
+    def stmt_block(self, t) -> N.Block:
+        return self.block(t)
+
+    def stmt_local_decl(self, t) -> N.DeclStmt:
+        return self.local_decl(t)
+
+    def stmt_local_struct(self, t) -> None:
+        """`struct S { ... };` in a function."""
+        self.top_struct_def(t.children[0])
+        return None
+
+    def stmt_local_struct_decl(self, t) -> N.DeclStmt:
+        """`struct S { ... } s;` in a function: the struct, then locals of it."""
+        self.top_struct_def(t.children[0])
+        return self.local_decl(Tree("local_decl", [type_token(t.children[0]), *t.children[1:]], t.meta))
+
+    def stmt_expr_stmt(self, t) -> N.Stmt:
+        sp = self.span(t)
+        node = t.children[0]
+        if isinstance(node, Tree) and node.data == "assign" and isinstance(node.children[0], Tree) \
+                and node.children[0].data == "construct":
+            return self.construct_assign(node, sp)
+        return N.ExprStmt(sp, self.expr(node))
+
+    def stmt_empty_stmt(self, t) -> None:
+        return None
+
+    def stmt_if_stmt(self, t) -> N.If:
+        sp = self.span(t)
+        attrs = self.attributes(t.children[0])
+        cond = self.condition(t.children[1])
+        then = self.sub_stmt(t.children[2])
+        other = self.sub_stmt(t.children[3]) if len(t.children) > 3 and t.children[3] is not None else None
+        return N.If(sp, cond, then, other, attrs)
+
+    def stmt_for_stmt(self, t) -> N.For:
+        sp = self.span(t)
+        attrs = self.attributes(t.children[0])
+        self.scopes.append({})
+        init_node = t.children[1]
+        if init_node.data == "local_decl":
+            init = self.local_decl(init_node)
+        else:
+            e = init_node.children[0] if init_node.children else None
+            init = N.ExprStmt(self.span(e), self.expr(e)) if e is not None else None
+        cond = self.condition(t.children[2]) if t.children[2] is not None else None
+        step = self.expr(t.children[3]) if t.children[3] is not None else None
+        body = self.loop_body(t.children[4])
+        self.scopes.pop()
+        if isinstance(init, N.DeclStmt):
+            for v in init.vars:
+                self.scopes[-1][("loop", v.name)] = v
+        return N.For(sp, init, cond, step, body, attrs)
+
+    def stmt_while_stmt(self, t) -> N.While:
+        sp = self.span(t)
+        attrs = self.attributes(t.children[0])
+        cond = self.condition(t.children[1])
+        body = self.loop_body(t.children[2])
+        return N.While(sp, cond, body, attrs)
+
+    def stmt_do_stmt(self, t) -> N.DoWhile:
+        sp = self.span(t)
+        attrs = self.attributes(t.children[0])
+        body = self.loop_body(t.children[1])
+        return N.DoWhile(sp, body, self.condition(t.children[2]), attrs)
+
+    def loop_body(self, t) -> N.Stmt:
+        """A loop's body: `break` and `continue` in it belong to the loop, not to a switch around it."""
+        self.loop_depth += 1
+        outer_switch, self.switch_depth = self.switch_depth, 0
+        body = self.sub_stmt(t)
+        self.loop_depth -= 1
+        self.switch_depth = outer_switch
+        return body
+
+    def stmt_break_stmt(self, t) -> N.Break:
+        sp = self.span(t)
+        if self.switch_depth:
+            return N.Break(sp)  # ends the innermost switch (see stmt_switch_stmt)
+        self.check_in_loop("break", sp)
+        return N.Break(sp)
+
+    def stmt_continue_stmt(self, t) -> N.Continue:
+        sp = self.span(t)
+        self.check_in_loop("continue", sp)
+        return N.Continue(sp)
+
+    def check_in_loop(self, word: str, sp: Span) -> None:
+        if self.loop_depth == 0:
+            self.error(E_BAD_STMT, f"'{word}' outside a loop", sp)
+
+    def stmt_return_stmt(self, t) -> N.Return:
+        sp = self.span(t)
+        value = t.children[0] if t.children else None
+        ret = self.func.return_type if self.func else VOID
+        if value is None:
+            if not is_void(ret) and ret is not ERROR:
+                self.error(E_TYPE, f"function must return a value of type '{ret}'", sp)
+            return N.Return(sp, None)
+        e = self.expr(value)
+        if is_void(ret):
+            self.error(E_TYPE, "void function cannot return a value", e.span)
+            return N.Return(sp, e)
+        return N.Return(sp, self.convert(e, ret))
+
+    def stmt_discard_stmt(self, t) -> N.Discard:
+        return N.Discard(self.span(t))
+
+    def stmt_switch_stmt(self, t: Tree) -> N.Stmt:
+        """`switch` lowered to an if-chain with C fall-through: a flag `go` turns on at the matching label (or at
+        `default` when no label matches) and stays on through later groups until a `break` ends the switch.
+        Each group runs under `if (go)`; a `break` switches `go` off, and what follows a statement that can
+        break runs under `if (go)` too (an early break skips the rest of its case and the later groups)."""
+        sp = self.span(t)
+        sel = self.expr(t.children[1])
+        if sel.type is ERROR:
+            return None
+        if not (isinstance(sel.type, NumericType) and sel.type.is_scalar):
+            self.error(E_TYPE, f"switch selector must be a scalar, not '{sel.type}'", sel.span)
+            return None
+        sel = self.convert(sel, INT)
+        groups = []  # [labels (int values or "default"), statements]
+        self.switch_depth += 1
+        self.scopes.append({})
+        for item in t.children[2:]:
+            if isinstance(item, Tree) and item.data in ("case_label", "default_label"):
+                if not groups or groups[-1][1]:
+                    groups.append([[], []])
+                if item.data == "default_label":
+                    groups[-1][0].append("default")
+                    continue
+                e = self.expr(item.children[0])
+                v = const_value(e)
+                if e.type is not ERROR and not isinstance(v, (int, float)):
+                    self.error(E_CONST, "case label must be a constant", e.span)
+                    continue
+                groups[-1][0].append(int(v) if v is not None else 0)
+            elif groups:
+                groups[-1][1].extend(self.stmts(item))
+            else:
+                self.error(E_BAD_STMT, "statement in a switch before any case label", self.span(item))
+        self.scopes.pop()
+        self.switch_depth -= 1
+        labels = [x for g in groups for x in g[0] if x != "default"]
+        if len(set(labels)) != len(labels):
+            self.error(E_REDEFINED, "duplicate case label in switch", sp)
+        sel_var = self.temp(INT, sel, sp)
+        go_var = self.temp(BOOL, N.Literal(BOOL, sp, False), sp)
+        ref = lambda v: N.VarRef(v.type, sp, v)  # noqa: E731
+        set_go = lambda value: N.ExprStmt(sp, N.Assign(BOOL, sp, "=", ref(go_var), N.Literal(BOOL, sp, value)))  # noqa: E731
+
+        def equals(values):
+            cond = None
+            for c in values:
+                test = N.Binary(BOOL, sp, "==", ref(sel_var), N.Literal(INT, sp, c))
+                cond = test if cond is None else N.Binary(BOOL, sp, "||", cond, test)
+            return cond
+
+        out = [N.DeclStmt(sp, [sel_var, go_var])]
+        # the cases share one scope (C): their declarations move before the chain, initializers stay in place
+        for g in groups:
+            g[1] = [x for st in g[1] for x in self.hoist_case_decl(st, out[0])]
+        for values, stmts in groups:
+            cond = equals([v for v in values if v != "default"])
+            if "default" in values:
+                none = equals(labels)
+                default = N.Literal(BOOL, sp, True) if none is None else N.Unary(BOOL, sp, "!", none)
+                cond = default if cond is None else N.Binary(BOOL, sp, "||", cond, default)
+            out.append(N.If(sp, cond, set_go(True), None))
+            stmts = _lower_breaks(stmts, lambda: set_go(False), lambda: ref(go_var))
+            out.append(N.If(sp, ref(go_var), N.Block(sp, stmts), None))
+        return N.Block(sp, out)
+
+    def hoist_case_decl(self, st: N.Stmt, decl: N.DeclStmt) -> list:
+        """A declaration of a switch case moved to `decl` (so a later case sees it), leaving the assignments of
+        its initializers; const declarations stay (they need their initializer)."""
+        if not isinstance(st, N.DeclStmt) or any(v.is_const for v in st.vars):
+            return [st]
+        out = []
+        for v in st.vars:
+            decl.vars.append(v)
+            if v.init is not None:
+                init, v.init = v.init, None
+                out.append(N.ExprStmt(st.span, N.Assign(v.type, st.span, "=", N.VarRef(v.type, st.span, v), init)))
+        return out
+
+    def construct_assign(self, node: Tree, sp: Span) -> N.Stmt:
+        """`float4(a, b) = value;` (fxc accepts a constructor of l-values as a target): a temporary holds the
+        value, then each argument is assigned its components, in order."""
+        target, op_tok, value_node = node.children
+        if str(op_tok) != "=":
+            self.error(E_LVALUE, f"'{op_tok}' on a constructor target: only '=' can spread a value", sp)
+            return N.ExprStmt(sp, self.bad(sp))
+        ty = self.type_of(target.children[0])
+        parts = [self.expr(a) for a in target.children[1].children if a is not None]
+        value = self.expr(value_node)
+        if ty is ERROR or value.type is ERROR or any(p.type is ERROR for p in parts):
+            return N.ExprStmt(sp, self.bad(sp))
+        if not isinstance(ty, NumericType) or not all(isinstance(p.type, NumericType) for p in parts):
+            self.error(E_TYPE, "a constructor target must build a numeric vector from numeric l-values", sp)
+            return N.ExprStmt(sp, self.bad(sp))
+        total = sum(p.type.components for p in parts)
+        if total != ty.components:
+            self.error(E_ARGS, f"'{ty}' needs {ty.components} components, {total} given", sp)
+            return N.ExprStmt(sp, self.bad(sp))
+        if not all(self.check_lvalue(p) for p in parts):
+            return N.ExprStmt(sp, self.bad(sp))
+        tmp = self.temp(ty, self.convert(value, ty), sp)
+        out: list = [N.DeclStmt(sp, [tmp])]
+        at = 0
+        for p in parts:
+            n = p.type.components
+            src = N.VarRef(ty, sp, tmp)
+            piece = N.Swizzle(vector(ty.base, n), sp, src,
+                              tuple(range(at, at + n)), "xyzw"[at:at + n])
+            out.append(N.ExprStmt(sp, N.Assign(p.type, sp, "=", p, self.convert(piece, p.type))))
+            at += n
+        return N.Block(sp, out)
+
+    def sub_stmt(self, t) -> N.Stmt:
+        """A statement that forms its own scope (if/loop bodies)."""
+        self.scopes.append({})
+        s = self.stmt(t)
+        self.scopes.pop()
+        return s if s is not None else N.Block(self.span(t), [])
+
+    def attributes(self, t) -> tuple:
+        out = []
+        for a in t.children if t is not None else ():
+            out.append(str(a.children[0]).lower())
+        return tuple(out)
+
+    def condition(self, t) -> N.Expr:
+        e = self.expr(t)
+        if e.type is ERROR:
+            return e
+        if isinstance(e.type, NumericType) and e.type.is_scalar:
+            return self.convert(e, BOOL)
+        if isinstance(e.type, NumericType) and e.type.is_vector:
+            # fxc takes the first component of a vector condition (with a warning)
+            return self.convert(self.convert(e, NumericType(e.type.base)), BOOL)
+        self.error(E_TYPE, f"condition must be a scalar, not '{e.type}'", e.span)
+        return self.bad(e.span)
+
+
+def _switch_breaks(s):
+    """`break` statements of a switch case that would end the switch (not those of loops inside it)."""
+    if isinstance(s, N.Break):
+        yield s
+    elif isinstance(s, N.Block):
+        for x in s.stmts:
+            yield from _switch_breaks(x)
+    elif isinstance(s, N.If):
+        yield from _switch_breaks(s.then)
+        if s.otherwise is not None:
+            yield from _switch_breaks(s.otherwise)
+
+
+def _lower_breaks(stmts: list, stop, go) -> list:
+    """A switch case's statements with each `break` that ends the switch replaced by `stop()` (go = false):
+    what follows a break is dropped, what follows a statement that may break runs under `if (go())`."""
+    out = []
+    for i, s in enumerate(stmts):
+        if isinstance(s, N.Break):
+            out.append(stop())
+            return out
+        if next(_switch_breaks(s), None) is None:
+            out.append(s)
+            continue
+        out.append(_lower_break_stmt(s, stop, go))
+        rest = _lower_breaks(stmts[i + 1:], stop, go)
+        if rest:
+            out.append(N.If(s.span, go(), N.Block(s.span, rest), None))
+        return out
+    return out
+
+
+def _lower_break_stmt(s, stop, go):
+    if isinstance(s, N.Break):
+        return stop()
+    if isinstance(s, N.Block):
+        return N.Block(s.span, _lower_breaks(s.stmts, stop, go))
+    if isinstance(s, N.If):
+        otherwise = None if s.otherwise is None else _lower_break_stmt(s.otherwise, stop, go)
+        return N.If(s.span, s.cond, _lower_break_stmt(s.then, stop, go), otherwise, s.attributes)
+    return s
