@@ -94,6 +94,7 @@ class CallLowering:
         return out
 
     def match_cost(self, f: N.Function, args) -> int | None:
+        """What calling `f` with `args` costs in conversions (lowest wins), or None where it does not apply."""
         params = f.params
         required = sum(1 for p in params if p.init is None)
         if not (required <= len(args) <= len(params)):
@@ -108,6 +109,7 @@ class CallLowering:
 
     def convert(self, e: N.Expr, to: Type, explicit: bool = False, span: Span | None = None,
                 quiet_truncate: bool = False) -> N.Expr:
+        """`e` as a `to`, through explicit Convert (or InitList) nodes; an error where HLSL cannot convert."""
         frm = e.type
         sp = span or e.span
         if frm is ERROR or to is ERROR or same_type(frm, to):
@@ -148,6 +150,7 @@ class CallLowering:
 
 
 def conversion_cost(frm: Type, to: Type) -> int | None:
+    """The rank of an implicit conversion for overload resolution: 0 none, then base, splat, truncate; None: no."""
     if same_type(frm, to):
         return 0
     if isinstance(frm, NumericType) and isinstance(to, NumericType):

@@ -20,6 +20,7 @@ class ExprLowering:
     values into their scalar components."""
 
     def expr(self, t) -> N.Expr:
+        """The typed expression of a parse-tree node: a bare token, or what its rule's `expr_<rule>` gives."""
         if isinstance(t, Token):
             return self.token_expr(t)
         fn = getattr(self, "expr_" + t.data, None)
