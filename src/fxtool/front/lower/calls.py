@@ -150,8 +150,8 @@ class CallLowering:
 
 
 def conversion_cost(frm: Type, to: Type) -> int | None:
-    """An implicit conversion's cost in overload resolution: 0 none, 1 a base change of the same kind (float or
-    integer) or a sampler, 2 across kinds, 3 a splat, 4 a truncation; None where there is none."""
+    """An implicit conversion's cost in overload resolution: 0 none, 1 a base change that keeps float or non-float
+    (or a sampler), 2 one between them, 3 a splat, 4 a truncation; None where there is none."""
     if same_type(frm, to):
         return 0
     if isinstance(frm, NumericType) and isinstance(to, NumericType):
