@@ -3,11 +3,11 @@ from __future__ import annotations
 
 import re
 
-from ..diagnostics import E_NESTING, Span, error
+from ..codes import E_LEXICAL, E_NESTING, E_SYNTAX, E_UNDECLARED
+from ..diagnostics import Span, error
 from ..ir.types import parse_builtin
 from ..record import record
 
-E_LEXICAL = "E0002"  # an unexpected character or unterminated string (lower.py: a bad octal literal)
 
 MAX_NESTING = 200  # deeper () [] {} nesting is rejected: later passes recurse, and no real shader comes close
 
@@ -136,7 +136,7 @@ def parse(pre, recover: bool = False):
                     # the parser noticed only here that the declaration before left a '{' open: that one is lost
                     i -= 1
                     line, col = _line_col(text, decls[i][2])
-                    diag = error("E0001", "syntax error: this '{' is not closed before the next declaration",
+                    diag = error(E_SYNTAX, "syntax error: this '{' is not closed before the next declaration",
                                  pre.span(line, col, line, col + 1)).diagnostics[0]
                 result.diagnostics.append(diag)
                 if len(result.diagnostics) >= MAX_RECOVERED or not decls:
@@ -245,7 +245,6 @@ def _parse_text(pre, text: str):
         tok = e.token
         unknown = _unknown_type_before(pre, text, tok)
         if unknown is not None:
-            from .lower import E_UNDECLARED
             raise _Failed(error(E_UNDECLARED, f"unknown type '{unknown[0]}'", unknown[1]), tok.start_pos) from None
         expected = sorted(_EXPECT_NAMES.get(x, x.lower()) for x in (e.expected or ()) if not x.startswith("__"))
         msg = f"syntax error: unexpected {_describe(tok)}"
@@ -255,7 +254,7 @@ def _parse_text(pre, text: str):
             span, offset = _end_span(pre), len(text.rstrip()) - 1
         else:
             span, offset = _tok_span(pre, tok), tok.start_pos
-        raise _Failed(error("E0001", msg, span), max(0, offset)) from None
+        raise _Failed(error(E_SYNTAX, msg, span), max(0, offset)) from None
     except UnexpectedCharacters as e:
         ch = text[e.pos_in_stream] if e.pos_in_stream < len(text) else ""
         what = {'"': "unterminated string", "\x00": "NUL byte in source"}.get(ch)

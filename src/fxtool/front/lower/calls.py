@@ -6,7 +6,7 @@ from ...ir import intrinsics
 from ...ir import nodes as N
 from ...ir.types import ERROR, NumericType, SamplerType, StructType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
-from .codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE
+from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE
 from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
 
 

@@ -7,7 +7,7 @@ from ...ir.types import ERROR, STRING, ArrayType, NumericType, StructField, Stru
 from ...proc.constfold import const_value, dword_value, static_value
 from ...proc.flow import always_exits
 from ..lalr import Token, Tree
-from .codes import E_CONST, E_NO_RETURN, E_REDEFINED, E_TYPE, E_UNDECLARED
+from ...codes import E_CONST, E_NO_RETURN, E_REDEFINED, E_TYPE, E_UNDECLARED
 from .util import is_void, type_token
 
 

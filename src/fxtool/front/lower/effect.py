@@ -8,7 +8,8 @@ from ...ir.types import ERROR, INT, ArrayType
 from ...proc.constfold import dword_value
 from ...proc.select import select_choice
 from ..lalr import Token, Tree
-from .codes import E_ARGS, E_CONST, E_PROFILE, E_REDEFINED, E_STATE, E_TECH_FUNCTION, E_TYPE, E_UNDECLARED
+from ...codes import (E_ARGS, E_CONST, E_PROFILE, E_REDEFINED, E_STATE, E_TECH_FUNCTION, E_TYPE, E_UNDECLARED,
+                      W_D3D10_TECHNIQUE)
 
 VS_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_3_sw", "vs_4_0", "vs_4_0_level_9_1",
                "vs_4_0_level_9_3", "vs_4_1", "vs_5_0"}
@@ -44,8 +45,9 @@ class EffectLowering:
         name = next((str(c) for c in ch if isinstance(c, Token) and c.type == "IDENT"),
                     f"technique{len(self.effect.techniques)}")
         if str(t.children[0]) in ("technique10", "technique11"):
-            self.warn("W0005", f"{t.children[0]} '{name}' skipped: Direct3D 10/11 techniques are not built for "
-                               "DX9", self.span(t.children[0]))
+            self.warn(W_D3D10_TECHNIQUE,
+                      f"{t.children[0]} '{name}' skipped: Direct3D 10/11 techniques are not built for DX9",
+                      self.span(t.children[0]))
             return
         ann = next((self.annotations(c) for c in ch if isinstance(c, Tree) and c.data == "annotations"), [])
         tech = N.Technique(name, ann, [], self.span(t.children[0]))

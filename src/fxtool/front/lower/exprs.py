@@ -8,8 +8,7 @@ from ...ir.types import (BOOL, ERROR, INT, STRING, UINT, ArrayType, NumericType,
                          Type, promote, vector)
 from ...proc.constfold import const_value
 from ..lalr import Token, Tree
-from ..parser import E_LEXICAL
-from .codes import E_ARGS, E_DIV_ZERO, E_LVALUE, E_SWIZZLE, E_TYPE, E_UNDECLARED
+from ...codes import E_ARGS, E_DIV_ZERO, E_LEXICAL, E_LVALUE, E_SWIZZLE, E_TYPE, E_UNDECLARED, W_UNIFORM_WRITTEN
 from .util import flat_numeric, is_aggregate, leaf_types, same_type
 
 SWIZZLE_SETS = ("xyzw", "rgba")
@@ -352,9 +351,10 @@ class ExprLowering:
                 # D3DX9's backwards-compatibility mode: the function writes a per-invocation copy
                 if id(v) not in self.written_uniforms:
                     self.written_uniforms[id(v)] = v
-                    self.warn("W0004", f"'{v.name}' is a uniform (a non-static global) written by a function: "
-                                       "each shader invocation writes its own copy, as the D3DX9 effect "
-                                       "compiler does (declare it static to say so)", e.span)
+                    self.warn(W_UNIFORM_WRITTEN,
+                              f"'{v.name}' is a uniform (a non-static global) written by a function: each shader "
+                              "invocation writes its own copy, as the D3DX9 effect compiler does (declare it static "
+                              "to say so)", e.span)
                 return True
             if v.is_const or (v.kind == "global" and v.is_uniform):
                 what = "a constant" if v.is_const else "a uniform"

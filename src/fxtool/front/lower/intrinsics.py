@@ -4,7 +4,7 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
-from .codes import E_ARGS, E_NO_OVERLOAD, E_TYPE
+from ...codes import E_ARGS, E_NO_OVERLOAD, E_TYPE
 from .util import same_type
 
 

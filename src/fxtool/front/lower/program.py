@@ -9,7 +9,7 @@ from ...ir.types import ERROR, Type
 from ...proc.profiles import profile_error
 from ...proc.reach import first_reachable
 from ..lalr import Token, Tree
-from .codes import E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD
+from ...codes import E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD
 from .calls import CallLowering
 from .decls import DeclLowering
 from .effect import EffectLowering

@@ -6,7 +6,7 @@ from ...ir import nodes as N
 from ...ir.types import BOOL, ERROR, INT, VOID, NumericType, vector
 from ...proc.constfold import const_value
 from ..lalr import Tree
-from .codes import E_ARGS, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_TYPE
+from ...codes import E_ARGS, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_TYPE
 from .util import is_void, type_token
 
 
