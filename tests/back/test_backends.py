@@ -12,7 +12,7 @@ from fxtool.back.glsl import intrinsics as glsl_intrinsics
 from fxtool.back.glsl.generator import GlslStageWriter
 from fxtool.back.numpy import compile_entry, runtime
 from fxtool.back.numpy import intrinsics as numpy_intrinsics
-from fxtool.back.numpy.generator import NumpyFunctionWriter
+from fxtool.back.numpy.program import NumpyFunctionWriter
 from fxtool.diagnostics import FxError
 from fxtool.ir import intrinsics as model
 from fxtool.ir.types import FLOAT, FLOAT3, FLOAT4, matrix
@@ -50,7 +50,7 @@ def test_backend_tables_name_only_intrinsics_of_the_model():
 
 
 def test_every_runtime_helper_the_numpy_generator_names_exists():
-    texts = [(SRC / "fxtool/back/numpy" / f).read_text() for f in ("generator.py", "intrinsics.py")]
+    texts = [f.read_text() for f in (SRC / "fxtool/back/numpy").glob("*.py") if f.name != "runtime.py"]
     named = {m for t in texts for m in re.findall(r"_rt\.(\w+)", t)}
     assert len(named) > 50  # the scan sees the generator's spellings
     assert sorted(n for n in named if not callable(getattr(runtime, n, None)) and n != "MAX_LOOP_ITERATIONS") == []
