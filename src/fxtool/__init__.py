@@ -8,14 +8,17 @@ __all__ = ["load", "loads", "FxError", "Diagnostic", "Span", "__version__"]
 
 
 def load(path, defines=None, include_dirs=None):
-    """Load an effect file: preprocess, parse, lower and type-check. Raises FxError with diagnostics."""
+    """Load an effect file: preprocess, parse, lower and type-check. Raises FxError with diagnostics.
+    The result is a `fxtool.effect.Effect`: the typed model, with `compile_numpy` and `compile_pass`."""
+    from .effect import as_user_effect
     from .front.pipeline import load as _load
-    return _load(path, defines, include_dirs)
+    return as_user_effect(_load(path, defines, include_dirs))
 
 
 def loads(source: str, filename: str = "<string>", defines=None, include_dirs=None, recover: bool = False):
     """Like `load`, for source text; `filename` is used in diagnostics and for relative includes.
     `recover=True` is lint mode: syntax and semantic errors do not raise but are listed in `effect.errors`
     (a syntax error costs the top-level declaration it is in; an undeclared name gets an error type)."""
+    from .effect import as_user_effect
     from .front.pipeline import compile_effect
-    return compile_effect(source, filename, defines, include_dirs, recover)
+    return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover))

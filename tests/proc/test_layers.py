@@ -17,8 +17,7 @@ FORBIDDEN = {
     "bench": {"front", "cli"},
     "run": {"front", "cli"},
 }
-# ir.nodes offers Effect.compile_numpy, a convenience that imports the NumPy backend when called.
-ALLOWED = {("ir/nodes.py", "back.numpy")}
+ALLOWED: set = set()  # (file, module) exceptions to FORBIDDEN: none
 
 
 def imported(path):

@@ -1,6 +1,7 @@
 """Adapter to the NumPy backend's checked mode (nan_checks=True): per lane, where a NaN/Inf was first born."""
 from __future__ import annotations
 
+from ..back.numpy import compile_entry
 from ..ir import nodes as N
 
 
@@ -30,7 +31,7 @@ def probe_factory(effect, entry: str, dtype: str, ports):
     backend has no checked mode (or cannot compile the entry in it)."""
     import numpy as np
     try:
-        shader = effect.compile_numpy(entry, dtype=dtype, nan_checks=True)
+        shader = compile_entry(effect, entry, dtype=dtype, nan_checks=True)
     except Exception:  # the entry does not compile in checked mode: the stress report says so
         return None
     ops = _ops_by_line(effect, entry)

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import time
 
+from ..back.numpy import compile_entry
 from ..diagnostics import Span, error
 
 
@@ -74,14 +75,14 @@ class CallableRunner(Runner):
 
 
 class NumpyRunner(Runner):
-    """The NumPy backend: `effect.compile_numpy(entry, dtype=...)` called on whole batches."""
+    """The NumPy backend: `back.numpy.compile_entry(effect, entry, dtype=...)` called on whole batches."""
     backend = "numpy"
 
     def __init__(self, effect, entry: str, dtype="float32", output="COLOR0", components=0, nan_checks=False,
                  ports=None):
         self.effect, self.entry, self.dtype = effect, entry, dtype
         self.output, self.components = output, components
-        self.shader = effect.compile_numpy(entry, dtype=dtype, nan_checks=nan_checks)
+        self.shader = compile_entry(effect, entry, dtype=dtype, nan_checks=nan_checks)
         self.ports = ports or []
         self.last_result = None
 

@@ -235,11 +235,6 @@ class Effect:
     def uniforms(self) -> list:
         return [g for g in self.globals if g.is_uniform]
 
-    # Backends attach themselves here lazily (see fxtool.back.numpy); keeps the core import light.
-    def compile_numpy(self, entry: str, args=(), dtype: str = "float32", **kw):
-        from ..back.numpy import compile_entry
-        return compile_entry(self, entry, args=args, dtype=dtype, **kw)
-
 
 # --------------------------------------------------------------------------- expressions
 @record(slots=True, eq=False)
