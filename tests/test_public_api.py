@@ -1,6 +1,9 @@
-"""The public Python API as the README's "From Python" block shows it: fxtool.load / fxtool.loads, the effect's
-compile_numpy (numbers checked against an independent Oren-Nayar reference), fxtool.back.glsl.emit_pass and
-fxtool.FxError's diagnostics; and the paths that hand users a copy of an effect (--set's specialization)."""
+"""The public Python API, called as the README's "From Python" block calls it.
+
+fxtool.load / fxtool.loads, the effect's compile_numpy (numbers checked against an independent Oren-Nayar
+reference) and compile_pass, fxtool.back.glsl.emit_pass and fxtool.FxError's diagnostics; and the path that
+hands users a copy of an effect (--set's specialization).
+"""
 import shutil
 import subprocess
 

@@ -1,5 +1,9 @@
-"""Intrinsics in generated NumPy code: the table of HLSL SM 2/3 names with a NumPy or runtime spelling, and a
-method `intrinsic_<name>` for each of the rest (texture lookups, mul, out parameters, clip)."""
+"""Intrinsics in generated NumPy code: the NumPy or runtime spellings, and a method for each of the rest.
+
+The tables map HLSL SM 2/3 names to a spelling whose arguments pass through unchanged; IntrinsicWriter has an
+`intrinsic_<name>` method for every other intrinsic (mul, out parameters, clip, reinterpretation) and the
+texture lookups.
+"""
 from __future__ import annotations
 
 from ...diagnostics import error

@@ -1,9 +1,10 @@
-"""Assembly of the generated NumPy module of one entry point: names, functions, globals, the binding of the entry's
-inputs, uniforms and outputs, and the module layout around them (`_run` and the `shader` wrapper).
+"""Assembly of the generated NumPy module of one entry point: its layout, the entry wrapper and its bindings.
 
-Straight-line HLSL becomes plain NumPy expressions on batch arrays. Control flow that depends on varying
-values runs under lane masks (both sides of an `if`; `return`/`discard`/`break` retire lanes; loops run
-while any lane is active); control flow on uniform values stays plain Python.
+NumpyGenerator names the module scope, writes every function and the globals, binds the entry's inputs,
+uniforms and outputs, and lays out the module around them (`_run` and the `shader` wrapper). Straight-line
+HLSL becomes plain NumPy expressions on batch arrays. Control flow that depends on varying values runs under
+lane masks (both sides of an `if`; `return`/`discard`/`break` retire lanes; loops run while any lane is
+active); control flow on uniform values stays plain Python.
 """
 from __future__ import annotations
 
