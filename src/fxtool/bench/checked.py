@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from ..back.numpy import compile_entry
+from .runners import fill_values
 from ..ir import nodes as N
 
 
@@ -35,7 +36,6 @@ def probe_factory(effect, entry: str, dtype: str, ports):
     except Exception:  # the entry does not compile in checked mode: the stress report says so
         return None
     ops = _ops_by_line(effect, entry)
-    from .runners import fill_values
     fill_uniforms, textures = fill_values(effect, entry)
 
     def probe(inputs, uniforms):

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from ...proc import select
 from ...proc.select import find_entry
-from .codes import E_ENTRY, E_UNSUPPORTED
+from ...codes import E_ENTRY, E_UNSUPPORTED
 from .program import generate_source, infer_stage
 
 __all__ = ["E_ENTRY", "E_UNSUPPORTED", "CompiledShader", "compile_entry", "compile_pass", "find_pass",

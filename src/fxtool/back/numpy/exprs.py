@@ -11,7 +11,7 @@ from ...diagnostics import error
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, StructType, TextureType
 from ...proc.constfold import const_value
-from .codes import E_UNSUPPORTED
+from ...codes import E_UNSUPPORTED
 from .decls import comp_shape, rank
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from ...diagnostics import error
 from ...ir.intrinsics import TEXTURE_FUNCS
-from .codes import E_UNSUPPORTED
+from ...codes import E_UNSUPPORTED
 from .decls import rank
 from .exprs import paren
 

@@ -19,7 +19,7 @@ from ...proc.namer import Namer
 from ...proc.reach import reach
 from ...proc.select import find_entry
 from .calls import CallWriter
-from .codes import E_ENTRY, E_UNSUPPORTED
+from ...codes import E_ENTRY, E_UNSUPPORTED
 from .decls import ModuleDecls, comp_shape, rank
 from .exprs import ExprWriter
 from .intrinsics import IntrinsicWriter

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from ...codes import E_LOOP_LIMIT
 from ...diagnostics import Diagnostic, FxError, Span
 
 MAX_LOOP_ITERATIONS = 65536
@@ -22,7 +23,7 @@ class ShaderError(FxError):
 
 
 def loop_limit(file, line, col):
-    raise ShaderError([Diagnostic("E0500", f"loop ran more than {MAX_LOOP_ITERATIONS} iterations",
+    raise ShaderError([Diagnostic(E_LOOP_LIMIT, f"loop ran more than {MAX_LOOP_ITERATIONS} iterations",
                                   Span(file, line, col))])
 
 

@@ -10,7 +10,7 @@ import re
 from ...diagnostics import error
 from ...ir import nodes as N
 from ...ir.types import NumericType
-from .codes import E_UNSUPPORTED
+from ...codes import E_UNSUPPORTED
 from .exprs import paren
 from .varying import has_continue, retires
 
