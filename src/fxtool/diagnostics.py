@@ -2,11 +2,10 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import dataclass, field
 
-from .record import field, record
 
-
-@record(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True)
 class Span:
     """A location in an original source file (1-based line and column; end is exclusive)."""
     file: str
@@ -30,14 +29,14 @@ W_TRUNCATION = "W0001"  # implicit truncation (the front end warns, lint rule C0
 W_LEGACY_FOR_SCOPE = "W0002"  # a for-init variable used after its loop (front end; lint rule C014)
 
 
-@record(slots=True)
+@dataclass(slots=True)
 class Fix:
     """A text edit that repairs a diagnostic: replace span with `replacement`."""
     message: str
     edits: list  # list[tuple[Span, str]]
 
 
-@record(slots=True)
+@dataclass(slots=True)
 class Diagnostic:
     code: str
     message: str

@@ -136,9 +136,9 @@ def test_the_stored_root_regex_is_what_re_compiles():
 
 
 def test_loading_an_effect_imports_neither_lark_nor_regex():
-    """Nor dataclasses or inspect (the shipped file's edits; fxtool's own classes are records)."""
+    """Nor logging or pickle (the shipped file's edits)."""
     code = ("import sys; before = set(sys.modules); import fxtool; fxtool.load(sys.argv[1]); "
-            "print([m for m in ('lark', 'regex', 'logging', 'pickle', 'dataclasses', 'inspect') "
+            "print([m for m in ('lark', 'regex', 'logging', 'pickle') "
             "if m in sys.modules and m not in before])")
     env = dict(os.environ, PYTHONPATH=str(SRC))
     sample = str(next(p for p in all_samples() if p.name == "oren_nayar.fx"))

@@ -15,7 +15,8 @@ can receive. Each input's and uniform's domain comes from the first of:
 """
 from __future__ import annotations
 
-from ..record import field, record
+from dataclasses import dataclass, field
+
 from .domains import Domain
 
 DEFAULT_BOUND = 1e4
@@ -24,7 +25,7 @@ DIRECTION_WORDS = frozenset(["normal", "dir", "direction", "light", "view", "eye
                              "bitangent"])
 
 
-@record
+@dataclass
 class Declared:
     """semantic -> (Domain, source) for inputs, uniform name -> (Domain, source); source is "spec",
     "annotation", "name" or "default"."""

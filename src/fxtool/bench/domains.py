@@ -1,11 +1,12 @@
 """Input domains of a benchmark spec (`unit`, `hemisphere:<semantic>`, scalar ranges) and their random samplers."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from ..diagnostics import Span, error
-from ..record import record
 
 
-@record(frozen=True)
+@dataclass(frozen=True)
 class Domain:
     """kind: "unit" (uniform on the sphere), "hemisphere" (unit, dot(v, of) >= 0), "range" (uniform in [lo, hi])."""
     kind: str

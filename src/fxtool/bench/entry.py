@@ -1,15 +1,16 @@
 """An entry point's varying inputs and uniforms as the benchmark sees them, and runners that evaluate it."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from ..diagnostics import Span, error
 from ..ir import nodes as N
 from ..ir.types import NumericType
 from ..proc import select
 from ..proc.interface import interface
-from ..record import record
 
 
-@record
+@dataclass
 class Port:
     semantic: str  # "TEXCOORD0"
     size: int  # components (1 for scalars)

@@ -3,23 +3,23 @@ from __future__ import annotations
 
 import itertools
 import os
+from dataclasses import dataclass, field
 
 from ..diagnostics import FxError, Span, error
-from ..record import field, record
 from .domains import order, parse_domain
 
 DEFAULT_SAMPLES = 1_000_000
 DEFAULT_RUNS = 5
 
 
-@record
+@dataclass
 class Variant:
     entry: str
     reference: str  # the entry whose float64 evaluation is this variant's exact reference
     label: str = ""
 
 
-@record
+@dataclass
 class Spec:
     path: str
     effect: str  # path of the .fx file (relative paths are relative to the spec)

@@ -64,7 +64,7 @@ def _shown(defines: dict) -> str:
 
 def _print_diagnostics(diags) -> None:
     """Diagnostics with paths relative to the working folder where they lie inside it."""
-    from ..record import replace
+    from dataclasses import replace
     from .common import print_diagnostics
     cwd = os.getcwd()
     out = []

@@ -5,7 +5,7 @@ import re
 
 from ..diagnostics import E_NESTING, Span, error
 from ..ir.types import parse_builtin
-from ..record import record
+from dataclasses import dataclass
 
 E_LEXICAL = "E0002"  # an unexpected character or unterminated string (lower.py: a bad octal literal)
 
@@ -154,7 +154,7 @@ def parse(pre, recover: bool = False):
         TypeNames.lost_types = frozenset()
 
 
-@record
+@dataclass
 class Recovered:
     """What a parse in recovery mode gives: the tree of what parsed (None when nothing could), the syntax errors,
     and the names the lost declarations may have declared."""

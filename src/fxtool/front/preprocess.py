@@ -4,7 +4,7 @@ from __future__ import annotations
 import bisect
 import os
 import re
-from ..record import record, field
+from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostic, FxError, Span, error
 
@@ -74,7 +74,7 @@ class _LineMap:
         return self.names[src], phys
 
 
-@record
+@dataclass
 class Preprocessed:
     text: str                 # preprocessed text handed to the parser
     files: dict[str, str]     # every file read (name as shown in diagnostics -> original text), for carets

@@ -11,7 +11,7 @@ a read-only scan. So each generator dispatches on the node's class name by one c
 """
 from __future__ import annotations
 
-from ..record import record, field
+from dataclasses import dataclass, field
 
 from ..diagnostics import Diagnostic, Span
 from .types import StructField, StructType, Type
@@ -34,7 +34,7 @@ if TYPE_CHECKING:
 
 
 # --------------------------------------------------------------------------- semantics, annotations, states
-@record(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True)
 class Semantic:
     """A normalised semantic: upper-case name and explicit index (`COLOR` = `COLOR0`). `raw` is as written."""
     name: str
@@ -45,7 +45,7 @@ class Semantic:
         return f"{self.name}{self.index}"
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Annotation:
     type: Type
     name: str
@@ -53,7 +53,7 @@ class Annotation:
     span: Span
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class ShaderBinding:
     """`compile <profile> entry(args)` in a pass: `args` bind to the entry's `uniform` parameters in order."""
     stage: Stage
@@ -63,14 +63,14 @@ class ShaderBinding:
     span: Span
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class AsmShader:
     """`asm { ... }` or a shader-assembly file: kept so that the pass using it can be diagnosed."""
     stage: str | None
     span: Span
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class ShaderChoice:
     """`VertexShader = (vsArray[CurNumBones]);`: one of an array's shaders, chosen by an index expression at
     build time (the index variable's initial value, or a value the caller sets)."""
@@ -84,7 +84,7 @@ class ShaderChoice:
     chosen_by: str = ""  # "initial value" (of the index variable), "constant" (the index expression), or "set"
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class StateAssignment:
     """A render or sampler state: `name` as written, `key` lower-cased; `value` is a Python value
     (str for enum-like identifiers, bool, int, float, tuple), a Variable (texture reference),
@@ -101,7 +101,7 @@ class StateAssignment:
 
 
 # --------------------------------------------------------------------------- declarations
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Variable:
     """A global, static global, local, or parameter. `kind` is "global" | "local" | "param"."""
     name: str
@@ -144,7 +144,7 @@ class Variable:
         return f"Variable({self.name}: {self.type}, {self.kind})"
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Function:
     name: str
     return_type: Type
@@ -163,14 +163,14 @@ class Function:
         return f"Function({self.signature})"
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Typedef:
     name: str
     type: Type
     span: Span
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Pass:
     name: str
     annotations: list[Annotation]
@@ -182,7 +182,7 @@ class Pass:
     asm: dict = field(default_factory=dict)  # stage -> AsmShader, where the pass uses shader assembly
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Technique:
     name: str
     annotations: list[Annotation]
@@ -190,7 +190,7 @@ class Technique:
     span: Span
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Effect:
     """One effect file after preprocessing, parsing, lowering and type checking."""
     filename: str
@@ -242,30 +242,30 @@ class Effect:
 
 
 # --------------------------------------------------------------------------- expressions
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Expr:
     type: Type
     span: Span
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Literal(Expr):
     value: Any  # bool | int | float
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Invalid(Expr):
     """An expression that has an error (type ERROR; only in lint mode's models): `parts` are its operands that
     did lower, kept so that usage rules still see what they read."""
     parts: list[Expr]
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class VarRef(Expr):
     var: Variable
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Swizzle(Expr):
     """Vector (or scalar) swizzle; `indices` are component numbers 0..3 (`.zyx` = (2, 1, 0))."""
     base: Expr
@@ -273,7 +273,7 @@ class Swizzle(Expr):
     text: str = ""
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class MatrixSwizzle(Expr):
     """`M._m01_m10` / `M._12`: `elements` are zero-based (row, col) pairs."""
     base: Expr
@@ -281,7 +281,7 @@ class MatrixSwizzle(Expr):
     text: str = ""
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Member(Expr):
     base: Expr
     field: StructField
@@ -291,20 +291,20 @@ class Member(Expr):
         return self.field.name
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Index(Expr):
     """Array element, vector component, or matrix row."""
     base: Expr
     index: Expr
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Unary(Expr):
     op: UnaryOp
     operand: Expr
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Binary(Expr):
     """Operands already converted to a common type (comparison results are bool)."""
     op: BinaryOp
@@ -312,7 +312,7 @@ class Binary(Expr):
     right: Expr
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Ternary(Expr):
     """`c ? a : b`; component-wise when `cond` is a bool vector."""
     cond: Expr
@@ -320,7 +320,7 @@ class Ternary(Expr):
     otherwise: Expr
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Assign(Expr):
     """`target op value`, op in = += -= *= /= %= &= |= ^= <<= >>=. For `=` the value is converted to the target
     type; for a compound op it has the operation's type in the target's shape, whose base can differ
@@ -330,34 +330,34 @@ class Assign(Expr):
     value: Expr
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class IncDec(Expr):
     op: StepOp
     target: Expr
     prefix: bool
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Call(Expr):
     """A call of a user function; arguments converted to the parameter types (out/inout are l-values)."""
     function: Function
     args: list[Expr]
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class IntrinsicCall(Expr):
     """A call of an HLSL intrinsic; `name` is the HLSL name (`mul`, `tex2Dlod`...), args converted."""
     name: str
     args: list[Expr]
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Construct(Expr):
     """`float4(v.xyz, 1)`: components in order; each arg is a numeric expression of the result's base type."""
     args: list[Expr]
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Convert(Expr):
     """A type conversion. kind: "splat" (scalar to vector/matrix), "truncate" (drop trailing components or
     matrix rows/cols), "base" (int/float/bool/half change, same shape), "cast" (an explicit C cast that is
@@ -367,34 +367,34 @@ class Convert(Expr):
     explicit: bool = False
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class InitList(Expr):
     """`{a, b, c}` initializer, flattened into the target type's components or array elements."""
     elems: list[Expr]
 
 
 # --------------------------------------------------------------------------- statements
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Stmt:
     span: Span
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Block(Stmt):
     stmts: list[Stmt]
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class DeclStmt(Stmt):
     vars: list[Variable]  # each with an optional .init
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class ExprStmt(Stmt):
     expr: Expr
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class If(Stmt):
     cond: Expr  # bool scalar
     then: Stmt
@@ -402,7 +402,7 @@ class If(Stmt):
     attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class For(Stmt):
     init: Stmt | None
     cond: Expr | None
@@ -411,36 +411,36 @@ class For(Stmt):
     attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class While(Stmt):
     cond: Expr
     body: Stmt
     attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class DoWhile(Stmt):
     body: Stmt
     cond: Expr
     attributes: tuple[str, ...] = ()  # [unroll], [loop], [branch]...: lower-case names
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Break(Stmt):
     pass
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Continue(Stmt):
     pass
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Return(Stmt):
     value: Expr | None
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Discard(Stmt):
     pass
 

@@ -1,8 +1,7 @@
 """HLSL types of the typed effect model: scalars, vectors, matrices, arrays, structs, samplers, textures."""
 from __future__ import annotations
 
-
-from ..record import field, record
+from dataclasses import dataclass, field
 
 # Scalar bases ordered by HLSL's promotion rank (binary operators convert to the higher rank).
 SCALAR_BASES = ("bool", "int", "uint", "half", "float", "double")
@@ -28,7 +27,7 @@ class Type:
         return self.hlsl
 
 
-@record(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True)
 class NumericType(Type):
     """Scalar (rows = cols = 0), vector (rows = 0, cols = n), or matrix (rows x cols)."""
     base: str
@@ -75,7 +74,7 @@ class NumericType(Type):
         return NumericType(self.base, 0, self.cols)
 
 
-@record(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True)
 class ArrayType(Type):
     elem: Type
     size: int  # 0 when unsized
@@ -85,7 +84,7 @@ class ArrayType(Type):
         return f"{self.elem.hlsl}[{self.size or ''}]"
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class StructField:
     name: str
     type: Type
@@ -94,7 +93,7 @@ class StructField:
     interpolation: tuple = ()
 
 
-@record(slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class StructType(Type):
     name: str
     fields: list = field(default_factory=list)  # list[StructField]
@@ -114,7 +113,7 @@ class StructType(Type):
         return id(self)
 
 
-@record(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True)
 class SamplerType(Type):
     kind: str  # one of SAMPLER_KINDS
 
@@ -128,7 +127,7 @@ class SamplerType(Type):
         return self.kind
 
 
-@record(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True)
 class TextureType(Type):
     kind: str
 
@@ -137,7 +136,7 @@ class TextureType(Type):
         return self.kind
 
 
-@record(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True)
 class SimpleType(Type):
     """void, string, and the effect-only object types (vertexshader, pixelshader)."""
     name: str

@@ -4,10 +4,10 @@ from __future__ import annotations
 import fnmatch
 import os
 import re
+from dataclasses import dataclass, field
 
 from ..diagnostics import FxError, Span, error
 from ..proc.spaces import DEFAULT_SPACES
-from ..record import field, record
 
 E_CONFIG = "E0301"  # invalid or missing lint configuration
 
@@ -20,7 +20,7 @@ _KEYS = {"select", "ignore", "extend-select", "per-file-ignores", "exclude", "ex
          "vector-stems", "extend-vector-stems"}
 
 
-@record
+@dataclass
 class Config:
     root: str | None = None  # folder of the config file (patterns are relative to it)
     path: str | None = None

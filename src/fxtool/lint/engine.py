@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import gc
 import re
+from dataclasses import dataclass, field
 
 from ..diagnostics import E_NESTING, Diagnostic, FxError, Span
-from ..record import field, record
 from . import registry
 from .context import Context
 
@@ -16,7 +16,7 @@ UNUSED_NOQA = "C100"
 INTERNAL = "E0999"
 
 
-@record
+@dataclass
 class Options:
     select: list = field(default_factory=list)  # from the command line; empty = from config
     ignore: list = field(default_factory=list)
@@ -25,7 +25,7 @@ class Options:
     include_dirs: list = field(default_factory=list)
 
 
-@record
+@dataclass
 class FileResult:
     path: str
     diagnostics: list  # list[Diagnostic], sorted
@@ -34,7 +34,7 @@ class FileResult:
     fixed: int = 0
 
 
-@record
+@dataclass
 class Noqa:
     line: int
     col: int

@@ -4,8 +4,7 @@ from __future__ import annotations
 import importlib
 import sys
 from collections.abc import Callable
-
-from ..record import record
+from dataclasses import dataclass
 
 # Rule modules, one per rule (fxtool.lint.rules.<module>); imported on first use of the registry.
 RULE_MODULES = (
@@ -23,7 +22,7 @@ RULE_MODULES = (
 CATEGORIES = {"N": "naming", "S": "spaces", "C": "correctness", "H": "numerical hazards"}
 
 
-@record
+@dataclass
 class Rule:
     code: str
     name: str

@@ -7,14 +7,15 @@ type a consumer cannot pass, is the consumer's decision (`require=` makes a miss
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from ..diagnostics import UNKNOWN_SPAN, Span, error
 from ..ir import nodes as N
 from ..ir.semantics import stage_semantic
 from ..ir.types import StructType, Type
-from ..record import record
 
 
-@record
+@dataclass
 class Slot:
     """One leaf of an entry point's interface: a parameter, a struct field, or the return value."""
     sem: N.Semantic | None  # stage meaning applied; None when the declaration has no semantic
@@ -51,7 +52,7 @@ class Slot:
         return f"parameter '{self.param.name}'" if self.param is not None else "the return value"
 
 
-@record
+@dataclass
 class Interface:
     """Inputs (in/inout parameters) and outputs (out/inout parameters in order, then the return value) as slots,
     and the uniform parameters with the compile arguments a pass binds to them (None: unbound, `param.init` is

@@ -10,11 +10,10 @@ from __future__ import annotations
 
 import builtins
 import keyword
-from ..record import record
+from dataclasses import dataclass
 
 
-
-@record(frozen=True)
+@dataclass(frozen=True)
 class Rules:
     """What a target reserves and how new names are formed."""
     target: str

@@ -19,7 +19,7 @@ also through a local `d = dot(n, l)`) travel with the arguments, so a caller's g
 from __future__ import annotations
 
 import math
-from ..record import record, field
+from dataclasses import dataclass, field
 
 from ..ir import nodes as N
 from .flow import always_exits
@@ -28,7 +28,7 @@ from ..ir.types import NumericType
 INF = math.inf
 
 
-@record(slots=True)
+@dataclass(slots=True)
 class Range:
     """Treated as immutable (not frozen only because frozen dataclasses construct slowly)."""
     lo: float = -INF
@@ -181,7 +181,7 @@ def same_expr(a, b) -> bool:
     return False
 
 
-@record
+@dataclass
 class Hazard:
     kind: str  # "normalize" | "divide" | "sqrt" | "rsqrt" | "log" | "acos" | "asin" | "pow"
     node: object  # the call or division
@@ -191,7 +191,7 @@ class Hazard:
     others: int = 0  # how many more call chains reach it
 
 
-@record
+@dataclass
 class RangeResult:
     hazards: list = field(default_factory=list)
     ranges: dict = field(default_factory=dict)  # id(expr) -> Range for every expression evaluated

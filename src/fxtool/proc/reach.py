@@ -1,12 +1,13 @@
 """Reachability: which functions, globals and structs an entry point (or a pass) needs, in dependency order."""
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 from ..ir import nodes as N
 from ..ir.types import ArrayType, StructType, Type
-from ..record import field, record
 
 
-@record
+@dataclass
 class Reach:
     functions: list = field(default_factory=list)  # callees before callers; the entries last
     globals: list = field(default_factory=list)  # globals read or written (incl. through initializers), decl order

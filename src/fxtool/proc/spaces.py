@@ -9,10 +9,10 @@ name of another space) and "mix" (arithmetic mixing two spaces). One pass per fu
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass, field
 
 from ..ir import nodes as N
 from ..ir.types import NumericType
-from ..record import field, record
 
 DEFAULT_SPACES = ("object", "world", "view", "clip", "tangent", "screen", "texture")
 
@@ -51,14 +51,14 @@ def matrix_transform(name: str, spaces=DEFAULT_SPACES) -> tuple | None:
     return (a, b) if (a or b) else None
 
 
-@record
+@dataclass
 class SpaceFinding:
     kind: str  # "matrix" | "store" | "mix"
     node: object  # the expression the finding is about
     message: str
 
 
-@record
+@dataclass
 class SpaceResult:
     findings: list = field(default_factory=list)
     column_vectors: bool = False

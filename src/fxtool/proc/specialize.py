@@ -11,8 +11,8 @@ count is unrolled where that does not grow the code (UNROLL_MAX_TRIPS).
 from __future__ import annotations
 
 import copy
+import dataclasses
 
-from .. import record
 from ..diagnostics import Span, error
 from ..ir import nodes as N
 from ..ir.types import ArrayType, NumericType
@@ -136,7 +136,7 @@ class _Specializer:
                 return nv.init  # a local const of a fixed value folds like the value
             return N.VarRef(e.type, e.span, nv)
         changes = {}
-        for name in record.field_names(e):
+        for name in (fld.name for fld in dataclasses.fields(e)):
             old = getattr(e, name)
             if isinstance(old, N.Expr):
                 new = self.expr(old)
@@ -198,8 +198,8 @@ class _Specializer:
             then, other = self.stmt(s.then), self.stmt(s.otherwise)
             if cond is s.cond and then is s.then and other is s.otherwise:
                 return s
-            return record.replace(s, cond=cond, then=then if then is not None else N.Block(s.span, []),
-                                       otherwise=other)
+            return dataclasses.replace(s, cond=cond, then=then if then is not None else N.Block(s.span, []),
+                                            otherwise=other)
         if isinstance(s, N.For):
             init, cond, step, body = self.stmt(s.init), self.expr(s.cond), self.expr(s.step), self.stmt(s.body)
             if (cond is not None and self.false_on_entry(init, cond)) or self.breaks_on_entry(init, body):
@@ -211,8 +211,8 @@ class _Specializer:
             if unrolled is not None:
                 self.folded += 1
                 return unrolled
-            return record.replace(s, init=init, cond=cond, step=step,
-                                       body=body if body is not None else N.Block(s.span, []))
+            return dataclasses.replace(s, init=init, cond=cond, step=step,
+                                            body=body if body is not None else N.Block(s.span, []))
         if isinstance(s, N.While):
             cond = self.expr(s.cond)
             if isinstance(cond, N.Literal) and not cond.value:
@@ -221,12 +221,12 @@ class _Specializer:
             body = self.stmt(s.body)
             if cond is s.cond and body is s.body:
                 return s
-            return record.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
+            return dataclasses.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
         if isinstance(s, N.DoWhile):
             cond, body = self.expr(s.cond), self.stmt(s.body)
             if cond is s.cond and body is s.body:
                 return s
-            return record.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
+            return dataclasses.replace(s, cond=cond, body=body if body is not None else N.Block(s.span, []))
         return s  # break, continue, discard
 
     def unroll(self, loop, init, cond, step, body):
@@ -387,13 +387,13 @@ def _technique(sp: _Specializer, t: N.Technique) -> N.Technique:
         if vs is p.vertex_shader and ps is p.pixel_shader:
             passes.append(p)
             continue
-        states = [record.replace(s, value=vs if s.value is p.vertex_shader else ps)
+        states = [dataclasses.replace(s, value=vs if s.value is p.vertex_shader else ps)
                   if isinstance(s.value, N.ShaderBinding) and s.value in (p.vertex_shader, p.pixel_shader) else s
                   for s in p.states]
-        passes.append(record.replace(p, vertex_shader=vs, pixel_shader=ps, states=states))
+        passes.append(dataclasses.replace(p, vertex_shader=vs, pixel_shader=ps, states=states))
     if all(a is b for a, b in zip(passes, t.passes)):
         return t
-    return record.replace(t, passes=passes)
+    return dataclasses.replace(t, passes=passes)
 
 
 def _binding(sp: _Specializer, b):
@@ -402,7 +402,7 @@ def _binding(sp: _Specializer, b):
     fn, args = sp.function(b.function), sp.exprs(b.args)
     if fn is b.function and args is b.args:
         return b
-    return record.replace(b, function=fn, args=list(args))
+    return dataclasses.replace(b, function=fn, args=list(args))
 
 
 def fixed_read_by(effect: N.Effect, p: N.Pass, fixed: dict) -> dict:

@@ -3,16 +3,17 @@ varying input by semantic, every uniform and texture it reaches), and a check th
 contract (docs/numpy.md: outputs of the documented shapes, or FxError, or a ValueError naming what is missing)."""
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
 
 from ..diagnostics import FxError
 from ..ir.types import ArrayType, NumericType, SamplerType, StructType
 from ..proc.interface import interface
 from ..proc.reach import reach, sampler_dim
-from ..record import field, record
 
 
-@record
+@dataclass
 class Batch:
     inputs: dict = field(default_factory=dict)  # semantic key -> (N, k) array
     uniforms: dict = field(default_factory=dict)  # HLSL name -> value

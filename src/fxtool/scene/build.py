@@ -4,10 +4,10 @@ from __future__ import annotations
 import os
 import signal
 import time
+from dataclasses import dataclass, field, replace
 
 from ..diagnostics import E_UNREADABLE, Diagnostic, FxError, Span
 from ..outfile import atomic_path, uninterrupted
-from ..record import field, record, replace
 from . import cache as C
 from .jobs import Form, Job, JobResult, PassOut, Task, diag_in, form_key, infer, run_job
 from .plan import Plan, canonical, glsl_targets
@@ -16,7 +16,7 @@ SCHEMA = "fxtool.scene/1"
 E_WRITE = "E0908"
 
 
-@record
+@dataclass
 class Options:
     jobs: int = 0  # 0: the CPU count
     cache_dir: str = ""
@@ -25,7 +25,7 @@ class Options:
     progress: object = None  # callable(done, total, label) or None
 
 
-@record
+@dataclass
 class Outcome:
     report: dict
     inputs: list  # every file read, absolute, sorted (the depfile's prerequisites)
@@ -34,7 +34,7 @@ class Outcome:
     log: list = field(default_factory=list)  # (status word, record) in build order
 
 
-@record
+@dataclass
 class Unit:
     """One form of one effect file in build order: the job that holds its inputs, and its result."""
     job: Job
@@ -429,7 +429,6 @@ def _report_diag(m, d: Diagnostic) -> dict:
     if os.path.isabs(out["file"]):
         out["file"] = m.rel(out["file"])
     return out
-
 
 
 def stale_outputs(m, previous: dict, outcome: Outcome) -> list:

@@ -21,11 +21,11 @@ import os
 import time
 
 from ..diagnostics import Diagnostic, FxError, Span
-from ..record import field, record
+from dataclasses import dataclass, field
 from . import cache as C
 
 
-@record
+@dataclass
 class Task:
     """One variant of the job's preprocessed form: its output folder, fixed uniforms and pass selection."""
     folder: str  # output folder relative to OUT: <effect without extension>/<variant>
@@ -38,7 +38,7 @@ class Task:
     scanned: list = field(default_factory=list)  # [(technique, pass)] the planner's text scan selects
 
 
-@record
+@dataclass
 class Form:
     """One define set of the job's effect, with the variants (tasks) built from it."""
     defines: dict
@@ -46,7 +46,7 @@ class Form:
     key: str = ""  # cache level a (set by the planner of the build)
 
 
-@record
+@dataclass
 class Job:
     """One effect file and some of its define sets: everything a worker needs, by content.
 
@@ -73,7 +73,7 @@ def form_key(effect_file: str, source: bytes, include_dirs: list, form: Form, ve
                  verify)
 
 
-@record
+@dataclass
 class PassOut:
     task: int
     technique: str
@@ -94,7 +94,7 @@ class PassOut:
                 "influence": self.influence}
 
 
-@record
+@dataclass
 class JobResult:
     inputs: dict  # absolute path -> text hash: every file the front end read
     passes: list  # list[PassOut]

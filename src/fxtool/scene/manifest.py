@@ -4,10 +4,10 @@ from __future__ import annotations
 import glob
 import os
 import re
+from dataclasses import dataclass, field
 
 from ..diagnostics import Span, error
 from ..proc.specialize import E_FIXED
-from ..record import field, record
 
 GLSL_TARGETS = ("110", "120", "330", "100es", "300es")
 TARGETS = GLSL_TARGETS + ("numpy",)
@@ -26,7 +26,7 @@ EFFECT_KEYS = {"path", "techniques", "passes", "defines", "exclude", "uniforms"}
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
 
-@record
+@dataclass
 class Entry:
     """One `[[effect]]` table: a selection of passes of the files its path matches."""
     index: int  # 0-based position among the [[effect]] tables
@@ -41,7 +41,7 @@ class Entry:
     uniform_spans: dict = field(default_factory=dict)  # name -> Span of the uniforms key
 
 
-@record
+@dataclass
 class Manifest:
     path: str  # absolute
     root: str  # its folder

@@ -12,8 +12,8 @@ import hashlib
 import itertools
 import json
 import re
+from dataclasses import dataclass, field
 
-from ..record import field, record
 from .manifest import GLSL_TARGETS, Manifest
 from .scan import scan
 
@@ -21,7 +21,7 @@ _SAFE = re.compile(r"[^A-Za-z0-9._=,+-]")
 MAX_NAME = 64
 
 
-@record
+@dataclass
 class Variant:
     """One preprocessed form of one effect file, with its fixed uniforms and the passes selected from it."""
     file: str  # absolute path
@@ -42,7 +42,7 @@ class Variant:
         return d
 
 
-@record
+@dataclass
 class Plan:
     manifest: Manifest
     variants: list

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import os
 import re
+from dataclasses import dataclass, field
 
 from ..front.includefs import read_text
-from ..record import field, record
 
 COMMENT_OR_STRING = re.compile(r'//[^\n]*|/\*.*?(?:\*/|\Z)|"(?:\\.|[^"\\\n])*"', re.S)
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?(?:\*/|\Z)", re.S)
@@ -22,7 +22,7 @@ _TECHNIQUE = re.compile(r"\btechnique\s+([A-Za-z_]\w*)\s*(?:<[^>]*>)?\s*\{")
 _PASS = re.compile(r"\bpass\s+([A-Za-z_]\w*)\s*(?:<[^>]*>)?\s*\{")
 
 
-@record
+@dataclass
 class Scan:
     """What the text of an effect and its includes can mention."""
     files: list = field(default_factory=list)  # the effect and every include found, absolute paths

@@ -23,7 +23,7 @@ from ...proc.profiles import profile_error
 from ...proc.reach import binding_reach, sampler_dim
 from ...proc.reflect import fixed_function, shader_choices
 from ...proc.select import find_pass, find_technique
-from ...record import field, record, replace
+from dataclasses import dataclass, field, replace
 from . import intrinsics as I
 from . import matrices as M
 from .targets import TARGETS, Target
@@ -84,7 +84,7 @@ def fail(code: str, message: str, span: Span = UNKNOWN_SPAN) -> FxError:
     return error(code, message, span or UNKNOWN_SPAN)
 
 
-@record
+@dataclass
 class GlslProgram:
     """One pass as GLSL: vertex and fragment source and the reflection dictionary (see README of the backend)."""
     technique: str

@@ -1,10 +1,10 @@
 """GLSL targets (110, 120, 330, 100es, 300es) and the table of language features each one has."""
 from __future__ import annotations
 
-from ...record import record
+from dataclasses import dataclass
 
 
-@record(frozen=True)
+@dataclass(frozen=True)
 class Target:
     name: str
     version: int
