@@ -1,6 +1,8 @@
 """Effect reflection: techniques, passes, uniforms, samplers and functions as a JSON-ready dict, and as text."""
 from __future__ import annotations
 
+import json
+
 from ..ir import nodes as N
 from .constfold import const_value, static_value
 
@@ -192,34 +194,11 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
     return out
 
 
-def json_text(v) -> str:
-    """json.dumps(v) for the plain values reflection holds (numbers, booleans, plain strings, lists, dicts with
-    string keys) without importing json, which costs a cold start; anything else is left to json itself."""
-    t = type(v)
-    if v is None or t is bool:
-        return "null" if v is None else "true" if v else "false"
-    if t is int:
-        return repr(v)
-    if t is float:
-        import math
-        if math.isfinite(v):
-            return repr(v)  # json writes float.__repr__ too
-    elif t is str:
-        if v.isascii() and v.isprintable() and '"' not in v and "\\" not in v:
-            return f'"{v}"'
-    elif t is list or t is tuple:
-        return "[" + ", ".join(map(json_text, v)) + "]"
-    elif t is dict and all(type(k) is str for k in v):
-        return "{" + ", ".join(f"{json_text(k)}: {json_text(x)}" for k, x in v.items()) + "}"
-    import json
-    return json.dumps(v)
-
-
 def format_text(d: dict) -> str:
     out = [f"effect {d['file']}"]
 
     def fmt(v):
-        return v if isinstance(v, str) else json_text(v)
+        return v if isinstance(v, str) else json.dumps(v)
 
     def call(b):
         return f"{b['entry']}({', '.join(fmt(a) for a in b['args'])})  [{b['profile']}]"
