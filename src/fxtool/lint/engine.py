@@ -1,7 +1,6 @@
 """Runs the selected rules on a file: loading, per-file ignores, `// noqa` suppression, fixes and atomic writes."""
 from __future__ import annotations
 
-import gc
 import re
 from dataclasses import dataclass, field
 
@@ -77,18 +76,6 @@ def enabled_codes(cfg, opts: Options, path: str) -> set:
 
 
 def run_rules(effect, path: str, cfg, codes: set) -> list:
-    # As in the front end: the analyses allocate many small acyclic objects, and cyclic GC passes over the
-    # whole model then cost about a third of the rules' time (measured on a 20 000-line effect).
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        return _run_rules(effect, path, cfg, codes)
-    finally:
-        if was_enabled:
-            gc.enable()
-
-
-def _run_rules(effect, path: str, cfg, codes: set) -> list:
     ctx = Context(effect, path, cfg)
     out = []
     for code, rule in registry.all_rules().items():

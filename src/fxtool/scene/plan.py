@@ -157,19 +157,6 @@ def combinations(axes: dict, rules: list, mentions) -> tuple:
 
 def plan(manifest: Manifest) -> Plan:
     """The variants to build: one per effect file, mentioned-define combination and fixed-uniform set."""
-    import gc
-    # Only acyclic records are made here, many of them: cyclic GC passes over them are pure cost (measured
-    # about a third of planning 10^4 variants).
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        return _plan(manifest)
-    finally:
-        if was_enabled:
-            gc.enable()
-
-
-def _plan(manifest: Manifest) -> Plan:
     scans: dict = {}
     by_key: dict = {}
     counts = {"requested": 0, "excluded": 0, "merged": 0, "unique": 0}
