@@ -1,184 +1,19 @@
-"""Value-range analysis over the typed model: intervals plus vector-length facts, to find numerical hazards.
-
-Each value is a `Range`: an interval holding every component, bounds on the vector's length, and `top` when
-nothing is known (inputs, uniforms, parameters, texture reads). Intervals flow through `saturate`, `dot` of
-unit vectors, `normalize`, `length`, `max`/`min`/`clamp`, arithmetic, swizzles, constructors and locals. The
-length bounds are what make `normalize(l - n * dot(n, l))` visible: with unit `l`, `n` and a factor that
-reaches 1, the triangle inequality only bounds the length below by 0 (it is 0 when `l == n`).
-
-Hazards are recorded only where the analysis shows them: the operand is not `top` and its range contains the
-bad value. One pass per function in statement order; loop-carried variables are widened to top before the
-loop body, so the cost stays linear in the size of the function.
-
-Calls are analysed in context: at each call of a user function whose arguments have known ranges, the callee
-is analysed again with its parameters bound to them (to MAX_CALL_DEPTH nested calls; a context seen before is
-not analysed twice), and a hazard found only there is recorded with the chain of calls that reaches it
-(`Hazard.via`). Facts on `dot(a, b)` of two locals or parameters (from a condition such as `dot(n, l) < 0.99`,
-also through a local `d = dot(n, l)`) travel with the arguments, so a caller's guard reaches the helper.
-"""
+"""The range analysis proper: one pass over each function in statement order, calls analysed in context, and
+the hazards it finds (see the package's docstring)."""
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
 
-from ..ir import nodes as N
-from .flow import always_exits
-from ..ir.types import NumericType
-
-INF = math.inf
-
-
-@dataclass(slots=True)
-class Range:
-    """Treated as immutable (not frozen only because frozen dataclasses construct slowly)."""
-    lo: float = -INF
-    hi: float = INF
-    top: bool = False
-    len_lo: float = 0.0  # bounds on the Euclidean length (vectors; for scalars |x|)
-    len_hi: float = INF
-    zero_if_unknown: bool = False  # 0 is reached only where an unknown input is exactly 0 (`x * x`, `dot(v, v)`)
-
-    @property
-    def unit(self) -> bool:
-        return self.len_lo == 1.0 and self.len_hi == 1.0 and not self.top
-
-    def contains(self, x: float) -> bool:
-        return self.lo <= x <= self.hi
-
-    def __str__(self) -> str:
-        return f"[{_num(self.lo)}, {_num(self.hi)}]"
-
-
-def _num(x: float) -> str:
-    if x == INF:
-        return "inf"
-    if x == -INF:
-        return "-inf"
-    return f"{x:.6g}"
-
-
-TOP = Range(top=True)
-BOOLS = Range(0.0, 1.0)
-
-
-def _abs_bounds(lo: float, hi: float) -> tuple:
-    if lo <= 0 <= hi:
-        return 0.0, max(-lo, hi)
-    a, b = abs(lo), abs(hi)
-    return min(a, b), max(a, b)
-
-
-def scalar(lo: float, hi: float, top: bool = False) -> Range:
-    if math.isnan(lo) or math.isnan(hi):
-        return TOP
-    a, b = _abs_bounds(lo, hi)
-    return Range(lo, hi, top, a, b)
-
-
-def vec(lo: float, hi: float, n: int, top: bool = False, len_lo: float = 0.0, len_hi: float = INF) -> Range:
-    """A vector of n components in [lo, hi], intersected with the given length bounds."""
-    if math.isnan(lo) or math.isnan(hi):
-        return TOP
-    a, b = _abs_bounds(lo, hi)
-    r = math.sqrt(n)
-    return Range(lo, hi, top, max(len_lo, a * r if a > 0 else 0.0), min(len_hi, b * r))
-
-
-def _size(t) -> int:
-    return t.size if isinstance(t, NumericType) and not t.is_matrix else 0
-
-
-def _mul(a: float, b: float) -> float:
-    if (a == 0 and math.isinf(b)) or (b == 0 and math.isinf(a)):
-        return 0.0
-    return a * b
-
-
-def _imul(a: Range, b: Range) -> tuple:
-    ps = [_mul(x, y) for x in (a.lo, a.hi) for y in (b.lo, b.hi)]
-    return min(ps), max(ps)
-
-
-def _key(e):
-    """Environment key of a narrowable l-value: a local, `local.xy`, or `local.field`; and `dot(a, b)` of two
-    locals or parameters, ordered so that `dot(b, a)` has the same key."""
-    if isinstance(e, N.VarRef) and e.var.kind in ("local", "param"):
-        return e.var
-    if isinstance(e, N.Swizzle) and isinstance(e.base, N.VarRef):
-        return (e.base.var, "swizzle", e.indices)
-    if isinstance(e, N.Member) and isinstance(e.base, N.VarRef):
-        return (e.base.var, e.field.name)
-    if isinstance(e, N.IntrinsicCall) and e.name == "dot" and len(e.args) == 2:
-        a, b = (_plain_var(x) for x in e.args)
-        if a is not None and b is not None and a is not b:
-            return _dot_key(a, b)
-    return None
-
-
-def _plain_var(e):
-    while isinstance(e, N.Convert) and e.kind == "base":
-        e = e.expr
-    return e.var if isinstance(e, N.VarRef) and e.var.kind in ("local", "param") else None
-
-
-def _dot_key(a, b) -> tuple:
-    return (a, "dot", b) if id(a) <= id(b) else (b, "dot", a)
-
-
-def _strip(e):
-    while isinstance(e, N.Convert) and e.kind in ("splat", "base"):
-        e = e.expr
-    return e
-
-
-def _reflection_normal(e: N.Binary):
-    """`n` of the hand-written reflection `2 * dot(v, n) * n - v` (any order of the factors), or None."""
-    v = e.right
-    left = _strip(e.left)
-    if not (isinstance(left, N.Binary) and left.op == "*"):
-        return None
-    for n, k in ((left.right, left.left), (left.left, left.right)):
-        k = _strip(k)
-        if not (isinstance(k, N.Binary) and k.op == "*"):
-            continue
-        for two, d in ((k.left, k.right), (k.right, k.left)):
-            two, d = _strip(two), _strip(d)
-            if isinstance(two, N.Literal) and two.value == 2 and isinstance(d, N.IntrinsicCall) and d.name == "dot":
-                x, y = d.args
-                if (same_expr(x, v) and same_expr(y, n)) or (same_expr(x, n) and same_expr(y, v)):
-                    return n
-    return None
-
-
-def _mentions(key, var) -> bool:
-    return isinstance(key, tuple) and (key[0] is var or (key[1] == "dot" and key[2] is var))
-
+from ...ir import nodes as N
+from ...ir.types import NumericType
+from ..flow import always_exits
+from .interval import BOOLS, INF, TOP, Range, abs_bounds, mul, product_bounds, scalar, vec, zero_if
+from .shapes import (dot_key, env_key, loop_written, mentions, plain_var, reflection_normal, same_expr,
+                     vector_size)
 
 MAX_CALL_DEPTH = 4
 MAX_CONTEXTS = 400  # analyses of callees in context per effect (a bound on the cost of deep call trees)
-
-
-def _zero_if(r: Range, flag: bool) -> Range:
-    if not flag or r.top:
-        return r
-    return Range(r.lo, r.hi, False, r.len_lo, r.len_hi, True)
-
-
-def same_expr(a, b) -> bool:
-    """Structural identity of simple l-value expressions (so `c * c` is known to be a square)."""
-    if type(a) is not type(b):
-        return False
-    if isinstance(a, N.VarRef):
-        return a.var is b.var
-    if isinstance(a, N.Swizzle):
-        return a.indices == b.indices and same_expr(a.base, b.base)
-    if isinstance(a, N.Member):
-        return a.field is b.field and same_expr(a.base, b.base)
-    if isinstance(a, N.Convert):
-        return a.kind == b.kind and same_expr(a.expr, b.expr)
-    if isinstance(a, N.Literal):
-        return a.value == b.value
-    return False
 
 
 @dataclass
@@ -195,26 +30,6 @@ class Hazard:
 class RangeResult:
     hazards: list = field(default_factory=list)
     ranges: dict = field(default_factory=dict)  # id(expr) -> Range for every expression evaluated
-
-
-def _loop_written(stmt) -> set:
-    out = set()
-    for n in N.walk(stmt):
-        if isinstance(n, (N.Assign, N.IncDec)):
-            t = n.target
-            while isinstance(t, (N.Swizzle, N.MatrixSwizzle, N.Member, N.Index)):
-                t = t.base
-            if isinstance(t, N.VarRef):
-                out.add(t.var)
-        elif isinstance(n, (N.Call, N.IntrinsicCall)):
-            for a in n.args:  # out arguments
-                while isinstance(a, (N.Swizzle, N.Member, N.Index)):
-                    a = a.base
-                if isinstance(a, N.VarRef):
-                    out.add(a.var)
-        elif isinstance(n, N.DeclStmt):
-            out.update(n.vars)
-    return out
 
 
 class _Analyzer:
@@ -246,11 +61,11 @@ class _Analyzer:
         for p, a, r in zip(fn.params, call.args, args):
             if p.direction != "out" and not r.top:
                 env[p] = r
-        params = {id(_plain_var(a)): p for p, a in zip(fn.params, call.args)
-                  if p.direction == "in" and _plain_var(a) is not None}
+        params = {id(plain_var(a)): p for p, a in zip(fn.params, call.args)
+                  if p.direction == "in" and plain_var(a) is not None}
         for k, r in self.env.items():
             if isinstance(k, tuple) and k[1] == "dot" and id(k[0]) in params and id(k[2]) in params:
-                env[_dot_key(params[id(k[0])], params[id(k[2])])] = r
+                env[dot_key(params[id(k[0])], params[id(k[2])])] = r
         if not env:
             return
         key = (id(fn), tuple(sorted((((id(k), 0) if not isinstance(k, tuple) else (id(k[0]), id(k[2]))),
@@ -273,7 +88,7 @@ class _Analyzer:
         elif isinstance(s, N.DeclStmt):
             for v in s.vars:
                 self.env[v] = self.expr(v.init) if v.init is not None else TOP
-                k = _key(v.init) if v.init is not None else None
+                k = env_key(v.init) if v.init is not None else None
                 if isinstance(k, tuple) and k[1] == "dot":
                     self.alias[v] = k  # a guard on `d = dot(n, l)` is a guard on dot(n, l)
         elif isinstance(s, N.ExprStmt):
@@ -297,11 +112,11 @@ class _Analyzer:
         elif isinstance(s, (N.For, N.While, N.DoWhile)):
             if isinstance(s, N.For) and s.init is not None:
                 self.stmt(s.init)
-            for v in _loop_written(s.body) | (_loop_written(N.ExprStmt(s.span, s.step)) if
+            for v in loop_written(s.body) | (loop_written(N.ExprStmt(s.span, s.step)) if
                                                isinstance(s, N.For) and s.step is not None else set()):
                 self.env[v] = TOP
-            written = _loop_written(s.body)
-            self.env = {k: v for k, v in self.env.items() if not any(_mentions(k, w) for w in written)}
+            written = loop_written(s.body)
+            self.env = {k: v for k, v in self.env.items() if not any(mentions(k, w) for w in written)}
             if s.cond is not None:
                 self.expr(s.cond)
             self.stmt(s.body)
@@ -335,9 +150,9 @@ class _Analyzer:
             return
         op, a, b = cond.op, cond.left, cond.right
         flip = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}
-        if _key(a) is None:
+        if env_key(a) is None:
             a, b, op = b, a, flip[op]
-        key = _key(a)
+        key = env_key(a)
         if key is None or not isinstance(a.type, NumericType) or not a.type.is_scalar:
             return
         if not positive:
@@ -368,7 +183,7 @@ class _Analyzer:
 
     def _expr(self, e) -> Range:
         t = e.type
-        n = _size(t)
+        n = vector_size(t)
         if isinstance(e, N.Literal):
             v = e.value
             if isinstance(v, bool):
@@ -390,12 +205,12 @@ class _Analyzer:
             return TOP
         if isinstance(e, N.Swizzle):
             b = self.expr(e.base)
-            k = _key(e)
+            k = env_key(e)
             if k is not None and k in self.env:
                 return self.env[k]  # narrowed by a condition
             if b.top:
                 return TOP
-            bn = _size(e.base.type)
+            bn = vector_size(e.base.type)
             if n == bn and sorted(e.indices) == list(range(bn)):
                 return b  # a permutation keeps the length
             if n <= 1:
@@ -467,7 +282,7 @@ class _Analyzer:
         return TOP
 
     def _drop_parts(self, var):
-        for k in [k for k in self.env if _mentions(k, var)]:
+        for k in [k for k in self.env if mentions(k, var)]:
             del self.env[k]
         self.alias.pop(var, None)
 
@@ -488,7 +303,7 @@ class _Analyzer:
             op = e.op[:-1]
             if op == "/":
                 self.check_divisor(e, e.value, v)
-            v = self.arith(op, old, v, _size(tgt.type), e.target, e.value)
+            v = self.arith(op, old, v, vector_size(tgt.type), e.target, e.value)
         else:
             for c in N.children(tgt):
                 if isinstance(c, N.Expr) and not isinstance(tgt, (N.Swizzle, N.Member)):
@@ -506,7 +321,7 @@ class _Analyzer:
     def binary(self, e: N.Binary, n: int) -> Range:
         a, b = self.expr(e.left), self.expr(e.right)
         if e.op == "-" and n > 1 and not b.top:
-            normal = _reflection_normal(e)
+            normal = reflection_normal(e)
             if normal is not None and self.result.ranges.get(id(normal), TOP).unit:
                 return vec(-b.len_hi, b.len_hi, n, len_lo=b.len_lo, len_hi=b.len_hi)  # |2(v.n)n - v| = |v|
         if e.op in ("<", ">", "<=", ">=", "==", "!=", "&&", "||"):
@@ -519,9 +334,9 @@ class _Analyzer:
                 if isinstance(k_node, N.Convert) and k_node.kind == "splat":
                     k = self.result.ranges.get(id(k_node.expr), TOP)
                     if not k.top:
-                        lo, hi = _imul(a, b)
-                        klo, khi = _abs_bounds(k.lo, k.hi)
-                        return vec(lo, hi, n, len_lo=_mul(klo, v.len_lo), len_hi=_mul(khi, v.len_hi))
+                        lo, hi = product_bounds(a, b)
+                        klo, khi = abs_bounds(k.lo, k.hi)
+                        return vec(lo, hi, n, len_lo=mul(klo, v.len_lo), len_hi=mul(khi, v.len_hi))
         return self.arith(e.op, a, b, n, e.left, e.right)
 
     def check_divisor(self, node, operand, r: Range):
@@ -533,7 +348,7 @@ class _Analyzer:
             m = max(a.lo * a.lo, a.hi * a.hi) if not a.top else INF
             lo = 0.0 if (a.top or a.contains(0.0)) else min(a.lo * a.lo, a.hi * a.hi)
             r = vec(lo, m, n) if n > 1 else scalar(lo, m)
-            return _zero_if(r, a.top or a.zero_if_unknown)
+            return zero_if(r, a.top or a.zero_if_unknown)
         if a.top or b.top:
             return TOP
         if op in ("+", "-"):
@@ -546,23 +361,23 @@ class _Analyzer:
                 len_lo = max(0.0, a.len_lo - b.len_hi, b.len_lo - a.len_hi)
                 return vec(lo, hi, n, len_lo=len_lo, len_hi=a.len_hi + b.len_hi)
             # a sum of non-negative terms is 0 only where each is
-            return _zero_if(scalar(lo, hi), op == "+" and a.lo >= 0 and b.lo >= 0
+            return zero_if(scalar(lo, hi), op == "+" and a.lo >= 0 and b.lo >= 0
                             and (a.zero_if_unknown or a.lo > 0) and (b.zero_if_unknown or b.lo > 0))
         if op == "*":
-            lo, hi = _imul(a, b)
+            lo, hi = product_bounds(a, b)
             z = (a.zero_if_unknown or not a.contains(0.0)) and (b.zero_if_unknown or not b.contains(0.0)) \
                 and (a.zero_if_unknown or b.zero_if_unknown)
             if n <= 1:
-                return _zero_if(scalar(lo, hi), z)
+                return zero_if(scalar(lo, hi), z)
             if n > 1:
                 # component-wise: |a * b| <= |a| |b|, and can be 0 whatever the lengths are
-                return vec(lo, hi, n, len_hi=_mul(a.len_hi, b.len_hi))
+                return vec(lo, hi, n, len_hi=mul(a.len_hi, b.len_hi))
             return scalar(lo, hi)
         if op == "/":
             if b.contains(0.0):
                 return TOP  # reported; do not cascade
             inv = Range(min(1 / b.lo, 1 / b.hi), max(1 / b.lo, 1 / b.hi))
-            lo, hi = _imul(a, inv)
+            lo, hi = product_bounds(a, inv)
             return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
         return TOP
 
@@ -572,7 +387,7 @@ class _Analyzer:
         if name == "dot" and len(e.args) == 2 and same_expr(e.args[0], e.args[1]):
             a = self.expr(e.args[0])
             self.expr(e.args[1])
-            return _zero_if(scalar(0.0, INF), True) if a.top else scalar(a.len_lo ** 2, a.len_hi ** 2)
+            return zero_if(scalar(0.0, INF), True) if a.top else scalar(a.len_lo ** 2, a.len_hi ** 2)
         rs = [self.expr(a) for a in e.args]
         if name == "saturate":
             r = rs[0]
@@ -598,16 +413,16 @@ class _Analyzer:
             r = rs[0]
             if r.top:
                 return TOP
-            lo, hi = _abs_bounds(r.lo, r.hi)
+            lo, hi = abs_bounds(r.lo, r.hi)
             return vec(lo, hi, n) if n > 1 else scalar(lo, hi)
         if name == "dot":
             a, b = rs
-            k = _key(e)
+            k = env_key(e)
             if k is not None and k in self.env:
                 return self.env[k]  # narrowed by a condition, here or at a call site
             if a.top or b.top:
                 return TOP
-            p = _mul(a.len_hi, b.len_hi)
+            p = mul(a.len_hi, b.len_hi)
             return scalar(-p, p)
         if name == "length":
             r = rs[0]
@@ -626,7 +441,7 @@ class _Analyzer:
                 return TOP
             if name == "sqrt":
                 lo, hi = math.sqrt(max(r.lo, 0.0)), math.sqrt(r.hi)
-                return _zero_if(vec(lo, hi, n) if n > 1 else scalar(lo, hi), r.zero_if_unknown)
+                return zero_if(vec(lo, hi, n) if n > 1 else scalar(lo, hi), r.zero_if_unknown)
             return TOP
         if name in ("acos", "asin"):
             r = rs[0]
