@@ -6,7 +6,7 @@ import re
 from ..codes import E_LEXICAL, E_NESTING, E_SYNTAX, E_UNDECLARED
 from ..diagnostics import Span, error
 from ..ir.types import parse_builtin
-from ..record import record
+from dataclasses import dataclass
 
 
 MAX_NESTING = 200  # deeper () [] {} nesting is rejected: later passes recurse, and no real shader comes close
@@ -154,7 +154,7 @@ def parse(pre, recover: bool = False):
         TypeNames.lost_types = frozenset()
 
 
-@record
+@dataclass
 class Recovered:
     """What a parse in recovery mode gives: the tree of what parsed (None when nothing could), the syntax errors,
     and the names the lost declarations may have declared."""

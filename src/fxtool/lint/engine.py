@@ -1,11 +1,10 @@
 """Runs the selected rules on a file: loading, per-file ignores, `// noqa` suppression, fixes and atomic writes."""
 from __future__ import annotations
 
-import gc
 import re
+from dataclasses import dataclass, field
 
 from ..diagnostics import E_NESTING, Diagnostic, FxError, Span
-from ..record import field, record
 from . import registry
 from .context import Context
 
@@ -16,7 +15,7 @@ UNUSED_NOQA = "C100"
 INTERNAL = "E0999"
 
 
-@record
+@dataclass
 class Options:
     select: list = field(default_factory=list)  # from the command line; empty = from config
     ignore: list = field(default_factory=list)
@@ -25,7 +24,7 @@ class Options:
     include_dirs: list = field(default_factory=list)
 
 
-@record
+@dataclass
 class FileResult:
     path: str
     diagnostics: list  # list[Diagnostic], sorted
@@ -34,7 +33,7 @@ class FileResult:
     fixed: int = 0
 
 
-@record
+@dataclass
 class Noqa:
     line: int
     col: int
@@ -77,18 +76,6 @@ def enabled_codes(cfg, opts: Options, path: str) -> set:
 
 
 def run_rules(effect, path: str, cfg, codes: set) -> list:
-    # As in the front end: the analyses allocate many small acyclic objects, and cyclic GC passes over the
-    # whole model then cost about a third of the rules' time (measured on a 20 000-line effect).
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        return _run_rules(effect, path, cfg, codes)
-    finally:
-        if was_enabled:
-            gc.enable()
-
-
-def _run_rules(effect, path: str, cfg, codes: set) -> list:
     ctx = Context(effect, path, cfg)
     out = []
     for code, rule in registry.all_rules().items():

@@ -12,8 +12,8 @@ import hashlib
 import itertools
 import json
 import re
+from dataclasses import dataclass, field
 
-from ..record import field, record
 from .manifest import GLSL_TARGETS, Manifest
 from .scan import scan
 
@@ -21,7 +21,7 @@ _SAFE = re.compile(r"[^A-Za-z0-9._=,+-]")
 MAX_NAME = 64
 
 
-@record
+@dataclass
 class Variant:
     """One preprocessed form of one effect file, with its fixed uniforms and the passes selected from it."""
     file: str  # absolute path
@@ -42,7 +42,7 @@ class Variant:
         return d
 
 
-@record
+@dataclass
 class Plan:
     manifest: Manifest
     variants: list
@@ -157,19 +157,6 @@ def combinations(axes: dict, rules: list, mentions) -> tuple:
 
 def plan(manifest: Manifest) -> Plan:
     """The variants to build: one per effect file, mentioned-define combination and fixed-uniform set."""
-    import gc
-    # Only acyclic records are made here, many of them: cyclic GC passes over them are pure cost (measured
-    # about a third of planning 10^4 variants).
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        return _plan(manifest)
-    finally:
-        if was_enabled:
-            gc.enable()
-
-
-def _plan(manifest: Manifest) -> Plan:
     scans: dict = {}
     by_key: dict = {}
     counts = {"requested": 0, "excluded": 0, "merged": 0, "unique": 0}
