@@ -128,7 +128,7 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
     from fxtool.front.pipeline import compile_effect
     from fxtool.back.glsl import emit_effect
     from fxtool.diagnostics import FxError
-    from fxtool.lint.engine import INTERNAL
+    from fxtool.codes import E_INTERNAL
     from fxtool.run.batch import pass_entries
 
     def crash(phase, exc=None, message=None, context=""):
@@ -145,7 +145,7 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
     counts["loaded"] += 1
     try:
         for d in lint.check(effect):
-            if d.code == INTERNAL:  # a rule raised; the engine turned it into this diagnostic
+            if d.code == E_INTERNAL:  # a rule raised; the engine turned it into this diagnostic
                 crash("lint", message=f"{d.code}: {d.message}")
     except Exception as e:  # noqa: BLE001
         crash("lint", e)

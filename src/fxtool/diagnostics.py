@@ -22,12 +22,6 @@ class Span:
 
 UNKNOWN_SPAN = Span("<unknown>", 1, 1)
 
-# Codes that more than one layer reports (docs/diagnostics.md); each other code lives in the module that reports it.
-E_NESTING = "E0003"  # input nested too deeply (the parser's limit, or a recursion limit in lint)
-E_UNREADABLE = "E0006"  # a file that cannot be read (source.py, and lint for a missing path)
-W_TRUNCATION = "W0001"  # implicit truncation (the front end warns, lint rule C010 reports it)
-W_LEGACY_FOR_SCOPE = "W0002"  # a for-init variable used after its loop (front end; lint rule C014)
-
 
 @dataclass(slots=True)
 class Fix:
@@ -75,7 +69,8 @@ class FxError(Exception):
 
 
 def error(code: str, message: str, span: Span = UNKNOWN_SPAN, **kw) -> FxError:
-    """The one way to build a one-diagnostic error: `raise error("E0200", "undeclared ...", span)`."""
+    """The one way to build a one-diagnostic error: `raise error(E_UNDECLARED, "undeclared ...", span)`, the code
+    a constant of fxtool/codes.py."""
     return FxError([Diagnostic(code, message, span, **kw)])
 
 

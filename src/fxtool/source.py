@@ -1,8 +1,8 @@
 """Reading effect sources: bytes to text, with invalid UTF-8, NUL bytes and unreadable paths as diagnostics."""
 from __future__ import annotations
 
-from .diagnostics import E_UNREADABLE, Span, error
-from .codes import E_NUL, E_UTF8
+from .diagnostics import Span, error
+from .codes import E_NUL, E_UNREADABLE, E_UTF8
 
 
 def decode_source(data: bytes, filename: str) -> str:

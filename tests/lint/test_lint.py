@@ -17,6 +17,7 @@ from helpers import REPO, assert_snapshot
 from helpers import UPDATE_SNAPSHOTS as UPDATE
 
 from fxtool.cli import main
+from fxtool.codes import E_INTERNAL
 from fxtool.lint import engine, output, registry
 from fxtool.lint.config import Config, ConfigCache, collect_files, matches_pattern
 
@@ -450,7 +451,7 @@ def test_mutated_inputs_never_raise():
         else:
             toks.insert(i, rng.choice(inserts))
         res = engine.lint_text(" ".join(toks), str(f), Config(), engine.Options())
-        assert not any(d.code == engine.INTERNAL for d in res.diagnostics), res.diagnostics
+        assert not any(d.code == E_INTERNAL for d in res.diagnostics), res.diagnostics
 
 
 def test_no_rename_fix_through_a_macro():

@@ -4,6 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..diagnostics import Span, error
+from ..codes import E_DOMAIN
 
 
 @dataclass(frozen=True)
@@ -25,7 +26,7 @@ class Domain:
 def parse_domain(value, where: str, span: Span) -> Domain:
     """`"unit"`, `"hemisphere:TEXCOORD0"`, `[lo, hi]` or `"range:lo:hi"`; FxError (E0801) otherwise."""
     def bad(msg):
-        return error("E0801", f"{where}: {msg}", span)
+        return error(E_DOMAIN, f"{where}: {msg}", span)
     if isinstance(value, list):
         if len(value) != 2 or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in value):
             raise bad("a range is a list of two numbers [lo, hi]")
@@ -65,12 +66,12 @@ def order(domains: dict) -> list:
         if state.get(sem) == 2:
             return
         if state.get(sem) == 1:
-            raise error("E0801", f"domains: cyclic hemisphere normals {' -> '.join(chain + [sem])}")
+            raise error(E_DOMAIN, f"domains: cyclic hemisphere normals {' -> '.join(chain + [sem])}")
         state[sem] = 1
         d = domains[sem]
         if d.kind == "hemisphere":
             if d.of not in domains:
-                raise error("E0801", f"domains: {sem} is a hemisphere of {d.of}, which has no domain")
+                raise error(E_DOMAIN, f"domains: {sem} is a hemisphere of {d.of}, which has no domain")
             visit(d.of, chain + [sem])
         state[sem] = 2
         out.append(sem)

@@ -8,6 +8,7 @@ from ..ir import nodes as N
 from ..ir.types import NumericType
 from ..proc import select
 from ..proc.interface import interface
+from ..codes import E_BENCH_ENTRY, E_BENCH_UNIFORM
 
 
 @dataclass
@@ -19,7 +20,7 @@ class Port:
 
 
 def find_entry(effect: N.Effect, name: str) -> N.Function:
-    return select.find_entry(effect, name, "E0802")
+    return select.find_entry(effect, name, E_BENCH_ENTRY)
 
 
 def entry_inputs(fn: N.Function, stage: str = "pixel") -> list:
@@ -54,7 +55,7 @@ def _shape_value(var: N.Variable, value, where: str):
     if a.size == 1 and k > 1:
         a = np.full(k, float(a.reshape(-1)[0]))
     if a.size != k:
-        raise error("E0803", f"{where}: '{var.name}' is {t} ({k} components), got {a.size} value(s)",
+        raise error(E_BENCH_UNIFORM, f"{where}: '{var.name}' is {t} ({k} components), got {a.size} value(s)",
                                   var.span)
     return a.reshape((t.rows, t.cols) if t.is_matrix else (k,) if k > 1 else ())
 
@@ -73,10 +74,10 @@ def bind_sweep(effect: N.Effect, fns: list, spec_uniforms: dict) -> list:
     for name, values in spec_uniforms.items():
         var = used.get(name) or effect.global_(name)
         if var is None or not var.is_uniform:
-            raise error("E0803", f"uniforms: no uniform '{name}' in {effect.filename}",
+            raise error(E_BENCH_UNIFORM, f"uniforms: no uniform '{name}' in {effect.filename}",
                                       Span(effect.filename, 1, 1))
         if not isinstance(var.type, NumericType):
-            raise error("E0803", f"uniforms: '{name}' is not numeric ({var.type})", var.span)
+            raise error(E_BENCH_UNIFORM, f"uniforms: '{name}' is not numeric ({var.type})", var.span)
         k = var.type.components
         if k > 1 and len(values) == k and all(isinstance(v, float) for v in values):
             values = [values]  # `albedo = [0.8, 0.8, 0.8]`: one vector, not a sweep of scalars

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 from ..diagnostics import FxError, Span, error
 from .domains import order, parse_domain
+from ..codes import E_BENCH_SPEC
 
 DEFAULT_SAMPLES = 1_000_000
 DEFAULT_RUNS = 5
@@ -43,7 +44,7 @@ class Spec:
 
 
 def _err(path: str, msg: str) -> FxError:
-    return error("E0800", msg, Span(path, 1, 1))
+    return error(E_BENCH_SPEC, msg, Span(path, 1, 1))
 
 
 def load_spec(path: str) -> Spec:

@@ -4,9 +4,9 @@ from __future__ import annotations
 import os
 import sys
 
-from ..diagnostics import E_UNREADABLE, Diagnostic, FxError, Span, error
+from ..diagnostics import Diagnostic, FxError, Span, error
 from .common import usage_error
-from ..codes import E_JOBS, E_SELECTOR, E_STDIN_MIXED
+from ..codes import E_JOBS, E_SELECTOR, E_STDIN_MIXED, E_UNREADABLE
 
 
 def _codes(values) -> list:
@@ -57,7 +57,8 @@ def run(args) -> int:
     from ..lint import engine, registry
     if args.jobs is not None and args.jobs < 1:
         raise usage_error(E_JOBS, f"-j {args.jobs}: the number of jobs must be at least 1")
-    from ..lint.config import E_CONFIG, ConfigCache, collect_files
+    from ..codes import E_CONFIG
+    from ..lint.config import ConfigCache, collect_files
     known = registry.all_rules()
     opts = engine.Options(select=_codes(args.select), ignore=_codes(args.ignore),
                           extend_select=_codes(args.extend_select), defines=defines_of(args),

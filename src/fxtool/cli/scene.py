@@ -103,7 +103,8 @@ def _build(args) -> int:
 
     from ..diagnostics import Span, error
     from ..scene import load, plan
-    from ..scene.build import E_WRITE, Options, build, remove_outputs, stale_outputs
+    from ..codes import E_WRITE
+    from ..scene.build import Options, build, remove_outputs, stale_outputs
     from .common import write_report
     from ..scene.depfile import write as write_depfile
     t0 = time.perf_counter()
@@ -193,7 +194,7 @@ def _gc(args) -> int:
     from ..scene.cache import gc
     if not os.path.isdir(args.cache):
         from ..diagnostics import Span, error
-        from ..scene.build import E_WRITE
+        from ..codes import E_WRITE
         raise error(E_WRITE, "no such cache folder", Span(args.cache, 1, 1))
     r = gc(args.cache, args.max_size)
     sys.stdout.write(f"gc: removed {r['removed']} of {r['entries']} entries, "

@@ -8,8 +8,8 @@ from dataclasses import dataclass, field
 
 from ..diagnostics import FxError, Span, error
 from ..proc.spaces import DEFAULT_SPACES
+from ..codes import E_CONFIG
 
-E_CONFIG = "E0301"  # invalid or missing lint configuration
 
 DEFAULT_STEMS = ("pos", "position", "normal", "tangent", "binormal", "bitangent", "light", "view", "eye", "dir",
                  "direction", "halfway", "half")

@@ -4,15 +4,15 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from ..diagnostics import E_NESTING, Diagnostic, FxError, Span
+from ..diagnostics import Diagnostic, FxError, Span
 from . import registry
 from .context import Context
+from ..codes import E_INTERNAL, E_NESTING
 
 _NOQA = re.compile(r"//\s*noqa(?::\s*(?P<codes>[A-Za-z]+[0-9]+(?:[\s,]+[A-Za-z]+[0-9]+)*))?", re.IGNORECASE)
 _FILE_NOQA = re.compile(r"//\s*fxtool:\s*noqa(?::\s*(?P<codes>[A-Za-z]+[0-9]+(?:[\s,]+[A-Za-z]+[0-9]+)*))?",
                         re.IGNORECASE)
 UNUSED_NOQA = "C100"
-INTERNAL = "E0999"
 
 
 @dataclass
@@ -86,7 +86,7 @@ def run_rules(effect, path: str, cfg, codes: set) -> list:
         except RecursionError:
             raise
         except Exception as e:  # a rule bug must not become a traceback; report it as an input-level error
-            found = [Diagnostic(INTERNAL, f"internal error in rule {code} ({type(e).__name__}: {e}); "
+            found = [Diagnostic(E_INTERNAL, f"internal error in rule {code} ({type(e).__name__}: {e}); "
                                           "please report it", Span(path, 1, 1), "error")]
         out.extend(found)
     return out
@@ -113,7 +113,7 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     except RecursionError:
         return FileResult(path, effect.errors + [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))],
                           text=text)
-    failed = any(d.code == INTERNAL for d in diags)
+    failed = any(d.code == E_INTERNAL for d in diags)
     diags = suppress(diags, text, path, codes) + effect.errors  # errors cannot be suppressed with noqa
     diags.sort(key=lambda d: (d.span.file != path, d.span.line, d.span.col, d.code))
     return FileResult(path, diags, failed=failed, text=text)

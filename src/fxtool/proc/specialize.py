@@ -18,8 +18,8 @@ from ..ir import nodes as N
 from ..ir.types import ArrayType, NumericType
 from . import constfold
 from .reach import index_name, pass_entries, reach
+from ..codes import E_FIXED
 
-E_FIXED = "E0906"  # a fixed value that does not fit its uniform
 OPS = (N.Unary, N.Binary, N.Ternary, N.Assign, N.IncDec, N.Call, N.IntrinsicCall)
 # A loop whose trip count is a constant n <= UNROLL_MAX_TRIPS is unrolled when its n copies (the index a
 # constant in each, folded) hold no more operations than the loop with its condition and step: the code

@@ -6,14 +6,14 @@ import signal
 import time
 from dataclasses import dataclass, field, replace
 
-from ..diagnostics import E_UNREADABLE, Diagnostic, FxError, Span
+from ..diagnostics import Diagnostic, FxError, Span
 from ..outfile import atomic_path, uninterrupted
 from . import cache as C
 from .jobs import Form, Job, JobResult, PassOut, Task, diag_in, form_key, infer, run_job
 from .plan import Plan, canonical, glsl_targets
+from ..codes import E_INTERNAL, E_UNREADABLE, E_WRITE
 
 SCHEMA = "fxtool.scene/1"
-E_WRITE = "E0908"
 
 
 @dataclass
@@ -123,8 +123,7 @@ def safe_run(job: Job) -> list:
     try:
         return run_job(job)
     except (Exception, RecursionError) as e:  # one broken effect must not cost the build
-        from ..lint.engine import INTERNAL
-        d = Diagnostic(INTERNAL, f"internal error while building {job.effect}: {type(e).__name__}: {e}",
+        d = Diagnostic(E_INTERNAL, f"internal error while building {job.effect}: {type(e).__name__}: {e}",
                        Span(job.filename, 1, 1))
         return [JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
                 for _ in job.forms]

@@ -231,7 +231,8 @@ def _influence(effect, form: Form, tech, p, memo: dict, texts: dict) -> list:
 
 
 def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult, influence: dict, texts: dict):
-    from ..proc.specialize import E_FIXED, fixed_read_by, operation_count, specialize
+    from ..codes import E_FIXED
+    from ..proc.specialize import fixed_read_by, operation_count, specialize
     secs = out.seconds
     for name, span in task.uniform_spans.items():
         g = effect.global_(name)
@@ -292,7 +293,8 @@ def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult,
 def _emit(spec, technique: str, p, target: str, task: Task, fixed: dict, numpy_names: dict) -> dict:
     """The files of one pass for one target, names relative to the task folder."""
     if target == "numpy":
-        from ..back.numpy import E_ENTRY, generate_source
+        from ..back.numpy import generate_source
+        from ..codes import E_ENTRY
         files = {}
         for b in (p.vertex_shader, p.pixel_shader):
             if b is None:

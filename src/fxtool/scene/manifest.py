@@ -7,18 +7,12 @@ import re
 from dataclasses import dataclass, field
 
 from ..diagnostics import Span, error
-from ..proc.specialize import E_FIXED
+from ..codes import E_FIXED, M_DEFINE, M_EXCLUDE, M_KEY, M_PATH, M_SYNTAX, M_TARGET
 
 GLSL_TARGETS = ("110", "120", "330", "100es", "300es")
 TARGETS = GLSL_TARGETS + ("numpy",)
 
 # Diagnostic codes of manifests (docs/diagnostics.md).
-M_SYNTAX = "E0900"  # not TOML, or not readable
-M_KEY = "E0901"  # unknown or missing key, a value of the wrong type
-M_TARGET = "E0902"  # unknown target
-M_PATH = "E0903"  # an effect path that matches no file, or lies outside the manifest's folder
-M_DEFINE = "E0904"  # a define name or value that is not usable
-M_EXCLUDE = "E0905"  # an exclude that names an axis or value the entry does not have
 M_UNIFORM = E_FIXED  # a fixed uniform value that is not a number, a bool or a list of numbers
 
 SCENE_KEYS = {"targets", "out", "include_dirs", "defines"}

@@ -1,12 +1,12 @@
 """Lowering of calls and conversions: which function a call names, user overloads (copy-in/copy-out), conversions."""
 from __future__ import annotations
 
-from ...diagnostics import W_TRUNCATION, Span
+from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
 from ...ir.types import ERROR, NumericType, SamplerType, StructType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
-from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE
+from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
 from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
 
 

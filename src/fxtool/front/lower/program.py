@@ -3,13 +3,14 @@ from __future__ import annotations
 
 import re
 
-from ...diagnostics import W_LEGACY_FOR_SCOPE, Diagnostic, FxError, Span
+from ...diagnostics import Diagnostic, FxError, Span
 from ...ir import nodes as N
 from ...ir.types import ERROR, Type
 from ...proc.profiles import profile_error
 from ...proc.reach import first_reachable
 from ..lalr import Token, Tree
-from ...codes import E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD
+from ...codes import (E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD,
+                      W_LEGACY_FOR_SCOPE)
 from .calls import CallLowering
 from .decls import DeclLowering
 from .effect import EffectLowering

@@ -21,7 +21,7 @@ float3 pos_world = mul(input.pos_object, object_to_world).xyz;
 """
 from __future__ import annotations
 
-from ...diagnostics import W_TRUNCATION
+from ...codes import W_TRUNCATION
 from ..registry import rule
 
 

@@ -24,7 +24,7 @@ return i;
 """
 from __future__ import annotations
 
-from ...diagnostics import W_LEGACY_FOR_SCOPE
+from ...codes import W_LEGACY_FOR_SCOPE
 from ..registry import rule
 
 
