@@ -164,7 +164,7 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
 
 def run_plain(effect, rng, counts, crash):
     """A plain shader file: each stage entry through GLSL 330 (alone) and NumPy."""
-    from fxtool.back.glsl.generator import emit_stages
+    from fxtool.back.glsl import emit_stages
     from fxtool.diagnostics import FxError
     from fxtool.proc.entries import stage_entries
 

@@ -9,7 +9,7 @@ import pytest
 import fxtool
 from fxtool.back.glsl import emit_pass
 from fxtool.back.glsl import intrinsics as glsl_intrinsics
-from fxtool.back.glsl.generator import GlslStageWriter
+from fxtool.back.glsl.program import GlslStageWriter
 from fxtool.back.numpy import compile_entry, runtime
 from fxtool.back.numpy import intrinsics as numpy_intrinsics
 from fxtool.back.numpy.generator import NumpyFunctionWriter

@@ -267,7 +267,7 @@ def test_shader_variables_and_array_selection():
 
 # --------------------------------------------------------------------------- 110 / 100es emulation, drawn
 def _array_input(p) -> bool:
-    from fxtool.back.glsl.generator import has_array
+    from fxtool.back.glsl.decls import has_array
     return any(has_array(prm.type) for b in (p.vertex_shader, p.pixel_shader) if b is not None
                for prm in b.function.params if "uniform" not in prm.storage)
 

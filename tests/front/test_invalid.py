@@ -171,7 +171,7 @@ def test_bitwise_operators_compile_for_sm4_profiles(gl_ctx):
     """The same code is accepted where the profile has integers (ps_4_0), and a plain shader file, which has
     no profile of its own, loads; `fxtool glsl --ps` then checks it against --ps-profile (default ps_3_0)."""
     import numpy as np
-    from fxtool.back.glsl.generator import emit_stages
+    from fxtool.back.glsl import emit_stages
     from gl_util import draw, quad
     fxtool.loads(BITWISE_PS + PS_PASS.format("ps_4_0", "ps"), filename="sm4.fx")
     plain = fxtool.loads(BITWISE_PS, filename="plain.hlsl")

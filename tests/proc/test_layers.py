@@ -45,8 +45,8 @@ def _files(package):
 
 
 def test_the_scan_resolves_relative_imports():
-    # back/glsl/generator.py imports ...proc.namer and .intrinsics: both must be seen
-    seen = imported(PKG / "back/glsl/generator.py")
+    # back/glsl/program.py imports ...proc.namer and .intrinsics: both must be seen
+    seen = imported(PKG / "back/glsl/program.py")
     assert "proc.namer" in seen and "back.glsl.intrinsics" in seen
     assert "front.lower" in imported(PKG / "front/pipeline.py")
 

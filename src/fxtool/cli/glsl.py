@@ -27,14 +27,14 @@ def start_up() -> None:
     """The modules run() needs, imported during a fresh process's start-up (cli._start_up)."""
     from .common import warm_front_end
     warm_front_end()
-    from ..back.glsl import generator  # noqa: F401
+    from ..back.glsl import program  # noqa: F401
 
 
 def run(args) -> int:
     from .common import COMMAND_LINE, load_effect, sets_of
     from ..diagnostics import Span, error
     from ..outfile import write_atomic
-    from ..back.glsl.generator import emit_effect
+    from ..back.glsl import emit_effect
     from ..proc.select import set_values
     sets = sets_of(args)
     loaded = load_effect(args, args.file)
@@ -44,14 +44,14 @@ def run(args) -> int:
     if not effect.techniques:
         from ..proc.entries import stage_entries
         found = ", ".join(f"--{'vs' if st == 'vertex' else 'ps'} {f.name}" for f, st in stage_entries(effect))
-        from ..back.glsl.generator import G_SELECT
+        from ..back.glsl import G_SELECT
         raise error(G_SELECT, "no techniques in this file: name its entries with --vs ENTRY and/or --ps ENTRY"
                     + (f" (stage entries: {found})" if found else " (it has no stage entry)"),
                     Span(args.file, 1, 1))
     errors: list = []
     programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors)
     if sets:  # what the application no longer uploads, as scene builds say it
-        from ..back.glsl.generator import G_SELECT
+        from ..back.glsl import G_SELECT
         from ..proc.select import find_pass
         from ..proc.specialize import fixed_read_by
         for p in programs:
@@ -89,7 +89,7 @@ def _run_stages(args, effect, sets) -> int:
     """`--vs A` writes A.vert + A.json, `--ps B` writes B.frag + B.json, both write A.vert, B.frag, A.B.json."""
     from ..diagnostics import Span, error
     from ..outfile import write_atomic
-    from ..back.glsl.generator import emit_stages
+    from ..back.glsl import emit_stages
     from ..front.lower import E_PROFILE
     for flag, prefix, value in (("--vs-profile", "vs_", args.vs_profile), ("--ps-profile", "ps_", args.ps_profile)):
         if not value.startswith(prefix):

@@ -1,5 +1,6 @@
-"""Non-square matrices on GLSL targets without matCxR (110, 100es): the padded and the column forms, and the
-helper functions that multiply, build and transpose them (docs/design.md, "Non-square matrices on 110/100es").
+"""Non-square matrices on GLSL targets without matCxR (110, 100es): their padded and column forms, and helpers.
+
+The helper functions multiply, build and transpose them (docs/design.md, "Non-square matrices on 110/100es").
 
 Values (locals, parameters, struct fields, temporaries) are a square `matN`, N = max(R, C), that holds the
 transpose as on the other targets (GLSL column i = HLSL row i) in its top-left corner; the rest is padding that

@@ -1,0 +1,167 @@
+"""GLSL types and declarations: type names, sampler types, struct, uniform and global declarations."""
+from __future__ import annotations
+
+from ...diagnostics import Span
+from ...ir import nodes as N
+from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
+from ...proc.constfold import static_value
+from ...proc.reach import sampler_dim
+from . import matrices as M
+
+
+def column_shape(t: Type):
+    """(rows, cols, array size or None) of a non-square matrix or a one-dimensional array of them."""
+    n = None
+    if isinstance(t, ArrayType) and isinstance(t.elem, NumericType):
+        n, t = t.size, t.elem
+    if isinstance(t, NumericType) and t.is_matrix and t.rows != t.cols and t.is_float:
+        return t.rows, t.cols, n
+    return None
+
+
+def has_array(t: Type) -> bool:
+    """An array, or a struct holding one at any depth (targets without array constructors fill it in pieces)."""
+    if isinstance(t, ArrayType):
+        return True
+    return isinstance(t, StructType) and any(has_array(f.type) for f in t.fields)
+
+
+def is_preshader(g: N.Variable) -> bool:
+    """A non-static global whose initializer is not a constant: D3DX evaluated it on the CPU from other uniforms."""
+    return g.is_uniform and g.init is not None and static_value(g.init) is None
+
+
+def uniform_columns(effect: N.Effect, used: set, target) -> dict:
+    """The uniforms kept as columns (back/glsl/matrices.py): on a target without matCxR, each non-square uniform
+    matrix the pass uses, id(global) -> (rows, cols, array size or None)."""
+    columns = {}
+    if not target.non_square:
+        for g in effect.globals:
+            if id(g) in used and g.is_uniform and not is_preshader(g):
+                shape = column_shape(g.type)
+                if shape is not None:
+                    columns[id(g)] = shape
+    return columns
+
+
+def sampler_units(effect: N.Effect, used: set) -> dict:
+    """Sampler units, id(global) -> unit: one per sampler used by the pass, shared by both stages; an explicit
+    register(sN) is unit N, the others take the free units in declaration order."""
+    units = {}
+    samplers = [g for g in effect.globals if isinstance(g.type, SamplerType) and id(g) in used]
+    for g in samplers:
+        if g.register_number("s") is not None:
+            units[id(g)] = g.register_number("s")
+    free = (u for u in range(len(samplers) + len(units)) if u not in units.values())
+    for g in samplers:
+        if id(g) not in units:
+            units[id(g)] = next(free)
+    return units
+
+
+def matrix_upload(g: N.Variable, t: NumericType, columns: dict, pack_matrix: str) -> dict:
+    """How a matrix uniform is uploaded here (its layout: `columns`, the uniforms kept as columns), and the D3D9
+    constant registers it takes (for comparison; `pack_matrix`: the effect's default packing)."""
+    count = g.type.size if isinstance(g.type, ArrayType) else 1
+    packing = next((p for p in ("row_major", "column_major") if p in g.storage), pack_matrix)
+    out = {"d3d9_registers": (t.rows if packing == "row_major" else t.cols) * count, "d3d9_packing": packing}
+    if id(g) in columns:
+        out["layout"] = "columns"
+        out["type"] = f"vec{t.rows}[{t.cols * count}]"
+        out["vectors"] = t.cols * count
+        out["upload_as"] = (f"{t.cols * count} vec{t.rows}: for each matrix k, its column j "
+                            f"(M[0][j] .. M[{t.rows - 1}][j]) at element {t.cols}*k+j")
+    else:
+        out["layout"] = "rows"
+        out["vectors"] = t.rows * count  # GLSL column i = HLSL row i: one vector location each
+    return out
+
+
+class DeclsMixin:
+    """GlslStageWriter's types and declarations."""
+
+    def gtype(self, t: Type, span: Span, check: bool = True) -> str:
+        if isinstance(t, NumericType):
+            base = t.base
+            if t.is_matrix:
+                if base not in ("float", "half", "double") and check:
+                    raise self.unsupported(f"the {base} matrix type '{t}'", span)
+                if t.rows != t.cols and not self.target.non_square:
+                    return f"mat{M.side(t.rows, t.cols)}"  # padded (back/glsl/matrices.py)
+                return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
+            if base in ("half", "double", "int", "uint"):
+                base = "float"  # SM 2/3 integers are floats (module docstring)
+            prefix = {"float": "vec", "int": "ivec", "uint": "uvec", "bool": "bvec"}[base]
+            return base if t.is_scalar else f"{prefix}{t.cols}"
+        if isinstance(t, StructType):
+            return self.namer.of(t, t.name)
+        if isinstance(t, SamplerType):
+            if t.dim == "1D" and not self.target.texture_1d:
+                return "sampler2D"  # GLSL ES has no 1D textures: a 1D texture is bound as an N x 1 2D texture
+            return {"1D": "sampler1D", "2D": "sampler2D", "3D": "sampler3D", "CUBE": "samplerCube"}[t.dim]
+        if isinstance(t, ArrayType):
+            return self.gtype(t.elem, span, check)
+        raise self.unsupported(f"the type '{t}'", span)
+
+    def type_decl(self, t: Type, span: Span, check: bool = True) -> str:
+        """GLSL type with array suffix as used in reflection (`mat4x3[26]`)."""
+        dims = ""
+        while isinstance(t, ArrayType):
+            dims += f"[{t.size}]"
+            t = t.elem
+        return self.gtype(t, span, check) + dims
+
+    def decl(self, t: Type, name: str, span: Span) -> str:
+        dims = ""
+        while isinstance(t, ArrayType):
+            if t.size == 0:
+                raise self.unsupported("an unsized array", span)
+            dims += f"[{t.size}]"
+            t = t.elem
+        return f"{self.gtype(t, span)} {name}{dims}"
+
+    def sampler_type(self, g: N.Variable) -> str:
+        functions = [f for r in (self.gen.reach_vs, self.gen.reach_ps) if r for f in r.functions]
+        dim = sampler_dim(g, functions)  # a generic sampler takes the dimension of its lookups
+        return self.gtype(SamplerType("sampler" + dim), g.span)
+
+
+    def declarations(self, r) -> tuple:
+        """The stage's structs (in dependency order) and globals (uniforms, samplers, statics, preshader values)
+        that `r` (its reach) uses, as GLSL lines; and the (global, name) whose initializers run in main()."""
+        gen = self.gen
+        decls: list = []
+        for s in r.structs:
+            fields = "".join(f"    {self.decl(f.type, self.namer.of(f, f.name), f.span or s.span)};\n"
+                             for f in s.fields)
+            decls.append(f"struct {self.gtype(s, s.span)} {{\n{fields}}};")
+        init_in_main = []
+        for g in r.globals:
+            if isinstance(g.type, TextureType) or g.type.hlsl == "string":
+                continue
+            name = self.namer.of(g, g.name)
+            if isinstance(g.type, SamplerType):
+                decls.append(f"uniform {self.sampler_type(g)} {name};  // unit {gen.units[id(g)]}")
+                continue
+            if id(g) in gen.columns:
+                rows, cols, n = gen.columns[id(g)]
+                decls.append(f"uniform vec{rows} {name}[{cols * (n or 1)}];  // {g.type}: {cols} columns per matrix")
+                continue
+            if g.is_uniform and not is_preshader(g):
+                text = f"uniform {self.decl(g.type, name, g.span)}"
+                if g.init is not None and self.target.uniform_initializers and not isinstance(g.type, StructType):
+                    text += " = " + self.init_text(g.init, g.type, g.span)
+                decls.append(text + ";")
+                continue
+            # static globals and preshader values: a constant initializer stays, anything else runs in main()
+            is_const = static_value(g.init) is not None
+            if g.init is not None and is_const and (self.target.array_constructors
+                                                    or not isinstance(g.type, ArrayType)):
+                qual = "const " if g.is_const or ("static" in g.storage and g.is_const) else ""
+                decls.append(f"{qual}{self.decl(g.type, name, g.span)} = {self.init_text(g.init, g.type, g.span)};")
+            else:
+                what = "preshader value, computed in main()" if g.is_uniform else "static global"
+                decls.append(f"{self.decl(g.type, name, g.span)};  // {what}")
+                if g.init is not None:
+                    init_in_main.append((g, name))
+        return decls, init_in_main
