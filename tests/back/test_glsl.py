@@ -11,9 +11,10 @@ import subprocess
 import pytest
 
 import fxtool
-from fxtool.back.glsl import TARGET_NAMES, emit_effect, emit_pass
+from fxtool.back.glsl import TARGET_NAMES, emit_effect, emit_pass, emit_stages
 from fxtool.cli import main as cli_main
-from fxtool.diagnostics import FxError
+from fxtool.diagnostics import FxError, Span
+from fxtool.proc.select import set_values
 from helpers import SAMPLES as _SAMPLES
 
 SAMPLES = str(_SAMPLES)
@@ -296,3 +297,31 @@ technique plain { pass p0 { VertexShader = compile vs_3_0 vs(); PixelShader = co
     assert cli_main(["glsl", str(src), "--target", "100es", "--technique", "lod", "--output", str(only)]) == 2
     assert not only.exists()
     assert "error[G0102]" in capsys.readouterr().err
+
+
+FIXED_FX = """
+float a = 1.0;
+float b = 2.0;
+float c = 3.0;
+float4 ps_ab() : COLOR { float4 r = a; if (a > 0) r.y = b; return r; }
+float4 ps_c() : COLOR { return c; }
+technique t { pass pa { PixelShader = compile ps_2_0 ps_ab(); } pass pc { PixelShader = compile ps_2_0 ps_c(); } }
+"""
+
+
+def test_the_reflection_lists_the_fixed_uniforms_each_pass_reads():
+    """Given the folded effect, what was fixed and the effect before folding, the backend writes fixed_uniforms
+    itself: per pass, the values its code read before folding (b only in a branch that folding removed)."""
+    loaded = fxtool.loads(FIXED_FX, "fixed.fx")
+    fixed = {"a": 0.0, "b": 5.0, "c": (4.0,)}
+    folded = set_values(loaded, fixed, Span("<test>", 1, 1))
+    pa, pc = emit_effect(folded, "330", fixed=fixed, unspecialised=loaded)
+    assert pa.reflection["fixed_uniforms"] == {"a": 0.0, "b": 5.0}
+    assert re.search(r"\bb\b", pa.fragment) is None and list(pa.reflection)[-1] == "fixed_uniforms"
+    assert pc.reflection["fixed_uniforms"] == {"c": [4.0]}
+    assert emit_pass(folded, "t", "pc", "330", fixed=fixed, unspecialised=loaded).reflection == pc.reflection
+    assert "fixed_uniforms" not in emit_pass(folded, "t", "pc", "330", fixed={"a": 0.0},
+                                             unspecialised=loaded).reflection
+    assert "fixed_uniforms" not in emit_pass(loaded, "t", "pa", "330").reflection
+    plain = emit_stages(folded, ps="ps_c", fixed=fixed)  # a plain file's entries: every value fixed
+    assert plain.reflection["fixed_uniforms"] == fixed

@@ -49,15 +49,8 @@ def run(args) -> int:
                     + (f" (stage entries: {found})" if found else " (it has no stage entry)"),
                     Span(args.file, 1, 1))
     errors: list = []
-    programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors)
-    if sets:  # what the application no longer uploads, as scene builds say it
-        from ..back.glsl import G_SELECT
-        from ..proc.select import find_pass
-        from ..proc.specialize import fixed_read_by
-        for p in programs:
-            fixed = fixed_read_by(loaded, find_pass(loaded, p.technique, p.pass_name, G_SELECT), sets)
-            if fixed:
-                p.reflection["fixed_uniforms"] = fixed
+    programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors,
+                           fixed=sets, unspecialised=loaded)
     status = 0
     if errors:  # a pass the target cannot express: the others are still written (exit 1), or none is (exit 2)
         from .common import print_diagnostics
@@ -94,9 +87,7 @@ def _run_stages(args, effect, sets) -> int:
     for flag, prefix, value in (("--vs-profile", "vs_", args.vs_profile), ("--ps-profile", "ps_", args.ps_profile)):
         if not value.startswith(prefix):
             raise error(E_PROFILE, f"{flag} {value!r} is not a {prefix[:2]} profile", Span("<command line>", 1, 1))
-    prog = emit_stages(effect, args.vs, args.ps, args.target, args.vs_profile, args.ps_profile)
-    if sets:
-        prog.reflection["fixed_uniforms"] = sets
+    prog = emit_stages(effect, args.vs, args.ps, args.target, args.vs_profile, args.ps_profile, fixed=sets)
     files = []
     if args.vs:
         files.append((f"{args.vs}.vert", prog.vertex))

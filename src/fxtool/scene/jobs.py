@@ -231,7 +231,7 @@ def _influence(effect, form: Form, tech, p, memo: dict, texts: dict) -> list:
 
 
 def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult, influence: dict, texts: dict):
-    from ..proc.specialize import E_FIXED, fixed_read_by, operation_count, specialize
+    from ..proc.specialize import E_FIXED, operation_count, specialize
     secs = out.seconds
     for name, span in task.uniform_spans.items():
         g = effect.global_(name)
@@ -266,8 +266,6 @@ def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult,
                     problems = list(e.diagnostics)
                 secs["verify"] += time.perf_counter() - t2
             ops = None
-            if fixed:  # the fixed uniforms this pass reads (the reflection says they are not uploaded)
-                pass_fixed = fixed_read_by(effect, p, fixed)
             names = _influence(effect, form, tech, p, influence, texts)
             for target in task.targets:
                 po = PassOut(ti, tech.name, p.name, target, {}, influence=names)
@@ -277,7 +275,7 @@ def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult,
                     continue
                 t1 = time.perf_counter()
                 try:
-                    po.files = _emit(spec, tech.name, sp, target, task, pass_fixed if fixed else {}, numpy_names)
+                    po.files = _emit(spec, tech.name, sp, target, task, fixed, effect, numpy_names)
                     if ops is None:
                         ops = (operation_count(effect, p), operation_count(spec, sp))
                     po.ops_before, po.ops_after = ops
@@ -289,8 +287,9 @@ def _run_task(job: Job, form: Form, effect, ti: int, task: Task, out: JobResult,
                 po.content = content_key(target, po.files)
 
 
-def _emit(spec, technique: str, p, target: str, task: Task, fixed: dict, numpy_names: dict) -> dict:
-    """The files of one pass for one target, names relative to the task folder."""
+def _emit(spec, technique: str, p, target: str, task: Task, fixed: dict, effect, numpy_names: dict) -> dict:
+    """The files of one pass for one target, names relative to the task folder (`fixed`: the values folded into
+    `spec`, the specialised copy of `effect`)."""
     if target == "numpy":
         from ..back.numpy import E_ENTRY, generate_source
         files = {}
@@ -307,10 +306,7 @@ def _emit(spec, technique: str, p, target: str, task: Task, fixed: dict, numpy_n
             raise error(E_ENTRY, f"pass '{p.name}' of technique '{technique}' has no shaders", p.span)
         return files
     from ..back.glsl import emit_pass
-    prog = emit_pass(spec, technique, p.name, target)
-    refl = prog.reflection
-    if fixed:  # what the application no longer uploads, and why
-        refl = dict(refl, fixed_uniforms=fixed)
+    prog = emit_pass(spec, technique, p.name, target, fixed=fixed, unspecialised=effect)
     stem = f"{technique}.{p.name}" + (f".{target}" if task.target_in_name else "")
     return {stem + ".vert": prog.vertex.encode("utf-8"), stem + ".frag": prog.fragment.encode("utf-8"),
-            stem + ".json": (json.dumps(refl, indent=2) + "\n").encode("utf-8")}
+            stem + ".json": (json.dumps(prog.reflection, indent=2) + "\n").encode("utf-8")}

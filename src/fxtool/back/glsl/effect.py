@@ -1,4 +1,4 @@
-"""Techniques and passes in GLSL: what a pass must have, its states, shader choices and fixed function as reflected."""
+"""Techniques and passes in GLSL: what a pass must have; its states, choices, fixed function and fixed uniforms."""
 from __future__ import annotations
 
 from ...ir import nodes as N
@@ -68,3 +68,15 @@ def choices_and_fixed_function(pass_: N.Pass) -> dict:
             **({"fixed_function": {st: dict(ff, glsl_stand_in=STAND_IN[st]) for st, ff in fixed.items()}}
                if fixed else {})}
 
+
+def fixed_uniforms(effect: N.Effect, technique: N.Technique, pass_: N.Pass, fixed, unspecialised=None) -> dict:
+    """The values of `fixed` (name -> value, folded into `effect` by proc.select.set_values or
+    proc.specialize.specialize) that a pass of `effect` reads or selects its shaders with: the application no
+    longer uploads them. A folded value leaves no trace in the code, so they are read in `unspecialised`, the
+    effect before folding (default: `effect`), whose techniques and passes the folded copy keeps one to one."""
+    if not fixed:
+        return {}
+    from ...proc.specialize import fixed_read_by  # imported where values were fixed (as set_values does)
+    source = effect if unspecialised is None else unspecialised
+    at = effect.techniques.index(technique)
+    return fixed_read_by(source, source.techniques[at].passes[technique.passes.index(pass_)], fixed)

@@ -28,7 +28,8 @@ from ...record import field, record, replace
 from .calls import CallsMixin, name_colliding_overloads
 from .codes import G_SELECT, G_SEMANTIC, G_TARGET, G_UNSUPPORTED, fail
 from .decls import DeclsMixin, has_array, is_preshader, matrix_upload, sampler_units, uniform_columns
-from .effect import check_pass, choices_and_fixed_function, json_value, pass_states, sampler_states
+from .effect import (check_pass, choices_and_fixed_function, fixed_uniforms, json_value, pass_states,
+                     sampler_states)
 from .exprs import ExprsMixin
 from .intrinsics import IntrinsicsMixin
 from .stmts import StmtsMixin
@@ -93,13 +94,17 @@ def stage_interface(binding: N.ShaderBinding):
 
 # --------------------------------------------------------------------------- the program builder
 class GlslGenerator:
-    """Builds the GLSL program of one pass: interface, names, sampler units, both stages and the reflection."""
+    """Builds the GLSL program of one pass: interface, names, sampler units, both stages and the reflection.
+    `fixed_uniforms` (name -> value): values folded into `effect` that the application no longer uploads, listed
+    as such in the reflection."""
 
-    def __init__(self, effect: N.Effect, technique: N.Technique, pass_: N.Pass, target: Target):
+    def __init__(self, effect: N.Effect, technique: N.Technique, pass_: N.Pass, target: Target,
+                 fixed_uniforms: dict | None = None):
         self.effect = effect
         self.technique = technique
         self.pass_ = pass_
         self.target = target
+        self.fixed_uniforms = fixed_uniforms or {}
         self.namer = Namer("glsl", identifiers(effect))
         self.vs = pass_.vertex_shader
         self.ps = pass_.pixel_shader
@@ -207,6 +212,7 @@ class GlslGenerator:
             "sampler_binding": "set each sampler uniform to its unit",
             "notes": vs_writer.notes + ps_writer.notes,
             **choices_and_fixed_function(self.pass_),
+            **({"fixed_uniforms": self.fixed_uniforms} if self.fixed_uniforms else {}),
         }
 
 
@@ -472,16 +478,22 @@ def target_of(name: str) -> Target:
     return t
 
 
-def emit_pass(effect: N.Effect, technique_name: str, pass_name: str, target: str = "330") -> GlslProgram:
+def emit_pass(effect: N.Effect, technique_name: str, pass_name: str, target: str = "330", fixed=None,
+              unspecialised=None) -> GlslProgram:
+    """The program of one pass. `fixed` (name -> value): the uniforms folded into `effect` (proc.select.set_values,
+    proc.specialize.specialize); the reflection lists those the pass reads as `fixed_uniforms`, read in
+    `unspecialised`, the effect before folding (back/glsl/effect.py, fixed_uniforms)."""
     t = target_of(target)
     tech = find_technique(effect, technique_name, G_SELECT)
-    return GlslGenerator(effect, tech, find_pass(effect, tech, pass_name, G_SELECT), t).build()
+    p = find_pass(effect, tech, pass_name, G_SELECT)
+    return GlslGenerator(effect, tech, p, t, fixed_uniforms(effect, tech, p, fixed, unspecialised)).build()
 
 
 def emit_stages(effect: N.Effect, vs=None, ps=None, target: str = "330", vs_profile: str = "vs_3_0",
-                ps_profile: str = "ps_3_0") -> GlslProgram:
+                ps_profile: str = "ps_3_0", fixed=None) -> GlslProgram:
     """A plain shader file's entries as one program (`vs`, `ps`: entry names; the missing stage is the
-    pass-through one): the pass a technique would have written. Technique name "", pass name "vs.ps"."""
+    pass-through one): the pass a technique would have written. Technique name "", pass name "vs.ps".
+    `fixed` (name -> value): the uniforms folded into `effect`, every one listed as `fixed_uniforms`."""
     bindings = {}
     for stage, name, profile in (("vertex", vs, vs_profile), ("pixel", ps, ps_profile)):
         if name is None:
@@ -499,12 +511,14 @@ def emit_stages(effect: N.Effect, vs=None, ps=None, target: str = "330", vs_prof
     span = next(iter(bindings.values())).span
     p = N.Pass(".".join(x for x in (vs, ps) if x), [], [], span, bindings.get("vertex"), bindings.get("pixel"))
     tech = N.Technique("", [], [p], span)
-    return GlslGenerator(effect, tech, p, target_of(target)).build()
+    return GlslGenerator(effect, tech, p, target_of(target), dict(fixed) if fixed else None).build()
 
 
-def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=None, errors=None) -> list:
+def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=None, errors=None, fixed=None,
+                unspecialised=None) -> list:
     """Programs of the selected passes. A pass the target cannot express raises FxError, or, when `errors`
-    is a list, adds its diagnostics there and is left out (so one pass does not cost the others)."""
+    is a list, adds its diagnostics there and is left out (so one pass does not cost the others). `fixed`,
+    `unspecialised`: as emit_pass's, for each pass."""
     t = target_of(target)
     techs = effect.techniques
     if technique is not None:
@@ -519,7 +533,8 @@ def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=Non
             passes = [p for p in tech.passes if p.name == pass_]
         for p in passes:
             try:
-                out.append(GlslGenerator(effect, tech, p, t).build())
+                out.append(GlslGenerator(effect, tech, p, t, fixed_uniforms(effect, tech, p, fixed,
+                                                                           unspecialised)).build())
             except FxError as e:
                 if errors is None:
                     raise
