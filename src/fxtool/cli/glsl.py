@@ -6,6 +6,7 @@ import os
 import sys
 
 from ..back.glsl.targets import TARGET_NAMES
+from ..codes import E_PROFILE, G_SELECT, G_WRITE
 
 
 def add_arguments(parser) -> None:
@@ -27,14 +28,14 @@ def start_up() -> None:
     """The modules run() needs, imported during a fresh process's start-up (cli._start_up)."""
     from .common import warm_front_end
     warm_front_end()
-    from ..back.glsl import generator  # noqa: F401
+    from ..back.glsl import program  # noqa: F401
 
 
 def run(args) -> int:
     from .common import COMMAND_LINE, load_effect, sets_of
     from ..diagnostics import Span, error
     from ..outfile import write_atomic
-    from ..back.glsl.generator import emit_effect
+    from ..back.glsl import emit_effect
     from ..proc.select import set_values
     sets = sets_of(args)
     loaded = load_effect(args, args.file)
@@ -44,20 +45,12 @@ def run(args) -> int:
     if not effect.techniques:
         from ..proc.entries import stage_entries
         found = ", ".join(f"--{'vs' if st == 'vertex' else 'ps'} {f.name}" for f, st in stage_entries(effect))
-        from ..back.glsl.generator import G_SELECT
         raise error(G_SELECT, "no techniques in this file: name its entries with --vs ENTRY and/or --ps ENTRY"
                     + (f" (stage entries: {found})" if found else " (it has no stage entry)"),
                     Span(args.file, 1, 1))
     errors: list = []
-    programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors)
-    if sets:  # what the application no longer uploads, as scene builds say it
-        from ..back.glsl.generator import G_SELECT
-        from ..proc.select import find_pass
-        from ..proc.specialize import fixed_read_by
-        for p in programs:
-            fixed = fixed_read_by(loaded, find_pass(loaded, p.technique, p.pass_name, G_SELECT), sets)
-            if fixed:
-                p.reflection["fixed_uniforms"] = fixed
+    programs = emit_effect(effect, args.target, technique=args.technique, pass_=args.pass_, errors=errors,
+                           fixed=sets, unspecialised=loaded)
     status = 0
     if errors:  # a pass the target cannot express: the others are still written (exit 1), or none is (exit 2)
         from .common import print_diagnostics
@@ -80,7 +73,7 @@ def run(args) -> int:
             write_atomic(stem + ".frag", p.fragment)
             write_atomic(stem + ".json", json.dumps(p.reflection, indent=2) + "\n")
     except OSError as e:
-        raise error("G0105", f"cannot write output: {e.strerror or e}",
+        raise error(G_WRITE, f"cannot write output: {e.strerror or e}",
                                   Span(args.output, 1, 1)) from None
     return status
 
@@ -89,14 +82,11 @@ def _run_stages(args, effect, sets) -> int:
     """`--vs A` writes A.vert + A.json, `--ps B` writes B.frag + B.json, both write A.vert, B.frag, A.B.json."""
     from ..diagnostics import Span, error
     from ..outfile import write_atomic
-    from ..back.glsl.generator import emit_stages
-    from ..front.lower import E_PROFILE
+    from ..back.glsl import emit_stages
     for flag, prefix, value in (("--vs-profile", "vs_", args.vs_profile), ("--ps-profile", "ps_", args.ps_profile)):
         if not value.startswith(prefix):
             raise error(E_PROFILE, f"{flag} {value!r} is not a {prefix[:2]} profile", Span("<command line>", 1, 1))
-    prog = emit_stages(effect, args.vs, args.ps, args.target, args.vs_profile, args.ps_profile)
-    if sets:
-        prog.reflection["fixed_uniforms"] = sets
+    prog = emit_stages(effect, args.vs, args.ps, args.target, args.vs_profile, args.ps_profile, fixed=sets)
     files = []
     if args.vs:
         files.append((f"{args.vs}.vert", prog.vertex))
@@ -112,5 +102,5 @@ def _run_stages(args, effect, sets) -> int:
         for name, text in files:
             write_atomic(os.path.join(args.output, name), text)
     except OSError as e:
-        raise error("G0105", f"cannot write output: {e.strerror or e}", Span(args.output, 1, 1)) from None
+        raise error(G_WRITE, f"cannot write output: {e.strerror or e}", Span(args.output, 1, 1)) from None
     return 0
