@@ -1,5 +1,6 @@
-"""Regenerate src/fxtool/front/fx_parser.py, the shipped LALR tables, from grammars/fx.lark.
+"""Regenerate src/fxtool/_generated/fx_parser.py, the shipped LALR tables, from grammars/fx.lark.
 
+    pip install lark==1.3.1               # the lark that generated the shipped tables (pinned in the test extra)
     python tools/gen_parser.py            # rewrite the file
     python tools/gen_parser.py --check    # exit 1 when the shipped file is not what this tool generates now
     python tools/gen_parser.py --print    # write the file's text to stdout instead
@@ -9,13 +10,13 @@ of fxtool.front.parser.build_lark_parser: contextual lexer, positions, placehold
 this tool writes down, as plain literals, what that parser computed: the parse table, each state's lexer (its
 alternatives in Lark's order, its keyword folding, whether the root regex's match decides it) and each rule's
 tree builder. src/fxtool/front/lalr.py runs them with Lark's algorithms, so loading the parser builds almost no
-objects. The file records the grammar's SHA-256; tests check that it matches grammars/fx.lark and that the shipped
-parser and the lark-built one give the same trees and errors on every sample and corpus effect.
+objects. The file records the grammar's SHA-256 and the lark version; tests check that they match grammars/fx.lark
+and the pinned lark, and that the shipped parser and the lark-built one give the same trees and errors on every
+sample and corpus effect.
 
 The output is reproducible, so that a grammar edit shows in fx_parser.py as a reviewable diff: Lark numbers its
 parse states by object identity, and this tool renumbers them breadth-first from the start state. --check
-regenerates the file and compares texts; ROOT_SRE, the regex program of the interpreter that generated the file,
-is left out of the comparison when this interpreter's regex engine is another (lalr.sre_key).
+regenerates the file and compares texts.
 """
 from __future__ import annotations
 
@@ -28,14 +29,13 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 GRAMMAR = REPO / "grammars" / "fx.lark"
-OUT = REPO / "src" / "fxtool" / "front" / "fx_parser.py"
+OUT = REPO / "src" / "fxtool" / "_generated" / "fx_parser.py"
 
 
 def grammar_digest(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
-_ROOT_SRE = re.compile(r"^ROOT_SRE = \(\n    (.*?),\n.*?^\)\n", re.MULTILINE | re.DOTALL)
 _DIGEST = re.compile(r"^GRAMMAR_SHA256 = '([0-9a-f]+)'$", re.MULTILINE)
 _LARK = re.compile(r"^LARK_VERSION = .*$", re.MULTILINE)
 
@@ -52,10 +52,6 @@ def check(shipped: str | None, generated: str) -> str | None:
     lark = _LARK.search(shipped)
     if lark is None or lark.group(0) != _LARK.search(generated).group(0):
         return f"OUT OF DATE: generated with another lark ({lark and lark.group(0)}; run tools/gen_parser.py)"
-    ours, theirs = _ROOT_SRE.search(generated), _ROOT_SRE.search(shipped)
-    if theirs is not None and theirs.group(1) != ours.group(1):  # another interpreter's regex program
-        if _ROOT_SRE.sub("", shipped) == _ROOT_SRE.sub("", generated):
-            return None
     return "OUT OF DATE: not what tools/gen_parser.py generates from the grammar (run it, review the diff)"
 
 
@@ -89,24 +85,6 @@ def _shared(scan, root_types):
         else:
             shadows.append(t.pattern.value)
     return dict(sorted(before.items())), tuple((t.name, string(t)) for t in scan)
-
-
-def stored_regex(pattern: str) -> tuple:
-    """What re.compile(pattern) hands the regex engine, for lalr.compile_stored (as re._compiler.compile makes it)."""
-    from fxtool.front.lalr import sre_key
-    try:
-        from re import _compiler, _parser
-    except ImportError:  # Python 3.10
-        import sre_compile as _compiler
-        import sre_parse as _parser
-    parsed = _parser.parse(pattern, 0)
-    groupindex = parsed.state.groupdict
-    indexgroup = [None] * parsed.state.groups
-    for name, i in groupindex.items():
-        indexgroup[i] = name
-    code = tuple(int(c) for c in _compiler._code(parsed, 0))  # plain ints (re's opcodes are named ints)
-    return (sre_key(), pattern, parsed.state.flags, code, parsed.state.groups - 1, tuple(groupindex.items()),
-            tuple(indexgroup))
 
 
 def _is_shift(action) -> bool:
@@ -143,7 +121,6 @@ def tables() -> dict:
         PropagatePositions,
     )
     sys.path.insert(0, str(REPO / "src"))
-    from fxtool.front.lalr import _alternation as alternation
     from fxtool.front.parser import build_lark_parser
     lp = build_lark_parser()
     front = lp.parser
@@ -193,12 +170,10 @@ def tables() -> dict:
     ignore = root.ignore_types
     if any(name in ignore for _, retype, _ in lexers for name in retype) or ignore & set(root.callback):
         raise SystemExit("gen_parser: an ignored terminal has a callback")
-    root_regex = alternation(tuple(t.name for t in root_scan), terminals)
     return {"LARK_VERSION": lark.__version__, "START": number[table.start_states["start"]],
             "END": number[table.end_states["start"]], "TERMINALS": dict(sorted(terminals.items())),
             "IGNORE": tuple(sorted(ignore)), "NEWLINES": tuple(sorted(root.newline_types)),
             "ROOT": tuple(t.name for t in root_scan), "ROOT_RETYPE": _plain_keywords(root.callback, "root"),
-            "ROOT_SRE": stored_regex(root_regex),
             "LEXERS": tuple(lexers), "STATE_LEXER": tuple(state_lexer), "RULES": tuple(rules),
             "STATES": tuple(states)}
 
@@ -210,8 +185,6 @@ COMMENTS = {
     "NEWLINES": "terminals whose text may hold newlines (line counting)",
     "ROOT": "the root lexer's alternatives in Lark's order (priority, length, name), keywords folded out",
     "ROOT_RETYPE": "the root lexer's keyword folding: terminal -> {keyword text: keyword terminal}",
-    "ROOT_SRE": ("the root lexer's regex as this generator's interpreter compiled it (lalr.compile_stored: used by "
-                 "an interpreter with the same regex engine, compiled again by any other)"),
     "LEXERS": ("each distinct state lexer: (its alternatives in order, its keyword folding, (before, order) for the "
                "shared root match or None)"),
     "STATE_LEXER": "parser state -> its lexer (index into LEXERS, numbered in order of first use)",
@@ -224,17 +197,20 @@ COMMENTS = {
 
 
 def generate() -> str:
-    """fx_parser.py for grammars/fx.lark: the same text on every run for the same grammar, lark version and
-    interpreter (states in canonical_states' order, every dict in sorted order, lexers in order of first use; only
-    ROOT_SRE depends on the interpreter)."""
+    """fx_parser.py for grammars/fx.lark: the same text on every run for the same grammar and lark version (states
+    in canonical_states' order, every dict in sorted order, lexers in order of first use)."""
     t = tables()
     grammar = GRAMMAR.read_text(encoding="utf-8")
-    out = [('"""The LALR(1) tables for grammars/fx.lark that front/lalr.py runs: generated by tools/gen_parser.py '
-            'from the parser\nthe lark library builds for the grammar. Do not edit: change the grammar and rerun the '
-            'tool."""\n'),
+    lark_version = t.pop("LARK_VERSION")
+    out = [('"""The LALR(1) tables for grammars/fx.lark that front/lalr.py runs. Generated: do not edit.\n\n'
+            'Generator: tools/gen_parser.py, from the parser the lark library builds for the grammar.\n'
+            f'Inputs: grammars/fx.lark (GRAMMAR_SHA256) and lark {lark_version} (LARK_VERSION; the test extra '
+            'pins it).\n'
+            'Regenerate: python tools/gen_parser.py; check: python tools/gen_parser.py --check (the tests do).\n'
+            '"""\n'),
            "# fmt: off\n# ruff: noqa\n",
            f"GRAMMAR_SHA256 = {grammar_digest(grammar)!r}\n",
-           f"LARK_VERSION = {t.pop('LARK_VERSION')!r}\n",
+           f"LARK_VERSION = {lark_version!r}\n",
            f"# {COMMENTS['START']}\nSTART, END = {t.pop('START')!r}, {t.pop('END')!r}\n"]
     for key, value in t.items():
         out.append(f"# {COMMENTS[key]}\n")

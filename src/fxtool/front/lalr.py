@@ -1,5 +1,5 @@
-"""The LALR(1) parser runtime for the tables in front/fx_parser.py: Lark's contextual lexer, LALR driver and tree
-builder (propagate_positions, maybe_placeholders), cut down to what fxtool's grammar uses.
+"""The LALR(1) parser runtime for the tables in _generated/fx_parser.py: Lark's contextual lexer, LALR driver and
+tree builder (propagate_positions, maybe_placeholders), cut down to what fxtool's grammar uses.
 
 The classes and the algorithms are Lark's (Lark's standalone generator output, MPL-2.0; notice below), so trees,
 positions and errors are those of the parser the lark library builds from grammars/fx.lark (a test compares them
@@ -13,7 +13,6 @@ and compiles one regular expression.
     at https://mozilla.org/MPL/2.0/.  (Lark: https://github.com/lark-parser/lark, Erez Shinan)
 """
 import re
-import sys
 
 
 class LarkError(Exception):
@@ -164,24 +163,6 @@ class Token(str):
     __hash__ = str.__hash__
 
 
-def sre_key() -> tuple:
-    """What a compiled regex program depends on: the interpreter (implementation and minor version) and its regex
-    engine's format (another implementation may show CPython's numbers for a different engine)."""
-    import _sre
-    return (sys.implementation.name, *sys.version_info[:2], _sre.MAGIC, _sre.CODESIZE)
-
-
-def compile_stored(pattern: str, stored):
-    """re.compile(pattern), skipping the regex compiler (pure Python, ~5 ms for the root lexer's alternation) when
-    `stored` holds the program re compiled for it on an interpreter with this sre_key(): (key, pattern, flags,
-    code, groups, groupindex, indexgroup), as tools/gen_parser.py writes them; otherwise compiled here."""
-    if stored is not None and stored[0] == sre_key() and stored[1] == pattern:
-        import _sre
-        _key, _pattern, flags, code, groups, groupindex, indexgroup = stored
-        return _sre.compile(pattern, flags, list(code), groups, dict(groupindex), indexgroup)
-    return re.compile(pattern)
-
-
 def _alternation(names, regexps) -> str:
     return '|'.join(f'(?P<{n}>{regexps[n]})' for n in names)
 
@@ -215,7 +196,8 @@ class Parser:
     def __init__(self, tables, postlex=None):
         self.tables = tables
         self.postlex = postlex
-        self._root = compile_stored(_alternation(tables.ROOT, tables.TERMINALS), tables.ROOT_SRE)
+        # re's compiler is pure Python (~5 ms for this alternation): paid once, when the parser is first built
+        self._root = re.compile(_alternation(tables.ROOT, tables.TERMINALS))
         self._rank = {name: i for i, name in enumerate(tables.ROOT)}
         self._single = {}
         self._scanners = [None] * len(tables.LEXERS)

@@ -80,7 +80,7 @@ def get_parser():
     a cold start neither imports lark nor builds a Lark parser."""
     global _PARSER
     if _PARSER is None:
-        from . import fx_parser
+        from .._generated import fx_parser
         from .lalr import Parser
         _PARSER = Parser(fx_parser, TypeNames())
     return _PARSER
