@@ -1,24 +1,47 @@
 """fxtool's pcpp preprocessor: fxtool's include rules, diagnostics instead of printing, and column tracking.
 
-A module of its own so that pcpp is imported only when a source needs it (preprocess.py passes a source with
-no directive and no -D through without it).
+A module of its own so that pcpp is imported only when a source needs it (front/preprocess.py passes a source with
+no directive and no -D through without it). It owns the pcpp subclass and what only pcpp's side needs; the run's
+pcpp-free state is front/preprocess_run.py's. Imports point one way: preprocess -> pcpp_preprocessor ->
+preprocess_run.
 """
 from __future__ import annotations
 
 import copy
 import os
+import re
 
 from pcpp import Action, OutputDirective, Preprocessor
 from pcpp.parser import LexToken
 
-from .preprocess import (E_COMMENT, E_INCLUDE_NOT_FOUND, E_PREPROCESSOR, _BREAK, _DYNAMIC, _IDENT, _MAX_INCLUDE_DEPTH,
-                         _NO_NAME, _QQ, _RAW, _guard, _Pos, _Run, _unterminated_comment)
+from ..diagnostics import Diagnostic, FxError, Span, error
+from .preprocess_run import (E_COMMENT, E_INCLUDE_NOT_FOUND, E_PREPROCESSOR, INCLUDE_EDGE, QMARK_STANDIN,
+                             PreprocessRun, guard_trigraphs, unterminated_comment)
+
+_MACRO_NAME = re.compile(r"[A-Za-z_]\w*(\([^()]*\))?\Z")
+_MAX_INCLUDE_DEPTH = 64
+_IDENT = re.compile(r"[A-Za-z_]\w*")
+_DYNAMIC = ("__LINE__", "__COUNTER__")  # expanded by pcpp without being in its macro table
+_RAW = "FX_PLAIN_LINE"  # token type of a plain line handed to pcpp whole
+_NO_NAME = "__fxtool_no_macro_name__"  # stand-in argument of an empty #define
+
+
+class _Pos(int):
+    """A physical line number that also carries its token's column.
+
+    pcpp copies `lineno` (only) onto every token a macro expansion produces, so riding on it is what lets
+    expanded tokens keep the column of the macro use site."""
+
+    def __new__(cls, line: int, col: int):
+        self = int.__new__(cls, line)
+        self.col = col
+        return self
 
 
 class FxPreprocessor(Preprocessor):
     """pcpp with fxtool's include rules, diagnostics instead of printing, and column tracking."""
 
-    def __init__(self, run: _Run):
+    def __init__(self, run: PreprocessRun):
         super().__init__()
         self.run = run
         self.rewrite_paths = []  # token .source stays the real path; names shown are ours
@@ -164,7 +187,7 @@ class FxPreprocessor(Preprocessor):
     def on_error(self, file, line, msg):
         run = self.run
         src = run.index.get(file)
-        msg = " ".join(str(msg).split()).replace(_QQ, "?")
+        msg = " ".join(str(msg).split()).replace(QMARK_STANDIN, "?")
         if msg.startswith("Unterminated "):
             msg = f"unterminated {msg[len('Unterminated '):]} (missing #endif)"
         if src is None or not line:
@@ -224,7 +247,7 @@ class FxPreprocessor(Preprocessor):
         name = directive.value
         hash_tok = precedingtoks[0] if precedingtoks else directive
         last = toks[-1] if toks else directive
-        text = "".join(str(t.value) for t in toks).strip().replace(_QQ, "?")
+        text = "".join(str(t.value) for t in toks).strip().replace(QMARK_STANDIN, "?")
         if name == "error":
             run.error("E0101", text or "#error", *run.pos(hash_tok, last))
         elif name == "pragma":
@@ -250,7 +273,7 @@ class FxPreprocessor(Preprocessor):
         end_phys = int(max(t.lineno for t in toks + [hash_tok]))
         shown = run.map.map(src, end_phys + 1)[0]
         if len(args) == 2:
-            shown = args[1].value[1:-1].replace("\\\\", "\\").replace(_QQ, "?")
+            shown = args[1].value[1:-1].replace("\\\\", "\\").replace(QMARK_STANDIN, "?")
         run.map.add_line_directive(src, end_phys, int(args[0].value), shown)
 
     # Our own #include: search rules, escape refusal, cycle detection, and the file text for carets.
@@ -272,7 +295,7 @@ class FxPreprocessor(Preprocessor):
         else:
             run.error(E_PREPROCESSOR, "#include expects \"FILE\" or <FILE>", *where)
             return
-        name = name.replace(_QQ, "?")
+        name = name.replace(QMARK_STANDIN, "?")
         found = run.resolve(name, angled, self.source, where)
         if found is None:
             return
@@ -297,16 +320,47 @@ class FxPreprocessor(Preprocessor):
             run.error(E_INCLUDE_NOT_FOUND, f"cannot read include file '{name}': {e.strerror}", *where)
             return
         src = run.add_source(real, shown, data, (os.path.dirname(real), os.path.dirname(shown)))
-        bad = _unterminated_comment(data)
+        bad = unterminated_comment(data)
         if bad:
             run.error(E_COMMENT, "unterminated /* comment", src, bad[0], bad[1], bad[0], bad[1] + 2)
             return
         run.stack.append(real)
         edge = copy.copy(hash_tok)
-        edge.type = _BREAK
+        edge.type = INCLUDE_EDGE
         try:
             yield edge
-            yield from self.parsegen(_guard(data), name, real)
+            yield from self.parsegen(guard_trigraphs(data), name, real)
             yield edge
         finally:
             run.stack.pop()
+
+
+def preprocess_with_pcpp(source, filename, defines, include_dirs, fs=None) -> tuple:
+    """Run pcpp over `source` with fxtool's include rules: (text, files, pragmas, homes, anchors, line map,
+    warnings), the parts of a front.preprocess.Preprocessed; FxError with every diagnostic."""
+    run = PreprocessRun(source, filename, defines, include_dirs, fs)
+    bad = unterminated_comment(run.source)
+    if bad:
+        raise error(E_COMMENT, "unterminated /* comment", Span(run.filename, bad[0], bad[1], bad[0], bad[1] + 2))
+    pp = None
+    out = None
+    try:
+        pp = FxPreprocessor(run)
+        for name, value in run.defines.items():
+            if not _MACRO_NAME.match(name or ""):
+                raise error(E_PREPROCESSOR, f"invalid macro name {name!r} in defines", Span("<command line>", 1, 1))
+            pp.define(f"{name} {value}" if value else name)
+        out = run.emit(pp.parsegen(guard_trigraphs(run.source), run.filename, run.main_key), pp)
+    except FxError:
+        raise
+    except Exception as e:  # a pcpp crash on malformed input must still come out as a diagnostic
+        d = getattr(pp, "last_hash", None)
+        where = run.pos(d) if d is not None else (run.main, 1, 1, 0, 0)
+        what = f"malformed #{pp.lastdirective.value} directive" if d is not None else "preprocessor failure"
+        run.diags_raw.append((E_PREPROCESSOR, f"{what} (internal error: {type(e).__name__})", where))
+    if run.diags_raw:
+        raise FxError([Diagnostic(code, msg, run.span_of(raw)) for code, msg, raw in run.diags_raw])
+    text, homes, anchors = out
+    pragmas = [(run.span_of(raw), t) for raw, t in run.pragmas_raw]
+    warnings = [Diagnostic(code, msg, run.span_of(raw), "warning") for code, msg, raw in run.warns_raw]
+    return text, run.files, pragmas, homes, anchors, run.map, warnings

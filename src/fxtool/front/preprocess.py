@@ -2,76 +2,19 @@
 from __future__ import annotations
 
 import bisect
-import os
 import re
 from ..record import record, field
 
-from ..diagnostics import Diagnostic, FxError, Span, error
-
-# Include search (documented decision):
-#   #include "x"  -> the including file's folder, then each -I dir;
-#   #include <x>  -> each -I dir, then the including file's folder (fxc's include handler treats both alike,
-#                    so effect libraries use either spelling).
-# A path may never resolve (after `..` and symlinks) outside the main file's folder and the -I dirs;
-# absolute paths are refused. For in-memory source ("<string>") the main folder is the current directory.
-# Backslashes are folder separators; a name that matches a file only ignoring case is used with W0003.
-
-# Diagnostic codes of the preprocessor (docs/diagnostics.md); front/pcpp_preprocessor.py reports them too.
-E_PREPROCESSOR = "E0100"  # bad directive, bad macro use, unterminated #if
-E_INCLUDE_NOT_FOUND = "E0102"
-E_COMMENT = "E0104"  # unterminated /* comment
+from ..diagnostics import Span, error
+# The preprocessor's diagnostic codes (docs/diagnostics.md) are defined with the run that reports them (pcpp-free,
+# so the fast path imports them too) and stay importable from here.
+from .preprocess_run import E_INCLUDE_NOT_FOUND, E_PREPROCESSOR  # noqa: F401
+from .preprocess_run import E_COMMENT, LineMap, unterminated_comment
 
 _DIRECTIVE_LINE = re.compile(r"^[ \t\f\v]*#", re.M)
-# Strings first so a "/*" inside one is not a comment; group 1 is an unterminated block comment.
-_COMMENT_SCAN = re.compile(r'"(?:\\.|[^"\\\n])*"|//[^\n]*|/\*.*?\*/|(/\*)', re.S)
-_MACRO_NAME = re.compile(r"[A-Za-z_]\w*(\([^()]*\))?\Z")
-_WIN_DRIVE = re.compile(r"[A-Za-z]:")
-# HLSL compilers do not replace trigraphs but pcpp does; this same-length stand-in for the second '?' of
-# every "??" keeps them (and every column) intact, and is turned back into '?' on output.
-_QQ = "\uffff"
-_MAX_INCLUDE_DEPTH = 64
-_IDENT = re.compile(r"[A-Za-z_]\w*")
-_DYNAMIC = ("__LINE__", "__COUNTER__")  # expanded by pcpp without being in its macro table
-_RAW = "FX_PLAIN_LINE"  # token type of a plain line handed to pcpp whole
-_BREAK = "FX_INCLUDE_EDGE"  # token type our #include yields around a file, so output lines never mix
-_NO_NAME = "__fxtool_no_macro_name__"  # stand-in argument of an empty #define
-
-
-class _Pos(int):
-    """A physical line number that also carries its token's column.
-
-    pcpp copies `lineno` (only) onto every token a macro expansion produces, so riding on it is what lets
-    expanded tokens keep the column of the macro use site."""
-
-    def __new__(cls, line: int, col: int):
-        self = int.__new__(cls, line)
-        self.col = col
-        return self
-
-
-class _LineMap:
-    """(source index, physical line) -> (name shown in diagnostics, line), honouring #line directives."""
-
-    def __init__(self):
-        self.names: list[str] = []
-        self.remaps: list[dict] = []  # per source: end line of a #line directive -> (new line, new name)
-        self._sorted: dict[int, list] = {}
-
-    def add_line_directive(self, src: int, end_phys: int, line: int, name: str) -> None:
-        self.remaps[src][end_phys] = (line, name)
-        self._sorted.pop(src, None)
-
-    def map(self, src: int, phys: int) -> tuple[str, int]:
-        remap = self.remaps[src]
-        if remap:
-            keys = self._sorted.get(src)
-            if keys is None:
-                keys = self._sorted[src] = sorted(remap)
-            i = bisect.bisect_left(keys, phys) - 1  # last directive that ends before this line
-            if i >= 0:
-                line, name = remap[keys[i]]
-                return name, max(1, line + (phys - keys[i] - 1))  # `#line 0` must not make line 0
-        return self.names[src], phys
+# What pcpp still changes in a source with no directive and no -D: its predefined macros and backslash line
+# continuations (matched anywhere, comments and strings included: such a source just takes pcpp's path).
+_PREDEFINED_OR_CONTINUATION = re.compile(r"\b__(?:LINE|FILE|COUNTER|DATE|TIME|PCPP)__\b|\\[ \t\f\v\r]*$", re.M)
 
 
 @record
@@ -83,7 +26,7 @@ class Preprocessed:
     # Empty homes = identity mapping (the fast path).
     _homes: list = field(default_factory=list, repr=False)
     _anchors: dict = field(default_factory=dict, repr=False)  # out line -> ([out cols], [(src, phys, col, width)])
-    _map: _LineMap | None = field(default=None, repr=False)
+    _map: LineMap | None = field(default=None, repr=False)
     _name: str = field(default="", repr=False)
     _text_lines: list | None = field(default=None, repr=False)
     warnings: list = field(default_factory=list)  # Diagnostics (W0003: an include found only ignoring case)
@@ -141,306 +84,16 @@ def preprocess(source: str, filename: str = "<string>", defines: dict[str, str] 
     """Preprocess effect source; raise FxError with diagnostics (never print, never leak a traceback).
 
     `fs` is where included files are read from (front.includefs; the real file system by default)."""
-    if not defines and not _DIRECTIVE_LINE.search(source):
-        # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start).
-        bad = _unterminated_comment(source)
+    if not defines and not _DIRECTIVE_LINE.search(source) and not _PREDEFINED_OR_CONTINUATION.search(source):
+        # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start); what pcpp
+        # would give is the same text up to trailing white space, so diagnostics and positions are the same.
+        bad = unterminated_comment(source)
         if bad:
             raise error(E_COMMENT, "unterminated /* comment", Span(filename, bad[0], bad[1], bad[0], bad[1] + 2))
         return Preprocessed(source, {filename: source}, [], _name=filename)
-    return _Run(source, filename, dict(defines or {}), list(include_dirs or []), fs).run()
-
-
-def _unterminated_comment(text: str):
-    """(line, col) of an unterminated /* comment, counting lines as pcpp does, or None."""
-    if "/*" not in text:
-        return None
-    joined = "\n".join(text.splitlines())  # pcpp's line breaks; columns are unchanged
-    for m in _COMMENT_SCAN.finditer(joined):
-        if m.group(1):
-            off = m.start(1)
-            return joined.count("\n", 0, off) + 1, off - (joined.rfind("\n", 0, off) + 1) + 1
-    return None
-
-
-def _inside(path: str, root: str) -> bool:
-    return path == root or path.startswith(root.rstrip(os.sep) + os.sep)
-
-
-class _Run:
-    """State of one preprocess() call: sources seen, diagnostics, and the output being built."""
-
-    def __init__(self, source, filename, defines, include_dirs, fs=None):
-        if fs is None:
-            from .includefs import OsFS
-            fs = OsFS()
-        self.fs = fs
-        self.source, self.filename, self.defines = source, filename, defines
-        self.map = _LineMap()
-        self.index: dict[str, int] = {}      # pcpp source key (real path) -> source index
-        self.texts: list[str] = []
-        self.dirs: list[tuple[str, str]] = []  # per source: (real folder, folder as shown)
-        self.files: dict[str, str] = {}
-        self.pragmas_raw: list = []
-        self.diags_raw: list = []            # (code, message, raw position)
-        self.warns_raw: list = []            # warnings, same form
-        self.stack: list[str] = []           # real paths of files being included, outermost first
-        if filename.startswith("<"):
-            self.main_key, main_dir, main_disp = filename, fs.realpath(os.getcwd()), ""
-        else:
-            self.main_key = fs.realpath(filename)
-            main_dir, main_disp = os.path.dirname(self.main_key), os.path.dirname(filename)
-        self.idirs = [(fs.realpath(d), d) for d in include_dirs]
-        self.roots = [main_dir] + [r for r, _ in self.idirs]
-        self.main = self.add_source(self.main_key, filename, source, (main_dir, main_disp))
-        self.stack.append(self.main_key)
-
-    def add_source(self, key, shown, text, dirs) -> int:
-        if key in self.index:
-            return self.index[key]
-        self.index[key] = idx = len(self.texts)
-        self.texts.append(text)
-        self.dirs.append(dirs)
-        self.map.names.append(shown)
-        self.map.remaps.append({})
-        self.files.setdefault(shown, text)
-        return idx
-
-    # -- diagnostics -------------------------------------------------------------------------------
-
-    def error(self, code, message, src, line, col, end_line=0, end_col=0):
-        self.diags_raw.append((code, message, (src, line, col, end_line, end_col)))
-
-    def span_of(self, raw) -> Span:
-        src, line, col, end_line, end_col = raw
-        name, mline = self.map.map(src, line)
-        if end_line and (end_line, end_col) > (line, col):
-            ename, eline = self.map.map(src, end_line)
-            if ename == name:
-                return Span(name, mline, col, eline, end_col)
-        return Span(name, mline, col)
-
-    def first_nonblank(self, src, line, col=1) -> int:
-        """The column of the first non-blank character at or after `col` on a physical line."""
-        lines = self.texts[src].splitlines()
-        if 1 <= line <= len(lines):
-            text = lines[line - 1]
-            i = max(col - 1, 0)
-            while i < len(text) and text[i] in " \t\f\v":
-                i += 1
-            if i < len(text):
-                return i + 1
-        return max(col, 1)
-
-    # -- the run -----------------------------------------------------------------------------------
-
-    def run(self) -> Preprocessed:
-        bad = _unterminated_comment(self.source)
-        if bad:
-            raise error(E_COMMENT, "unterminated /* comment",
-                                      Span(self.filename, bad[0], bad[1], bad[0], bad[1] + 2))
-        pp = None
-        out = None
-        try:
-            from .pcpp_preprocessor import FxPreprocessor  # pcpp on first use: the fast path never pays for it
-            pp = FxPreprocessor(self)
-            for name, value in self.defines.items():
-                if not _MACRO_NAME.match(name or ""):
-                    raise error(E_PREPROCESSOR, f"invalid macro name {name!r} in defines",
-                                              Span("<command line>", 1, 1))
-                pp.define(f"{name} {value}" if value else name)
-            out = self.emit(pp.parsegen(_guard(self.source), self.filename, self.main_key), pp)
-        except FxError:
-            raise
-        except Exception as e:  # a pcpp crash on malformed input must still come out as a diagnostic
-            d = getattr(pp, "last_hash", None)
-            where = self.pos(d) if d is not None else (self.main, 1, 1, 0, 0)
-            what = f"malformed #{pp.lastdirective.value} directive" if d is not None else "preprocessor failure"
-            self.diags_raw.append((E_PREPROCESSOR, f"{what} (internal error: {type(e).__name__})", where))
-        if self.diags_raw:
-            raise FxError([Diagnostic(code, msg, self.span_of(raw)) for code, msg, raw in self.diags_raw])
-        text, homes, anchors = out
-        pragmas = [(self.span_of(raw), t) for raw, t in self.pragmas_raw]
-        pre = Preprocessed(text, self.files, pragmas, homes, anchors, self.map, self.filename)
-        pre.warnings = [Diagnostic(code, msg, self.span_of(raw), "warning") for code, msg, raw in self.warns_raw]
-        return pre
-
-    def pos(self, tok, end_tok=None):
-        """Raw position of a token (or from one token to the end of another) on its physical lines."""
-        src = self.index.get(tok.source, self.main)
-        line = tok.lineno
-        col = getattr(line, "col", 1)
-        end = end_tok or tok
-        eline = end.lineno
-        ecol = getattr(eline, "col", 1) + (len(str(end.value)) if "\n" not in str(end.value) else 1)
-        return (src, int(line), col, int(eline), ecol)
-
-    def emit(self, tokens, pp):
-        """Lay pcpp's token stream out as text and record the line table as we go: one output line per source
-        line, blank lines kept so a file's lines stay aligned, tokens at their original columns until a macro
-        expansion on the line (then single spaces, like cpp output)."""
-        ws_types = set(pp.t_WS)
-        comment_types = set(pp.t_COMMENT)
-        comment2 = pp.t_COMMENT2
-        index = self.index
-        out: list[str] = []
-        homes: list = []
-        anchors: dict = {}
-        cur: list[str] = []
-        cur_col = 1
-        home_src, home_phys = self.main, 1
-        pred = (home_src, home_phys, 0)  # what the line's mapping predicts: (src, phys, col - out col)
-        pending_space = diverged = False
-        break_line = False  # set after a // comment or at an #include edge: start a new output line
-        last_source, last_src = None, self.main
-        for tok in tokens:
-            typ = tok.type
-            if typ in ws_types:
-                pending_space = True
-                continue
-            if typ == _BREAK:  # an #include starts or ends: never share an output line across it
-                break_line = True
-                continue
-            expanded = getattr(tok, "expanded_from", None)
-            if expanded and typ in comment_types:
-                pending_space = True  # a comment inside macro arguments: a // one would eat the line
-                continue
-            if tok.source is not last_source:
-                last_source, last_src = tok.source, index.get(tok.source, self.main)
-            src = last_src
-            ln = tok.lineno
-            col = getattr(ln, "col", None)
-            if src != home_src or ln != home_phys or break_line:
-                if src == home_src and ln > home_phys:
-                    while home_phys < ln:  # blank lines keep the file's line numbers aligned
-                        out.append("".join(cur))
-                        homes.append((home_src, home_phys))
-                        cur = []
-                        home_phys += 1
-                else:
-                    if cur:
-                        out.append("".join(cur))
-                        homes.append((home_src, home_phys))
-                        cur = []
-                    home_src, home_phys = src, int(ln)
-                cur_col = 1
-                pred = (home_src, home_phys, 0)
-                pending_space = diverged = break_line = False
-            if col is None:
-                col = cur_col
-            if col > cur_col and not diverged:  # after an expansion, text reads like cpp output instead
-                cur.append(" " * (col - cur_col))
-                cur_col = col
-            elif pending_space and cur_col > 1:
-                cur.append(" ")
-                cur_col += 1
-            pending_space = False
-            if expanded:
-                target = (src, int(ln), col, len(expanded[-1]))
-                if pred != target:  # one anchor per use site: all of an expansion maps to it
-                    self._anchor(anchors, len(out) + 1, cur_col, target)
-                    pred = target
-                diverged = True
-            elif pred != (src, ln, col - cur_col):
-                self._anchor(anchors, len(out) + 1, cur_col, (src, int(ln), col, 0))
-                pred = (src, ln, col - cur_col)
-            value = tok.value
-            if not isinstance(value, str):
-                value = str(value)
-            if _QQ in value:
-                value = value.replace(_QQ, "?")
-            if "\n" in value:  # a block comment over several lines: each piece gets its own line
-                parts = value.split("\n")
-                cur.append(parts[0])
-                for part in parts[1:]:
-                    out.append("".join(cur))
-                    homes.append((home_src, home_phys))
-                    home_phys += 1
-                    cur = [part]
-                cur_col = len(part) + 1
-                pred = (home_src, home_phys, 0)
-                diverged = False
-            else:
-                cur.append(value)
-                cur_col += len(value)
-                if typ == comment2:  # nothing may follow it on this output line
-                    break_line = True
-        out.append("".join(cur))
-        homes.append((home_src, home_phys))
-        while len(out) > 1 and not out[-1]:
-            out.pop()
-            homes.pop()
-        return "\n".join(out) + "\n", homes, anchors
-
-    @staticmethod
-    def _anchor(anchors, line, out_col, target):
-        entry = anchors.get(line)
-        if entry is None:
-            anchors[line] = ([out_col], [target])
-        else:
-            entry[0].append(out_col)
-            entry[1].append(target)
-
-    # -- includes ----------------------------------------------------------------------------------
-
-    def resolve(self, name, angled, includer_key, where):
-        """(real path, name as shown) of an include, or None after recording a diagnostic."""
-        rel = name.replace("\\", "/")
-        if not rel or "\x00" in rel:
-            self.error(E_PREPROCESSOR, "empty #include file name" if not rel else "NUL byte in #include file name",
-                       *where)
-            return None
-        if os.path.isabs(rel) or _WIN_DRIVE.match(rel):
-            self.error("E0105", f"include path '{name}' is absolute; only paths inside the include folders are "
-                       "allowed", *where)
-            return None
-        here = self.dirs[self.index.get(includer_key, self.main)]
-        candidates = self.idirs + [here] if angled else [here] + self.idirs
-        escaped = False
-        for real_dir, shown_dir in candidates:
-            try:
-                real = self.fs.realpath(os.path.join(real_dir, rel))
-                if not any(_inside(real, root) for root in self.roots):
-                    escaped = True  # never even look at it
-                    continue
-                if self.fs.isfile(real):
-                    return real, os.path.normpath(os.path.join(shown_dir, rel))
-                fixed = _case_fold_path(self.fs, real_dir, rel)
-                if fixed is not None:
-                    real = self.fs.realpath(os.path.join(real_dir, fixed))
-                    if not any(_inside(real, root) for root in self.roots):
-                        escaped = True
-                        continue
-                    # Windows file systems ignore case and effect files rely on it
-                    self.warns_raw.append(("W0003", f"include '{name}' matches '{fixed}' only when case is "
-                                           "ignored (Windows file systems do; this one does not)", where))
-                    return real, os.path.normpath(os.path.join(shown_dir, fixed))
-            except (OSError, ValueError):  # e.g. a name too long for the file system
-                continue
-        if escaped:
-            self.error("E0105", f"include path '{name}' resolves outside the include folders", *where)
-        else:
-            self.error(E_INCLUDE_NOT_FOUND, f"cannot find include file '{name}'", *where)
-        return None
-
-
-def _case_fold_path(fs, folder: str, rel: str):
-    """`rel` under `folder` with each component matched ignoring case (one match each), or None."""
-    parts = [p for p in rel.split("/") if p not in ("", ".")]
-    cur, out = folder, []
-    for i, part in enumerate(parts):
-        if part == "..":
-            cur, out = os.path.dirname(cur), out + [part]
-            continue
-        try:
-            names = [n for n in fs.listdir(cur) if n.lower() == part.lower()]
-        except OSError:
-            return None
-        if len(names) != 1:
-            return None
-        cur = os.path.join(cur, names[0])
-        out.append(names[0])
-    return "/".join(out) if fs.isfile(cur) else None
-
-
-def _guard(text: str) -> str:
-    return text.replace("??", "?" + _QQ) if "??" in text else text
+    from .pcpp_preprocessor import preprocess_with_pcpp  # pcpp on first use: the fast path never pays for it
+    text, files, pragmas, homes, anchors, line_map, warnings = preprocess_with_pcpp(
+        source, filename, dict(defines or {}), list(include_dirs or []), fs)
+    pre = Preprocessed(text, files, pragmas, homes, anchors, line_map, filename)
+    pre.warnings = warnings
+    return pre
