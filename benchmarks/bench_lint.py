@@ -1,11 +1,10 @@
-"""Lint speed: linting (front end + every rule and analysis) against the front end alone on the same inputs;
-cold `fxtool lint FILE` (the console script of a fresh venv) against glslangValidator on the same file; and
+"""Lint speed: linting (front end + every rule and analysis) against the front end alone on the same inputs; and
 `fxtool lint -j 1` against the default (a worker per CPU) on the DX9 SDK corpus copied four times. Ratios are
-measured in one run.
+measured in one run. The cold `fxtool lint FILE` against glslangValidator is benchmarks/bench_startup.py's.
 
     python benchmarks/bench_lint.py            # samples + a generated 5 000-line effect, 3 runs
     python benchmarks/bench_lint.py --full     # samples + a generated 20 000-line effect, 5 runs
-    python benchmarks/bench_lint.py --only parallel|cold|warm
+    python benchmarks/bench_lint.py --only parallel|warm
 """
 from __future__ import annotations
 
@@ -27,7 +26,7 @@ import fxtool  # noqa: E402
 from fxtool.diagnostics import FxError  # noqa: E402
 from fxtool.lint import engine  # noqa: E402
 from fxtool.lint.config import Config  # noqa: E402
-from bench_frontend import cold_against_glslang, median_time  # noqa: E402
+from bench_frontend import median_time  # noqa: E402
 from synth import effect_of_lines  # noqa: E402
 
 CORPUS = REPO / "tests" / "corpus" / "dxsdk9"
@@ -115,14 +114,12 @@ def main() -> None:
     ap.add_argument("--full", action="store_true", help="the issue's size: a 20 000-line effect, 5 runs")
     ap.add_argument("--lines", type=int, default=None)
     ap.add_argument("--runs", type=int, default=None)
-    ap.add_argument("--only", choices=("warm", "cold", "parallel"), help="run one of the three parts")
+    ap.add_argument("--only", choices=("warm", "parallel"), help="run one of the two parts")
     args = ap.parse_args()
     args.lines = args.lines or (20000 if args.full else 5000)
     args.runs = args.runs or (5 if args.full else 3)
     if args.only in (None, "warm"):
         warm(args)
-    if args.only in (None, "cold"):
-        cold_against_glslang([["lint", "--output-format", "concise"]], args.runs)
     if args.only in (None, "parallel"):
         parallel(args)
 
