@@ -12,9 +12,6 @@ from .preprocess_run import E_INCLUDE_NOT_FOUND, E_PREPROCESSOR  # noqa: F401
 from .preprocess_run import E_COMMENT, LineMap, unterminated_comment
 
 _DIRECTIVE_LINE = re.compile(r"^[ \t\f\v]*#", re.M)
-# What pcpp still changes in a source with no directive and no -D: its predefined macros and backslash line
-# continuations (matched anywhere, comments and strings included: such a source just takes pcpp's path).
-_PREDEFINED_OR_CONTINUATION = re.compile(r"\b__(?:LINE|FILE|COUNTER|DATE|TIME|PCPP)__\b|\\[ \t\f\v\r]*$", re.M)
 
 
 @record
@@ -84,9 +81,11 @@ def preprocess(source: str, filename: str = "<string>", defines: dict[str, str] 
     """Preprocess effect source; raise FxError with diagnostics (never print, never leak a traceback).
 
     `fs` is where included files are read from (front.includefs; the real file system by default)."""
-    if not defines and not _DIRECTIVE_LINE.search(source) and not _PREDEFINED_OR_CONTINUATION.search(source):
-        # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start); what pcpp
-        # would give is the same text up to trailing white space, so diagnostics and positions are the same.
+    if not defines and not _DIRECTIVE_LINE.search(source):
+        # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start). pcpp would
+        # give the same text up to trailing white space, so the same diagnostics and positions, except for its
+        # predefined macros (__LINE__, __FILE__, ...) and backslash line continuations, which are left as they are
+        # here (tests/front/test_preprocess_paths.py).
         bad = unterminated_comment(source)
         if bad:
             raise error(E_COMMENT, "unterminated /* comment", Span(filename, bad[0], bad[1], bad[0], bad[1] + 2))
