@@ -10,8 +10,8 @@ pass. Each round runs every command once, in turn, so a change of the machine's 
 fxtool alike; the tables give medians of wall time and of CPU time (user + system of the child, from os.wait4),
 which a shared machine disturbs less. The load average is printed at the start and the end (quiet: below 1.0).
 The budget: every command within 1.2x glslangValidator. Then where the time goes: `-X importtime` (median self
-time per module, by group and the largest), and the phases of one cold run (imports, preprocess, parse, lower,
-emit) timed inside the process.
+time per module, wall, by who needed it and the largest), and the phases of one cold run (imports, preprocess,
+parse, lower, emit) in CPU time inside the process.
 
 Default effect: the DX9 SDK's MultiAnimation.fx (`#include "skin.vsh"`, with the macro its host defines).
 """
@@ -33,26 +33,27 @@ DEFAULT_DEFINES = ["MATRIX_PALETTE_SIZE_DEFAULT=35"]  # what the SDK sample's ho
 BUDGET = 1.2
 QUIET_LOAD = 1.0
 
-# Run in a fresh interpreter: the phases of one cold `glsl` of the first pass, each timed with perf_counter.
+# Run in a fresh interpreter: the phases of one cold `glsl` of the first pass, each timed in CPU time (process_time:
+# a loaded machine stretches wall time by what other processes take).
 PHASES = r"""
 import sys, time
-t = [time.perf_counter()]
+t = [time.process_time()]
 path, technique, pass_name, defines = sys.argv[1], sys.argv[2], sys.argv[3], dict(d.split("=", 1) for d in sys.argv[4:])
 from fxtool.source import read_source
 from fxtool.front import lower, parser, preprocess
-t.append(time.perf_counter())
+t.append(time.process_time())
 from fxtool.front import pcpp_preprocessor  # noqa: F401  (preprocess imports it on first use)
-t.append(time.perf_counter())
+t.append(time.process_time())
 pre = preprocess.preprocess(read_source(path), path, defines, [])
-t.append(time.perf_counter())
+t.append(time.process_time())
 tree = parser.parse(pre)
-t.append(time.perf_counter())
+t.append(time.process_time())
 effect = lower.lower(tree, pre, path)
-t.append(time.perf_counter())
+t.append(time.process_time())
 from fxtool.back.glsl import emit_pass
-t.append(time.perf_counter())
+t.append(time.process_time())
 emit_pass(effect, technique, pass_name)
-t.append(time.perf_counter())
+t.append(time.process_time())
 print(" ".join(f"{b - a:.6f}" for a, b in zip(t, t[1:])))
 """
 PHASE_NAMES = ("import the front end", "import pcpp (fxtool.front.pcpp_preprocessor)", "preprocess",
@@ -192,7 +193,7 @@ def bench_effect(args, effect_path: Path, work: Path, env: dict, glslang: str | 
         r = subprocess.run([args.python, "-c", PHASES, effect, technique, pass_name, *args.define], cwd=work,
                            env=env, capture_output=True, text=True, check=True)
         phases.append([float(x) for x in r.stdout.split()])
-    print("  phases of one cold glsl of the pass, in-process ms: " + ", ".join(
+    print("  phases of one cold glsl of the pass, in-process CPU ms: " + ", ".join(
         f"{label} {statistics.median(p[i] for p in phases) * 1e3:.1f}" for i, label in enumerate(PHASE_NAMES)))
 
 
