@@ -7,6 +7,7 @@ from collections.abc import Mapping, Sequence
 
 from ..diagnostics import FxError
 from ..source import read_source
+from ..codes import E_ASSEMBLY
 
 
 # The version token that opens a D3D shader-assembly file (`vs.1.1`, `ps_2_0`), after comments and blank lines.
@@ -41,7 +42,7 @@ def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str
         line = source.count("\n", 0, m.start()) + 1
         col = m.start() - (source.rfind("\n", 0, m.start()) + 1) + 1
         from ..diagnostics import Span, error
-        raise error("E0007", f"'{m.group()}': this is a shader-assembly file; fxtool reads HLSL only",
+        raise error(E_ASSEMBLY, f"'{m.group()}': this is a shader-assembly file; fxtool reads HLSL only",
                     Span(filename, line, col, line, col + len(m.group())))
     pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []), fs)
     pre.files.setdefault(filename, source)
