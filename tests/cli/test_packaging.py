@@ -121,3 +121,22 @@ def test_a_fresh_process_freezes_its_start_up_and_collects_again_afterwards(tmp_
     lines = r.stderr.strip().splitlines()
     assert lines[-2] == "0 True 0 []", r.stderr  # a plain call: collection on, nothing frozen, no start-up step
     assert lines[-1] == "0 True False True True", r.stderr  # off during start-up, on after it, >10k frozen
+
+
+def test_only_a_fresh_process_raises_the_collectors_young_threshold(tmp_path):
+    """The command line collects the young generation every 50 000 allocations (the front end's many short-lived
+    objects); `main` called as a library function leaves the caller's thresholds as they are."""
+    import shutil
+    sample = tmp_path / "oren_nayar.fx"
+    shutil.copy(SAMPLES / "oren_nayar.fx", sample)
+    code = ("import gc, io, sys, contextlib; import fxtool.cli as c\n"
+            "before = gc.get_threshold()\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    c.main(['reflect', sys.argv[1]])\n"
+            "    plain = gc.get_threshold()\n"
+            "    c.main(['reflect', sys.argv[1]], fresh_process=True)\n"
+            "print(before == plain, gc.get_threshold()[0], file=sys.stderr)\n")
+    env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
+    r = subprocess.run([sys.executable, "-c", code, str(sample)], capture_output=True, text=True, env=env,
+                       cwd=tmp_path, timeout=120)
+    assert r.stderr.strip().splitlines()[-1] == "True 50000", r.stderr

@@ -106,6 +106,11 @@ def _start_up(module) -> None:
             module.start_up()
     finally:
         gc.freeze()
+        # The front end allocates millions of short-lived acyclic objects (tokens, trees, model nodes) on a large
+        # file: at the default threshold (700) the young generation is collected every few hundred of them, which
+        # made a cold load of a 5 000-line effect ~1.5x slower than with the collector off. Only the command line
+        # sets this; a library caller's collector is left as it is.
+        gc.set_threshold(50_000, 20, 100)
         gc.enable()
 
 
