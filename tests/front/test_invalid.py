@@ -186,3 +186,17 @@ def test_bitwise_operators_compile_for_sm4_profiles(gl_ctx):
     out = draw(gl_ctx, program, {"POSITION0": q, "COLOR0": np.tile([6.0, 0, 0, 1], (len(q), 1)).astype(np.float32)},
                {}, size=(2, 2))[0]
     assert list(out[0, 0]) == expected
+
+
+@pytest.mark.parametrize("written, value", [
+    (r"a\xZZ\q", "a\\xZZ\\q"),  # an escape C does not define stays as written (this one raised UnicodeDecodeError)
+    (r"\x41\102\n\t\\\"", "AB\n\t\\\""),
+    (r"include\\Quad.fxh", "include\\Quad.fxh"),
+    (r"\x", "\\x"),
+    ("é\\n", "é\n"),
+])
+def test_string_escapes_resolve_as_in_c_and_never_raise(written, value):
+    effect = fxtool.loads(f'float x < string UIName = "{written}"; > = 1;\n'
+                          "float4 ps() : COLOR { return x; }\n"
+                          "technique t { pass p { PixelShader = compile ps_2_0 ps(); } }\n")
+    assert effect.global_("x").annotations[0].value == value

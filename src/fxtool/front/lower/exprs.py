@@ -1,6 +1,8 @@
 """Lowering of expressions: names, members, swizzles, operators, assignment and l-values, casts, constructors."""
 from __future__ import annotations
 
+import re
+
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
@@ -519,8 +521,21 @@ def _join(a: Span, b: Span) -> Span:
     return Span(a.file, a.line, a.col, b.end_line, b.end_col)
 
 
+_ESCAPES = {"n": "\n", "t": "\t", "r": "\r", "a": "\a", "b": "\b", "f": "\f", "v": "\v", "\\": "\\", "'": "'",
+            '"': '"', "?": "?"}
+_ESCAPE = re.compile(r"\\(?:x([0-9A-Fa-f]+)|([0-7]{1,3})|(.))", re.S)
+
+
+def _escape(m) -> str:
+    hex_digits, octal_digits, char = m.groups()
+    if hex_digits is not None:  # as in C, \x takes every hex digit that follows; a char holds 8 bits
+        return chr(int(hex_digits, 16) & 0xFF)
+    if octal_digits is not None:
+        return chr(int(octal_digits, 8) & 0xFF)
+    return _ESCAPES.get(char, "\\" + char)  # an unknown escape (`\q`, a bare `\x`) stays as written
+
+
 def _unquote(s: str) -> str:
+    r"""The value of a string literal with its C escapes (`\n`, `\x41`, `\101`, ...) resolved."""
     body = s[1:-1]
-    if "\\" not in body:
-        return body
-    return body.encode("latin-1", "backslashreplace").decode("unicode_escape")
+    return _ESCAPE.sub(_escape, body) if "\\" in body else body
