@@ -96,47 +96,48 @@ def test_cold_commands_do_not_import_numpy_lark_or_pcpp(tmp_path, command):
     assert r.stderr.strip().splitlines()[-1] in ("0 []", "1 []"), r.stderr
 
 
-def test_a_fresh_process_freezes_its_start_up_and_collects_again_afterwards(tmp_path):
-    """`entry` (console script, python -m fxtool) turns the cyclic GC off for start-up, then freezes what start-up
-    made and turns it back on before the command runs; `main` called as a function touches neither."""
+def _reflect_in_a_new_interpreter(tmp_path, code: str) -> list:
+    """The stderr lines of `code` run by a new interpreter with fxtool's source on its path, the sample's copy as
+    its argument."""
     import shutil
     sample = tmp_path / "oren_nayar.fx"
     shutil.copy(SAMPLES / "oren_nayar.fx", sample)
-    code = ("import gc, io, sys, contextlib; import fxtool.cli as c\n"
-            "seen = []\n"
-            "run = c._start_up\n"
-            "def spy(*a):\n"
-            "    seen.append(gc.isenabled()); run(*a); seen.append((gc.isenabled(), gc.get_freeze_count()))\n"
-            "c._start_up = spy\n"
-            "out = io.StringIO()\n"
-            "with contextlib.redirect_stdout(out):\n"
-            "    plain = c.main(['reflect', sys.argv[1]])\n"
-            "    print(plain, gc.isenabled(), gc.get_freeze_count(), seen, file=sys.stderr)\n"
-            "    gc.disable()\n"
-            "    fresh = c.main(['reflect', sys.argv[1]], fresh_process=True)\n"
-            "print(fresh, gc.isenabled(), seen[0], seen[1][0], seen[1][1] > 10000, file=sys.stderr)\n")
     env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
     r = subprocess.run([sys.executable, "-c", code, str(sample)], capture_output=True, text=True, env=env,
                        cwd=tmp_path, timeout=120)
-    lines = r.stderr.strip().splitlines()
-    assert lines[-2] == "0 True 0 []", r.stderr  # a plain call: collection on, nothing frozen, no start-up step
-    assert lines[-1] == "0 True False True True", r.stderr  # off during start-up, on after it, >10k frozen
+    return r.stderr.strip().splitlines() or [r.stderr]
+
+
+def test_a_fresh_process_freezes_its_start_up_and_collects_again_afterwards(tmp_path):
+    """`entry` (console script, python -m fxtool) turns the cyclic GC off for start-up, then freezes what start-up
+    made and turns it back on before the command runs; `main` called as a function touches neither."""
+    lines = _reflect_in_a_new_interpreter(tmp_path, (
+        "import gc, io, sys, contextlib; import fxtool.cli as c\n"
+        "seen = []\n"
+        "run = c._start_up\n"
+        "def spy(*a):\n"
+        "    seen.append(gc.isenabled()); run(*a); seen.append((gc.isenabled(), gc.get_freeze_count()))\n"
+        "c._start_up = spy\n"
+        "out = io.StringIO()\n"
+        "with contextlib.redirect_stdout(out):\n"
+        "    plain = c.main(['reflect', sys.argv[1]])\n"
+        "    print(plain, gc.isenabled(), gc.get_freeze_count(), seen, file=sys.stderr)\n"
+        "    gc.disable()\n"
+        "    fresh = c.main(['reflect', sys.argv[1]], fresh_process=True)\n"
+        "print(fresh, gc.isenabled(), seen[0], seen[1][0], seen[1][1] > 10000, file=sys.stderr)\n"))
+    assert lines[-2] == "0 True 0 []", lines  # a plain call: collection on, nothing frozen, no start-up step
+    assert lines[-1] == "0 True False True True", lines  # off during start-up, on after it, >10k frozen
 
 
 def test_only_a_fresh_process_raises_the_collectors_young_threshold(tmp_path):
     """The command line collects the young generation every 50 000 allocations (the front end's many short-lived
     objects); `main` called as a library function leaves the caller's thresholds as they are."""
-    import shutil
-    sample = tmp_path / "oren_nayar.fx"
-    shutil.copy(SAMPLES / "oren_nayar.fx", sample)
-    code = ("import gc, io, sys, contextlib; import fxtool.cli as c\n"
-            "before = gc.get_threshold()\n"
-            "with contextlib.redirect_stdout(io.StringIO()):\n"
-            "    c.main(['reflect', sys.argv[1]])\n"
-            "    plain = gc.get_threshold()\n"
-            "    c.main(['reflect', sys.argv[1]], fresh_process=True)\n"
-            "print(before == plain, gc.get_threshold()[0], file=sys.stderr)\n")
-    env = dict(os.environ, PYTHONPATH=str(REPO / "src"))
-    r = subprocess.run([sys.executable, "-c", code, str(sample)], capture_output=True, text=True, env=env,
-                       cwd=tmp_path, timeout=120)
-    assert r.stderr.strip().splitlines()[-1] == "True 50000", r.stderr
+    lines = _reflect_in_a_new_interpreter(tmp_path, (
+        "import gc, io, sys, contextlib; import fxtool.cli as c\n"
+        "before = gc.get_threshold()\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    c.main(['reflect', sys.argv[1]])\n"
+        "    plain = gc.get_threshold()\n"
+        "    c.main(['reflect', sys.argv[1]], fresh_process=True)\n"
+        "print(before == plain, gc.get_threshold()[0], file=sys.stderr)\n"))
+    assert lines[-1] == "True 50000", lines
