@@ -7,18 +7,21 @@ __version__ = "0.1.0"
 __all__ = ["load", "loads", "FxError", "Diagnostic", "Span", "__version__"]
 
 
-def load(path, defines=None, include_dirs=None):
+def load(path, defines=None, include_dirs=None, encoding: str = "auto"):
     """Load an effect file: preprocess, parse, lower and type-check. Raises FxError with diagnostics.
-    The result is a `fxtool.effect.Effect`: the typed model, with `compile_numpy` and `compile_pass`."""
+    The result is a `fxtool.effect.Effect`: the typed model, with `compile_numpy` and `compile_pass`.
+    `encoding`: "auto" (UTF-8, else Windows-1252 with W0006), "utf-8" or "cp1252", for the file and its includes."""
     from .effect import as_user_effect
     from .front.pipeline import load as _load
-    return as_user_effect(_load(path, defines, include_dirs))
+    return as_user_effect(_load(path, defines, include_dirs, encoding))
 
 
-def loads(source: str, filename: str = "<string>", defines=None, include_dirs=None, recover: bool = False):
+def loads(source: str, filename: str = "<string>", defines=None, include_dirs=None, recover: bool = False,
+          encoding: str = "auto"):
     """Like `load`, for source text; `filename` is used in diagnostics and for relative includes.
     `recover=True` is lint mode: syntax and semantic errors do not raise but are listed in `effect.errors`
-    (a syntax error costs the top-level declaration it is in; an undeclared name gets an error type)."""
+    (a syntax error costs the top-level declaration it is in; an undeclared name gets an error type).
+    `encoding` is how includes are decoded (as in `load`)."""
     from .effect import as_user_effect
     from .front.pipeline import compile_effect
-    return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover))
+    return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover, encoding=encoding))

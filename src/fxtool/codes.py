@@ -44,7 +44,6 @@ E_ERROR_DIRECTIVE = _code("E0101", "#error")
 E_INCLUDE_NOT_FOUND = _code("E0102", "include file not found")
 E_INCLUDE_CYCLE = _code("E0103", "include cycle, or includes nested too deeply")
 E_COMMENT = _code("E0104", "unterminated /* comment")
-E_INCLUDE_OUTSIDE = _code("E0105", "include path outside the include folders")
 
 # ---------------------------------------------------------------- names, types, statements (lowering)
 E_UNDECLARED = _code("E0200", "undeclared identifier or unknown type")
@@ -77,6 +76,8 @@ W_LEGACY_FOR_SCOPE = _code("W0002", "a for-init variable used after its loop (le
 W_INCLUDE_CASE = _code("W0003", "an #include that matches a file only when case is ignored")
 W_UNIFORM_WRITTEN = _code("W0004", "a function writes a uniform (each invocation its own copy)")
 W_D3D10_TECHNIQUE = _code("W0005", "a technique10/technique11 block, skipped")
+W_ENCODING = _code("W0006", "a source file that is not UTF-8, read as Windows-1252")
+W_INCLUDE_DIR = _code("W0007", "an -I include folder that does not exist")
 
 # ---------------------------------------------------------------- lint
 E_SELECTOR = _code("E0300", "unknown rule selector")

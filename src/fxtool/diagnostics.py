@@ -4,6 +4,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
+from .textcodec import decode_text, printable
+
 
 @dataclass(frozen=True, slots=True)
 class Span:
@@ -91,8 +93,8 @@ class SourceCache:
         lines = self._texts.get(name)
         if lines is None:
             try:
-                with open(name, encoding="utf-8", errors="replace") as f:
-                    lines = f.read().splitlines()
+                with open(name, "rb") as f:
+                    lines = decode_text(f.read())[0].splitlines()  # as the front end read it: columns agree
             except OSError:
                 lines = []
             self._texts[name] = lines
@@ -104,20 +106,24 @@ class SourceCache:
 def render(d: Diagnostic, sources: SourceCache | None = None, color: bool = False) -> str:
     """`file:line:col: severity[CODE]: message`, then the source line and a caret under the span."""
     sources = sources or SourceCache()
-    head = format_short(d)
+    head = printable(format_short(d))  # never a raw byte on the terminal: non-printable characters are escaped
     if color:
         c = {"error": "31", "warning": "33"}.get(d.severity, "36")
-        head = (f"\x1b[1m{d.span.file}:{d.span.line}:{d.span.col}:\x1b[0m "
-                f"\x1b[1;{c}m{d.severity}[{d.code}]\x1b[0m: {d.message}")
+        head = (f"\x1b[1m{printable(d.span.file)}:{d.span.line}:{d.span.col}:\x1b[0m "
+                f"\x1b[1;{c}m{d.severity}[{d.code}]\x1b[0m: {printable(d.message)}")
     out = [head]
     text = sources.line(d.span.file, d.span.line)
     if text is not None:
         text = text.replace("\t", " ")
         width = max(1, (d.span.end_col - d.span.col) if d.span.end_line == d.span.line else len(text) - d.span.col + 1)
         width = min(width, max(1, len(text) - d.span.col + 1))
+        col = d.span.col
+        if not text.isprintable():  # the caret moves with the escapes before it and widens over escaped ones
+            before, under = printable(text[:col - 1]), printable(text[col - 1:col - 1 + width])
+            col, width, text = len(before) + 1, max(1, len(under)), printable(text)
         gutter = f"{d.span.line:>5} | "
         out.append(gutter + text)
-        out.append(" " * (len(gutter) + d.span.col - 1) + "^" + "~" * (width - 1))
+        out.append(" " * (len(gutter) + col - 1) + "^" + "~" * (width - 1))
     for span, msg in d.notes:
-        out.append(f"  note: {span.file}:{span.line}:{span.col}: {msg}")
+        out.append(printable(f"  note: {span.file}:{span.line}:{span.col}: {msg}"))
     return "\n".join(out)

@@ -24,7 +24,7 @@ def start_up() -> None:
 
 def run(args) -> int:
     """Exit 0; 1 when variants were skipped on gl (the rest measured and written); 2 on bad input."""
-    from .common import check_output_path, defines_of, require_extra, write_report
+    from .common import check_output_path, defines_of, encoding_of, require_extra, write_report
     if args.plot:
         require_extra("plot", "--plot")
     if args.backend != "numpy":
@@ -43,7 +43,8 @@ def run(args) -> int:
         spec.samples = max(1, args.samples)
     if args.runs:
         spec.runs = max(1, args.runs)
-    effect = fxtool.load(spec.effect, defines={**spec.defines, **defines_of(args)}, include_dirs=args.include_dirs)
+    effect = fxtool.load(spec.effect, defines={**spec.defines, **defines_of(args)}, include_dirs=args.include_dirs,
+                         encoding=encoding_of(args))
     fns = [find_entry(effect, v.entry) for v in spec.variants]
     fns += [find_entry(effect, v.reference) for v in spec.variants]
     ports = entry_inputs(fns[0])

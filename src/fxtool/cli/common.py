@@ -32,12 +32,18 @@ def warm_front_end() -> None:
     get_parser()
 
 
-def add_source_arguments(p: argparse.ArgumentParser) -> None:
-    """-D and -I, shared by every subcommand that loads effects."""
+def add_source_arguments(p: argparse.ArgumentParser, encoding_default: str | None = "auto") -> None:
+    """-D, -I and --encoding, shared by every subcommand that loads effects (lint: no default, so that the
+    configuration's `encoding` applies unless the command line names one)."""
+    from ..textcodec import ENCODINGS
     p.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VAL]",
                    help="define a preprocessor macro")
     p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR",
                    help="add an include directory")
+    p.add_argument("--encoding", choices=ENCODINGS, default=encoding_default,
+                   help="how effect files and their includes are decoded: auto (UTF-8, else Windows-1252 with "
+                        "W0006, as fxc reads them on Windows), utf-8 (anything else is E0004) or cp1252 "
+                        "(default: auto)")
 
 
 def add_output_format(p: argparse.ArgumentParser, choices=("text", "json"), default: str = "text") -> None:
@@ -143,7 +149,12 @@ def defines_of(args) -> dict:
 
 def load_effect(args, path: str):
     import fxtool
-    return fxtool.load(path, defines=defines_of(args), include_dirs=args.include_dirs)
+    return fxtool.load(path, defines=defines_of(args), include_dirs=args.include_dirs, encoding=encoding_of(args))
+
+
+def encoding_of(args) -> str:
+    """--encoding (source.decode_source), `auto` where the command has none."""
+    return getattr(args, "encoding", None) or "auto"
 
 
 def print_diagnostics(diags, stream=None, color=None) -> None:

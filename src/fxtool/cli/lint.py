@@ -35,7 +35,7 @@ def add_arguments(p) -> None:
     p.add_argument("--exit-zero", action="store_true", help="exit 0 even when there are findings")
     p.add_argument("-j", "--jobs", type=int, metavar="N",
                    help="lint N files at a time in worker processes (default: one per CPU; -j 1: no workers)")
-    add_source_arguments(p)
+    add_source_arguments(p, encoding_default=None)  # None: the configuration's `encoding`
 
 
 def _validate(selectors, known) -> None:
@@ -62,7 +62,7 @@ def run(args) -> int:
     known = registry.all_rules()
     opts = engine.Options(select=_codes(args.select), ignore=_codes(args.ignore),
                           extend_select=_codes(args.extend_select), defines=defines_of(args),
-                          include_dirs=list(args.include_dirs or []))
+                          include_dirs=list(args.include_dirs or []), encoding=args.encoding)
     _validate(opts.select + opts.ignore + opts.extend_select, known)
     if args.config and not os.path.isfile(args.config):
         raise error(E_CONFIG, "configuration file not found", Span(args.config, 1, 1))
@@ -167,7 +167,7 @@ def _run_stdin(args, cache, opts) -> int:
     path = args.stdin_filename or "<stdin>"
     cfg = cache.for_file(path if args.stdin_filename else os.path.join(os.getcwd(), "stdin.fx"))
     try:
-        text = decode_source(sys.stdin.buffer.read(), path)
+        text = decode_source(sys.stdin.buffer.read(), path, engine.encoding_for(cfg, opts))
     except FxError as e:
         return _report(args, [engine.FileResult(path, e.diagnostics, failed=True)], 0, True)
     res = engine.lint_text(text, path, cfg, opts)

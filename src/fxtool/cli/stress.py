@@ -171,7 +171,7 @@ def start_up() -> None:
 
 
 def run(args) -> int:
-    from .common import check_output_path, defines_of, require_extra, usage_error, write_report
+    from .common import check_output_path, defines_of, encoding_of, require_extra, usage_error, write_report
     if args.gl:
         require_extra("gl", "--gl")
     check_output_path(args.report, "--report")
@@ -195,7 +195,7 @@ def run(args) -> int:
         raise usage_error(E_STRESS_OPTION, "--fail-on-outside extends --fail-on KINDS, which is missing")
     spec = load_spec(args.spec) if args.spec else None
     effect = fxtool.load(args.file, defines={**(spec.defines if spec else {}), **defines_of(args)},
-                         include_dirs=args.include_dirs)
+                         include_dirs=args.include_dirs, encoding=encoding_of(args))
     fn = find_entry(effect, args.entry)
     ports = entry_inputs(fn)
     domains = dict(spec.inputs) if spec else default_domains(ports)

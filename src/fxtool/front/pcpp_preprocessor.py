@@ -14,7 +14,8 @@ import re
 from pcpp import Action, OutputDirective, Preprocessor
 from pcpp.parser import LexToken
 
-from ..diagnostics import Diagnostic, FxError, Span, error
+from ..diagnostics import FxError, Span, error
+from .includefs import decode_include, include_text
 from .preprocess_run import INCLUDE_EDGE, QMARK_STANDIN, PreprocessRun, guard_trigraphs, unterminated_comment
 from ..codes import E_COMMENT, E_ERROR_DIRECTIVE, E_INCLUDE_CYCLE, E_INCLUDE_NOT_FOUND, E_PREPROCESSOR
 
@@ -196,7 +197,7 @@ class FxPreprocessor(Preprocessor):
             where = run.pos(self.last_hash, self.lastdirective)  # "Misplaced #endif": point at its '#'
         else:
             where = (src, int(line), run.first_nonblank(src, int(line), getattr(line, "col", 1)), 0, 0)
-        run.diags_raw.append((E_PREPROCESSOR, msg, where))
+        run.diags_raw.append((E_PREPROCESSOR, msg, where, run.chain()))
         self.return_code += 1
 
     def on_directive_handle(self, directive, toks, ifpassthru, precedingtoks):
@@ -309,22 +310,37 @@ class FxPreprocessor(Preprocessor):
             # a file may re-enter itself once (its guard then stops it); a third entry never ends
             first = len(chain) - 2 - chain[-2::-1].index(real)
             names = " -> ".join(run.map.names[run.index[k]] if k in run.index else k for k in chain[first:])
-            run.error(E_INCLUDE_CYCLE, f"include cycle: {names}", *where)
+            run.error(E_INCLUDE_CYCLE, f"include cycle: {names}", *where, notes=run.chain())
             return
         if len(run.stack) >= _MAX_INCLUDE_DEPTH:
-            run.error(E_INCLUDE_CYCLE, f"#include nested more than {_MAX_INCLUDE_DEPTH} levels deep", *where)
+            run.error(E_INCLUDE_CYCLE, f"#include nested more than {_MAX_INCLUDE_DEPTH} levels deep", *where,
+                      notes=run.chain())
             return
         try:
-            data = run.fs.read_text(real)
+            raw = run.fs.read_bytes(real)
         except OSError as e:
-            run.error(E_INCLUDE_NOT_FOUND, f"cannot read include file '{name}': {e.strerror}", *where)
+            run.error(E_INCLUDE_NOT_FOUND, f"cannot read include file '{name}': {e.strerror}", *where,
+                      notes=run.chain())
             return
+        found, failure = [], None  # the include's W0006; its E0004/E0005
+        try:
+            data = decode_include(raw, shown, run.encoding, found)
+        except FxError as e:
+            data, failure = include_text(raw, run.encoding), e.diagnostics[0]
         src = run.add_source(real, shown, data, (os.path.dirname(real), os.path.dirname(shown)))
+        for d in found:
+            run.warns_raw.append((d.code, d.message, (src, d.span.line, d.span.col, 0, 0), run.chain(where)))
+        if failure is not None:
+            run.error(failure.code, failure.message, src, failure.span.line, failure.span.col,
+                      notes=run.chain(where))
+            return
         bad = unterminated_comment(data)
         if bad:
-            run.error(E_COMMENT, "unterminated /* comment", src, bad[0], bad[1], bad[0], bad[1] + 2)
+            run.error(E_COMMENT, "unterminated /* comment", src, bad[0], bad[1], bad[0], bad[1] + 2,
+                      notes=run.chain(where))
             return
         run.stack.append(real)
+        run.sites.append(where)
         edge = copy.copy(hash_tok)
         edge.type = INCLUDE_EDGE
         try:
@@ -333,12 +349,14 @@ class FxPreprocessor(Preprocessor):
             yield edge
         finally:
             run.stack.pop()
+            run.sites.pop()
 
 
-def preprocess_with_pcpp(source, filename, defines, include_dirs, fs=None) -> tuple:
+def preprocess_with_pcpp(source, filename, defines, include_dirs, fs=None, encoding="auto") -> tuple:
     """Run pcpp over `source` with fxtool's include rules: (text, files, pragmas, homes, anchors, line map,
-    warnings), the parts of a front.preprocess.Preprocessed; FxError with every diagnostic."""
-    run = PreprocessRun(source, filename, defines, include_dirs, fs)
+    warnings), the parts of a front.preprocess.Preprocessed; FxError with every diagnostic. Includes are decoded
+    with `encoding` (source.decode_source)."""
+    run = PreprocessRun(source, filename, defines, include_dirs, fs, encoding)
     bad = unterminated_comment(run.source)
     if bad:
         raise error(E_COMMENT, "unterminated /* comment", Span(run.filename, bad[0], bad[1], bad[0], bad[1] + 2))
@@ -357,10 +375,10 @@ def preprocess_with_pcpp(source, filename, defines, include_dirs, fs=None) -> tu
         d = getattr(pp, "last_hash", None)
         where = run.pos(d) if d is not None else (run.main, 1, 1, 0, 0)
         what = f"malformed #{pp.lastdirective.value} directive" if d is not None else "preprocessor failure"
-        run.diags_raw.append((E_PREPROCESSOR, f"{what} (internal error: {type(e).__name__})", where))
+        run.diags_raw.append((E_PREPROCESSOR, f"{what} (internal error: {type(e).__name__})", where, []))
     if run.diags_raw:
-        raise FxError([Diagnostic(code, msg, run.span_of(raw)) for code, msg, raw in run.diags_raw])
+        raise FxError(run.diagnostics(run.diags_raw))
     text, homes, anchors = out
     pragmas = [(run.span_of(raw), t) for raw, t in run.pragmas_raw]
-    warnings = [Diagnostic(code, msg, run.span_of(raw), "warning") for code, msg, raw in run.warns_raw]
+    warnings = run.diagnostics(run.warns_raw, "warning")
     return text, run.files, pragmas, homes, anchors, run.map, warnings

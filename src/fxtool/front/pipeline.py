@@ -32,10 +32,12 @@ def _asm_version(source: str):
 
 
 def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str, str] | None = None,
-                   include_dirs: Sequence[str] | None = None, recover: bool = False, fs=None):
+                   include_dirs: Sequence[str] | None = None, recover: bool = False, fs=None,
+                   encoding: str = "auto", source_warnings: Sequence = ()):
     """The Effect of `source`; FxError on any error. With `recover` (lint mode) syntax and semantic errors are
     lowered past and listed in `effect.errors` (preprocessor errors still raise). `fs` is where includes are
-    read from (front.includefs; the real file system by default)."""
+    read from (front.includefs; the real file system by default), `encoding` how they are decoded;
+    `source_warnings` are the warnings of reading `source` itself (W0006), first in `effect.warnings`."""
     from . import lower, parser, preprocess
     m = _asm_version(source)
     if m:
@@ -44,7 +46,8 @@ def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str
         from ..diagnostics import Span, error
         raise error(E_ASSEMBLY, f"'{m.group()}': this is a shader-assembly file; fxtool reads HLSL only",
                     Span(filename, line, col, line, col + len(m.group())))
-    pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []), fs)
+    pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []), fs, encoding)
+    pre.warnings[:0] = source_warnings
     pre.files.setdefault(filename, source)
     if not recover:
         return lower.lower(parser.parse(pre), pre, filename)
@@ -58,5 +61,8 @@ def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str
     return effect
 
 
-def load(path: str, defines=None, include_dirs=None):
-    return compile_effect(read_source(path), os.fspath(path), defines, include_dirs)
+def load(path: str, defines=None, include_dirs=None, encoding: str = "auto"):
+    """The Effect of the effect file at `path`, read with `encoding` (source.decode_source), its includes too."""
+    warnings: list = []
+    text = read_source(path, encoding, warnings)
+    return compile_effect(text, os.fspath(path), defines, include_dirs, encoding=encoding, source_warnings=warnings)

@@ -5,13 +5,16 @@ import bisect
 import re
 from dataclasses import dataclass, field
 
-from ..diagnostics import Span, error
+from ..diagnostics import Diagnostic, Span, error
 # The preprocessor's diagnostic codes (docs/diagnostics.md) are defined with the run that reports them (pcpp-free,
 # so the fast path imports them too) and stay importable from here.
-from ..codes import E_COMMENT
+from ..codes import E_COMMENT, W_INCLUDE_DIR
 from .preprocess_run import LineMap, unterminated_comment
 
 _DIRECTIVE_LINE = re.compile(r"^[ \t\f\v]*#", re.M)
+# What pcpp changes in a source without directives: a backslash line splice (pcpp's line ends are stripped of
+# trailing white space first) and its predefined macros. Such a source takes pcpp's path.
+_PCPP_ONLY = re.compile(r"\\[ \t\f\v\r]*$|__(?:LINE|FILE|COUNTER|DATE|TIME|PCPP)__", re.M)
 
 
 @dataclass
@@ -26,7 +29,7 @@ class Preprocessed:
     _map: LineMap | None = field(default=None, repr=False)
     _name: str = field(default="", repr=False)
     _text_lines: list | None = field(default=None, repr=False)
-    warnings: list = field(default_factory=list)  # Diagnostics (W0003: an include found only ignoring case)
+    warnings: list = field(default_factory=list)  # Diagnostics: W0003 (include case), W0006 (encoding), W0007
 
     def _where(self, line: int, col: int) -> tuple[str, int, int, int]:
         """(file, line, col, width): width is 1 for a real character, the macro name's length inside an expansion."""
@@ -77,22 +80,34 @@ class Preprocessed:
 
 
 def preprocess(source: str, filename: str = "<string>", defines: dict[str, str] | None = None,
-               include_dirs: list[str] | None = None, fs=None) -> Preprocessed:
+               include_dirs: list[str] | None = None, fs=None, encoding: str = "auto") -> Preprocessed:
     """Preprocess effect source; raise FxError with diagnostics (never print, never leak a traceback).
 
-    `fs` is where included files are read from (front.includefs; the real file system by default)."""
-    if not defines and not _DIRECTIVE_LINE.search(source):
-        # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start). pcpp would
-        # give the same text up to trailing white space, so the same diagnostics and positions, except for its
-        # predefined macros (__LINE__, __FILE__, ...) and backslash line continuations, which are left as they are
-        # here (tests/front/test_preprocess_paths.py).
+    `fs` is where included files are read from (front.includefs; the real file system by default); `encoding`
+    how they are decoded (source.decode_source)."""
+    missing = _missing_include_dirs(include_dirs, fs)
+    if not defines and not _DIRECTIVE_LINE.search(source) and not _PCPP_ONLY.search(source):
+        # Fast path: nothing for a preprocessor to do, so pcpp is not even imported (CLI cold start). pcpp gives
+        # the same text up to trailing white space, so the same diagnostics and positions
+        # (tests/front/test_preprocess_paths.py).
         bad = unterminated_comment(source)
         if bad:
             raise error(E_COMMENT, "unterminated /* comment", Span(filename, bad[0], bad[1], bad[0], bad[1] + 2))
-        return Preprocessed(source, {filename: source}, [], _name=filename)
+        return Preprocessed(source, {filename: source}, [], _name=filename, warnings=missing)
     from .pcpp_preprocessor import preprocess_with_pcpp  # pcpp on first use: the fast path never pays for it
     text, files, pragmas, homes, anchors, line_map, warnings = preprocess_with_pcpp(
-        source, filename, dict(defines or {}), list(include_dirs or []), fs)
+        source, filename, dict(defines or {}), list(include_dirs or []), fs, encoding)
     pre = Preprocessed(text, files, pragmas, homes, anchors, line_map, filename)
-    pre.warnings = warnings
+    pre.warnings = missing + warnings
     return pre
+
+
+def _missing_include_dirs(include_dirs, fs) -> list:
+    """W0007 for each -I folder that does not exist (it is searched as an empty folder)."""
+    if not include_dirs:
+        return []
+    if fs is None:
+        from .includefs import OsFS
+        fs = OsFS()
+    return [Diagnostic(W_INCLUDE_DIR, f"include folder '{d}' does not exist", Span("<command line>", 1, 1),
+                       "warning") for d in include_dirs if not fs.isdir(d)]

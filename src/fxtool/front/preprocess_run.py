@@ -6,22 +6,22 @@ import bisect
 import os
 import re
 
-from ..diagnostics import Span
-from ..codes import E_INCLUDE_NOT_FOUND, E_INCLUDE_OUTSIDE, E_PREPROCESSOR, W_INCLUDE_CASE
+from ..diagnostics import Diagnostic, Span
+from ..codes import E_INCLUDE_NOT_FOUND, E_PREPROCESSOR, W_INCLUDE_CASE
+from .includefs import search_folders
 
-# Include search (documented decision):
-#   #include "x"  -> the including file's folder, then each -I dir;
-#   #include <x>  -> each -I dir, then the including file's folder (fxc's include handler treats both alike,
-#                    so effect libraries use either spelling).
-# A path may never resolve (after `..` and symlinks) outside the main file's folder and the -I dirs;
-# absolute paths are refused. For in-memory source ("<string>") the main folder is the current directory.
-# Backslashes are folder separators; a name that matches a file only ignoring case is used with W0003.
+# Include search (as D3DX and FX Composer resolve includes; includefs.search_folders):
+#   #include "x"  -> the including file's folder, then the root effect's folder, then each -I dir;
+#   #include <x>  -> each -I dir, then the root effect's folder (NVIDIA's headers in include/ write
+#                    `#include <include\\Quad.fxh>`, meant from the root effect's folder).
+# `..` and absolute paths are allowed, as every C and HLSL compiler takes them. For in-memory source ("<string>")
+# the root folder is the current directory. Backslashes are folder separators; a name that matches a file only
+# ignoring case is used with W0003.
 
 # Diagnostic codes of the preprocessor (docs/diagnostics.md); front/pcpp_preprocessor.py reports them too.
 
 # Strings first so a "/*" inside one is not a comment; group 1 is an unterminated block comment.
 _COMMENT_SCAN = re.compile(r'"(?:\\.|[^"\\\n])*"|//[^\n]*|/\*.*?\*/|(/\*)', re.S)
-_WIN_DRIVE = re.compile(r"[A-Za-z]:")
 # HLSL compilers do not replace trigraphs but pcpp does; this same-length stand-in for the second '?' of
 # every "??" keeps them (and every column) intact, and is turned back into '?' on output.
 QMARK_STANDIN = "\uffff"
@@ -65,18 +65,15 @@ def unterminated_comment(text: str):
     return None
 
 
-def _inside(path: str, root: str) -> bool:
-    return path == root or path.startswith(root.rstrip(os.sep) + os.sep)
-
-
 class PreprocessRun:
     """State of one preprocess() call: sources seen, diagnostics, and the output being built."""
 
-    def __init__(self, source, filename, defines, include_dirs, fs=None):
+    def __init__(self, source, filename, defines, include_dirs, fs=None, encoding="auto"):
         if fs is None:
             from .includefs import OsFS
             fs = OsFS()
         self.fs = fs
+        self.encoding = encoding  # of the includes (source.decode_source)
         self.source, self.filename, self.defines = source, filename, defines
         self.map = LineMap()
         self.index: dict[str, int] = {}      # pcpp source key (real path) -> source index
@@ -84,16 +81,17 @@ class PreprocessRun:
         self.dirs: list[tuple[str, str]] = []  # per source: (real folder, folder as shown)
         self.files: dict[str, str] = {}
         self.pragmas_raw: list = []
-        self.diags_raw: list = []            # (code, message, raw position)
+        self.diags_raw: list = []            # (code, message, raw position, [(raw position, note)])
         self.warns_raw: list = []            # warnings, same form
         self.stack: list[str] = []           # real paths of files being included, outermost first
+        self.sites: list = []                # raw position of the #include that entered each stack entry but the first
         if filename.startswith("<"):
             self.main_key, main_dir, main_disp = filename, fs.realpath(os.getcwd()), ""
         else:
             self.main_key = fs.realpath(filename)
             main_dir, main_disp = os.path.dirname(self.main_key), os.path.dirname(filename)
         self.idirs = [(fs.realpath(d), d) for d in include_dirs]
-        self.roots = [main_dir] + [r for r, _ in self.idirs]
+        self.root_dir = (main_dir, main_disp)
         self.main = self.add_source(self.main_key, filename, source, (main_dir, main_disp))
         self.stack.append(self.main_key)
 
@@ -110,8 +108,22 @@ class PreprocessRun:
 
     # -- diagnostics -------------------------------------------------------------------------------
 
-    def error(self, code, message, src, line, col, end_line=0, end_col=0):
-        self.diags_raw.append((code, message, (src, line, col, end_line, end_col)))
+    def error(self, code, message, src, line, col, end_line=0, end_col=0, notes=()):
+        self.diags_raw.append((code, message, (src, line, col, end_line, end_col), list(notes)))
+
+    def chain(self, site=None) -> list:
+        """Notes giving where each file being included was included from, innermost first (`site`: the raw
+        position of an #include being entered, innermost of all)."""
+        out = []
+        for site in ([site] if site is not None else []) + self.sites[::-1]:
+            span = self.span_of(site)
+            out.append((site, f"included from {span.file}:{span.line}"))
+        return out
+
+    def diagnostics(self, raws, severity="error") -> list:
+        """Diagnostics of recorded (code, message, raw position, notes)."""
+        return [Diagnostic(code, msg, self.span_of(raw), severity, [(self.span_of(r), n) for r, n in notes])
+                for code, msg, raw, notes in raws]
 
     def span_of(self, raw) -> Span:
         src, line, col, end_line, end_col = raw
@@ -259,37 +271,28 @@ class PreprocessRun:
             self.error(E_PREPROCESSOR, "empty #include file name" if not rel else "NUL byte in #include file name",
                        *where)
             return None
-        if os.path.isabs(rel) or _WIN_DRIVE.match(rel):
-            self.error(E_INCLUDE_OUTSIDE,
-                       f"include path '{name}' is absolute; only paths inside the include folders are allowed", *where)
-            return None
-        here = self.dirs[self.index.get(includer_key, self.main)]
-        candidates = self.idirs + [here] if angled else [here] + self.idirs
-        escaped = False
-        for real_dir, shown_dir in candidates:
+        if os.path.isabs(rel):
+            folders = [("/", "/")]  # joined with an absolute path, any folder gives the path itself
+        else:
+            here = self.dirs[self.index.get(includer_key, self.main)]
+            folders = search_folders(angled, here, self.root_dir, self.idirs)
+        for real_dir, shown_dir in folders:
             try:
                 real = self.fs.realpath(os.path.join(real_dir, rel))
-                if not any(_inside(real, root) for root in self.roots):
-                    escaped = True  # never even look at it
-                    continue
                 if self.fs.isfile(real):
                     return real, os.path.normpath(os.path.join(shown_dir, rel))
                 fixed = _case_fold_path(self.fs, real_dir, rel)
                 if fixed is not None:
-                    real = self.fs.realpath(os.path.join(real_dir, fixed))
-                    if not any(_inside(real, root) for root in self.roots):
-                        escaped = True
-                        continue
                     # Windows file systems ignore case and effect files rely on it
                     self.warns_raw.append((W_INCLUDE_CASE, f"include '{name}' matches '{fixed}' only when case is "
-                                           "ignored (Windows file systems do; this one does not)", where))
-                    return real, os.path.normpath(os.path.join(shown_dir, fixed))
+                                           "ignored (Windows file systems do; this one does not)", where, []))
+                    return (self.fs.realpath(os.path.join(real_dir, fixed)),
+                            os.path.normpath(os.path.join(shown_dir, fixed)))
             except (OSError, ValueError):  # e.g. a name too long for the file system
                 continue
-        if escaped:
-            self.error(E_INCLUDE_OUTSIDE, f"include path '{name}' resolves outside the include folders", *where)
-        else:
-            self.error(E_INCLUDE_NOT_FOUND, f"cannot find include file '{name}'", *where)
+        searched = "" if os.path.isabs(rel) else \
+            "; searched " + ", ".join(shown or "." for _, shown in folders)
+        self.error(E_INCLUDE_NOT_FOUND, f"cannot find include file '{name}'{searched}", *where, notes=self.chain())
         return None
 
 

@@ -17,7 +17,7 @@ DEFAULT_EXCLUDE = (".git", ".hg", ".svn", "__pycache__", ".venv", "venv", "node_
 EXTENSIONS = (".fx", ".fxh", ".hlsl")
 
 _KEYS = {"select", "ignore", "extend-select", "per-file-ignores", "exclude", "extend-exclude", "spaces",
-         "vector-stems", "extend-vector-stems"}
+         "vector-stems", "extend-vector-stems", "encoding"}
 
 
 @dataclass
@@ -31,6 +31,7 @@ class Config:
     exclude: list = field(default_factory=lambda: list(DEFAULT_EXCLUDE))
     spaces: tuple = DEFAULT_SPACES
     vector_stems: tuple = DEFAULT_STEMS
+    encoding: str = "auto"  # how files are decoded: auto, utf-8 or cp1252 (source.decode_source); --encoding wins
 
     def ignored_for(self, path: str) -> list:
         """Codes ignored for this file by per-file-ignores."""
@@ -152,6 +153,11 @@ def load_config(path: str | None) -> Config:
     if "vector-stems" in t:
         cfg.vector_stems = tuple(s.lower() for s in t["vector-stems"])
     cfg.vector_stems += tuple(s.lower() for s in t.get("extend-vector-stems", []))
+    if "encoding" in t:
+        from ..textcodec import ENCODINGS
+        if t["encoding"] not in ENCODINGS:
+            raise _bad(path, f"'encoding' must be one of {', '.join(ENCODINGS)}")
+        cfg.encoding = t["encoding"]
     return cfg
 
 

@@ -22,6 +22,12 @@ class Options:
     extend_select: list = field(default_factory=list)
     defines: dict = field(default_factory=dict)
     include_dirs: list = field(default_factory=list)
+    encoding: str | None = None  # --encoding; None: the configuration's `encoding`
+
+
+def encoding_for(cfg, opts: Options) -> str:
+    """How a file is decoded: the command line's --encoding, else the configuration's (source.decode_source)."""
+    return opts.encoding or getattr(cfg, "encoding", None) or "auto"
 
 
 @dataclass
@@ -92,9 +98,9 @@ def run_rules(effect, path: str, cfg, codes: set) -> list:
     return out
 
 
-def read_text(path: str) -> str:
+def read_text(path: str, encoding: str = "auto") -> str:
     from ..source import read_source
-    return read_source(path)
+    return read_source(path, encoding)
 
 
 def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
@@ -103,7 +109,7 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     the result failed."""
     codes = enabled_codes(cfg, opts, path)
     try:
-        effect = _load(text, path, opts)
+        effect = _load(text, path, opts, encoding_for(cfg, opts))
     except FxError as e:  # the preprocessor failed, or no declaration parsed: nothing to run the rules on
         return FileResult(path, list(e.diagnostics), text=text)
     except RecursionError:
@@ -119,15 +125,15 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     return FileResult(path, diags, failed=failed, text=text)
 
 
-def _load(text: str, path: str, opts: Options):
+def _load(text: str, path: str, opts: Options, encoding: str = "auto"):
     from .. import loads
-    return loads(text, path, opts.defines, opts.include_dirs, recover=True)
+    return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding)
 
 
-def _errors(text: str, path: str, opts: Options):
+def _errors(text: str, path: str, opts: Options, encoding: str = "auto"):
     """The front end's errors in `text` (sorted (code, message) pairs), or None when it cannot be lowered."""
     try:
-        return sorted((d.code, d.message) for d in _load(text, path, opts).errors)
+        return sorted((d.code, d.message) for d in _load(text, path, opts, encoding).errors)
     except (FxError, RecursionError):
         return None
 
@@ -170,7 +176,7 @@ def suppress(diags: list, text: str, path: str, codes: set) -> list:
 
 def lint_file(path: str, cfg, opts: Options) -> FileResult:
     try:
-        text = read_text(path)
+        text = read_text(path, encoding_for(cfg, opts))
     except FxError as e:
         return FileResult(path, list(e.diagnostics), failed=True)
     return lint_text(text, path, cfg, opts)
@@ -232,8 +238,8 @@ def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> t
         new, n = apply_fixes(text, fixes)
         if n == 0 or new == text:
             break
-        before = _errors(text, path, opts)
-        if before is None or _errors(new, path, opts) != before:
+        before = _errors(text, path, opts, encoding_for(cfg, opts))
+        if before is None or _errors(new, path, opts, encoding_for(cfg, opts)) != before:
             break
         text, total = new, total + n
     return text, total

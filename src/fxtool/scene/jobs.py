@@ -182,7 +182,7 @@ def infer(form: Form, known: list):
 
 def run_form(job: Job, form: Form, fs=None) -> JobResult:
     """Load the effect once under the form's defines, then specialise and emit every selected pass of every task."""
-    from ..front.includefs import decode_include
+    from ..front.includefs import include_text
     from ..front.pipeline import compile_effect
     from ..source import decode_source
     secs = {"parse": 0.0, "specialise": 0.0, "emit": 0.0, "verify": 0.0}
@@ -194,7 +194,7 @@ def run_form(job: Job, form: Form, fs=None) -> JobResult:
         secs["parse"] = time.perf_counter() - t0
         inputs = {job.filename: C.bytes_hash(job.source)}
         for real, data in job.files.items():
-            inputs.setdefault(job.shown.get(real, real), C.text_hash(decode_include(data)))
+            inputs.setdefault(job.shown.get(real, real), C.text_hash(include_text(data)))
         # Where an include is missing the inputs are not known: such a failure is never replayed from cache.
         return JobResult(inputs, [], list(e.diagnostics), [], secs, loaded=False, cacheable=job.includes_found)
     secs["parse"] = time.perf_counter() - t0

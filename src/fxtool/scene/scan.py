@@ -11,7 +11,7 @@ import os
 import re
 from dataclasses import dataclass, field
 
-from ..front.includefs import read_text
+from ..front.includefs import read_text, search_folders
 
 COMMENT_OR_STRING = re.compile(r'//[^\n]*|/\*.*?(?:\*/|\Z)|"(?:\\.|[^"\\\n])*"', re.S)
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?(?:\*/|\Z)", re.S)
@@ -43,8 +43,11 @@ def _read(path: str):
 
 
 def scan(path: str, include_dirs: list) -> Scan:
-    """Scan `path` and, transitively, every include that resolves (as the front end resolves it)."""
+    """Scan `path` and, transitively, every include that resolves (as the front end resolves it:
+    front.includefs.search_folders, from the real folders)."""
     s = Scan()
+    root = (os.path.dirname(os.path.realpath(path)),) * 2
+    idirs = [(os.path.realpath(d),) * 2 for d in include_dirs]
     todo = [os.path.abspath(path)]
     seen = set()
     while todo:
@@ -65,9 +68,8 @@ def scan(path: str, include_dirs: list) -> Scan:
                 s.everything = s.missing = True  # #include MACRO: the file depends on the defines
                 continue
             name = (quoted if quoted is not None else angled).replace("\\", "/")
-            here = os.path.dirname(p)
-            dirs = (list(include_dirs) + [here]) if angled is not None else [here] + list(include_dirs)
-            for d in dirs:
+            here = (os.path.dirname(os.path.realpath(p)),) * 2
+            for d, _ in search_folders(angled is not None, here, root, idirs):
                 cand = os.path.normpath(os.path.join(d, name))
                 if os.path.isfile(cand):
                     todo.append(cand)
