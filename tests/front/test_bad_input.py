@@ -35,14 +35,23 @@ def expect_clean_failure(path, code, line=None, col=None):
 def test_invalid_utf8(tmp_path):
     p = tmp_path / "bad.fx"
     p.write_bytes(b"float a;\nfloat b\xff\xfe = 1;\n")
-    err = expect_clean_failure(p, "E0004", 2, 8)
-    assert "invalid UTF-8 (byte 0xff)" in err
+    r = run_cli("reflect", "--encoding", "utf-8", str(p))
+    err = r.stderr.decode("utf-8")
+    assert r.returncode == 2 and err.startswith(f"{p}:2:8: error[E0004]: invalid UTF-8 (byte 0xff)"), err
+    # by default the file is Windows-1252 (W0006), and the lexer meets the character it decodes to
+    err = expect_clean_failure(p, "E0002", 2, 8)
+    assert "unexpected character '\u00ff'" in err and "float b\u00ff\u00fe = 1;" in err
 
 
 def test_nul_byte(tmp_path):
     p = tmp_path / "nul.fx"
     p.write_bytes(b"float a;\nfl\x00oat b;\n")
-    expect_clean_failure(p, "E0005", 2, 3)
+    err = expect_clean_failure(p, "E0005", 2, 3)
+    assert "\x00" not in err and "fl\\x00oat b;" in err  # the source line, the NUL escaped
+    p.write_bytes(b"float a\xff;\nfl\x00oat b;\n")  # NUL wins over bytes that are not UTF-8, in every encoding
+    for encoding in ("auto", "utf-8", "cp1252"):
+        r = run_cli("reflect", "--encoding", encoding, str(p))
+        assert r.returncode == 2 and r.stderr.startswith(f"{p}:2:3: error[E0005]".encode()), r.stderr
 
 
 def test_binary_garbage(tmp_path):
@@ -50,6 +59,8 @@ def test_binary_garbage(tmp_path):
     p.write_bytes(bytes(range(1, 256)) * 20)
     r = run_cli("reflect", str(p))
     assert r.returncode == 2 and b"Traceback" not in r.stderr and b"error[E" in r.stderr
+    # no raw control character reaches the terminal (new lines and tabs apart)
+    assert not any(c < 0x20 and c not in (0x09, 0x0A) for c in r.stderr), r.stderr
 
 
 def test_unterminated_comment_and_string(tmp_path):
@@ -86,14 +97,14 @@ def test_missing_include_and_cycle(tmp_path):
     assert err.startswith(f"{p}:2:") and "nope.fxh" in err
 
 
-def test_include_outside_search_dirs_is_refused(tmp_path):
-    (tmp_path / "secret.fxh").write_text("float secret;\n")
+def test_include_from_the_parent_folder(tmp_path):
+    (tmp_path / "common.fxh").write_text("float common;\n")
     d = tmp_path / "proj"
     d.mkdir()
     p = d / "main.fx"
-    p.write_text('#include "../secret.fxh"\n')
+    p.write_text('#include "../common.fxh"\n')
     r = run_cli("reflect", str(p))
-    assert r.returncode == 2 and b"Traceback" not in r.stderr
+    assert r.returncode == 0 and b"common" in r.stdout, r.stderr
 
 
 def test_missing_file_and_directory(tmp_path):

@@ -1,5 +1,4 @@
 """Tests for fxtool.front.preprocess: directives, includes, diagnostics and the position mapping."""
-import builtins
 import os
 import subprocess
 import sys
@@ -253,15 +252,63 @@ def test_pragmas_are_collected_and_removed(tmp_path):
 def test_missing_include_diagnostic(tmp_path):
     main = str(tmp_path / "m.fx")
     (d,) = diag('float a;\n\n   #include "lights.fxh"\n', main)
-    assert (d.code, d.message) == ("E0102", "cannot find include file 'lights.fxh'")
+    assert (d.code, d.message) == ("E0102", f"cannot find include file 'lights.fxh'; searched {tmp_path}")
     assert (d.span.file, d.span.line, d.span.col) == (main, 3, 4)
+    assert d.notes == []  # the root effect includes it: no chain
 
 
 def test_missing_include_inside_included_file(tmp_path):
-    write(tmp_path / "a.fxh", 'float a;\n#include <gone.fxh>\n')
-    (d,) = diag('#include "a.fxh"\n', str(tmp_path / "m.fx"), include_dirs=[str(tmp_path)])
-    assert (d.code, d.message) == ("E0102", "cannot find include file 'gone.fxh'")
-    assert (d.span.file, d.span.line, d.span.col) == (str(tmp_path / "a.fxh"), 2, 1)
+    write(tmp_path / "inc" / "a.fxh", 'float a;\n#include "b.fxh"\n')
+    write(tmp_path / "inc" / "b.fxh", 'float b;\n\n#include <gone.fxh>\n')
+    lib = str(tmp_path / "lib")
+    os.mkdir(lib)
+    main = str(tmp_path / "m.fx")
+    (d,) = diag('float m;\n#include "inc/a.fxh"\n', main, include_dirs=[lib])
+    # <x>: the -I folders, then the root effect's folder; the chain of includes as notes, innermost first
+    assert (d.code, d.message) == ("E0102", f"cannot find include file 'gone.fxh'; searched {lib}, {tmp_path}")
+    b, a = str(tmp_path / "inc" / "b.fxh"), str(tmp_path / "inc" / "a.fxh")
+    assert (d.span.file, d.span.line, d.span.col) == (b, 3, 1)
+    assert [(n.file, n.line, text) for n, text in d.notes] == [(a, 2, f"included from {a}:2"),
+                                                               (main, 2, f"included from {main}:2")]
+    (d,) = diag('#include "inc/a.fxh"\n', main)
+    assert d.message == f"cannot find include file 'gone.fxh'; searched {tmp_path}"
+
+
+def test_quoted_include_falls_back_to_the_root_effects_folder(tmp_path):
+    # NVIDIA's headers in include/ write `#include "include\\Quad.fxh"` and `<include\\Quad.fxh>`, meant from the
+    # folder of the effect that includes them (as D3DX and FX Composer resolve them)
+    write(tmp_path / "include" / "Quad.fxh", "float quad;\n")
+    write(tmp_path / "include" / "blur.fxh", '#include <include\\Quad.fxh>\n#include "include\\Quad.fxh"\n'
+          "float blur;\n")
+    main = str(tmp_path / "m.fx")
+    pre = preprocess('#include "include\\blur.fxh"\nfloat m;\n', main)
+    assert code_lines(pre) == ["float quad;", "float quad;", "float blur;", "float m;"]
+    assert pre.locate(*find(pre, "quad"))[0] == os.path.join(tmp_path, "include", "Quad.fxh")
+    # "x" from the including file's folder first: include/Quad.fxh names include/include/Quad.fxh there (absent)
+    write(tmp_path / "include" / "include" / "Quad.fxh", "float nested_quad;\n")
+    pre = preprocess('#include "include\\blur.fxh"\n', main)
+    assert code_lines(pre) == ["float quad;", "float nested_quad;", "float blur;"]
+
+
+def test_parent_folders_and_absolute_paths_are_allowed(tmp_path):
+    common = write(tmp_path / "common" / "x.fxh", "float common_x;\n")
+    main = str(tmp_path / "proj" / "fx" / "m.fx")
+    for spelling in ('"../../common/x.fxh"', "<..\\..\\common\\x.fxh>", f'"{common}"',
+                     '"sub/../../../common/x.fxh"'):
+        pre = preprocess(f"float a;\n#include {spelling}\n", main)
+        assert code_lines(pre) == ["float a;", "float common_x;"], spelling
+        assert os.path.normpath(pre.locate(*find(pre, "common_x"))[0]) == str(common), spelling
+    (d,) = diag('#include "/no/such/folder/x.fxh"\n', main)
+    assert (d.code, d.message) == ("E0102", "cannot find include file '/no/such/folder/x.fxh'")
+
+
+def test_missing_include_folder_is_a_warning(tmp_path):
+    gone = str(tmp_path / "gone")
+    write(tmp_path / "lib" / "x.fxh", "float x;\n")
+    for source in ('#include "x.fxh"\n', "float y;\n"):  # pcpp's path and the fast path
+        pre = preprocess(source, str(tmp_path / "m.fx"), include_dirs=[gone, str(tmp_path / "lib")])
+        assert [(w.code, w.message, w.span.file) for w in pre.warnings] == [
+            ("W0007", f"include folder '{gone}' does not exist", "<command line>")], source
 
 
 def test_include_search_order(tmp_path):
@@ -273,7 +320,7 @@ def test_include_search_order(tmp_path):
     pre = preprocess('#include "x.fxh"\n#include <x.fxh>\n#include "only_lib.fxh"\n', main, include_dirs=[lib])
     assert code_lines(pre) == ["float from_here;", "float from_lib;", "float only_lib;"]
     assert pre.locate(*find(pre, "only_lib"))[0] == os.path.join(lib, "only_lib.fxh")
-    # <x> falls back to the including folder when no -I dir has it
+    # <x> falls back to the root effect's folder when no -I dir has it
     assert code_lines(preprocess("#include <x.fxh>\n", main)) == ["float from_here;"]
 
 
@@ -285,22 +332,7 @@ def test_include_through_macro_and_nested_relative(tmp_path):
     assert pre.locate(*find(pre, "shared"))[0] == str(tmp_path / "common.fxh")
 
 
-def test_include_escaping_the_folders_is_refused_and_never_read(tmp_path, monkeypatch):
-    proj = tmp_path / "proj"
-    secret = write(tmp_path / "secret.fxh", "float secret;\n")
-    opened = []
-    real_open = builtins.open
-    monkeypatch.setattr(builtins, "open", lambda f, *a, **k: (opened.append(os.fspath(f)), real_open(f, *a, **k))[1])
-    main = str(proj / "m.fx")
-    for spelling in ('"../secret.fxh"', '"../../../../../../etc/passwd"', "<../secret.fxh>",
-                     f'"{secret}"', '"sub/../../secret.fxh"'):
-        (d,) = diag(f"float a;\n#include {spelling}\n", main, include_dirs=[str(proj)])
-        assert d.code == "E0105", spelling
-        assert (d.span.file, d.span.line, d.span.col) == (main, 2, 1)
-    assert not any("secret" in f or "passwd" in f for f in opened)
-
-
-def test_symlink_out_of_the_folders_is_refused(tmp_path):
+def test_symlinked_folder_is_followed(tmp_path):
     write(tmp_path / "outside" / "x.fxh", "float x;\n")
     proj = tmp_path / "proj"
     proj.mkdir()
@@ -308,8 +340,8 @@ def test_symlink_out_of_the_folders_is_refused(tmp_path):
         os.symlink(tmp_path / "outside", proj / "link")
     except OSError:
         pytest.skip("no symlinks here")
-    (d,) = diag('#include "link/x.fxh"\n', str(proj / "m.fx"))
-    assert d.code == "E0105"
+    pre = preprocess('#include "link/x.fxh"\n', str(proj / "m.fx"))
+    assert code_lines(pre) == ["float x;"]
 
 
 def test_include_cycle_is_an_error_not_a_hang(tmp_path):
@@ -320,6 +352,10 @@ def test_include_cycle_is_an_error_not_a_hang(tmp_path):
     a, b = str(tmp_path / "a.fxh"), str(tmp_path / "b.fxh")
     assert d.message == f"include cycle: {a} -> {b} -> {a}"
     assert (d.span.file, d.span.line, d.span.col) == (b, 2, 3)
+    main = str(tmp_path / "m.fx")
+    # the chain, innermost first: a file re-enters itself once before the cycle is called one
+    assert [text for _, text in d.notes] == [f"included from {a}:2", f"included from {b}:2", f"included from {a}:2",
+                                             f"included from {main}:1"]
 
 
 def test_file_including_itself(tmp_path):

@@ -9,14 +9,14 @@ from fxtool.diagnostics import FxError
 from fxtool.front import pipeline
 from fxtool.front import preprocess as preprocess_module
 from fxtool.proc.reflect import effect_to_dict
-from helpers import CORPUS, SRC, all_samples
+from helpers import CORPUS, REPO, SRC, all_samples
 
 FRONT = SRC / "fxtool" / "front"
 PREPROCESSOR_MODULES = ("preprocess", "preprocess_run", "pcpp_preprocessor")
 
 # Sources without directives: errors at the start, the end, after trailing white space and tabs, with no final
 # newline, in a comment or a string; and what pcpp does change without a directive (its predefined macros, a
-# backslash line continuation), where the fast path gives another result (KNOWN_DIFFERENCES).
+# backslash line splice), which sends a source to pcpp's path (PCPP_CASES).
 CASES = {
     "syntax error": "float4 x = float4(1, 2, 3, 4) }\n",
     "trailing white space": "float a;   \n\tfloat b = ;  \n",
@@ -31,12 +31,14 @@ CASES = {
     "__LINE__": "float a = __LINE__;\nfloat b = c;\n",
     "__FILE__ in a comment": "// __FILE__\nfloat b = c;\n",
     "line continuation": "float a = 1 + \\\n 2;\nfloat b = c;\n",
+    "line splice with trailing blanks in a pass": ("float4 f() : COLOR { return 1; }\ntechnique t { pass p {\n"
+                                                   "  PixelShader = \\  \n compile ps_2_0 f();\n} }\nfloat b = c;\n"),
+    "__COUNTER__": "float a = __COUNTER__;\nfloat b = c;\n",
 }
-# The fast path leaves __LINE__ and a line continuation as they are (an undeclared identifier, a syntax error at the
-# backslash), where pcpp's path expands and joins them, as it does in any file with a directive: so NVIDIA's
-# NebulaLight.fx (a `\` continuation in a pass, no directive) fails with E0002. Kept as it is (no behaviour change in
-# this refactoring); sending such sources to pcpp would make these pass.
-KNOWN_DIFFERENCES = {"__LINE__", "line continuation"}
+# pcpp expands its predefined macros and joins line splices, as it does in any file with a directive (NVIDIA's
+# NebulaLight.fx has a `\` splice in a pass and no directive): such sources take pcpp's path.
+PCPP_CASES = {"__LINE__", "__FILE__ in a comment", "line continuation", "line splice with trailing blanks in a pass",
+              "__COUNTER__"}
 
 
 def _outcome(source: str, filename: str):
@@ -78,15 +80,29 @@ def test_directive_free_effects_skip_pcpp_with_what_pcpp_gives(monkeypatch):
         assert outcome == pcpp_outcome, f
 
 
-@pytest.mark.parametrize("name", [pytest.param(name, marks=pytest.mark.xfail(
-    strict=True, reason="the fast path does not expand pcpp's predefined macros or join continuations"))
-    if name in KNOWN_DIFFERENCES else name for name in sorted(CASES)])
+@pytest.mark.parametrize("name", sorted(CASES))
 def test_error_positions_are_those_of_pcpps_path(monkeypatch, name):
     fast, outcome = _outcome(CASES[name], "a.fx")
     slow, pcpp_outcome = _through_pcpp(monkeypatch, CASES[name], "a.fx")
     assert outcome[1], "each case reports a diagnostic"
-    assert fast in (True, None) and slow in (False, None)  # None: the preprocessor itself reported it
+    if name in PCPP_CASES:
+        assert fast is False  # the preprocessor sent it to pcpp
+    else:
+        assert fast in (True, None)  # None: the preprocessor itself reported it
+    assert slow in (False, None)
     assert outcome == pcpp_outcome
+
+
+def test_line_splices_and_predefined_macros_are_expanded():
+    # the only diagnostic of each is the undeclared `c` on its last line: the splice joined, __LINE__ a number
+    for name in ("__LINE__", "line continuation", "line splice with trailing blanks in a pass"):
+        fast, (kind, diags, *_) = _outcome(CASES[name], "a.fx")
+        assert kind == "effect" and [(d[0], d[2].line) for d in diags] == [("E0200", CASES[name].count("\n"))], name
+
+
+def test_nvidia_nebula_light_with_a_splice_in_a_pass_loads():
+    effect = pipeline.load(str(REPO / "tests" / "corpus" / "nvidia" / "NebulaLight.fx"))
+    assert effect.techniques and all(p.pixel_shader is not None for t in effect.techniques for p in t.passes)
 
 
 def _imports(module: str):

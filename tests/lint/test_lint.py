@@ -504,5 +504,7 @@ def test_standard_input_as_editors_use_it(tmp_path):
     assert "float4x4 object_to_clip : WORLDVIEWPROJECTION;" in code and "wvp" not in code
     assert rc == 1 and " N001 " in err
     # bad input: located diagnostic, exit 2
-    rc, out, err = _lint_stdin(b"float x\xff;")
+    rc, out, err = _lint_stdin(b"float x\xff;", "--encoding", "utf-8")
     assert rc == 2 and "<stdin>:1:8: E0004" in out
+    rc, out, err = _lint_stdin(b"float x\xff;")  # Windows-1252 by default: the character is a finding
+    assert rc == 1 and "<stdin>:1:8: E0002" in out

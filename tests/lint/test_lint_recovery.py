@@ -143,5 +143,8 @@ def test_preprocessor_errors_are_findings_and_unreadable_files_exit_2(tmp_path):
     rc, out, _ = run_cli("lint", "--output-format", "concise", str(tmp_path / "inc.fx"))
     assert rc == 1 and " E01" in out
     (tmp_path / "bad.fx").write_bytes(b"float x\xff;")
-    rc, out, _ = run_cli("lint", "--output-format", "concise", str(tmp_path / "bad.fx"))
+    rc, out, _ = run_cli("lint", "--output-format", "concise", "--encoding", "utf-8", str(tmp_path / "bad.fx"))
     assert rc == 2 and "E0004" in out
+    (tmp_path / "bin.fx").write_bytes(b"float x\x00;")
+    rc, out, _ = run_cli("lint", "--output-format", "concise", str(tmp_path / "bin.fx"))
+    assert rc == 2 and "E0005" in out

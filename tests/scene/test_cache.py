@@ -316,3 +316,25 @@ def test_a_failure_from_a_missing_include_is_not_replayed_once_the_file_exists(t
     (tmp_path / "inc" / "late.fxh").write_text("// now here\n")
     status, rep = run(tmp_path)
     assert status == 0 and rep["counts"]["emitted"] == 2
+
+
+def test_includes_resolved_from_the_root_effects_folder_are_tracked(tmp_path):
+    # NVIDIA's layout: fx/e.fx includes fx/include/a.fxh, which includes <include\\b.fxh>, meant from fx/ (the root
+    # effect's folder), and b.fxh is Windows-1252: the scan packs it, the cache keys and the depfile name it
+    (tmp_path / "fx" / "include").mkdir(parents=True)
+    (tmp_path / "inc").mkdir()
+    (tmp_path / "inc" / "lib.fxh").write_text(HEADER)
+    (tmp_path / "fx" / "e.fx").write_text('#include "include\\\\a.fxh"\n' + EFFECT)
+    (tmp_path / "fx" / "include" / "a.fxh").write_text("#include <include\\\\b.fxh>\n")
+    b = tmp_path / "fx" / "include" / "b.fxh"
+    b.write_bytes(b"// \xd7 Windows-1252\nfloat3 shade_c(float3 c) { return c * 0.5; }\n")
+    (tmp_path / "scene.toml").write_text(MANIFEST.format(defines="{}", uniforms="{ g_Steps = 1 }"))
+    dep = tmp_path / "scene.d"
+    status, rep = run(tmp_path, "--depfile", str(dep))
+    assert status == 0 and rep["counts"]["emitted"] == 2, rep["diagnostics"]
+    assert str(b) in dep.read_text() and str(tmp_path / "fx" / "include" / "a.fxh") in dep.read_text()
+    status, again = run(tmp_path)
+    assert again["cache"]["jobs_run"] == 0
+    b.write_bytes(b"// \xd7 Windows-1252\n#define tint tint_b\n")  # an edit that reaches the passes: rebuilt
+    status, edited = run(tmp_path)
+    assert status == 0 and edited["cache"]["jobs_run"] == 1 and edited["counts"]["emitted"] == 2
