@@ -238,9 +238,9 @@ class _Overlay:
     def __getattr__(self, name):
         return getattr(self.os, name)
 
-    def read_text(self, path: str) -> str:
+    def read_bytes(self, path: str) -> bytes:
         real = self.os.realpath(path)
-        return self.texts[real] if real in self.texts else self.os.read_text(path)
+        return self.texts[real].encode("utf-8", "surrogatepass") if real in self.texts else self.os.read_bytes(path)
 
 
 _TEXTS = {}

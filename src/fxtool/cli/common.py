@@ -42,8 +42,8 @@ def add_source_arguments(p: argparse.ArgumentParser, encoding_default: str | Non
                    help="add an include directory")
     p.add_argument("--encoding", choices=ENCODINGS, default=encoding_default,
                    help="how effect files and their includes are decoded: auto (UTF-8, else Windows-1252 with "
-                        "W0006, as fxc reads them on Windows), utf-8 (anything else is E0004) or cp1252 "
-                        "(default: auto)")
+                        "W0006, as fxc reads them on Windows), utf-8 (anything else is E0004) or cp1252 (default: "
+                        + ("auto)" if encoding_default else "the lint configuration's `encoding`, else auto)"))
 
 
 def add_output_format(p: argparse.ArgumentParser, choices=("text", "json"), default: str = "text") -> None:
