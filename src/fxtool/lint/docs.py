@@ -81,6 +81,7 @@ per-file-ignores = { "legacy/*.fx" = ["N"] }
 exclude = ["vendor/", "*.gen.fx"]          # gitignore-style, relative to the config file
 spaces = ["object", "world", "view", "clip", "tangent", "screen", "texture"]
 extend-vector-stems = ["ray"]              # or vector-stems = [...] to replace the default stems
+encoding = "auto"                          # or "utf-8", "cp1252" (--encoding wins)
 ```
 
 ## Suppression
