@@ -123,3 +123,14 @@ def test_nvidia_header_in_windows_1252():
     effect = fxtool.load(NVIDIA / "Nightfall.fx")
     ws = [(w.code, w.span.file, w.span.line, w.span.col) for w in effect.warnings if w.code == "W0006"]
     assert ws == [("W0006", str(NVIDIA / "include" / "nvInverse.fxh"), 121, 27)]
+
+
+@pytest.mark.parametrize("command", ["lint", "reflect", "glsl", "numpy", "render", "bench", "stress"])
+def test_every_command_that_reads_effects_takes_encoding(command):
+    import argparse
+    import importlib
+    p = argparse.ArgumentParser()
+    importlib.import_module(f"fxtool.cli.{command}").add_arguments(p)
+    (action,) = [a for a in p._actions if "--encoding" in a.option_strings]
+    assert tuple(action.choices) == ("auto", "utf-8", "cp1252")
+    assert action.default == (None if command == "lint" else "auto")  # lint: the configuration's, else auto
