@@ -44,10 +44,10 @@ def _read(path: str):
 
 def scan(path: str, include_dirs: list) -> Scan:
     """Scan `path` and, transitively, every include that resolves (as the front end resolves it:
-    front.includefs.search_folders, from the real folders)."""
+    front.includefs.search_folders, looking in real folders and naming files by the folders as given)."""
     s = Scan()
-    root = (os.path.dirname(os.path.realpath(path)),) * 2
-    idirs = [(os.path.realpath(d),) * 2 for d in include_dirs]
+    root = (os.path.dirname(os.path.realpath(path)), os.path.dirname(os.path.abspath(path)))
+    idirs = [(os.path.realpath(d), d) for d in include_dirs]
     todo = [os.path.abspath(path)]
     seen = set()
     while todo:
@@ -68,11 +68,10 @@ def scan(path: str, include_dirs: list) -> Scan:
                 s.everything = s.missing = True  # #include MACRO: the file depends on the defines
                 continue
             name = (quoted if quoted is not None else angled).replace("\\", "/")
-            here = (os.path.dirname(os.path.realpath(p)),) * 2
-            for d, _ in search_folders(angled is not None, here, root, idirs):
-                cand = os.path.normpath(os.path.join(d, name))
-                if os.path.isfile(cand):
-                    todo.append(cand)
+            here = (os.path.dirname(os.path.realpath(p)), os.path.dirname(p))
+            for real_dir, shown_dir in search_folders(angled is not None, here, root, idirs):
+                if os.path.isfile(os.path.join(real_dir, name)):
+                    todo.append(os.path.normpath(os.path.join(shown_dir, name)))
                     break
             else:
                 s.missing = True
