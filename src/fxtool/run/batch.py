@@ -71,7 +71,10 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
                 if g.init is not None:
                     b.optional.add(g.name)
     for p, arg in face.uniforms:
-        if arg is None:
+        if arg is None and isinstance(p.type, SamplerType):  # an unbound sampler parameter reads its own texture
+            shape = _TEXTURE_SHAPE.get(sampler_dim(p, reached.functions), (4, 4))
+            b.textures[p.name] = rng.uniform(0.0, 1.0, shape + (4,)).astype(np.float32)
+        elif arg is None:
             b.uniforms[p.name] = _value(p.type, rng)
             if p.init is not None:
                 b.optional.add(p.name)

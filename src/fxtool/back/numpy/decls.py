@@ -133,7 +133,8 @@ class ModuleDecls:
         return f"_rt.missing_uniform({g.name!r})"
 
     def sampler_binding(self, g):
-        """A sampler's value: (texture, sampler state, dimension)."""
+        """A sampler's value: (texture, sampler state, dimension). `g` is a sampler global or an entry's
+        `uniform sampler` parameter (no states: D3D9's defaults)."""
         tex_name = g.texture.name if g.texture is not None else None
         states = {}
         for s in g.states:

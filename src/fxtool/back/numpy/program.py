@@ -11,8 +11,7 @@ from __future__ import annotations
 import re
 
 from ...diagnostics import error
-from ...ir import nodes as N
-from ...ir.types import NumericType, StructType
+from ...ir.types import NumericType, SamplerType, StructType
 from ...proc.constfold import const_value
 from ...proc.interface import interface
 from ...proc.namer import Namer
@@ -50,11 +49,9 @@ class NumpyGenerator(ModuleDecls):
         self.interface = interface(entry_fn, stage, binding_args or (), require=E_ENTRY)
         self.dtype = dtype
         self.nan_checks = nan_checks
-        self.reach = reach(effect, [entry_fn])
-        for a in binding_args or ():  # a pass's compile arguments may name uniforms the entry never reads
-            for n in N.walk(a):
-                if isinstance(n, N.VarRef) and n.var.kind == "global" and n.var not in self.reach.globals:
-                    self.reach.globals.append(n.var)
+        # a pass's compile arguments are roots too: the globals they read (and those their initializers read)
+        # and the functions they call are bound where the entry is, in declaration order
+        self.reach = reach(effect, [entry_fn], binding_args or ())
         self.constant_lines = []  # module-level constants (`const`)
         self.constants = {}  # code -> name
         self.namer = Namer("numpy")  # globals, functions, structs; each function writer has a child scope
@@ -155,6 +152,9 @@ class NumpyGenerator(ModuleDecls):
                 code = writer.expr_value(bound)
                 writer.flush_into(lines, ind)
                 lines.append(f"{ind}{name} = {code}")
+                continue
+            if isinstance(p.type, SamplerType):  # no pass binds it: the texture given for the parameter's name
+                lines.append(f"{ind}{name} = {self.sampler_binding(p)}")
                 continue
             default = (f"_rt.convert_static({writer.expr_value(p.init)}, {d}, {p.name!r})" if p.init is not None
                        else f"_rt.missing_uniform({p.name!r})")
