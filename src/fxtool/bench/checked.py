@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from ..back.numpy import compile_entry
-from .runners import fill_values
+from .runners import fill_values, lane_count
 from ..ir import nodes as N
 
 
@@ -39,7 +39,7 @@ def probe_factory(effect, entry: str, dtype: str, ports):
     fill_uniforms, textures = fill_values(effect, entry)
 
     def probe(inputs, uniforms):
-        n = len(next(iter(inputs.values())))
+        n = lane_count(inputs)
         ins = {k: np.ascontiguousarray(v, dtype=dtype) for k, v in inputs.items()}
         for p in ports:
             ins.setdefault(p.semantic, np.zeros((n, p.size), dtype))

@@ -6,7 +6,7 @@ import re
 import time
 
 from ..diagnostics import FxError, Span, error
-from .runners import Runner
+from .runners import Runner, lane_count
 from ..codes import E_GL_RUN
 
 _VS = """#version 330
@@ -106,7 +106,7 @@ class GLRunner(Runner):
             if tname not in self.program:
                 continue
             a = inputs.get(v["semantic"])
-            lanes = len(next(iter(inputs.values())))
+            lanes = lane_count(inputs)
             if a is None:
                 a = np.zeros((lanes, 4), np.float32)
             a = np.asarray(a, np.float32).reshape(lanes, -1)
@@ -125,7 +125,7 @@ class GLRunner(Runner):
 
     def evaluate(self, inputs, uniforms):
         import numpy as np
-        n = len(next(iter(inputs.values())))
+        n = lane_count(inputs)
         w = min(max(n, 1), self.size)
         h = -(-n // w)
         fbo, tex = self._fbo(w, h)

@@ -36,6 +36,14 @@ def fill_values(effect, entry: str) -> tuple:
     return {k: v for k, v in batch.uniforms.items() if k not in batch.optional}, batch.textures
 
 
+def lane_count(inputs: dict) -> int:
+    """Lanes in a batch (semantic -> (N, k) array): N of its inputs; 1 for an entry without varying inputs,
+    whose one value is every lane's value."""
+    for v in inputs.values():
+        return len(v)
+    return 1
+
+
 class Runner:
     """evaluate(inputs, uniforms) -> (N, c) float array of the chosen output; time(batches, runs) -> (seconds per
     run, lanes per run). `inputs` maps semantics to (N, k) arrays, `uniforms` names to arrays."""
@@ -47,7 +55,7 @@ class Runner:
 
     def time(self, batches: list, runs: int):
         """batches: list of (inputs, uniforms); every run evaluates all of them."""
-        times, lanes = [], sum(len(next(iter(b[0].values()))) for b in batches)
+        times, lanes = [], sum(lane_count(b[0]) for b in batches)
         for _ in range(runs):
             t0 = time.perf_counter()
             for inputs, uniforms in batches:
@@ -101,7 +109,7 @@ class NumpyRunner(Runner):
 
     def _inputs(self, inputs):
         import numpy as np
-        n = len(next(iter(inputs.values()))) if inputs else 1
+        n = lane_count(inputs)
         out = {k: np.ascontiguousarray(v, dtype=self.dtype) for k, v in inputs.items()}
         for p in self.ports:  # semantics without a domain (POSITION read by a PS): zeros
             if p.semantic not in out:
@@ -124,7 +132,7 @@ class NumpyRunner(Runner):
     def time(self, batches, runs):
         prepared = [(self._inputs(i), self._uniforms(u)) for i, u in batches]
         import numpy as np
-        times, lanes = [], sum(len(next(iter(b[0].values()))) for b in prepared)
+        times, lanes = [], sum(lane_count(b[0]) for b in prepared)
         for _ in range(runs):
             t0 = time.perf_counter()
             with np.errstate(all="ignore"):
