@@ -61,13 +61,14 @@ NORMALS = (("z", (0.0, 0.0, 1.0)), ("tilted", (0.3, -0.5, 0.8124)), ("diagonal",
 def adversarial_inputs(domains: dict, sizes: dict, rng, max_lanes: int = 20000):
     """Float32 input lanes covering the special cases of every domain, with a label per lane.
     Returns (inputs: semantic -> float32 (N, k), labels: list[str])."""
-    import itertools
 
     import numpy as np
     sems = order(domains)
     normals = [s for s in sems if domains[s].kind == "unit"]
     hemis = {s: domains[s].of for s in sems if domains[s].kind == "hemisphere"}
-    lanes: list = []  # list of (label, {sem: value})
+    # Lanes are listed as groups (count, lane(i) -> (label, {sem: value})) and only the ones kept are built:
+    # the direction cases of k hemispheres over one normal are 16^k combinations (3.1 million for five).
+    groups: list = []
 
     def other_values(fixed: dict):
         """Values for semantics that are neither the current normal nor its hemispheres."""
@@ -82,31 +83,35 @@ def adversarial_inputs(domains: dict, sizes: dict, rng, max_lanes: int = 20000):
                 out[s] = _f32(np.array([0.0, 0.0, 1.0])[: sizes.get(s, 3)])
         return out
 
+    def product_group(nsem, nlabel, nvec, deps, cases):
+        """The lanes of one normal value against every combination of `cases` for its hemispheres `deps`, in
+        itertools.product order (the last hemisphere varies fastest)."""
+        def lane(i):
+            combo = []
+            for _ in deps:
+                i, digit = divmod(i, len(cases))
+                combo.append(cases[digit])
+            combo.reverse()
+            vals = {nsem: nvec}
+            vals.update({s: c[1] for s, c in zip(deps, combo)})
+            label = ", ".join([f"{nsem}={nlabel}"] + [f"{s}={c[0]}" for s, c in zip(deps, combo)])
+            vals.update(other_values(vals))
+            return label, vals
+        groups.append((len(cases) ** len(deps), lane))
+
     for nsem in normals or [None]:
         deps = [s for s, of in hemis.items() if of == nsem]
         if nsem is None:
             break
         for nlabel, nvec in NORMALS:
             nvec = np.asarray(nvec) / np.linalg.norm(nvec)
-            cases = direction_cases(nvec, rng)
-            combos = itertools.product(cases, repeat=len(deps)) if deps else [()]
-            for combo in combos:
-                vals = {nsem: _f32(nvec)}
-                vals.update({s: c[1] for s, c in zip(deps, combo)})
-                label = ", ".join([f"{nsem}={nlabel}"] + [f"{s}={c[0]}" for s, c in zip(deps, combo)])
-                vals.update(other_values(vals))
-                lanes.append((label, vals))
+            product_group(nsem, nlabel, _f32(nvec), deps, direction_cases(nvec, rng))
         # degenerate normals against a few directions
         base = direction_cases(np.array([0.0, 0.0, 1.0]), rng)
         few = [c for c in base if c[0] in ("normal", "oblique_45", "grazing_t1", "random")]
         for nlabel, nvec in (("zero", np.zeros(3, np.float32)), ("denormal", _f32([0, 0, 1e-40])),
                              ("1+1ulp", _nudge(_f32([0, 0, 1.0]), True)), ("1-1ulp", _nudge(_f32([0, 0, 1.0]), False))):
-            for combo in (itertools.product(few, repeat=len(deps)) if deps else [()]):
-                vals = {nsem: nvec}
-                vals.update({s: c[1] for s, c in zip(deps, combo)})
-                label = ", ".join([f"{nsem}={nlabel}"] + [f"{s}={c[0]}" for s, c in zip(deps, combo)])
-                vals.update(other_values(vals))
-                lanes.append((label, vals))
+            product_group(nsem, nlabel, nvec, deps, few)
     # scalar ranges: end points, midpoint, zero/tiny/denormal when inside
     for s in sems:
         d = domains[s]
@@ -117,12 +122,17 @@ def adversarial_inputs(domains: dict, sizes: dict, rng, max_lanes: int = 20000):
             if d.lo <= x <= d.hi:
                 vals = {s: np.full(sizes.get(s, 1), x, np.float32)}
                 vals.update(other_values(vals))
-                lanes.append((f"{s}={lab}", vals))
-    if not lanes:
+                groups.append((1, lambda i, lane=(f"{s}={lab}", vals): lane))
+    total = sum(count for count, _ in groups)
+    if not total:
         return {s: np.zeros((0, sizes.get(s, 3)), np.float32) for s in sems}, []
-    if len(lanes) > max_lanes:
-        pick = sorted(rng.choice(len(lanes), max_lanes, replace=False))
-        lanes = [lanes[i] for i in pick]
+    pick = sorted(rng.choice(total, max_lanes, replace=False)) if total > max_lanes else range(total)
+    lanes, first, g = [], 0, 0  # walk the groups along the sorted picks
+    for i in pick:
+        while i >= first + groups[g][0]:
+            first += groups[g][0]
+            g += 1
+        lanes.append(groups[g][1](int(i) - first))
     inputs = {s: np.stack([np.asarray(v[s], np.float32).reshape(-1)[: sizes.get(s, 3)] for _, v in lanes])
               for s in sems}
     return inputs, [lab for lab, _ in lanes]
