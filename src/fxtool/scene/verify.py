@@ -9,7 +9,7 @@ from __future__ import annotations
 from ..diagnostics import Diagnostic
 from ..ir import nodes as N
 from ..ir.types import ArrayType
-from ..proc.reach import reach
+from ..proc.reach import binding_reach
 from ..codes import E_VERIFY
 
 LANES = 64
@@ -39,7 +39,7 @@ def verify_pass(effect: N.Effect, spec: N.Effect, p: N.Pass, sp: N.Pass, fixed: 
             continue
         batch = random_batch(effect, b.function, b.stage, n=LANES, binding=b, seed=seed)
         inputs, textures, uniforms = batch.inputs, batch.textures, dict(batch.uniforms)
-        for g in reach(effect, [b.function]).globals:
+        for g in binding_reach(effect, b).globals:  # the compile arguments' too (gTimeNow = gTimer * k)
             if g.name in fixed:
                 uniforms[g.name] = _fixed_value(g, flat_value(g.type, fixed[g.name], g.name, g.span))
             elif g.init is not None and not _constant(g):
