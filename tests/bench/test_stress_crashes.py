@@ -1,5 +1,6 @@
 """`fxtool stress` on what raised or ran for minutes (issue 21): an entry without varying inputs, an entry's
-`uniform sampler` parameter, and hemispheres whose direction cases multiply; then the corpus entries that did."""
+`uniform sampler` parameter, hemispheres whose direction cases multiply, a most negative output with an infinite
+component; then the corpus entries that did."""
 import itertools
 import json
 import time
@@ -43,6 +44,15 @@ def test_unbound_sampler_parameter_reads_a_fixed_texture(tmp_path, capsys):
     rc, report = _stress(tmp_path, fx, "ps_main")
     assert rc == 0 and report["counts"]["nan"] == 0
     assert "textures s" in capsys.readouterr().out
+
+
+def test_most_negative_output_with_a_non_finite_component_is_printed(tmp_path, capsys):
+    fx = tmp_path / "inf.fx"
+    fx.write_text("float4 ps_main(float x : TEXCOORD0) : COLOR { return float4(-1 / x, x, 0, 1); }\n"
+                  "technique t { pass p { PixelShader = compile ps_3_0 ps_main(); } }\n")
+    rc, report = _stress(tmp_path, fx, "ps_main")
+    assert rc == 0 and "-inf" in report["most_negative"]["output"]  # x = 0: (-inf, 0, 0, 1)
+    assert "most negative output -inf at TEXCOORD0=" in capsys.readouterr().out
 
 
 def _cases_in_call_order(seed, normals):
@@ -102,6 +112,8 @@ CORPUS_ENTRIES = [
     ("nvidia/BumpyGlossy.fx", "mainPS", []),
     ("nvidia/BumpyGlossyMetal.fx", "mainPS", []),
     ("nvidia/scene_toonEdges.fx", "normPS", []),
+    ("nvidia/blinn.fx", "blinn_PS", []),  # its most negative output has -inf components
+    ("nvidia/wood.fx", "woodPS", []),
 ]
 
 

@@ -3,6 +3,7 @@ and the largest float32 errors of one entry, with pasteable inputs; `--fail-on` 
 the linter's numerical-hazard findings."""
 from __future__ import annotations
 
+import math
 import sys
 
 from ..codes import E_STRESS_OPTION
@@ -133,7 +134,9 @@ def text_report(r: dict) -> str:
     if r.get("most_negative"):
         m = r["most_negative"]
         where = "" if m["in_domain"] else " (outside the domain)"
-        lines.append(f"  most negative output {min(m['output'])!r} at {m['case']} [{m['uniform_case']}]{where} "
+        # components that are not finite are in the report as strings ('nan', '-inf'): compare them as floats
+        lowest = min(float(x) for x in m["output"] if not math.isnan(float(x)))
+        lines.append(f"  most negative output {lowest!r} at {m['case']} [{m['uniform_case']}]{where} "
                      f"(float64 {m['reference']})")
         lines.extend("      " + t for t in m["test_case"].splitlines())
     if not r["checked_mode"]:
