@@ -61,6 +61,7 @@ E_PROFILE = _code("E0211", "unknown shader profile, or a profile of the wrong st
 E_CONST = _code("E0212", "a constant is required")
 E_BAD_STMT = _code("E0213", "break/continue outside a loop, a statement before a switch's first case")
 E_STATE = _code("E0214", "a state value that is not a value of that state; D3D10 pass syntax")
+E_REGISTER = _code("E0215", "a register binding SM 2/3 cannot use (unknown class or stage, packoffset)")
 E_RECURSION = _code("E0220", "recursion (HLSL inlines every call)")
 E_VS_DISCARD = _code("E0221", "discard or clip reachable from a vertex shader")
 E_DIV_ZERO = _code("E0222", "integer division or modulo by a constant zero")
@@ -76,7 +77,7 @@ W_TRUNCATION = _code("W0001", "implicit truncation of a vector or matrix")
 W_LEGACY_FOR_SCOPE = _code("W0002", "a for-init variable used after its loop (legacy scope)")
 W_INCLUDE_CASE = _code("W0003", "an #include that matches a file only when case is ignored")
 W_UNIFORM_WRITTEN = _code("W0004", "a function writes a uniform (each invocation its own copy)")
-W_D3D10_TECHNIQUE = _code("W0005", "a technique10/technique11 block, skipped")
+W_D3D10_TECHNIQUE = _code("W0005", "a technique10/technique11 block or a D3D10 state object, skipped")
 
 # ---------------------------------------------------------------- lint
 E_SELECTOR = _code("E0300", "unknown rule selector")

@@ -5,13 +5,26 @@ import re
 
 from ..codes import E_LEXICAL, E_NESTING, E_SYNTAX, E_UNDECLARED
 from ..diagnostics import Span, error
-from ..ir.types import parse_builtin
+from ..ir.types import SamplerType, TextureType, parse_builtin
 from dataclasses import dataclass
 
 
 MAX_NESTING = 200  # deeper () [] {} nesting is rejected: later passes recurse, and no real shader comes close
 
 _PARSER = None
+
+# Direct3D 10 object types that fxc also reads in an effect built for SM 2/3: `SamplerState` is a sampler there; the
+# state objects are skipped with a warning (front/lower/decls.py)
+SAMPLER_OBJECT_TYPES = ("SamplerState",)
+D3D10_STATE_OBJECT_TYPES = ("RasterizerState", "BlendState", "DepthStencilState")
+
+
+def _object_word(name: str) -> bool:
+    """A type word that may also name a variable (`texture Texture;`, `sampler2D Texture;`): the sampler, texture
+    and state-object types. Numeric types and declared structs never do."""
+    if name in SAMPLER_OBJECT_TYPES or name in D3D10_STATE_OBJECT_TYPES:
+        return True
+    return isinstance(parse_builtin(name), (SamplerType, TextureType))
 
 
 def grammar_text() -> str:
@@ -25,6 +38,8 @@ class TypeNames:
     """Lark post-lexer: marks identifiers that name types (builtins, structs, typedefs) as TYPE_NAME.
 
     This is the classic C lexer feedback that makes `(T)x` a cast and `T f(T x)` a declaration in LALR.
+    A sampler or texture type word right after a type is the name being declared (`sampler2D Texture;`, as
+    MonoGame's `DECLARE_TEXTURE(Texture, 0)` writes), and an identifier from there on, as fxc reads it.
     It also bounds nesting depth so that no later recursive pass can overflow the stack."""
     always_accept = ("IDENT",)
 
@@ -32,6 +47,8 @@ class TypeNames:
 
     def process(self, stream):
         declared: set = set(self.lost_types)
+        names: set = set()  # type words declared as variable names
+        after_type = False
         after_struct = False
         in_typedef = False
         typedef_has_type = False
@@ -46,9 +63,14 @@ class TypeNames:
                     declared.add(v)
                 elif in_typedef and typedef_has_type and angle == 0 and depth == 0:
                     declared.add(v)  # the new type name itself stays an IDENT for the grammar
-                elif v in declared or parse_builtin(v) is not None:
+                elif v in names:
+                    pass
+                elif after_type and v not in declared and _object_word(v):
+                    names.add(v)
+                elif v in declared or parse_builtin(v) is not None or _object_word(v):
                     tok.type = "TYPE_NAME"
                     typedef_has_type = True
+            after_type = tok.type == "TYPE_NAME"
             after_struct = tt == "STRUCT"
             if tt == "TYPEDEF":
                 in_typedef, typedef_has_type, angle = True, False, 0

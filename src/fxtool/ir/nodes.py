@@ -101,6 +101,15 @@ class StateAssignment:
 
 
 # --------------------------------------------------------------------------- declarations
+@dataclass(slots=True, frozen=True)
+class Register:
+    """One `register(...)` clause: `stage` is the profile or stage it is for ("vs", "ps_3_0") or None for
+    every stage; `cls` the register class (c, b, i or s) and `number` its index."""
+    stage: str | None
+    cls: str
+    number: int
+
+
 @dataclass(slots=True, eq=False)
 class Variable:
     """A global, static global, local, or parameter. `kind` is "global" | "local" | "param"."""
@@ -110,7 +119,8 @@ class Variable:
     span: Span
     storage: frozenset[str] = frozenset()  # "static", "uniform", "extern", "shared", "const", "row_major", ...
     semantic: Semantic | None = None
-    register: str | None = None
+    register: str | None = None  # as written, brackets folded: "c4", "vs_3_0,c4"; clauses space-separated
+    registers: list[Register] = field(default_factory=list)
     annotations: list[Annotation] = field(default_factory=list)
     init: Expr | None = None
     direction: Direction = "in"  # parameters
@@ -132,13 +142,9 @@ class Variable:
         return "const" in self.storage
 
     def register_number(self, letter: str) -> int | None:
-        """N of an explicit `register(<letter>N)` (`register(ps_3_0, s2)` included), else None."""
-        if not self.register:
-            return None
-        reg = self.register.split(",")[-1].strip().lower()
-        if reg[:1] == letter and reg[1:].isdigit():
-            return int(reg[1:])
-        return None
+        """N of an explicit `register(<letter>N)` (`register(ps_3_0, s2)` included; of several clauses the
+        last), else None."""
+        return next((r.number for r in reversed(self.registers) if r.cls == letter), None)
 
     def __repr__(self) -> str:
         return f"Variable({self.name}: {self.type}, {self.kind})"

@@ -28,10 +28,11 @@ def _struct_deps(t: Type, out: list, seen: set):
 
 
 def index_name(choice: N.ShaderChoice):
-    """The variable a shader-array index reads (`vsArray[CurNumBones]` -> "CurNumBones"), or None."""
+    """The variable a shader-array index reads (`vsArray[CurNumBones]` -> "CurNumBones"; through an element of a
+    uniform array, `vsArray[VSIndices[ShaderIndex]]` -> "ShaderIndex"), or None."""
     e = choice.index
-    while isinstance(e, N.Convert):
-        e = e.expr
+    while isinstance(e, (N.Convert, N.Index)):
+        e = e.expr if isinstance(e, N.Convert) else e.index
     return e.var.name if isinstance(e, N.VarRef) else None
 
 

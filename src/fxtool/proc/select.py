@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..diagnostics import Span, error
 from ..ir import nodes as N
+from ..ir.types import NumericType
 from ..codes import E_SET
 from .reach import index_name
 
@@ -50,22 +51,34 @@ def find_pass(effect: N.Effect, technique, pass_, code: str) -> N.Pass:
 
 def choice_index(choice: N.ShaderChoice, values: dict):
     """The index of a shader-array choice for `values` (name -> number, e.g. from --set), or None if it is not
-    known at build time."""
-    from .constfold import const_value, static_value
-    e = choice.index
-    while isinstance(e, N.Convert):
-        e = e.expr
-    if isinstance(e, N.VarRef) and e.var.name in values:
-        v = values[e.var.name]
-    elif isinstance(e, N.VarRef) and e.var.kind == "global" and e.var.init is not None:
-        v = static_value(e.var.init)
-    else:
-        v = const_value(e)
+    known at build time. The index may read an element of a uniform array (`VSArray[VSIndices[ShaderIndex]]`)."""
+    v = _index_value(choice.index, values)
     if isinstance(v, (list, tuple)) and len(v) == 1:
         v = v[0]
     if isinstance(v, bool) or not isinstance(v, (int, float)) or v != int(v):
         return None
     return int(v)
+
+
+def _index_value(e: N.Expr, values: dict):
+    """The value of a shader-array index: a variable's set or initial value, an element of an array's initial
+    value, or a constant."""
+    from .constfold import const_value, static_value
+    while isinstance(e, N.Convert):
+        e = e.expr
+    if isinstance(e, N.VarRef) and e.var.name in values:
+        return values[e.var.name]
+    if isinstance(e, N.VarRef) and e.var.kind == "global" and e.var.init is not None:
+        return static_value(e.var.init)
+    if isinstance(e, N.Index) and isinstance(e.type, NumericType) and e.type.is_scalar:
+        elems, i = _index_value(e.base, values), _index_value(e.index, values)
+        if isinstance(i, (list, tuple)) and len(i) == 1:
+            i = i[0]
+        if isinstance(elems, tuple) and isinstance(i, (int, float)) and not isinstance(i, bool) \
+                and i == int(i) and 0 <= i < len(elems):
+            return elems[int(i)]
+        return None
+    return const_value(e)
 
 
 def select_choice(choice: N.ShaderChoice, values: dict):

@@ -3,12 +3,18 @@ from __future__ import annotations
 
 from ...ir import nodes as N
 from ...ir.semantics import parse_semantic
-from ...ir.types import ERROR, STRING, ArrayType, NumericType, StructField, StructType, Type, parse_builtin, vector
-from ...proc.constfold import const_value, dword_value, static_value
+from ...ir.types import (ERROR, STRING, ArrayType, NumericType, SamplerType, StructField, StructType, Type,
+                         parse_builtin, vector)
+from ...proc.constfold import dword_value, static_value
 from ...proc.flow import always_exits
 from ..lalr import Token, Tree
-from ...codes import E_CONST, E_NO_RETURN, E_REDEFINED, E_TYPE, E_UNDECLARED
-from .util import is_void, type_token
+from ..parser import D3D10_STATE_OBJECT_TYPES, SAMPLER_OBJECT_TYPES
+from ...codes import E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_TYPE, E_UNDECLARED, W_D3D10_TECHNIQUE
+from .effect import PS_PROFILES, VS_PROFILES
+from .util import constant_value, is_void
+
+REGISTER_CLASSES = "cbis"  # SM 2/3: float, bool and int constants, samplers
+REGISTER_STAGES = {"vs", "ps"} | VS_PROFILES | PS_PROFILES
 
 
 class DeclLowering:
@@ -18,9 +24,12 @@ class DeclLowering:
     def top_empty_decl(self, t):
         pass
 
-    def top_struct_def(self, t: Tree):
+    def top_struct_def(self, t: Tree) -> StructType:
         name_tok = t.children[0]
-        st = StructType(str(name_tok), [], self.span(name_tok))
+        if name_tok is None:  # `struct { ... } v;`: a name of its own, for the backends to declare it by
+            st = StructType(f"unnamed_struct{len(self.effect.structs)}", [], self.span(t))
+        else:
+            st = StructType(str(name_tok), [], self.span(name_tok))
         if st.name in self.types:
             self.error(E_REDEFINED, f"redefinition of type '{st.name}'", st.span)
         seen = {}
@@ -38,12 +47,11 @@ class DeclLowering:
                 st.fields.append(f)
         self.types[st.name] = st  # only now: inside its own definition the struct is incomplete, as in C
         self.effect.structs.append(st)
+        return st
 
     def top_struct_var_decl(self, t: Tree):
-        """`struct S { ... } s;`: the struct, then variables of it."""
-        sdef, decls = t.children[0], t.children[1:]
-        self.top_struct_def(sdef)
-        self.top_var_decl(Tree("var_decl", [type_token(sdef), *decls], t.meta))
+        """`[static|uniform ...] struct [S] { ... } s;`: the struct (type_of defines it), then variables of it."""
+        self.top_var_decl(Tree("var_decl", t.children, t.meta))
 
     def top_buffer_decl(self, t: Tree):
         """`cbuffer`/`tbuffer` blocks: fxc accepts them for SM 2/3 and their members are plain uniforms."""
@@ -72,6 +80,12 @@ class DeclLowering:
 
     def top_var_decl(self, t: Tree):
         mods, type_node, decls = self._split_decl(t.children)
+        word = str(type_node.children[0]) if isinstance(type_node, Tree) and type_node.data == "type" else None
+        if word in D3D10_STATE_OBJECT_TYPES:
+            names = ", ".join(f"'{d.children[0]}'" for d in decls)
+            self.warn(W_D3D10_TECHNIQUE, f"{word} {names} skipped: Direct3D 10/11 state objects are not built for "
+                      "DX9", self.span(type_node))
+            return
         base = self.type_of(type_node)
         for d in decls:
             name_tok, dims, *rest = d.children
@@ -84,15 +98,23 @@ class DeclLowering:
                 if r.data == "semantic":
                     var.semantic = parse_semantic(str(r.children[0]))
                 elif r.data == "register":
-                    var.register = ",".join(str(c) for c in r.children if c is not None)
+                    self.register(var, r)
+                elif r.data == "packoffset":
+                    self.error(E_REGISTER, f"packoffset on '{var.name}': constant-buffer packing is Direct3D 10 "
+                               "(shader model 4), not available for shader model 2/3", self.span(r))
                 elif r.data == "annotations":
                     var.annotations = self.annotations(r)
                 elif r.data == "initializer":
                     init_node = r.children[0]
+                elif r.data == "state_block":
+                    init_node = r
+                    if not isinstance(ty, SamplerType):
+                        self.error(E_TYPE, f"a state block ('{{ ... }}') is only valid for a sampler, not "
+                                   f"'{var.name}' of type '{ty}'", self.span(name_tok))
             if init_node is not None and ty.hlsl.startswith("shader"):
                 self.shader_global(var, init_node)
             elif init_node is not None:
-                if isinstance(init_node, Tree) and init_node.data == "sampler_state":
+                if isinstance(init_node, Tree) and init_node.data in ("sampler_state", "state_block"):
                     var.states = [self.state(s, sampler=True) for s in init_node.children if isinstance(s, Tree)]
                     for s in var.states:
                         if s.key == "texture" and isinstance(s.value, N.Variable):
@@ -107,6 +129,34 @@ class DeclLowering:
                 self.error(E_CONST, f"static const '{var.name}' needs an initializer", var.span)
             self.declare(var)
             self.effect.globals.append(var)
+
+    def register(self, var: N.Variable, r: Tree) -> None:
+        """`register(c4)`, `register(c[4])`, `register(c[BASE + 2])`, `register(vs_3_0, c4)`; one clause per stage
+        may be given. `var.register` keeps the text fxc's reflection shows ("vs_3_0,c4", brackets folded: "c6")."""
+        *words, index = r.children
+        first, reg = words[0], words[-1]
+        stage = str(first) if len(words) == 2 else None
+        name = str(reg)
+        if index is not None:
+            e = self.expr(index)
+            v = constant_value(e)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v < 0:
+                if e.type is not ERROR:
+                    self.error(E_CONST, "a register index must be a non-negative integer constant", e.span)
+                return
+            name += str(int(v))
+        if stage is not None and stage not in REGISTER_STAGES:
+            self.error(E_REGISTER, f"'{stage}' is not a shader stage or profile (vs, ps, vs_3_0, ...)",
+                       self.span(first))
+            return
+        cls, number = name[:1].lower(), name[1:]
+        if cls not in REGISTER_CLASSES or not number.isdigit():
+            self.error(E_REGISTER, f"'{name}' is not a shader model 2/3 register (c, b, i or s and a number)",
+                       self.span(reg))
+            return
+        var.registers.append(N.Register(stage, cls, int(number)))
+        text = name if stage is None else f"{stage},{name}"
+        var.register = text if var.register is None else f"{var.register} {text}"
 
     def annotations(self, t: Tree) -> list:
         out = []
@@ -168,6 +218,8 @@ class DeclLowering:
             return NumericType("float", 4, 4)
         if d == "struct_ref":
             return self.named_type(t.children[0])
+        if d == "struct_def":  # `uniform struct { ... } v;`, `typedef struct { ... } T;`
+            return self.top_struct_def(t)
         raise AssertionError(d)
 
     def named_type(self, tok: Token) -> Type:
@@ -175,6 +227,8 @@ class DeclLowering:
         ty = self.types.get(name)
         if ty is None:
             ty = parse_builtin(name)
+        if ty is None and name in SAMPLER_OBJECT_TYPES:  # fxc reads `SamplerState` as a sampler for SM 2/3
+            ty = SamplerType("sampler")
         if ty is None:
             self.error(E_UNDECLARED, f"unknown type '{name}'", self.span(tok))
             return ERROR
@@ -193,7 +247,7 @@ class DeclLowering:
                 self.error(E_CONST, "array size must be given (a positive integer constant)", self.span(dims))
             else:
                 e = self.expr(d)
-                v = const_value(e)
+                v = constant_value(e)
                 if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v <= 0:
                     if e.type is not ERROR:
                         self.error(E_CONST, "array size must be a positive integer constant", e.span)

@@ -4,7 +4,7 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import states
 from ...ir import nodes as N
-from ...ir.types import ERROR, INT, ArrayType
+from ...ir.types import ERROR, INT, ArrayType, parse_builtin
 from ...proc.constfold import dword_value
 from ...proc.select import select_choice
 from ..lalr import Token, Tree
@@ -116,6 +116,11 @@ class EffectLowering:
         node = value.children[0]
         if stage is not None:
             st.value = self.shader_value(node, stage)
+            return st
+        if isinstance(node, Tree) and node.data == "name" and parse_builtin(str(node.children[0])) is not None \
+                and states.enum_value(name, str(node.children[0])) is not None:
+            # `ColorArg1 = Texture` where a variable is named Texture: the keyword, as fxc reads it
+            st.value = self.enum_word(name, node.children[0])
             return st
         words = self.state_words(name, node)
         if words is not None:

@@ -7,7 +7,7 @@ from ...ir.types import BOOL, ERROR, INT, VOID, NumericType, vector
 from ...proc.constfold import const_value
 from ..lalr import Tree
 from ...codes import E_ARGS, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_TYPE
-from .util import is_void, type_token
+from .util import is_void
 
 
 class StmtLowering:
@@ -68,9 +68,8 @@ class StmtLowering:
         return None
 
     def stmt_local_struct_decl(self, t) -> N.DeclStmt:
-        """`struct S { ... } s;` in a function: the struct, then locals of it."""
-        self.top_struct_def(t.children[0])
-        return self.local_decl(Tree("local_decl", [type_token(t.children[0]), *t.children[1:]], t.meta))
+        """`struct S { ... } s;` in a function: the struct (type_of defines it), then locals of it."""
+        return self.local_decl(Tree("local_decl", t.children, t.meta))
 
     def stmt_expr_stmt(self, t) -> N.Stmt:
         sp = self.span(t)

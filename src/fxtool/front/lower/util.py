@@ -1,8 +1,12 @@
 """Type predicates and parse-tree helpers that several of the lowerer's seam modules share."""
 from __future__ import annotations
 
+import dataclasses
+import math
+
+from ...ir import nodes as N
 from ...ir.types import VOID, ArrayType, NumericType, StructType, Type
-from ..lalr import Token, Tree
+from ...proc.constfold import cast_scalar, const_value, f32
 
 
 def same_type(a: Type, b: Type) -> bool:
@@ -43,8 +47,46 @@ def is_void(t: Type) -> bool:
     return t is VOID
 
 
-def type_token(struct_def: Tree) -> Token:
-    """A TYPE_NAME token naming the struct a `struct S { ... }` definition declares."""
-    name = struct_def.children[0]
-    return Token("TYPE_NAME", str(name), name.start_pos, name.line, name.column, name.end_line, name.end_column,
-                 name.end_pos)
+# scalar intrinsics an array size or register index may be computed with (`static const int N = floor(sqrt(17));`)
+_FOLDABLE = {"abs": abs, "ceil": math.ceil, "floor": math.floor, "round": round, "trunc": math.trunc,
+             "sqrt": math.sqrt, "exp": math.exp, "exp2": lambda x: 2.0 ** x, "log": math.log, "log2": math.log2,
+             "pow": math.pow, "min": min, "max": max, "sin": math.sin, "cos": math.cos, "fmod": math.fmod,
+             "rsqrt": lambda x: 1.0 / math.sqrt(x), "saturate": lambda x: min(max(x, 0.0), 1.0),
+             "clamp": lambda x, lo, hi: min(max(x, lo), hi), "sign": lambda x: float((x > 0) - (x < 0))}
+
+
+def constant_value(e: N.Expr):
+    """const_value, also through calls of the scalar intrinsics above and the static consts computed with them
+    (fxc folds those where a constant is required: array sizes, register indices). None when not constant."""
+    v = const_value(e)
+    if v is not None:
+        return v
+    if isinstance(e, N.IntrinsicCall) and e.name in _FOLDABLE and isinstance(e.type, NumericType) \
+            and e.type.is_scalar:
+        args = [constant_value(a) for a in e.args]
+        if any(not isinstance(a, (int, float)) for a in args):
+            return None
+        try:
+            return cast_scalar(f32(_FOLDABLE[e.name](*args)), e.type.base)
+        except (ValueError, OverflowError, ZeroDivisionError):
+            return None
+    if isinstance(e, N.VarRef) and e.var.is_const and "static" in e.var.storage and e.var.init is not None:
+        return constant_value(e.var.init)
+    # an operation on folded operands: const_value applies its own rules to literals of the values
+    if isinstance(e, N.Convert):
+        return _refold(e, expr=e.expr)
+    if isinstance(e, N.Unary):
+        return _refold(e, operand=e.operand)
+    if isinstance(e, N.Binary):
+        return _refold(e, left=e.left, right=e.right)
+    return None
+
+
+def _refold(e: N.Expr, **operands):
+    literals = {}
+    for name, operand in operands.items():
+        v = constant_value(operand)
+        if not isinstance(v, (int, float)):
+            return None
+        literals[name] = N.Literal(operand.type, operand.span, v)
+    return const_value(dataclasses.replace(e, **literals))
