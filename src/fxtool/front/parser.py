@@ -52,6 +52,7 @@ class TypeNames:
         after_struct = False
         in_typedef = False
         typedef_has_type = False
+        typedef_depth = 0
         angle = 0
         depth = 0
         for tok in stream:
@@ -61,7 +62,7 @@ class TypeNames:
                 if after_struct:
                     tok.type = "STRUCT_NAME"
                     declared.add(v)
-                elif in_typedef and typedef_has_type and angle == 0 and depth == 0:
+                elif in_typedef and typedef_has_type and angle == 0 and depth == typedef_depth:
                     declared.add(v)  # the new type name itself stays an IDENT for the grammar
                 elif v in names:
                     pass
@@ -73,7 +74,7 @@ class TypeNames:
             after_type = tok.type == "TYPE_NAME"
             after_struct = tt == "STRUCT"
             if tt == "TYPEDEF":
-                in_typedef, typedef_has_type, angle = True, False, 0
+                in_typedef, typedef_has_type, angle, typedef_depth = True, False, 0, depth
             elif in_typedef:
                 if tt in ("VECTOR", "MATRIX", "STRUCT"):
                     typedef_has_type = True
@@ -81,7 +82,7 @@ class TypeNames:
                     angle += 1
                 elif tt == "MORETHAN":
                     angle -= 1
-                elif tt == "SEMICOLON":
+                elif tt == "SEMICOLON" and depth == typedef_depth:  # not a field's (`typedef struct {...} T;`)
                     in_typedef = False
             if tt in ("LPAR", "LSQB", "LBRACE"):
                 depth += 1
