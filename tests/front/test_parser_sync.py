@@ -77,6 +77,12 @@ def test_shipped_parser_gives_the_lark_library_trees(lark_parser):
                " [unroll()] for (;;) {} [loop] while (true) {} int a[] = {}; int b[2][] = { 1, 2, }; return g(); }"
                " technique t { pass p { VertexShader = <vs>; PixelShader = (<ps[1]>); Texture[0] = <t>; } }")
     assert _outcome(shipped, corners) == _outcome(lark_parser, corners)
+    # the forms of docs/syntax.md that the corpora do not all show
+    forms = ("float4 a : register(c[2 + 3]) : register(vs_3_0, c4); texture Texture;"
+             " sampler2D s { Texture = <Texture>; }; SamplerState ss; RasterizerState rs { CullMode = NONE; };"
+             " uniform struct { float4 c; } u;"
+             " typedef struct S { float x; } T; float4 f(uniform row_major float4x4 m) { return \\\n m[0]; }")
+    assert _outcome(shipped, forms) == _outcome(lark_parser, forms)
     for stmt in corners.split("{", 1)[1].split("}"):
         text = "float4 f() {" + stmt + "}"
         assert _outcome(shipped, text) == _outcome(lark_parser, text), text

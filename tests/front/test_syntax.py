@@ -97,6 +97,18 @@ def test_sampler_named_texture_used_in_calls():
     assert "texture(Texture" in glsl(e)
 
 
+def test_texture_and_sampler_type_names():
+    """The DX9 keywords in any case and the D3D10 texture names (`Texture2D`) are textures and samplers for SM 2/3."""
+    e = load("Texture2D t2; TextureCube tc; texture1D t1; TEXTURE3D t3;\n"
+             "SAMPLER2D s = sampler_state { Texture = <t2>; }; samplerCUBE c { Texture = (tc); };\n"
+             "float4 ps(float3 uv : TEXCOORD0) : COLOR { return tex2D(s, uv.xy) + texCUBE(c, uv); }\n"
+             "technique t { pass p { PixelShader = compile ps_3_0 ps(); } }")
+    assert [e.global_(n).type.kind for n in ("t2", "tc", "t1", "t3")] == ["Texture2D", "TextureCube", "texture1D",
+                                                                           "texture3D"]
+    assert e.global_("s").type == SamplerType("sampler2D") and e.global_("s").texture is e.global_("t2")
+    assert e.global_("c").texture is e.global_("tc")
+
+
 def test_state_value_keyword_stays_a_keyword_beside_a_variable_of_that_name():
     e = load("texture Texture;\ntechnique t { pass p { Texture[0] = <Texture>; ColorArg1[0] = Texture; } }")
     states = {s.name: s for s in e.techniques[0].passes[0].states}
@@ -142,6 +154,17 @@ def test_state_assignments_with_index_references_and_expressions():
                       ("AlphaRef", None, 65), ("FogDensity", None, ref)]
 
 
+def test_line_splices_between_tokens():
+    """NVIDIA's NebulaLight.fx ends a pass-block line with `\\`: a splice joins the lines, in a pass or anywhere."""
+    e = load("float4 ps() : COLOR { return \\\n 1; }\n"
+             "technique t { pass p { ZEnable = true; \\\n CullMode = None; \\\r\n"
+             " PixelShader = compile ps_3_0 ps(); } }\n")
+    p = e.techniques[0].passes[0]
+    assert [s.name for s in p.states] == ["ZEnable", "CullMode", "PixelShader"]
+    assert p.states[1].span.line == 4  # positions stay those of the text as written
+    assert "E0002" in codes("float x = 1; \\ float y;\n" + PS % "1")  # a backslash elsewhere is still an error
+
+
 # ---------------------------------------------------------------------------------------------- declarations
 def test_storage_classes_and_modifiers_in_any_order():
     e = load("static const float k1 = 2; const static float k2 = 3; uniform extern float u1; extern uniform float u2;"
@@ -153,6 +176,15 @@ def test_storage_classes_and_modifiers_in_any_order():
     assert storage["u3"] == {"shared", "volatile"}
     assert storage["m1"] == {"column_major", "uniform"} and storage["m2"] == {"row_major", "uniform"}
     assert e.function("twice").storage == {"inline"}
+    # parameters: direction and the other modifiers in any order
+    e = load("float4 ps(in const float2 uv : TEXCOORD0, uniform row_major float4x4 m, const in uniform float k)"
+             " : COLOR { return m[0] * uv.x * k; }\n"
+             "technique t { pass p { PixelShader = compile ps_3_0 ps(float4x4(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0,"
+             " 0, 0, 0, 1), 2); } }")
+    uv, m, k = e.function("ps").params
+    assert uv.direction == "in" and uv.storage == {"const"}
+    assert m.storage == {"uniform"} and m.type == NumericType("float", 4, 4)
+    assert k.storage == {"uniform", "const"}
 
 
 def test_arrays_of_arrays_unsized_and_constant_sizes():
