@@ -142,6 +142,9 @@ def test_d3d10_state_objects_are_skipped_with_a_warning():
     assert [w.code for w in e.warnings] == ["W0005"] * 3
     assert "RasterizerState 'rs' skipped" in e.warnings[0].message
     assert e.global_("rs") is None and e.global_("bs") is None
+    # their use in a DX9 technique is D3D10 pass syntax
+    assert codes("RasterizerState rs { CullMode = NONE; };\n"
+                 "technique t { pass p { SetRasterizerState(rs); } }") == ["E0214"]
 
 
 # ---------------------------------------------------------------------------------------------- state assignments
@@ -176,6 +179,10 @@ def test_storage_classes_and_modifiers_in_any_order():
     assert storage["u3"] == {"shared", "volatile"}
     assert storage["m1"] == {"column_major", "uniform"} and storage["m2"] == {"row_major", "uniform"}
     assert e.function("twice").storage == {"inline"}
+    # locals
+    e = load("float4 ps() : COLOR { const static float k = 2; static const float k2 = 3; const row_major float2x2 m"
+             " = 1; return k + k2 + m[0][0]; }\ntechnique t { pass p { PixelShader = compile ps_3_0 ps(); } }")
+    assert [v.storage for v in e.function("ps").locals] == [{"static", "const"}] * 2 + [{"const", "row_major"}]
     # parameters: direction and the other modifiers in any order
     e = load("float4 ps(in const float2 uv : TEXCOORD0, uniform row_major float4x4 m, const in uniform float k)"
              " : COLOR { return m[0] * uv.x * k; }\n"
@@ -234,6 +241,20 @@ def test_shader_array_indexed_by_an_element_of_a_uniform_array():
     assert p.vertex_shader is choice.choices[2]
     select_shaders(e, {"ShaderIndex": 1})  # VSIndices[1] = 0
     assert p.vertex_shader is choice.choices[0] and choice.chosen_by == "set"
+
+
+def test_shader_variables_uniform_indices_and_asm():
+    e = load("int bones = 1;\nfloat4 vs(uniform int k, float4 p : POSITION) : POSITION { return p * k; }\n"
+             "float4 ps() : COLOR { return 1; }\nPixelShader shade = compile ps_2_0 ps();\n"
+             "VertexShader skin[2] = { compile vs_2_0 vs(1), compile vs_2_0 vs(2) };\n"
+             "technique t { pass p { VertexShader = (skin[bones]); PixelShader = (shade); }\n"
+             " pass q { vertexshader = compile vs_3_0 vs(3); pixelshader = shade; }\n"
+             " pass r { VertexShader = asm { vs.1.1 mov oPos, v0 }; PixelShader = NULL; } }")
+    p, q, r = e.techniques[0].passes
+    assert p.choices["vertex"].value == 1 and p.choices["vertex"].chosen_by == "initial value"
+    assert p.vertex_shader is e.global_("skin").shaders[1] and p.pixel_shader is e.global_("shade").shaders[0]
+    assert q.vertex_shader.profile == "vs_3_0" and q.pixel_shader is p.pixel_shader
+    assert isinstance(r.asm["vertex"], N.AsmShader) and r.pixel_shader is None
 
 
 # ---------------------------------------------------------------------------------------------- corpora
