@@ -1,4 +1,4 @@
-"""Type predicates and parse-tree helpers that several of the lowerer's seam modules share."""
+"""Type predicates and constant evaluation (array sizes, register indices) shared by the lowerer's seam modules."""
 from __future__ import annotations
 
 import dataclasses
