@@ -15,8 +15,8 @@ FRONT = SRC / "fxtool" / "front"
 PREPROCESSOR_MODULES = ("preprocess", "preprocess_run", "pcpp_preprocessor")
 
 # Sources without directives: errors at the start, the end, after trailing white space and tabs, with no final
-# newline, in a comment or a string; and what pcpp does change without a directive (its predefined macros, a
-# backslash line continuation), where the fast path gives another result (KNOWN_DIFFERENCES).
+# newline, in a comment or a string; and what pcpp does change without a directive (its predefined macros, where
+# the fast path gives another result: KNOWN_DIFFERENCES; a backslash line continuation).
 CASES = {
     "syntax error": "float4 x = float4(1, 2, 3, 4) }\n",
     "trailing white space": "float a;   \n\tfloat b = ;  \n",
@@ -32,11 +32,10 @@ CASES = {
     "__FILE__ in a comment": "// __FILE__\nfloat b = c;\n",
     "line continuation": "float a = 1 + \\\n 2;\nfloat b = c;\n",
 }
-# The fast path leaves __LINE__ and a line continuation as they are (an undeclared identifier, a syntax error at the
-# backslash), where pcpp's path expands and joins them, as it does in any file with a directive: so NVIDIA's
-# NebulaLight.fx (a `\` continuation in a pass, no directive) fails with E0002. Kept as it is (no behaviour change in
-# this refactoring); sending such sources to pcpp would make these pass.
-KNOWN_DIFFERENCES = {"__LINE__", "line continuation"}
+# The fast path leaves __LINE__ as it is (an undeclared identifier), where pcpp's path expands it, as it does in any
+# file with a directive. A line continuation it leaves too, and the grammar takes a splice between tokens as white
+# space (docs/syntax.md), so both paths agree on it.
+KNOWN_DIFFERENCES = {"__LINE__"}
 
 
 def _outcome(source: str, filename: str):
@@ -79,7 +78,7 @@ def test_directive_free_effects_skip_pcpp_with_what_pcpp_gives(monkeypatch):
 
 
 @pytest.mark.parametrize("name", [pytest.param(name, marks=pytest.mark.xfail(
-    strict=True, reason="the fast path does not expand pcpp's predefined macros or join continuations"))
+    strict=True, reason="the fast path does not expand pcpp's predefined macros"))
     if name in KNOWN_DIFFERENCES else name for name in sorted(CASES)])
 def test_error_positions_are_those_of_pcpps_path(monkeypatch, name):
     fast, outcome = _outcome(CASES[name], "a.fx")
