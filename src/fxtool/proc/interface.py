@@ -7,12 +7,22 @@ type a consumer cannot pass, is the consumer's decision (`require=` makes a miss
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..diagnostics import UNKNOWN_SPAN, Span, error
 from ..ir import nodes as N
 from ..ir.semantics import stage_semantic
-from ..ir.types import StructType, Type
+from ..ir.types import ArrayType, NumericType, StructType, Type
+
+
+@dataclass
+class MatrixPart:
+    """Which register of a matrix input a slot is: D3D9 feeds a floatRxC in C registers of R components, register
+    k holding column k (column_major, the default), or in R registers of C components holding the rows
+    (row_major)."""
+    matrix: NumericType
+    index: int
+    packing: str  # "column_major" | "row_major"
 
 
 @dataclass
@@ -23,6 +33,7 @@ class Slot:
     span: Span
     param: N.Variable | None = None  # the parameter it belongs to; None for the return value
     fields: tuple = ()  # the struct fields from the parameter's (or return value's) type down to this leaf
+    part: MatrixPart | None = None  # set on the registers of a matrix input (d3d9_registers)
 
     @property
     def semantic(self) -> str | None:
@@ -97,3 +108,24 @@ def interface(fn: N.Function, stage: str, args=(), require: str | None = None) -
 def of_binding(binding: N.ShaderBinding, require: str | None = None) -> Interface:
     """The interface of a pass's shader: its entry at its stage, with the compile arguments bound."""
     return interface(binding.function, binding.stage, binding.args, require)
+
+
+def d3d9_registers(slots: list, pack_matrix: str = "column_major", matrices: bool = False) -> list:
+    """The slots as D3D9 registers, with consecutive semantic indices as a D3D9 vertex declaration numbers them:
+    an array of vectors (`float2 uv[5] : TEXCOORD1`) one slot per element; with `matrices`, a matrix
+    (`float4x4 m : BLENDWEIGHT`) one per register (MatrixPart says which), packed as the parameter's
+    row_major/column_major says, else as `pack_matrix` (a struct field's packing is the effect's)."""
+    out = []
+    for s in slots:
+        t = s.type
+        if isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and not t.elem.is_matrix and t.size:
+            out += [replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k), type=t.elem) for k in range(t.size)]
+        elif matrices and isinstance(t, NumericType) and t.is_matrix and s.sem is not None:
+            storage = s.param.storage if s.param is not None and not s.fields else ()
+            packing = next((p for p in ("row_major", "column_major") if p in storage), pack_matrix)
+            count, size = (t.rows, t.cols) if packing == "row_major" else (t.cols, t.rows)
+            out += [replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k), type=NumericType(t.base, 0, size),
+                            part=MatrixPart(t, k, packing)) for k in range(count)]
+        else:
+            out.append(s)
+    return out

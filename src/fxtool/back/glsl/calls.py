@@ -3,9 +3,10 @@ from __future__ import annotations
 
 from ...diagnostics import UNKNOWN_SPAN, error
 from ...ir import nodes as N
-from ...ir.types import ArrayType, NumericType, SamplerType, StructType, Type
+from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import static_value
 from ...codes import G_SELECT, G_SEMANTIC
+from . import matrices as M
 from .exprs import P_POST
 
 
@@ -16,6 +17,13 @@ def glsl_key(t: Type) -> str:
     if isinstance(t, NumericType) and t.base in ("int", "uint", "half", "double"):
         return str(t.with_base("float"))
     return str(t)
+
+
+def is_sampler_or_texture(t: Type) -> bool:
+    """A sampler or texture type, or an array of them: GLSL holds such values in uniforms only."""
+    while isinstance(t, ArrayType):
+        t = t.elem
+    return isinstance(t, (SamplerType, TextureType))
 
 
 def name_colliding_overloads(effect: N.Effect, namer) -> None:
@@ -59,6 +67,10 @@ class CallsMixin:
                 self.namer.names[id(p)] = self.namer.of(value.var, value.var.name)
                 if id(value.var) in self.gen.columns:
                     self.gen.columns[id(p)] = self.gen.columns[id(value.var)]
+                continue
+            if is_entry and value is not None and is_sampler_or_texture(p.type):
+                # GLSL has no sampler locals: every use of the parameter reads the sampler it is bound to
+                self.bound_args[id(p)] = value
                 continue
             pname = self.namer.of(p, p.name)
             if is_entry and "uniform" in p.storage:
@@ -107,7 +119,22 @@ class CallsMixin:
                 raise self.unsupported("an array shader input (no array constructors)", slots[0].span)
             args = [self.input_value(slots.pop(0)) for _ in range(t.size)]
             return f"{self.type_decl(t, slots[0].span if slots else UNKNOWN_SPAN)}({', '.join(args)})"
+        if isinstance(t, NumericType) and t.is_matrix and slots and slots[0].part is not None:
+            return self.matrix_input(t, slots)
         return self.input_value(slots.pop(0))
+
+    def matrix_input(self, t: NumericType, slots: list) -> str:
+        """A matrix vertex input built from its register attributes (consumed), as the HLSL rows."""
+        part = slots[0].part
+        regs = [self.input_value(slots.pop(0)) for _ in range(t.rows if part.packing == "row_major" else t.cols)]
+        if part.packing == "row_major":
+            rows = regs
+        else:  # register j is HLSL column j: row i gathers component i of each
+            rows = [f"vec{t.cols}({', '.join(f'{reg}.{M.SWZ[i]}' for reg in regs)})" if t.cols > 1 else
+                    f"{regs[0]}.{M.SWZ[i]}" for i in range(t.rows)]
+        if t.rows != t.cols and self.target.non_square:
+            return f"{self.gtype(t, UNKNOWN_SPAN)}({', '.join(rows)})"
+        return M.from_rows(rows, t.rows, t.cols)
 
     def assign_input(self, t: Type, access: str, slots: list) -> list:
         """Statements that fill `access` (an entry parameter's local) from its input slots, leaf by leaf."""
@@ -121,7 +148,7 @@ class CallsMixin:
             for k in range(t.size):
                 out += self.assign_input(t.elem, f"{access}[{k}]", slots)
             return out
-        return [f"{access} = {self.input_value(slots.pop(0))};"]
+        return [f"{access} = {self.build_input(t, None, slots)};"]
 
     def scatter_output(self, t: Type, sem, access: str, slots: list) -> list:
         if isinstance(t, StructType):

@@ -51,6 +51,9 @@ class ExprsMixin:
         return float_lit(float(v))
 
     def expr_VarRef(self, e: N.VarRef):
+        bound = self.bound_args.get(id(e.var))
+        if bound is not None:  # a sampler parameter of the entry: the sampler the pass binds to it
+            return self.expr_passthrough(bound)
         if id(e.var) in self.gen.columns:
             cols = self.column_texts(e)
             if cols is None:

@@ -14,13 +14,13 @@ from __future__ import annotations
 
 import os
 import re
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 from ...diagnostics import FxError, Span, UNKNOWN_SPAN, error
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
 from ...proc.constfold import static_value
-from ...proc.interface import Slot, of_binding
+from ...proc.interface import Slot, d3d9_registers, of_binding
 from ...proc.namer import Namer, identifiers
 from ...proc.profiles import profile_error
 from ...proc.reach import binding_reach
@@ -71,25 +71,27 @@ class GlslProgram:
 
 
 # --------------------------------------------------------------------------- shader interface
-def stage_interface(binding: N.ShaderBinding):
+def stage_interface(binding: N.ShaderBinding, pack_matrix: str = "column_major"):
     """The entry's interface; every slot needs a semantic and a scalar or vector type. An array of vectors
-    (`float2 uv[5] : TEXCOORD1`) takes one slot per element with consecutive semantics, as in D3D9."""
+    (`float2 uv[5] : TEXCOORD1`) takes one slot per element with consecutive semantics, as in D3D9, and so does
+    each register of a matrix vertex input (`float4x4 m : BLENDWEIGHT`: BLENDWEIGHT0..3)."""
     iface = of_binding(binding, require=G_SEMANTIC)
-    for slots in (iface.inputs, iface.outputs):
-        flat = []
-        for s in slots:
-            t = s.type
-            if isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and not t.elem.is_matrix and t.size:
-                flat += [replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k), type=t.elem)
-                         for k in range(t.size)]
-            else:
-                flat.append(s)
-        slots[:] = flat
+    iface.inputs[:] = d3d9_registers(iface.inputs, pack_matrix, matrices=binding.stage == "vertex")
+    iface.outputs[:] = d3d9_registers(iface.outputs)
     for s in iface.inputs + iface.outputs:
         if not isinstance(s.type, NumericType) or s.type.is_matrix:
             raise error(G_UNSUPPORTED, f"{s.what}: a '{s.type}' shader input/output is not supported (use vectors)",
                        s.span)
     return iface
+
+
+def matrix_register(s: Slot) -> dict:
+    """What the reflection says of an attribute that is one register of a matrix input (nothing otherwise)."""
+    if s.part is None:
+        return {}
+    held = "row" if s.part.packing == "row_major" else "column"
+    return {"matrix": {"input": s.path, "hlsl_type": str(s.part.matrix), "packing": s.part.packing,
+                       "register": s.part.index, "holds": f"{held} {s.part.index} of the HLSL matrix"}}
 
 
 # --------------------------------------------------------------------------- the program builder
@@ -109,8 +111,8 @@ class GlslGenerator:
         self.vs = pass_.vertex_shader
         self.ps = pass_.pixel_shader
         check_pass(technique, pass_)
-        self.vs_iface = stage_interface(self.vs) if self.vs else None
-        self.ps_iface = stage_interface(self.ps) if self.ps else None
+        self.vs_iface = stage_interface(self.vs, effect.pack_matrix) if self.vs else None
+        self.ps_iface = stage_interface(self.ps, effect.pack_matrix) if self.ps else None
         self.vs_in, self.vs_out = (self.vs_iface.inputs, self.vs_iface.outputs) if self.vs else ([], [])
         self.ps_in, self.ps_out = (self.ps_iface.inputs, self.ps_iface.outputs) if self.ps else ([], [])
         self.reach_vs = binding_reach(effect, self.vs) if self.vs else None
@@ -188,7 +190,8 @@ class GlslGenerator:
                                  "states": sampler_states(g)})
         attributes = [{"semantic": s.semantic, "name": vs_writer.attr_name(s),
                        "type": vs_writer.gtype(vs_writer.attr_type(s), s.span),
-                       "hlsl_type": str(s.type), "location": i} for i, s in enumerate(vs_writer.attributes)]
+                       "hlsl_type": str(s.type), "location": i, **matrix_register(s)}
+                      for i, s in enumerate(vs_writer.attributes)]
         varyings = [{"semantic": s.semantic, "name": "v_" + s.semantic, "type": vs_writer.gtype(s.type, s.span),
                      "hlsl_type": str(s.type)} for s in self.varyings]
         outputs = []
@@ -235,6 +238,7 @@ class GlslStageWriter(DeclsMixin, StmtsMixin, ExprsMixin, CallsMixin, Intrinsics
         self.indent = 0
         self.lines: list = []
         self.specialized: dict = {}  # id(param) -> expr for the entry's uniform params
+        self.bound_args: dict = {}  # id(param) -> expr read in its place (the entry's sampler params)
         if stage == "vertex" and gen.vs:
             seen = set()
             for s in gen.vs_in:
@@ -301,8 +305,9 @@ class GlslStageWriter(DeclsMixin, StmtsMixin, ExprsMixin, CallsMixin, Intrinsics
         # Interface declarations.
         decls += self.interface_decls()
         # Functions, callees first; the entry is specialized (uniform params become constants).
+        # The entry goes last: a function called only by a compile argument (`ps(scale())`) is reached after it.
         funcs: list = []
-        for f in r.functions:
+        for f in [f for f in r.functions if f is not fn] + [fn]:
             funcs += self.function(f, is_entry=f is fn)
         main = self.main_wrapper(init_in_main)
         return decls + [""] + funcs + main
