@@ -114,3 +114,25 @@ technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = co
     feed.update({f"TEXCOORD{2 + k}": np.tile(registers[k], (6, 1)) for k in range(3)})
     got = _centre(gl_ctx, prog, feed, {})
     assert got == pytest.approx(list(np.array([1, 2, 3, 4]) @ registers.T) + [1.0], abs=1e-5)
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_matrix_varying(gl_ctx, tmp_path, target):
+    """A float4x4 vertex output read by the pixel shader (post_color_matrix_effects.fx) travels as four varyings
+    TEXCOORD1..4, one per register, and arrives whole."""
+    text = """
+struct vs_out { float4 pos : POSITION; float4x4 m : TEXCOORD1; };
+vs_out vs_main(float4 pos : POSITION) {
+    vs_out o;
+    o.pos = pos;
+    o.m = float4x4(0.00, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08, 0.09, 0.10, 0.11, 0.12, 0.13, 0.14, 0.15);
+    return o;
+}
+float4 ps_main(float4x4 m : TEXCOORD1) : COLOR0 { return m[1] + float4(m[0][2], m[1][2], m[2][2], m[3][2]) * 10; }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+    prog = emit_pass(_load(tmp_path, text), "t", "p", target)
+    assert [v["semantic"] for v in prog.reflection["varyings"]] == [f"TEXCOORD{k}" for k in range(1, 5)]
+    hlsl = np.arange(16, dtype=float).reshape(4, 4) / 100.0
+    got = _centre(gl_ctx, prog, {"POSITION0": quad()}, {})
+    assert got == pytest.approx(hlsl[1] + hlsl[:, 2] * 10.0, abs=1e-5)

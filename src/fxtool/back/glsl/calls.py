@@ -136,6 +136,14 @@ class CallsMixin:
             return f"{self.gtype(t, UNKNOWN_SPAN)}({', '.join(rows)})"
         return M.from_rows(rows, t.rows, t.cols)
 
+    def matrix_registers(self, t: NumericType, access: str, packing: str) -> list:
+        """The D3D9 registers of the matrix value `access` (a variable): its HLSL rows (row_major) or columns."""
+        if packing == "row_major":
+            width = t.cols if t.rows == t.cols or self.target.non_square else M.side(t.rows, t.cols)
+            return [M.head(f"{access}[{i}]", t.cols, width) for i in range(t.rows)]
+        return [f"{M.vec(t.rows)}({', '.join(f'{access}[{i}][{j}]' for i in range(t.rows))})" if t.rows > 1
+                else f"{access}[0][{j}]" for j in range(t.cols)]
+
     def assign_input(self, t: Type, access: str, slots: list) -> list:
         """Statements that fill `access` (an entry parameter's local) from its input slots, leaf by leaf."""
         if isinstance(t, StructType):
@@ -151,6 +159,11 @@ class CallsMixin:
         return [f"{access} = {self.build_input(t, None, slots)};"]
 
     def scatter_output(self, t: Type, sem, access: str, slots: list) -> list:
+        if isinstance(t, NumericType) and t.is_matrix and slots and slots[0].part is not None:
+            out = []
+            for text in self.matrix_registers(t, access, slots[0].part.packing):
+                out += self.store_output(slots.pop(0), text)
+            return out
         if isinstance(t, StructType):
             out = []
             for f in t.fields:

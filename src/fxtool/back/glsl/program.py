@@ -74,10 +74,10 @@ class GlslProgram:
 def stage_interface(binding: N.ShaderBinding, pack_matrix: str = "column_major"):
     """The entry's interface; every slot needs a semantic and a scalar or vector type. An array of vectors
     (`float2 uv[5] : TEXCOORD1`) takes one slot per element with consecutive semantics, as in D3D9, and so does
-    each register of a matrix vertex input (`float4x4 m : BLENDWEIGHT`: BLENDWEIGHT0..3)."""
+    each register of a matrix input or vertex output (`float4x4 m : BLENDWEIGHT`: BLENDWEIGHT0..3)."""
     iface = of_binding(binding, require=G_SEMANTIC)
-    iface.inputs[:] = d3d9_registers(iface.inputs, pack_matrix, matrices=binding.stage == "vertex")
-    iface.outputs[:] = d3d9_registers(iface.outputs)
+    iface.inputs[:] = d3d9_registers(iface.inputs, pack_matrix, matrices=True)
+    iface.outputs[:] = d3d9_registers(iface.outputs, pack_matrix, matrices=binding.stage == "vertex")
     for s in iface.inputs + iface.outputs:
         if not isinstance(s.type, NumericType) or s.type.is_matrix:
             raise error(G_UNSUPPORTED, f"{s.what}: a '{s.type}' shader input/output is not supported (use vectors)",
