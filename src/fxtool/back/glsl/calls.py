@@ -7,6 +7,7 @@ from ...ir.types import ArrayType, NumericType, SamplerType, StructType, Texture
 from ...proc.constfold import static_value
 from ...codes import G_SELECT, G_SEMANTIC
 from . import matrices as M
+from .decls import has_array
 from .exprs import P_POST
 
 
@@ -90,6 +91,8 @@ class CallsMixin:
         ret = "void" if fn.return_type.hlsl == "void" else self.gtype(fn.return_type, fn.span)
         if isinstance(fn.return_type, ArrayType):
             raise self.unsupported("an array return type", fn.span)
+        if has_array(fn.return_type) and not self.target.array_returns:
+            raise self.unsupported(f"the return type '{fn.return_type}' (a struct holding an array)", fn.span)
         self.emit(f"{ret} {self.namer.of(fn, fn.name)}({', '.join(params)})")
         self.emit("{")
         self.indent += 1

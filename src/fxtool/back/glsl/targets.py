@@ -33,6 +33,11 @@ class Target:
         return self.non_square
 
     @property
+    def array_returns(self) -> bool:
+        """Functions that return an array or a struct holding one (GLSL 1.20, ES 3.00)."""
+        return self.version >= 120
+
+    @property
     def array_out_params(self) -> bool:
         """Arrays as out/inout function parameters (GLSL 1.20, every ES)."""
         return self.es or self.version >= 120
