@@ -197,6 +197,21 @@ def test_diagnostic_array_out_parameter_on_110():
     emit_pass(fxtool.loads(text, filename="ok.fx"), "t", "p", "100es")
 
 
+@pytest.mark.skipif(GLSLANG is None, reason="glslangValidator not installed (Debian glslang-tools)")
+@pytest.mark.parametrize("target", ["110", "100es"])
+def test_diagnostic_struct_with_array_returned_on_110_and_100es(tmp_path, target):
+    # post_bloom.fx's VS_Downsample returns a struct holding `float2 TexCoord[4]`: GLSL 1.10 and ES 1.00 take no
+    # array in a function's return type; 120 and 300es do, and what they get validates
+    text = ("struct o { float4 pos : POSITION; float2 uv[2] : TEXCOORD0; };\n"
+            "o vs_main(float4 pos : POSITION) { o r; r.pos = pos; r.uv[0] = 0; r.uv[1] = 1; return r; }\n"
+            "float4 ps_main(float2 uv[2] : TEXCOORD0) : COLOR { return uv[1].xyxy; }\n" + TECH)
+    d = _diag(text, target)
+    assert (d.code, d.span.line) == ("G0102", 2) and "a struct holding an array" in d.message
+    prog = emit_pass(fxtool.loads(text, filename="ok.fx"), "t", "p", "120" if target == "110" else "300es")
+    for stage, src in (("vert", prog.vertex), ("frag", prog.fragment)):
+        assert not validate(tmp_path, src, stage)
+
+
 def test_diagnostic_tex2dlod_in_100es_fragment():
     d = _diag("sampler2D s;\n" + VS + "float4 ps_main(float2 uv : TEXCOORD0) : COLOR {\n"
               "  return tex2Dlod(s, float4(uv, 0, 2)); }\n" + TECH, "100es")
