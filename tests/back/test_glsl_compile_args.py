@@ -136,3 +136,19 @@ technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = co
     hlsl = np.arange(16, dtype=float).reshape(4, 4) / 100.0
     got = _centre(gl_ctx, prog, {"POSITION0": quad()}, {})
     assert got == pytest.approx(hlsl[1] + hlsl[:, 2] * 10.0, abs=1e-5)
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_generic_sampler_takes_the_dimension_of_its_bound_parameter(gl_ctx, tmp_path, target):
+    """`sampler gS;` bound to `uniform sampler s` that the entry samples with texCUBE is a samplerCube."""
+    text = ("sampler gS;\n"
+            "float4 vs_main(float4 pos : POSITION, inout float3 d : TEXCOORD0) : POSITION { return pos; }\n"
+            "float4 ps_main(uniform sampler s, float3 d : TEXCOORD0) : COLOR { return texCUBE(s, d); }\n"
+            "technique t { pass p { VertexShader = compile vs_3_0 vs_main(); "
+            "PixelShader = compile ps_3_0 ps_main(gS); } }\n")
+    prog = emit_pass(_load(tmp_path, text), "t", "p", target)
+    assert [s["type"] for s in prog.reflection["samplers"]] == ["samplerCube"]
+    cube = np.tile(np.array(TEXEL), (6, 2, 2, 1))
+    got = _centre(gl_ctx, prog, {"POSITION0": quad(), "TEXCOORD0": np.tile([1.0, 0.2, 0.1], (6, 1))}, {},
+                  {"gS": cube})
+    assert got == pytest.approx(TEXEL, abs=1e-3)

@@ -123,6 +123,10 @@ class DeclsMixin:
     def sampler_type(self, g: N.Variable) -> str:
         functions = [f for r in (self.gen.reach_vs, self.gen.reach_ps) if r for f in r.functions]
         dim = sampler_dim(g, functions)  # a generic sampler takes the dimension of its lookups
+        if g.type.kind == "sampler" and dim == g.type.dim:  # ... or of those through an entry parameter bound to it
+            bound = [p for iface in (self.gen.vs_iface, self.gen.ps_iface) if iface for p, arg in iface.uniforms
+                     if isinstance(arg, N.VarRef) and arg.var is g and isinstance(p.type, SamplerType)]
+            dim = next((d for d in (sampler_dim(p, functions) for p in bound) if d != g.type.dim), dim)
         return self.gtype(SamplerType("sampler" + dim), g.span)
 
 
