@@ -127,7 +127,7 @@ class CallsMixin:
         return self.input_value(slots.pop(0))
 
     def matrix_input(self, t: NumericType, slots: list) -> str:
-        """A matrix vertex input built from its register attributes (consumed), as the HLSL rows."""
+        """A matrix input (attribute or varying) built from its registers (consumed) as the HLSL rows."""
         part = slots[0].part
         regs = [self.input_value(slots.pop(0)) for _ in range(t.rows if part.packing == "row_major" else t.cols)]
         if part.packing == "row_major":
