@@ -1,7 +1,10 @@
 """Paths and small helpers shared by the test modules (import as `from helpers import ...`)."""
+import contextlib
 import difflib
 import importlib.util
 import os
+import re
+import signal
 from pathlib import Path
 
 import pytest
@@ -9,7 +12,10 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 SAMPLES = REPO / "samples"
 SRC = REPO / "src"
-CORPUS = REPO / "tests" / "corpus" / "dxsdk9" / "Direct3D"
+CORPORA = REPO / "tests" / "corpus"
+CORPUS = CORPORA / "dxsdk9" / "Direct3D"  # the DX9 SDK's effects (most tests mean this corpus)
+# Each corpus by name: the folder its effects are under (file labels are "NAME/path below it").
+CORPUS_ROOTS = {"dxsdk9": CORPUS, "nvidia": CORPORA / "nvidia", "monogame": CORPORA / "monogame"}
 BROKEN_SAMPLES = {"part3_verbatim_broken.fx"}
 # Snapshots (lint fixtures' .snap, the golden outputs of the backends) are rewritten instead of compared when set.
 UPDATE_SNAPSHOTS = os.environ.get("FXTOOL_UPDATE_SNAPSHOTS") == "1"
@@ -36,16 +42,46 @@ CORPUS_DEFINES = {"IrradianceVolume/PRT.fx": {"NUM_CLUSTERS": "1", "NUM_PCA": "2
                   "MultiAnimation/skin.vsh": {"MATRIX_PALETTE_SIZE_DEFAULT": "35"}}
 
 
+# MonoGame's effect compiler builds every file for OpenGL with these (tests/corpus/README.md).
+MONOGAME_DEFINES = {"MGFX": "1", "GLSL": "1", "OPENGL": "1"}
+MONOGAME_EXTRA = {"Tests/Assets/Effects/DefinesTest.fx": {"MACRO_DEFINE_TEST": "3"}}
+
+
+def corpus_label(path) -> str:
+    """A file of any corpus as "NAME/path below the corpus's root" (dxsdk9/ConfigSystem/main.fx)."""
+    p = Path(path).resolve()
+    for name, root in CORPUS_ROOTS.items():
+        if p.is_relative_to(root):
+            return f"{name}/{p.relative_to(root).as_posix()}"
+    raise ValueError(f"{path} is in no corpus")
+
+
+def corpus_path(label: str) -> Path:
+    """The file a corpus_label names."""
+    name, _, rel = label.partition("/")
+    return CORPUS_ROOTS[name] / rel
+
+
 def corpus_defines(path) -> dict:
-    """The host macros one corpus file (a path, or relative to CORPUS) needs ({} for most)."""
+    """The host macros one corpus file needs ({} for most): an absolute path in any corpus, or a path relative to
+    CORPUS (the SDK's)."""
     p = Path(path)
-    rel = p.relative_to(CORPUS).as_posix() if p.is_absolute() else p.as_posix()
-    return dict(CORPUS_DEFINES.get(rel, {}))
+    if not p.is_absolute():
+        return dict(CORPUS_DEFINES.get(p.as_posix(), {}))
+    name, _, rel = corpus_label(p).partition("/")
+    if name == "monogame":
+        return {**MONOGAME_DEFINES, **MONOGAME_EXTRA.get(rel, {})}
+    return dict(CORPUS_DEFINES.get(rel, {})) if name == "dxsdk9" else {}
 
 
-def corpus_effects():
-    """Every DX9 SDK corpus effect as (path, defines), in path order."""
-    return [(p, corpus_defines(p)) for p in sorted(CORPUS.rglob("*.fx"))]
+def corpus_effects(name: str = "dxsdk9"):
+    """Every effect (.fx) of one corpus as (path, defines), in path order (default: the DX9 SDK's)."""
+    return [(p, corpus_defines(p)) for p in sorted(CORPUS_ROOTS[name].rglob("*.fx"))]
+
+
+def all_corpus_effects():
+    """Every effect of the three corpora as (path, defines): the SDK's, NVIDIA's, MonoGame's."""
+    return [e for name in CORPUS_ROOTS for e in corpus_effects(name)]
 
 
 def pass_effect_text(globals_: str, params: str, args: str, body: str) -> str:
@@ -81,3 +117,266 @@ def assert_snapshot(path: Path, text: str, test: str) -> None:
 def corpus_plain():
     """Every plain vertex/pixel shader file of the corpus."""
     return sorted(p for p in CORPUS.rglob("*") if p.suffix.lower() in (".vsh", ".psh"))
+
+
+# --------------------------------------------------------------------------- every command on a corpus effect
+# (tests/corpus/test_every_command.py samples these, tools/corpus_report.py runs them all)
+GLSL_TARGETS = ("110", "120", "330", "100es", "300es")
+LINKED_TARGETS = ("330", "300es", "100es")  # what the suite's EGL context (a core 3.3 context) links
+COMMANDS = ("lint", "reflect", *(f"glsl {t}" for t in GLSL_TARGETS), "numpy", "render", "render gl", "stress",
+            "scene")
+
+
+class CommandCrashed(AssertionError):
+    """A Python exception other than the tool's own FxError escaped a command, or it reported E0999."""
+
+
+class GlslRejected(AssertionError):
+    """GLSL that `fxtool glsl` wrote (exit 0 for that pass) does not validate in glslangValidator or link in Mesa."""
+
+
+_DIAGNOSTIC = re.compile(r"\b[A-Z]{1,2}\d{3,4}\b")  # E0102, G0107, N001, ...
+
+
+class CommandHung(AssertionError):
+    """A command ran past COMMAND_SECONDS."""
+
+
+COMMAND_SECONDS = 30.0  # one command on one effect takes a few seconds on CI; past this it counts as hung
+
+
+class _OutOfTime(BaseException):
+    """The timer of run_cli ran out (a BaseException: no `except Exception` of the tool stops it)."""
+
+
+@contextlib.contextmanager
+def time_limit(seconds: float = COMMAND_SECONDS):
+    """Raise _OutOfTime in the block after `seconds` (SIGALRM: the main thread only)."""
+    def out_of_time(signum, frame):
+        raise _OutOfTime()
+    previous = signal.signal(signal.SIGALRM, out_of_time)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def run_cli(argv: list) -> tuple:
+    """`fxtool ARGV` in this process: (exit status, stdout + stderr, the traceback or E0999 text or ''); the
+    status is None after an exception, "hung" past COMMAND_SECONDS."""
+    import io
+    import traceback
+
+    from fxtool.cli import main
+    out = io.StringIO()
+    try:
+        with time_limit(), contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
+            status = main(argv)
+    except SystemExit as e:  # argparse's usage errors
+        status = e.code if isinstance(e.code, int) else 2
+    except _OutOfTime:
+        return "hung", out.getvalue(), traceback.format_exc()
+    except Exception:  # noqa: BLE001 - what this looks for
+        return None, out.getvalue(), traceback.format_exc()
+    text = out.getvalue()
+    internal = "E0999" in text  # an internal error the tool caught and reported (a lint rule, a scene job)
+    return status, text, (text if internal else "")
+
+
+def define_flags(defines: dict) -> list:
+    return [f"-D{k}={v}" for k, v in defines.items()]
+
+
+def _problem(kind, command: str, message: str) -> tuple:
+    return kind, f"{command}: {message.strip()}"
+
+
+def cli_problems(command: str, argv: list) -> list:
+    """Run one command line: [(CommandCrashed, why)] when it raised, reported E0999, or exited other than 0, 1 or
+    2 or non-zero without a diagnostic; [(CommandHung, why)] past COMMAND_SECONDS; else []."""
+    status, text, crashed = run_cli(argv)
+    if status == "hung":
+        return [_problem(CommandHung, command, f"`fxtool {' '.join(argv)}` ran past {COMMAND_SECONDS:.0f} s, "
+                                               f"in:\n{crashed[-1500:]}")]
+    if crashed:
+        return [_problem(CommandCrashed, command, f"`fxtool {' '.join(argv)}` raised:\n{crashed[-3000:]}")]
+    if status not in (0, 1, 2):
+        return [_problem(CommandCrashed, command, f"`fxtool {' '.join(argv)}` exited {status}:\n{text[-2000:]}")]
+    if status and not _DIAGNOSTIC.search(text):  # a failure says why, with a code
+        return [_problem(CommandCrashed, command, f"`fxtool {' '.join(argv)}` exited {status} without a "
+                                                  f"diagnostic:\n{text[-2000:]}")]
+    return []
+
+
+def glsl_problems(path, defines: dict, target: str, workdir: Path, ctx=None) -> list:
+    """`fxtool glsl --target TARGET -o DIR`, then every program written validated by glslangValidator (one run)
+    and, on LINKED_TARGETS with `ctx` (a moderngl context), linked with gl_Position written."""
+    import shutil
+    import subprocess
+    out = workdir / f"glsl-{target}"
+    shutil.rmtree(out, ignore_errors=True)
+    argv = ["glsl", str(path), "--target", target, "-o", str(out), *define_flags(defines)]
+    problems = cli_problems(f"glsl {target}", argv)
+    stages = sorted(out.glob("*.vert")) + sorted(out.glob("*.frag")) if out.is_dir() else []
+    if problems or not stages:
+        return problems
+    r = subprocess.run(["glslangValidator", *map(str, stages)], capture_output=True, text=True)
+    if r.returncode != 0:
+        bad = [line for line in r.stdout.splitlines() if line.startswith("ERROR")]
+        problems.append(_problem(GlslRejected, f"glsl {target}", "glslangValidator: " + "\n".join(bad[:6])))
+    if ctx is None or target not in LINKED_TARGETS:
+        return problems
+    for vert in sorted(out.glob("*.vert")):
+        frag = vert.with_suffix(".frag")
+        vs, fs = vert.read_text(), frag.read_text() if frag.is_file() else None
+        if fs is None:
+            continue
+        why = "the vertex shader does not write gl_Position" if "gl_Position =" not in vs else ""
+        try:
+            ctx.program(vertex_shader=vs, fragment_shader=fs).release()
+        except Exception as e:  # noqa: BLE001 - moderngl raises its own Error with the driver's log
+            why = f"Mesa: {' '.join(str(e).split())[:300]}"
+        if why:
+            problems.append(_problem(GlslRejected, f"glsl {target}", f"{vert.stem}: {why}"))
+    return problems
+
+
+def numpy_problems(path, defines: dict, effect) -> list:
+    """Each pass entry compiled by the NumPy backend and run on a random batch (fxtool.run.batch), and
+    `fxtool numpy --entry` once per entry name."""
+    import traceback
+
+    import numpy as np
+
+    from fxtool.back.numpy import compile_entry
+    from fxtool.diagnostics import FxError
+    from fxtool.run.batch import check_run, pass_entries, random_batch
+    problems, names = [], {}
+    for binding, stage in pass_entries(effect):
+        fn = binding.function
+        names.setdefault(fn.name, stage)
+        try:
+            with time_limit():
+                shader = compile_entry(effect, fn, stage=stage, binding=binding)
+                with np.errstate(all="ignore"):
+                    bad = check_run(shader, random_batch(effect, fn, stage, 4, binding))
+        except FxError:
+            continue
+        except _OutOfTime:
+            problems.append(_problem(CommandHung, "numpy", f"{fn.name} ({stage}) ran past {COMMAND_SECONDS:.0f} s"))
+            continue
+        except Exception:  # noqa: BLE001
+            tb = traceback.format_exc()[-3000:]
+            problems.append(_problem(CommandCrashed, "numpy", f"{fn.name} ({stage}):\n{tb}"))
+            continue
+        if bad:
+            problems.append(_problem(CommandCrashed, "numpy", f"{fn.name} ({stage}) run: {bad[0]}"))
+    for name, stage in names.items():
+        problems += cli_problems("numpy", ["numpy", str(path), "--entry", name, "--stage", stage,
+                                           *define_flags(defines)])
+    return problems
+
+
+def render_problems(path, defines: dict, passes: list, workdir: Path, backend: str = "numpy") -> list:
+    """`fxtool render` of each (technique, pass index) in `passes` at 16x16, or with the defaults when `passes`
+    is None (an effect that does not load)."""
+    command = "render" if backend == "numpy" else "render gl"
+    base = ["render", str(path), "--size", "16x16", "--backend", backend, "-o", str(workdir / "render.npy"),
+            *define_flags(defines)]
+    if passes is None:
+        return cli_problems(command, base)
+    return [p for tech, i in passes for p in cli_problems(command, base + ["--technique", tech, "--pass", str(i)])]
+
+
+def stress_entry(effect):
+    """The entry `stress` drives in an effect: the first pass entry that takes a uniform parameter or reads a
+    texture, else the first pixel shader, else the first pass entry; None when no pass has a shader."""
+    from fxtool.ir.types import SamplerType
+    from fxtool.proc.reach import reach
+    from fxtool.run.batch import pass_entries
+    entries = pass_entries(effect)
+    for binding, stage in entries:
+        fn = binding.function
+        if any("uniform" in p.storage for p in fn.params) or any(
+                isinstance(g.type, SamplerType) for g in reach(effect, [fn], binding.args).globals):
+            return fn.name
+    pixel = [b.function.name for b, stage in entries if stage == "pixel"]
+    return pixel[0] if pixel else entries[0][0].function.name if entries else None
+
+
+def stress_problems(path, defines: dict, entry: str, workdir: Path) -> list:
+    return cli_problems("stress", ["stress", str(path), "--entry", entry, "--budget", "64", "--seed", "1",
+                                   "--report", str(workdir / "stress.json"), *define_flags(defines)])
+
+
+def scene_build(name: str, workdir: Path, jobs: int = 2) -> tuple:
+    """`fxtool scene build --verify` for GLSL 330 and NumPy of a manifest listing every effect of corpus `name`
+    with its defines (over a copy of the corpus: a manifest builds what lies below its folder): (problems of
+    the whole build, {corpus_label: problems}) from what escaped and the report's E0999s."""
+    import json
+    import shutil
+    root = workdir / name
+    shutil.rmtree(root, ignore_errors=True)
+    shutil.copytree(CORPUS_ROOTS[name], root)
+    lines = ['[scene]\ntargets = ["330", "numpy"]\nout = "build"\n']
+    for path, defines in corpus_effects(name):
+        lines.append(f"[[effect]]\npath = {json.dumps(path.relative_to(CORPUS_ROOTS[name]).as_posix())}\n")
+        if defines:
+            lines.append("defines = { " + ", ".join(f'{k} = "{v}"' for k, v in defines.items()) + " }\n")
+    (root / "scene.toml").write_text("".join(lines))
+    whole = cli_problems("scene", ["scene", "build", str(root / "scene.toml"), "-j", str(jobs), "--verify",
+                                   "--cache", str(workdir / f"{name}-cache")])
+    report = root / "build" / "scene-report.json"
+    if not whole and not report.is_file():
+        whole = [_problem(CommandCrashed, "scene", f"no report: {report}")]
+    per_file: dict = {}
+    for d in json.loads(report.read_text())["diagnostics"] if report.is_file() else []:
+        if d.get("code") == "E0999":
+            label = corpus_label(CORPUS_ROOTS[name] / (root / d["file"]).relative_to(root))
+            per_file.setdefault(label, []).append(_problem(CommandCrashed, "scene", d["message"]))
+    return whole, per_file
+
+
+def load_corpus_effect(path, defines: dict):
+    """The effect, or the FxError it gives, or the traceback text of anything else it raises."""
+    import traceback
+
+    import fxtool
+    try:
+        return fxtool.load(str(path), defines=defines)
+    except fxtool.FxError as e:
+        return e
+    except Exception:  # noqa: BLE001
+        return traceback.format_exc()
+
+
+def effect_passes(effect) -> list:
+    """(technique name, pass index) of every pass: what `render --technique T --pass I` takes."""
+    return [(t.name, i) for t in effect.techniques for i in range(len(t.passes))]
+
+
+def command_problems(command: str, path, defines: dict, effect, workdir: Path, ctx=None, passes=None) -> list:
+    """[(CommandCrashed or GlslRejected, why)] of one command of COMMANDS but "scene" on one corpus effect
+    (`effect`: load_corpus_effect's answer). `passes` (render, render gl): the (technique, pass index) to draw,
+    default all."""
+    loaded = not isinstance(effect, (str, Exception))
+    if command == "lint":
+        return cli_problems(command, ["lint", str(path), "-j", "1", "--output-format", "concise",
+                                      *define_flags(defines)])
+    if command == "reflect":
+        return cli_problems(command, ["reflect", str(path), "--output-format", "json", *define_flags(defines)])
+    if command.startswith("glsl "):
+        return glsl_problems(path, defines, command.split()[1], workdir, ctx)
+    if command == "numpy":
+        if not loaded:  # the command still has to diagnose it
+            return cli_problems(command, ["numpy", str(path), "--entry", "main", *define_flags(defines)])
+        return numpy_problems(path, defines, effect)
+    if command in ("render", "render gl"):
+        chosen = (effect_passes(effect) if passes is None else passes) if loaded else None
+        return render_problems(path, defines, chosen, workdir, "gl" if command == "render gl" else "numpy")
+    if command == "stress":
+        entry = stress_entry(effect) if loaded else "main"
+        return stress_problems(path, defines, entry, workdir) if entry else []
+    raise ValueError(f"unknown command {command!r}")

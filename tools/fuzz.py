@@ -1,15 +1,18 @@
-"""Mutation fuzzer: mutated samples and DX9 SDK corpus effects through load, lint, GLSL and NumPy, executed.
+"""Mutation fuzzer: mutated samples and corpus effects through load, lint, GLSL, NumPy, render and stress, executed.
 
-Every input is a seed (a sample, a corpus effect or a corpus plain shader file) with 1-3 mutations (token
-deletion, swap, duplication, byte flip), chosen deterministically from --seed and the input's number; for one
-input in two whose seed includes a header beside it, that header is mutated instead (read through a file system
-that gives the mutated text for it). Each runs through the front end, the lint rules, the GLSL backend on a few
-targets, NumPy compilation of every pass entry (of a plain file: every stage entry, and its GLSL), and a run of
-every entry that compiles on a few lanes: once with every input, uniform and texture it needs
-(fxtool.run.batch), once without one of them. Anything but FxError (and, for the run without something, a
-ValueError naming it) is a crash; an input that takes longer than --timeout is a hang. One reproducer per
-distinct crash goes to --out (the mutated text, and a .txt with the traceback, the seed effect and its macros;
-a mutated header goes beside it as crash-NNNN-NAME). Not run in CI.
+Every input is a seed (a sample, an effect of the three corpora, DX9 SDK, NVIDIA and MonoGame, with its defines,
+or a DX9 SDK plain shader file) with 1-3 mutations (token deletion, swap, duplication, byte flip), chosen
+deterministically from --seed and the input's number; for one input in two whose seed includes a header beside
+it, that header is mutated instead (read through a file system that gives the mutated text for it). Each runs
+through the front end, the lint rules, the GLSL backend on a few targets, NumPy compilation of every pass entry
+(of a plain file: every stage entry, and its GLSL), and a run of every entry that compiles on a few lanes: once
+with every input, uniform and texture it needs (fxtool.run.batch), once without one of them. What loads then goes
+through `fxtool render` (NumPy, 8x8) of one pass and `fxtool stress` of one entry (both chosen at random),
+written to a temporary folder with the mutated header beside it and `-I` the seed's folder. Anything but
+FxError (and, for the run without something, a ValueError naming it; for a command, exit 0, 1 or 2 without
+E0999) is a crash; an input that takes longer than --timeout is a hang. One reproducer per distinct crash goes to
+--out (the mutated text, and a .txt with the traceback, the seed effect and its macros; a mutated header goes
+beside it as crash-NNNN-NAME). Not run in CI.
 
     python3 tools/fuzz.py -n 20000 -j 2 --seed 1 --out out/fuzz     # prints counts; exit 1 on crashes/hangs
     python3 tools/fuzz.py --replay out/fuzz/crash-0001.fx            # one file through the same pipeline
@@ -31,6 +34,7 @@ sys.path.insert(0, str(REPO / "src"))
 sys.path.insert(0, str(REPO / "tests"))
 
 TARGETS = ("330", "110", "300es")
+_COUNTS = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "render": 0, "stress": 0, "hangs": 0}
 LANES = 4
 
 # identifiers, numbers, comments, strings, whitespace, then any single character
@@ -44,11 +48,12 @@ class Hang(BaseException):
 
 
 def seeds(paths):
-    """(path, defines) of the seeds: the given files, or every sample, corpus effect and corpus plain file."""
-    from helpers import all_samples, corpus_effects, corpus_plain
+    """(path, defines) of the seeds: the given files, or every sample, every effect of the three corpora and every
+    plain file of the SDK's."""
+    from helpers import all_corpus_effects, all_samples, corpus_plain
     if paths:
         return [(Path(p), {}) for p in paths]
-    return [(p, {}) for p in all_samples()] + corpus_effects() + [(p, {}) for p in corpus_plain()]
+    return [(p, {}) for p in all_samples()] + all_corpus_effects() + [(p, {}) for p in corpus_plain()]
 
 
 _INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', re.MULTILINE)
@@ -150,7 +155,7 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
     except Exception as e:  # noqa: BLE001
         crash("lint", e)
     if not effect.techniques:
-        return run_plain(effect, rng, counts, crash)
+        return run_plain(effect, text, filename, defines, headers, rng, counts, crash)
     for target in TARGETS:
         try:
             emit_effect(effect, target, errors=[])
@@ -160,10 +165,59 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
             crash("glsl", e, context=f"target {target}\n")
     for binding, stage in pass_entries(effect):
         run_entry(effect, binding.function, stage, binding, rng, counts, crash)
+    run_commands(effect, text, filename, defines, headers, rng, counts, crash)
 
 
-def run_plain(effect, rng, counts, crash):
-    """A plain shader file: each stage entry through GLSL 330 (alone) and NumPy."""
+def run_commands(effect, text, filename, defines, headers, rng, counts, crash):
+    """`fxtool render` (NumPy, 8x8) of a random pass and `fxtool stress` of a random pass entry (of a plain file:
+    stage entry), in this process on a copy of the input in a temporary folder: the mutated header beside it
+    under its own name, the seed's folder as -I for the other includes."""
+    import contextlib
+    import io
+    import os
+    import tempfile
+
+    from fxtool.cli import main
+    from fxtool.proc.entries import stage_entries
+    from fxtool.run.batch import pass_entries
+    passes = [(t.name, i) for t in effect.techniques for i in range(len(t.passes))]
+    entries = [b.function.name for b, _ in pass_entries(effect)] or [fn.name for fn, _ in stage_entries(effect)]
+    seed_dir = os.path.dirname(os.path.abspath(filename))
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, os.path.basename(filename))
+        Path(path).write_text(text, encoding="utf-8")
+        for real, header in (headers or {}).items():
+            rel = os.path.relpath(real, os.path.realpath(seed_dir))
+            if not rel.startswith(".."):
+                os.makedirs(os.path.dirname(os.path.join(tmp, rel)), exist_ok=True)
+                Path(tmp, rel).write_text(header, encoding="utf-8")
+        flags = ["-I", seed_dir, *(f"-D{k}={v}" for k, v in defines.items())]
+        commands = []
+        if passes:
+            tech, i = rng.choice(passes)
+            commands.append(("render", ["render", path, "--technique", tech, "--pass", str(i), "--size", "8x8",
+                                        "-o", os.path.join(tmp, "out.npy"), *flags]))
+        if entries:
+            commands.append(("stress", ["stress", path, "--entry", rng.choice(entries), "--budget", "32",
+                                        "--seed", str(rng.randrange(1 << 16)), *flags]))
+        for phase, argv in commands:
+            out = io.StringIO()
+            where = f"fxtool {' '.join(argv)}\n"
+            try:
+                with contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
+                    status = main(argv)
+            except SystemExit as e:  # argparse
+                status = e.code
+            except Exception as e:  # noqa: BLE001
+                crash(phase, e, context=where)
+                continue
+            counts[phase] += 1
+            if status not in (0, 1, 2) or "E0999" in out.getvalue():
+                crash(phase, message=f"exit {status}: {out.getvalue()[-1500:]}", context=where)
+
+
+def run_plain(effect, text, filename, defines, headers, rng, counts, crash):
+    """A plain shader file: each stage entry through GLSL 330 (alone) and NumPy, one through `fxtool stress`."""
     from fxtool.back.glsl import emit_stages
     from fxtool.diagnostics import FxError
     from fxtool.proc.entries import stage_entries
@@ -176,6 +230,7 @@ def run_plain(effect, rng, counts, crash):
         except Exception as e:  # noqa: BLE001
             crash("glsl", e, context=f"entry {fn.name} ({stage})\n")
         run_entry(effect, fn, stage, None, rng, counts, crash)
+    run_commands(effect, text, filename, defines, headers, rng, counts, crash)
 
 
 def run_entry(effect, fn, stage, binding, rng, counts, crash):
@@ -260,7 +315,7 @@ def work(job):
     """Worker: inputs [start, stop) of the run; returns counts and crash reports."""
     start, stop, seed, seed_list, timeout = job
     signal.signal(signal.SIGALRM, _on_alarm)
-    counts = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
+    counts = dict(_COUNTS)
     reports = []
     for i in range(start, stop):
         rng, path, defines, text, headers, how = _input(i, seed, seed_list)
@@ -300,7 +355,7 @@ def write_reproducer(out: Path, k: int, rep: dict, seed: int) -> Path:
 
 def replay(path, like, defines):
     """Run one file through the pipeline and print what crashed."""
-    counts = {"inputs": 1, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
+    counts = dict(_COUNTS, inputs=1)
     crashes = []
     run_one(Path(path).read_text(encoding="utf-8"), like or path, defines, random.Random(0), counts, crashes)
     for phase, sig, detail in crashes:
@@ -311,7 +366,8 @@ def replay(path, like, defines):
 
 def _summary(c, crashes, distinct):
     return (f"inputs {c['inputs']}, loaded {c['loaded']}, entries compiled {c['compiled']}, entries run {c['run']}, "
-            f"crashes {crashes} ({distinct} distinct), hangs {c['hangs']}")
+            f"renders {c['render']}, stress runs {c['stress']}, crashes {crashes} ({distinct} distinct), "
+            f"hangs {c['hangs']}")
 
 
 def main(argv=None):
@@ -333,7 +389,7 @@ def main(argv=None):
     chunk = 25
     jobs = [(s, min(s + chunk, a.start + a.inputs), a.seed, seed_list, a.timeout)
             for s in range(a.start, a.start + a.inputs, chunk)]
-    total = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "hangs": 0}
+    total = dict(_COUNTS)
     seen, crashes, shown = {}, 0, 0
     t0 = time.time()
     ctx = multiprocessing.get_context("fork")
