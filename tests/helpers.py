@@ -142,7 +142,7 @@ class CommandHung(AssertionError):
     """A command ran past COMMAND_SECONDS."""
 
 
-COMMAND_SECONDS = 30.0  # one command on one effect takes a few seconds on CI; past this it counts as hung
+COMMAND_SECONDS = 20.0  # one command on one effect takes a few seconds on CI; past this it counts as hung
 
 
 class _OutOfTime(BaseException):
@@ -243,9 +243,9 @@ def glsl_problems(path, defines: dict, target: str, workdir: Path, ctx=None) -> 
     return problems
 
 
-def numpy_problems(path, defines: dict, effect) -> list:
+def numpy_problems(path, defines: dict, effect, first_cli_only: bool = False) -> list:
     """Each pass entry compiled by the NumPy backend and run on a random batch (fxtool.run.batch), and
-    `fxtool numpy --entry` once per entry name."""
+    `fxtool numpy --entry` once per entry name (`first_cli_only`: for the first one only)."""
     import traceback
 
     import numpy as np
@@ -273,7 +273,7 @@ def numpy_problems(path, defines: dict, effect) -> list:
             continue
         if bad:
             problems.append(_problem(CommandCrashed, "numpy", f"{fn.name} ({stage}) run: {bad[0]}"))
-    for name, stage in names.items():
+    for name, stage in list(names.items())[:1 if first_cli_only else None]:
         problems += cli_problems("numpy", ["numpy", str(path), "--entry", name, "--stage", stage,
                                            *define_flags(defines)])
     return problems
@@ -357,10 +357,11 @@ def effect_passes(effect) -> list:
     return [(t.name, i) for t in effect.techniques for i in range(len(t.passes))]
 
 
-def command_problems(command: str, path, defines: dict, effect, workdir: Path, ctx=None, passes=None) -> list:
-    """[(CommandCrashed or GlslRejected, why)] of one command of COMMANDS but "scene" on one corpus effect
-    (`effect`: load_corpus_effect's answer). `passes` (render, render gl): the (technique, pass index) to draw,
-    default all."""
+def command_problems(command: str, path, defines: dict, effect, workdir: Path, ctx=None, passes=None,
+                     sample: bool = False) -> list:
+    """[(CommandCrashed, CommandHung or GlslRejected, why)] of one command of COMMANDS but "scene" on one corpus
+    effect (`effect`: load_corpus_effect's answer). `passes` (render, render gl): the (technique, pass index) to
+    draw, default all; `sample`: `fxtool numpy` on the first entry only."""
     loaded = not isinstance(effect, (str, Exception))
     if command == "lint":
         return cli_problems(command, ["lint", str(path), "-j", "1", "--output-format", "concise",
@@ -372,7 +373,7 @@ def command_problems(command: str, path, defines: dict, effect, workdir: Path, c
     if command == "numpy":
         if not loaded:  # the command still has to diagnose it
             return cli_problems(command, ["numpy", str(path), "--entry", "main", *define_flags(defines)])
-        return numpy_problems(path, defines, effect)
+        return numpy_problems(path, defines, effect, sample)
     if command in ("render", "render gl"):
         chosen = (effect_passes(effect) if passes is None else passes) if loaded else None
         return render_problems(path, defines, chosen, workdir, "gl" if command == "render gl" else "numpy")

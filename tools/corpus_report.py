@@ -1,13 +1,18 @@
-"""Corpus report: how much of the DX9 SDK corpus (tests/corpus/dxsdk9) loads, lints and becomes linked GLSL.
+"""Corpus report: how much of the three corpora (tests/corpus: dxsdk9, nvidia, monogame) loads, becomes linked GLSL,
+and runs through every command without a traceback.
 
 For every effect: does it load; how many of its passes become GLSL 330 that glslangValidator accepts and that
-links in Mesa (moderngl EGL) with gl_Position written; how many passes are written on 100es. For every plain
-shader file (.vsh/.psh): which stage entries transpile and validate, or the diagnostic. Prints a per-file table,
-the summary line `effects L/T load, passes P/Q link`, and every construct still unsupported per target (330,
-100es; also effects that do not load and plain files), grouped by diagnostic code and construct from the
-diagnostics themselves, with the number of corpus files and passes that use it.
+links in Mesa (moderngl EGL) with gl_Position written; how many passes are written on 100es; and, per command of
+tests/corpus/test_every_command.py (helpers.COMMANDS: lint, reflect, glsl on the five targets with every program
+validated and linked, numpy, render, render gl, stress, scene build --verify), how many tracebacks it gave (a
+Python exception other than FxError, E0999, or a run past helpers.COMMAND_SECONDS), here on every pass and entry,
+unsampled. For every plain shader file of the SDK (.vsh/.psh): which stage entries transpile and validate, or the
+diagnostic. Prints a per-file table; per corpus every construct still unsupported per target (330, 100es; also
+effects that do not load and plain files), grouped by diagnostic code and construct from the diagnostics
+themselves, with the number of files and passes that use it; then per corpus the summary line
+`NAME: effects L/T load, passes P/Q link at 330 (E written on 100es), tracebacks ...`.
 
-    python tools/corpus_report.py [--failures] [--json OUT]
+    python tools/corpus_report.py [--corpus NAME ...] [--no-commands] [--failures] [--json OUT]
 """
 from __future__ import annotations
 
@@ -18,12 +23,18 @@ import subprocess
 import sys
 import tempfile
 from collections import Counter
+from pathlib import Path
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(REPO, "src"))
 sys.path.insert(0, os.path.join(REPO, "tests"))
 
-from helpers import CORPUS, corpus_defines, corpus_effects, corpus_plain  # noqa: E402
+from helpers import (COMMANDS, CORPUS_ROOTS, CommandCrashed, CommandHung, command_problems,  # noqa: E402
+                     corpus_defines, corpus_effects, corpus_label, corpus_path, corpus_plain, load_corpus_effect,
+                     scene_build)
+
+# the command columns: the five GLSL targets summed in one
+COLUMNS = ("lint", "reflect", "glsl", "numpy", "render", "render gl", "stress", "scene")
 
 
 def glslang_errors(source: str, stage: str, workdir: str) -> str:
@@ -60,12 +71,34 @@ def _first(diags) -> str:
     return f"{d.code} {os.path.basename(d.span.file)}:{d.span.line}: {d.message}"
 
 
+def report_commands(row: dict, path: str, workdir: str, ctx) -> None:
+    """Every command but scene on the effect, unsampled: row["commands"][command] = the problems' reasons,
+    row["tracebacks"][column] = how many of them are tracebacks (or runs out of time)."""
+    defines = corpus_defines(path)
+    effect = load_corpus_effect(path, defines)
+    row["commands"] = {}
+    row["tracebacks"] = dict.fromkeys(COLUMNS, 0)
+    for command in COMMANDS:
+        if command == "scene":
+            continue
+        problems = command_problems(command, path, defines, effect, Path(workdir), ctx)
+        add_problems(row, command, problems)
+
+
+def add_problems(row: dict, command: str, problems: list) -> None:
+    if problems:
+        row["commands"].setdefault(command, []).extend(why for _, why in problems)
+    column = "glsl" if command.startswith("glsl ") else command
+    row["tracebacks"][column] += sum(kind in (CommandCrashed, CommandHung) for kind, _ in problems)
+
+
 def report_effect(ctx, path: str, workdir: str) -> dict:
     import fxtool
     from fxtool.back.glsl import emit_pass
     from fxtool.diagnostics import FxError
-    rel = os.path.relpath(path, CORPUS)
-    row = {"file": rel, "loads": False, "passes": 0, "linked": 0, "es100": 0, "failures": [], "unsupported": []}
+    rel = corpus_label(path)
+    row = {"file": rel, "corpus": rel.split("/")[0], "loads": False, "passes": 0, "linked": 0, "es100": 0,
+           "failures": [], "unsupported": []}
     try:
         effect = fxtool.load(path, defines=corpus_defines(path))
     except FxError as e:
@@ -138,8 +171,8 @@ def report_plain(path: str, workdir: str) -> dict:
     """A plain shader file: every stage entry to GLSL 330 and glslangValidator, or its diagnostic."""
     import fxtool
     from fxtool.diagnostics import FxError
-    rel = os.path.relpath(path, CORPUS)
-    row = {"file": rel, "entries": 0, "ok": 0, "failures": [], "unsupported": []}
+    rel = corpus_label(path)
+    row = {"file": rel, "corpus": rel.split("/")[0], "entries": 0, "ok": 0, "failures": [], "unsupported": []}
     from fxtool.back.glsl import emit_stages
     from fxtool.proc.entries import stage_entries
     try:
@@ -175,55 +208,94 @@ def report_plain(path: str, workdir: str) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--corpus", action="append", choices=list(CORPUS_ROOTS), help="only this corpus (repeatable)")
+    ap.add_argument("--no-commands", action="store_true", help="leave out the command columns (much faster)")
     ap.add_argument("--failures", action="store_true", help="list every failure under the table")
     ap.add_argument("--json", metavar="OUT", help="write the rows as JSON")
     args = ap.parse_args(argv)
     from fxtool.run import mesa
     ctx = mesa.context()
-    rows, plain = [], []
+    names = args.corpus or list(CORPUS_ROOTS)
+    rows, plain, scenes = [], [], {}
     with tempfile.TemporaryDirectory() as workdir:
-        for path, _ in corpus_effects():
-            rows.append(report_effect(ctx, str(path), workdir))
-        for path in corpus_plain():
+        for name in names:
+            for path, _ in corpus_effects(name):
+                rows.append(report_effect(ctx, str(path), workdir))
+                if not args.no_commands:
+                    report_commands(rows[-1], str(path), workdir, ctx)
+                print(f"[{len(rows)}] {rows[-1]['file']}", file=sys.stderr, flush=True)
+            if not args.no_commands:
+                whole, per_file = scene_build(name, Path(workdir) / "scene")
+                scenes[name] = [why for _, why in whole]
+                for r in rows:
+                    if r["corpus"] == name:
+                        add_problems(r, "scene", whole + per_file.get(r["file"], []))
+        for path in corpus_plain() if "dxsdk9" in names else []:
             plain.append(report_plain(str(path), workdir))
-    width = max(len(r["file"]) for r in rows + plain)
-    print(f"{'file':<{width}}  load  linked/passes  100es")
-    for r in rows:
-        print(f"{r['file']:<{width}}  {'yes' if r['loads'] else 'NO':<4}  {r['linked']:>6}/{r['passes']:<6}  "
-              f"{r['es100']:>5}")
-    for r in plain:
-        state = r.get("note") or (r["failures"][0][1][:60] if r["failures"] and not r["entries"] else "")
-        print(f"{r['file']:<{width}}  plain {r['ok']:>5}/{r['entries']:<6} entries  {state}")
-    loaded = sum(r["loads"] for r in rows)
-    # a file that does not load still has its passes: count them from the source so Q stays the corpus's total
-    total = sum(r["passes"] if r["loads"] else _count_passes(os.path.join(CORPUS, r["file"])) for r in rows)
-    linked = sum(r["linked"] for r in rows)
-    es = sum(r["es100"] for r in rows)
-    pe = sum(r["entries"] for r in plain)
-    po = sum(r["ok"] for r in plain)
+    print_table(rows, plain, not args.no_commands)
     if args.failures:
         kinds = Counter()
         for r in rows + plain:
             for where, why in r["failures"]:
                 print(f"  {r['file']} [{where}] {why}")
                 kinds[why.split(" ")[0] if not why.startswith("CRASH") else why[:60]] += 1
+            for command, whys in r.get("commands", {}).items():
+                for why in whys:
+                    print(f"  {r['file']} [{command}] {why[:2000]}")
         print("by kind:", ", ".join(f"{k} x{n}" for k, n in kinds.most_common()))
-    table = unsupported_table(rows, plain)
-    print("\nunsupported constructs (grouped from the diagnostics; corpus files and passes using each):")
-    cw = max([len(w) for _, _, w, _, _ in table] + [9])
-    print(f"  {'target':<6}  {'code':<8}  {'construct':<{cw}}  files  passes")
-    for target, code, why, files, passes in table:
-        print(f"  {target:<6}  {code:<8}  {why:<{cw}}  {files:>5}  {passes if target in ('330', '100es') else '':>6}")
-    if not table:
-        print("  none")
+    tables = {}
+    for name in names:
+        table = tables[name] = unsupported_table([r for r in rows if r["corpus"] == name],
+                                                 [r for r in plain if r["corpus"] == name])
+        print(f"\n{name}: unsupported constructs (grouped from the diagnostics; corpus files and passes using each):")
+        cw = max([len(w) for _, _, w, _, _ in table] + [9])
+        print(f"  {'target':<6}  {'code':<8}  {'construct':<{cw}}  files  passes")
+        for target, code, why, files, passes in table:
+            print(f"  {target:<6}  {code:<8}  {why:<{cw}}  {files:>5}  "
+                  f"{passes if target in ('330', '100es') else '':>6}")
+        if not table:
+            print("  none")
+    print()
+    for name in names:
+        print(summary([r for r in rows if r["corpus"] == name], [r for r in plain if r["corpus"] == name], name,
+                      not args.no_commands))
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
-            json.dump({"effects": rows, "plain": plain, "unsupported": [
-                {"target": t, "code": c, "construct": w, "files": nf, "passes": np_} for t, c, w, nf, np_ in table]},
-                f, indent=1)
-    print(f"effects {loaded}/{len(rows)} load, passes {linked}/{total} link "
-          f"({es} written on 100es; plain shader entries {po}/{pe} validate)")
+            json.dump({"effects": rows, "plain": plain, "scene": scenes, "unsupported": {
+                name: [{"target": t, "code": c, "construct": w, "files": nf, "passes": np_}
+                       for t, c, w, nf, np_ in table] for name, table in tables.items()}}, f, indent=1)
     return 0
+
+
+def print_table(rows: list, plain: list, commands: bool) -> None:
+    """The per-file table: load, linked/passes at 330, written on 100es, tracebacks per command column."""
+    width = max(len(r["file"]) for r in rows + plain)
+    heads = "".join(f"  {c:>{max(len(c), 3)}}" for c in COLUMNS) if commands else ""
+    print(f"{'file':<{width}}  load  linked/passes  100es{heads}")
+    for r in rows:
+        cols = "".join(f"  {r['tracebacks'][c]:>{max(len(c), 3)}}" for c in COLUMNS) if commands else ""
+        print(f"{r['file']:<{width}}  {'yes' if r['loads'] else 'NO':<4}  {r['linked']:>6}/{r['passes']:<6}  "
+              f"{r['es100']:>5}{cols}")
+    for r in plain:
+        state = r.get("note") or (r["failures"][0][1][:60] if r["failures"] and not r["entries"] else "")
+        print(f"{r['file']:<{width}}  plain {r['ok']:>5}/{r['entries']:<6} entries  {state}")
+
+
+def summary(rows: list, plain: list, name: str, commands: bool) -> str:
+    """`NAME: effects L/T load, passes P/Q link at 330 (E written on 100es[; plain ...]), tracebacks ...`."""
+    loaded = sum(r["loads"] for r in rows)
+    # a file that does not load still has its passes: count them from the source so Q stays the corpus's total
+    total = sum(r["passes"] if r["loads"] else _count_passes(corpus_path(r["file"])) for r in rows)
+    linked = sum(r["linked"] for r in rows)
+    es = sum(r["es100"] for r in rows)
+    pe = sum(r["entries"] for r in plain)
+    po = sum(r["ok"] for r in plain)
+    line = (f"{name}: effects {loaded}/{len(rows)} load, passes {linked}/{total} link at 330 ({es} written on 100es"
+            + (f"; plain shader entries {po}/{pe} validate" if plain else "") + ")")
+    if commands:
+        tb = {c: sum(r["tracebacks"][c] for r in rows) for c in COLUMNS}
+        line += f", tracebacks {sum(tb.values())} (" + ", ".join(f"{c} {n}" for c, n in tb.items()) + ")"
+    return line
 
 
 def _count_passes(path: str) -> int:

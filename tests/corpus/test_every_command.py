@@ -10,12 +10,15 @@ passes when it exits 0, 1 or 2, a non-zero exit with a diagnostic; an exception 
 CommandCrashed, a written program that does not compile is GlslRejected.
 
 Sampled, to keep the module within 10 minutes of CI on 2 cores (tools/corpus_report.py runs everything):
-`render` draws the first pass of each technique, `render gl` the first pass of every third effect (in EFFECTS
-order), `stress` runs on every effect with `--budget 64`. Every other command runs on every effect in full.
+`render` draws the first pass of every effect, `render gl` the first pass of every fourth effect (in EFFECTS
+order), `stress` runs on every effect with `--budget 64`, `fxtool numpy --entry` on the first pass entry (the
+NumPy run covers every pass entry). Every other command runs on every effect in full. A command past
+helpers.COMMAND_SECONDS (20 s) is CommandHung.
 
 KNOWN lists the failures of today, each with its reason and the area of issue 21 that fixes it, as strict
-xfails that expect that exception class: a fixed one shows as XPASS (strict: a failure) and must leave the
-list; a new one, or a known one failing another way, fails.
+xfails that expect the exception class the case raises (the worst of CommandHung, CommandCrashed, GlslRejected):
+a fixed one shows as XPASS (strict: a failure) and must leave the list; a new one, or a known one failing a
+worse way, fails.
 """
 from __future__ import annotations
 
@@ -30,7 +33,7 @@ from helpers import (COMMANDS, CommandCrashed, CommandHung, GlslRejected, all_co
 GLSLANG = shutil.which("glslangValidator")
 EFFECTS = [corpus_label(p) for p, _ in all_corpus_effects()]
 DEFINES = {corpus_label(p): d for p, d in all_corpus_effects()}
-GL_EVERY = 3  # `render gl`: every third effect
+GL_EVERY = 4  # `render gl`: every fourth effect
 
 # (area of issue 21, reason, exception, commands, files): today's failures
 KNOWN: list = [
@@ -74,10 +77,6 @@ def scene_builds(tmp_path_factory):
     return functools.lru_cache(maxsize=None)(lambda name: scene_build(name, root))
 
 
-def _first_pass_of_each_technique(effect) -> list:
-    return [(t, i) for t, i in effect_passes(effect) if i == 0]
-
-
 @pytest.mark.parametrize("label,command", _cases())
 def test_command(label, command, tmp_path, scene_builds):
     if command.startswith("glsl") and GLSLANG is None:
@@ -92,9 +91,10 @@ def test_command(label, command, tmp_path, scene_builds):
             ctx = egl_context()
         effect = _effect(label)
         passes = None
-        if command == "render" and not isinstance(effect, (str, Exception)):
-            passes = _first_pass_of_each_technique(effect)
-        problems = command_problems(command, corpus_path(label), DEFINES[label], effect, tmp_path, ctx, passes)
+        if command.startswith("render") and not isinstance(effect, (str, Exception)):
+            passes = effect_passes(effect)[:1]
+        problems = command_problems(command, corpus_path(label), DEFINES[label], effect, tmp_path, ctx, passes,
+                                    sample=True)
     for kind in (CommandHung, CommandCrashed, GlslRejected):  # the worst first: what an xfail expects
         if any(k is kind for k, _ in problems):
             raise kind(f"{label}:\n" + "\n\n".join(why for _, why in problems))
