@@ -77,3 +77,63 @@ def test_reason(report):
         == "the non-square matrix type 'float4x3'"
     assert report.reason("pass 'P0' of technique 'X' has no programmable stage (fixed): more") \
         == "pass '…' of technique '…' has no programmable stage (fixed)"
+
+
+# --------------------------------------------------------------------------- three corpora, command columns
+OTHER = ["nvidia/post_glow.fx", "nvidia/gooch.fx", "monogame/Tests/Assets/Effects/Bevels.fx",
+         "monogame/MonoGame.Framework/Platform/Graphics/Effect/Resources/BasicEffect.fx"]
+
+
+def test_rows_of_the_other_corpora(report, tmp_path):
+    """Each row names its corpus; an effect that does not load is a `load` row with the code fxtool.load gives
+    (under the corpus's defines), one that loads counts its passes."""
+    if shutil.which("glslangValidator") is None:
+        pytest.skip("glslangValidator not installed")
+    from helpers import corpus_path
+    for label in OTHER:
+        path = corpus_path(label)
+        row = report.report_effect(egl_context(), str(path), str(tmp_path))
+        assert row["file"] == label and row["corpus"] == label.split("/")[0]
+        try:
+            effect = fxtool.load(path, defines=corpus_defines(path))
+        except FxError as e:
+            assert not row["loads"] and row["unsupported"][0][:2] == ("load", e.diagnostics[0].code)
+            continue
+        assert row["loads"] and row["passes"] == sum(len(t.passes) for t in effect.techniques)
+        assert row["linked"] + len({w for t, _, _, w in row["unsupported"] if t == "330"}) == row["passes"]
+
+
+def test_command_columns_count_tracebacks_only(report, monkeypatch):
+    """report_commands runs every command but scene; tracebacks (crashes, runs out of time) are counted per
+    column, the GLSL targets in one, and a GLSL rejection is listed but is no traceback."""
+    from helpers import COMMANDS, CommandCrashed, CommandHung, GlslRejected
+    ran = []
+
+    def fake(command, path, defines, effect, workdir, ctx=None, passes=None, sample=False):
+        ran.append(command)
+        return {"stress": [(CommandCrashed, "stress: StopIteration")], "glsl 330": [(GlslRejected, "glsl 330: Mesa")],
+                "glsl 110": [(CommandHung, "glsl 110: ran past")]}.get(command, [])
+    monkeypatch.setattr(report, "command_problems", fake)
+    monkeypatch.setattr(report, "load_corpus_effect", lambda path, defines: None)
+    row = {"file": "nvidia/gooch.fx"}
+    report.report_commands(row, "gooch.fx", "/nonexistent", None)
+    assert ran == [c for c in COMMANDS if c != "scene"]
+    assert row["tracebacks"] == {**dict.fromkeys(report.COLUMNS, 0), "stress": 1, "glsl": 1}
+    assert row["commands"] == {"stress": ["stress: StopIteration"], "glsl 330": ["glsl 330: Mesa"],
+                               "glsl 110": ["glsl 110: ran past"]}
+    report.add_problems(row, "scene", [(CommandCrashed, "scene: E0999")])
+    assert row["tracebacks"]["scene"] == 1
+
+
+def test_summary_line_per_corpus(report):
+    from helpers import corpus_path
+    base = {"tracebacks": dict.fromkeys(report.COLUMNS, 0)}
+    rows = [{**base, "file": "nvidia/gooch.fx", "loads": True, "passes": 3, "linked": 2, "es100": 1},
+            {**base, "file": "nvidia/post_glow.fx", "loads": False, "passes": 0, "linked": 0, "es100": 0,
+             "tracebacks": {**base["tracebacks"], "render": 2}}]
+    unloaded = report._count_passes(corpus_path("nvidia/post_glow.fx"))
+    assert unloaded > 0  # its passes still count towards the corpus's total
+    assert report.summary(rows, [], "nvidia", True) == (
+        f"nvidia: effects 1/2 load, passes 2/{3 + unloaded} link at 330 (1 written on 100es), tracebacks 2 (lint 0, "
+        "reflect 0, glsl 0, numpy 0, render 2, render gl 0, stress 0, scene 0)")
+    assert report.summary(rows, [], "nvidia", False).endswith("(1 written on 100es)")
