@@ -52,15 +52,14 @@ def _known() -> dict:
 
 def _cases():
     known = _known()
-    unknown = {f for f, _ in known} - set(EFFECTS)
-    assert not unknown, f"KNOWN names files that are not in the corpora: {sorted(unknown)}"
     cases = []
     for i, label in enumerate(EFFECTS):
         for c in COMMANDS:
             if c == "render gl" and i % GL_EVERY:
                 continue
-            marks = [known[(label, c)]] if (label, c) in known else []
+            marks = [known.pop((label, c))] if (label, c) in known else []
             cases.append(pytest.param(label, c, marks=marks, id=f"{label}::{c}"))
+    assert not known, f"KNOWN names cases that are not run (sampled out): {sorted(known)}"
     return cases
 
 
