@@ -135,18 +135,16 @@ class GlslRejected(AssertionError):
     """GLSL that `fxtool glsl` wrote (exit 0 for that pass) does not validate in glslangValidator or link in Mesa."""
 
 
-_DIAGNOSTIC = re.compile(r"\b[A-Z]{1,2}\d{3,4}\b")  # E0102, G0107, N001, ...
-
-
 class CommandHung(AssertionError):
     """A command ran past COMMAND_SECONDS."""
 
 
+_DIAGNOSTIC = re.compile(r"\b[A-Z]{1,2}\d{3,4}\b")  # E0102, G0107, N001, ...
 COMMAND_SECONDS = 20.0  # one command on one effect takes a few seconds on CI; past this it counts as hung
 
 
 class _OutOfTime(BaseException):
-    """The timer of run_cli ran out (a BaseException: no `except Exception` of the tool stops it)."""
+    """time_limit's timer ran out (a BaseException: no `except Exception` of the tool stops it)."""
 
 
 @contextlib.contextmanager
