@@ -15,6 +15,7 @@ E0999) is a crash; an input that takes longer than --timeout is a hang. One repr
 beside it as crash-NNNN-NAME). Not run in CI.
 
     python3 tools/fuzz.py -n 20000 -j 2 --seed 1 --out out/fuzz     # prints counts; exit 1 on crashes/hangs
+    python3 tools/fuzz.py -n 1000000 --minutes 10 --out out/fuzz     # as many as 10 minutes take
     python3 tools/fuzz.py --replay out/fuzz/crash-0001.fx            # one file through the same pipeline
 """
 from __future__ import annotations
@@ -378,6 +379,8 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--start", type=int, default=0, help="first input number (to resume or shard a run)")
     ap.add_argument("--timeout", type=float, default=30.0, help="seconds per input before it counts as a hang")
+    ap.add_argument("--minutes", type=float, help="stop after this long (the inputs of chunks still running are "
+                    "not counted) instead of after -n inputs")
     ap.add_argument("--out", default="out/fuzz", help="folder for crash reproducers")
     ap.add_argument("--replay", help="run this one file instead of fuzzing")
     ap.add_argument("--like", help="with --replay: the seed effect's path (for includes and messages)")
@@ -405,6 +408,9 @@ def main(argv=None):
             if total["inputs"] // 1000 > shown:
                 shown = total["inputs"] // 1000
                 print(f"[{time.time() - t0:.0f} s] {_summary(total, crashes, len(seen))}", flush=True)
+            if a.minutes is not None and time.time() - t0 > 60 * a.minutes:
+                pool.terminate()
+                break
     print(_summary(total, crashes, len(seen)))
     return 1 if seen else 0
 
