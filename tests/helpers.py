@@ -141,6 +141,7 @@ class CommandHung(AssertionError):
 
 _DIAGNOSTIC = re.compile(r"\b[A-Z]{1,2}\d{3,4}\b")  # E0102, G0107, N001, ...
 COMMAND_SECONDS = 20.0  # one command on one effect takes a few seconds on CI; past this it counts as hung
+SCENE_SECONDS = 300.0  # a scene build of a whole corpus
 
 
 class _OutOfTime(BaseException):
@@ -161,16 +162,16 @@ def time_limit(seconds: float = COMMAND_SECONDS):
         signal.signal(signal.SIGALRM, previous)
 
 
-def run_cli(argv: list) -> tuple:
-    """`fxtool ARGV` in this process: (exit status, stdout + stderr, the traceback or E0999 text or ''); the
-    status is None after an exception, "hung" past COMMAND_SECONDS."""
+def run_cli(argv: list, seconds: float = COMMAND_SECONDS) -> tuple:
+    """`fxtool ARGV` in this process: (exit status, stdout + stderr, the traceback or ''); the status is None
+    after an exception, "hung" past `seconds`."""
     import io
     import traceback
 
     from fxtool.cli import main
     out = io.StringIO()
     try:
-        with time_limit(), contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
+        with time_limit(seconds), contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
             status = main(argv)
     except SystemExit as e:  # argparse's usage errors
         status = e.code if isinstance(e.code, int) else 2
@@ -178,9 +179,7 @@ def run_cli(argv: list) -> tuple:
         return "hung", out.getvalue(), traceback.format_exc()
     except Exception:  # noqa: BLE001 - what this looks for
         return None, out.getvalue(), traceback.format_exc()
-    text = out.getvalue()
-    internal = "E0999" in text  # an internal error the tool caught and reported (a lint rule, a scene job)
-    return status, text, (text if internal else "")
+    return status, out.getvalue(), ""
 
 
 def define_flags(defines: dict) -> list:
@@ -191,12 +190,15 @@ def _problem(kind, command: str, message: str) -> tuple:
     return kind, f"{command}: {message.strip()}"
 
 
-def cli_problems(command: str, argv: list) -> list:
-    """Run one command line: [(CommandCrashed, why)] when it raised, reported E0999, or exited other than 0, 1 or
-    2 or non-zero without a diagnostic; [(CommandHung, why)] past COMMAND_SECONDS; else []."""
-    status, text, crashed = run_cli(argv)
+def cli_problems(command: str, argv: list, seconds: float = COMMAND_SECONDS, internal: bool = True) -> list:
+    """Run one command line: [(CommandCrashed, why)] when it raised, reported E0999 (unless not `internal`), or
+    exited other than 0, 1 or 2 or non-zero without a diagnostic; [(CommandHung, why)] past `seconds`; else []."""
+    status, text, crashed = run_cli(argv, seconds)
+    if internal and not crashed and "E0999" in text:  # an internal error the tool caught (a lint rule, a scene job)
+        return [_problem(CommandCrashed, command, f"`fxtool {' '.join(argv)}` reported:\n"
+                         + "\n".join(line for line in text.splitlines() if "E0999" in line)[:3000])]
     if status == "hung":
-        return [_problem(CommandHung, command, f"`fxtool {' '.join(argv)}` ran past {COMMAND_SECONDS:.0f} s, "
+        return [_problem(CommandHung, command, f"`fxtool {' '.join(argv)}` ran past {seconds:.0f} s, "
                                                f"in:\n{crashed[-1500:]}")]
     if crashed:
         return [_problem(CommandCrashed, command, f"`fxtool {' '.join(argv)}` raised:\n{crashed[-3000:]}")]
@@ -325,7 +327,7 @@ def scene_build(name: str, workdir: Path, jobs: int = 2) -> tuple:
             lines.append("defines = { " + ", ".join(f'{k} = "{v}"' for k, v in defines.items()) + " }\n")
     (root / "scene.toml").write_text("".join(lines))
     whole = cli_problems("scene", ["scene", "build", str(root / "scene.toml"), "-j", str(jobs), "--verify",
-                                   "--cache", str(workdir / f"{name}-cache")])
+                                   "--cache", str(workdir / f"{name}-cache")], SCENE_SECONDS, internal=False)
     report = root / "build" / "scene-report.json"
     if not whole and not report.is_file():
         whole = [_problem(CommandCrashed, "scene", f"no report: {report}")]

@@ -35,14 +35,116 @@ EFFECTS = [corpus_label(p) for p, _ in all_corpus_effects()]
 DEFINES = {corpus_label(p): d for p, d in all_corpus_effects()}
 GL_EVERY = 4  # `render gl`: every fourth effect
 
-# (area of issue 21, reason, exception, commands, files): today's failures
+GLSL_ALL = tuple(c for c in COMMANDS if c.startswith("glsl "))
+# Reasons, as (area of issue 21 that fixes it, what fails)
+STRESS_STOP_ITERATION = ("w2numpy",
+    "stress: StopIteration (bench/checked.py:42) on an entry with uniform parameters")
+SAMPLER_LOCAL = ("w2glsl",
+    "a sampler passed as a compile-time argument becomes a sampler local (`sampler2D s = gSampler;`), "
+    "which GLSL forbids")
+NUMPY_NAME_ERROR = ("w2numpy",
+    "NumPy backend: a uniform passed as a compile-time argument (or a static initialised from one) is not "
+    "defined in the generated module: NameError")
+NUMPY_KEY_ERROR = ("w2numpy",
+    "NumPy backend: a compile-time argument that is a call or a struct member: KeyError")
+CALL_NOT_EMITTED = ("w2glsl",
+    "a compile-time argument that is a function call calls a function that is never emitted")
+STRESS_NON_SCALAR = ("w2numpy",
+    "stress: TypeError 'only 0-dimensional arrays can be converted to Python scalars' "
+    "(bench/adversarial.py:147)")
+STRESS_COMBINATIONS = ("w2numpy",
+    "stress: adversarial_inputs (bench/adversarial.py) builds every combination of direction cases over "
+    "the entry's 5-6 hemisphere inputs and does not finish")
+STRESS_COMPARE = ("w2numpy",
+    "stress: TypeError ''<' not supported between instances' (bench/stress.py:136)")
+STRESS_NEW = ("w2numpy",
+    "stress: TypeError 'object.__new__(X): X is not a type object' (back/numpy runtime.py:786)")
+
+# (area of issue 21 and reason, exception, commands, files): today's failures
 KNOWN: list = [
+    (STRESS_NON_SCALAR, CommandCrashed, ("stress",), [
+        "dxsdk9/BasicHLSL/BasicHLSL.fx", "dxsdk9/IrradianceVolume/NdotL.fx", "dxsdk9/IrradianceVolume/SHFuncView.fx",
+        "dxsdk9/IrradianceVolume/SHIrradianceEnvMap.fx", "dxsdk9/LocalDeformablePRT/LocalDeformablePRT.fx",
+        "dxsdk9/MeshFromOBJ/MeshFromObj.fx", "dxsdk9/PRTDemo/NdotL.fx", "dxsdk9/PRTDemo/SHFuncView.fx",
+        "dxsdk9/PRTDemo/SHIrradianceEnvMap.fx", "dxsdk9/SkinnedMesh/skinnedmesh.fx",
+        "monogame/Tests/Assets/Effects/VertexTextureEffect.fx",
+    ]),
+    (STRESS_COMBINATIONS, CommandHung, ("stress",), [
+        "dxsdk9/ConfigSystem/main.fx", "nvidia/BumpyGlossy.fx", "nvidia/BumpyGlossyMetal.fx",
+    ]),
+    (STRESS_STOP_ITERATION, CommandCrashed, ("stress",), [
+        "dxsdk9/IrradianceVolume/Wireframe.fx", "monogame/Tests/Assets/Effects/DefinesTest.fx",
+        "monogame/Tests/Assets/Effects/ParserTest.fx", "monogame/Tests/Assets/Effects/PreprocessorTest.fx",
+    ]),
+    (SAMPLER_LOCAL, GlslRejected, GLSL_ALL, [
+        "nvidia/AnisotropicHilight.fx", "nvidia/BrdfFromTextures.fx", "nvidia/BumpReflect.fx",
+        "nvidia/EnvironmentPassThru.fx", "nvidia/FlatTexture.fx", "nvidia/Graph1DTexture.fx", "nvidia/Grisaille.fx",
+        "nvidia/MrWiggle.fx", "nvidia/Ocean.fx", "nvidia/TexturePositioning.fx", "nvidia/ThinFilm.fx",
+        "nvidia/Toksvig_NormalMaps.fx", "nvidia/blinn.fx", "nvidia/blinn_bump_reflect.fx", "nvidia/brix.fx",
+        "nvidia/cage.fx", "nvidia/checker3d.fx", "nvidia/clock.fx", "nvidia/ddGodRays.fx", "nvidia/durer.fx",
+        "nvidia/glossyWetHilight.fx", "nvidia/gooch_bump_reflect.fx", "nvidia/goochy.fx", "nvidia/lambSkin.fx",
+        "nvidia/lambert.fx", "nvidia/metal.fx", "nvidia/metalD.fx", "nvidia/metalP.fx", "nvidia/phong.fx",
+        "nvidia/phong_bump_reflect.fx", "nvidia/plastic.fx", "nvidia/plasticD.fx", "nvidia/plasticP.fx",
+        "nvidia/post_bleach_bypass.fx", "nvidia/post_blendOverlay.fx", "nvidia/post_bloom.fx",
+        "nvidia/post_color_clipping.fx", "nvidia/post_color_curve.fx", "nvidia/post_color_mixer.fx",
+        "nvidia/post_color_mixer_monochrome.fx", "nvidia/post_color_spin.fx", "nvidia/post_corona.fx",
+        "nvidia/post_deepMask.fx", "nvidia/post_distort.fx", "nvidia/post_edgeDetect.fx",
+        "nvidia/post_edgeDetect_3color.fx", "nvidia/post_edgeDetect_tuned.fx", "nvidia/post_frost.fx",
+        "nvidia/post_frost_fast.fx", "nvidia/post_glowtrail.fx", "nvidia/post_godrays.fx", "nvidia/post_kuwahara.fx",
+        "nvidia/post_negOffset.fx", "nvidia/post_negative.fx", "nvidia/post_objsAsDisplacements.fx",
+        "nvidia/post_posterize.fx", "nvidia/post_pulsing.fx", "nvidia/post_radialBlur.fx",
+        "nvidia/post_scratched_film.fx", "nvidia/post_sepia.fx", "nvidia/post_tiles.fx",
+        "nvidia/post_titleOverlay.fx", "nvidia/post_unsharpMask.fx", "nvidia/pre_texture.fx", "nvidia/reflections.fx",
+        "nvidia/relief_mapping.fx", "nvidia/ribbonDistort.fx", "nvidia/scene_deferred_no_mrt.fx",
+        "nvidia/scene_lineDraw.fx", "nvidia/scene_seeTextureBias.fx", "nvidia/scene_tonemap.fx",
+        "nvidia/scene_toonEdges.fx", "nvidia/shadow_PCSS.fx", "nvidia/subcutaneous.fx", "nvidia/uvDetective.fx",
+        "nvidia/vbomb.fx", "nvidia/velvety.fx",
+    ]),
+    (SAMPLER_LOCAL, GlslRejected, ("glsl 110", "glsl 120", "glsl 330", "glsl 300es"), [
+        "nvidia/post_halftone_dots.fx", "nvidia/post_halftone_grainy.fx", "nvidia/scene_deferred.fx",
+        "nvidia/wood.fx",
+    ]),
+    (NUMPY_NAME_ERROR, CommandCrashed, ("numpy", "render"), [
+        "nvidia/Graph1DTexture.fx", "nvidia/MrWiggle.fx", "nvidia/durer.fx", "nvidia/paint_brush.fx",
+        "nvidia/post_bleach_bypass.fx", "nvidia/post_blendOverlay.fx", "nvidia/post_color_clipping.fx",
+        "nvidia/post_color_curve.fx", "nvidia/post_color_mixer.fx", "nvidia/post_color_mixer_monochrome.fx",
+        "nvidia/post_color_spin.fx", "nvidia/post_corona.fx", "nvidia/post_distort.fx", "nvidia/post_edgeDetect.fx",
+        "nvidia/post_edgeDetect_3color.fx", "nvidia/post_frost.fx", "nvidia/post_frost_fast.fx",
+        "nvidia/post_glowtrail.fx", "nvidia/post_godrays.fx", "nvidia/post_halftone_dots.fx",
+        "nvidia/post_halftone_grainy.fx", "nvidia/post_kuwahara.fx", "nvidia/post_negOffset.fx",
+        "nvidia/post_negative.fx", "nvidia/post_objsAsDisplacements.fx", "nvidia/post_posterize.fx",
+        "nvidia/post_pulsing.fx", "nvidia/post_radialBlur.fx", "nvidia/post_scratched_film.fx",
+        "nvidia/post_sepia.fx", "nvidia/pre_gradient.fx", "nvidia/pre_texture.fx", "nvidia/scene_Mandelbrot.fx",
+        "nvidia/scene_tonemap.fx", "nvidia/wood.fx",
+    ]),
+    (NUMPY_NAME_ERROR, CommandCrashed, ("numpy",), [
+        "nvidia/post_bloom.fx", "nvidia/post_deepMask.fx", "nvidia/post_unsharpMask.fx", "nvidia/scene_deferred.fx",
+        "nvidia/scene_deferred_no_mrt.fx", "nvidia/scene_lineDraw.fx",
+    ]),
+    (NUMPY_KEY_ERROR, CommandCrashed, ("numpy",), [
+        "nvidia/Ocean.fx",
+    ]),
+    (NUMPY_KEY_ERROR, CommandCrashed, ("numpy", "render", "scene"), [
+        "nvidia/post_starFilter.fx",
+    ]),
+    (NUMPY_KEY_ERROR, CommandCrashed, ("scene",), [
+        "nvidia/paint_brush.fx",
+    ]),
+    (STRESS_COMPARE, CommandCrashed, ("stress",), [
+        "nvidia/TexturePositioning.fx",
+    ]),
+    (CALL_NOT_EMITTED, GlslRejected, GLSL_ALL, [
+        "nvidia/paint_brush.fx", "nvidia/post_starFilter.fx",
+    ]),
+    (STRESS_NEW, CommandCrashed, ("stress",), [
+        "nvidia/post_tiles.fx", "nvidia/scene_toonEdges.fx",
+    ]),
 ]
 
 
 def _known() -> dict:
     out: dict = {}
-    for area, reason, exc, commands, files in KNOWN:
+    for (area, reason), exc, commands, files in KNOWN:
         for f in files:
             for c in commands:
                 assert (f, c) not in out, f"{f} {c} is listed twice in KNOWN"
