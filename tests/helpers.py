@@ -210,6 +210,18 @@ def cli_problems(command: str, argv: list, seconds: float = COMMAND_SECONDS, int
     return []
 
 
+def link_errors(ctx, vertex: str, fragment: str) -> str:
+    """'' when the pair links in Mesa (`ctx`, a moderngl context) and the vertex shader writes gl_Position, else
+    why not."""
+    if "gl_Position =" not in vertex:
+        return "the vertex shader does not write gl_Position"
+    try:
+        ctx.program(vertex_shader=vertex, fragment_shader=fragment).release()
+    except Exception as e:  # noqa: BLE001 - moderngl raises its own Error with the driver's log
+        return f"Mesa: {' '.join(str(e).split())[:300]}"
+    return ""
+
+
 def glsl_problems(path, defines: dict, target: str, workdir: Path, ctx=None) -> list:
     """`fxtool glsl --target TARGET -o DIR`, then every program written validated by glslangValidator (one run)
     and, on LINKED_TARGETS with `ctx` (a moderngl context), linked with gl_Position written."""
@@ -230,14 +242,7 @@ def glsl_problems(path, defines: dict, target: str, workdir: Path, ctx=None) -> 
         return problems
     for vert in sorted(out.glob("*.vert")):
         frag = vert.with_suffix(".frag")
-        vs, fs = vert.read_text(), frag.read_text() if frag.is_file() else None
-        if fs is None:
-            continue
-        why = "the vertex shader does not write gl_Position" if "gl_Position =" not in vs else ""
-        try:
-            ctx.program(vertex_shader=vs, fragment_shader=fs).release()
-        except Exception as e:  # noqa: BLE001 - moderngl raises its own Error with the driver's log
-            why = f"Mesa: {' '.join(str(e).split())[:300]}"
+        why = link_errors(ctx, vert.read_text(), frag.read_text()) if frag.is_file() else ""
         if why:
             problems.append(_problem(GlslRejected, f"glsl {target}", f"{vert.stem}: {why}"))
     return problems

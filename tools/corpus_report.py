@@ -30,8 +30,8 @@ sys.path.insert(0, os.path.join(REPO, "src"))
 sys.path.insert(0, os.path.join(REPO, "tests"))
 
 from helpers import (COMMANDS, CORPUS_ROOTS, CommandCrashed, CommandHung, command_problems,  # noqa: E402
-                     corpus_defines, corpus_effects, corpus_label, corpus_path, corpus_plain, load_corpus_effect,
-                     scene_build)
+                     corpus_defines, corpus_effects, corpus_label, corpus_path, corpus_plain, link_errors,
+                     load_corpus_effect, scene_build)
 
 # the command columns: the five GLSL targets summed in one
 COLUMNS = ("lint", "reflect", "glsl", "numpy", "render", "render gl", "stress", "scene")
@@ -44,17 +44,6 @@ def glslang_errors(source: str, stage: str, workdir: str) -> str:
         f.write(source)
     r = subprocess.run(["glslangValidator", path], capture_output=True, text=True)
     return "" if r.returncode == 0 else (r.stdout + r.stderr).strip()
-
-
-def link_errors(ctx, vertex: str, fragment: str) -> str:
-    """'' when the pair links in Mesa and the vertex shader writes gl_Position, else why not."""
-    if "gl_Position =" not in vertex:
-        return "the vertex shader does not write gl_Position"
-    try:
-        ctx.program(vertex_shader=vertex, fragment_shader=fragment).release()
-    except Exception as e:  # moderngl raises its own Error with the driver log
-        return f"Mesa: {str(e).strip()[:300]}"
-    return ""
 
 
 def check_program(ctx, program, workdir: str) -> str:
