@@ -1,0 +1,209 @@
+"""Every command on every effect of the three corpora (dxsdk9, nvidia, monogame; issue 21 item 6): no Python
+traceback anywhere, and every GLSL program written validates and links.
+
+One test per (effect, command), commands as helpers.COMMANDS names them: `lint`, `reflect`, `glsl TARGET` for
+the five targets (each program written validated by glslangValidator and, on 330/300es/100es, linked in Mesa
+through the suite's EGL context), `numpy` (each pass entry compiled and run on a random batch, and `fxtool numpy
+--entry` per entry), `render` (NumPy), `render gl`, `stress` (one entry: helpers.stress_entry) and `scene`
+(`scene build --verify` of a manifest over the whole corpus, for 330 and NumPy, its E0999s by file). A command
+passes when it exits 0, 1 or 2, a non-zero exit with a diagnostic; an exception other than FxError, or E0999, is
+CommandCrashed, a written program that does not compile is GlslRejected.
+
+Sampled, to keep the module within 10 minutes of CI on 2 cores (tools/corpus_report.py runs everything):
+`render` draws the first pass of every effect, `render gl` the first pass of every fourth effect (in EFFECTS
+order), `stress` runs on every effect with `--budget 64`, `fxtool numpy --entry` on the first pass entry (the
+NumPy run covers every pass entry). Every other command runs on every effect in full. A command past
+helpers.COMMAND_SECONDS (20 s) is CommandHung.
+
+KNOWN lists the failures of today, each with its reason and the area of issue 21 that fixes it, as strict
+xfails that expect the exception class the case raises (the worst of CommandHung, CommandCrashed, GlslRejected):
+a fixed one shows as XPASS (strict: a failure) and must leave the list; a new one, or a known one failing a
+worse way, fails.
+"""
+from __future__ import annotations
+
+import functools
+import shutil
+
+import pytest
+
+from helpers import (COMMANDS, CommandCrashed, CommandHung, GlslRejected, all_corpus_effects, command_problems,
+                     corpus_label, corpus_path, effect_passes, load_corpus_effect, scene_build)
+
+GLSLANG = shutil.which("glslangValidator")
+EFFECTS = [corpus_label(p) for p, _ in all_corpus_effects()]
+DEFINES = {corpus_label(p): d for p, d in all_corpus_effects()}
+GL_EVERY = 4  # `render gl`: every fourth effect
+
+GLSL_ALL = tuple(c for c in COMMANDS if c.startswith("glsl "))
+# Reasons, as (area of issue 21 that fixes it, what fails)
+STRESS_STOP_ITERATION = ("w2numpy",
+    "stress: StopIteration (bench/checked.py:42) on an entry with uniform parameters")
+SAMPLER_LOCAL = ("w2glsl",
+    "a sampler passed as a compile-time argument becomes a sampler local (`sampler2D s = gSampler;`), "
+    "which GLSL forbids")
+NUMPY_NAME_ERROR = ("w2numpy",
+    "NumPy backend: a uniform passed as a compile-time argument (or a static initialised from one) is not "
+    "defined in the generated module: NameError")
+NUMPY_KEY_ERROR = ("w2numpy",
+    "NumPy backend: a compile-time argument that is a call or a struct member: KeyError")
+CALL_NOT_EMITTED = ("w2glsl",
+    "a compile-time argument that is a function call calls a function that is never emitted")
+STRESS_NON_SCALAR = ("w2numpy",
+    "stress: TypeError 'only 0-dimensional arrays can be converted to Python scalars' "
+    "(bench/adversarial.py:147)")
+STRESS_COMBINATIONS = ("w2numpy",
+    "stress: adversarial_inputs (bench/adversarial.py) builds every combination of direction cases over "
+    "the entry's 5-6 hemisphere inputs and does not finish")
+STRESS_COMPARE = ("w2numpy",
+    "stress: TypeError ''<' not supported between instances' (bench/stress.py:136)")
+STRESS_NEW = ("w2numpy",
+    "stress: TypeError 'object.__new__(X): X is not a type object' (back/numpy runtime.py:786)")
+
+# (area of issue 21 and reason, exception, commands, files): today's failures
+KNOWN: list = [
+    (STRESS_NON_SCALAR, CommandCrashed, ("stress",), [
+        "dxsdk9/BasicHLSL/BasicHLSL.fx", "dxsdk9/IrradianceVolume/NdotL.fx", "dxsdk9/IrradianceVolume/SHFuncView.fx",
+        "dxsdk9/IrradianceVolume/SHIrradianceEnvMap.fx", "dxsdk9/LocalDeformablePRT/LocalDeformablePRT.fx",
+        "dxsdk9/MeshFromOBJ/MeshFromObj.fx", "dxsdk9/PRTDemo/NdotL.fx", "dxsdk9/PRTDemo/SHFuncView.fx",
+        "dxsdk9/PRTDemo/SHIrradianceEnvMap.fx", "dxsdk9/SkinnedMesh/skinnedmesh.fx",
+        "monogame/Tests/Assets/Effects/VertexTextureEffect.fx",
+    ]),
+    (STRESS_COMBINATIONS, CommandHung, ("stress",), [
+        "dxsdk9/ConfigSystem/main.fx", "nvidia/BumpyGlossy.fx", "nvidia/BumpyGlossyMetal.fx",
+    ]),
+    (STRESS_STOP_ITERATION, CommandCrashed, ("stress",), [
+        "dxsdk9/IrradianceVolume/Wireframe.fx", "monogame/Tests/Assets/Effects/DefinesTest.fx",
+        "monogame/Tests/Assets/Effects/ParserTest.fx", "monogame/Tests/Assets/Effects/PreprocessorTest.fx",
+    ]),
+    (SAMPLER_LOCAL, GlslRejected, GLSL_ALL, [
+        "nvidia/AnisotropicHilight.fx", "nvidia/BrdfFromTextures.fx", "nvidia/BumpReflect.fx",
+        "nvidia/EnvironmentPassThru.fx", "nvidia/FlatTexture.fx", "nvidia/Graph1DTexture.fx", "nvidia/Grisaille.fx",
+        "nvidia/MrWiggle.fx", "nvidia/Ocean.fx", "nvidia/TexturePositioning.fx", "nvidia/ThinFilm.fx",
+        "nvidia/Toksvig_NormalMaps.fx", "nvidia/blinn.fx", "nvidia/blinn_bump_reflect.fx", "nvidia/brix.fx",
+        "nvidia/cage.fx", "nvidia/checker3d.fx", "nvidia/clock.fx", "nvidia/ddGodRays.fx", "nvidia/durer.fx",
+        "nvidia/glossyWetHilight.fx", "nvidia/gooch_bump_reflect.fx", "nvidia/goochy.fx", "nvidia/lambSkin.fx",
+        "nvidia/lambert.fx", "nvidia/metal.fx", "nvidia/metalD.fx", "nvidia/metalP.fx", "nvidia/phong.fx",
+        "nvidia/phong_bump_reflect.fx", "nvidia/plastic.fx", "nvidia/plasticD.fx", "nvidia/plasticP.fx",
+        "nvidia/post_bleach_bypass.fx", "nvidia/post_blendOverlay.fx", "nvidia/post_bloom.fx",
+        "nvidia/post_color_clipping.fx", "nvidia/post_color_curve.fx", "nvidia/post_color_mixer.fx",
+        "nvidia/post_color_mixer_monochrome.fx", "nvidia/post_color_spin.fx", "nvidia/post_corona.fx",
+        "nvidia/post_deepMask.fx", "nvidia/post_distort.fx", "nvidia/post_edgeDetect.fx",
+        "nvidia/post_edgeDetect_3color.fx", "nvidia/post_edgeDetect_tuned.fx", "nvidia/post_frost.fx",
+        "nvidia/post_frost_fast.fx", "nvidia/post_glowtrail.fx", "nvidia/post_godrays.fx", "nvidia/post_kuwahara.fx",
+        "nvidia/post_negOffset.fx", "nvidia/post_negative.fx", "nvidia/post_objsAsDisplacements.fx",
+        "nvidia/post_posterize.fx", "nvidia/post_pulsing.fx", "nvidia/post_radialBlur.fx",
+        "nvidia/post_scratched_film.fx", "nvidia/post_sepia.fx", "nvidia/post_tiles.fx",
+        "nvidia/post_titleOverlay.fx", "nvidia/post_unsharpMask.fx", "nvidia/pre_texture.fx", "nvidia/reflections.fx",
+        "nvidia/relief_mapping.fx", "nvidia/ribbonDistort.fx", "nvidia/scene_deferred_no_mrt.fx",
+        "nvidia/scene_lineDraw.fx", "nvidia/scene_seeTextureBias.fx", "nvidia/scene_tonemap.fx",
+        "nvidia/scene_toonEdges.fx", "nvidia/shadow_PCSS.fx", "nvidia/subcutaneous.fx", "nvidia/uvDetective.fx",
+        "nvidia/vbomb.fx", "nvidia/velvety.fx",
+    ]),
+    (SAMPLER_LOCAL, GlslRejected, ("glsl 110", "glsl 120", "glsl 330", "glsl 300es"), [
+        "nvidia/post_halftone_dots.fx", "nvidia/post_halftone_grainy.fx", "nvidia/scene_deferred.fx",
+        "nvidia/wood.fx",
+    ]),
+    (NUMPY_NAME_ERROR, CommandCrashed, ("numpy", "render"), [
+        "nvidia/Graph1DTexture.fx", "nvidia/MrWiggle.fx", "nvidia/durer.fx", "nvidia/paint_brush.fx",
+        "nvidia/post_bleach_bypass.fx", "nvidia/post_blendOverlay.fx", "nvidia/post_color_clipping.fx",
+        "nvidia/post_color_curve.fx", "nvidia/post_color_mixer.fx", "nvidia/post_color_mixer_monochrome.fx",
+        "nvidia/post_color_spin.fx", "nvidia/post_corona.fx", "nvidia/post_distort.fx", "nvidia/post_edgeDetect.fx",
+        "nvidia/post_edgeDetect_3color.fx", "nvidia/post_frost.fx", "nvidia/post_frost_fast.fx",
+        "nvidia/post_glowtrail.fx", "nvidia/post_godrays.fx", "nvidia/post_halftone_dots.fx",
+        "nvidia/post_halftone_grainy.fx", "nvidia/post_kuwahara.fx", "nvidia/post_negOffset.fx",
+        "nvidia/post_negative.fx", "nvidia/post_objsAsDisplacements.fx", "nvidia/post_posterize.fx",
+        "nvidia/post_pulsing.fx", "nvidia/post_radialBlur.fx", "nvidia/post_scratched_film.fx",
+        "nvidia/post_sepia.fx", "nvidia/pre_gradient.fx", "nvidia/pre_texture.fx", "nvidia/scene_Mandelbrot.fx",
+        "nvidia/scene_tonemap.fx", "nvidia/wood.fx",
+    ]),
+    (NUMPY_NAME_ERROR, CommandCrashed, ("numpy",), [
+        "nvidia/post_bloom.fx", "nvidia/post_deepMask.fx", "nvidia/post_unsharpMask.fx", "nvidia/scene_deferred.fx",
+        "nvidia/scene_deferred_no_mrt.fx", "nvidia/scene_lineDraw.fx",
+    ]),
+    (NUMPY_KEY_ERROR, CommandCrashed, ("numpy",), [
+        "nvidia/Ocean.fx",
+    ]),
+    (NUMPY_KEY_ERROR, CommandCrashed, ("numpy", "render", "scene"), [
+        "nvidia/post_starFilter.fx",
+    ]),
+    (NUMPY_KEY_ERROR, CommandCrashed, ("scene",), [
+        "nvidia/paint_brush.fx",
+    ]),
+    (STRESS_COMPARE, CommandCrashed, ("stress",), [
+        "nvidia/TexturePositioning.fx",
+    ]),
+    (CALL_NOT_EMITTED, GlslRejected, GLSL_ALL, [
+        "nvidia/paint_brush.fx", "nvidia/post_starFilter.fx",
+    ]),
+    (STRESS_NEW, CommandCrashed, ("stress",), [
+        "nvidia/post_tiles.fx", "nvidia/scene_toonEdges.fx",
+    ]),
+]
+
+
+def _known() -> dict:
+    out: dict = {}
+    for (area, reason), exc, commands, files in KNOWN:
+        for f in files:
+            for c in commands:
+                assert (f, c) not in out, f"{f} {c} is listed twice in KNOWN"
+                out[(f, c)] = pytest.mark.xfail(strict=True, raises=exc, reason=f"{area}: {reason}")
+    return out
+
+
+def _cases():
+    known = _known()
+    cases = []
+    for i, label in enumerate(EFFECTS):
+        for c in COMMANDS:
+            if c == "render gl" and i % GL_EVERY:
+                continue
+            marks = [known.pop((label, c))] if (label, c) in known else []
+            cases.append(pytest.param(label, c, marks=marks, id=f"{label}::{c}"))
+    assert not known, f"KNOWN names cases that are not run (sampled out): {sorted(known)}"
+    return cases
+
+
+@functools.lru_cache(maxsize=2)
+def _effect(label: str):
+    """The loaded effect (or its FxError, or a traceback's text), once for the commands of one file."""
+    return load_corpus_effect(corpus_path(label), DEFINES[label])
+
+
+@pytest.fixture(scope="module")
+def scene_builds(tmp_path_factory):
+    """corpus name -> scene_build's answer, each corpus built once, when its first `scene` case runs."""
+    root = tmp_path_factory.mktemp("scenes")
+    return functools.lru_cache(maxsize=None)(lambda name: scene_build(name, root))
+
+
+@pytest.mark.parametrize("label,command", _cases())
+def test_command(label, command, tmp_path, scene_builds):
+    if command.startswith("glsl") and GLSLANG is None:
+        pytest.skip("glslangValidator not installed (Debian glslang-tools)")
+    if command == "scene":
+        whole, per_file = scene_builds(label.split("/")[0])
+        problems = whole + per_file.get(label, [])
+    else:
+        ctx = None
+        if command.startswith("glsl") or command == "render gl":
+            from gl_util import egl_context
+            ctx = egl_context()
+        effect = _effect(label)
+        passes = None
+        if command.startswith("render") and not isinstance(effect, (str, Exception)):
+            passes = effect_passes(effect)[:1]
+        problems = command_problems(command, corpus_path(label), DEFINES[label], effect, tmp_path, ctx, passes,
+                                    sample=True)
+    for kind in (CommandHung, CommandCrashed, GlslRejected):  # the worst first: what an xfail expects
+        if any(k is kind for k, _ in problems):
+            raise kind(f"{label}:\n" + "\n\n".join(why for _, why in problems))
+
+
+def test_every_corpus_and_command_is_covered():
+    """The three corpora as tests/corpus/README.md counts them, every command in the cases."""
+    assert sum(e.startswith("dxsdk9/") for e in EFFECTS) == 64
+    assert sum(e.startswith("nvidia/") for e in EFFECTS) == 133
+    assert sum(e.startswith("monogame/") for e in EFFECTS) == 23
+    assert {c.values[1] for c in _cases()} == set(COMMANDS)
