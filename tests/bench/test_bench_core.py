@@ -234,3 +234,11 @@ def test_progress_bar_draws_on_its_stream_only_when_enabled():
     quiet = io.StringIO()
     Progress(enabled=False, stream=quiet)(3, 6, "x")
     assert quiet.getvalue() == ""
+
+
+def test_uniform_cases_label_matrix_and_vector_uniforms():
+    """A sweep case's label spells each value: a number, or a vector's or a matrix's components (a 4x4 uniform
+    parameter of a vertex shader raised TypeError here: NVIDIA DebugSpaces.fx worldVS)."""
+    m = np.arange(16, dtype=np.float64).reshape(4, 4)
+    cases = A.uniform_cases([{"gain": np.float64(0.5), "tint": np.array([1.0, 0.25]), "xf": m}], [])
+    assert cases[0][0] == "gain=0.5, tint=[1, 0.25], xf=[" + ", ".join(str(i) for i in range(16)) + "]"

@@ -151,10 +151,12 @@ def uniform_cases(sweep: list, scalar_names) -> list:
 
 
 def _show(v):
-    try:
-        return f"{float(v):g}"
-    except (TypeError, ValueError):
-        return "[" + ", ".join(f"{float(x):g}" for x in v) + "]"
+    """A uniform's value as a label: a number, or its components (a matrix's row by row) in brackets."""
+    import numpy as np
+    a = np.asarray(v, dtype=np.float64)
+    if a.ndim == 0:
+        return f"{float(a):g}"
+    return "[" + ", ".join(f"{x:g}" for x in a.ravel().tolist()) + "]"
 
 
 def random_inputs(domains: dict, sizes: dict, n: int, rng) -> dict:
