@@ -590,3 +590,16 @@ technique t { pass p { VertexShader = compile vs_3_0 vs(); PixelShader = compile
     img = render(fxtool.loads(src, "q.fx"), size=(8, 6), mesh="quad")
     np.testing.assert_allclose(img[..., 0], 1.0, rtol=1e-6)
     np.testing.assert_allclose(img[..., 1], 1.0, rtol=1e-6)  # D3D: v and window y both grow downward
+
+
+def test_a_uniform_struct_field_renamed_for_python_is_given_by_its_hlsl_name():
+    """`dir` is a Python builtin, so the generated class calls the field `dir_`; a caller's dict still says `dir`
+    (NVIDIA Ocean.fx's wave array raised KeyError: 'dir_')."""
+    effect = fxtool.loads("struct Wave { float amp; float2 dir; };\nWave waves[2];\n"
+                          "float4 ps_main(float2 uv : TEXCOORD0) : COLOR {\n"
+                          "  return float4(waves[1].amp * dot(waves[1].dir, uv), waves[0].dir, 1); }\n"
+                          "technique t { pass p { PixelShader = compile ps_3_0 ps_main(); } }\n")
+    ps = effect.compile_numpy("ps_main")
+    out = ps({"TEXCOORD0": np.array([[1.0, 2.0]], np.float32)},
+             {"waves": [{"amp": 1.0, "dir": [0.5, 0.25]}, {"amp": 2.0, "dir": [3.0, 4.0]}]})
+    np.testing.assert_allclose(out["COLOR0"], [[2.0 * (3.0 + 8.0), 0.5, 0.25, 1.0]])

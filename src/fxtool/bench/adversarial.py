@@ -64,6 +64,8 @@ def adversarial_inputs(domains: dict, sizes: dict, rng, max_lanes: int = 20000):
 
     import numpy as np
     sems = order(domains)
+    if not sems:  # no varying input in a domain: one lane stands for all (bench.runners.lane_count)
+        return {}, ["no varying inputs"]
     normals = [s for s in sems if domains[s].kind == "unit"]
     hemis = {s: domains[s].of for s in sems if domains[s].kind == "hemisphere"}
     # Lanes are listed as groups (count, lane(i) -> (label, {sem: value})) and only the ones kept are built:

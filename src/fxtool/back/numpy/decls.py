@@ -79,6 +79,9 @@ class ModuleDecls:
             lines.append(f"    \"\"\"struct {st.name}\"\"\"")
             lines.append(f"    __slots__ = _fields = ({fields}{',' if len(st.fields) == 1 else ''})")
             lines.append(f"    _descs = ({descs}{',' if len(st.fields) == 1 else ''})")
+            if any(self.namer.member(f.name) != f.name for f in st.fields):  # a field renamed for Python (`dir`)
+                names = ", ".join(repr(f.name) for f in st.fields)
+                lines.append(f"    _hlsl_names = ({names}{',' if len(st.fields) == 1 else ''})")
             lines.append("")
         return lines
 

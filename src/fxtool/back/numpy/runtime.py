@@ -29,10 +29,12 @@ def loop_limit(file, line, col):
 
 # --------------------------------------------------------------------------- values and structs
 class Struct:
-    """Base of generated struct classes: `_fields` names, `_descs` value descriptors (see `zero`)."""
+    """Base of generated struct classes: `_fields` names, `_descs` value descriptors (see `zero`); `_hlsl_names`,
+    where a field was renamed for Python, the HLSL names a caller's dict uses."""
     __slots__ = ()
     _fields: tuple = ()
     _descs: tuple = ()
+    _hlsl_names: tuple = ()
 
     def __init__(self, *values):
         if values:
@@ -784,9 +786,9 @@ def convert_uniform(v, d, name):
     if isinstance(d, tuple) and d[0] == "a":
         return [convert_uniform(x, d[2], f"{name}[{i}]") for i, x in enumerate(v)]
     obj = object.__new__(d)
-    for f, fd in zip(d._fields, d._descs):
-        fv = v[f] if isinstance(v, dict) else getattr(v, f)
-        setattr(obj, f, convert_uniform(fv, fd, f"{name}.{f}"))
+    for f, h, fd in zip(d._fields, d._hlsl_names or d._fields, d._descs):
+        fv = v[h] if isinstance(v, dict) else getattr(v, f)
+        setattr(obj, f, convert_uniform(fv, fd, f"{name}.{h}"))
     return obj
 
 
