@@ -58,3 +58,16 @@ def test_vector_intrinsics_on_varying_scalars():
     x = np.array([0.5, -0.25, 2.0, -3.0], np.float32)
     out = ps({"TEXCOORD0": np.c_[x, np.zeros(4)]})["COLOR0"]
     np.testing.assert_allclose(out, np.c_[np.sign(x), np.abs(x), x * x, np.abs(x)], rtol=1e-6)
+
+
+def test_render_of_a_vertex_shader_without_a_position_output_is_a_diagnostic(tmp_path):
+    """A mutation of MonoGame's SpriteEffect.fx gave the vertex output the semantic `SV_PositionSV_Position`:
+    render indexed the missing position (IndexError); it is E0510 now."""
+    from fxtool.cli import main
+    fx = tmp_path / "nopos.fx"
+    fx.write_text("struct v2p { float4 position : SV_PositionSV_Position; float4 color : COLOR0; };\n"
+                  "v2p vs(float4 p : POSITION0) { v2p o; o.position = p; o.color = p; return o; }\n"
+                  "float4 ps(float4 c : COLOR0) : COLOR0 { return c; }\n"
+                  "technique t { pass p { VertexShader = compile vs_3_0 vs(); PixelShader = compile ps_3_0 ps(); } }\n")
+    assert main(["render", str(fx), "--size", "8x8", "-o", str(tmp_path / "out.npy")]) == 2
+    assert not (tmp_path / "out.npy").exists()

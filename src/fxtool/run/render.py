@@ -297,7 +297,10 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
     if vs is not None:
         vout = vs(attrs, uniforms, textures)
-        pos_clip = np.asarray(vout.get("POSITION0"), np.float64)
+        if "POSITION0" not in vout:  # e.g. its position output has a semantic D3D9 does not know
+            raise error(E_RENDER, "the vertex shader writes no POSITION (nothing to rasterize)",
+                        Span(effect.filename, 1, 1))
+        pos_clip = np.asarray(vout["POSITION0"], np.float64)
         varyings = {k: v for k, v in vout.items() if k not in ("POSITION0", "discarded")}
     else:
         pos_clip = attrs["POSITION0"]
