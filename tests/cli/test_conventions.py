@@ -127,3 +127,15 @@ def test_import_scan_sees_relative_imports():
     """The scanner resolves `from ..cli import x` (a check that cannot see it would pass vacuously)."""
     mods = set(_imports(SRC / "fxtool" / "cli" / "reflect.py"))
     assert "fxtool.cli.common" in mods and "fxtool.proc.reflect" in mods
+
+
+def test_an_interrupted_command_exits_130(monkeypatch):
+    """Ctrl-C during a command is exit status 130 (the README's exit-code table), without a traceback."""
+    import fxtool.cli.reflect as reflect
+
+    def interrupted(args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(reflect, "run", interrupted)
+    from fxtool.cli import main
+    assert main(["reflect", "any.fx"]) == 130
