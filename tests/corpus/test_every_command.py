@@ -35,7 +35,6 @@ EFFECTS = [corpus_label(p) for p, _ in all_corpus_effects()]
 DEFINES = {corpus_label(p): d for p, d in all_corpus_effects()}
 GL_EVERY = 4  # `render gl`: every fourth effect
 
-GLSL_ALL = tuple(c for c in COMMANDS if c.startswith("glsl "))
 # (area and reason, exception, commands, files): today's failures, each a strict xfail
 KNOWN: list = []
 
@@ -97,6 +96,21 @@ def test_command(label, command, tmp_path, scene_builds):
     for kind in (CommandHung, CommandCrashed, GlslRejected):  # the worst first: what an xfail expects
         if any(k is kind for k, _ in problems):
             raise kind(f"{label}:\n" + "\n\n".join(why for _, why in problems))
+    assert problems == []
+
+
+def test_the_runner_reports_a_traceback_as_a_crash(tmp_path, monkeypatch):
+    """command_problems sees an exception escaping a command (what test_command fails on)."""
+    import fxtool.cli.reflect as reflect
+
+    def broken(args):
+        raise RuntimeError("a bug")
+
+    label = EFFECTS[0]
+    assert command_problems("reflect", corpus_path(label), DEFINES[label], None, tmp_path) == []
+    monkeypatch.setattr(reflect, "run", broken)
+    problems = command_problems("reflect", corpus_path(label), DEFINES[label], None, tmp_path)
+    assert [k for k, _ in problems] == [CommandCrashed] and "RuntimeError: a bug" in problems[0][1]
 
 
 def test_every_corpus_and_command_is_covered():
