@@ -1,8 +1,7 @@
 """Adapter to the NumPy backend's checked mode (nan_checks=True): per lane, where a NaN/Inf was first born."""
 from __future__ import annotations
 
-from ..back.numpy import compile_entry
-from .runners import fill_values, lane_count
+from .runners import NumpyRunner, lane_count
 from ..ir import nodes as N
 
 
@@ -31,21 +30,16 @@ def probe_factory(effect, entry: str, dtype: str, ports):
     """probe(inputs, uniforms) -> per lane None or {"file", "line", "column", "source", "op"}; None when the
     backend has no checked mode (or cannot compile the entry in it)."""
     import numpy as np
-    try:
-        shader = compile_entry(effect, entry, dtype=dtype, nan_checks=True)
+    try:  # the runner's inputs, uniforms held fixed and textures, in checked mode
+        runner = NumpyRunner(effect, entry, dtype, nan_checks=True, ports=ports)
     except Exception:  # the entry does not compile in checked mode: the stress report says so
         return None
+    shader = runner.shader
     ops = _ops_by_line(effect, entry)
-    fill_uniforms, textures = fill_values(effect, entry)
 
     def probe(inputs, uniforms):
         n = lane_count(inputs)
-        ins = {k: np.ascontiguousarray(v, dtype=dtype) for k, v in inputs.items()}
-        for p in ports:
-            ins.setdefault(p.semantic, np.zeros((n, p.size), dtype))
-        with np.errstate(all="ignore"):
-            res = shader(ins, {k: np.asarray(v, dtype=dtype) for k, v in {**fill_uniforms, **uniforms}.items()},
-                         textures)
+        res = runner.call(inputs, uniforms)
         ids = res.get("nan_line") if isinstance(res, dict) else None
         if ids is None:
             return None
