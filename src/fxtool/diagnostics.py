@@ -27,9 +27,12 @@ UNKNOWN_SPAN = Span("<unknown>", 1, 1)
 
 @dataclass(slots=True)
 class Fix:
-    """A text edit that repairs a diagnostic: replace span with `replacement`."""
+    """A text edit that repairs a diagnostic: replace span with `replacement`. `safe`: as ruff has it, the fix
+    keeps the program's meaning for everything outside the file too; an unsafe one (renaming a name the host
+    application looks up: a uniform, texture, sampler, technique, pass) is applied only with --unsafe-fixes."""
     message: str
     edits: list  # list[tuple[Span, str]]
+    safe: bool = True
 
 
 @dataclass(slots=True)

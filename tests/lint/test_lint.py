@@ -380,10 +380,10 @@ def test_fix_renames_every_reference_and_writes_atomically(tmp_path):
     p = tmp_path / "p1.fx"
     shutil.copy(SAMPLES / "part1_naming.fx", p)
     before = p.read_text()
-    rc, out, err = run_cli("lint", "--diff", str(p))
+    rc, out, err = run_cli("lint", "--diff", "--unsafe-fixes", str(p))
     assert rc == 1 and p.read_text() == before
     assert "-float4x4 wvp : WORLDVIEWPROJECTION;" in out and "+float4x4 object_to_clip : WORLDVIEWPROJECTION;" in out
-    rc, out, _ = run_cli("lint", "--fix", "--output-format", "concise", str(p))
+    rc, out, _ = run_cli("lint", "--fix", "--unsafe-fixes", "--output-format", "concise", str(p))
     after = p.read_text()
     expected = (before.replace("float4x4 wvp :", "float4x4 object_to_clip :")
                 .replace("float4x4 world :", "float4x4 object_to_world :")
@@ -409,7 +409,7 @@ def test_fix_skips_unsafe_renames(tmp_path):
     for code in ("N002", "N003", "N005"):
         p = tmp_path / f"{code}.fx"
         shutil.copy(FIXTURES / f"{code}.fx", p)
-        run_cli("lint", "--fix", "--select", code, str(p))
+        run_cli("lint", "--fix", "--unsafe-fixes", "--select", code, str(p))
         res = lint(p, [code])
         import fxtool
         fxtool.load(str(p))
@@ -499,7 +499,8 @@ def test_standard_input_as_editors_use_it(tmp_path):
     assert lines and all(line.startswith(name) for line in lines)
     assert not any(" N001 " in line for line in lines)  # the configuration next to the named file applies
     # --fix: the fixed buffer on stdout, what remains on stderr
-    rc, out, err = _lint_stdin((SAMPLES / "part1_naming.fx").read_bytes(), "--fix", "--stdin-filename", "b.fx")
+    rc, out, err = _lint_stdin((SAMPLES / "part1_naming.fx").read_bytes(), "--fix", "--unsafe-fixes",
+                               "--stdin-filename", "b.fx")
     code = "\n".join(line for line in out.splitlines() if not line.lstrip().startswith("//"))
     assert "float4x4 object_to_clip : WORLDVIEWPROJECTION;" in code and "wvp" not in code
     assert rc == 1 and " N001 " in err

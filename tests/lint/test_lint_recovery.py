@@ -133,7 +133,7 @@ def test_fixes_apply_to_a_file_with_errors(tmp_path):
     p.write_text("float4x4 wvp : WORLDVIEWPROJECTION;\n"
                  "float4 vs_main(float4 pos_object : POSITION) : POSITION { return mul(pos_object, wvp) * gain; }\n"
                  "technique t { pass p { VertexShader = compile vs_2_0 vs_main(); } }\n")
-    rc, out, _ = run_cli("lint", "--fix", "--output-format", "concise", str(p))
+    rc, out, _ = run_cli("lint", "--fix", "--unsafe-fixes", "--output-format", "concise", str(p))
     assert rc == 1 and "mul(pos_object, object_to_clip) * gain" in p.read_text()
     assert "E0200 undeclared identifier 'gain'" in out and "N002" not in out
 

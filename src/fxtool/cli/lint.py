@@ -29,6 +29,8 @@ def add_arguments(p) -> None:
     p.add_argument("--ignore", action="append", metavar="CODES", help="rules to disable, by code or prefix")
     p.add_argument("--extend-select", action="append", metavar="CODES", help="rules to enable in addition")
     p.add_argument("--fix", action="store_true", help="apply safe fixes in place")
+    p.add_argument("--unsafe-fixes", action="store_true",
+                   help="--fix and --diff also apply unsafe fixes (renames of names the application looks up)")
     p.add_argument("--diff", action="store_true", help="print the fixes as a unified diff, change nothing")
     p.add_argument("--config", metavar="FILE", help="use this fxtool.toml / pyproject.toml")
     p.add_argument("--color", choices=("auto", "always", "never"), default="auto", help="colour the text output")
@@ -62,7 +64,8 @@ def run(args) -> int:
     known = registry.all_rules()
     opts = engine.Options(select=_codes(args.select), ignore=_codes(args.ignore),
                           extend_select=_codes(args.extend_select), defines=defines_of(args),
-                          include_dirs=list(args.include_dirs or []), encoding=args.encoding)
+                          include_dirs=list(args.include_dirs or []), encoding=args.encoding,
+                          unsafe_fixes=args.unsafe_fixes)
     _validate(opts.select + opts.ignore + opts.extend_select, known)
     if args.config and not os.path.isfile(args.config):
         raise error(E_CONFIG, "configuration file not found", Span(args.config, 1, 1))
@@ -121,7 +124,7 @@ def _lint_one(path: str):
         _CACHE = ConfigCache(config)
     cfg = _CACHE.for_file(path)
     res = engine.lint_file(path, cfg, opts)
-    if (fix or diff) and not res.failed and any(d.fix for d in res.diagnostics):
+    if (fix or diff) and not res.failed and engine.applicable_fixes(res.diagnostics, opts):
         new, n = engine.fix_text(res.text, path, cfg, opts)
         if n and new != res.text:
             if diff:

@@ -5,7 +5,7 @@ from functools import cached_property
 
 from ..diagnostics import Diagnostic, Fix, Span
 from ..ir import nodes as N
-from ..ir.types import NumericType, StructType
+from ..ir.types import ArrayType, NumericType, StructType
 
 # Intrinsics whose arguments at these indices are written (out parameters).
 INTRINSIC_OUT_ARGS = {"sincos": (1, 2), "modf": (1,), "frexp": (1,)}
@@ -256,7 +256,14 @@ class Context:
             for node in self.usage.get(id(var), {}).get(kind, []):
                 if isinstance(node, N.VarRef):
                     spans.append(node.span)
-        return self._rename_edits(spans, var.name, new, message)
+        return self._rename_edits(spans, var.name, new, message, safe=not self.host_visible(var))
+
+    def host_visible(self, var) -> bool:
+        """Whether the host application can see `var` by name: a uniform global (also a texture or sampler),
+        or, in a plain shader file (no techniques), a uniform parameter (its entry's constant table)."""
+        if var.kind == "global":
+            return var.is_uniform
+        return var.kind == "param" and var.is_uniform and not self.effect.techniques
 
     def field_rename_fix(self, struct: StructType, fld, new: str, message: str) -> Fix | None:
         """A fix renaming a struct field at its declaration and at every `x.field`, or None when that is not
@@ -269,9 +276,11 @@ class Context:
                 if isinstance(n, N.Member) and n.field is fld:
                     sp = n.span
                     spans.append(Span(sp.file, sp.end_line, sp.end_col - len(fld.name), sp.end_line, sp.end_col))
-        return self._rename_edits(spans, fld.name, new, message)
+        # a field of a uniform's struct is set by the application by name (`gLight.color`)
+        safe = not any(self.host_visible(g) and _contains_struct(g.type, struct) for g in self.effect.globals)
+        return self._rename_edits(spans, fld.name, new, message, safe=safe)
 
-    def _rename_edits(self, spans, old: str, new: str, message: str) -> Fix | None:
+    def _rename_edits(self, spans, old: str, new: str, message: str, safe: bool = True) -> Fix | None:
         text = (self.effect.files or {}).get(self.filename)
         lines = text.splitlines() if isinstance(text, str) else None
         edits, seen = [], set()
@@ -287,7 +296,7 @@ class Context:
                     or lines[sp.line - 1][sp.col - 1:sp.end_col - 1] != old):
                 return None
             edits.append((sp, new))
-        return Fix(message, edits)
+        return Fix(message, edits, safe=safe)
 
     def name_in_use(self, name: str, var: N.Variable) -> bool:
         e = self.effect
@@ -301,6 +310,15 @@ class Context:
             if var in f.params or var in f.locals:
                 return any(v.name == name for v in list(f.params) + list(f.locals))
         return False
+
+
+def _contains_struct(t, struct) -> bool:
+    """Whether type `t` is `struct`, an array of it, or a struct with such a field (at any depth)."""
+    while isinstance(t, ArrayType):
+        t = t.elem
+    if t is struct:
+        return True
+    return isinstance(t, StructType) and any(_contains_struct(f.type, struct) for f in t.fields)
 
 
 def is_float_vector(t) -> bool:

@@ -23,6 +23,7 @@ class Options:
     defines: dict = field(default_factory=dict)
     include_dirs: list = field(default_factory=list)
     encoding: str | None = None  # --encoding; None: the configuration's `encoding`
+    unsafe_fixes: bool = False  # --unsafe-fixes: --fix and --diff apply unsafe fixes too
 
 
 def encoding_for(cfg, opts: Options) -> str:
@@ -226,13 +227,19 @@ def apply_fixes(text: str, fixes) -> tuple:
     return out, applied
 
 
+def applicable_fixes(diags, opts: Options) -> list:
+    """The fixes of `diags` that --fix applies: the safe ones, and the unsafe ones with --unsafe-fixes."""
+    return [d.fix for d in diags if d.fix is not None and (d.fix.safe or opts.unsafe_fixes)]
+
+
 def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> tuple:
-    """Repeatedly lint and apply safe fixes until none apply. Returns (text, number of fixes applied).
-    A round whose result has other front-end errors than its input is discarded."""
+    """Repeatedly lint and apply fixes (the safe ones; unsafe ones too with opts.unsafe_fixes) until none apply.
+    Returns (text, number of fixes applied). A round whose result has other front-end errors than its input is
+    discarded."""
     total = 0
     for _ in range(max_rounds):
         res = lint_text(text, path, cfg, opts)
-        fixes = [d.fix for d in res.diagnostics if d.fix is not None]
+        fixes = applicable_fixes(res.diagnostics, opts)
         if res.failed or not fixes:
             break
         new, n = apply_fixes(text, fixes)

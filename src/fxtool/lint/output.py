@@ -77,7 +77,7 @@ def render_concise(results) -> str:
 def _fix_json(d):
     if d.fix is None:
         return None
-    return {"message": d.fix.message, "applicability": "safe",
+    return {"message": d.fix.message, "applicability": "safe" if d.fix.safe else "unsafe",
             "edits": [{"content": new, "location": {"row": sp.line, "column": sp.col},
                        "end_location": {"row": sp.end_line, "column": sp.end_col}} for sp, new in d.fix.edits]}
 
