@@ -5,6 +5,7 @@ import json
 
 from ..ir import nodes as N
 from .constfold import const_value, static_value
+from .script import annotation_script, effect_script
 
 
 def _value(v):
@@ -165,6 +166,7 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
                 "states": {s.name + (f"[{s.index}]" if s.index is not None else ""): _state(s)
                            for s in p.states if s.key not in ("vertexshader", "pixelshader")},
             })
+            passes[-1]["script"] = [c.as_json() for c in annotation_script(effect, p.annotations)]
             if p.choices:
                 passes[-1]["shader_choices"] = shader_choices(p)
             if p.asm:
@@ -172,7 +174,8 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
             ff = fixed_function(p)
             if ff:
                 passes[-1]["fixed_function"] = ff
-        techniques.append({"name": t.name, "annotations": ann(t.annotations), "passes": passes})
+        techniques.append({"name": t.name, "annotations": ann(t.annotations), "passes": passes,
+                           "script": [c.as_json() for c in annotation_script(effect, t.annotations)]})
 
     functions = []
     for f in effect.functions:
@@ -188,7 +191,8 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
     entries = [{"name": f.name, "stage": stage} for f, stage in stage_entries(effect)] if not techniques else []
     out = {"file": effect.filename, "pack_matrix": effect.pack_matrix, "techniques": techniques, "entries": entries,
            "uniforms": uniforms, "statics": statics, "textures": textures, "samplers": samplers,
-           "structs": structs, "functions": functions}
+           "structs": structs, "functions": functions,
+           "script": [c.as_json() for c in effect_script(effect)]}  # SAS scripts: proc/script.py
     if fixed:
         out["fixed_uniforms"] = {k: list(v) if isinstance(v, tuple) else v for k, v in fixed.items()}
     return out
