@@ -291,10 +291,11 @@ def _writes_depth(effect, ps) -> bool:
 
 def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None,
                  vpos_origin="upper-left"):
-    """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0."""
+    """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0.
+    `mesh`: "sphere", "quad" or (vertex arrays by semantic, (T, 3) triangle indices)."""
     width, height = size
     vs, ps = shaders
-    attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
+    attrs, tris = mesh if isinstance(mesh, tuple) else quad_mesh() if mesh == "quad" else sphere_mesh()
     if vs is not None:
         vout = vs(attrs, uniforms, textures)
         if "POSITION0" not in vout:  # e.g. its position output has a semantic D3D9 does not know

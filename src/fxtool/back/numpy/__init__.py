@@ -20,8 +20,10 @@ __all__ = ["E_ENTRY", "E_UNSUPPORTED", "CompiledShader", "compile_entry", "compi
 class CompiledShader:
     """A compiled entry point: call it with a batch; `.source` is the generated module text."""
 
-    def __init__(self, source, namespace, entry, stage, dtype, missing="error"):
+    def __init__(self, source, namespace, entry, stage, dtype, missing="error", effect=None, function=None):
         self.source = source
+        self.effect = effect  # what it was compiled from: the effect and its ir Function (fxtool.testing reads them)
+        self.function = function
         self.missing = missing
         self._fn = namespace["shader"]
         self.namespace = namespace
@@ -60,14 +62,18 @@ def _key(v):
 def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None,
                   missing="error", **kw):
     """Compile (once, then cached per effect, entry, args, dtype and options) an entry point to a CompiledShader.
-    missing="error": calling it without one of its inputs is a ValueError naming the input; missing="d3d9": a
-    missing input reads D3D9's default (0, 0, 0, 1), as a pixel shader input no vertex shader output feeds."""
+    Without `binding` or `args`, the compile arguments of the first pass that binds the entry are the defaults of
+    its uniform parameters (`default_binding`). missing="error": calling it without one of its inputs is a
+    ValueError naming the input; missing="d3d9": a missing input reads D3D9's default (0, 0, 0, 1), as a pixel
+    shader input no vertex shader output feeds."""
     if kw:
         raise TypeError(f"unexpected options: {', '.join(sorted(kw))}")
     if missing not in ("error", "d3d9"):
         raise ValueError(f"missing must be 'error' or 'd3d9', not {missing!r}")
     fn = find_entry(effect, entry, E_ENTRY)
     stage = stage or infer_stage(effect, fn)
+    if binding is None and not args:
+        binding = default_binding(effect, fn, stage)
     cache = _cache_for(effect)
     key = (id(fn), tuple(_key(a) for a in args), dtype, bool(nan_checks), stage, id(binding) if binding else None,
            missing)
@@ -78,9 +84,20 @@ def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, sta
     namespace = {"__name__": f"fxtool_generated_{fn.name}"}
     # Only our own generated text is compiled; no input text is ever evaluated.
     exec(compile(source, f"<fxtool numpy {effect.filename}:{fn.name}>", "exec"), namespace)
-    shader = CompiledShader(source, namespace, fn.name, stage, dtype, missing)
+    shader = CompiledShader(source, namespace, fn.name, stage, dtype, missing, effect, fn)
     cache[key] = shader
     return shader
+
+
+def default_binding(effect, fn, stage):
+    """The first pass's binding of `fn` as a `stage` shader: its compile arguments are the defaults of the entry's
+    uniform parameters when it is compiled on its own (each still given by its own name, docs/numpy.md)."""
+    for t in effect.techniques:
+        for p in t.passes:
+            b = p.pixel_shader if stage == "pixel" else p.vertex_shader
+            if b is not None and b.function is fn and b.args:
+                return b
+    return None
 
 
 _CACHES: dict = {}  # id(effect) -> (effect, {key: CompiledShader}); Effect has slots and no weakrefs

@@ -133,16 +133,31 @@ class ModuleDecls:
             return f"_rt.convert_static({init}, {d}, {g.name!r})"
         if later:
             return self.zero(g.type)
-        return f"_rt.missing_uniform({g.name!r})"
+        if id(g) in self.bound_only:
+            return f"_rt.unset({g.name!r})"
+        return f"_rt.missing_uniform({g.name!r}, {self.uniform_about(g)!r})"
+
+    def uniform_about(self, v) -> str:
+        """What a missing-uniform error says a uniform takes: `float3: shape (3,), float32`."""
+        t = v.type
+        if isinstance(t, NumericType):
+            dt = "bool" if t.base == "bool" else self.dtype
+            return f"{t}: shape {comp_shape(t)}, {dt}"
+        if isinstance(t, ArrayType) and isinstance(t.elem, NumericType):
+            return f"{t}: shape {(t.size,) + comp_shape(t.elem)}, {self.dtype}"
+        if isinstance(t, StructType):
+            return f"struct {t.name}: a dict by field name ({', '.join(f.name for f in t.fields)})"
+        return str(t)
 
     def sampler_binding(self, g):
         """A sampler's value: (texture, sampler state, dimension). `g` is a sampler global or an entry's
         `uniform sampler` parameter (no states: D3D9's defaults)."""
         tex_name = g.texture.name if g.texture is not None else None
+        names = (g.name, tex_name, *getattr(self, "sampler_aliases", {}).get(id(g), ()))
         states = {}
         for s in g.states:
             if isinstance(s.value, (str, int, float, bool, tuple)) and s.key != "texture":
                 states[s.name] = s.value
         ss = self.const(f"_rt.sampler_state({states!r})")
         dim = sampler_dim(g, self.reach.functions)  # a generic sampler: its lookups' dimension
-        return f"(_rt.texture(_T, {(g.name, tex_name)!r}, {dim!r}), {ss}, {dim!r})"
+        return f"(_rt.texture(_T, {names!r}, {dim!r}), {ss}, {dim!r})"

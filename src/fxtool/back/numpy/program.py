@@ -11,7 +11,8 @@ from __future__ import annotations
 import re
 
 from ...diagnostics import error
-from ...ir.types import NumericType, SamplerType, StructType
+from ...ir.nodes import VarRef
+from ...ir.types import NumericType, SamplerType, StructType, TextureType
 from ...proc.constfold import const_value
 from ...proc.interface import interface
 from ...proc.namer import Namer
@@ -61,6 +62,22 @@ class NumpyGenerator(ModuleDecls):
         self.written_globals = global_writes(self.reach.functions)
         self.varying_globals = set().union(*self.written_globals.values())  # grows as functions are analysed
         add_computed_globals(self.reach.globals, self.varying_globals)
+        self.bound_only = self.bound_only_globals(binding_args or ())
+        self.sampler_aliases = {}  # id(sampler global) -> the names of the entry's parameters a pass binds it to
+        for p, bound in self.interface.uniforms:
+            if isinstance(p.type, SamplerType) and isinstance(bound, VarRef) and bound.var.kind == "global":
+                self.sampler_aliases.setdefault(id(bound.var), []).append(p.name)
+        self.input_names, self.ambiguous_inputs = input_keys(self.interface.inputs)
+
+    def bound_only_globals(self, binding_args) -> set:
+        """ids of the globals only a pass's compile arguments read, each of them as the whole argument (`f(g)`):
+        without a value they are an error only where the parameter they bind is not given by its own name."""
+        direct = [a for a in binding_args if isinstance(a, VarRef)]
+        if not direct:
+            return set()
+        others = [a for a in binding_args if not isinstance(a, VarRef)]
+        read_elsewhere = {id(g) for g in reach(self.effect, [self.entry], others).globals}
+        return {id(a.var) for a in direct if a.var.kind == "global" and id(a.var) not in read_elsewhere}
 
     # ------------------------------------------------------------------ names
     def global_name(self, obj, base):
@@ -98,8 +115,16 @@ class NumpyGenerator(ModuleDecls):
         body += self.entry_uniform_lines(globals_writer, ind)
         body += self.entry_call(ind)
         out = self.module_header() + self.struct_class_lines() + self.constant_lines
-        out += ["", f"NAN_SITES = {self.site_list!r}  # id -> (file, line, source text)", "", "",
-                "def _run(_I, _U, _T, _n, _st):"]
+        out += ["", f"NAN_SITES = {self.site_list!r}  # id -> (file, line, source text)"]
+        checks = []  # argument checks, only where the entry has something to check
+        if self.ambiguous_inputs:
+            out.append(f"AMBIGUOUS_INPUTS = {self.ambiguous_inputs!r}  # key -> the inputs it names")
+            checks.append(f"{ind}_rt.check_inputs(_I, AMBIGUOUS_INPUTS)")
+        samplers = self.sampler_names()
+        if samplers:
+            out.append(f"SAMPLER_NAMES = {samplers!r}  # names that belong in textures, not uniforms")
+            checks.append(f"{ind}_rt.check_uniforms(_U, SAMPLER_NAMES)")
+        out += ["", "", "def _run(_I, _U, _T, _n, _st):"] + checks
         out += body
         out += ["", ""] + SHADER_WRAPPER
         return "\n".join(out)
@@ -115,6 +140,22 @@ class NumpyGenerator(ModuleDecls):
                 self.global_name(p, p.name)
         for st in self.reach.structs:
             self.struct_name(st)
+
+    def sampler_names(self) -> dict:
+        """Name -> 'sampler' / 'texture' for the samplers and textures the entry reaches and its sampler
+        parameters."""
+        out = {}
+        for g in self.reach.globals:
+            if isinstance(g.type, SamplerType):
+                out[g.name] = "sampler"
+                if g.texture is not None:
+                    out.setdefault(g.texture.name, "texture")
+            elif isinstance(g.type, TextureType):
+                out[g.name] = "texture"
+        for p, _ in self.interface.uniforms:
+            if isinstance(p.type, SamplerType):
+                out[p.name] = "sampler"
+        return out
 
     def function_lines(self, ind):
         """Every function the entry reaches, as a nested `def` of `_run` (they read globals only when called)."""
@@ -145,19 +186,25 @@ class NumpyGenerator(ModuleDecls):
                 lines.append(f"{ind}{name} = _rt.convert_uniform({self.args[i]!r}, {d}, {p.name!r})")
                 continue
             if bound is not None:
+                given = f"_rt.uniform(_U, {p.name!r}, {d}) if {p.name!r} in _U else "  # its own name first
+                if isinstance(p.type, SamplerType):
+                    given = ""  # a sampler's texture is looked up by the parameter's name too (sampler_aliases)
                 cv = const_value(bound)
                 if cv is not None:
-                    lines.append(f"{ind}{name} = _rt.convert_uniform({cv!r}, {d}, {p.name!r})")
+                    lines.append(f"{ind}{name} = {given}_rt.convert_uniform({cv!r}, {d}, {p.name!r})")
                     continue
                 code = writer.expr_value(bound)
                 writer.flush_into(lines, ind)
-                lines.append(f"{ind}{name} = {code}")
+                if isinstance(bound, VarRef) and id(bound.var) in self.bound_only:
+                    g = self.namer.names[id(bound.var)]
+                    code = f"{code} if _rt.bound_given({g}, {p.name!r}, {(p.name, bound.var.name)!r}) else None"
+                lines.append(f"{ind}{name} = {given}{code}")
                 continue
             if isinstance(p.type, SamplerType):  # no pass binds it: the texture given for the parameter's name
                 lines.append(f"{ind}{name} = {self.sampler_binding(p)}")
                 continue
             default = (f"_rt.convert_static({writer.expr_value(p.init)}, {d}, {p.name!r})" if p.init is not None
-                       else f"_rt.missing_uniform({p.name!r})")
+                       else f"_rt.missing_uniform({p.name!r}, {self.uniform_about(p)!r})")
             lines.append(f"{ind}{name} = _rt.uniform(_U, {p.name!r}, {d}) if {p.name!r} in _U else {default}")
         return lines
 
@@ -206,7 +253,10 @@ class NumpyGenerator(ModuleDecls):
                                        "NumPy backend", s.span)
         # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
         opt = ", optional=True" if self.stage == "pixel" and s.name == "POSITION" else ""
-        return f"_rt.bind_input(_I, {s.semantic!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt})"
+        names = self.input_names[id(s)]
+        what = f"{s.path} ({t})"
+        return (f"_rt.bind_input(_I, {s.semantic!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt}, "
+                f"names={names!r}, what={what!r})")
 
 
 class NumpyFunctionWriter(StmtWriter, ExprWriter, CallWriter, IntrinsicWriter):
@@ -252,6 +302,31 @@ class NumpyFunctionWriter(StmtWriter, ExprWriter, CallWriter, IntrinsicWriter):
         if self.analysis is None:
             return False
         return self.analysis.varying(e)
+
+
+def input_keys(slots):
+    """(id(slot) -> the names a caller may give it by besides its semantic: its dotted path and its parameter or
+    field name; key -> what it names, for the keys that name different inputs, as a semantic and as a name or
+    as two names)."""
+    from .arguments import _key_variants
+    named, sems = {}, {}
+    for s in slots:
+        leaf = s.fields[-1].name if s.fields else s.param.name if s.param is not None else None
+        for k in dict.fromkeys((s.path, leaf)):
+            if k:
+                named.setdefault(k, []).append(s)
+        if s.semantic:
+            for k in _key_variants(s.semantic):
+                sems.setdefault(k, []).append(s)
+    ambiguous = {}
+    for k, owners in named.items():
+        others = [o for o in sems.get(k, []) if all(o is not x for x in owners)]
+        if len(owners) > 1 or others:
+            ambiguous[k] = "; ".join([f"the input named {o.path} ({o.semantic})" for o in owners] +
+                                     [f"the input with semantic {o.semantic} ({o.path})" for o in others])
+    names = {id(s): tuple(k for k in dict.fromkeys((s.path, s.fields[-1].name if s.fields else s.path))
+                          if k not in ambiguous and k != s.semantic) for s in slots}
+    return names, ambiguous
 
 
 # --------------------------------------------------------------------------- API

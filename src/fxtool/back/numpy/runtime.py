@@ -13,6 +13,9 @@ import numpy as np
 
 from ...codes import E_LOOP_LIMIT
 from ...diagnostics import Diagnostic, FxError, Span
+# the generated code reads every runtime name as `_rt.x`: the argument binders live in .arguments
+from .arguments import (D3D9Inputs, batch_size, bind_input, check_inputs, check_uniforms, convert_static,  # noqa: F401
+                        convert_uniform, missing_uniform, texture, uniform, bound_given, unset)
 
 MAX_LOOP_ITERATIONS = 65536
 _MANY = 2048  # elements: from here on per-element work outweighs a NumPy call's overhead (about 1 us)
@@ -619,84 +622,6 @@ def check(st, v, site, rank, mask):
     return v
 
 
-# --------------------------------------------------------------------------- binding inputs and uniforms
-_D3D9_DEFAULT = np.array([0.0, 0.0, 0.0, 1.0])  # an input register's value where the vertex data has no component
-
-
-def bind_input(inputs, key, comps, rank, dtype, optional=False):
-    """Fetch a varying input by semantic key (`TEXCOORD0`; `NORMAL` accepted for index 0), given as (N, k),
-    as the components-first (k, N) array the generated code works on (one contiguous row per component).
-    Missing trailing components take D3D's defaults (0, 0, 0, 1); extra ones are dropped."""
-    v = None
-    for k in _key_variants(key):
-        if k in inputs:
-            v = inputs[k]
-            break
-    if v is None and optional:
-        return np.zeros(comps + (1,), dtype)
-    if v is None:
-        raise ValueError(f"missing shader input '{key}' (given: {', '.join(sorted(inputs)) or 'none'})")
-    a = np.asarray(v, dtype=dtype)
-    if rank == 0:
-        if a.ndim == 2 and a.shape[1] >= 1:
-            a = a[:, 0]
-        if a.ndim != 1:
-            raise ValueError(f"input '{key}' must have shape (N,), not {a.shape}")
-        return a
-    if rank == 2:
-        return np.ascontiguousarray(np.moveaxis(a.reshape(a.shape[0], *comps), 0, -1))
-    if a.ndim == 1:
-        a = a[:, None]
-    if a.ndim != 2:
-        raise ValueError(f"input '{key}' must have shape (N, {comps[0]}), not {a.shape}")
-    k = comps[0]
-    out = np.empty((k, a.shape[0]), dtype)
-    have = min(k, a.shape[1])
-    out[:have] = a[:, :have].T  # the transpose, once per block
-    if have < k:
-        out[have:] = _D3D9_DEFAULT[have:k, None]
-    return out
-
-
-class D3D9Inputs(dict):
-    """Inputs where a missing semantic reads D3D9's default register value (0, 0, 0, 1)."""
-
-    def __init__(self, inputs, n=None):
-        super().__init__(inputs)
-        self.n = batch_size(inputs, n)
-
-    def __contains__(self, key):
-        return True
-
-    def __bool__(self):  # `inputs or {}` must keep the defaults even when nothing is given
-        return True
-
-    def __getitem__(self, key):
-        for k in _key_variants(key):
-            if dict.__contains__(self, k):
-                return dict.__getitem__(self, k)
-        return np.tile(np.array([0.0, 0.0, 0.0, 1.0]), (self.n, 1))
-
-
-def _key_variants(key):
-    yield key
-    base = key.rstrip("0123456789")
-    if key[len(base):] == "0":
-        yield base
-    if key.startswith("VPOS"):
-        yield "POSITION" + key[4:]
-        if key == "VPOS0":
-            yield "POSITION"
-
-
-def batch_size(inputs, n=None):
-    for v in inputs.values():
-        s = np.shape(v)
-        if s:
-            return s[0]
-    return 1 if n is None else n
-
-
 BLOCK_LANES = 65536  # lanes per block: measured with benchmarks/bench_numpy.py --blocks (docs/numpy.md)
 
 
@@ -728,94 +653,6 @@ def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=Non
         for k, v in part.items():
             _store(out[k][lo:hi], v)
     return out
-
-
-def uniform(uniforms, name, desc):
-    """Convert a uniform value from its HLSL shape (scalar (), vector (n,), matrix (R, C), arrays lead) to the
-    generated code's: components first, then a lane axis of 1 (scalars stay 0-d)."""
-    v = uniforms[name]
-    return convert_uniform(v, desc, name)
-
-
-def convert_static(v, d, name):
-    """A value the generated code computed (an initializer, a preshader) to its HLSL shape: one already in the
-    lane-last layout (components..., lanes) is kept as it is, per field and element; others as a uniform."""
-    if isinstance(d, tuple) and d[0] == "n":
-        a = np.asarray(v, dtype=d[2])
-        if a.ndim == len(d[1]) + 1 and a.shape[:-1] == d[1]:
-            return a
-        return convert_uniform(a, d, name)
-    if isinstance(d, tuple) and d[0] == "u":
-        a = np.asarray(v, dtype=d[3])
-        if a.ndim == len(d[2]) + 2 and a.shape[:-1] == (d[1],) + d[2]:
-            return a
-        return convert_uniform(a, d, name)
-    if isinstance(d, tuple) and d[0] == "a":
-        return [convert_static(x, d[2], f"{name}[{i}]") for i, x in enumerate(v)]
-    if isinstance(v, dict):
-        return convert_uniform(v, d, name)
-    obj = object.__new__(d)
-    for f, fd in zip(d._fields, d._descs):
-        setattr(obj, f, convert_static(getattr(v, f), fd, f"{name}.{f}"))
-    return obj
-
-
-def convert_uniform(v, d, name):
-    if isinstance(d, tuple) and d[0] == "n":
-        a = np.asarray(v, dtype=d[2])
-        if a.shape != d[1]:
-            if a.ndim == 1 and a.size == int(np.prod(d[1])):  # flat values, row by row
-                a = a.reshape(d[1])
-            elif a.ndim == 0:
-                a = np.broadcast_to(a, d[1]).copy()
-            else:
-                raise ValueError(f"uniform '{name}' must have shape {d[1]}, not {a.shape}")
-        return a[..., None] if d[1] else a
-    if isinstance(d, tuple) and d[0] == "u":  # uniform numeric array: (count, ...) ndarray
-        a = np.asarray(v, dtype=d[3])
-        want = (d[1],) + d[2]
-        if a.shape != want:
-            if a.ndim == 1 and a.size == int(np.prod(want)):
-                return a.reshape(want)[..., None]
-            if a.ndim >= 1 and a.shape[0] < d[1] and a.shape[1:] == d[2]:  # fewer elements given: zero-fill
-                out = np.zeros(want, d[3])
-                out[:a.shape[0]] = a
-                return out[..., None]
-            raise ValueError(f"uniform '{name}' must have shape {want}, not {a.shape}")
-        return a[..., None]  # (count, components..., 1): an element is a value of the lane-last layout
-    if isinstance(d, tuple) and d[0] == "a":
-        return [convert_uniform(x, d[2], f"{name}[{i}]") for i, x in enumerate(v)]
-    obj = object.__new__(d)
-    for f, h, fd in zip(d._fields, d._hlsl_names or d._fields, d._descs):
-        fv = v[h] if isinstance(v, dict) else getattr(v, f)
-        setattr(obj, f, convert_uniform(fv, fd, f"{name}.{h}"))
-    return obj
-
-
-def missing_uniform(name):
-    raise ValueError(f"missing uniform '{name}' (no value given and no initializer)")
-
-
-# --------------------------------------------------------------------------- textures
-def texture(textures, names, dim):
-    """The texture array for a sampler, looked up by sampler name then texture name."""
-    for n in names:
-        if n is not None and n in textures:
-            t = np.asarray(textures[n])
-            if t.dtype.kind != "f":
-                t = t.astype(np.float32) / (255.0 if t.dtype == np.uint8 else 1.0)
-            if t.shape[-1] != 4:
-                t = _to_rgba(t)
-            return t
-    raise ValueError(f"missing texture for sampler '{names[0]}'")
-
-
-def _to_rgba(t):
-    if t.shape[-1] in (1, 2, 3):
-        c = t.shape[-1]
-        fill = np.array([0, 0, 0, 1], t.dtype)[c:]
-        return np.concatenate([t, np.broadcast_to(fill, t.shape[:-1] + (4 - c,))], axis=-1)
-    return np.broadcast_to(t[..., None], t.shape + (4,))
 
 
 _ADDRESS = {"wrap": "wrap", "clamp": "clamp", "mirror": "mirror", "border": "border", "mirroronce": "mirroronce"}
