@@ -70,7 +70,7 @@ def _one(key, actual, expected, rtol, atol, ulp, inputs, worst, np):
     order = np.argsort(-lane_score, kind="stable")[:min(worst, int(lanes_bad.sum()))]
     crit = f"atol={atol} + rtol={rtol}*|expected|" + (f" or within {ulp} ulp" if ulp is not None else "")
     head = (f"{key}: {int(lanes_bad.sum())} of {len(lanes_bad)} lanes differ ({crit}); "
-            f"max |actual - expected| = {np.nanmax(np.abs(a.astype(np.float64) - e))!r}; worst lanes:")
+            f"max |actual - expected| = {float(np.nanmax(np.abs(a.astype(np.float64) - e)))!r}; worst lanes:")
     if not a.ndim:
         return f"{key}: actual {a!r}, expected {e!r} ({crit})"
     return "\n".join([head] + [_lane_text(int(i), a, e, inputs, np) for i in order])

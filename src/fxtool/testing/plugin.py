@@ -11,7 +11,9 @@ import pytest
 MARKER = ("fxtool(path=None, *, defines=None, include=None, dtype='float32'): the effect file (relative to the "
           "test file) that fx_effect, fx_entry and fx_pass load, its defines and include folders; "
           "fx_entry_name / fx_pass_name arguments parametrise the test over its entries / passes")
-_EFFECTS: dict = {}  # (path, defines, include) -> Effect: each effect loaded once a session
+# (path, defines, include) -> Effect, per session (on the config: a module-level cache would outlive the fxtool
+# modules of an in-process pytester run)
+_EFFECTS = pytest.StashKey[dict]()
 
 
 def pytest_addoption(parser):
@@ -22,6 +24,7 @@ def pytest_addoption(parser):
 
 def pytest_configure(config):
     config.addinivalue_line("markers", MARKER)
+    config.stash[_EFFECTS] = {}
 
 
 def _options(node, where):
@@ -37,7 +40,7 @@ def _options(node, where):
     return path, defines, include, dtype
 
 
-def load_effect(path, defines=None, include=None, base=None):
+def load_effect(config, path, defines=None, include=None, base=None):
     """The effect at `path` (relative to `base`), loaded once a session for the same defines and includes."""
     from pathlib import Path
 
@@ -48,9 +51,10 @@ def load_effect(path, defines=None, include=None, base=None):
     incl = tuple(str(Path(base) / i) if base is not None and not Path(i).is_absolute() else str(i)
                  for i in include or ())
     key = (str(p.resolve()), tuple(sorted((defines or {}).items())), incl)
-    if key not in _EFFECTS:
-        _EFFECTS[key] = fxtool.load(str(p), defines=dict(defines or {}), include_dirs=list(incl) or None)
-    return _EFFECTS[key]
+    cache = config.stash[_EFFECTS]
+    if key not in cache:
+        cache[key] = fxtool.load(str(p), defines=dict(defines or {}), include_dirs=list(incl) or None)
+    return cache[key]
 
 
 def pytest_generate_tests(metafunc):
@@ -63,7 +67,7 @@ def pytest_generate_tests(metafunc):
     if path is None:
         raise pytest.UsageError(f"{metafunc.definition.nodeid}: {', '.join(wanted)} needs "
                                 "@pytest.mark.fxtool(path) naming the effect")
-    effect = load_effect(path, defines, include, metafunc.definition.path.parent)
+    effect = load_effect(metafunc.config, path, defines, include, metafunc.definition.path.parent)
     for name in wanted:
         values = entry_names(effect) if name == "fx_entry_name" else pass_names(effect)
         metafunc.parametrize(name, values, ids=values)
@@ -81,7 +85,7 @@ class _Request:
         path = path if path is not None else self.path
         if path is None:
             pytest.fail("no effect: give a path, or mark the test @pytest.mark.fxtool('effect.fx')", pytrace=False)
-        return load_effect(path, {**self.defines, **(defines or {})}, [*self.include, *(include or ())],
+        return load_effect(self.request.config, path, {**self.defines, **(defines or {})}, [*self.include, *(include or ())],
                            self.base)
 
     def param(self, name):
