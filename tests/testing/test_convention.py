@@ -219,7 +219,8 @@ def test_compile_pass_takes_vertex_arrays_by_semantic(phong):
 
 TWO_TARGETS = """
 float4 vs(float4 pos : POSITION) : POSITION { return pos; }
-void ps(out float4 color : COLOR0, out float4 glow : COLOR1) { color = float4(1, 0, 0, 1); glow = float4(0, 0.5, 0, 1); }
+void ps(out float4 color : COLOR0, out float4 glow : COLOR1)
+{ color = float4(1, 0, 0, 1); glow = float4(0, 0.5, 0, 1); }
 technique t { pass p { VertexShader = compile vs_2_0 vs(); PixelShader = compile ps_2_0 ps(); } }
 """
 

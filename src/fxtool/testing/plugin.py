@@ -84,7 +84,8 @@ class _Request:
     def effect(self, path=None, defines=None, include=None):
         path = path if path is not None else self.path
         if path is None:
-            pytest.fail("no effect: give a path, or mark the test @pytest.mark.fxtool('effect.fx')", pytrace=False)
+            pytest.fail("no effect: give a path, or mark the test @pytest.mark.fxtool('effect.fx')",
+                        pytrace=False)
         return load_effect(self.request.config, path, {**self.defines, **(defines or {})}, [*self.include, *(include or ())],
                            self.base)
 
