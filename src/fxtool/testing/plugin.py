@@ -86,8 +86,8 @@ class _Request:
         if path is None:
             pytest.fail("no effect: give a path, or mark the test @pytest.mark.fxtool('effect.fx')",
                         pytrace=False)
-        return load_effect(self.request.config, path, {**self.defines, **(defines or {})}, [*self.include, *(include or ())],
-                           self.base)
+        return load_effect(self.request.config, path, {**self.defines, **(defines or {})},
+                           [*self.include, *(include or ())], self.base)
 
     def param(self, name):
         return self.request.getfixturevalue(name) if name in self.request.fixturenames else None
