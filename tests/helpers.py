@@ -248,25 +248,57 @@ def glsl_problems(path, defines: dict, target: str, workdir: Path, ctx=None) -> 
     return problems
 
 
+def convention_batch(effect, shader, binding, stage):
+    """A random batch for `shader` (an entry compiled on its own, `effect.compile_numpy`) in the calling convention
+    of docs/numpy.md, everything by name: inputs by parameter/field path, the globals `binding` reads by name, the
+    entry's uniform parameters by their own names (the pass's constant compile arguments, random values for the
+    others) and each texture by the sampler parameter it is bound to, else by sampler name."""
+    from fxtool.proc.constfold import const_value
+    from fxtool.proc.interface import interface
+    from fxtool.run.batch import random_batch
+    from fxtool.run.batch import _value as random_value
+    import numpy as np
+    fn = binding.function
+    b = random_batch(effect, fn, stage, 4, binding)
+    ambiguous = shader.namespace.get("AMBIGUOUS_INPUTS", {})
+    face = interface(fn, stage, binding.args)
+    for slot in face.inputs:
+        if slot.semantic in b.inputs and slot.path not in ambiguous and slot.path not in b.inputs:
+            b.inputs[slot.path] = b.inputs.pop(slot.semantic)
+            if slot.semantic in b.optional:
+                b.optional.add(slot.path)
+    rng = np.random.default_rng(1)
+    for p, arg in face.uniforms:
+        if arg is None:
+            continue
+        var = getattr(arg, "var", None)
+        if var is not None and var.name in b.textures:  # a sampler parameter: its texture by its own name
+            b.textures[p.name] = b.textures.pop(var.name)
+            continue
+        value = const_value(arg)
+        b.uniforms[p.name] = value if value is not None else random_value(p.type, rng)
+    return b
+
+
 def numpy_problems(path, defines: dict, effect, first_cli_only: bool = False) -> list:
-    """Each pass entry compiled by the NumPy backend and run on a random batch (fxtool.run.batch), and
+    """Every entry compiled on its own by the NumPy backend (`effect.compile_numpy`, once per entry and stage)
+    and run, for each pass that binds it, on a random batch given by name (convention_batch), and
     `fxtool numpy --entry` once per entry name (`first_cli_only`: for the first one only)."""
     import traceback
 
     import numpy as np
 
-    from fxtool.back.numpy import compile_entry
     from fxtool.diagnostics import FxError
-    from fxtool.run.batch import check_run, pass_entries, random_batch
+    from fxtool.run.batch import check_run, pass_entries
     problems, names = [], {}
     for binding, stage in pass_entries(effect):
         fn = binding.function
         names.setdefault(fn.name, stage)
         try:
             with time_limit():
-                shader = compile_entry(effect, fn, stage=stage, binding=binding)
+                shader = effect.compile_numpy(fn.name, stage=stage)
                 with np.errstate(all="ignore"):
-                    bad = check_run(shader, random_batch(effect, fn, stage, 4, binding))
+                    bad = check_run(shader, convention_batch(effect, shader, binding, stage))
         except FxError:
             continue
         except _OutOfTime:
