@@ -132,3 +132,30 @@ def test_fx_error_carries_located_diagnostics():
     column = text.index("undefined_name") - text.rindex("\n", 0, text.index("undefined_name"))
     assert (d.code, d.severity, d.file, d.line, d.column) == ("E0200", "error", "bad.fx", line, column)
     assert "undefined_name" in d.message
+
+
+def test_compile_pass_is_callable_and_draws_as_render_does():
+    from fxtool.run.render import render
+    effect = fxtool.load(str(ORENNAYAR))
+    images = effect.compile_pass("oren_nayar_rewrite", "p0")("sphere", {"roughness": 1.0}, size=(32, 32))
+    assert set(images) == {"COLOR0"} and images["COLOR0"].dtype == np.float32
+    want = render(effect, "oren_nayar_rewrite", "p0", size=(32, 32), sets={"roughness": 1.0})
+    np.testing.assert_array_equal(images["COLOR0"], want)
+    assert (images["COLOR0"][..., 3] > 0).sum() > 200
+
+
+def test_compile_numpy_takes_inputs_by_name_with_the_same_numbers():
+    ps = fxtool.load(str(ORENNAYAR)).compile_numpy("ps_main")
+    n_world, l_world, v_world = directions()
+    by_name = ps({"input.normal_world": n_world, "light_world": l_world, "view_world": v_world}, {"roughness": 0.5})
+    np.testing.assert_allclose(by_name["COLOR0"], expected_color(n_world, l_world, v_world, 0.5), rtol=1e-4,
+                               atol=1e-5)
+
+
+def test_the_testing_helpers_are_public():
+    from fxtool.testing import assert_close, entry_names, pass_names
+    effect = fxtool.load(str(ORENNAYAR))
+    assert entry_names(effect) == ["vs_main", "ps_main"] and pass_names(effect) == ["oren_nayar_rewrite/p0"]
+    assert_close({"COLOR0": np.float32([[1.0, np.nan]])}, {"COLOR0": [[1.0 + 1e-7, np.nan]]})
+    with pytest.raises(AssertionError, match="COLOR0: 1 of 1 lanes differ"):
+        assert_close({"COLOR0": np.float32([[1.0, np.inf]])}, {"COLOR0": [[1.0, -np.inf]]})

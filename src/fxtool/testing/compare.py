@@ -36,13 +36,21 @@ def _bad(actual, expected, rtol, atol, ulp, np):
     with np.errstate(invalid="ignore", over="ignore"):
         err = np.abs(a - e)
         allowed = atol + rtol * np.abs(e)
-        ok = err <= allowed
+        finite = np.isfinite(a) & np.isfinite(e)  # an infinite expected value allows no error: only itself
+        ok = finite & (err <= allowed)
         if ulp is not None:
-            ok |= ulp_distance(actual, np.broadcast_to(np.asarray(expected), a.shape)) <= ulp
+            ok |= finite & (ulp_distance(actual, np.broadcast_to(np.asarray(expected), a.shape)) <= ulp)
         same_special = (np.isnan(a) & np.isnan(e)) | (np.isinf(a) & (a == e))
         ok |= same_special
         score = np.where(ok, 0.0, np.where(np.isfinite(err), err / np.where(allowed > 0, allowed, 1e-300), np.inf))
     return ~ok, score
+
+
+def _largest(a, e, np) -> float:
+    """The largest |actual - expected| (NaN where every difference is NaN)."""
+    with np.errstate(invalid="ignore"):
+        d = np.abs(a.astype(np.float64) - e)
+    return float(np.nanmax(d)) if np.isfinite(d).any() or np.isinf(d).any() else float("nan")
 
 
 def _lane_text(i, a, e, inputs, np):
@@ -59,7 +67,11 @@ def _lane_text(i, a, e, inputs, np):
 def _one(key, actual, expected, rtol, atol, ulp, inputs, worst, np):
     a = np.asarray(actual)
     e = np.asarray(expected)
-    if a.shape != e.shape and np.broadcast_shapes(a.shape, e.shape) != a.shape:
+    try:
+        fits = np.broadcast_shapes(a.shape, e.shape) == a.shape
+    except ValueError:
+        fits = False
+    if not fits:
         return f"{key}: actual shape {a.shape} does not match expected shape {e.shape}"
     e = np.broadcast_to(e, a.shape)
     bad, score = _bad(a, e, rtol, atol, ulp, np)
@@ -70,7 +82,7 @@ def _one(key, actual, expected, rtol, atol, ulp, inputs, worst, np):
     order = np.argsort(-lane_score, kind="stable")[:min(worst, int(lanes_bad.sum()))]
     crit = f"atol={atol} + rtol={rtol}*|expected|" + (f" or within {ulp} ulp" if ulp is not None else "")
     head = (f"{key}: {int(lanes_bad.sum())} of {len(lanes_bad)} lanes differ ({crit}); "
-            f"max |actual - expected| = {float(np.nanmax(np.abs(a.astype(np.float64) - e)))!r}; worst lanes:")
+            f"max |actual - expected| = {_largest(a, e, np)!r}; worst lanes:")
     if not a.ndim:
         return f"{key}: actual {a!r}, expected {e!r} ({crit})"
     return "\n".join([head] + [_lane_text(int(i), a, e, inputs, np) for i in order])
