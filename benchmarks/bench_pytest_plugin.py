@@ -8,8 +8,8 @@ Two measures, each the median of `--runs` fresh processes (compiled modules cach
    fxtool package, fxtool.testing and the plugin, with everything they import that pytest had not) -- the
    number the budget is about;
 2. `python -m pytest --collect-only -q` in an empty folder with the plugin and with `-p no:fxtool`, interleaved
-   (so a change of the machine's load reaches both), as the wall-time difference and ratio: what a user sees,
-   noisier on a shared machine.
+   (so a change of the machine's load reaches both), as the difference and ratio of wall and of CPU time (user +
+   system of the child, which a shared machine disturbs less): what a user sees, noisier.
 """
 from __future__ import annotations
 
@@ -39,12 +39,15 @@ def plugin_import_us(python: str, env: dict) -> float:
     return float(total)
 
 
-def collect_seconds(python: str, folder: Path, env: dict, plugin: bool) -> float:
+def collect_seconds(python: str, folder: Path, env: dict, plugin: bool) -> tuple:
+    """(wall s, CPU s of the child: user + system, from os.wait4) of one `pytest --collect-only`."""
     cmd = [python, "-m", "pytest", "--collect-only", "-q", "-p", "no:cacheprovider"] + ([] if plugin else
                                                                                         ["-p", "no:fxtool"])
     t0 = time.perf_counter()
-    subprocess.run(cmd, cwd=folder, env=env, capture_output=True, check=False)
-    return time.perf_counter() - t0
+    proc = subprocess.Popen(cmd, cwd=folder, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, _, usage = os.wait4(proc.pid, 0)
+    proc.returncode = 0  # reaped by wait4
+    return time.perf_counter() - t0, usage.ru_utime + usage.ru_stime
 
 
 def main() -> None:
@@ -67,9 +70,12 @@ def main() -> None:
     print(f"plugin import after pytest's (-X importtime, median of {args.runs}): {ms:.2f} ms "
           f"(min {min(imports) / 1e3:.2f}, max {max(imports) / 1e3:.2f}); budget {BUDGET_MS:.0f} ms: "
           f"{'within' if ms <= BUDGET_MS else 'over'}")
-    w, wo = statistics.median(with_plugin), statistics.median(without)
-    print(f"pytest --collect-only of an empty folder, medians of {args.runs} interleaved runs: with the plugin "
-          f"{w * 1e3:.1f} ms, -p no:fxtool {wo * 1e3:.1f} ms: difference {(w - wo) * 1e3:+.1f} ms, ratio {w / wo:.3f}")
+    for i, what in ((0, "wall"), (1, "CPU")):
+        w = statistics.median(t[i] for t in with_plugin)
+        wo = statistics.median(t[i] for t in without)
+        print(f"pytest --collect-only of an empty folder, {what} medians of {args.runs} interleaved runs: with the "
+              f"plugin {w * 1e3:.1f} ms, -p no:fxtool {wo * 1e3:.1f} ms: difference {(w - wo) * 1e3:+.1f} ms, "
+              f"ratio {w / wo:.3f}")
     print(f"load average at end: {os.getloadavg()[0]:.2f}")
 
 

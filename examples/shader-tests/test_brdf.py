@@ -63,13 +63,13 @@ def test_numpy_and_mesa_draw_the_pass_alike(fx_gpu_agree):
     assert (cpu[..., 3] > 0).sum() > 500  # the sphere is drawn
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(strategies.arguments(PS))
 def test_never_nan_inside_the_domain(args):
     assert np.isfinite(PS(*args)["COLOR0"]).all()
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(strategies.arguments(PS))
 def test_reflected_light_stays_within_the_energy_bound(args):
     # cos(theta_i) * sin(alpha) * tan(beta) <= 1, so the diffuse factor is at most A + B

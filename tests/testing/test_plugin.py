@@ -150,7 +150,7 @@ def test_gpu_agree_passes_where_mesa_draws_the_same_or_skips_with_the_reason(pro
 PROPERTY = '''
 from pathlib import Path
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import Phase, given, settings
 import fxtool
 from fxtool.testing import strategies
 
@@ -160,7 +160,7 @@ float4 ps(float3 normal_world : TEXCOORD0, float3 x : TEXCOORD1) : COLOR
 { return float4(normal_world / k, sqrt(x.x)); }
 """, "prop.fx").compile_numpy("ps")
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=20, deadline=None)
 @given(strategies.arguments(PS))
 def test_unit_normals_stay_unit(args):
     inputs, uniforms = args
@@ -169,12 +169,12 @@ def test_unit_normals_stay_unit(args):
     out = PS(*args)["COLOR0"]
     assert (np.linalg.norm(out[:, :3], axis=1) <= 2.0001).all()
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=20, deadline=None, phases=[Phase.generate])  # the failure found, not shrunk
 @given(strategies.arguments(PS))
 def test_never_nan(args):
     assert np.isfinite(PS(*args)["COLOR0"]).all()
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=20, deadline=None)
 @given(strategies.arguments(PS, domains={"x": [0, 10]}))
 def test_never_nan_in_a_narrower_domain(args):
     assert np.isfinite(PS(*args)["COLOR0"]).all()

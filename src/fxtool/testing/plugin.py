@@ -1,5 +1,6 @@
-"""The fxtool pytest plugin (pytest11 entry point `fxtool`; `-p no:fxtool` turns it off): effect, entry and pass
-fixtures, image regression, GPU-vs-CPU agreement and parametrisation over every entry or pass (docs/testing.md).
+"""The fxtool pytest plugin: effect, entry and pass fixtures, image regression, GPU agreement, parametrisation.
+
+Registered as the pytest11 entry point `fxtool` (`-p no:fxtool` turns it off); docs/testing.md.
 
 Importing it loads nothing but pytest: fxtool's front end, numpy, Pillow and moderngl load in the fixtures that
 use them, so a suite that never asks for a fixture pays nothing for the plugin at start-up.

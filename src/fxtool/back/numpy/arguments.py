@@ -59,7 +59,7 @@ def bind_input(inputs, key, comps, rank, dtype, optional=False, names=(), what="
     generated code works on (one contiguous row per component). Missing trailing components take D3D's
     defaults (0, 0, 0, 1); extra ones are dropped."""
     v, found = None, None
-    for k in _key_variants(key):
+    for k in key_variants(key):
         if _has(inputs, k):
             v, found = inputs[k], k
             break
@@ -115,7 +115,7 @@ class D3D9Inputs(dict):
         return True
 
     def __getitem__(self, key):
-        for k in _key_variants(key):
+        for k in key_variants(key):
             if dict.__contains__(self, k):
                 return dict.__getitem__(self, k)
         return np.tile(np.array([0.0, 0.0, 0.0, 1.0]), (self.n, 1))
@@ -126,7 +126,7 @@ def _has(inputs, key) -> bool:
     return dict.__contains__(inputs, key) if isinstance(inputs, D3D9Inputs) else key in inputs
 
 
-def _key_variants(key):
+def key_variants(key):
     yield key
     base = key.rstrip("0123456789")
     if key[len(base):] == "0":

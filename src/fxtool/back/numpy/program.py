@@ -18,6 +18,7 @@ from ...proc.interface import interface
 from ...proc.namer import Namer
 from ...proc.reach import reach
 from ...proc.select import find_entry
+from .arguments import key_variants
 from .calls import CallWriter
 from ...codes import E_ENTRY, E_UNSUPPORTED
 from .decls import ModuleDecls, comp_shape, rank
@@ -308,7 +309,6 @@ def input_keys(slots):
     """(id(slot) -> the names a caller may give it by besides its semantic: its dotted path and its parameter or
     field name; key -> what it names, for the keys that name different inputs, as a semantic and as a name or
     as two names)."""
-    from .arguments import _key_variants
     named, sems = {}, {}
     for s in slots:
         leaf = s.fields[-1].name if s.fields else s.param.name if s.param is not None else None
@@ -316,7 +316,7 @@ def input_keys(slots):
             if k:
                 named.setdefault(k, []).append(s)
         if s.semantic:
-            for k in _key_variants(s.semantic):
+            for k in key_variants(s.semantic):
                 sems.setdefault(k, []).append(s)
     ambiguous = {}
     for k, owners in named.items():
