@@ -96,7 +96,12 @@ class _Retargeted:
         import numpy as np
         out = dict(self.shader(*args, **kw))
         v = np.asarray(out[self.semantic], np.float32)
-        out["COLOR0"] = np.repeat(v.reshape(len(v), -1)[:, :1], 4, 1) if v.ndim == 1 or v.shape[1] == 1 else v
+        v = v.reshape(len(v), -1)
+        if v.shape[1] == 1:  # a scalar (depth): in every channel
+            v = np.repeat(v, 4, 1)
+        elif v.shape[1] < 4:  # the missing components as D3D9 fills them: (0, 0, 0, 1)
+            v = np.concatenate([v, np.tile(np.float32([0, 0, 0, 1])[v.shape[1]:], (len(v), 1))], 1)
+        out["COLOR0"] = v
         return out
 
 

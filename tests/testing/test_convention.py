@@ -219,14 +219,15 @@ def test_compile_pass_takes_vertex_arrays_by_semantic(phong):
 
 TWO_TARGETS = """
 float4 vs(float4 pos : POSITION) : POSITION { return pos; }
-void ps(out float4 color : COLOR0, out float4 glow : COLOR1)
-{ color = float4(1, 0, 0, 1); glow = float4(0, 0.5, 0, 1); }
+void ps(out float4 color : COLOR0, out float2 glow : COLOR1, out float depth : DEPTH)
+{ color = float4(1, 0, 0, 1); glow = float2(0, 0.5); depth = 0.75; }
 technique t { pass p { VertexShader = compile vs_2_0 vs(); PixelShader = compile ps_2_0 ps(); } }
 """
 
 
-def test_compile_pass_returns_every_render_target_by_semantic():
+def test_compile_pass_returns_every_render_target_and_the_depth_by_semantic():
     images = fxtool.loads(TWO_TARGETS, "mrt.fx").compile_pass()("quad", size=(8, 8))
-    assert sorted(images) == ["COLOR0", "COLOR1"]
+    assert sorted(images) == ["COLOR0", "COLOR1", "DEPTH0"]
     np.testing.assert_array_equal(images["COLOR0"], np.broadcast_to([1, 0, 0, 1], (8, 8, 4)))
-    np.testing.assert_array_equal(images["COLOR1"], np.broadcast_to([0, 0.5, 0, 1], (8, 8, 4)))
+    np.testing.assert_array_equal(images["COLOR1"], np.broadcast_to([0, 0.5, 0, 1], (8, 8, 4)))  # z, w: 0, 1
+    np.testing.assert_array_equal(images["DEPTH0"], np.full((8, 8), 0.75, np.float32))
