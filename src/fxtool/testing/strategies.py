@@ -51,9 +51,11 @@ def domains_of(shader, domains=None):
         d = declared.inputs.get(p.semantic, (Domain("range", lo=-1e4, hi=1e4), ""))[0]
         for key in (p.semantic, p.name, p.name.rsplit(".", 1)[-1]):
             if key in given:
-                d = _parse(given[key], key)
-        if d.kind == "hemisphere":
-            d = Domain("hemisphere", of=by_name.get(d.of, d.of))
+                value = given[key]
+                if isinstance(value, str) and value.startswith("hemisphere:"):  # its normal by name too
+                    of = value.split(":", 1)[1].strip()
+                    value = f"hemisphere:{by_name.get(of, of)}"
+                d = _parse(value, key)
         ins[p.semantic] = (d, p.size)
     unis = {}
     for v in variables:
