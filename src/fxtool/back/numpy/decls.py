@@ -153,7 +153,7 @@ class ModuleDecls:
         """A sampler's value: (texture, sampler state, dimension). `g` is a sampler global or an entry's
         `uniform sampler` parameter (no states: D3D9's defaults)."""
         tex_name = g.texture.name if g.texture is not None else None
-        names = (g.name, tex_name, *getattr(self, "sampler_aliases", {}).get(id(g), ()))
+        names = (g.name, tex_name, *self.sampler_aliases.get(id(g), ()))
         states = {}
         for s in g.states:
             if isinstance(s.value, (str, int, float, bool, tuple)) and s.key != "texture":
