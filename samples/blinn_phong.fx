@@ -2,7 +2,7 @@
 // compile-time bool; gloss from a specular map's alpha, a forward-declared helper.
 float4x4 object_to_world : WORLD;
 float4x4 object_to_clip : WORLDVIEWPROJECTION;
-float3 light_pos_world < string UIName = "Light position"; > = float3(5, 10, -5);
+float3 light_pos_world < string UIName = "Light position"; > = float3(-5, 10, 5);
 float3 eye_pos_world : CAMERAPOSITION;
 float3 diffuse_color < string UIWidget = "Color"; > = float3(0.6, 0.2, 0.2);
 float3 specular_color < string UIWidget = "Color"; > = float3(1, 1, 1);

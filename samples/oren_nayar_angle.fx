@@ -2,7 +2,7 @@
 // projected vectors), with the same interface as oren_nayar.fx: the reference the rewrite is compared to.
 float4x4 object_to_world : WORLD;
 float4x4 object_to_clip : WORLDVIEWPROJECTION;
-float3 light_pos_world < string UIName = "Light position"; string Space = "World"; > = float3(0, 10, -10);
+float3 light_pos_world < string UIName = "Light position"; string Space = "World"; > = float3(0, 10, 10);
 float3 eye_pos_world : CAMERAPOSITION;
 float3 light_color < string UIWidget = "Color"; > = float3(1, 1, 1);
 float3 albedo < string UIWidget = "Color"; > = float3(0.8, 0.8, 0.8);

@@ -4,7 +4,7 @@
 float4x4 object_to_clip : WORLDVIEWPROJECTION;
 float4x4 world_to_object : WORLDINVERSE;
 float3 eye_pos_world : CAMERAPOSITION;
-float3 light_world < string UIName = "Direction to light"; > = float3(0.3, 0.8, -0.5);
+float3 light_world < string UIName = "Direction to light"; > = float3(-0.3, 0.8, 0.5);
 float height_scale < float UIMin = 0; float UIMax = 0.1; > = 0.04;
 float min_steps = 8;
 float max_steps = 32;

@@ -3,7 +3,7 @@
 extern float time : TIME < string UIWidget = "None"; >;
 float4x4 object_to_clip : WORLDVIEWPROJECTION;
 float4x4 object_to_world : WORLD;
-float3 light_world = float3(0.0, 0.6, -0.8);
+float3 light_world = float3(0.0, 0.6, 0.8);
 float wave_amplitude < float UIMin = 0; float UIMax = 1; > = 0.15;
 float wave_frequency < float UIMin = 0; float UIMax = 10; > = 3.0;
 float wave_speed = 2.5;

@@ -24,7 +24,9 @@ float4 ps_lambert(ps_in input) : COLOR
 }
 technique lambert { pass p0 { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_lambert(); } }
 """
-LIGHT = (-6.0, 4.0, -3.0)  # from the upper left, grazing the right side: where the models differ most
+# from the upper left, grazing the right side: where the models differ most (seen from the default camera at +z,
+# left-handed: +x is on the screen's left)
+LIGHT = (6.0, 4.0, 3.0)
 
 
 def main(argv=None):

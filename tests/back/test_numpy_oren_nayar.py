@@ -134,5 +134,5 @@ def test_vertex_shader_against_hand_written_transform(effects):
     out = vs({"POSITION": pos, "NORMAL": normal}, U)
     np.testing.assert_allclose(out["POSITION0"], pos @ clip, rtol=1e-12)
     np.testing.assert_allclose(out["TEXCOORD0"], normal @ world[:3, :3], rtol=1e-12)
-    np.testing.assert_allclose(out["TEXCOORD1"], np.array([0, 10, -10]) - (pos @ world)[:, :3], rtol=1e-12)
+    np.testing.assert_allclose(out["TEXCOORD1"], np.array([0, 10, 10]) - (pos @ world)[:, :3], rtol=1e-12)
     np.testing.assert_allclose(out["TEXCOORD2"], np.array([0, 1, 2]) - (pos @ world)[:, :3], rtol=1e-12, atol=1e-12)

@@ -74,13 +74,13 @@ def test_render_sphere_centre_pixel_is_the_oren_nayar_value(tmp_path):
     assert r.returncode == 0, r.stderr
     img = np.load(out)
     assert img[0, 0].tolist() == [0, 0, 0, 0]  # background
-    # the centre pixel sees the sphere point (0, 0, -1): normal (0, 0, -1), eye at (0, 0, -3),
-    # light at the sample's default (0, 10, -10): hand-evaluated rewrite formula
-    n = np.array([0.0, 0.0, -1.0])
-    p = np.array([0.0, 0.0, -1.0])
-    light = np.array([0.0, 10.0, -10.0]) - p
+    # the centre pixel sees the sphere point (0, 0, 1): normal (0, 0, 1), eye at the default (0, 0, 3),
+    # light at the sample's default (0, 10, 10): hand-evaluated rewrite formula
+    n = np.array([0.0, 0.0, 1.0])
+    p = np.array([0.0, 0.0, 1.0])
+    light = np.array([0.0, 10.0, 10.0]) - p
     light /= np.linalg.norm(light)
-    view = np.array([0.0, 0.0, -3.0]) - p
+    view = np.array([0.0, 0.0, 3.0]) - p
     view /= np.linalg.norm(view)
     ci, cr = n @ light, n @ view
     a, b = 1 - 0.125 / 0.58, 0.1125 / 0.34

@@ -8,7 +8,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--technique", help="technique (default: the first)")
     parser.add_argument("--pass", dest="pass_", metavar="PASS", help="pass name or index (default: the first)")
     parser.add_argument("--size", default="256x256", help="WIDTHxHEIGHT (default 256x256)")
-    parser.add_argument("--mesh", default="sphere", choices=("sphere", "quad"))
+    parser.add_argument("--mesh", default="sphere", choices=("sphere", "cube", "plane", "quad"))
+    parser.add_argument("--camera", metavar="YAW,PITCH,DIST | eye=X,Y,Z",
+                        help="orbit angles in degrees and distance, or an eye position; looks at the origin, +y up "
+                             "(default: eye=0,0,3)")
     add_set_argument(parser)
     parser.add_argument("--backend", default="numpy", choices=("numpy", "gl"))
     parser.add_argument("--dtype", default="float32", choices=("float32", "float64"))
@@ -50,14 +53,24 @@ def run(args) -> int:
     check_output_path(args.output, "--output")
     size = parse_size(args.size)
     sets = sets_of(args)
+    from ..run.conventions import parse_camera
+    try:
+        camera = parse_camera(args.camera) if args.camera else None
+    except ValueError as e:
+        raise _usage(str(e)) from None
     from ..run.render import render, save_image
     effect = load_effect(args, args.file)
     try:
-        image = render(effect, args.technique, args.pass_, size, args.mesh, sets, args.backend, args.dtype)
+        image = render(effect, args.technique, args.pass_, size, args.mesh, sets, args.backend, args.dtype,
+                       camera=camera)
     except ValueError as e:  # a shader input/uniform the defaults could not provide
         raise _usage(str(e)) from None
     try:
         save_image(image, args.output)
     except OSError as e:
         raise _usage(f"cannot write {args.output}: {e.strerror or e}") from None
+    from ..run.conventions import Camera
+    eye = ", ".join(f"{c:g}" for c in (camera or Camera()).eye_world)
+    where = "" if args.mesh == "quad" else f", camera eye ({eye})"
+    print(f"wrote {args.output} ({size[0]}x{size[1]}, {args.mesh}{where})")
     return 0

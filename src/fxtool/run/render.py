@@ -10,37 +10,14 @@ import numpy as np
 
 from ..diagnostics import Span, error
 from ..codes import E_RENDER
+from .conventions import (CONVENTION_NAMES, DEFAULT_EYE_WORLD, DEFAULT_LIGHT_POS_WORLD, Camera,  # noqa: F401
+                          look_at_lh, perspective_fov_lh, standard_matrices, uniform_values)
+
+EYE_POS_WORLD = np.array(DEFAULT_EYE_WORLD)
+LIGHT_POS_WORLD = np.array(DEFAULT_LIGHT_POS_WORLD)
 
 
-EYE_POS_WORLD = np.array([0.0, 0.0, -3.0])
-LIGHT_POS_WORLD = np.array([2.0, 3.0, -4.0])
-
-
-# --------------------------------------------------------------------------- meshes and cameras (D3D, left-handed)
-def look_at_lh(eye, at, up=(0.0, 1.0, 0.0)):
-    """world_to_view for the row-vector convention (D3DXMatrixLookAtLH)."""
-    eye, at, up = (np.asarray(x, np.float64) for x in (eye, at, up))
-    z = at - eye
-    z /= np.linalg.norm(z)
-    x = np.cross(up, z)
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    m = np.eye(4)
-    m[:3, 0], m[:3, 1], m[:3, 2] = x, y, z
-    m[3, :3] = [-x @ eye, -y @ eye, -z @ eye]
-    return m
-
-
-def perspective_fov_lh(fov_y, aspect, zn, zf):
-    """view_to_clip (D3DXMatrixPerspectiveFovLH): z in [0, w]."""
-    ys = 1.0 / np.tan(fov_y / 2)
-    m = np.zeros((4, 4))
-    m[0, 0], m[1, 1] = ys / aspect, ys
-    m[2, 2], m[2, 3] = zf / (zf - zn), 1.0
-    m[3, 2] = -zn * zf / (zf - zn)
-    return m
-
-
+# --------------------------------------------------------------------------- meshes (D3D, left-handed)
 def sphere_mesh(stacks=32, slices=48):
     """Unit sphere: POSITION0 (w = 1), NORMAL0, TEXCOORD0, TANGENT0, BINORMAL0, and triangle indices."""
     th = np.linspace(0, np.pi, stacks + 1)
@@ -70,6 +47,48 @@ def with_defaults(attrs):
     return attrs
 
 
+def cube_mesh():
+    """Unit cube (corners at +-1), four vertices per face so that each face has its own normal and UVs."""
+    pos, normal, uv, tangent, idx = [], [], [], [], []
+    for axis in range(3):
+        for sign in (1.0, -1.0):
+            n = np.zeros(3)
+            n[axis] = sign
+            u = np.zeros(3)
+            u[(axis + 1) % 3] = 1.0
+            v = np.cross(n, u)
+            base = len(pos)
+            for du, dv in ((-1, -1), (1, -1), (-1, 1), (1, 1)):
+                pos.append(n + du * u + dv * v)
+                normal.append(n)
+                uv.append(((du + 1) / 2, (1 - dv) / 2))
+                tangent.append(u)
+            # clockwise seen from outside (D3D's front faces)
+            idx += [(base, base + 1, base + 2), (base + 1, base + 3, base + 2)]
+    pos, normal = np.array(pos), np.array(normal)
+    attrs = {"POSITION0": np.concatenate([pos, np.ones((len(pos), 1))], 1), "NORMAL0": normal,
+             "TEXCOORD0": np.array(uv), "TANGENT0": np.array(tangent),
+             "BINORMAL0": np.cross(normal, np.array(tangent))}
+    return with_defaults(attrs), np.array(idx, np.int64)
+
+
+def plane_mesh():
+    """A 2 x 2 ground plane at y = 0 facing +y, UV (0, 0) at its far-left corner seen from the default camera."""
+    pos = np.array([[1, 0, -1, 1], [-1, 0, -1, 1], [1, 0, 1, 1], [-1, 0, 1, 1]], np.float64)
+    uv = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float64)
+    attrs = {"POSITION0": pos, "NORMAL0": np.tile([0.0, 1.0, 0.0], (4, 1)), "TEXCOORD0": uv,
+             "TANGENT0": np.tile([-1.0, 0, 0], (4, 1)), "BINORMAL0": np.tile([0.0, 0, 1], (4, 1))}
+    return with_defaults(attrs), np.array([(0, 1, 2), (1, 3, 2)], np.int64)
+
+
+MESHES = ("sphere", "cube", "plane", "quad")
+
+
+def mesh_data(mesh):
+    """(attributes, triangles) of a mesh by name (MESHES)."""
+    return {"sphere": sphere_mesh, "cube": cube_mesh, "plane": plane_mesh, "quad": quad_mesh}[mesh]()
+
+
 def quad_mesh():
     pos = np.array([[-1, 1, 0, 1], [1, 1, 0, 1], [-1, -1, 0, 1], [1, -1, 0, 1]], np.float64)
     uv = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float64)
@@ -80,79 +99,11 @@ def quad_mesh():
 
 
 # --------------------------------------------------------------------------- default uniforms
-def standard_matrices(mesh, width, height):
-    """{semantic: matrix} for the standard transform semantics; the quad uses identities (clip = object)."""
-    if mesh == "quad":
-        world = view = proj = np.eye(4)
-    else:
-        world = np.eye(4)
-        view = look_at_lh(EYE_POS_WORLD, (0, 0, 0))
-        proj = perspective_fov_lh(np.radians(45.0), width / height, 0.1, 100.0)
-    m = {"WORLD": world, "VIEW": view, "PROJECTION": proj, "WORLDVIEW": world @ view,
-         "VIEWPROJECTION": view @ proj, "WORLDVIEWPROJECTION": world @ view @ proj}
-    for k in list(m):
-        inv = np.linalg.inv(m[k])
-        m[k + "INVERSE"] = inv
-        m[k + "TRANSPOSE"] = m[k].T
-        m[k + "INVERSETRANSPOSE"] = inv.T
-    return m
-
-
-# convention names (docs/design.md, the naming convention) -> semantic
-CONVENTION_NAMES = {"object_to_world": "WORLD", "world_to_view": "VIEW", "view_to_clip": "PROJECTION",
-                    "object_to_view": "WORLDVIEW", "world_to_clip": "VIEWPROJECTION",
-                    "object_to_clip": "WORLDVIEWPROJECTION", "world_to_object": "WORLDINVERSE",
-                    "view_to_world": "VIEWINVERSE", "clip_to_view": "PROJECTIONINVERSE",
-                    "view_to_object": "WORLDVIEWINVERSE", "clip_to_world": "VIEWPROJECTIONINVERSE",
-                    "clip_to_object": "WORLDVIEWPROJECTIONINVERSE"}
-
-
-def default_uniforms(effect, mesh="sphere", width=256, height=256):
-    """Values for uniforms that have no initializer: transforms by semantic or name, camera/light positions,
-    colour widgets white, UIMin/UIMax midpoints; the rest are left to the shader's own initializers."""
-    from ..ir.types import ArrayType, NumericType
-    mats = standard_matrices(mesh, width, height)
-    out = {}
-    for g in effect.uniforms:
-        t = g.type
-        if not isinstance(t, (NumericType, ArrayType)) or g.init is not None:
-            continue
-        sem = g.semantic.name if g.semantic is not None else ""
-        ann = {a.name.lower(): a.value for a in g.annotations}
-        lname = g.name.lower()
-        if isinstance(t, NumericType) and t.is_matrix:
-            key = sem if sem in mats else CONVENTION_NAMES.get(g.name)
-            m = mats.get(key, np.eye(4)) if key else np.eye(4)
-            out[g.name] = m[:t.rows, :t.cols]
-            continue
-        if isinstance(t, NumericType):
-            n = t.components
-            is_color = "COLOR" in sem or "color" in lname or "colour" in lname or \
-                str(ann.get("uiwidget", "")).lower() == "color"
-            if is_color:
-                v = np.ones(n)
-            elif any(w in sem for w in ("CAMERA", "EYE", "VIEWPOS")) or "eye" in lname or "camera" in lname:
-                v = np.append(EYE_POS_WORLD, 1.0)[:n]
-            elif "LIGHT" in sem or "light" in lname:
-                if "DIR" in sem or "dir" in lname:
-                    v = np.append(-LIGHT_POS_WORLD / np.linalg.norm(LIGHT_POS_WORLD), 0.0)[:n]
-                else:
-                    v = np.append(LIGHT_POS_WORLD, 1.0)[:n]
-            elif "uimin" in ann and "uimax" in ann:
-                v = np.full(n, (float(ann["uimin"]) + float(ann["uimax"])) / 2)
-            elif "TIME" in sem or "time" in lname:
-                v = np.zeros(n)
-            else:
-                v = np.zeros(n)
-            out[g.name] = v if n > 1 else v[0]
-            continue
-        # arrays: matrices identity, the rest zeros (the shader indexes them; the values are a placeholder)
-        elem = t.elem
-        if isinstance(elem, NumericType):
-            shape = (elem.rows, elem.cols) if elem.is_matrix else (elem.cols,) if elem.is_vector else ()
-            base = np.eye(4)[:elem.rows, :elem.cols] if elem.is_matrix else np.zeros(shape)
-            out[g.name] = np.broadcast_to(base, (t.size,) + shape).copy()
-    return out
+def default_uniforms(effect, mesh="sphere", width=256, height=256, camera=None, time=0.0):
+    """Values for the uniforms the scene feeds (run/conventions.py): transforms by semantic or name, camera and
+    lights, TIME, VIEWPORTPIXELSIZE, and defaults for uniforms with no initializer (colour widgets white,
+    UIMin/UIMax midpoints); the rest are left to the shader's own initializers."""
+    return uniform_values(effect, mesh, width, height, camera, time)
 
 
 def default_textures(effect, size=64):
@@ -294,7 +245,7 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0."""
     width, height = size
     vs, ps = shaders
-    attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
+    attrs, tris = mesh_data(mesh)
     if vs is not None:
         vout = vs(attrs, uniforms, textures)
         if "POSITION0" not in vout:  # e.g. its position output has a semantic D3D9 does not know
@@ -365,7 +316,7 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
     try:
         prog = ctx.program(vertex_shader=prog_src.vertex, fragment_shader=prog_src.fragment)
         objects.append(prog)
-        attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
+        attrs, tris = mesh_data(mesh)
         buffers = []
         for a in refl.get("attributes", []):
             if a["name"] not in prog:
@@ -419,11 +370,11 @@ def save_image(image, path):
 
 
 def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",
-           dtype="float32", textures=None, vpos_origin="upper-left", target="330"):
+           dtype="float32", textures=None, vpos_origin="upper-left", target="330", camera=None):
     """Render a pass with defaults for unset uniforms and textures (`textures` replaces the default texture of
     the samplers it names); returns the (H, W, 4) float image. `vpos_origin="lower-left"` makes the NumPy
     backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left).
-    `target`: the GLSL target drawn with backend="gl"."""
+    `target`: the GLSL target drawn with backend="gl"; `camera`: a conventions.Camera (default: eye (0, 0, 3))."""
     from ..back.numpy import find_pass
     from ..proc.select import set_values
     p = find_pass(effect, technique, pass_)
@@ -433,7 +384,7 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
     params = {q.name for t in effect.techniques for ps in t.passes for b in (ps.vertex_shader, ps.pixel_shader)
               if b for q in b.function.params if "uniform" in q.storage and effect.global_(q.name) is None}
     set_values(effect, sets or {}, Span("<command line>", 1, 1), fold=False, also=params)
-    uniforms = default_uniforms(effect, mesh, *size)
+    uniforms = default_uniforms(effect, mesh, *size, camera=camera)
     uniforms.update(sets or {})
     textures = {**default_textures(effect), **(textures or {})}
     if backend == "gl":

@@ -14,7 +14,7 @@ struct vs_in {
 };
 uniform mat4 object_to_world;
 uniform mat4 object_to_clip;
-uniform vec3 light_pos_world = vec3(0.0, 10.0, -10.0);
+uniform vec3 light_pos_world = vec3(0.0, 10.0, 10.0);
 uniform vec3 eye_pos_world;
 attribute vec4 a_POSITION0;  // location 0
 attribute vec3 a_NORMAL0;  // location 1

@@ -66,7 +66,7 @@ struct ps_in {
     vec2 uv_texture;
     vec3 normal_world;
 };
-uniform vec3 light_world = vec3(0.0, 0.6, -0.8);
+uniform vec3 light_world = vec3(0.0, 0.6, 0.8);
 uniform sampler2D flag_sampler;  // unit 0
 varying vec2 v_TEXCOORD0;
 varying vec3 v_TEXCOORD1;

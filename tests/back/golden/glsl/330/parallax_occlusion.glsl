@@ -18,7 +18,7 @@ struct vs_in {
 uniform mat4 object_to_clip;
 uniform mat4 world_to_object;
 uniform vec3 eye_pos_world;
-uniform vec3 light_world = vec3(0.3, 0.8, -0.5);
+uniform vec3 light_world = vec3(-0.3, 0.8, 0.5);
 layout(location = 0) in vec4 a_POSITION0;
 layout(location = 1) in vec3 a_NORMAL0;
 layout(location = 2) in vec3 a_TANGENT0;
