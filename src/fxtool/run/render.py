@@ -369,6 +369,16 @@ def save_image(image, path):
         Image.fromarray(rgba, "RGBA").save(tmp, format="PNG")
 
 
+def select_sets(effect, sets) -> None:
+    """--set as render and preview take it: what it means on glsl/reflect/numpy (it selects indexed shader arrays,
+    the value must fit the uniform), but the value is uploaded at draw time; the entries' uniform parameters can
+    be set too. FxError E0012 for a value that does not fit."""
+    from ..proc.select import set_values
+    params = {q.name for t in effect.techniques for ps in t.passes for b in (ps.vertex_shader, ps.pixel_shader)
+              if b for q in b.function.params if "uniform" in q.storage and effect.global_(q.name) is None}
+    set_values(effect, sets or {}, Span("<command line>", 1, 1), fold=False, also=params)
+
+
 def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",
            dtype="float32", textures=None, vpos_origin="upper-left", target="330", camera=None):
     """Render a pass with defaults for unset uniforms and textures (`textures` replaces the default texture of
@@ -376,14 +386,9 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
     backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left).
     `target`: the GLSL target drawn with backend="gl"; `camera`: a conventions.Camera (default: eye (0, 0, 3))."""
     from ..back.numpy import find_pass
-    from ..proc.select import set_values
     p = find_pass(effect, technique, pass_)
     tech = next(t for t in effect.techniques if p in t.passes)
-    # --set means what it means on glsl/reflect/numpy (it selects indexed shader arrays, the value must fit the
-    # uniform), but the value is uploaded at draw time; the entries' uniform parameters can be set too
-    params = {q.name for t in effect.techniques for ps in t.passes for b in (ps.vertex_shader, ps.pixel_shader)
-              if b for q in b.function.params if "uniform" in q.storage and effect.global_(q.name) is None}
-    set_values(effect, sets or {}, Span("<command line>", 1, 1), fold=False, also=params)
+    select_sets(effect, sets)
     uniforms = default_uniforms(effect, mesh, *size, camera=camera)
     uniforms.update(sets or {})
     textures = {**default_textures(effect), **(textures or {})}
