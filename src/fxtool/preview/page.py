@@ -107,7 +107,7 @@ def widget(g, value) -> dict | None:
             step = (hi - lo) / _number(ann.get("sasuisteps"))
         if lo is not None and hi is not None and hi > lo:
             out.update(kind="slider", min=lo, max=hi,
-                       step=step or (1 if t.base in ("int", "uint") else (hi - lo) / 1000))
+                       step=step or (1 if t.base in ("int", "uint") else (hi - lo) / 100))
         else:
             out["kind"] = "numbers"
     return out

@@ -89,7 +89,10 @@
     yaw: Math.atan2(eye0[0], eye0[2]), pitch: Math.asin(eye0[1] / dist0), distance: dist0,
     values: Object.assign({}, DATA.values), t0: performance.now(),
   };
-  if (saved) Object.assign(state, saved);
+  // --serve reloads the page when the effect changes: what the user set survives that (the same tab, the same
+  // command line); a page opened anew starts from what the command line gave it
+  const ORIGIN = JSON.stringify([DATA.values, DATA.camera, DATA.technique, DATA.mesh]);
+  if (saved && CONFIG.reload_url && saved.origin === ORIGIN) Object.assign(state, saved.state);
   const frozenTime = query.has("time") ? parseFloat(query.get("time")) : null;
   function camera() {
     const c = Math.cos(state.pitch);
@@ -710,8 +713,9 @@
       parts.push("--set " + w.name + "=" + setText(v));
     }
     document.getElementById("sets").value = parts.join(" ");
-    sessionStorage.setItem(STORE_KEY, JSON.stringify({ values: state.values, technique: state.technique,
-      pass: state.pass, mesh: state.mesh, yaw: state.yaw, pitch: state.pitch, distance: state.distance }));
+    sessionStorage.setItem(STORE_KEY, JSON.stringify({ origin: ORIGIN, state: { values: state.values,
+      technique: state.technique, pass: state.pass, mesh: state.mesh, yaw: state.yaw, pitch: state.pitch,
+      distance: state.distance } }));
   }
   function setValue(name, v) {
     state.values[name] = v;
