@@ -14,6 +14,9 @@ command -v ninja >/dev/null 2>&1 || need_apt+=(ninja-build)
 compgen -G "/usr/lib/*/libEGL_mesa.so.0" >/dev/null || need_apt+=(libegl-mesa0 libegl1)
 compgen -G "/usr/lib/*/dri/swrast_dri.so" >/dev/null || compgen -G "/usr/lib/*/dri/libdril_dri.so" >/dev/null \
   || need_apt+=(libgl1-mesa-dri)
+# chromium and its driver: the preview tests draw pages in headless Chromium with SwiftShader's WebGL
+command -v chromium >/dev/null 2>&1 || need_apt+=(chromium)
+command -v chromedriver >/dev/null 2>&1 || need_apt+=(chromium-driver)
 if [ ${#need_apt[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ]; then
     apt-get update -qq

@@ -16,6 +16,7 @@ FORBIDDEN = {
     "back.numpy": {"front", "back.glsl", "lint", "bench", "run", "cli"},
     "bench": {"front", "cli"},
     "run": {"front", "cli"},
+    "preview": {"front", "cli", "bench", "scene"},
 }
 ALLOWED: set = set()  # (file, module) exceptions to FORBIDDEN: none
 

@@ -134,7 +134,11 @@ def light_of(g):
         return None
     kind = (_LIGHT_OBJECT.match(obj.strip()).group(1) or "").lower()
     sem = g.semantic.name.upper() if g.semantic is not None else ""
-    if "DIRECTION" in sem or "dir" in g.name.lower():
+    # the light's other parameters (colour, intensity, cone angles) carry the same Object: only its position or
+    # direction is placed by the scene
+    if sem not in ("POSITION", "DIRECTION") and not (not sem and re.search(r"pos|dir", g.name, re.I)):
+        return None
+    if "DIRECTION" in sem or (not sem and "dir" in g.name.lower() and "pos" not in g.name.lower()):
         kind = "directional"
     space = str(ann.get("space", "world")).strip().lower()
     return obj.strip(), kind or "point", space if space in ("world", "view", "object") else "world"
@@ -170,6 +174,8 @@ def uniform_bindings(effect) -> dict:
                 init = json_value(static_value(g.init)) if g.init is not None else None
                 if isinstance(init, list) and len(init) >= 3:
                     value = [float(c) for c in init[:3]]
+                    if len(init) == 4 and init[3] == 0:  # "DirPos" lamps: w = 0 makes it a direction
+                        kind = "directional"
                 else:
                     p = np.asarray(DEFAULT_LIGHT_POS_WORLD)
                     value = (-p / np.linalg.norm(p)).tolist() if kind == "directional" else p.tolist()
