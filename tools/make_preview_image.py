@@ -18,7 +18,7 @@ from fxtool.preview import build_page, page_data  # noqa: E402
 
 from browser import browser_missing, open_page, start_browser  # noqa: E402
 
-EFFECTS = ["samples/oren_nayar.fx", "tests/corpus/nvidia/BumpReflect.fx", "tests/corpus/nvidia/post_glow.fx"]
+EFFECTS = ["samples/oren_nayar.fx", "tests/corpus/nvidia/AnisotropicHilight.fx", "tests/corpus/nvidia/post_glow.fx"]
 CANVAS = (320, 320)
 SHOT = (720, 420)  # the page's top left: the canvas and the first widgets
 

@@ -114,6 +114,7 @@
   const size = (query.get("size") || DATA.size.join("x")).split("x").map(Number);
   canvas.width = size[0];
   canvas.height = size[1];
+  document.getElementById("view").style.width = size[0] + "px";  // messages wrap under the canvas
   const attrs = { antialias: false, alpha: false, depth: true, stencil: true, preserveDrawingBuffer: true,
                   premultipliedAlpha: false };
   let gl = query.get("webgl") === "1" ? null : canvas.getContext("webgl2", attrs);
