@@ -194,3 +194,57 @@ def test_serve_reloads_on_a_change_and_keeps_the_values(browser, tmp_path):
     finally:
         proc.terminate()
         proc.wait(timeout=10)
+
+
+CHAIN = r"""
+float Script : STANDARDSGLOBAL < string ScriptClass = "scene"; string ScriptOrder = "postprocess";
+    string Script = "Technique=Main;"; > = 0.8;
+float4 clear_color < string UIWidget = "Color"; > = {0.25, 0.5, 0.0, 1.0};
+float gain < string UIWidget = "slider"; float UIMin = 0; float UIMax = 1; > = 0.5;
+texture target_a : RENDERCOLORTARGET < float2 ViewPortRatio = {0.5, 0.5}; string Format = "A8R8G8B8"; >;
+sampler sample_a = sampler_state { Texture = <target_a>; MinFilter = Point; MagFilter = Point; };
+struct v2f { float4 pos : POSITION; float2 uv : TEXCOORD0; };
+v2f vs_quad(float4 pos : POSITION, float2 uv : TEXCOORD0) { v2f o; o.pos = pos; o.uv = uv; return o; }
+float4 ps_add(v2f i) : COLOR { return float4(gain, 0.0, 0.25, 1.0); }
+float4 ps_invert(v2f i) : COLOR { return float4(1.0 - tex2D(sample_a, i.uv).rgb, 1.0); }
+technique Main < string Script = "RenderColorTarget0=target_a; ClearSetColor=clear_color; Clear=Color;"
+                                 "Pass=add; Pass=invert;"; > {
+    pass add < string Script = "Draw=Buffer;"; > {
+        VertexShader = compile vs_3_0 vs_quad(); PixelShader = compile ps_3_0 ps_add();
+        ZEnable = false; CullMode = None; AlphaBlendEnable = true; SrcBlend = One; DestBlend = One; }
+    pass invert < string Script = "RenderColorTarget0=; Draw=Buffer;"; > {
+        VertexShader = compile vs_3_0 vs_quad(); PixelShader = compile ps_3_0 ps_invert();
+        ZEnable = false; CullMode = None; }
+}
+"""
+
+
+def test_script_render_target_chain(browser, tmp_path):
+    """Cleared to clear_color, pass `add` blends (gain, 0, 0.25) onto it in a half-size target (One + One), pass
+    `invert` draws 1 - that target on the canvas: every pixel 1 - (0.25 + gain, 0.5, 0.25)."""
+    effect = fxtool.loads(CHAIN, filename=str(tmp_path / "chain.fx"))
+    console(browser)
+    state = open_page(browser, write_page(tmp_path, effect))
+    assert problems(browser, state) == []
+    assert state["drawn"] == ["Main.add", "Main.invert"]
+    for gain in (0.5, 0.125):
+        browser.execute_script("window.fxPreview.setValue('gain', arguments[0]);", gain)
+        got = pixels(browser)[..., :3].reshape(-1, 3).astype(float) / 255
+        expected = 1 - np.array([0.25 + gain, 0.5, 0.25])
+        assert np.abs(got - expected).max() <= 1.5 / 255
+
+
+@pytest.mark.parametrize("name", ["post_glow.fx", "post_starFilter.fx", "post_glow_fixedSize.fx"])
+def test_nvidia_post_processing_chains_draw(browser, tmp_path, name):
+    """The technique's Script runs: the scene (ScriptExternal) into the first target, the passes in its order."""
+    effect = fxtool.load(REPO / "tests" / "corpus" / "nvidia" / name)
+    console(browser)
+    state = open_page(browser, write_page(tmp_path, effect))
+    assert problems(browser, state) == []
+    from fxtool.proc.script import annotation_script
+    assert state["drawn"]
+    tech = next(t for t in effect.techniques if t.name == state["drawn"][0].split(".")[0])
+    in_order = [f"{tech.name}.{c.value}" for c in annotation_script(effect, tech.annotations)
+                if c.command.lower() == "pass"]
+    assert state["drawn"] == in_order
+    assert pixels(browser)[..., :3].max() > 32  # not a blank canvas

@@ -206,7 +206,9 @@ def page_data(effect, sets=None, size=(512, 512), camera=None, mesh=None, techni
     return {
         "effect": os.path.basename(effect.filename), "size": list(size), "mesh": mesh or default_mesh(effect),
         "camera": (camera or Camera()).as_json(), "bindings": bindings, "values": values, "widgets": widgets,
-        "meshes": _meshes(semantics | {"POSITION0"}), "textures": samplers, "render_targets": targets,
+        # NORMAL0 and TEXCOORD0 also for the scene that ScriptExternal draws
+        "meshes": _meshes(semantics | {"POSITION0", "NORMAL0", "TEXCOORD0"}),
+        "textures": samplers, "render_targets": targets,
         "techniques": techniques, "technique": technique, "script": reflected.get("script"), "notes": notes,
     }
 
