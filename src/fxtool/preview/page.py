@@ -1,6 +1,6 @@
 """Builds the preview page: the effect's passes as 300es and 100es GLSL with their reflection, the scene's uniform
 bindings (run/conventions.py), widgets from annotations, meshes, textures and render targets, as JSON inlined
-into page.html next to viewer.js (both package data; no network access, no third-party code)."""
+into page.html next to the viewer (viewer_*.js; package data; no network access, no third-party code)."""
 from __future__ import annotations
 
 import base64
@@ -172,7 +172,7 @@ def default_mesh(effect) -> str:
 
 
 def page_data(effect, sets=None, size=(512, 512), camera=None, mesh=None, technique=None) -> dict:
-    """Everything the page draws, as JSON-able data (see viewer.js for how each part is used)."""
+    """Everything the page draws, as JSON-able data (see viewer_*.js for how each part is used)."""
     from ..proc.reflect import effect_to_dict
     from ..run.conventions import Camera, uniform_bindings
     from ..run.render import select_sets
@@ -222,11 +222,21 @@ def reflected_default(reflected: dict, name: str):
     return None
 
 
+# the viewer, in parts that run as the body of one function (they share its variables), in this order
+VIEWER_PARTS = ("viewer_scene.js", "viewer_gl.js", "viewer_draw.js", "viewer_ui.js")
+VIEWER_HEADER = ("// fxtool preview viewer: draws an effect's passes from fxtool's GLSL ES output and reflection\n"
+                 "// with WebGL 2 (300es), else WebGL 1 (100es). Hand-written for fxtool (MIT, as fxtool). The scene\n"
+                 "// (camera, light and semantic bindings) mirrors src/fxtool/run/conventions.py: the page draws\n"
+                 "// what `fxtool render` draws.\n\"use strict\";\n(function () {\n")
+
+
 def build_page(data: dict, reload_url: str | None = None) -> str:
-    """The HTML page: page.html with the data and viewer.js inlined (`reload_url`: --serve's change poll)."""
+    """The HTML page: page.html with the data and the viewer (viewer_*.js) inlined (`reload_url`: --serve's
+    change poll)."""
     here = resources.files(__package__)
     html = here.joinpath("page.html").read_text(encoding="utf-8")
-    script = here.joinpath("viewer.js").read_text(encoding="utf-8")
+    script = VIEWER_HEADER + "".join(here.joinpath(name).read_text(encoding="utf-8") for name in VIEWER_PARTS) \
+        + "})();\n"
     blob = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
     title = data["effect"].replace("&", "&amp;").replace("<", "&lt;")
     config = json.dumps({"reload_url": reload_url}).replace("</", "<\\/")

@@ -5,7 +5,7 @@ The scene is D3D's (left-handed, row vectors): the default camera sits at eye (0
 +y up, where FX Composer put it, so the FX Composer light defaults (`Object = "PointLight0"` at +z) light the
 visible side. `uniform_bindings` says, as JSON-able data, where each uniform's value comes from; `evaluate`
 turns a binding into a value for one camera and viewport. The preview page's script evaluates the same
-bindings (preview/viewer.js mirrors `standard_matrices` and `_light_value`).
+bindings (preview/viewer_scene.js mirrors `standard_matrices`, viewer_gl.js `_light_value`).
 """
 from __future__ import annotations
 
