@@ -125,3 +125,17 @@ def test_bad_options_exit_2(argv, message):
     status, out, tb = run_cli(["preview", ORON, *argv])
     assert (status, tb) == (2, ""), out
     assert message in out
+
+
+def test_the_wheel_ships_the_page_and_the_viewer(tmp_path):
+    """The page template and every viewer part are package data: an installed fxtool builds pages."""
+    import zipfile
+
+    from fxtool.preview.page import VIEWER_PARTS
+    r = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation",
+                        "-w", str(tmp_path), str(REPO)], capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr[-3000:]
+    (wheel,) = tmp_path.glob("fxtool-*.whl")
+    names = set(zipfile.ZipFile(wheel).namelist())
+    for name in ("page.html", *VIEWER_PARTS):
+        assert f"fxtool/preview/{name}" in names
