@@ -186,8 +186,12 @@
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
     try {
       if (!tech) message("error", DATA.effect + ": the effect has no technique to draw");
-      else if (tech.script && tech.script.length && !state.pass) runScript(tech, tech.script, scene, ctx, null);
-      else {
+      else if (tech.script && tech.script.some(c => /^pass$/i.test(c.command)) && !state.pass) {
+        runScript(tech, tech.script, scene, ctx, null);
+      } else {
+        if (tech.script && tech.script.length && !state.pass && tech.passes.length) {
+          message("note", "technique " + tech.name + ": its Script names no Pass; its passes are drawn in order");
+        }
         for (const p of tech.passes) {
           if (state.pass && p.name !== state.pass) continue;
           const which = p.script && p.script.some(c => /^draw$/i.test(c.command) && /^buffer$/i.test(c.value)) ?
