@@ -100,23 +100,28 @@ def test_a_sample_of_the_corpora_draws_without_an_error(browser, tmp_path, path,
     assert drawn and drawn <= set(passes)
 
 
-SCREENSHOTS = [("samples/oren_nayar.fx", {}, None), ("samples/oren_nayar.fx", {"roughness": 0.9}, "40,25,3.5"),
-               ("samples/textured.fx", {}, "-30,10,3"), ("samples/blinn_phong.fx", {}, None),
-               ("tests/corpus/nvidia/AnisotropicHilight.fx", {}, None),
-               ("tests/corpus/nvidia/BumpReflect.fx", {}, "20,-15,3")]
+SCREENSHOTS = [("samples/oren_nayar.fx", {}, None, "sphere"),
+               ("samples/oren_nayar.fx", {"roughness": 0.9}, "40,25,3.5", "sphere"),
+               ("samples/textured.fx", {}, "-30,10,3", "sphere"), ("samples/blinn_phong.fx", {}, None, "sphere"),
+               # (textured.fx on the cube: its detail map, read at uv * 8 from 64 texels, is minified ~16x without
+               # mipmaps, so the sub-texel rounding of the GPU and of NumPy pick different texels: 2.2/255)
+               ("samples/blinn_phong.fx", {}, "35,30,5", "cube"), ("samples/oren_nayar.fx", {}, "20,40,3", "plane"),
+               ("tests/corpus/nvidia/AnisotropicHilight.fx", {}, None, "sphere"),
+               ("tests/corpus/nvidia/BumpReflect.fx", {}, "20,-15,3", "sphere")]
 
 
-@pytest.mark.parametrize("path,sets,camera", SCREENSHOTS, ids=lambda v: str(v))
-def test_screenshot_matches_fxtool_render(browser, tmp_path, path, sets, camera):
+@pytest.mark.parametrize("path,sets,camera,mesh", SCREENSHOTS, ids=lambda v: str(v))
+def test_screenshot_matches_fxtool_render(browser, tmp_path, path, sets, camera, mesh):
     effect = fxtool.load(REPO / path)
     cam = parse_camera(camera) if camera else None
-    state = open_page(browser, write_page(tmp_path, effect, sets=sets, camera=cam))
+    state = open_page(browser, write_page(tmp_path, effect, sets=sets, camera=cam, mesh=mesh))
     assert state["errors"] == []
     shot = pixels(browser)
     t = effect.techniques[0]
     if len(t.passes) != 1:
         pytest.fail("the comparison draws one pass")
-    expected = render(effect, t.name, size=SIZE, sets=sets, camera=cam, textures=quantized_textures(effect))
+    expected = render(effect, t.name, size=SIZE, mesh=mesh, sets=sets, camera=cam,
+                      textures=quantized_textures(effect))
     covered = (shot[..., :3].max(-1) > 0).mean()
     assert covered > 0.1  # the mesh fills a good part of the view
     assert mean_rgb_difference(shot, expected) <= TOLERANCE
