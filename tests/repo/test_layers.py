@@ -17,6 +17,7 @@ FORBIDDEN = {
     "bench": {"front", "cli"},
     "run": {"front", "cli"},
     "testing": {"cli"},
+    "preview": {"front", "cli", "bench", "scene"},
 }
 ALLOWED: set = set()  # (file, module) exceptions to FORBIDDEN: none
 
