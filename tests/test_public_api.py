@@ -89,8 +89,8 @@ def test_compile_pass_gives_both_stages_of_the_pass():
     out = vs({"POSITION0": pos_object, "NORMAL0": np.tile([0.0, 0.0, 1.0], (2, 1))},
              {"object_to_world": world, "object_to_clip": np.eye(4), "eye_pos_world": [0.0, 0.0, -5.0]})
     np.testing.assert_allclose(out["POSITION0"], pos_object)
-    # light_world = light_pos_world (its default, 0 10 -10) - pos_world
-    np.testing.assert_allclose(out["TEXCOORD1"], [0.0, 10.0, -10.0] - (pos_object @ world)[:, :3], rtol=1e-6)
+    # light_world = light_pos_world (its default, 0 10 10) - pos_world
+    np.testing.assert_allclose(out["TEXCOORD1"], [0.0, 10.0, 10.0] - (pos_object @ world)[:, :3], rtol=1e-6)
 
 
 def test_an_effect_specialized_by_set_keeps_compile_numpy():

@@ -2,8 +2,8 @@
 // a pixel shader that lights with it, and a pass that draws it. test_brdf.py tests it in pytest.
 float4x4 object_to_world : WORLD;
 float4x4 object_to_clip : WORLDVIEWPROJECTION;
-float3 light_pos_world = float3(0, 10, -10);
-float3 eye_pos_world : CAMERAPOSITION = float3(0, 0, -3);
+float3 light_pos_world = float3(0, 10, 10);
+float3 eye_pos_world : CAMERAPOSITION = float3(0, 0, 3);
 float3 light_color < string UIWidget = "Color"; > = float3(1, 1, 1);
 float3 albedo < string UIWidget = "Color"; > = float3(0.8, 0.6, 0.4);
 float roughness < float UIMin = 0; float UIMax = 1; > = 0.5;
