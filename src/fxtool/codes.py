@@ -85,6 +85,7 @@ E_SELECTOR = _code("E0300", "unknown rule selector")
 E_CONFIG = _code("E0301", "invalid or missing lint configuration")
 E_STDIN_MIXED = _code("E0302", "'-' (standard input) combined with other paths")
 E_JOBS = _code("E0303", "-j below 1")
+E_STDIN_OPTION = _code("E0320", "--watch or --add-noqa given standard input")
 E_INTERNAL = _code("E0999", "internal error in a lint rule or a scene job")
 
 # ---------------------------------------------------------------- GLSL backend

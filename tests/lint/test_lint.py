@@ -186,11 +186,11 @@ def test_exit_codes_and_text_format():
     rc, out, _ = run_cli("lint", "--select", "N002", rel(FIXTURES / "N002.fx"), cwd=ROOT)
     assert rc == 1
     lines = out.splitlines()
-    assert lines[0] == ("tests/lint/fixtures/N002.fx:2:10: N002 [*] matrix 'wvp' with semantic "
+    assert lines[0] == ("tests/lint/fixtures/N002.fx:2:10: warning[N002]: [~] matrix 'wvp' with semantic "
                         "WORLDVIEWPROJECTION should be named 'object_to_clip'")
     assert lines[1] == "    2 | float4x4 wvp : WORLDVIEWPROJECTION;             // expect: N002"
     assert lines[2] == " " * 17 + "^^^"
-    assert "Found 4 errors." in out and "[*] 3 fixable with the `--fix` option." in out
+    assert "Found 4 warnings." in out and "[~] 3 fixable with `--fix --unsafe-fixes`" in out
     rc, out, _ = run_cli("lint", "--select", "N002", "--color", "always", rel(FIXTURES / "N002.fx"), cwd=ROOT)
     assert "\x1b[" in out
 
@@ -201,10 +201,10 @@ def test_errors_are_findings_and_exit_1_unreadable_input_exit_2():
     assert rc == 1
     # the error, and what the rest of the listing has: light_pos has no space suffix, light_color is unused
     # (the listing reads light_world where it meant it)
-    assert out.splitlines() == [f"{broken}:4:8: N001 vector 'light_pos' ('pos') has no space suffix (_object, "
-                                "_world, _view, _clip, ...)",
-                                f"{broken}:5:8: C001 uniform 'light_color' is never used",
-                                f"{broken}:34:20: E0200 undeclared identifier 'light_world'"]
+    assert out.splitlines() == [f"{broken}:4:8: warning[N001]: vector 'light_pos' ('pos') has no space suffix "
+                                "(_object, _world, _view, _clip, ...)",
+                                f"{broken}:5:8: warning[C001]: uniform 'light_color' is never used",
+                                f"{broken}:34:20: error[E0200]: undeclared identifier 'light_world'"]
     rc, out, _ = run_cli("lint", "--output-format", "json", "does/not/exist.fx")
     assert rc == 2 and json.loads(out)[0]["code"] == "E0006"
     rc, _, err = run_cli("lint", "--select", "Q9", str(broken))
@@ -281,8 +281,16 @@ def test_github_format_and_statistics():
     rc, out, _ = run_cli("lint", "--statistics", "--select", "N", rel(FIXTURES / "N001.fx"),
                          rel(FIXTURES / "N003.fx"), cwd=ROOT)
     # N003.fx also has `world : WORLD` (N002) and `wvp2` (N004)
-    assert out.splitlines() == ["7\tN001\t[*] vector-space-suffix", "4\tN003\t[*] matrix-abbreviation",
-                                "1\tN002\t    matrix-semantic-name", "1\tN004\t    matrix-from-to-name"]
+    # a header; the findings --fix fixes, and those only --unsafe-fixes does (N003's uniforms); a total
+    assert out.splitlines() == ["count  code   fixable  unsafe  rule",
+                                "    7  N001         2          vector-space-suffix",
+                                "    4  N003         1       3  matrix-abbreviation",
+                                "    1  N002                    matrix-semantic-name",
+                                "    1  N004                    matrix-from-to-name",
+                                "-" * 35,
+                                "   13  total        3       3",
+                                "fixable: [*] with --fix; unsafe: [~] only with --fix --unsafe-fixes (renames of "
+                                "names the application looks up)"]
 
 
 def test_rule_command():
@@ -338,7 +346,7 @@ exclude = ["vendor/", "*.gen.fx"]
     assert results[os.path.join("src", "b.fx")].diagnostics == []  # only C003 findings, ignored
     # the command line extends the configuration
     rc, out, _ = run_cli("lint", "--output-format", "concise", "--extend-select", "C003", str(tmp_path / "src"))
-    assert rc == 1 and out.count(" C003 ") == 4
+    assert rc == 1 and out.count("[C003]") == 4
 
 
 def test_fxtool_toml_spaces_and_stems(tmp_path):
@@ -398,7 +406,7 @@ def test_fix_renames_every_reference_and_writes_atomically(tmp_path):
                 .replace("float3 normal : TEXCOORD0) : COLOR", "float3 normal_world : TEXCOORD0) : COLOR")
                 .replace("dot(normalize(normal), lightDir)", "dot(normalize(normal_world), lightDir)"))
     assert after == expected
-    assert rc == 1 and " N002 " not in out and " N005 " not in out and " N001 " in out
+    assert rc == 1 and "[N002]" not in out and "[N005]" not in out and "[N001]" in out
     assert [f.name for f in tmp_path.iterdir()] == ["p1.fx"]  # no temp file left behind
     import fxtool
     fxtool.load(str(p))  # still a valid effect
@@ -495,17 +503,17 @@ def test_standard_input_as_editors_use_it(tmp_path):
     lines = out.splitlines()
     # the include resolved next to the named file (wvp comes from it; a header's findings are its own)
     assert "E0102" not in out and not any("'wvp'" in line for line in lines), out
-    assert any(f"{name}:4:10: N002" in line for line in lines), out
+    assert any(f"{name}:4:10: warning[N002]" in line for line in lines), out
     assert lines and all(line.startswith(name) for line in lines)
-    assert not any(" N001 " in line for line in lines)  # the configuration next to the named file applies
+    assert not any("[N001]" in line for line in lines)  # the configuration next to the named file applies
     # --fix: the fixed buffer on stdout, what remains on stderr
     rc, out, err = _lint_stdin((SAMPLES / "part1_naming.fx").read_bytes(), "--fix", "--unsafe-fixes",
                                "--stdin-filename", "b.fx")
     code = "\n".join(line for line in out.splitlines() if not line.lstrip().startswith("//"))
     assert "float4x4 object_to_clip : WORLDVIEWPROJECTION;" in code and "wvp" not in code
-    assert rc == 1 and " N001 " in err
+    assert rc == 1 and "[N001]" in err
     # bad input: located diagnostic, exit 2
     rc, out, err = _lint_stdin(b"float x\xff;", "--encoding", "utf-8")
-    assert rc == 2 and "<stdin>:1:8: E0004" in out
+    assert rc == 2 and "<stdin>:1:8: error[E0004]" in out
     rc, out, err = _lint_stdin(b"float x\xff;")  # Windows-1252 by default: the character is a finding
-    assert rc == 1 and "<stdin>:1:8: E0002" in out
+    assert rc == 1 and "<stdin>:1:8: error[E0002]" in out

@@ -54,7 +54,8 @@ def test_editor_mode_gives_all_of_them():
                        timeout=60)
     lines = r.stdout.decode().splitlines()
     assert r.returncode == 1, r.stderr
-    assert sorted((int(x.split(":")[1]), x.split()[1]) for x in lines) == expected_markers(FIXTURE)
+    codes = [re.search(r"\[([A-Z]\d+)\]", x).group(1) for x in lines]
+    assert sorted((int(x.split(":")[1]), c) for x, c in zip(lines, codes)) == expected_markers(FIXTURE)
 
 
 def test_syntax_error_costs_only_its_declaration_on_a_real_effect():
@@ -135,13 +136,13 @@ def test_fixes_apply_to_a_file_with_errors(tmp_path):
                  "technique t { pass p { VertexShader = compile vs_2_0 vs_main(); } }\n")
     rc, out, _ = run_cli("lint", "--fix", "--unsafe-fixes", "--output-format", "concise", str(p))
     assert rc == 1 and "mul(pos_object, object_to_clip) * gain" in p.read_text()
-    assert "E0200 undeclared identifier 'gain'" in out and "N002" not in out
+    assert "error[E0200]: undeclared identifier 'gain'" in out and "N002" not in out
 
 
 def test_preprocessor_errors_are_findings_and_unreadable_files_exit_2(tmp_path):
     (tmp_path / "inc.fx").write_text('#include "missing.fxh"\nfloat x;\n')
     rc, out, _ = run_cli("lint", "--output-format", "concise", str(tmp_path / "inc.fx"))
-    assert rc == 1 and " E01" in out
+    assert rc == 1 and "error[E01" in out
     (tmp_path / "bad.fx").write_bytes(b"float x\xff;")
     rc, out, _ = run_cli("lint", "--output-format", "concise", "--encoding", "utf-8", str(tmp_path / "bad.fx"))
     assert rc == 2 and "E0004" in out

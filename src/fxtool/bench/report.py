@@ -64,20 +64,128 @@ def markdown_table(result: dict) -> str:
 
 
 class Progress:
-    """A one-line progress bar on stderr, drawn only when stderr is a terminal (or forced)."""
+    """A one-line progress bar on stderr, drawn only when stderr is a terminal (or forced): count, rate and time
+    left. `progress(None, None, None)` clears the line; `watch(label)` shows a long single step's phases."""
 
-    def __init__(self, enabled=None, stream=None):
+    def __init__(self, enabled=None, stream=None, unit: str = "steps"):
+        import time
         self.stream = stream or sys.stderr
-        self.enabled = self.stream.isatty() if enabled is None else enabled
+        self.enabled = _isatty(self.stream) if enabled is None else bool(enabled)
+        self.unit = unit
+        self._clock = time.monotonic
+        self._start = None
+        self._shown = False
 
-    def __call__(self, done: int, total: int, what: str):
+    def __call__(self, done, total, what):
         if not self.enabled:
             return
+        if done is None:  # clear the line (an interrupted run, or one that prints after it)
+            if self._shown:
+                self.stream.write("\r\x1b[K")
+                self.stream.flush()
+                self._shown = False
+            return
+        now = self._clock()
+        if self._start is None:
+            self._start = now
+        elapsed = now - self._start
         width = 30
         filled = int(width * done / max(total, 1))
+        rate = eta = ""
+        if done and elapsed > 0:
+            per_second = done / elapsed
+            rate = f" {per_second:.1f} {self.unit}/s" if per_second >= 1 else f" {elapsed / done:.1f} s each"
+            if done < total:
+                eta = f", {_duration((total - done) / per_second)} left"
         end = "\n" if done >= total else ""
-        self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {what[:50]:<50}{end}")
+        self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total}{rate}{eta} "
+                          f"{str(what)[:40]}\x1b[K{end}")
         self.stream.flush()
+        self._shown = not end
+
+    def phase(self, text: str) -> None:
+        """One line of what a long step is doing now (PhaseWatch)."""
+        if self.enabled:
+            self.stream.write(f"\r{text}\x1b[K")
+            self.stream.flush()
+            self._shown = True
+
+    def watch(self, label: str, delay: float = 1.0):
+        """A context manager: while its block runs longer than `delay` seconds, the line names its phase."""
+        return PhaseWatch(self, label, delay)
+
+
+def _isatty(stream) -> bool:
+    try:
+        return stream.isatty()
+    except (AttributeError, ValueError):
+        return False
+
+
+def _duration(seconds: float) -> str:
+    seconds = int(seconds + 0.5)
+    return f"{seconds // 60}m{seconds % 60:02d}s" if seconds >= 60 else f"{seconds}s"
+
+
+# The phase a running step is in, named by the innermost fxtool module on the main thread's stack (matched by
+# name prefix, most specific first): no hook in the front end, whose work is one call.
+PHASES = (("fxtool.lint.rules.", "rule {rule}"), ("fxtool.proc.ranges", "range analysis"),
+          ("fxtool.proc.spaces", "space inference"), ("fxtool.front.lower", "lowering and type checking"),
+          ("fxtool.front.lalr", "parsing"), ("fxtool.front.parser", "parsing"),
+          ("fxtool.front.pcpp_preprocessor", "preprocessing"), ("fxtool.front.preprocess", "preprocessing"),
+          ("pcpp", "preprocessing"), ("fxtool.source", "reading"), ("fxtool.textcodec", "reading"),
+          ("fxtool.lint.engine", "linting"), ("fxtool.outfile", "writing"))
+
+
+def phase_of(frame) -> str | None:
+    """The phase of the innermost frame (walking outwards) whose module PHASES names."""
+    while frame is not None:
+        module = frame.f_globals.get("__name__", "")
+        for prefix, text in PHASES:
+            if module.startswith(prefix):
+                return text.format(rule=module.rsplit(".", 1)[-1].split("_", 1)[0].upper())
+        frame = frame.f_back
+    return None
+
+
+class PhaseWatch:
+    """A thread that, once a step has run `delay` seconds, redraws `label: phase (N s)` twice a second from the
+    stack of the thread that entered it."""
+
+    def __init__(self, progress: Progress, label: str, delay: float = 1.0):
+        self.progress, self.label, self.delay = progress, label, delay
+
+    def __enter__(self):
+        import threading
+        import time
+        self._done = threading.Event()
+        self._ident = threading.get_ident()
+        self._start = time.monotonic()
+        self.shown = []  # the phases drawn, in order (the tests read them)
+        if self.progress.enabled:
+            self._thread = threading.Thread(target=self._run, daemon=True)
+            self._thread.start()
+        return self
+
+    def _run(self):
+        import time
+        if self._done.wait(self.delay):
+            return
+        while not self._done.is_set():
+            frame = sys._current_frames().get(self._ident)
+            phase = phase_of(frame) or "working"
+            if not self.shown or self.shown[-1] != phase:
+                self.shown.append(phase)
+            self.progress.phase(f"{self.label}: {phase} ({time.monotonic() - self._start:.0f} s)")
+            self._done.wait(0.5)
+
+    def __exit__(self, *exc):
+        self._done.set()
+        if self.progress.enabled:
+            self._thread.join()
+            if self.shown:
+                self.progress(None, None, None)
+        return False
 
 
 def plot(result: dict, path: str) -> None:

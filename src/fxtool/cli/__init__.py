@@ -44,7 +44,21 @@ class _Formatter(argparse.HelpFormatter):
 class _Parser(argparse.ArgumentParser):
     def __init__(self, *args, **kwargs):
         kwargs.setdefault("formatter_class", _Formatter)
+        kwargs.setdefault("allow_abbrev", False)  # `--fi` must not run `--fix`: every flag spelled out
         super().__init__(*args, **kwargs)
+
+    def unknown(self, extras: list):
+        """Unrecognized arguments, reported with this (sub)command's usage and the closest valid flag."""
+        import difflib
+        flags = [s for a in self._actions for s in a.option_strings if a.help != argparse.SUPPRESS]
+        message = f"unrecognized arguments: {' '.join(extras)}"
+        first = next((x.split("=", 1)[0] for x in extras if x.startswith("-")), None)
+        close = difflib.get_close_matches(first, flags, n=1, cutoff=0.5) if first else []
+        if not close and first:  # a prefix (`--fi`): the flags it abbreviates
+            close = [f for f in flags if f.startswith(first) and first.startswith("--")][:1]
+        if close:
+            message += f" (did you mean `{close[0]}`?)"
+        self.error(message)
 
     def error(self, message):  # usage errors exit 2, as argparse does, but without a traceback path
         self.print_usage(sys.stderr)
@@ -61,13 +75,17 @@ def main(argv=None, fresh_process: bool = False) -> int:
     # Only the chosen subcommand's module is imported, so `fxtool lint` never loads numpy; and only its parser is
     # made (each argparse parser costs start-up time), all of them when there is none to list them in the help.
     chosen = next((a for a in argv if not a.startswith("-")), None)
+    chosen_parser = parser
     for name, (module, help_) in COMMANDS.items() if chosen not in COMMANDS else [(chosen, COMMANDS[chosen])]:
         sp = sub.add_parser(name, help=help_, description=help_)
         if name == chosen:
             mod = importlib.import_module(module)
             mod.add_arguments(sp)
             sp.set_defaults(_module=mod)
-    args = parser.parse_args(argv)
+            chosen_parser = sp
+    args, extras = parser.parse_known_args(argv)
+    if extras:
+        _deepest(chosen_parser, argv).unknown(extras)
     if args.version:
         from .. import __version__
         print(f"fxtool {__version__}")
@@ -91,6 +109,16 @@ def main(argv=None, fresh_process: bool = False) -> int:
     except RecursionError:
         sys.stderr.write("fxtool: error[E0003]: input nested too deeply\n")
         return 2
+
+
+def _deepest(parser, argv: list):
+    """The innermost (sub)parser `argv` names (`fxtool scene build`): the one whose usage an error shows."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for a in argv:
+                if a in action.choices:
+                    return _deepest(action.choices[a], argv[argv.index(a) + 1:])
+    return parser
 
 
 def _start_up(module) -> None:

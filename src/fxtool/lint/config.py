@@ -162,16 +162,22 @@ def load_config(path: str | None) -> Config:
 
 
 class ConfigCache:
-    """One Config per config file, looked up per linted file."""
+    """One Config per config file, looked up per linted file; the command line's --exclude replaces each one's
+    `exclude`, its --extend-exclude adds to it."""
 
-    def __init__(self, explicit: str | None = None):
+    def __init__(self, explicit: str | None = None, exclude: list | None = None, extend_exclude=()):
         self.explicit = explicit
+        self.exclude, self.extend_exclude = exclude, list(extend_exclude)
         self._by_path: dict = {}
 
     def for_file(self, path: str) -> Config:
         p = self.explicit or find_config(path)
         if p not in self._by_path:
-            self._by_path[p] = load_config(p)
+            cfg = load_config(p)
+            if self.exclude is not None:
+                cfg.exclude = list(self.exclude)
+            cfg.exclude += self.extend_exclude
+            self._by_path[p] = cfg
         return self._by_path[p]
 
 

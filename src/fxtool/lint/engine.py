@@ -38,6 +38,7 @@ class FileResult:
     failed: bool = False  # unreadable, or a rule failed internally (errors in the source are findings)
     text: str | None = None  # source text (for fixes)
     fixed: int = 0
+    sources: list = field(default_factory=list)  # every file read: the file and its includes (--watch)
 
 
 @dataclass
@@ -123,7 +124,7 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     failed = any(d.code == E_INTERNAL for d in diags)
     diags = suppress(diags, text, path, codes) + effect.errors  # errors cannot be suppressed with noqa
     diags.sort(key=lambda d: (d.span.file != path, d.span.line, d.span.col, d.code))
-    return FileResult(path, diags, failed=failed, text=text)
+    return FileResult(path, diags, failed=failed, text=text, sources=sorted(effect.files or {}))
 
 
 def _load(text: str, path: str, opts: Options, encoding: str = "auto"):
@@ -250,6 +251,40 @@ def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> t
             break
         text, total = new, total + n
     return text, total
+
+
+def add_noqa(text: str, path: str, diags) -> tuple:
+    """`// noqa: CODES` at the end of each line with a rule finding of this file (merged into a `// noqa:` that
+    is there): (new text, number of lines changed). Errors cannot be suppressed and keep their findings; a line
+    ending in `\\` (a macro continued) is left alone."""
+    codes_by_line: dict = {}
+    for d in diags:
+        if d.span.file == path and registry.get(d.code) is not None and d.code != UNUSED_NOQA:
+            codes_by_line.setdefault(d.span.line, []).append(d.code)
+    if not codes_by_line:
+        return text, 0
+    lines = text.splitlines(True)
+    changed = 0
+    for n, codes in sorted(codes_by_line.items()):
+        if not 1 <= n <= len(lines):
+            continue
+        line = lines[n - 1]
+        body = line.rstrip("\r\n")
+        ending = line[len(body):]
+        if body.rstrip().endswith("\\"):
+            continue
+        m = _NOQA.search(body)
+        if m and m.group("codes") is None:
+            continue  # a bare `// noqa` suppresses everything already
+        if m:
+            have = re.split(r"[\s,]+", m.group("codes").upper())
+            new = have + [c for c in dict.fromkeys(codes) if c not in have]
+            body = body[:m.start()] + "// noqa: " + ", ".join(new) + body[m.end():]
+        else:
+            body = body.rstrip() + "  // noqa: " + ", ".join(sorted(dict.fromkeys(codes)))
+        lines[n - 1] = body + ending
+        changed += 1
+    return "".join(lines), changed
 
 
 def unified_diff(path: str, old: str, new: str) -> str:

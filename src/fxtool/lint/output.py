@@ -16,18 +16,30 @@ def _name(code: str) -> str:
     return r.name if r else ("input-error" if code.startswith("E") else code)
 
 
-def _head(d, color: bool) -> str:
+# Fix markers: `[*]` --fix applies the fix; `[~]` only --fix --unsafe-fixes does (it renames a name the host
+# application looks up: a uniform, texture or sampler).
+SAFE_MARK, UNSAFE_MARK = "[*]", "[~]"
+
+
+def fix_mark(d, unsafe_fixes: bool = False) -> str:
+    if d.fix is None:
+        return ""
+    return SAFE_MARK if d.fix.safe or unsafe_fixes else UNSAFE_MARK
+
+
+def _head(d, color: bool, unsafe_fixes: bool = False) -> str:
+    """`path:line:col: warning[CODE]: [*] message`, as the front end writes its errors (diagnostics.format_short)."""
     sp = d.span
     loc = f"{sp.file}:{sp.line}:{sp.col}:"
-    code = d.code
-    fix = " [*]" if d.fix is not None else ""
+    mark = fix_mark(d, unsafe_fixes)
+    mark = mark + " " if mark else ""
     if color:
         c = "31" if d.severity == "error" else "33"
-        return f"\x1b[1m{loc}\x1b[0m \x1b[1;{c}m{code}\x1b[0m{fix} {d.message}"
-    return f"{loc} {code}{fix} {d.message}"
+        return f"\x1b[1m{loc}\x1b[0m \x1b[1;{c}m{d.severity}[{d.code}]\x1b[0m: {mark}{d.message}"
+    return f"{loc} {d.severity}[{d.code}]: {mark}{d.message}"
 
 
-def render_text(results, color: bool = False, show_source: bool = True) -> str:
+def render_text(results, color: bool = False, show_source: bool = True, unsafe_fixes: bool = False) -> str:
     cache = SourceCache()
     for r in results:
         if r.text is not None:
@@ -35,7 +47,7 @@ def render_text(results, color: bool = False, show_source: bool = True) -> str:
     out = []
     for r in results:
         for d in r.diagnostics:
-            out.append(_head(d, color))
+            out.append(_head(d, color, unsafe_fixes))
             if not show_source:
                 continue
             text = cache.line(d.span.file, d.span.line)
@@ -55,23 +67,39 @@ def render_text(results, color: bool = False, show_source: bool = True) -> str:
     return "\n".join(out) + ("\n" if out and not out[-1] == "" else "")
 
 
-def summary(results, fixed: int = 0) -> str:
-    n = sum(len(r.diagnostics) for r in results)
-    fixable = sum(1 for r in results for d in r.diagnostics if d.fix is not None)
+def _plural(n: int, word: str) -> str:
+    return f"{n} {word}{'s' if n != 1 else ''}"
+
+
+def fix_counts(results, unsafe_fixes: bool = False) -> tuple:
+    """(findings --fix fixes, findings only --fix --unsafe-fixes fixes)."""
+    marks = Counter(fix_mark(d, unsafe_fixes) for r in results for d in r.diagnostics)
+    return marks[SAFE_MARK], marks[UNSAFE_MARK]
+
+
+def summary(results, fixed: int = 0, unsafe_fixes: bool = False) -> str:
+    """What was found, errors and warnings counted apart, and what --fix (and --unsafe-fixes) would fix."""
+    by = Counter(d.severity for r in results for d in r.diagnostics)
+    n = sum(by.values())
     lines = []
     if fixed:
-        lines.append(f"Fixed {fixed} error{'s' if fixed != 1 else ''}.")
+        lines.append(f"Fixed {_plural(fixed, 'finding')}.")
     if n:
-        lines.append(f"Found {n} error{'s' if n != 1 else ''}.")
-        if fixable:
-            lines.append(f"[*] {fixable} fixable with the `--fix` option.")
+        parts = [_plural(by[s], s) for s in ("error", "warning", "note") if by[s]]
+        lines.append(f"Found {' and '.join(parts) if len(parts) < 3 else ', '.join(parts)}.")
+        safe, unsafe = fix_counts(results, unsafe_fixes)
+        if safe:
+            lines.append(f"{SAFE_MARK} {safe} fixable with the `--fix` option.")
+        if unsafe:
+            lines.append(f"{UNSAFE_MARK} {unsafe} fixable with `--fix --unsafe-fixes` (they rename names the "
+                         "application looks up: uniforms, textures, samplers).")
     elif not fixed:
         lines.append("All checks passed!")
     return "\n".join(lines) + "\n"
 
 
-def render_concise(results) -> str:
-    return "".join(_head(d, False) + "\n" for r in results for d in r.diagnostics)
+def render_concise(results, unsafe_fixes: bool = False) -> str:
+    return "".join(_head(d, False, unsafe_fixes) + "\n" for r in results for d in r.diagnostics)
 
 
 def _fix_json(d):
@@ -173,11 +201,21 @@ def render_github(results) -> str:
     return "".join(x + "\n" for x in out)
 
 
-def render_statistics(results) -> str:
+def render_statistics(results, unsafe_fixes: bool = False) -> str:
+    """Findings per code, most first: a header, the number --fix fixes (and --unsafe-fixes adds), a total."""
     counts = Counter(d.code for r in results for d in r.diagnostics)
-    fixable = {d.code for r in results for d in r.diagnostics if d.fix is not None}
-    lines = []
-    width = max((len(str(n)) for n in counts.values()), default=1)
+    safe = Counter(d.code for r in results for d in r.diagnostics if fix_mark(d, unsafe_fixes) == SAFE_MARK)
+    unsafe = Counter(d.code for r in results for d in r.diagnostics if fix_mark(d, unsafe_fixes) == UNSAFE_MARK)
+    rows = [("count", "code", "fixable", "unsafe", "rule")]
     for code, n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])):
-        lines.append(f"{n:>{width}}\t{code}\t{'[*] ' if code in fixable else '    '}{_name(code)}")
-    return "".join(x + "\n" for x in lines)
+        rows.append((str(n), code, str(safe[code] or ""), str(unsafe[code] or ""), _name(code)))
+    rows.append((str(sum(counts.values())), "total", str(sum(safe.values())), str(sum(unsafe.values())), ""))
+    widths = [max(len(r[i]) for r in rows) for i in range(4)]
+
+    def line(r):
+        return "  ".join([r[0].rjust(widths[0]), r[1].ljust(widths[1]), r[2].rjust(widths[2]),
+                          r[3].rjust(widths[3]), r[4]]).rstrip()
+    out = [line(rows[0])] + [line(r) for r in rows[1:-1]] + ["-" * len(line(rows[0])), line(rows[-1])]
+    out.append(f"fixable: {SAFE_MARK} with --fix; unsafe: {UNSAFE_MARK} only with --fix --unsafe-fixes "
+               "(renames of names the application looks up)")
+    return "".join(x + "\n" for x in out)
