@@ -83,15 +83,21 @@ def _host_names(folder) -> dict:
 
 
 def test_fix_on_the_nvidia_library_keeps_every_host_visible_name(tmp_path):
-    safe, unsafe = tmp_path / "safe", tmp_path / "unsafe"
+    safe = tmp_path / "safe"
     shutil.copytree(NVIDIA, safe)
-    shutil.copytree(NVIDIA, unsafe)
     before = _host_names(NVIDIA)
     run_cli("lint", "--fix", "--exit-zero", str(safe))
-    changed = sum((safe / f.name).read_text() != f.read_text() for f in NVIDIA.glob("*.fx"))
-    assert changed > 0  # the safe fixes did something
+    changed = sum((safe / f.name).read_bytes() != f.read_bytes() for f in NVIDIA.glob("*.fx"))
+    assert changed > 20  # the safe fixes did something (IN/OUT, locals)
     assert _host_names(safe) == before
+    # --unsafe-fixes renames them (on a part of the library: the fixes are the same per file)
+    unsafe = tmp_path / "unsafe"
+    unsafe.mkdir()
+    part = sorted(NVIDIA.glob("*.fx"))[:16]
+    for f in part:
+        shutil.copy(f, unsafe / f.name)
+    shutil.copytree(NVIDIA / "include", unsafe / "include")
     run_cli("lint", "--fix", "--unsafe-fixes", "--exit-zero", str(unsafe))
     after = _host_names(unsafe)
-    renamed = [f for f in before if after.get(f) != before[f]]
-    assert len(renamed) > 10, renamed
+    renamed = [f.name for f in part if after.get(f.name) != before.get(f.name)]
+    assert len(renamed) >= 8, renamed

@@ -188,10 +188,14 @@ class PhaseWatch:
         return False
 
 
-def plot(result: dict, path: str) -> None:
-    """PNG of time per sample against max abs error (log-log) per backend. The Pareto front is taken over the
-    variants measured against the spec's reference (one model, different formulations): front points are ringed
-    and joined. Variants of other models (own references) are drawn hollow and stay out of the front."""
+def plot(result: dict, path: str) -> dict:
+    """PNG of time per sample against max abs error (log-log) per backend, each point with its spread over the
+    timed runs (a bar from the fastest to the slowest run, thick over the middle half). The Pareto front is
+    taken over the variants measured against the spec's reference (one model, different formulations): front
+    points are ringed and joined. Variants of other models (own references) are drawn hollow and stay out of
+    the front. The axes grow until every label fits inside them. Returns where each point was drawn
+    (`points`: entry/backend -> {"center", "fastest", "slowest"} in image pixels, row 0 at the top) and the
+    image `size`, for the tests."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -200,29 +204,38 @@ def plot(result: dict, path: str) -> None:
     fig, ax = plt.subplots(figsize=(11, 6), dpi=110)
     markers = {"numpy": "o", "gl": "s"}
     colors = {"numpy": "tab:blue", "gl": "tab:orange"}
+    labels, drawn = [], {}
     for backend in result["backends"]:
         rows = [r for r in result["results"] if r["backend"] == backend and r["errors"]["max_abs"]]
         if not rows:
             continue
         c, m = colors.get(backend, "tab:green"), markers.get(backend, "^")
+        for r in rows:
+            lo, q1, q3, hi = _spread_ns(r)
+            y = r["errors"]["max_abs"]
+            ax.plot([lo, hi], [y, y], "-", color=c, linewidth=1, alpha=0.8)
+            ax.plot([q1, q3], [y, y], "-", color=c, linewidth=4, alpha=0.45, solid_capstyle="butt")
+            drawn[f"{r['entry']}/{backend}"] = (r["time_per_sample_s"] * 1e9, y, lo, hi)
         same = [r for r in rows if r["reference"] == result["reference"]]
         other = [r for r in rows if r["reference"] != result["reference"]]
         pts = [(r["time_per_sample_s"] * 1e9, r["errors"]["max_abs"]) for r in same]
-        ax.scatter([p[0] for p in pts], [p[1] for p in pts], marker=m, s=45, color=c,
+        ax.scatter([p[0] for p in pts], [p[1] for p in pts], marker=m, s=45, color=c, zorder=3,
                    label=f"{backend}: vs {result['reference']} (float64)")
         if other:
             ax.scatter([r["time_per_sample_s"] * 1e9 for r in other], [r["errors"]["max_abs"] for r in other],
-                       marker=m, s=45, facecolors="none", edgecolors=c,
+                       marker=m, s=45, facecolors="none", edgecolors=c, zorder=3,
                        label=f"{backend}: other models, vs own exact form")
         for r in rows:
             ref = "" if r["reference"] == result["reference"] else f" (vs {r['reference']})"
-            ax.annotate(f"{r['entry']}{ref}", (r["time_per_sample_s"] * 1e9, r["errors"]["max_abs"]),
-                        textcoords="offset points", xytext=(6, 3), fontsize=7, color=c)
+            labels.append(ax.annotate(f"{r['entry']}{ref}", (r["time_per_sample_s"] * 1e9, r["errors"]["max_abs"]),
+                                      textcoords="offset points", xytext=(6, 3), fontsize=7, color=c))
         front = sorted((pts[i] for i in pareto(pts)), key=lambda p: p[0])
         ax.scatter([p[0] for p in front], [p[1] for p in front], s=220, facecolors="none", edgecolors="k",
                    linewidths=1.2, label=f"{backend}: Pareto front" if backend == result["backends"][0] else None)
         if len(front) > 1:
             ax.plot([p[0] for p in front], [p[1] for p in front], "--", color=c, linewidth=1)
+    ax.plot([], [], "-", color="gray", linewidth=1, label="spread over runs: fastest to slowest")
+    ax.plot([], [], "-", color="gray", linewidth=4, alpha=0.45, label="middle half of the runs")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("time per sample (ns, median of runs)")
@@ -231,9 +244,59 @@ def plot(result: dict, path: str) -> None:
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside: it hid points
     fig.tight_layout()
+    _fit_labels(fig, ax, labels)
     from ..outfile import atomic_path
     try:
+        width, height = fig.canvas.get_width_height()
+
+        def pixel(x, y):
+            px, py = ax.transData.transform((x, y))
+            return float(px), float(height - py)
+        points = {k: {"center": pixel(x, y), "fastest": pixel(lo, y), "slowest": pixel(hi, y)}
+                  for k, (x, y, lo, hi) in drawn.items()}
         with atomic_path(path, keep_mode=False) as tmp:  # never half a PNG
             fig.savefig(tmp)
     finally:
         plt.close(fig)
+    return {"size": (width, height), "points": points}
+
+
+def _spread_ns(row: dict) -> tuple:
+    """(fastest, first quartile, third quartile, slowest) time per sample of a result row's runs, in ns."""
+    import statistics
+    per = sorted(t / max(row.get("lanes_timed") or 1, 1) * 1e9 for t in row.get("times_s") or [])
+    if not per:
+        t = row["time_per_sample_s"] * 1e9
+        return t, t, t, t
+    if len(per) < 4:
+        return per[0], per[0], per[-1], per[-1]
+    q = statistics.quantiles(per, n=4)
+    return per[0], q[0], q[2], per[-1]
+
+
+def _fit_labels(fig, ax, labels, rounds: int = 6) -> None:
+    """Move labels that overlap an earlier one up a line, then widen the (log) axes until every point label lies
+    inside them: labels clipped by the axes or the figure, or written over each other, were the old plot's."""
+    import math
+    fig.canvas.draw()
+    placed = []
+    for t in sorted(labels, key=lambda t: t.xy[::-1]):
+        for step in range(8):
+            box = t.get_window_extent()
+            if not any(box.overlaps(p) for p in placed):
+                break
+            t.xyann = (6, 3 + 9 * (step + 1))
+        placed.append(t.get_window_extent())
+    for _ in range(rounds):
+        fig.canvas.draw()
+        box = ax.get_window_extent()
+        over_x = max([t.get_window_extent().x1 - box.x1 for t in labels] + [0.0])
+        over_y = max([t.get_window_extent().y1 - box.y1 for t in labels] + [0.0])
+        if over_x <= 0 and over_y <= 0:
+            return
+        for over, get, set_, size in ((over_x, ax.get_xlim, ax.set_xlim, box.width),
+                                      (over_y, ax.get_ylim, ax.set_ylim, box.height)):
+            if over > 0:
+                lo, hi = get()
+                decades = math.log10(hi / lo)
+                set_(lo, hi * 10 ** (decades * (over + 4) / size))

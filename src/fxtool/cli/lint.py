@@ -107,10 +107,12 @@ def _run_once(args, cache, opts) -> tuple:
         results.append(engine.FileResult(p, [Diagnostic(E_UNREADABLE, "no such file or directory", Span(p, 1, 1))],
                                          failed=True))
     present = [p for p in args.paths if p not in missing]
-    files = collect_files(present, cache)
-    for p in present:  # a folder with nothing to lint says so (not "All checks passed!")
-        if os.path.isdir(p) and not collect_files([p], cache):
+    files = []
+    for p in present:
+        found = collect_files([p], cache)
+        if os.path.isdir(p) and not found:  # a folder with nothing to lint says so (not "All checks passed!")
             sys.stderr.write(f"warning: no effect files (*.fx, *.fxh, *.hlsl) found in {p}\n")
+        files += found
     job = (args.config, opts, "noqa" if args.add_noqa else args.fix, args.diff)
     fixed_total = 0
     diffs = []
@@ -129,8 +131,8 @@ def _run_once(args, cache, opts) -> tuple:
         return (2 if failed else (1 if diffs else 0)), results
     if args.add_noqa:
         sys.stderr.write(f"Added {fixed_total} noqa directive{'s' if fixed_total != 1 else ''}.\n")
-    if not files and not missing and not args.quiet:
-        return 0, results
+    if not files and not missing and args.output_format == "text" and not args.statistics:
+        return 0, results  # the warning said it all
     return _report(args, results, 0 if args.add_noqa else fixed_total, failed), results
 
 
@@ -201,13 +203,13 @@ def _lint_one(path: str):
     if fix == "noqa":
         return _add_noqa(res, path, cfg, opts)
     if (fix or diff) and not res.failed and engine.applicable_fixes(res.diagnostics, opts):
-        new, n = engine.fix_text(res.text, path, cfg, opts)
+        new, n, fixed = engine.fix_result(res.text, path, cfg, opts, res=res)
         if n and new != res.text:
             if diff:
                 return res, 0, engine.unified_diff(path, res.text, new)
             from ..outfile import write_atomic
             write_atomic(path, new)
-            return engine.lint_text(new, path, cfg, opts), n, ""
+            return fixed, n, ""
     return res, 0, ""
 
 
@@ -233,7 +235,7 @@ def _add_noqa(res, path: str, cfg, opts):
 def _lint_all(files: list, job, jobs: int, cache=None, progress=None) -> list:
     """Every file's (result, fixes, diff), in the order of `files` whatever the number of workers; `progress`
     (bench.report.Progress) is told of each file done, and shows a long single file's phases."""
-    if progress is None or len(files) < 2 and not progress.enabled:
+    if progress is None:
         from ..bench.report import Progress
         progress = Progress(False)
     if jobs <= 1:

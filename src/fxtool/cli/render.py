@@ -12,7 +12,10 @@ def add_arguments(parser) -> None:
     add_set_argument(parser)
     parser.add_argument("--backend", default="numpy", choices=("numpy", "gl"))
     parser.add_argument("--dtype", default="float32", choices=("float32", "float64"))
-    add_output(parser, "OUT", "output .png or .npy", required=True)
+    add_output(parser, "OUT", "output .png or .npy (optional with --compare)")
+    parser.add_argument("--compare", metavar="FILE.png",
+                        help="draw the pass with NumPy and with GL (Mesa) and write both and their per-pixel "
+                             "difference, with its scale, to FILE.png")
     add_source_arguments(parser)
 
 
@@ -41,6 +44,10 @@ def start_up() -> None:
 
 def run(args) -> int:
     from .common import check_output_path, load_effect, require_extra, sets_of
+    if args.compare is not None:
+        return _compare(args)
+    if args.output is None:
+        raise _usage("the following argument is required: -o/--output (or --compare FILE.png)")
     if not args.output.lower().endswith((".png", ".npy")):
         raise _usage(f"output {args.output!r} must end in .png or .npy")
     if args.output.lower().endswith(".png"):
@@ -60,4 +67,36 @@ def run(args) -> int:
         save_image(image, args.output)
     except OSError as e:
         raise _usage(f"cannot write {args.output}: {e.strerror or e}") from None
+    return 0
+
+
+def _compare(args) -> int:
+    """--compare: NumPy against GL, the difference and its scale in one PNG (bench.plots.compare_image); -o, if
+    given, gets the --backend image. Exit 0 (the difference is a picture and a number, not a verdict)."""
+    from .common import check_output_path, load_effect, require_extra, sets_of
+    if not args.compare.lower().endswith(".png"):
+        raise _usage(f"--compare {args.compare!r} must end in .png")
+    if args.output is not None and not args.output.lower().endswith((".png", ".npy")):
+        raise _usage(f"output {args.output!r} must end in .png or .npy")
+    require_extra("image", "--compare")
+    require_extra("gl", "--compare")
+    check_output_path(args.compare, "--compare")
+    check_output_path(args.output, "--output")
+    size = parse_size(args.size)
+    sets = sets_of(args)
+    from ..bench.plots import compare_image
+    from ..run.render import render, save_image
+    effect = load_effect(args, args.file)
+    try:  # VPOS counted from the bottom on both, as GL does
+        images = {b: render(effect, args.technique, args.pass_, size, args.mesh, sets, b, args.dtype,
+                            vpos_origin="lower-left") for b in ("numpy", "gl")}
+    except ValueError as e:
+        raise _usage(str(e)) from None
+    try:
+        shown = compare_image(images["numpy"], images["gl"], args.compare)
+        if args.output is not None:
+            save_image(images[args.backend], args.output)
+    except OSError as e:
+        raise _usage(f"cannot write: {e.strerror or e}") from None
+    print(f"largest difference NumPy - GL: {shown['largest']:.3g} (written to {args.compare})")
     return 0

@@ -35,7 +35,8 @@ def run(args) -> int:
         return 2
     if args.output_format == "json":
         sys.stdout.write(json.dumps({"code": r.code, "name": r.name, "category": r.category,
-                                     "fixable": r.fixable, "summary": r.summary, "doc": r.doc}, indent=2) + "\n")
+                                     "fixable": r.fixable, "fix_safety": r.fix_safety or None,
+                                     "summary": r.summary, "doc": r.doc}, indent=2) + "\n")
     else:
         sys.stdout.write(render_doc(r))
     return 0

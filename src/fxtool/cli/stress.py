@@ -28,6 +28,9 @@ def add_arguments(p) -> None:
     p.add_argument("--from-lint", action="store_true", help="try to reproduce the linter's hazard (H*) findings")
     p.add_argument("--gl", action="store_true", help="also replay hidden NaNs on Mesa (GLSL 330) to see if they show")
     p.add_argument("--seed", type=int, default=1, help="random seed")
+    p.add_argument("--plot", metavar="FILE.png",
+                   help="map where in the domain each kind of bad value occurs: the two inputs that matter most on "
+                        "the axes, one panel per kind, the line each NaN/Inf is born at in the legend")
 
 
 def default_domains(ports) -> dict:
@@ -177,7 +180,10 @@ def run(args) -> int:
     from .common import check_output_path, defines_of, encoding_of, require_extra, usage_error, write_report
     if args.gl:
         require_extra("gl", "--gl")
+    if args.plot:
+        require_extra("plot", "--plot")
     check_output_path(args.report, "--report")
+    check_output_path(args.plot, "--plot")
     import fxtool
     from ..diagnostics import FxError
     from ..bench.checked import probe_factory
@@ -240,5 +246,13 @@ def run(args) -> int:
     print(text_report(report))
     if args.report:
         write_report(args.report, report)
+    if args.plot:
+        import numpy as np
+
+        from ..bench.adversarial import uniform_cases
+        from ..bench.plots import stress_lanes, stress_plot
+        lanes = stress_lanes(f32, probe, domains, sizes, uniform_cases(sweep, scalar_float_uniforms(effect, fn)),
+                             max(2000, args.budget), np.random.default_rng(args.seed))
+        stress_plot(lanes, args.plot, f"stress {args.entry} ({args.dtype}) in {args.file}")
     return 1 if report["failed"] else 0
 

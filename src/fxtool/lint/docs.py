@@ -105,6 +105,8 @@ def render_doc(r) -> str:
     """The rule's markdown page: title, fix availability, then the module docstring's sections."""
     body = r.doc.split("\n", 1)[1].strip() if "\n" in r.doc else ""
     fix = "Fix is always available." if r.fixable else "Fix is not available."
+    if r.fixable and r.fix_safety:
+        fix = "Fix is sometimes available. " + r.fix_safety
     return f"# {r.name} ({r.code})\n\n{r.summary}\n\nCategory: {r.category}. {fix}\n\n{body}\n"
 
 

@@ -132,14 +132,6 @@ def _load(text: str, path: str, opts: Options, encoding: str = "auto"):
     return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding)
 
 
-def _errors(text: str, path: str, opts: Options, encoding: str = "auto"):
-    """The front end's errors in `text` (sorted (code, message) pairs), or None when it cannot be lowered."""
-    try:
-        return sorted((d.code, d.message) for d in _load(text, path, opts, encoding).errors)
-    except (FxError, RecursionError):
-        return None
-
-
 def suppress(diags: list, text: str, path: str, codes: set) -> list:
     noqas = parse_noqa(text)
     if not noqas:
@@ -237,20 +229,32 @@ def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> t
     """Repeatedly lint and apply fixes (the safe ones; unsafe ones too with opts.unsafe_fixes) until none apply.
     Returns (text, number of fixes applied). A round whose result has other front-end errors than its input is
     discarded."""
+    text, total, _ = fix_result(text, path, cfg, opts, max_rounds)
+    return text, total
+
+
+def fix_result(text: str, path: str, cfg, opts: Options, max_rounds: int = 5, res: FileResult | None = None):
+    """fix_text, and the lint result of the text it returns: (text, fixes applied, FileResult). Each round lints
+    once; `res` is the result of linting `text` where the caller has it."""
     total = 0
+    res = res if res is not None else lint_text(text, path, cfg, opts)
     for _ in range(max_rounds):
-        res = lint_text(text, path, cfg, opts)
         fixes = applicable_fixes(res.diagnostics, opts)
         if res.failed or not fixes:
             break
         new, n = apply_fixes(text, fixes)
         if n == 0 or new == text:
             break
-        before = _errors(text, path, opts, encoding_for(cfg, opts))
-        if before is None or _errors(new, path, opts, encoding_for(cfg, opts)) != before:
+        after = lint_text(new, path, cfg, opts)
+        if after.failed or _front_end_errors(after) != _front_end_errors(res):
             break
-        text, total = new, total + n
-    return text, total
+        text, total, res = new, total + n, after
+    return text, total, res
+
+
+def _front_end_errors(res: FileResult) -> list:
+    """The findings of a result that are not a rule's (the front end's errors), as sorted (code, message)."""
+    return sorted((d.code, d.message) for d in res.diagnostics if registry.get(d.code) is None)
 
 
 def add_noqa(text: str, path: str, diags) -> tuple:

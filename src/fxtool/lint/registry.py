@@ -21,6 +21,12 @@ RULE_MODULES = (
 
 CATEGORIES = {"N": "naming", "S": "spaces", "C": "correctness", "H": "numerical hazards"}
 
+# The safety of a rename fix (lint.context.Context.rename_fix decides per finding).
+RENAME_FIX_SAFETY = ("The fix is safe when it renames a local, a parameter or a struct field (one bound by "
+                     "semantics); it is unsafe, applied only with `--fix --unsafe-fixes`, when it renames a name the "
+                     "host application looks up: a uniform, texture or sampler, a field of a uniform's struct, or a "
+                     "uniform parameter of a plain shader file's entry point.")
+
 
 @dataclass
 class Rule:
@@ -30,6 +36,7 @@ class Rule:
     check: Callable  # check(ctx) -> iterable of Diagnostic
     fixable: bool
     doc: str  # the rule module's docstring (markdown)
+    fix_safety: str = ""  # when its fixes are safe and when --unsafe-fixes is needed
 
     @property
     def category(self) -> str:
@@ -40,7 +47,7 @@ _RULES: dict = {}
 _LOADED = False
 
 
-def rule(code: str, name: str, fixable: bool = False):
+def rule(code: str, name: str, fixable: bool = False, fix_safety: str = ""):
     """Decorator for a rule's check function; the docs come from the rule module's docstring."""
     def deco(fn):
         doc = (sys.modules[fn.__module__].__doc__ or "").strip()
@@ -49,7 +56,7 @@ def rule(code: str, name: str, fixable: bool = False):
         if summary.startswith(prefix):
             summary = summary[len(prefix):]
         summary = summary[:1].upper() + summary[1:]
-        _RULES[code] = Rule(code, name, summary, fn, fixable, doc)
+        _RULES[code] = Rule(code, name, summary, fn, fixable, doc, fix_safety)
         return fn
     return deco
 

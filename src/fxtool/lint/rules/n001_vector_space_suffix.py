@@ -43,10 +43,10 @@ from __future__ import annotations
 
 from ..context import is_float_vector
 from ..naming import VECTOR_SEMANTICS, name_space, tokens
-from ..registry import rule
+from ..registry import RENAME_FIX_SAFETY, rule
 
 
-@rule("N001", "vector-space-suffix", fixable=True)
+@rule("N001", "vector-space-suffix", fixable=True, fix_safety=RENAME_FIX_SAFETY)
 def check(ctx):
     stems = set(ctx.config.vector_stems)
     inferred = ctx.spaces.inferred

@@ -27,10 +27,10 @@ from __future__ import annotations
 
 from ..context import is_matrix
 from ..naming import IMPLIED_NAMES, has_implied_name
-from ..registry import rule
+from ..registry import RENAME_FIX_SAFETY, rule
 
 
-@rule("N002", "matrix-semantic-name", fixable=True)
+@rule("N002", "matrix-semantic-name", fixable=True, fix_safety=RENAME_FIX_SAFETY)
 def check(ctx):
     for g in ctx.effect.globals:
         if not is_matrix(g.type) or g.semantic is None:

@@ -25,10 +25,10 @@ from __future__ import annotations
 
 from ..context import is_matrix
 from ..naming import ABBREVIATIONS, IMPLIED_NAMES, squash
-from ..registry import rule
+from ..registry import RENAME_FIX_SAFETY, rule
 
 
-@rule("N003", "matrix-abbreviation", fixable=True)
+@rule("N003", "matrix-abbreviation", fixable=True, fix_safety=RENAME_FIX_SAFETY)
 def check(ctx):
     for name, typ, sem, span, owner in ctx.declarations():
         if not is_matrix(typ) or (sem is not None and sem.name in IMPLIED_NAMES):

@@ -24,13 +24,13 @@ vs_out vs_main(vs_in input) { vs_out output; output.pos_clip = mul(input.pos_obj
 from __future__ import annotations
 
 from ...ir.types import struct_of
-from ..registry import rule
+from ..registry import RENAME_FIX_SAFETY, rule
 
 _SHORT = {"in": "input", "IN": "input", "In": "input", "i": "input",
           "out": "output", "OUT": "output", "Out": "output", "o": "output"}
 
 
-@rule("N005", "input-output-names", fixable=True)
+@rule("N005", "input-output-names", fixable=True, fix_safety=RENAME_FIX_SAFETY)
 def check(ctx):
     for fn in ctx.defined_functions:
         entry = id(fn) in ctx.entries
