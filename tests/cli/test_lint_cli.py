@@ -300,3 +300,21 @@ def test_progress_line_counts_rate_and_time_left():
     Progress(None, quiet)(1, 2, "x")  # not a terminal: nothing
     assert quiet.getvalue() == ""
 
+
+
+def test_bench_and_scene_show_progress_on_a_terminal_and_none_in_a_pipe(tmp_path):
+    argv = ["bench", SAMPLES / "brdf" / "bench.toml", "--samples", "300", "--runs", "2"]
+    rc, out, shown = on_terminal(argv)
+    assert rc == 0 and "timing run" in shown and ("steps/s" in shown or "s each" in shown), shown
+    r = in_pipe(argv)
+    assert r.returncode == 0 and "timing run" not in r.stderr and "\r" not in r.stderr
+    for i in range(4):
+        shutil.copy(SAMPLES / "blinn_phong.fx", tmp_path / f"e{i}.fx")
+    (tmp_path / "scene.toml").write_text('[scene]\ntargets = ["330"]\nout = "build"\n[[effect]]\npath = "*.fx"\n')
+    argv = ["scene", "build", tmp_path / "scene.toml", "-j", "1", "--cache", tmp_path / "cache"]
+    rc, out, shown = on_terminal(argv)
+    assert rc == 0 and "e0.fx" in shown and "/" in shown, shown
+    shutil.rmtree(tmp_path / "cache")
+    shutil.rmtree(tmp_path / "build")
+    r = in_pipe(argv)
+    assert r.returncode == 0 and "\r" not in r.stderr, r.stderr

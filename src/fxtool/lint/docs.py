@@ -12,7 +12,8 @@ def pages() -> dict:
     out = {f"{code}.md": render_doc(r) for code, r in rules.items()}
     lines = ["# fxtool lint rules", "",
              "Codes: `N` naming (the seed's convention), `S` space data flow, `C` correctness, `H` numerical "
-             "hazards (value-range analysis). `[*]`: a safe fix is available (`fxtool lint --fix`).", "",
+             "hazards (value-range analysis). `[*]`: the rule has a fix (`fxtool lint --fix`); its page says when "
+             "the fix is unsafe (marked `[~]` in the output, applied only with `--unsafe-fixes`).", "",
              "Generated from the rule modules (`python -m fxtool.lint.docs docs/rules`); "
              "`fxtool rule CODE` prints the same page.", "",
              "| Code | Name | Fix | Summary |", "|---|---|---|---|"]
@@ -27,8 +28,19 @@ def pages() -> dict:
 USAGE = """
 ## Usage
 
-    fxtool lint [PATH ...] [--output-format text|concise|json|sarif|github] [--statistics]
-                [--select CODES] [--ignore CODES] [--extend-select CODES] [--fix | --diff] [--config FILE]
+    fxtool lint [PATH ...] [--output-format text|concise|json|sarif|github] [--statistics] [-q/--quiet]
+                [--select CODES] [--ignore CODES] [--extend-select CODES] [--fix | --diff] [--unsafe-fixes]
+                [--add-noqa] [--watch] [--exclude PATTERNS] [--extend-exclude PATTERNS] [--config FILE]
+
+Each finding reads `path:line:col: warning[CODE]: message` (errors in the source: `error[E...]`), as the front
+end writes its errors. `[*]` before the message: `--fix` fixes it; `[~]`: only `--fix --unsafe-fixes` does, as
+the fix renames a name the host application looks up (a uniform, texture or sampler; see each rule's page).
+`--statistics` counts the findings per rule, with those fixable and a total. `--add-noqa` writes
+`// noqa: CODES` on every line with a finding, so that a team adopting the rules on existing code fails only
+on new findings (errors cannot be suppressed and keep theirs). `--watch` lints again whenever a linted file
+or one of its includes changes (polling twice a second; Ctrl-C stops, exit 130). On a terminal a progress
+line (files done, rate, time left; a single long file's phase after a second) goes to standard error;
+`--quiet` prints the findings only. A folder with no effect files gives a warning.
 
 Folders are walked for `*.fx`, `*.fxh`, `*.hlsl`. Exit status, as ruff's: 0 clean, 1 any finding (errors in the
 source included), 2 only for an unreadable file (missing, a directory, invalid UTF-8, NUL bytes), a bad
