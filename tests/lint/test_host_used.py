@@ -140,3 +140,14 @@ def test_c001_on_the_nvidia_library_reports_no_host_used_parameter():
         assert not host & set(names), (f.name, host & set(names))
     # of the 392 C001 findings before scripts counted, what is left is parameters no one uses
     assert 0 < reported < 60, reported
+
+
+def test_a_script_with_a_conditional_between_its_literals_keeps_exact_spans():
+    src = ('technique t < string Script =\n#ifndef SHARED\n    "Pass=p0;"\n#else\n    "Pass=p1;"\n#endif\n'
+           '    "Pass=p2;"; > { pass p0 { } pass p1 { } pass p2 { } }\n')
+    e = fxtool.loads(src, "c.fx")
+    commands = script.annotation_script(e, e.techniques[0].annotations)
+    assert [(c.value, c.span.line, c.span.col) for c in commands] == [("p0", 3, 6), ("p2", 7, 6)]
+    e = fxtool.loads(src, "c.fx", defines={"SHARED": "1"})
+    commands = script.annotation_script(e, e.techniques[0].annotations)
+    assert [(c.value, c.span.line, c.span.col) for c in commands] == [("p1", 5, 6), ("p2", 7, 6)]

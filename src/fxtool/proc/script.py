@@ -74,7 +74,8 @@ def parse(text: str, positions: list | None = None, fallback: Span | None = None
 
 def _literal_positions(effect: N.Effect, ann: N.Annotation) -> list | None:
     """Where each character of a string annotation's value is in the source: after the name, `=` and one or
-    more adjacent string literals. None where the source does not read so (a macro, an escape)."""
+    more adjacent string literals (preprocessor lines between them skipped). None where the literals do not
+    spell the value (a macro, an escape, a conditional that leaves some out)."""
     text = (effect.files or {}).get(ann.span.file)
     if not isinstance(text, str):
         return None
@@ -84,10 +85,12 @@ def _literal_positions(effect: N.Effect, ann: N.Annotation) -> list | None:
     line, i = ann.span.line - 1, ann.span.col - 1 + len(ann.name)
     if lines[line][ann.span.col - 1:i] != ann.name:
         return None
-    positions: list = []
+    literals: list = []  # (text, positions) of each literal after the `=`
     seen_equals = False
     while line < len(lines):
         s = lines[line]
+        if s.lstrip().startswith("#"):  # a conditional between the literals: the text check below decides
+            s = ""
         while i < len(s):
             c = s[i]
             if c in " \t\r":
@@ -97,19 +100,26 @@ def _literal_positions(effect: N.Effect, ann: N.Annotation) -> list | None:
             elif c == "=" and not seen_equals:
                 seen_equals, i = True, i + 1
             elif c == '"' and seen_equals:
-                j = i + 1
-                while j < len(s) and s[j] != '"':
-                    if s[j] == "\\":
-                        return None
-                    positions.append((ann.span.file, line + 1, j + 1))
-                    j += 1
-                if j >= len(s):
-                    return None  # a literal over a line break: not HLSL
+                j = s.find('"', i + 1)
+                if j < 0 or "\\" in s[i + 1:j]:
+                    return None  # a literal over a line break (not HLSL), or an escape
+                literals.append((s[i + 1:j], [(ann.span.file, line + 1, k + 1) for k in range(i + 1, j)]))
                 i = j + 1
             else:
-                return positions if seen_equals and len(positions) == len(ann.value) else None
+                return _spelled(literals, ann.value) if seen_equals else None
         line, i = line + 1, 0
     return None
+
+
+def _spelled(literals: list, value: str) -> list | None:
+    """The positions of the literals that spell `value` in order, each taken where it continues it (the
+    branches of a conditional between them: the preprocessor kept one), or None."""
+    positions, at = [], 0
+    for text, where in literals:
+        if text and value.startswith(text, at):
+            positions += where
+            at += len(text)
+    return positions if at == len(value) else None
 
 
 def annotation_script(effect: N.Effect, annotations) -> list:
