@@ -4,7 +4,7 @@ from __future__ import annotations
 
 KINDS = ("nan", "inf", "negative", "hidden")
 KIND_TITLES = {"nan": "NaN output", "inf": "Inf output", "negative": "negative output",
-               "hidden": "NaN/Inf born inside, hidden in the output"}
+               "hidden": "NaN/Inf hidden in the output"}
 
 
 def stress_lanes(f32, probe, domains: dict, sizes: dict, ucases: list, lanes: int, rng) -> dict:
@@ -111,7 +111,7 @@ def stress_plot(data: dict, path: str, title: str) -> dict:
                 pick = sel & (births == b)
                 ax.scatter(x[pick], y[pick], s=10, color=color_of.get(b, "k"),
                            label=f"{b} ({pick.sum()} lanes)" if b else f"no birth line ({pick.sum()} lanes)")
-            ax.set_title(f"{KIND_TITLES[kind]}: {sel.sum()} of {n} lanes")
+            ax.set_title(f"{KIND_TITLES[kind]}: {sel.sum()}/{n} lanes", fontsize=10)
         ax.set_xlabel(axes_names[0])
         ax.set_ylabel(axes_names[1])
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1, frameon=False)
