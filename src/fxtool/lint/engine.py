@@ -38,6 +38,7 @@ class FileResult:
     failed: bool = False  # unreadable, or a rule failed internally (errors in the source are findings)
     text: str | None = None  # source text (for fixes)
     fixed: int = 0
+    sources: list = field(default_factory=list)  # every file read: the file and its includes (--watch)
 
 
 @dataclass
@@ -123,20 +124,12 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     failed = any(d.code == E_INTERNAL for d in diags)
     diags = suppress(diags, text, path, codes) + effect.errors  # errors cannot be suppressed with noqa
     diags.sort(key=lambda d: (d.span.file != path, d.span.line, d.span.col, d.code))
-    return FileResult(path, diags, failed=failed, text=text)
+    return FileResult(path, diags, failed=failed, text=text, sources=sorted(effect.files or {}))
 
 
 def _load(text: str, path: str, opts: Options, encoding: str = "auto"):
     from .. import loads
     return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding)
-
-
-def _errors(text: str, path: str, opts: Options, encoding: str = "auto"):
-    """The front end's errors in `text` (sorted (code, message) pairs), or None when it cannot be lowered."""
-    try:
-        return sorted((d.code, d.message) for d in _load(text, path, opts, encoding).errors)
-    except (FxError, RecursionError):
-        return None
 
 
 def suppress(diags: list, text: str, path: str, codes: set) -> list:
@@ -236,20 +229,66 @@ def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> t
     """Repeatedly lint and apply fixes (the safe ones; unsafe ones too with opts.unsafe_fixes) until none apply.
     Returns (text, number of fixes applied). A round whose result has other front-end errors than its input is
     discarded."""
+    text, total, _ = fix_result(text, path, cfg, opts, max_rounds)
+    return text, total
+
+
+def fix_result(text: str, path: str, cfg, opts: Options, max_rounds: int = 5, res: FileResult | None = None):
+    """fix_text, and the lint result of the text it returns: (text, fixes applied, FileResult). Each round lints
+    once; `res` is the result of linting `text` where the caller has it."""
     total = 0
+    res = res if res is not None else lint_text(text, path, cfg, opts)
     for _ in range(max_rounds):
-        res = lint_text(text, path, cfg, opts)
         fixes = applicable_fixes(res.diagnostics, opts)
         if res.failed or not fixes:
             break
         new, n = apply_fixes(text, fixes)
         if n == 0 or new == text:
             break
-        before = _errors(text, path, opts, encoding_for(cfg, opts))
-        if before is None or _errors(new, path, opts, encoding_for(cfg, opts)) != before:
+        after = lint_text(new, path, cfg, opts)
+        if after.failed or _front_end_errors(after) != _front_end_errors(res):
             break
-        text, total = new, total + n
-    return text, total
+        text, total, res = new, total + n, after
+    return text, total, res
+
+
+def _front_end_errors(res: FileResult) -> list:
+    """The findings of a result that are not a rule's (the front end's errors), as sorted (code, message)."""
+    return sorted((d.code, d.message) for d in res.diagnostics if registry.get(d.code) is None)
+
+
+def add_noqa(text: str, path: str, diags) -> tuple:
+    """`// noqa: CODES` at the end of each line with a rule finding of this file (merged into a `// noqa:` that
+    is there): (new text, number of lines changed). Errors cannot be suppressed and keep their findings; a line
+    ending in `\\` (a macro continued) is left alone."""
+    codes_by_line: dict = {}
+    for d in diags:
+        if d.span.file == path and registry.get(d.code) is not None and d.code != UNUSED_NOQA:
+            codes_by_line.setdefault(d.span.line, []).append(d.code)
+    if not codes_by_line:
+        return text, 0
+    lines = text.splitlines(True)
+    changed = 0
+    for n, codes in sorted(codes_by_line.items()):
+        if not 1 <= n <= len(lines):
+            continue
+        line = lines[n - 1]
+        body = line.rstrip("\r\n")
+        ending = line[len(body):]
+        if body.rstrip().endswith("\\"):
+            continue
+        m = _NOQA.search(body)
+        if m and m.group("codes") is None:
+            continue  # a bare `// noqa` suppresses everything already
+        if m:
+            have = re.split(r"[\s,]+", m.group("codes").upper())
+            new = have + [c for c in dict.fromkeys(codes) if c not in have]
+            body = body[:m.start()] + "// noqa: " + ", ".join(new) + body[m.end():]
+        else:
+            body = body.rstrip() + "  // noqa: " + ", ".join(sorted(dict.fromkeys(codes)))
+        lines[n - 1] = body + ending
+        changed += 1
+    return "".join(lines), changed
 
 
 def unified_diff(path: str, old: str, new: str) -> str:
