@@ -17,11 +17,12 @@ def load(path, defines=None, include_dirs=None, encoding: str = "auto"):
 
 
 def loads(source: str, filename: str = "<string>", defines=None, include_dirs=None, recover: bool = False,
-          encoding: str = "auto"):
+          encoding: str = "auto", fs=None):
     """Like `load`, for source text; `filename` is used in diagnostics and for relative includes.
     `recover=True` is lint mode: syntax and semantic errors do not raise but are listed in `effect.errors`
     (a syntax error costs the top-level declaration it is in; an undeclared name gets an error type).
-    `encoding` is how includes are decoded (as in `load`)."""
+    `encoding` is how includes are decoded (as in `load`); `fs` where they are read from (front.includefs: the real
+    file system by default)."""
     from .effect import as_user_effect
     from .front.pipeline import compile_effect
-    return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover, encoding=encoding))
+    return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover, fs=fs, encoding=encoding))

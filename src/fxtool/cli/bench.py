@@ -24,14 +24,13 @@ def start_up() -> None:
 
 def run(args) -> int:
     """Exit 0; 1 when variants were skipped on gl (the rest measured and written); 2 on bad input."""
-    from .common import check_output_path, defines_of, encoding_of, require_extra, write_report
+    from .common import check_output_path, load_effect, require_extra, write_report
     if args.plot:
         require_extra("plot", "--plot")
     if args.backend != "numpy":
         require_extra("gl", f"--backend {args.backend}")
     check_output_path(args.report, "--report")
     check_output_path(args.plot, "--plot")
-    import fxtool
     from ..bench.core import run_bench
     from ..bench.core import make_runner_factory
     from ..bench.runners import keep_freed_memory
@@ -43,8 +42,7 @@ def run(args) -> int:
         spec.samples = max(1, args.samples)
     if args.runs:
         spec.runs = max(1, args.runs)
-    effect = fxtool.load(spec.effect, defines={**spec.defines, **defines_of(args)}, include_dirs=args.include_dirs,
-                         encoding=encoding_of(args))
+    effect = load_effect(args, spec.effect, spec.defines)
     fns = [find_entry(effect, v.entry) for v in spec.variants]
     fns += [find_entry(effect, v.reference) for v in spec.variants]
     ports = entry_inputs(fns[0])

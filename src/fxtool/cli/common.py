@@ -147,9 +147,20 @@ def defines_of(args) -> dict:
     return out
 
 
-def load_effect(args, path: str):
+def load_effect(args, path: str, spec_defines=None):
+    """The effect at `path` with the sources of `sources_for` (a spec's defines between configuration and -D)."""
     import fxtool
-    return fxtool.load(path, defines=defines_of(args), include_dirs=args.include_dirs, encoding=encoding_of(args))
+    defines, include_dirs = sources_for(args, path, spec_defines)
+    return fxtool.load(path, defines=defines, include_dirs=include_dirs, encoding=encoding_of(args))
+
+
+def sources_for(args, path: str, spec_defines=None) -> tuple:
+    """(defines, include folders) for the effect at `path`: the configuration's `defines` / `include` (found as
+    lint finds it, or --config) first, as if given with -D / -I before the command line's, which come after."""
+    from ..lint.config import ConfigCache, with_sources
+    cfg = ConfigCache(getattr(args, "config", None)).for_file(path)
+    return with_sources(cfg, {**(spec_defines or {}), **defines_of(args)}, list(getattr(args, "include_dirs", [])
+                                                                              or []))
 
 
 def encoding_of(args) -> str:

@@ -174,11 +174,10 @@ def start_up() -> None:
 
 
 def run(args) -> int:
-    from .common import check_output_path, defines_of, encoding_of, require_extra, usage_error, write_report
+    from .common import check_output_path, load_effect, require_extra, usage_error, write_report
     if args.gl:
         require_extra("gl", "--gl")
     check_output_path(args.report, "--report")
-    import fxtool
     from ..diagnostics import FxError
     from ..bench.checked import probe_factory
     from ..bench.core import input_sizes
@@ -197,8 +196,7 @@ def run(args) -> int:
     if args.fail_on_outside and not kinds:
         raise usage_error(E_STRESS_OPTION, "--fail-on-outside extends --fail-on KINDS, which is missing")
     spec = load_spec(args.spec) if args.spec else None
-    effect = fxtool.load(args.file, defines={**(spec.defines if spec else {}), **defines_of(args)},
-                         include_dirs=args.include_dirs, encoding=encoding_of(args))
+    effect = load_effect(args, args.file, spec.defines if spec else None)
     fn = find_entry(effect, args.entry)
     ports = entry_inputs(fn)
     domains = dict(spec.inputs) if spec else default_domains(ports)

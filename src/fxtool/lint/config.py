@@ -18,6 +18,9 @@ EXTENSIONS = (".fx", ".fxh", ".hlsl")
 
 _KEYS = {"select", "ignore", "extend-select", "per-file-ignores", "exclude", "extend-exclude", "spaces",
          "vector-stems", "extend-vector-stems", "encoding"}
+# Source keys: every command reads them as if given first with -I / -D (the command line's come after them).
+SOURCE_KEYS = ("include", "defines")
+_KEYS |= set(SOURCE_KEYS)
 
 
 @dataclass
@@ -32,6 +35,8 @@ class Config:
     spaces: tuple = DEFAULT_SPACES
     vector_stems: tuple = DEFAULT_STEMS
     encoding: str = "auto"  # how files are decoded: auto, utf-8 or cp1252 (source.decode_source); --encoding wins
+    include: list = field(default_factory=list)  # `include`: absolute folders, before the command line's -I
+    defines: dict = field(default_factory=dict)  # `defines`: NAME -> value, the command line's -D over them
 
     def ignored_for(self, path: str) -> list:
         """Codes ignored for this file by per-file-ignores."""
@@ -103,9 +108,12 @@ def _table(path: str) -> dict | None:
         raise _bad(path, str(e)) from None
     if pyproject:
         t = data.get("tool", {}).get("fxtool", {})
-        return t.get("lint") if isinstance(t, dict) and "lint" in t else None
+        if not isinstance(t, dict):
+            return None
+        source = {k: t[k] for k in SOURCE_KEYS if k in t}  # [tool.fxtool] include / defines
+        return {**t["lint"], **source} if isinstance(t.get("lint"), dict) else (source or None)
     if isinstance(data.get("lint"), dict):
-        return data["lint"]
+        return {**data["lint"], **{k: data[k] for k in SOURCE_KEYS if k in data}}
     return data
 
 
@@ -158,7 +166,29 @@ def load_config(path: str | None) -> Config:
         if t["encoding"] not in ENCODINGS:
             raise _bad(path, f"'encoding' must be one of {', '.join(ENCODINGS)}")
         cfg.encoding = t["encoding"]
+    _source_keys(t, cfg, path)
     return cfg
+
+
+def _source_keys(t: dict, cfg: Config, path: str) -> None:
+    """`include = ["dir", ...]` (relative to the configuration's folder) and `defines = { NAME = "value" }`."""
+    inc = t.get("include", [])
+    if not isinstance(inc, list) or not all(isinstance(x, str) for x in inc):
+        raise _bad(path, "'include' must be a list of folders")
+    cfg.include = [os.path.normpath(os.path.join(cfg.root, d)) for d in inc]
+    defs = t.get("defines", {})
+    if not isinstance(defs, dict) or not all(isinstance(v, (str, int, float)) and not isinstance(v, bool)
+                                             for v in defs.values()):
+        raise _bad(path, "'defines' must be a table of NAME = \"value\"")
+    cfg.defines = {k: str(v) for k, v in defs.items()}
+
+
+def with_sources(cfg, defines: dict, include_dirs: list) -> tuple:
+    """(defines, include folders) of a command: the configuration's first, the command line's after (its -D wins
+    over a configured value); idempotent, so a result passed through again is unchanged."""
+    include = list(getattr(cfg, "include", []) or [])
+    return ({**(getattr(cfg, "defines", None) or {}), **(defines or {})},
+            include + [d for d in include_dirs or [] if d not in include])
 
 
 class ConfigCache:

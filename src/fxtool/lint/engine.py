@@ -103,13 +103,13 @@ def read_text(path: str, encoding: str = "auto") -> str:
     return read_source(path, encoding)
 
 
-def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
+def lint_text(text: str, path: str, cfg, opts: Options, fs=None) -> FileResult:
     """Lint source text that belongs to `path`. Errors in it are findings (ruff's way): the front end lowers
     past them (`recover=True`) and every rule runs on what could be lowered; only an internal error marks
-    the result failed."""
+    the result failed. `fs`: where includes are read from (front.includefs; the language server's open buffers)."""
     codes = enabled_codes(cfg, opts, path)
     try:
-        effect = _load(text, path, opts, encoding_for(cfg, opts))
+        effect = _load(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts), fs)
     except FxError as e:  # the preprocessor failed, or no declaration parsed: nothing to run the rules on
         return FileResult(path, list(e.diagnostics), text=text)
     except RecursionError:
@@ -125,9 +125,17 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     return FileResult(path, diags, failed=failed, text=text)
 
 
-def _load(text: str, path: str, opts: Options, encoding: str = "auto"):
+def _load(text: str, path: str, opts: Options, encoding: str = "auto", fs=None):
     from .. import loads
-    return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding)
+    return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding, fs=fs)
+
+
+def _with_sources(cfg, opts: Options) -> Options:
+    """`opts` with the configuration's `include` / `defines` before the command line's (config.with_sources)."""
+    from dataclasses import replace
+    from .config import with_sources
+    defines, include_dirs = with_sources(cfg, opts.defines, opts.include_dirs)
+    return replace(opts, defines=defines, include_dirs=include_dirs)
 
 
 def _errors(text: str, path: str, opts: Options, encoding: str = "auto"):
@@ -238,8 +246,8 @@ def fix_text(text: str, path: str, cfg, opts: Options, max_rounds: int = 5) -> t
         new, n = apply_fixes(text, fixes)
         if n == 0 or new == text:
             break
-        before = _errors(text, path, opts, encoding_for(cfg, opts))
-        if before is None or _errors(new, path, opts, encoding_for(cfg, opts)) != before:
+        before = _errors(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts))
+        if before is None or _errors(new, path, _with_sources(cfg, opts), encoding_for(cfg, opts)) != before:
             break
         text, total = new, total + n
     return text, total
