@@ -20,6 +20,7 @@ COMMANDS = {
     "bench": ("fxtool.cli.bench", "benchmark run time against error for BRDF variants"),
     "stress": ("fxtool.cli.stress", "drive an entry point with adversarial inputs"),
     "scene": ("fxtool.cli.scene", "build only what a scene manifest uses: specialised, in parallel, cached"),
+    "lsp": ("fxtool.cli.lsp", "run the language server (stdio) for editors: diagnostics, hover, navigation, fixes"),
 }
 
 

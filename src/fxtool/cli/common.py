@@ -17,6 +17,7 @@ COMMAND_LINE = Span("<command line>", 1, 1)
 
 # optional feature -> (module to import, extra of pyproject.toml that installs it)
 EXTRAS = {"plot": ("matplotlib", "plot"), "image": ("PIL", "image"), "gl": ("moderngl", "gl")}
+EXTRAS["lsp"] = ("pygls.lsp.server", "lsp")  # pygls 2.x (1.x has no pygls.lsp.server)
 
 
 def usage_error(code: str, message: str):

@@ -103,13 +103,16 @@ def read_text(path: str, encoding: str = "auto") -> str:
     return read_source(path, encoding)
 
 
-def lint_text(text: str, path: str, cfg, opts: Options, fs=None) -> FileResult:
+def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | None = None) -> FileResult:
     """Lint source text that belongs to `path`. Errors in it are findings (ruff's way): the front end lowers
     past them (`recover=True`) and every rule runs on what could be lowered; only an internal error marks
-    the result failed. `fs`: where includes are read from (front.includefs; the language server's open buffers)."""
+    the result failed. `fs`: where includes are read from (front.includefs; the language server's open buffers);
+    `loaded`: a list the model is appended to (the language server keeps it)."""
     codes = enabled_codes(cfg, opts, path)
     try:
         effect = _load(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts), fs)
+        if loaded is not None:
+            loaded.append(effect)
     except FxError as e:  # the preprocessor failed, or no declaration parsed: nothing to run the rules on
         return FileResult(path, list(e.diagnostics), text=text)
     except RecursionError:

@@ -1,0 +1,1 @@
+"""`fxtool lsp`: a language server for effect files (pygls), over the lint engine and the typed model."""

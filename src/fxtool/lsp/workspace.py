@@ -1,0 +1,240 @@
+"""The server's documents and how each is analysed: configuration, open buffers as includes, headers via effects."""
+from __future__ import annotations
+
+import json
+import os
+import re
+from dataclasses import dataclass, field
+from functools import cached_property
+
+from ..front.includefs import OsFS
+from ..lint import engine
+from ..lint.config import ConfigCache, EXTENSIONS
+
+SHADERTOOLS = "shadertoolsconfig.json"
+HEADER_EXTENSIONS = (".fxh", ".h", ".hlsli", ".inc")
+_INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]*[<"]([^">\n]+)[">]', re.M)
+
+
+@dataclass
+class ShaderToolsConfig:
+    """HLSL Tools' shadertoolsconfig.json: defines, include folders (absolute) and virtual folder -> real folder."""
+    path: str | None = None
+    defines: dict = field(default_factory=dict)
+    include: list = field(default_factory=list)
+    virtual: dict = field(default_factory=dict)
+
+
+def find_shadertools(folder: str) -> str | None:
+    """The shadertoolsconfig.json in `folder` or the nearest parent that has one."""
+    d = os.path.abspath(folder)
+    while True:
+        p = os.path.join(d, SHADERTOOLS)
+        if os.path.isfile(p):
+            return p
+        parent = os.path.dirname(d)
+        if parent == d:
+            return None
+        d = parent
+
+
+def load_shadertools(path: str | None) -> ShaderToolsConfig:
+    """Its three keys; a file that is not a JSON object, or keys of the wrong shape, are ignored (an editor's
+    configuration must not stop analysis), as HLSL Tools ignores them."""
+    if path is None:
+        return ShaderToolsConfig()
+    try:
+        with open(path, encoding="utf-8-sig") as f:
+            data = json.load(f)
+    except (OSError, ValueError):
+        return ShaderToolsConfig(path)
+    if not isinstance(data, dict):
+        return ShaderToolsConfig(path)
+    root = os.path.dirname(path)
+    defs = data.get("hlsl.preprocessorDefinitions") or {}
+    inc = data.get("hlsl.additionalIncludeDirectories") or []
+    virt = data.get("hlsl.virtualDirectoryMappings") or {}
+    return ShaderToolsConfig(
+        path,
+        {str(k): str(v) for k, v in defs.items()} if isinstance(defs, dict) else {},
+        [os.path.normpath(os.path.join(root, d)) for d in inc if isinstance(d, str)] if isinstance(inc, list) else [],
+        {"/" + k.replace("\\", "/").strip("/"): os.path.normpath(os.path.join(root, v))
+         for k, v in virt.items() if isinstance(k, str) and isinstance(v, str) and k.strip("/\\")}
+        if isinstance(virt, dict) else {})
+
+
+class OverlayFS(OsFS):
+    """The real file system with the editor's unsaved buffers over it, and shadertoolsconfig's virtual folders:
+    an include of `/Virtual/x.fxh` is read from the real folder `/Virtual` maps to."""
+
+    def __init__(self, buffers: dict, virtual: dict):
+        self.buffers = buffers  # absolute path -> text
+        self.virtual = virtual
+
+    def _map(self, path: str) -> str:
+        p = path.replace("\\", "/")
+        for prefix, real in self.virtual.items():
+            if p == prefix or p.startswith(prefix + "/"):
+                return os.path.join(real, p[len(prefix):].lstrip("/"))
+        return path
+
+    def realpath(self, path: str) -> str:
+        return os.path.realpath(self._map(path))
+
+    def isfile(self, path: str) -> bool:
+        p = self._map(path)
+        return os.path.realpath(p) in self.buffers or os.path.isfile(p)
+
+    def read_bytes(self, path: str) -> bytes:
+        p = os.path.realpath(self._map(path))
+        if p in self.buffers:
+            return self.buffers[p].encode("utf-8")
+        return super().read_bytes(p)
+
+
+@dataclass
+class Analysis:
+    """One lint run of a root effect: its result, the model (None when nothing lowered) and what it read."""
+    root: str
+    text: str
+    result: engine.FileResult
+    effect: object = None
+    files: dict = field(default_factory=dict)  # absolute path -> text, every file of the run
+    cfg: object = None
+
+    @cached_property
+    def index(self):
+        from .index import Index
+        return Index(self.effect, self.files)
+
+    @cached_property
+    def context(self):
+        """The lint rules' Context of the model: its space and range analyses, computed once on first use."""
+        from ..lint.context import Context
+        return Context(self.effect, self.root, self.cfg)
+
+    def space_of(self, var, node=None) -> str | None:
+        """The space of a vector: where the analysis saw the expression, else inferred for the variable, else
+        the one its name's suffix declares."""
+        from ..proc.spaces import name_space
+        if self.effect is None:
+            return None
+        try:
+            result = self.context.spaces
+        except Exception:  # an analysis failure costs the hover line, never the request
+            result = None
+        if result is not None:
+            if node is not None and id(node) in result.space_of:
+                return result.space_of[id(node)]
+            inferred = result.inferred.get(id(var))
+            if inferred is not None and inferred[1]:
+                return inferred[1]
+        return name_space(var.name, self.cfg.spaces) if self.cfg else name_space(var.name)
+
+    def range_of(self, node):
+        if node is None or self.effect is None:
+            return None
+        try:
+            return self.context.ranges.ranges.get(id(node))
+        except Exception:
+            return None
+
+    def glsl_name(self, var) -> str:
+        """The name `fxtool glsl` gives a global (kept unless GLSL reserves it)."""
+        from ..proc.namer import Namer, identifiers
+        return Namer("glsl", identifiers(self.effect)).fresh(var.name)
+
+
+def is_header(path: str) -> bool:
+    return path.lower().endswith(HEADER_EXTENSIONS)
+
+
+def includes_of(text: str) -> list:
+    """The names a text #includes (unresolved)."""
+    return [m.group(1).strip() for m in _INCLUDE.finditer(text)]
+
+
+class Workspace:
+    """Open documents (path -> text), settings from the client, and the last analysis of each root effect."""
+
+    def __init__(self):
+        self.docs: dict = {}  # absolute real path -> text
+        self.roots: list = []  # workspace folders
+        self.settings: dict = {}  # the client's `fxtool` settings: include, defines, select, ignore, config
+        self.analyses: dict = {}  # root path -> Analysis
+        self._configs = ConfigCache()
+
+    def reset_configuration(self, settings: dict | None = None) -> None:
+        """workspace/didChangeConfiguration: new settings, and configuration files read afresh."""
+        if settings is not None:
+            self.settings = settings
+        self._configs = ConfigCache(self.settings.get("config") or None)
+
+    # ------------------------------------------------------------------ what a document is analysed as
+    def root_of(self, path: str) -> str:
+        """The effect a document is analysed as part of: itself, unless it is a header included by the first
+        open effect that includes it, else by an effect in the workspace folders that includes it."""
+        if not is_header(path):
+            return path
+        for other, a in list(self.analyses.items()):
+            if other != path and other in self.docs and path in a.files:
+                return other
+        name = os.path.basename(path).lower()
+        for folder in self.roots:
+            for dirpath, dirnames, filenames in os.walk(folder):
+                dirnames[:] = [d for d in dirnames if not d.startswith(".") and d not in ("node_modules", ".venv")]
+                for f in sorted(filenames):
+                    if not f.lower().endswith(EXTENSIONS) or is_header(f):
+                        continue
+                    full = os.path.join(dirpath, f)
+                    try:
+                        with open(full, encoding="utf-8", errors="replace") as fh:
+                            text = fh.read(1 << 20)
+                    except OSError:
+                        continue
+                    if any(os.path.basename(n.replace("\\", "/")).lower() == name for n in includes_of(text)):
+                        a = self.analyse(full)
+                        if path in a.files:
+                            return full
+        return path
+
+    def dependents(self, path: str) -> list:
+        """Open effects whose last analysis read `path` (a header), to lint again when it changes."""
+        return [r for r, a in self.analyses.items() if r != path and r in self.docs and path in a.files]
+
+    # ------------------------------------------------------------------ running lint
+    def options(self, path: str):
+        """(lint Config, engine.Options, OverlayFS) for a root effect: fxtool.toml / pyproject configuration
+        (include, defines), shadertoolsconfig.json, then the client's settings over both."""
+        cfg = self._configs.for_file(path)
+        st = load_shadertools(find_shadertools(os.path.dirname(path)))
+        s = self.settings
+        defines = {**st.defines, **{str(k): str(v) for k, v in (s.get("defines") or {}).items()}}
+        include = st.include + [os.path.abspath(d) for d in s.get("include") or [] if isinstance(d, str)]
+        opts = engine.Options(select=list(s.get("select") or []), ignore=list(s.get("ignore") or []),
+                              defines=defines, include_dirs=include)
+        return cfg, opts, OverlayFS(self.docs, st.virtual)
+
+    def analyse(self, root: str) -> Analysis:
+        """Lint `root` from its buffer (or the file) as `fxtool lint` lints it, the open buffers as includes."""
+        text = self.docs.get(root)
+        cfg, opts, fs = self.options(root)
+        if text is None:
+            try:
+                text = engine.read_text(root, engine.encoding_for(cfg, opts))
+            except Exception as e:  # an unreadable file analyses as an empty one with its diagnostics
+                from ..diagnostics import FxError
+                res = engine.FileResult(root, e.diagnostics if isinstance(e, FxError) else [], failed=True)
+                return Analysis(root, "", res, cfg=cfg)
+        loaded: list = []
+        res = engine.lint_text(text, root, cfg, opts, fs, loaded)
+        effect = loaded[0] if loaded else None
+        files = {root: text}
+        if effect is not None:
+            for name, t in (effect.files or {}).items():
+                if isinstance(t, str):
+                    files.setdefault(os.path.realpath(os.path.abspath(name)), t)
+        a = Analysis(root, text, res, effect, files, cfg)
+        self.analyses[root] = a
+        return a
+

@@ -1,0 +1,69 @@
+"""The server's diagnostics equal `fxtool lint --output-format json` on every sample and a sample of the corpora."""
+import os
+
+import pytest
+from lsprotocol import types as T
+
+from conftest import close_doc, diagnostics_after, lint_json, open_doc
+from helpers import CORPORA, SAMPLES
+
+pytestmark = [pytest.mark.asyncio(loop_scope="module"),
+              pytest.mark.filterwarnings("error::pytest_lsp.LspSpecificationWarning")]
+
+SEVERITY = {"error": T.DiagnosticSeverity.Error, "warning": T.DiagnosticSeverity.Warning}
+SAMPLE_FILES = sorted(SAMPLES.rglob("*.fx")) + sorted(SAMPLES.rglob("*.fxh"))
+# every 15th effect of each corpus (sorted), so that each corpus is in it: ~25 files
+CORPUS_FILES = [p for name in ("dxsdk9", "nvidia", "monogame")
+                for p in sorted((CORPORA / name).rglob("*.fx"))[::15]]
+
+
+def expected(path) -> list:
+    """lint's JSON findings as the server must show them on the document: (code, message, severity, range)."""
+    out = []
+    real = os.path.realpath(path)
+    for d in lint_json(real):
+        loc, end = d["location"], d["end_location"]
+        if os.path.realpath(d["filename"]) == real:
+            out.append((d["code"], d["message"], SEVERITY[d["severity"]],
+                        (loc["row"] - 1, loc["column"] - 1, end["row"] - 1, end["column"] - 1)))
+        else:  # in an include: on the document, its place in the message
+            out.append((d["code"], f"{d['filename']}:{loc['row']}:{loc['column']}: {d['message']}",
+                        SEVERITY[d["severity"]], None))
+    return sorted(out, key=repr)
+
+
+def seen(diags, in_file: bool = True) -> list:
+    out = []
+    for d in diags:
+        r = d.range
+        rng = (r.start.line, r.start.character, r.end.line, r.end.character)
+        out.append((d.code, d.message, d.severity, None if ":" in d.message.split(" ")[0] else rng))
+    return sorted(out, key=repr)
+
+
+async def _check(client, path):
+    diags = await diagnostics_after(client, lambda: open_doc(client, path), path)
+    close_doc(client, path)
+    want = expected(path)
+    assert seen(diags) == want
+    for d in diags:
+        assert d.source == "fxtool"
+        if d.code and not d.code.startswith("E") and d.code_description is not None:
+            assert d.code_description.href.endswith(f"/docs/rules/{d.code}.md")
+    return want
+
+
+@pytest.mark.parametrize("path", SAMPLE_FILES, ids=lambda p: p.name)
+async def test_diagnostics_equal_lint_json_on_samples(client, path):
+    await _check(client, path)
+
+
+@pytest.mark.parametrize("path", CORPUS_FILES, ids=lambda p: str(p.relative_to(CORPORA)))
+async def test_diagnostics_equal_lint_json_on_corpus(client, path):
+    await _check(client, path)
+
+
+async def test_the_comparison_sees_findings():
+    # the equality above is not vacuous: some samples and corpus files have findings, of rules with a link
+    found = [expected(p) for p in SAMPLE_FILES[:12] + CORPUS_FILES[:6]]
+    assert sum(map(len, found)) > 5
