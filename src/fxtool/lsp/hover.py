@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from ..ir import nodes as N
 from ..ir.types import NumericType, StructField, StructType
+from ..proc.ranges.interval import INF
 from . import intrinsic_docs
 
 # DX9 semantics: what each binds, by where it is used
@@ -51,6 +52,11 @@ def _fmt(v) -> str:
     return str(v)
 
 
+def _known(rng) -> bool:
+    """A range worth showing: some bound is finite, or the length is known (`normalize`: unit length)."""
+    return rng is not None and not rng.top and (rng.lo != -INF or rng.hi != INF or rng.unit)
+
+
 def _kind(v: N.Variable) -> str:
     if v.kind == "global":
         return "uniform" if v.is_uniform else "static global"
@@ -64,7 +70,7 @@ def variable_hover(v: N.Variable, analysis, node=None) -> str:
         if space and v.type.is_vector:
             out.append(f"space: **{space}**")
         rng = analysis.range_of(node)
-        if rng is not None:
+        if _known(rng):
             out.append(f"range: {rng}" + (", unit length" if rng.unit else ""))
     if v.semantic is not None:
         out.append("semantic " + semantic_text(v.semantic, v.direction))
@@ -114,8 +120,8 @@ def hover_text(occ, analysis) -> str | None:
         space = analysis.space_of(t, occ.node)
         extra = [f"space: **{space}**"] if space and isinstance(t.type, NumericType) and t.type.is_vector else []
         rng = analysis.range_of(occ.node)
-        if rng is not None:
-            extra.append(f"range: {rng}")
+        if _known(rng):
+            extra.append(f"range: {rng}" + (", unit length" if rng.unit else ""))
         if t.semantic is not None:
             extra.append("semantic " + semantic_text(t.semantic))
         return text + ("\n\n" + "\n".join(extra) if extra else "")
@@ -129,9 +135,23 @@ def hover_text(occ, analysis) -> str | None:
 
 
 def state_hover(state: N.StateAssignment) -> str:
-    from ..ir.states import state_type
-    kind = state_type(state.name.lower())
-    return f"```hlsl\n{state.name} = {_fmt(state.value)}\n```" + (f"\n\nstate of type {kind}" if kind else "")
+    """The state as evaluated: its canonical value and, for an enum or flag state, the D3D value."""
+    from ..ir.states import enum_value, flag_text, state_type
+    kind = state_type(state.name)
+    v = state.value
+    shown = v if isinstance(v, str) else _fmt(v)
+    extra = []
+    if isinstance(v, str) and kind:
+        hit = enum_value(state.name, v)
+        if hit is not None:
+            shown = hit[0]
+            extra.append(f"{kind} value {hit[1]}")
+    elif isinstance(v, int) and not isinstance(v, bool) and kind:
+        names = flag_text(state.name, v)
+        extra.append(f"{kind} value {v}" + (f" ({names})" if names else ""))
+    elif kind:
+        extra.append(f"state of type {kind}")
+    return f"```hlsl\n{state.name} = {shown};\n```" + ("\n\n" + "; ".join(extra) if extra else "")
 
 
 def macro_hover(m) -> str:
