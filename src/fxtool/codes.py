@@ -127,6 +127,9 @@ E_FIXED = _code("E0906", "a fixed uniform value that does not fit its uniform")
 E_WRITE = _code("E0908", "a scene output, report, depfile or cache folder cannot be written")
 E_VERIFY = _code("E0909", "--verify: a specialised pass gives other results than its unspecialised form")
 
+# ---------------------------------------------------------------- language server
+W_LSP_TOO_LARGE = _code("W1000", "a document larger than the language server analyses (it answers, unanalysed)")
+
 # code -> its entry, the constant's name read off this module (so that it is written once)
 REGISTRY: dict[str, Code] = {
     value: Code(value, name, "warning" if value.startswith("W") else "error", _MEANINGS[value])

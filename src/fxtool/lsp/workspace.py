@@ -12,6 +12,7 @@ from ..lint import engine
 from ..lint.config import ConfigCache, EXTENSIONS
 
 SHADERTOOLS = "shadertoolsconfig.json"
+MAX_DOCUMENT_BYTES = 4_000_000  # a 2,000-line effect is ~80 kB; linting 4 MB takes minutes
 HEADER_EXTENSIONS = (".fxh", ".h", ".hlsli", ".inc")
 _INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]*[<"]([^">\n]+)[">]', re.M)
 
@@ -203,6 +204,11 @@ class Workspace:
         return [r for r, a in self.analyses.items() if r != path and r in self.docs and path in a.files]
 
     # ------------------------------------------------------------------ running lint
+    def max_bytes(self) -> int:
+        """The largest document analysed (the client's `maxDocumentBytes`, else MAX_DOCUMENT_BYTES)."""
+        v = self.settings.get("maxDocumentBytes")
+        return v if isinstance(v, int) and not isinstance(v, bool) and v > 0 else MAX_DOCUMENT_BYTES
+
     def options(self, path: str):
         """(lint Config, engine.Options, OverlayFS) for a root effect: fxtool.toml / pyproject configuration
         (include, defines), shadertoolsconfig.json, then the client's settings over both."""
@@ -227,6 +233,16 @@ class Workspace:
                 res = engine.FileResult(root, e.diagnostics if isinstance(e, FxError) else [], failed=True)
                 return Analysis(root, "", res, cfg=cfg)
         loaded: list = []
+        limit = self.max_bytes()
+        if len(text) > limit // 4 and len(text.encode("utf-8", "surrogatepass")) > limit:
+            from ..codes import W_LSP_TOO_LARGE
+            from ..diagnostics import Diagnostic, Span
+            d = Diagnostic(W_LSP_TOO_LARGE, f"document of {len(text.encode('utf-8', 'surrogatepass')) / 1e6:.1f} MB "
+                           f"is larger than the {limit / 1e6:g} MB the server analyses (fxtool.maxDocumentBytes)",
+                           Span(root, 1, 1), "warning")
+            a = Analysis(root, text, engine.FileResult(root, [d], text=text), None, {root: text}, cfg)
+            self.analyses[root] = a
+            return a
         res = engine.lint_text(text, root, cfg, opts, fs, loaded)
         effect = loaded[0] if loaded else None
         files = {root: text}
