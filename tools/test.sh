@@ -11,6 +11,8 @@ command -v spirv-cross >/dev/null 2>&1 || need_apt+=(spirv-cross)
 # make and ninja: the scene-build tests drive real rebuilds from fxtool's depfile
 command -v make >/dev/null 2>&1 || need_apt+=(make)
 command -v ninja >/dev/null 2>&1 || need_apt+=(ninja-build)
+# neovim: the language server's editor test starts it headless (Debian's: 0.7.2 on bookworm)
+command -v nvim >/dev/null 2>&1 || need_apt+=(neovim)
 compgen -G "/usr/lib/*/libEGL_mesa.so.0" >/dev/null || need_apt+=(libegl-mesa0 libegl1)
 compgen -G "/usr/lib/*/dri/swrast_dri.so" >/dev/null || compgen -G "/usr/lib/*/dri/libdril_dri.so" >/dev/null \
   || need_apt+=(libgl1-mesa-dri)
@@ -31,5 +33,6 @@ if [ "${CI:-}" = "true" ]; then
   command -v glslangValidator >/dev/null || { echo "tools/test.sh: glslangValidator missing in CI" >&2; exit 1; }
   "$PY" -c 'import moderngl; moderngl.create_standalone_context(backend="egl", require=330).release()' \
     || { echo "tools/test.sh: no headless GL 3.3 context (Mesa EGL) in CI" >&2; exit 1; }
+  command -v nvim >/dev/null || { echo "tools/test.sh: nvim missing in CI (the editor test)" >&2; exit 1; }
 fi
 exec "$PY" -m pytest -q "$@"

@@ -16,7 +16,11 @@ FORBIDDEN = {
     "back.numpy": {"front", "back.glsl", "lint", "bench", "run", "cli"},
     "bench": {"front", "cli"},
     "run": {"front", "cli"},
+    "lsp": {"cli"},  # the language server is the top layer with the CLI (which starts it)
 }
+for _package in FORBIDDEN:  # and no layer below imports it
+    if _package != "lsp":
+        FORBIDDEN[_package].add("lsp")
 ALLOWED: set = set()  # (file, module) exceptions to FORBIDDEN: none
 
 
