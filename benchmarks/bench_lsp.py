@@ -1,0 +1,185 @@
+"""Language-server latency and memory: `fxtool lsp` driven over stdio on a generated 2,000-line effect.
+
+Measured: time from a `didChange` to the `publishDiagnostics` of that version (p50/p95), against the baseline of
+linting the same text in-process (engine.lint_text, the work a run does) measured in the same run; hover and
+completion p95; the server's resident memory after 100 and after 1,100 edits (edits sent ten at a time, each ten
+linted once). Targets (issue 24): p95 didChange -> diagnostics < 300 ms, hover and completion p95 < 50 ms, memory
+after 1,100 edits <= 1.1 x after 100.
+
+    python benchmarks/bench_lsp.py              # 20 edits timed, 200 hovers and completions
+    python benchmarks/bench_lsp.py --edits 50 --lines 2000
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import queue
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "src"))
+sys.path.insert(0, str(REPO / "benchmarks"))
+
+from synth import effect_of_lines  # noqa: E402
+
+
+class Client:
+    """A minimal JSON-RPC client over the server's pipes (a reader thread queues what it sends)."""
+
+    def __init__(self, cmd):
+        self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        self.messages: queue.Queue = queue.Queue()
+        self.next_id = 0
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self):
+        out = self.proc.stdout
+        while True:
+            length = None
+            while True:
+                line = out.readline()
+                if not line:
+                    return
+                if line.lower().startswith(b"content-length:"):
+                    length = int(line.split(b":")[1])
+                elif line in (b"\r\n", b"\n"):
+                    break
+            self.messages.put(json.loads(out.read(length)))
+
+    def send(self, method, params, request=True):
+        msg = {"jsonrpc": "2.0", "method": method, "params": params}
+        if request:
+            self.next_id += 1
+            msg["id"] = self.next_id
+        body = json.dumps(msg).encode()
+        self.proc.stdin.write(b"Content-Length: %d\r\n\r\n" % len(body) + body)
+        self.proc.stdin.flush()
+        return msg.get("id")
+
+    def wait(self, pred, timeout=120.0):
+        end = time.monotonic() + timeout
+        while True:
+            m = self.messages.get(timeout=max(0.0, end - time.monotonic()))
+            if pred(m):
+                return m
+
+    def request(self, method, params):
+        i = self.send(method, params)
+        return self.wait(lambda m: m.get("id") == i)
+
+    def rss_kib(self) -> int:
+        with open(f"/proc/{self.proc.pid}/status") as f:
+            return next(int(line.split()[1]) for line in f if line.startswith("VmRSS:"))
+
+
+def pct(xs, q):
+    xs = sorted(xs)
+    return xs[min(len(xs) - 1, int(round(q * (len(xs) - 1))))]
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--lines", type=int, default=2000)
+    ap.add_argument("--edits", type=int, default=20, help="edits timed one at a time")
+    ap.add_argument("--requests", type=int, default=200, help="hovers and completions each")
+    ap.add_argument("--skip-memory", action="store_true")
+    args = ap.parse_args()
+
+    text = effect_of_lines(args.lines)
+    tmp = tempfile.mkdtemp()
+    path = os.path.join(os.path.realpath(tmp), "big.fx")
+    Path(path).write_text(text)
+    uri = Path(path).as_uri()
+    lines = text.split("\n")
+    # the edited place: the `16.0` of the first shade function's pow
+    edit_line = next(i for i, s in enumerate(lines) if "16.0" in s)
+    edit_col = lines[edit_line].index("16.0") + 1  # the `6`
+
+    from fxtool.lint import engine
+    from fxtool.lint.config import Config
+    baseline = []
+    for k in range(5):
+        t = text.replace("16.0", f"1{k}.0", 1)
+        a = time.perf_counter()
+        engine.lint_text(t, path, Config(), engine.Options())
+        baseline.append(time.perf_counter() - a)
+
+    c = Client([sys.executable, "-m", "fxtool", "lsp"])
+    c.request("initialize", {"processId": os.getpid(), "rootUri": Path(tmp).as_uri(), "capabilities": {}})
+    c.send("initialized", {}, request=False)
+    c.send("textDocument/didOpen", {"textDocument": {"uri": uri, "languageId": "hlsl", "version": 1,
+                                                     "text": text}}, request=False)
+    c.wait(lambda m: m.get("method") == "textDocument/publishDiagnostics" and m["params"]["uri"] == uri)
+    version = 1
+
+    def change(digit: int):
+        nonlocal version
+        version += 1
+        c.send("textDocument/didChange", {
+            "textDocument": {"uri": uri, "version": version},
+            "contentChanges": [{"range": {"start": {"line": edit_line, "character": edit_col},
+                                          "end": {"line": edit_line, "character": edit_col + 1}},
+                                "text": str(digit)}]}, request=False)
+        return version
+
+    def published(v):
+        return lambda m: (m.get("method") == "textDocument/publishDiagnostics" and m["params"]["uri"] == uri
+                          and m["params"].get("version") == v)
+
+    latencies = []
+    for k in range(args.edits):
+        a = time.perf_counter()
+        v = change(k % 10)
+        c.wait(published(v))
+        latencies.append(time.perf_counter() - a)
+
+    hover_t, complete_t = [], []
+    body_lines = [i for i, s in enumerate(lines) if "normalize(" in s]
+    for k in range(args.requests):
+        ln = body_lines[k % len(body_lines)]
+        col = lines[ln].index("normalize(") + 2
+        a = time.perf_counter()
+        c.request("textDocument/hover", {"textDocument": {"uri": uri}, "position": {"line": ln, "character": col}})
+        hover_t.append(time.perf_counter() - a)
+        a = time.perf_counter()
+        c.request("textDocument/completion", {"textDocument": {"uri": uri},
+                                              "position": {"line": ln, "character": col}})
+        complete_t.append(time.perf_counter() - a)
+
+    rss = {}
+    if not args.skip_memory:
+        done = args.edits
+        for target in (100, 1100):
+            while done < target:
+                for _ in range(10):
+                    v = change(done % 10)
+                    done += 1
+                c.wait(published(v))
+            rss[target] = c.rss_kib()
+
+    c.request("shutdown", None)
+    c.send("exit", None, request=False)
+    c.proc.wait(30)
+
+    base = statistics.median(baseline)
+    p50, p95 = statistics.median(latencies), pct(latencies, 0.95)
+    print(f"effect: {args.lines} lines; in-process lint of it (baseline, median of 5): {base * 1e3:.0f} ms")
+    print(f"didChange -> publishDiagnostics over {len(latencies)} edits: p50 {p50 * 1e3:.0f} ms, "
+          f"p95 {p95 * 1e3:.0f} ms (target < 300 ms); p50 / baseline = {p50 / base:.2f}")
+    print(f"hover p95 {pct(hover_t, 0.95) * 1e3:.1f} ms, completion p95 {pct(complete_t, 0.95) * 1e3:.1f} ms "
+          f"over {args.requests} each (target < 50 ms)")
+    if rss:
+        print(f"resident memory: {rss[100] / 1024:.0f} MiB after 100 edits, {rss[1100] / 1024:.0f} MiB after 1,100: "
+              f"ratio {rss[1100] / rss[100]:.3f} (target <= 1.1)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
