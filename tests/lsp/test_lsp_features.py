@@ -111,8 +111,9 @@ async def test_document_symbols_nest_techniques_passes_shaders(client, fx):
                      ("albedo_map", T.SymbolKind.Variable), ("albedo_sampler", T.SymbolKind.Variable),
                      ("vs_out", T.SymbolKind.Struct), ("shade", T.SymbolKind.Function),
                      ("shade", T.SymbolKind.Function), ("vs_main", T.SymbolKind.Function),
-                     ("ps_main", T.SymbolKind.Function), ("main", T.SymbolKind.Class)]
-    tech = syms[-1]
+                     ("ps_main", T.SymbolKind.Function), ("main", T.SymbolKind.Class),
+                     ("wv", T.SymbolKind.Property)]
+    tech = syms[-2]
     assert (tech.range.start.line, tech.range.end.line) == (22, 30)
     assert [(p.name, [c.name for c in p.children]) for p in tech.children] == [("p0", ["vs_main", "ps_main"])]
     assert [f.name for f in syms[4].children] == ["pos_clip", "normal_world"]
@@ -176,6 +177,16 @@ async def test_code_actions_fix_preferred_and_noqa(client, fx):
     assert edit.new_text == "    vs_out o;  // noqa: N005"
 
 
+async def test_unsafe_fix_is_offered_but_not_preferred(client, fx):
+    path, text = fx
+    pos = at(text, "wv :")
+    acts = await client.text_document_code_action_async(T.CodeActionParams(
+        text_document=doc(path), range=T.Range(pos, pos), context=T.CodeActionContext(diagnostics=[])))
+    fix = next(a for a in acts if "N002" in a.title and "noqa" not in a.title)
+    assert fix.is_preferred is False and fix.title.endswith("[unsafe]")
+    assert [(e.range.start.line, e.new_text) for e in fix.edit.changes[uri(path)]] == [(31, "object_to_view")]
+
+
 async def rename(client, path, pos, new_name):
     return await client.text_document_rename_async(T.RenameParams(text_document=doc(path), position=pos,
                                                                   new_name=new_name))
@@ -192,5 +203,10 @@ async def test_rename_local_and_refusals(client, fx):
         await rename(client, path, at(text, "k ="), "n_world")
     with pytest.raises(Exception, match="not a name"):
         await rename(client, path, at(text, "k ="), "float3")
+    with pytest.raises(Exception, match="unsafe fix"):  # the lint engine's unsafe rename
+        await rename(client, path, at(text, "wv :"), "object_to_view")
+    ws = await rename(client, path, at(text, "pos_clip ="), "position_clip")  # a field of no uniform's struct
+    assert sorted((e.range.start.line, e.range.start.character) for e in ws.changes[uri(path)]) == \
+        [(6, 23), (12, 6)]
     prep = await client.text_document_prepare_rename_async(T.PrepareRenameParams(doc(path), at(text, "k =")))
     assert prep.placeholder == "k"

@@ -4,7 +4,6 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from ..ir import nodes as N
 from ..ir.intrinsics import NAMES as INTRINSICS
 from ..ir.states import ENUM_VALUES, FLAGS, _STATE_TYPES
 from ..ir.types import NumericType, StructType
@@ -230,7 +229,3 @@ def signatures_for(name: str, effect) -> list:
         out.append((sig, [(f"{p.direction} " if p.direction != "in" else "") + f"{p.type} {p.name}"
                           for p in f.params], ""))
     return out
-
-
-def is_variable(x) -> bool:
-    return isinstance(x, N.Variable)

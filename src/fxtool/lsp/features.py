@@ -7,10 +7,10 @@ import re
 from lsprotocol import types as T
 
 from ..ir import nodes as N
-from ..ir.types import StructField, StructType
+from ..ir.types import StructField
 from . import complete, hover
 from .convert import Converter, uri_of
-from .index import enclosing_function, folding_ranges
+from .index import folding_ranges
 from .text import Lines
 
 _KIND = {"field": T.CompletionItemKind.Field, "function": T.CompletionItemKind.Function,
@@ -204,7 +204,7 @@ def code_actions(a, path, rng: T.Range, conv: Converter, uri: str) -> list:
         diag = conv.diagnostic(d, path)
         if d.fix is not None:
             edits = [T.TextEdit(conv.span_range(sp), new) for sp, new in d.fix.edits]
-            safe = getattr(d.fix, "safe", True)
+            safe = d.fix.safe
             out.append(T.CodeAction(f"{d.fix.message} ({d.code})" + ("" if safe else " [unsafe]"),
                                     kind=T.CodeActionKind.QuickFix, diagnostics=[diag], is_preferred=safe,
                                     edit=T.WorkspaceEdit(changes={uri: edits})))
@@ -238,19 +238,19 @@ class RenameRefused(Exception):
 
 
 def rename_target(a, path, line, col):
-    """The local or parameter at the position, or RenameRefused with the reason."""
+    """The variable or struct field at the position, or RenameRefused with the reason: what the host application
+    sees by name (a uniform, texture or sampler, a uniform struct's field, a technique or pass) is renamed only
+    by an unsafe fix, so not here."""
     occ = a.index.at(path, line, col)
     if occ is None or a.effect is None:
-        raise RenameRefused("no local variable or parameter here")
+        raise RenameRefused("no variable or parameter here")
     t = occ.target
-    if isinstance(t, N.Variable) and t.kind in ("local", "param") and not t.is_uniform:
-        return occ
-    if isinstance(t, N.Variable) and t.kind == "global" or isinstance(t, (N.Technique, N.Pass)):
+    if isinstance(t, N.Variable) and a.context.host_visible(t) or isinstance(t, (N.Technique, N.Pass)):
         raise RenameRefused(f"'{_name_of(t)}' is visible to the application (it sets or finds it by name): "
-                            "renaming it is an unsafe fix, and rename changes only locals and parameters")
-    if isinstance(t, (StructField, StructType, N.Function)):
-        raise RenameRefused(f"'{_name_of(t)}': rename changes only locals and parameters")
-    raise RenameRefused("no local variable or parameter here")
+                            "renaming it is an unsafe fix (`fxtool lint --fix --unsafe-fixes`), not a rename")
+    if isinstance(t, (N.Variable, StructField)):
+        return occ
+    raise RenameRefused(f"'{_name_of(t)}': rename changes variables, parameters and struct fields")
 
 
 def rename(a, path, line, col, new_name: str, conv: Converter, uri: str) -> T.WorkspaceEdit:
@@ -259,12 +259,15 @@ def rename(a, path, line, col, new_name: str, conv: Converter, uri: str) -> T.Wo
     if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", new_name) or new_name in RULES["glsl"].words \
             or new_name in hover.intrinsic_docs.DOCS or new_name in complete.TYPES:
         raise RenameRefused(f"'{new_name}' is not a name a variable can take")
-    fix = a.context.rename_fix(occ.target, new_name, "rename")
+    t = occ.target
+    if isinstance(t, StructField):
+        struct = next((s for s in a.effect.structs if any(f is t for f in s.fields)), None)
+        fix = a.context.field_rename_fix(struct, t, new_name, "rename") if struct is not None else None
+    else:
+        fix = a.context.rename_fix(t, new_name, "rename")
     if fix is None:
-        raise RenameRefused(f"'{new_name}' is already in use, or '{occ.target.name}' is written through a macro "
+        raise RenameRefused(f"'{new_name}' is already in use, or '{t.name}' is written through a macro "
                             "or in another file")
+    if not fix.safe:  # the lint engine's own judgement: as for its unsafe fixes
+        raise RenameRefused(f"'{t.name}' is visible to the application: renaming it is an unsafe fix")
     return T.WorkspaceEdit(changes={uri: [T.TextEdit(conv.span_range(sp), new) for sp, new in fix.edits]})
-
-
-def scope_of(a, path, line, col):
-    return enclosing_function(a.effect, path, line, col)

@@ -5,7 +5,6 @@ import re
 from dataclasses import dataclass, field
 
 from ..ir import nodes as N
-from ..ir.types import StructType
 from .text import Lines
 
 _DEFINE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_][A-Za-z0-9_]*)(\([^)]*\))?[ \t]*(.*)$", re.M)
@@ -222,7 +221,3 @@ def folding_ranges(lines: Lines) -> list:
             if i > start:
                 out.append((start, i))
     return sorted(set(out))
-
-
-def is_struct(t) -> bool:
-    return isinstance(t, StructType)

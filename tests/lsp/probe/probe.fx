@@ -29,3 +29,4 @@ technique main
         CullMode = None;
     }
 }
+float4x4 wv : WORLDVIEW;
