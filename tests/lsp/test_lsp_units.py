@@ -1,0 +1,133 @@
+"""The parts under the server: `include`/`defines` configuration on every command, shadertoolsconfig.json, the
+overlay file system, position encodings, the intrinsic table, the missing-extra message, a light `fxtool lint`."""
+import contextlib
+import io
+import json
+import subprocess
+import sys
+
+import pytest
+
+from fxtool.cli import main
+from fxtool.diagnostics import FxError
+from fxtool.lint.config import find_config, load_config, with_sources
+from fxtool.lsp.text import Lines
+from fxtool.lsp.workspace import OverlayFS, load_shadertools
+from helpers import SAMPLES
+
+EFFECT = """#include "pick.fxh"
+#if K == 2
+#error K is 2
+#endif
+float4 ps_main() : COLOR0 { return PICKED; }
+technique t { pass p { PixelShader = compile ps_2_0 ps_main(); } }
+"""
+
+
+def _run(argv) -> tuple:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = main(argv)
+    return rc, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture
+def project(tmp_path):
+    """fxtool.toml with include = ["first"], K = 1; first/ and second/ each have a pick.fxh of its own."""
+    (tmp_path / "first").mkdir()
+    (tmp_path / "second").mkdir()
+    (tmp_path / "first/pick.fxh").write_text("float4 from_first = 1;\n#define PICKED from_first\n")
+    (tmp_path / "second/pick.fxh").write_text("float4 from_second = 2;\n#define PICKED from_second\n")
+    (tmp_path / "fxtool.toml").write_text('include = ["first"]\ndefines = { K = 1 }\n')
+    (tmp_path / "e.fx").write_text(EFFECT)
+    return tmp_path
+
+
+def test_every_command_reads_include_and_defines_first(project):
+    e = str(project / "e.fx")
+    rc, out, _ = _run(["reflect", "--output-format", "json", e])
+    assert rc == 0 and "from_first" in out
+    rc, out, _ = _run(["reflect", "--output-format", "json", "-I", str(project / "second"), e])
+    assert rc == 0 and "from_first" in out and "from_second" not in out  # the configured folder comes first
+    rc, _, err = _run(["reflect", "-D", "K=2", e])  # the command line's -D comes after (wins)
+    assert rc == 2 and "K is 2" in err
+    rc, out, _ = _run(["glsl", "--target", "330", "-o", str(project / "out"), e])
+    assert rc == 0
+    assert [d["code"] for d in json.loads(_run(["lint", "--output-format", "json", e])[1])
+            if d["code"].startswith("E")] == []
+    (project / "fxtool.toml").unlink()  # the control: without the configuration nothing resolves
+    assert _run(["reflect", e])[0] == 2
+
+
+def test_pyproject_tool_fxtool_table_without_a_lint_table(tmp_path):
+    (tmp_path / "pyproject.toml").write_text('[tool.fxtool]\ninclude = ["inc"]\ndefines = { A = "x y" }\n')
+    found = find_config(str(tmp_path / "e.fx"))
+    cfg = load_config(found)
+    assert found == str(tmp_path / "pyproject.toml")
+    assert cfg.include == [str(tmp_path / "inc")] and cfg.defines == {"A": "x y"}
+    assert with_sources(cfg, {"A": "z"}, ["cli"]) == ({"A": "z"}, [str(tmp_path / "inc"), "cli"])
+    assert with_sources(cfg, *with_sources(cfg, {}, ["cli"])) == with_sources(cfg, {}, ["cli"])  # idempotent
+
+
+@pytest.mark.parametrize("text, why", [('include = "inc"\n', "'include' must be a list"),
+                                       ("defines = { A = true }\n", "'defines' must be a table"),
+                                       ("defines = [1]\n", "'defines' must be a table")])
+def test_bad_source_keys_are_configuration_errors(tmp_path, text, why):
+    (tmp_path / "fxtool.toml").write_text(text)
+    with pytest.raises(FxError) as e:
+        load_config(str(tmp_path / "fxtool.toml"))
+    assert e.value.diagnostics[0].code == "E0301" and why in e.value.diagnostics[0].message
+
+
+def test_shadertoolsconfig_keys_and_a_broken_file(tmp_path):
+    p = tmp_path / "shadertoolsconfig.json"
+    p.write_text(json.dumps({"hlsl.preprocessorDefinitions": {"Q": 3}, "hlsl.additionalIncludeDirectories": ["a"],
+                             "hlsl.virtualDirectoryMappings": {"\\Virt\\": "real"}}))
+    st = load_shadertools(str(p))
+    assert st.defines == {"Q": "3"} and st.include == [str(tmp_path / "a")]
+    assert st.virtual == {"/Virt": str(tmp_path / "real")}
+    p.write_text("{ not json")
+    assert load_shadertools(str(p)).defines == {}
+
+
+def test_overlay_reads_buffers_and_virtual_folders(tmp_path):
+    (tmp_path / "real").mkdir()
+    (tmp_path / "real/v.fxh").write_text("on disk")
+    (tmp_path / "open.fxh").write_text("on disk")
+    fs = OverlayFS({str(tmp_path / "open.fxh"): "in the editor", str(tmp_path / "new.fxh"): "unsaved"},
+                   {"/Virt": str(tmp_path / "real")})
+    assert fs.read_bytes(str(tmp_path / "open.fxh")) == b"in the editor"
+    assert fs.isfile(str(tmp_path / "new.fxh")) and fs.read_bytes(str(tmp_path / "new.fxh")) == b"unsaved"
+    assert fs.isfile("/Virt/v.fxh") and fs.read_bytes("/Virt/v.fxh") == b"on disk"
+    assert not fs.isfile("/Virtual/v.fxh")
+
+
+@pytest.mark.parametrize("encoding, col", [("utf-16", 4), ("utf-8", 7), ("utf-32", 3)])
+def test_positions_in_each_encoding(encoding, col):
+    lines = Lines("x\n\U0001F600é x = 1;\n", encoding)  # a non-BMP character, a two-byte one
+    assert lines.to_lsp(2, 4) == (1, col)  # before the `x` (column 4 in characters)
+    assert lines.from_lsp(1, col) == (2, 4)
+    assert lines.word_at(2, 4) == ("x", 4, 5)
+
+
+def test_every_intrinsic_has_a_signature_and_documentation():
+    from fxtool.ir.intrinsics import NAMES
+    from fxtool.lsp import intrinsic_docs
+    missing = [n for n in sorted(NAMES) if not intrinsic_docs.doc(n) or "..." in intrinsic_docs.signatures(n)[0]]
+    assert missing == []
+
+
+def test_missing_extra_is_exit_2_with_the_extra_to_install():
+    code = ("import sys; sys.modules['pygls'] = None; sys.modules['pygls.lsp'] = None; "
+            "sys.modules['pygls.lsp.server'] = None; from fxtool.cli import main; sys.exit(main(['lsp']))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert "pip install 'fxtool[lsp]'" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_lint_does_not_import_the_server_packages():
+    code = ("import sys; from fxtool.cli import main; main(['lint', sys.argv[1]]); "
+            "print(sorted(m for m in sys.modules if m.startswith(('pygls', 'lsprotocol', 'fxtool.lsp'))))")
+    r = subprocess.run([sys.executable, "-c", code, str(SAMPLES / "fog.fx")], capture_output=True, text=True,
+                       timeout=120)
+    assert r.stdout.strip().splitlines()[-1] == "[]"
