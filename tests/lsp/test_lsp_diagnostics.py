@@ -4,7 +4,7 @@ import os
 import pytest
 from lsprotocol import types as T
 
-from conftest import close_doc, diagnostics_after, lint_json, open_doc
+from conftest import close_doc, diagnostics_after, lint_json, open_doc, uri
 from helpers import CORPORA, SAMPLES
 
 pytestmark = [pytest.mark.asyncio(loop_scope="module"),
@@ -67,3 +67,22 @@ async def test_the_comparison_sees_findings():
     # the equality above is not vacuous: some samples and corpus files have findings, of rules with a link
     found = [expected(p) for p in SAMPLE_FILES[:12] + CORPUS_FILES[:6]]
     assert sum(map(len, found)) > 5
+
+
+async def test_related_places_hazard_call_and_include(client, tmp_path):
+    path = SAMPLES / "brdf" / "oren_nayar.fx"
+    diags = await diagnostics_after(client, lambda: open_doc(client, path), path)
+    close_doc(client, path)
+    (h002,) = [d for d in diags if d.code == "H002" and d.range.start.line == 135]
+    (rel,) = h002.related_information
+    assert rel.location.uri == uri(path) and rel.location.range.start.line == 155
+    assert rel.message == "'eon_albedo_exact' called here with the argument ranges that reach it"
+    # an error in an include: shown on the #include line, its place as related information
+    (tmp_path / "bad.fxh").write_text("float4 helper() { return undefined_thing; }\n")
+    effect = tmp_path / "main.fx"
+    effect.write_text('float4 a_color = 1;\n#include "bad.fxh"\nfloat4 ps_main() : COLOR0 { return a_color; }\n')
+    diags = await diagnostics_after(client, lambda: open_doc(client, effect), effect)
+    close_doc(client, effect)
+    inc = [d for d in diags if d.message.startswith(str(os.path.realpath(tmp_path / "bad.fxh")))]
+    assert inc and all(d.range.start.line == 1 for d in inc)
+    assert any(r.location.uri == uri(tmp_path / "bad.fxh") for d in inc for r in d.related_information or [])

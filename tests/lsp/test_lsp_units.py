@@ -131,3 +131,25 @@ def test_lint_does_not_import_the_server_packages():
     r = subprocess.run([sys.executable, "-c", code, str(SAMPLES / "fog.fx")], capture_output=True, text=True,
                        timeout=120)
     assert r.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_folding_of_preprocessor_regions_and_blocks():
+    from fxtool.lsp.index import folding_ranges
+    text = ("#if A\n"            # 1
+            "float x;\n"
+            "#elif B\n"          # 3
+            "float y;\n"
+            "#else\n"            # 5
+            "float z;\n"
+            "#endif\n"           # 7
+            "technique t\n"      # 8
+            "{\n"
+            "    pass p { CullMode = None;\n"  # 10
+            "             ZEnable = true; }\n"
+            "}\n"                # 12
+            "struct s { float a; };\n"
+            "float f() // {\n"   # 14: the brace in the comment is skipped
+            "{\n"
+            "    return 1;\n"
+            "}\n")               # 17
+    assert folding_ranges(Lines(text)) == [(1, 2), (3, 4), (5, 7), (8, 12), (10, 11), (14, 17)]

@@ -10,6 +10,7 @@ from ..ir.types import NumericType, StructType
 from . import intrinsic_docs
 from .hover import SEMANTICS, signature
 from .index import enclosing_function
+from .text import blank_comments
 
 TYPES = ("void bool int uint half float double float2 float3 float4 float2x2 float3x3 float4x4 float3x4 float4x3 "
          "half2 half3 half4 int2 int3 int4 bool2 bool3 bool4 texture texture2D texture3D textureCUBE sampler "
@@ -41,11 +42,6 @@ class Item:
     kind: str  # "field" | "function" | "variable" | "keyword" | "value" | "property" | "struct" | "snippet"
     detail: str = ""
     doc: str = ""
-
-
-def _strip_comments(text: str) -> str:
-    text = re.sub(r"/\*.*?\*/", lambda m: re.sub(r"[^\n]", " ", m.group()), text, flags=re.S)
-    return re.sub(r"//[^\n]*", lambda m: " " * len(m.group()), text)
 
 
 def block_context(before: str) -> list:
@@ -117,7 +113,7 @@ def completions(text: str, line: int, col: int, effect, file: str) -> list:
     """Items for the cursor at (line, col) of `text` (1-based; col is where the next character goes)."""
     lines = text.split("\n")
     cur = lines[line - 1][:col - 1] if line <= len(lines) else ""
-    before = _strip_comments("\n".join(lines[:line - 1] + [cur]))
+    before = blank_comments("\n".join(lines[:line - 1] + [cur]))
     prefix = before.rsplit("\n", 1)[-1]
     m = _MEMBER.search(prefix)
     if m and not re.search(r"\d\.\w*$", prefix[:m.end(1) + 1][-2:] + "."):
@@ -193,7 +189,7 @@ def state_value_items(state: str, effect) -> list:
 def call_at(text: str, line: int, col: int):
     """(function name, index of the argument at the cursor) of the innermost open call, or None."""
     lines = text.split("\n")
-    before = _strip_comments("\n".join(lines[:line - 1] + [lines[line - 1][:col - 1] if line <= len(lines) else ""]))
+    before = blank_comments("\n".join(lines[:line - 1] + [lines[line - 1][:col - 1] if line <= len(lines) else ""]))
     depth, commas = 0, 0
     for i in range(len(before) - 1, -1, -1):
         c = before[i]

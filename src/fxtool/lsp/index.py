@@ -5,7 +5,7 @@ import re
 from dataclasses import dataclass, field
 
 from ..ir import nodes as N
-from .text import Lines
+from .text import Lines, blank_comments
 
 _DEFINE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_][A-Za-z0-9_]*)(\([^)]*\))?[ \t]*(.*)$", re.M)
 _TECHNIQUE = re.compile(r"\b(technique(?:10|11)?)\b\s*([A-Za-z_][A-Za-z0-9_]*)?")
@@ -198,7 +198,7 @@ def enclosing_function(effect, file: str, line: int, col: int):
 def folding_ranges(lines: Lines) -> list:
     """(start line, end line) 1-based: technique and pass blocks, function and struct bodies, `#if` regions."""
     out = []
-    for m in re.finditer(r"\b(technique(?:10|11)?|pass|struct)\b|\)\s*(?::\s*\w+\s*)?\{", lines.text):
+    for m in re.finditer(r"\b(technique(?:10|11)?|pass|struct)\b|\)\s*(?::\s*\w+\s*)?\{", blank_comments(lines.text)):
         line, col = lines.position(m.start())
         end = lines.block_end(line, col, stop=";" if m.group(1) == "struct" else "")
         if end and end[0] > line:

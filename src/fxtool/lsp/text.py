@@ -6,6 +6,12 @@ import re
 _WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
+def blank_comments(text: str) -> str:
+    """`text` with its comments blanked out (newlines kept, so positions stay where they were)."""
+    text = re.sub(r"/\*.*?\*/", lambda m: re.sub(r"[^\n]", " ", m.group()), text, flags=re.S)
+    return re.sub(r"//[^\n]*", lambda m: " " * len(m.group()), text)
+
+
 def _units(ch: str, encoding: str) -> int:
     """Code units of one character in the negotiated position encoding (utf-8, utf-16 or utf-32)."""
     if encoding == "utf-32":
