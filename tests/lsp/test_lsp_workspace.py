@@ -48,9 +48,9 @@ def proj(tmp_path_factory):
              "cfg/inc/tint.fxh": "float4 tint = float4(1, 1, 1, 1);\n", "cfg/a.fx": A_FX,
              "st/shadertoolsconfig.json": json.dumps({
                  "hlsl.preprocessorDefinitions": {"ST_DEF": "1"},
-                 "hlsl.additionalIncludeDirectories": ["../shared"],
+                 "hlsl.additionalIncludeDirectories": ["../common"],
                  "hlsl.virtualDirectoryMappings": {"/Shaders": "virt"}}),
-             "st/sub/b.fx": B_FX, "shared/lib.fxh": "float4 lib_color = float4(1, 0, 0, 1);\n",
+             "st/sub/b.fx": B_FX, "common/lib.fxh": "float4 lib_color = float4(1, 0, 0, 1);\n",
              "st/virt/v.fxh": "float4 vcolor = float4(0, 1, 0, 1);\n",
              "hdr/main.fx": MAIN_FX, "hdr/uses.fxh": USES_FXH}
     for name, text in files.items():

@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import threading
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -164,6 +165,7 @@ class Workspace:
         self.settings: dict = {}  # the client's `fxtool` settings: include, defines, select, ignore, config
         self.analyses: dict = {}  # root path -> Analysis
         self._configs = ConfigCache()
+        self._lock = threading.RLock()
 
     def reset_configuration(self, settings: dict | None = None) -> None:
         """workspace/didChangeConfiguration: new settings, and configuration files read afresh."""
@@ -222,7 +224,12 @@ class Workspace:
         return cfg, opts, OverlayFS(self.docs, st.virtual)
 
     def analyse(self, root: str) -> Analysis:
-        """Lint `root` from its buffer (or the file) as `fxtool lint` lints it, the open buffers as includes."""
+        """Lint `root` from its buffer (or the file) as `fxtool lint` lints it, the open buffers as includes; one
+        run at a time, whichever thread asks (the front end's parser is shared)."""
+        with self._lock:
+            return self._analyse(root)
+
+    def _analyse(self, root: str) -> Analysis:
         text = self.docs.get(root)
         cfg, opts, fs = self.options(root)
         if text is None:
