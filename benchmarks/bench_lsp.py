@@ -2,9 +2,9 @@
 
 Measured: time from a `didChange` to the `publishDiagnostics` of that version (p50/p95), against the baseline of
 linting the same text in-process (engine.lint_text, the work a run does) measured in the same run; hover and
-completion p95; the server's resident memory after 100 and after 1,100 edits (edits sent ten at a time, each ten
-linted once). Targets (issue 24): p95 didChange -> diagnostics < 300 ms, hover and completion p95 < 50 ms, memory
-after 1,100 edits <= 1.1 x after 100.
+completion p95; the server's resident memory after 100 and after 1,100 edits (edits sent `--burst` at a time,
+each burst linted once). Targets (issue 24): p95 didChange -> diagnostics < 300 ms, hover and completion p95
+< 50 ms, memory after 1,100 edits <= 1.1 x after 100.
 
     python benchmarks/bench_lsp.py              # 20 edits timed, 200 hovers and completions
     python benchmarks/bench_lsp.py --edits 50 --lines 2000
@@ -89,6 +89,7 @@ def main() -> int:
     ap.add_argument("--lines", type=int, default=2000)
     ap.add_argument("--edits", type=int, default=20, help="edits timed one at a time")
     ap.add_argument("--requests", type=int, default=200, help="hovers and completions each")
+    ap.add_argument("--burst", type=int, default=10, help="memory phase: edits sent together, then one run waited for")
     ap.add_argument("--skip-memory", action="store_true")
     args = ap.parse_args()
 
@@ -153,31 +154,32 @@ def main() -> int:
                                               "position": {"line": ln, "character": col}})
         complete_t.append(time.perf_counter() - a)
 
-    rss = {}
-    if not args.skip_memory:
-        done = args.edits
-        for target in (100, 1100):
-            while done < target:
-                for _ in range(10):
-                    v = change(done % 10)
-                    done += 1
-                c.wait(published(v))
-            rss[target] = c.rss_kib()
-
-    c.request("shutdown", None)
-    c.send("exit", None, request=False)
-    c.proc.wait(30)
-
     base = statistics.median(baseline)
     p50, p95 = statistics.median(latencies), pct(latencies, 0.95)
     print(f"effect: {args.lines} lines; in-process lint of it (baseline, median of 5): {base * 1e3:.0f} ms")
     print(f"didChange -> publishDiagnostics over {len(latencies)} edits: p50 {p50 * 1e3:.0f} ms, "
           f"p95 {p95 * 1e3:.0f} ms (target < 300 ms); p50 / baseline = {p50 / base:.2f}")
     print(f"hover p95 {pct(hover_t, 0.95) * 1e3:.1f} ms, completion p95 {pct(complete_t, 0.95) * 1e3:.1f} ms "
-          f"over {args.requests} each (target < 50 ms)")
+          f"over {args.requests} each (target < 50 ms)", flush=True)
+
+    rss = {}
+    if not args.skip_memory:
+        done = args.edits
+        for target in (100, 1100):
+            while done < target:
+                for _ in range(args.burst):
+                    v = change(done % 10)
+                    done += 1
+                c.wait(published(v))
+            rss[target] = c.rss_kib()
+            print(f"resident memory after {target} edits: {rss[target] / 1024:.1f} MiB", flush=True)
+
+    c.request("shutdown", None)
+    c.send("exit", None, request=False)
+    c.proc.wait(30)
+
     if rss:
-        print(f"resident memory: {rss[100] / 1024:.0f} MiB after 100 edits, {rss[1100] / 1024:.0f} MiB after 1,100: "
-              f"ratio {rss[1100] / rss[100]:.3f} (target <= 1.1)")
+        print(f"resident memory ratio, 1,100 edits / 100: {rss[1100] / rss[100]:.3f} (target <= 1.1)")
     return 0
 
 
