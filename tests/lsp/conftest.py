@@ -24,17 +24,6 @@ def uri(path) -> str:
     return Path(os.path.realpath(path)).as_uri()
 
 
-def start_config(root: Path):
-    """A fixture body: initialise with VS Code's capabilities and `root` as the workspace folder."""
-    async def body(lsp_client: LanguageClient):
-        await lsp_client.initialize_session(T.InitializeParams(
-            capabilities=client_capabilities(VSCODE),
-            workspace_folders=[T.WorkspaceFolder(uri(root), root.name)]))
-        yield
-        await lsp_client.shutdown_session()
-    return body
-
-
 @pytest_lsp.fixture(config=ClientServerConfig(server_command=SERVER, server_env={**os.environ}), scope="module")
 async def client(lsp_client: LanguageClient):
     await lsp_client.initialize_session(T.InitializeParams(

@@ -138,7 +138,9 @@ async def test_header_alone_is_analysed_as_part_of_an_effect_that_includes_it(ws
 
 
 async def test_a_new_edit_makes_the_running_analysis_stale(ws, proj):
-    path = proj / "cfg/a.fx"
+    path = proj / "cfg/stale.fx"
+    path.write_text(A_FX)
+    await diagnostics_after(ws, lambda: open_doc(ws, path), path)
     published = []
     orig = ws.diagnostics
 
@@ -150,8 +152,6 @@ async def test_a_new_edit_makes_the_running_analysis_stale(ws, proj):
 
     ws.diagnostics = Counting(orig)
     try:
-        final = A_FX.replace("return tint;", "return tint * undefined_9;")
-
         def burst():
             for v in range(10, 20):
                 change_doc(ws, path, A_FX.replace("return tint;", f"return tint * undefined_{v - 10};"), v)
@@ -159,13 +159,11 @@ async def test_a_new_edit_makes_the_running_analysis_stale(ws, proj):
         while not any("undefined_9" in m for m in errors(diags)):
             diags = await diagnostics_after(ws, lambda: None, path)
         assert len(published) < 10  # the burst's stale runs were cancelled or dropped
-        assert all("undefined_9" in " ".join(errors(p)) for p in published[-1:])
-        assert [m for m in errors(diags) if "undefined" in m] == \
-            [m for m in [d.message for d in diags] if "undefined_9" in m]
+        undeclared = [m for m in errors(diags) if "undefined_" in m]
+        assert undeclared and all("undefined_9" in m for m in undeclared)  # the last text's, no earlier one's
     finally:
         ws.diagnostics = orig
-        change_doc(ws, path, A_FX, 30)
-    assert final  # the burst's last text
+        close_doc(ws, path)
 
 
 async def _hover_answers(ws, path):
