@@ -50,13 +50,15 @@ def block_context(before: str) -> list:
     stack, start = [], 0
     for m in re.finditer(r"[{}]", before):
         if m.group() == "{":
-            head = before[start:m.start()]
-            h = _BLOCK_HEAD.search(head)
-            stack.append((h.group(1) or "function") if h else "other")
+            stack.append((start, m.start()))  # its head, read only if it is still open at the end
         elif stack:
             stack.pop()
         start = m.end()
-    return stack
+    out = []
+    for a, b in stack:
+        h = _BLOCK_HEAD.search(before, a, b)
+        out.append((h.group(1) or "function") if h else "other")
+    return out
 
 
 def scope_variables(effect, file: str, line: int, col: int) -> list:
@@ -135,20 +137,38 @@ def completions(text: str, line: int, col: int, effect, file: str) -> list:
         return [Item(a, "property", "annotation") for a in ANNOTATIONS]
     if _SEMANTIC.search(statement) and "?" not in statement:
         return semantic_items()
+    items = []
+    if effect is not None:
+        fn = enclosing_function(effect, file, line, col)
+        local = [v for v in fn.locals if not v.synthetic and (v.span.line, v.span.col) < (line, col)] + \
+            list(fn.params) if fn is not None else []
+        items += [Item(v.name, "variable", str(v.type)) for v in local]
+    items += _effect_items(effect)
+    items += [Item(k, "keyword") for k in (BODY_KEYWORDS if inner == "function" else TOP_KEYWORDS)]
+    return items
+
+
+_ITEMS: dict = {}  # id(effect) -> (effect, its items): the last few models' names, made once per analysis
+
+
+def _effect_items(effect) -> list:
+    """Intrinsics, types, and the effect's globals, functions (with their signatures) and structs."""
+    hit = _ITEMS.get(id(effect))
+    if hit is not None and hit[0] is effect:
+        return hit[1]
     items = [Item(n, "function", "intrinsic", intrinsic_docs.doc(n)) for n in sorted(INTRINSICS)]
     items += [Item(t, "keyword", "type") for t in TYPES]
     if effect is not None:
+        items += [Item(g.name, "variable", str(g.type)) for g in effect.globals if not g.synthetic]
         seen = set()
-        for v in scope_variables(effect, file, line, col):
-            if v.name not in seen:
-                seen.add(v.name)
-                items.append(Item(v.name, "variable", str(v.type)))
         for fn in effect.functions:
             if fn.name not in seen:
                 seen.add(fn.name)
                 items.append(Item(fn.name, "function", signature(fn)))
         items += [Item(s.name, "struct", "struct") for s in effect.structs]
-    items += [Item(k, "keyword") for k in (BODY_KEYWORDS if inner == "function" else TOP_KEYWORDS)]
+    if len(_ITEMS) >= 4:
+        _ITEMS.pop(next(iter(_ITEMS)))
+    _ITEMS[id(effect)] = (effect, items)
     return items
 
 
