@@ -1,7 +1,7 @@
 """Language-server latency and memory: `fxtool lsp` driven over stdio on a generated 2,000-line effect.
 
 Measured: time from a `didChange` to the `publishDiagnostics` of that version (p50/p95), against the baseline of
-linting the same text in-process (engine.lint_text, the work a run does) measured in the same run; hover and
+linting the same text in-process (engine.lint_text, the work a run does), one after each edit; hover and
 completion p95; the server's resident memory after 100 and after 1,100 edits (edits sent `--burst` at a time,
 each burst linted once). Targets (issue 24): p95 didChange -> diagnostics < 300 ms, hover and completion p95
 < 50 ms, memory after 1,100 edits <= 1.1 x after 100.
@@ -106,8 +106,10 @@ def main() -> int:
     from fxtool.lint import engine
     from fxtool.lint.config import Config
     baseline = []
-    for k in range(5):
-        t = text.replace("16.0", f"1{k}.0", 1)
+
+    def lint_in_process(k: int) -> None:
+        """The baseline: the same text linted in this process, taken in turn with the server's runs (same load)."""
+        t = text.replace("16.0", f"1{k % 10}.0", 1)
         a = time.perf_counter()
         engine.lint_text(t, path, Config(), engine.Options())
         baseline.append(time.perf_counter() - a)
@@ -140,6 +142,7 @@ def main() -> int:
         v = change(k % 10)
         c.wait(published(v))
         latencies.append(time.perf_counter() - a)
+        lint_in_process(k)
 
     hover_t, complete_t = [], []
     body_lines = [i for i, s in enumerate(lines) if "normalize(" in s]
@@ -156,7 +159,8 @@ def main() -> int:
 
     base = statistics.median(baseline)
     p50, p95 = statistics.median(latencies), pct(latencies, 0.95)
-    print(f"effect: {args.lines} lines; in-process lint of it (baseline, median of 5): {base * 1e3:.0f} ms")
+    print(f"effect: {args.lines} lines; in-process lint of it (baseline, median of {len(baseline)}, taken in turn "
+          f"with the edits): {base * 1e3:.0f} ms")
     print(f"didChange -> publishDiagnostics over {len(latencies)} edits: p50 {p50 * 1e3:.0f} ms, "
           f"p95 {p95 * 1e3:.0f} ms (target < 300 ms); p50 / baseline = {p50 / base:.2f}")
     print(f"hover p95 {pct(hover_t, 0.95) * 1e3:.1f} ms, completion p95 {pct(complete_t, 0.95) * 1e3:.1f} ms "

@@ -17,3 +17,9 @@ def run(args) -> int:
         require_extra("lsp", "fxtool lsp (lsprotocol)")
     from ..lsp.server import main
     return main()
+
+
+def start_up() -> None:
+    """The front end and the lint rules imported, the parser built, during start-up (cli._start_up)."""
+    from .lint import start_up as lint_start_up
+    lint_start_up()
