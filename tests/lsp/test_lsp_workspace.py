@@ -116,6 +116,20 @@ async def test_did_change_configuration_defines(ws, proj):
     assert errors(diags) == []
 
 
+async def test_did_change_configuration_without_settings_pulls_them(ws, proj):
+    path = proj / "cfg/a.fx"
+    ws.set_configuration({"defines": {"USE_Y": "1"}}, section="fxtool")
+    try:
+        diags = await diagnostics_after(ws, lambda: ws.workspace_did_change_configuration(
+            T.DidChangeConfigurationParams(settings=None)), path)
+        assert any("USE_Y is defined" in m for m in errors(diags))
+    finally:
+        ws.set_configuration({}, section="fxtool")
+    diags = await diagnostics_after(ws, lambda: ws.workspace_did_change_configuration(
+        T.DidChangeConfigurationParams(settings=None)), path)
+    assert errors(diags) == []
+
+
 async def test_unsaved_header_buffer_relints_the_effect_that_includes_it(ws, proj):
     path, header = proj / "cfg/a.fx", proj / "cfg/inc/tint.fxh"
     diags = await diagnostics_after(ws, lambda: open_doc(ws, header, "float4 tint_renamed = 1;\n"), path)

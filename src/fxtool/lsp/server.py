@@ -128,8 +128,26 @@ def initialize(ls: FxServer, params: T.InitializeParams):
 
 
 @server.feature(T.WORKSPACE_DID_CHANGE_CONFIGURATION)
-def did_change_configuration(ls: FxServer, params: T.DidChangeConfigurationParams):
-    ls.ws.reset_configuration(_settings(params.settings) if params.settings is not None else None)
+async def did_change_configuration(ls: FxServer, params: T.DidChangeConfigurationParams):
+    settings = _settings(params.settings) if params.settings else None
+    if settings is None and _pulls_configuration(ls):  # the pull model: ask for the `fxtool` section
+        try:
+            (value,) = await ls.workspace_configuration_async(T.ConfigurationParams([T.ConfigurationItem(
+                section="fxtool")]))
+            settings = value if isinstance(value, dict) else {}
+        except Exception:  # a client that cannot answer keeps the settings it gave before
+            settings = None
+    reconfigure(ls, settings)
+
+
+def _pulls_configuration(ls: FxServer) -> bool:
+    ws = ls.client_capabilities.workspace
+    return bool(ws and ws.configuration)
+
+
+def reconfigure(ls: FxServer, settings) -> None:
+    """New settings (None: the same), configuration files read afresh, every open document linted again."""
+    ls.ws.reset_configuration(settings)
     ls.ws.analyses.clear()
     for path in list(ls.ws.docs):
         ls.schedule(path, 0)
@@ -153,7 +171,7 @@ def did_change(ls: FxServer, params: T.DidChangeTextDocumentParams):
 def did_save(ls: FxServer, params: T.DidSaveTextDocumentParams):
     path = path_of(params.text_document.uri)
     if os.path.basename(path) in ("fxtool.toml", "pyproject.toml", "shadertoolsconfig.json"):
-        did_change_configuration(ls, T.DidChangeConfigurationParams(settings=None))
+        reconfigure(ls, None)
 
 
 @server.feature(T.TEXT_DOCUMENT_DID_CLOSE)
