@@ -166,12 +166,14 @@ class Workspace:
         self.analyses: dict = {}  # root path -> Analysis
         self._configs = ConfigCache()
         self._lock = threading.RLock()
+        self._scanned: dict = {}  # header -> the workspace effect found to include it (or itself)
 
     def reset_configuration(self, settings: dict | None = None) -> None:
         """workspace/didChangeConfiguration: new settings, and configuration files read afresh."""
         if settings is not None:
             self.settings = settings
         self._configs = ConfigCache(self.settings.get("config") or None)
+        self._scanned.clear()
 
     # ------------------------------------------------------------------ what a document is analysed as
     def root_of(self, path: str) -> str:
@@ -182,6 +184,14 @@ class Workspace:
         for other, a in list(self.analyses.items()):
             if other != path and other in self.docs and path in a.files:
                 return other
+        if path in self._scanned:
+            return self._scanned[path]
+        self._scanned[path] = found = self._scan_for_includer(path)
+        return found
+
+    def _scan_for_includer(self, path: str) -> str:
+        """An effect in the workspace folders whose analysis reads `path`, else `path` (once per header: the
+        walk is remembered until the configuration changes)."""
         name = os.path.basename(path).lower()
         for folder in self.roots:
             for dirpath, dirnames, filenames in os.walk(folder):
