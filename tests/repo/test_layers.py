@@ -18,7 +18,11 @@ FORBIDDEN = {
     "run": {"front", "cli"},
     "testing": {"cli"},
     "preview": {"front", "cli", "bench", "scene"},
+    "lsp": {"cli"},  # the language server is the top layer with the CLI (which starts it)
 }
+for _package in FORBIDDEN:  # and no layer below imports it
+    if _package != "lsp":
+        FORBIDDEN[_package].add("lsp")
 ALLOWED: set = set()  # (file, module) exceptions to FORBIDDEN: none
 
 

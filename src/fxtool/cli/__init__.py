@@ -21,6 +21,7 @@ COMMANDS = {
     "stress": ("fxtool.cli.stress", "drive an entry point with adversarial inputs"),
     "scene": ("fxtool.cli.scene", "build only what a scene manifest uses: specialised, in parallel, cached"),
     "preview": ("fxtool.cli.preview", "write (or --serve) a WebGL page that draws an effect, with its widgets"),
+    "lsp": ("fxtool.cli.lsp", "run the language server (stdio) for editors: diagnostics, hover, navigation, fixes"),
 }
 
 

@@ -105,13 +105,16 @@ def read_text(path: str, encoding: str = "auto") -> str:
     return read_source(path, encoding)
 
 
-def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
+def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | None = None) -> FileResult:
     """Lint source text that belongs to `path`. Errors in it are findings (ruff's way): the front end lowers
     past them (`recover=True`) and every rule runs on what could be lowered; only an internal error marks
-    the result failed."""
+    the result failed. `fs`: where includes are read from (front.includefs; the language server's open buffers);
+    `loaded`: a list the model is appended to (the language server keeps it)."""
     codes = enabled_codes(cfg, opts, path)
     try:
-        effect = _load(text, path, opts, encoding_for(cfg, opts))
+        effect = _load(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts), fs)
+        if loaded is not None:
+            loaded.append(effect)
     except FxError as e:  # the preprocessor failed, or no declaration parsed: nothing to run the rules on
         return FileResult(path, list(e.diagnostics), text=text)
     except RecursionError:
@@ -127,9 +130,17 @@ def lint_text(text: str, path: str, cfg, opts: Options) -> FileResult:
     return FileResult(path, diags, failed=failed, text=text, sources=sorted(effect.files or {}))
 
 
-def _load(text: str, path: str, opts: Options, encoding: str = "auto"):
+def _load(text: str, path: str, opts: Options, encoding: str = "auto", fs=None):
     from .. import loads
-    return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding)
+    return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding, fs=fs)
+
+
+def _with_sources(cfg, opts: Options) -> Options:
+    """`opts` with the configuration's `include` / `defines` before the command line's (config.with_sources)."""
+    from dataclasses import replace
+    from .config import with_sources
+    defines, include_dirs = with_sources(cfg, opts.defines, opts.include_dirs)
+    return replace(opts, defines=defines, include_dirs=include_dirs)
 
 
 def suppress(diags: list, text: str, path: str, codes: set) -> list:
