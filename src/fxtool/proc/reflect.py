@@ -194,6 +194,105 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
     return out
 
 
+# --------------------------------------------------------------------------- D3D9 constant registers (SM 1-3)
+def _packing(g: N.Variable, pack_matrix: str) -> str:
+    return next((p for p in ("row_major", "column_major") if p in g.storage), pack_matrix)
+
+
+def register_count(t, packing: str = "column_major") -> int:
+    """Float constant registers a value of type `t` takes as fxc lays it out for SM 1-3: a scalar or vector one,
+    a matrix one per column (column_major) or per row (row_major), an array its size times its element's, a
+    struct its fields' sum (each field starts a register); 0 for objects."""
+    from ..ir.types import ArrayType, NumericType, StructType
+    if isinstance(t, NumericType):
+        if t.is_matrix:
+            return t.rows if packing == "row_major" else t.cols
+        return 1
+    if isinstance(t, ArrayType):
+        return (t.size or 0) * register_count(t.elem, packing)
+    if isinstance(t, StructType):
+        return sum(register_count(f.type, packing) for f in t.fields)
+    return 0
+
+
+def _used_registers(g: N.Variable, uses: list, packing: str) -> int:
+    """Registers of `g` up to the last one its uses touch (fxc drops the unread tail of an array read only at
+    constant indices), else all of them."""
+    from ..ir.types import ArrayType
+    full = register_count(g.type, packing)
+    if not isinstance(g.type, ArrayType) or not uses:
+        return full
+    last = -1
+    for use in uses:
+        index = const_value(use.index) if use is not None else None
+        if not isinstance(index, int) or isinstance(index, bool):
+            return full
+        last = max(last, index)
+    return min(full, (last + 1) * register_count(g.type.elem, packing))
+
+
+def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: str | None = None) -> dict:
+    """name -> (first register, count): the float constant registers (cN) fxc gives `entry`'s uniforms for SM
+    1-3. Only used uniforms get registers, up to the last register touched; explicit `register(cN)` first, then
+    the rest by decreasing size, ties in declaration order, each at the first gap it fits; the entry's
+    `uniform` parameters after the globals, in order. int, uint and bool uniforms take float registers too."""
+    from .reach import reach
+    pack_matrix = pack_matrix or effect.pack_matrix or "column_major"
+    reached = reach(effect, [entry])
+    uses: dict = {}  # id(variable) -> its reads: the Index node of `v[i]`, None for the whole variable
+    for fn in reached.functions:
+        nodes = list(N.walk(fn.body)) if fn.body is not None else []
+        indexed = {id(n.base): n for n in nodes if isinstance(n, N.Index) and isinstance(n.base, N.VarRef)}
+        for n in nodes:
+            if isinstance(n, N.VarRef):
+                uses.setdefault(id(n.var), []).append(indexed.get(id(n)))
+    taken: list = []
+    out: dict = {}
+
+    def place(name, first, count):
+        out[name] = (first, count)
+        taken.append((first, first + count))
+
+    def first_fit(count):
+        at = 0
+        for lo, hi in sorted(taken):
+            if at + count <= lo:
+                break
+            at = max(at, hi)
+        return at
+
+    numeric = [g for g in reached.globals if g.is_uniform and register_count(g.type) > 0]
+    sizes = {g.name: _used_registers(g, uses.get(id(g), []), _packing(g, pack_matrix)) for g in numeric}
+    rest = []
+    for g in numeric:
+        n = g.register_number("c")
+        if n is not None:
+            place(g.name, n, sizes[g.name])
+        else:
+            rest.append(g)
+    for g in sorted(rest, key=lambda g: -sizes[g.name]):  # sorted() is stable: ties keep declaration order
+        place(g.name, first_fit(sizes[g.name]), sizes[g.name])
+    for p in entry.params:
+        count = register_count(p.type, _packing(p, pack_matrix))
+        if p.is_uniform and count:
+            n = p.register_number("c")
+            place(p.name, n if n is not None else first_fit(count), count)
+    return out
+
+
+def d3d9_sampler_registers(effect: N.Effect, entry: N.Function) -> dict:
+    """name -> sampler register (sN) of `entry`'s samplers for SM 1-3: explicit `register(sN)` first, the rest
+    at the lowest free register in declaration order."""
+    from .reach import reach
+    used = [g for g in reach(effect, [entry]).samplers]
+    out = {g.name: g.register_number("s") for g in used if g.register_number("s") is not None}
+    free = (n for n in range(1 << 16) if n not in out.values())
+    for g in used:
+        if g.name not in out:
+            out[g.name] = next(free)
+    return out
+
+
 def format_text(d: dict) -> str:
     out = [f"effect {d['file']}"]
 

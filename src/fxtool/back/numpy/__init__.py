@@ -58,10 +58,11 @@ def _key(v):
 
 
 def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None,
-                  missing="error", **kw):
+                  missing="error", sampler_states=None, **kw):
     """Compile (once, then cached per effect, entry, args, dtype and options) an entry point to a CompiledShader.
     missing="error": calling it without one of its inputs is a ValueError naming the input; missing="d3d9": a
-    missing input reads D3D9's default (0, 0, 0, 1), as a pixel shader input no vertex shader output feeds."""
+    missing input reads D3D9's default (0, 0, 0, 1), as a pixel shader input no vertex shader output feeds.
+    sampler_states: sampler name -> {state: value} in place of the effect's states (SetSamplerState)."""
     if kw:
         raise TypeError(f"unexpected options: {', '.join(sorted(kw))}")
     if missing not in ("error", "d3d9"):
@@ -70,11 +71,11 @@ def compile_entry(effect, entry, args=(), dtype="float32", nan_checks=False, sta
     stage = stage or infer_stage(effect, fn)
     cache = _cache_for(effect)
     key = (id(fn), tuple(_key(a) for a in args), dtype, bool(nan_checks), stage, id(binding) if binding else None,
-           missing)
+           missing, repr(sorted((sampler_states or {}).items())))
     hit = cache.get(key)
     if hit is not None:
         return hit
-    source = generate_source(effect, fn, args, dtype, nan_checks, stage, binding)
+    source = generate_source(effect, fn, args, dtype, nan_checks, stage, binding, sampler_states)
     namespace = {"__name__": f"fxtool_generated_{fn.name}"}
     # Only our own generated text is compiled; no input text is ever evaluated.
     exec(compile(source, f"<fxtool numpy {effect.filename}:{fn.name}>", "exec"), namespace)

@@ -143,6 +143,7 @@ class ModuleDecls:
         for s in g.states:
             if isinstance(s.value, (str, int, float, bool, tuple)) and s.key != "texture":
                 states[s.name] = s.value
+        states = self.sampler_states.get(g.name, states)
         ss = self.const(f"_rt.sampler_state({states!r})")
         dim = sampler_dim(g, self.reach.functions)  # a generic sampler: its lookups' dimension
         return f"(_rt.texture(_T, {(g.name, tex_name)!r}, {dim!r}), {ss}, {dim!r})"

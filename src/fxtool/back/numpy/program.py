@@ -42,6 +42,7 @@ class NumpyGenerator(ModuleDecls):
     """Builds the Python module of one entry point: names, uniforms and globals, every function, the entry call."""
 
     def __init__(self, effect, entry_fn, stage, args, dtype, nan_checks, binding_args=None):
+        self.sampler_states: dict = {}  # sampler name -> states in place of the effect's (generate_source)
         self.effect = effect
         self.entry = entry_fn
         self.stage = stage
@@ -269,11 +270,14 @@ def infer_stage(effect, fn) -> str:
     return "vertex"
 
 
-def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None) -> str:
-    """The generated Python module text for an entry point."""
+def generate_source(effect, entry, args=(), dtype="float32", nan_checks=False, stage=None, binding=None,
+                    sampler_states=None) -> str:
+    """The generated Python module text for an entry point; `sampler_states` (sampler name -> {state: value})
+    replaces the states the effect gives those samplers (an application's SetSamplerState)."""
     fn = find_entry(effect, entry, E_ENTRY)
     if dtype not in ("float32", "float64"):
         raise ValueError(f"dtype must be 'float32' or 'float64', not {dtype!r}")
     stage = stage or infer_stage(effect, fn)
-    return NumpyGenerator(effect, fn, stage, args, dtype, nan_checks,
-                          binding.args if binding is not None else None).generate()
+    gen = NumpyGenerator(effect, fn, stage, args, dtype, nan_checks, binding.args if binding is not None else None)
+    gen.sampler_states = dict(sampler_states or {})
+    return gen.generate()
