@@ -1,4 +1,4 @@
-"""Runs vkd3d's HLSL conformance suite as vkd3d's D3D9 runner does, through fxtool's NumPy backend (and a GLSL sample in Mesa).
+"""vkd3d's HLSL conformance suite run as vkd3d's D3D9 runner runs it, through the NumPy backend (a sample in Mesa).
 
 `python tests/conformance/runner.py [-v] [FILE...]` prints
 `conformance: P/T probes pass in F files; R/N invalid shaders rejected` (the outcomes per probe and per invalid
@@ -127,7 +127,8 @@ def sampler_states(block, effect, fn) -> dict:
 
 
 def probed_pixels(probes) -> tuple:
-    """x, y (int arrays) of whole 2x2 quads covering every probed pixel (derivatives need the quad)."""
+    """x, y (int arrays) of whole 2x2 quads covering every probed pixel (derivatives need the quad); the
+    probes of a whole file, as the render target keeps what one block draws for the next."""
     pixels = set()
     for p in probes:
         left, top, right, bottom = p.rect
@@ -140,12 +141,13 @@ def probed_pixels(probes) -> tuple:
     return xs, ys
 
 
-def run_numpy(block, effect, fn, draw: int) -> dict:
-    """(x, y) -> RGBA32F colour that draw `draw` of the block leaves at every pixel its probes read."""
+def run_numpy(block, effect, fn, draw: int, before: np.ndarray) -> np.ndarray:
+    """The (n, 4) RGBA32F colours draw `draw` of the block leaves at its probed pixels (probed_pixels), over
+    `before`, what the earlier draws left (a discarded pixel keeps it)."""
     from fxtool.back.numpy import compile_entry
     shader = compile_entry(effect, fn, stage="pixel", missing="d3d9",
                            sampler_states=sampler_states(block, effect, fn))
-    xs, ys = probed_pixels([p for p in block.probes if p.draw == draw])
+    xs, ys = block.pixels
     n = len(xs)
     pos = np.stack([xs + 0.5, ys + 0.5, np.zeros(n), np.ones(n)], -1)
     inputs = {"VPOS0": pos, "POSITION0": pos}
@@ -157,8 +159,18 @@ def run_numpy(block, effect, fn, draw: int) -> dict:
     elif color.shape[1] < 4:
         color = np.concatenate([color, np.zeros((n, 4 - color.shape[1]), np.float32)], 1)
     keep = ~np.asarray(out["discarded"]).reshape(n) if "discarded" in out else np.ones(n, bool)
-    color = np.where(keep[:, None], color, 0.0).astype(np.float32)
-    return {(int(x), int(y)): color[i] for i, (x, y) in enumerate(zip(xs, ys))}
+    return np.where(keep[:, None], color, before).astype(np.float32)
+
+
+def draw_all(block, effect, fn, target: np.ndarray) -> list:
+    """{(x, y): colour} at the file's probed pixels after each draw of the block, in order, over `target` (what
+    the file's earlier blocks left: vkd3d keeps one render target), which is updated."""
+    xs, ys = block.pixels
+    out = []
+    for d in range(len(block.draws)):
+        target[:] = run_numpy(block, effect, fn, d, target)
+        out.append({(int(x), int(y)): target[i].copy() for i, (x, y) in enumerate(zip(xs, ys))})
+    return out
 
 
 def _ordered(f: np.float32) -> int:
@@ -198,14 +210,17 @@ def results(files=None, glsl=False):
                 out[key] = ("rejected", e.diagnostics[0].code)
             except Exception as e:  # a crash is no diagnostic: it does not count as a rejection
                 out[key] = ("crashed", f"{type(e).__name__}: {e}")
+        pixels = probed_pixels([p for b in blocks if b.eligible for p in b.probes])
+        target = np.zeros((len(pixels[0]), 4), np.float32)
         for block in blocks:
             if not block.eligible:
                 continue
+            block.pixels = pixels
             eligible_files.add(block.file)
             keys = [f"{block.file}:{p.line}" for p in block.probes]
             try:
                 effect, fn = compile_shader(block.shader)
-                images = {d: run_numpy(block, effect, fn, d) for d in {p.draw for p in block.probes if p.draw >= 0}}
+                images = draw_all(block, effect, fn, target)
             except FxError as e:
                 d = e.diagnostics[0]
                 for k in keys:
@@ -216,7 +231,7 @@ def results(files=None, glsl=False):
                     out[k] = ("error", f"{type(e).__name__}: {e}")
                 continue
             for p, k in zip(block.probes, keys):
-                image = images.get(p.draw, {})
+                image = images[p.draw] if p.draw >= 0 else dict(zip(zip(*map(list, pixels)), target))
                 out[k] = ("pass", "") if probe_passes(p, image) else ("fail", _describe(p, image))
     return out, eligible_files
 

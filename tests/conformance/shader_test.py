@@ -1,4 +1,4 @@
-"""vkd3d `.shader_test` files read the way vkd3d's D3D9 runner reads them: the blocks it executes and the shaders it expects to fail."""
+"""vkd3d `.shader_test` files as vkd3d's D3D9 runner reads them: the blocks it executes, the shaders meant to fail."""
 from __future__ import annotations
 
 import re
@@ -109,6 +109,7 @@ class Block:
     probes: list
     eligible: bool = True
     why_not: str = ""
+    pixels: tuple = ((), ())  # x, y of the pixels the runner computes (set by it)
 
     @property
     def name(self) -> str:

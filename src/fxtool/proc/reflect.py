@@ -186,6 +186,7 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
                                            for f in s.fields]} for s in effect.structs]
     from .entries import stage_entries
     entries = [{"name": f.name, "stage": stage} for f, stage in stage_entries(effect)] if not techniques else []
+    _add_d3d9_registers(effect, uniforms, samplers)
     out = {"file": effect.filename, "pack_matrix": effect.pack_matrix, "techniques": techniques, "entries": entries,
            "uniforms": uniforms, "statics": statics, "textures": textures, "samplers": samplers,
            "structs": structs, "functions": functions}
@@ -215,43 +216,61 @@ def register_count(t, packing: str = "column_major") -> int:
     return 0
 
 
-def _used_registers(g: N.Variable, uses: list, packing: str) -> int:
-    """Registers of `g` up to the last one its uses touch (fxc drops the unread tail of an array read only at
-    constant indices), else all of them."""
-    from ..ir.types import ArrayType
-    full = register_count(g.type, packing)
-    if not isinstance(g.type, ArrayType) or not uses:
-        return full
-    last = -1
-    for use in uses:
-        index = const_value(use.index) if use is not None else None
-        if not isinstance(index, int) or isinstance(index, bool):
+def _last_register(t, node, parents: dict, packing: str) -> int:
+    """The last register of a value of type `t` that the expression `node` (reading it) touches, counted from
+    the value's first register: an array element at a constant index reaches only its own registers, a matrix
+    row or element at constant indices only its column's (column_major) or row's (row_major) register."""
+    from ..ir.types import ArrayType, NumericType
+    full = register_count(t, packing) - 1
+    parent = parents.get(id(node))
+    if isinstance(t, ArrayType) and isinstance(parent, N.Index) and parent.base is node:
+        i = const_value(parent.index)
+        if not isinstance(i, int) or isinstance(i, bool) or not 0 <= i < (t.size or 0):
             return full
-        last = max(last, index)
-    return min(full, (last + 1) * register_count(g.type.elem, packing))
+        step = register_count(t.elem, packing)
+        return i * step + _last_register(t.elem, parent, parents, packing)
+    if not (isinstance(t, NumericType) and t.is_matrix):
+        return full
+    if isinstance(parent, N.MatrixSwizzle):
+        return max(r if packing == "row_major" else c for r, c in parent.elements)
+    if isinstance(parent, N.Index) and parent.base is node:
+        row = const_value(parent.index)
+        if not isinstance(row, int) or isinstance(row, bool):
+            return full
+        if packing == "row_major":
+            return row
+        swizzle = parents.get(id(parent))
+        if isinstance(swizzle, N.Swizzle):
+            return max(swizzle.indices)
+        index = swizzle.index if isinstance(swizzle, N.Index) and swizzle.base is parent else None
+        column = const_value(index) if index is not None else None
+        return column if isinstance(column, int) and not isinstance(column, bool) else full
+    return full
 
 
 def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: str | None = None) -> dict:
     """name -> (first register, count): the float constant registers (cN) fxc gives `entry`'s uniforms for SM
-    1-3. Only used uniforms get registers, up to the last register touched; explicit `register(cN)` first, then
+    1-3. Only used uniforms get registers, up to the last register touched; explicit `register(cN)` first
+    (reserving the whole variable), then
     the rest by decreasing size, ties in declaration order, each at the first gap it fits; the entry's
     `uniform` parameters after the globals, in order. int, uint and bool uniforms take float registers too."""
     from .reach import reach
     pack_matrix = pack_matrix or effect.pack_matrix or "column_major"
     reached = reach(effect, [entry])
-    uses: dict = {}  # id(variable) -> its reads: the Index node of `v[i]`, None for the whole variable
+    last: dict = {}  # id(variable) -> the last register (from its first) that some read touches
     for fn in reached.functions:
         nodes = list(N.walk(fn.body)) if fn.body is not None else []
-        indexed = {id(n.base): n for n in nodes if isinstance(n, N.Index) and isinstance(n.base, N.VarRef)}
+        parents = {id(c): n for n in nodes for c in N.children(n)}
         for n in nodes:
-            if isinstance(n, N.VarRef):
-                uses.setdefault(id(n.var), []).append(indexed.get(id(n)))
+            if isinstance(n, N.VarRef) and n.var.kind == "global":
+                reg = _last_register(n.var.type, n, parents, _packing(n.var, pack_matrix))
+                last[id(n.var)] = max(last.get(id(n.var), -1), reg)
     taken: list = []
     out: dict = {}
 
-    def place(name, first, count):
+    def place(name, first, count, reserved=None):
         out[name] = (first, count)
-        taken.append((first, first + count))
+        taken.append((first, first + (count if reserved is None else reserved)))
 
     def first_fit(count):
         at = 0
@@ -262,12 +281,13 @@ def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: st
         return at
 
     numeric = [g for g in reached.globals if g.is_uniform and register_count(g.type) > 0]
-    sizes = {g.name: _used_registers(g, uses.get(id(g), []), _packing(g, pack_matrix)) for g in numeric}
+    sizes = {g.name: last[id(g)] + 1 if id(g) in last else register_count(g.type, _packing(g, pack_matrix))
+             for g in numeric}
     rest = []
     for g in numeric:
         n = g.register_number("c")
-        if n is not None:
-            place(g.name, n, sizes[g.name])
+        if n is not None:  # a reservation keeps the whole variable's registers from the others
+            place(g.name, n, sizes[g.name], register_count(g.type, _packing(g, pack_matrix)))
         else:
             rest.append(g)
     for g in sorted(rest, key=lambda g: -sizes[g.name]):  # sorted() is stable: ties keep declaration order
@@ -291,6 +311,26 @@ def d3d9_sampler_registers(effect: N.Effect, entry: N.Function) -> dict:
         if g.name not in out:
             out[g.name] = next(free)
     return out
+
+
+def _add_d3d9_registers(effect: N.Effect, uniforms: list, samplers: list) -> None:
+    """Each uniform's and sampler's `d3d9_registers`: per shader entry that uses it (every pass's shaders, or the
+    stage entries of a file without techniques) {"entry", "register" ("c4", "s0"), "count"} as fxc allocates."""
+    from .entries import stage_entries
+    shaders = [b.function for t in effect.techniques for p in t.passes
+               for b in (p.vertex_shader, p.pixel_shader) if b is not None]
+    if not effect.techniques:
+        shaders = [f for f, _stage in stage_entries(effect)]
+    constants, sampler_regs = {}, {}
+    for fn in dict.fromkeys(shaders):
+        for name, (first, count) in d3d9_constant_registers(effect, fn).items():
+            constants.setdefault(name, []).append({"entry": fn.name, "register": f"c{first}", "count": count})
+        for name, number in d3d9_sampler_registers(effect, fn).items():
+            sampler_regs.setdefault(name, []).append({"entry": fn.name, "register": f"s{number}", "count": 1})
+    for rec in uniforms:
+        rec["d3d9_registers"] = constants.get(rec["name"], [])
+    for rec in samplers:
+        rec["d3d9_registers"] = sampler_regs.get(rec["name"], [])
 
 
 def format_text(d: dict) -> str:

@@ -91,6 +91,9 @@ class DeclLowering:
             name_tok, dims, *rest = d.children
             ty = self.array_type(base, dims, sized_by_initializer=True)
             var = N.Variable(str(name_tok), ty, "global", self.span(name_tok), frozenset(mods))
+            packing = self.packing_at(var.span)
+            if packing != self.effect.pack_matrix and not {"row_major", "column_major"} & var.storage:
+                var.storage |= {packing}  # a #pragma pack_matrix between declarations: this one's packing
             init_node = None
             for r in rest:
                 if r is None:

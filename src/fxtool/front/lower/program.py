@@ -29,6 +29,7 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
 
     def __init__(self, pre, filename: str, recover: bool = False, lost_names=frozenset()):
         self.preprocessed = pre
+        self.pack_pragmas: list = []
         self.recover = recover  # lint mode: errors go to effect.errors instead of raising
         self.lost_names = lost_names  # declared by declarations lost to syntax errors (lint mode)
         self.filename = filename
@@ -106,18 +107,29 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
             self.func.locals.append(var)
         return var
 
+    def packing_at(self, sp: Span) -> str:
+        """The matrix packing a declaration at `sp` gets from the #pragma pack_matrix lines before it (fxc applies
+        each to what follows); column_major before any."""
+        mode = "column_major"
+        for p, m in self.pack_pragmas:
+            if p.file == sp.file and (p.line, p.col) < (sp.line, sp.col):
+                mode = m
+        return mode
+
     def bad(self, sp: Span, *parts) -> N.Expr:
         """The expression of an error: type ERROR (no follow-on errors), keeping the operands that lowered."""
         return N.Invalid(ERROR, sp,
                          [p for p in parts if p is not None and not (isinstance(p, N.Invalid) and not p.parts)])
 
     def lower(self, tree: Tree) -> N.Effect:
+        self.pack_pragmas = []  # (span, mode) of each #pragma pack_matrix: it packs the declarations after it
         for pragma_span, text in self.preprocessed.pragmas:
             t = text.replace(" ", "").lower()
             if t.startswith("pack_matrix("):
                 mode = t[len("pack_matrix("):].rstrip(")")
                 if mode in ("row_major", "column_major"):
                     self.effect.pack_matrix = mode
+                    self.pack_pragmas.append((pragma_span, mode))
         for item in tree.children:
             if not isinstance(item, Tree):
                 continue
