@@ -1,6 +1,6 @@
 """vkd3d's HLSL conformance suite run as vkd3d's D3D9 runner runs it, through the NumPy backend (a sample in Mesa).
 
-`python tests/conformance/runner.py [-v] [FILE...]` prints
+`python tests/conformance/runner.py [-v] [--glsl] [--write-known] [FILE...]` prints
 `conformance: P/T probes pass in F files; R/N invalid shaders rejected` (the outcomes per probe and per invalid
 shader: `results()`; test_conformance.py checks them against known_failures.txt).
 """
@@ -37,11 +37,12 @@ def compile_shader(shader, stage: str = "pixel"):
     (the language, or what the ps_/vs_ profile of the model refuses)."""
     from fxtool.front.pipeline import compile_effect
     from fxtool.proc.profiles import profile_error
+    from fxtool.codes import E_ENTRY
     from fxtool.proc.select import find_entry
     effect = compile_effect(prefix(shader) + shader.source, shader.file)
     if stage == "effect":
         return effect, None
-    fn = find_entry(effect, ENTRY, "E0001")
+    fn = find_entry(effect, ENTRY, E_ENTRY)
     err = profile_error(fn, ("ps_" if stage == "pixel" else "vs_") + PROFILES[shader.model])
     if err is not None:
         raise err
@@ -180,7 +181,8 @@ def _ordered(f: np.float32) -> int:
 
 def close(got: float, expected: float, ulps: int) -> bool:
     """vkd3d's compare_float: the float bit patterns, negative ones mirrored, at most `ulps` apart."""
-    return abs(_ordered(np.float32(got)) - _ordered(np.float32(expected))) <= ulps
+    with np.errstate(over="ignore"):  # an expected 1e99 reads as sscanf's float: infinity
+        return abs(_ordered(np.float32(got)) - _ordered(np.float32(expected))) <= ulps
 
 
 def probe_passes(probe, image: dict) -> bool:
@@ -236,6 +238,82 @@ def results(files=None, glsl=False):
     return out, eligible_files
 
 
+# --------------------------------------------------------------------------- the GLSL sample, in Mesa
+def glsl_sample(eligible_files) -> list:
+    """Every 8th file by name of those with an eligible block."""
+    return sorted(eligible_files)[::8]
+
+
+def _reads_position(effect, fn) -> bool:
+    """The GLSL backend's VPOS is GL's (gl_FragCoord, bottom-left origin): such blocks are left out of the
+    sample, which compares the same pixels as the NumPy run."""
+    from fxtool.proc.interface import interface
+    return any(s.sem is not None and s.sem.name in ("VPOS", "POSITION") for s in interface(fn, "pixel").inputs)
+
+
+def run_glsl_file(path, ctx) -> dict:
+    """{probe key: ("pass"|"fail", detail)} for the eligible blocks of one file drawn through the GLSL backend in
+    Mesa: a full-screen quad into one 640x480 RGBA32F target the file's draws share (as vkd3d's runner keeps it),
+    uniforms through the same register allocation, the `[sampler N]` states; varyings (0, 0, 0, 1)."""
+    import moderngl
+
+    from fxtool.back.glsl import emit_stages
+    from fxtool.diagnostics import FxError
+    from fxtool.run import mesa
+    out = {}
+    blocks, _negatives = st.parse(Path(path))
+    target = ctx.texture((WIDTH, HEIGHT), 4, dtype="f4")
+    fbo = ctx.framebuffer(color_attachments=[target])
+    fbo.use()
+    fbo.clear(0.0, 0.0, 0.0, 0.0)
+    ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
+    quad = np.array([(-1, -1, 0, 1), (1, -1, 0, 1), (1, 1, 0, 1), (-1, -1, 0, 1), (1, 1, 0, 1), (-1, 1, 0, 1)],
+                    np.float32)
+    for block in blocks:
+        if not block.eligible:
+            continue
+        keys = [f"{block.file}:{p.line}" for p in block.probes]
+        try:
+            effect, fn = compile_shader(block.shader)
+            if _reads_position(effect, fn):
+                continue
+            program = emit_stages(effect, ps=ENTRY, ps_profile="ps_" + PROFILES[block.shader.model])
+        except FxError:
+            continue  # the NumPy run reports it
+        refl = program.reflection
+        states = sampler_states(block, effect, fn)
+        for smp in refl["samplers"]:
+            smp["states"] = states.get(smp["name"], smp.get("states", {}))
+        try:
+            prog = ctx.program(vertex_shader=program.vertex, fragment_shader=program.fragment)
+        except Exception as e:  # GLSL Mesa refuses: a finding of the backend, reported per probe
+            for k in keys:
+                out[k] = ("error", " ".join(str(e).split())[:200])
+            continue
+        keep = mesa.bind_samplers(ctx, prog, refl, textures_of(effect, fn, block))
+        content = []
+        for a in refl["attributes"]:
+            data = quad if a["semantic"] == "POSITION0" else np.tile(np.float32([0, 0, 0, 1]), (6, 1))
+            if a["name"] in prog:
+                content.append((ctx.buffer(data.tobytes()), "4f", a["name"]))
+        vao = ctx.vertex_array(prog, content)
+        images = []
+        for words in block.draws:
+            mesa.upload_uniforms(prog, refl, uniforms_of(effect, fn, words))
+            vao.render(moderngl.TRIANGLES, vertices=6)
+            rows = np.frombuffer(target.read(), np.float32).reshape(HEIGHT, WIDTH, 4)[::-1]  # row 0 the top
+            images.append(rows)
+        for p, k in zip(block.probes, keys):
+            rows = images[p.draw] if p.draw >= 0 else np.zeros((HEIGHT, WIDTH, 4), np.float32)
+            image = {(x, y): rows[y, x] for y in range(p.rect[1], p.rect[3]) for x in range(p.rect[0], p.rect[2])}
+            out[k] = ("pass", "") if probe_passes(p, image) else ("fail", _describe(p, image))
+        for obj in [vao, prog, *keep, *(c[0] for c in content)]:
+            obj.release()
+    fbo.release()
+    target.release()
+    return out
+
+
 def _describe(probe, image) -> str:
     left, top, right, bottom = probe.rect
     for y in range(top, bottom):
@@ -254,11 +332,76 @@ def summary(out: dict, files: set) -> str:
             f"{sum(v[0] == 'rejected' for v in negatives)}/{len(negatives)} invalid shaders rejected")
 
 
+# What each kind of failure is, for known_failures.txt (the first pattern found in the detail decides).
+FAILURE_CLASSES = (
+    ("syntax error", "syntax fxc accepts is not accepted"),
+    ("not assignable", "an l-value cast (`(int)x = ...`) is refused"),
+    ("on every path", "return paths through switch/loops are not seen as complete"),
+    ("cannot combine", "a shape rule of a binary or ?: operator refuses what fxc allows"),
+    ("cannot cast", "a cast fxc makes (componentwise-compatible) is refused"),
+    ("cannot convert", "a conversion fxc makes (componentwise-compatible, through casts) is refused"),
+    ("cannot index", "indexing a scalar (fxc allows `f[0]`) is refused"),
+    ("no matching overload", "an overload or intrinsic shape fxc accepts is refused"),
+    ("must be a positive integer", "an array size or register from a constant expression is refused"),
+    ("non-negative integer constant", "an array size or register from a constant expression is refused"),
+    ("needs an initializer", "a declaration fxc accepts without an initializer is refused"),
+    ("array size must be given", "an implicitly sized array fxc accepts is refused"),
+    ("components", "a nested or struct initializer is refused"),
+    ("not a shader model 2/3 register", "a register reservation fxc ignores or accepts is refused"),
+    ("missing uniform", "a sampler fxc allocates is not bound by the runner's model"),
+    ("Error", "the backend fails on this shader"),
+)
+
+
+def reason_of(outcome: str, detail: str) -> str:
+    if outcome == "accepted":
+        return "fxc rejects this shader at SM2/3; fxtool accepts it"
+    if outcome == "crashed":
+        return f"the front end crashes instead of diagnosing: {detail}"
+    if outcome == "fail":
+        return f"wrong value: {detail}"
+    for pattern, what in FAILURE_CLASSES:
+        if pattern in detail:
+            return f"{what}: {detail}"
+    return f"rejected: {detail}"
+
+
+def write_known(path: Path, out: dict, glsl: dict) -> None:
+    """Rewrite the known-failure list from a run, keeping the reason already written for an unchanged entry."""
+    old = {}
+    if path.exists():
+        for line in path.read_text(encoding="utf-8").splitlines():
+            if line.strip() and not line.startswith("#"):
+                key, outcome, reason = line.split(None, 2)
+                old[(key, outcome)] = reason
+    lines = ["# The probes and invalid shaders of vkd3d's suite fxtool does not yet get right (test_conformance.py:",
+             "# strict both ways). KEY OUTCOME REASON; OUTCOME: fail (wrong value), error (valid shader refused",
+             "# or failing), accepted (invalid shader accepted), crashed, glsl (the GLSL sample differs from NumPy)."]
+    entries = [(k, o, d) for k, (o, d) in out.items() if o not in ("pass", "rejected")]
+    entries += [(k, "glsl", d) for k, d in glsl.items()]
+    for key, outcome, detail in sorted(entries, key=lambda e: (e[0].split(":")[0], int(e[0].split(":")[1]), e[1])):
+        reason = old.get((key, outcome)) or reason_of(outcome, detail) if outcome != "glsl" else \
+            old.get((key, outcome)) or f"GLSL backend: {detail}"
+        lines.append(f"{key}  {outcome}  {' '.join(reason.split())[:300]}")
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
 def main(argv=None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     verbose = "-v" in args
-    files = [Path(a) for a in args if a != "-v"] or None
+    files = [Path(a) for a in args if not a.startswith("-")] or None
     out, eligible = results(files)
+    glsl = {}
+    if "--glsl" in args or "--write-known" in args:
+        from fxtool.run import mesa
+        ctx = mesa.context()
+        for path in glsl_sample(eligible):
+            for k, (outcome, detail) in run_glsl_file(st.SUITE / path, ctx).items():
+                if outcome != out[k][0]:
+                    glsl[k] = f"{outcome} {detail} (NumPy: {out[k][0]})"
+                    print(f"{k}: GLSL {outcome} {detail}, NumPy {out[k][0]} {out[k][1]}")
+    if "--write-known" in args:
+        write_known(Path(__file__).parent / "known_failures.txt", out, glsl)
     if verbose:
         for k, (outcome, detail) in sorted(out.items()):
             if outcome not in ("pass", "rejected"):
