@@ -36,6 +36,7 @@ def compile_shader(shader, stage: str = "pixel"):
     """The Effect and entry function of a `[... shader]` section at its model: FxError where fxtool rejects it
     (the language, or what the ps_/vs_ profile of the model refuses)."""
     from fxtool.front.pipeline import compile_effect
+    from fxtool.proc.interface import interface
     from fxtool.proc.profiles import profile_error
     from fxtool.codes import E_ENTRY
     from fxtool.proc.select import find_entry
@@ -43,6 +44,7 @@ def compile_shader(shader, stage: str = "pixel"):
     if stage == "effect":
         return effect, None
     fn = find_entry(effect, ENTRY, E_ENTRY)
+    interface(fn, stage, require=E_ENTRY)  # every input and output of an entry needs a semantic
     err = profile_error(fn, ("ps_" if stage == "pixel" else "vs_") + PROFILES[shader.model])
     if err is not None:
         raise err

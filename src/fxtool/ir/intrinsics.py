@@ -95,6 +95,14 @@ def _vec(t: NumericType, base="float") -> NumericType:
     return NumericType(base, 0, t.cols)
 
 
+def _no_matrix(name: str, ts) -> list:
+    """fxc's vector intrinsics take scalars and vectors only: a matrix argument, even 1xN or Nx1, is refused."""
+    for i, t in enumerate(ts):
+        if t.is_matrix:
+            raise LookupError(f"argument {i + 1} of '{name}' must be a scalar or vector, not '{t}'")
+    return ts
+
+
 def resolve(name: str, args: list):
     """Resolve intrinsic `name` for argument types `args`. Returns (param_types, result_type, out_indices)."""
     n = len(args)
@@ -128,7 +136,7 @@ def resolve(name: str, args: list):
         return [t], BOOL, ()
     if name in ("dot", "distance"):
         want(2)
-        ts = [_num(a, i) for i, a in enumerate(args)]
+        ts = _no_matrix(name, [_num(a, i) for i, a in enumerate(args)])
         k = min(t.size for t in ts) if all(not t.is_scalar for t in ts) else max(t.size for t in ts)
         base = _any_base(ts) if name == "dot" else _float_base(ts)
         p = vector(base, k)
@@ -146,19 +154,19 @@ def resolve(name: str, args: list):
         return [vector("float", 3)] * 2, vector("float", 3), ()
     if name == "reflect":
         want(2)
-        ts = [_num(a, i) for i, a in enumerate(args)]
+        ts = _no_matrix(name, [_num(a, i) for i, a in enumerate(args)])
         k = min(t.size for t in ts)
         p = vector(_float_base(ts), k)
         return [p, p], p, ()
     if name == "refract":
         want(3)
-        ts = [_num(a, i) for i, a in enumerate(args)]
+        ts = _no_matrix(name, [_num(a, i) for i, a in enumerate(args)])
         k = min(ts[0].size, ts[1].size)
         p = vector(_float_base(ts), k)
         return [p, p, NumericType(p.base)], p, ()
     if name == "faceforward":
         want(3)
-        ts = [_num(a, i) for i, a in enumerate(args)]
+        ts = _no_matrix(name, [_num(a, i) for i, a in enumerate(args)])
         k = min(t.size for t in ts)
         p = vector(_float_base(ts), k)
         return [p, p, p], p, ()
@@ -179,9 +187,15 @@ def resolve(name: str, args: list):
         return [t.with_base("float")], FLOAT, ()
     if name == "lit":
         want(3)
+        for i, a in enumerate(args):
+            if _num(a, i).components != 1 or a.is_matrix:
+                raise LookupError(f"argument {i + 1} of 'lit' must be a scalar, not '{a}'")
         return [FLOAT] * 3, FLOAT4, ()
     if name == "dst":
         want(2)
+        for i, t in enumerate(_no_matrix(name, [_num(a, i) for i, a in enumerate(args)])):
+            if t.is_vector and t.cols < 4:  # float4 parameters: a shorter vector does not widen
+                raise LookupError(f"argument {i + 1} of 'dst' must be a scalar or float4, not '{t}'")
         return [FLOAT4, FLOAT4], FLOAT4, ()
     if name == "sincos":
         want(3)

@@ -36,6 +36,7 @@ class DeclLowering:
         for fd in t.children[1:]:
             mods, type_node, decls = self._split_decl(fd.children)
             base = self.type_of(type_node)
+            self.check_modifiers(mods, base, self.span(type_node), "field")
             interp = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
             for d in decls:
                 ftype = self.array_type(base, d.children[1])
@@ -67,9 +68,34 @@ class DeclLowering:
             i += 1
         return mods, children[i], children[i + 1:]
 
+    def check_modifiers(self, mods: list, ty, sp, where: str) -> None:
+        """fxc's rules for declaration modifiers: none twice, not both majorities, a majority only on a matrix
+        (or an array of them), no `static uniform`, no `uniform` local, no storage modifier on a return type.
+        `where`: "global", "local", "param", "field", "typedef" or "return"."""
+        seen = set()
+        for m in mods:
+            if m in seen:
+                self.error(E_TYPE, f"modifier '{m}' is given twice", sp)
+            seen.add(m)
+        majority = sorted({"row_major", "column_major"} & seen)
+        elem = ty
+        while isinstance(elem, ArrayType):
+            elem = elem.elem
+        if len(majority) == 2:
+            self.error(E_TYPE, "'row_major' and 'column_major' cannot both be given", sp)
+        elif majority and not (isinstance(elem, NumericType) and elem.is_matrix) and elem is not ERROR:
+            self.error(E_TYPE, f"'{majority[0]}' applies to matrices only, not '{ty}'", sp)
+        if where == "global" and {"static", "uniform"} <= seen:
+            self.error(E_TYPE, "'static' and 'uniform' cannot both be given", sp)
+        if where == "local" and "uniform" in seen:
+            self.error(E_TYPE, "a local variable cannot be 'uniform'", sp)
+        if where == "return" and seen & {"uniform", "in", "out", "inout", "row_major", "column_major"}:
+            self.error(E_TYPE, f"a return type cannot be '{sorted(seen)[0]}'", sp)
+
     def top_typedef_decl(self, t: Tree):
         mods, type_node, rest = self._split_decl(t.children)
         base = self.type_of(type_node)
+        self.check_modifiers(mods, base, self.span(type_node), "typedef")
         for i in range(0, len(rest), 2):
             name = str(rest[i])
             ty = self.array_type(base, rest[i + 1])
@@ -87,6 +113,7 @@ class DeclLowering:
                       "DX9", self.span(type_node))
             return
         base = self.type_of(type_node)
+        self.check_modifiers(mods, base, self.span(type_node), "global")
         for d in decls:
             name_tok, dims, *rest = d.children
             ty = self.array_type(base, dims, sized_by_initializer=True)
@@ -270,6 +297,7 @@ class DeclLowering:
         mods, type_node, rest = self._split_decl(t.children)
         name_tok, params_node, *tail = rest
         ret = self.type_of(type_node)
+        self.check_modifiers(mods, ret, self.span(type_node), "return")
         body_node = tail[-1] if tail and isinstance(tail[-1], Tree) and tail[-1].data == "block" else None
         sem = self.semantic_of(tail)
         name = str(name_tok)
@@ -311,7 +339,10 @@ class DeclLowering:
         mods, type_node, rest = self._split_decl(p.children)
         name_tok, dims, *tail = rest
         ty = self.array_type(self.type_of(type_node), dims)
+        self.check_modifiers([m for m in mods if m not in ("in", "out")], ty, self.span(type_node), "param")
         direction = "inout" if "inout" in mods or {"in", "out"} <= set(mods) else "out" if "out" in mods else "in"
+        if "uniform" in mods and direction != "in":
+            self.error(E_TYPE, f"a uniform parameter cannot be '{direction}'", self.span(type_node))
         storage = frozenset(m for m in mods if m in ("uniform", "const"))
         var = N.Variable(str(name_tok), ty, "param", self.span(name_tok), storage, direction=direction)
         var.semantic = self.semantic_of([x for x in tail if isinstance(x, Tree) and x.data != "expr"])
@@ -326,6 +357,7 @@ class DeclLowering:
     def local_decl(self, t: Tree) -> N.DeclStmt:
         mods, type_node, decls = self._split_decl(t.children)
         base = self.type_of(type_node)
+        self.check_modifiers(mods, base, self.span(type_node), "local")
         out = []
         for d in decls:
             name_tok, dims, *rest = d.children
