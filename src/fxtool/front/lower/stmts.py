@@ -176,6 +176,9 @@ class StmtLowering:
         if not (isinstance(sel.type, NumericType) and sel.type.is_scalar):
             self.error(E_TYPE, f"switch selector must be a scalar, not '{sel.type}'", sel.span)
             return None
+        if sel.type.is_float:
+            self.error(E_TYPE, f"switch selector must be an integer, not '{sel.type}'", sel.span)
+            return None
         sel = self.convert(sel, INT)
         groups = []  # [labels (int values or "default"), statements]
         self.switch_depth += 1
@@ -199,6 +202,7 @@ class StmtLowering:
                 self.error(E_BAD_STMT, "statement in a switch before any case label", self.span(item))
         self.scopes.pop()
         self.switch_depth -= 1
+        self.check_case_ends(groups, sp)
         labels = [x for g in groups for x in g[0] if x != "default"]
         if len(set(labels)) != len(labels):
             self.error(E_REDEFINED, "duplicate case label in switch", sp)
@@ -227,7 +231,27 @@ class StmtLowering:
             out.append(N.If(sp, cond, set_go(True), None))
             stmts = _lower_breaks(stmts, lambda: set_go(False), lambda: ref(go_var))
             out.append(N.If(sp, ref(go_var), N.Block(sp, stmts), None))
+        if any("default" in g[0] for g in groups) and \
+                not any(next(_switch_breaks(x), None) for g in groups for x in g[1]):
+            # with a default and no break, `go` is on by the last group: run it as it is, so a switch whose
+            # cases all return is seen to return on every path
+            out[-1] = out[-1].then
         return N.Block(sp, out)
+
+    def check_case_ends(self, groups: list, sp) -> None:
+        """fxc's switch rules before SM 6: a case group has a `break` or ends with `return` (one that can only
+        fall through, or ends with `discard`, is refused), the last label has a statement, and `continue` does
+        not leave a switch."""
+        for values, stmts in groups:
+            if not stmts:
+                self.error(E_BAD_STMT, "the last case of a switch needs a statement ('break;')", sp)
+            elif not isinstance(stmts[-1], N.Return) and not any(next(_switch_breaks(x), None) for x in stmts):
+                self.error(E_BAD_STMT, "a case without a 'break' must end with 'return' (fxc refuses a case that "
+                           "can only fall through)", stmts[-1].span)
+            for x in stmts:
+                c = next(_switch_continues(x), None)
+                if c is not None:
+                    self.error(E_BAD_STMT, "'continue' cannot leave a switch", c.span)
 
     def hoist_case_decl(self, st: N.Stmt, decl: N.DeclStmt) -> list:
         """A declaration of a switch case moved to `decl` (so a later case sees it), leaving the assignments of
@@ -299,6 +323,19 @@ class StmtLowering:
             return self.convert(self.convert(e, NumericType(e.type.base)), BOOL)
         self.error(E_TYPE, f"condition must be a scalar, not '{e.type}'", e.span)
         return self.bad(e.span)
+
+
+def _switch_continues(s):
+    """`continue` statements of a switch case that would leave the switch (not those of loops inside it)."""
+    if isinstance(s, N.Continue):
+        yield s
+    elif isinstance(s, N.Block):
+        for x in s.stmts:
+            yield from _switch_continues(x)
+    elif isinstance(s, N.If):
+        yield from _switch_continues(s.then)
+        if s.otherwise is not None:
+            yield from _switch_continues(s.otherwise)
 
 
 def _switch_breaks(s):
