@@ -214,7 +214,8 @@ def parse(path: Path):
             if rest:  # a precompiled (`d3dbc-hex`, `dxbc-tpf-hex`) shader: not HLSL
                 shader = None if stage == "pixel" else shader
                 continue
-            src = "\n".join(t for _, t in body) + "\n"
+            # a `%` line is a comment of the test file, in a shader too (it stays an empty line: same numbering)
+            src = "\n".join("" if t.startswith("%") else t for _, t in body) + "\n"
             compiled = Shader(name, start, src, model, quals.get("fail", False) or quals.get("notimpl", False),
                               options, stage)
             if compiled.fails and runs():

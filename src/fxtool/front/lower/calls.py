@@ -122,6 +122,10 @@ class CallLowering:
                 frm = cur.type
             if (frm.rows, frm.cols) != (to.rows, to.cols):
                 shape_kind = _shape_conversion(frm, to, explicit)
+                via = _vector_like_via(frm, to)
+                if shape_kind is None and via is not None:  # through the vector of the other's component count
+                    return self.convert(self.convert(e, via, explicit, span, quiet_truncate), to, explicit, span,
+                                        quiet_truncate)
                 if shape_kind is None:
                     self.error(E_TYPE, f"cannot convert '{frm}' to '{to}'", sp)
                     return self.bad(sp)
@@ -157,7 +161,7 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
     if isinstance(frm, NumericType) and isinstance(to, NumericType):
         if (frm.rows, frm.cols) == (to.rows, to.cols):
             return 1 if frm.is_float == to.is_float else 2
-        kind = _shape_conversion(frm, to, False)
+        kind = _shape_conversion(frm, to, False) or ("truncate" if _vector_like_via(frm, to) else None)
         if kind == "splat":
             return 3
         if kind == "truncate":
@@ -166,6 +170,17 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
     if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
         return 1
     return None
+
+
+def _vector_like_via(frm: NumericType, to: NumericType) -> NumericType | None:
+    """fxc converts between a vector and a one-row or one-column matrix of fewer components (float4x1 ->
+    float3, float4 -> float1x3) as between vectors: the type to go through (a cast and a truncation), or None."""
+    if frm.is_matrix == to.is_matrix or frm.is_scalar or to.is_scalar or frm.components <= to.components:
+        return None
+    m = frm if frm.is_matrix else to
+    if m.rows != 1 and (m.cols != 1 or m is to):  # into a matrix: only a one-row one (float4 -> float3x1 fails)
+        return None
+    return NumericType(frm.base, 0, frm.components) if frm.is_matrix else NumericType(frm.base, 0, to.components)
 
 
 def _shape_conversion(frm: NumericType, to: NumericType, explicit: bool) -> str | None:

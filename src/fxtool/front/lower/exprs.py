@@ -209,12 +209,18 @@ class ExprLowering:
         return N.Binary(rtype, sp, op, left, right)
 
     def common_shape(self, a: NumericType, b: NumericType, sp: Span, what: str):
-        """Shape both operands convert to: a scalar splats; otherwise the smaller shape (fxc truncates)."""
+        """Shape both operands convert to: a scalar splats; a vector and a matrix of its component count, or of
+        one row or column, combine as vectors; otherwise the smaller shape (fxc truncates)."""
         if a.is_scalar:
             return (b.rows, b.cols)
         if b.is_scalar:
             return (a.rows, a.cols)
-        if a.is_matrix != b.is_matrix:
+        if a.is_matrix != b.is_matrix:  # fxc: as a vector where the counts match or the matrix is one row/column
+            v, m = (a, b) if b.is_matrix else (b, a)
+            if v.cols == m.components:
+                return (0, v.cols)
+            if m.rows == 1 or m.cols == 1:
+                return (0, min(v.cols, m.components))
             self.error(E_TYPE, f"operator '{what}' cannot combine '{a}' and '{b}'", sp)
             return None
         return (min(a.rows, b.rows), min(a.cols, b.cols))
@@ -229,6 +235,15 @@ class ExprLowering:
         if isinstance(a.type, NumericType) and isinstance(b.type, NumericType) and isinstance(cond.type, NumericType):
             shape = self.common_shape(a.type, b.type, sp, "?:")
             if shape is None:
+                return self.bad(sp)
+            if cond.type.is_vector and shape[0] == 1 and cond.type.cols >= shape[1]:
+                # fxc: a vector condition selects the components of one-row matrices, which keep their type
+                ot = NumericType(promote(a.type.base, b.type.base), *shape)
+                return N.Ternary(ot, sp, self.convert(cond, NumericType("bool", *shape)), self.convert(a, ot),
+                                 self.convert(b, ot))
+            if not cond.type.is_scalar and cond.type.is_matrix != (shape[0] > 0):
+                self.error(E_TYPE, f"a '{cond.type}' condition cannot select between '{a.type}' and '{b.type}'",
+                           cond.span)
                 return self.bad(sp)
             if not cond.type.is_scalar:
                 shape = self.common_shape(cond.type, NumericType("float", *shape), sp, "?:")
