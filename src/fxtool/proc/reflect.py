@@ -302,9 +302,11 @@ def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: st
 
 def d3d9_sampler_registers(effect: N.Effect, entry: N.Function) -> dict:
     """name -> sampler register (sN) of `entry`'s samplers for SM 1-3: explicit `register(sN)` first, the rest
-    at the lowest free register in declaration order."""
+    at the lowest free register, the combined samplers of `texture.Sample(sampler)` pairs before the others,
+    each in declaration order."""
     from .reach import reach
-    used = [g for g in reach(effect, [entry]).samplers]
+    used = reach(effect, [entry]).samplers
+    used = [g for g in used if g.synthetic] + [g for g in used if not g.synthetic]
     out = {g.name: g.register_number("s") for g in used if g.register_number("s") is not None}
     free = (n for n in range(1 << 16) if n not in out.values())
     for g in used:

@@ -4,10 +4,13 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
-from ...ir.types import ERROR, NumericType, SamplerType, StructType, Type
+from ...ir.types import ERROR, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
 from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
 from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
+
+
+TEXTURE_METHODS = {"Sample": 2, "SampleGrad": 4, "SampleLevel": 3, "SampleBias": 3}  # method: arguments
 
 
 class CallLowering:
@@ -31,6 +34,58 @@ class CallLowering:
         else:
             self.error(E_NO_FUNCTION, f"undeclared function '{name}'", self.span(name_tok))
         return self.bad(sp, *args)
+
+    def expr_method_call(self, t):
+        """`texture.Sample(sampler, uv)`, `.SampleGrad(s, uv, dx, dy)`, `.SampleLevel(s, uv, lod)`,
+        `.SampleBias(s, uv, bias)`: SM 4 syntax fxc compiles for SM 2/3 as a lookup through a combined sampler,
+        one per (texture, sampler) pair (combined_sampler)."""
+        base = self.expr(t.children[0])
+        method = str(t.children[1])
+        sp = self.span(t)
+        args = [self.expr(a) for a in t.children[2].children if a is not None]
+        if base.type is ERROR or any(a.type is ERROR for a in args):
+            return self.bad(sp, base, *args)
+        if not (isinstance(base, N.VarRef) and isinstance(base.type, TextureType)) or method not in TEXTURE_METHODS:
+            self.error(E_NO_FUNCTION, f"no method '{method}' on a value of type '{base.type}'", sp)
+            return self.bad(sp, base, *args)
+        if not base.var.is_uniform or base.var.kind != "global":
+            self.error(E_TYPE, f"'{base.var.name}.{method}': a texture sampled in SM 2/3 must be a uniform global "
+                       "(fxc binds it to a sampler register)", sp)
+            return self.bad(sp, base, *args)
+        want = TEXTURE_METHODS[method]
+        if len(args) != want or not (isinstance(args[0], N.VarRef) and isinstance(args[0].type, SamplerType)):
+            self.error(E_ARGS, f"'{method}' takes a sampler and {want - 1} more argument{'s' * (want > 2)}", sp)
+            return self.bad(sp, base, *args)
+        kind = base.type.kind.lower()
+        dim = "CUBE" if kind.endswith("cube") else "1D" if kind.endswith("1d") else "3D" if kind.endswith("3d") else "2D"
+        sampler = N.VarRef(SamplerType("sampler" + dim), sp, self.combined_sampler(base.var, args[0].var, dim))
+        coords = args[1:]
+        if method in ("SampleLevel", "SampleBias"):  # tex2Dlod/tex2Dbias read the level from .w
+            if dim in ("1D", "2D"):
+                uv = self.convert(coords[0], NumericType("float", 0, int(dim[0])))
+                parts = [uv] + [N.Literal(NumericType("float"), sp, 0.0)] * (3 - int(dim[0]))
+            else:
+                parts = [self.convert(coords[0], NumericType("float", 0, 3))]
+            level = self.convert(coords[1], NumericType("float"))
+            coords = [N.Construct(NumericType("float", 0, 4), sp, parts + [level])]
+            name = "tex" + dim + ("lod" if method == "SampleLevel" else "bias")
+        else:
+            name = "tex" + dim + ("grad" if method == "SampleGrad" else "")
+        return self.call_intrinsic(name, [sampler] + coords, sp)
+
+    def combined_sampler(self, texture: N.Variable, sampler: N.Variable, dim: str) -> N.Variable:
+        """The sampler global that pairs `texture` with `sampler`'s states (and register), made at the first
+        lookup through the pair, after `sampler` in the globals; fxc gives such pairs the first registers."""
+        name = f"fx_{sampler.name}_{texture.name}"  # fx_: the front end's own names (fx_tmpN)
+        for g in self.effect.globals:
+            if g.name == name:
+                return g
+        var = N.Variable(name, SamplerType("sampler" + dim), "global", sampler.span, sampler.storage,
+                         registers=list(sampler.registers), register=sampler.register, states=list(sampler.states),
+                         texture=texture, synthetic=True)
+        at = self.effect.globals.index(sampler) + 1 if sampler in self.effect.globals else len(self.effect.globals)
+        self.effect.globals.insert(at, var)
+        return var
 
     def user_call(self, name, args, sp, name_tok):
         best, best_cost, tie = None, None, False
