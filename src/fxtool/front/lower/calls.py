@@ -57,7 +57,7 @@ class CallLowering:
             self.error(E_ARGS, f"'{method}' takes a sampler and {want - 1} more argument{'s' * (want > 2)}", sp)
             return self.bad(sp, base, *args)
         kind = base.type.kind.lower()
-        dim = "CUBE" if kind.endswith("cube") else "1D" if kind.endswith("1d") else "3D" if kind.endswith("3d") else "2D"
+        dim = next((d for d in ("1D", "3D", "CUBE") if kind.endswith(d.lower())), "2D")
         sampler = N.VarRef(SamplerType("sampler" + dim), sp, self.combined_sampler(base.var, args[0].var, dim))
         coords = args[1:]
         if method in ("SampleLevel", "SampleBias"):  # tex2Dlod/tex2Dbias read the level from .w
