@@ -1,0 +1,136 @@
+"""The rules vkd3d's conformance suite showed fxtool had wrong, one minimal case each (tests/conformance has the suite).
+
+Each rule is fxc's as the suite's SM 2/3 expectations show it; values are worked out by hand from the rule."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import fxtool
+from fxtool.codes import E_BAD_STMT, E_NO_OVERLOAD, E_NO_RETURN, E_TYPE
+from fxtool.diagnostics import FxError
+from fxtool.proc.reflect import d3d9_constant_registers, d3d9_sampler_registers
+
+
+def run(src: str, uniforms=None, textures=None):
+    """The float4 the pixel shader `main` returns at one pixel."""
+    effect = fxtool.loads(src)
+    shader = effect.compile_numpy("main", dtype="float64")
+    out = shader({}, uniforms or {}, textures or {}, n=1)
+    return np.asarray(out["COLOR0"]).reshape(-1)
+
+
+def rejected(src: str) -> str:
+    with pytest.raises(FxError) as e:
+        fxtool.loads(src)
+    return e.value.diagnostics[0].code
+
+
+# ---------------------------------------------------------------- vector intrinsics and matrices
+def test_vector_intrinsics_refuse_matrices():
+    assert rejected("float1x4 x; float4 y; float4 main() : COLOR { return dot(x, y); }") == E_NO_OVERLOAD
+    assert rejected("float4x1 r; float4 n; float4 main() : COLOR { return refract(r, n, 1.0); }") == E_NO_OVERLOAD
+    assert rejected("float4 u; float4 main() : COLOR { return lit(u.xy, u.y, u.z); }") == E_NO_OVERLOAD
+    assert rejected("float4 main() : COLOR { float2 b = 0; return dst(b, b); }") == E_NO_OVERLOAD
+    assert run("float4 main() : COLOR { return dot(float4(1, 2, 3, 4), float4(1, 1, 1, 1)); }")[0] == 10
+
+
+# ---------------------------------------------------------------- shapes of vectors and matrices
+def test_vector_and_matrix_of_the_same_count_combine_as_vectors():
+    # float4 + float2x2: component by component, the matrix read row after row
+    got = run("float4 main() : COLOR { float2x2 m = float2x2(1, 2, 3, 4); return float4(1, 2, 3, 4) + m; }")
+    assert list(got) == [2, 4, 6, 8]
+
+
+def test_one_column_matrix_truncates_with_a_shorter_vector():
+    got = run("float4 main() : COLOR { float4x1 m = float4x1(1, 2, 3, 4); return float4(float2(10, 20) + m, 0, 0); }")
+    assert list(got) == [11, 22, 0, 0]
+    assert rejected("float4 main() : COLOR { float3x3 m = 0; return float4(1, 2, 3, 4) + m; }") == E_TYPE
+
+
+def test_vector_and_one_row_matrix_conversions():
+    got = run("float3 f() { return float4x1(4, 3, 2, 1); } float4 main() : COLOR { return float4(f(), 0); }")
+    assert list(got) == [4, 3, 2, 0]
+    got = run("float1x3 f() { return float4(4, 3, 2, 1); } float4 main() : COLOR { return float4(f(), 0); }")
+    assert list(got) == [4, 3, 2, 0]
+    assert rejected("float3x1 f() { return float4(4, 3, 2, 1); } float4 main() : COLOR { return 0; }") == E_TYPE
+
+
+def test_vector_condition_selects_one_row_matrices():
+    got = run("float4 main() : COLOR { float4 c = {1, 0, 0, 1}; float1x4 a = {1, 2, 3, 4}; float1x4 b = {5, 6, 7, 8};"
+              " return (c ? a : b)[0]; }")
+    assert list(got) == [1, 6, 7, 4]
+    assert rejected("float4 c; float2x2 a, b; float4 main() : COLOR { return float4(c ? a : b); }") == E_TYPE
+
+
+# ---------------------------------------------------------------- declaration modifiers
+@pytest.mark.parametrize("decl", ["row_major row_major float4x4 m;", "column_major float4 f;",
+                                  "static uniform float4 f;", "const const float4 c = 0;",
+                                  "struct S { row_major float4 f; };", "typedef column_major float4 t;"])
+def test_modifiers_fxc_refuses(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_TYPE
+
+
+def test_modifiers_in_functions():
+    assert rejected("uniform float4 main() : COLOR { return 0; }") == E_TYPE
+    assert rejected("float4 main() : COLOR { uniform float f; return 0; }") == E_TYPE
+    assert rejected("void f(inout uniform float4 o) {} float4 main() : COLOR { return 0; }") == E_TYPE
+    assert run("row_major float4x4 m; float4 main() : COLOR { return 1; }")[0] == 1
+
+
+# ---------------------------------------------------------------- switch (fxc before SM 6)
+SWITCH = "uniform float4 v; float4 main() : COLOR {{ float4 c = 0; switch ({sel}) {{ {cases} }} return c; }}"
+
+
+@pytest.mark.parametrize("sel, cases, code", [
+    ("v.x", "case 0: c = 1; break;", E_TYPE),  # a float selector
+    ("(int)v.x", "case 0: c = 1; case 1: c = 2; break;", E_BAD_STMT),  # a case that only falls through
+    ("(int)v.x", "case 0: c = 1; break; case 1:", E_BAD_STMT),  # the last label without a statement
+    ("(int)v.x", "case 0: discard; case 1: return 4.0;", E_BAD_STMT),  # discard is no case end
+])
+def test_switch_rules(sel, cases, code):
+    assert rejected(SWITCH.format(sel=sel, cases=cases)) == code
+
+
+def test_switch_whose_cases_all_return():
+    src = ("uniform float v; float4 main() : COLOR { switch ((int)v) { case 0: return 3.0; case 1: return 4.0;"
+           " default: return 5.0; } }")
+    assert run(src, {"v": 1.0})[0] == 4 and run(src, {"v": 7.0})[0] == 5
+    bad = "uniform float v; float4 main() : COLOR { switch ((int)v) { case 0: return 3.0; case 1: return 4.0; } }"
+    assert rejected(bad) == E_NO_RETURN
+
+
+def test_case_with_a_conditional_break_may_fall_through():
+    src = ("uniform float v; float4 main() : COLOR { float4 c = 0; switch ((int)v) {"
+           " case 2: c += 1; if (v > 5) break; c += 10; case 1: c += 100; break; } return c; }")
+    assert run(src, {"v": 2.0})[0] == 111 and run(src, {"v": 1.0})[0] == 100
+
+
+# ---------------------------------------------------------------- texture methods, combined samplers
+def test_texture_sample_is_a_combined_sampler():
+    src = ("Texture2D t; SamplerState s; float4 main() : COLOR { return t.Sample(s, float2(0.75, 0.25)); }")
+    tex = np.zeros((2, 2, 4))
+    tex[0, 1] = (1, 2, 3, 4)  # row 0 (v < 0.5), column 1 (u > 0.5)
+    effect = fxtool.loads(src)
+    name = next(g.name for g in effect.globals if g.synthetic)
+    assert run(src, textures={name: tex}).tolist() == [1, 2, 3, 4]
+    assert d3d9_sampler_registers(effect, effect.function("main")) == {name: 0}
+    assert rejected("static Texture2D t; sampler s; float4 main() : COLOR { return t.Sample(s, 0.5); }") == E_TYPE
+
+
+# ---------------------------------------------------------------- fxc's SM 1-3 constant registers
+def test_constant_registers_as_fxc_allocates():
+    src = ("float4x2 a; float4x2 b; float4 c : register(c5); float d[4];\n"
+           "float4 main() : COLOR { return float4(a[0].x, a[1].x, b[0].y, d[1]) + c; }")
+    effect = fxtool.loads(src)
+    regs = d3d9_constant_registers(effect, effect.function("main"))
+    # c reserved at c5; then by decreasing used size: b (2 columns read), a and d (1 column / 2 elements, in
+    # declaration order: a first, then d's two registers), each at the first gap
+    assert regs == {"c": (5, 1), "b": (0, 2), "d": (2, 2), "a": (4, 1)}
+
+
+def test_pack_matrix_pragma_packs_what_follows():
+    effect = fxtool.loads("#pragma pack_matrix(row_major)\nfloat2x2 r;\n#pragma pack_matrix(column_major)\n"
+                          "float2x2 c;\nfloat4 main() : COLOR { return float4(r[0], c[0]); }")
+    storage = {g.name: g.storage for g in effect.globals}
+    assert "row_major" in storage["r"] and "row_major" not in storage["c"]
