@@ -176,15 +176,20 @@ def resolve(name: str, args: list):
     if name == "transpose":
         want(1)
         t = _num(args[0], 0)
+        if t.is_scalar:  # fxc: a scalar is its own 1x1 transpose
+            return [t], t, ()
         if not t.is_matrix:
             raise LookupError(f"'transpose' needs a matrix, not '{t}'")
         return [t], matrix(t.base, t.cols, t.rows), ()
     if name == "determinant":
         want(1)
         t = _num(args[0], 0)
-        if not (t.is_matrix and t.rows == t.cols):
-            raise LookupError(f"'determinant' needs a square matrix, not '{t}'")
-        return [t.with_base("float")], FLOAT, ()
+        if t.is_scalar:  # fxc: a scalar is its own 1x1 determinant
+            return [t.with_base("float")], FLOAT, ()
+        if not t.is_matrix:
+            raise LookupError(f"'determinant' needs a matrix, not '{t}'")
+        k = min(t.rows, t.cols)  # fxc truncates a non-square matrix to its leading square
+        return [matrix("float", k, k)], FLOAT, ()
     if name == "lit":
         want(3)
         for i, a in enumerate(args):

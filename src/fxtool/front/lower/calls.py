@@ -115,6 +115,18 @@ class CallLowering:
             if p.direction in ("out", "inout"):
                 a = self.cast_target(a)
                 parts = self.cast_parts(a) if self.func is not None else None
+                if parts is None and not same_type(a.type, p.type) and self.func is not None:
+                    # fxc converts an out argument: the callee writes a temporary of the parameter's type,
+                    # converted into the argument when it returns (and, for inout, from it before)
+                    self.check_lvalue(a)
+                    tmp = self.temp(p.type, None, a.span)
+                    self.pending.append(tmp)
+                    if p.direction == "inout":
+                        before.append(N.Assign(p.type, a.span, "=", N.VarRef(p.type, a.span, tmp),
+                                               self.convert(a, p.type)))
+                    after.append(N.Assign(a.type, a.span, "=", a, self.convert(N.VarRef(p.type, a.span, tmp), a.type)))
+                    conv.append(N.VarRef(p.type, a.span, tmp))
+                    continue
                 if parts is None:
                     self.check_lvalue(a)
                     conv.append(a)
@@ -122,13 +134,14 @@ class CallLowering:
                 # `f((float4)s)`: the callee writes a temporary, copied into s's components when it returns
                 if not all(self.check_lvalue(x) for x in parts):
                     return self.bad(sp, *args)
-                tmp = self.temp(a.type, None, a.span)
+                tmp = self.temp(p.type, None, a.span)
                 self.pending.append(tmp)
                 if p.direction == "inout":
-                    before.append(N.Assign(a.type, a.span, "=", N.VarRef(a.type, a.span, tmp), a))
+                    before.append(N.Assign(p.type, a.span, "=", N.VarRef(p.type, a.span, tmp), self.convert(a, p.type)))
+                written = self.convert(N.VarRef(p.type, a.span, tmp), a.type)  # through the cast's type
                 after += [N.Assign(x.type, a.span, "=", x, self.convert(c, x.type))
-                          for x, c in zip(parts, self.components(N.VarRef(a.type, a.span, tmp)))]
-                conv.append(N.VarRef(a.type, a.span, tmp))
+                          for x, c in zip(parts, self.components(written))]
+                conv.append(N.VarRef(p.type, a.span, tmp))
             else:
                 conv.append(self.convert(a, p.type))
         # default parameter values fill the rest
@@ -156,8 +169,11 @@ class CallLowering:
             return None
         cost = 0
         for a, p in zip(args, params):
-            c = conversion_cost(a.type, p.type)
-            if c is None or (p.direction != "in" and c != 0):
+            c = conversion_cost(a.type, p.type) if p.direction != "out" else 0
+            if p.direction != "in":  # written back: the parameter converts to the argument's base, same shape
+                back = conversion_cost(p.type, a.type)
+                c = None if c is None or back is None or back > 2 else max(c, back)
+            if c is None:
                 return None
             cost += c
         return cost

@@ -31,4 +31,6 @@ class IntrinsicLowering:
                 conv.append(a)
             else:
                 conv.append(self.convert(a, p, quiet_truncate=name == "mul"))
+        if name in ("transpose", "determinant") and params[0].is_scalar:
+            return conv[0]  # of a scalar (fxc: a 1x1 matrix): the value itself
         return N.IntrinsicCall(result, sp, name, conv)
