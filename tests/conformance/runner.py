@@ -86,8 +86,8 @@ def register_value(t, register: int, words: dict, packing: str):
     if isinstance(t, StructType):
         out = {}
         for f in t.fields:
-            out[f.name] = register_value(f.type, register, words, packing)
-            register += register_count(f.type, packing)
+            out[f.name] = register_value(f.type, register, words, f.packing or packing)
+            register += register_count(f.type, f.packing or packing)
         return out
     return None
 

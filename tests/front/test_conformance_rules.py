@@ -134,3 +134,27 @@ def test_pack_matrix_pragma_packs_what_follows():
                           "float2x2 c;\nfloat4 main() : COLOR { return float4(r[0], c[0]); }")
     storage = {g.name: g.storage for g in effect.globals}
     assert "row_major" in storage["r"] and "row_major" not in storage["c"]
+
+
+def test_struct_fields_keep_the_packing_of_their_declaration():
+    src = ("#pragma pack_matrix(row_major)\nstruct S { float2x2 m; };\n#pragma pack_matrix(column_major)\n"
+           "uniform S a;\nfloat4 main() : COLOR { return float4(a.m[0], a.m[1]); }")
+    effect = fxtool.loads(src)
+    assert next(g for g in effect.globals if g.name == "a").type.fields[0].packing == "row_major"
+
+
+# ---------------------------------------------------------------- out arguments, scalar matrices
+def test_out_argument_converts_into_the_argument():
+    src = ("uniform float4 f; void func(out float4 o) { o = f; }\n"
+           "float4 main() : COLOR { int4 x; func(x); return x; }")
+    assert run(src, {"f": np.array([-1.9, -1.0, 2.9, 4.0])}).tolist() == [-1, -1, 2, 4]
+    bad = "void fun(out float f) { f = 1; } float4 main() : COLOR { float4 p = 0; fun(p); return p; }"
+    assert rejected(bad) == E_NO_OVERLOAD  # no splat back into a vector
+
+
+def test_determinant_and_transpose_of_scalars_and_non_square():
+    assert run("uniform float s; float4 main() : COLOR { return determinant(s); }", {"s": 9.0})[0] == 9
+    assert run("float4 main() : COLOR { return transpose(5); }")[0] == 5
+    # float3x4: the leading 3x3, det [[1, 2, 3], [5, -6, 7], [0, 1, 2]] = 1*(-12-7) - 2*(10-0) + 3*(5-0) = -24
+    src = ("float4 main() : COLOR { float3x4 m = {1, 2, 3, 0, 5, -6, 7, 0, 0, 1, 2, 0}; return determinant(m); }")
+    assert run(src)[0] == pytest.approx(-24)

@@ -91,6 +91,7 @@ class StructField:
     semantic: object | None  # ir.nodes.Semantic
     span: "object"
     interpolation: tuple = ()
+    packing: str | None = None  # row_major/column_major, by modifier or #pragma pack_matrix; None: the variable's
 
 
 @dataclass(slots=True, eq=False)

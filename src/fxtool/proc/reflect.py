@@ -203,7 +203,7 @@ def _packing(g: N.Variable, pack_matrix: str) -> str:
 def register_count(t, packing: str = "column_major") -> int:
     """Float constant registers a value of type `t` takes as fxc lays it out for SM 1-3: a scalar or vector one,
     a matrix one per column (column_major) or per row (row_major), an array its size times its element's, a
-    struct its fields' sum (each field starts a register); 0 for objects."""
+    struct its fields' sum (each field starts a register, packed as declared); 0 for objects."""
     from ..ir.types import ArrayType, NumericType, StructType
     if isinstance(t, NumericType):
         if t.is_matrix:
@@ -212,7 +212,7 @@ def register_count(t, packing: str = "column_major") -> int:
     if isinstance(t, ArrayType):
         return (t.size or 0) * register_count(t.elem, packing)
     if isinstance(t, StructType):
-        return sum(register_count(f.type, packing) for f in t.fields)
+        return sum(register_count(f.type, f.packing or packing) for f in t.fields)
     return 0
 
 

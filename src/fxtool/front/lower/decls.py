@@ -42,6 +42,8 @@ class DeclLowering:
                 ftype = self.array_type(base, d.children[1])
                 sem = self.semantic_of(d.children[2:])
                 f = StructField(str(d.children[0]), ftype, sem, self.span(d.children[0]), interp)
+                f.packing = next((m for m in mods if m in ("row_major", "column_major")), None) or \
+                    self.packing_at(f.span)
                 if f.name in seen:
                     self.error(E_REDEFINED, f"duplicate field '{f.name}' in struct '{st.name}'", f.span)
                 seen[f.name] = f
