@@ -158,3 +158,16 @@ def test_determinant_and_transpose_of_scalars_and_non_square():
     # float3x4: the leading 3x3, det [[1, 2, 3], [5, -6, 7], [0, 1, 2]] = 1*(-12-7) - 2*(10-0) + 3*(5-0) = -24
     src = ("float4 main() : COLOR { float3x4 m = {1, 2, 3, 0, 5, -6, 7, 0, 0, 1, 2, 0}; return determinant(m); }")
     assert run(src)[0] == pytest.approx(-24)
+
+
+# ---------------------------------------------------------------- initializers and aggregates
+def test_nested_braces_flatten():
+    assert run("float4 main() : COLOR { float4 a = {1, {{{2, {3}}, 4}}}; return a; }").tolist() == [1, 2, 3, 4]
+
+
+def test_componentwise_equal_aggregates_convert_implicitly():
+    src = ("struct A { float3 a; float b; };\n"
+           "float4 main() : COLOR { float f[4] = {1, 2, 3, 4}; A s; s = f; return float4(s.a, s.b); }")
+    assert run(src).tolist() == [1, 2, 3, 4]
+    bad = "struct A { float3 a; float b; }; float4 main() : COLOR { A s; s = float4(1, 2, 3, 4); return 0; }"
+    assert rejected(bad) == E_TYPE  # a vector is no aggregate: only an explicit cast

@@ -214,6 +214,9 @@ class CallLowering:
             return e
         if isinstance(to, StructType) and explicit and isinstance(frm, NumericType) and frm.is_scalar:
             return N.Convert(to, sp, e, "cast", True)
+        if not explicit and componentwise_equal(frm, to):
+            # fxc converts implicitly between aggregates whose flattened components have the same types
+            return N.InitList(to, sp, [self.convert(c, lt) for c, lt in zip(self.components(e), leaf_types(to))])
         if explicit and (is_aggregate(frm) or is_aggregate(to)) and flat_numeric(frm) and flat_numeric(to):
             # fxc flattens both sides and copies component by component; a smaller target truncates
             flat = self.components(e)
@@ -240,7 +243,18 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
         return None
     if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
         return 1
+    if componentwise_equal(frm, to):
+        return 1
     return None
+
+
+def componentwise_equal(frm: Type, to: Type) -> bool:
+    """Aggregates (structs or arrays, both sides) of numeric leaves with the same types in the same order: fxc
+    converts between them implicitly (`float f[4]` to `struct { float3 a; float b; }`; not a float4)."""
+    if not (is_aggregate(frm) and is_aggregate(to)) or not (flat_numeric(frm) and flat_numeric(to)):
+        return False
+    a, b = list(leaf_types(frm)), list(leaf_types(to))
+    return len(a) == len(b) and all(x.base == y.base for x, y in zip(a, b))
 
 
 def _vector_like_via(frm: NumericType, to: NumericType) -> NumericType | None:

@@ -432,19 +432,9 @@ class ExprLowering:
 
     def init_list(self, node: Tree, ty: Type) -> N.Expr:
         sp = self.span(node)
-        elems = []
-        for c in node.children:
-            if c is None:
-                continue
-            if isinstance(c, Tree) and c.data == "init_list":
-                inner = ty.elem if isinstance(ty, ArrayType) else ty
-                elems.append(self.init_list(c, inner))
-            else:
-                elems.append(self.expr(c))
-        # Flatten to scalar components, then regroup per the target type (C brace elision).
-        flat = []
-        for e in elems:
-            flat.extend(self.components(e))
+        # Flatten to scalar components, nested braces too (fxc reads `{1, {{2, {3}}, 4}}` as 1, 2, 3, 4), then
+        # regroup per the target type (C brace elision).
+        flat = self.init_components(node)
         if any(e.type is ERROR for e in flat):
             return self.bad(sp, *flat)
         if isinstance(ty, ArrayType) and ty.size == 0:
@@ -457,6 +447,17 @@ class ExprLowering:
             self.error(E_ARGS, f"initializer has {len(flat)} components, '{ty}' needs {len(leaves)}", sp)
             return self.bad(sp)
         return N.InitList(ty, sp, [self.convert(e, lt) for e, lt in zip(flat, leaves)])
+
+    def init_components(self, node: Tree) -> list:
+        flat = []
+        for c in node.children:
+            if c is None:
+                continue
+            if isinstance(c, Tree) and c.data == "init_list":
+                flat.extend(self.init_components(c))
+            else:
+                flat.extend(self.components(self.expr(c)))
+        return flat
 
     def components(self, e: N.Expr) -> list:
         """Scalar components of an expression (initializer lists, aggregate casts and constructors): vectors,
