@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import fxtool
-from fxtool.codes import E_BAD_STMT, E_NO_OVERLOAD, E_NO_RETURN, E_TYPE
+from fxtool.codes import E_BAD_STMT, E_NO_OVERLOAD, E_NO_RETURN, E_STATE, E_TYPE
 from fxtool.diagnostics import FxError
 from fxtool.proc.reflect import d3d9_constant_registers, d3d9_sampler_registers
 
@@ -171,3 +171,12 @@ def test_componentwise_equal_aggregates_convert_implicitly():
     assert run(src).tolist() == [1, 2, 3, 4]
     bad = "struct A { float3 a; float b; }; float4 main() : COLOR { A s; s = float4(1, 2, 3, 4); return 0; }"
     assert rejected(bad) == E_TYPE  # a vector is no aggregate: only an explicit cast
+
+
+# ---------------------------------------------------------------- forms that crashed the front end
+@pytest.mark.parametrize("src, code", [
+    ("sampler s[2] = { sampler_state { mipfilter = LINEAR; }, };", E_TYPE),
+    ("sampler s { SetSomeotherState(); };", E_STATE),
+])
+def test_misplaced_state_syntax_is_diagnosed(src, code):
+    assert rejected(src + "\nfloat4 main() : COLOR { return 0; }") == code

@@ -9,7 +9,8 @@ from ...proc.constfold import dword_value, static_value
 from ...proc.flow import always_exits
 from ..lalr import Token, Tree
 from ..parser import D3D10_STATE_OBJECT_TYPES, SAMPLER_OBJECT_TYPES
-from ...codes import E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_TYPE, E_UNDECLARED, W_D3D10_TECHNIQUE
+from ...codes import (E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_TYPE, E_UNDECLARED,
+                      W_D3D10_TECHNIQUE)
 from .effect import PS_PROFILES, VS_PROFILES
 from .util import constant_value, is_void
 
@@ -147,7 +148,12 @@ class DeclLowering:
                 self.shader_global(var, init_node)
             elif init_node is not None:
                 if isinstance(init_node, Tree) and init_node.data in ("sampler_state", "state_block"):
-                    var.states = [self.state(s, sampler=True) for s in init_node.children if isinstance(s, Tree)]
+                    for s in init_node.children:
+                        if isinstance(s, Tree) and s.data == "call_state":  # `SetBlendState(...)`: D3D10/11 only
+                            self.error(E_STATE, f"'{s.children[0]}(...)' is Direct3D 10/11 state syntax, not a "
+                                       "sampler state", self.span(s.children[0]))
+                    var.states = [self.state(s, sampler=True) for s in init_node.children
+                                  if isinstance(s, Tree) and s.data != "call_state"]
                     for s in var.states:
                         if s.key == "texture" and isinstance(s.value, N.Variable):
                             var.texture = s.value

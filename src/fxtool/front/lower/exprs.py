@@ -25,8 +25,10 @@ class ExprLowering:
         if isinstance(t, Token):
             return self.token_expr(t)
         fn = getattr(self, "expr_" + t.data, None)
-        if fn is None:
-            raise AssertionError(t.data)
+        if fn is None:  # a form the grammar allows elsewhere (`sampler_state {...}`, `compile ...`) used as a value
+            what = {"sampler_state": "a sampler_state block", "compile_value": "a compile expression"}
+            self.error(E_TYPE, f"{what.get(t.data, repr(t.data))} cannot be used as a value here", self.span(t))
+            return self.bad(self.span(t))
         return fn(t)
 
     def token_expr(self, tok: Token) -> N.Expr:
