@@ -180,3 +180,14 @@ def test_componentwise_equal_aggregates_convert_implicitly():
 ])
 def test_misplaced_state_syntax_is_diagnosed(src, code):
     assert rejected(src + "\nfloat4 main() : COLOR { return 0; }") == code
+
+
+def test_vector_intrinsics_splat_a_scalar_argument():
+    # reflect(i, n) = i - 2 * dot(i, n) * n with n = (0.5, 0.5): dot = 1.5, i - 1.5 = (-0.5, 0.5)
+    got = run("float4 main() : COLOR { return float4(reflect(float2(1, 2), 0.5), 0, 0); }")
+    assert got.tolist() == [-0.5, 0.5, 0, 0]
+
+
+def test_a_scalar_indexed_at_zero_is_its_component():
+    assert run("float4 main() : COLOR { float f = 3; return f[0]; }")[0] == 3
+    assert rejected("float4 main() : COLOR { float f = 3; return f[0][0]; }") == E_TYPE

@@ -103,6 +103,12 @@ def _no_matrix(name: str, ts) -> list:
     return ts
 
 
+def _vector_size(ts) -> int:
+    """The vector length of a vector intrinsic's arguments: the shortest vector's (a scalar splats to it)."""
+    sizes = [t.size for t in ts if not t.is_scalar]
+    return min(sizes) if sizes else 1
+
+
 def resolve(name: str, args: list):
     """Resolve intrinsic `name` for argument types `args`. Returns (param_types, result_type, out_indices)."""
     n = len(args)
@@ -155,19 +161,19 @@ def resolve(name: str, args: list):
     if name == "reflect":
         want(2)
         ts = _no_matrix(name, [_num(a, i) for i, a in enumerate(args)])
-        k = min(t.size for t in ts)
+        k = _vector_size(ts)
         p = vector(_float_base(ts), k)
         return [p, p], p, ()
     if name == "refract":
         want(3)
         ts = _no_matrix(name, [_num(a, i) for i, a in enumerate(args)])
-        k = min(ts[0].size, ts[1].size)
+        k = _vector_size(ts[:2])
         p = vector(_float_base(ts), k)
         return [p, p, NumericType(p.base)], p, ()
     if name == "faceforward":
         want(3)
         ts = _no_matrix(name, [_num(a, i) for i, a in enumerate(args)])
-        k = min(t.size for t in ts)
+        k = _vector_size(ts)
         p = vector(_float_base(ts), k)
         return [p, p, p], p, ()
     if name == "mul":

@@ -131,6 +131,10 @@ class ExprLowering:
             return N.Index(bt.row_type(), sp, base, idx)
         if isinstance(bt, NumericType) and bt.is_vector:
             return N.Index(NumericType(bt.base), sp, base, idx)
+        once = isinstance(base, N.Swizzle) and base.text == "[0]"
+        if isinstance(bt, NumericType) and bt.is_scalar and const_value(idx) == 0 and not once:
+            # fxc: a float1 is a one-component vector, `f[0]` its component (which cannot be indexed again)
+            return N.Swizzle(NumericType(bt.base), sp, base, (0,), "[0]")
         self.error(E_TYPE, f"cannot index a value of type '{bt}'", sp)
         return self.bad(sp)
 
