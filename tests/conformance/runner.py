@@ -209,7 +209,7 @@ def results(files=None, glsl=False):
             key = f"{shader.file}:{shader.line}"
             try:
                 compile_shader(shader, shader.stage)
-                out[key] = ("accepted", "")
+                out[key] = ("accepted", _what_it_tests(shader))
             except FxError as e:
                 out[key] = ("rejected", e.diagnostics[0].code)
             except Exception as e:  # a crash is no diagnostic: it does not count as a rejection
@@ -355,9 +355,16 @@ FAILURE_CLASSES = (
 )
 
 
+def _what_it_tests(shader) -> str:
+    """The shader's own first comment (the suite says there what is invalid), else its first code line."""
+    lines = [t.strip() for t in shader.source.splitlines() if t.strip()]
+    note = next((t for t in lines if t.startswith("//")), None)
+    return note or (f"{shader.stage} shader starting '{lines[0]}'" if lines else "an empty shader")
+
+
 def reason_of(outcome: str, detail: str) -> str:
     if outcome == "accepted":
-        return "fxc rejects this shader at SM2/3; fxtool accepts it"
+        return f"fxc rejects this shader at SM2/3; fxtool accepts it ({detail})"
     if outcome == "crashed":
         return f"the front end crashes instead of diagnosing: {detail}"
     if outcome == "fail":
