@@ -235,13 +235,16 @@ CASES = [
      "struct T { float a; float b; } t; t.a = 1; t.b = 2; return float4(t.a, t.b, 0, 0);", (1, 2, 0, 0), (), GL),
     ("struct_variable_with_initializer", "",
      "struct U { float a; float2 b; } u = { 5, 6, 7 }; return float4(u.a, u.b, 0);", (5, 6, 7, 0), (), GL),
-    # switch: the matching case runs, falls through the next until a break (2 then += 3 = 5).
+    # switch: the matching case runs, falls through the next until a break (2 then += 3 = 5). fxc (before SM 6)
+    # refuses a case that can only fall through (tests/conformance: switch.shader_test), so these cases break
+    # under a condition that does not hold.
     ("switch_fall_through", "int x = 2;\n",
-     "float r = 0; switch (x) { case 1: r = 1; break; case 2: r = 2; case 3: r += 3; break; default: r = 9; }"
+     "float r = 0; switch (x) { case 1: r = 1; break; case 2: r = 2; if (x < 0) break; case 3: r += 3; break;"
+     " default: r = 9; }"
      "return float4(r, 0, 0, 0);", (5, 0, 0, 0), (), GL),
     # ... default runs when nothing matches, and falls through too (9 + 3 = 12).
     ("switch_default_in_the_middle", "int x = 7;\n",
-     "float r = 0; switch (x) { case 1: r = 1; break; default: r = 9; case 3: r += 3; break; }"
+     "float r = 0; switch (x) { case 1: r = 1; break; default: r = 9; if (x < 0) break; case 3: r += 3; break; }"
      "return float4(r, 0, 0, 0);", (12, 0, 0, 0), (), GL),
     # ... continue inside a switch continues the enclosing loop: i=0: 1+100, i=1: skip, i=2,3: 10+100 each.
     ("switch_in_loop_continue", "",
@@ -269,7 +272,8 @@ CASES = [
     # The cases of a switch share one scope (C): a variable declared in one case is seen by the next, which
     # falls through from it (t = 2, + 1; a[1] = 5).
     ("switch_case_declaration_seen_by_later_case", "int x = 1;\n",
-     "float r = 0; float q = 0; switch (x) { case 1: float t = 2; float a[2] = { 4, 5 }; case 2: t += 1; r = t;"
+     "float r = 0; float q = 0; switch (x) { case 1: float t = 2; float a[2] = { 4, 5 }; if (x < 0) break;"
+     " case 2: t += 1; r = t;"
      "q = a[1]; break; } return float4(r, q, 0, 0);", (3, 5, 0, 0), (), GL),
     # precise, row_major/column_major (register packing only), snorm/unorm (range hints) change no value here.
     ("modifiers_keep_values", "row_major float2x2 R = { 1, 2, 3, 4 }; column_major float2x2 C = { 1, 2, 3, 4 };\n",

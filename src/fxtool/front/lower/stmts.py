@@ -239,19 +239,20 @@ class StmtLowering:
         return N.Block(sp, out)
 
     def check_case_ends(self, groups: list, sp) -> None:
-        """fxc's switch rules before SM 6: a case group has a `break` or ends with `return` (one that can only
-        fall through, or ends with `discard`, is refused), the last label has a statement, and `continue` does
-        not leave a switch."""
-        for values, stmts in groups:
+        """fxc's switch rules before SM 6, as far as vkd3d's suite shows them: a case group that can only fall
+        into the next one (no `break`, not ending in `return` or `continue`) is refused, as is a last group
+        ending in `discard` without a `break`, and a last label without a statement. (A last group of other
+        statements without a `break`: accepted, fxc's answer unknown; docs/language.md.)"""
+        for i, (values, stmts) in enumerate(groups):
+            last = i == len(groups) - 1
             if not stmts:
                 self.error(E_BAD_STMT, "the last case of a switch needs a statement ('break;')", sp)
-            elif not isinstance(stmts[-1], N.Return) and not any(next(_switch_breaks(x), None) for x in stmts):
+                continue
+            if any(next(_switch_breaks(x), None) for x in stmts) or isinstance(stmts[-1], (N.Return, N.Continue)):
+                continue
+            if not last or isinstance(stmts[-1], N.Discard):
                 self.error(E_BAD_STMT, "a case without a 'break' must end with 'return' (fxc refuses a case that "
                            "can only fall through)", stmts[-1].span)
-            for x in stmts:
-                c = next(_switch_continues(x), None)
-                if c is not None:
-                    self.error(E_BAD_STMT, "'continue' cannot leave a switch", c.span)
 
     def hoist_case_decl(self, st: N.Stmt, decl: N.DeclStmt) -> list:
         """A declaration of a switch case moved to `decl` (so a later case sees it), leaving the assignments of
@@ -323,19 +324,6 @@ class StmtLowering:
             return self.convert(self.convert(e, NumericType(e.type.base)), BOOL)
         self.error(E_TYPE, f"condition must be a scalar, not '{e.type}'", e.span)
         return self.bad(e.span)
-
-
-def _switch_continues(s):
-    """`continue` statements of a switch case that would leave the switch (not those of loops inside it)."""
-    if isinstance(s, N.Continue):
-        yield s
-    elif isinstance(s, N.Block):
-        for x in s.stmts:
-            yield from _switch_continues(x)
-    elif isinstance(s, N.If):
-        yield from _switch_continues(s.then)
-        if s.otherwise is not None:
-            yield from _switch_continues(s.otherwise)
 
 
 def _switch_breaks(s):
