@@ -189,6 +189,7 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
                                            for f in s.fields]} for s in effect.structs]
     from .entries import stage_entries
     entries = [{"name": f.name, "stage": stage} for f, stage in stage_entries(effect)] if not techniques else []
+    _add_d3d9_registers(effect, uniforms, samplers)
     out = {"file": effect.filename, "pack_matrix": effect.pack_matrix, "techniques": techniques, "entries": entries,
            "uniforms": uniforms, "statics": statics, "textures": textures, "samplers": samplers,
            "structs": structs, "functions": functions,
@@ -196,6 +197,146 @@ def effect_to_dict(effect: N.Effect, fixed=None) -> dict:
     if fixed:
         out["fixed_uniforms"] = {k: list(v) if isinstance(v, tuple) else v for k, v in fixed.items()}
     return out
+
+
+# --------------------------------------------------------------------------- D3D9 constant registers (SM 1-3)
+def _packing(g: N.Variable, pack_matrix: str) -> str:
+    return next((p for p in ("row_major", "column_major") if p in g.storage), pack_matrix)
+
+
+def register_count(t, packing: str = "column_major") -> int:
+    """Float constant registers a value of type `t` takes as fxc lays it out for SM 1-3: a scalar or vector one,
+    a matrix one per column (column_major) or per row (row_major), an array its size times its element's, a
+    struct its fields' sum (each field starts a register, packed as declared); 0 for objects."""
+    from ..ir.types import ArrayType, NumericType, StructType
+    if isinstance(t, NumericType):
+        if t.is_matrix:
+            return t.rows if packing == "row_major" else t.cols
+        return 1
+    if isinstance(t, ArrayType):
+        return (t.size or 0) * register_count(t.elem, packing)
+    if isinstance(t, StructType):
+        return sum(register_count(f.type, f.packing or packing) for f in t.fields)
+    return 0
+
+
+def _last_register(t, node, parents: dict, packing: str) -> int:
+    """The last register of a value of type `t` that the expression `node` (reading it) touches, counted from
+    the value's first register: an array element at a constant index reaches only its own registers, a matrix
+    row or element at constant indices only its column's (column_major) or row's (row_major) register."""
+    from ..ir.types import ArrayType, NumericType
+    full = register_count(t, packing) - 1
+    parent = parents.get(id(node))
+    if isinstance(t, ArrayType) and isinstance(parent, N.Index) and parent.base is node:
+        i = const_value(parent.index)
+        if not isinstance(i, int) or isinstance(i, bool) or not 0 <= i < (t.size or 0):
+            return full
+        step = register_count(t.elem, packing)
+        return i * step + _last_register(t.elem, parent, parents, packing)
+    if not (isinstance(t, NumericType) and t.is_matrix):
+        return full
+    if isinstance(parent, N.MatrixSwizzle):
+        return max(r if packing == "row_major" else c for r, c in parent.elements)
+    if isinstance(parent, N.Index) and parent.base is node:
+        row = const_value(parent.index)
+        if not isinstance(row, int) or isinstance(row, bool):
+            return full
+        if packing == "row_major":
+            return row
+        swizzle = parents.get(id(parent))
+        if isinstance(swizzle, N.Swizzle):
+            return max(swizzle.indices)
+        index = swizzle.index if isinstance(swizzle, N.Index) and swizzle.base is parent else None
+        column = const_value(index) if index is not None else None
+        return column if isinstance(column, int) and not isinstance(column, bool) else full
+    return full
+
+
+def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: str | None = None) -> dict:
+    """name -> (first register, count): the float constant registers (cN) fxc gives `entry`'s uniforms for SM
+    1-3. Only used uniforms get registers, up to the last register touched; explicit `register(cN)` first
+    (reserving the whole variable), then
+    the rest by decreasing size, ties in declaration order, each at the first gap it fits; the entry's
+    `uniform` parameters after the globals, in order. int, uint and bool uniforms take float registers too."""
+    from .reach import reach
+    pack_matrix = pack_matrix or effect.pack_matrix or "column_major"
+    reached = reach(effect, [entry])
+    last: dict = {}  # id(variable) -> the last register (from its first) that some read touches
+    for fn in reached.functions:
+        nodes = list(N.walk(fn.body)) if fn.body is not None else []
+        parents = {id(c): n for n in nodes for c in N.children(n)}
+        for n in nodes:
+            if isinstance(n, N.VarRef) and n.var.kind == "global":
+                reg = _last_register(n.var.type, n, parents, _packing(n.var, pack_matrix))
+                last[id(n.var)] = max(last.get(id(n.var), -1), reg)
+    taken: list = []
+    out: dict = {}
+
+    def place(name, first, count, reserved=None):
+        out[name] = (first, count)
+        taken.append((first, first + (count if reserved is None else reserved)))
+
+    def first_fit(count):
+        at = 0
+        for lo, hi in sorted(taken):
+            if at + count <= lo:
+                break
+            at = max(at, hi)
+        return at
+
+    numeric = [g for g in reached.globals if g.is_uniform and register_count(g.type) > 0]
+    sizes = {g.name: last[id(g)] + 1 if id(g) in last else register_count(g.type, _packing(g, pack_matrix))
+             for g in numeric}
+    rest = []
+    for g in numeric:
+        n = g.register_number("c")
+        if n is not None:  # a reservation keeps the whole variable's registers from the others
+            place(g.name, n, sizes[g.name], register_count(g.type, _packing(g, pack_matrix)))
+        else:
+            rest.append(g)
+    for g in sorted(rest, key=lambda g: -sizes[g.name]):  # sorted() is stable: ties keep declaration order
+        place(g.name, first_fit(sizes[g.name]), sizes[g.name])
+    for p in entry.params:
+        count = register_count(p.type, _packing(p, pack_matrix))
+        if p.is_uniform and count:
+            n = p.register_number("c")
+            place(p.name, n if n is not None else first_fit(count), count)
+    return out
+
+
+def d3d9_sampler_registers(effect: N.Effect, entry: N.Function) -> dict:
+    """name -> sampler register (sN) of `entry`'s samplers for SM 1-3: explicit `register(sN)` first, the rest
+    at the lowest free register, the combined samplers of `texture.Sample(sampler)` pairs before the others,
+    each in declaration order."""
+    from .reach import reach
+    used = reach(effect, [entry]).samplers
+    used = [g for g in used if g.synthetic] + [g for g in used if not g.synthetic]
+    out = {g.name: g.register_number("s") for g in used if g.register_number("s") is not None}
+    free = (n for n in range(1 << 16) if n not in out.values())
+    for g in used:
+        if g.name not in out:
+            out[g.name] = next(free)
+    return out
+
+
+def _add_d3d9_registers(effect: N.Effect, uniforms: list, samplers: list) -> None:
+    """Each uniform's and sampler's `d3d9_registers`: per shader entry that uses it (every pass's shaders, or the
+    stage entries of a file without techniques) {"entry", "register" ("c4", "s0"), "count"} as fxc allocates."""
+    from .entries import stage_entries
+    shaders = [b.function for t in effect.techniques for p in t.passes
+               for b in (p.vertex_shader, p.pixel_shader) if b is not None]
+    if not effect.techniques:
+        shaders = [f for f, _stage in stage_entries(effect)]
+    constants, sampler_regs = {}, {}
+    for fn in dict.fromkeys(shaders):
+        for name, (first, count) in d3d9_constant_registers(effect, fn).items():
+            constants.setdefault(name, []).append({"entry": fn.name, "register": f"c{first}", "count": count})
+        for name, number in d3d9_sampler_registers(effect, fn).items():
+            sampler_regs.setdefault(name, []).append({"entry": fn.name, "register": f"s{number}", "count": 1})
+    for rec in uniforms:
+        rec["d3d9_registers"] = constants.get(rec["name"], [])
+    for rec in samplers:
+        rec["d3d9_registers"] = sampler_regs.get(rec["name"], [])
 
 
 def format_text(d: dict) -> str:

@@ -4,10 +4,13 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
-from ...ir.types import ERROR, NumericType, SamplerType, StructType, Type
+from ...ir.types import ERROR, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
 from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
 from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
+
+
+TEXTURE_METHODS = {"Sample": 2, "SampleGrad": 4, "SampleLevel": 3, "SampleBias": 3}  # method: arguments
 
 
 class CallLowering:
@@ -31,6 +34,58 @@ class CallLowering:
         else:
             self.error(E_NO_FUNCTION, f"undeclared function '{name}'", self.span(name_tok))
         return self.bad(sp, *args)
+
+    def expr_method_call(self, t):
+        """`texture.Sample(sampler, uv)`, `.SampleGrad(s, uv, dx, dy)`, `.SampleLevel(s, uv, lod)`,
+        `.SampleBias(s, uv, bias)`: SM 4 syntax fxc compiles for SM 2/3 as a lookup through a combined sampler,
+        one per (texture, sampler) pair (combined_sampler)."""
+        base = self.expr(t.children[0])
+        method = str(t.children[1])
+        sp = self.span(t)
+        args = [self.expr(a) for a in t.children[2].children if a is not None]
+        if base.type is ERROR or any(a.type is ERROR for a in args):
+            return self.bad(sp, base, *args)
+        if not (isinstance(base, N.VarRef) and isinstance(base.type, TextureType)) or method not in TEXTURE_METHODS:
+            self.error(E_NO_FUNCTION, f"no method '{method}' on a value of type '{base.type}'", sp)
+            return self.bad(sp, base, *args)
+        if not base.var.is_uniform or base.var.kind != "global":
+            self.error(E_TYPE, f"'{base.var.name}.{method}': a texture sampled in SM 2/3 must be a uniform global "
+                       "(fxc binds it to a sampler register)", sp)
+            return self.bad(sp, base, *args)
+        want = TEXTURE_METHODS[method]
+        if len(args) != want or not (isinstance(args[0], N.VarRef) and isinstance(args[0].type, SamplerType)):
+            self.error(E_ARGS, f"'{method}' takes a sampler and {want - 1} more argument{'s' * (want > 2)}", sp)
+            return self.bad(sp, base, *args)
+        kind = base.type.kind.lower()
+        dim = next((d for d in ("1D", "3D", "CUBE") if kind.endswith(d.lower())), "2D")
+        sampler = N.VarRef(SamplerType("sampler" + dim), sp, self.combined_sampler(base.var, args[0].var, dim))
+        coords = args[1:]
+        if method in ("SampleLevel", "SampleBias"):  # tex2Dlod/tex2Dbias read the level from .w
+            if dim in ("1D", "2D"):
+                uv = self.convert(coords[0], NumericType("float", 0, int(dim[0])))
+                parts = [uv] + [N.Literal(NumericType("float"), sp, 0.0)] * (3 - int(dim[0]))
+            else:
+                parts = [self.convert(coords[0], NumericType("float", 0, 3))]
+            level = self.convert(coords[1], NumericType("float"))
+            coords = [N.Construct(NumericType("float", 0, 4), sp, parts + [level])]
+            name = "tex" + dim + ("lod" if method == "SampleLevel" else "bias")
+        else:
+            name = "tex" + dim + ("grad" if method == "SampleGrad" else "")
+        return self.call_intrinsic(name, [sampler] + coords, sp)
+
+    def combined_sampler(self, texture: N.Variable, sampler: N.Variable, dim: str) -> N.Variable:
+        """The sampler global that pairs `texture` with `sampler`'s states (and register), made at the first
+        lookup through the pair, after `sampler` in the globals; fxc gives such pairs the first registers."""
+        name = f"fx_{sampler.name}_{texture.name}"  # fx_: the front end's own names (fx_tmpN)
+        for g in self.effect.globals:
+            if g.name == name:
+                return g
+        var = N.Variable(name, SamplerType("sampler" + dim), "global", sampler.span, sampler.storage,
+                         registers=list(sampler.registers), register=sampler.register, states=list(sampler.states),
+                         texture=texture, synthetic=True)
+        at = self.effect.globals.index(sampler) + 1 if sampler in self.effect.globals else len(self.effect.globals)
+        self.effect.globals.insert(at, var)
+        return var
 
     def user_call(self, name, args, sp, name_tok):
         best, best_cost, tie = None, None, False
@@ -60,6 +115,18 @@ class CallLowering:
             if p.direction in ("out", "inout"):
                 a = self.cast_target(a)
                 parts = self.cast_parts(a) if self.func is not None else None
+                if parts is None and not same_type(a.type, p.type) and self.func is not None:
+                    # fxc converts an out argument: the callee writes a temporary of the parameter's type,
+                    # converted into the argument when it returns (and, for inout, from it before)
+                    self.check_lvalue(a)
+                    tmp = self.temp(p.type, None, a.span)
+                    self.pending.append(tmp)
+                    if p.direction == "inout":
+                        before.append(N.Assign(p.type, a.span, "=", N.VarRef(p.type, a.span, tmp),
+                                               self.convert(a, p.type)))
+                    after.append(N.Assign(a.type, a.span, "=", a, self.convert(N.VarRef(p.type, a.span, tmp), a.type)))
+                    conv.append(N.VarRef(p.type, a.span, tmp))
+                    continue
                 if parts is None:
                     self.check_lvalue(a)
                     conv.append(a)
@@ -67,13 +134,14 @@ class CallLowering:
                 # `f((float4)s)`: the callee writes a temporary, copied into s's components when it returns
                 if not all(self.check_lvalue(x) for x in parts):
                     return self.bad(sp, *args)
-                tmp = self.temp(a.type, None, a.span)
+                tmp = self.temp(p.type, None, a.span)
                 self.pending.append(tmp)
                 if p.direction == "inout":
-                    before.append(N.Assign(a.type, a.span, "=", N.VarRef(a.type, a.span, tmp), a))
+                    before.append(N.Assign(p.type, a.span, "=", N.VarRef(p.type, a.span, tmp), self.convert(a, p.type)))
+                written = self.convert(N.VarRef(p.type, a.span, tmp), a.type)  # through the cast's type
                 after += [N.Assign(x.type, a.span, "=", x, self.convert(c, x.type))
-                          for x, c in zip(parts, self.components(N.VarRef(a.type, a.span, tmp)))]
-                conv.append(N.VarRef(a.type, a.span, tmp))
+                          for x, c in zip(parts, self.components(written))]
+                conv.append(N.VarRef(p.type, a.span, tmp))
             else:
                 conv.append(self.convert(a, p.type))
         # default parameter values fill the rest
@@ -101,8 +169,11 @@ class CallLowering:
             return None
         cost = 0
         for a, p in zip(args, params):
-            c = conversion_cost(a.type, p.type)
-            if c is None or (p.direction != "in" and c != 0):
+            c = conversion_cost(a.type, p.type) if p.direction != "out" else 0
+            if p.direction != "in":  # written back: the parameter converts to the argument's base, same shape
+                back = conversion_cost(p.type, a.type)
+                c = None if c is None or back is None or back > 2 else max(c, back)
+            if c is None:
                 return None
             cost += c
         return cost
@@ -122,6 +193,10 @@ class CallLowering:
                 frm = cur.type
             if (frm.rows, frm.cols) != (to.rows, to.cols):
                 shape_kind = _shape_conversion(frm, to, explicit)
+                via = _vector_like_via(frm, to)
+                if shape_kind is None and via is not None:  # through the vector of the other's component count
+                    return self.convert(self.convert(e, via, explicit, span, quiet_truncate), to, explicit, span,
+                                        quiet_truncate)
                 if shape_kind is None:
                     self.error(E_TYPE, f"cannot convert '{frm}' to '{to}'", sp)
                     return self.bad(sp)
@@ -139,6 +214,9 @@ class CallLowering:
             return e
         if isinstance(to, StructType) and explicit and isinstance(frm, NumericType) and frm.is_scalar:
             return N.Convert(to, sp, e, "cast", True)
+        if not explicit and componentwise_equal(frm, to):
+            # fxc converts implicitly between aggregates whose flattened components have the same types
+            return N.InitList(to, sp, [self.convert(c, lt) for c, lt in zip(self.components(e), leaf_types(to))])
         if explicit and (is_aggregate(frm) or is_aggregate(to)) and flat_numeric(frm) and flat_numeric(to):
             # fxc flattens both sides and copies component by component; a smaller target truncates
             flat = self.components(e)
@@ -157,7 +235,7 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
     if isinstance(frm, NumericType) and isinstance(to, NumericType):
         if (frm.rows, frm.cols) == (to.rows, to.cols):
             return 1 if frm.is_float == to.is_float else 2
-        kind = _shape_conversion(frm, to, False)
+        kind = _shape_conversion(frm, to, False) or ("truncate" if _vector_like_via(frm, to) else None)
         if kind == "splat":
             return 3
         if kind == "truncate":
@@ -165,7 +243,29 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
         return None
     if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
         return 1
+    if componentwise_equal(frm, to):
+        return 1
     return None
+
+
+def componentwise_equal(frm: Type, to: Type) -> bool:
+    """Aggregates (structs or arrays, both sides) of numeric leaves with the same types in the same order: fxc
+    converts between them implicitly (`float f[4]` to `struct { float3 a; float b; }`; not a float4)."""
+    if not (is_aggregate(frm) and is_aggregate(to)) or not (flat_numeric(frm) and flat_numeric(to)):
+        return False
+    a, b = list(leaf_types(frm)), list(leaf_types(to))
+    return len(a) == len(b) and all(x.base == y.base for x, y in zip(a, b))
+
+
+def _vector_like_via(frm: NumericType, to: NumericType) -> NumericType | None:
+    """fxc converts between a vector and a one-row or one-column matrix of fewer components (float4x1 ->
+    float3, float4 -> float1x3) as between vectors: the type to go through (a cast and a truncation), or None."""
+    if frm.is_matrix == to.is_matrix or frm.is_scalar or to.is_scalar or frm.components <= to.components:
+        return None
+    m = frm if frm.is_matrix else to
+    if m.rows != 1 and (m.cols != 1 or m is to):  # into a matrix: only a one-row one (float4 -> float3x1 fails)
+        return None
+    return NumericType(frm.base, 0, frm.components) if frm.is_matrix else NumericType(frm.base, 0, to.components)
 
 
 def _shape_conversion(frm: NumericType, to: NumericType, explicit: bool) -> str | None:

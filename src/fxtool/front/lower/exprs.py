@@ -25,8 +25,10 @@ class ExprLowering:
         if isinstance(t, Token):
             return self.token_expr(t)
         fn = getattr(self, "expr_" + t.data, None)
-        if fn is None:
-            raise AssertionError(t.data)
+        if fn is None:  # a form the grammar allows elsewhere (`sampler_state {...}`, `compile ...`) used as a value
+            what = {"sampler_state": "a sampler_state block", "compile_value": "a compile expression"}
+            self.error(E_TYPE, f"{what.get(t.data, repr(t.data))} cannot be used as a value here", self.span(t))
+            return self.bad(self.span(t))
         return fn(t)
 
     def token_expr(self, tok: Token) -> N.Expr:
@@ -129,6 +131,10 @@ class ExprLowering:
             return N.Index(bt.row_type(), sp, base, idx)
         if isinstance(bt, NumericType) and bt.is_vector:
             return N.Index(NumericType(bt.base), sp, base, idx)
+        once = isinstance(base, N.Swizzle) and base.text == "[0]"
+        if isinstance(bt, NumericType) and bt.is_scalar and const_value(idx) == 0 and not once:
+            # fxc: a float1 is a one-component vector, `f[0]` its component (which cannot be indexed again)
+            return N.Swizzle(NumericType(bt.base), sp, base, (0,), "[0]")
         self.error(E_TYPE, f"cannot index a value of type '{bt}'", sp)
         return self.bad(sp)
 
@@ -209,12 +215,18 @@ class ExprLowering:
         return N.Binary(rtype, sp, op, left, right)
 
     def common_shape(self, a: NumericType, b: NumericType, sp: Span, what: str):
-        """Shape both operands convert to: a scalar splats; otherwise the smaller shape (fxc truncates)."""
+        """Shape both operands convert to: a scalar splats; a vector and a matrix of its component count, or of
+        one row or column, combine as vectors; otherwise the smaller shape (fxc truncates)."""
         if a.is_scalar:
             return (b.rows, b.cols)
         if b.is_scalar:
             return (a.rows, a.cols)
-        if a.is_matrix != b.is_matrix:
+        if a.is_matrix != b.is_matrix:  # fxc: as a vector where the counts match or the matrix is one row/column
+            v, m = (a, b) if b.is_matrix else (b, a)
+            if v.cols == m.components:
+                return (0, v.cols)
+            if m.rows == 1 or m.cols == 1:
+                return (0, min(v.cols, m.components))
             self.error(E_TYPE, f"operator '{what}' cannot combine '{a}' and '{b}'", sp)
             return None
         return (min(a.rows, b.rows), min(a.cols, b.cols))
@@ -229,6 +241,15 @@ class ExprLowering:
         if isinstance(a.type, NumericType) and isinstance(b.type, NumericType) and isinstance(cond.type, NumericType):
             shape = self.common_shape(a.type, b.type, sp, "?:")
             if shape is None:
+                return self.bad(sp)
+            if cond.type.is_vector and shape[0] == 1 and cond.type.cols >= shape[1]:
+                # fxc: a vector condition selects the components of one-row matrices, which keep their type
+                ot = NumericType(promote(a.type.base, b.type.base), *shape)
+                return N.Ternary(ot, sp, self.convert(cond, NumericType("bool", *shape)), self.convert(a, ot),
+                                 self.convert(b, ot))
+            if not cond.type.is_scalar and cond.type.is_matrix != (shape[0] > 0):
+                self.error(E_TYPE, f"a '{cond.type}' condition cannot select between '{a.type}' and '{b.type}'",
+                           cond.span)
                 return self.bad(sp)
             if not cond.type.is_scalar:
                 shape = self.common_shape(cond.type, NumericType("float", *shape), sp, "?:")
@@ -417,19 +438,9 @@ class ExprLowering:
 
     def init_list(self, node: Tree, ty: Type) -> N.Expr:
         sp = self.span(node)
-        elems = []
-        for c in node.children:
-            if c is None:
-                continue
-            if isinstance(c, Tree) and c.data == "init_list":
-                inner = ty.elem if isinstance(ty, ArrayType) else ty
-                elems.append(self.init_list(c, inner))
-            else:
-                elems.append(self.expr(c))
-        # Flatten to scalar components, then regroup per the target type (C brace elision).
-        flat = []
-        for e in elems:
-            flat.extend(self.components(e))
+        # Flatten to scalar components, nested braces too (fxc reads `{1, {{2, {3}}, 4}}` as 1, 2, 3, 4), then
+        # regroup per the target type (C brace elision).
+        flat = self.init_components(node)
         if any(e.type is ERROR for e in flat):
             return self.bad(sp, *flat)
         if isinstance(ty, ArrayType) and ty.size == 0:
@@ -442,6 +453,17 @@ class ExprLowering:
             self.error(E_ARGS, f"initializer has {len(flat)} components, '{ty}' needs {len(leaves)}", sp)
             return self.bad(sp)
         return N.InitList(ty, sp, [self.convert(e, lt) for e, lt in zip(flat, leaves)])
+
+    def init_components(self, node: Tree) -> list:
+        flat = []
+        for c in node.children:
+            if c is None:
+                continue
+            if isinstance(c, Tree) and c.data == "init_list":
+                flat.extend(self.init_components(c))
+            else:
+                flat.extend(self.components(self.expr(c)))
+        return flat
 
     def components(self, e: N.Expr) -> list:
         """Scalar components of an expression (initializer lists, aggregate casts and constructors): vectors,
