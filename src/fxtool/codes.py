@@ -126,6 +126,7 @@ M_EXCLUDE = _code("E0905", "an exclude that names a define or value the entry do
 E_FIXED = _code("E0906", "a fixed uniform value that does not fit its uniform")
 E_WRITE = _code("E0908", "a scene output, report, depfile or cache folder cannot be written")
 E_VERIFY = _code("E0909", "--verify: a specialised pass gives other results than its unspecialised form")
+M_SELECT = _code("E0910", "a manifest technique or pass glob that matches nothing")
 
 # code -> its entry, the constant's name read off this module (so that it is written once)
 REGISTRY: dict[str, Code] = {

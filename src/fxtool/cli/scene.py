@@ -25,6 +25,23 @@ def _jobs(text: str) -> int:
     return n
 
 
+def _executor(text: str) -> str:
+    import re
+    if text == "local" or re.fullmatch(r"dask://(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):[0-9]{1,5}", text):
+        return text
+    raise argparse.ArgumentTypeError(f"'{text}' is not an executor (local, or dask://HOST:PORT)")
+
+
+def _timeout(text: str) -> float:
+    try:
+        t = float(text)
+    except ValueError:
+        t = -1.0
+    if not t >= 0 or t == float("inf"):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number of seconds (0: no limit)")
+    return t
+
+
 def add_arguments(parser) -> None:
     from .common import add_output_format
     sub = parser.add_subparsers(dest="scene_command", metavar="{plan,build,gc}")
@@ -43,6 +60,11 @@ def add_arguments(parser) -> None:
     b.add_argument("--verify", action="store_true",
                    help="check every specialised pass against its unspecialised form (NumPy, random inputs)")
     b.add_argument("-v", "--verbose", action="store_true", help="also list outputs taken from the cache or merged")
+    b.add_argument("--executor", type=_executor, default="local", metavar="local|dask://HOST:PORT",
+                   help="where cache misses are built: a local process pool of -j N (default), or the workers of a "
+                        "running Dask scheduler (pip install 'fxtool[cluster]')")
+    b.add_argument("--job-timeout", type=_timeout, default=300.0, metavar="SECONDS",
+                   help="a job running longer is sent once more, then reported failed (default 300; 0: no limit)")
     g = sub.add_parser("gc", help="bound the size of a scene cache (least recently used entries go first)")
     g.add_argument("--cache", metavar="DIR", required=True)
     g.add_argument("--max-size", type=_size, required=True, metavar="SIZE", help="e.g. 500M, 2G")
@@ -101,19 +123,84 @@ def _plan(args) -> int:
 def _build(args) -> int:
     import time
 
+    from ..scene import uptodate
+    start = time.time_ns()  # before anything is read: a file changed after this is racy for the next build
+    t0 = time.perf_counter()
+    if args.executor.startswith("dask://"):
+        _require_distributed()
+    manifest_path = os.path.abspath(args.manifest)
+    cache_dir = os.path.abspath(args.cache) if args.cache else os.path.join(os.path.dirname(manifest_path),
+                                                                            ".fxtool-cache")
+    state = None
+    if not args.dry_run:
+        # the depfile names the report relative to the working folder: a depfile's state is the folder's too
+        depfile = args.depfile and [os.path.abspath(args.depfile), os.getcwd()]
+        state = uptodate.state_file(cache_dir, manifest_path, args.report and os.path.abspath(args.report), depfile,
+                                    args.verify)
+        hit = uptodate.check(state)
+        if hit is not None and os.path.isfile(hit["report_path"]):
+            return _answer_up_to_date(args, hit, state, start, t0)
+        uptodate.forget(state)
+    return _full_build(args, cache_dir, state, start, t0)
+
+
+def _answer_up_to_date(args, hit: dict, state: str, start: int, t0: float) -> int:
+    """Nothing changed since the build that wrote `hit`: say what it said, and write its no-op report."""
+    import json
+    import time
+
+    from ..scene import uptodate
+    from .common import write_report
+    report_path = hit["report_path"]
+    with open(report_path, "rb") as f:
+        previous = json.loads(f.read())
+    if hit["diagnostics"]:
+        from ..scene.jobs import diag_in
+        _print_diagnostics([diag_in(d) for d in hit["diagnostics"]])
+    w = sys.stdout.write
+    for word, text in hit["log"]:
+        if word == "failed" or args.verbose:
+            w(f"[{word}] {text}\n")
+    seconds = time.perf_counter() - t0
+    report = uptodate.noop_report(previous, seconds, hit["rehashed"], len(hit["files"]))
+    write_report(report_path, report)
+    with open(report_path, "rb") as f:
+        uptodate.refresh(state, hit, start, f.read())
+    w(_summary(report["counts"], seconds, report_path, True) + " (up to date)\n")
+    return hit["status"]
+
+
+def _summary(c: dict, seconds: float, report_path, with_report: bool) -> str:
+    return (f"scene: {c['requested']} requested, {c['excluded']} excluded, {c['merged']} merged, {c['unique']} "
+            f"unique: {c['emitted']} emitted, {c['cache_hits']} from cache, {c['failed']} failed ({seconds:.2f} s)"
+            + (f"; report {os.path.relpath(report_path)}" if with_report else ""))
+
+
+def _require_distributed() -> None:
+    import importlib.util
+    if importlib.util.find_spec("distributed") is None:
+        from ..codes import E_MISSING_PACKAGE
+        from .common import usage_error
+        raise usage_error(E_MISSING_PACKAGE, "--executor dask:// needs the optional package 'distributed', which "
+                                             "cannot be imported: pip install 'fxtool[cluster]'")
+
+
+def _full_build(args, cache_dir: str, state, start: int, t0: float) -> int:
+    import time
+
     from ..diagnostics import Span, error
-    from ..scene import load, plan
+    from ..scene import load, plan, uptodate
     from ..codes import E_WRITE
     from ..scene.build import Options, build, remove_outputs, stale_outputs
+    from ..scene.dispatch import ExecutorError
     from .common import write_report
     from ..scene.depfile import write as write_depfile
-    t0 = time.perf_counter()
     m = load(args.manifest)
     p = plan(m)
     t_plan = time.perf_counter() - t0
-    cache_dir = os.path.abspath(args.cache) if args.cache else os.path.join(m.root, ".fxtool-cache")
     progress = _progress_bar() if sys.stderr.isatty() else None
-    opts = Options(jobs=args.jobs, cache_dir=cache_dir, verify=args.verify, dry_run=args.dry_run, progress=progress)
+    opts = Options(jobs=args.jobs, cache_dir=cache_dir, verify=args.verify, dry_run=args.dry_run, progress=progress,
+                   executor=args.executor, job_timeout=args.job_timeout)
     try:
         outcome = build(p, opts)
     except KeyboardInterrupt:
@@ -122,25 +209,34 @@ def _build(args) -> int:
         sys.stderr.write("fxtool scene: interrupted; outputs written so far are complete, the report is not "
                          "updated\n")
         return 130
+    except ExecutorError as e:
+        if progress:
+            sys.stderr.write("\r\x1b[K")
+        sys.stderr.write(f"fxtool scene: error: {e}\n")
+        return 2
     finally:
         if progress:
             progress(None, None, None)
     report = outcome.report
     report["seconds"] = {"plan": round(t_plan, 4), **report["seconds"]}
+    report["up_to_date"] = {"from_metadata": False, "files_checked": 0, "rehashed": 0}
     _print_diagnostics(outcome.diagnostics)
     w = sys.stdout.write
+    log = []  # [word, text] as a no-op rebuild prints it: what was built now comes from the cache
     for word, rec in outcome.log:
+        what = f"{rec['technique']}.{rec['pass']} {rec['target']}" if "technique" in rec else "(did not load)"
+        extra = f" = {rec['same_as']}" if word == "same" else ""
+        text = f"{rec['effect']} {rec.get('variant', _shown(rec['defines']))} {what}{extra}"
         if word in ("built", "failed", "would build") or args.verbose:
-            what = f"{rec['technique']}.{rec['pass']} {rec['target']}" if "technique" in rec else "(did not load)"
-            extra = f" = {rec['same_as']}" if word == "same" else ""
-            w(f"[{word}] {rec['effect']} {rec.get('variant', _shown(rec['defines']))} {what}{extra}\n")
+            w(f"[{word}] {text}\n")
+        log.append(["cached" if word == "built" else word, text])
     report_path = args.report or os.path.join(m.out, "scene-report.json")
     # Outputs the previous build listed and this one no longer produces (a manifest change) go.
     stale = stale_outputs(m, _previous_report(report_path), outcome)
     if args.dry_run:
         report["removed"] = []
-        for p in stale:
-            w(f"[would remove] {m.rel(p)}\n")
+        for path in stale:
+            w(f"[would remove] {m.rel(path)}\n")
     else:
         report["removed"] = remove_outputs(m, stale)
         for rel in report["removed"]:
@@ -156,10 +252,14 @@ def _build(args) -> int:
         except OSError as e:
             raise error(E_WRITE, f"cannot write {e.filename or 'output'}: {e.strerror or e}",
                         Span(args.report or args.depfile or m.path, 1, 1)) from None
-    w(f"scene: {c['requested']} requested, {c['excluded']} excluded, {c['merged']} merged, {c['unique']} unique: "
-      f"{c['emitted']} emitted, {c['cache_hits']} from cache, {c['failed']} failed "
-      f"({report['seconds']['total'] + t_plan:.2f} s)" + ("" if args.dry_run and not args.report else
-                                                          f"; report {os.path.relpath(report_path)}") + "\n")
+    w(_summary(c, report['seconds']['total'] + t_plan, report_path, not args.dry_run or args.report) + "\n")
+    if state is not None and outcome.complete and not any(d.code == E_WRITE for d in outcome.diagnostics):
+        written = sorted({os.path.join(m.root, f) for o in report["outputs"] for f in o.get("files") or ()})
+        written.append(os.path.abspath(report_path))
+        if args.depfile:
+            written.append(os.path.abspath(args.depfile))
+        uptodate.record(state, start, m, outcome.hashes, written, os.path.abspath(report_path), log,
+                        [d.to_dict() for d in outcome.diagnostics], outcome.status)
     return outcome.status
 
 

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import os
-import signal
 import time
 from dataclasses import dataclass, field, replace
 
@@ -23,6 +22,8 @@ class Options:
     verify: bool = False
     dry_run: bool = False
     progress: object = None  # callable(done, total, label) or None
+    executor: object = "local"  # "local" (a process pool of `jobs`), "dask://HOST:PORT", a concurrent.futures.Executor
+    job_timeout: float = 300.0  # seconds a job may run (0: no limit); past it, sent once more, then failed
 
 
 @dataclass
@@ -32,6 +33,8 @@ class Outcome:
     status: int
     diagnostics: list = field(default_factory=list)
     log: list = field(default_factory=list)  # (status word, record) in build order
+    hashes: dict = field(default_factory=dict)  # input (absolute) -> the hash of what the build read
+    complete: bool = False  # every input known and every result cacheable: a no-op may be answered from metadata
 
 
 @dataclass
@@ -118,19 +121,19 @@ def make_units(plan: Plan, verify: bool) -> tuple:
     return units, diags
 
 
+def failed_results(job: Job, message: str) -> list:
+    """A diagnosed failure (E0999) of every form of `job` alone: the rest of the build goes on."""
+    d = Diagnostic(E_INTERNAL, message, Span(job.filename, 1, 1))
+    return [JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
+            for _ in job.forms]
+
+
 def safe_run(job: Job) -> list:
     """run_job, with an unexpected exception turned into a diagnosed failure of this job alone."""
     try:
         return run_job(job)
     except (Exception, RecursionError) as e:  # one broken effect must not cost the build
-        d = Diagnostic(E_INTERNAL, f"internal error while building {job.effect}: {type(e).__name__}: {e}",
-                       Span(job.filename, 1, 1))
-        return [JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
-                for _ in job.forms]
-
-
-def _quiet_worker():
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops the pool
+        return failed_results(job, f"internal error while building {job.effect}: {type(e).__name__}: {e}")
 
 
 def split_jobs(units: list, n: int) -> list:
@@ -153,56 +156,34 @@ def split_jobs(units: list, n: int) -> list:
     return out
 
 
-def _run_all(pieces: list, n: int, progress) -> None:
-    """Run every (job, units) piece and store each form's result on its unit."""
-    total = sum(len(us) for _, us in pieces)
-    done = 0
-    if n <= 1 or len(pieces) <= 1:
-        for job, us in pieces:
-            for u, r in zip(us, safe_run(job)):
-                u.result = r
-            done += len(us)
-            if progress:
-                progress(done, total, job.effect)
-        return
-    import multiprocessing
-    ctx = multiprocessing.get_context()
-    if ctx.get_start_method() == "fork":
-        _preload()  # forked workers inherit the loaded front end and backends instead of each loading them
-    # Workers ignore Ctrl-C from birth (the terminal signals the whole group): the parent stops the pool.
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        pool = ctx.Pool(min(n, len(pieces)), initializer=_quiet_worker)
-    finally:
-        signal.signal(signal.SIGINT, previous)
-    try:
-        for i, rs in pool.imap_unordered(_indexed, [(i, job) for i, (job, _) in enumerate(pieces)], chunksize=1):
-            job, us = pieces[i]
-            for u, r in zip(us, rs):
-                u.result = r
-            done += len(us)
-            if progress:
-                progress(done, total, job.effect)
-        pool.close()
-    except BaseException:
-        pool.terminate()
-        raise
-    finally:
-        pool.join()
+def _run_all(todo: list, opts: Options) -> dict:
+    """Run the forms the cache does not have on the executor, storing each form's result on its unit; the
+    executor's counts for the report."""
+    from . import dispatch
+    n = opts.jobs or os.cpu_count() or 1
+    if not todo:
+        return {"executor": _executor_name(opts.executor), "slots": 0, "sent": 0, "retried": 0, "failed": 0}
+    remote = not isinstance(opts.executor, str) or opts.executor != "local"
+    if remote:
+        be = dispatch.backend(opts.executor, n, len(todo))
+        pieces = split_jobs(todo, be.slots())
+    else:
+        pieces = split_jobs(todo, n)
+        be = dispatch.backend("local", n, len(pieces))
+
+    def store(i, results):
+        for u, r in zip(pieces[i][1], results):
+            u.result = r
+
+    def fail(i, why):
+        job = pieces[i][0]
+        store(i, failed_results(job, f"the job building {job.effect} failed twice ({'; then '.join(why)}): "
+                                     "not built"))
+    return dispatch.run(pieces, be, opts.job_timeout, opts.progress, store, fail)
 
 
-def _preload():
-    """Import what every job uses and build the parser, once, in the parent."""
-    from ..back import glsl  # noqa: F401
-    from ..front import lower, pcpp_preprocessor, pipeline  # noqa: F401
-    from ..front.parser import get_parser
-    from ..proc import reach, specialize  # noqa: F401
-    get_parser()
-
-
-def _indexed(item):
-    i, job = item
-    return i, safe_run(job)
+def _executor_name(executor) -> str:
+    return executor if isinstance(executor, str) else type(executor).__name__
 
 
 def _replay(cache: C.Cache, entry: dict):
@@ -303,9 +284,7 @@ def build(plan: Plan, opts: Options) -> Outcome:
     todo = [u for u in units if u.result is None]
     # ---- run what the cache does not have
     t0 = time.perf_counter()
-    if not opts.dry_run:
-        n = opts.jobs or os.cpu_count() or 1
-        _run_all(split_jobs(todo, n), n, opts.progress)
+    jobs = _run_all(todo, opts) if not opts.dry_run else None
     seconds["build"] = time.perf_counter() - t0
     # ---- outputs
     t0 = time.perf_counter()
@@ -330,12 +309,17 @@ def build(plan: Plan, opts: Options) -> Outcome:
                                             and u.result.parsed),
                               "answered": sum(1 for u in units if not u.from_cache and u.result is not None
                                               and not u.result.parsed)}
+    # where the misses ran: executor, slots, jobs sent (retries included), retried, failed after a retry
+    outcome.report["jobs"] = jobs or {"executor": _executor_name(opts.executor), "slots": 0, "sent": 0,
+                                      "retried": 0, "failed": 0}
+    outcome.complete = all(u.result is not None and u.result.cacheable for u in units) and \
+        not any(s.missing for s in plan.scans.values())
     return outcome
 
 
 def _assemble(plan: Plan, units, cache: C.Cache, opts: Options, diags) -> Outcome:
     m = plan.manifest
-    outputs, log, inputs = [], [], {m.path}
+    outputs, log, inputs, hashes = [], [], {m.path}, {}
     skipped = list(plan.skipped)
     counts = {"requested": plan.counts["excluded"] + plan.counts["merged"], "excluded": plan.counts["excluded"],
               "merged": plan.counts["merged"], "unique": 0, "emitted": 0, "cache_hits": 0, "failed": 0}
@@ -354,6 +338,7 @@ def _assemble(plan: Plan, units, cache: C.Cache, opts: Options, diags) -> Outcom
                         log.append(("would build", rec))
             continue
         inputs.update(r.inputs)
+        hashes.update(r.inputs)
         diags.extend(r.diagnostics)
         for s in r.skipped:
             if s not in skipped:
@@ -411,7 +396,7 @@ def _assemble(plan: Plan, units, cache: C.Cache, opts: Options, diags) -> Outcom
     report = {"schema": SCHEMA, "manifest": os.path.basename(m.path), "targets": list(m.targets),
               "out": m.rel(m.out), "counts": counts, "outputs": outputs, "skipped": skipped,
               "diagnostics": [_report_diag(m, d) for d in diags], "files_written": written}
-    return Outcome(report, sorted(inputs), status, diags, log)
+    return Outcome(report, sorted(inputs), status, diags, log, hashes)
 
 
 def _record(m, job: Job, task: Task, technique, pass_, target, po) -> dict:

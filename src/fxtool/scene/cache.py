@@ -139,7 +139,7 @@ def gc(root: str, max_bytes: int) -> dict:
     import time
     now = time.time()
     entries = []
-    for level in ("a", "b"):
+    for level in ("a", "b", "state"):  # state: scene.uptodate's (without it the next build is a full one)
         base = os.path.join(root, level)
         for folder, _, files in os.walk(base):
             for name in files:

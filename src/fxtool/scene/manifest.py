@@ -1,12 +1,12 @@
 """The scene manifest (TOML): read, validate and resolve it; every error is a diagnostic at its TOML line."""
 from __future__ import annotations
 
-import glob
 import os
 import re
 from dataclasses import dataclass, field
 
 from ..diagnostics import Span, error
+from .uptodate import match_files
 from ..codes import E_FIXED, M_DEFINE, M_EXCLUDE, M_KEY, M_PATH, M_SYNTAX, M_TARGET
 
 GLSL_TARGETS = ("110", "120", "330", "100es", "300es")
@@ -33,6 +33,8 @@ class Entry:
     uniforms: dict  # name -> number | bool | list of numbers
     span: Span  # the [[effect]] header
     uniform_spans: dict = field(default_factory=dict)  # name -> Span of the uniforms key
+    techniques_span: Span = None  # the techniques key where the manifest gives one (E0910)
+    passes_span: Span = None
 
 
 @dataclass
@@ -200,10 +202,7 @@ def _entry(i: int, e: dict, lines: _Lines, root: str, scene_defines: dict) -> En
     full = os.path.normpath(os.path.join(root, pattern))
     if os.path.relpath(full, root).startswith(".."):
         raise error(M_PATH, f"'{pattern}' lies outside the manifest's folder", at("path"))
-    if glob.has_magic(pattern):
-        files = sorted(os.path.normpath(p) for p in glob.glob(full, recursive=True) if os.path.isfile(p))
-    else:
-        files = [full] if os.path.isfile(full) else []
+    files = match_files(root, pattern)
     if not files:
         raise error(M_PATH, f"'{pattern}' matches no file", at("path"))
     axes = dict(scene_defines)
@@ -234,7 +233,8 @@ def _entry(i: int, e: dict, lines: _Lines, root: str, scene_defines: dict) -> En
         _uniform(name, v, at("uniforms"))
     return Entry(i, pattern, files, _strings(e.get("techniques", ["*"]), "techniques", at("techniques")),
                  _strings(e.get("passes", ["*"]), "passes", at("passes")), axes, ex_out, dict(uniforms), head,
-                 {n: at("uniforms") for n in uniforms})
+                 {n: at("uniforms") for n in uniforms}, at("techniques") if "techniques" in e else None,
+                 at("passes") if "passes" in e else None)
 
 
 def load(path: str) -> Manifest:

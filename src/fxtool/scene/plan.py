@@ -202,8 +202,36 @@ def plan(manifest: Manifest) -> Plan:
                 v.scanned.extend(new)
                 counts["unique"] += len(new) * n_targets
                 counts["merged"] += (len(selected) - len(new)) * n_targets  # requested twice
+        _check_selection(manifest, entry, scans)
     _check_names(by_key.values())
     return Plan(manifest, list(by_key.values()), counts, skipped, scans)
+
+
+def _check_selection(manifest: Manifest, entry, scans: dict) -> None:
+    """E0910: a technique or pass glob the manifest gives that matches nothing in any of the entry's files."""
+    from ..codes import M_SELECT
+    from ..diagnostics import error
+    found = [(t, ps) for f in entry.files for t, ps in scans[f].techniques]
+    where = entry.pattern
+    if entry.techniques_span is not None:
+        names = sorted({t for t, _ in found})
+        for g in entry.techniques:
+            if not any(fnmatch.fnmatchcase(t, g) for t in names):
+                raise error(M_SELECT, f"technique '{g}' matches no technique of {where} ({_listed(names)})",
+                            entry.techniques_span)
+    if entry.passes_span is not None:
+        names = sorted({p for t, ps in found for p in ps if any(fnmatch.fnmatchcase(t, g) for g in entry.techniques)})
+        for g in entry.passes:
+            if not any(fnmatch.fnmatchcase(p, g) for p in names):
+                raise error(M_SELECT, f"pass '{g}' matches no pass of the techniques selected in {where} "
+                                      f"({_listed(names)})", entry.passes_span)
+
+
+def _listed(names: list) -> str:
+    if not names:
+        return "it has none"
+    shown = ", ".join(names[:8])
+    return f"it has {shown}" + (f" and {len(names) - 8} more" if len(names) > 8 else "")
 
 
 def _check_names(variants):

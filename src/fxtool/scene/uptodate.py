@@ -1,0 +1,191 @@
+"""No-op scene builds answered from file metadata and the previous report, as ninja does, without planning.
+
+After a build whose every input is known, the state (`CACHE/state/<key>`, key: the manifest, report, depfile
+and cache paths and --verify) records each file the build read (includes anywhere, the manifest, fxtool's own
+sources) and each file it wrote (outputs, report, depfile) with its size, mtime, ctime and inode and the hash
+of its content, the folders includes are searched in, and what each path glob matched. The next build stats
+those files: where the metadata is unchanged the file is; where it differs, or where the mtime falls within
+RACY_NS of the previous build's start (git's rule for racily clean files: an edit in the same timestamp tick
+as the build's reads would not show), the file is hashed again and compared. Only when everything is unchanged
+is the build answered here; a folder whose entries changed (a new include that could shadow one) or a glob
+that matches other files sends it to the full build.
+"""
+from __future__ import annotations
+
+import glob
+import json
+import os
+import time
+
+SCHEMA = "fxtool.scene-state/1"
+# Timestamp granularity allowed for: coarse kernel clocks (a few ms), one-second (ext3, HFS+) and two-second (FAT)
+# file systems. A file modified within this of a build's start is hashed again by the next build.
+RACY_NS = 2_000_000_000
+
+
+def match_files(root: str, pattern: str) -> list:
+    """The files a manifest `path` names (relative to the manifest's folder `root`): absolute, sorted."""
+    full = os.path.normpath(os.path.join(root, pattern))
+    if glob.has_magic(pattern):
+        return sorted(os.path.normpath(p) for p in glob.glob(full, recursive=True) if os.path.isfile(p))
+    return [full] if os.path.isfile(full) else []
+
+
+def state_file(cache_dir: str, manifest: str, report: str, depfile, verify: bool) -> str:
+    from .cache import key
+    return os.path.join(cache_dir, "state", key("up-to-date", manifest, report, depfile, cache_dir, verify))
+
+
+def _meta(path: str):
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return [st.st_size, st.st_mtime_ns, st.st_ctime_ns, st.st_ino]
+
+
+def _dir_meta(path: str):
+    m = _meta(path)
+    return None if m is None else m[1:]
+
+
+def _tool_files() -> tuple:
+    """(digest, newest mtime) of the metadata of fxtool's sources and grammar (what tool_fingerprint hashes)."""
+    import fxtool
+    from .cache import key
+    root = os.path.dirname(os.path.abspath(fxtool.__file__))
+    metas = []
+    for folder, dirs, files in os.walk(root):
+        for name in files:
+            if name.endswith((".py", ".lark")):
+                p = os.path.join(folder, name)
+                metas.append((p, _meta(p)))
+    metas.sort()
+    newest = max((m[1] for _, m in metas if m is not None), default=0)
+    return key(metas), newest
+
+
+def _unchanged(path: str, meta, digest: str, start: int):
+    """0: `path` is unchanged by its metadata; 1: by its content, hashed again (the metadata differs, or its
+    mtime is racy); None: it changed or is gone."""
+    from .cache import file_hash
+    now = _meta(path)
+    if now is None:
+        return None
+    if now == meta and now[1] < start - RACY_NS:
+        return 0
+    return 1 if file_hash(path, digest[:1]) == digest else None
+
+
+def check(path: str):
+    """The state at `path` when nothing it records changed, else None. Adds `rehashed` (files hashed again)."""
+    try:
+        with open(path, "rb") as f:
+            state = json.loads(f.read())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(state, dict) or state.get("schema") != SCHEMA:
+        return None
+    import fxtool
+    start = state["start"]
+    if state["version"] != fxtool.__version__:
+        return None
+    tool, newest = _tool_files()
+    if tool != state["tool"] or newest >= start - RACY_NS:
+        from .cache import tool_fingerprint
+        if tool_fingerprint() != state["fingerprint"]:
+            return None
+    for folder, meta in state["dirs"].items():
+        if _dir_meta(folder) != meta:
+            return None
+    for root, pattern, files in state["globs"]:
+        if match_files(root, pattern) != files:
+            return None
+    rehashed = 0
+    for p, (meta, digest) in state["files"].items():
+        how = _unchanged(p, meta, digest, start)
+        if how is None:
+            return None
+        rehashed += how
+    state["rehashed"] = rehashed
+    return state
+
+
+def forget(path: str) -> None:
+    """Remove a state that no longer describes the outputs (a full build is on its way)."""
+    try:
+        os.unlink(path)
+    except OSError:
+        pass
+
+
+def record(path: str, start: int, m, hashes: dict, written: list, report_path: str, log: list, diagnostics: list,
+           status: int) -> None:
+    """Write the state of a finished build: `hashes` (input -> hash of what it read), `written` (files it wrote
+    or kept: outputs, report, depfile), the printed `log` ([word, text]) and `diagnostics` (dicts)."""
+    from .cache import bytes_hash, tool_fingerprint
+    import fxtool
+    files = {m.path: [_meta(m.path), bytes_hash(m.text.encode("utf-8"))]}
+    for p, h in hashes.items():
+        files[p] = [_meta(p), h]
+    for p in written:
+        try:
+            with open(p, "rb") as f:
+                files[p] = [_meta(p), bytes_hash(f.read())]
+        except OSError:
+            return
+    if any(meta is None for meta, _ in files.values()):
+        return
+    folders = {os.path.dirname(p) for p in hashes} | set(m.include_dirs)
+    dirs = {d: _dir_meta(d) for d in sorted(folders)}
+    globs = [[m.root, e.pattern, e.files] for e in m.entries]
+    state = {"schema": SCHEMA, "start": start, "version": fxtool.__version__, "fingerprint": tool_fingerprint(),
+             "tool": _tool_files()[0], "dirs": dirs, "globs": globs, "files": files, "report_path": report_path,
+             "log": log, "diagnostics": diagnostics, "status": status}
+    _write(path, state)
+
+
+def refresh(path: str, state: dict, start: int, report_bytes: bytes) -> None:
+    """Record again a state just answered (a new start, the new report, the metadata now)."""
+    from .cache import bytes_hash
+    state.pop("rehashed", None)
+    state["start"] = start
+    state["tool"] = _tool_files()[0]
+    state["dirs"] = {d: _dir_meta(d) for d in state["dirs"]}
+    for p, entry in state["files"].items():
+        entry[0] = _meta(p)
+    state["files"][state["report_path"]] = [_meta(state["report_path"]), bytes_hash(report_bytes)]
+    _write(path, state)
+
+
+def _write(path: str, state: dict) -> None:
+    from ..outfile import atomic_path, uninterrupted
+    try:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with uninterrupted(), atomic_path(path, keep_mode=False) as tmp, open(tmp, "w", encoding="utf-8") as f:
+            json.dump(state, f, separators=(",", ":"))
+    except OSError:
+        pass  # no state: the next build is a full one
+
+
+def now_ns() -> int:
+    return time.time_ns()
+
+
+def noop_report(previous: dict, seconds: float, rehashed: int, checked: int) -> dict:
+    """The report a full no-change rebuild would write, from the previous one: every output from the cache."""
+    r = dict(previous)
+    c = dict(r["counts"])
+    c["cache_hits"] += c["emitted"]
+    c["emitted"] = 0
+    r["counts"] = c
+    r["outputs"] = [dict(o, cached=True) if not o.get("failed") else o for o in r["outputs"]]
+    forms = r["work"]["forms"]
+    r["cache"] = dict(r["cache"], corrupt_entries=0, jobs_from_cache=forms, jobs_run=0)
+    r["work"] = dict(r["work"], from_cache=forms, edits_not_reaching=0, parsed=0, answered=0)
+    r["jobs"] = dict(r["jobs"], slots=0, sent=0, retried=0, failed=0)
+    r["files_written"] = 0
+    r["removed"] = []
+    r["seconds"] = {"plan": 0.0, "cache": 0.0, "build": 0.0, "write": 0.0, "total": round(seconds, 4)}
+    r["up_to_date"] = {"from_metadata": True, "files_checked": checked, "rehashed": rehashed}
+    return r
