@@ -20,6 +20,7 @@ from collections import deque
 
 REFUSED = "refused"
 GRACE = 5.0  # a local worker stops its own job at the timeout; the client gives up on it this much later
+CONNECT_TIMEOUT = 20.0  # seconds to reach a Dask scheduler and find a worker
 
 
 class ExecutorError(Exception):
@@ -195,8 +196,9 @@ class Dask:
     """A running Dask `distributed` scheduler (`dask://HOST:PORT`). The cache stays here: only misses go out."""
     grace = 0.0
 
-    def __init__(self, url: str, connect_timeout: float = 20.0):
+    def __init__(self, url: str):
         import distributed
+        connect_timeout = CONNECT_TIMEOUT
         self.name = url
         address = "tcp://" + url.split("://", 1)[1]
         try:
