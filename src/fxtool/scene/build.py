@@ -105,15 +105,15 @@ def make_units(plan: Plan, verify: bool) -> tuple:
             diags.append(Diagnostic(E_UNREADABLE, f"cannot read file: {e.strerror or e}", Span(f, 1, 1)))
             continue
         forms = []
+        s = plan.scans[f]
         for variants in groups[f].values():
             v0 = variants[0]
             stem = os.path.splitext(v0.effect)[0]
             tasks = [Task(f"{stem}/{v.name}", v.shown, v.uniforms, v.uniform_spans, v.selections, m.targets,
                           target_in_name, list(v.scanned)) for v in variants]
             form = Form(dict(v0.defines), tasks)
-            form.key = form_key(f, source, list(m.include_dirs), form, verify)
+            form.key = form_key(f, source, list(m.include_dirs), form, verify, s.files)
             forms.append(form)
-        s = plan.scans[f]
         files, aliases, shown = _pack(f, source, s.files, m.include_dirs, forms, s.missing)
         job = Job(v0.effect, f, source, list(m.include_dirs),
                   forms, files, aliases, shown, verify, not s.missing)

@@ -66,11 +66,13 @@ class Job:
     includes_found: bool = True  # every #include the text scan saw resolved (a load failure may be cached)
 
 
-def form_key(effect_file: str, source: bytes, include_dirs: list, form: Form, verify: bool) -> str:
-    """Cache level a: fxtool, every option, the effect's bytes and its defines."""
+def form_key(effect_file: str, source: bytes, include_dirs: list, form: Form, verify: bool,
+             resolved: list = ()) -> str:
+    """Cache level a: fxtool, every option, the effect's bytes and its defines, and the files its includes resolve
+    to by the text scan (a new include that shadows one changes where an #include goes, not the old file)."""
     return C.key("a", C.tool_fingerprint(), effect_file, C.digest(source), form.defines, include_dirs,
                  [[t.folder, t.shown, t.uniforms, t.selections, t.targets, t.target_in_name] for t in form.tasks],
-                 verify)
+                 verify, sorted(resolved))
 
 
 @dataclass
