@@ -42,7 +42,7 @@ def settle(*paths):
     """Age files past the racy window, as time passing between builds would."""
     for p in paths:
         st = os.stat(p)
-        os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns - 3 * uptodate.RACY_NS))
+        os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns - 10_000_000_000))
 
 
 def all_files(d):
@@ -88,7 +88,7 @@ def test_touched_files_are_hashed_again_and_still_up_to_date(tmp_path, capsys):
     build(m)  # answered by hashing every file again (settle changed their ctimes); recorded again
     os.utime(tmp_path / "shared" / "lib.fxh")
     status, rep, out = build(m, capsys)
-    # hashed again: the touched header, and the report the last build wrote (its mtime is in that build's tick)
+    # hashed again: the touched header, and the report the last build wrote (after its start: racy by the rule)
     assert status == 0 and rep["up_to_date"]["from_metadata"] and rep["up_to_date"]["rehashed"] == 2
     assert "(up to date)" in out.out
 
@@ -141,12 +141,16 @@ def test_the_racy_rule_hashes_a_file_changed_in_the_build_s_tick(tmp_path):
     from fxtool.scene.cache import text_hash
     recorded = text_hash("float b;\n")  # what the build read: the file changed after, in the same tick
     mtime = meta[1]
-    # the metadata is the same; a build that started in that tick must not trust it
+    tick = uptodate.COARSE_NS if mtime % 10**9 == 0 else uptodate.FINE_NS
+    # the metadata is the same; a build that started in that tick (or before the change) must not trust it
     assert uptodate._unchanged(str(f), meta, recorded, start=mtime) is None
-    assert uptodate._unchanged(str(f), meta, recorded, start=mtime + uptodate.RACY_NS // 2) is None
-    # long after the file's mtime the metadata is trusted (the content is not read)
-    assert uptodate._unchanged(str(f), meta, recorded, start=mtime + 2 * uptodate.RACY_NS) == 0
+    assert uptodate._unchanged(str(f), meta, recorded, start=mtime + tick // 2) is None
+    # a build that started later than a tick after the file's mtime trusts the metadata (the content is not read)
+    assert uptodate._unchanged(str(f), meta, recorded, start=mtime + tick + 1) == 0
     assert uptodate._unchanged(str(f), meta, text_hash("float a;\n"), start=mtime) == 1
+    # a file system with whole-second times: the window is two seconds
+    assert uptodate.racy(5 * 10**9, 6 * 10**9 + 10**9 // 2) and not uptodate.racy(5 * 10**9, 8 * 10**9)
+    assert not uptodate.racy(5 * 10**9 + 1, 5 * 10**9 + uptodate.FINE_NS + 2)
 
 
 def test_dry_runs_and_incomplete_builds_record_no_state(tmp_path):

@@ -4,9 +4,10 @@ After a build whose every input is known, the state (`CACHE/state/<key>`, key: t
 and cache paths and --verify) records each file the build read (includes anywhere, the manifest, fxtool's own
 sources) and each file it wrote (outputs, report, depfile) with its size, mtime, ctime and inode and the hash
 of its content, the folders includes are searched in, and what each path glob matched. The next build stats
-those files: where the metadata is unchanged the file is; where it differs, or where the mtime falls within
-RACY_NS of the previous build's start (git's rule for racily clean files: an edit in the same timestamp tick
-as the build's reads would not show), the file is hashed again and compared. Only when everything is unchanged
+those files: where the metadata is unchanged the file is; where it differs, or where the mtime falls within the
+timestamp granularity of the previous build's start or after it (git's rule for racily clean files: an edit in
+the tick of the build's reads would not show; what a build wrote is hashed again by the next), the file is
+hashed again and compared. Only when everything is unchanged
 is the build answered here; a folder whose entries changed (a new include that could shadow one) or a glob
 that matches other files sends it to the full build.
 """
@@ -18,9 +19,17 @@ import os
 import time
 
 SCHEMA = "fxtool.scene-state/1"
-# Timestamp granularity allowed for: coarse kernel clocks (a few ms), one-second (ext3, HFS+) and two-second (FAT)
-# file systems. A file modified within this of a build's start is hashed again by the next build.
-RACY_NS = 2_000_000_000
+# The timestamp granularity allowed for: a file with nanosecond times is stamped from the kernel's coarse clock
+# (one tick, at most 10 ms, behind the time the build read from), a file with whole-second times comes from a
+# one- or two-second file system (ext3, HFS+, FAT). A file whose mtime falls within it of a build's start (or
+# after) is hashed again by the next build. (Network file systems whose server clock is skewed by more are not
+# covered, as they are not by make, ninja or git.)
+FINE_NS, COARSE_NS = 20_000_000, 2_000_000_000
+
+
+def racy(mtime_ns: int, start_ns: int) -> bool:
+    """Whether a file with this mtime may have changed in the same tick as a build that started at `start_ns`."""
+    return mtime_ns >= start_ns - (COARSE_NS if mtime_ns % 1_000_000_000 == 0 else FINE_NS)
 
 
 def match_files(root: str, pattern: str) -> list:
@@ -72,7 +81,7 @@ def _unchanged(path: str, meta, digest: str, start: int):
     now = _meta(path)
     if now is None:
         return None
-    if now == meta and now[1] < start - RACY_NS:
+    if now == meta and not racy(now[1], start):
         return 0
     return 1 if file_hash(path, digest[:1]) == digest else None
 
@@ -91,7 +100,7 @@ def check(path: str):
     if state["version"] != fxtool.__version__:
         return None
     tool, newest = _tool_files()
-    if tool != state["tool"] or newest >= start - RACY_NS:
+    if tool != state["tool"] or racy(newest, start):
         from .cache import tool_fingerprint
         if tool_fingerprint() != state["fingerprint"]:
             return None
