@@ -2,11 +2,16 @@
 synthetic permutation-heavy effect (wall and CPU time, with the load average), a no-change rebuild and a
 one-header edit as fractions of a full build (with the outputs re-emitted and the define sets parsed),
 planning 10^4 variants out of 2^40 (time and peak memory), and operation counts before and after fixing
-loop-count and branch uniforms."""
+loop-count and branch uniforms. Then, as a user runs it: fresh `fxtool scene build -j N` processes on the
+corpus, a full build from an empty cache interleaved with the no-op rebuilds after it (medians of
+--noop-runs); and a Dask LocalCluster of 2 worker processes against `-j 2` (full builds, interleaved), with
+the overhead per job sent."""
 import argparse
+import json
 import os
 import shutil
 import statistics
+import subprocess
 import sys
 import resource
 import tempfile
@@ -232,17 +237,95 @@ def ops_rows():
     return rows
 
 
+def cli_build(manifest, jobs) -> float:
+    """Wall time of a fresh `fxtool scene build -j N` process."""
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "src"))
+    t = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "fxtool", "scene", "build", manifest, "-j", str(jobs)], env=env,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+    return time.perf_counter() - t
+
+
+def noop_rows(manifest, runs, n):
+    """Fresh processes, interleaved: a full build from an empty cache, the no-op right after it (what the full
+    build wrote is after its start: hashed again), and the no-op after that (metadata only)."""
+    root = os.path.dirname(manifest)
+    fulls, first, second = [], [], []
+    load0 = os.getloadavg()[0]
+    for _ in range(runs):
+        shutil.rmtree(os.path.join(root, ".fxtool-cache"), ignore_errors=True)
+        shutil.rmtree(os.path.join(root, "build"), ignore_errors=True)
+        fulls.append(cli_build(manifest, n))
+        first.append(cli_build(manifest, n))
+        with open(os.path.join(root, "build", "scene-report.json")) as f:
+            rehashed_first = json.load(f)["up_to_date"]
+        second.append(cli_build(manifest, n))
+        with open(os.path.join(root, "build", "scene-report.json")) as f:
+            rehashed_second = json.load(f)["up_to_date"]
+    tf, t1, t2 = (statistics.median(x) for x in (fulls, first, second))
+    return [f"fresh `fxtool scene build -j {n}` processes, medians of {runs}, interleaved (1-min load average "
+            f"{load0:.2f} before, {os.getloadavg()[0]:.2f} after): full build from an empty cache {tf:.2f} s; "
+            f"no-op right after it {t1 * 1000:.0f} ms = {100 * t1 / tf:.1f}% "
+            f"({rehashed_first['rehashed']} of {rehashed_first['files_checked']} files hashed again); "
+            f"the no-op after that {t2 * 1000:.0f} ms = {100 * t2 / tf:.1f}% "
+            f"({rehashed_second['rehashed']} hashed again) (target <= 5%)"]
+
+
+def cluster_rows(manifest, runs, n):
+    """A Dask LocalCluster (2 worker processes, 127.0.0.1) against a local -j N, full builds from an empty cache."""
+    try:
+        import distributed
+    except ImportError:
+        return ["cluster: distributed is not installed (pip install 'fxtool[cluster]'): not measured"]
+    import logging
+    root = os.path.dirname(manifest)
+    cache = os.path.join(root, ".fxtool-cache")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None, silence_logs=logging.CRITICAL) as cluster:
+        url = "dask://" + cluster.scheduler_address.split("://", 1)[1]
+
+        def full(executor):
+            shutil.rmtree(cache, ignore_errors=True)
+            shutil.rmtree(os.path.join(root, "build"), ignore_errors=True)
+            t = time.perf_counter()
+            outcome = build(plan(load(manifest)), Options(jobs=n, cache_dir=cache, executor=executor))
+            return time.perf_counter() - t, outcome.report["jobs"]["sent"]
+        cold, _ = full(url)  # the workers import fxtool and build the parser
+        local, remote, sent = [], [], 0
+        for _ in range(runs):
+            local.append(full("local")[0])
+            t, sent = full(url)
+            remote.append(t)
+    tl, tr = statistics.median(local), statistics.median(remote)
+    return [f"Dask LocalCluster, 2 worker processes, against -j {n} (full builds from an empty cache, in one process, "
+            f"medians of {runs}, interleaved): local {tl:.2f} s, cluster {tr:.2f} s ({tr / tl:.2f}x; the first "
+            f"cluster build, cold workers, {cold:.2f} s); {sent} jobs sent: overhead "
+            f"{1000 * (tr - tl) / sent:+.1f} ms per job"]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("-j", type=int, default=os.cpu_count() or 2, help="N for the -j N builds")
+    ap.add_argument("--noop-runs", type=int, default=5, help="runs of the fresh-process no-op measurement")
+    ap.add_argument("--only", choices=["noop", "cluster"], help="measure only the no-op or the cluster rows")
     a = ap.parse_args()
+    if a.only:
+        with tempfile.TemporaryDirectory() as d:
+            m = corpus_scene(d)
+            rows = noop_rows(m, a.noop_runs, a.j) if a.only == "noop" else cluster_rows(m, a.runs, a.j)
+        print(f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+        for r in rows:
+            print(f"  DX9 SDK corpus: {r}")
+        return 0
     print(f"median of {a.runs} runs; -j N with N = {a.j}; {os.cpu_count()} CPUs; "
           f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     with tempfile.TemporaryDirectory() as d:
         rows = measure_scene("DX9 SDK corpus (target 330)", corpus_scene(os.path.join(d, "corpus")), None, a.runs, a.j)
         m = synth_scene(os.path.join(d, "synth"))
         rows += measure_scene("synthetic permutations", m, os.path.join(d, "synth", "inc", "lib.fxh"), a.runs, a.j)
+        corpus = os.path.join(d, "corpus", "scene.toml")
+        rows += [("DX9 SDK corpus", r) for r in noop_rows(corpus, a.noop_runs, a.j) + cluster_rows(corpus, a.runs, a.j)]
         for name, text in rows:
             print(f"  {name}: {text}")
         small, ts, peak_small = plan_big(d, 7, a.runs)

@@ -66,6 +66,8 @@ def test_a_no_op_is_answered_without_planning_and_says_what_a_full_no_op_says(tm
     status, fast, fast_out = build(m, capsys, "-v")
     assert status == 1 and fast["up_to_date"]["from_metadata"] is True
     assert fast["up_to_date"]["files_checked"] > 600  # the corpus, its outputs, the manifest and the report
+    text = (tmp_path / "out" / "scene-report.json").read_text()
+    assert text == json.dumps(json.loads(text), indent=2) + "\n"  # as write_report writes a report
     monkeypatch.undo()
     state[0].unlink()  # the same no-op through the full path
     status, full, full_out = build(m, capsys, "-v")

@@ -145,28 +145,28 @@ def _build(args) -> int:
 
 
 def _answer_up_to_date(args, hit: dict, state: str, start: int, t0: float) -> int:
-    """Nothing changed since the build that wrote `hit`: say what it said, and write its no-op report."""
-    import json
+    """Nothing changed since the build that recorded `hit`: say what it said, and write its no-op report."""
     import time
 
+    from ..outfile import write_atomic
     from ..scene import uptodate
-    from .common import write_report
-    report_path = hit["report_path"]
-    with open(report_path, "rb") as f:
-        previous = json.loads(f.read())
     if hit["diagnostics"]:
-        from ..scene.jobs import diag_in
-        _print_diagnostics([diag_in(d) for d in hit["diagnostics"]])
+        _print_diagnostics([uptodate.diag_in(d) for d in hit["diagnostics"]])
     w = sys.stdout.write
     for word, text in hit["log"]:
         if word == "failed" or args.verbose:
             w(f"[{word}] {text}\n")
     seconds = time.perf_counter() - t0
-    report = uptodate.noop_report(previous, seconds, hit["rehashed"], len(hit["files"]))
-    write_report(report_path, report)
-    with open(report_path, "rb") as f:
-        uptodate.refresh(state, hit, start, f.read())
-    w(_summary(report["counts"], seconds, report_path, True) + " (up to date)\n")
+    text = uptodate.noop_text(hit["noop_head"], seconds, hit["rehashed"], len(hit["files"]))
+    report_path = hit["report_path"]
+    try:
+        write_atomic(report_path, text)
+    except OSError as e:
+        from ..codes import E_WRITE
+        from ..diagnostics import Span, error
+        raise error(E_WRITE, f"cannot write report: {e.strerror or e}", Span(report_path, 1, 1)) from None
+    uptodate.refresh(state, hit, start, text.encode("utf-8"))
+    w(_summary(hit["counts"], seconds, report_path, True) + " (up to date)\n")
     return hit["status"]
 
 
@@ -258,7 +258,7 @@ def _full_build(args, cache_dir: str, state, start: int, t0: float) -> int:
         written.append(os.path.abspath(report_path))
         if args.depfile:
             written.append(os.path.abspath(args.depfile))
-        uptodate.record(state, start, m, outcome.hashes, written, os.path.abspath(report_path), log,
+        uptodate.record(state, start, m, outcome.hashes, written, os.path.abspath(report_path), report, log,
                         [d.to_dict() for d in outcome.diagnostics], outcome.status)
     return outcome.status
 

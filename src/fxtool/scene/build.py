@@ -8,7 +8,8 @@ from dataclasses import dataclass, field, replace
 from ..diagnostics import Diagnostic, FxError, Span
 from ..outfile import atomic_path, uninterrupted
 from . import cache as C
-from .jobs import Form, Job, JobResult, PassOut, Task, diag_in, form_key, infer, run_job
+from .jobs import Form, Job, JobResult, PassOut, Task, form_key, infer, run_job
+from .uptodate import diag_in
 from .plan import Plan, canonical, glsl_targets
 from ..codes import E_INTERNAL, E_UNREADABLE, E_WRITE
 

@@ -13,7 +13,6 @@ import hashlib
 import json
 import os
 
-from ..front.includefs import read_text
 from ..outfile import atomic_path, uninterrupted
 
 MAGIC = b"fxtool-scene-cache 1\n"
@@ -45,6 +44,7 @@ def file_hash(path: str, kind: str = "t") -> str:
         if kind == "b":
             with open(path, "rb") as f:
                 return bytes_hash(f.read())
+        from ..front.includefs import read_text  # here: the no-op check (scene.uptodate) may need no text
         return text_hash(read_text(path))
     except OSError:
         return ""

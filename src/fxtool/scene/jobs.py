@@ -20,7 +20,7 @@ import json
 import os
 import time
 
-from ..diagnostics import Diagnostic, FxError, Span
+from ..diagnostics import Diagnostic, FxError
 from dataclasses import dataclass, field
 from . import cache as C
 
@@ -114,9 +114,6 @@ def _diag_out(d: Diagnostic) -> dict:
     return d.to_dict()
 
 
-def diag_in(d: dict) -> Diagnostic:
-    return Diagnostic(d["code"], d["message"], Span(d["file"], d["line"], d["column"], d["end_line"],
-                                                    d["end_column"]), d.get("severity", "error"))
 
 
 def content_key(target: str, files: dict) -> str:

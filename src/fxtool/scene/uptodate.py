@@ -16,7 +16,6 @@ from __future__ import annotations
 import glob
 import json
 import os
-import time
 
 SCHEMA = "fxtool.scene-state/1"
 # The timestamp granularity allowed for: a file with nanosecond times is stamped from the kernel's coarse clock
@@ -104,6 +103,7 @@ def check(path: str):
         from .cache import tool_fingerprint
         if tool_fingerprint() != state["fingerprint"]:
             return None
+        state["tool"] = tool
     for folder, meta in state["dirs"].items():
         if _dir_meta(folder) != meta:
             return None
@@ -111,11 +111,14 @@ def check(path: str):
         if match_files(root, pattern) != files:
             return None
     rehashed = 0
-    for p, (meta, digest) in state["files"].items():
+    for p, entry in state["files"].items():
+        meta, digest = entry
         how = _unchanged(p, meta, digest, start)
         if how is None:
             return None
         rehashed += how
+        if how:
+            entry[0] = _meta(p)  # what refresh records (the content is the same)
     state["rehashed"] = rehashed
     return state
 
@@ -128,10 +131,11 @@ def forget(path: str) -> None:
         pass
 
 
-def record(path: str, start: int, m, hashes: dict, written: list, report_path: str, log: list, diagnostics: list,
-           status: int) -> None:
+def record(path: str, start: int, m, hashes: dict, written: list, report_path: str, report: dict, log: list,
+           diagnostics: list, status: int) -> None:
     """Write the state of a finished build: `hashes` (input -> hash of what it read), `written` (files it wrote
-    or kept: outputs, report, depfile), the printed `log` ([word, text]) and `diagnostics` (dicts)."""
+    or kept: outputs, report, depfile), its `report`, the printed `log` ([word, text]) and `diagnostics`
+    (dicts)."""
     from .cache import bytes_hash, tool_fingerprint
     import fxtool
     files = {m.path: [_meta(m.path), bytes_hash(m.text.encode("utf-8"))]}
@@ -151,18 +155,21 @@ def record(path: str, start: int, m, hashes: dict, written: list, report_path: s
     state = {"schema": SCHEMA, "start": start, "version": fxtool.__version__, "fingerprint": tool_fingerprint(),
              "tool": _tool_files()[0], "dirs": dirs, "globs": globs, "files": files, "report_path": report_path,
              "log": log, "diagnostics": diagnostics, "status": status}
+    noop = noop_report(report)
+    state["counts"] = noop["counts"]
+    # the no-op report as cli.common.write_report writes it (json, indent 2) less its closing brace: made here,
+    # once, so that a no-op serialises only its timings (json's indented encoder is pure Python)
+    state["noop_head"] = json.dumps(noop, indent=2)[:-2]
     _write(path, state)
 
 
 def refresh(path: str, state: dict, start: int, report_bytes: bytes) -> None:
-    """Record again a state just answered (a new start, the new report, the metadata now)."""
+    """Record again a state just answered: a new start, the report it wrote, the folders' metadata now (the
+    report's was written in), the files' as check() saw them."""
     from .cache import bytes_hash
     state.pop("rehashed", None)
     state["start"] = start
-    state["tool"] = _tool_files()[0]
     state["dirs"] = {d: _dir_meta(d) for d in state["dirs"]}
-    for p, entry in state["files"].items():
-        entry[0] = _meta(p)
     state["files"][state["report_path"]] = [_meta(state["report_path"]), bytes_hash(report_bytes)]
     _write(path, state)
 
@@ -171,19 +178,24 @@ def _write(path: str, state: dict) -> None:
     from ..outfile import atomic_path, uninterrupted
     try:
         os.makedirs(os.path.dirname(path), exist_ok=True)
+        text = json.dumps(state, separators=(",", ":"))  # dumps, not dump: the C encoder
         with uninterrupted(), atomic_path(path, keep_mode=False) as tmp, open(tmp, "w", encoding="utf-8") as f:
-            json.dump(state, f, separators=(",", ":"))
+            f.write(text)
     except OSError:
         pass  # no state: the next build is a full one
 
 
-def now_ns() -> int:
-    return time.time_ns()
+def diag_in(d: dict):
+    """A Diagnostic from its to_dict() form (the cache's entries, the state's diagnostics)."""
+    from ..diagnostics import Diagnostic, Span
+    return Diagnostic(d["code"], d["message"], Span(d["file"], d["line"], d["column"], d["end_line"],
+                                                    d["end_column"]), d.get("severity", "error"))
 
 
-def noop_report(previous: dict, seconds: float, rehashed: int, checked: int) -> dict:
-    """The report a full no-change rebuild would write, from the previous one: every output from the cache."""
-    r = dict(previous)
+def noop_report(previous: dict) -> dict:
+    """The report a full no-change rebuild would write, from the previous one (every output from the cache),
+    without its `seconds` and `up_to_date`."""
+    r = {k: v for k, v in previous.items() if k not in ("seconds", "up_to_date")}
     c = dict(r["counts"])
     c["cache_hits"] += c["emitted"]
     c["emitted"] = 0
@@ -195,6 +207,12 @@ def noop_report(previous: dict, seconds: float, rehashed: int, checked: int) -> 
     r["jobs"] = dict(r["jobs"], slots=0, sent=0, retried=0, failed=0)
     r["files_written"] = 0
     r["removed"] = []
-    r["seconds"] = {"plan": 0.0, "cache": 0.0, "build": 0.0, "write": 0.0, "total": round(seconds, 4)}
-    r["up_to_date"] = {"from_metadata": True, "files_checked": checked, "rehashed": rehashed}
     return r
+
+
+def noop_text(head: str, seconds: float, rehashed: int, checked: int) -> str:
+    """The report's text: the head, then `seconds` and `up_to_date` as json.dumps(indent=2) places them."""
+    tail = {"seconds": {"plan": 0.0, "cache": 0.0, "build": 0.0, "write": 0.0, "total": round(seconds, 4)},
+            "up_to_date": {"from_metadata": True, "files_checked": checked, "rehashed": rehashed}}
+    return head + ",\n" + ",\n".join(f'  "{k}": ' + json.dumps(v, indent=2).replace("\n", "\n  ")
+                                      for k, v in tail.items()) + "\n}\n"
