@@ -22,12 +22,12 @@ technique lit { pass p0 { PixelShader = compile ps_2_0 ps_main(); } }
 
 
 def scene(d):
-    """fx/*.fx including lib.fxh from ../shared (outside the manifest's and the effects' folders)."""
+    """fx/*.fx including lib.fxh from ../headers (outside the manifest's and the effects' folders)."""
     (d / "proj" / "fx").mkdir(parents=True)
-    (d / "shared").mkdir()
-    (d / "shared" / "lib.fxh").write_text(HEADER)
+    (d / "headers").mkdir()
+    (d / "headers" / "lib.fxh").write_text(HEADER)
     (d / "proj" / "fx" / "a.fx").write_text(EFFECT)
-    (d / "proj" / "scene.toml").write_text('[scene]\ntargets = ["330"]\nout = "out"\ninclude_dirs = ["../shared"]\n'
+    (d / "proj" / "scene.toml").write_text('[scene]\ntargets = ["330"]\nout = "out"\ninclude_dirs = ["../headers"]\n'
                                            '[[effect]]\npath = "fx/*.fx"\n')
     return d / "proj" / "scene.toml"
 
@@ -88,7 +88,7 @@ def test_touched_files_are_hashed_again_and_still_up_to_date(tmp_path, capsys):
     build(m)
     settle(*all_files(tmp_path))
     build(m)  # answered by hashing every file again (settle changed their ctimes); recorded again
-    os.utime(tmp_path / "shared" / "lib.fxh")
+    os.utime(tmp_path / "headers" / "lib.fxh")
     status, rep, out = build(m, capsys)
     # hashed again: the touched header, and the report the last build wrote (after its start: racy by the rule)
     assert status == 0 and rep["up_to_date"]["from_metadata"] and rep["up_to_date"]["rehashed"] == 2
@@ -102,7 +102,7 @@ def test_a_change_sends_the_build_to_the_full_path(tmp_path, monkeypatch, change
     _, first, _ = build(m)
     settle(*all_files(tmp_path))
     assert build(m)[1]["up_to_date"]["from_metadata"]
-    header = tmp_path / "shared" / "lib.fxh"
+    header = tmp_path / "headers" / "lib.fxh"
     out_file = m.parent / first["outputs"][0]["files"][0]
     if change == "include outside":
         header.write_text(HEADER.replace("0.5", "0.25"))
@@ -162,6 +162,6 @@ def test_dry_runs_and_incomplete_builds_record_no_state(tmp_path):
     (m.parent / "fx" / "a.fx").write_text('#include "later.fxh"\n' + EFFECT)  # an include that is not there yet
     status, rep, _ = build(m)
     assert status == 2 and not list((m.parent / ".fxtool-cache" / "state").glob("*"))
-    (tmp_path / "shared" / "later.fxh").write_text("// here now\n")
+    (tmp_path / "headers" / "later.fxh").write_text("// here now\n")
     status, rep, _ = build(m)
     assert status == 0 and rep["up_to_date"]["from_metadata"] is False
