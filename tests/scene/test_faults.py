@@ -145,10 +145,11 @@ def test_a_local_worker_killed_mid_build_is_replaced_and_its_jobs_retried(tmp_pa
         return real(job)
     monkeypatch.setattr(jobs, "run_job", run_job)
     me = psutil.Process()
+    before = {p.pid for p in me.children()}  # not the pool's: e.g. a multiprocessing helper another test started
 
     def kill_a_worker():
         for _ in range(2000):
-            kids = me.children()
+            kids = [p for p in me.children() if p.pid not in before]
             if kids:
                 time.sleep(0.2)
                 kids[0].kill()
