@@ -5,6 +5,7 @@ shadows one, a removed output, another fxtool; git's racy rule for a file change
 import json
 import os
 import shutil
+import time
 
 import pytest
 from helpers import CORPUS
@@ -29,6 +30,7 @@ def scene(d):
     (d / "proj" / "fx" / "a.fx").write_text(EFFECT)
     (d / "proj" / "scene.toml").write_text('[scene]\ntargets = ["330"]\nout = "out"\ninclude_dirs = ["../headers"]\n'
                                            '[[effect]]\npath = "fx/*.fx"\n')
+    settle_folders(d)
     return d / "proj" / "scene.toml"
 
 
@@ -49,10 +51,16 @@ def all_files(d):
     return [p for p in d.rglob("*") if p.is_file() and ".fxtool-cache" not in p.parts]
 
 
+def settle_folders(d):
+    """Folders just made are racy for a build that starts now (they have no content to hash again): age them."""
+    settle(d, *(p for p in d.rglob("*") if p.is_dir()))
+
+
 def test_a_no_op_is_answered_without_planning_and_says_what_a_full_no_op_says(tmp_path, monkeypatch, capsys):
     shutil.copytree(CORPUS, tmp_path / "Direct3D")
     m = tmp_path / "scene.toml"
     m.write_text('[scene]\ntargets = ["330"]\nout = "out"\n[[effect]]\npath = "Direct3D/**/*.fx"\n')
+    settle_folders(tmp_path)
     status, first, _ = build(m, capsys)
     assert status == 1 and first["up_to_date"]["from_metadata"] is False
     settle(*all_files(tmp_path))
@@ -123,6 +131,9 @@ def test_a_change_sends_the_build_to_the_full_path(tmp_path, monkeypatch, change
     elif change == "fxtool version":
         import fxtool
         monkeypatch.setattr(fxtool, "__version__", "99.0.0")
+    # a folder changed in the tick of a build's start cannot be trusted by the build after it: let the tick pass
+    time.sleep(3 * (uptodate.COARSE_NS if os.stat(m.parent / "fx").st_mtime_ns % 10**9 == 0
+                    else uptodate.FINE_NS) / 1e9)
     status, rep, _ = build(m)
     assert status == 0 and rep["up_to_date"]["from_metadata"] is False
     if change in ("include outside", "same size and mtime", "shadowing include"):

@@ -104,8 +104,8 @@ def check(path: str):
         if tool_fingerprint() != state["fingerprint"]:
             return None
         state["tool"] = tool
-    for folder, meta in state["dirs"].items():
-        if _dir_meta(folder) != meta:
+    for folder, meta in state["dirs"].items():  # a folder has no content to hash: a racy one counts as changed
+        if _dir_meta(folder) != meta or racy(meta[0], start):
             return None
     for root, pattern, files in state["globs"]:
         if match_files(root, pattern) != files:
