@@ -156,11 +156,11 @@ def test_the_racy_rule_hashes_a_file_changed_in_the_build_s_tick(tmp_path):
     mtime = meta[1]
     tick = uptodate.COARSE_NS if mtime % 10**9 == 0 else uptodate.FINE_NS
     # the metadata is the same; a build that started in that tick (or before the change) must not trust it
-    assert uptodate._unchanged(str(f), meta, recorded, start=mtime) is None
-    assert uptodate._unchanged(str(f), meta, recorded, start=mtime + tick // 2) is None
+    assert uptodate._unchanged(str(f), meta, recorded, since=mtime) is None
+    assert uptodate._unchanged(str(f), meta, recorded, since=mtime + tick // 2) is None
     # a build that started later than a tick after the file's mtime trusts the metadata (the content is not read)
-    assert uptodate._unchanged(str(f), meta, recorded, start=mtime + tick + 1) == 0
-    assert uptodate._unchanged(str(f), meta, text_hash("float a;\n"), start=mtime) == 1
+    assert uptodate._unchanged(str(f), meta, recorded, since=mtime + tick + 1) == 0
+    assert uptodate._unchanged(str(f), meta, text_hash("float a;\n"), since=mtime) == 1
     # a file system with whole-second times: the window is two seconds
     assert uptodate.racy(5 * 10**9, 6 * 10**9 + 10**9 // 2) and not uptodate.racy(5 * 10**9, 8 * 10**9)
     assert not uptodate.racy(5 * 10**9 + 1, 5 * 10**9 + uptodate.FINE_NS + 2)
@@ -176,3 +176,20 @@ def test_dry_runs_and_incomplete_builds_record_no_state(tmp_path):
     (tmp_path / "headers" / "later.fxh").write_text("// here now\n")
     status, rep, _ = build(m)
     assert status == 0 and rep["up_to_date"]["from_metadata"] is False
+
+
+def test_an_output_changed_before_the_state_is_recorded_is_not_taken_for_the_build_s(tmp_path, monkeypatch):
+    m = scene(tmp_path)
+    real = uptodate.record
+
+    def record(path, start, manifest, hashes, written, report_path, report, *rest):
+        out = os.path.join(manifest.root, report["outputs"][0]["files"][0])
+        with open(out, "a") as f:
+            f.write("// someone else's\n")
+        return real(path, start, manifest, hashes, written, report_path, report, *rest)
+    monkeypatch.setattr(uptodate, "record", record)
+    build(m)
+    assert not list((m.parent / ".fxtool-cache" / "state").glob("*"))
+    monkeypatch.undo()
+    status, rep, _ = build(m)  # the full path again: the output is made whole
+    assert rep["up_to_date"]["from_metadata"] is False and rep["files_written"] == 1

@@ -159,13 +159,14 @@ def _answer_up_to_date(args, hit: dict, state: str, start: int, t0: float) -> in
     seconds = time.perf_counter() - t0
     text = uptodate.noop_text(hit["noop_head"], seconds, hit["rehashed"], len(hit["files"]))
     report_path = hit["report_path"]
+    written_at = time.time_ns()
     try:
         write_atomic(report_path, text)
     except OSError as e:
         from ..codes import E_WRITE
         from ..diagnostics import Span, error
         raise error(E_WRITE, f"cannot write report: {e.strerror or e}", Span(report_path, 1, 1)) from None
-    uptodate.refresh(state, hit, start, text.encode("utf-8"))
+    uptodate.refresh(state, hit, start, written_at, text.encode("utf-8"))
     w(_summary(hit["counts"], seconds, report_path, True) + " (up to date)\n")
     return hit["status"]
 
@@ -254,8 +255,7 @@ def _full_build(args, cache_dir: str, state, start: int, t0: float) -> int:
                         Span(args.report or args.depfile or m.path, 1, 1)) from None
     w(_summary(c, report['seconds']['total'] + t_plan, report_path, not args.dry_run or args.report) + "\n")
     if state is not None and outcome.complete and not any(d.code == E_WRITE for d in outcome.diagnostics):
-        written = sorted({os.path.join(m.root, f) for o in report["outputs"] for f in o.get("files") or ()})
-        written.append(os.path.abspath(report_path))
+        written = [os.path.abspath(report_path)]
         if args.depfile:
             written.append(os.path.abspath(args.depfile))
         uptodate.record(state, start, m, outcome.hashes, written, os.path.abspath(report_path), report, log,

@@ -16,8 +16,9 @@ from __future__ import annotations
 import glob
 import json
 import os
+import time
 
-SCHEMA = "fxtool.scene-state/1"
+SCHEMA = "fxtool.scene-state/2"
 # The timestamp granularity allowed for: a file with nanosecond times is stamped from the kernel's coarse clock
 # (one tick, at most 10 ms, behind the time the build read from), a file with whole-second times comes from a
 # one- or two-second file system (ext3, HFS+, FAT). A file whose mtime falls within it of a build's start (or
@@ -73,14 +74,14 @@ def _tool_files() -> tuple:
     return key(metas), newest
 
 
-def _unchanged(path: str, meta, digest: str, start: int):
+def _unchanged(path: str, meta, digest: str, since: int):
     """0: `path` is unchanged by its metadata; 1: by its content, hashed again (the metadata differs, or its
-    mtime is racy); None: it changed or is gone."""
+    mtime is racy for the time `since` which its metadata and hash agree); None: it changed or is gone."""
     from .cache import file_hash
     now = _meta(path)
     if now is None:
         return None
-    if now == meta and not racy(now[1], start):
+    if now == meta and not racy(now[1], since):
         return 0
     return 1 if file_hash(path, digest[:1]) == digest else None
 
@@ -105,20 +106,20 @@ def check(path: str):
             return None
         state["tool"] = tool
     for folder, meta in state["dirs"].items():  # a folder has no content to hash: a racy one counts as changed
-        if _dir_meta(folder) != meta or racy(meta[0], start):
+        if _dir_meta(folder) != meta or racy(meta[0], state["dirs_at"]):
             return None
     for root, pattern, files in state["globs"]:
         if match_files(root, pattern) != files:
             return None
-    rehashed = 0
+    rehashed, now = 0, time.time_ns()
     for p, entry in state["files"].items():
-        meta, digest = entry
-        how = _unchanged(p, meta, digest, start)
+        meta, digest, since = entry
+        how = _unchanged(p, meta, digest, since)
         if how is None:
             return None
         rehashed += how
-        if how:
-            entry[0] = _meta(p)  # what refresh records (the content is the same)
+        if how:  # what refresh records: the content is the same, its metadata from now on
+            entry[0], entry[2] = _meta(p), now
     state["rehashed"] = rehashed
     return state
 
@@ -133,28 +134,48 @@ def forget(path: str) -> None:
 
 def record(path: str, start: int, m, hashes: dict, written: list, report_path: str, report: dict, log: list,
            diagnostics: list, status: int) -> None:
-    """Write the state of a finished build: `hashes` (input -> hash of what it read), `written` (files it wrote
-    or kept: outputs, report, depfile), its `report`, the printed `log` ([word, text]) and `diagnostics`
-    (dicts)."""
+    """Write the state of a finished build: `hashes` (input -> hash of what it read), `written` (the report and
+    depfile it wrote), its `report` (whose outputs it wrote or kept), the printed `log` ([word, text]) and
+    `diagnostics` (dicts). Each file is kept with the time from which its metadata and hash are known to agree:
+    an input's the build's start (it was read after), a written file's now (it is read back here, and an
+    output must still hold what the build emitted: its level-b content key), for the racy rule."""
     from .cache import bytes_hash, tool_fingerprint
+    from .jobs import content_key
     import fxtool
-    files = {m.path: [_meta(m.path), bytes_hash(m.text.encode("utf-8"))]}
+    files = {m.path: [_meta(m.path), bytes_hash(m.text.encode("utf-8")), start]}
     for p, h in hashes.items():
-        files[p] = [_meta(p), h]
+        files[p] = [_meta(p), h, start]
+    now = time.time_ns()
+    for o in report["outputs"]:
+        if o.get("failed") or o.get("same_as") or not o.get("files"):
+            continue
+        data = {}
+        for rel in o["files"]:
+            p = os.path.join(m.root, rel)
+            meta = _meta(p)
+            try:
+                with open(p, "rb") as f:
+                    data[os.path.basename(p)] = f.read()
+            except OSError:
+                return
+            files[p] = [meta, bytes_hash(data[os.path.basename(p)]), now]
+        if content_key(o["target"], data) != o["content"]:
+            return  # changed since it was written: not what this build made, so no state
     for p in written:
+        meta = _meta(p)
         try:
             with open(p, "rb") as f:
-                files[p] = [_meta(p), bytes_hash(f.read())]
+                files[p] = [meta, bytes_hash(f.read()), now]
         except OSError:
             return
-    if any(meta is None for meta, _ in files.values()):
+    if any(entry[0] is None for entry in files.values()):
         return
     folders = {os.path.dirname(p) for p in hashes} | set(m.include_dirs)
     dirs = {d: _dir_meta(d) for d in sorted(folders)}
     globs = [[m.root, e.pattern, e.files] for e in m.entries]
     state = {"schema": SCHEMA, "start": start, "version": fxtool.__version__, "fingerprint": tool_fingerprint(),
-             "tool": _tool_files()[0], "dirs": dirs, "globs": globs, "files": files, "report_path": report_path,
-             "log": log, "diagnostics": diagnostics, "status": status}
+             "tool": _tool_files()[0], "dirs": dirs, "dirs_at": now, "globs": globs, "files": files,
+             "report_path": report_path, "log": log, "diagnostics": diagnostics, "status": status}
     noop = noop_report(report)
     state["counts"] = noop["counts"]
     # the no-op report as cli.common.write_report writes it (json, indent 2) less its closing brace: made here,
@@ -163,14 +184,16 @@ def record(path: str, start: int, m, hashes: dict, written: list, report_path: s
     _write(path, state)
 
 
-def refresh(path: str, state: dict, start: int, report_bytes: bytes) -> None:
-    """Record again a state just answered: a new start, the report it wrote, the folders' metadata now (the
-    report's was written in), the files' as check() saw them."""
+def refresh(path: str, state: dict, start: int, written_at: int, report_bytes: bytes) -> None:
+    """Record again a state just answered by a build that started at `start` and began writing its report at
+    `written_at`: the report, the folders' metadata now (the report's was written in), the files as check()
+    saw them."""
     from .cache import bytes_hash
     state.pop("rehashed", None)
     state["start"] = start
+    state["dirs_at"] = time.time_ns()
     state["dirs"] = {d: _dir_meta(d) for d in state["dirs"]}
-    state["files"][state["report_path"]] = [_meta(state["report_path"]), bytes_hash(report_bytes)]
+    state["files"][state["report_path"]] = [_meta(state["report_path"]), bytes_hash(report_bytes), written_at]
     _write(path, state)
 
 
