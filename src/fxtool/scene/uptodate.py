@@ -5,9 +5,9 @@ and cache paths and --verify) records each file the build read (includes anywher
 sources) and each file it wrote (outputs, report, depfile) with its size, mtime, ctime and inode and the hash
 of its content, the folders includes are searched in, and what each path glob matched. The next build stats
 those files: where the metadata is unchanged the file is; where it differs, or where the mtime falls within the
-timestamp granularity of the previous build's start or after it (git's rule for racily clean files: an edit in
-the tick of the build's reads would not show; what a build wrote is hashed again by the next), the file is
-hashed again and compared. Only when everything is unchanged
+timestamp granularity of the moment from which its metadata and hash agree, or after it (git's rule for racily
+clean files: an edit in that tick would not show; the moment is the build's start for what it read, the end
+of the build for what it wrote and read back), the file is hashed again and compared. Only when everything is unchanged
 is the build answered here; a folder whose entries changed (a new include that could shadow one) or a glob
 that matches other files sends it to the full build.
 """
