@@ -97,7 +97,8 @@ def test_touched_files_are_hashed_again_and_still_up_to_date(tmp_path, capsys):
     settle(*all_files(tmp_path))
     build(m)  # answered by hashing every file again (settle changed their ctimes); recorded again
     os.utime(tmp_path / "headers" / "lib.fxh")
-    status, rep, out = build(m, capsys)
+    status, rep, out = build(m, capsys, "--executor", "dask://127.0.0.1:9")  # nothing to send: no scheduler needed
+    assert rep["jobs"] == {"executor": "dask://127.0.0.1:9", "slots": 0, "sent": 0, "retried": 0, "failed": 0}
     # hashed again: the touched header, and the report the last build wrote (after its start: racy by the rule)
     assert status == 0 and rep["up_to_date"]["from_metadata"] and rep["up_to_date"]["rehashed"] == 2
     assert "(up to date)" in out.out

@@ -157,7 +157,11 @@ def _answer_up_to_date(args, hit: dict, state: str, start: int, t0: float) -> in
         if word == "failed" or args.verbose:
             w(f"[{word}] {text}\n")
     seconds = time.perf_counter() - t0
-    text = uptodate.noop_text(hit["noop_head"], seconds, hit["rehashed"], len(hit["files"]))
+    head, was = hit["noop_head"], hit["executor"]
+    if args.executor != was:  # nothing was sent; the report names the executor of this command, as a full no-op does
+        import json
+        head = head.replace(f'"executor": {json.dumps(was)}', f'"executor": {json.dumps(args.executor)}', 1)
+    text = uptodate.noop_text(head, seconds, hit["rehashed"], len(hit["files"]))
     report_path = hit["report_path"]
     written_at = time.time_ns()
     try:

@@ -177,7 +177,7 @@ def record(path: str, start: int, m, hashes: dict, written: list, report_path: s
              "tool": _tool_files()[0], "dirs": dirs, "dirs_at": now, "globs": globs, "files": files,
              "report_path": report_path, "log": log, "diagnostics": diagnostics, "status": status}
     noop = noop_report(report)
-    state["counts"] = noop["counts"]
+    state["counts"], state["executor"] = noop["counts"], noop["jobs"]["executor"]
     # the no-op report as cli.common.write_report writes it (json, indent 2) less its closing brace: made here,
     # once, so that a no-op serialises only its timings (json's indented encoder is pure Python)
     state["noop_head"] = json.dumps(noop, indent=2)[:-2]
