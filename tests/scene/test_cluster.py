@@ -65,7 +65,8 @@ def comparable(report):
         report["diagnostics"]
 
 
-def test_a_dask_build_equals_the_local_build_byte_for_byte_and_sends_only_misses(cluster, reference, tmp_path):
+# `reference` before `cluster`: the local build forks its pool before the client's threads exist
+def test_a_dask_build_equals_the_local_build_byte_for_byte_and_sends_only_misses(reference, cluster, tmp_path):
     _, client, url = cluster
     m = corpus_scene(tmp_path)
     outcome = run(m, url)
