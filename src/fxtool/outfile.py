@@ -68,19 +68,29 @@ def _target_mode(path: str, keep_mode: bool) -> int:
 
 class uninterrupted:
     """`with uninterrupted():` Ctrl-C (SIGINT) waits until the block ends: wrap a short write so it is whole or
-    absent, never torn."""
+    absent, never torn. The Python-level handler is swapped, not the thread's signal mask: a process-directed
+    SIGINT is delivered to any thread that does not block it (a process pool's helper threads), and Python then
+    raises KeyboardInterrupt in the main thread whatever the main thread's mask says."""
 
     def __enter__(self):
         import signal
         import threading
-        self.old = None
-        if hasattr(signal, "pthread_sigmask") and threading.current_thread() is threading.main_thread():
-            self.old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        self.old, self.caught = None, False
+        if threading.current_thread() is threading.main_thread():
+            self.old = signal.signal(signal.SIGINT, self._defer)
+
+    def _defer(self, signum, frame) -> None:
+        self.caught = True
 
     def __exit__(self, exc_type, exc, tb) -> bool:
         if self.old is not None:
             import signal
-            signal.pthread_sigmask(signal.SIG_SETMASK, self.old)  # a pending Ctrl-C is raised here
+            signal.signal(signal.SIGINT, self.old)
+            if self.caught:  # the deferred Ctrl-C, handled as the previous handler would have
+                if callable(self.old):
+                    self.old(signal.SIGINT, None)
+                elif self.old != signal.SIG_IGN:
+                    signal.raise_signal(signal.SIGINT)
         return False
 
 

@@ -52,11 +52,40 @@ def test_a_write_into_a_missing_folder_fails_cleanly(tmp_path):
     assert _leftovers(tmp_path) == []
 
 
-def test_uninterrupted_blocks_sigint_only_inside(tmp_path):
+def test_uninterrupted_defers_ctrl_c_to_the_end_of_the_block():
+    import os
     import signal
-    if not hasattr(signal, "pthread_sigmask"):
-        pytest.skip("no signal masks on this platform")
-    before = signal.pthread_sigmask(signal.SIG_BLOCK, set())
-    with uninterrupted():
-        assert signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, set())
-    assert signal.pthread_sigmask(signal.SIG_BLOCK, set()) == before
+    steps = []
+    with pytest.raises(KeyboardInterrupt):
+        with uninterrupted():
+            os.kill(os.getpid(), signal.SIGINT)
+            for _ in range(1000):  # the handler runs at the next check: well within these iterations
+                steps.append(1)
+            steps.append("end")
+    assert steps[-1] == "end"  # the whole block ran; the interrupt came after it
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_uninterrupted_holds_when_another_thread_takes_the_signal():
+    # a process pool's helper threads, started before the block, do not block SIGINT: the kernel may hand them a
+    # Ctrl-C, and Python then raises in the main thread, whatever the main thread's signal mask says
+    import os
+    import signal
+    import threading
+    go = threading.Event()
+
+    def helper():
+        go.wait(10)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    t = threading.Thread(target=helper)
+    t.start()
+    done = []
+    with pytest.raises(KeyboardInterrupt):
+        with uninterrupted():
+            go.set()
+            t.join()
+            for _ in range(1000):
+                done.append(1)
+            done.append("end")
+    assert done[-1] == "end"
