@@ -70,6 +70,7 @@ E_LEGACY_BITWISE = _code("E0224", "a bitwise operator reachable from an SM 1-3 e
 E_MISSING_PACKAGE = _code("E0010", "a feature needs an optional package that cannot be imported")
 E_OUTPUT = _code("E0011", "an output or report file cannot be written")
 E_SET = _code("E0012", "a --set NAME=VALUE that cannot be used")
+E_MISSING_PROGRAM = _code("E0013", "a feature needs an external program that is not on PATH")
 
 # ---------------------------------------------------------------- warnings (the effect still loads)
 W_TRUNCATION = _code("W0001", "implicit truncation of a vector or matrix")
@@ -85,7 +86,7 @@ E_SELECTOR = _code("E0300", "unknown rule selector")
 E_CONFIG = _code("E0301", "invalid or missing lint configuration")
 E_STDIN_MIXED = _code("E0302", "'-' (standard input) combined with other paths")
 E_JOBS = _code("E0303", "-j below 1")
-E_INTERNAL = _code("E0999", "internal error in a lint rule or a scene job")
+E_INTERNAL = _code("E0999", "internal error in a lint rule or a scene job; GLSL written that does not validate")
 
 # ---------------------------------------------------------------- GLSL backend
 G_TARGET = _code("G0100", "unknown GLSL target")

@@ -19,6 +19,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--ps-profile", default="ps_3_0", metavar="PROFILE", help="with --ps (default ps_3_0)")
     parser.add_argument("--pass", dest="pass_", metavar="PASS", help="only this pass (default: all)")
     parser.add_argument("--target", default="330", choices=TARGET_NAMES, help="GLSL version (default 330)")
+    parser.add_argument("--validate", action="store_true",
+                        help="run glslangValidator on what was written; a rejection is E0999 (exit 2)")
     add_set_argument(parser)
     add_output(parser, "DIR", "write DIR/<technique>.<pass>.vert/.frag/.json (default: print to stdout)")
     add_source_arguments(parser)
@@ -34,14 +36,14 @@ def start_up() -> None:
 def run(args) -> int:
     from .common import COMMAND_LINE, load_effect, sets_of
     from ..diagnostics import Span, error
-    from ..outfile import write_atomic
     from ..back.glsl import emit_effect
     from ..proc.select import set_values
     sets = sets_of(args)
+    validator = _validator(args)
     loaded = load_effect(args, args.file)
     effect = set_values(loaded, sets, COMMAND_LINE)
     if args.vs or args.ps:
-        return _run_stages(args, effect, sets)
+        return _run_stages(args, effect, sets, validator)
     if not effect.techniques:
         from ..proc.entries import stage_entries
         found = ", ".join(f"--{'vs' if st == 'vertex' else 'ps'} {f.name}" for f, st in stage_entries(effect))
@@ -58,30 +60,68 @@ def run(args) -> int:
         if not programs:
             return 2
         status = 1
-    if args.output is None:
-        out = sys.stdout
-        for p in programs:
-            out.write(f"// ===== {p.technique}.{p.pass_name}.vert\n{p.vertex}")
-            out.write(f"// ===== {p.technique}.{p.pass_name}.frag\n{p.fragment}")
-            out.write(f"// ===== {p.technique}.{p.pass_name}.json\n{json.dumps(p.reflection, indent=2)}\n")
-        return status
-    try:
-        os.makedirs(args.output, exist_ok=True)
-        for p in programs:
-            stem = os.path.join(args.output, f"{p.technique}.{p.pass_name}")
-            write_atomic(stem + ".vert", p.vertex)
-            write_atomic(stem + ".frag", p.fragment)
-            write_atomic(stem + ".json", json.dumps(p.reflection, indent=2) + "\n")
-    except OSError as e:
-        raise error(G_WRITE, f"cannot write output: {e.strerror or e}",
-                                  Span(args.output, 1, 1)) from None
-    return status
+    files = []
+    for p in programs:
+        stem = f"{p.technique}.{p.pass_name}"
+        files += [(stem + ".vert", p.vertex), (stem + ".frag", p.fragment),
+                  (stem + ".json", json.dumps(p.reflection, indent=2) + "\n")]
+    return _write(args, files, validator) or status
 
 
-def _run_stages(args, effect, sets) -> int:
-    """`--vs A` writes A.vert + A.json, `--ps B` writes B.frag + B.json, both write A.vert, B.frag, A.B.json."""
+def _validator(args):
+    """glslangValidator's path with --validate (E0013 before any work when it is not on PATH), else None."""
+    if not args.validate:
+        return None
+    from ..back.glsl.validate import validator_path
+    return validator_path("--validate")
+
+
+def _write(args, files: list, validator) -> int:
+    """Write (name, text) pairs to -o DIR (atomic) or print them; with `validator`, validate the stages written:
+    2 when it rejects one (E0999 at the GLSL file and line), else 0."""
     from ..diagnostics import Span, error
     from ..outfile import write_atomic
+    if args.output is None:
+        for name, text in files:
+            sys.stdout.write(f"// ===== {name}\n{text}")
+        return _validate_printed(files, validator) if validator else 0
+    try:
+        os.makedirs(args.output, exist_ok=True)
+        for name, text in files:
+            write_atomic(os.path.join(args.output, name), text)
+    except OSError as e:
+        raise error(G_WRITE, f"cannot write output: {e.strerror or e}", Span(args.output, 1, 1)) from None
+    if validator is None:
+        return 0
+    from ..back.glsl.validate import validate_files
+    return _rejected(validate_files([os.path.join(args.output, name) for name, _ in files], validator))
+
+
+def _validate_printed(files: list, validator) -> int:
+    """Printed programs are validated as files in a temporary folder, reported as `<stdout>/NAME`."""
+    import tempfile
+    from dataclasses import replace
+    from ..back.glsl.validate import validate_files
+    with tempfile.TemporaryDirectory(prefix="fxtool-validate-") as tmp:
+        for name, text in files:
+            with open(os.path.join(tmp, name), "w", encoding="utf-8") as f:
+                f.write(text)
+        diags = validate_files([os.path.join(tmp, name) for name, _ in files], validator)
+    shown = [replace(d, span=replace(d.span, file="<stdout>/" + os.path.basename(d.span.file))) for d in diags]
+    return _rejected(shown)
+
+
+def _rejected(diags: list) -> int:
+    if not diags:
+        return 0
+    from .common import print_diagnostics
+    print_diagnostics(diags)
+    return 2
+
+
+def _run_stages(args, effect, sets, validator) -> int:
+    """`--vs A` writes A.vert + A.json, `--ps B` writes B.frag + B.json, both write A.vert, B.frag, A.B.json."""
+    from ..diagnostics import Span, error
     from ..back.glsl import emit_stages
     for flag, prefix, value in (("--vs-profile", "vs_", args.vs_profile), ("--ps-profile", "ps_", args.ps_profile)):
         if not value.startswith(prefix):
@@ -93,14 +133,4 @@ def _run_stages(args, effect, sets) -> int:
     if args.ps:
         files.append((f"{args.ps}.frag", prog.fragment))
     files.append((".".join(x for x in (args.vs, args.ps) if x) + ".json", json.dumps(prog.reflection, indent=2) + "\n"))
-    if args.output is None:
-        for name, text in files:
-            sys.stdout.write(f"// ===== {name}\n{text}")
-        return 0
-    try:
-        os.makedirs(args.output, exist_ok=True)
-        for name, text in files:
-            write_atomic(os.path.join(args.output, name), text)
-    except OSError as e:
-        raise error(G_WRITE, f"cannot write output: {e.strerror or e}", Span(args.output, 1, 1)) from None
-    return 0
+    return _write(args, files, validator)

@@ -42,6 +42,8 @@ def add_arguments(parser) -> None:
                    help="say what would be built; write nothing (the report only with --report)")
     b.add_argument("--verify", action="store_true",
                    help="check every specialised pass against its unspecialised form (NumPy, random inputs)")
+    b.add_argument("--validate", action="store_true",
+                   help="run glslangValidator on the GLSL written; a rejection is E0999 (exit 2)")
     b.add_argument("-v", "--verbose", action="store_true", help="also list outputs taken from the cache or merged")
     g = sub.add_parser("gc", help="bound the size of a scene cache (least recently used entries go first)")
     g.add_argument("--cache", metavar="DIR", required=True)
@@ -103,11 +105,15 @@ def _build(args) -> int:
 
     from ..diagnostics import Span, error
     from ..scene import load, plan
-    from ..codes import E_WRITE
+    from ..codes import E_INTERNAL, E_WRITE
     from ..scene.build import Options, build, remove_outputs, stale_outputs
     from .common import write_report
     from ..scene.depfile import write as write_depfile
     t0 = time.perf_counter()
+    validator = None
+    if args.validate and not args.dry_run:
+        from ..back.glsl.validate import validator_path
+        validator = validator_path("--validate")
     m = load(args.manifest)
     p = plan(m)
     t_plan = time.perf_counter() - t0
@@ -160,7 +166,14 @@ def _build(args) -> int:
       f"{c['emitted']} emitted, {c['cache_hits']} from cache, {c['failed']} failed "
       f"({report['seconds']['total'] + t_plan:.2f} s)" + ("" if args.dry_run and not args.report else
                                                           f"; report {os.path.relpath(report_path)}") + "\n")
-    return outcome.status
+    internal = any(d.code == E_INTERNAL for d in outcome.diagnostics)
+    if validator is not None:
+        from ..back.glsl.validate import validate_files
+        written = sorted({os.path.join(m.root, f) for o in report["outputs"] for f in o.get("files", ())})
+        rejected = validate_files(written, validator)
+        _print_diagnostics(rejected)
+        internal = internal or bool(rejected)
+    return 2 if internal else outcome.status  # an internal error (E0999) exits 2 on every command
 
 
 def _previous_report(path: str):
