@@ -67,7 +67,7 @@ def outcome(effect, rel: str, technique, p) -> tuple:
     sets = random_uniforms(effect, rel)
     try:
         a = render(effect, technique.name, p.name, size=SIZE, sets=sets, textures=textures,
-                   vpos_origin="lower-left")
+                   vpos_origin="lower-left", derivatives="fine")
     except FxError as e:
         d = e.diagnostics[0]
         return ("skipped", f"NumPy: {d.code} {d.message}")

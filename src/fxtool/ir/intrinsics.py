@@ -44,6 +44,19 @@ def is_intrinsic(name: str) -> bool:
     return name in NAMES
 
 
+# D3D9's pow instruction (vs and ps) computes abs(x) ** y, so both backends take the base's absolute value; these
+# bases cannot be negative, and keep it out of the code.
+_NON_NEGATIVE = frozenset("abs saturate exp exp2 sqrt rsqrt length distance".split())
+
+
+def pow_base_needs_abs(base) -> bool:
+    """Whether `pow(base, y)` must spell abs(base): not for a call of the intrinsics above or a literal >= 0."""
+    from .nodes import IntrinsicCall, Literal
+    if isinstance(base, IntrinsicCall) and base.name in _NON_NEGATIVE:
+        return False
+    return not (isinstance(base, Literal) and not isinstance(base.value, bool) and base.value >= 0)
+
+
 def _num(t: Type, i: int) -> NumericType:
     if not isinstance(t, NumericType):
         raise LookupError(f"argument {i + 1} must be numeric, not '{t}'")

@@ -19,10 +19,11 @@ from ..ir.types import ArrayType, NumericType, StructType, Type
 class MatrixPart:
     """Which register of a matrix input a slot is: D3D9 feeds a floatRxC in C registers of R components, register
     k holding column k (column_major, the default), or in R registers of C components holding the rows
-    (row_major)."""
+    (row_major). `element`: which matrix of an array of matrices (`float4x4 m[2] : BLENDWEIGHT0`)."""
     matrix: NumericType
     index: int
     packing: str  # "column_major" | "row_major"
+    element: int | None = None
 
 
 @dataclass
@@ -114,18 +115,38 @@ def d3d9_registers(slots: list, pack_matrix: str = "column_major", matrices: boo
     """The slots as D3D9 registers, with consecutive semantic indices as a D3D9 vertex declaration numbers them:
     an array of vectors (`float2 uv[5] : TEXCOORD1`) one slot per element; with `matrices`, a matrix
     (`float4x4 m : BLENDWEIGHT`) one per register (MatrixPart says which), packed as the parameter's
-    row_major/column_major says, else as `pack_matrix` (a struct field's packing is the effect's)."""
+    row_major/column_major says, else as `pack_matrix` (a struct field's packing is the effect's), and an array
+    of matrices (`float4x4 m[2] : BLENDWEIGHT0`) its elements' registers in order (BLENDWEIGHT0..7)."""
     out = []
     for s in slots:
         t = s.type
         if isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and not t.elem.is_matrix and t.size:
-            out += [replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k), type=t.elem) for k in range(t.size)]
+            out += array_elements(s, pack_matrix)
+        elif matrices and isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and t.size and s.sem:
+            for k, e in enumerate(array_elements(s, pack_matrix)):
+                out += [replace(r, part=replace(r.part, element=k)) for r in d3d9_registers([e], pack_matrix, True)]
         elif matrices and isinstance(t, NumericType) and t.is_matrix and s.sem is not None:
-            storage = s.param.storage if s.param is not None and not s.fields else ()
-            packing = next((p for p in ("row_major", "column_major") if p in storage), pack_matrix)
+            packing = matrix_packing(s, pack_matrix)
             count, size = (t.rows, t.cols) if packing == "row_major" else (t.cols, t.rows)
             out += [replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k), type=NumericType(t.base, 0, size),
                             part=MatrixPart(t, k, packing)) for k in range(count)]
         else:
             out.append(s)
     return out
+
+
+def matrix_packing(s: Slot, pack_matrix: str) -> str:
+    """How a matrix slot's registers hold it: the parameter's row_major/column_major, else `pack_matrix`."""
+    storage = s.param.storage if s.param is not None and not s.fields else ()
+    return next((p for p in ("row_major", "column_major") if p in storage), pack_matrix)
+
+
+def array_elements(s: Slot, pack_matrix: str) -> list:
+    """The elements of an array slot of vectors or matrices as slots of their own, on consecutive D3D9 registers:
+    element k of `float2 uv[5] : TEXCOORD1` is TEXCOORD(1 + k), of `float4x4 m[2] : BLENDWEIGHT0` (column_major:
+    four registers each) BLENDWEIGHT(4k)."""
+    t = s.type
+    step = 1
+    if t.elem.is_matrix:
+        step = t.elem.rows if matrix_packing(s, pack_matrix) == "row_major" else t.elem.cols
+    return [replace(s, sem=N.Semantic(s.sem.name, s.sem.index + k * step), type=t.elem) for k in range(t.size)]

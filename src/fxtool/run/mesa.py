@@ -75,16 +75,11 @@ def upload_uniforms(prog, reflection: dict, values: dict, strict: bool = False) 
 
 
 def _states(s: dict):
-    """(linear filtering, wrap mode per axis, border RGBA) from a reflection sampler's D3D states."""
-    st = {k.lower(): str(v).lower() for k, v in s.get("states", {}).items()}
-    mag = st.get("magfilter", st.get("minfilter", "point"))
-    linear = any(w in mag for w in ("linear", "anisotropic", "gaussian", "pyramidal"))
-    wraps = tuple(_WRAP_MODES.get(st.get("address" + a, "wrap"), _REPEAT) for a in "uvw")
-    border = (0.0, 0.0, 0.0, 0.0)
-    raw = {k.lower(): v for k, v in s.get("states", {}).items()}.get("bordercolor")
-    if isinstance(raw, int) and not isinstance(raw, bool):  # D3DCOLOR 0xAARRGGBB
-        border = tuple(((raw >> sh) & 255) / 255.0 for sh in (16, 8, 0, 24))
-    return linear, wraps, border
+    """(linear filtering, wrap mode per axis, border RGBA) from a reflection sampler's D3D states, read as the
+    NumPy backend reads them (one reading: D3D10's `Filter` where no Min/MagFilter is set, a vector BorderColor)."""
+    from ..back.numpy.runtime import sampler_state
+    linear, addresses, border = sampler_state(s.get("states", {}))
+    return linear, tuple(_WRAP_MODES[a] for a in addresses), tuple(float(c) for c in border)
 
 
 def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:

@@ -61,10 +61,12 @@ def sphere_mesh(stacks=32, slices=48):
 
 
 def with_defaults(attrs):
-    """Vertex colour white, and skinning inputs that bind every vertex fully to bone 0."""
+    """Vertex colour white, and skinning inputs that bind every vertex fully to bone 0; BLENDWEIGHT0..3 are the
+    identity's registers, so a matrix read from them (`float4x4 world : BLENDWEIGHT`, instancing) is the identity."""
     n = len(attrs["POSITION0"])
     attrs.setdefault("COLOR0", np.ones((n, 4)))
-    attrs.setdefault("BLENDWEIGHT0", np.tile([1.0, 0.0, 0.0, 0.0], (n, 1)))
+    for k in range(4):
+        attrs.setdefault(f"BLENDWEIGHT{k}", np.tile(np.eye(4)[k], (n, 1)))
     attrs.setdefault("BLENDINDICES0", np.zeros((n, 4)))
     attrs.setdefault("PSIZE0", np.ones(n))
     return attrs
@@ -223,24 +225,13 @@ def rasterize(pos_clip, tris, width, height, fragments=None):
 
 
 def quad_lanes(tri_id, pos_clip, tris, width, height):
-    """The pixel-shader lanes of a draw, as a GPU runs them: every 2x2 pixel quad with a covered pixel runs
-    whole, lanes in the order (x, y), (x+1, y), (x, y+1), (x+1, y+1); an uncovered lane is a helper on the
-    triangle of a covered pixel of its quad (its barycentrics extrapolate), so ddx/ddy see real neighbours.
-    Returns lane x, y, triangle, screen barycentrics, front-facing flag and the covered mask."""
+    """The pixel-shader lanes of a draw, as a GPU runs them: each triangle's 2x2 pixel quads with a pixel the
+    triangle covers (and wins the depth test for) run whole, lanes in the order (x, y), (x+1, y), (x, y+1),
+    (x+1, y+1); a lane whose pixel is not that triangle's is a helper on it (its barycentrics extrapolate), so
+    ddx/ddy difference one triangle's values, as in D3D9 and GL, never two triangles' (a quad on an edge runs once
+    per triangle). Returns lane x, y, triangle, screen barycentrics, front-facing flag and the covered mask."""
     qy, qx = np.nonzero(tri_id >= 0)
-    qw = (width + 1) // 2
-    quads = np.unique((qy // 2) * qw + qx // 2)
-    lane_x = ((quads % qw) * 2)[:, None] + np.array([0, 1, 0, 1])
-    lane_y = ((quads // qw) * 2)[:, None] + np.array([0, 0, 1, 1])
-    lane_x, lane_y = lane_x.ravel(), lane_y.ravel()
-    inside = (lane_x < width) & (lane_y < height)
-    lane_tri = np.where(inside, tri_id[np.minimum(lane_y, height - 1), np.minimum(lane_x, width - 1)], -1)
-    covered = lane_tri >= 0
-    by_quad = lane_tri.reshape(-1, 4)
-    helper_tri = by_quad[np.arange(len(by_quad)), np.argmax(by_quad >= 0, axis=1)]
-    lane_tri = np.where(covered, lane_tri, np.repeat(helper_tri, 4))
-    return (lane_x, lane_y, lane_tri, *_lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height),
-            covered)
+    return fragment_lanes([(qx, qy, tri_id[qy, qx])], pos_clip, tris, width, height)
 
 
 def fragment_lanes(fragments, pos_clip, tris, width, height):
@@ -290,8 +281,9 @@ def _writes_depth(effect, ps) -> bool:
 
 
 def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None,
-                 vpos_origin="upper-left"):
-    """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0."""
+                 vpos_origin="upper-left", derivatives="coarse"):
+    """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0.
+    `derivatives`: "coarse" (one ddx/ddy per 2x2 quad) or "fine" (per row / column, as Mesa's llvmpipe)."""
     width, height = size
     vs, ps = shaders
     attrs, tris = quad_mesh() if mesh == "quad" else sphere_mesh()
@@ -328,7 +320,7 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     ins["VPOS0"] = np.stack([xx, vpos_y], -1).astype(np.float64)
     ins["VFACE0"] = np.where(front, 1.0, -1.0)
     ins.setdefault("POSITION0", np.stack([xx + 0.5, yy + 0.5, np.zeros(count), np.ones(count)], -1))
-    out = ps(ins, uniforms, textures, quads=True)
+    out = ps(ins, uniforms, textures, quads="fine" if derivatives == "fine" else True)
     color = out.get("COLOR0")
     if color is None:
         raise error(E_RENDER, "the pixel shader writes no COLOR0", Span(effect.filename, 1, 1))
@@ -390,7 +382,7 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
         ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
         ctx.front_face = "cw"  # D3D9's front faces, as the reflection's convention says
         ctx.enable(moderngl.DEPTH_TEST)
-        ctx.depth_func = "<"
+        ctx.depth_func = "<="  # D3D9's default ZFunc, LessEqual: a fragment at depth 1 passes the cleared 1.0
         vao.render(moderngl.TRIANGLES)
         data = np.frombuffer(fbo.color_attachments[0].read(), np.float32).reshape(height, width, 4)
         return data[::-1].copy()  # GL row 0 is the bottom
@@ -419,11 +411,11 @@ def save_image(image, path):
 
 
 def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",
-           dtype="float32", textures=None, vpos_origin="upper-left", target="330"):
+           dtype="float32", textures=None, vpos_origin="upper-left", target="330", derivatives="coarse"):
     """Render a pass with defaults for unset uniforms and textures (`textures` replaces the default texture of
     the samplers it names); returns the (H, W, 4) float image. `vpos_origin="lower-left"` makes the NumPy
     backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left).
-    `target`: the GLSL target drawn with backend="gl"."""
+    `target`: the GLSL target drawn with backend="gl"; `derivatives`: the NumPy rasterizer's (render_numpy)."""
     from ..back.numpy import find_pass
     from ..proc.select import set_values
     p = find_pass(effect, technique, pass_)
@@ -440,4 +432,4 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
         return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures, target)
     from ..back.numpy import compile_pass
     shaders = compile_pass(effect, tech.name, p.name, dtype=dtype)
-    return render_numpy(effect, shaders, mesh, size, uniforms, textures, vpos_origin)
+    return render_numpy(effect, shaders, mesh, size, uniforms, textures, vpos_origin, derivatives)

@@ -120,8 +120,9 @@ class CallsMixin:
         if isinstance(t, ArrayType):
             if not self.target.array_constructors:
                 raise self.unsupported("an array shader input (no array constructors)", slots[0].span)
-            args = [self.input_value(slots.pop(0)) for _ in range(t.size)]
-            return f"{self.type_decl(t, slots[0].span if slots else UNKNOWN_SPAN)}({', '.join(args)})"
+            span = slots[0].span
+            args = [self.build_input(t.elem, None, slots) for _ in range(t.size)]  # an element: 1 slot, or a matrix's
+            return f"{self.type_decl(t, span)}({', '.join(args)})"
         if isinstance(t, NumericType) and t.is_matrix and slots and slots[0].part is not None:
             return self.matrix_input(t, slots)
         return self.input_value(slots.pop(0))
@@ -175,6 +176,6 @@ class CallsMixin:
         if isinstance(t, ArrayType):
             out = []
             for k in range(t.size):
-                out += self.store_output(slots.pop(0), f"{access}[{k}]")
+                out += self.scatter_output(t.elem, None, f"{access}[{k}]", slots)
             return out
         return self.store_output(slots.pop(0), access)

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from ...ir import nodes as N
-from ...ir.intrinsics import TEXTURE_FUNCS
+from ...ir.intrinsics import TEXTURE_FUNCS, pow_base_needs_abs
 from ...ir.types import NumericType, SamplerType
 from . import matrices as M
 from ...codes import G_STAGE
@@ -13,7 +13,7 @@ from .exprs import P_ADD, P_ASSIGN, P_COMMA, P_EQ, P_MUL, P_POST, P_REL, P_UNARY
 RENAMED = {
     "sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin", "acos": "acos", "atan": "atan",
     "exp": "exp", "exp2": "exp2", "log": "log", "log2": "log2", "sqrt": "sqrt", "floor": "floor", "ceil": "ceil",
-    "degrees": "degrees", "radians": "radians", "pow": "pow", "step": "step", "smoothstep": "smoothstep",
+    "degrees": "degrees", "radians": "radians", "step": "step", "smoothstep": "smoothstep",
     "lerp": "mix", "frac": "fract", "rsqrt": "inversesqrt", "atan2": "atan",
     "length": "length", "distance": "distance", "normalize": "normalize", "cross": "cross",
     "reflect": "reflect", "refract": "refract", "faceforward": "faceforward",
@@ -110,6 +110,10 @@ class IntrinsicsMixin:
 
     def intrinsic_saturate(self, e):
         return f"clamp({self.arg_text(e, 0)}, 0.0, 1.0)", P_POST
+
+    def intrinsic_pow(self, e):  # D3D9's pow is abs(x) ** y; GLSL's pow of x < 0 is undefined (NaN in Mesa)
+        base = self.arg_text(e, 0)
+        return f"pow({f'abs({base})' if pow_base_needs_abs(e.args[0]) else base}, {self.arg_text(e, 1)})", P_POST
 
     def intrinsic_fmod(self, e):
         return self.modulo(e.args[0], e.args[1], e.type, e.span), P_POST

@@ -78,10 +78,17 @@ def stage_interface(binding: N.ShaderBinding, pack_matrix: str = "column_major")
     iface = of_binding(binding, require=G_SEMANTIC)
     iface.inputs[:] = d3d9_registers(iface.inputs, pack_matrix, matrices=True)
     iface.outputs[:] = d3d9_registers(iface.outputs, pack_matrix, matrices=binding.stage == "vertex")
+    pixel_outputs = {id(s) for s in iface.outputs} if binding.stage == "pixel" else set()
     for s in iface.inputs + iface.outputs:
-        if not isinstance(s.type, NumericType) or s.type.is_matrix:
-            raise error(G_UNSUPPORTED, f"{s.what}: a '{s.type}' shader input/output is not supported (use vectors)",
-                       s.span)
+        if isinstance(s.type, NumericType) and not s.type.is_matrix:
+            continue
+        base = getattr(s.type, "elem", s.type)
+        if id(s) in pixel_outputs and isinstance(base, NumericType) and base.is_matrix:
+            # the HLSL reference documents pixel shader outputs as COLOR[n] (a float4 per render target) and DEPTH
+            raise error(G_UNSUPPORTED, f"{s.what}: a '{s.type}' pixel shader output: D3D9's are a float4 COLOR[n] "
+                        "per render target and a float DEPTH (write one COLORn per row)", s.span)
+        raise error(G_UNSUPPORTED, f"{s.what}: a '{s.type}' shader input/output is not supported (use vectors)",
+                    s.span)
     return iface
 
 
@@ -90,8 +97,10 @@ def matrix_register(s: Slot) -> dict:
     if s.part is None:
         return {}
     held = "row" if s.part.packing == "row_major" else "column"
-    return {"matrix": {"input": s.path, "hlsl_type": str(s.part.matrix), "packing": s.part.packing,
-                       "register": s.part.index, "holds": f"{held} {s.part.index} of the HLSL matrix"}}
+    element = {} if s.part.element is None else {"element": s.part.element}
+    return {"matrix": {"input": s.path, **element, "hlsl_type": str(s.part.matrix), "packing": s.part.packing,
+                       "register": s.part.index, "holds": f"{held} {s.part.index} of the HLSL matrix"
+                       + ("" if s.part.element is None else f" {s.path}[{s.part.element}]")}}
 
 
 # --------------------------------------------------------------------------- the program builder

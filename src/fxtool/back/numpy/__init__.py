@@ -33,7 +33,8 @@ class CompiledShader:
 
     def __call__(self, inputs, uniforms=None, textures=None, n=None, quads=False, block=None):
         """quads=True: every 4 lanes are a 2x2 pixel quad (x, y), (x+1, y), (x, y+1), (x+1, y+1), which gives
-        ddx/ddy/fwidth their screen-space meaning (D3D9's coarse derivatives); otherwise they are 0.
+        ddx/ddy/fwidth their screen-space meaning (coarse derivatives; quads="fine": fine ones, as llvmpipe's);
+        otherwise they are 0.
         block: lanes per block (a multiple of 4; default runtime.BLOCK_LANES, docs/numpy.md)."""
         if self.missing == "d3d9":
             from .runtime import D3D9Inputs

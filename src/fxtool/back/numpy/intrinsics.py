@@ -7,7 +7,7 @@ texture lookups.
 from __future__ import annotations
 
 from ...diagnostics import error
-from ...ir.intrinsics import TEXTURE_FUNCS
+from ...ir.intrinsics import TEXTURE_FUNCS, pow_base_needs_abs
 from ...codes import E_UNSUPPORTED
 from .decls import rank
 from .exprs import paren
@@ -23,7 +23,7 @@ RENAMED = {
     "degrees": "_rt.degrees", "radians": "_rt.radians", "sign": "_rt.sign",
     "transpose": "_rt.transpose", "determinant": "_rt.determinant",
     "length": "_rt.length", "normalize": "_rt.normalize", "D3DCOLORtoUBYTE4": "_rt.d3dcolor_to_ubyte4",
-    "atan2": "np.arctan2", "pow": "np.power", "fmod": "np.fmod", "step": "_rt.step", "ldexp": "_rt.ldexp",
+    "atan2": "np.arctan2", "fmod": "np.fmod", "step": "_rt.step", "ldexp": "_rt.ldexp",
     "min": "np.fmin", "max": "np.fmax", "dot": "_rt.dot", "distance": "_rt.distance", "cross": "_rt.cross",
     "reflect": "_rt.reflect", "dst": "_rt.dst",
     "lerp": "_rt.lerp", "smoothstep": "_rt.smoothstep", "clamp": "_rt.clamp", "refract": "_rt.refract",
@@ -71,6 +71,12 @@ class IntrinsicWriter:
         return f"_rt.{e.name}({self.operand(e.args[0])}, {e.args[0].type.base!r})"
 
     intrinsic_asfloat = intrinsic_asint = intrinsic_asuint = _reinterpret
+
+    def intrinsic_pow(self, e):  # D3D9's pow instruction is abs(x) ** y (np.power of x < 0 is signed or NaN)
+        base = self.operand(e.args[0])
+        if pow_base_needs_abs(e.args[0]):
+            base = f"np.abs({base})"
+        return self.nan_checked(f"np.power({base}, {self.operand(e.args[1])})", e)
 
     def intrinsic_noise(self, e):
         raise error(E_UNSUPPORTED, "'noise' is not supported by the NumPy backend "

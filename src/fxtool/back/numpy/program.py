@@ -11,9 +11,9 @@ from __future__ import annotations
 import re
 
 from ...diagnostics import error
-from ...ir.types import NumericType, SamplerType, StructType
+from ...ir.types import ArrayType, NumericType, SamplerType, StructType
 from ...proc.constfold import const_value
-from ...proc.interface import interface
+from ...proc.interface import array_elements, d3d9_registers, interface
 from ...proc.namer import Namer
 from ...proc.reach import reach
 from ...proc.select import find_entry
@@ -201,9 +201,17 @@ class NumpyGenerator(ModuleDecls):
         if isinstance(t, StructType):
             return f"{self.struct_name(t)}({', '.join(self.bind(f.type, slots) for f in t.fields)})"
         s = slots.pop(0)
+        if isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and t.size and s.sem is not None:
+            # an element per D3D9 register (a matrix: its registers), semantics consecutive: a list, as arrays are
+            elements = array_elements(s, self.effect.pack_matrix)
+            return f"[{', '.join(self.bind(t.elem, [e]) for e in elements)}]"
         if not isinstance(t, NumericType):
             raise error(E_UNSUPPORTED, f"entry input '{s.path}' of type '{t}' is not supported by the "
                                        "NumPy backend", s.span)
+        if t.is_matrix and s.sem is not None:  # D3D9 feeds a matrix in registers: SEMn.. as the GLSL attributes
+            regs = d3d9_registers([s], self.effect.pack_matrix, matrices=True)
+            return (f"_rt.bind_matrix_input(_I, {[r.semantic for r in regs]!r}, {comp_shape(t)!r}, "
+                    f"{regs[0].part.packing!r}, {self.np_dtype(t.base)})")
         # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
         opt = ", optional=True" if self.stage == "pixel" and s.name == "POSITION" else ""
         return f"_rt.bind_input(_I, {s.semantic!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt})"

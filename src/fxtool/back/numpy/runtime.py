@@ -538,10 +538,12 @@ def all_(x, rank):
 
 def _quad_diff(x, st, right, below, fine):
     """Difference across 2x2 quads of lanes (x, y), (x+1, y), (x, y+1), (x+1, y+1) along x (right) or y
-    (below). Coarse, as D3D9 hardware: one value per quad, from its top row / left column."""
+    (below). Coarse by default: one value per quad, from its top row / left column; `fine` (ddx_fine, or a batch
+    run with quads="fine", as Mesa's llvmpipe computes every derivative): each row / column its own."""
     x = np.asarray(x)
     if not st.quads:
         return np.zeros_like(x)  # lanes without a pixel layout have no neighbours
+    fine = fine or st.quads == "fine"
     x = np.broadcast_to(x, x.shape[:-1] + (st.n,))  # a value the analysis calls varying may not vary
     q = x.reshape(x.shape[:-1] + (-1, 4))  # (components..., quads, 4)
     d = np.empty_like(q)
@@ -656,6 +658,19 @@ def bind_input(inputs, key, comps, rank, dtype, optional=False):
     if have < k:
         out[have:] = _D3D9_DEFAULT[have:k, None]
     return out
+
+
+def bind_matrix_input(inputs, keys, shape, packing, dtype):
+    """A matrix input (R, C, N) from its D3D9 registers `keys` (SEMn, SEMn+1, ...; each (N, k): the matrix's
+    columns, or rows when `packing` is row_major), as the GLSL backend's attributes take it. The whole matrix
+    under the first key, (N, R, C) or (N, R*C) in HLSL row order, is taken too."""
+    rows, cols = shape
+    first = next((inputs[k] for k in _key_variants(keys[0]) if k in inputs), None)
+    if first is not None and np.ndim(first) >= 2 and np.size(first) == len(first) * rows * cols:
+        return bind_input(inputs, keys[0], shape, 2, dtype)
+    size = cols if packing == "row_major" else rows
+    regs = np.stack([bind_input(inputs, k, (size,), 1, dtype) for k in keys])  # (registers, size, N)
+    return np.ascontiguousarray(regs if packing == "row_major" else regs.transpose(1, 0, 2))
 
 
 class D3D9Inputs(dict):

@@ -50,7 +50,8 @@ def is_void(t: Type) -> bool:
 # scalar intrinsics an array size or register index may be computed with (`static const int N = floor(sqrt(17));`)
 _FOLDABLE = {"abs": abs, "ceil": math.ceil, "floor": math.floor, "round": round, "trunc": math.trunc,
              "sqrt": math.sqrt, "exp": math.exp, "exp2": lambda x: 2.0 ** x, "log": math.log, "log2": math.log2,
-             "pow": math.pow, "min": min, "max": max, "sin": math.sin, "cos": math.cos, "fmod": math.fmod,
+             "pow": lambda x, y: math.pow(abs(x), y),  # D3D9: abs(x) ** y
+             "min": min, "max": max, "sin": math.sin, "cos": math.cos, "fmod": math.fmod,
              "rsqrt": lambda x: 1.0 / math.sqrt(x), "saturate": lambda x: min(max(x, 0.0), 1.0),
              "clamp": lambda x, lo, hi: min(max(x, lo), hi), "sign": lambda x: float((x > 0) - (x < 0))}
 

@@ -34,7 +34,7 @@ float blinn_phong(vec3 normal_world, vec3 light_world, vec3 view_world, float po
 {
     vec3 halfway_world = normalize(light_world + view_world);
     float n_dot_h = clamp(dot(normal_world, halfway_world), 0.0, 1.0);
-    return dot(normal_world, light_world) > 0.0 ? pow(n_dot_h, power) : 0.0;
+    return dot(normal_world, light_world) > 0.0 ? pow(abs(n_dot_h), power) : 0.0;
 }
 
 vs_out_gouraud vs_main(vs_in input_)
@@ -126,7 +126,7 @@ float blinn_phong(vec3 normal_world, vec3 light_world, vec3 view_world, float po
 {
     vec3 halfway_world = normalize(light_world + view_world);
     float n_dot_h = clamp(dot(normal_world, halfway_world), 0.0, 1.0);
-    return dot(normal_world, light_world) > 0.0 ? pow(n_dot_h, power) : 0.0;
+    return dot(normal_world, light_world) > 0.0 ? pow(abs(n_dot_h), power) : 0.0;
 }
 
 vs_out_gouraud vs_main(vs_in input_)
@@ -248,7 +248,7 @@ float blinn_phong(vec3 normal_world, vec3 light_world, vec3 view_world, float po
 {
     vec3 halfway_world = normalize(light_world + view_world);
     float n_dot_h = clamp(dot(normal_world, halfway_world), 0.0, 1.0);
-    return dot(normal_world, light_world) > 0.0 ? pow(n_dot_h, power) : 0.0;
+    return dot(normal_world, light_world) > 0.0 ? pow(abs(n_dot_h), power) : 0.0;
 }
 
 vec4 ps_per_pixel(ps_in input_)

@@ -87,7 +87,7 @@ vec4 ps_main(precision_ input_)
     float is = smoothstep(None_ - smooth_, None_ + smooth_, print);
     float yield = fract_(lambda * 3.5) * flat_;
     vec3 range = mix_(common_, sample_color.xyz * hgl_tint, is * active_);
-    float del = pow(1.0 - clamp(normal_world.z, 0.0, 1.0), 1.0 / rim_width) * yield;
+    float del = pow(abs(1.0 - clamp(normal_world.z, 0.0, 1.0)), 1.0 / rim_width) * yield;
     return vec4(range + del, sample_color.w);
 }
 

@@ -77,7 +77,7 @@ vec2 blinn_phong_terms(float n_dot_l, float n_dot_h, float power, bool use_lit_i
     {
         return fx_lit(n_dot_l, n_dot_h, power).yz;
     }
-    float specular = n_dot_l > 0.0 && n_dot_h > 0.0 ? pow(n_dot_h, power) : 0.0;
+    float specular = n_dot_l > 0.0 && n_dot_h > 0.0 ? pow(abs(n_dot_h), power) : 0.0;
     return vec2(max(n_dot_l, 0.0), specular);
 }
 
@@ -179,7 +179,7 @@ vec2 blinn_phong_terms(float n_dot_l, float n_dot_h, float power, bool use_lit_i
     {
         return fx_lit(n_dot_l, n_dot_h, power).yz;
     }
-    float specular = n_dot_l > 0.0 && n_dot_h > 0.0 ? pow(n_dot_h, power) : 0.0;
+    float specular = n_dot_l > 0.0 && n_dot_h > 0.0 ? pow(abs(n_dot_h), power) : 0.0;
     return vec2(max(n_dot_l, 0.0), specular);
 }
 
