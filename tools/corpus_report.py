@@ -13,6 +13,11 @@ themselves, with the number of files and passes that use it; then per corpus the
 `NAME: effects L/T load, passes P/Q link at 330 (E written on 100es), tracebacks ...`.
 
     python tools/corpus_report.py [--corpus NAME ...] [--no-commands] [--failures] [--json OUT]
+    python tools/corpus_report.py --failing-passes OUT.md [--corpus NAME ...]   # that list alone
+
+`--failing-passes OUT.md` writes every pass that fails at 330, 300es or 100es (not written: the diagnostic's code,
+the construct and the message; written but rejected by glslangValidator or Mesa: why), and every effect that does
+not load, per corpus and target, as Markdown.
 """
 from __future__ import annotations
 
@@ -83,7 +88,6 @@ def add_problems(row: dict, command: str, problems: list) -> None:
 
 def report_effect(ctx, path: str, workdir: str) -> dict:
     import fxtool
-    from fxtool.back.glsl import emit_pass
     from fxtool.diagnostics import FxError
     rel = corpus_label(path)
     row = {"file": rel, "corpus": rel.split("/")[0], "loads": False, "passes": 0, "linked": 0, "es100": 0,
@@ -100,31 +104,91 @@ def report_effect(ctx, path: str, workdir: str) -> dict:
         return row
     row["loads"] = True
     row["passes"] = sum(len(t.passes) for t in effect.techniques)
-    for target in ("330", "100es"):
+    for target, where, prog, diagnostics, crash in _programs(effect, ("330", "100es")):
+        if diagnostics:
+            for d in diagnostics:
+                row["failures"].append((target, _first([d])))
+                row["unsupported"].append((target, d.code, reason(d.message), where))
+            continue
+        if crash is not None:
+            row["failures"].append((target, f"{where}: CRASH {type(crash).__name__}: {crash}"))
+            row["unsupported"].append((target, "CRASH", type(crash).__name__, where))
+            continue
+        if target == "100es":
+            row["es100"] += 1
+            continue
+        why = check_program(ctx, prog, workdir)
+        if why:
+            row["failures"].append((target, f"{where}: {why}"))
+            row["unsupported"].append((target, "REJECTED", why.split(":")[0], where))
+        else:
+            row["linked"] += 1
+    return row
+
+
+def _programs(effect, targets):
+    """(target, "technique.pass", program, None, None) for each pass on each target, or (..., None,
+    diagnostics, None) where the backend reports an FxError, (..., None, None, exception) where it crashes."""
+    from fxtool.back.glsl import emit_pass
+    from fxtool.diagnostics import FxError
+    for target in targets:
         for tech in effect.techniques:
             for p in tech.passes:
                 where = f"{tech.name}.{p.name}"
                 try:
                     prog = emit_pass(effect, tech.name, p.name, target)
                 except FxError as e:
-                    for d in e.diagnostics:
-                        row["failures"].append((target, _first([d])))
-                        row["unsupported"].append((target, d.code, reason(d.message), where))
+                    yield target, where, None, e.diagnostics, None
                     continue
-                except Exception as e:
-                    row["failures"].append((target, f"{where}: CRASH {type(e).__name__}: {e}"))
-                    row["unsupported"].append((target, "CRASH", type(e).__name__, where))
+                except Exception as e:  # noqa: BLE001 - a crash is reported, not raised
+                    yield target, where, None, None, e
                     continue
-                if target == "100es":
-                    row["es100"] += 1
-                    continue
-                why = check_program(ctx, prog, workdir)
-                if why:
-                    row["failures"].append((target, f"{where}: {why}"))
-                    row["unsupported"].append((target, "REJECTED", why.split(":")[0], where))
-                else:
-                    row["linked"] += 1
-    return row
+                yield target, where, prog, None, None
+
+
+FAILING_TARGETS = ("330", "300es", "100es")  # what the suite's GL context links
+
+
+def failing_passes(ctx, path: str, workdir: str) -> list:
+    """(target, pass or None, code, construct, message) for every pass of one effect that fails on a target of
+    FAILING_TARGETS (not written, or written and rejected: code REJECTED), or ("load", None, ...) when it does
+    not load."""
+    import fxtool
+    from fxtool.diagnostics import FxError
+    try:
+        effect = fxtool.load(path, defines=corpus_defines(path))
+    except FxError as e:
+        d = e.diagnostics[0]
+        return [("load", None, d.code, reason(d.message), _first([d]))]
+    out = []
+    for target, where, prog, diagnostics, crash in _programs(effect, FAILING_TARGETS):
+        if diagnostics:
+            out += [(target, where, d.code, reason(d.message), _first([d])) for d in diagnostics]
+        elif crash is not None:
+            out.append((target, where, "CRASH", type(crash).__name__, f"CRASH {type(crash).__name__}: {crash}"))
+        else:
+            why = check_program(ctx, prog, workdir)
+            if why:
+                out.append((target, where, "REJECTED", why.split(":")[0], why))
+    return out
+
+
+def write_failing_passes(out_path: str, names: list, ctx, workdir: str) -> None:
+    """The --failing-passes Markdown file: per corpus, per target, one line per failing pass."""
+    lines = ["# Passes that fail at 330, 300es and 100es (tools/corpus_report.py --failing-passes)", ""]
+    for name in names:
+        found = []
+        for path, _ in corpus_effects(name):
+            found += [(corpus_label(path), *f) for f in failing_passes(ctx, str(path), workdir)]
+            print(f"[{name}] {corpus_label(path)}", file=sys.stderr, flush=True)
+        for target in ("load", *FAILING_TARGETS):
+            rows = [f for f in found if f[1] == target]
+            lines += [f"## {name}, {target}: {len(rows)} {'effects' if target == 'load' else 'passes'}", ""]
+            lines += [f"- `{file}` {f'`{where}` ' if where else ''}{code}: {construct} — {message}"
+                      for file, _, where, code, construct, message in rows] or ["- none"]
+            lines.append("")
+    with open(out_path, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines))
 
 
 def reason(message: str) -> str:
@@ -201,10 +265,15 @@ def main(argv=None) -> int:
     ap.add_argument("--no-commands", action="store_true", help="leave out the command columns (much faster)")
     ap.add_argument("--failures", action="store_true", help="list every failure under the table")
     ap.add_argument("--json", metavar="OUT", help="write the rows as JSON")
+    ap.add_argument("--failing-passes", metavar="OUT", help="write only the list of failing passes (Markdown)")
     args = ap.parse_args(argv)
     from fxtool.run import mesa
     ctx = mesa.context()
     names = args.corpus or list(CORPUS_ROOTS)
+    if args.failing_passes:
+        with tempfile.TemporaryDirectory() as workdir:
+            write_failing_passes(args.failing_passes, names, ctx, workdir)
+        return 0
     rows, plain, scenes = [], [], {}
     with tempfile.TemporaryDirectory() as workdir:
         for name in names:

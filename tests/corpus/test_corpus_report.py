@@ -137,3 +137,18 @@ def test_summary_line_per_corpus(report):
         f"nvidia: effects 1/2 load, passes 2/{3 + unloaded} link at 330 (1 written on 100es), tracebacks 2 (lint 0, "
         "reflect 0, glsl 0, numpy 0, render 2, render gl 0, stress 0, scene 0)")
     assert report.summary(rows, [], "nvidia", False).endswith("(1 written on 100es)")
+
+
+def test_failing_passes_name_each_pass_per_target(report, tmp_path):
+    """--failing-passes: every pass a target does not write, with its code and construct, on 330, 300es and
+    100es (ConfigSystem's fixed-function pass on all three; DepthOfField passes everywhere)."""
+    if shutil.which("glslangValidator") is None:
+        pytest.skip("glslangValidator not installed")
+    fixed = "pass '…' of technique '…' has no programmable stage (D3D9 fixed function only)"
+    got = report.failing_passes(egl_context(), str(CORPUS / "ConfigSystem/main.fx"), str(tmp_path))
+    assert {(t, code, construct) for t, _, code, construct, _ in got} == {(t, "G0107", fixed)
+                                                                        for t in report.FAILING_TARGETS}
+    assert report.failing_passes(egl_context(), str(CORPUS / "DepthOfField/DepthOfField.fx"), str(tmp_path)) == []
+    out = tmp_path / "failing.md"
+    report.write_failing_passes(str(out), [], egl_context(), str(tmp_path))
+    assert out.read_text().startswith("# Passes that fail")
