@@ -84,3 +84,26 @@ def test_a_matrix_pixel_shader_output_is_g0102_with_the_reason():
         emit_pass(fxtool.loads(text, filename="out.fx"), "t", "p", "330")
     d = e.value.diagnostics[0]
     assert d.code == "G0102" and "a float4 COLOR[n] per render target" in d.message
+
+
+def test_an_array_output_is_one_semantic_per_element_on_both_backends(gl_ctx):
+    """`float2 uv[3] : TEXCOORD1` written by a vertex shader: TEXCOORD1..3 (NVIDIA's post_bloom.fx blur taps),
+    from NumPy as from the GLSL varyings a pixel shader reads."""
+    text = """struct vs_out { float4 pos : POSITION; float2 uv[3] : TEXCOORD1; };
+vs_out vs_main(float4 pos : POSITION) {
+    vs_out o; o.pos = pos;
+    for (int i = 0; i < 3; i++) o.uv[i] = float2(i + 1, 10 * (i + 1)) * 0.01;
+    return o;
+}
+float4 ps_main(float2 a : TEXCOORD1, float2 b : TEXCOORD2, float2 c : TEXCOORD3) : COLOR0 {
+    return float4(a.x, b.x, c.x, a.y + b.y + c.y);
+}
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+    effect = fxtool.loads(text, filename="taps.fx")
+    out = effect.compile_numpy("vs_main", stage="vertex")({"POSITION0": np.tile([0.0, 0, 0, 1], (2, 1))}, {})
+    for k in range(3):
+        np.testing.assert_allclose(out[f"TEXCOORD{k + 1}"], np.tile([(k + 1) * 0.01, (k + 1) * 0.1], (2, 1)),
+                                   rtol=1e-6)
+    got = draw(gl_ctx, emit_pass(effect, "t", "p", "330"), {"POSITION0": quad()}, {}, size=(4, 4))[0][2, 2]
+    np.testing.assert_allclose(got, [0.01, 0.02, 0.03, 0.6], rtol=1e-5)

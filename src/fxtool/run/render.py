@@ -196,8 +196,9 @@ def rasterize(pos_clip, tris, width, height, fragments=None):
     zbuf = np.full((height, width), np.inf)
     tri_id = np.full((height, width), -1, np.int64)
     for t, (a, b, c) in enumerate(tris):
-        if min(w[a], w[b], w[c]) <= 1e-9:
-            continue  # behind the eye (no clipping: the default camera sees the whole mesh)
+        if min(w[a], w[b], w[c]) <= 1e-9:  # reaches behind the eye: the part in front, as a clipping GPU draws it
+            _rasterize_homogeneous(t, pos_clip[[a, b, c]], width, height, zbuf, tri_id, fragments)
+            continue
         xa, xb, xc, ya, yb, yc = sx[a], sx[b], sx[c], sy[a], sy[b], sy[c]
         area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
         if abs(area) < 1e-12:
@@ -222,6 +223,35 @@ def rasterize(pos_clip, tris, width, height, fragments=None):
         zb[win] = z[win]
         tri_id[y0:y1, x0:x1][win] = t
     return tri_id
+
+
+def homogeneous_barycentrics(corners_clip, px, py, width, height):
+    """Perspective-correct barycentrics (..., 3) at window positions px, py of a triangle given in clip space
+    ((3, 4): x, y, z, w), and the clip w there; without dividing by a vertex's w, so a vertex behind the eye
+    (w <= 0, at infinity when 0) is no special case (Olano and Greer's 2D homogeneous rasterization). A point
+    with w > 0 and every barycentric >= 0 is on the part of the triangle in front of the eye."""
+    ndc = np.stack([2 * px / width - 1, 1 - 2 * py / height, np.ones_like(px)], -1)
+    v = corners_clip[:, [0, 1, 3]]
+    e = np.stack([ndc @ np.cross(v[1], v[2]), ndc @ np.cross(v[2], v[0]), ndc @ np.cross(v[0], v[1])], -1)
+    det = v[0] @ np.cross(v[1], v[2])
+    total = e.sum(-1) / (det if abs(det) > 1e-300 else 1e-300)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return e / e.sum(-1, keepdims=True), 1.0 / total
+
+
+def _rasterize_homogeneous(t, corners_clip, width, height, zbuf, tri_id, fragments):
+    """rasterize's triangle t that reaches behind the eye: every pixel where it is in front and in depth range."""
+    py, px = np.mgrid[0:height, 0:width] + 0.5
+    bary, w = homogeneous_barycentrics(corners_clip, px, py, width, height)
+    with np.errstate(invalid="ignore"):
+        z = (bary @ corners_clip[:, 2]) / w
+        inside = (w > 1e-9) & (bary >= 0).all(-1) & (z >= 0) & (z <= 1)
+    if fragments is not None:
+        fy, fx = np.nonzero(inside)
+        fragments.append((fx, fy, np.full(len(fx), t)))
+    win = inside & (z < zbuf)
+    zbuf[win] = z[win]
+    tri_id[win] = t
 
 
 def quad_lanes(tri_id, pos_clip, tris, width, height):
@@ -251,14 +281,26 @@ def fragment_lanes(fragments, pos_clip, tris, width, height):
 
 def _lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height):
     """Screen barycentrics of each lane's pixel centre in its triangle, and whether that triangle faces front
-    (clockwise on screen with y down, as D3D9 decides)."""
+    (clockwise on screen with y down, as D3D9 decides). For a triangle that reaches behind the eye the
+    perspective-correct ones (homogeneous_barycentrics) times each vertex's w, which `interpolate` undoes."""
     sx, sy, _ = screen_coords(pos_clip, width, height)
     a, b, c = tris[lane_tri].T
     px, py = lane_x + 0.5, lane_y + 0.5
     area = (sx[b] - sx[a]) * (sy[c] - sy[a]) - (sx[c] - sx[a]) * (sy[b] - sy[a])
-    l0 = ((sx[b] - px) * (sy[c] - py) - (sx[c] - px) * (sy[b] - py)) / area
-    l1 = ((sx[c] - px) * (sy[a] - py) - (sx[a] - px) * (sy[c] - py)) / area
-    return np.stack([l0, l1, 1 - l0 - l1], -1), area > 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        l0 = ((sx[b] - px) * (sy[c] - py) - (sx[c] - px) * (sy[b] - py)) / area
+        l1 = ((sx[c] - px) * (sy[a] - py) - (sx[a] - px) * (sy[c] - py)) / area
+    bary, front = np.stack([l0, l1, 1 - l0 - l1], -1), area > 0
+    w = pos_clip[:, 3]
+    behind = np.nonzero(np.minimum(np.minimum(w[a], w[b]), w[c]) <= 1e-9)[0]
+    for t in np.unique(lane_tri[behind]):
+        lanes = behind[lane_tri[behind] == t]
+        corners = pos_clip[tris[t]]
+        h, _ = homogeneous_barycentrics(corners, px[lanes], py[lanes], width, height)
+        bary[lanes] = h * np.where(np.abs(corners[:, 3]) < 1e-12, 1e-12, corners[:, 3])
+        v = corners[:, [0, 1, 3]]
+        front[lanes] = v[0] @ np.cross(v[1], v[2]) < 0  # the sign area > 0 has when every w > 0 (y down)
+    return bary, front
 
 
 def interpolate(values, tris, lane_tri, bary, inv_w):

@@ -183,10 +183,16 @@ class NumpyGenerator(ModuleDecls):
         lines.append(f"{ind}_out = {{")
         outs = self.interface.outputs
         for s in [s for s in outs if s.param is None] + [s for s in outs if s.param is not None]:
-            if not isinstance(s.type, NumericType):
+            t = s.type
+            array = isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and not t.elem.is_matrix and t.size
+            if not isinstance(t, NumericType) and not array:
                 raise error(E_UNSUPPORTED, f"entry output '{s.path}' of type '{s.type}' is not supported", s.span)
             code = returned[id(s.param)] if s.param is not None else "_r[0]" if has_outs else "_r"
             code += "".join(f".{self.namer.member(f.name)}" for f in s.fields)
+            if array:  # an element per semantic, consecutive (`float2 uv[8] : TEXCOORD0`: TEXCOORD0..7), as D3D9
+                for k, e in enumerate(array_elements(s, self.effect.pack_matrix)):
+                    lines.append(f"{ind}    {e.semantic!r}: _rt.full({code}[{k}], _n, {rank(t.elem)}),")
+                continue
             lines.append(f"{ind}    {s.semantic!r}: _rt.full({code}, _n, {rank(s.type)}),")
         lines.append(f"{ind}}}")
         if id(entry) in self.discarders:
