@@ -9,7 +9,7 @@ import numpy as np
 
 from ..diagnostics import FxError
 from ..ir.types import ArrayType, NumericType, SamplerType, StructType
-from ..proc.interface import interface
+from ..proc.interface import d3d9_registers, interface
 from ..proc.reach import reach, sampler_dim
 
 
@@ -55,7 +55,7 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
     rng = np.random.default_rng(seed)
     b = Batch(n=n, fn=fn, stage=stage)
     face = interface(fn, stage, binding.args if binding is not None else ())
-    for slot in face.inputs:
+    for slot in d3d9_registers(face.inputs, effect.pack_matrix, matrices=True):  # arrays, matrices: by register
         if slot.sem is not None and isinstance(slot.type, NumericType):
             b.inputs[slot.semantic] = rng.uniform(-1.0, 1.0, (n, slot.type.components)).astype(np.float32)
             if stage == "pixel" and slot.name == "POSITION":
@@ -97,7 +97,7 @@ def pass_entries(effect) -> list:
 
 def output_shapes(fn, stage) -> dict:
     """Output key -> per-lane shape, read off the entry's interface."""
-    return {s.semantic: _shape(s.type) for s in interface(fn, stage).outputs
+    return {s.semantic: _shape(s.type) for s in d3d9_registers(interface(fn, stage).outputs)  # an array: each element
             if s.sem is not None and isinstance(s.type, NumericType)}
 
 
