@@ -107,3 +107,13 @@ technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = co
                                    rtol=1e-6)
     got = draw(gl_ctx, emit_pass(effect, "t", "p", "330"), {"POSITION0": quad()}, {}, size=(4, 4))[0][2, 2]
     np.testing.assert_allclose(got, [0.01, 0.02, 0.03, 0.6], rtol=1e-5)
+
+
+def test_stress_drives_an_entry_with_an_array_input(capsys):
+    """`fxtool stress` names an array input's elements as the NumPy backend binds them (fuzz: post_bloom.fx's
+    PS_Blur7 reads `float2 UV[8] : TEXCOORD0`, a ValueError escaped)."""
+    from fxtool.cli import main
+    from helpers import CORPORA
+    assert main(["stress", str(CORPORA / "nvidia" / "post_bloom.fx"), "--entry", "PS_Blur7", "--budget", "8"]) in (0, 1)
+    out = capsys.readouterr().out
+    assert "'TEXCOORD7'" in out

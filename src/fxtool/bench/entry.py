@@ -7,7 +7,7 @@ from ..diagnostics import Span, error
 from ..ir import nodes as N
 from ..ir.types import NumericType
 from ..proc import select
-from ..proc.interface import interface
+from ..proc.interface import d3d9_registers, interface
 from ..codes import E_BENCH_ENTRY, E_BENCH_UNIFORM
 
 
@@ -23,9 +23,11 @@ def find_entry(effect: N.Effect, name: str) -> N.Function:
     return select.find_entry(effect, name, E_BENCH_ENTRY)
 
 
-def entry_inputs(fn: N.Function, stage: str = "pixel") -> list:
-    """The varying inputs of an entry (parameters and struct fields with semantics), in declaration order."""
-    return [Port(s.semantic, s.type.components, s.path, s.span) for s in interface(fn, stage).inputs
+def entry_inputs(fn: N.Function, stage: str = "pixel", pack_matrix: str = "column_major") -> list:
+    """The varying inputs of an entry (parameters and struct fields with semantics), in declaration order; an
+    array or a matrix as the D3D9 registers the NumPy backend binds it from (one port per element, register)."""
+    slots = d3d9_registers(interface(fn, stage).inputs, pack_matrix, matrices=True)
+    return [Port(s.semantic, s.type.components, s.path, s.span) for s in slots
             if s.sem is not None and isinstance(s.type, NumericType)]
 
 

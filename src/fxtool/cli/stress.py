@@ -200,7 +200,7 @@ def run(args) -> int:
     effect = fxtool.load(args.file, defines={**(spec.defines if spec else {}), **defines_of(args)},
                          include_dirs=args.include_dirs, encoding=encoding_of(args))
     fn = find_entry(effect, args.entry)
-    ports = entry_inputs(fn)
+    ports = entry_inputs(fn, pack_matrix=effect.pack_matrix)
     domains = dict(spec.inputs) if spec else default_domains(ports)
     sizes = input_sizes(ports, domains, args.entry)
     sweep = bind_sweep(effect, [fn], spec.uniforms if spec else {})
