@@ -70,6 +70,7 @@ E_LEGACY_BITWISE = _code("E0224", "a bitwise operator reachable from an SM 1-3 e
 E_MISSING_PACKAGE = _code("E0010", "a feature needs an optional package that cannot be imported")
 E_OUTPUT = _code("E0011", "an output or report file cannot be written")
 E_SET = _code("E0012", "a --set NAME=VALUE that cannot be used")
+E_MISSING_PROGRAM = _code("E0013", "a feature needs an external program that is not on PATH")
 
 # ---------------------------------------------------------------- warnings (the effect still loads)
 W_TRUNCATION = _code("W0001", "implicit truncation of a vector or matrix")
@@ -86,7 +87,7 @@ E_CONFIG = _code("E0301", "invalid or missing lint configuration")
 E_STDIN_MIXED = _code("E0302", "'-' (standard input) combined with other paths")
 E_JOBS = _code("E0303", "-j below 1")
 E_STDIN_OPTION = _code("E0320", "--watch or --add-noqa given standard input")
-E_INTERNAL = _code("E0999", "internal error in a lint rule or a scene job")
+E_INTERNAL = _code("E0999", "internal error in a lint rule or a scene job; GLSL written that does not validate")
 
 # ---------------------------------------------------------------- GLSL backend
 G_TARGET = _code("G0100", "unknown GLSL target")
@@ -128,6 +129,7 @@ E_FIXED = _code("E0906", "a fixed uniform value that does not fit its uniform")
 E_WRITE = _code("E0908", "a scene output, report, depfile or cache folder cannot be written")
 E_VERIFY = _code("E0909", "--verify: a specialised pass gives other results than its unspecialised form")
 M_SELECT = _code("E0910", "a manifest technique or pass glob that matches nothing")
+E_JOB_FAILED = _code("E0911", "a scene job lost its worker or ran past --job-timeout twice")
 
 # ---------------------------------------------------------------- language server
 W_LSP_TOO_LARGE = _code("W1000", "a document larger than the language server analyses (it answers, unanalysed)")

@@ -62,7 +62,7 @@ def test_a_job_that_raises_is_retried_once_then_failed_and_the_rest_is_built(tmp
     seen = flaky_run_job(monkeypatch, {"a.fx": 1, "b.fx": -1})
     status = main(["scene", "build", str(m), "-j", "1"])
     rep = report(tmp_path)
-    assert status == 1
+    assert status == 2  # a job that raises is an internal error (E0999), which exits 2 on every command
     assert seen == {"a.fx": 2, "b.fx": 2, "c.fx": 1}  # a: raised, then built; b: raised twice
     assert rep["jobs"] == {"executor": "local", "slots": 1, "sent": 5, "retried": 2, "failed": 1}
     built = {o["effect"] for o in rep["outputs"] if not o.get("failed")}
@@ -101,7 +101,7 @@ def test_a_job_past_the_timeout_is_retried_once_then_failed(tmp_path, monkeypatc
     assert rep["jobs"]["retried"] == 1 and rep["jobs"]["failed"] == 1
     assert {o["effect"] for o in rep["outputs"] if not o.get("failed")} == {"fx/a.fx", "fx/c.fx"}
     (d,) = rep["diagnostics"]
-    assert d["code"] == "E0999" and d["message"].count("ran past the job timeout (0.5 s)") == 2
+    assert d["code"] == "E0911" and d["message"].count("ran past the job timeout (0.5 s)") == 2
 
 
 def test_job_timeout_and_executor_are_checked_before_work(tmp_path, capsys):

@@ -59,6 +59,8 @@ def add_arguments(parser) -> None:
                    help="say what would be built; write nothing (the report only with --report)")
     b.add_argument("--verify", action="store_true",
                    help="check every specialised pass against its unspecialised form (NumPy, random inputs)")
+    b.add_argument("--validate", action="store_true",
+                   help="run glslangValidator on the GLSL written; a rejection is E0999 (exit 2)")
     b.add_argument("-v", "--verbose", action="store_true", help="also list outputs taken from the cache or merged")
     b.add_argument("--executor", type=_executor, default="local", metavar="local|dask://HOST:PORT",
                    help="where cache misses are built: a local process pool of -j N (default), or the workers of a "
@@ -131,8 +133,12 @@ def _build(args) -> int:
     manifest_path = os.path.abspath(args.manifest)
     cache_dir = os.path.abspath(args.cache) if args.cache else os.path.join(os.path.dirname(manifest_path),
                                                                             ".fxtool-cache")
+    validator = None
+    if args.validate and not args.dry_run:  # E0013 before any work when glslangValidator is not on PATH
+        from ..back.glsl.validate import validator_path
+        validator = validator_path("--validate")
     state = None
-    if not args.dry_run:
+    if not args.dry_run and validator is None:  # --validate reads the outputs again: no answer from metadata
         # the depfile names the report relative to the working folder: a depfile's state is the folder's too
         depfile = args.depfile and [os.path.abspath(args.depfile), os.getcwd()]
         state = uptodate.state_file(cache_dir, manifest_path, args.report and os.path.abspath(args.report), depfile,
@@ -141,7 +147,7 @@ def _build(args) -> int:
         if hit is not None and os.path.isfile(hit["report_path"]):
             return _answer_up_to_date(args, hit, state, start, t0)
         uptodate.forget(state)
-    return _full_build(args, cache_dir, state, start, t0)
+    return _full_build(args, cache_dir, state, start, t0, validator)
 
 
 def _answer_up_to_date(args, hit: dict, state: str, start: int, t0: float) -> int:
@@ -190,12 +196,12 @@ def _require_distributed() -> None:
                                              "cannot be imported: pip install 'fxtool[cluster]'")
 
 
-def _full_build(args, cache_dir: str, state, start: int, t0: float) -> int:
+def _full_build(args, cache_dir: str, state, start: int, t0: float, validator=None) -> int:
     import time
 
     from ..diagnostics import Span, error
     from ..scene import load, plan, uptodate
-    from ..codes import E_WRITE
+    from ..codes import E_INTERNAL, E_WRITE
     from ..scene.build import Options, build, remove_outputs, stale_outputs
     from ..scene.dispatch import ExecutorError
     from .common import write_report
@@ -258,13 +264,21 @@ def _full_build(args, cache_dir: str, state, start: int, t0: float) -> int:
             raise error(E_WRITE, f"cannot write {e.filename or 'output'}: {e.strerror or e}",
                         Span(args.report or args.depfile or m.path, 1, 1)) from None
     w(_summary(c, report['seconds']['total'] + t_plan, report_path, not args.dry_run or args.report) + "\n")
+    internal = any(d.code == E_INTERNAL for d in outcome.diagnostics)
+    if validator is not None:
+        from ..back.glsl.validate import validate_files
+        written = sorted({os.path.join(m.root, f) for o in report["outputs"] for f in o.get("files", ())})
+        rejected = validate_files(written, validator)
+        _print_diagnostics(rejected)
+        internal = internal or bool(rejected)
+    status = 2 if internal else outcome.status  # an internal error (E0999) exits 2 on every command
     if state is not None and outcome.complete and not any(d.code == E_WRITE for d in outcome.diagnostics):
         written = [os.path.abspath(report_path)]
         if args.depfile:
             written.append(os.path.abspath(args.depfile))
         uptodate.record(state, start, m, outcome.hashes, written, os.path.abspath(report_path), report, log,
-                        [d.to_dict() for d in outcome.diagnostics], outcome.status)
-    return outcome.status
+                        [d.to_dict() for d in outcome.diagnostics], status)
+    return status
 
 
 def _previous_report(path: str):

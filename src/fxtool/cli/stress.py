@@ -204,7 +204,7 @@ def run(args) -> int:
     spec = load_spec(args.spec) if args.spec else None
     effect = load_effect(args, args.file, spec.defines if spec else None)
     fn = find_entry(effect, args.entry)
-    ports = entry_inputs(fn)
+    ports = entry_inputs(fn, pack_matrix=effect.pack_matrix)
     domains = dict(spec.inputs) if spec else default_domains(ports)
     sizes = input_sizes(ports, domains, args.entry)
     sweep = bind_sweep(effect, [fn], spec.uniforms if spec else {})

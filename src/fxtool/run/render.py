@@ -38,10 +38,12 @@ def sphere_mesh(stacks=32, slices=48):
 
 
 def with_defaults(attrs):
-    """Vertex colour white, and skinning inputs that bind every vertex fully to bone 0."""
+    """Vertex colour white, and skinning inputs that bind every vertex fully to bone 0; BLENDWEIGHT0..3 are the
+    identity's registers, so a matrix read from them (`float4x4 world : BLENDWEIGHT`, instancing) is the identity."""
     n = len(attrs["POSITION0"])
     attrs.setdefault("COLOR0", np.ones((n, 4)))
-    attrs.setdefault("BLENDWEIGHT0", np.tile([1.0, 0.0, 0.0, 0.0], (n, 1)))
+    for k in range(4):
+        attrs.setdefault(f"BLENDWEIGHT{k}", np.tile(np.eye(4)[k], (n, 1)))
     attrs.setdefault("BLENDINDICES0", np.zeros((n, 4)))
     attrs.setdefault("PSIZE0", np.ones(n))
     return attrs
@@ -145,8 +147,9 @@ def rasterize(pos_clip, tris, width, height, fragments=None):
     zbuf = np.full((height, width), np.inf)
     tri_id = np.full((height, width), -1, np.int64)
     for t, (a, b, c) in enumerate(tris):
-        if min(w[a], w[b], w[c]) <= 1e-9:
-            continue  # behind the eye (no clipping: the default camera sees the whole mesh)
+        if min(w[a], w[b], w[c]) <= 1e-9:  # reaches behind the eye: the part in front, as a clipping GPU draws it
+            _rasterize_homogeneous(t, pos_clip[[a, b, c]], width, height, zbuf, tri_id, fragments)
+            continue
         xa, xb, xc, ya, yb, yc = sx[a], sx[b], sx[c], sy[a], sy[b], sy[c]
         area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
         if abs(area) < 1e-12:
@@ -173,25 +176,43 @@ def rasterize(pos_clip, tris, width, height, fragments=None):
     return tri_id
 
 
+def homogeneous_barycentrics(corners_clip, px, py, width, height):
+    """Perspective-correct barycentrics (..., 3) at window positions px, py of a triangle given in clip space
+    ((3, 4): x, y, z, w), and the clip w there; without dividing by a vertex's w, so a vertex behind the eye
+    (w <= 0, at infinity when 0) is no special case (Olano and Greer's 2D homogeneous rasterization). A point
+    with w > 0 and every barycentric >= 0 is on the part of the triangle in front of the eye."""
+    ndc = np.stack([2 * px / width - 1, 1 - 2 * py / height, np.ones_like(px)], -1)
+    v = corners_clip[:, [0, 1, 3]]
+    e = np.stack([ndc @ np.cross(v[1], v[2]), ndc @ np.cross(v[2], v[0]), ndc @ np.cross(v[0], v[1])], -1)
+    det = v[0] @ np.cross(v[1], v[2])
+    total = e.sum(-1) / (det if abs(det) > 1e-300 else 1e-300)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return e / e.sum(-1, keepdims=True), 1.0 / total
+
+
+def _rasterize_homogeneous(t, corners_clip, width, height, zbuf, tri_id, fragments):
+    """rasterize's triangle t that reaches behind the eye: every pixel where it is in front and in depth range."""
+    py, px = np.mgrid[0:height, 0:width] + 0.5
+    bary, w = homogeneous_barycentrics(corners_clip, px, py, width, height)
+    with np.errstate(invalid="ignore"):
+        z = (bary @ corners_clip[:, 2]) / w
+        inside = (w > 1e-9) & (bary >= 0).all(-1) & (z >= 0) & (z <= 1)
+    if fragments is not None:
+        fy, fx = np.nonzero(inside)
+        fragments.append((fx, fy, np.full(len(fx), t)))
+    win = inside & (z < zbuf)
+    zbuf[win] = z[win]
+    tri_id[win] = t
+
+
 def quad_lanes(tri_id, pos_clip, tris, width, height):
-    """The pixel-shader lanes of a draw, as a GPU runs them: every 2x2 pixel quad with a covered pixel runs
-    whole, lanes in the order (x, y), (x+1, y), (x, y+1), (x+1, y+1); an uncovered lane is a helper on the
-    triangle of a covered pixel of its quad (its barycentrics extrapolate), so ddx/ddy see real neighbours.
-    Returns lane x, y, triangle, screen barycentrics, front-facing flag and the covered mask."""
+    """The pixel-shader lanes of a draw, as a GPU runs them: each triangle's 2x2 pixel quads with a pixel the
+    triangle covers (and wins the depth test for) run whole, lanes in the order (x, y), (x+1, y), (x, y+1),
+    (x+1, y+1); a lane whose pixel is not that triangle's is a helper on it (its barycentrics extrapolate), so
+    ddx/ddy difference one triangle's values, as in D3D9 and GL, never two triangles' (a quad on an edge runs once
+    per triangle). Returns lane x, y, triangle, screen barycentrics, front-facing flag and the covered mask."""
     qy, qx = np.nonzero(tri_id >= 0)
-    qw = (width + 1) // 2
-    quads = np.unique((qy // 2) * qw + qx // 2)
-    lane_x = ((quads % qw) * 2)[:, None] + np.array([0, 1, 0, 1])
-    lane_y = ((quads // qw) * 2)[:, None] + np.array([0, 0, 1, 1])
-    lane_x, lane_y = lane_x.ravel(), lane_y.ravel()
-    inside = (lane_x < width) & (lane_y < height)
-    lane_tri = np.where(inside, tri_id[np.minimum(lane_y, height - 1), np.minimum(lane_x, width - 1)], -1)
-    covered = lane_tri >= 0
-    by_quad = lane_tri.reshape(-1, 4)
-    helper_tri = by_quad[np.arange(len(by_quad)), np.argmax(by_quad >= 0, axis=1)]
-    lane_tri = np.where(covered, lane_tri, np.repeat(helper_tri, 4))
-    return (lane_x, lane_y, lane_tri, *_lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height),
-            covered)
+    return fragment_lanes([(qx, qy, tri_id[qy, qx])], pos_clip, tris, width, height)
 
 
 def fragment_lanes(fragments, pos_clip, tris, width, height):
@@ -211,14 +232,26 @@ def fragment_lanes(fragments, pos_clip, tris, width, height):
 
 def _lane_barycentrics(lane_x, lane_y, lane_tri, pos_clip, tris, width, height):
     """Screen barycentrics of each lane's pixel centre in its triangle, and whether that triangle faces front
-    (clockwise on screen with y down, as D3D9 decides)."""
+    (clockwise on screen with y down, as D3D9 decides). For a triangle that reaches behind the eye the
+    perspective-correct ones (homogeneous_barycentrics) times each vertex's w, which `interpolate` undoes."""
     sx, sy, _ = screen_coords(pos_clip, width, height)
     a, b, c = tris[lane_tri].T
     px, py = lane_x + 0.5, lane_y + 0.5
     area = (sx[b] - sx[a]) * (sy[c] - sy[a]) - (sx[c] - sx[a]) * (sy[b] - sy[a])
-    l0 = ((sx[b] - px) * (sy[c] - py) - (sx[c] - px) * (sy[b] - py)) / area
-    l1 = ((sx[c] - px) * (sy[a] - py) - (sx[a] - px) * (sy[c] - py)) / area
-    return np.stack([l0, l1, 1 - l0 - l1], -1), area > 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        l0 = ((sx[b] - px) * (sy[c] - py) - (sx[c] - px) * (sy[b] - py)) / area
+        l1 = ((sx[c] - px) * (sy[a] - py) - (sx[a] - px) * (sy[c] - py)) / area
+    bary, front = np.stack([l0, l1, 1 - l0 - l1], -1), area > 0
+    w = pos_clip[:, 3]
+    behind = np.nonzero(np.minimum(np.minimum(w[a], w[b]), w[c]) <= 1e-9)[0]
+    for t in np.unique(lane_tri[behind]):
+        lanes = behind[lane_tri[behind] == t]
+        corners = pos_clip[tris[t]]
+        h, _ = homogeneous_barycentrics(corners, px[lanes], py[lanes], width, height)
+        bary[lanes] = h * np.where(np.abs(corners[:, 3]) < 1e-12, 1e-12, corners[:, 3])
+        v = corners[:, [0, 1, 3]]
+        front[lanes] = v[0] @ np.cross(v[1], v[2]) < 0  # the sign area > 0 has when every w > 0 (y down)
+    return bary, front
 
 
 def interpolate(values, tris, lane_tri, bary, inv_w):
@@ -241,9 +274,10 @@ def _writes_depth(effect, ps) -> bool:
 
 
 def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None,
-                 vpos_origin="upper-left"):
+                 vpos_origin="upper-left", derivatives="coarse"):
     """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0.
-    `mesh`: a name of MESHES or (vertex arrays by semantic, (T, 3) triangle indices)."""
+    `mesh`: a name of MESHES or (vertex arrays by semantic, (T, 3) triangle indices); `derivatives`: "coarse"
+    (one ddx/ddy per 2x2 quad) or "fine" (per row / column, as Mesa's llvmpipe)."""
     width, height = size
     vs, ps = shaders
     attrs, tris = mesh if isinstance(mesh, tuple) else mesh_data(mesh)
@@ -280,7 +314,7 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
     ins["VPOS0"] = np.stack([xx, vpos_y], -1).astype(np.float64)
     ins["VFACE0"] = np.where(front, 1.0, -1.0)
     ins.setdefault("POSITION0", np.stack([xx + 0.5, yy + 0.5, np.zeros(count), np.ones(count)], -1))
-    out = ps(ins, uniforms, textures, quads=True)
+    out = ps(ins, uniforms, textures, quads="fine" if derivatives == "fine" else True)
     color = out.get("COLOR0")
     if color is None:
         raise error(E_RENDER, "the pixel shader writes no COLOR0", Span(effect.filename, 1, 1))
@@ -342,7 +376,7 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
         ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
         ctx.front_face = "cw"  # D3D9's front faces, as the reflection's convention says
         ctx.enable(moderngl.DEPTH_TEST)
-        ctx.depth_func = "<"
+        ctx.depth_func = "<="  # D3D9's default ZFunc, LessEqual: a fragment at depth 1 passes the cleared 1.0
         vao.render(moderngl.TRIANGLES)
         data = np.frombuffer(fbo.color_attachments[0].read(), np.float32).reshape(height, width, 4)
         return data[::-1].copy()  # GL row 0 is the bottom
@@ -381,11 +415,13 @@ def select_sets(effect, sets) -> None:
 
 
 def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", sets=None, backend="numpy",
-           dtype="float32", textures=None, vpos_origin="upper-left", target="330", camera=None):
+           dtype="float32", textures=None, vpos_origin="upper-left", target="330", camera=None,
+           derivatives="coarse"):
     """Render a pass with defaults for unset uniforms and textures (`textures` replaces the default texture of
     the samplers it names); returns the (H, W, 4) float image. `vpos_origin="lower-left"` makes the NumPy
     backend's VPOS count rows from the bottom, as the GLSL backend's does (the D3D9 default is upper-left).
-    `target`: the GLSL target drawn with backend="gl"; `camera`: a conventions.Camera (default: eye (0, 0, 3))."""
+    `target`: the GLSL target drawn with backend="gl"; `camera`: a conventions.Camera (default: eye (0, 0, 3));
+    `derivatives`: the NumPy rasterizer's (render_numpy)."""
     from ..back.numpy import find_pass
     p = find_pass(effect, technique, pass_)
     tech = next(t for t in effect.techniques if p in t.passes)
@@ -397,4 +433,4 @@ def render(effect, technique=None, pass_=None, size=(256, 256), mesh="sphere", s
         return render_gl(effect, tech.name, p.name, mesh, size, uniforms, textures, target)
     from ..back.numpy import compile_pass
     shaders = compile_pass(effect, tech.name, p.name, dtype=dtype)
-    return render_numpy(effect, shaders, mesh, size, uniforms, textures, vpos_origin)
+    return render_numpy(effect, shaders, mesh, size, uniforms, textures, vpos_origin, derivatives)

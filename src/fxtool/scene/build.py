@@ -11,7 +11,7 @@ from . import cache as C
 from .jobs import Form, Job, JobResult, PassOut, Task, form_key, infer, run_job
 from .uptodate import diag_in
 from .plan import Plan, canonical, glsl_targets
-from ..codes import E_INTERNAL, E_UNREADABLE, E_WRITE
+from ..codes import E_INTERNAL, E_JOB_FAILED, E_UNREADABLE, E_WRITE
 
 SCHEMA = "fxtool.scene/1"
 
@@ -122,9 +122,10 @@ def make_units(plan: Plan, verify: bool) -> tuple:
     return units, diags
 
 
-def failed_results(job: Job, message: str) -> list:
-    """A diagnosed failure (E0999) of every form of `job` alone: the rest of the build goes on."""
-    d = Diagnostic(E_INTERNAL, message, Span(job.filename, 1, 1))
+def failed_results(job: Job, message: str, code: str = E_INTERNAL) -> list:
+    """A diagnosed failure of every form of `job` alone (E0999: it raised, a bug; E0911: its worker was lost or
+    it ran past its time): the rest of the build goes on."""
+    d = Diagnostic(code, message, Span(job.filename, 1, 1))
     return [JobResult({job.filename: C.bytes_hash(job.source)}, [], [d], [], {}, loaded=False, cacheable=False)
             for _ in job.forms]
 
@@ -178,8 +179,11 @@ def _run_all(todo: list, opts: Options) -> dict:
 
     def fail(i, why):
         job = pieces[i][0]
+        # an exception is fxtool's bug (E0999, exit 2 as every internal error); a lost worker or a timeout is the
+        # build's failure (E0911, exit 1)
+        code = E_INTERNAL if any(w.startswith("raised ") for w in why) else E_JOB_FAILED
         store(i, failed_results(job, f"the job building {job.effect} failed twice ({'; then '.join(why)}): "
-                                     "not built"))
+                                     "not built", code))
     return dispatch.run(pieces, be, opts.job_timeout, opts.progress, store, fail)
 
 

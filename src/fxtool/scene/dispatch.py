@@ -4,8 +4,8 @@ A job goes out as bytes (a pickled Job) with the client's fxtool fingerprint (sc
 hash of fxtool's sources, not its version string) and comes back as bytes (pickled JobResults), so a worker needs
 only fxtool installed; a worker whose fxtool differs refuses the job and the build stops (ExecutorError). A job
 that raises, whose worker is lost or that runs past the timeout is sent once more, elsewhere where the executor
-can say where, then reported failed (E0999) while the rest of the build goes on. No more jobs are out than the
-executor has slots, so a job's time is counted from about when it can start.
+can say where, then reported failed (E0999 when it raised, else E0911) while the rest of the build goes on. No
+more jobs are out than the executor has slots, so a job's time is counted from about when it can start.
 """
 from __future__ import annotations
 

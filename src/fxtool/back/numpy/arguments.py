@@ -101,6 +101,19 @@ def bind_input(inputs, key, comps, rank, dtype, optional=False, names=(), what="
     return out
 
 
+def bind_matrix_input(inputs, keys, shape, packing, dtype, names=(), what=""):
+    """A matrix input (R, C, N) from its D3D9 registers `keys` (SEMn, SEMn+1, ...; each (N, k): the matrix's
+    columns, or rows when `packing` is row_major), as the GLSL backend's attributes take it. The whole matrix
+    under the first key or one of `names`, (N, R, C) or (N, R*C) in HLSL row order, is taken too."""
+    rows, cols = shape
+    first = next((inputs[k] for k in (*key_variants(keys[0]), *names) if _has(inputs, k)), None)
+    if first is not None and np.ndim(first) >= 2 and np.size(first) == len(first) * rows * cols:
+        return bind_input(inputs, keys[0], shape, 2, dtype, names=names, what=what)
+    size = cols if packing == "row_major" else rows
+    regs = np.stack([bind_input(inputs, k, (size,), 1, dtype, what=what) for k in keys])  # (registers, size, N)
+    return np.ascontiguousarray(regs if packing == "row_major" else regs.transpose(1, 0, 2))
+
+
 class D3D9Inputs(dict):
     """Inputs where a missing semantic reads D3D9's default register value (0, 0, 0, 1)."""
 

@@ -12,9 +12,9 @@ import re
 
 from ...diagnostics import error
 from ...ir.nodes import VarRef
-from ...ir.types import NumericType, SamplerType, StructType, TextureType
+from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
 from ...proc.constfold import const_value
-from ...proc.interface import interface
+from ...proc.interface import array_elements, d3d9_registers, interface
 from ...proc.namer import Namer
 from ...proc.reach import reach
 from ...proc.select import find_entry
@@ -232,10 +232,16 @@ class NumpyGenerator(ModuleDecls):
         lines.append(f"{ind}_out = {{")
         outs = self.interface.outputs
         for s in [s for s in outs if s.param is None] + [s for s in outs if s.param is not None]:
-            if not isinstance(s.type, NumericType):
+            t = s.type
+            array = isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and not t.elem.is_matrix and t.size
+            if not isinstance(t, NumericType) and not array:
                 raise error(E_UNSUPPORTED, f"entry output '{s.path}' of type '{s.type}' is not supported", s.span)
             code = returned[id(s.param)] if s.param is not None else "_r[0]" if has_outs else "_r"
             code += "".join(f".{self.namer.member(f.name)}" for f in s.fields)
+            if array:  # an element per semantic, consecutive (`float2 uv[8] : TEXCOORD0`: TEXCOORD0..7), as D3D9
+                for k, e in enumerate(array_elements(s, self.effect.pack_matrix)):
+                    lines.append(f"{ind}    {e.semantic!r}: _rt.full({code}[{k}], _n, {rank(t.elem)}),")
+                continue
             lines.append(f"{ind}    {s.semantic!r}: _rt.full({code}, _n, {rank(s.type)}),")
         lines.append(f"{ind}}}")
         if id(entry) in self.discarders:
@@ -250,13 +256,21 @@ class NumpyGenerator(ModuleDecls):
         if isinstance(t, StructType):
             return f"{self.struct_name(t)}({', '.join(self.bind(f.type, slots) for f in t.fields)})"
         s = slots.pop(0)
+        if isinstance(t, ArrayType) and isinstance(t.elem, NumericType) and t.size and s.sem is not None:
+            # an element per D3D9 register (a matrix: its registers), semantics consecutive: a list, as arrays are
+            elements = array_elements(s, self.effect.pack_matrix)
+            return f"[{', '.join(self.bind(t.elem, [e]) for e in elements)}]"
         if not isinstance(t, NumericType):
             raise error(E_UNSUPPORTED, f"entry input '{s.path}' of type '{t}' is not supported by the "
                                        "NumPy backend", s.span)
+        names = self.input_names.get(id(s), ())  # an array's element slots are keyed by semantic only
+        what = f"{s.path} ({t})"
+        if t.is_matrix and s.sem is not None:  # D3D9 feeds a matrix in registers: SEMn.. as the GLSL attributes
+            regs = d3d9_registers([s], self.effect.pack_matrix, matrices=True)
+            return (f"_rt.bind_matrix_input(_I, {[r.semantic for r in regs]!r}, {comp_shape(t)!r}, "
+                    f"{regs[0].part.packing!r}, {self.np_dtype(t.base)}, names={names!r}, what={what!r})")
         # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
         opt = ", optional=True" if self.stage == "pixel" and s.name == "POSITION" else ""
-        names = self.input_names[id(s)]
-        what = f"{s.path} ({t})"
         return (f"_rt.bind_input(_I, {s.semantic!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt}, "
                 f"names={names!r}, what={what!r})")
 

@@ -15,7 +15,8 @@ from ...codes import E_LOOP_LIMIT
 from ...diagnostics import Diagnostic, FxError, Span
 # the generated code reads every runtime name as `_rt.x`: the argument binders live in .arguments
 from .arguments import (D3D9Inputs, batch_size, bind_input, check_inputs, check_uniforms, convert_static,  # noqa: F401
-                        convert_uniform, missing_uniform, texture, uniform, bound_given, unset)
+                        convert_uniform, missing_uniform, texture, uniform, bound_given, unset,
+                        bind_matrix_input)
 
 MAX_LOOP_ITERATIONS = 65536
 _MANY = 2048  # elements: from here on per-element work outweighs a NumPy call's overhead (about 1 us)
@@ -541,10 +542,12 @@ def all_(x, rank):
 
 def _quad_diff(x, st, right, below, fine):
     """Difference across 2x2 quads of lanes (x, y), (x+1, y), (x, y+1), (x+1, y+1) along x (right) or y
-    (below). Coarse, as D3D9 hardware: one value per quad, from its top row / left column."""
+    (below). Coarse by default: one value per quad, from its top row / left column; `fine` (ddx_fine, or a batch
+    run with quads="fine", as Mesa's llvmpipe computes every derivative): each row / column its own."""
     x = np.asarray(x)
     if not st.quads:
         return np.zeros_like(x)  # lanes without a pixel layout have no neighbours
+    fine = fine or st.quads == "fine"
     x = np.broadcast_to(x, x.shape[:-1] + (st.n,))  # a value the analysis calls varying may not vary
     q = x.reshape(x.shape[:-1] + (-1, 4))  # (components..., quads, 4)
     d = np.empty_like(q)
