@@ -1,4 +1,5 @@
 """pytest set-up shared by every test folder; helpers live in helpers.py, GL helpers in gl_util.py."""
+import signal
 import sys
 
 import pytest
@@ -6,6 +7,11 @@ import pytest
 from helpers import REPO
 
 sys.path.insert(0, str(REPO / "benchmarks"))  # benchmarks/synth.py generates large effects for scaling tests
+
+# A shell starts a background job with SIGINT ignored, and an ignored signal stays ignored across exec: the
+# Ctrl-C tests (in process, and of the commands they start) would see no Ctrl-C. Ctrl-C as a terminal delivers it.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="session")

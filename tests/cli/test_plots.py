@@ -110,7 +110,9 @@ def test_bench_plot_shows_the_spread_and_keeps_labels_inside(tmp_path, monkeypat
         pts = shown["points"][f"{r['entry']}/numpy"]
         (cx, cy), (fx, _), (sx, _) = pts["center"], pts["fastest"], pts["slowest"]
         per = sorted(t / r["lanes_timed"] for t in r["times_s"])
-        assert fx <= cx <= sx and (sx - fx > 2) == (per[-1] / per[0] > 1.05)
+        # the bar spans the fastest to the slowest run (the axis scale decides how many pixels a ratio takes, so
+        # only the order is asserted: a spread, however small, is a bar of some length)
+        assert fx <= cx <= sx and (sx > fx) == (per[-1] > per[0])
         # the bar is drawn: the backend's blue (tab:blue, thin, or lighter where the middle half is thick)
         # along the row from fastest to slowest
         band = img[int(round(cy)) - 1:int(round(cy)) + 2, int(fx) + 1:int(sx)]

@@ -4,7 +4,7 @@ import os
 import pytest
 from lsprotocol import types as T
 
-from conftest import close_doc, diagnostics_after, lint_json, open_doc, uri
+from lsp_session import close_doc, diagnostics_after, lint_json, open_doc, uri
 from helpers import CORPORA, SAMPLES
 
 pytestmark = [pytest.mark.asyncio(loop_scope="module"),

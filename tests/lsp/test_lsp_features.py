@@ -6,7 +6,7 @@ import pytest
 import pytest_asyncio
 from lsprotocol import types as T
 
-from conftest import diagnostics_after, open_doc, uri
+from lsp_session import diagnostics_after, open_doc, uri
 
 pytestmark = [pytest.mark.asyncio(loop_scope="module"),
               pytest.mark.filterwarnings("error::pytest_lsp.LspSpecificationWarning")]

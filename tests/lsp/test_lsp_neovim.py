@@ -55,7 +55,7 @@ def test_neovim_receives_fxtools_diagnostics(tmp_path):
                    stdin=subprocess.DEVNULL, capture_output=True)
     got = json.loads(out.read_text())
     assert got["ok"], "no diagnostics arrived in 90 s"
-    from conftest import lint_json
+    from lsp_session import lint_json
     want = sorted((d["location"]["row"] - 1, d["code"]) for d in lint_json(effect))
     assert want  # the sample has findings
     assert sorted((d["lnum"], d["code"]) for d in got["diagnostics"]) == want

@@ -10,7 +10,7 @@ import pytest_lsp
 from lsprotocol import types as T
 from pytest_lsp import ClientServerConfig, LanguageClient, client_capabilities
 
-from conftest import SERVER, VSCODE, change_doc, close_doc, diagnostics_after, lint_json, open_doc, uri
+from lsp_session import SERVER, VSCODE, change_doc, close_doc, diagnostics_after, lint_json, open_doc, uri
 
 pytestmark = [pytest.mark.asyncio(loop_scope="module"),
               pytest.mark.filterwarnings("error::pytest_lsp.LspSpecificationWarning")]

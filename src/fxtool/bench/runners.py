@@ -28,11 +28,14 @@ def keep_freed_memory() -> bool:
 def fill_values(effect, entry: str) -> tuple:
     """(uniforms, textures) for what a bench or stress run of `entry` does not set itself: every uniform it
     reaches that has no initializer (values in [-1, 1]) and a smooth random 4x4 texture per sampler, the same on
-    every call (seed 0), so that the float32 run, its float64 reference and the checked probe see the same ones."""
-    from ..back.numpy import infer_stage
+    every call (seed 0), so that the float32 run, its float64 reference and the checked probe see the same ones.
+    The entry is compiled on its own, so its uniform parameters default to the first pass's compile arguments
+    (back.numpy.default_binding): the globals those read are filled too."""
+    from ..back.numpy import default_binding, infer_stage
     from ..run.batch import random_batch
     fn = effect.function(entry)
-    batch = random_batch(effect, fn, infer_stage(effect, fn), n=1)
+    stage = infer_stage(effect, fn)
+    batch = random_batch(effect, fn, stage, n=1, binding=default_binding(effect, fn, stage))
     return {k: v for k, v in batch.uniforms.items() if k not in batch.optional}, batch.textures
 
 
