@@ -6,8 +6,9 @@ power)` with unit vectors (the dot product is in [-1, 1]). `pow(saturate(x), y)`
 nothing about are not reported.
 
 ## Why is this bad?
-GPUs compute `pow(x, y)` as `exp2(y * log2(x))`: a negative base gives NaN whatever the exponent, even an
-integer one, and behaviour differs between fxc, drivers and GLSL.
+D3D9's `pow` instruction takes the absolute value of the base (`abs(x)^y`), so the sign is lost even for an
+integer exponent (`pow(-2, 3)` is 8, not -8), and GLSL's `pow` of a negative base is undefined (NaN on many
+drivers): the result of a negative base is wrong on D3D9 and differs between drivers elsewhere.
 
 ## Example
 ```hlsl
