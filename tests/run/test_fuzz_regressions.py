@@ -71,3 +71,24 @@ def test_render_of_a_vertex_shader_without_a_position_output_is_a_diagnostic(tmp
                   "technique t { pass p { VertexShader = compile vs_3_0 vs(); PixelShader = compile ps_3_0 ps(); } }\n")
     assert main(["render", str(fx), "--size", "8x8", "-o", str(tmp_path / "out.npy")]) == 2
     assert not (tmp_path / "out.npy").exists()
+
+
+# A uniform passed whole as a compile argument that a static global passed beside it also reads
+# (`static float2 offset = 0.5 / size;`, post_glow.fx): without a value it is the missing-uniform error, not the
+# placeholder of a bound-only uniform reaching arithmetic (TypeError) — and with it the static reads it.
+STATIC_BESIDE_BOUND = """
+float2 size : VIEWPORTPIXELSIZE;
+static float2 offset = float2(0.5, 0.5) / size;
+float4 vs_main(float4 pos : POSITION, uniform float2 s, uniform float2 o) : POSITION { return pos + float4(o * s, 0, 0); }
+float4 ps_main() : COLOR { return 1; }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(size, offset); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+def test_a_uniform_a_static_argument_reads_is_not_bound_only():
+    vs = fxtool.loads(STATIC_BESIDE_BOUND, "x.fx").compile_numpy("vs_main", dtype="float64")
+    pos = np.array([[0.0, 0.0, 0.0, 1.0]])
+    with pytest.raises(ValueError, match="missing uniform 'size'"):
+        vs({"POSITION0": pos})
+    out = vs({"POSITION0": pos}, {"size": [4.0, 8.0]})
+    np.testing.assert_allclose(out["POSITION0"], [[0.5, 0.5, 0.0, 1.0]])  # o * s = (0.5 / s) * s

@@ -74,12 +74,15 @@ class NumpyGenerator(ModuleDecls):
     def bound_only_globals(self, binding_args) -> set:
         """ids of the globals only a pass's compile arguments read, each of them as the whole argument (`f(g)`):
         without a value they are an error only where the parameter they bind is not given by its own name."""
-        direct = [a for a in binding_args if isinstance(a, VarRef)]
+        def whole_uniform(a) -> bool:
+            return isinstance(a, VarRef) and a.var.kind == "global" and a.var.is_uniform
+        direct = [a for a in binding_args if whole_uniform(a)]
         if not direct:
             return set()
-        others = [a for a in binding_args if not isinstance(a, VarRef)]
+        # a static global passed whole reads what its initializer reads (`static float2 offset = 0.5 / size;`)
+        others = [a for a in binding_args if not whole_uniform(a)]
         read_elsewhere = {id(g) for g in reach(self.effect, [self.entry], others).globals}
-        return {id(a.var) for a in direct if a.var.kind == "global" and id(a.var) not in read_elsewhere}
+        return {id(a.var) for a in direct if id(a.var) not in read_elsewhere}
 
     # ------------------------------------------------------------------ names
     def global_name(self, obj, base):
