@@ -79,7 +79,8 @@ def test_render_of_a_vertex_shader_without_a_position_output_is_a_diagnostic(tmp
 STATIC_BESIDE_BOUND = """
 float2 size : VIEWPORTPIXELSIZE;
 static float2 offset = float2(0.5, 0.5) / size;
-float4 vs_main(float4 pos : POSITION, uniform float2 s, uniform float2 o) : POSITION { return pos + float4(o * s, 0, 0); }
+float4 vs_main(float4 pos : POSITION, uniform float2 s, uniform float2 o) : POSITION
+{ return pos + float4(o * s, 0, 0); }
 float4 ps_main() : COLOR { return 1; }
 technique t { pass p { VertexShader = compile vs_3_0 vs_main(size, offset); PixelShader = compile ps_3_0 ps_main(); } }
 """
