@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import fxtool
-from fxtool.codes import E_BAD_STMT, E_NO_OVERLOAD, E_NO_RETURN, E_STATE, E_TYPE
+from fxtool.codes import E_ATTRIBUTE, E_BAD_STMT, E_NO_OVERLOAD, E_NO_RETURN, E_STATE, E_SYNTAX, E_TYPE
 from fxtool.diagnostics import FxError
 from fxtool.proc.reflect import d3d9_constant_registers, d3d9_sampler_registers
 
@@ -191,3 +191,32 @@ def test_vector_intrinsics_splat_a_scalar_argument():
 def test_a_scalar_indexed_at_zero_is_its_component():
     assert run("float4 main() : COLOR { float f = 3; return f[0]; }")[0] == 3
     assert rejected("float4 main() : COLOR { float f = 3; return f[0][0]; }") == E_TYPE
+
+
+# ---------------------------------------------------------------- statement attributes
+@pytest.mark.parametrize("attrs", ["[unroll] [unroll]", "[loop] [unroll(2)]", "[fastopt] [unroll]"])
+def test_repeated_or_contradicting_loop_attributes(attrs):
+    src = f"float4 main() : COLOR {{ float r = 0; {attrs} for (int i = 0; i < 4; ++i) r += 1; return r; }}"
+    assert rejected(src) == E_ATTRIBUTE
+
+
+def test_branch_attributes():
+    body = "float4 u; float4 main() : COLOR {{ {} if (u.x > 0) return 1; return 0; }}"
+    assert rejected(body.format("[branch] [flatten]")) == E_ATTRIBUTE
+    assert rejected(body.format("[branch] [branch]")) == E_ATTRIBUTE
+    assert run(body.format("[branch]"), {"u": [1, 0, 0, 0]})[0] == 1
+    assert run("float4 main() : COLOR { float r = 0; [unroll(3)] for (int i = 0; i < 3; ++i) r += 1; "
+               "return r; }")[0] == 3
+
+
+# ---------------------------------------------------------------- names fxc's lexer reads as keywords
+@pytest.mark.parametrize("decl", ["float4 teChnique;", "float4 technique11;", "typedef float4 technique10;",
+                                  "float4 fxgroup;", "typedef float4 String;", "float4 String;"])
+def test_keywords_cannot_name_variables_or_types(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_SYNTAX
+
+
+def test_names_that_only_look_like_keywords():
+    src = ("typedef float4 Technique10; typedef float4 sTring;\n"
+           "float4 main() : COLOR { float4 fxGroup = 1; float4 teChnique11 = 2; return fxGroup + teChnique11; }")
+    assert run(src)[0] == 3

@@ -102,6 +102,7 @@ class DeclLowering:
         for i in range(0, len(rest), 2):
             name = str(rest[i])
             ty = self.array_type(base, rest[i + 1])
+            self.reserved_name(name, self.span(rest[i]))
             if name in self.types:
                 self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
             self.types[name] = ty

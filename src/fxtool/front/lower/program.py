@@ -9,7 +9,7 @@ from ...ir.types import ERROR, Type
 from ...proc.profiles import profile_error
 from ...proc.reach import first_reachable
 from ..lalr import Token, Tree
-from ...codes import (E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD,
+from ...codes import (E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_SYNTAX, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD,
                       W_LEGACY_FOR_SCOPE)
 from .calls import CallLowering
 from .decls import DeclLowering
@@ -17,6 +17,8 @@ from .effect import EffectLowering
 from .exprs import ExprLowering
 from .intrinsics import IntrinsicLowering
 from .stmts import StmtLowering
+
+_KEYWORD_NAMES = frozenset(("technique10", "technique11", "fxgroup", "string", "String"))
 
 # names of these errors are quoted in the message: a name lost to a syntax error (lint mode) reports nothing
 _UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
@@ -87,7 +89,14 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
                 return v
         return None
 
+    def reserved_name(self, name: str, sp: Span) -> None:
+        """fxc's lexer reads these as keywords wherever they stand (`technique` in any case), so a variable or type
+        of that name is a syntax error there; fxtool's contextual lexer reads them as names."""
+        if name.lower() == "technique" or name in _KEYWORD_NAMES:
+            self.error(E_SYNTAX, f"'{name}' is a keyword and cannot name a variable or type", sp)
+
     def declare(self, var: N.Variable) -> None:
+        self.reserved_name(var.name, var.span)
         scope = self.scopes[-1]
         old = scope.get(var.name)
         if old is not None:

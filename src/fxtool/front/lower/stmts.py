@@ -6,7 +6,7 @@ from ...ir import nodes as N
 from ...ir.types import BOOL, ERROR, INT, VOID, NumericType, vector
 from ...proc.constfold import const_value
 from ..lalr import Tree
-from ...codes import E_ARGS, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_TYPE
+from ...codes import E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_TYPE
 from .util import is_void
 
 
@@ -310,7 +310,12 @@ class StmtLowering:
     def attributes(self, t) -> tuple:
         out = []
         for a in t.children if t is not None else ():
-            out.append(str(a.children[0]).lower())
+            name = str(a.children[0]).lower()
+            clash = next((o for o in out if o == name or frozenset((o, name)) in _CONTRADICTING_ATTRIBUTES), None)
+            if clash is not None:  # fxc refuses both (X3524 and a duplicate-attribute error)
+                what = "given twice" if clash == name else f"contradicts [{clash}]"
+                self.error(E_ATTRIBUTE, f"attribute [{name}] {what}", self.span(a))
+            out.append(name)
         return tuple(out)
 
     def condition(self, t) -> N.Expr:
@@ -324,6 +329,9 @@ class StmtLowering:
             return self.convert(self.convert(e, NumericType(e.type.base)), BOOL)
         self.error(E_TYPE, f"condition must be a scalar, not '{e.type}'", e.span)
         return self.bad(e.span)
+
+
+_CONTRADICTING_ATTRIBUTES = {frozenset(p) for p in (("branch", "flatten"), ("loop", "unroll"), ("fastopt", "unroll"))}
 
 
 def _switch_breaks(s):
