@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 import fxtool
-from fxtool.codes import E_ATTRIBUTE, E_BAD_STMT, E_NO_OVERLOAD, E_NO_RETURN, E_STATE, E_SYNTAX, E_TYPE
+from fxtool.codes import (E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_NO_FUNCTION, E_NO_OVERLOAD, E_NO_RETURN, E_STATE,
+                          E_SYNTAX, E_TYPE)
 from fxtool.diagnostics import FxError
 from fxtool.proc.reflect import d3d9_constant_registers, d3d9_sampler_registers
 
@@ -220,3 +221,67 @@ def test_names_that_only_look_like_keywords():
     src = ("typedef float4 Technique10; typedef float4 sTring;\n"
            "float4 main() : COLOR { float4 fxGroup = 1; float4 teChnique11 = 2; return fxGroup + teChnique11; }")
     assert run(src)[0] == 3
+
+
+# ---------------------------------------------------------------- parameters and prototypes
+@pytest.mark.parametrize("params, code", [
+    ("float a, float b = 1, float c", E_ARGS),
+    ("float a = 1, out float b", E_ARGS),
+    ("float a, out float b = 1", E_TYPE),
+    ("float a, inout float b = 1", E_TYPE),
+    ("out const float a", E_TYPE),
+])
+def test_parameter_defaults_and_directions(params, code):
+    assert rejected(f"float f({params}) {{ return 0; }}\nfloat4 main() : COLOR {{ return 0; }}") == code
+
+
+def test_default_arguments_fill_the_tail():
+    src = "float f(float a, float b = 2, float c = 3) { return a + b + c; }\nfloat4 main() : COLOR { return f(1, 5); }"
+    assert run(src)[0] == 9
+
+
+def test_a_prototype_must_be_defined_to_be_called():
+    assert rejected("float4 f();\nfloat4 main() : COLOR { return f(); }") == E_NO_FUNCTION
+    assert run("float4 f();\nfloat4 main() : COLOR { return f(); }\nfloat4 f() { return 4; }")[0] == 4
+    assert run("float4 f();\nfloat4 main() : COLOR { return 1; }")[0] == 1
+
+
+# ---------------------------------------------------------------- component-wise intrinsics and ?: shapes
+@pytest.mark.parametrize("call", ["max(m, v)", "clamp(m, m, v)", "lerp(m, m, v)", "pow(m, v)",
+                                  "smoothstep(m, v, m)"])
+def test_componentwise_intrinsics_refuse_a_matrix_with_a_vector(call):
+    src = f"float4 main() : COLOR {{ float2x2 m = {{1, 2, 3, 4}}; float4 v = 1; {call}; return 0; }}"
+    assert rejected(src) == E_NO_OVERLOAD
+
+
+def test_componentwise_intrinsics_of_matrices_and_of_vectors():
+    src = "float4 main() : COLOR { float2x2 m = {1, 2, 3, 4}; float2x2 r = max(m, 2.5); return float4(r); }"
+    assert run(src).tolist() == [2.5, 2.5, 3, 4]
+    assert run("float4 main() : COLOR { return max(float4(1, 5, 2, 6), float3(4, 3, 2)).xyzz; }").tolist() == \
+        [4, 5, 2, 2]
+
+
+def test_matrices_combine_only_when_one_fits_inside_the_other():
+    assert rejected("float2x4 a; float3x2 b; float4 main() : COLOR { 0 ? a : b; return 0; }") == E_TYPE
+    assert rejected("float2x4 a; float3x2 b; float4 main() : COLOR { a + b; return 0; }") == E_TYPE
+    src = "float3x3 a = {1, 2, 3, 4, 5, 6, 7, 8, 9}; float4 main() : COLOR { float2x2 b = 1; return float4(a + b); }"
+    assert run(src).tolist() == [2, 3, 5, 6]
+
+
+def test_a_vector_condition_has_the_shape_of_the_branches():
+    assert rejected("float3 c; float4 a, b; float4 main() : COLOR { return c ? a : b; }") == E_TYPE
+    assert rejected("float4 c; float4x1 a, b; float4 main() : COLOR { (c ? a : b); return 0; }") == E_TYPE
+    src = "float4 main() : COLOR { float4 c = {1, 0, 0, 1}; return c ? float4(1, 2, 3, 4) : float4(5, 6, 7, 8); }"
+    assert run(src).tolist() == [1, 6, 7, 4]
+
+
+# ---------------------------------------------------------------- uniform default values
+@pytest.mark.parametrize("decl", ["float a = 7; float4 b = a;", "float a = 7; float4 b = {1, 2, a, 4};",
+                                  "float a = 7; cbuffer c { float4 b = {1, 2, a, 4}; }"])
+def test_a_uniform_default_value_is_a_literal_expression(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return b; }") == E_CONST
+
+
+def test_a_uniform_default_may_read_a_static_const():
+    src = "static const float a = 7; float4 b = {1, 2, a, 4}; static float4 c = b;\nfloat4 main() : COLOR { return c; }"
+    assert run(src).tolist() == [1, 2, 7, 4]

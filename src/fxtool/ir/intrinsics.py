@@ -69,16 +69,16 @@ def _any_base(ts) -> str:
 
 
 def _common_shape(ts):
-    """HLSL: scalars splat; otherwise the smallest vector/matrix shape wins (truncation)."""
+    """HLSL: scalars splat; otherwise the smallest vector or matrix shape wins (truncation)."""
     shaped = [t for t in ts if not t.is_scalar]
     if not shaped:
         return (0, 0)
     mats = [t for t in shaped if t.is_matrix]
     if mats and len(mats) == len(shaped):
         return (min(t.rows for t in mats), min(t.cols for t in mats))
-    if mats:
-        vecs = [t for t in shaped if t.is_vector]
-        return (0, min(t.cols for t in vecs))
+    if mats:  # fxc's component-wise intrinsics take matrices or vectors, not both (the operators do)
+        raise LookupError(f"cannot combine a matrix and a vector ('{mats[0]}' and "
+                          f"'{next(t for t in shaped if t.is_vector)}')")
     return (0, min(t.cols for t in shaped))
 
 

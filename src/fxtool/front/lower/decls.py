@@ -9,7 +9,7 @@ from ...proc.constfold import dword_value, static_value
 from ...proc.flow import always_exits
 from ..lalr import Token, Tree
 from ..parser import D3D10_STATE_OBJECT_TYPES, SAMPLER_OBJECT_TYPES
-from ...codes import (E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_TYPE, E_UNDECLARED,
+from ...codes import (E_ARGS, E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_TYPE, E_UNDECLARED,
                       W_D3D10_TECHNIQUE)
 from .effect import PS_PROFILES, VS_PROFILES
 from .util import constant_value, is_void
@@ -161,6 +161,11 @@ class DeclLowering:
                 else:
                     var.init = self.initializer(init_node, ty)
                     var.type = _sized(ty, var.init)
+                    read = next((n for n in N.walk(var.init) if isinstance(n, N.VarRef)
+                                 and not {"static", "const"} <= n.var.storage), None)
+                    if read is not None and "static" not in mods:  # a uniform's default value is stored data
+                        self.error(E_CONST, f"the initial value of uniform '{var.name}' reads '{read.var.name}': "
+                                   "it must be a literal expression", read.span)
             elif _unsized(ty):
                 self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
                            var.span)
@@ -319,6 +324,11 @@ class DeclLowering:
                 if p is None:
                     continue
                 fn.params.append(self.param(p))
+            defaults = [p.init is not None for p in fn.params]
+            if True in defaults and not all(defaults[defaults.index(True):]):
+                late = fn.params[defaults.index(False, defaults.index(True))]
+                self.error(E_ARGS, f"parameter '{late.name}' follows a parameter with a default value and needs one",
+                           late.span)
         elif params_node.data == "void_params" and str(params_node.children[0]) != "void":
             self.error(E_TYPE, f"parameter of type '{params_node.children[0]}' needs a name", self.span(params_node))
         # Link to an earlier declaration with the same parameter types.
@@ -352,6 +362,8 @@ class DeclLowering:
         direction = "inout" if "inout" in mods or {"in", "out"} <= set(mods) else "out" if "out" in mods else "in"
         if "uniform" in mods and direction != "in":
             self.error(E_TYPE, f"a uniform parameter cannot be '{direction}'", self.span(type_node))
+        if "const" in mods and direction != "in":
+            self.error(E_TYPE, f"a const parameter cannot be '{direction}'", self.span(type_node))
         storage = frozenset(m for m in mods if m in ("uniform", "const"))
         var = N.Variable(str(name_tok), ty, "param", self.span(name_tok), storage, direction=direction)
         var.semantic = self.semantic_of([x for x in tail if isinstance(x, Tree) and x.data != "expr"])
@@ -359,6 +371,8 @@ class DeclLowering:
                    and not (isinstance(x, Tree) and x.data in ("semantic", "register", "packoffset"))]
         if default:
             var.init = self.convert(self.expr(default[-1]), ty)
+            if direction != "in":
+                self.error(E_TYPE, f"an {direction} parameter cannot have a default value", var.init.span)
         var.interpolation = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
         self.declare(var)
         return var

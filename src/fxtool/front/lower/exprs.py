@@ -229,6 +229,9 @@ class ExprLowering:
                 return (0, min(v.cols, m.components))
             self.error(E_TYPE, f"operator '{what}' cannot combine '{a}' and '{b}'", sp)
             return None
+        if a.is_matrix and (a.rows - b.rows) * (a.cols - b.cols) < 0:  # fxc: one must fit inside the other
+            self.error(E_TYPE, f"operator '{what}' cannot combine '{a}' and '{b}'", sp)
+            return None
         return (min(a.rows, b.rows), min(a.cols, b.cols))
 
     def expr_ternary(self, t):
@@ -241,6 +244,13 @@ class ExprLowering:
         if isinstance(a.type, NumericType) and isinstance(b.type, NumericType) and isinstance(cond.type, NumericType):
             shape = self.common_shape(a.type, b.type, sp, "?:")
             if shape is None:
+                return self.bad(sp)
+            cond_shape = (cond.type.rows, cond.type.cols)
+            if not cond.type.is_scalar and shape[1] and cond_shape != shape \
+                    and not (cond_shape[1] == shape[1] and {cond_shape[0], shape[0]} == {0, 1}):
+                # fxc: a non-scalar condition has the branches' shape, or is its vector/one-row-matrix twin
+                self.error(E_TYPE, f"a '{cond.type}' condition cannot select between '{a.type}' and '{b.type}'",
+                           cond.span)
                 return self.bad(sp)
             if cond.type.is_vector and shape[0] == 1 and cond.type.cols >= shape[1]:
                 # fxc: a vector condition selects the components of one-row matrices, which keep their type

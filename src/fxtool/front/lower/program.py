@@ -181,6 +181,10 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         for f in self.effect.functions:
             if f.body is not None and id(f) not in state:
                 visit(f)
+        # a prototype called but never defined: fxc has nothing to inline
+        for c in (c for cs in calls.values() for c in cs):
+            if c.function.body is None:
+                self.error(E_NO_FUNCTION, f"function '{c.function.name}' is called but never defined", c.span)
 
     def check_vertex_discards(self):
         """`discard` and `clip` exist only in pixel shaders: a vertex shader that reaches one is an error."""
