@@ -8,7 +8,7 @@ import pytest
 
 import fxtool
 from fxtool.codes import (E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_NO_FUNCTION, E_NO_OVERLOAD, E_NO_RETURN, E_STATE,
-                          E_SYNTAX, E_TYPE)
+                          E_REDEFINED, E_REGISTER, E_SYNTAX, E_TYPE, E_UNDECLARED)
 from fxtool.diagnostics import FxError
 from fxtool.proc.reflect import d3d9_constant_registers, d3d9_sampler_registers
 
@@ -285,3 +285,43 @@ def test_a_uniform_default_value_is_a_literal_expression(decl):
 def test_a_uniform_default_may_read_a_static_const():
     src = "static const float a = 7; float4 b = {1, 2, a, 4}; static float4 c = b;\nfloat4 main() : COLOR { return c; }"
     assert run(src).tolist() == [1, 2, 7, 4]
+
+
+# ---------------------------------------------------------------- annotations, labels, registers, bounds
+@pytest.mark.parametrize("annotations, code", [
+    ("int a = 0; float a = 1.0;", E_REDEFINED),
+    ("static int a = 5;", E_TYPE),
+    ("int a = 1; int b = a;", E_UNDECLARED),
+])
+def test_annotation_rules(annotations, code):
+    assert rejected(f"float4 main() : COLOR {{ return 0; }}\ntechnique t < {annotations} > {{ pass {{ }} }}") == code
+
+
+def test_a_string_annotation_keeps_a_bare_name():
+    effect = fxtool.loads("float4 main() : COLOR { return 0; }\ntechnique t < string Object = PointLight0; > "
+                          "{ pass { PixelShader = compile ps_2_0 main(); } }")
+    assert [(a.name, a.value) for a in effect.techniques[0].annotations] == [("Object", "PointLight0")]
+
+
+def test_one_default_label_per_switch():
+    src = "int4 v; float4 main() : COLOR { float4 c = 1; switch (v.x) { default: case 2: c += 1; break; " \
+          "default: break; } return c; }"
+    assert rejected(src) == E_REDEFINED
+
+
+def test_overlapping_constant_reservations():
+    src = "float a : register(c0); float b : register(c0);\nfloat4 main() : COLOR { return a + b; }"
+    assert rejected(src) == E_REGISTER
+    src = "float a : register(c1); float b : register(c0);\nfloat4 main() : COLOR { return a - b; }"
+    assert run(src, {"a": 5, "b": 2})[0] == 3
+
+
+@pytest.mark.parametrize("expr", ["f[2]", "m[3]", "v[4]", "v[-1]"])
+def test_constant_indices_out_of_bounds(expr):
+    src = f"float f[2]; float3x4 m; float4 v;\nfloat4 main() : COLOR {{ return {expr}; }}"
+    assert rejected(src) == E_TYPE
+
+
+def test_arrays_of_at_most_65536_elements():
+    assert rejected("float4 main() : COLOR { float a[65537]; return 0; }") == E_CONST
+    assert run("float4 main() : COLOR { float f[2] = {1, 2}; float4 v = {3, 4, 5, 6}; return f[1] + v[3]; }")[0] == 8

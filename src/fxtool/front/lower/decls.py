@@ -198,7 +198,12 @@ class DeclLowering:
             self.error(E_REGISTER, f"'{name}' is not a shader model 2/3 register (c, b, i or s and a number)",
                        self.span(reg))
             return
-        var.registers.append(N.Register(stage, cls, int(number)))
+        reg_new = N.Register(stage, cls, int(number))
+        other = next((g for g in self.effect.globals if cls == "c" and reg_new in g.registers), None)
+        if other is not None:  # fxc: overlapping constant reservations (SM 6 alone aliases them)
+            self.error(E_REGISTER, f"'{var.name}' and '{other.name}' both reserve register {name}", self.span(reg),
+                       [(other.span, f"'{other.name}' is declared here")])
+        var.registers.append(reg_new)
         text = name if stage is None else f"{stage},{name}"
         var.register = text if var.register is None else f"{var.register} {text}"
 
@@ -208,16 +213,21 @@ class DeclLowering:
             mods, type_node, rest = self._split_decl(a.children)
             name_tok, dims, value = rest
             ty = self.array_type(self.type_of(type_node), dims)
+            if "static" in mods:
+                self.error(E_TYPE, f"annotation '{name_tok}' cannot be static", self.span(type_node))
+            if any(o.name == str(name_tok) for o in out):
+                self.error(E_REDEFINED, f"redefinition of annotation '{name_tok}'", self.span(name_tok))
             out.append(N.Annotation(ty, str(name_tok), self.annotation_value(value, ty), self.span(name_tok)))
         return out
 
     def annotation_value(self, v, ty: Type):
-        """An annotation's value, evaluated: a string, number, bool or tuple. A bare undeclared name is kept as
+        """An annotation's value, evaluated: a string, number, bool or tuple. A string's bare undeclared name is kept as
         its text (`string Object = PointLight0;`), as the D3DX effect compiler does."""
         node = v
         while isinstance(node, Tree) and node.data == "expr_value":
             node = node.children[0]
-        if isinstance(node, Tree) and node.data == "name" and self.lookup(str(node.children[0])) is None:
+        if isinstance(node, Tree) and node.data == "name" and self.lookup(str(node.children[0])) is None \
+                and _is_string(ty):
             return str(node.children[0])
         if isinstance(node, Tree) and node.data == "init_list":
             e = self.init_list(node, ty) if not _is_string(ty) else None
@@ -295,6 +305,8 @@ class DeclLowering:
                 if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v <= 0:
                     if e.type is not ERROR:
                         self.error(E_CONST, "array size must be a positive integer constant", e.span)
+                elif v > 65536:  # fxc's limit (vkd3d's suite: 65537 elements are refused)
+                    self.error(E_CONST, f"array size {int(v)} is over 65536", e.span)
                 else:
                     size = int(v)
             ty = ArrayType(ty, size)

@@ -125,6 +125,12 @@ class ExprLowering:
             self.error(E_TYPE, f"index must be a scalar, not '{idx.type}'", idx.span)
             return self.bad(sp)
         idx = self.convert(idx, INT) if idx.type.base not in ("int", "uint") else idx
+        count = bt.size if isinstance(bt, ArrayType) else bt.rows if isinstance(bt, NumericType) and bt.is_matrix \
+            else bt.cols if isinstance(bt, NumericType) and bt.is_vector else None
+        k = const_value(idx)
+        if count and isinstance(k, (int, float)) and not isinstance(k, bool) and not 0 <= k < count:
+            self.error(E_TYPE, f"index {k:g} is out of bounds for '{bt}'", idx.span)
+            return self.bad(sp)
         if isinstance(bt, ArrayType):
             return N.Index(bt.elem, sp, base, idx)
         if isinstance(bt, NumericType) and bt.is_matrix:

@@ -206,6 +206,8 @@ class StmtLowering:
         labels = [x for g in groups for x in g[0] if x != "default"]
         if len(set(labels)) != len(labels):
             self.error(E_REDEFINED, "duplicate case label in switch", sp)
+        if sum(x == "default" for g in groups for x in g[0]) > 1:
+            self.error(E_REDEFINED, "more than one default label in switch", sp)
         sel_var = self.temp(INT, sel, sp)
         go_var = self.temp(BOOL, N.Literal(BOOL, sp, False), sp)
         ref = lambda v: N.VarRef(v.type, sp, v)  # noqa: E731
