@@ -8,7 +8,7 @@ import pytest
 
 import fxtool
 from fxtool.codes import (E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_NO_FUNCTION, E_NO_OVERLOAD, E_NO_RETURN, E_STATE,
-                          E_REDEFINED, E_REGISTER, E_SYNTAX, E_TYPE, E_UNDECLARED)
+                          E_LVALUE, E_REDEFINED, E_REGISTER, E_SWIZZLE, E_SYNTAX, E_TYPE, E_UNDECLARED)
 from fxtool.diagnostics import FxError
 from fxtool.proc.reflect import d3d9_constant_registers, d3d9_sampler_registers
 
@@ -325,3 +325,45 @@ def test_constant_indices_out_of_bounds(expr):
 def test_arrays_of_at_most_65536_elements():
     assert rejected("float4 main() : COLOR { float a[65537]; return 0; }") == E_CONST
     assert run("float4 main() : COLOR { float f[2] = {1, 2}; float4 v = {3, 4, 5, 6}; return f[1] + v[3]; }")[0] == 8
+
+
+# ---------------------------------------------------------------- struct names, typedef names, fields, static
+@pytest.mark.parametrize("decl", ["struct { float4 a; };", "typedef float myfloat; struct myfloat a;",
+                                  "struct float4 a;",
+                                  "struct apple { float4 f; }; typedef struct apple t; struct t a;"])
+def test_struct_names_a_struct(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_TYPE
+
+
+def test_struct_by_its_own_name():
+    src = "struct apple { float4 f; }; typedef struct apple t;\n" \
+          "float4 main() : COLOR { struct apple a; a.f = 2; t b = a; return b.f; }"
+    assert run(src)[0] == 2
+
+
+@pytest.mark.parametrize("name", ["dword", "float", "matrix", "vector"])
+def test_a_global_typedef_cannot_redefine_a_builtin_type(name):
+    assert rejected(f"typedef float2 {name};\nfloat4 main() : COLOR {{ return 0; }}") == E_REDEFINED
+
+
+def test_builtin_type_names_are_case_sensitive():
+    src = "typedef float2 Dword; typedef float2 fLoat;\nfloat4 main() : COLOR { Dword d = {1, 2}; return d.y; }"
+    assert run(src)[0] == 2
+
+
+def test_struct_fields_are_not_strings():
+    assert rejected("struct { float a; string b; } s = {1, \"x\"};\nfloat4 main() : COLOR { return s.a; }") == E_TYPE
+
+
+@pytest.mark.parametrize("decl", ["static sampler s;", "struct S { sampler s; float4 a; }; static S v;",
+                                  "static sampler2D ss[2];"])
+def test_samplers_cannot_be_static(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 1; }") == E_TYPE
+
+
+def test_matrix_swizzle_forms():
+    assert rejected("float4 main() : COLOR { float3x2 m = 1; float2 p = m._11_m00; return 0; }") == E_SWIZZLE
+    assert rejected("float4 main() : COLOR { float2x2 m = 1; m._m01_m01 = float2(2, 2); return 0; }") == E_LVALUE
+    src = "float4 main() : COLOR { float2x2 m = {1, 2, 3, 4}; m._m01_m10 = float2(7, 8); " \
+          "return float4(m._11_12_21_22); }"
+    assert run(src).tolist() == [1, 7, 8, 4]

@@ -25,8 +25,11 @@ class DeclLowering:
     def top_empty_decl(self, t):
         pass
 
-    def top_struct_def(self, t: Tree) -> StructType:
+    def top_struct_def(self, t: Tree, bare: bool = True) -> StructType:
+        """`bare`: a definition that declares nothing else (`struct S { ... };`), which needs a name."""
         name_tok = t.children[0]
+        if name_tok is None and bare:
+            self.error(E_TYPE, "an unnamed struct that declares no variable", self.span(t))
         if name_tok is None:  # `struct { ... } v;`: a name of its own, for the backends to declare it by
             st = StructType(f"unnamed_struct{len(self.effect.structs)}", [], self.span(t))
         else:
@@ -38,6 +41,8 @@ class DeclLowering:
             mods, type_node, decls = self._split_decl(fd.children)
             base = self.type_of(type_node)
             self.check_modifiers(mods, base, self.span(type_node), "field")
+            if base == STRING:
+                self.error(E_TYPE, "a struct field cannot be a string", self.span(type_node))
             interp = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
             for d in decls:
                 ftype = self.array_type(base, d.children[1])
@@ -90,6 +95,9 @@ class DeclLowering:
             self.error(E_TYPE, f"'{majority[0]}' applies to matrices only, not '{ty}'", sp)
         if where == "global" and {"static", "uniform"} <= seen:
             self.error(E_TYPE, "'static' and 'uniform' cannot both be given", sp)
+        if where in ("global", "local") and "static" in seen and _holds_sampler(ty):
+            self.error(E_TYPE, "a sampler (or a struct or array holding one) cannot be static: fxc binds samplers "
+                       "to registers", sp)
         if where == "local" and "uniform" in seen:
             self.error(E_TYPE, "a local variable cannot be 'uniform'", sp)
         if where == "return" and seen & {"uniform", "in", "out", "inout", "row_major", "column_major"}:
@@ -103,6 +111,9 @@ class DeclLowering:
             name = str(rest[i])
             ty = self.array_type(base, rest[i + 1])
             self.reserved_name(name, self.span(rest[i]))
+            if len(self.scopes) == 1 and parse_builtin(name) is not None:  # a function may shadow one, not the file
+                self.error(E_REDEFINED, f"a global typedef cannot redefine the builtin type '{name}'",
+                           self.span(rest[i]))
             if name in self.types:
                 self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
             self.types[name] = ty
@@ -271,9 +282,14 @@ class DeclLowering:
         if d == "matrix_default":
             return NumericType("float", 4, 4)
         if d == "struct_ref":
-            return self.named_type(t.children[0])
+            ty = self.named_type(t.children[0])
+            if ty is not ERROR and not (isinstance(ty, StructType) and ty.name == str(t.children[0])):
+                self.error(E_TYPE, f"'{t.children[0]}' is not a struct's own name (`struct` names a struct, not "
+                           "a typedef or builtin type)", self.span(t))
+                return ERROR
+            return ty
         if d == "struct_def":  # `uniform struct { ... } v;`, `typedef struct { ... } T;`
-            return self.top_struct_def(t)
+            return self.top_struct_def(t, bare=False)
         raise AssertionError(d)
 
     def named_type(self, tok: Token) -> Type:
@@ -436,3 +452,11 @@ def _sized(declared: Type, init: N.Expr) -> Type:
 
 def _unsized(t: Type) -> bool:
     return isinstance(t, ArrayType) and t.size == 0
+
+
+def _holds_sampler(t) -> bool:
+    while isinstance(t, ArrayType):
+        t = t.elem
+    if isinstance(t, StructType):
+        return any(_holds_sampler(f.type) for f in t.fields)
+    return isinstance(t, SamplerType) and t.kind.startswith("sampler")

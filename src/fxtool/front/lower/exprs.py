@@ -378,6 +378,10 @@ class ExprLowering:
                     return False
                 root = root.base
             elif isinstance(root, N.MatrixSwizzle):
+                if len(set(root.elements)) != len(root.elements):
+                    self.error(E_LVALUE, f"swizzle '.{root.text}' repeats a component and cannot be assigned",
+                               root.span)
+                    return False
                 root = root.base
             elif isinstance(root, (N.Member, N.Index)):
                 root = root.base
@@ -539,6 +543,8 @@ def _matrix_swizzle(name: str, rows: int, cols: int) -> tuple | None:
     if not name.startswith("_"):
         return None
     parts = name[1:].split("_")
+    if len({p.startswith("m") for p in parts}) > 1:  # fxc: `_m00` and `_11` forms do not mix in one swizzle
+        return None
     out = []
     for p in parts:
         if len(p) == 3 and p[0] == "m" and p[1:].isdigit():
