@@ -41,7 +41,8 @@ row_major float4x3 bones[26] : BONES;
 column_major float3x4 cm;
 float3 light_dir_world = normalize(float3(1, 1, 0));
 float4x4 object_to_world : WORLD;
-static float3x3 object_to_world3x3 = (float3x3)object_to_world;  // a uniform default may not read a variable
+float3x3 object_to_world3x3 = (float3x3)object_to_world;
+technique t { pass { } }  // an effect: a plain shader's uniform default may not read a variable (fx_2_0: unknown)
 """)
     g = {v.name: v for v in e.globals}
     assert g["object_to_clip"].semantic == N.Semantic("WORLDVIEWPROJECTION", 0, "WORLDVIEWPROJECTION")

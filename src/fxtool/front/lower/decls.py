@@ -175,8 +175,7 @@ class DeclLowering:
                     read = next((n for n in N.walk(var.init) if isinstance(n, N.VarRef)
                                  and not {"static", "const"} <= n.var.storage), None)
                     if read is not None and "static" not in mods:  # a uniform's default value is stored data
-                        self.error(E_CONST, f"the initial value of uniform '{var.name}' reads '{read.var.name}': "
-                                   "it must be a literal expression", read.span)
+                        self.uniform_defaults_read.append((var, read))
             elif _unsized(ty):
                 self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
                            var.span)

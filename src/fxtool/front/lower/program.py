@@ -9,8 +9,8 @@ from ...ir.types import ERROR, Type
 from ...proc.profiles import profile_error
 from ...proc.reach import first_reachable
 from ..lalr import Token, Tree
-from ...codes import (E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_SYNTAX, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD,
-                      W_LEGACY_FOR_SCOPE)
+from ...codes import (E_CONST, E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_SYNTAX, E_TECH_FUNCTION, E_UNDECLARED,
+                      E_VS_DISCARD, W_LEGACY_FOR_SCOPE)
 from .calls import CallLowering
 from .decls import DeclLowering
 from .effect import EffectLowering
@@ -45,6 +45,7 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         self.loop_depth = 0
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
         self.temp_count = 0
+        self.uniform_defaults_read: list = []  # (uniform, VarRef in its initializer)
         self.bindings: list = []  # every compile <profile> entry(...), checked against its profile at the end
         self.pending: list = []  # temporaries the statement being lowered needs declared before it (components)
         self.hoisted: set = set()  # ids of for-init variables used after their loop
@@ -146,6 +147,10 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
             if handler is not None:
                 handler(item)
         self.check_recursion()
+        if not self.effect.techniques:  # a plain ps_/vs_ shader; fx_2_0's rule is unknown (docs/language.md)
+            for var, read in self.uniform_defaults_read:
+                self.error(E_CONST, f"the initial value of uniform '{var.name}' reads '{read.var.name}': it must be "
+                           "a literal expression", read.span)
         self.check_vertex_discards()
         self.check_profiles()
         self.copy_written_uniforms()
