@@ -367,3 +367,21 @@ def test_matrix_swizzle_forms():
     src = "float4 main() : COLOR { float2x2 m = {1, 2, 3, 4}; m._m01_m10 = float2(7, 8); " \
           "return float4(m._11_12_21_22); }"
     assert run(src).tolist() == [1, 7, 8, 4]
+
+
+# ---------------------------------------------------------------- states, sampler dimensions, bool overloads
+@pytest.mark.parametrize("decl", ["sampler s { foo = float; };", "sampler s = sampler_state { foo = float; };"])
+def test_a_type_is_no_state_value(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_STATE
+
+
+def test_a_plain_sampler_has_one_dimension():
+    src = "sampler s;\nfloat4 main() : COLOR { return tex2D(s, float2(0, 0)) + tex3D(s, float3(0, 0, 0)); }"
+    assert rejected(src) == E_TYPE
+
+
+def test_bool_is_equally_far_from_int_and_float():
+    overloads = "float f(int x) { return 1.0; }\nfloat f(float x) { return 2.0; }\n"
+    assert rejected(overloads + "float4 main() : COLOR { return f(true); }") == E_NO_OVERLOAD
+    assert run(overloads + "float4 main() : COLOR { return f(2.5); }")[0] == 2
+    assert run("float f(int x) { return x + 1; }\nfloat4 main() : COLOR { return f(true); }")[0] == 2

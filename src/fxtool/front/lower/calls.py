@@ -229,12 +229,12 @@ class CallLowering:
 
 def conversion_cost(frm: Type, to: Type) -> int | None:
     """An implicit conversion's cost in overload resolution: 0 none, 1 a base change that keeps float or non-float
-    (or a sampler), 2 one between them, 3 a splat, 4 a truncation; None where there is none."""
+    (or a sampler), 2 one between them or to or from bool, 3 a splat, 4 a truncation; None where there is none."""
     if same_type(frm, to):
         return 0
     if isinstance(frm, NumericType) and isinstance(to, NumericType):
-        if (frm.rows, frm.cols) == (to.rows, to.cols):
-            return 1 if frm.is_float == to.is_float else 2
+        if (frm.rows, frm.cols) == (to.rows, to.cols):  # bool is a kind of its own: to int or float costs alike
+            return 1 if frm.is_float == to.is_float and "bool" not in (frm.base, to.base) else 2
         kind = _shape_conversion(frm, to, False) or ("truncate" if _vector_like_via(frm, to) else None)
         if kind == "splat":
             return 3

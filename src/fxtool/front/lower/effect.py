@@ -4,7 +4,7 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import states
 from ...ir import nodes as N
-from ...ir.types import ERROR, INT, ArrayType, parse_builtin
+from ...ir.types import ERROR, INT, ArrayType, NumericType, parse_builtin
 from ...proc.constfold import dword_value
 from ...proc.select import select_choice
 from ..lalr import Token, Tree
@@ -111,6 +111,9 @@ class EffectLowering:
                                   N.VarRef(var.type, sp, var), N.Literal(INT, sp, int(value.children[1])))
             return st
         if value.data == "type_value":  # an enum name that is also a type keyword (ColorArg1 = Texture)
+            word = str(value.children[0])
+            if states.enum_value(name, word) is None and isinstance(parse_builtin(word), NumericType):
+                self.error(E_STATE, f"'{word}' is a type, not a value of state '{name}'", self.span(value))
             st.value = self.enum_word(name, value.children[0])
             return st
         node = value.children[0]

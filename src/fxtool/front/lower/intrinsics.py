@@ -4,6 +4,7 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
+from ...ir.types import SamplerType
 from ...codes import E_ARGS, E_NO_OVERLOAD, E_TYPE
 from .util import same_type
 
@@ -21,6 +22,14 @@ class IntrinsicLowering:
         except LookupError as err:
             self.error(E_NO_OVERLOAD, f"no matching overload for '{name}': {err}", sp)
             return self.bad(sp, *args)
+        plain = isinstance(args[0], N.VarRef) and args[0].type == SamplerType("sampler")
+        if name in intrinsics.TEXTURE_FUNCS and plain:
+            # a plain `sampler` takes its dimension from its lookups, which must agree (fxc binds one texture type)
+            dim = intrinsics.TEXTURE_FUNCS[name][0]
+            first = self.sampler_dims.setdefault(id(args[0].var), (dim, name))
+            if first[0] != dim:
+                self.error(E_TYPE, f"sampler '{args[0].var.name}' is read by '{name}' and by '{first[1]}'", sp)
+                return self.bad(sp, *args)
         conv = []
         for i, (a, p) in enumerate(zip(args, params)):
             if i in outs:

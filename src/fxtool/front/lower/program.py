@@ -46,6 +46,7 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
         self.temp_count = 0
         self.uniform_defaults_read: list = []  # (uniform, VarRef in its initializer)
+        self.sampler_dims: dict = {}  # id of a plain `sampler` -> (dimension, the first lookup reading it)
         self.bindings: list = []  # every compile <profile> entry(...), checked against its profile at the end
         self.pending: list = []  # temporaries the statement being lowered needs declared before it (components)
         self.hoisted: set = set()  # ids of for-init variables used after their loop
