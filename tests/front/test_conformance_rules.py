@@ -385,3 +385,20 @@ def test_bool_is_equally_far_from_int_and_float():
     assert rejected(overloads + "float4 main() : COLOR { return f(true); }") == E_NO_OVERLOAD
     assert run(overloads + "float4 main() : COLOR { return f(2.5); }")[0] == 2
     assert run("float f(int x) { return x + 1; }\nfloat4 main() : COLOR { return f(true); }")[0] == 2
+
+
+
+# ---------------------------------------------------------------- explicit casts between aggregates and matrices
+@pytest.mark.parametrize("globals_, body", [
+    ("struct A { float2 a; float3 b; };", "A s = (A)0; float2x2 r = (float2x2)s;"),
+    ("struct A { float2 a; float2 b; };", "float3x2 m = 1; A r = (A)m;"),
+    ("", "float s[5] = {1, 2, 3, 4, 5}; float4x1 r = (float4x1)s;"),
+])
+def test_matrix_casts_of_aggregates_need_equal_counts(globals_, body):
+    assert rejected(f"{globals_}\nfloat4 main() : COLOR {{ {body} return 0; }}") == E_TYPE
+
+
+def test_aggregate_casts_that_fit():
+    src = "struct A { float2 a; float2 b; };\n" \
+          "float4 main() : COLOR { float2x2 m = {1, 2, 3, 4}; A s = (A)m; float1x4 r = (float1x4)s; return float4(r); }"
+    assert run(src).tolist() == [1, 2, 3, 4]

@@ -11,7 +11,7 @@ from ...ir.types import (BOOL, ERROR, INT, STRING, UINT, ArrayType, NumericType,
 from ...proc.constfold import const_value
 from ..lalr import Token, Tree
 from ...codes import E_ARGS, E_DIV_ZERO, E_LEXICAL, E_LVALUE, E_SWIZZLE, E_TYPE, E_UNDECLARED, W_UNIFORM_WRITTEN
-from .util import flat_numeric, is_aggregate, leaf_types, same_type
+from .util import cast_counts_fit, flat_numeric, is_aggregate, leaf_types, same_type
 
 SWIZZLE_SETS = ("xyzw", "rgba")
 
@@ -418,6 +418,10 @@ class ExprLowering:
             return self.bad(sp, e)
         if isinstance(ty, ArrayType) and isinstance(e.type, NumericType) and not same_type(ty, e.type):
             return self.array_cast(e, ty, sp)
+        if (is_aggregate(ty) or is_aggregate(e.type)) and not cast_counts_fit(e.type, ty):
+            self.error(E_TYPE, f"cannot cast '{e.type}' to '{ty}': a matrix of several rows (or, as the source, "
+                       "columns) converts only to or from as many components", sp)
+            return self.bad(sp)
         return self.convert(e, ty, explicit=True, span=sp)
 
     def array_cast(self, e: N.Expr, ty: ArrayType, sp: Span) -> N.Expr:

@@ -43,6 +43,21 @@ def flat_numeric(t: Type) -> bool:
     return all(isinstance(lt, NumericType) for lt in leaf_types(t))
 
 
+def _component_count(t) -> int | None:
+    leaves = list(leaf_types(t)) if is_aggregate(t) else [t]
+    return sum(x.components for x in leaves) if all(isinstance(x, NumericType) for x in leaves) else None
+
+
+def cast_counts_fit(frm, to) -> bool:
+    """fxc's explicit casts between an aggregate and a matrix: a matrix source of several rows and columns, or a
+    matrix target of several rows, needs the same component count on both sides."""
+    a, b = _component_count(frm), _component_count(to)
+    if a is None or b is None or a == b:
+        return True
+    src_matrix = isinstance(frm, NumericType) and frm.rows > 1 and frm.cols > 1
+    return not src_matrix and not (isinstance(to, NumericType) and to.rows > 1)
+
+
 def is_void(t: Type) -> bool:
     return t is VOID
 
