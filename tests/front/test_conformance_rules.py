@@ -402,3 +402,9 @@ def test_aggregate_casts_that_fit():
     src = "struct A { float2 a; float2 b; };\n" \
           "float4 main() : COLOR { float2x2 m = {1, 2, 3, 4}; A s = (A)m; float1x4 r = (float1x4)s; return float4(r); }"
     assert run(src).tolist() == [1, 2, 3, 4]
+
+
+@pytest.mark.parametrize("decl", ["float4 f = sampler_state { mipfilter = LINEAR; };",
+                                  "texture t = sampler_state { foo = BAR; };"])
+def test_sampler_state_initializes_samplers_only(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_TYPE

@@ -160,6 +160,9 @@ class DeclLowering:
                 self.shader_global(var, init_node)
             elif init_node is not None:
                 if isinstance(init_node, Tree) and init_node.data in ("sampler_state", "state_block"):
+                    if init_node.data == "sampler_state" and not _holds_sampler(ty):
+                        self.error(E_TYPE, f"cannot initialize '{var.name}' of type '{ty}' with a sampler_state",
+                                   self.span(name_tok))
                     for s in init_node.children:
                         if isinstance(s, Tree) and s.data == "call_state":  # `SetBlendState(...)`: D3D10/11 only
                             self.error(E_STATE, f"'{s.children[0]}(...)' is Direct3D 10/11 state syntax, not a "
