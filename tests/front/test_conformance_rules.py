@@ -408,3 +408,10 @@ def test_aggregate_casts_that_fit():
                                   "texture t = sampler_state { foo = BAR; };"])
 def test_sampler_state_initializes_samplers_only(decl):
     assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_TYPE
+
+
+def test_a_vector_and_a_matrix_of_its_count_rank_alike():
+    overloads = "float4 f(float2x2 x) { return 2.0; }\nfloat4 f(float4 x) { return 1.0; }\n"
+    assert rejected(overloads + "float4 main() : COLOR { return f(float4(0, 0, 0, 0)); }") == E_NO_OVERLOAD
+    src = "float4 f(float2x2 x) { return x[1].xyxy; }\nfloat4 main() : COLOR { return f(float4(1, 2, 3, 4)); }"
+    assert run(src).tolist() == [3, 4, 3, 4]

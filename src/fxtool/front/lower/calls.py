@@ -233,7 +233,12 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
     if same_type(frm, to):
         return 0
     if isinstance(frm, NumericType) and isinstance(to, NumericType):
-        if (frm.rows, frm.cols) == (to.rows, to.cols):  # bool is a kind of its own: to int or float costs alike
+        same_count = frm.is_matrix != to.is_matrix and not frm.is_scalar and not to.is_scalar \
+            and frm.components == to.components  # fxc: float4 and float2x2 rank alike (calls are ambiguous)
+        if (frm.rows, frm.cols) == (to.rows, to.cols) or same_count:
+            if frm.base == to.base:
+                return 0
+            # bool is a kind of its own: to int or to float costs alike
             return 1 if frm.is_float == to.is_float and "bool" not in (frm.base, to.base) else 2
         kind = _shape_conversion(frm, to, False) or ("truncate" if _vector_like_via(frm, to) else None)
         if kind == "splat":
