@@ -415,3 +415,10 @@ def test_a_vector_and_a_matrix_of_its_count_rank_alike():
     assert rejected(overloads + "float4 main() : COLOR { return f(float4(0, 0, 0, 0)); }") == E_NO_OVERLOAD
     src = "float4 f(float2x2 x) { return x[1].xyxy; }\nfloat4 main() : COLOR { return f(float4(1, 2, 3, 4)); }"
     assert run(src).tolist() == [3, 4, 3, 4]
+
+
+def test_an_integer_literal_is_as_near_to_uint_as_to_int():
+    overloads = "float f(int x) { return 1.0; }\nfloat f(uint x) { return 2.0; }\n"
+    assert rejected(overloads + "float4 main() : COLOR { return f(3); }") == E_NO_OVERLOAD
+    assert run(overloads + "float4 main() : COLOR { return f(3u); }")[0] == 2
+    assert run(overloads + "float4 main() : COLOR { int i = 3; return f(i); }")[0] == 1

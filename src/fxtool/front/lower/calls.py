@@ -4,7 +4,7 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
-from ...ir.types import ERROR, NumericType, SamplerType, StructType, TextureType, Type
+from ...ir.types import ERROR, INT, UINT, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
 from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
 from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
@@ -170,6 +170,8 @@ class CallLowering:
         cost = 0
         for a, p in zip(args, params):
             c = conversion_cost(a.type, p.type) if p.direction != "out" else 0
+            if c == 1 and isinstance(a, N.Literal) and a.type == INT and p.type == UINT:
+                c = 0  # fxc: whether an unsuffixed integer literal is int or uint is open (`f(int)`/`f(uint)`)
             if p.direction != "in":  # written back: the parameter converts to the argument's base, same shape
                 back = conversion_cost(p.type, a.type)
                 c = None if c is None or back is None or back > 2 else max(c, back)
