@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 import fxtool
-from fxtool.codes import E_BAD_STMT, E_NO_OVERLOAD, E_NO_RETURN, E_STATE, E_TYPE
+from fxtool.codes import (E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_NO_FUNCTION, E_NO_OVERLOAD, E_NO_RETURN, E_STATE,
+                          E_LVALUE, E_REDEFINED, E_REGISTER, E_SWIZZLE, E_SYNTAX, E_TYPE, E_UNDECLARED)
 from fxtool.diagnostics import FxError
 from fxtool.proc.reflect import d3d9_constant_registers, d3d9_sampler_registers
 
@@ -191,3 +192,233 @@ def test_vector_intrinsics_splat_a_scalar_argument():
 def test_a_scalar_indexed_at_zero_is_its_component():
     assert run("float4 main() : COLOR { float f = 3; return f[0]; }")[0] == 3
     assert rejected("float4 main() : COLOR { float f = 3; return f[0][0]; }") == E_TYPE
+
+
+# ---------------------------------------------------------------- statement attributes
+@pytest.mark.parametrize("attrs", ["[unroll] [unroll]", "[loop] [unroll(2)]", "[fastopt] [unroll]"])
+def test_repeated_or_contradicting_loop_attributes(attrs):
+    src = f"float4 main() : COLOR {{ float r = 0; {attrs} for (int i = 0; i < 4; ++i) r += 1; return r; }}"
+    assert rejected(src) == E_ATTRIBUTE
+
+
+def test_branch_attributes():
+    body = "float4 u; float4 main() : COLOR {{ {} if (u.x > 0) return 1; return 0; }}"
+    assert rejected(body.format("[branch] [flatten]")) == E_ATTRIBUTE
+    assert rejected(body.format("[branch] [branch]")) == E_ATTRIBUTE
+    assert run(body.format("[branch]"), {"u": [1, 0, 0, 0]})[0] == 1
+    assert run("float4 main() : COLOR { float r = 0; [unroll(3)] for (int i = 0; i < 3; ++i) r += 1; "
+               "return r; }")[0] == 3
+
+
+# ---------------------------------------------------------------- names fxc's lexer reads as keywords
+@pytest.mark.parametrize("decl", ["float4 teChnique;", "float4 technique11;", "typedef float4 technique10;",
+                                  "float4 fxgroup;", "typedef float4 String;", "float4 String;"])
+def test_keywords_cannot_name_variables_or_types(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_SYNTAX
+
+
+def test_names_that_only_look_like_keywords():
+    src = ("typedef float4 Technique10; typedef float4 sTring;\n"
+           "float4 main() : COLOR { float4 fxGroup = 1; float4 teChnique11 = 2; return fxGroup + teChnique11; }")
+    assert run(src)[0] == 3
+
+
+# ---------------------------------------------------------------- parameters and prototypes
+@pytest.mark.parametrize("params, code", [
+    ("float a, float b = 1, float c", E_ARGS),
+    ("float a = 1, out float b", E_ARGS),
+    ("float a, out float b = 1", E_TYPE),
+    ("float a, inout float b = 1", E_TYPE),
+    ("out const float a", E_TYPE),
+])
+def test_parameter_defaults_and_directions(params, code):
+    assert rejected(f"float f({params}) {{ return 0; }}\nfloat4 main() : COLOR {{ return 0; }}") == code
+
+
+def test_default_arguments_fill_the_tail():
+    src = "float f(float a, float b = 2, float c = 3) { return a + b + c; }\nfloat4 main() : COLOR { return f(1, 5); }"
+    assert run(src)[0] == 9
+
+
+def test_a_prototype_must_be_defined_to_be_called():
+    assert rejected("float4 f();\nfloat4 main() : COLOR { return f(); }") == E_NO_FUNCTION
+    assert run("float4 f();\nfloat4 main() : COLOR { return f(); }\nfloat4 f() { return 4; }")[0] == 4
+    assert run("float4 f();\nfloat4 main() : COLOR { return 1; }")[0] == 1
+
+
+# ---------------------------------------------------------------- component-wise intrinsics and ?: shapes
+@pytest.mark.parametrize("call", ["max(m, v)", "clamp(m, m, v)", "lerp(m, m, v)", "pow(m, v)",
+                                  "smoothstep(m, v, m)"])
+def test_componentwise_intrinsics_refuse_a_matrix_with_a_vector(call):
+    src = f"float4 main() : COLOR {{ float2x2 m = {{1, 2, 3, 4}}; float4 v = 1; {call}; return 0; }}"
+    assert rejected(src) == E_NO_OVERLOAD
+
+
+def test_componentwise_intrinsics_of_matrices_and_of_vectors():
+    src = "float4 main() : COLOR { float2x2 m = {1, 2, 3, 4}; float2x2 r = max(m, 2.5); return float4(r); }"
+    assert run(src).tolist() == [2.5, 2.5, 3, 4]
+    assert run("float4 main() : COLOR { return max(float4(1, 5, 2, 6), float3(4, 3, 2)).xyzz; }").tolist() == \
+        [4, 5, 2, 2]
+
+
+def test_matrices_combine_only_when_one_fits_inside_the_other():
+    assert rejected("float2x4 a; float3x2 b; float4 main() : COLOR { 0 ? a : b; return 0; }") == E_TYPE
+    assert rejected("float2x4 a; float3x2 b; float4 main() : COLOR { a + b; return 0; }") == E_TYPE
+    src = "float3x3 a = {1, 2, 3, 4, 5, 6, 7, 8, 9}; float4 main() : COLOR { float2x2 b = 1; return float4(a + b); }"
+    assert run(src).tolist() == [2, 3, 5, 6]
+
+
+def test_a_vector_condition_has_the_shape_of_the_branches():
+    assert rejected("float3 c; float4 a, b; float4 main() : COLOR { return c ? a : b; }") == E_TYPE
+    assert rejected("float4 c; float4x1 a, b; float4 main() : COLOR { (c ? a : b); return 0; }") == E_TYPE
+    src = "float4 main() : COLOR { float4 c = {1, 0, 0, 1}; return c ? float4(1, 2, 3, 4) : float4(5, 6, 7, 8); }"
+    assert run(src).tolist() == [1, 6, 7, 4]
+
+
+# ---------------------------------------------------------------- uniform default values
+@pytest.mark.parametrize("decl", ["float a = 7; float4 b = a;", "float a = 7; float4 b = {1, 2, a, 4};",
+                                  "float a = 7; cbuffer c { float4 b = {1, 2, a, 4}; }"])
+def test_a_uniform_default_value_is_a_literal_expression(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return b; }") == E_CONST
+
+
+def test_a_uniform_default_may_read_a_static_const():
+    src = "static const float a = 7; float4 b = {1, 2, a, 4}; static float4 c = b;\nfloat4 main() : COLOR { return c; }"
+    assert run(src).tolist() == [1, 2, 7, 4]
+
+
+# ---------------------------------------------------------------- annotations, labels, registers, bounds
+@pytest.mark.parametrize("annotations, code", [
+    ("int a = 0; float a = 1.0;", E_REDEFINED),
+    ("static int a = 5;", E_TYPE),
+    ("int a = 1; int b = a;", E_UNDECLARED),
+])
+def test_annotation_rules(annotations, code):
+    assert rejected(f"float4 main() : COLOR {{ return 0; }}\ntechnique t < {annotations} > {{ pass {{ }} }}") == code
+
+
+def test_a_string_annotation_keeps_a_bare_name():
+    effect = fxtool.loads("float4 main() : COLOR { return 0; }\ntechnique t < string Object = PointLight0; > "
+                          "{ pass { PixelShader = compile ps_2_0 main(); } }")
+    assert [(a.name, a.value) for a in effect.techniques[0].annotations] == [("Object", "PointLight0")]
+
+
+def test_one_default_label_per_switch():
+    src = "int4 v; float4 main() : COLOR { float4 c = 1; switch (v.x) { default: case 2: c += 1; break; " \
+          "default: break; } return c; }"
+    assert rejected(src) == E_REDEFINED
+
+
+def test_overlapping_constant_reservations():
+    src = "float a : register(c0); float b : register(c0);\nfloat4 main() : COLOR { return a + b; }"
+    assert rejected(src) == E_REGISTER
+    src = "float a : register(c1); float b : register(c0);\nfloat4 main() : COLOR { return a - b; }"
+    assert run(src, {"a": 5, "b": 2})[0] == 3
+
+
+@pytest.mark.parametrize("expr", ["f[2]", "m[3]", "v[4]", "v[-1]"])
+def test_constant_indices_out_of_bounds(expr):
+    src = f"float f[2]; float3x4 m; float4 v;\nfloat4 main() : COLOR {{ return {expr}; }}"
+    assert rejected(src) == E_TYPE
+
+
+def test_arrays_of_at_most_65536_elements():
+    assert rejected("float4 main() : COLOR { float a[65537]; return 0; }") == E_CONST
+    assert run("float4 main() : COLOR { float f[2] = {1, 2}; float4 v = {3, 4, 5, 6}; return f[1] + v[3]; }")[0] == 8
+
+
+# ---------------------------------------------------------------- struct names, typedef names, fields, static
+@pytest.mark.parametrize("decl", ["struct { float4 a; };", "typedef float myfloat; struct myfloat a;",
+                                  "struct float4 a;",
+                                  "struct apple { float4 f; }; typedef struct apple t; struct t a;"])
+def test_struct_names_a_struct(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_TYPE
+
+
+def test_struct_by_its_own_name():
+    src = "struct apple { float4 f; }; typedef struct apple t;\n" \
+          "float4 main() : COLOR { struct apple a; a.f = 2; t b = a; return b.f; }"
+    assert run(src)[0] == 2
+
+
+@pytest.mark.parametrize("name", ["dword", "float", "matrix", "vector"])
+def test_a_global_typedef_cannot_redefine_a_builtin_type(name):
+    assert rejected(f"typedef float2 {name};\nfloat4 main() : COLOR {{ return 0; }}") == E_REDEFINED
+
+
+def test_builtin_type_names_are_case_sensitive():
+    src = "typedef float2 Dword; typedef float2 fLoat;\nfloat4 main() : COLOR { Dword d = {1, 2}; return d.y; }"
+    assert run(src)[0] == 2
+
+
+def test_struct_fields_are_not_strings():
+    assert rejected("struct { float a; string b; } s = {1, \"x\"};\nfloat4 main() : COLOR { return s.a; }") == E_TYPE
+
+
+@pytest.mark.parametrize("decl", ["static sampler s;", "struct S { sampler s; float4 a; }; static S v;",
+                                  "static sampler2D ss[2];"])
+def test_samplers_cannot_be_static(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 1; }") == E_TYPE
+
+
+def test_matrix_swizzle_forms():
+    assert rejected("float4 main() : COLOR { float3x2 m = 1; float2 p = m._11_m00; return 0; }") == E_SWIZZLE
+    assert rejected("float4 main() : COLOR { float2x2 m = 1; m._m01_m01 = float2(2, 2); return 0; }") == E_LVALUE
+    src = "float4 main() : COLOR { float2x2 m = {1, 2, 3, 4}; m._m01_m10 = float2(7, 8); " \
+          "return float4(m._11_12_21_22); }"
+    assert run(src).tolist() == [1, 7, 8, 4]
+
+
+# ---------------------------------------------------------------- states, sampler dimensions, bool overloads
+@pytest.mark.parametrize("decl", ["sampler s { foo = float; };", "sampler s = sampler_state { foo = float; };"])
+def test_a_type_is_no_state_value(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_STATE
+
+
+def test_a_plain_sampler_has_one_dimension():
+    src = "sampler s;\nfloat4 main() : COLOR { return tex2D(s, float2(0, 0)) + tex3D(s, float3(0, 0, 0)); }"
+    assert rejected(src) == E_TYPE
+
+
+def test_bool_is_equally_far_from_int_and_float():
+    overloads = "float f(int x) { return 1.0; }\nfloat f(float x) { return 2.0; }\n"
+    assert rejected(overloads + "float4 main() : COLOR { return f(true); }") == E_NO_OVERLOAD
+    assert run(overloads + "float4 main() : COLOR { return f(2.5); }")[0] == 2
+    assert run("float f(int x) { return x + 1; }\nfloat4 main() : COLOR { return f(true); }")[0] == 2
+
+
+
+# ---------------------------------------------------------------- explicit casts between aggregates and matrices
+@pytest.mark.parametrize("globals_, body", [
+    ("struct A { float2 a; float3 b; };", "A s = (A)0; float2x2 r = (float2x2)s;"),
+    ("struct A { float2 a; float2 b; };", "float3x2 m = 1; A r = (A)m;"),
+    ("", "float s[5] = {1, 2, 3, 4, 5}; float4x1 r = (float4x1)s;"),
+])
+def test_matrix_casts_of_aggregates_need_equal_counts(globals_, body):
+    assert rejected(f"{globals_}\nfloat4 main() : COLOR {{ {body} return 0; }}") == E_TYPE
+
+
+def test_aggregate_casts_that_fit():
+    src = "struct A { float2 a; float2 b; };\n" \
+          "float4 main() : COLOR { float2x2 m = {1, 2, 3, 4}; A s = (A)m; float1x4 r = (float1x4)s; return float4(r); }"
+    assert run(src).tolist() == [1, 2, 3, 4]
+
+
+@pytest.mark.parametrize("decl", ["float4 f = sampler_state { mipfilter = LINEAR; };",
+                                  "texture t = sampler_state { foo = BAR; };"])
+def test_sampler_state_initializes_samplers_only(decl):
+    assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_TYPE
+
+
+def test_a_vector_and_a_matrix_of_its_count_rank_alike():
+    overloads = "float4 f(float2x2 x) { return 2.0; }\nfloat4 f(float4 x) { return 1.0; }\n"
+    assert rejected(overloads + "float4 main() : COLOR { return f(float4(0, 0, 0, 0)); }") == E_NO_OVERLOAD
+    src = "float4 f(float2x2 x) { return x[1].xyxy; }\nfloat4 main() : COLOR { return f(float4(1, 2, 3, 4)); }"
+    assert run(src).tolist() == [3, 4, 3, 4]
+
+
+def test_an_integer_literal_is_as_near_to_uint_as_to_int():
+    overloads = "float f(int x) { return 1.0; }\nfloat f(uint x) { return 2.0; }\n"
+    assert rejected(overloads + "float4 main() : COLOR { return f(3); }") == E_NO_OVERLOAD
+    assert run(overloads + "float4 main() : COLOR { return f(3u); }")[0] == 2
+    assert run(overloads + "float4 main() : COLOR { int i = 3; return f(i); }")[0] == 1

@@ -4,7 +4,7 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
-from ...ir.types import ERROR, NumericType, SamplerType, StructType, TextureType, Type
+from ...ir.types import ERROR, INT, UINT, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
 from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
 from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
@@ -170,6 +170,8 @@ class CallLowering:
         cost = 0
         for a, p in zip(args, params):
             c = conversion_cost(a.type, p.type) if p.direction != "out" else 0
+            if c == 1 and isinstance(a, N.Literal) and a.type == INT and p.type == UINT:
+                c = 0  # fxc: whether an unsuffixed integer literal is int or uint is open (`f(int)`/`f(uint)`)
             if p.direction != "in":  # written back: the parameter converts to the argument's base, same shape
                 back = conversion_cost(p.type, a.type)
                 c = None if c is None or back is None or back > 2 else max(c, back)
@@ -229,12 +231,17 @@ class CallLowering:
 
 def conversion_cost(frm: Type, to: Type) -> int | None:
     """An implicit conversion's cost in overload resolution: 0 none, 1 a base change that keeps float or non-float
-    (or a sampler), 2 one between them, 3 a splat, 4 a truncation; None where there is none."""
+    (or a sampler), 2 one between them or to or from bool, 3 a splat, 4 a truncation; None where there is none."""
     if same_type(frm, to):
         return 0
     if isinstance(frm, NumericType) and isinstance(to, NumericType):
-        if (frm.rows, frm.cols) == (to.rows, to.cols):
-            return 1 if frm.is_float == to.is_float else 2
+        same_count = frm.is_matrix != to.is_matrix and not frm.is_scalar and not to.is_scalar \
+            and frm.components == to.components  # fxc: float4 and float2x2 rank alike (calls are ambiguous)
+        if (frm.rows, frm.cols) == (to.rows, to.cols) or same_count:
+            if frm.base == to.base:
+                return 0
+            # bool is a kind of its own: to int or to float costs alike
+            return 1 if frm.is_float == to.is_float and "bool" not in (frm.base, to.base) else 2
         kind = _shape_conversion(frm, to, False) or ("truncate" if _vector_like_via(frm, to) else None)
         if kind == "splat":
             return 3

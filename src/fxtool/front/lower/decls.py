@@ -9,7 +9,7 @@ from ...proc.constfold import dword_value, static_value
 from ...proc.flow import always_exits
 from ..lalr import Token, Tree
 from ..parser import D3D10_STATE_OBJECT_TYPES, SAMPLER_OBJECT_TYPES
-from ...codes import (E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_TYPE, E_UNDECLARED,
+from ...codes import (E_ARGS, E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_TYPE, E_UNDECLARED,
                       W_D3D10_TECHNIQUE)
 from .effect import PS_PROFILES, VS_PROFILES
 from .util import constant_value, is_void
@@ -25,8 +25,11 @@ class DeclLowering:
     def top_empty_decl(self, t):
         pass
 
-    def top_struct_def(self, t: Tree) -> StructType:
+    def top_struct_def(self, t: Tree, bare: bool = True) -> StructType:
+        """`bare`: a definition that declares nothing else (`struct S { ... };`), which needs a name."""
         name_tok = t.children[0]
+        if name_tok is None and bare:
+            self.error(E_TYPE, "an unnamed struct that declares no variable", self.span(t))
         if name_tok is None:  # `struct { ... } v;`: a name of its own, for the backends to declare it by
             st = StructType(f"unnamed_struct{len(self.effect.structs)}", [], self.span(t))
         else:
@@ -38,6 +41,8 @@ class DeclLowering:
             mods, type_node, decls = self._split_decl(fd.children)
             base = self.type_of(type_node)
             self.check_modifiers(mods, base, self.span(type_node), "field")
+            if base == STRING:
+                self.error(E_TYPE, "a struct field cannot be a string", self.span(type_node))
             interp = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
             for d in decls:
                 ftype = self.array_type(base, d.children[1])
@@ -90,6 +95,9 @@ class DeclLowering:
             self.error(E_TYPE, f"'{majority[0]}' applies to matrices only, not '{ty}'", sp)
         if where == "global" and {"static", "uniform"} <= seen:
             self.error(E_TYPE, "'static' and 'uniform' cannot both be given", sp)
+        if where in ("global", "local") and "static" in seen and _holds_sampler(ty):
+            self.error(E_TYPE, "a sampler (or a struct or array holding one) cannot be static: fxc binds samplers "
+                       "to registers", sp)
         if where == "local" and "uniform" in seen:
             self.error(E_TYPE, "a local variable cannot be 'uniform'", sp)
         if where == "return" and seen & {"uniform", "in", "out", "inout", "row_major", "column_major"}:
@@ -102,6 +110,10 @@ class DeclLowering:
         for i in range(0, len(rest), 2):
             name = str(rest[i])
             ty = self.array_type(base, rest[i + 1])
+            self.reserved_name(name, self.span(rest[i]))
+            if len(self.scopes) == 1 and parse_builtin(name) is not None:  # a function may shadow one, not the file
+                self.error(E_REDEFINED, f"a global typedef cannot redefine the builtin type '{name}'",
+                           self.span(rest[i]))
             if name in self.types:
                 self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
             self.types[name] = ty
@@ -148,6 +160,9 @@ class DeclLowering:
                 self.shader_global(var, init_node)
             elif init_node is not None:
                 if isinstance(init_node, Tree) and init_node.data in ("sampler_state", "state_block"):
+                    if init_node.data == "sampler_state" and not _holds_sampler(ty):
+                        self.error(E_TYPE, f"cannot initialize '{var.name}' of type '{ty}' with a sampler_state",
+                                   self.span(name_tok))
                     for s in init_node.children:
                         if isinstance(s, Tree) and s.data == "call_state":  # `SetBlendState(...)`: D3D10/11 only
                             self.error(E_STATE, f"'{s.children[0]}(...)' is Direct3D 10/11 state syntax, not a "
@@ -160,6 +175,10 @@ class DeclLowering:
                 else:
                     var.init = self.initializer(init_node, ty)
                     var.type = _sized(ty, var.init)
+                    read = next((n for n in N.walk(var.init) if isinstance(n, N.VarRef)
+                                 and not {"static", "const"} <= n.var.storage), None)
+                    if read is not None and "static" not in mods:  # a uniform's default value is stored data
+                        self.uniform_defaults_read.append((var, read))
             elif _unsized(ty):
                 self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
                            var.span)
@@ -192,7 +211,12 @@ class DeclLowering:
             self.error(E_REGISTER, f"'{name}' is not a shader model 2/3 register (c, b, i or s and a number)",
                        self.span(reg))
             return
-        var.registers.append(N.Register(stage, cls, int(number)))
+        reg_new = N.Register(stage, cls, int(number))
+        other = next((g for g in self.effect.globals if cls == "c" and reg_new in g.registers), None)
+        if other is not None:  # fxc: overlapping constant reservations (SM 6 alone aliases them)
+            self.error(E_REGISTER, f"'{var.name}' and '{other.name}' both reserve register {name}", self.span(reg),
+                       [(other.span, f"'{other.name}' is declared here")])
+        var.registers.append(reg_new)
         text = name if stage is None else f"{stage},{name}"
         var.register = text if var.register is None else f"{var.register} {text}"
 
@@ -202,16 +226,21 @@ class DeclLowering:
             mods, type_node, rest = self._split_decl(a.children)
             name_tok, dims, value = rest
             ty = self.array_type(self.type_of(type_node), dims)
+            if "static" in mods:
+                self.error(E_TYPE, f"annotation '{name_tok}' cannot be static", self.span(type_node))
+            if any(o.name == str(name_tok) for o in out):
+                self.error(E_REDEFINED, f"redefinition of annotation '{name_tok}'", self.span(name_tok))
             out.append(N.Annotation(ty, str(name_tok), self.annotation_value(value, ty), self.span(name_tok)))
         return out
 
     def annotation_value(self, v, ty: Type):
-        """An annotation's value, evaluated: a string, number, bool or tuple. A bare undeclared name is kept as
+        """An annotation's value, evaluated: a string, number, bool or tuple. A string's bare undeclared name is kept as
         its text (`string Object = PointLight0;`), as the D3DX effect compiler does."""
         node = v
         while isinstance(node, Tree) and node.data == "expr_value":
             node = node.children[0]
-        if isinstance(node, Tree) and node.data == "name" and self.lookup(str(node.children[0])) is None:
+        if isinstance(node, Tree) and node.data == "name" and self.lookup(str(node.children[0])) is None \
+                and _is_string(ty):
             return str(node.children[0])
         if isinstance(node, Tree) and node.data == "init_list":
             e = self.init_list(node, ty) if not _is_string(ty) else None
@@ -255,9 +284,14 @@ class DeclLowering:
         if d == "matrix_default":
             return NumericType("float", 4, 4)
         if d == "struct_ref":
-            return self.named_type(t.children[0])
+            ty = self.named_type(t.children[0])
+            if ty is not ERROR and not (isinstance(ty, StructType) and ty.name == str(t.children[0])):
+                self.error(E_TYPE, f"'{t.children[0]}' is not a struct's own name (`struct` names a struct, not "
+                           "a typedef or builtin type)", self.span(t))
+                return ERROR
+            return ty
         if d == "struct_def":  # `uniform struct { ... } v;`, `typedef struct { ... } T;`
-            return self.top_struct_def(t)
+            return self.top_struct_def(t, bare=False)
         raise AssertionError(d)
 
     def named_type(self, tok: Token) -> Type:
@@ -289,6 +323,8 @@ class DeclLowering:
                 if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v <= 0:
                     if e.type is not ERROR:
                         self.error(E_CONST, "array size must be a positive integer constant", e.span)
+                elif v > 65536:  # fxc's limit (vkd3d's suite: 65537 elements are refused)
+                    self.error(E_CONST, f"array size {int(v)} is over 65536", e.span)
                 else:
                     size = int(v)
             ty = ArrayType(ty, size)
@@ -318,6 +354,11 @@ class DeclLowering:
                 if p is None:
                     continue
                 fn.params.append(self.param(p))
+            defaults = [p.init is not None for p in fn.params]
+            if True in defaults and not all(defaults[defaults.index(True):]):
+                late = fn.params[defaults.index(False, defaults.index(True))]
+                self.error(E_ARGS, f"parameter '{late.name}' follows a parameter with a default value and needs one",
+                           late.span)
         elif params_node.data == "void_params" and str(params_node.children[0]) != "void":
             self.error(E_TYPE, f"parameter of type '{params_node.children[0]}' needs a name", self.span(params_node))
         # Link to an earlier declaration with the same parameter types.
@@ -351,6 +392,8 @@ class DeclLowering:
         direction = "inout" if "inout" in mods or {"in", "out"} <= set(mods) else "out" if "out" in mods else "in"
         if "uniform" in mods and direction != "in":
             self.error(E_TYPE, f"a uniform parameter cannot be '{direction}'", self.span(type_node))
+        if "const" in mods and direction != "in":
+            self.error(E_TYPE, f"a const parameter cannot be '{direction}'", self.span(type_node))
         storage = frozenset(m for m in mods if m in ("uniform", "const"))
         var = N.Variable(str(name_tok), ty, "param", self.span(name_tok), storage, direction=direction)
         var.semantic = self.semantic_of([x for x in tail if isinstance(x, Tree) and x.data != "expr"])
@@ -358,6 +401,8 @@ class DeclLowering:
                    and not (isinstance(x, Tree) and x.data in ("semantic", "register", "packoffset"))]
         if default:
             var.init = self.convert(self.expr(default[-1]), ty)
+            if direction != "in":
+                self.error(E_TYPE, f"an {direction} parameter cannot have a default value", var.init.span)
         var.interpolation = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
         self.declare(var)
         return var
@@ -409,3 +454,11 @@ def _sized(declared: Type, init: N.Expr) -> Type:
 
 def _unsized(t: Type) -> bool:
     return isinstance(t, ArrayType) and t.size == 0
+
+
+def _holds_sampler(t) -> bool:
+    while isinstance(t, ArrayType):
+        t = t.elem
+    if isinstance(t, StructType):
+        return any(_holds_sampler(f.type) for f in t.fields)
+    return isinstance(t, SamplerType) and t.kind.startswith("sampler")

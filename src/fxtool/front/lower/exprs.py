@@ -11,7 +11,7 @@ from ...ir.types import (BOOL, ERROR, INT, STRING, UINT, ArrayType, NumericType,
 from ...proc.constfold import const_value
 from ..lalr import Token, Tree
 from ...codes import E_ARGS, E_DIV_ZERO, E_LEXICAL, E_LVALUE, E_SWIZZLE, E_TYPE, E_UNDECLARED, W_UNIFORM_WRITTEN
-from .util import flat_numeric, is_aggregate, leaf_types, same_type
+from .util import cast_counts_fit, flat_numeric, is_aggregate, leaf_types, same_type
 
 SWIZZLE_SETS = ("xyzw", "rgba")
 
@@ -125,6 +125,12 @@ class ExprLowering:
             self.error(E_TYPE, f"index must be a scalar, not '{idx.type}'", idx.span)
             return self.bad(sp)
         idx = self.convert(idx, INT) if idx.type.base not in ("int", "uint") else idx
+        count = bt.size if isinstance(bt, ArrayType) else bt.rows if isinstance(bt, NumericType) and bt.is_matrix \
+            else bt.cols if isinstance(bt, NumericType) and bt.is_vector else None
+        k = const_value(idx)
+        if count and isinstance(k, (int, float)) and not isinstance(k, bool) and not 0 <= k < count:
+            self.error(E_TYPE, f"index {k:g} is out of bounds for '{bt}'", idx.span)
+            return self.bad(sp)
         if isinstance(bt, ArrayType):
             return N.Index(bt.elem, sp, base, idx)
         if isinstance(bt, NumericType) and bt.is_matrix:
@@ -229,6 +235,9 @@ class ExprLowering:
                 return (0, min(v.cols, m.components))
             self.error(E_TYPE, f"operator '{what}' cannot combine '{a}' and '{b}'", sp)
             return None
+        if a.is_matrix and (a.rows - b.rows) * (a.cols - b.cols) < 0:  # fxc: one must fit inside the other
+            self.error(E_TYPE, f"operator '{what}' cannot combine '{a}' and '{b}'", sp)
+            return None
         return (min(a.rows, b.rows), min(a.cols, b.cols))
 
     def expr_ternary(self, t):
@@ -241,6 +250,13 @@ class ExprLowering:
         if isinstance(a.type, NumericType) and isinstance(b.type, NumericType) and isinstance(cond.type, NumericType):
             shape = self.common_shape(a.type, b.type, sp, "?:")
             if shape is None:
+                return self.bad(sp)
+            cond_shape = (cond.type.rows, cond.type.cols)
+            if not cond.type.is_scalar and shape[1] and cond_shape != shape \
+                    and not (cond_shape[1] == shape[1] and {cond_shape[0], shape[0]} == {0, 1}):
+                # fxc: a non-scalar condition has the branches' shape, or is its vector/one-row-matrix twin
+                self.error(E_TYPE, f"a '{cond.type}' condition cannot select between '{a.type}' and '{b.type}'",
+                           cond.span)
                 return self.bad(sp)
             if cond.type.is_vector and shape[0] == 1 and cond.type.cols >= shape[1]:
                 # fxc: a vector condition selects the components of one-row matrices, which keep their type
@@ -362,6 +378,10 @@ class ExprLowering:
                     return False
                 root = root.base
             elif isinstance(root, N.MatrixSwizzle):
+                if len(set(root.elements)) != len(root.elements):
+                    self.error(E_LVALUE, f"swizzle '.{root.text}' repeats a component and cannot be assigned",
+                               root.span)
+                    return False
                 root = root.base
             elif isinstance(root, (N.Member, N.Index)):
                 root = root.base
@@ -398,6 +418,10 @@ class ExprLowering:
             return self.bad(sp, e)
         if isinstance(ty, ArrayType) and isinstance(e.type, NumericType) and not same_type(ty, e.type):
             return self.array_cast(e, ty, sp)
+        if (is_aggregate(ty) or is_aggregate(e.type)) and not cast_counts_fit(e.type, ty):
+            self.error(E_TYPE, f"cannot cast '{e.type}' to '{ty}': a matrix of several rows (or, as the source, "
+                       "columns) converts only to or from as many components", sp)
+            return self.bad(sp)
         return self.convert(e, ty, explicit=True, span=sp)
 
     def array_cast(self, e: N.Expr, ty: ArrayType, sp: Span) -> N.Expr:
@@ -523,6 +547,8 @@ def _matrix_swizzle(name: str, rows: int, cols: int) -> tuple | None:
     if not name.startswith("_"):
         return None
     parts = name[1:].split("_")
+    if len({p.startswith("m") for p in parts}) > 1:  # fxc: `_m00` and `_11` forms do not mix in one swizzle
+        return None
     out = []
     for p in parts:
         if len(p) == 3 and p[0] == "m" and p[1:].isdigit():

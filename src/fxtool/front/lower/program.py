@@ -9,14 +9,16 @@ from ...ir.types import ERROR, Type
 from ...proc.profiles import profile_error
 from ...proc.reach import first_reachable
 from ..lalr import Token, Tree
-from ...codes import (E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_TECH_FUNCTION, E_UNDECLARED, E_VS_DISCARD,
-                      W_LEGACY_FOR_SCOPE)
+from ...codes import (E_CONST, E_NO_FUNCTION, E_RECURSION, E_REDEFINED, E_SYNTAX, E_TECH_FUNCTION, E_UNDECLARED,
+                      E_VS_DISCARD, W_LEGACY_FOR_SCOPE)
 from .calls import CallLowering
 from .decls import DeclLowering
 from .effect import EffectLowering
 from .exprs import ExprLowering
 from .intrinsics import IntrinsicLowering
 from .stmts import StmtLowering
+
+_KEYWORD_NAMES = frozenset(("technique10", "technique11", "fxgroup", "string", "String"))
 
 # names of these errors are quoted in the message: a name lost to a syntax error (lint mode) reports nothing
 _UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
@@ -43,6 +45,8 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         self.loop_depth = 0
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
         self.temp_count = 0
+        self.uniform_defaults_read: list = []  # (uniform, VarRef in its initializer)
+        self.sampler_dims: dict = {}  # id of a plain `sampler` -> (dimension, the first lookup reading it)
         self.bindings: list = []  # every compile <profile> entry(...), checked against its profile at the end
         self.pending: list = []  # temporaries the statement being lowered needs declared before it (components)
         self.hoisted: set = set()  # ids of for-init variables used after their loop
@@ -87,7 +91,14 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
                 return v
         return None
 
+    def reserved_name(self, name: str, sp: Span) -> None:
+        """fxc's lexer reads these as keywords wherever they stand (`technique` in any case), so a variable or type
+        of that name is a syntax error there; fxtool's contextual lexer reads them as names."""
+        if name.lower() == "technique" or name in _KEYWORD_NAMES:
+            self.error(E_SYNTAX, f"'{name}' is a keyword and cannot name a variable or type", sp)
+
     def declare(self, var: N.Variable) -> None:
+        self.reserved_name(var.name, var.span)
         scope = self.scopes[-1]
         old = scope.get(var.name)
         if old is not None:
@@ -137,6 +148,10 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
             if handler is not None:
                 handler(item)
         self.check_recursion()
+        if not self.effect.techniques:  # a plain ps_/vs_ shader; fx_2_0's rule is unknown (docs/language.md)
+            for var, read in self.uniform_defaults_read:
+                self.error(E_CONST, f"the initial value of uniform '{var.name}' reads '{read.var.name}': it must be "
+                           "a literal expression", read.span)
         self.check_vertex_discards()
         self.check_profiles()
         self.copy_written_uniforms()
@@ -172,6 +187,10 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         for f in self.effect.functions:
             if f.body is not None and id(f) not in state:
                 visit(f)
+        # a prototype called but never defined: fxc has nothing to inline
+        for c in (c for cs in calls.values() for c in cs):
+            if c.function.body is None:
+                self.error(E_NO_FUNCTION, f"function '{c.function.name}' is called but never defined", c.span)
 
     def check_vertex_discards(self):
         """`discard` and `clip` exist only in pixel shaders: a vertex shader that reaches one is an error."""
