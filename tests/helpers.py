@@ -263,6 +263,9 @@ def convention_batch(effect, shader, binding, stage):
     ambiguous = shader.namespace.get("AMBIGUOUS_INPUTS", {})
     face = interface(fn, stage, binding.args)
     for slot in face.inputs:
+        # a matrix or array input is fed as its D3D9 registers, SEMn, SEMn+1, ... (random_batch): by semantic
+        if getattr(slot.type, "is_matrix", False) or not hasattr(slot.type, "is_matrix"):
+            continue
         if slot.semantic in b.inputs and slot.path not in ambiguous and slot.path not in b.inputs:
             b.inputs[slot.path] = b.inputs.pop(slot.semantic)
             if slot.semantic in b.optional:

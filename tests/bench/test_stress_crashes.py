@@ -36,14 +36,15 @@ def test_entry_without_varying_inputs_runs_on_lanes(tmp_path):
     assert all(r["output"] == [1.0, 1.0, 0.0, 0.0] and r["abs_error"] == 0.0 for r in report["largest_errors"])
 
 
-def test_unbound_sampler_parameter_reads_a_fixed_texture(tmp_path, capsys):
+def test_a_sampler_parameter_reads_a_fixed_texture(tmp_path, capsys):
+    # the entry runs on its own with the pass's compile arguments as defaults: `s` reads the texture of `g`
     fx = tmp_path / "sampler.fx"
     fx.write_text("sampler2D g = sampler_state { MinFilter = Linear; };\n"
                   "float4 ps_main(float2 uv : TEXCOORD0, uniform sampler2D s) : COLOR { return tex2D(s, uv); }\n"
                   "technique t { pass p { PixelShader = compile ps_3_0 ps_main(g); } }\n")
     rc, report = _stress(tmp_path, fx, "ps_main")
     assert rc == 0 and report["counts"]["nan"] == 0
-    assert "textures s" in capsys.readouterr().out
+    assert "held fixed (random, seed 0; not searched): textures g" in capsys.readouterr().out
 
 
 def test_most_negative_output_with_a_non_finite_component_is_printed(tmp_path, capsys):

@@ -162,7 +162,8 @@ def test_bench_and_stress_agree_on_the_spec_domains(tmp_path):
 @pytest.mark.parametrize("effect, entry, held", [
     ("HDRFormats/HDRFormats.fx", "BloomPS", {"uniforms": ["g_avSampleOffsets", "g_avSampleWeights"],
                                             "textures": ["s0"]}),
-    ("BasicHLSL/BasicHLSL.fx", "RenderScenePS", {"uniforms": ["bTexture"], "textures": ["MeshTextureSampler"]}),
+    # bTexture takes the first pass's compile argument (true), the default of an entry run on its own
+    ("BasicHLSL/BasicHLSL.fx", "RenderScenePS", {"uniforms": [], "textures": ["MeshTextureSampler"]}),
 ])
 def test_an_entry_with_textures_and_unset_uniforms_runs_with_them_held_fixed(tmp_path, capsys, effect, entry,
                                                                             held):
