@@ -6,6 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from fxtool.testing.images import interior  # the covered pixels whose neighbours are covered too
+
+
 def egl_context():
     """The library's shared headless EGL context (Mesa llvmpipe on CI); skip only when EGL is missing."""
     from fxtool.run import mesa
@@ -135,14 +138,6 @@ def discontinuous_lookups(reflection) -> bool:
                for s in reflection["samplers"])
 
 
-def interior(mask):
-    """The covered pixels whose four neighbours are covered too (edges: the rasterizers may break ties apart)."""
-    m = mask.copy()
-    m[1:, :] &= mask[:-1, :]
-    m[:-1, :] &= mask[1:, :]
-    m[:, 1:] &= mask[:, :-1]
-    m[:, :-1] &= mask[:, 1:]
-    return m
 
 
 def drawn_pixels(a, b) -> int:

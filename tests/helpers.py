@@ -421,3 +421,25 @@ def command_problems(command: str, path, defines: dict, effect, workdir: Path, c
         entry = stress_entry(effect) if loaded else "main"
         return stress_problems(path, defines, entry, workdir) if entry else []
     raise ValueError(f"unknown command {command!r}")
+
+
+def main_in_process(*argv, cwd=None) -> tuple:
+    """(exit code, stdout, stderr) of `fxtool ARGV` run in this process by cli.main (argparse's usage errors
+    included), in `cwd` when given."""
+    import io
+    from contextlib import redirect_stderr, redirect_stdout
+
+    from fxtool.cli import main
+    out, err = io.StringIO(), io.StringIO()
+    old = os.getcwd()
+    try:
+        if cwd:
+            os.chdir(cwd)
+        with redirect_stdout(out), redirect_stderr(err):
+            try:
+                rc = main([str(a) for a in argv])
+            except SystemExit as e:  # argparse usage errors
+                rc = e.code
+    finally:
+        os.chdir(old)
+    return rc, out.getvalue(), err.getvalue()

@@ -12,32 +12,18 @@ import subprocess
 import sys
 import threading
 import time
-from contextlib import redirect_stderr, redirect_stdout
 
 import pytest
 
-from helpers import CORPORA, SAMPLES, SRC
+from helpers import CORPORA, SAMPLES, SRC, main_in_process
 
-from fxtool.cli import COMMANDS, _Parser, main
+from fxtool.cli import COMMANDS, _Parser
 
 NVIDIA = CORPORA / "nvidia"
 ENV = dict(os.environ, PYTHONPATH=str(SRC), COLUMNS="200")
 
 
-def run_cli(*argv, cwd=None):
-    out, err = io.StringIO(), io.StringIO()
-    old = os.getcwd()
-    try:
-        if cwd:
-            os.chdir(cwd)
-        with redirect_stdout(out), redirect_stderr(err):
-            try:
-                rc = main([str(a) for a in argv])
-            except SystemExit as e:
-                rc = e.code
-    finally:
-        os.chdir(old)
-    return rc, out.getvalue(), err.getvalue()
+run_cli = main_in_process  # (exit code, stdout, stderr) of fxtool ARGV in this process
 
 
 def on_terminal(argv, timeout=240, cwd=None) -> tuple:

@@ -2,21 +2,18 @@
 output formats (SARIF validated against the 2.1.0 schema), selection, configuration, noqa, fixes, exit codes."""
 from __future__ import annotations
 
-import io
 import json
 import os
 import re
 import shutil
 import subprocess
 import sys
-from contextlib import redirect_stderr, redirect_stdout
 from pathlib import Path
 
 import pytest
-from helpers import REPO, assert_snapshot
+from helpers import REPO, assert_snapshot, main_in_process
 from helpers import UPDATE_SNAPSHOTS as UPDATE
 
-from fxtool.cli import main
 from fxtool.codes import E_INTERNAL
 from fxtool.lint import engine, output, registry
 from fxtool.lint.config import Config, ConfigCache, collect_files, matches_pattern
@@ -27,20 +24,7 @@ SAMPLES = ROOT / "samples"
 _EXPECT = re.compile(r"expect:\s*((?:[A-Z]\d{3}[\s,]*)+)")
 
 
-def run_cli(*argv, cwd=None):
-    out, err = io.StringIO(), io.StringIO()
-    old = os.getcwd()
-    try:
-        if cwd:
-            os.chdir(cwd)
-        with redirect_stdout(out), redirect_stderr(err):
-            try:
-                rc = main(list(argv))
-            except SystemExit as e:  # argparse usage errors
-                rc = e.code
-    finally:
-        os.chdir(old)
-    return rc, out.getvalue(), err.getvalue()
+run_cli = main_in_process  # (exit code, stdout, stderr) of fxtool ARGV in this process
 
 
 def expected_markers(path: Path) -> list:

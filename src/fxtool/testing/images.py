@@ -78,7 +78,8 @@ class ImageRegression:
                     f"{base.with_name(golden.stem + '.diff.png')}", pytrace=False)
 
 
-def _interior(mask):
+def interior(mask):
+    """The covered pixels whose four neighbours are covered too (at edges two rasterizers may break ties apart)."""
     m = mask.copy()
     m[1:, :] &= mask[:-1, :]
     m[:-1, :] &= mask[1:, :]
@@ -117,7 +118,7 @@ def gpu_agree(effect, technique=None, pass_=None, mesh="sphere", size=(64, 64), 
     if edge > 0.05 * max(int(cov_cpu.sum()), 1) + 2:
         pytest.fail(f"{compiled!r}: coverage differs in {edge} pixels (NumPy covers {int(cov_cpu.sum())}, Mesa "
                     f"{int(cov_gpu.sum())})", pytrace=False)
-    both = _interior(cov_cpu) & _interior(cov_gpu)
+    both = interior(cov_cpu) & interior(cov_gpu)
     x, y = cpu[both].astype(np.float64), gpu[both].astype(np.float64)
     nan_apart = np.isnan(x) != np.isnan(y)
     with np.errstate(invalid="ignore"):
