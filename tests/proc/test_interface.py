@@ -9,8 +9,9 @@ TEXT = """
 struct inner { float2 uv : TEXCOORD3; float fog : FOG; };
 struct ps_in { float4 color : COLOR1; inner nested; };
 struct ps_out { float4 color : COLOR0; float depth : DEPTH; };
+// a parameter with a default value is followed by defaulted ones only (fxc; E0208)
 ps_out ps_main(ps_in input, float4 pos : SV_Position, inout float4 extra : TEXCOORD0,
-               uniform float scale, uniform int count = 3, out float4 second : COLOR1)
+               uniform float scale, out float4 second : COLOR1, uniform int count = 3)
 {
    ps_out output;
    output.color = input.color * scale + extra;
