@@ -180,10 +180,12 @@ async def test_a_new_edit_makes_the_running_analysis_stale(ws, proj):
         close_doc(ws, path)
 
 
-async def _hover_answers(ws, path):
+async def _hover_answers(ws, path) -> str:
+    """The hover text at a known uniform of cfg/a.fx (fails when the server does not answer within 30 s)."""
     h = await asyncio.wait_for(ws.text_document_hover_async(T.HoverParams(
         T.TextDocumentIdentifier(uri(path)), T.Position(7, 36))), 30)
-    assert h is not None and "tint" in h.contents.value
+    assert h is not None
+    return h.contents.value
 
 
 async def test_malformed_messages_leave_the_server_answering(ws, proj):
@@ -196,7 +198,8 @@ async def test_malformed_messages_leave_the_server_answering(ws, proj):
         stdin.write(b"Content-Length: %d\r\n\r\n" % len(body) + body)
     stdin.write(b"X-Nonsense: 1\r\n\r\n")
     await stdin.drain()
-    await _hover_answers(ws, path)
+    assert "tint" in await _hover_answers(ws, path)  # still answering, with the right document
+    assert ws._server.returncode is None  # and still running
 
 
 async def test_random_bytes_and_a_10_mb_document_leave_the_server_answering(ws, proj):
@@ -205,14 +208,14 @@ async def test_random_bytes_and_a_10_mb_document_leave_the_server_answering(ws, 
     text = bytes(rng.randrange(256) for _ in range(50_000)).decode("latin-1")
     diags = await diagnostics_after(ws, lambda: open_doc(ws, rnd, text), rnd)
     assert diags and all(d.code.startswith("E") for d in diags if d.severity == T.DiagnosticSeverity.Error)
-    await _hover_answers(ws, proj / "cfg/a.fx")
+    assert "tint" in await _hover_answers(ws, proj / "cfg/a.fx")
     big = proj / "big.fx"
     line = "float4 value_%d = float4(1, 2, 3, 4); // padding padding padding padding\n"
     text = "".join(line % i for i in range(140_000))
     assert len(text) > 10_000_000
     diags = await diagnostics_after(ws, lambda: open_doc(ws, big, text), big)
     assert codes(diags) == ["W1000"]
-    await _hover_answers(ws, proj / "cfg/a.fx")
+    assert "tint" in await _hover_answers(ws, proj / "cfg/a.fx")
     sym = await ws.text_document_document_symbol_async(T.DocumentSymbolParams(T.TextDocumentIdentifier(uri(big))))
     assert sym == []
     close_doc(ws, big)
