@@ -44,17 +44,24 @@ def near(img, color, tol=6):
     return (np.abs(img - np.array(color)) <= tol).all(axis=2)
 
 
-def test_stress_plot_maps_the_nans_to_where_the_input_is_below_the_root(tmp_path, monkeypatch):
-    """sqrt(uv.x - 0.5): NaN exactly where uv.x < 0.5. The NaN panel's lanes of the `line 4: sqrt` colour lie
-    left of x = 0.5 and the axes are uv.x and uv.y (gain, swept to its extremes, does not decide it)."""
-    from fxtool.bench import plots
+def keep_what_it_draws(monkeypatch, module, name) -> dict:
+    """A dict that fills with what `module.name` (a plot function) returns about what it drew, when the command
+    calls it: the positions the tests check the PNG's pixels at."""
     shown = {}
-    real = plots.stress_plot
+    real = getattr(module, name)
 
     def keep(*a, **k):
         shown.update(real(*a, **k))
         return shown
-    monkeypatch.setattr(plots, "stress_plot", keep)
+    monkeypatch.setattr(module, name, keep)
+    return shown
+
+
+def test_stress_plot_maps_the_nans_to_where_the_input_is_below_the_root(tmp_path, monkeypatch):
+    """sqrt(uv.x - 0.5): NaN exactly where uv.x < 0.5. The NaN panel's lanes of the `line 4: sqrt` colour lie
+    left of x = 0.5 and the axes are uv.x and uv.y (gain, swept to its extremes, does not decide it)."""
+    from fxtool.bench import plots
+    shown = keep_what_it_draws(monkeypatch, plots, "stress_plot")
     fx, png = tmp_path / "nan.fx", tmp_path / "nan.png"
     fx.write_text(NAN_LEFT)
     rc, out, err = run("stress", fx, "--entry", "ps_main", "--budget", "300", "--plot", png)
@@ -88,13 +95,7 @@ def test_important_features_finds_the_deciding_input():
 
 def test_bench_plot_shows_the_spread_and_keeps_labels_inside(tmp_path, monkeypatch):
     from fxtool.bench import report
-    shown = {}
-    real = report.plot
-
-    def keep(*a, **k):
-        shown.update(real(*a, **k))
-        return shown
-    monkeypatch.setattr(report, "plot", keep)
+    shown = keep_what_it_draws(monkeypatch, report, "plot")
     png, rep = tmp_path / "b.png", tmp_path / "b.json"
     rc, out, err = run("bench", SAMPLES / "brdf" / "bench.toml", "--samples", "500", "--runs", "5",
                        "--plot", png, "--report", rep)
