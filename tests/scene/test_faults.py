@@ -192,8 +192,8 @@ def test_an_interrupted_or_killed_client_leaves_no_partial_output_and_no_truncat
     m = corpus_scene(tmp_path / "s")
     out, cache = tmp_path / "s" / "build", tmp_path / "s" / ".fxtool-cache"
 
-    def blobs():
-        return [p for p in (cache / "b").rglob("*") if p.is_file()] if (cache / "b").is_dir() else []
+    def blobs():  # entries, not the temporary file a killed build may leave beside them
+        return [p for p in (cache / "b").rglob("*") if p.is_file() and not p.name.startswith(".fxtool-")]
 
     def no_partial_output():
         for name, data in outputs(out).items():
