@@ -94,8 +94,12 @@ class uninterrupted:
         return False
 
 
-def write_atomic(path: str, text: str) -> None:
-    """Write `text` as UTF-8, exactly as given (no newline translation)."""
+def write_atomic(path: str, text: str | bytes) -> None:
+    """Write `text` as UTF-8 (bytes as they are), exactly as given (no newline translation)."""
     with atomic_path(path) as tmp:
+        if isinstance(text, bytes):
+            with open(tmp, "wb") as f:
+                f.write(text)
+            return
         with open(tmp, "w", encoding="utf-8", newline="") as f:
             f.write(text)

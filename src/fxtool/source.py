@@ -1,9 +1,10 @@
-"""Reading effect sources: bytes to text (UTF-8, else Windows-1252), NUL bytes and unreadable paths as diagnostics."""
+"""Reading effect sources: bytes to text (UTF-8, else Windows-1252), NUL bytes and unreadable paths as diagnostics;
+writing a fixed source back in the encoding it was read in."""
 from __future__ import annotations
 
-from .diagnostics import Diagnostic, Span, error
+from .diagnostics import Diagnostic, FxError, Span, error
 from .codes import E_NUL, E_UNREADABLE, E_UTF8, W_ENCODING
-from .textcodec import decode_text
+from .textcodec import decode_text, encode_like
 
 
 def _position(text: str, index: int) -> tuple[int, int]:
@@ -48,3 +49,21 @@ def read_bytes(path: str) -> bytes:
 def read_source(path: str, encoding: str = "auto", warnings: list | None = None) -> str:
     """The text of the effect file at `path` (decode_source)."""
     return decode_source(read_bytes(path), path, encoding, warnings)
+
+
+def write_source(path: str, old_text: str, new_text: str, encoding: str = "auto") -> bool:
+    """Replace the file at `path`, read as `old_text`, with `new_text` in the same encoding (BOM kept; a
+    Windows-1252 file stays Windows-1252), atomically. False, writing nothing, when the file no longer reads as
+    `old_text` (changed since it was read) or `new_text` cannot be written in its encoding."""
+    from .outfile import write_atomic
+    try:
+        data = read_bytes(path)
+    except FxError:
+        return False
+    if decode_text(data, encoding)[0] != old_text:
+        return False
+    out = encode_like(new_text, data, encoding)
+    if out is None:
+        return False
+    write_atomic(path, out)
+    return True

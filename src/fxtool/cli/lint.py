@@ -207,9 +207,9 @@ def _lint_one(path: str):
         if n and new != res.text:
             if diff:
                 return res, 0, engine.unified_diff(path, res.text, new)
-            from ..outfile import write_atomic
-            write_atomic(path, new)
-            return fixed, n, ""
+            from ..source import write_source
+            if write_source(path, res.text, new, engine.encoding_for(cfg, opts)):
+                return fixed, n, ""
     return res, 0, ""
 
 
@@ -227,8 +227,9 @@ def _add_noqa(res, path: str, cfg, opts):
     if after.failed or sorted((d.code, d.message) for d in after.diagnostics
                               if engine.registry.get(d.code) is None) != errors:
         return res, 0, ""
-    from ..outfile import write_atomic
-    write_atomic(path, new)
+    from ..source import write_source
+    if not write_source(path, res.text, new, engine.encoding_for(cfg, opts)):
+        return res, 0, ""
     return after, n, ""
 
 

@@ -37,7 +37,9 @@ end writes its errors. `[*]` before the message: `--fix` fixes it; `[~]`: only `
 the fix renames a name the host application looks up (a uniform, texture or sampler; see each rule's page).
 `--statistics` counts the findings per rule, with those fixable and a total. `--add-noqa` writes
 `// noqa: CODES` on every line with a finding, so that a team adopting the rules on existing code fails only
-on new findings (errors cannot be suppressed and keep theirs). `--watch` lints again whenever a linted file
+on new findings (errors cannot be suppressed and keep theirs). Both write a file back in the encoding it was
+read in (a Windows-1252 file stays Windows-1252, a BOM and CRLF line endings stay), atomically, and leave a file
+that changed since it was read alone. `--watch` lints again whenever a linted file
 or one of its includes changes (polling twice a second; Ctrl-C stops, exit 130). On a terminal a progress
 line (files done, rate, time left; a single long file's phase after a second) goes to standard error;
 `--quiet` prints the findings only. A folder with no effect files gives a warning.
