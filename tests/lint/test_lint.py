@@ -242,6 +242,26 @@ def test_sarif_validates_against_the_2_1_0_schema():
     assert n005["fixes"][0]["artifactChanges"][0]["replacements"]
 
 
+def test_every_format_carries_the_include_chain_of_an_error_in_a_header(tmp_path):
+    (tmp_path / "e.fx").write_text('// the effect\n#include "lights.fxh"\n')
+    (tmp_path / "lights.fxh").write_text('\n\n#include "missing.fxh"\n')
+    args = ("lint", "e.fx")
+    rc, out, _ = run_cli(*args, cwd=tmp_path)
+    assert rc == 1
+    assert "lights.fxh:3:1: error[E0102]" in out and "  note: e.fx:2:1: included from e.fx:2" in out
+    rc, out, _ = run_cli(*args, "--output-format", "json", cwd=tmp_path)
+    (item,) = json.loads(out)
+    assert (item["filename"], item["location"]["row"]) == ("lights.fxh", 3)
+    assert [(n["filename"], n["location"]["row"], n["message"]) for n in item["notes"]] == [
+        ("e.fx", 2, "included from e.fx:2")]
+    rc, out, _ = run_cli(*args, "--output-format", "sarif", cwd=tmp_path)
+    log = json.loads(out)
+    assert list(_sarif_validator().iter_errors(log)) == []
+    (related,) = log["runs"][0]["results"][0]["relatedLocations"]
+    assert related["physicalLocation"]["artifactLocation"]["uri"] == "e.fx"
+    assert related["physicalLocation"]["region"]["startLine"] == 2
+
+
 def test_the_sarif_schema_rejects_malformed_logs():
     v = _sarif_validator()
     good = output.sarif([lint(rel(FIXTURES / "H001.fx"), ["H001"])], "0")

@@ -33,7 +33,8 @@ USAGE = """
                 [--add-noqa] [--watch] [--exclude PATTERNS] [--extend-exclude PATTERNS] [--config FILE]
 
 Each finding reads `path:line:col: warning[CODE]: message` (errors in the source: `error[E...]`), as the front
-end writes its errors. `[*]` before the message: `--fix` fixes it; `[~]`: only `--fix --unsafe-fixes` does, as
+end writes its errors, followed by its notes (`note: path:line:col: included from ...`); `json` (ruff's layout)
+gives them as `notes`, `sarif` as `relatedLocations`. `[*]` before the message: `--fix` fixes it; `[~]`: only `--fix --unsafe-fixes` does, as
 the fix renames a name the host application looks up (a uniform, texture or sampler; see each rule's page).
 `--statistics` counts the findings per rule, with those fixable and a total. `--add-noqa` writes
 `// noqa: CODES` on every line with a finding, so that a team adopting the rules on existing code fails only

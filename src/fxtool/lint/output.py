@@ -5,6 +5,7 @@ import os
 from collections import Counter
 
 from ..diagnostics import SourceCache
+from ..textcodec import printable
 from . import registry
 
 FORMATS = ("text", "concise", "json", "sarif", "github")
@@ -48,10 +49,9 @@ def render_text(results, color: bool = False, show_source: bool = True, unsafe_f
     for r in results:
         for d in r.diagnostics:
             out.append(_head(d, color, unsafe_fixes))
-            if not show_source:
-                continue
-            text = cache.line(d.span.file, d.span.line)
+            text = cache.line(d.span.file, d.span.line) if show_source else None
             if text is None:
+                out.extend(_note_lines(d))
                 continue
             text = text.replace("\t", " ")
             sp = d.span
@@ -63,8 +63,14 @@ def render_text(results, color: bool = False, show_source: bool = True, unsafe_f
             if color:
                 caret = f"\x1b[1;31m{caret}\x1b[0m"
             out.append(" " * (len(gutter) + sp.col - 1) + caret)
+            out.extend(_note_lines(d))
             out.append("")
     return "\n".join(out) + ("\n" if out and not out[-1] == "" else "")
+
+
+def _note_lines(d) -> list:
+    """`  note: path:line:col: message` per note, as the front end prints them (diagnostics.format_diagnostic)."""
+    return [printable(f"  note: {sp.file}:{sp.line}:{sp.col}: {msg}") for sp, msg in d.notes]
 
 
 def _plural(n: int, word: str) -> str:
@@ -110,6 +116,13 @@ def _fix_json(d):
                        "end_location": {"row": sp.end_line, "column": sp.end_col}} for sp, new in d.fix.edits]}
 
 
+def _notes_json(d) -> list:
+    """A diagnostic's notes (the include chain, the call a finding was reached through), where the text output
+    prints `note:` lines."""
+    return [{"message": msg, "filename": sp.file, "location": {"row": sp.line, "column": sp.col},
+             "end_location": {"row": sp.end_line, "column": sp.end_col}} for sp, msg in d.notes]
+
+
 def render_json(results) -> str:
     items = []
     for r in results:
@@ -120,6 +133,7 @@ def render_json(results) -> str:
                 "filename": sp.file, "location": {"row": sp.line, "column": sp.col},
                 "end_location": {"row": sp.end_line, "column": sp.end_col},
                 "fix": _fix_json(d), "url": DOCS_URL.format(code=d.code) if registry.get(d.code) else None,
+                "notes": _notes_json(d),
             })
     import json  # only the json and sarif formats need it (cold start)
     return json.dumps(items, indent=2) + "\n"
@@ -161,6 +175,12 @@ def sarif(results, version: str) -> dict:
                    "message": {"text": d.message},
                    "locations": [{"physicalLocation": {"artifactLocation": {"uri": _uri(sp.file)},
                                                        "region": region}}]}
+            if d.notes:
+                res["relatedLocations"] = [
+                    {"id": i, "message": {"text": msg}, "physicalLocation": {
+                        "artifactLocation": {"uri": _uri(nsp.file)},
+                        "region": {"startLine": max(nsp.line, 1), "startColumn": max(nsp.col, 1)}}}
+                    for i, (nsp, msg) in enumerate(d.notes)]
             if d.fix is not None:
                 res["fixes"] = [{"description": {"text": d.fix.message}, "artifactChanges": [
                     {"artifactLocation": {"uri": _uri(sp.file)}, "replacements": [
