@@ -71,6 +71,8 @@ class TypeNames:
                 elif v in declared or parse_builtin(v) is not None or _object_word(v):
                     tok.type = "TYPE_NAME"
                     typedef_has_type = True
+            elif tt in ("MODIFIER", "PARAM_MOD") and tok.value in declared:
+                tok.type = "TYPE_NAME"  # `typedef float4 precise; precise f()`: the modifier words are no keywords
             after_type = tok.type == "TYPE_NAME"
             after_struct = tt == "STRUCT"
             if tt == "TYPEDEF":

@@ -9,8 +9,8 @@ from ...proc.constfold import dword_value, static_value
 from ...proc.flow import always_exits
 from ..lalr import Token, Tree
 from ..parser import D3D10_STATE_OBJECT_TYPES, SAMPLER_OBJECT_TYPES
-from ...codes import (E_ARGS, E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_TYPE, E_UNDECLARED,
-                      W_D3D10_TECHNIQUE)
+from ...codes import (E_ARGS, E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_SYNTAX, E_TYPE,
+                      E_UNDECLARED, W_D3D10_TECHNIQUE)
 from .effect import PS_PROFILES, VS_PROFILES
 from .util import constant_value, is_void
 
@@ -37,7 +37,9 @@ class DeclLowering:
         if st.name in self.types:
             self.error(E_REDEFINED, f"redefinition of type '{st.name}'", st.span)
         seen = {}
-        for fd in t.children[1:]:
+        if t.children[1] is not None:
+            self.inherit(st, t.children[1], t.children[2:])
+        for fd in t.children[2:]:
             mods, type_node, decls = self._split_decl(fd.children)
             base = self.type_of(type_node)
             self.check_modifiers(mods, base, self.span(type_node), "field")
@@ -58,15 +60,34 @@ class DeclLowering:
         self.effect.structs.append(st)
         return st
 
+    def inherit(self, st: StructType, base_node: Tree, field_decls) -> None:
+        """`struct B : A`: A's fields first, in A's layout; one that a field of B hides is renamed, so that member
+        access finds B's and the backends see distinct names."""
+        base = self.named_type(base_node.children[0])
+        if not isinstance(base, StructType):
+            if base is not ERROR:
+                self.error(E_TYPE, f"a struct can inherit from a struct only, not '{base}'", self.span(base_node))
+            return
+        own = {str(d.children[0]) for fd in field_decls for d in self._split_decl(fd.children)[2]}
+        taken = own | {f.name for f in base.fields}
+        for f in base.fields:
+            name = f.name
+            while name in own or (name != f.name and name in taken):
+                name = f"{base.name}_{name}"
+            taken.add(name)
+            st.fields.append(StructField(name, f.type, f.semantic, f.span, f.interpolation, f.packing))
+
     def top_struct_var_decl(self, t: Tree):
         """`[static|uniform ...] struct [S] { ... } s;`: the struct (type_of defines it), then variables of it."""
         self.top_var_decl(Tree("var_decl", t.children, t.meta))
 
     def top_buffer_decl(self, t: Tree):
         """`cbuffer`/`tbuffer` blocks: fxc accepts them for SM 2/3 and their members are plain uniforms."""
+        if t.children[0] is not None and str(t.children[0]) != "single":  # `single cbuffer`: fx_5_0's word
+            self.error(E_SYNTAX, f"syntax error: unexpected '{t.children[0]}'", self.span(t.children[0]))
         for c in t.children:
-            if isinstance(c, Tree) and c.data == "var_decl":
-                self.top_var_decl(c)
+            if isinstance(c, Tree) and c.data in ("var_decl", "struct_var_decl"):
+                self.top_var_decl(Tree("var_decl", c.children, c.meta))
 
     def _split_decl(self, children):
         mods = []
@@ -74,6 +95,8 @@ class DeclLowering:
         while i < len(children) and isinstance(children[i], Token) and children[i].type in ("MODIFIER", "PARAM_MOD"):
             mods.append(str(children[i]))
             i += 1
+        if isinstance(children[i], Tree) and children[i].data == "patch_type" and "const" not in mods:
+            mods.append("const")  # a patch outside a tessellation stage is a const array
         return mods, children[i], children[i + 1:]
 
     def check_modifiers(self, mods: list, ty, sp, where: str) -> None:
@@ -290,6 +313,11 @@ class DeclLowering:
                            "a typedef or builtin type)", self.span(t))
                 return ERROR
             return ty
+        if d == "patch_type":
+            n = int(t.children[2])
+            if n <= 0:
+                self.error(E_CONST, f"a patch needs at least one element, not {n}", self.span(t))
+            return ArrayType(self.named_type(t.children[1]), max(n, 1))
         if d == "struct_def":  # `uniform struct { ... } v;`, `typedef struct { ... } T;`
             return self.top_struct_def(t, bare=False)
         raise AssertionError(d)
@@ -388,6 +416,9 @@ class DeclLowering:
         mods, type_node, rest = self._split_decl(p.children)
         name_tok, dims, *tail = rest
         ty = self.array_type(self.type_of(type_node), dims)
+        if isinstance(type_node, Tree) and type_node.data == "patch_type":
+            self.error(E_TYPE, f"'{type_node.children[0]}' parameters are for hull and geometry shaders (SM 5)",
+                       self.span(type_node))
         self.check_modifiers([m for m in mods if m not in ("in", "out")], ty, self.span(type_node), "param")
         direction = "inout" if "inout" in mods or {"in", "out"} <= set(mods) else "out" if "out" in mods else "in"
         if "uniform" in mods and direction != "in":
@@ -400,7 +431,7 @@ class DeclLowering:
         default = [x for x in tail if x is not None
                    and not (isinstance(x, Tree) and x.data in ("semantic", "register", "packoffset"))]
         if default:
-            var.init = self.convert(self.expr(default[-1]), ty)
+            var.init = self.initializer(default[-1], ty)
             if direction != "in":
                 self.error(E_TYPE, f"an {direction} parameter cannot have a default value", var.init.span)
         var.interpolation = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
