@@ -96,3 +96,54 @@ def test_patch_is_a_const_array():
 ])
 def test_patch_misuse_is_rejected(src, code):
     assert rejected(src) == code
+
+
+# ---------------------------------------------------------------- casts as l-values
+@pytest.mark.parametrize("stmt, expected", [
+    ("(int4)f = float4(1.3, -2.4, 3.3, 4.7);", [1, -2, 3, 4]),  # the value goes through the type written
+    ("(int4)(float4)(half4)f = float4(1.3, -2.4, 3.3, 4.7);", [1, -2, 3, 4]),  # the outermost cast counts
+    ("(float2x2)(int4)(half4)f = float4(1.5, -2.5, 3.5, 4.5);", [1.5, -2.5, 3.5, 4.5]),
+    ("((int4)f).xy = float2(1.4, 3.8);", [1, 3, 0, 0]),  # a swizzle of a cast writes the swizzle
+    ("((float3)((int4)f).xyz).xy = float2(1.5, 2.5);", [1.5, 2.5, 0, 0]),
+    ("(float2)(int4)f = float4(-1.5, -2.5, 3.5, 4.5);", [-1.5, -2.5, 0, 0]),
+])
+def test_cast_as_an_assignment_target(stmt, expected):
+    assert run(f"float4 main() : COLOR {{ float4 f = 0; {stmt} return f; }}") == expected
+
+
+def test_cast_of_a_cast_of_a_matrix_as_a_target_writes_the_upper_left():
+    src = """float4 main() : COLOR {
+        float4x4 g = 0;
+        (float2x2)(float2x3)g = float4x4(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16);
+        return g._11_12_21_22 + g._13_31_44_23;
+    }"""
+    assert run(src) == [1, 2, 5, 6]
+
+
+def test_out_argument_through_casts_converts_through_the_outermost():
+    src = """void fun(out float4 o) { o = float4(1.5, 2.5, 3.5, 4.5); }
+    float4 main() : COLOR { float4 p = 0, q = 0; fun((int4)p); fun((float2x2)(int4)(half4)q); return p + q * 10; }"""
+    assert run(src) == [16, 27, 38, 49]
+
+
+# ---------------------------------------------------------------- componentwise-compatible casts
+@pytest.mark.parametrize("decl", ["float4 v = float4(10.5, 20.5, 30.5, 40.5);",
+                                  "float4x1 v = {10.5, 20.5, 30.5, 40.5};", "float1x4 v = {10.5, 20.5, 30.5, 40.5};"])
+def test_cast_to_a_shorter_array_drops_the_last_components(decl):
+    assert run(f"float4 main() : COLOR {{ {decl} int i[3]; i = (int[3])v; return float4(i[0], i[1], i[2], 0); }}") \
+        == [10, 20, 30, 0]
+
+
+def test_cast_of_a_matrix_of_several_rows_and_columns_to_a_shorter_array_is_rejected():
+    assert rejected("float4 main() : COLOR { float2x2 m = 1; int a[3]; a = (int[3])m; return 0; }") == E_TYPE
+
+
+def test_struct_casts_and_conversions_match_object_fields_by_place():
+    lower = """Texture2D tex;
+    struct A { int2 a; Texture2D t; float c; float4 d; };
+    struct B { float a[2]; Texture2D t; int c; };
+    struct C { int a[2]; Texture2D t; float c; float4 d; };
+    float4 main() : COLOR { A x; B y; C z; y = (B)x; z = x; %s return 0; }"""
+    fxtool.loads(lower % "")  # the effect lowers (fxc: a cast may drop trailing fields, a conversion may not)
+    assert rejected(lower % "x = (A)y;") == E_TYPE  # fewer components than the target has
+    assert rejected((lower % "").replace("Texture2D t; int c;", "float t; int c;")) == E_TYPE  # object by object

@@ -7,7 +7,7 @@ from ...ir import nodes as N
 from ...ir.types import ERROR, INT, UINT, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
 from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
-from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
+from .util import is_aggregate, is_void, leaf_types, leaves_match, same_type
 
 
 TEXTURE_METHODS = {"Sample": 2, "SampleGrad": 4, "SampleLevel": 3, "SampleBias": 3}  # method: arguments
@@ -113,9 +113,10 @@ class CallLowering:
         before, after = [], []  # copy-in and copy-out through the temporaries of flattening-cast arguments
         for a, p in zip(args, best.params):
             if p.direction in ("out", "inout"):
-                a = self.cast_target(a)
+                written, a = a.type, self.cast_target(a)
                 parts = self.cast_parts(a) if self.func is not None else None
-                if parts is None and not same_type(a.type, p.type) and self.func is not None:
+                if parts is None and not (same_type(a.type, p.type) and same_type(a.type, written)) \
+                        and self.func is not None:
                     # fxc converts an out argument: the callee writes a temporary of the parameter's type,
                     # converted into the argument when it returns (and, for inout, from it before)
                     self.check_lvalue(a)
@@ -124,7 +125,8 @@ class CallLowering:
                     if p.direction == "inout":
                         before.append(N.Assign(p.type, a.span, "=", N.VarRef(p.type, a.span, tmp),
                                                self.convert(a, p.type)))
-                    after.append(N.Assign(a.type, a.span, "=", a, self.convert(N.VarRef(p.type, a.span, tmp), a.type)))
+                    after.append(N.Assign(a.type, a.span, "=", a,
+                                          self.write_through(N.VarRef(p.type, a.span, tmp), written, a)))
                     conv.append(N.VarRef(p.type, a.span, tmp))
                     continue
                 if parts is None:
@@ -219,7 +221,7 @@ class CallLowering:
         if not explicit and componentwise_equal(frm, to):
             # fxc converts implicitly between aggregates whose flattened components have the same types
             return N.InitList(to, sp, [self.convert(c, lt) for c, lt in zip(self.components(e), leaf_types(to))])
-        if explicit and (is_aggregate(frm) or is_aggregate(to)) and flat_numeric(frm) and flat_numeric(to):
+        if explicit and (is_aggregate(frm) or is_aggregate(to)) and leaves_match(frm, to, same_base=False):
             # fxc flattens both sides and copies component by component; a smaller target truncates
             flat = self.components(e)
             leaves = list(leaf_types(to))
@@ -256,12 +258,12 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
 
 
 def componentwise_equal(frm: Type, to: Type) -> bool:
-    """Aggregates (structs or arrays, both sides) of numeric leaves with the same types in the same order: fxc
-    converts between them implicitly (`float f[4]` to `struct { float3 a; float b; }`; not a float4)."""
-    if not (is_aggregate(frm) and is_aggregate(to)) or not (flat_numeric(frm) and flat_numeric(to)):
+    """Aggregates (structs or arrays, both sides) of leaves with the same types in the same order: fxc converts
+    between them implicitly (`float f[4]` to `struct { float3 a; float b; }`; not a float4; a texture field
+    from a texture field)."""
+    if not (is_aggregate(frm) and is_aggregate(to)):
         return False
-    a, b = list(leaf_types(frm)), list(leaf_types(to))
-    return len(a) == len(b) and all(x.base == y.base for x, y in zip(a, b))
+    return len(list(leaf_types(frm))) == len(list(leaf_types(to))) and leaves_match(frm, to, same_base=True)
 
 
 def _vector_like_via(frm: NumericType, to: NumericType) -> NumericType | None:

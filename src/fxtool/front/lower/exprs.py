@@ -288,6 +288,7 @@ class ExprLowering:
             return self.bad(sp, value)
         if value.type is ERROR:  # still a write of the target: no read-before-assign or unused-local cascades
             return N.Assign(target.type, sp, op, target, value)
+        written = target.type
         target = self.cast_target(target)
         parts = self.cast_parts(target)
         if parts is not None:
@@ -306,7 +307,7 @@ class ExprLowering:
                                  else target.type.with_base(value.type.base) if isinstance(value.type, NumericType)
                                  else target.type)
             return N.Assign(target.type, sp, op, target, value)
-        return N.Assign(target.type, sp, op, target, self.convert(value, target.type))
+        return N.Assign(target.type, sp, op, target, self.write_through(value, written, target))
 
     def expr_comma(self, t):
         left = self.expr(t.children[0])
@@ -315,17 +316,33 @@ class ExprLowering:
 
     def cast_target(self, e: N.Expr) -> N.Expr:
         """A cast used as an l-value writes through to what it casts: `(float3)v4 = x` is `v4.xyz = x`,
-        `(float)i = x` writes `i` (the value converts to its type)."""
-        while isinstance(e, N.Convert) and e.explicit:
-            inner, t = e.expr, e.type
-            if e.kind == "base" or (isinstance(t, NumericType) and same_type(t, inner.type)):
-                e = inner
-            elif e.kind == "truncate" and isinstance(inner.type, NumericType) and inner.type.is_vector:
-                n = t.size
-                e = N.Swizzle(vector(inner.type.base, n), e.span, inner, tuple(range(n)), "xyzw"[:n])
-            else:
-                break
-        return e
+        `(float)i = x` writes `i`, `((int4)v).xy = x` writes `v.xy`; casts inside casts are stripped too (a cast
+        that spreads over components comes back with its operand stripped, for cast_parts). The value goes
+        through the type written (fxc: `(int4)v = x` truncates x), which write_through does."""
+        if isinstance(e, N.Swizzle) and isinstance(e.base, N.Convert) and e.base.explicit:
+            base = self.cast_target(e.base)
+            if isinstance(base.type, NumericType) and not base.type.is_matrix \
+                    and base.type.components == e.base.type.components:
+                return N.Swizzle(vector(base.type.base, len(e.indices)), e.span, base, e.indices, e.text)
+            return e
+        if not (isinstance(e, N.Convert) and e.explicit):
+            return e
+        inner, t = self.cast_target(e.expr), e.type
+        if e.kind == "base" and isinstance(inner, N.Convert):  # a spreading cast: its components take t's base
+            return N.Convert(t, e.span, inner.expr, inner.kind, True)
+        if e.kind == "base" or (isinstance(t, NumericType) and same_type(t, inner.type)):
+            return inner
+        if e.kind == "truncate" and isinstance(inner.type, NumericType) and inner.type.is_vector:
+            n = t.size
+            return N.Swizzle(vector(inner.type.base, n), e.span, inner, tuple(range(n)), "xyzw"[:n])
+        return N.Convert(t, e.span, inner, e.kind, True)
+
+    def write_through(self, value: N.Expr, written: Type, target: N.Expr) -> N.Expr:
+        """The value of `(T)x = value` as x takes it: through T's base type first where the cast changed it."""
+        if isinstance(written, NumericType) and isinstance(target.type, NumericType) \
+                and isinstance(value.type, NumericType) and written.base != target.type.base:
+            value = self.convert(value, written, explicit=True)
+        return self.convert(value, target.type)
 
     def cast_parts(self, e: N.Expr) -> list | None:
         """The l-values behind a flattening cast used as a target, one per component of the cast type in
@@ -344,7 +361,11 @@ class ExprLowering:
             if e.kind == "cast":  # same number of components, another shape: row-major order both ways
                 return self.components(e.expr)
             if e.kind == "truncate" and frm.is_matrix and to.is_matrix:
-                return [N.MatrixSwizzle(NumericType(frm.base), e.span, e.expr, ((r, c),), f"_m{r}{c}")
+                base = e.expr  # the upper-left of an upper-left (`(float2x2)(float2x3)m`) is m's upper-left
+                while isinstance(base, N.Convert) and base.explicit and base.kind == "truncate" \
+                        and isinstance(base.expr.type, NumericType) and base.expr.type.is_matrix:
+                    base = base.expr
+                return [N.MatrixSwizzle(NumericType(base.type.base), e.span, base, ((r, c),), f"_m{r}{c}")
                         for r in range(to.rows) for c in range(to.cols)]
         return None
 
@@ -428,7 +449,8 @@ class ExprLowering:
         """`(float[4])v`, `(int[4])v`: fxc reinterprets a vector's (or matrix's) components as array elements."""
         leaves = list(leaf_types(ty))
         comps = self.components(e)
-        if len(leaves) != len(comps) or not all(isinstance(t, NumericType) for t in leaves):
+        if len(leaves) > len(comps) or not all(isinstance(t, NumericType) for t in leaves) \
+                or not cast_counts_fit(e.type, ty):  # more components than elements: the rest is dropped
             self.error(E_TYPE, f"cannot cast '{e.type}' to '{ty}' ({len(comps)} components, {len(leaves)} "
                        "elements)", sp)
             return self.bad(sp)

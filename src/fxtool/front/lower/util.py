@@ -43,6 +43,15 @@ def flat_numeric(t: Type) -> bool:
     return all(isinstance(lt, NumericType) for lt in leaf_types(t))
 
 
+def leaves_match(frm: Type, to: Type, same_base: bool) -> bool:
+    """Leaf by leaf, every leaf of `to` has one in `frm` at its place (`frm` may have more): numeric from numeric
+    (of the same base with `same_base`), an object (texture, sampler) from one of its own type."""
+    a, b = list(leaf_types(frm)), list(leaf_types(to))
+    return len(a) >= len(b) and all(
+        (isinstance(x, NumericType) and isinstance(y, NumericType) and (x.base == y.base or not same_base))
+        or (not isinstance(x, NumericType) and x == y) for x, y in zip(a, b))
+
+
 def _component_count(t) -> int | None:
     leaves = list(leaf_types(t)) if is_aggregate(t) else [t]
     return sum(x.components for x in leaves) if all(isinstance(x, NumericType) for x in leaves) else None
