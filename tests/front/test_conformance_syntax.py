@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 import fxtool
-from fxtool.codes import E_CONST, E_LVALUE, E_SYNTAX, E_TYPE
+from fxtool.codes import E_CONST, E_LVALUE, E_REGISTER, E_SYNTAX, E_TYPE
 from fxtool.diagnostics import FxError
+from fxtool.proc.reflect import d3d9_constant_registers
 
 
 def run(src: str, uniforms=None):
@@ -147,3 +148,50 @@ def test_struct_casts_and_conversions_match_object_fields_by_place():
     fxtool.loads(lower % "")  # the effect lowers (fxc: a cast may drop trailing fields, a conversion may not)
     assert rejected(lower % "x = (A)y;") == E_TYPE  # fewer components than the target has
     assert rejected((lower % "").replace("Texture2D t; int c;", "float t; int c;")) == E_TYPE  # object by object
+
+
+# ---------------------------------------------------------------- constants where a constant is required
+@pytest.mark.parametrize("reserve, register", [
+    ("c", 0), ("c0[1 + 1 * 2 * 0]", 1), ("c[0.6 + 0.6]", 1), ("c0[true + false * true]", 1), ("c2[-1]", 1),
+    ("c3manyletters", 3), ("C4", 4),
+])
+def test_register_reservation_forms(reserve, register):
+    effect = fxtool.loads(f"float a : register({reserve}); float4 main() : COLOR {{ return a; }}")
+    assert d3d9_constant_registers(effect, effect.function("main"))["a"] == (register, 1)
+
+
+@pytest.mark.parametrize("reserve", ["banana", "c1[-2]", "b1x"])
+def test_register_reservation_misforms_are_rejected(reserve):
+    assert rejected(f"float a : register({reserve}); float4 main() : COLOR {{ return a; }}") in (E_REGISTER, E_CONST)
+
+
+def test_a_texture_register_on_a_texture_is_ignored_at_sm2_3():
+    effect = fxtool.loads("Texture2D t : register(T1); float4 a : register(c0);"
+                          "float4 main() : COLOR { return a; }")
+    assert effect.function("main") is not None
+    assert rejected("float4 a : register(t1); float4 main() : COLOR { return a; }") == E_REGISTER
+
+
+def test_array_sizes_from_constant_expressions():
+    src = """static const float table[4] = { 0.5, 2.5, 3, 1 };
+    static const struct { float f; float2x3 m[2]; } s = { 0, 1, 1, 1, 1, 1, 1,  1, 1, 5, 1, 1, 1 };
+    float4 main() : COLOR {
+        const int dim = 2;
+        float a[dim * 2] = { 1, 2, 3, 4 };   // a const local
+        float b[4.7] = a;                    // a float size truncates
+        float c[true] = { 7 };               // a bool is 0 or 1
+        float d[table[2]] = { 1, 2, 3 };     // an element of a static const array
+        float e[s.m[1]._13_22_21.zxy.y] = { 1, 2, 3, 4, 5 };  // a field, an element and swizzles of one
+        return float4(b[3], c[0], d[2], e[4]);
+    }"""
+    assert run(src) == [4, 7, 3, 5]
+    assert rejected("float4 main() : COLOR { float a[0.5]; return 0; }") == E_CONST
+
+
+def test_static_const_without_an_initializer_is_zero():
+    assert run("static const float2 c; float4 main() : COLOR { return float4(c, 1, 1); }") == [0, 0, 1, 1]
+
+
+def test_a_vector_condition_is_rejected():
+    for stmt in ("if (f) return 1;", "while (f) return 1;", "for (; f; ) return 1;", "do {} while (f);"):
+        assert rejected(f"float2 f; float4 main() : COLOR {{ {stmt} return 0; }}") == E_TYPE

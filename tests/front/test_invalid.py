@@ -77,7 +77,7 @@ INVALID = [
     ("array_size_from_local", PS.format("int n = 3; float a[n]; return 0;"), "E0212", 1),
     ("array_size_from_uniform", "int count;\n" + PS.format("float a[count]; return 0;"), "E0212", 2),
     ("array_size_zero", PS.format("float a[0]; return 0;"), "E0212", 1),
-    ("array_size_not_integer", PS.format("float a[1.5]; return 0;"), "E0212", 1),
+    ("array_size_truncated_to_zero", PS.format("float a[0.5]; return 0;"), "E0212", 1),  # fxc truncates 1.5 to 1
     ("unsized_array_without_initializer", "float g[];\n" + PS.format("return g[0];"), "E0212", 1),
     # ---- a non-void function returns a value on every path
     ("missing_return", "float f(float x) { x += 1; }\n" + PS.format("return f(1);"), "E0206", 1),

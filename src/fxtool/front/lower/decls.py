@@ -1,10 +1,13 @@
 """Lowering of declarations and types: globals, structs, typedefs, buffers, functions, parameters and locals."""
 from __future__ import annotations
 
+import math
+import re
+
 from ...ir import nodes as N
 from ...ir.semantics import parse_semantic
-from ...ir.types import (ERROR, STRING, ArrayType, NumericType, SamplerType, StructField, StructType, Type,
-                         parse_builtin, vector)
+from ...ir.types import (ERROR, STRING, ArrayType, NumericType, SamplerType, StructField, StructType, TextureType,
+                         Type, parse_builtin, vector)
 from ...proc.constfold import dword_value, static_value
 from ...proc.flow import always_exits
 from ..lalr import Token, Tree
@@ -205,8 +208,7 @@ class DeclLowering:
             elif _unsized(ty):
                 self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
                            var.span)
-            elif "const" in mods and "static" in mods:
-                self.error(E_CONST, f"static const '{var.name}' needs an initializer", var.span)
+            # a static const without an initializer is 0, as a static is (fxc, SM < 6)
             self.declare(var)
             self.effect.globals.append(var)
 
@@ -217,24 +219,34 @@ class DeclLowering:
         first, reg = words[0], words[-1]
         stage = str(first) if len(words) == 2 else None
         name = str(reg)
+        # fxc (SM < 6): the class letter, a number (none: 0) and letters after it, ignored (`c1abc` is c1); an
+        # index in brackets adds to the number, a float truncated, a bool as 0 or 1 (`c2[-1]` is c1)
+        word = re.fullmatch(r"([A-Za-z])(\d*)(\w*)", name)
+        cls = word.group(1).lower()
+        if cls not in REGISTER_CLASSES + "t" or (word.group(3) and (not word.group(2) or cls == "b")):
+            self.error(E_REGISTER, f"'{name}' is not a shader model 2/3 register (c, b, i or s and a number)",
+                       self.span(reg))
+            return
+        number = int(word.group(2) or 0)
         if index is not None:
             e = self.expr(index)
             v = constant_value(e)
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v < 0:
+            if not isinstance(v, (int, float)) or not math.isfinite(v) or number + math.trunc(v) < 0:
                 if e.type is not ERROR:
-                    self.error(E_CONST, "a register index must be a non-negative integer constant", e.span)
+                    self.error(E_CONST, "a register index must be a constant, the register number with it not "
+                               "negative", e.span)
                 return
-            name += str(int(v))
+            number += math.trunc(v)
+        name = f"{word.group(1)}{number}"  # as written, without the letters after the number
         if stage is not None and stage not in REGISTER_STAGES:
             self.error(E_REGISTER, f"'{stage}' is not a shader stage or profile (vs, ps, vs_3_0, ...)",
                        self.span(first))
             return
-        cls, number = name[:1].lower(), name[1:]
-        if cls not in REGISTER_CLASSES or not number.isdigit():
-            self.error(E_REGISTER, f"'{name}' is not a shader model 2/3 register (c, b, i or s and a number)",
-                       self.span(reg))
+        if cls == "t":  # a texture register: SM 2/3 binds textures through samplers, fxc ignores it there
+            if not isinstance(_leaf(var.type), TextureType):
+                self.error(E_REGISTER, f"'{name}': a t register is for a texture, not '{var.type}'", self.span(reg))
             return
-        reg_new = N.Register(stage, cls, int(number))
+        reg_new = N.Register(stage, cls, number)
         other = next((g for g in self.effect.globals if cls == "c" and reg_new in g.registers), None)
         if other is not None:  # fxc: overlapping constant reservations (SM 6 alone aliases them)
             self.error(E_REGISTER, f"'{var.name}' and '{other.name}' both reserve register {name}", self.span(reg),
@@ -347,8 +359,9 @@ class DeclLowering:
                 self.error(E_CONST, "array size must be given (a positive integer constant)", self.span(dims))
             else:
                 e = self.expr(d)
-                v = constant_value(e)
-                if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v <= 0:
+                v = constant_value(e)  # fxc (SM < 6) truncates a float size and reads a bool as 0 or 1
+                v = math.trunc(v) if isinstance(v, (int, float)) and math.isfinite(v) else None
+                if v is None or v <= 0:
                     if e.type is not ERROR:
                         self.error(E_CONST, "array size must be a positive integer constant", e.span)
                 elif v > 65536:  # fxc's limit (vkd3d's suite: 65537 elements are refused)
@@ -485,6 +498,12 @@ def _sized(declared: Type, init: N.Expr) -> Type:
 
 def _unsized(t: Type) -> bool:
     return isinstance(t, ArrayType) and t.size == 0
+
+
+def _leaf(t: Type) -> Type:
+    while isinstance(t, ArrayType):
+        t = t.elem
+    return t
 
 
 def _holds_sampler(t) -> bool:

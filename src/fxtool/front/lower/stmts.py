@@ -326,9 +326,7 @@ class StmtLowering:
             return e
         if isinstance(e.type, NumericType) and e.type.is_scalar:
             return self.convert(e, BOOL)
-        if isinstance(e.type, NumericType) and e.type.is_vector:
-            # fxc takes the first component of a vector condition (with a warning)
-            return self.convert(self.convert(e, NumericType(e.type.base)), BOOL)
+        # fxc refuses a vector condition: an if/while/for/do condition converts to bool without truncating
         self.error(E_TYPE, f"condition must be a scalar, not '{e.type}'", e.span)
         return self.bad(e.span)
 

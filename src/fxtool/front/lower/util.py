@@ -6,7 +6,7 @@ import math
 
 from ...ir import nodes as N
 from ...ir.types import VOID, ArrayType, NumericType, StructType, Type
-from ...proc.constfold import cast_scalar, const_value, f32
+from ...proc.constfold import cast_scalar, const_value, f32, static_value
 
 
 def same_type(a: Type, b: Type) -> bool:
@@ -80,6 +80,42 @@ _FOLDABLE = {"abs": abs, "ceil": math.ceil, "floor": math.floor, "round": round,
              "clamp": lambda x, lo, hi: min(max(x, lo), hi), "sign": lambda x: float((x > 0) - (x < 0))}
 
 
+def _folds(v: N.Variable) -> bool:
+    """A constant where a constant is required: a static const, or a const local, with an initializer."""
+    return v.is_const and ("static" in v.storage or v.kind == "local") and v.init is not None
+
+
+def _constant_part(e: N.Expr) -> tuple | None:
+    """The flat components of an element, field or swizzle of a static const (`a.m[1]._13_22.y`), or None."""
+    if isinstance(e, N.VarRef):
+        if not _folds(e.var):
+            return None
+        flat = static_value(e.var.init)
+        return flat if isinstance(flat, tuple) else None if flat is None else (flat,)
+    if not isinstance(e, (N.Index, N.Member, N.Swizzle, N.MatrixSwizzle)):
+        return None
+    base = _constant_part(e.base)
+    if base is None:
+        return None
+    if isinstance(e, N.Index):
+        i = constant_value(e.index)
+        n = len(list(leaf_types(e.type)))
+        if not isinstance(i, (int, float)) or not 0 <= int(i) < len(base) // max(n, 1):
+            return None
+        return base[int(i) * n:(int(i) + 1) * n]
+    if isinstance(e, N.Member):
+        start = 0
+        for f in e.base.type.fields:
+            if f is e.field:
+                return base[start:start + len(list(leaf_types(f.type)))]
+            start += len(list(leaf_types(f.type)))
+        return None
+    if isinstance(e, N.Swizzle):
+        return tuple(base[i] for i in e.indices) if all(i < len(base) for i in e.indices) else None
+    cols = e.base.type.cols
+    return tuple(base[r * cols + c] for r, c in e.elements)
+
+
 def constant_value(e: N.Expr):
     """const_value, also through calls of the scalar intrinsics above and the static consts computed with them
     (fxc folds those where a constant is required: array sizes, register indices). None when not constant."""
@@ -95,8 +131,11 @@ def constant_value(e: N.Expr):
             return cast_scalar(f32(_FOLDABLE[e.name](*args)), e.type.base)
         except (ValueError, OverflowError, ZeroDivisionError):
             return None
-    if isinstance(e, N.VarRef) and e.var.is_const and "static" in e.var.storage and e.var.init is not None:
+    if isinstance(e, N.VarRef) and _folds(e.var):
         return constant_value(e.var.init)
+    if isinstance(e, (N.Index, N.Member, N.Swizzle, N.MatrixSwizzle)):
+        part = _constant_part(e)
+        return part[0] if part is not None and len(part) == 1 else None
     # an operation on folded operands: const_value applies its own rules to literals of the values
     if isinstance(e, N.Convert):
         return _refold(e, expr=e.expr)
