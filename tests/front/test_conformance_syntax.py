@@ -195,3 +195,64 @@ def test_static_const_without_an_initializer_is_zero():
 def test_a_vector_condition_is_rejected():
     for stmt in ("if (f) return 1;", "while (f) return 1;", "for (; f; ) return 1;", "do {} while (f);"):
         assert rejected(f"float2 f; float4 main() : COLOR {{ {stmt} return 0; }}") == E_TYPE
+
+
+# ---------------------------------------------------------------- overloads and initializers
+def test_a_truncation_or_splat_keeping_the_base_ranks_above_one_changing_it():
+    src = """float f(int a) { return 1; }
+    float f(uint a) { return 2; }
+    float g(float x, float y) { return 1; }
+    float3 g(float3 x, float3 y) { return 2; }
+    float4 main() : COLOR {
+        int2 i = 1; uint2 u = 1; float x = 5; half3 y = 1;
+        return float4(f(i), f(u), g(x, y).x, 0);
+    }"""
+    assert run(src) == [1, 2, 2, 0]
+
+
+def test_a_user_function_hides_an_intrinsic_only_where_it_applies():
+    src = """float2 max(float2 a, float3 b) { return a + b.xy; }
+    float4 main() : COLOR { return float4(max(0.1, 0.2), max(float2(0.1, 0.2), float2(0.3, 0.4))); }"""
+    assert run(src) == pytest.approx([0.3, 0.3, 0.3, 0.4])
+
+
+def test_an_unsized_array_takes_the_size_of_the_array_it_is_initialized_from():
+    src = "float4 main() : COLOR { float4 a[2] = { 1, 2, 3, 4, 5, 6, 7, 8 }; float4 b[] = a; return b[1]; }"
+    assert run(src) == [5, 6, 7, 8]
+
+
+def test_a_one_row_matrix_condition_selects_between_vectors_as_a_vector():
+    src = """static float1x4 cond = { 1, 0, 0, 1 };
+    float4 main() : COLOR {
+        float4 a = { 1, 2, 3, 4 }, b = { 5, 6, 7, 8 };
+        return (cond ? a : b) + (cond ? a : b)[1];
+    }"""
+    assert run(src) == [7, 12, 13, 10]  # (1, 6, 7, 4) + 6
+    assert rejected("float1x4 c; float4 a, b; float4 main() : COLOR { return (c ? a : b)[0][0]; }") == E_TYPE
+
+
+def test_a_vector_component_cannot_be_indexed():
+    assert rejected("float4 a; float4 main() : COLOR { return a[0][0]; }") == E_TYPE
+    assert run("static float1 f = 3; float4 main() : COLOR { return f[0]; }") == [3, 3, 3, 3]  # a float1's component
+
+
+def test_a_static_texture_initialized_from_a_uniform_one_samples_that_one():
+    src = """Texture2D real_tex; static Texture2D tex = real_tex; sampler sam;
+    float4 main() : COLOR { return tex.Sample(sam, float2(0.5, 0.5)); }"""
+    effect = fxtool.loads(src)
+    sampler = next(g for g in effect.globals if g.synthetic)
+    assert sampler.texture.name == "real_tex"
+
+
+def test_state_blocks_on_locals_are_dropped_and_an_empty_one_on_a_global_is_ignored():
+    src = """float u : register(c1) {};
+    float4 main() : COLOR {
+        float zero = 0;
+        float a {};
+        float b { foo = bar; foo = (int)2; foo = float4(bar, baz, qux, xyzzy); foo = zero++; };
+        float c {}, d = 1, e;
+        struct { int a; } s { foo = bar; };
+        return float4(0, 1, zero, d);
+    }"""
+    assert run(src) == [0, 1, 0, 1]
+    assert rejected("float f { foo = (sampler)2; }; float4 main() : COLOR { return 0; }") == E_TYPE

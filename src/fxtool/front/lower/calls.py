@@ -24,8 +24,9 @@ class CallLowering:
         args = [self.expr(a) for a in t.children[1].children if a is not None]
         if any(a.type is ERROR for a in args):
             return self.bad(sp, *args)
-        if name in self.functions:
-            return self.user_call(name, args, sp, name_tok)
+        if name in self.functions and not (intrinsics.is_intrinsic(name)
+                                           and all(self.match_cost(f, args) is None for f in self.functions[name])):
+            return self.user_call(name, args, sp, name_tok)  # a user `max` hides the intrinsic where it applies
         if intrinsics.is_intrinsic(name):
             return self.call_intrinsic(name, args, sp)
         var = self.lookup(name)
@@ -48,7 +49,11 @@ class CallLowering:
         if not (isinstance(base, N.VarRef) and isinstance(base.type, TextureType)) or method not in TEXTURE_METHODS:
             self.error(E_NO_FUNCTION, f"no method '{method}' on a value of type '{base.type}'", sp)
             return self.bad(sp, base, *args)
-        if not base.var.is_uniform or base.var.kind != "global":
+        texture = base.var
+        if "static" in texture.storage and isinstance(texture.init, N.VarRef) \
+                and isinstance(texture.init.type, TextureType):  # `static Texture2D t = real;`: real's
+            texture = texture.init.var
+        if not texture.is_uniform or texture.kind != "global":
             self.error(E_TYPE, f"'{base.var.name}.{method}': a texture sampled in SM 2/3 must be a uniform global "
                        "(fxc binds it to a sampler register)", sp)
             return self.bad(sp, base, *args)
@@ -58,7 +63,7 @@ class CallLowering:
             return self.bad(sp, base, *args)
         kind = base.type.kind.lower()
         dim = next((d for d in ("1D", "3D", "CUBE") if kind.endswith(d.lower())), "2D")
-        sampler = N.VarRef(SamplerType("sampler" + dim), sp, self.combined_sampler(base.var, args[0].var, dim))
+        sampler = N.VarRef(SamplerType("sampler" + dim), sp, self.combined_sampler(texture, args[0].var, dim))
         coords = args[1:]
         if method in ("SampleLevel", "SampleBias"):  # tex2Dlod/tex2Dbias read the level from .w
             if dim in ("1D", "2D"):
@@ -245,10 +250,14 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
             # bool is a kind of its own: to int or to float costs alike
             return 1 if frm.is_float == to.is_float and "bool" not in (frm.base, to.base) else 2
         kind = _shape_conversion(frm, to, False) or ("truncate" if _vector_like_via(frm, to) else None)
+        # a splat or truncation that also changes the base costs more than one that keeps it (fxc: `f(int)` over
+        # `f(uint)` for an int2; `f(float3, float3)` over `f(float, float)` for (float, half3))
+        base = 0 if frm.base == to.base else 1 if frm.is_float == to.is_float and "bool" not in (frm.base, to.base) \
+            else 2
         if kind == "splat":
-            return 3
+            return 3 + base
         if kind == "truncate":
-            return 4
+            return 4 + base
         return None
     if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
         return 1

@@ -179,7 +179,7 @@ class DeclLowering:
                     init_node = r.children[0]
                 elif r.data == "state_block":
                     init_node = r
-                    if not isinstance(ty, SamplerType):
+                    if not isinstance(ty, SamplerType) and r.children:  # an empty one fxc ignores
                         self.error(E_TYPE, f"a state block ('{{ ... }}') is only valid for a sampler, not "
                                    f"'{var.name}' of type '{ty}'", self.span(name_tok))
             if init_node is not None and ty.hlsl.startswith("shader"):
@@ -460,6 +460,8 @@ class DeclLowering:
             name_tok, dims, *rest = d.children
             ty = self.array_type(base, dims, sized_by_initializer=True)
             var = N.Variable(str(name_tok), ty, "local", self.span(name_tok), frozenset(mods))
+            if d.data == "local_state_declarator":  # its state block is dropped, as fxc does
+                rest = [r for r in rest if isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset")]
             init = [r for r in rest if r is not None
                     and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
             if init:
@@ -482,7 +484,10 @@ class DeclLowering:
         if isinstance(node, Tree) and node.data == "sampler_state":
             self.error(E_TYPE, "sampler_state is only valid for a global sampler", self.span(node))
             return self.bad(self.span(node))
-        return self.convert(self.expr(node), ty)
+        e = self.expr(node)
+        if _unsized(ty) and isinstance(e.type, ArrayType) and e.type.size:  # `float4 b[] = a;`: a's size
+            ty = ArrayType(ty.elem, e.type.size)
+        return self.convert(e, ty)
 
 
 def _is_string(t: Type) -> bool:

@@ -137,7 +137,8 @@ class ExprLowering:
             return N.Index(bt.row_type(), sp, base, idx)
         if isinstance(bt, NumericType) and bt.is_vector:
             return N.Index(NumericType(bt.base), sp, base, idx)
-        once = isinstance(base, N.Swizzle) and base.text == "[0]"
+        once = (isinstance(base, N.Swizzle) and base.text == "[0]") or \
+            (isinstance(base, N.Index) and isinstance(base.base.type, NumericType) and base.base.type.is_vector)
         if isinstance(bt, NumericType) and bt.is_scalar and const_value(idx) == 0 and not once:
             # fxc: a float1 is a one-component vector, `f[0]` its component (which cannot be indexed again)
             return N.Swizzle(NumericType(bt.base), sp, base, (0,), "[0]")
@@ -258,8 +259,10 @@ class ExprLowering:
                 self.error(E_TYPE, f"a '{cond.type}' condition cannot select between '{a.type}' and '{b.type}'",
                            cond.span)
                 return self.bad(sp)
-            if cond.type.is_vector and shape[0] == 1 and cond.type.cols >= shape[1]:
-                # fxc: a vector condition selects the components of one-row matrices, which keep their type
+            if ((cond.type.is_vector and shape[0] == 1) or (cond.type.rows == 1 and shape[0] == 0)) \
+                    and cond.type.cols >= shape[1]:
+                # fxc: a vector condition selects the components of one-row matrices, which keep their type (and
+                # a one-row matrix condition those of vectors)
                 ot = NumericType(promote(a.type.base, b.type.base), *shape)
                 return N.Ternary(ot, sp, self.convert(cond, NumericType("bool", *shape)), self.convert(a, ot),
                                  self.convert(b, ot))
