@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import fxtool
-from fxtool.codes import E_CONST, E_LVALUE, E_REGISTER, E_SYNTAX, E_TYPE
+from fxtool.codes import E_CONST, E_LVALUE, E_REDEFINED, E_REGISTER, E_SYNTAX, E_TYPE, E_UNDECLARED
 from fxtool.diagnostics import FxError
 from fxtool.proc.reflect import d3d9_constant_registers
 
@@ -110,6 +110,11 @@ def test_patch_misuse_is_rejected(src, code):
 ])
 def test_cast_as_an_assignment_target(stmt, expected):
     assert run(f"float4 main() : COLOR {{ float4 f = 0; {stmt} return f; }}") == expected
+
+
+def test_a_splatting_cast_as_a_target_leaves_the_last_component():
+    src = "float4 main() : COLOR { float2 a = 0; (int3)(float)a = float3(1.1, 2.1, 3.1); return a.xyxy; }"
+    assert run(src) == [3, 0, 3, 0]
 
 
 def test_cast_of_a_cast_of_a_matrix_as_a_target_writes_the_upper_left():
@@ -256,3 +261,61 @@ def test_state_blocks_on_locals_are_dropped_and_an_empty_one_on_a_global_is_igno
     }"""
     assert run(src) == [0, 1, 0, 1]
     assert rejected("float f { foo = (sampler)2; }; float4 main() : COLOR { return 0; }") == E_TYPE
+
+
+# ---------------------------------------------------------------- type names
+def test_typedefs_in_a_function_hold_to_its_end_and_may_shadow_float_and_dword():
+    src = """typedef float2 Dword;
+    typedef float2 fLoat;
+    float4 f() {
+        typedef Dword dword;
+        typedef fLoat float;
+        dword v1 = { 1, 2 };
+        float v2 = { 2, 3 };
+        DWORD v4 = 4;
+        return float4(v1.x, v2.x, v2.y, v4);
+    }
+    float4 g() { typedef dword dword; typedef float float; dword v1 = 1; float v2 = 1; return float4(v1, v2, v1, v1); }
+    float4 main() : COLOR { return f() + g(); }"""
+    assert run(src) == [2, 3, 4, 5]
+
+
+def test_vector_and_matrix_in_any_case_are_the_default_types():
+    src = """typedef float2 mAtrix;
+    float4 main() : COLOR { maTrix m = 2; Vector v = 1; vectoR w = 3; mAtrix x = 5; return m[1] * v + w + x.y; }"""
+    assert run(src) == [10, 10, 10, 10]
+
+
+@pytest.mark.parametrize("src, code", [
+    ("float4 f() { typedef float2 matrix; return 0; } float4 main() : COLOR { return f(); }", E_REDEFINED),
+    ("float4 f() { typedef float2 vector; return 0; } float4 main() : COLOR { return f(); }", E_REDEFINED),
+    ("typedef float2 float; float4 main() : COLOR { return 0; }", E_REDEFINED),
+    ("Matrix<float, 2, 2> m; float4 main() : COLOR { return 0; }", E_SYNTAX),
+    ("float4 f() { typedef float2 T; return 0; } float4 main() : COLOR { T t = 0; return 0; }", E_UNDECLARED),
+])
+def test_type_name_misuses_are_rejected(src, code):
+    assert rejected(src) == code
+
+
+# ---------------------------------------------------------------- a typedef's matrix majority
+def _packing(src: str, name: str) -> str:
+    effect = fxtool.loads(src + "\nfloat4 main() : COLOR { return 0; }")
+    var = next(g for g in effect.globals if g.name == name)
+    return next((m for m in ("row_major", "column_major") if m in var.storage), effect.pack_matrix)
+
+
+@pytest.mark.parametrize("src, packing", [
+    ("typedef row_major float2x2 R; uniform R m;", "row_major"),  # the modifier comes with the typedef
+    ("#pragma pack_matrix(row_major)\ntypedef float2x2 M;\n#pragma pack_matrix(column_major)\nuniform M m;",
+     "row_major"),  # the pragma where the typedef is declared
+    ("typedef float2x2 M;\n#pragma pack_matrix(row_major)\nuniform M m;", "row_major"),  # before any: the use's
+    ("typedef float2x2 A[2];\n#pragma pack_matrix(row_major)\ntypedef A B;\nuniform B m;", "column_major"),
+])
+def test_typedef_majority(src, packing):
+    assert _packing(src, "m") == packing
+
+
+def test_a_majority_contradicting_the_typedefs_is_rejected():
+    assert rejected("typedef row_major float4x4 T; column_major T m; float4 main() : COLOR { return 0; }") == E_TYPE
+    assert rejected("#pragma pack_matrix(row_major)\ntypedef float2x2 T;\nuniform column_major T m;\n"
+                    "float4 main() : COLOR { return 0; }") == E_TYPE

@@ -188,10 +188,13 @@ def _parse_builtin(name: str) -> Type | None:
         return VOID
     if name == "string":
         return STRING
-    if name in ("vector",):
+    # fxc reads `vector` and `matrix` in any case (`Vector`, `maTrix`: vkd3d's suite), and `DWORD` as `dword`
+    if name.lower() == "vector":
         return FLOAT4
-    if name in ("matrix",):
+    if name.lower() == "matrix":
         return FLOAT4X4
+    if name == "DWORD":
+        return scalar("uint")
     if name in ("vertexshader", "pixelshader", "VertexShader", "PixelShader"):
         return SHADER
     if name in SAMPLER_KINDS:

@@ -100,6 +100,10 @@ class DeclLowering:
             i += 1
         if isinstance(children[i], Tree) and children[i].data == "patch_type" and "const" not in mods:
             mods.append("const")  # a patch outside a tessellation stage is a const array
+        if isinstance(children[i], Tree) and children[i].data == "type":  # a typedef's majority comes with it
+            majority = self.typedef_majority.get(str(children[i].children[0]))
+            if majority is not None and majority not in mods:
+                mods.append(majority)
         return mods, children[i], children[i + 1:]
 
     def check_modifiers(self, mods: list, ty, sp, where: str) -> None:
@@ -137,12 +141,26 @@ class DeclLowering:
             name = str(rest[i])
             ty = self.array_type(base, rest[i + 1])
             self.reserved_name(name, self.span(rest[i]))
-            if len(self.scopes) == 1 and parse_builtin(name) is not None:  # a function may shadow one, not the file
-                self.error(E_REDEFINED, f"a global typedef cannot redefine the builtin type '{name}'",
+            if name in ("matrix", "vector") or len(self.scopes) == 1 and parse_builtin(name) is not None \
+                    and name.lower() not in ("matrix", "vector"):  # a function may shadow one (`float`), not the file
+                where = "global " if len(self.scopes) == 1 else ""
+                self.error(E_REDEFINED, f"a {where}typedef cannot redefine the builtin type '{name}'",
                            self.span(rest[i]))
             if name in self.types:
                 self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
             self.types[name] = ty
+            majority = next((m for m in mods if m in ("row_major", "column_major")), None)
+            leaf = _leaf(ty)
+            if majority is None and isinstance(leaf, NumericType) and leaf.is_matrix:
+                # fxc: a matrix typedef takes the #pragma pack_matrix in force where it is declared; before any
+                # pragma it has none (the use decides), except that an array's elements are column-major then
+                sp = self.span(rest[i])
+                if any(p.file == sp.file and (p.line, p.col) < (sp.line, sp.col) for p, _ in self.pack_pragmas):
+                    majority = self.packing_at(sp)
+                elif isinstance(ty, ArrayType):
+                    majority = "column_major"
+            if majority is not None:
+                self.typedef_majority[name] = majority
             self.effect.typedefs.append(N.Typedef(name, ty, self.span(rest[i])))
 
     def top_var_decl(self, t: Tree):
@@ -419,7 +437,9 @@ class DeclLowering:
             target = fn
         if body_node is not None:
             self.func = target
+            types = dict(self.types)  # the typedefs and structs of the body are its own
             target.body = self.block(body_node, new_scope=False)
+            self.types = types
             if not is_void(ret) and ret is not ERROR and not always_exits(target.body):
                 self.error(E_NO_RETURN, f"function '{name}' must return a value on every path", fn.span)
             self.func = None

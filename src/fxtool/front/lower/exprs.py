@@ -363,6 +363,8 @@ class ExprLowering:
             frm, to = e.expr.type, e.type
             if e.kind == "cast":  # same number of components, another shape: row-major order both ways
                 return self.components(e.expr)
+            if e.kind == "splat":  # `(int3)x = v`: x takes each component in turn, the last one stays (fxc)
+                return [e.expr] * to.components
             if e.kind == "truncate" and frm.is_matrix and to.is_matrix:
                 base = e.expr  # the upper-left of an upper-left (`(float2x2)(float2x3)m`) is m's upper-left
                 while isinstance(base, N.Convert) and base.explicit and base.kind == "truncate" \

@@ -39,6 +39,7 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         self.warnings: list = list(getattr(pre, "warnings", []))
         self.scopes: list = [{}]
         self.types: dict = {}  # struct and typedef names -> Type
+        self.typedef_majority: dict = {}  # typedef name -> the row_major/column_major it was declared with
         self.functions: dict = {}  # name -> list[Function]
         self.effect = N.Effect(filename, [], [], [], [])
         self.func: N.Function | None = None

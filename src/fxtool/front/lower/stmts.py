@@ -62,6 +62,11 @@ class StmtLowering:
     def stmt_local_decl(self, t) -> N.DeclStmt:
         return self.local_decl(t)
 
+    def stmt_typedef_decl(self, t) -> None:
+        """`typedef T name;` in a function: the name holds to the function's end (top_function)."""
+        self.top_typedef_decl(t)
+        return None
+
     def stmt_local_struct(self, t) -> None:
         """`struct S { ... };` in a function."""
         self.top_struct_def(t.children[0])
