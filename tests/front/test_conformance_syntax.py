@@ -74,6 +74,7 @@ def test_a_typedef_may_take_a_modifier_word_as_its_name():
 
 def test_export_on_a_function():
     assert run("export float4 main() : COLOR { return float4(1, 2, 3, 4); }") == [1, 2, 3, 4]
+    assert rejected("export float x; float4 main() : COLOR { return x; }") == E_TYPE
 
 
 def test_a_parameter_default_may_be_an_initializer_list():
@@ -93,6 +94,7 @@ def test_patch_is_a_const_array():
     ("float d[2]; float4 main() : COLOR { InputPatch<float, 2> p = d; p[0] = 3; return p[0]; }", E_LVALUE),
     ("float4 main() : COLOR { InputPatch<float, 2> p; return 0; }", E_CONST),
     ("InputPatch<float, 0> p; float4 main() : COLOR { return 0; }", E_CONST),
+    ("InputPatch<float, 65537> p; float4 main() : COLOR { return 0; }", E_CONST),
     ("struct D { float4 v : V; }; float4 main(InputPatch<D, 2> p) : COLOR { return 0; }", E_TYPE),
 ])
 def test_patch_misuse_is_rejected(src, code):

@@ -128,6 +128,8 @@ class DeclLowering:
         if where in ("global", "local") and "static" in seen and _holds_sampler(ty):
             self.error(E_TYPE, "a sampler (or a struct or array holding one) cannot be static: fxc binds samplers "
                        "to registers", sp)
+        if where != "return" and "export" in seen:
+            self.error(E_TYPE, "'export' applies to functions only", sp)
         if where == "local" and "uniform" in seen:
             self.error(E_TYPE, "a local variable cannot be 'uniform'", sp)
         if where == "return" and seen & {"uniform", "in", "out", "inout", "row_major", "column_major"}:
@@ -345,9 +347,9 @@ class DeclLowering:
             return ty
         if d == "patch_type":
             n = int(t.children[2])
-            if n <= 0:
-                self.error(E_CONST, f"a patch needs at least one element, not {n}", self.span(t))
-            return ArrayType(self.named_type(t.children[1]), max(n, 1))
+            if not 0 < n <= 65536:
+                self.error(E_CONST, f"a patch has 1 to 65536 elements, not {n}", self.span(t))
+            return ArrayType(self.named_type(t.children[1]), min(max(n, 1), 65536))
         if d == "struct_def":  # `uniform struct { ... } v;`, `typedef struct { ... } T;`
             return self.top_struct_def(t, bare=False)
         raise AssertionError(d)
