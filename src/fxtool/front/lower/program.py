@@ -16,6 +16,7 @@ from .decls import DeclLowering
 from .effect import EffectLowering
 from .exprs import ExprLowering
 from .intrinsics import IntrinsicLowering
+from .lvalues import LvalueLowering
 from .stmts import StmtLowering
 
 _KEYWORD_NAMES = frozenset(("technique10", "technique11", "fxgroup", "string", "String"))
@@ -25,7 +26,8 @@ _UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
 _QUOTED = re.compile(r"'(\w+)'")
 
 
-class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicLowering, EffectLowering):
+class Lowerer(DeclLowering, StmtLowering, ExprLowering, LvalueLowering, CallLowering, IntrinsicLowering,
+              EffectLowering):
     """Lowers one parse tree: the seam mixins hold the `top_`, `stmt_` and `expr_` handlers, this class the state
     they share (scopes, the function being lowered, pending temporaries) and the whole-program checks."""
 
