@@ -1,4 +1,4 @@
-"""Lowering of expressions: names, members, swizzles, operators, assignment (targets: lvalues.py), casts."""
+"""Lowering of expressions: names, swizzles, operators, assignments (targets: lvalues.py), casts, constructors."""
 from __future__ import annotations
 
 import re
