@@ -7,7 +7,7 @@ from ...ir import nodes as N
 from ...ir.types import ERROR, INT, UINT, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
 from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
-from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
+from .util import is_aggregate, is_void, leaf_types, leaves_match, same_type
 
 
 TEXTURE_METHODS = {"Sample": 2, "SampleGrad": 4, "SampleLevel": 3, "SampleBias": 3}  # method: arguments
@@ -24,8 +24,9 @@ class CallLowering:
         args = [self.expr(a) for a in t.children[1].children if a is not None]
         if any(a.type is ERROR for a in args):
             return self.bad(sp, *args)
-        if name in self.functions:
-            return self.user_call(name, args, sp, name_tok)
+        if name in self.functions and not (intrinsics.is_intrinsic(name)
+                                           and all(self.match_cost(f, args) is None for f in self.functions[name])):
+            return self.user_call(name, args, sp, name_tok)  # a user `max` hides the intrinsic where it applies
         if intrinsics.is_intrinsic(name):
             return self.call_intrinsic(name, args, sp)
         var = self.lookup(name)
@@ -48,7 +49,11 @@ class CallLowering:
         if not (isinstance(base, N.VarRef) and isinstance(base.type, TextureType)) or method not in TEXTURE_METHODS:
             self.error(E_NO_FUNCTION, f"no method '{method}' on a value of type '{base.type}'", sp)
             return self.bad(sp, base, *args)
-        if not base.var.is_uniform or base.var.kind != "global":
+        texture = base.var
+        if "static" in texture.storage and isinstance(texture.init, N.VarRef) \
+                and isinstance(texture.init.type, TextureType):  # `static Texture2D t = real;`: real's
+            texture = texture.init.var
+        if not texture.is_uniform or texture.kind != "global":
             self.error(E_TYPE, f"'{base.var.name}.{method}': a texture sampled in SM 2/3 must be a uniform global "
                        "(fxc binds it to a sampler register)", sp)
             return self.bad(sp, base, *args)
@@ -58,7 +63,7 @@ class CallLowering:
             return self.bad(sp, base, *args)
         kind = base.type.kind.lower()
         dim = next((d for d in ("1D", "3D", "CUBE") if kind.endswith(d.lower())), "2D")
-        sampler = N.VarRef(SamplerType("sampler" + dim), sp, self.combined_sampler(base.var, args[0].var, dim))
+        sampler = N.VarRef(SamplerType("sampler" + dim), sp, self.combined_sampler(texture, args[0].var, dim))
         coords = args[1:]
         if method in ("SampleLevel", "SampleBias"):  # tex2Dlod/tex2Dbias read the level from .w
             if dim in ("1D", "2D"):
@@ -113,9 +118,10 @@ class CallLowering:
         before, after = [], []  # copy-in and copy-out through the temporaries of flattening-cast arguments
         for a, p in zip(args, best.params):
             if p.direction in ("out", "inout"):
-                a = self.cast_target(a)
+                written, a = a.type, self.cast_target(a)
                 parts = self.cast_parts(a) if self.func is not None else None
-                if parts is None and not same_type(a.type, p.type) and self.func is not None:
+                if parts is None and not (same_type(a.type, p.type) and same_type(a.type, written)) \
+                        and self.func is not None:
                     # fxc converts an out argument: the callee writes a temporary of the parameter's type,
                     # converted into the argument when it returns (and, for inout, from it before)
                     self.check_lvalue(a)
@@ -124,7 +130,8 @@ class CallLowering:
                     if p.direction == "inout":
                         before.append(N.Assign(p.type, a.span, "=", N.VarRef(p.type, a.span, tmp),
                                                self.convert(a, p.type)))
-                    after.append(N.Assign(a.type, a.span, "=", a, self.convert(N.VarRef(p.type, a.span, tmp), a.type)))
+                    after.append(N.Assign(a.type, a.span, "=", a,
+                                          self.write_through(N.VarRef(p.type, a.span, tmp), written, a)))
                     conv.append(N.VarRef(p.type, a.span, tmp))
                     continue
                 if parts is None:
@@ -219,7 +226,7 @@ class CallLowering:
         if not explicit and componentwise_equal(frm, to):
             # fxc converts implicitly between aggregates whose flattened components have the same types
             return N.InitList(to, sp, [self.convert(c, lt) for c, lt in zip(self.components(e), leaf_types(to))])
-        if explicit and (is_aggregate(frm) or is_aggregate(to)) and flat_numeric(frm) and flat_numeric(to):
+        if explicit and (is_aggregate(frm) or is_aggregate(to)) and leaves_match(frm, to, same_base=False):
             # fxc flattens both sides and copies component by component; a smaller target truncates
             flat = self.components(e)
             leaves = list(leaf_types(to))
@@ -243,10 +250,14 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
             # bool is a kind of its own: to int or to float costs alike
             return 1 if frm.is_float == to.is_float and "bool" not in (frm.base, to.base) else 2
         kind = _shape_conversion(frm, to, False) or ("truncate" if _vector_like_via(frm, to) else None)
+        # a splat or truncation that also changes the base costs more than one that keeps it (fxc: `f(int)` over
+        # `f(uint)` for an int2; `f(float3, float3)` over `f(float, float)` for (float, half3))
+        base = 0 if frm.base == to.base else 1 if frm.is_float == to.is_float and "bool" not in (frm.base, to.base) \
+            else 2
         if kind == "splat":
-            return 3
+            return 3 + base
         if kind == "truncate":
-            return 4
+            return 4 + base
         return None
     if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
         return 1
@@ -256,12 +267,12 @@ def conversion_cost(frm: Type, to: Type) -> int | None:
 
 
 def componentwise_equal(frm: Type, to: Type) -> bool:
-    """Aggregates (structs or arrays, both sides) of numeric leaves with the same types in the same order: fxc
-    converts between them implicitly (`float f[4]` to `struct { float3 a; float b; }`; not a float4)."""
-    if not (is_aggregate(frm) and is_aggregate(to)) or not (flat_numeric(frm) and flat_numeric(to)):
+    """Aggregates (structs or arrays, both sides) of leaves with the same types in the same order: fxc converts
+    between them implicitly (`float f[4]` to `struct { float3 a; float b; }`; not a float4; a texture field
+    from a texture field)."""
+    if not (is_aggregate(frm) and is_aggregate(to)):
         return False
-    a, b = list(leaf_types(frm)), list(leaf_types(to))
-    return len(a) == len(b) and all(x.base == y.base for x, y in zip(a, b))
+    return len(list(leaf_types(frm))) == len(list(leaf_types(to))) and leaves_match(frm, to, same_base=True)
 
 
 def _vector_like_via(frm: NumericType, to: NumericType) -> NumericType | None:

@@ -1,16 +1,19 @@
 """Lowering of declarations and types: globals, structs, typedefs, buffers, functions, parameters and locals."""
 from __future__ import annotations
 
+import math
+import re
+
 from ...ir import nodes as N
 from ...ir.semantics import parse_semantic
-from ...ir.types import (ERROR, STRING, ArrayType, NumericType, SamplerType, StructField, StructType, Type,
-                         parse_builtin, vector)
+from ...ir.types import (ERROR, STRING, ArrayType, NumericType, SamplerType, StructField, StructType, TextureType,
+                         Type, parse_builtin, vector)
 from ...proc.constfold import dword_value, static_value
 from ...proc.flow import always_exits
 from ..lalr import Token, Tree
 from ..parser import D3D10_STATE_OBJECT_TYPES, SAMPLER_OBJECT_TYPES
-from ...codes import (E_ARGS, E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_TYPE, E_UNDECLARED,
-                      W_D3D10_TECHNIQUE)
+from ...codes import (E_ARGS, E_CONST, E_NO_RETURN, E_REDEFINED, E_REGISTER, E_STATE, E_SYNTAX, E_TYPE,
+                      E_UNDECLARED, W_D3D10_TECHNIQUE)
 from .effect import PS_PROFILES, VS_PROFILES
 from .util import constant_value, is_void
 
@@ -37,7 +40,9 @@ class DeclLowering:
         if st.name in self.types:
             self.error(E_REDEFINED, f"redefinition of type '{st.name}'", st.span)
         seen = {}
-        for fd in t.children[1:]:
+        if t.children[1] is not None:
+            self.inherit(st, t.children[1], t.children[2:])
+        for fd in t.children[2:]:
             mods, type_node, decls = self._split_decl(fd.children)
             base = self.type_of(type_node)
             self.check_modifiers(mods, base, self.span(type_node), "field")
@@ -58,15 +63,34 @@ class DeclLowering:
         self.effect.structs.append(st)
         return st
 
+    def inherit(self, st: StructType, base_node: Tree, field_decls) -> None:
+        """`struct B : A`: A's fields first, in A's layout; one that a field of B hides is renamed, so that member
+        access finds B's and the backends see distinct names."""
+        base = self.named_type(base_node.children[0])
+        if not isinstance(base, StructType):
+            if base is not ERROR:
+                self.error(E_TYPE, f"a struct can inherit from a struct only, not '{base}'", self.span(base_node))
+            return
+        own = {str(d.children[0]) for fd in field_decls for d in self._split_decl(fd.children)[2]}
+        taken = own | {f.name for f in base.fields}
+        for f in base.fields:
+            name = f.name
+            while name in own or (name != f.name and name in taken):
+                name = f"{base.name}_{name}"
+            taken.add(name)
+            st.fields.append(StructField(name, f.type, f.semantic, f.span, f.interpolation, f.packing))
+
     def top_struct_var_decl(self, t: Tree):
         """`[static|uniform ...] struct [S] { ... } s;`: the struct (type_of defines it), then variables of it."""
         self.top_var_decl(Tree("var_decl", t.children, t.meta))
 
     def top_buffer_decl(self, t: Tree):
         """`cbuffer`/`tbuffer` blocks: fxc accepts them for SM 2/3 and their members are plain uniforms."""
+        if t.children[0] is not None and str(t.children[0]) != "single":  # `single cbuffer`: fx_5_0's word
+            self.error(E_SYNTAX, f"syntax error: unexpected '{t.children[0]}'", self.span(t.children[0]))
         for c in t.children:
-            if isinstance(c, Tree) and c.data == "var_decl":
-                self.top_var_decl(c)
+            if isinstance(c, Tree) and c.data in ("var_decl", "struct_var_decl"):
+                self.top_var_decl(Tree("var_decl", c.children, c.meta))
 
     def _split_decl(self, children):
         mods = []
@@ -74,6 +98,12 @@ class DeclLowering:
         while i < len(children) and isinstance(children[i], Token) and children[i].type in ("MODIFIER", "PARAM_MOD"):
             mods.append(str(children[i]))
             i += 1
+        if isinstance(children[i], Tree) and children[i].data == "patch_type" and "const" not in mods:
+            mods.append("const")  # a patch outside a tessellation stage is a const array
+        if isinstance(children[i], Tree) and children[i].data == "type":  # a typedef's majority comes with it
+            majority = self.typedef_majority.get(str(children[i].children[0]))
+            if majority is not None and majority not in mods:
+                mods.append(majority)
         return mods, children[i], children[i + 1:]
 
     def check_modifiers(self, mods: list, ty, sp, where: str) -> None:
@@ -98,6 +128,8 @@ class DeclLowering:
         if where in ("global", "local") and "static" in seen and _holds_sampler(ty):
             self.error(E_TYPE, "a sampler (or a struct or array holding one) cannot be static: fxc binds samplers "
                        "to registers", sp)
+        if where != "return" and "export" in seen:
+            self.error(E_TYPE, "'export' applies to functions only", sp)
         if where == "local" and "uniform" in seen:
             self.error(E_TYPE, "a local variable cannot be 'uniform'", sp)
         if where == "return" and seen & {"uniform", "in", "out", "inout", "row_major", "column_major"}:
@@ -111,12 +143,26 @@ class DeclLowering:
             name = str(rest[i])
             ty = self.array_type(base, rest[i + 1])
             self.reserved_name(name, self.span(rest[i]))
-            if len(self.scopes) == 1 and parse_builtin(name) is not None:  # a function may shadow one, not the file
-                self.error(E_REDEFINED, f"a global typedef cannot redefine the builtin type '{name}'",
+            if name in ("matrix", "vector") or len(self.scopes) == 1 and parse_builtin(name) is not None \
+                    and name.lower() not in ("matrix", "vector"):  # a function may shadow one (`float`), not the file
+                where = "global " if len(self.scopes) == 1 else ""
+                self.error(E_REDEFINED, f"a {where}typedef cannot redefine the builtin type '{name}'",
                            self.span(rest[i]))
             if name in self.types:
                 self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
             self.types[name] = ty
+            majority = next((m for m in mods if m in ("row_major", "column_major")), None)
+            leaf = _leaf(ty)
+            if majority is None and isinstance(leaf, NumericType) and leaf.is_matrix:
+                # fxc: a matrix typedef takes the #pragma pack_matrix in force where it is declared; before any
+                # pragma it has none (the use decides), except that an array's elements are column-major then
+                sp = self.span(rest[i])
+                if any(p.file == sp.file and (p.line, p.col) < (sp.line, sp.col) for p, _ in self.pack_pragmas):
+                    majority = self.packing_at(sp)
+                elif isinstance(ty, ArrayType):
+                    majority = "column_major"
+            if majority is not None:
+                self.typedef_majority[name] = majority
             self.effect.typedefs.append(N.Typedef(name, ty, self.span(rest[i])))
 
     def top_var_decl(self, t: Tree):
@@ -153,7 +199,7 @@ class DeclLowering:
                     init_node = r.children[0]
                 elif r.data == "state_block":
                     init_node = r
-                    if not isinstance(ty, SamplerType):
+                    if not isinstance(ty, SamplerType) and r.children:  # an empty one fxc ignores
                         self.error(E_TYPE, f"a state block ('{{ ... }}') is only valid for a sampler, not "
                                    f"'{var.name}' of type '{ty}'", self.span(name_tok))
             if init_node is not None and ty.hlsl.startswith("shader"):
@@ -182,8 +228,7 @@ class DeclLowering:
             elif _unsized(ty):
                 self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
                            var.span)
-            elif "const" in mods and "static" in mods:
-                self.error(E_CONST, f"static const '{var.name}' needs an initializer", var.span)
+            # a static const without an initializer is 0, as a static is (fxc, SM < 6)
             self.declare(var)
             self.effect.globals.append(var)
 
@@ -194,24 +239,34 @@ class DeclLowering:
         first, reg = words[0], words[-1]
         stage = str(first) if len(words) == 2 else None
         name = str(reg)
+        # fxc (SM < 6): the class letter, a number (none: 0) and letters after it, ignored (`c1abc` is c1); an
+        # index in brackets adds to the number, a float truncated, a bool as 0 or 1 (`c2[-1]` is c1)
+        word = re.fullmatch(r"([A-Za-z])(\d*)(\w*)", name)
+        cls = word.group(1).lower()
+        if cls not in REGISTER_CLASSES + "t" or (word.group(3) and (not word.group(2) or cls == "b")):
+            self.error(E_REGISTER, f"'{name}' is not a shader model 2/3 register (c, b, i or s and a number)",
+                       self.span(reg))
+            return
+        number = int(word.group(2) or 0)
         if index is not None:
             e = self.expr(index)
             v = constant_value(e)
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v < 0:
+            if not isinstance(v, (int, float)) or not math.isfinite(v) or number + math.trunc(v) < 0:
                 if e.type is not ERROR:
-                    self.error(E_CONST, "a register index must be a non-negative integer constant", e.span)
+                    self.error(E_CONST, "a register index must be a constant, the register number with it not "
+                               "negative", e.span)
                 return
-            name += str(int(v))
+            number += math.trunc(v)
+        name = f"{word.group(1)}{number}"  # as written, without the letters after the number
         if stage is not None and stage not in REGISTER_STAGES:
             self.error(E_REGISTER, f"'{stage}' is not a shader stage or profile (vs, ps, vs_3_0, ...)",
                        self.span(first))
             return
-        cls, number = name[:1].lower(), name[1:]
-        if cls not in REGISTER_CLASSES or not number.isdigit():
-            self.error(E_REGISTER, f"'{name}' is not a shader model 2/3 register (c, b, i or s and a number)",
-                       self.span(reg))
+        if cls == "t":  # a texture register: SM 2/3 binds textures through samplers, fxc ignores it there
+            if not isinstance(_leaf(var.type), TextureType):
+                self.error(E_REGISTER, f"'{name}': a t register is for a texture, not '{var.type}'", self.span(reg))
             return
-        reg_new = N.Register(stage, cls, int(number))
+        reg_new = N.Register(stage, cls, number)
         other = next((g for g in self.effect.globals if cls == "c" and reg_new in g.registers), None)
         if other is not None:  # fxc: overlapping constant reservations (SM 6 alone aliases them)
             self.error(E_REGISTER, f"'{var.name}' and '{other.name}' both reserve register {name}", self.span(reg),
@@ -290,6 +345,11 @@ class DeclLowering:
                            "a typedef or builtin type)", self.span(t))
                 return ERROR
             return ty
+        if d == "patch_type":
+            n = int(t.children[2])
+            if not 0 < n <= 65536:
+                self.error(E_CONST, f"a patch has 1 to 65536 elements, not {n}", self.span(t))
+            return ArrayType(self.named_type(t.children[1]), min(max(n, 1), 65536))
         if d == "struct_def":  # `uniform struct { ... } v;`, `typedef struct { ... } T;`
             return self.top_struct_def(t, bare=False)
         raise AssertionError(d)
@@ -319,8 +379,9 @@ class DeclLowering:
                 self.error(E_CONST, "array size must be given (a positive integer constant)", self.span(dims))
             else:
                 e = self.expr(d)
-                v = constant_value(e)
-                if not isinstance(v, (int, float)) or isinstance(v, bool) or v != int(v) or v <= 0:
+                v = constant_value(e)  # fxc (SM < 6) truncates a float size and reads a bool as 0 or 1
+                v = math.trunc(v) if isinstance(v, (int, float)) and math.isfinite(v) else None
+                if v is None or v <= 0:
                     if e.type is not ERROR:
                         self.error(E_CONST, "array size must be a positive integer constant", e.span)
                 elif v > 65536:  # fxc's limit (vkd3d's suite: 65537 elements are refused)
@@ -378,7 +439,9 @@ class DeclLowering:
             target = fn
         if body_node is not None:
             self.func = target
+            types = dict(self.types)  # the typedefs and structs of the body are its own
             target.body = self.block(body_node, new_scope=False)
+            self.types = types
             if not is_void(ret) and ret is not ERROR and not always_exits(target.body):
                 self.error(E_NO_RETURN, f"function '{name}' must return a value on every path", fn.span)
             self.func = None
@@ -388,6 +451,9 @@ class DeclLowering:
         mods, type_node, rest = self._split_decl(p.children)
         name_tok, dims, *tail = rest
         ty = self.array_type(self.type_of(type_node), dims)
+        if isinstance(type_node, Tree) and type_node.data == "patch_type":
+            self.error(E_TYPE, f"'{type_node.children[0]}' parameters are for hull and geometry shaders (SM 5)",
+                       self.span(type_node))
         self.check_modifiers([m for m in mods if m not in ("in", "out")], ty, self.span(type_node), "param")
         direction = "inout" if "inout" in mods or {"in", "out"} <= set(mods) else "out" if "out" in mods else "in"
         if "uniform" in mods and direction != "in":
@@ -400,7 +466,7 @@ class DeclLowering:
         default = [x for x in tail if x is not None
                    and not (isinstance(x, Tree) and x.data in ("semantic", "register", "packoffset"))]
         if default:
-            var.init = self.convert(self.expr(default[-1]), ty)
+            var.init = self.initializer(default[-1], ty)
             if direction != "in":
                 self.error(E_TYPE, f"an {direction} parameter cannot have a default value", var.init.span)
         var.interpolation = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
@@ -416,6 +482,8 @@ class DeclLowering:
             name_tok, dims, *rest = d.children
             ty = self.array_type(base, dims, sized_by_initializer=True)
             var = N.Variable(str(name_tok), ty, "local", self.span(name_tok), frozenset(mods))
+            if d.data == "local_state_declarator":  # its state block is dropped, as fxc does
+                rest = [r for r in rest if isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset")]
             init = [r for r in rest if r is not None
                     and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
             if init:
@@ -438,7 +506,10 @@ class DeclLowering:
         if isinstance(node, Tree) and node.data == "sampler_state":
             self.error(E_TYPE, "sampler_state is only valid for a global sampler", self.span(node))
             return self.bad(self.span(node))
-        return self.convert(self.expr(node), ty)
+        e = self.expr(node)
+        if _unsized(ty) and isinstance(e.type, ArrayType) and e.type.size:  # `float4 b[] = a;`: a's size
+            ty = ArrayType(ty.elem, e.type.size)
+        return self.convert(e, ty)
 
 
 def _is_string(t: Type) -> bool:
@@ -454,6 +525,12 @@ def _sized(declared: Type, init: N.Expr) -> Type:
 
 def _unsized(t: Type) -> bool:
     return isinstance(t, ArrayType) and t.size == 0
+
+
+def _leaf(t: Type) -> Type:
+    while isinstance(t, ArrayType):
+        t = t.elem
+    return t
 
 
 def _holds_sampler(t) -> bool:

@@ -16,6 +16,7 @@ from .decls import DeclLowering
 from .effect import EffectLowering
 from .exprs import ExprLowering
 from .intrinsics import IntrinsicLowering
+from .lvalues import LvalueLowering
 from .stmts import StmtLowering
 
 _KEYWORD_NAMES = frozenset(("technique10", "technique11", "fxgroup", "string", "String"))
@@ -25,7 +26,8 @@ _UNKNOWN_NAME = (E_UNDECLARED, E_NO_FUNCTION, E_TECH_FUNCTION)
 _QUOTED = re.compile(r"'(\w+)'")
 
 
-class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicLowering, EffectLowering):
+class Lowerer(DeclLowering, StmtLowering, ExprLowering, LvalueLowering, CallLowering, IntrinsicLowering,
+              EffectLowering):
     """Lowers one parse tree: the seam mixins hold the `top_`, `stmt_` and `expr_` handlers, this class the state
     they share (scopes, the function being lowered, pending temporaries) and the whole-program checks."""
 
@@ -39,6 +41,7 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         self.warnings: list = list(getattr(pre, "warnings", []))
         self.scopes: list = [{}]
         self.types: dict = {}  # struct and typedef names -> Type
+        self.typedef_majority: dict = {}  # typedef name -> the row_major/column_major it was declared with
         self.functions: dict = {}  # name -> list[Function]
         self.effect = N.Effect(filename, [], [], [], [])
         self.func: N.Function | None = None

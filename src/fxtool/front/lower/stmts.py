@@ -62,6 +62,11 @@ class StmtLowering:
     def stmt_local_decl(self, t) -> N.DeclStmt:
         return self.local_decl(t)
 
+    def stmt_typedef_decl(self, t) -> None:
+        """`typedef T name;` in a function: the name holds to the function's end (top_function)."""
+        self.top_typedef_decl(t)
+        return None
+
     def stmt_local_struct(self, t) -> None:
         """`struct S { ... };` in a function."""
         self.top_struct_def(t.children[0])
@@ -326,9 +331,7 @@ class StmtLowering:
             return e
         if isinstance(e.type, NumericType) and e.type.is_scalar:
             return self.convert(e, BOOL)
-        if isinstance(e.type, NumericType) and e.type.is_vector:
-            # fxc takes the first component of a vector condition (with a warning)
-            return self.convert(self.convert(e, NumericType(e.type.base)), BOOL)
+        # fxc refuses a vector condition: an if/while/for/do condition converts to bool without truncating
         self.error(E_TYPE, f"condition must be a scalar, not '{e.type}'", e.span)
         return self.bad(e.span)
 
