@@ -39,13 +39,15 @@ class ModuleDecls:
         return "_dt"
 
     def desc(self, t):
-        """The runtime descriptor of a type: ('n', shape, dtype), a struct class, or ('a', size, element)."""
+        """The runtime descriptor of a type: ('n', shape, dtype), a struct class, ('a', size, element), or ('o',)."""
         if isinstance(t, NumericType):
             return f"('n', {comp_shape(t)!r}, {self.np_dtype(t.base)})"
         if isinstance(t, StructType):
             return self.struct_name(t)
         if isinstance(t, ArrayType):
             return f"('a', {t.size}, {self.desc(t.elem)})"
+        if isinstance(t, (TextureType, SamplerType)):
+            return "('o',)"  # an object value (a texture, a sampler binding), shared, never written in place
         return "None"
 
     def uniform_desc(self, t):

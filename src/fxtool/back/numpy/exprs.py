@@ -176,7 +176,7 @@ class ExprWriter:
     def expr_VarRef(self, e):
         v = e.var
         if isinstance(v.type, TextureType):
-            raise error(E_UNSUPPORTED, "textures are read through samplers", e.span)
+            return "None"  # a texture as a value (a struct field, an argument): lookups name uniform globals only
         name = self.name_of(v)
         if (isinstance(v.type, ArrayType) and v.kind == "global" and v.is_uniform
                 and isinstance(v.type.elem, NumericType)):
@@ -395,7 +395,8 @@ class ExprWriter:
                 if t.is_matrix:
                     return f"_rt.mat({dt}, {t.rows}, {t.cols}, {parts})"
                 return f"_rt.vec({dt}, {parts})"
-            return "None"
+            pos[0] += 1  # a texture or sampler leaf: one element of the flattened list
+            return self.expr(elems[pos[0] - 1])
 
         return build(e.type)
 

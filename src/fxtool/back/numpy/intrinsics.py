@@ -29,10 +29,10 @@ RENAMED = {
     "lerp": "_rt.lerp", "smoothstep": "_rt.smoothstep", "clamp": "_rt.clamp", "refract": "_rt.refract",
     "faceforward": "_rt.faceforward", "lit": "_rt.lit",
 }
-# Intrinsics on vectors (the last axis), with how many leading arguments are vectors: HLSL takes scalars there
-# too, which run as 1-component vectors.
+# Intrinsics on vectors (the component axis), with how many leading arguments are vectors: HLSL takes scalars
+# there too, which run as 1-component vectors (or, where the parameter is a float4, as the splat the model holds).
 VECTOR_ARGS = {"dot": 2, "length": 1, "distance": 2, "normalize": 1, "reflect": 2, "refract": 2, "faceforward": 3,
-               "cross": 2}
+               "cross": 2, "dst": 2, "D3DCOLORtoUBYTE4": 1}
 # Screen-space derivatives: differences inside 2x2 pixel quads (runtime.ddx), 0 when the batch is not quads.
 DERIVATIVES = {"ddx": "_rt.ddx", "ddx_coarse": "_rt.ddx", "ddx_fine": "_rt.ddx_fine", "ddy": "_rt.ddy",
                "ddy_coarse": "_rt.ddy", "ddy_fine": "_rt.ddy_fine", "fwidth": "_rt.fwidth"}

@@ -64,6 +64,8 @@ def zero(d):
         return np.zeros(d[1] + (1,) if d[1] else (), d[2])
     if isinstance(d, tuple) and d[0] == "a":
         return [zero(d[2]) for _ in range(d[1])]
+    if d == ("o",):
+        return None  # a texture's value: nothing a lookup reads (those go through samplers bound by name)
     return d()
 
 
@@ -72,6 +74,8 @@ def copy(d, v):
         return v  # numeric arrays are never written in place: sharing is safe
     if isinstance(d, tuple) and d[0] == "a":
         return [copy(d[2], x) for x in v]
+    if d == ("o",):
+        return v
     return v._copy()
 
 
@@ -83,10 +87,22 @@ def sel(mask, new, old, d):
         return select(mask, new, old)  # the lane axis is last: the mask broadcasts
     if isinstance(d, tuple) and d[0] == "a":
         return [sel(mask, a, b, d[2]) for a, b in zip(new, old)]
+    if d == ("o",):
+        return _sel_object(mask, new, old)
     out = object.__new__(type(old))
     for f, fd in zip(old._fields, old._descs):
         setattr(out, f, sel(mask, getattr(new, f), getattr(old, f), fd))
     return out
+
+
+def _sel_object(mask, new, old):
+    """`sel` of object values (textures, samplers): one value for every lane, as they cannot differ per lane."""
+    if new is old or np.all(mask):
+        return new
+    if not np.any(mask):
+        return old
+    raise ValueError("a texture or sampler chosen per pixel (a varying condition) is not supported by the NumPy "
+                     "backend")
 
 
 def as_mask(c):
