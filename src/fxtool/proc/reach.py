@@ -5,6 +5,7 @@ from dataclasses import dataclass, field
 
 from ..ir import nodes as N
 from ..ir.types import ArrayType, StructType, Type
+from .constfold import const_value
 
 
 @dataclass
@@ -121,15 +122,37 @@ def pass_entries(p: N.Pass) -> list:
     return [b.function for b in (p.vertex_shader, p.pixel_shader) if b is not None]
 
 
-def sampler_dim(g: N.Variable, functions) -> str:
+def sampler_dim(g: N.Variable, functions, element: int | None = None) -> str:
     """A sampler global's dimension ("1D", "2D", "3D", "CUBE"): the declared one, or for a generic `sampler` that
-    of the first lookup in `functions` that samples it (texCUBE(s, ...) makes it a cube sampler)."""
+    of the first lookup in `functions` that samples it (texCUBE(s, ...) makes it a cube sampler); of a sampler
+    array, that of its `element`'s first lookup (`sam[1]`)."""
     from ..ir.intrinsics import TEXTURE_FUNCS
-    if g.type.kind != "sampler":
-        return g.type.dim
+    t = g.type.elem if element is not None else g.type
+    if t.kind != "sampler":
+        return t.dim
+
+    def samples_g(a) -> bool:
+        if element is None:
+            return isinstance(a, N.VarRef) and a.var is g
+        return (isinstance(a, N.Index) and isinstance(a.base, N.VarRef) and a.base.var is g
+                and const_value(a.index) == element)
     for f in functions:
         for n in N.walk(f.body) if f.body else ():
-            if (isinstance(n, N.IntrinsicCall) and n.name in TEXTURE_FUNCS and n.args
-                    and isinstance(n.args[0], N.VarRef) and n.args[0].var is g):
+            if isinstance(n, N.IntrinsicCall) and n.name in TEXTURE_FUNCS and n.args and samples_g(n.args[0]):
                 return TEXTURE_FUNCS[n.name][0]
-    return g.type.dim
+    return t.dim
+
+
+def elements_read(g: N.Variable, functions) -> set:
+    """The elements of the global array `g` that `functions` read: the constant indices, or all of them where
+    an index is not constant (a sampler array's elements that need a texture, and registers)."""
+    size = g.type.size or 1
+    out: set = set()
+    for f in functions:
+        for n in N.walk(f.body) if f.body else ():
+            if isinstance(n, N.Index) and isinstance(n.base, N.VarRef) and n.base.var is g:
+                i = const_value(n.index)
+                if not isinstance(i, int) or isinstance(i, bool) or not 0 <= i < size:
+                    return set(range(size))
+                out.add(i)
+    return out

@@ -305,17 +305,35 @@ def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: st
 
 
 def d3d9_sampler_registers(effect: N.Effect, entry: N.Function) -> dict:
-    """name -> sampler register (sN) of `entry`'s samplers for SM 1-3: explicit `register(sN)` first, the rest
-    at the lowest free register, the combined samplers of `texture.Sample(sampler)` pairs before the others,
-    each in declaration order."""
-    from .reach import reach
-    used = reach(effect, [entry]).samplers
+    """name -> sampler register (sN) of `entry`'s samplers for SM 1-3, a sampler array's elements as `name[k]` in
+    consecutive registers up to the last one used: explicit `register(sN)` first, the rest by decreasing size
+    (the used elements), ties the combined samplers of `texture.Sample(sampler)` pairs first, then in
+    declaration order, each at the lowest free registers (vkd3d's sampler tests show fxc's order)."""
+    from ..ir.types import ArrayType, SamplerType
+    from .reach import elements_read, reach
+    reached = reach(effect, [entry])
+    used = [g for g in reached.globals if isinstance(g.type, SamplerType)
+            or (isinstance(g.type, ArrayType) and isinstance(g.type.elem, SamplerType))]
+    sizes = {id(g): max(elements_read(g, reached.functions) or {(g.type.size or 1) - 1}) + 1
+             if isinstance(g.type, ArrayType) else 1 for g in used}
     used = [g for g in used if g.synthetic] + [g for g in used if not g.synthetic]
-    out = {g.name: g.register_number("s") for g in used if g.register_number("s") is not None}
-    free = (n for n in range(1 << 16) if n not in out.values())
+    taken: set = set()
+    out: dict = {}
+
+    def place(g, first):
+        names = [g.name] if isinstance(g.type, SamplerType) else [f"{g.name}[{k}]" for k in range(sizes[id(g)])]
+        for k, name in enumerate(names):
+            out[name] = first + k
+            taken.add(first + k)
+
     for g in used:
-        if g.name not in out:
-            out[g.name] = next(free)
+        if g.register_number("s") is not None:
+            place(g, g.register_number("s"))
+    for g in sorted((g for g in used if g.register_number("s") is None), key=lambda g: -sizes[id(g)]):
+        first = 0
+        while any(first + k in taken for k in range(sizes[id(g)])):
+            first += 1
+        place(g, first)
     return out
 
 

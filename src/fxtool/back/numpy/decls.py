@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
 from ...proc.constfold import static_value
-from ...proc.reach import sampler_dim
+from ...proc.reach import elements_read, sampler_dim
 
 
 def rank(t) -> int:
@@ -96,10 +96,15 @@ class ModuleDecls:
         computed = []  # lines of the non-constant initializers
         for g in self.reach.globals:
             name = self.namer.names[id(g)]
-            if isinstance(g.type, TextureType):
-                continue
+            if isinstance(g.type.elem if isinstance(g.type, ArrayType) else g.type, TextureType):
+                continue  # textures (and texture arrays) are read through their samplers
             if isinstance(g.type, SamplerType):
                 lines.append(f"{ind}{name} = {self.sampler_binding(g)}")
+                continue
+            if isinstance(g.type, ArrayType) and isinstance(g.type.elem, SamplerType):  # a texture per element
+                read = elements_read(g, self.reach.functions)  # the others need none
+                elements = ", ".join(self.sampler_binding(g, k) if k in read else "None" for k in range(g.type.size))
+                lines.append(f"{ind}{name} = [{elements}]")
                 continue
             d = self.uniform_desc(g.type) if g.is_uniform else self.desc(g.type)
             later = g.init is not None and static_value(g.init) is None
@@ -151,16 +156,20 @@ class ModuleDecls:
             return f"struct {t.name}: a dict by field name ({', '.join(f.name for f in t.fields)})"
         return str(t)
 
-    def sampler_binding(self, g):
+    def sampler_binding(self, g, element=None):
         """A sampler's value: (texture, sampler state, dimension). `g` is a sampler global or an entry's
-        `uniform sampler` parameter (no states: D3D9's defaults)."""
+        `uniform sampler` parameter (no states: D3D9's defaults); of a sampler array, its `element`, whose
+        texture and states are named `name[k]`."""
         tex_name = g.texture.name if g.texture is not None else None
-        names = (g.name, tex_name, *self.sampler_aliases.get(id(g), ()))
+        if tex_name is not None and isinstance(g.texture.type, ArrayType):
+            tex_name = f"{tex_name}[{element}]"  # the pair of an element of a texture array
+        own = g.name if element is None else f"{g.name}[{element}]"
+        names = (own, tex_name, *self.sampler_aliases.get(id(g), ()))
         states = {}
         for s in g.states:
             if isinstance(s.value, (str, int, float, bool, tuple)) and s.key != "texture":
                 states[s.name] = s.value
-        states = self.sampler_states.get(g.name, states)
+        states = self.sampler_states.get(own, states)
         ss = self.const(f"_rt.sampler_state({states!r})")
-        dim = sampler_dim(g, self.reach.functions)  # a generic sampler: its lookups' dimension
+        dim = sampler_dim(g, self.reach.functions, element)  # a generic sampler: its lookups' dimension
         return f"(_rt.texture(_T, {names!r}, {dim!r}), {ss}, {dim!r})"

@@ -157,6 +157,8 @@ class NumpyGenerator(ModuleDecls):
                     out.setdefault(g.texture.name, "texture")
             elif isinstance(g.type, TextureType):
                 out[g.name] = "texture"
+            elif isinstance(g.type, ArrayType) and isinstance(g.type.elem, SamplerType):
+                out.update({g.name: "sampler"} | {f"{g.name}[{k}]": "sampler" for k in range(g.type.size)})
         for p, _ in self.interface.uniforms:
             if isinstance(p.type, SamplerType):
                 out[p.name] = "sampler"

@@ -4,8 +4,8 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
-from ...ir.types import ERROR, INT, UINT, NumericType, SamplerType, StructType, TextureType, Type
-from ...proc.constfold import cast_scalar as _cast_literal
+from ...ir.types import ERROR, INT, UINT, ArrayType, NumericType, SamplerType, StructType, TextureType, Type
+from ...proc.constfold import cast_scalar as _cast_literal, const_value
 from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
 from .util import is_aggregate, is_void, leaf_types, leaves_match, same_type
 
@@ -46,9 +46,13 @@ class CallLowering:
         args = [self.expr(a) for a in t.children[2].children if a is not None]
         if base.type is ERROR or any(a.type is ERROR for a in args):
             return self.bad(sp, base, *args)
-        if not (isinstance(base, N.VarRef) and isinstance(base.type, TextureType)) or method not in TEXTURE_METHODS:
+        texture_at = _element(base, TextureType)  # `texB[1].Sample(...)`: an element of a texture array
+        if method not in TEXTURE_METHODS or texture_at is None and not (isinstance(base, N.VarRef)
+                                                                        and isinstance(base.type, TextureType)):
             self.error(E_NO_FUNCTION, f"no method '{method}' on a value of type '{base.type}'", sp)
             return self.bad(sp, base, *args)
+        if texture_at is not None:
+            base = texture_at[0]
         texture = base.var
         if "static" in texture.storage and isinstance(texture.init, N.VarRef) \
                 and isinstance(texture.init.type, TextureType):  # `static Texture2D t = real;`: real's
@@ -58,12 +62,18 @@ class CallLowering:
                        "(fxc binds it to a sampler register)", sp)
             return self.bad(sp, base, *args)
         want = TEXTURE_METHODS[method]
-        if len(args) != want or not (isinstance(args[0], N.VarRef) and isinstance(args[0].type, SamplerType)):
+        sampler_at = _element(args[0], SamplerType) if args else None  # `sam[0]`: an element of a sampler array
+        if len(args) != want or not (sampler_at is not None or isinstance(args[0], N.VarRef)
+                                     and isinstance(args[0].type, SamplerType)):
             self.error(E_ARGS, f"'{method}' takes a sampler and {want - 1} more argument{'s' * (want > 2)}", sp)
             return self.bad(sp, base, *args)
-        kind = base.type.kind.lower()
+        kind = (texture_at[0].type.elem if texture_at else base.type).kind.lower()
         dim = next((d for d in ("1D", "3D", "CUBE") if kind.endswith(d.lower())), "2D")
-        sampler = N.VarRef(SamplerType("sampler" + dim), sp, self.combined_sampler(texture, args[0].var, dim))
+        sampler_var, element = (sampler_at[0].var, sampler_at[1]) if sampler_at else (args[0].var, None)
+        pair = self.combined_sampler(texture, sampler_var, dim, element)
+        sampler = N.VarRef(pair.type, sp, pair)
+        if texture_at is not None:  # a texture array's pairs are an array of samplers, one per texture
+            sampler = N.Index(SamplerType("sampler" + dim), sp, sampler, N.Literal(INT, sp, texture_at[1]))
         coords = args[1:]
         if method in ("SampleLevel", "SampleBias"):  # tex2Dlod/tex2Dbias read the level from .w
             if dim in ("1D", "2D"):
@@ -78,16 +88,23 @@ class CallLowering:
             name = "tex" + dim + ("grad" if method == "SampleGrad" else "")
         return self.call_intrinsic(name, [sampler] + coords, sp)
 
-    def combined_sampler(self, texture: N.Variable, sampler: N.Variable, dim: str) -> N.Variable:
+    def combined_sampler(self, texture: N.Variable, sampler: N.Variable, dim: str,
+                         element: int | None = None) -> N.Variable:
         """The sampler global that pairs `texture` with `sampler`'s states (and register), made at the first
-        lookup through the pair, after `sampler` in the globals; fxc gives such pairs the first registers."""
-        name = f"fx_{sampler.name}_{texture.name}"  # fx_: the front end's own names (fx_tmpN)
+        lookup through the pair, after `sampler` in the globals; fxc gives such pairs the first registers. Of
+        an `element` of a sampler array, its own pair (no register: the array's is the elements'); of a
+        texture array, an array of pairs."""
+        at = "" if element is None else f"_{element}"
+        name = f"fx_{sampler.name}{at}_{texture.name}"  # fx_: the front end's own names (fx_tmpN)
         for g in self.effect.globals:
             if g.name == name:
                 return g
-        var = N.Variable(name, SamplerType("sampler" + dim), "global", sampler.span, sampler.storage,
-                         registers=list(sampler.registers), register=sampler.register, states=list(sampler.states),
-                         texture=texture, synthetic=True)
+        t = SamplerType("sampler" + dim)
+        if isinstance(texture.type, ArrayType):
+            t = ArrayType(t, texture.type.size)
+        registers, register = (list(sampler.registers), sampler.register) if element is None else ([], None)
+        var = N.Variable(name, t, "global", sampler.span, sampler.storage, registers=registers, register=register,
+                         states=list(sampler.states), texture=texture, synthetic=True)
         at = self.effect.globals.index(sampler) + 1 if sampler in self.effect.globals else len(self.effect.globals)
         self.effect.globals.insert(at, var)
         return var
@@ -297,4 +314,15 @@ def _shape_conversion(frm: NumericType, to: NumericType, explicit: bool) -> str 
         return "truncate" if to.rows <= frm.rows and to.cols <= frm.cols else None
     if frm.components == to.components:
         return "cast"  # float4 <-> float2x2 reinterpretation, row by row
+    return None
+
+
+def _element(e: N.Expr, elem_type) -> tuple | None:
+    """(the array's VarRef, the index) where `e` is `a[k]`, an element at a constant index of a global array of
+    `elem_type` (a texture or sampler array), else None."""
+    if isinstance(e, N.Index) and isinstance(e.base, N.VarRef) and isinstance(e.base.type, ArrayType) \
+            and isinstance(e.base.type.elem, elem_type):
+        k = const_value(e.index)
+        if isinstance(k, int) and not isinstance(k, bool):
+            return e.base, k
     return None
