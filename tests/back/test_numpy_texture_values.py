@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 import fxtool
-from fxtool.proc.reflect import d3d9_sampler_registers
+from fxtool.proc.reflect import d3d9_sampler_registers, effect_to_dict
 
 
 def run(src: str, uniforms=None, textures=None, n=1, inputs=None):
@@ -88,6 +88,10 @@ def test_sampler_array_registers_by_decreasing_used_size_and_each_element_its_ow
     textures = {name: one_texel(k) for name, k in regs.items()}  # texture k at register sk: its number
     got = run(src, textures=textures)[0]
     assert got == [243, 243, 243, 111]
+    d = effect_to_dict(effect)
+    listed = {r["name"]: r["d3d9_registers"] for r in d["uniforms"] + d["samplers"]}
+    assert listed["samC"] == [{"entry": "main", "register": "s0", "count": 3}]  # reflection: first register, count
+    assert listed["samB"] == [{"entry": "main", "register": "s4", "count": 1}]
     assert run(src, textures={"samC[2]": one_texel(1), "samB[0]": one_texel(2), "samA": one_texel(3)})[0][0] == 123
 
 

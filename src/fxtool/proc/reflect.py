@@ -350,9 +350,14 @@ def _add_d3d9_registers(effect: N.Effect, uniforms: list, samplers: list) -> Non
         for name, (first, count) in d3d9_constant_registers(effect, fn).items():
             constants.setdefault(name, []).append({"entry": fn.name, "register": f"c{first}", "count": count})
         for name, number in d3d9_sampler_registers(effect, fn).items():
-            sampler_regs.setdefault(name, []).append({"entry": fn.name, "register": f"s{number}", "count": 1})
-    for rec in uniforms:
-        rec["d3d9_registers"] = constants.get(rec["name"], [])
+            name = name.split("[")[0]  # a sampler array: its first element's register, a count of its elements
+            recs = sampler_regs.setdefault(name, [])
+            if recs and recs[-1]["entry"] == fn.name:
+                recs[-1]["count"] += 1
+            else:
+                recs.append({"entry": fn.name, "register": f"s{number}", "count": 1})
+    for rec in uniforms:  # (a sampler array is listed among them)
+        rec["d3d9_registers"] = constants.get(rec["name"]) or sampler_regs.get(rec["name"], [])
     for rec in samplers:
         rec["d3d9_registers"] = sampler_regs.get(rec["name"], [])
 
