@@ -1,6 +1,6 @@
 """proc/constfold: compile-time values of small expressions, expectations computed by hand from HLSL's rules as
-SM 2/3 runs them (ints are float32 values: no wrap, rounding above 2^24; division truncated toward zero, the
-remainder with the dividend's sign, fmod for float %)."""
+fxc folds them for SM 2/3 (floats in float32, fmod for float %; integer constants exact in 32 bits, as vkd3d's
+suite shows: division truncated toward zero, the remainder with the dividend's sign; docs/language.md)."""
 import pytest
 
 import fxtool
@@ -24,16 +24,26 @@ CASES = [
     ("static const int v = 7 % -3;", 1),
     ("static const float v = -7.5 % 2;", -1.5),  # fmod(-7.5, 2)
     ("static const float v = 7.5 % 2;", 1.5),
-    # SM 2/3 has no integers: an int is a float32 register, so INT_MAX is 2^31 and INT_MAX + 1 does not wrap
-    ("static const int v = 2147483647 + 1;", 2147483648),
-    ("static const int v = 2147483647 * 2;", 4294967296),
-    ("static const int v = 16777217;", 16777216),           # 2^24 + 1 is not a float32
-    ("static const int v = 16777216 + 1;", 16777216),       # float32 addition rounds to even
-    ("static const int v = 16777215 + 1;", 16777216),       # exact below 2^24
+    # integer constants fold exactly before they are float32 registers; an int result beyond 32 bits is -2^31
+    # (vkd3d sm1-const-folding: 3000000000 + 3000000000 is -2147483648), a uint one wraps
+    ("static const int v = 2147483647 + 1;", -2147483648),
+    ("static const int v = 2147483647 * 2;", -2147483648),
+    ("static const int v = 2000000000 * 2000000000 * 2000000000 * 2000000000 * 2000000000;", -2147483648),
+    ("static const uint v = 3000000000u + 3000000000u;", 1705032704),   # 6e9 - 2^32
+    ("static const int v = 3000000000;", -1294967296),      # an unsuffixed literal is a signed 32-bit value
+    ("static const int v = 3000000000u;", 3000000000),      # int from uint keeps the value
+    ("static const uint v = -1u;", 4294967295),             # the literal -1u, 32 bits
+    ("static const int v = 16777217;", 16777217),           # exact, though 2^24 + 1 is not a float32
+    ("static const int v = 16777216 + 1;", 16777217),
+    ("static const int v = 16777215 + 1;", 16777216),
     ("static const int v = 1000001 / 3;", 333333),          # 333333.67 truncated
-    ("static const int v = -16777219 / 2;", -8388610),      # -16777220 (float32) / 2
-    ("static const uint v = 0 - 1;", -1),                   # a uint is a float register too: no wrap
-    ("static const uint v = -(uint)1;", -1),
+    ("static const int v = -16777219 / 2;", -8388609),      # exact, truncated toward zero
+    ("static const int v = -2147483647 - 1;", -2147483648),
+    ("static const int v = (-2147483647 - 1) / -1;", 2147483648),  # / and % are not wrapped (arithmetic-int)
+    ("static const int v = -(16777216 + 1);", -16777216),   # negation of a folded int is a float32 negation
+    ("static const int v = (16777216 + 1) * 1.0;", 16777216),  # to float: float32
+    ("static const uint v = 0 - 1;", -1),                   # an int -1 converted to uint keeps its value
+    ("static const uint v = -(uint)1;", 4294967295),        # a uint negation wraps
     ("static const int v = 5 & 3;", 1),                      # bitwise operators work on 32-bit integers
     ("static const int v = 1 << 33;", 2),                    # the shift count is taken mod 32
     ("static const int v = ~5;", -6),
@@ -61,7 +71,6 @@ def test_folds_by_hand(src, expected):
     "static float s = 1; static const float v = s + 1;",   # static but not const: code may change it
     "static const float v = 1.0 / 0;",
     "static const int v = (int)(1e300 * 1e300);",           # an infinite float has no int value
-    "static const int v = 2000000000 * 2000000000 * 2000000000 * 2000000000 * 2000000000;",  # float32 overflow
 ])
 def test_not_constant(src):
     assert folded(src)["v"] == (None, None)
@@ -103,8 +112,10 @@ def test_fold_agrees_with_the_numpy_runtime():
         assert row[0] == folded_row["m"][0] and row[1] == folded_row["d"][0] and row[2] == folded_row["f"][0]
 
 
-def test_large_ints_fold_as_the_numpy_runtime_computes():
-    """Folding and the NumPy runtime agree where float32 ints round: the same expressions on uniforms."""
+def test_large_ints_run_in_float32_but_fold_exactly():
+    """The same expressions on an int uniform (a float32 register, computed there: NumPy's float32 as the
+    independent reference) and on a static const (folded exactly as fxc does)."""
+    import numpy as np
     exprs = ["a + 1", "a * 3", "a / 3", "a % 7", "-a / 2"]
     src = ("int a;\nfloat4 ps_main() : COLOR { return float4(" + ", ".join(exprs[:4]) + "); }\n"
            "float4 ps_neg() : COLOR { return " + exprs[4] + "; }\n")
@@ -112,5 +123,13 @@ def test_large_ints_fold_as_the_numpy_runtime_computes():
     for a in (16777217, 16777219, 2147483647, -33554435):
         got = list(e.compile_numpy("ps_main")({}, {"a": a}, n=1)["COLOR0"][0])
         got.append(e.compile_numpy("ps_neg")({}, {"a": a}, n=1)["COLOR0"][0][0])
+        r = np.float32(a)
+        f32 = [r + np.float32(1), r * np.float32(3), np.trunc(r / np.float32(3)), np.fmod(r, np.float32(7)),
+               np.trunc(-r / np.float32(2))]
+        assert got == f32, (a, got, f32)
         folded_vals = [folded(f"static const int a = {a}; static const int v = {x};")["v"][0] for x in exprs]
-        assert folded_vals == got, (a, folded_vals, got)
+        wrap = lambda v: v if -2 ** 31 <= v < 2 ** 31 else -2 ** 31  # noqa: E731
+        trunc_div = lambda x, y: int(x / y) if abs(x) < 2 ** 52 else None  # noqa: E731
+        exact = [wrap(a + 1), wrap(a * 3), trunc_div(a, 3), int(np.fmod(float(a), 7)),
+                 trunc_div(int(-np.float32(a)), 2)]
+        assert folded_vals == exact, (a, folded_vals, exact)

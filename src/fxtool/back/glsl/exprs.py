@@ -4,6 +4,7 @@ from __future__ import annotations
 from ...diagnostics import Span, UNKNOWN_SPAN
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, StructType, Type
+from ...proc import constfold
 from ...proc.constfold import static_value
 from . import matrices as M
 
@@ -37,11 +38,26 @@ class ExprsMixin:
     """GlslStageWriter's expressions."""
 
     def expr(self, e: N.Expr, prec: int = P_ASSIGN) -> str:
-        text, p = getattr(self, "expr_" + type(e).__name__)(e)
+        text, p = self.expr_passthrough(e)
         return f"({text})" if p < prec else text
 
+    def folded_int(self, e: N.Expr):
+        """An int or uint expression's folded value (text, precedence) where float32 evaluation could differ
+        (constfold.beyond_float32: fxc folds integer constants exactly, in 32 bits), else None."""
+        t = e.type
+        if not (isinstance(e, (N.Literal, N.Unary, N.Binary, N.VarRef)) and isinstance(t, NumericType)
+                and t.base in ("int", "uint") and not t.is_matrix and constfold.beyond_float32(e, self.gen.known)):
+            return None
+        v = constfold.const_value(e, self.gen.known)
+        if v is None:
+            return None
+        if not isinstance(v, tuple):
+            return float_lit(float(v))
+        return f"{self.gtype(t, e.span)}({', '.join(float_lit(float(x))[0] for x in v)})", P_POST
+
     def expr_passthrough(self, e: N.Expr):
-        return getattr(self, "expr_" + type(e).__name__)(e)
+        folded = self.folded_int(e)
+        return folded if folded is not None else getattr(self, "expr_" + type(e).__name__)(e)
 
     def expr_Literal(self, e: N.Literal):
         t = e.type

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from ...diagnostics import FxError, Span, UNKNOWN_SPAN, error
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
-from ...proc.constfold import static_value
+from ...proc.constfold import constant_locals, static_value
 from ...proc.interface import Slot, d3d9_registers, of_binding
 from ...proc.namer import Namer, identifiers
 from ...proc.profiles import profile_error
@@ -131,6 +131,7 @@ class GlslGenerator:
             if r:
                 used.update(id(g) for g in r.globals)
         self.used_globals = used
+        self.known = constant_locals(effect.functions)  # int locals fxc folds into their uses
         # Non-square uniform matrices on targets without matCxR: id(global) -> (rows, cols, array size or None)
         self.columns = uniform_columns(effect, used, target)
         self.units = sampler_units(effect, used)

@@ -10,7 +10,7 @@ import re
 from ...diagnostics import error
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, StructType, TextureType
-from ...proc.constfold import const_value
+from ...proc import constfold
 from ...codes import E_UNSUPPORTED
 from .decls import comp_shape, rank
 
@@ -33,6 +33,11 @@ def _is_atomic(s: str) -> bool:
 def paren(s: str) -> str:
     """`s` parenthesized unless it is atomic."""
     return s if _is_atomic(s) else f"({s})"
+
+
+# integer expressions emitted as their folded value where float32 evaluation could differ (a constructor or
+# conversion of them folds as a whole in expr_Construct / expr_Convert)
+FOLDED_INT = (N.Literal, N.Unary, N.Binary, N.VarRef)
 
 
 class ExprWriter:
@@ -106,7 +111,7 @@ class ExprWriter:
                 return
             # array (a Python list)
             lst = self.expr(target.base)
-            cv = const_value(target.index)
+            cv = self.const_value(target.index)
             if isinstance(cv, int) and not isinstance(cv, bool):
                 self.store_var(f"{lst}[{max(0, min(cv, bt.size - 1))}]", value, t, mask)
                 return
@@ -164,7 +169,18 @@ class ExprWriter:
         code = f"np.array({vals!r}, {self.gen.np_dtype(t.base)}).reshape({comp_shape(t) + (1,)!r})"
         return self.gen.const(code)
 
+    def const_value(self, e):
+        """The compile-time value of `e` (proc.constfold); where an integer in it is beyond float32's exact range,
+        with the int locals fxc propagates (constfold.constant_locals)."""
+        known = self.gen.known if constfold.beyond_float32(e, self.gen.known) else None
+        return constfold.const_value(e, known)
+
     def expr(self, e) -> str:
+        if isinstance(e, FOLDED_INT) and isinstance(e.type, NumericType) and e.type.base in ("int", "uint") \
+                and constfold.beyond_float32(e, self.gen.known):
+            cv = constfold.const_value(e, self.gen.known)  # fxc folds integer constants exactly (32 bits)
+            if cv is not None:
+                return self.literal(cv, e.type) if not isinstance(cv, tuple) else self.const_array(cv, e.type)
         m = getattr(self, "expr_" + type(e).__name__, None)
         if m is None:
             raise error(E_UNSUPPORTED, f"expression '{type(e).__name__}' is not supported", e.span)
@@ -214,7 +230,7 @@ class ExprWriter:
 
     def expr_Index(self, e):
         bt = e.base.type
-        cv = const_value(e.index)
+        cv = self.const_value(e.index)
         lit = isinstance(cv, int) and not isinstance(cv, bool)
         if isinstance(bt, ArrayType):
             if self._uniform_array(e.base):
@@ -254,7 +270,7 @@ class ExprWriter:
             if isinstance(inner_t, NumericType) and inner_t.base != e.type.base:
                 inner = self.convert_base(inner, inner_t.base, e.type.base)
             return inner  # a scalar broadcasts against (components..., lanes) as it is
-        cv = const_value(e) if isinstance(e, (N.Construct, N.Convert)) else None
+        cv = self.const_value(e) if isinstance(e, (N.Construct, N.Convert)) else None
         if isinstance(cv, tuple) and isinstance(e.type, NumericType):
             return self.const_array(cv, e.type)
         return self.expr(e)
@@ -310,7 +326,7 @@ class ExprWriter:
 
     def expr_Construct(self, e):
         t = e.type
-        cv = const_value(e)
+        cv = self.const_value(e)
         if isinstance(cv, tuple):
             return self.const_array(cv, t)
         parts = []
@@ -333,7 +349,7 @@ class ExprWriter:
 
     def expr_Convert(self, e):
         frm, to = e.expr.type, e.type
-        cv = const_value(e)
+        cv = self.const_value(e)
         if cv is not None and isinstance(to, NumericType):
             if isinstance(cv, tuple) or not to.is_scalar:
                 if not isinstance(cv, tuple):
@@ -387,7 +403,7 @@ class ExprWriter:
                 pos[0] += k
                 if t.is_scalar:
                     return self.expr(items[0])
-                vals = [const_value(x) for x in items]
+                vals = [self.const_value(x) for x in items]
                 if all(v is not None and not isinstance(v, tuple) for v in vals):
                     return self.const_array(tuple(vals), t)
                 parts = ", ".join(f"({self.expr(x)}, 0)" for x in items)

@@ -13,7 +13,7 @@ import re
 from ...diagnostics import error
 from ...ir.nodes import VarRef
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType
-from ...proc.constfold import const_value
+from ...proc.constfold import const_value, constant_locals
 from ...proc.interface import array_elements, d3d9_registers, interface
 from ...proc.namer import Namer
 from ...proc.reach import reach
@@ -55,6 +55,7 @@ class NumpyGenerator(ModuleDecls):
         # a pass's compile arguments are roots too: the globals they read (and those their initializers read)
         # and the functions they call are bound where the entry is, in declaration order
         self.reach = reach(effect, [entry_fn], binding_args or ())
+        self.known = constant_locals(self.reach.functions)  # int locals fxc folds into their uses
         self.constant_lines = []  # module-level constants (`const`)
         self.constants = {}  # code -> name
         self.namer = Namer("numpy")  # globals, functions, structs; each function writer has a child scope

@@ -5,7 +5,7 @@ from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
 from ...ir.types import ERROR, INT, UINT, NumericType, SamplerType, StructType, TextureType, Type
-from ...proc.constfold import cast_scalar as _cast_literal
+from ...proc.constfold import const_value, convert_value
 from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
 from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
 
@@ -207,9 +207,12 @@ class CallLowering:
                 cur = N.Convert(NumericType(frm.base, to.rows, to.cols), sp, cur, shape_kind, explicit)
             if cur.type.base != to.base:
                 if isinstance(cur, N.Literal) and not explicit:
-                    value = _cast_literal(cur.value, to.base)
-                    if value is not None:  # None: an infinite float to int, left to run time
-                        return N.Literal(to, sp, value)
+                    value = convert_value(const_value(cur), cur.type.base, to.base)  # an int literal: 32 bits
+                    folded = N.Literal(to, sp, value)
+                    # None: an infinite float to int, left to run time; a uint beyond the int range stays a
+                    # conversion (a literal of it would read as 32 bits again)
+                    if value is not None and const_value(folded) == value:
+                        return folded
                 cur = N.Convert(to, sp, cur, "base", explicit)
             return cur
         if isinstance(frm, SamplerType) and isinstance(to, SamplerType) and "sampler" in (frm.kind, to.kind):
