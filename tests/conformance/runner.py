@@ -102,18 +102,32 @@ def uniforms_of(effect, fn, words: dict) -> dict:
             for name, (first, _count) in regs.items()}
 
 
+def texture_levels(tex) -> list:
+    """The mip levels of an `[srv]` (`levels N`, the data level after level), each (H, W, channels), row 0 the
+    top (v = 0)."""
+    channels = 1 if tex.format == "r32-float" else 4
+    levels, at = [], 0
+    for level in range(tex.levels):
+        w, h = max(1, tex.width >> level), max(1, tex.height >> level)
+        texels = w * h * channels
+        part = tex.data[at:at + texels]
+        at += texels
+        levels.append(np.array(part + [0.0] * (texels - len(part)), np.float32).reshape(h, w, channels))
+    return levels
+
+
 def textures_of(effect, fn, block) -> dict:
-    """The `[srv N]` texture of each sampler's register sN, by sampler name, row 0 the top (v = 0)."""
+    """The `[srv N]` texture of each sampler's register sN, by sampler name: an array, or a MipChain of its
+    levels."""
+    from fxtool.back.numpy.runtime import MipChain
     from fxtool.proc.reflect import d3d9_sampler_registers
     out = {}
     for name, slot in d3d9_sampler_registers(effect, fn).items():
         tex = block.textures.get(slot)
         if tex is None:
             continue
-        channels = 1 if tex.format == "r32-float" else 4
-        texels = tex.width * tex.height * channels
-        data = np.array(tex.data[:texels] + [0.0] * max(0, texels - len(tex.data)), np.float32)
-        out[name] = data.reshape(tex.height, tex.width, channels)
+        levels = texture_levels(tex)
+        out[name] = levels[0] if len(levels) == 1 else MipChain(levels)
     return out
 
 
@@ -124,7 +138,8 @@ def sampler_states(block, effect, fn) -> dict:
     for name, slot in d3d9_sampler_registers(effect, fn).items():
         s = block.samplers.get(slot)
         if s is not None:
-            out[name] = {"MinFilter": s.filter, "MagFilter": s.filter, "AddressU": s.address[0],
+            out[name] = {"MinFilter": s.min_filter, "MagFilter": s.filter, "MipFilter": s.mip_filter,
+                         "AddressU": s.address[0],
                          "AddressV": s.address[1], "AddressW": s.address[2]}
     return out
 

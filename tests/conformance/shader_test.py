@@ -71,8 +71,10 @@ class Texture:
 @dataclass
 class Sampler:
     slot: int
-    filter: str = "point"
+    filter: str = "point"  # the magnification filter
     address: tuple = ("clamp", "clamp", "clamp")
+    min_filter: str = "point"
+    mip_filter: str = "point"
 
 
 @dataclass
@@ -249,8 +251,9 @@ def parse(path: Path):
                 smp = Sampler(slot)
                 for _, text in body:
                     t = text.split()
-                    if t and t[0] == "filter":
-                        smp.filter = "linear" if t[2] == "linear" else "point"  # the mag filter
+                    if t and t[0] == "filter":  # filter MIN MAG MIP
+                        smp.min_filter, smp.filter, smp.mip_filter = ("linear" if f == "linear" else "point"
+                                                                      for f in t[1:4])
                     elif t and t[0] == "address":
                         smp.address = tuple(t[1:4])
                 samplers[slot] = smp

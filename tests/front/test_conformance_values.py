@@ -8,6 +8,7 @@ import pytest
 
 import fxtool
 from fxtool.back.glsl import emit_pass
+from fxtool.back.numpy.sampling import MipChain
 
 from gl_util import draw, quad
 
@@ -73,3 +74,64 @@ def test_unchanged_code_where_float32_is_exact():
                           filename="small.fx")
     glsl = emit_pass(effect, "t", "p", "330").fragment
     assert "n * 2.0" in glsl and "20000001.0" in glsl
+
+
+# ------------------------------------------------ mip levels: tex2Dlod, tex2Dgrad, tex2Dbias choose them
+# A 4x4 texture whose levels are flat colours: level 0 red 1, level 1 red 0.5, level 2 red 0 (2x2, 1x1).
+LEVELS = MipChain(np.full((side, side, 4), red, np.float32) for side, red in ((4, 1.0), (2, 0.5), (1, 0.0)))
+MIP_FX = ("uniform float4 arg; sampler2D s = sampler_state { MinFilter = Linear; MagFilter = Linear; "
+          "MipFilter = MIP; AddressU = Clamp; AddressV = Clamp; };\n" + VS +
+          "float4 ps_main() : COLOR { return LOOKUP; }\n" + TECHNIQUE)
+
+
+def mip_effect(mip, lookup):
+    return fxtool.loads(MIP_FX.replace("MIP", mip).replace("LOOKUP", lookup), filename="mips.fx")
+
+# mip filter, lookup, arg, expected red: the level of detail by hand (lod = w; grad: log2 of the longer
+# derivative in level-0 texels, 4 per unit), clamped to the chain (0..2); linear blends the two levels
+# around it, point takes the nearest (floor(lod + 0.5)), none level 0
+MIP_CASES = [
+    ("Linear", "tex2Dlod(s, float4(0.5, 0.5, 0, arg.x))", (0.0, 0, 0, 0), 1.0),
+    ("Linear", "tex2Dlod(s, float4(0.5, 0.5, 0, arg.x))", (0.5, 0, 0, 0), 0.75),
+    ("Linear", "tex2Dlod(s, float4(0.5, 0.5, 0, arg.x))", (1.5, 0, 0, 0), 0.25),
+    ("Linear", "tex2Dlod(s, float4(0.5, 0.5, 0, arg.x))", (7.0, 0, 0, 0), 0.0),    # beyond the chain: the last
+    ("Linear", "tex2Dlod(s, float4(0.5, 0.5, 0, arg.x))", (-3.0, 0, 0, 0), 1.0),   # magnified: level 0
+    ("Point", "tex2Dlod(s, float4(0.5, 0.5, 0, arg.x))", (0.4, 0, 0, 0), 1.0),
+    ("Point", "tex2Dlod(s, float4(0.5, 0.5, 0, arg.x))", (0.6, 0, 0, 0), 0.5),
+    ("None", "tex2Dlod(s, float4(0.5, 0.5, 0, arg.x))", (2.0, 0, 0, 0), 1.0),
+    ("Linear", "tex2Dgrad(s, float2(0.5, 0.5), arg.xy, arg.zw)", (0.5, 0, 0, 0.25), 0.5),  # rho 2: lod 1
+    ("Linear", "tex2Dgrad(s, float2(0.5, 0.5), arg.xy, arg.zw)", (0.25, 0.25, 0, 0), 0.75),  # rho 1.41
+    ("Linear", "tex2D(s, float2(0.5, 0.5), arg.xy, arg.zw)", (0, 0, 0, 1), 0.0),   # rho 4: lod 2
+    ("Linear", "tex2Dgrad(s, float2(0.5, 0.5), arg.xy, arg.zw)", (0, 0, 0, 0), 1.0),
+]
+
+
+@pytest.mark.parametrize("mip, lookup, arg, red", MIP_CASES)
+def test_numpy_selects_mip_levels(mip, lookup, arg, red):
+    effect = mip_effect(mip, lookup)
+    out = effect.compile_numpy("ps_main")({}, {"arg": arg}, {"s": LEVELS}, n=1)["COLOR0"]
+    assert out[0, 0] == pytest.approx(red, abs=1e-6)
+
+
+@pytest.mark.parametrize("mip, lookup, arg, red", [c for c in MIP_CASES if "grad" not in c[1] and
+                                                   "arg.xy" not in c[1]])
+def test_mesa_mipmaps_agree(gl_ctx, mip, lookup, arg, red):
+    """The same lookups drawn through GLSL with the chain uploaded as real mipmaps (textureLod; the gradient
+    forms are left out: GL may approximate the derivative lengths, D3D and NumPy take the longer one)."""
+    effect = mip_effect(mip, lookup)
+    program = emit_pass(effect, "t", "p", "330")
+    out = draw(gl_ctx, program, {"POSITION0": quad()}, {"arg": np.float32(arg)}, {"s": LEVELS}, size=(2, 2))[0]
+    assert out[0, 0, 0] == pytest.approx(red, abs=1e-3)
+
+
+def test_bias_adds_to_the_implicit_level():
+    """tex2Dbias: the level from the coordinates' change across the 2x2 pixel quad (a quarter of the texture
+    per pixel: 1 texel, lod 0) plus w; without a quad layout the derivatives are 0 (lod -inf, level 0)."""
+    effect = fxtool.loads(VS + "sampler2D s = sampler_state { MinFilter = Linear; MagFilter = Linear; "
+                          "MipFilter = Linear; };\nfloat4 ps_main(float2 uv : TEXCOORD0, uniform float bias) : COLOR"
+                          " { return tex2Dbias(s, float4(uv, 0, bias)); }\n"
+                          "technique t { pass p { PixelShader = compile ps_3_0 ps_main(1.5); } }\n", filename="bias.fx")
+    uv = np.array([[0.25, 0.25], [0.5, 0.25], [0.25, 0.5], [0.5, 0.5]])
+    ps = effect.compile_numpy("ps_main", dtype="float64")
+    assert ps({"TEXCOORD0": uv}, {}, {"s": LEVELS}, quads=True)["COLOR0"][:, 0] == pytest.approx([0.25] * 4)
+    assert ps({"TEXCOORD0": uv}, {}, {"s": LEVELS})["COLOR0"][:, 0] == pytest.approx([1.0] * 4)

@@ -84,9 +84,12 @@ def _states(s: dict):
 
 def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
     """Upload each sampler's texture (`textures[sampler name]` or `[texture name]`: (W, 4) 1D, (H, W, 4) 2D,
-    (D, H, W, 4) 3D, (6, S, S, 4) cube in D3D face order; row 0 = v 0) and bind it to its unit with the
-    effect's filter and addressing. Returns the GL objects to release."""
+    (D, H, W, 4) 3D, (6, S, S, 4) cube in D3D face order; row 0 = v 0; for a 2D texture a MipChain of such
+    levels, uploaded as its mipmaps) and bind it to its unit with the effect's filter and addressing. Returns
+    the GL objects to release."""
     import numpy as np
+
+    from ..back.numpy.sampling import MipChain
     keep = []
     for s in reflection["samplers"]:
         img = textures.get(s["name"])
@@ -94,7 +97,9 @@ def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
             img = textures.get(s["texture"])
         if img is None or s["glsl_name"] not in prog:
             continue
-        img = np.ascontiguousarray(np.asarray(img, dtype=np.float32))
+        mips = [np.ascontiguousarray(np.asarray(m, dtype=np.float32)) for m in img[1:]] \
+            if isinstance(img, MipChain) else []
+        img = np.ascontiguousarray(np.asarray(img[0] if isinstance(img, MipChain) else img, dtype=np.float32))
         linear, wraps, border = _states(s)
         unit = s["unit"]
         kind = s.get("type", "")
@@ -111,11 +116,15 @@ def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
                 if img.ndim == 2:  # a 1D texture bound as N x 1 2D on targets without 1D textures
                     img = img[None]
                 tex = ctx.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
+                if mips:
+                    tex.build_mipmaps(0, len(mips))  # allocates the levels, each then written as given
+                    for level, m in enumerate(mips, 1):
+                        tex.write(m.tobytes(), level=level)
             tex.use(unit)
             sampler = ctx.sampler(texture=tex)
             import moderngl
             f = moderngl.LINEAR if linear else moderngl.NEAREST
-            sampler.filter = (f, f)
+            sampler.filter = (_min_filter(s, mips), f)
             glo = sampler._glo  # moderngl exposes no public GL name for samplers
             for axis, mode in zip(_TEXTURE_WRAP, wraps):
                 _gl().glSamplerParameteri(glo, axis, mode)
@@ -124,6 +133,22 @@ def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
             keep += [tex, sampler]
         prog[s["glsl_name"]].value = unit
     return keep
+
+
+def _min_filter(s: dict, mips: list):
+    """The GL minification filter of a reflection sampler: without mip levels the magnification filter (as the
+    NumPy backend samples one level); with them (a MipChain) D3D9's MinFilter and MipFilter."""
+    import moderngl
+
+    from ..back.numpy.sampling import sampler_state
+    state = sampler_state(s.get("states", {}))
+    if not mips:
+        return moderngl.LINEAR if state[0] else moderngl.NEAREST
+    if state.mip == "none":
+        return moderngl.LINEAR if state.min_linear else moderngl.NEAREST
+    return {(True, "linear"): moderngl.LINEAR_MIPMAP_LINEAR, (True, "point"): moderngl.LINEAR_MIPMAP_NEAREST,
+            (False, "linear"): moderngl.NEAREST_MIPMAP_LINEAR,
+            (False, "point"): moderngl.NEAREST_MIPMAP_NEAREST}[(state.min_linear, state.mip)]
 
 
 class _Texture1D:

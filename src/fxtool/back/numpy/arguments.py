@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .sampling import MipChain
+
 _D3D9_DEFAULT = np.array([0.0, 0.0, 0.0, 1.0])  # an input register's value where the vertex data has no component
 
 
@@ -260,26 +262,37 @@ _TEXTURE_NDIM = {"1D": (2, 3), "2D": (3,), "3D": (4,), "CUBE": (4,)}
 
 def texture(textures, names, dim):
     """The texture array for a sampler, looked up by sampler name, then texture name, then the names of the
-    entry parameters a pass binds the sampler to. Integer data is scaled to [0, 1] (uint8 by 255) and 1 to 3
-    channels are widened to RGBA (missing ones 0, alpha 1)."""
-    expected = f"{dim} texture: shape {_TEXTURE_SHAPES.get(dim, '(..., 4)')}, float32"
+    entry parameters a pass binds the sampler to (a sampling.MipChain: each level so). Integer data is scaled
+    to [0, 1] (uint8 by 255) and 1 to 3 channels are widened to RGBA (missing ones 0, alpha 1)."""
     for n in names:
         if n is not None and n in textures:
-            t = np.asarray(textures[n])
-            if t.dtype.kind not in "fiub":
-                raise ValueError(f"texture '{n}' must be numbers ({expected}), not {t.dtype}")
-            if t.dtype.kind != "f":
-                t = t.astype(np.float32) / (255.0 if t.dtype == np.uint8 else 1.0)
-            if t.ndim and t.shape[-1] != 4:
-                t = _to_rgba(t)
-            ok = t.ndim in _TEXTURE_NDIM.get(dim, (t.ndim,))
-            if dim == "CUBE" and ok:
-                ok = t.shape[0] == 6 and t.shape[1] == t.shape[2]
-            if not ok or 0 in t.shape:
-                raise ValueError(f"texture '{n}' for sampler '{names[0]}' must have {expected}, not "
-                                 f"{np.shape(textures[n])}")
-            return t
+            given = textures[n]
+            if isinstance(given, MipChain):
+                if not given:
+                    raise ValueError(f"texture '{n}' for sampler '{names[0]}' is a MipChain without levels")
+                return MipChain(_texture_level(level, n, names, dim) for level in given)
+            return _texture_level(given, n, names, dim)
+    expected = f"{dim} texture: shape {_TEXTURE_SHAPES.get(dim, '(..., 4)')}, float32"
     raise ValueError(f"missing texture for sampler '{names[0]}' ({expected}; accepted names: {_names(names)})")
+
+
+def _texture_level(given, n, names, dim):
+    """One texture array (or mip level) given for sampler names[0] under the name n, checked and converted."""
+    expected = f"{dim} texture: shape {_TEXTURE_SHAPES.get(dim, '(..., 4)')}, float32"
+    t = np.asarray(given)
+    if t.dtype.kind not in "fiub":
+        raise ValueError(f"texture '{n}' must be numbers ({expected}), not {t.dtype}")
+    if t.dtype.kind != "f":
+        t = t.astype(np.float32) / (255.0 if t.dtype == np.uint8 else 1.0)
+    if t.ndim and t.shape[-1] != 4:
+        t = _to_rgba(t)
+    ok = t.ndim in _TEXTURE_NDIM.get(dim, (t.ndim,))
+    if dim == "CUBE" and ok:
+        ok = t.shape[0] == 6 and t.shape[1] == t.shape[2]
+    if not ok or 0 in t.shape:
+        raise ValueError(f"texture '{n}' for sampler '{names[0]}' must have {expected}, not "
+                         f"{np.shape(given)}")
+    return t
 
 
 def _to_rgba(t):

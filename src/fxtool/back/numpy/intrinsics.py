@@ -147,6 +147,15 @@ class IntrinsicWriter:
         ct = e.args[1].type
         dim = next(d for d in ("1D", "2D", "3D", "CUBE") if name[3:].startswith(d))
         k = {"1D": 1, "2D": 2, "3D": 3, "CUBE": 3}[dim]
+        # the lookups that choose a mip level (runtime.sampling): the level in w, or from derivatives
+        if name.endswith("lod"):
+            return f"_rt.tex_lod({s}, {c}, _dt)"
+        if len(e.args) == 4:  # tex2Dgrad(s, t, ddx, ddy), and tex2D's form of it
+            return f"_rt.tex_grad({s}, {c}, {self.expr(e.args[2])}, {self.expr(e.args[3])}, _dt)"
+        if name.endswith("bias"):
+            t = self.new_tmp()
+            self.emit(f"{t} = {c}")
+            return f"_rt.tex_bias({s}, {t}, _rt.ddx({t}, _st), _rt.ddy({t}, _st), _dt)"
         if name.endswith("proj"):
             c = f"{paren(c)}[:{k}] / {paren(c)}[3:4]" if k > 1 else f"{paren(c)}[0] / {paren(c)}[3]"
         elif ct.size > k:

@@ -17,6 +17,7 @@ from ...diagnostics import Diagnostic, FxError, Span
 from .arguments import (D3D9Inputs, batch_size, bind_input, check_inputs, check_uniforms, convert_static,  # noqa: F401
                         convert_uniform, missing_uniform, texture, uniform, bound_given, unset,
                         bind_matrix_input)
+from .sampling import MipChain, sampler_state, sample, sample_cube, tex, tex_bias, tex_grad, tex_lod  # noqa: F401
 
 MAX_LOOP_ITERATIONS = 65536
 _MANY = 2048  # elements: from here on per-element work outweighs a NumPy call's overhead (about 1 us)
@@ -656,119 +657,6 @@ def run_blocked(run, inputs, uniforms, textures, n, quads, nan_checks, block=Non
         for k, v in part.items():
             _store(out[k][lo:hi], v)
     return out
-
-
-_ADDRESS = {"wrap": "wrap", "clamp": "clamp", "mirror": "mirror", "border": "border", "mirroronce": "mirroronce"}
-
-
-def sampler_state(states):
-    """Normalise sampler_state entries {name: value} to (filter, address per axis, border color)."""
-    s = {k.lower(): v for k, v in states.items()}
-    mag = str(s.get("magfilter", s.get("minfilter", s.get("filter", "point")))).lower()
-    linear = any(w in mag for w in ("linear", "anisotropic", "gaussian", "pyramidal"))
-    addr = tuple(_ADDRESS.get(str(s.get("address" + a, "wrap")).lower(), "wrap") for a in "uvw")
-    border = s.get("bordercolor", 0)
-    if isinstance(border, (int, float)) and not isinstance(border, bool):
-        b = int(border)  # D3DCOLOR 0xAARRGGBB
-        border = (((b >> 16) & 255) / 255.0, ((b >> 8) & 255) / 255.0, (b & 255) / 255.0, ((b >> 24) & 255) / 255.0)
-    return linear, addr, np.asarray(border, dtype=np.float64).reshape(-1)[:4] if np.size(border) >= 4 else np.zeros(4)
-
-
-def _address(i, n, mode):
-    """Integer texel indices after addressing; returns (indices, inside-mask for border)."""
-    if mode == "wrap":
-        return np.mod(i, n), None
-    if mode == "mirror":
-        p = np.mod(i, 2 * n)
-        return np.where(p >= n, 2 * n - 1 - p, p), None
-    if mode == "mirroronce":
-        a = np.where(i < 0, -i - 1, i)
-        return np.clip(a, 0, n - 1), None
-    if mode == "border":
-        inside = (i >= 0) & (i < n)
-        return np.clip(i, 0, n - 1), inside
-    return np.clip(i, 0, n - 1), None
-
-
-def sample(tex, coords, state, dtype):
-    """Sample a 1D/2D/3D texture (…, W, 4) at coordinates (…, d) in [0, 1] units, mip level 0.
-    Texture axis order: the last spatial axis is u, the one before v, then w (row 0 = v 0)."""
-    linear, addr, border = state
-    coords = np.asarray(coords, dtype=np.float64)
-    d = coords.shape[-1]
-    spatial = tex.shape[:-1]
-    if len(spatial) < d:
-        tex = tex.reshape((1,) * (d - len(spatial)) + tex.shape)
-        spatial = tex.shape[:-1]
-    sizes = spatial[::-1][:d]  # size along u, v, w
-    batch = coords.shape[:-1]
-    flat = coords.reshape(-1, d)
-    corners = []
-    for a in range(d):
-        x = flat[:, a] * sizes[a]
-        mode = addr[a] if a < 3 else "wrap"
-        if linear:
-            x = x - 0.5
-            i0 = np.floor(x)
-            w = x - i0
-            i0 = np.nan_to_num(i0, nan=0.0, posinf=0.0, neginf=0.0).astype(np.int64)
-            corners.append([(_address(i0, sizes[a], mode), 1.0 - w), (_address(i0 + 1, sizes[a], mode), w)])
-        else:
-            i0 = np.nan_to_num(np.floor(x), nan=0.0, posinf=0.0, neginf=0.0).astype(np.int64)
-            corners.append([(_address(i0, sizes[a], mode), 1.0)])
-    out = np.zeros((flat.shape[0], 4), dtype=np.float64)
-    import itertools
-    for combo in itertools.product(*corners):
-        weight = 1.0
-        idx = []
-        inside = None
-        for (ix, ins), w in combo:
-            weight = weight * w
-            idx.append(ix)
-            if ins is not None:
-                inside = ins if inside is None else inside & ins
-        at = tuple(reversed(idx))
-        texel = tex[at] if len(spatial) == d else tex[(0,) * (len(spatial) - d) + at]
-        if inside is not None:
-            texel = np.where(inside[:, None], texel, border)
-        out += np.asarray(weight)[..., None] * texel if np.ndim(weight) else weight * texel
-    return out.reshape(batch + (4,)).astype(dtype)
-
-
-def sample_cube(tex, direction, state, dtype):
-    """Sample a cube texture (6, S, S, 4), faces +X, -X, +Y, -Y, +Z, -Z (D3D order and orientation)."""
-    linear, _addr, border = state
-    d = np.asarray(direction, dtype=np.float64)
-    batch = d.shape[:-1]
-    d = d.reshape(-1, 3)
-    x, y, z = d[:, 0], d[:, 1], d[:, 2]
-    ax, ay, az = np.abs(x), np.abs(y), np.abs(z)
-    face = np.where((ax >= ay) & (ax >= az), np.where(x >= 0, 0, 1),
-                    np.where(ay >= az, np.where(y >= 0, 2, 3), np.where(z >= 0, 4, 5)))
-    # (sc, tc, ma) per face, from the D3D cube map face table
-    sc = np.select([face == 0, face == 1, face == 2, face == 3, face == 4], [-z, z, x, x, x], -x)
-    tc = np.select([face == 0, face == 1, face == 2, face == 3, face == 4], [-y, -y, z, -z, -y], -y)
-    ma = np.select([face <= 1, face <= 3], [ax, ay], az)
-    ma = np.where(ma == 0, 1.0, ma)
-    u = 0.5 * (sc / ma + 1.0)
-    v = 0.5 * (tc / ma + 1.0)
-    out = np.zeros((d.shape[0], 4))
-    st = (linear, ("clamp", "clamp", "clamp"), border)
-    for f in range(6):
-        m = face == f
-        if m.any():
-            out[m] = sample(tex[f], np.stack([u[m], v[m]], axis=-1), st, np.float64)
-    return out.reshape(batch + (4,)).astype(dtype)
-
-
-def tex(s, coords, dtype):
-    """Sample a sampler value (texture array, normalised state, dimension) at coordinates (d, lanes): a
-    (4, lanes) colour. The samplers work lanes first."""
-    c = as_vector(coords) if s[2] == "1D" else np.asarray(coords)
-    c = np.moveaxis(c, 0, -1)
-    if s[2] == "CUBE":
-        return np.moveaxis(sample_cube(s[0], c, s[1], dtype), -1, 0)
-    return np.moveaxis(sample(s[0], c, s[1], dtype), -1, 0)
 
 
 def reshape_comp(x, from_rank, shape):
