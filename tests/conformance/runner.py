@@ -23,12 +23,13 @@ CLEAR = np.zeros(4, np.float32)  # the render target before any draw
 
 
 def prefix(shader) -> str:
-    """What the compile options add before the source (`options: row-major` is `#pragma pack_matrix`); `#line`
-    keeps the diagnostics' line numbers the file's."""
-    if "row-major" in shader.options:
-        return f"#pragma pack_matrix(row_major)\n#line {shader.line + 1}\n"
+    """What the compile options add before the source (`options: row-major` is `#pragma pack_matrix`; with both
+    majorities given column-major holds, as the suite shows fxc's flags combine); `#line` keeps the diagnostics'
+    line numbers the file's."""
     if "column-major" in shader.options:
         return f"#pragma pack_matrix(column_major)\n#line {shader.line + 1}\n"
+    if "row-major" in shader.options:
+        return f"#pragma pack_matrix(row_major)\n#line {shader.line + 1}\n"
     return f"#line {shader.line + 1}\n"
 
 

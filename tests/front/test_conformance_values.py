@@ -9,6 +9,7 @@ import pytest
 import fxtool
 from fxtool.back.glsl import emit_pass
 from fxtool.back.numpy.sampling import MipChain
+from fxtool.proc.reflect import d3d9_constant_registers
 
 from gl_util import draw, quad
 
@@ -135,3 +136,50 @@ def test_bias_adds_to_the_implicit_level():
     ps = effect.compile_numpy("ps_main", dtype="float64")
     assert ps({"TEXCOORD0": uv}, {}, {"s": LEVELS}, quads=True)["COLOR0"][:, 0] == pytest.approx([0.25] * 4)
     assert ps({"TEXCOORD0": uv}, {}, {"s": LEVELS})["COLOR0"][:, 0] == pytest.approx([1.0] * 4)
+
+
+# ------------------------------------------------ D3D9 registers: only what the code reads (as fxc allocates)
+def registers(src: str) -> dict:
+    effect = fxtool.loads(src, filename="regs.fx")
+    return d3d9_constant_registers(effect, effect.function("main"))
+
+
+def test_registers_follow_reads_through_local_copies():
+    # column-major float4x2: a register per column; every read is column 0 (d[i].x), through c and d
+    assert registers("float4x2 a; float4x2 b; float4 main() : COLOR { float4x2 c = a; float4x2 d = c + b;"
+                     " return float4(d[0].x, d[1].x, d[2].x, d[3].x); }") == {"a": (0, 1), "b": (1, 1)}
+    # a swizzle of a copy reads the copied components only; a copy read whole keeps the whole variable
+    assert registers("float4x4 m; float4 main() : COLOR { float4x4 c = m; return c[2].yyyy; }") == {"m": (0, 2)}
+    assert registers("float4x4 m; float4 main() : COLOR { float4x4 c = m; return mul(float4(1, 1, 1, 1), c); }"
+                     ) == {"m": (0, 4)}
+
+
+def test_registers_of_struct_fields_and_dynamic_indices():
+    # struct apple { float2 a; float3x2 b; float4 c[2]; }: a c0, b c1-c2 (two columns), c c3-c4
+    src = ("struct apple { float2 a; float3x2 b; float4 c[2]; }; apple zzz, hhh, aaa; float idx;\n"
+           "float4 main() : COLOR { return float4(zzz.c[0].x, hhh.b[1].x, aaa.a); }")
+    assert registers(src) == {"zzz": (0, 4), "hhh": (4, 2), "aaa": (6, 1)}
+    # a dynamic index reaches the whole array, not the rest of the struct
+    assert registers("struct { float dyn[5]; float unused; } a; float idx;\n"
+                     "float4 main() : COLOR { return a.dyn[idx]; }") == {"a": (0, 5), "idx": (5, 1)}
+
+
+def test_a_reservation_holds_even_where_the_entry_does_not_read_it():
+    assert registers("float4x4 unused : register(c1); float b[4];\n"
+                     "float4 main() : COLOR { return float4(0, b[1], 0, 0); }") == {"b": (5, 2)}
+
+
+# ------------------------------------------------ a typedef carries its majority
+@pytest.mark.parametrize("decls, rows_first", [
+    ("typedef row_major float2x2 t; t m;", True),                       # given in the typedef
+    ("typedef float2x2 m_t; typedef row_major m_t t; t m;", True),      # through another typedef
+    # the pragma's latent majority when the typedef was declared, not when it is used
+    ("#pragma pack_matrix(row_major)\ntypedef float2x2 t;\n#pragma pack_matrix(column_major)\nt m;", True),
+    ("typedef float2x2 t;\n#pragma pack_matrix(row_major)\nt m;", True),   # before any pragma: none of its own
+    ("typedef float2x2 a_t[1];\n#pragma pack_matrix(row_major)\ntypedef a_t t; t am;", False),  # array: column
+])
+def test_typedef_majority(decls, rows_first):
+    # a row (m[0], am[0][0]) is one register row_major, two column_major
+    row = "am[0][0]" if " am;" in decls else "m[0]"
+    regs = registers(decls + f"\nfloat4 main() : COLOR {{ return float4({row}, 0, 0); }}")
+    assert regs["am" if " am;" in decls else "m"] == ((0, 1) if rows_first else (0, 2))

@@ -220,55 +220,50 @@ def register_count(t, packing: str = "column_major") -> int:
     return 0
 
 
-def _last_register(t, node, parents: dict, packing: str) -> int:
-    """The last register of a value of type `t` that the expression `node` (reading it) touches, counted from
-    the value's first register: an array element at a constant index reaches only its own registers, a matrix
-    row or element at constant indices only its column's (column_major) or row's (row_major) register."""
-    from ..ir.types import ArrayType, NumericType
-    full = register_count(t, packing) - 1
-    parent = parents.get(id(node))
-    if isinstance(t, ArrayType) and isinstance(parent, N.Index) and parent.base is node:
-        i = const_value(parent.index)
-        if not isinstance(i, int) or isinstance(i, bool) or not 0 <= i < (t.size or 0):
-            return full
+def _register_span(t, path, packing: str) -> tuple:
+    """(first, last) register, from the value's first, that reading `path` (proc.reads) of a value of type `t`
+    touches as fxc lays values out for SM 1-3: an array element only its own registers, a matrix component its
+    column's (column_major) or row's (row_major), a struct field its own; a dynamic index the whole array."""
+    from ..ir.types import ArrayType, NumericType, StructType
+    whole = (0, register_count(t, packing) - 1)
+    if not path:
+        return whole
+    (kind, *arg), rest = path[0], path[1:]
+    if isinstance(t, ArrayType) and kind == "i":
+        if arg[0] is None:
+            return whole
         step = register_count(t.elem, packing)
-        return i * step + _last_register(t.elem, parent, parents, packing)
-    if not (isinstance(t, NumericType) and t.is_matrix):
-        return full
-    if isinstance(parent, N.MatrixSwizzle):
-        return max(r if packing == "row_major" else c for r, c in parent.elements)
-    if isinstance(parent, N.Index) and parent.base is node:
-        row = const_value(parent.index)
-        if not isinstance(row, int) or isinstance(row, bool):
-            return full
-        if packing == "row_major":
-            return row
-        swizzle = parents.get(id(parent))
-        if isinstance(swizzle, N.Swizzle):
-            return max(swizzle.indices)
-        index = swizzle.index if isinstance(swizzle, N.Index) and swizzle.base is parent else None
-        column = const_value(index) if index is not None else None
-        return column if isinstance(column, int) and not isinstance(column, bool) else full
-    return full
+        lo, hi = _register_span(t.elem, rest, packing)
+        return arg[0] * step + lo, arg[0] * step + hi
+    if isinstance(t, StructType) and kind == "f":
+        at = 0
+        for f in t.fields:
+            fp = f.packing or packing
+            if f.name == arg[0]:
+                lo, hi = _register_span(f.type, rest, fp)
+                return at + lo, at + hi
+            at += register_count(f.type, fp)
+        return whole
+    if isinstance(t, NumericType) and kind == "m":
+        reg = (arg[0] if packing == "row_major" else arg[1]) if t.is_matrix else 0
+        return reg, reg
+    return whole
 
 
 def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: str | None = None) -> dict:
     """name -> (first register, count): the float constant registers (cN) fxc gives `entry`'s uniforms for SM
-    1-3. Only used uniforms get registers, up to the last register touched; explicit `register(cN)` first
-    (reserving the whole variable), then
+    1-3. Only used uniforms get registers, up to the last register some read touches (proc.reads follows reads
+    through local copies); explicit `register(cN)` first (reserving the whole variable, used or not), then
     the rest by decreasing size, ties in declaration order, each at the first gap it fits; the entry's
     `uniform` parameters after the globals, in order. int, uint and bool uniforms take float registers too."""
     from .reach import reach
+    from .reads import read_paths
     pack_matrix = pack_matrix or effect.pack_matrix or "column_major"
     reached = reach(effect, [entry])
     last: dict = {}  # id(variable) -> the last register (from its first) that some read touches
-    for fn in reached.functions:
-        nodes = list(N.walk(fn.body)) if fn.body is not None else []
-        parents = {id(c): n for n in nodes for c in N.children(n)}
-        for n in nodes:
-            if isinstance(n, N.VarRef) and n.var.kind == "global":
-                reg = _last_register(n.var.type, n, parents, _packing(n.var, pack_matrix))
-                last[id(n.var)] = max(last.get(id(n.var), -1), reg)
+    for v, paths in read_paths(reached.functions).items():
+        if v.kind == "global":
+            last[id(v)] = max(_register_span(v.type, p, _packing(v, pack_matrix))[1] for p in paths)
     taken: list = []
     out: dict = {}
 
@@ -294,6 +289,10 @@ def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: st
             place(g.name, n, sizes[g.name], register_count(g.type, _packing(g, pack_matrix)))
         else:
             rest.append(g)
+    for g in effect.globals:  # ... even where the entry does not read the variable (it gets no registers)
+        n = g.register_number("c")
+        if g.is_uniform and n is not None and g not in numeric:
+            taken.append((n, n + register_count(g.type, _packing(g, pack_matrix))))
     for g in sorted(rest, key=lambda g: -sizes[g.name]):  # sorted() is stable: ties keep declaration order
         place(g.name, first_fit(sizes[g.name]), sizes[g.name])
     for p in entry.params:

@@ -49,7 +49,7 @@ class DeclLowering:
                 sem = self.semantic_of(d.children[2:])
                 f = StructField(str(d.children[0]), ftype, sem, self.span(d.children[0]), interp)
                 f.packing = next((m for m in mods if m in ("row_major", "column_major")), None) or \
-                    self.packing_at(f.span)
+                    self.typedef_majority(type_node) or self.packing_at(f.span)
                 if f.name in seen:
                     self.error(E_REDEFINED, f"duplicate field '{f.name}' in struct '{st.name}'", f.span)
                 seen[f.name] = f
@@ -118,6 +118,21 @@ class DeclLowering:
                 self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
             self.types[name] = ty
             self.effect.typedefs.append(N.Typedef(name, ty, self.span(rest[i])))
+            # its majority: the one given, that of the typedef it names, or the pragma's latent one then;
+            # before any pragma a matrix typedef has none (the declaration's applies), an array's elements
+            # are column_major
+            sp = self.span(rest[i])
+            latent = any((p.file, p.line, p.col) < (sp.file, sp.line, sp.col) for p, _ in self.pack_pragmas)
+            self.typedef_majorities[name] = next((m for m in mods if m in ("row_major", "column_major")), None) \
+                or self.typedef_majority(type_node) or (self.packing_at(sp) if latent else None) \
+                or ("column_major" if isinstance(ty, ArrayType) else None)
+
+    def typedef_majority(self, type_node) -> str | None:
+        """row_major/column_major of the typedef `type_node` names, where it has one (fxc: the majority given
+        in the typedef, or the pragma's in force when it was declared; none before any pragma)."""
+        if isinstance(type_node, Tree) and type_node.data == "type" and type_node.children:
+            return self.typedef_majorities.get(str(type_node.children[0]))
+        return None
 
     def top_var_decl(self, t: Tree):
         mods, type_node, decls = self._split_decl(t.children)
@@ -133,7 +148,7 @@ class DeclLowering:
             name_tok, dims, *rest = d.children
             ty = self.array_type(base, dims, sized_by_initializer=True)
             var = N.Variable(str(name_tok), ty, "global", self.span(name_tok), frozenset(mods))
-            packing = self.packing_at(var.span)
+            packing = self.typedef_majority(type_node) or self.packing_at(var.span)
             if packing != self.effect.pack_matrix and not {"row_major", "column_major"} & var.storage:
                 var.storage |= {packing}  # a #pragma pack_matrix between declarations: this one's packing
             init_node = None

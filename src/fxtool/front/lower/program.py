@@ -134,6 +134,7 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
 
     def lower(self, tree: Tree) -> N.Effect:
         self.pack_pragmas = []  # (span, mode) of each #pragma pack_matrix: it packs the declarations after it
+        self.typedef_majorities = {}  # typedef name -> the majority it carries (decls.typedef_majority)
         for pragma_span, text in self.preprocessed.pragmas:
             t = text.replace(" ", "").lower()
             if t.startswith("pack_matrix("):
