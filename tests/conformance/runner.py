@@ -160,6 +160,15 @@ def probed_pixels(probes) -> tuple:
     return xs, ys
 
 
+def unfed_input(semantic: str, model: int) -> np.ndarray:
+    """What a pixel shader input reads that the runner's vertex shader (position only) does not write: D3D9's
+    (0, 0, 0, 1), but at SM 2 the colour outputs of a vs_2_0 are white (the suite: "2.0 consistently yields
+    white"; at 3.0 the colour has no consistent value either)."""
+    if model == 0 and semantic.startswith("COLOR"):
+        return np.ones(4, np.float32)
+    return np.float32([0, 0, 0, 1])
+
+
 def run_numpy(block, effect, fn, draw: int, before: np.ndarray) -> np.ndarray:
     """The (n, 4) RGBA32F colours draw `draw` of the block leaves at its probed pixels (probed_pixels), over
     `before`, what the earlier draws left (a discarded pixel keeps it)."""
@@ -170,6 +179,7 @@ def run_numpy(block, effect, fn, draw: int, before: np.ndarray) -> np.ndarray:
     n = len(xs)
     pos = np.stack([xs + 0.5, ys + 0.5, np.zeros(n), np.ones(n)], -1)
     inputs = {"VPOS0": pos, "POSITION0": pos}
+    inputs |= {f"COLOR{i}": np.tile(unfed_input(f"COLOR{i}", block.shader.model), (n, 1)) for i in (0, 1)}
     out = shader(inputs, uniforms_of(effect, fn, block.draws[draw]), textures_of(effect, fn, block), n=n,
                  quads=True)
     color = np.asarray(out.get("COLOR0", np.zeros((n, 4))), np.float32).reshape(n, -1)
@@ -272,7 +282,7 @@ def _reads_position(effect, fn) -> bool:
 def run_glsl_file(path, ctx) -> dict:
     """{probe key: ("pass"|"fail", detail)} for the eligible blocks of one file drawn through the GLSL backend in
     Mesa: a full-screen quad into one 640x480 RGBA32F target the file's draws share (as vkd3d's runner keeps it),
-    uniforms through the same register allocation, the `[sampler N]` states; varyings (0, 0, 0, 1)."""
+    uniforms through the same register allocation, the `[sampler N]` states; varyings as unfed_input."""
     import moderngl
 
     from fxtool.back.glsl import emit_stages
@@ -311,7 +321,8 @@ def run_glsl_file(path, ctx) -> dict:
         keep = mesa.bind_samplers(ctx, prog, refl, textures_of(effect, fn, block))
         content = []
         for a in refl["attributes"]:
-            data = quad if a["semantic"] == "POSITION0" else np.tile(np.float32([0, 0, 0, 1]), (6, 1))
+            data = quad if a["semantic"] == "POSITION0" else \
+                np.tile(unfed_input(a["semantic"], block.shader.model), (6, 1))
             if a["name"] in prog:
                 content.append((ctx.buffer(data.tobytes()), "4f", a["name"]))
         vao = ctx.vertex_array(prog, content)

@@ -42,6 +42,12 @@ CASES = [
     ("int_division_unwrapped", "", "int x = -2147483648; int y = -1; return x / y / 1e9;",
      (2.147483648,) * 4),
     # a local that is written is a run-time value: float32 (16777217 reads 16777216)
+    # ------------------------------------------------ (S)x of a scalar sets every component, arrays' too
+    ("struct_cast_fills_arrays", "struct A { float3 a; float4 b; }; struct B { A a; int2 b; int4 c[3]; };\n",
+     "B p = (B)42; return p.a.b + p.c[2];", (84, 84, 84, 84)),
+    # ... each converted to its field's type: int fields truncate 4.75
+    ("struct_cast_converts", "struct B { float f; int i[2]; };\n", "B p = (B)4.75; return float4(p.f, p.i[1], 0, 0);",
+     (4.75, 4, 0, 0)),
     ("int_written_local_is_float32", "",
      "int a = 16777217; a += 0; return float4(a + 1, 0, 0, 0) - float2(16777000, 0).xyyy;", (216, 0, 0, 0)),
 ]
@@ -183,3 +189,20 @@ def test_typedef_majority(decls, rows_first):
     row = "am[0][0]" if " am;" in decls else "m[0]"
     regs = registers(decls + f"\nfloat4 main() : COLOR {{ return float4({row}, 0, 0); }}")
     assert regs["am" if " am;" in decls else "m"] == ((0, 1) if rows_first else (0, 2))
+
+
+def test_projection_by_zero_reaches_the_last_texel(gl_ctx):
+    """tex2Dproj with w = 0: the coordinates are infinite, far outside; clamped addressing gives the last
+    texel (the suite's sampler.shader_test), not NaN. Mesa draws the same."""
+    src = ("uniform float4 f; sampler2D s = sampler_state { MinFilter = Linear; MagFilter = Linear; "
+           "AddressU = Clamp; AddressV = Clamp; };\n" + VS + "float4 ps_main() : COLOR { return tex2Dproj(s, f); }\n"
+           + TECHNIQUE)
+    texture = np.zeros((3, 3, 4), np.float32)
+    texture[..., 0], texture[..., 1], texture[..., 3] = np.arange(3)[None, :], np.arange(3)[:, None], 1
+    effect = fxtool.loads(src, filename="proj.fx")
+    f = np.float32([1, 1, 0, 0])
+    out = effect.compile_numpy("ps_main")({}, {"f": f}, {"s": texture}, n=1)["COLOR0"][0]
+    assert list(out) == [2, 2, 0, 1]
+    drawn = draw(gl_ctx, emit_pass(effect, "t", "p", "330"), {"POSITION0": quad()}, {"f": f}, {"s": texture},
+                 size=(2, 2))[0]
+    assert list(drawn[0, 0]) == [2, 2, 0, 1]

@@ -374,19 +374,21 @@ class ExprWriter:
                 x2 = self.convert_base(x, frm.base, to.base)
                 return f"_rt.reshape_comp({x2}, {rank(frm)}, {comp_shape(to)!r})"
             if isinstance(to, StructType):
-                return self._struct_fill(to, x)
+                return self._struct_fill(to, x, frm.base if isinstance(frm, NumericType) else "float")
         raise error(E_UNSUPPORTED, f"conversion from '{frm}' to '{to}' is not supported", e.span)
 
-    def _struct_fill(self, st, x):
-        parts = []
-        for f in st.fields:
-            if isinstance(f.type, NumericType):
-                parts.append(f"_rt.splat({x}, {comp_shape(f.type)!r})" if comp_shape(f.type) else x)
-            elif isinstance(f.type, StructType):
-                parts.append(self._struct_fill(f.type, x))
-            else:
-                parts.append(self.gen.zero(f.type))
-        return f"{self.gen.struct_name(st)}({', '.join(parts)})"
+    def _struct_fill(self, t, x, frm_base):
+        """`(S)x` of a scalar x: every numeric component of the struct (arrays' elements included) is x,
+        converted to the component's base."""
+        if isinstance(t, NumericType):
+            v = self.convert_base(x, frm_base, t.base)
+            return f"_rt.splat({v}, {comp_shape(t)!r})" if comp_shape(t) else v
+        if isinstance(t, ArrayType):
+            return "[" + ", ".join(self._struct_fill(t.elem, x, frm_base) for _ in range(t.size)) + "]"
+        if isinstance(t, StructType):
+            parts = [self._struct_fill(f.type, x, frm_base) for f in t.fields]
+            return f"{self.gen.struct_name(t)}({', '.join(parts)})"
+        return self.gen.zero(t)
 
     def expr_InitList(self, e):
         elems = list(e.elems)

@@ -75,6 +75,9 @@ def _address(i, n, mode):
     return np.clip(i, 0, n - 1), None
 
 
+_FAR = float(1 << 20)  # texture coordinates beyond this are taken as this (whole texels, exact in float64)
+
+
 def sample(tex, coords, state, dtype):
     """Sample a 1D/2D/3D texture (…, W, 4) (one mip level) at coordinates (…, d) in [0, 1] units.
     Texture axis order: the last spatial axis is u, the one before v, then w (row 0 = v 0)."""
@@ -87,7 +90,8 @@ def sample(tex, coords, state, dtype):
         spatial = tex.shape[:-1]
     sizes = spatial[::-1][:d]  # size along u, v, w
     batch = coords.shape[:-1]
-    flat = coords.reshape(-1, d)
+    # an infinite coordinate (tex2Dproj by w = 0) is far outside: clamping reaches the last texel, not NaN
+    flat = np.nan_to_num(coords.reshape(-1, d), nan=0.0, posinf=_FAR, neginf=-_FAR)
     corners = []
     for a in range(d):
         x = flat[:, a] * sizes[a]
