@@ -48,6 +48,10 @@ CASES = [
     # ... each converted to its field's type: int fields truncate 4.75
     ("struct_cast_converts", "struct B { float f; int i[2]; };\n", "B p = (B)4.75; return float4(p.f, p.i[1], 0, 0);",
      (4.75, 4, 0, 0)),
+    # ------------------------------------------------ atan2 takes a zero y as +0 (inverse-trig: atan2(-0, -1) = pi)
+    ("atan2_negative_zero", "float y = -0.0; float2 v = float2(-0.0, 0.0);\n",
+     "return float4(atan2(y, -1), atan2(v, float2(-1, -1)), atan2(-1, -1));",
+     (np.pi, np.pi, np.pi, -0.75 * np.pi)),
     ("int_written_local_is_float32", "",
      "int a = 16777217; a += 0; return float4(a + 1, 0, 0, 0) - float2(16777000, 0).xyyy;", (216, 0, 0, 0)),
 ]

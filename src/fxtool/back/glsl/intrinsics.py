@@ -14,7 +14,7 @@ RENAMED = {
     "sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin", "acos": "acos", "atan": "atan",
     "exp": "exp", "exp2": "exp2", "log": "log", "log2": "log2", "sqrt": "sqrt", "floor": "floor", "ceil": "ceil",
     "degrees": "degrees", "radians": "radians", "step": "step", "smoothstep": "smoothstep",
-    "lerp": "mix", "frac": "fract", "rsqrt": "inversesqrt", "atan2": "atan",
+    "lerp": "mix", "frac": "fract", "rsqrt": "inversesqrt",
     "length": "length", "distance": "distance", "normalize": "normalize", "cross": "cross",
     "reflect": "reflect", "refract": "refract", "faceforward": "faceforward",
 }
@@ -34,6 +34,9 @@ HELPERS = {
     "fx_round": "{T} fx_round({T} x) {{ return sign(x) * floor(abs(x) + 0.5); }}",
     # HLSL fmod: the result has the sign of x (GLSL mod follows y).
     "fx_fmod": "{T} fx_fmod({T} x, {T} y) {{ return x - y * {TRUNC}(x / y); }}",
+    # D3D9 takes a zero y as +0: atan2(-0, -1) is pi (GLSL's atan may give -pi; `y + 0.0` is folded away).
+    "fx_atan2": ("{T} fx_atan2({T} y, {T} x) {{ {T} z = step(abs(y), {T}(0.0));"
+                 " return atan(y * (1.0 - z) + abs(y) * z, x); }}"),
     "fx_sinh": "{T} fx_sinh({T} x) {{ return (exp(x) - exp(-x)) * 0.5; }}",
     "fx_cosh": "{T} fx_cosh({T} x) {{ return (exp(x) + exp(-x)) * 0.5; }}",
     "fx_tanh": "{T} fx_tanh({T} x) {{ {T} e = exp(2.0 * x); return (e - 1.0) / (e + 1.0); }}",
@@ -133,6 +136,10 @@ class IntrinsicsMixin:
                 f"{self.arg_text(e, 2, P_ADD + 1)}", P_ADD)
 
     intrinsic_fma = intrinsic_mad
+
+    def intrinsic_atan2(self, e):
+        self.use_helper("fx_atan2", self.gtype(e.type, e.span))
+        return f"fx_atan2({self.arg_text(e, 0)}, {self.arg_text(e, 1)})", P_POST
 
     def intrinsic_ldexp(self, e):
         return f"{self.arg_text(e, 0, P_MUL)} * exp2({self.arg_text(e, 1)})", P_MUL

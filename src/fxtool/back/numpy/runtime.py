@@ -373,6 +373,11 @@ def step(y, x):
     return (x >= y).astype(np.result_type(x, y))
 
 
+def atan2(y, x):
+    """atan2 as D3D9 computes it: a zero y is +0 whatever its sign (atan2(-0, -1) is pi, not -pi)."""
+    return np.arctan2(y + 0.0, x)
+
+
 def lerp(a, b, t):
     return a + (b - a) * t
 
