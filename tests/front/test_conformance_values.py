@@ -52,6 +52,19 @@ CASES = [
     ("atan2_negative_zero", "float y = -0.0; float2 v = float2(-0.0, 0.0);\n",
      "return float4(atan2(y, -1), atan2(v, float2(-1, -1)), atan2(-1, -1));",
      (np.pi, np.pi, np.pi, -0.75 * np.pi)),
+    # ------------------------------------------------ a value written through a cast converts to its outermost type
+    ("lvalue_cast_truncates", "", "float4 p = 0; (int4)p = float4(-1.5, -2.3, 4.7, 0.4); return p;",
+     (-1, -2, 4, 0)),
+    ("lvalue_cast_outermost", "", "float4 f = 0; (int4)(float4)(half4)f = float4(1.3, -2.4, 3.3, 4.7); return f;",
+     (1, -2, 3, 4)),
+    ("out_argument_through_cast", "void fun(out float4 f) { f = float4(1.4, -2.6, 3.9, 4.3); }\n",
+     "float4 p; fun((int4)p); return p;", (1, -2, 3, 4)),
+    # ------------------------------------------------ a static local keeps its value from call to call
+    ("static_local_counts", "float count() { static float c = 10; c += 1; return c; }\n",
+     "float a = count(); float b = count(); return float4(a, b, count(), 0);", (11, 12, 13, 0)),
+    # ... and the index is evaluated before the value it indexes (side-effects.shader_test)
+    ("index_before_base", "float4 f() { static uint i; i += 1; return float4(0.1, 0.2, 0.3, 0.4) + i; }\n",
+     "return f()[f().x];", (2.2, 2.2, 2.2, 2.2)),
     ("int_written_local_is_float32", "",
      "int a = 16777217; a += 0; return float4(a + 1, 0, 0, 0) - float2(16777000, 0).xyyy;", (216, 0, 0, 0)),
 ]

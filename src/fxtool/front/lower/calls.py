@@ -113,9 +113,10 @@ class CallLowering:
         before, after = [], []  # copy-in and copy-out through the temporaries of flattening-cast arguments
         for a, p in zip(args, best.params):
             if p.direction in ("out", "inout"):
+                via = self.cast_base(a)  # `f((int4)x)`: what the callee writes is truncated into x
                 a = self.cast_target(a)
                 parts = self.cast_parts(a) if self.func is not None else None
-                if parts is None and not same_type(a.type, p.type) and self.func is not None:
+                if parts is None and (via is not None or not same_type(a.type, p.type)) and self.func is not None:
                     # fxc converts an out argument: the callee writes a temporary of the parameter's type,
                     # converted into the argument when it returns (and, for inout, from it before)
                     self.check_lvalue(a)
@@ -124,7 +125,10 @@ class CallLowering:
                     if p.direction == "inout":
                         before.append(N.Assign(p.type, a.span, "=", N.VarRef(p.type, a.span, tmp),
                                                self.convert(a, p.type)))
-                    after.append(N.Assign(a.type, a.span, "=", a, self.convert(N.VarRef(p.type, a.span, tmp), a.type)))
+                    written = N.VarRef(p.type, a.span, tmp)
+                    if via is not None:
+                        written = self.convert(written, via)
+                    after.append(N.Assign(a.type, a.span, "=", a, self.convert(written, a.type)))
                     conv.append(N.VarRef(p.type, a.span, tmp))
                     continue
                 if parts is None:

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from ...ir import nodes as N
 from ...ir.semantics import parse_semantic
-from ...ir.types import (ERROR, STRING, ArrayType, NumericType, SamplerType, StructField, StructType, Type,
+from ...ir.types import (ERROR, INT, STRING, ArrayType, NumericType, SamplerType, StructField, StructType, Type,
                          parse_builtin, vector)
 from ...proc.constfold import dword_value, static_value
 from ...proc.flow import always_exits
@@ -442,10 +442,25 @@ class DeclLowering:
             elif "const" in mods:
                 self.error(E_CONST, f"const '{var.name}' needs an initializer", var.span)
             self.declare(var)  # after the initializer, so `float x = x;` reads an outer x (C would read the new one)
+            if "static" in mods and "const" not in mods and self.func is not None and self.hoist_static(var):
+                continue
             if self.func is not None:
                 self.func.locals.append(var)
             out.append(var)
         return N.DeclStmt(self.span(t), out)
+
+    def hoist_static(self, var) -> bool:
+        """A `static` local keeps its value from call to call (side-effects.shader_test: a counter): with a
+        constant initializer, or none (zero, as statics start), it becomes a static global the function's code
+        names; True where it did."""
+        if var.init is None and isinstance(var.type, NumericType):
+            var.init = self.convert(N.Literal(INT, var.span, 0), var.type)
+        if var.init is None or static_value(var.init) is None:
+            return False
+        var.kind = "global"
+        var.synthetic = True
+        self.effect.globals.append(var)
+        return True
 
     def initializer(self, node, ty: Type) -> N.Expr:
         if isinstance(node, Tree) and node.data == "init_list":

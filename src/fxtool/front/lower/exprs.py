@@ -131,12 +131,16 @@ class ExprLowering:
         if count and isinstance(k, (int, float)) and not isinstance(k, bool) and not 0 <= k < count:
             self.error(E_TYPE, f"index {k:g} is out of bounds for '{bt}'", idx.span)
             return self.bad(sp)
-        if isinstance(bt, ArrayType):
-            return N.Index(bt.elem, sp, base, idx)
-        if isinstance(bt, NumericType) and bt.is_matrix:
-            return N.Index(bt.row_type(), sp, base, idx)
-        if isinstance(bt, NumericType) and bt.is_vector:
-            return N.Index(NumericType(bt.base), sp, base, idx)
+        elem = bt.elem if isinstance(bt, ArrayType) else bt.row_type() if isinstance(bt, NumericType) and \
+            bt.is_matrix else NumericType(bt.base) if isinstance(bt, NumericType) and bt.is_vector else None
+        if elem is not None:
+            if k is None and N.has_effects(base) and self.func is not None:
+                # fxc evaluates the index before the value it indexes (side-effects.shader_test: `f()[f().x]`)
+                tmp = self.temp(idx.type, None, sp)
+                self.pending.append(tmp)
+                first = N.Assign(idx.type, sp, "=", N.VarRef(idx.type, sp, tmp), idx)
+                return N.Binary(elem, sp, ",", first, N.Index(elem, sp, base, N.VarRef(idx.type, sp, tmp)))
+            return N.Index(elem, sp, base, idx)
         once = isinstance(base, N.Swizzle) and base.text == "[0]"
         if isinstance(bt, NumericType) and bt.is_scalar and const_value(idx) == 0 and not once:
             # fxc: a float1 is a one-component vector, `f[0]` its component (which cannot be indexed again)
@@ -288,10 +292,13 @@ class ExprLowering:
             return self.bad(sp, value)
         if value.type is ERROR:  # still a write of the target: no read-before-assign or unused-local cascades
             return N.Assign(target.type, sp, op, target, value)
+        via = self.cast_base(target)
         target = self.cast_target(target)
         parts = self.cast_parts(target)
         if parts is not None:
             return self.spread_assign(target.type, parts, op, value, sp)
+        if via is not None and op == "=":
+            value = self.convert(value, via)
         self.check_lvalue(target)
         if op != "=":
             # `a op= b` types as `a = a op b`, converted back to the target type
@@ -326,6 +333,15 @@ class ExprLowering:
             else:
                 break
         return e
+
+    def cast_base(self, e: N.Expr):
+        """The type of the outermost cast of an l-value where it changes the base type of what it writes, else
+        None: fxc converts a value written through it to that type first (`(int4)p = v` truncates v; only the
+        outermost cast counts, `(float4)(int4)p = v` does not)."""
+        if not (isinstance(e, N.Convert) and e.explicit and isinstance(e.type, NumericType)):
+            return None
+        written = self.cast_target(e).type
+        return e.type if isinstance(written, NumericType) and written.base != e.type.base else None
 
     def cast_parts(self, e: N.Expr) -> list | None:
         """The l-values behind a flattening cast used as a target, one per component of the cast type in
