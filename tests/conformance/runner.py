@@ -121,9 +121,8 @@ def textures_of(effect, fn, block) -> dict:
     """The `[srv N]` texture of each sampler's register sN, by sampler name: an array, or a MipChain of its
     levels."""
     from fxtool.back.numpy.runtime import MipChain
-    from fxtool.proc.reflect import d3d9_sampler_registers
     out = {}
-    for name, slot in d3d9_sampler_registers(effect, fn).items():
+    for name, slot in sampler_slots(effect, fn).items():
         tex = block.textures.get(slot)
         if tex is None:
             continue
@@ -132,11 +131,23 @@ def textures_of(effect, fn, block) -> dict:
     return out
 
 
+def sampler_slots(effect, fn) -> dict:
+    """name -> sampler register of each sampler fxc allocates, a sampler array's elements as `name[i]`."""
+    from fxtool.proc.reflect import d3d9_sampler_allocation
+    out = {}
+    for name, (first, count) in d3d9_sampler_allocation(effect, fn).items():
+        g = effect.global_(name)
+        if g is not None and hasattr(g.type, "elem"):
+            out |= {f"{name}[{i}]": first + i for i in range(count)}
+        else:
+            out[name] = first
+    return out
+
+
 def sampler_states(block, effect, fn) -> dict:
     """name -> sampler states of the `[sampler N]` section for register sN (D3D9's defaults where none)."""
-    from fxtool.proc.reflect import d3d9_sampler_registers
     out = {}
-    for name, slot in d3d9_sampler_registers(effect, fn).items():
+    for name, slot in sampler_slots(effect, fn).items():
         s = block.samplers.get(slot)
         if s is not None:
             out[name] = {"MinFilter": s.min_filter, "MagFilter": s.filter, "MipFilter": s.mip_filter,

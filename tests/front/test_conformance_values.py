@@ -223,3 +223,27 @@ def test_projection_by_zero_reaches_the_last_texel(gl_ctx):
     drawn = draw(gl_ctx, emit_pass(effect, "t", "p", "330"), {"POSITION0": quad()}, {"f": f}, {"s": texture},
                  size=(2, 2))[0]
     assert list(drawn[0, 0]) == [2, 2, 0, 1]
+
+
+# ------------------------------------------------ sampler arrays: an element per register, a texture each
+SAMPLER_ARRAYS = ("sampler samA; sampler samB[2]; sampler samC[3];\n"
+                  "float4 main() : COLOR { return 100 * tex2D(samC[2], float2(0, 0)) + 10 * tex2D(samB[0], "
+                  "float2(0, 0)) + tex2D(samA, float2(0, 0)); }")
+
+
+def test_sampler_arrays_are_allocated_by_used_size():
+    """By decreasing size up to the last element read (samC[2]: 3, samB[0]: 1), ties in declaration order."""
+    from fxtool.proc.reflect import d3d9_sampler_allocation
+    effect = fxtool.loads(SAMPLER_ARRAYS, filename="samplers.fx")
+    assert d3d9_sampler_allocation(effect, effect.function("main")) == {"samC": (0, 3), "samA": (3, 1),
+                                                                       "samB": (4, 1)}
+
+
+def test_sampler_array_elements_sample_their_own_textures():
+    effect = fxtool.loads(SAMPLER_ARRAYS, filename="samplers.fx")
+    flat = {name: np.full((1, 1, 4), value, np.float32) for name, value in
+            (("samA", 3), ("samB[0]", 4), ("samC[2]", 2))}
+    out = effect.compile_numpy("main")({}, {}, flat, n=1)["COLOR0"][0]
+    assert list(out) == [243] * 4
+    with pytest.raises(ValueError, match=r"samC\[2\]"):  # an element read without a texture names itself
+        effect.compile_numpy("main")({}, {}, {k: v for k, v in flat.items() if k != "samC[2]"}, n=1)

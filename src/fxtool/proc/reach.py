@@ -121,15 +121,25 @@ def pass_entries(p: N.Pass) -> list:
     return [b.function for b in (p.vertex_shader, p.pixel_shader) if b is not None]
 
 
-def sampler_dim(g: N.Variable, functions) -> str:
+def sampler_dim(g: N.Variable, functions, element=None) -> str:
     """A sampler global's dimension ("1D", "2D", "3D", "CUBE"): the declared one, or for a generic `sampler` that
-    of the first lookup in `functions` that samples it (texCUBE(s, ...) makes it a cube sampler)."""
+    of the first lookup in `functions` that samples it (texCUBE(s, ...) makes it a cube sampler); of a sampler
+    array's `element`, the first lookup of that element (else of any)."""
     from ..ir.intrinsics import TEXTURE_FUNCS
-    if g.type.kind != "sampler":
-        return g.type.dim
+    from .constfold import const_value
+    t = g.type.elem if element is not None else g.type
+    if t.kind != "sampler":
+        return t.dim
+    found = []
     for f in functions:
         for n in N.walk(f.body) if f.body else ():
-            if (isinstance(n, N.IntrinsicCall) and n.name in TEXTURE_FUNCS and n.args
-                    and isinstance(n.args[0], N.VarRef) and n.args[0].var is g):
+            if not (isinstance(n, N.IntrinsicCall) and n.name in TEXTURE_FUNCS and n.args):
+                continue
+            s = n.args[0]
+            if element is not None and isinstance(s, N.Index) and isinstance(s.base, N.VarRef) and s.base.var is g:
+                if const_value(s.index) == element:
+                    return TEXTURE_FUNCS[n.name][0]
+                found.append(TEXTURE_FUNCS[n.name][0])
+            elif element is None and isinstance(s, N.VarRef) and s.var is g:
                 return TEXTURE_FUNCS[n.name][0]
-    return g.type.dim
+    return found[0] if found else t.dim

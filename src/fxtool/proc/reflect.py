@@ -304,17 +304,39 @@ def d3d9_constant_registers(effect: N.Effect, entry: N.Function, pack_matrix: st
 
 
 def d3d9_sampler_registers(effect: N.Effect, entry: N.Function) -> dict:
-    """name -> sampler register (sN) of `entry`'s samplers for SM 1-3: explicit `register(sN)` first, the rest
-    at the lowest free register, the combined samplers of `texture.Sample(sampler)` pairs before the others,
-    each in declaration order."""
+    """name -> sampler register (sN) of `entry`'s samplers for SM 1-3 (of a sampler array its first: element i
+    is at sN+i); d3d9_sampler_allocation says how they are placed."""
+    return {name: first for name, (first, _count) in d3d9_sampler_allocation(effect, entry).items()}
+
+
+def d3d9_sampler_allocation(effect: N.Effect, entry: N.Function) -> dict:
+    """name -> (first sampler register, count) of `entry`'s samplers for SM 1-3: explicit `register(sN)` first,
+    the rest by decreasing size (a sampler array up to the last element read), ties with the combined samplers
+    of `texture.Sample(sampler)` pairs first, then in declaration order, each at the lowest free registers
+    (sampler.shader_test: `sampler samA; sampler samB[2]; sampler samC[3];` reading samC[2] and samB[0] puts
+    samC at s0, samA at s3, samB at s4)."""
+    from ..ir.types import ArrayType, SamplerType
     from .reach import reach
-    used = reach(effect, [entry]).samplers
+    from .reads import read_paths
+    reached = reach(effect, [entry])
+    used = [g for g in reached.globals if isinstance(g.type, SamplerType)
+            or isinstance(g.type, ArrayType) and isinstance(g.type.elem, SamplerType)]
     used = [g for g in used if g.synthetic] + [g for g in used if not g.synthetic]
-    out = {g.name: g.register_number("s") for g in used if g.register_number("s") is not None}
-    free = (n for n in range(1 << 16) if n not in out.values())
-    for g in used:
-        if g.name not in out:
-            out[g.name] = next(free)
+    paths = read_paths(reached.functions)
+
+    def size(g):
+        if not isinstance(g.type, ArrayType):
+            return 1
+        ks = [p[0][1] if p and p[0][0] == "i" else None for p in paths.get(g, ())]
+        return g.type.size if not ks or None in ks else max(ks) + 1
+
+    out = {g.name: (g.register_number("s"), size(g)) for g in used if g.register_number("s") is not None}
+    taken = {first + i for first, count in out.values() for i in range(count)}
+    for g in sorted((g for g in used if g.name not in out), key=lambda g: -size(g)):
+        n = size(g)
+        first = next(r for r in range(1 << 16) if all(r + i not in taken for i in range(n)))
+        out[g.name] = (first, n)
+        taken.update(range(first, first + n))
     return out
 
 
@@ -330,8 +352,8 @@ def _add_d3d9_registers(effect: N.Effect, uniforms: list, samplers: list) -> Non
     for fn in dict.fromkeys(shaders):
         for name, (first, count) in d3d9_constant_registers(effect, fn).items():
             constants.setdefault(name, []).append({"entry": fn.name, "register": f"c{first}", "count": count})
-        for name, number in d3d9_sampler_registers(effect, fn).items():
-            sampler_regs.setdefault(name, []).append({"entry": fn.name, "register": f"s{number}", "count": 1})
+        for name, (number, count) in d3d9_sampler_allocation(effect, fn).items():
+            sampler_regs.setdefault(name, []).append({"entry": fn.name, "register": f"s{number}", "count": count})
     for rec in uniforms:
         rec["d3d9_registers"] = constants.get(rec["name"], [])
     for rec in samplers:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .sampling import MipChain
+from .sampling import MipChain, MissingTexture
 
 _D3D9_DEFAULT = np.array([0.0, 0.0, 0.0, 1.0])  # an input register's value where the vertex data has no component
 
@@ -260,10 +260,11 @@ _TEXTURE_SHAPES = {"1D": "(W, 4)", "2D": "(H, W, 4), row 0 is v = 0", "3D": "(D,
 _TEXTURE_NDIM = {"1D": (2, 3), "2D": (3,), "3D": (4,), "CUBE": (4,)}
 
 
-def texture(textures, names, dim):
+def texture(textures, names, dim, optional=False):
     """The texture array for a sampler, looked up by sampler name, then texture name, then the names of the
     entry parameters a pass binds the sampler to (a sampling.MipChain: each level so). Integer data is scaled
-    to [0, 1] (uint8 by 255) and 1 to 3 channels are widened to RGBA (missing ones 0, alpha 1)."""
+    to [0, 1] (uint8 by 255) and 1 to 3 channels are widened to RGBA (missing ones 0, alpha 1). `optional`
+    (a sampler array's element): a missing one is an error only where it is sampled."""
     for n in names:
         if n is not None and n in textures:
             given = textures[n]
@@ -273,7 +274,10 @@ def texture(textures, names, dim):
                 return MipChain(_texture_level(level, n, names, dim) for level in given)
             return _texture_level(given, n, names, dim)
     expected = f"{dim} texture: shape {_TEXTURE_SHAPES.get(dim, '(..., 4)')}, float32"
-    raise ValueError(f"missing texture for sampler '{names[0]}' ({expected}; accepted names: {_names(names)})")
+    message = f"missing texture for sampler '{names[0]}' ({expected}; accepted names: {_names(names)})"
+    if optional:
+        return MissingTexture(message)
+    raise ValueError(message)
 
 
 def _texture_level(given, n, names, dim):

@@ -99,6 +99,10 @@ class ModuleDecls:
             if isinstance(g.type, SamplerType):
                 lines.append(f"{ind}{name} = {self.sampler_binding(g)}")
                 continue
+            if isinstance(g.type, ArrayType) and isinstance(g.type.elem, SamplerType):
+                elems = ", ".join(self.sampler_binding(g, i) for i in range(g.type.size))
+                lines.append(f"{ind}{name} = [{elems}]")
+                continue
             d = self.uniform_desc(g.type) if g.is_uniform else self.desc(g.type)
             later = g.init is not None and static_value(g.init) is None
             if later:
@@ -149,16 +153,19 @@ class ModuleDecls:
             return f"struct {t.name}: a dict by field name ({', '.join(f.name for f in t.fields)})"
         return str(t)
 
-    def sampler_binding(self, g):
+    def sampler_binding(self, g, element=None):
         """A sampler's value: (texture, sampler state, dimension). `g` is a sampler global or an entry's
-        `uniform sampler` parameter (no states: D3D9's defaults)."""
+        `uniform sampler` parameter (no states: D3D9's defaults); `element`: of a sampler array, its element,
+        named `g[element]` (its texture is textures["g[element]"])."""
         tex_name = g.texture.name if g.texture is not None else None
-        names = (g.name, tex_name, *self.sampler_aliases.get(id(g), ()))
+        key = g.name if element is None else f"{g.name}[{element}]"
+        names = (key, tex_name, *self.sampler_aliases.get(id(g), ())) if element is None else (key,)
         states = {}
         for s in g.states:
             if isinstance(s.value, (str, int, float, bool, tuple)) and s.key != "texture":
                 states[s.name] = s.value
-        states = self.sampler_states.get(g.name, states)
+        states = self.sampler_states.get(key, states)
         ss = self.const(f"_rt.sampler_state({states!r})")
-        dim = sampler_dim(g, self.reach.functions)  # a generic sampler: its lookups' dimension
-        return f"(_rt.texture(_T, {names!r}, {dim!r}), {ss}, {dim!r})"
+        dim = sampler_dim(g, self.reach.functions, element)  # a generic sampler: its lookups' dimension
+        optional = ", optional=True" if element is not None else ""
+        return f"(_rt.texture(_T, {names!r}, {dim!r}{optional}), {ss}, {dim!r})"

@@ -167,7 +167,16 @@ class MipChain(tuple):
     value of the NumPy backend where the shader selects levels (tex2Dlod, tex2Dgrad, tex2Dbias)."""
 
 
+class MissingTexture:
+    """The texture of a sampler array's element that the call does not give: an error only when sampled."""
+
+    def __init__(self, message: str):
+        self.message = message
+
+
 def _levels(t) -> tuple:
+    if isinstance(t, MissingTexture):
+        raise ValueError(t.message)
     return t if isinstance(t, MipChain) else (t,)
 
 
