@@ -65,6 +65,10 @@ CASES = [
     # ... and the index is evaluated before the value it indexes (side-effects.shader_test)
     ("index_before_base", "float4 f() { static uint i; i += 1; return float4(0.1, 0.2, 0.3, 0.4) + i; }\n",
      "return f()[f().x];", (2.2, 2.2, 2.2, 2.2)),
+    # ------------------------------------------------ [unroll(n)] runs n iterations at most (unroll.shader_test)
+    ("unroll_count_caps_the_loop", "", "int i; [unroll(4)] for (i = 0; i < 8; ++i); int j = 0; int k;"
+     " [unroll(9)] for (k = 0; k < 3; ++k) { if (k == 1) continue; j += 10; } return float4(i, j, k, 0);",
+     (4, 20, 3, 0)),
     ("int_written_local_is_float32", "",
      "int a = 16777217; a += 0; return float4(a + 1, 0, 0, 0) - float2(16777000, 0).xyyy;", (216, 0, 0, 0)),
 ]

@@ -102,6 +102,15 @@ class StmtLowering:
             init = N.ExprStmt(self.span(e), self.expr(e)) if e is not None else None
         cond = self.condition(t.children[2]) if t.children[2] is not None else None
         step = self.expr(t.children[3]) if t.children[3] is not None else None
+        count = self.unroll_count(t.children[0])
+        if count is not None and self.func is not None:
+            # fxc unrolls [unroll(n)] n times: the loop ends there even if its condition holds (unroll.shader_test)
+            counter = self.temp(INT, N.Literal(INT, sp, 0), sp)
+            self.pending.append(counter)
+            within = N.Binary(BOOL, sp, "<", N.VarRef(INT, sp, counter), N.Literal(INT, sp, count))
+            cond = within if cond is None else N.Binary(BOOL, sp, "&&", cond, within)
+            bump = N.IncDec(INT, sp, "++", N.VarRef(INT, sp, counter), False)
+            step = bump if step is None else N.Binary(step.type, sp, ",", step, bump)
         body = self.loop_body(t.children[4])
         self.scopes.pop()
         if isinstance(init, N.DeclStmt):
@@ -319,6 +328,15 @@ class StmtLowering:
                 self.error(E_ATTRIBUTE, f"attribute [{name}] {what}", self.span(a))
             out.append(name)
         return tuple(out)
+
+    def unroll_count(self, t) -> int | None:
+        """n of an `[unroll(n)]` attribute with a constant positive n, else None."""
+        for a in t.children if t is not None else ():
+            if str(a.children[0]).lower() == "unroll" and len(a.children) > 1 and a.children[1] is not None:
+                k = const_value(self.expr(a.children[1]))
+                if isinstance(k, int) and not isinstance(k, bool) and k > 0:
+                    return k
+        return None
 
     def condition(self, t) -> N.Expr:
         e = self.expr(t)
