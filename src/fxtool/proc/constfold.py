@@ -81,8 +81,7 @@ def const_value(e: N.Expr, known=None):
         if isinstance(a, (int, float)) and isinstance(b, (int, float)):
             if _is_int(e.left.type) and _is_int(e.right.type):
                 return _fold_int(e, a, b)
-            # float arithmetic folds in float32, as it runs (double stays double); `%` has the sign of the
-            # dividend (fmod)
+            # float arithmetic folds in float32, as it runs (double stays double)
             single = isinstance(e.type, NumericType) and e.type.base in ("float", "half")
             if single or (isinstance(e.left.type, NumericType) and e.left.type.base in F32_BASES):
                 a, b = (f32(a), f32(b)) if not isinstance(a, bool) and not isinstance(b, bool) else (a, b)
@@ -92,8 +91,9 @@ def const_value(e: N.Expr, known=None):
                     v = _typed(e, fn(a, b))
                 elif e.op == "/":
                     v = a / b if e.type.is_float else _typed(e, math.trunc(f32(a / b)))
-                elif e.op == "%":
-                    v = math.fmod(a, b) if e.type.is_float else _typed(e, math.fmod(a, b))
+                elif e.op == "%":  # x - y * trunc(x / y), each step rounded as it runs (runtime.fmod)
+                    r = f32 if single else float
+                    v = r(a - r(b * math.trunc(r(a / b)))) if e.type.is_float else _typed(e, math.fmod(a, b))
                 elif e.op in ("&&", "||"):
                     v = (bool(a) and bool(b)) if e.op == "&&" else (bool(a) or bool(b))
                 else:

@@ -284,7 +284,7 @@ class ExprWriter:
                 return f"_rt.fdiv({a}, {b}, _dt)"
             return self.nan_checked(f"{paren(a)} / {paren(b)}", e)
         if op == "%":
-            return self.nan_checked(f"np.fmod({a}, {b})", e) if is_float else f"_rt.imod({a}, {b})"
+            return self.nan_checked(f"_rt.fmod({a}, {b})", e) if is_float else f"_rt.imod({a}, {b})"
         if op == "&&":
             return f"{paren(a)} & {paren(b)}"
         if op == "||":

@@ -23,7 +23,7 @@ RENAMED = {
     "degrees": "_rt.degrees", "radians": "_rt.radians", "sign": "_rt.sign",
     "transpose": "_rt.transpose", "determinant": "_rt.determinant",
     "length": "_rt.length", "normalize": "_rt.normalize", "D3DCOLORtoUBYTE4": "_rt.d3dcolor_to_ubyte4",
-    "atan2": "_rt.atan2", "fmod": "np.fmod", "step": "_rt.step", "ldexp": "_rt.ldexp",
+    "atan2": "_rt.atan2", "fmod": "_rt.fmod", "step": "_rt.step", "ldexp": "_rt.ldexp",
     "min": "np.fmin", "max": "np.fmax", "dot": "_rt.dot", "distance": "_rt.distance", "cross": "_rt.cross",
     "reflect": "_rt.reflect", "dst": "_rt.dst",
     "lerp": "_rt.lerp", "smoothstep": "_rt.smoothstep", "clamp": "_rt.clamp", "refract": "_rt.refract",

@@ -311,7 +311,9 @@ def fdiv(a, b, dtype):
 
 
 def fmod(a, b):
-    return np.fmod(a, b)
+    """HLSL's float % and fmod as SM 2/3 code computes them, in the values' precision: x - y * trunc(x / y) (the
+    sign of x; 0.15 % 0.05 is 0 in float32, where the exact remainder of the float32 values is 3.7e-9)."""
+    return a - b * np.trunc(a / b)
 
 
 def frac(x):
