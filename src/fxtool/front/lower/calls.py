@@ -16,6 +16,15 @@ TEXTURE_METHODS = {"Sample": 2, "SampleGrad": 4, "SampleLevel": 3, "SampleBias":
 class CallLowering:
     """Calls, overload resolution and conversions (implicit, explicit, and what each costs an overload)."""
 
+    def cast_base(self, e: N.Expr):
+        """The type of the outermost cast of an l-value where it changes the base type of what it writes, else
+        None: fxc converts a value written through it to that type first (`(int4)p = v` truncates v; only the
+        outermost cast counts, `(float4)(int4)p = v` does not)."""
+        if not (isinstance(e, N.Convert) and e.explicit and isinstance(e.type, NumericType)):
+            return None
+        written = self.cast_target(e).type
+        return e.type if isinstance(written, NumericType) and written.base != e.type.base else None
+
     def expr_call(self, t):
         """`name(args)`: a user function (overloads), an intrinsic (intrinsics.py), or an error."""
         name_tok = t.children[0]

@@ -334,15 +334,6 @@ class ExprLowering:
                 break
         return e
 
-    def cast_base(self, e: N.Expr):
-        """The type of the outermost cast of an l-value where it changes the base type of what it writes, else
-        None: fxc converts a value written through it to that type first (`(int4)p = v` truncates v; only the
-        outermost cast counts, `(float4)(int4)p = v` does not)."""
-        if not (isinstance(e, N.Convert) and e.explicit and isinstance(e.type, NumericType)):
-            return None
-        written = self.cast_target(e).type
-        return e.type if isinstance(written, NumericType) and written.base != e.type.base else None
-
     def cast_parts(self, e: N.Expr) -> list | None:
         """The l-values behind a flattening cast used as a target, one per component of the cast type in
         flattened order (`(float4)s` -> s's fields, `(float2x2)v4` -> v4.x..w, `(float2x2)m3x3` -> the upper-left
