@@ -67,8 +67,8 @@ CASES = [
      "return f()[f().x];", (2.2, 2.2, 2.2, 2.2)),
     # ------------------------------------------------ [unroll(n)] runs n iterations at most (unroll.shader_test)
     ("unroll_count_caps_the_loop", "", "int i; [unroll(4)] for (i = 0; i < 8; ++i); int j = 0; int k;"
-     " [unroll(9)] for (k = 0; k < 3; ++k) { if (k == 1) continue; j += 10; } return float4(i, j, k, 0);",
-     (4, 20, 3, 0)),
+     " [unroll(9)] for (k = 0; k < 3; ++k) { if (k == 1) continue; j += 10; }"
+     " [unroll(2)] for (int m = 0; m < 5; ++m) j += 100; return float4(i, j, k, 0);", (4, 220, 3, 0)),
     # ------------------------------------------------ float % is x - y * trunc(x / y) in float32 (arithmetic-float)
     ("float_modulo_steps", "", "float x = 0.05; float y = 0.15; return float4(y % x, x % y, fmod(y, x), -y % x);",
      (0, 0.05, 0, 0)),

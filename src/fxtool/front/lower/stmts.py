@@ -106,7 +106,10 @@ class StmtLowering:
         if count is not None and self.func is not None:
             # fxc unrolls [unroll(n)] n times: the loop ends there even if its condition holds (unroll.shader_test)
             counter = self.temp(INT, N.Literal(INT, sp, 0), sp)
-            self.pending.append(counter)
+            if isinstance(init, N.DeclStmt):
+                init.vars.append(counter)  # declared with the loop's own variables
+            else:
+                self.pending.append(counter)
             within = N.Binary(BOOL, sp, "<", N.VarRef(INT, sp, counter), N.Literal(INT, sp, count))
             cond = within if cond is None else N.Binary(BOOL, sp, "&&", cond, within)
             bump = N.IncDec(INT, sp, "++", N.VarRef(INT, sp, counter), False)
