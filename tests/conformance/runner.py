@@ -23,12 +23,13 @@ CLEAR = np.zeros(4, np.float32)  # the render target before any draw
 
 
 def prefix(shader) -> str:
-    """What the compile options add before the source (`options: row-major` is `#pragma pack_matrix`); `#line`
-    keeps the diagnostics' line numbers the file's."""
-    if "row-major" in shader.options:
-        return f"#pragma pack_matrix(row_major)\n#line {shader.line + 1}\n"
+    """What the compile options add before the source (`options: row-major` is `#pragma pack_matrix`; with both
+    majorities given column-major holds, as the suite shows fxc's flags combine); `#line` keeps the diagnostics'
+    line numbers the file's."""
     if "column-major" in shader.options:
         return f"#pragma pack_matrix(column_major)\n#line {shader.line + 1}\n"
+    if "row-major" in shader.options:
+        return f"#pragma pack_matrix(row_major)\n#line {shader.line + 1}\n"
     return f"#line {shader.line + 1}\n"
 
 
@@ -102,29 +103,55 @@ def uniforms_of(effect, fn, words: dict) -> dict:
             for name, (first, _count) in regs.items()}
 
 
+def texture_levels(tex) -> list:
+    """The mip levels of an `[srv]` (`levels N`, the data level after level), each (H, W, channels), row 0 the
+    top (v = 0)."""
+    channels = 1 if tex.format == "r32-float" else 4
+    levels, at = [], 0
+    for level in range(tex.levels):
+        w, h = max(1, tex.width >> level), max(1, tex.height >> level)
+        texels = w * h * channels
+        part = tex.data[at:at + texels]
+        at += texels
+        levels.append(np.array(part + [0.0] * (texels - len(part)), np.float32).reshape(h, w, channels))
+    return levels
+
+
 def textures_of(effect, fn, block) -> dict:
-    """The `[srv N]` texture of each sampler's register sN, by sampler name, row 0 the top (v = 0)."""
-    from fxtool.proc.reflect import d3d9_sampler_registers
+    """The `[srv N]` texture of each sampler's register sN, by sampler name: an array, or a MipChain of its
+    levels."""
+    from fxtool.back.numpy.runtime import MipChain
     out = {}
-    for name, slot in d3d9_sampler_registers(effect, fn).items():
+    for name, slot in sampler_slots(effect, fn).items():
         tex = block.textures.get(slot)
         if tex is None:
             continue
-        channels = 1 if tex.format == "r32-float" else 4
-        texels = tex.width * tex.height * channels
-        data = np.array(tex.data[:texels] + [0.0] * max(0, texels - len(tex.data)), np.float32)
-        out[name] = data.reshape(tex.height, tex.width, channels)
+        levels = texture_levels(tex)
+        out[name] = levels[0] if len(levels) == 1 else MipChain(levels)
+    return out
+
+
+def sampler_slots(effect, fn) -> dict:
+    """name -> sampler register of each sampler fxc allocates, a sampler array's elements as `name[i]`."""
+    from fxtool.proc.reflect import d3d9_sampler_allocation
+    out = {}
+    for name, (first, count) in d3d9_sampler_allocation(effect, fn).items():
+        g = effect.global_(name)
+        if g is not None and hasattr(g.type, "elem"):
+            out |= {f"{name}[{i}]": first + i for i in range(count)}
+        else:
+            out[name] = first
     return out
 
 
 def sampler_states(block, effect, fn) -> dict:
     """name -> sampler states of the `[sampler N]` section for register sN (D3D9's defaults where none)."""
-    from fxtool.proc.reflect import d3d9_sampler_registers
     out = {}
-    for name, slot in d3d9_sampler_registers(effect, fn).items():
+    for name, slot in sampler_slots(effect, fn).items():
         s = block.samplers.get(slot)
         if s is not None:
-            out[name] = {"MinFilter": s.filter, "MagFilter": s.filter, "AddressU": s.address[0],
+            out[name] = {"MinFilter": s.min_filter, "MagFilter": s.filter, "MipFilter": s.mip_filter,
+                         "AddressU": s.address[0],
                          "AddressV": s.address[1], "AddressW": s.address[2]}
     return out
 
@@ -144,6 +171,15 @@ def probed_pixels(probes) -> tuple:
     return xs, ys
 
 
+def unfed_input(semantic: str, model: int) -> np.ndarray:
+    """What a pixel shader input reads that the runner's vertex shader (position only) does not write: D3D9's
+    (0, 0, 0, 1), but at SM 2 the colour outputs of a vs_2_0 are white (the suite: "2.0 consistently yields
+    white"; at 3.0 the colour has no consistent value either)."""
+    if model == 0 and semantic.startswith("COLOR"):
+        return np.ones(4, np.float32)
+    return np.float32([0, 0, 0, 1])
+
+
 def run_numpy(block, effect, fn, draw: int, before: np.ndarray) -> np.ndarray:
     """The (n, 4) RGBA32F colours draw `draw` of the block leaves at its probed pixels (probed_pixels), over
     `before`, what the earlier draws left (a discarded pixel keeps it)."""
@@ -154,6 +190,7 @@ def run_numpy(block, effect, fn, draw: int, before: np.ndarray) -> np.ndarray:
     n = len(xs)
     pos = np.stack([xs + 0.5, ys + 0.5, np.zeros(n), np.ones(n)], -1)
     inputs = {"VPOS0": pos, "POSITION0": pos}
+    inputs |= {f"COLOR{i}": np.tile(unfed_input(f"COLOR{i}", block.shader.model), (n, 1)) for i in (0, 1)}
     out = shader(inputs, uniforms_of(effect, fn, block.draws[draw]), textures_of(effect, fn, block), n=n,
                  quads=True)
     color = np.asarray(out.get("COLOR0", np.zeros((n, 4))), np.float32).reshape(n, -1)
@@ -256,7 +293,7 @@ def _reads_position(effect, fn) -> bool:
 def run_glsl_file(path, ctx) -> dict:
     """{probe key: ("pass"|"fail", detail)} for the eligible blocks of one file drawn through the GLSL backend in
     Mesa: a full-screen quad into one 640x480 RGBA32F target the file's draws share (as vkd3d's runner keeps it),
-    uniforms through the same register allocation, the `[sampler N]` states; varyings (0, 0, 0, 1)."""
+    uniforms through the same register allocation, the `[sampler N]` states; varyings as unfed_input."""
     import moderngl
 
     from fxtool.back.glsl import emit_stages
@@ -295,7 +332,8 @@ def run_glsl_file(path, ctx) -> dict:
         keep = mesa.bind_samplers(ctx, prog, refl, textures_of(effect, fn, block))
         content = []
         for a in refl["attributes"]:
-            data = quad if a["semantic"] == "POSITION0" else np.tile(np.float32([0, 0, 0, 1]), (6, 1))
+            data = quad if a["semantic"] == "POSITION0" else \
+                np.tile(unfed_input(a["semantic"], block.shader.model), (6, 1))
             if a["name"] in prog:
                 content.append((ctx.buffer(data.tobytes()), "4f", a["name"]))
         vao = ctx.vertex_array(prog, content)

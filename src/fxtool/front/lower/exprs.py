@@ -130,12 +130,16 @@ class ExprLowering:
         if count and isinstance(k, (int, float)) and not isinstance(k, bool) and not 0 <= k < count:
             self.error(E_TYPE, f"index {k:g} is out of bounds for '{bt}'", idx.span)
             return self.bad(sp)
-        if isinstance(bt, ArrayType):
-            return N.Index(bt.elem, sp, base, idx)
-        if isinstance(bt, NumericType) and bt.is_matrix:
-            return N.Index(bt.row_type(), sp, base, idx)
-        if isinstance(bt, NumericType) and bt.is_vector:
-            return N.Index(NumericType(bt.base), sp, base, idx)
+        elem = bt.elem if isinstance(bt, ArrayType) else bt.row_type() if isinstance(bt, NumericType) and \
+            bt.is_matrix else NumericType(bt.base) if isinstance(bt, NumericType) and bt.is_vector else None
+        if elem is not None:
+            if k is None and N.has_effects(base) and self.func is not None:
+                # fxc evaluates the index before the value it indexes (side-effects.shader_test: `f()[f().x]`)
+                tmp = self.temp(idx.type, None, sp)
+                self.pending.append(tmp)
+                first = N.Assign(idx.type, sp, "=", N.VarRef(idx.type, sp, tmp), idx)
+                return N.Binary(elem, sp, ",", first, N.Index(elem, sp, base, N.VarRef(idx.type, sp, tmp)))
+            return N.Index(elem, sp, base, idx)
         once = (isinstance(base, N.Swizzle) and base.text == "[0]") or \
             (isinstance(base, N.Index) and isinstance(base.base.type, NumericType) and base.base.type.is_vector)
         if isinstance(bt, NumericType) and bt.is_scalar and const_value(idx) == 0 and not once:
