@@ -66,6 +66,9 @@ E_VS_DISCARD = _code("E0221", "discard or clip reachable from a vertex shader")
 E_DIV_ZERO = _code("E0222", "integer division or modulo by a constant zero")
 E_LEGACY_BITWISE = _code("E0224", "a bitwise operator reachable from an SM 1-3 entry")
 E_ATTRIBUTE = _code("E0225", "a statement attribute repeated, or two that contradict each other")
+E_SWITCH_EXIT = _code("E0240", "`continue` in a switch; (SM 1-3) `return` or `continue` in a switch inside a loop")
+E_ENTRY_INTERFACE = _code("E0241", "an SM 1-3 entry interface fxc refuses: a semantic twice, a wide FOG/PSIZE, an "
+                          "object output")
 
 # ---------------------------------------------------------------- command line (every command)
 E_MISSING_PACKAGE = _code("E0010", "a feature needs an optional package that cannot be imported")

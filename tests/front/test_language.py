@@ -246,10 +246,12 @@ CASES = [
     ("switch_default_in_the_middle", "int x = 7;\n",
      "float r = 0; switch (x) { case 1: r = 1; break; default: r = 9; if (x < 0) break; case 3: r += 3; break; }"
      "return float4(r, 0, 0, 0);", (12, 0, 0, 0), (), GL),
-    # ... continue inside a switch continues the enclosing loop: i=0: 1+100, i=1: skip, i=2,3: 10+100 each.
+    # ... a switch in a loop, the loop's continue after it (fxc refuses one inside a case, E0240): i=0: 1+100,
+    # i=1: skip, i=2,3: 10+100 each.
     ("switch_in_loop_continue", "",
      "float r = 0; [loop] for (int i = 0; i < 4; i++) { [branch] switch (i) { case 0: r += 1; break;"
-     "case 1: continue; default: r += 10; } r += 100; } return float4(r, 0, 0, 0);", (321, 0, 0, 0), (), GL),
+     "case 1: break; default: r += 10; } if (i == 1) continue; r += 100; } return float4(r, 0, 0, 0);",
+     (321, 0, 0, 0), (), GL),
     # A `break` ends the switch wherever it stands in a case: a taken early break skips the rest of its case and
     # the fall-through (r = 1), ...
     ("switch_early_break_taken", "int x = 1;\n",

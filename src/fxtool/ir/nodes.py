@@ -433,12 +433,13 @@ class Break(Stmt):
 
 @dataclass(slots=True, eq=False)
 class Continue(Stmt):
-    pass
+    in_looped_switch: bool = False  # inside a switch that a loop holds (SM 1-3 profiles refuse it)
 
 
 @dataclass(slots=True, eq=False)
 class Return(Stmt):
     value: Expr | None
+    in_looped_switch: bool = False  # inside a switch that a loop holds (SM 1-3 profiles refuse it)
 
 
 @dataclass(slots=True, eq=False)

@@ -1,13 +1,17 @@
-"""What a shader profile accepts beyond the shared language: SM 1-3 profiles have no integer (bitwise) operations."""
+"""What a shader profile accepts beyond the shared language: SM 1-3 profiles have no integer (bitwise) operations,
+no early exit from a switch inside a loop, and a stricter entry interface."""
 from __future__ import annotations
 
 from ..diagnostics import FxError, error
 from ..ir import nodes as N
+from ..ir.types import NumericType, SamplerType, TextureType
+from .interface import d3d9_registers, interface
 from .reach import first_reachable
-from ..codes import E_LEGACY_BITWISE
+from ..codes import E_ENTRY_INTERFACE, E_LEGACY_BITWISE, E_SWITCH_EXIT
 
 
 BITWISE_OPS = frozenset({"&", "|", "^", "~", "<<", ">>", "&=", "|=", "^=", "<<=", ">>="})
+SCALAR_OUTPUTS = ("FOG", "PSIZE")  # vertex outputs that are one register component (oFog, oPts)
 
 
 def legacy_profile(profile: str) -> bool:
@@ -19,13 +23,46 @@ def _bitwise(n) -> bool:
     return isinstance(n, (N.Binary, N.Unary, N.Assign)) and n.op in BITWISE_OPS
 
 
+def _switch_exit(n) -> bool:
+    return isinstance(n, (N.Return, N.Continue)) and n.in_looped_switch
+
+
 def profile_error(fn: N.Function, profile: str, args=()) -> FxError | None:
     """The error of entry `fn` (with its compile arguments) compiled for `profile`, or None: fxc rejects the
-    bitwise operators for legacy targets (they need SM 4 integers)."""
+    bitwise operators for legacy targets (they need SM 4 integers), a `return` or `continue` inside a switch
+    that a loop holds (vkd3d's suite: switch.shader_test), and the interfaces of `interface_error`."""
     if not legacy_profile(profile):
         return None
     site = next((n for a in args for n in N.walk(a) if _bitwise(n)), None) or first_reachable(fn, _bitwise)
-    if site is None:
-        return None
-    return error(E_LEGACY_BITWISE, f"bitwise operator '{site.op}' in '{fn.name}' compiled for {profile}: SM 1-3 "
-                 "profiles have no integers (the bitwise operators need SM 4)", site.span)
+    if site is not None:
+        return error(E_LEGACY_BITWISE, f"bitwise operator '{site.op}' in '{fn.name}' compiled for {profile}: SM 1-3 "
+                     "profiles have no integers (the bitwise operators need SM 4)", site.span)
+    site = first_reachable(fn, _switch_exit)
+    if site is not None:
+        word = "return" if isinstance(site, N.Return) else "continue"
+        return error(E_SWITCH_EXIT, f"'{word}' inside a switch that a loop holds, in '{fn.name}' compiled for "
+                     f"{profile}: SM 1-3 profiles cannot leave such a switch early (only 'break')", site.span)
+    return interface_error(fn, "vertex" if profile.startswith("vs_") else "pixel", profile)
+
+
+def interface_error(fn: N.Function, stage: str, profile: str) -> FxError | None:
+    """What fxc refuses in an SM 1-3 entry's interface: an output semantic given twice (names are
+    case-insensitive, `SEM` is `SEM0`; an array's elements take consecutive indices), a FOG or PSIZE output of
+    more than one component, a texture or sampler as an output (only uniforms can be objects)."""
+    outputs = interface(fn, stage).outputs
+    for s in outputs:
+        if isinstance(s.type, (SamplerType, TextureType)):
+            return error(E_ENTRY_INTERFACE, f"{s.what} of '{fn.name}' is an output of type '{s.type}': a "
+                         f"{stage} shader entry cannot output an object", s.span)
+        if stage == "vertex" and s.name in SCALAR_OUTPUTS and not (
+                isinstance(s.type, NumericType) and s.type.components == 1):
+            return error(E_ENTRY_INTERFACE, f"{s.what} of '{fn.name}' is the {s.name} output, one component in "
+                         f"{profile}, not '{s.type}'", s.span)
+    seen = {}
+    for s in d3d9_registers([s for s in outputs if s.sem is not None], matrices=True):
+        key = (s.name, s.index)
+        if key in seen:
+            return error(E_ENTRY_INTERFACE, f"{s.what} of '{fn.name}' has output semantic {s.semantic}, which "
+                         f"{seen[key].what} has too", s.span)
+        seen[key] = s
+    return None

@@ -44,6 +44,7 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         self.func: N.Function | None = None
         self.loop_depth = 0
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
+        self.looped_switches = 0  # switches being lowered that a loop holds (their returns, continues: SM 4)
         self.temp_count = 0
         self.uniform_defaults_read: list = []  # (uniform, VarRef in its initializer)
         self.sampler_dims: dict = {}  # id of a plain `sampler` -> (dimension, the first lookup reading it)

@@ -6,7 +6,7 @@ from ...ir import nodes as N
 from ...ir.types import BOOL, ERROR, INT, VOID, NumericType, vector
 from ...proc.constfold import const_value
 from ..lalr import Tree
-from ...codes import E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_TYPE
+from ...codes import E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_SWITCH_EXIT, E_TYPE
 from .util import is_void
 
 
@@ -141,7 +141,10 @@ class StmtLowering:
     def stmt_continue_stmt(self, t) -> N.Continue:
         sp = self.span(t)
         self.check_in_loop("continue", sp)
-        return N.Continue(sp)
+        if self.switch_depth and self.loop_depth:  # fxc before SM 6: a switch has no `continue`
+            self.error(E_SWITCH_EXIT, "'continue' inside a switch (fxc before shader model 6 refuses it; move it "
+                       "after the switch)", sp)
+        return N.Continue(sp, self.looped_switches > 0)
 
     def check_in_loop(self, word: str, sp: Span) -> None:
         if self.loop_depth == 0:
@@ -154,12 +157,12 @@ class StmtLowering:
         if value is None:
             if not is_void(ret) and ret is not ERROR:
                 self.error(E_TYPE, f"function must return a value of type '{ret}'", sp)
-            return N.Return(sp, None)
+            return N.Return(sp, None, self.looped_switches > 0)
         e = self.expr(value)
         if is_void(ret):
             self.error(E_TYPE, "void function cannot return a value", e.span)
-            return N.Return(sp, e)
-        return N.Return(sp, self.convert(e, ret))
+            return N.Return(sp, e, self.looped_switches > 0)
+        return N.Return(sp, self.convert(e, ret), self.looped_switches > 0)
 
     def stmt_discard_stmt(self, t) -> N.Discard:
         return N.Discard(self.span(t))
@@ -182,6 +185,8 @@ class StmtLowering:
         sel = self.convert(sel, INT)
         groups = []  # [labels (int values or "default"), statements]
         self.switch_depth += 1
+        looped = self.loop_depth > 0
+        self.looped_switches += looped
         self.scopes.append({})
         for item in t.children[2:]:
             if isinstance(item, Tree) and item.data in ("case_label", "default_label"):
@@ -202,6 +207,7 @@ class StmtLowering:
                 self.error(E_BAD_STMT, "statement in a switch before any case label", self.span(item))
         self.scopes.pop()
         self.switch_depth -= 1
+        self.looped_switches -= looped
         self.check_case_ends(groups, sp)
         labels = [x for g in groups for x in g[0] if x != "default"]
         if len(set(labels)) != len(labels):

@@ -1,0 +1,85 @@
+"""Shaders fxc refuses that vkd3d's conformance suite showed fxtool accepting, one minimal case each, with the valid
+neighbour of each rule (tests/conformance has the suite; these are the rules as its SM 2/3 expectations show them)."""
+from __future__ import annotations
+
+import pytest
+
+import fxtool
+from fxtool.codes import E_ENTRY_INTERFACE, E_SWITCH_EXIT
+from fxtool.diagnostics import FxError
+
+
+def compiled(src: str, entry: str = "main", profile: str = "ps_3_0") -> str:
+    """`src` with a technique compiling `entry` for `profile` (fxtool checks a profile's rules per pass)."""
+    stage = "VertexShader" if profile.startswith("vs_") else "PixelShader"
+    return f"{src}\ntechnique t {{ pass p {{ {stage} = compile {profile} {entry}(); }} }}\n"
+
+
+def rejected(src: str) -> str:
+    with pytest.raises(FxError) as e:
+        fxtool.loads(src)
+    return e.value.diagnostics[0].code
+
+
+def accepted(src: str) -> None:
+    fxtool.loads(src)
+
+
+# ---------------------------------------------------------------- switch: continue, and early exits in loops
+LOOPED = """uint4 v;
+float4 main() : COLOR {{
+    float4 c = 1;
+    for (uint i = 0; i < v.z; i++) {{
+        switch (v.x) {{
+            case 0: c += 1; {exit}
+            case 1: c += 2; break;
+        }}
+    }}
+    return c;
+}}"""
+
+
+def test_continue_in_a_switch_is_refused_at_every_model():
+    assert rejected(LOOPED.format(exit="continue;")) == E_SWITCH_EXIT  # no technique: not a profile rule
+    accepted(compiled(LOOPED.format(exit="break;")))
+
+
+def test_return_from_a_switch_inside_a_loop_is_refused_at_sm3():
+    assert rejected(compiled(LOOPED.format(exit="return c;"))) == E_SWITCH_EXIT
+    accepted(LOOPED.format(exit="return c;"))  # SM 4 compiles it: no profile, no error
+    # a return from a switch outside any loop, and a continue of a loop inside the case, stay valid
+    accepted(compiled("uint4 v; float4 main() : COLOR { switch (v.x) { case 0: return 3; default: return 5; } }"))
+    inner = "for (uint j = 0; j < v.z; j++) { c += 1; if (v.w) continue; } break;"
+    assert rejected(compiled(LOOPED.format(exit=inner))) == E_SWITCH_EXIT
+
+
+# ---------------------------------------------------------------- the entry interface at SM 2/3
+def test_an_output_semantic_twice_is_refused():
+    vs = ("struct apple { float2 f : SEMANTIC; };\n"
+          "void main(float4 pos : POSITION, out apple a, out SECOND, out float4 out_pos : POSITION) {\n"
+          "    a.f = 1; B = 2; out_pos = pos; }")
+    assert rejected(compiled(vs.replace("SECOND", "apple b").replace("B =", "b.f ="),
+                             profile="vs_3_0")) == E_ENTRY_INTERFACE
+    # names are case-insensitive and SEM is SEM0
+    assert rejected(compiled(vs.replace("SECOND", "float2 b : semantic0").replace("B =", "b ="),
+                             profile="vs_3_0")) == E_ENTRY_INTERFACE
+    accepted(compiled(vs.replace("SECOND", "float2 b : SEMANTIC1").replace("B =", "b ="), profile="vs_3_0"))
+    # an array of outputs takes consecutive indices: TEXCOORD0, TEXCOORD1
+    accepted(compiled("struct s { float2 t : TEXCOORD0; };\n"
+                      "void main(float4 p : POSITION, out s a[2], out float4 o : POSITION) { a[0].t = 1; a[1].t = 2;"
+                      " o = p; }", profile="vs_3_0"))
+
+
+def test_fog_and_point_size_outputs_are_one_component():
+    vs = "void main(float4 pos : POSITION, out {t} x : {sem}, out float4 o : POSITION) {{ x = 0.5; o = pos; }}"
+    assert rejected(compiled(vs.format(t="float2", sem="FOG"), profile="vs_2_0")) == E_ENTRY_INTERFACE
+    assert rejected(compiled(vs.format(t="float2", sem="PSIZE"), profile="vs_3_0")) == E_ENTRY_INTERFACE
+    accepted(compiled(vs.format(t="float", sem="FOG"), profile="vs_2_0"))
+    accepted(compiled(vs.format(t="float", sem="PSIZE"), profile="vs_3_0"))
+
+
+def test_an_object_cannot_be_an_entry_output():
+    assert rejected(compiled("float4 main(out texture t : TEXCOORD0) : COLOR { return 1; }")) == E_ENTRY_INTERFACE
+    assert rejected(compiled("struct params { texture t : TEXCOORD0; };\n"
+                             "float4 main(inout params x) : COLOR { return 1; }")) == E_ENTRY_INTERFACE
+    accepted(compiled("sampler s; float4 main(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }"))
