@@ -69,6 +69,7 @@ E_ATTRIBUTE = _code("E0225", "a statement attribute repeated, or two that contra
 E_SWITCH_EXIT = _code("E0240", "`continue` in a switch; (SM 1-3) `return` or `continue` in a switch inside a loop")
 E_ENTRY_INTERFACE = _code("E0241", "an SM 1-3 entry interface fxc refuses: a semantic twice, a wide FOG/PSIZE, an "
                           "object output")
+E_FOLDED_DIV_ZERO = _code("E0242", "(SM 1-3) `/` or `%` by a local or static that holds a constant zero")
 
 # ---------------------------------------------------------------- command line (every command)
 E_MISSING_PACKAGE = _code("E0010", "a feature needs an optional package that cannot be imported")

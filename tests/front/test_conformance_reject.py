@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import E_ENTRY_INTERFACE, E_SWITCH_EXIT
+from fxtool.codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_SWITCH_EXIT
 from fxtool.diagnostics import FxError
 
 
@@ -83,3 +83,24 @@ def test_an_object_cannot_be_an_entry_output():
     assert rejected(compiled("struct params { texture t : TEXCOORD0; };\n"
                              "float4 main(inout params x) : COLOR { return 1; }")) == E_ENTRY_INTERFACE
     accepted(compiled("sampler s; float4 main(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }"))
+
+
+# ---------------------------------------------------------------- division by zero through constant propagation
+def test_division_by_a_local_or_static_holding_zero_is_refused_at_sm3():
+    for t in ("float", "int"):
+        for op in ("/", "%"):
+            src = f"float4 main() : COLOR {{ {t} x = 1; {t} y = 0; return x {op} y; }}"
+            assert rejected(compiled(src)) == E_FOLDED_DIV_ZERO, (t, op)
+            accepted(src)  # SM 4 folds it to infinity
+    assert rejected(compiled("static uint i; float4 main() : COLOR { return 1 / i; }")) == E_FOLDED_DIV_ZERO
+    # a vector divisor with one zero component
+    assert rejected(compiled("float4 main() : COLOR { float2 y = {1, 0}; return float4(float2(1, 1) / y, 0, 0); }"
+                             )) == E_FOLDED_DIV_ZERO
+
+
+def test_division_by_a_variable_written_later_or_a_uniform_stays_valid():
+    accepted(compiled("float u; float4 main() : COLOR { return 1 / u; }"))
+    accepted(compiled("float u; float4 main() : COLOR { float y = 0; y += u; return 1 / y; }"))
+    accepted(compiled("static float s; void set(out float v) { v = 2; }\n"
+                      "float4 main() : COLOR { set(s); return 1 / s; }"))
+    accepted(compiled("float4 main() : COLOR { float y = 2; return 1 / y; }"))

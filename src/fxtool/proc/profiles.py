@@ -1,5 +1,5 @@
 """What a shader profile accepts beyond the shared language: SM 1-3 profiles have no integer (bitwise) operations,
-no early exit from a switch inside a loop, and a stricter entry interface."""
+no early exit from a switch inside a loop, no infinity constant, and a stricter entry interface."""
 from __future__ import annotations
 
 from ..diagnostics import FxError, error
@@ -7,7 +7,8 @@ from ..ir import nodes as N
 from ..ir.types import NumericType, SamplerType, TextureType
 from .interface import d3d9_registers, interface
 from .reach import first_reachable
-from ..codes import E_ENTRY_INTERFACE, E_LEGACY_BITWISE, E_SWITCH_EXIT
+from .zero_divisors import zero_division
+from ..codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LEGACY_BITWISE, E_SWITCH_EXIT
 
 
 BITWISE_OPS = frozenset({"&", "|", "^", "~", "<<", ">>", "&=", "|=", "^=", "<<=", ">>="})
@@ -30,7 +31,8 @@ def _switch_exit(n) -> bool:
 def profile_error(fn: N.Function, profile: str, args=()) -> FxError | None:
     """The error of entry `fn` (with its compile arguments) compiled for `profile`, or None: fxc rejects the
     bitwise operators for legacy targets (they need SM 4 integers), a `return` or `continue` inside a switch
-    that a loop holds (vkd3d's suite: switch.shader_test), and the interfaces of `interface_error`."""
+    that a loop holds (vkd3d's suite: switch.shader_test), a division by a zero that constant propagation finds
+    (zero_divisors.py), and the interfaces of `interface_error`."""
     if not legacy_profile(profile):
         return None
     site = next((n for a in args for n in N.walk(a) if _bitwise(n)), None) or first_reachable(fn, _bitwise)
@@ -42,6 +44,11 @@ def profile_error(fn: N.Function, profile: str, args=()) -> FxError | None:
         word = "return" if isinstance(site, N.Return) else "continue"
         return error(E_SWITCH_EXIT, f"'{word}' inside a switch that a loop holds, in '{fn.name}' compiled for "
                      f"{profile}: SM 1-3 profiles cannot leave such a switch early (only 'break')", site.span)
+    div = zero_division(fn)
+    if div is not None:
+        return error(E_FOLDED_DIV_ZERO, f"'{div.op}' by zero in '{fn.name}' compiled for {profile}: the divisor "
+                     "is a constant zero once its variable's value is propagated, and SM 1-3 profiles have no "
+                     "infinity or NaN constant for the result", div.right.span)
     return interface_error(fn, "vertex" if profile.startswith("vs_") else "pixel", profile)
 
 
