@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_SWITCH_EXIT
+from fxtool.codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_SWITCH_EXIT, E_SWIZZLE, E_UNDECLARED
 from fxtool.diagnostics import FxError
 
 
@@ -19,6 +19,13 @@ def rejected(src: str) -> str:
     with pytest.raises(FxError) as e:
         fxtool.loads(src)
     return e.value.diagnostics[0].code
+
+
+def error_codes(src: str) -> list:
+    """The codes of the errors (not the warnings) loading `src` reports."""
+    with pytest.raises(FxError) as e:
+        fxtool.loads(src)
+    return [d.code for d in e.value.diagnostics if d.severity == "error"]
 
 
 def accepted(src: str) -> None:
@@ -104,3 +111,14 @@ def test_division_by_a_variable_written_later_or_a_uniform_stays_valid():
     accepted(compiled("static float s; void set(out float v) { v = 2; }\n"
                       "float4 main() : COLOR { set(s); return 1 / s; }"))
     accepted(compiled("float4 main() : COLOR { float y = 2; return 1 / y; }"))
+
+
+# ---------------------------------------------------------------- the block of a (skipped) Direct3D 10 state object
+def test_state_object_values_are_checked_as_fxc_reads_them():
+    dss = "float3 vec; float4 arr[3];\nDepthStencilState dss {{ RandomField = {value}; }};\n" \
+          "float4 main() : COLOR {{ return 0; }}"
+    assert error_codes(dss.format(value="foobar[2]")) == [E_UNDECLARED]  # an undeclared name is a scalar
+    assert error_codes(dss.format(value="foobar.y")) == [E_SWIZZLE]
+    assert error_codes(dss.format(value="vec.w")) == [E_SWIZZLE]  # a declared one has its type
+    for value in ("foobar", "foobar.x", "arr[90]", "vec.z", "12"):  # array indices are not checked
+        accepted(dss.format(value=value))

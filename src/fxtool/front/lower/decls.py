@@ -126,6 +126,10 @@ class DeclLowering:
             names = ", ".join(f"'{d.children[0]}'" for d in decls)
             self.warn(W_D3D10_TECHNIQUE, f"{word} {names} skipped: Direct3D 10/11 state objects are not built for "
                       "DX9", self.span(type_node))
+            for d in decls:
+                for r in d.children[2:]:
+                    if isinstance(r, Tree) and r.data == "state_block":
+                        self.check_skipped_states(r)
             return
         base = self.type_of(type_node)
         self.check_modifiers(mods, base, self.span(type_node), "global")

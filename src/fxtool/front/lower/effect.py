@@ -8,8 +8,8 @@ from ...ir.types import ERROR, INT, ArrayType, NumericType, parse_builtin
 from ...proc.constfold import dword_value
 from ...proc.select import select_choice
 from ..lalr import Token, Tree
-from ...codes import (E_ARGS, E_CONST, E_PROFILE, E_REDEFINED, E_STATE, E_TECH_FUNCTION, E_TYPE, E_UNDECLARED,
-                      W_D3D10_TECHNIQUE)
+from ...codes import (E_ARGS, E_CONST, E_PROFILE, E_REDEFINED, E_STATE, E_SWIZZLE, E_TECH_FUNCTION, E_TYPE,
+                      E_UNDECLARED, W_D3D10_TECHNIQUE)
 
 VS_PROFILES = {"vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_3_sw", "vs_4_0", "vs_4_0_level_9_1",
                "vs_4_0_level_9_3", "vs_4_1", "vs_5_0"}
@@ -146,6 +146,30 @@ class EffectLowering:
             v = e.var
         st.value = v if v is not None else e
         return st
+
+    def check_skipped_states(self, block: Tree) -> None:
+        """What fxc checks in the block of a Direct3D 10 state object fxtool skips (vkd3d's state-block-syntax):
+        an undeclared name is a scalar, so it cannot be indexed and swizzles only as `.x`/`.r`; a declared
+        variable's swizzles are checked against its type (its array indices are not)."""
+        stack = [s.children[2] for s in block.children if isinstance(s, Tree) and s.data == "state"]
+        while stack:
+            n = stack.pop()
+            if not isinstance(n, Tree):
+                continue
+            stack.extend(n.children)
+            base = n.children[0] if n.data in ("index", "member") else None
+            if not (isinstance(base, Tree) and base.data == "name"):
+                continue
+            name = str(base.children[0])
+            if self.lookup(name) is not None:
+                if n.data == "member":
+                    self.expr(n)  # reports a swizzle the variable's type does not have
+            elif n.data == "index":
+                self.error(E_UNDECLARED, f"undeclared identifier '{name}' cannot be indexed (fxc takes it for a "
+                           "scalar)", self.span(base))
+            elif set(str(n.children[1])) - set("xr"):
+                self.error(E_SWIZZLE, f"invalid swizzle '.{n.children[1]}' of undeclared identifier '{name}' "
+                           "(fxc takes it for a scalar)", self.span(n))
 
     def enum_word(self, state: str, tok: Token):
         """An enum-like word of a state (`SrcAlpha`, `D3DBLEND_SRCALPHA`): its canonical name; unknown words are
