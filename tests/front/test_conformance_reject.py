@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_SWITCH_EXIT, E_SWIZZLE, E_UNDECLARED
+from fxtool.codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED
 from fxtool.diagnostics import FxError
 
 
@@ -122,3 +122,26 @@ def test_state_object_values_are_checked_as_fxc_reads_them():
     assert error_codes(dss.format(value="vec.w")) == [E_SWIZZLE]  # a declared one has its type
     for value in ("foobar", "foobar.x", "arr[90]", "vec.z", "12"):  # array indices are not checked
         accepted(dss.format(value=value))
+
+
+# ---------------------------------------------------------------- majority through typedefs
+PS = "\nfloat4 main() : COLOR { return 0; }"
+
+
+def test_a_majority_contradicting_a_typedefs_is_refused():
+    assert rejected("typedef row_major float4x4 mat_t; column_major mat_t m;" + PS) == E_TYPE
+    assert rejected("typedef row_major float4x4 m_t; typedef column_major m_t m2_t;" + PS) == E_TYPE
+    # a pragma before a typedef gives it its majority ...
+    assert rejected("#pragma pack_matrix(row_major)\ntypedef float2x2 mat_t; uniform column_major mat_t m;"
+                    + PS) == E_TYPE
+    accepted("typedef row_major float2x2 mat_t; row_major mat_t m;" + PS)  # the same majority again
+    # ... with none yet, the typedef has no majority and a modifier decides
+    accepted("typedef float2x2 mat_t;\n#pragma pack_matrix(row_major)\n"
+             "uniform row_major mat_t r; uniform column_major mat_t c;" + PS)
+    accepted("typedef float2x2 matrix_t; typedef row_major matrix_t r_t; typedef column_major matrix_t c_t;" + PS)
+
+
+def test_a_majority_on_a_typedef_of_an_array_is_refused():
+    assert rejected("typedef float4x4 myarray_t[2]; row_major myarray_t a;" + PS) == E_TYPE
+    accepted("row_major float4x4 a[2];" + PS)
+    accepted("typedef float4x4 myarray_t[2]; myarray_t a;" + PS)

@@ -1,6 +1,7 @@
 """Lowering of declarations and types: globals, structs, typedefs, buffers, functions, parameters and locals."""
 from __future__ import annotations
 
+from ...diagnostics import Span
 from ...ir import nodes as N
 from ...ir.semantics import parse_semantic
 from ...ir.types import (ERROR, STRING, ArrayType, NumericType, SamplerType, StructField, StructType, Type,
@@ -40,7 +41,7 @@ class DeclLowering:
         for fd in t.children[1:]:
             mods, type_node, decls = self._split_decl(fd.children)
             base = self.type_of(type_node)
-            self.check_modifiers(mods, base, self.span(type_node), "field")
+            self.check_modifiers(mods, base, self.span(type_node), "field", type_node)
             if base == STRING:
                 self.error(E_TYPE, "a struct field cannot be a string", self.span(type_node))
             interp = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
@@ -76,10 +77,11 @@ class DeclLowering:
             i += 1
         return mods, children[i], children[i + 1:]
 
-    def check_modifiers(self, mods: list, ty, sp, where: str) -> None:
+    def check_modifiers(self, mods: list, ty, sp, where: str, type_node=None) -> None:
         """fxc's rules for declaration modifiers: none twice, not both majorities, a majority only on a matrix
-        (or an array of them), no `static uniform`, no `uniform` local, no storage modifier on a return type.
-        `where`: "global", "local", "param", "field", "typedef" or "return"."""
+        (or an array of them, not a typedef of an array), none contradicting a typedef's, no `static uniform`,
+        no `uniform` local, no storage modifier on a return type. `where`: "global", "local", "param", "field",
+        "typedef" or "return"; `type_node` the type as written (a typedef's name)."""
         seen = set()
         for m in mods:
             if m in seen:
@@ -89,8 +91,14 @@ class DeclLowering:
         elem = ty
         while isinstance(elem, ArrayType):
             elem = elem.elem
+        named = str(type_node.children[0]) if isinstance(type_node, Tree) and type_node.data == "type" else None
         if len(majority) == 2:
             self.error(E_TYPE, "'row_major' and 'column_major' cannot both be given", sp)
+        elif majority and named in self.array_typedefs:
+            self.error(E_TYPE, f"'{majority[0]}' applies to matrices only, not the array type '{named}'", sp)
+        elif majority and self.typedef_majority.get(named, majority[0]) != majority[0]:
+            self.error(E_TYPE, f"'{majority[0]}' contradicts typedef '{named}', which is "
+                       f"{self.typedef_majority[named]}", sp)
         elif majority and not (isinstance(elem, NumericType) and elem.is_matrix) and elem is not ERROR:
             self.error(E_TYPE, f"'{majority[0]}' applies to matrices only, not '{ty}'", sp)
         if where == "global" and {"static", "uniform"} <= seen:
@@ -106,10 +114,18 @@ class DeclLowering:
     def top_typedef_decl(self, t: Tree):
         mods, type_node, rest = self._split_decl(t.children)
         base = self.type_of(type_node)
-        self.check_modifiers(mods, base, self.span(type_node), "typedef")
+        self.check_modifiers(mods, base, self.span(type_node), "typedef", type_node)
         for i in range(0, len(rest), 2):
             name = str(rest[i])
             ty = self.array_type(base, rest[i + 1])
+            self.typedef_majority.pop(name, None)
+            self.array_typedefs.discard(name)
+            if isinstance(ty, ArrayType):
+                self.array_typedefs.add(name)
+            elif isinstance(ty, NumericType) and ty.is_matrix:
+                majority = self.declared_majority(mods, type_node, self.span(rest[i]))
+                if majority is not None:
+                    self.typedef_majority[name] = majority
             self.reserved_name(name, self.span(rest[i]))
             if len(self.scopes) == 1 and parse_builtin(name) is not None:  # a function may shadow one, not the file
                 self.error(E_REDEFINED, f"a global typedef cannot redefine the builtin type '{name}'",
@@ -118,6 +134,17 @@ class DeclLowering:
                 self.error(E_REDEFINED, f"redefinition of type '{name}'", self.span(rest[i]))
             self.types[name] = ty
             self.effect.typedefs.append(N.Typedef(name, ty, self.span(rest[i])))
+
+    def declared_majority(self, mods: list, type_node, sp: Span) -> str | None:
+        """The majority a matrix typedef at `sp` has: its modifier's, the typedef's it names, else that of a
+        `#pragma pack_matrix` before it (with no pragma yet it has none: a later modifier or pragma decides)."""
+        named = str(type_node.children[0]) if isinstance(type_node, Tree) and type_node.data == "type" else None
+        explicit = next((m for m in mods if m in ("row_major", "column_major")), None)
+        if explicit or named in self.typedef_majority:
+            return explicit or self.typedef_majority[named]
+        if any(p.file == sp.file and (p.line, p.col) < (sp.line, sp.col) for p, _mode in self.pack_pragmas):
+            return self.packing_at(sp)
+        return None
 
     def top_var_decl(self, t: Tree):
         mods, type_node, decls = self._split_decl(t.children)
@@ -132,7 +159,7 @@ class DeclLowering:
                         self.check_skipped_states(r)
             return
         base = self.type_of(type_node)
-        self.check_modifiers(mods, base, self.span(type_node), "global")
+        self.check_modifiers(mods, base, self.span(type_node), "global", type_node)
         for d in decls:
             name_tok, dims, *rest = d.children
             ty = self.array_type(base, dims, sized_by_initializer=True)
@@ -414,7 +441,7 @@ class DeclLowering:
     def local_decl(self, t: Tree) -> N.DeclStmt:
         mods, type_node, decls = self._split_decl(t.children)
         base = self.type_of(type_node)
-        self.check_modifiers(mods, base, self.span(type_node), "local")
+        self.check_modifiers(mods, base, self.span(type_node), "local", type_node)
         out = []
         for d in decls:
             name_tok, dims, *rest = d.children

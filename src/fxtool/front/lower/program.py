@@ -39,6 +39,8 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, CallLowering, IntrinsicL
         self.warnings: list = list(getattr(pre, "warnings", []))
         self.scopes: list = [{}]
         self.types: dict = {}  # struct and typedef names -> Type
+        self.typedef_majority: dict = {}  # matrix typedef name -> the row_major/column_major it was declared with
+        self.array_typedefs: set = set()  # typedef names of array types (a majority modifier cannot apply)
         self.functions: dict = {}  # name -> list[Function]
         self.effect = N.Effect(filename, [], [], [], [])
         self.func: N.Function | None = None
