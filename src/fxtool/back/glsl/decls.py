@@ -7,6 +7,7 @@ from ...ir.types import ArrayType, NumericType, SamplerType, StructType, Texture
 from ...proc.constfold import static_value
 from ...proc.reach import sampler_dim
 from . import matrices as M
+from .arrays import leaf_count, leaf_type
 
 
 def column_shape(t: Type):
@@ -104,21 +105,19 @@ class DeclsMixin:
         raise self.unsupported(f"the type '{t}'", span)
 
     def type_decl(self, t: Type, span: Span, check: bool = True) -> str:
-        """GLSL type with array suffix as used in reflection (`mat4x3[26]`)."""
-        dims = ""
-        while isinstance(t, ArrayType):
-            dims += f"[{t.size}]"
-            t = t.elem
-        return self.gtype(t, span, check) + dims
+        """GLSL type with array suffix as used in reflection (`mat4x3[26]`); an array of arrays flat
+        (back/glsl/arrays.py: `float[2][3]` is `float[6]`)."""
+        dims = f"[{leaf_count(t)}]" if isinstance(t, ArrayType) else ""
+        return self.gtype(leaf_type(t), span, check) + dims
 
     def decl(self, t: Type, name: str, span: Span) -> str:
-        dims = ""
-        while isinstance(t, ArrayType):
-            if t.size == 0:
+        n = t
+        while isinstance(n, ArrayType):
+            if n.size == 0:
                 raise self.unsupported("an unsized array", span)
-            dims += f"[{t.size}]"
-            t = t.elem
-        return f"{self.gtype(t, span)} {name}{dims}"
+            n = n.elem
+        dims = f"[{leaf_count(t)}]" if isinstance(t, ArrayType) else ""
+        return f"{self.gtype(leaf_type(t), span)} {name}{dims}"
 
     def sampler_type(self, g: N.Variable) -> str:
         functions = [f for r in (self.gen.reach_vs, self.gen.reach_ps) if r for f in r.functions]

@@ -6,6 +6,7 @@ from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, StructType, Type
 from ...proc.constfold import static_value
 from . import matrices as M
+from .arrays import flat_sum, is_sub_array, leaf_count, leaf_type, scaled
 
 # GLSL operator precedence, loosest first: expr(e, prec) parenthesizes what binds looser than `prec`.
 P_COMMA, P_ASSIGN, P_TERN, P_OR, P_XOR, P_AND, P_BOR, P_BXOR, P_BAND, P_EQ, P_REL, P_SHIFT, P_ADD, P_MUL, \
@@ -92,8 +93,30 @@ class ExprsMixin:
             return str(int(index.value))
         return f"int({self.expr(index)})"
 
+    def flat_element(self, e: N.Index):
+        """(the flat GLSL array, the terms of the flat index) of `e`, an element or sub-array of an array of
+        arrays (back/glsl/arrays.py)."""
+        if is_sub_array(e.base):
+            root, terms = self.flat_element(e.base)
+        else:
+            root, terms = self.expr(e.base, P_POST), []
+        return root, terms + [scaled(self.index_text(e.index), leaf_count(e.type))]
+
     def expr_Index(self, e: N.Index):
         bt = e.base.type
+        if is_sub_array(e):  # a sub-array as a value: built from its elements
+            if not self.target.array_constructors:
+                raise self.unsupported("a sub-array of an array of arrays as a value (no array constructors)",
+                                       e.span)
+            if any(N.has_effects(x.index) for x in N.walk(e) if isinstance(x, N.Index)):
+                raise self.unsupported("a sub-array of an array of arrays indexed with side effects", e.span)
+            root, terms = self.flat_element(e)
+            n = leaf_count(e.type)
+            elems = [f"{root}[{flat_sum(terms + [k])}]" for k in range(n)]
+            return f"{self.gtype(leaf_type(e.type), e.span)}[{n}]({', '.join(elems)})", P_POST
+        if is_sub_array(e.base):  # an element of an array of arrays: one index into the flat array
+            root, terms = self.flat_element(e)
+            return f"{root}[{flat_sum(terms)}]", P_POST
         if self.gen.columns:
             cols = self.column_texts(e)
             if cols is not None:  # an element of a uniform matrix array in the column form, as a value

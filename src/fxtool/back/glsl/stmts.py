@@ -5,6 +5,7 @@ from ...diagnostics import Span, error
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, StructType, Type
 from ...codes import G_STAGE
+from .arrays import leaf_count, leaf_type
 from .exprs import P_ASSIGN, P_POST, P_REL
 
 
@@ -47,6 +48,10 @@ class StmtsMixin:
 
     def assign_init(self, name: str, init: N.Expr, t: Type, span: Span):
         if isinstance(t, ArrayType) and not self.target.array_constructors:
+            if isinstance(init, N.VarRef) and isinstance(t.elem, ArrayType):  # flat arrays: leaf by leaf
+                for i in range(leaf_count(t)):
+                    self.emit(f"{name}[{i}] = {self.expr(init, P_POST)}[{i}];")
+                return
             if isinstance(init, N.VarRef):  # a copy (a written uniform's, W0004): element by element
                 for i in range(t.size):
                     index = N.Literal(NumericType("int"), span, i)
@@ -60,9 +65,9 @@ class StmtsMixin:
             self.emit(f"{name} = {self.init_text(init, t, span)};")
 
     def flat_init(self, t: Type, it, path: str, span: Span):
-        if isinstance(t, ArrayType):
-            for i in range(t.size):
-                yield from self.flat_init(t.elem, it, f"{path}[{i}]", span)
+        if isinstance(t, ArrayType):  # an array of arrays is one flat array (back/glsl/arrays.py)
+            for i in range(leaf_count(t)):
+                yield from self.flat_init(leaf_type(t), it, f"{path}[{i}]", span)
         else:
             yield path, self.group(t, it, span)
 
@@ -76,8 +81,8 @@ class StmtsMixin:
         if isinstance(t, ArrayType):
             if not self.target.array_constructors:
                 raise self.unsupported("an array constructor", span)
-            elems = [self.group(t.elem, it, span) for _ in range(t.size)]
-            return f"{self.type_decl(t, span).replace('[', '[', 1)}({', '.join(elems)})"
+            elems = [self.group(leaf_type(t), it, span) for _ in range(leaf_count(t))]  # flat: arrays.py
+            return f"{self.type_decl(t, span)}({', '.join(elems)})"
         if isinstance(t, StructType):
             return f"{self.gtype(t, span)}({', '.join(self.group(f.type, it, span) for f in t.fields)})"
         if isinstance(t, NumericType):
