@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from ...ir import nodes as N
 from ...ir.intrinsics import TEXTURE_FUNCS, pow_base_needs_abs
-from ...ir.types import NumericType, SamplerType
+from ...ir.types import INT, NumericType, SamplerType
 from . import matrices as M
 from ...codes import G_STAGE
 from ...diagnostics import error
@@ -24,6 +24,9 @@ DERIVATIVES = {"ddx": "dFdx", "ddy": "dFdy", "ddx_coarse": "dFdx", "ddx_fine": "
 # Integer-capable built-ins that GLSL before 1.30 / ES 3.00 has only for floats.
 INT_CAPABLE = {"abs": "abs", "min": "min", "max": "max", "clamp": "clamp"}
 # Everything else has a method `intrinsic_<name>` below (IntrinsicsMixin).
+# Intrinsics with a matrix result that are not component-wise (or write out arguments): the others, GLSL having no
+# matrix overload of them (`smoothstep(mat2, ...)`), run on each row (per_row).
+NOT_PER_ROW = {"mul", "transpose", "modf", "frexp", "sincos"}
 
 FLT_MAX = "3.4028235e38"
 
@@ -78,6 +81,8 @@ class IntrinsicsMixin:
     def expr_IntrinsicCall(self, e: N.IntrinsicCall):
         name = e.name
         args = e.args
+        if isinstance(e.type, NumericType) and e.type.is_matrix and name not in NOT_PER_ROW:
+            return self.per_row(e), P_POST
         if name in RENAMED:
             return f"{RENAMED[name]}({', '.join(self.expr(a) for a in args)})", P_POST
         if name in DERIVATIVES:
@@ -103,6 +108,21 @@ class IntrinsicsMixin:
         if m is None:
             raise self.unsupported(f"the intrinsic '{name}'", e.span)
         return m(e)
+
+    def per_row(self, e: N.IntrinsicCall) -> str:
+        """A component-wise intrinsic of matrices as the matrix of its calls on each row (GLSL column i = HLSL
+        row i): GLSL's built-ins take floats and vectors only."""
+        t = e.type
+        if any(N.has_effects(a) for a in e.args):
+            raise self.unsupported(f"{e.name}() of matrices with arguments that have side effects", e.span)
+        row_t = NumericType(t.base, 0, t.cols) if t.cols > 1 else NumericType(t.base)
+        rows = []
+        for i in range(t.rows):
+            k = N.Literal(INT, e.span, i)
+            args = [N.Index(row_t, a.span, a, k) if isinstance(a.type, NumericType) and a.type.is_matrix else a
+                    for a in e.args]
+            rows.append(self.expr(N.IntrinsicCall(row_t, e.span, e.name, args)))
+        return M.from_rows(rows, t.rows, t.cols) if self.emulated(t) else f"{self.gtype(t, e.span)}({', '.join(rows)})"
 
     def arg_text(self, e: N.IntrinsicCall, i: int, prec: int = 0) -> str:
         """Argument i of an intrinsic call as GLSL, parenthesized where it binds looser than `prec`."""

@@ -1,0 +1,67 @@
+"""Component-wise intrinsics of matrices in the GLSL backend (GLSL's built-ins have no matrix overloads: each row is
+one call), drawn in Mesa on 110, 100es and 330 and compared with the NumPy formulas written here."""
+import subprocess
+
+import numpy as np
+import pytest
+
+import fxtool
+from fxtool.back.glsl import emit_pass
+from gl_util import draw, quad
+
+HEAD = """
+float2x3 a;
+float2x3 b;
+float2x2 c;
+float4 value_of() { BODY }
+struct vs_out { float4 pos : POSITION; float4 value : TEXCOORD0; };
+vs_out vs_main(float4 pos : POSITION) { vs_out o; o.pos = pos; o.value = value_of(); return o; }
+float4 ps_main(float4 value : TEXCOORD0) : COLOR { return value; }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = compile ps_3_0 ps_main(); } }
+"""
+U = {"a": np.array([[0.1, -0.7, 0.45], [1.3, 0.2, -0.25]]), "b": np.array([[0.9, 0.5, 1.5], [2.0, -0.4, 0.75]]),
+     "c": np.array([[0.2, 0.6], [-0.3, 0.8]])}
+A, B, C = U["a"], U["b"], U["c"]
+
+
+def smoothstep(lo, hi, x):
+    t = np.clip((x - lo) / (hi - lo), 0, 1)
+    return t * t * (3 - 2 * t)
+
+
+def first4(m):
+    """float4 from a float2x3 row by row, as `(float4)` would not: the first two of each row."""
+    return np.asarray(m)[:, :2].reshape(-1)
+
+
+# (name, statements returning a float4 built from r = the matrix result, expected)
+CASES = [
+    ("smoothstep", "float2x3 r = smoothstep(a, b, 0.5 * (a + b));", first4(smoothstep(A, B, 0.5 * (A + B)))),
+    ("lerp", "float2x3 r = lerp(a, b, 0.25);", first4(A + 0.25 * (B - A))),
+    ("saturate", "float2x3 r = saturate(b);", first4(np.clip(B, 0, 1))),
+    ("abs_min_max", "float2x3 r = max(abs(a), min(a, b));", first4(np.maximum(np.abs(A), np.minimum(A, B)))),
+    ("clamp", "float2x3 r = clamp(b, a, 1.0);", first4(np.clip(B, A, 1.0))),
+    ("frac_step", "float2x3 r = frac(b) + step(a, b);", first4(B - np.floor(B) + (B >= A))),
+    ("square", "float2x2 r = smoothstep(0, 1, c);", first4(smoothstep(0, 1, C))),
+]
+
+
+@pytest.fixture(scope="module")
+def gl():
+    from gl_util import egl_context
+    return egl_context()
+
+
+@pytest.mark.parametrize("target", ["110", "100es", "330"])
+@pytest.mark.parametrize("name,body,expected", CASES, ids=[c[0] for c in CASES])
+def test_componentwise_intrinsics_of_matrices_draw_as_numpy_computes_them(gl, tmp_path, target, name, body,
+                                                                          expected):
+    src = HEAD.replace("BODY", body + " return float4(r[0].xy, r[1].xy);")
+    program = emit_pass(fxtool.loads(src, filename=f"{name}.fx"), "t", "p", target)
+    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
+        f = tmp_path / f"s.{stage}"
+        f.write_text(text)
+        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + text
+    out = draw(gl, program, {"POSITION0": quad()}, U, size=(2, 2))[0]
+    np.testing.assert_allclose(out[0, 0], expected, rtol=1e-5, atol=1e-6)
