@@ -136,14 +136,14 @@ class CallsMixin:
         else:  # register j is HLSL column j: row i gathers component i of each
             rows = [f"vec{t.cols}({', '.join(f'{reg}.{M.SWZ[i]}' for reg in regs)})" if t.cols > 1 else
                     f"{regs[0]}.{M.SWZ[i]}" for i in range(t.rows)]
-        if t.rows != t.cols and self.target.non_square:
+        if t.rows != t.cols and not self.emulated(t):
             return f"{self.gtype(t, UNKNOWN_SPAN)}({', '.join(rows)})"
         return M.from_rows(rows, t.rows, t.cols)
 
     def matrix_registers(self, t: NumericType, access: str, packing: str) -> list:
         """The D3D9 registers of the matrix value `access` (a variable): its HLSL rows (row_major) or columns."""
         if packing == "row_major":
-            width = t.cols if t.rows == t.cols or self.target.non_square else M.side(t.rows, t.cols)
+            width = M.side(t.rows, t.cols) if self.emulated(t) else t.cols
             return [M.head(f"{access}[{i}]", t.cols, width) for i in range(t.rows)]
         return [f"{M.vec(t.rows)}({', '.join(f'{access}[{i}][{j}]' for i in range(t.rows))})" if t.rows > 1
                 else f"{access}[0][{j}]" for j in range(t.cols)]

@@ -36,12 +36,11 @@ def uniform_columns(effect: N.Effect, used: set, target) -> dict:
     """The uniforms kept as columns (back/glsl/matrices.py): on a target without matCxR, each non-square uniform
     matrix the pass uses, id(global) -> (rows, cols, array size or None)."""
     columns = {}
-    if not target.non_square:
-        for g in effect.globals:
-            if id(g) in used and g.is_uniform and not is_preshader(g):
-                shape = column_shape(g.type)
-                if shape is not None:
-                    columns[id(g)] = shape
+    for g in effect.globals:
+        if id(g) in used and g.is_uniform and not is_preshader(g):
+            shape = column_shape(g.type)
+            if shape is not None and (not target.non_square or 1 in shape[:2]):  # GLSL has no mat4x1
+                columns[id(g)] = shape
     return columns
 
 
@@ -68,9 +67,9 @@ def matrix_upload(g: N.Variable, t: NumericType, columns: dict, pack_matrix: str
     out = {"d3d9_registers": (t.rows if packing == "row_major" else t.cols) * count, "d3d9_packing": packing}
     if id(g) in columns:
         out["layout"] = "columns"
-        out["type"] = f"vec{t.rows}[{t.cols * count}]"
+        out["type"] = f"{M.vec(t.rows)}[{t.cols * count}]"
         out["vectors"] = t.cols * count
-        out["upload_as"] = (f"{t.cols * count} vec{t.rows}: for each matrix k, its column j "
+        out["upload_as"] = (f"{t.cols * count} {M.vec(t.rows)}: for each matrix k, its column j "
                             f"(M[0][j] .. M[{t.rows - 1}][j]) at element {t.cols}*k+j")
     else:
         out["layout"] = "rows"
@@ -87,7 +86,7 @@ class DeclsMixin:
             if t.is_matrix:
                 if base not in ("float", "half", "double") and check:
                     raise self.unsupported(f"the {base} matrix type '{t}'", span)
-                if t.rows != t.cols and not self.target.non_square:
+                if self.emulated(t):
                     return f"mat{M.side(t.rows, t.cols)}"  # padded (back/glsl/matrices.py)
                 return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
             if base in ("half", "double", "int", "uint"):
@@ -148,7 +147,8 @@ class DeclsMixin:
                 continue
             if id(g) in gen.columns:
                 rows, cols, n = gen.columns[id(g)]
-                decls.append(f"uniform vec{rows} {name}[{cols * (n or 1)}];  // {g.type}: {cols} columns per matrix")
+                decls.append(f"uniform {M.vec(rows)} {name}[{cols * (n or 1)}];  // {g.type}: {cols} columns per "
+                             "matrix")
                 continue
             if g.is_uniform and not is_preshader(g):
                 text = f"uniform {self.decl(g.type, name, g.span)}"

@@ -76,7 +76,7 @@ class ExprsMixin:
     def expr_MatrixSwizzle(self, e: N.MatrixSwizzle):
         cols = self.column_texts(e.base)
         if cols is not None:
-            parts = [f"{cols[c]}.{M.SWZ[r]}" for r, c in e.elements]
+            parts = [M.comp(cols[c], r, e.base.type.rows) for r, c in e.elements]
         else:
             base = self.expr(e.base, P_POST)
             parts = [f"{base}[{r}][{c}]" for r, c in e.elements]
@@ -114,6 +114,8 @@ class ExprsMixin:
             n = leaf_count(e.type)
             elems = [f"{root}[{flat_sum(terms + [k])}]" for k in range(n)]
             return f"{self.gtype(leaf_type(e.type), e.span)}[{n}]({', '.join(elems)})", P_POST
+        if isinstance(bt, NumericType) and not bt.is_matrix and bt.components == 1:  # `m[2][0]` of a float4x1
+            return self.expr_passthrough(e.base)
         if is_sub_array(e.base):  # an element of an array of arrays: one index into the flat array
             root, terms = self.flat_element(e)
             return f"{root}[{flat_sum(terms)}]", P_POST
@@ -125,13 +127,13 @@ class ExprsMixin:
             if cols is not None:  # row i of it: component i of every column
                 k = static_value(e.index)
                 if isinstance(k, (int, float)) and not isinstance(k, bool):
-                    parts = [f"{c}.{M.SWZ[int(k)]}" for c in cols]
+                    parts = [M.comp(c, int(k), bt.rows) for c in cols]
                 else:
                     if N.has_effects(e.index):
                         raise self.unsupported("an index with side effects into a non-square uniform matrix",
                                                e.span)
-                    parts = [f"{c}[{self.index_text(e.index)}]" for c in cols]
-                return f"vec{len(cols)}({', '.join(parts)})", P_POST
+                    parts = [c if bt.rows == 1 else f"{c}[{self.index_text(e.index)}]" for c in cols]
+                return f"{M.vec(len(cols))}({', '.join(parts)})", P_POST
         text = f"{self.expr(e.base, P_POST)}[{self.index_text(e.index)}]"
         if self.emulated(bt):  # row i of a padded matrix: its first C components
             return M.head(text, bt.cols, M.side(bt.rows, bt.cols)), P_POST
@@ -332,11 +334,11 @@ class ExprsMixin:
                 return f"{self.expr(e.expr, P_POST)}.x", P_POST
             if to.is_vector:
                 return f"{self.expr(e.expr, P_POST)}.{'xyzw'[:to.cols]}", P_POST
-            if self.target.non_square:
+            if self.target.non_square and not self.emulated(to):  # a matrix-from-matrix constructor (1.20)
                 return f"{gto}({self.expr(e.expr)})", P_POST
-            m = self.expr(e.expr, P_POST)
-            cols = [f"{m}[{i}].{'xyzw'[:to.cols]}" for i in range(to.rows)]
-            return f"{gto}({', '.join(cols)})", P_POST
+            rows = self.matrix_rows(e.expr, to.rows, to.cols)
+            return (M.from_rows(rows, to.rows, to.cols) if self.emulated(to) else f"{gto}({', '.join(rows)})",
+                    P_POST)
         # "cast": same component count, different shape (float4 <-> float2x2): row-major order both ways
         if self.emulated(to) or self.emulated(frm) or self.column_texts(e.expr) is not None:
             if to.is_matrix:
@@ -362,6 +364,8 @@ class ExprsMixin:
                 s = self.converted(xs, src, NumericType(ft.base), span)
                 if ft.is_scalar:
                     return s
+                if ft.is_matrix and self.emulated(ft):
+                    return M.from_rows([f"{M.vec(ft.cols)}({s})"] * ft.rows, ft.rows, ft.cols)
                 if ft.is_matrix:
                     return f"{self.gtype(ft, span)}({', '.join([f'vec{ft.cols}({s})'] * ft.rows)})"
                 return f"{self.gtype(ft, span)}({s})"
@@ -370,8 +374,10 @@ class ExprsMixin:
 
     # ------------------------------------------------------------------ non-square matrices on 110 / 100es
     def emulated(self, t) -> bool:
-        """A non-square matrix type on a target without matCxR (back/glsl/matrices.py)."""
-        return isinstance(t, NumericType) and t.is_matrix and t.rows != t.cols and not self.target.non_square
+        """A non-square matrix type on a target without matCxR, or one of one row or column on every target
+        (GLSL has no mat4x1): padded, back/glsl/matrices.py."""
+        return isinstance(t, NumericType) and t.is_matrix and t.rows != t.cols and (
+            not self.target.non_square or 1 in (t.rows, t.cols))
 
     def use(self, helper) -> str:
         name, text = helper
@@ -417,8 +423,9 @@ class ExprsMixin:
         r, c = r or t.rows, c or t.cols
         cols = self.column_texts(e)
         if cols is not None:
-            return [f"{cols[0]}.{M.SWZ[i]}" if c == 1 else
-                    f"vec{c}({', '.join(f'{cols[j]}.{M.SWZ[i]}' for j in range(c))})" for i in range(r)]
+            n = e.type.rows
+            return [M.comp(cols[0], i, n) if c == 1 else
+                    f"vec{c}({', '.join(M.comp(cols[j], i, n) for j in range(c))})" for i in range(r)]
         if r > 1 and N.has_effects(e):
             raise self.unsupported("a matrix expression with side effects taken apart row by row", e.span)
         m = self.expr(e, P_POST)

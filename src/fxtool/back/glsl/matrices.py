@@ -21,6 +21,11 @@ def vec(n: int) -> str:
     return "float" if n == 1 else f"vec{n}"
 
 
+def comp(text: str, i: int, n: int) -> str:
+    """Component i of a vector of n components (a float when n is 1: GLSL 330 swizzles no scalar)."""
+    return text if n == 1 else f"{text}.{SWZ[i]}"
+
+
 def head(text: str, n: int, width: int) -> str:
     """The first n components of a vector of `width` components."""
     return text if n == width else f"{text}.{SWZ[:n]}"
@@ -38,8 +43,8 @@ def from_rows(rows: list, r: int, c: int) -> str:
 def load(r: int, c: int):
     """The padded value of a uniform matrix from its C columns."""
     name = f"fx_mat{r}x{c}"
-    params = ", ".join(f"vec{r} c{j}" for j in range(c))
-    rows = [f"vec{c}({', '.join(f'c{j}.{SWZ[i]}' for j in range(c))})" for i in range(r)]
+    params = ", ".join(f"{vec(r)} c{j}" for j in range(c))
+    rows = [f"{vec(c)}({', '.join(comp(f'c{j}', i, r) for j in range(c))})" for i in range(r)]
     return name, f"mat{side(r, c)} {name}({params}) {{ return {from_rows(rows, r, c)}; }}"
 
 
@@ -47,25 +52,25 @@ def mul_vector_matrix(r: int, c: int, columns: bool):
     """mul(v, M), v a row vector of r components: sum_i v[i] M[i] (padded M) or dot(v, column j) (columns)."""
     name = f"fx_mul_v_{r}x{c}"
     if columns:
-        params = ", ".join(f"vec{r} c{j}" for j in range(c))
-        body = f"vec{c}({', '.join(f'dot(v, c{j})' for j in range(c))})"
-        return name, f"vec{c} {name}(vec{r} v, {params}) {{ return {body}; }}"
+        params = ", ".join(f"{vec(r)} c{j}" for j in range(c))
+        body = f"{vec(c)}({', '.join(f'dot(v, c{j})' for j in range(c))})"
+        return name, f"{vec(c)} {name}({vec(r)} v, {params}) {{ return {body}; }}"
     n = side(r, c)
-    body = " + ".join(f"v.{SWZ[i]} * {head(f'm[{i}]', c, n)}" for i in range(r))
-    return name, f"vec{c} {name}(vec{r} v, mat{n} m) {{ return {body}; }}"
+    body = " + ".join(f"{comp('v', i, r)} * {head(f'm[{i}]', c, n)}" for i in range(r))
+    return name, f"{vec(c)} {name}({vec(r)} v, mat{n} m) {{ return {body}; }}"
 
 
 def mul_matrix_vector(r: int, c: int, columns: bool):
     """mul(M, v), v a column vector of c components: result[i] = dot(M[i], v)."""
     name = f"fx_mul_{r}x{c}_v"
     if columns:
-        params = ", ".join(f"vec{r} c{j}" for j in range(c))
-        body = " + ".join(f"c{j} * v.{SWZ[j]}" for j in range(c))
-        return name, f"vec{r} {name}({params}, vec{c} v) {{ return {body}; }}"
+        params = ", ".join(f"{vec(r)} c{j}" for j in range(c))
+        body = " + ".join(f"c{j} * {comp('v', j, c)}" for j in range(c))
+        return name, f"{vec(r)} {name}({params}, {vec(c)} v) {{ return {body}; }}"
     n = side(r, c)
     dots = [f"dot({head(f'm[{i}]', c, n)}, v)" for i in range(r)]
-    body = f"vec{r}({', '.join(dots)})"
-    return name, f"vec{r} {name}(mat{n} m, vec{c} v) {{ return {body}; }}"
+    body = f"{vec(r)}({', '.join(dots)})"
+    return name, f"{vec(r)} {name}(mat{n} m, {vec(c)} v) {{ return {body}; }}"
 
 
 def mul_matrix_matrix(r: int, k: int, c: int):
@@ -80,5 +85,5 @@ def transpose(r: int, c: int):
     """transpose(M), M r x c padded: row j of the result is column j of M."""
     name = f"fx_transpose_{r}x{c}"
     n = side(r, c)
-    rows = [f"vec{r}({', '.join(f'm[{i}][{j}]' for i in range(r))})" for j in range(c)]
+    rows = [f"{vec(r)}({', '.join(f'm[{i}][{j}]' for i in range(r))})" for j in range(c)]
     return name, f"mat{n} {name}(mat{n} m) {{ return {from_rows(rows, c, r)}; }}"
