@@ -705,7 +705,7 @@ def sample(tex, coords, state, dtype):
     flat = coords.reshape(-1, d)
     corners = []
     for a in range(d):
-        x = flat[:, a] * sizes[a]
+        x = np.clip(flat[:, a] * sizes[a], -2.0 ** 24, 2.0 ** 24)  # infinite (tex2Dproj, w = 0): the edge texel
         mode = addr[a] if a < 3 else "wrap"
         if linear:
             x = x - 0.5
