@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED
+from fxtool.codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED
 from fxtool.diagnostics import FxError
 
 
@@ -145,3 +145,13 @@ def test_a_majority_on_a_typedef_of_an_array_is_refused():
     assert rejected("typedef float4x4 myarray_t[2]; row_major myarray_t a;" + PS) == E_TYPE
     accepted("row_major float4x4 a[2];" + PS)
     accepted("typedef float4x4 myarray_t[2]; myarray_t a;" + PS)
+
+
+# ---------------------------------------------------------------- l-values
+def test_a_vector_component_chosen_by_a_uniform_index_cannot_be_assigned():
+    body = "float4 v; float i;\nfloat4 main() : COLOR {{ float4 p = v; {write}; return p; }}"
+    assert rejected(body.format(write="p[i] = 2.0")) == E_LVALUE
+    assert rejected(body.format(write="p[i + 1] += 2.0")) == E_LVALUE
+    accepted(body.format(write="p[2] = 2.0"))
+    accepted(body.format(write="p.x = p[i]"))  # read: fine
+    accepted(body.format(write="for (int k = 0; k < 4; k++) p[k] = k"))  # fxc unrolls a loop counter

@@ -11,7 +11,7 @@ from ...ir.types import (BOOL, ERROR, INT, STRING, UINT, ArrayType, NumericType,
 from ...proc.constfold import const_value
 from ..lalr import Token, Tree
 from ...codes import E_ARGS, E_DIV_ZERO, E_LEXICAL, E_LVALUE, E_SWIZZLE, E_TYPE, E_UNDECLARED, W_UNIFORM_WRITTEN
-from .util import cast_counts_fit, flat_numeric, is_aggregate, leaf_types, same_type
+from .util import cast_counts_fit, flat_numeric, is_aggregate, leaf_types, same_type, uniform_vector_index
 
 SWIZZLE_SETS = ("xyzw", "rgba")
 
@@ -383,6 +383,10 @@ class ExprLowering:
                                root.span)
                     return False
                 root = root.base
+            elif isinstance(root, N.Index) and uniform_vector_index(root):
+                self.error(E_LVALUE, "a vector component chosen by a uniform index cannot be assigned (fxc before "
+                           "SM 6: not natively addressable; index with a constant or a loop counter)", root.span)
+                return False
             elif isinstance(root, (N.Member, N.Index)):
                 root = root.base
             else:
@@ -587,3 +591,4 @@ def _unquote(s: str) -> str:
     r"""The value of a string literal with its C escapes (`\n`, `\x41`, `\101`, ...) resolved."""
     body = s[1:-1]
     return _ESCAPE.sub(_escape, body) if "\\" in body else body
+

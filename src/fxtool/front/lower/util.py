@@ -106,3 +106,11 @@ def _refold(e: N.Expr, **operands):
             return None
         literals[name] = N.Literal(operand.type, operand.span, v)
     return const_value(dataclasses.replace(e, **literals))
+
+
+def uniform_vector_index(e: N.Index) -> bool:
+    """`v[i]` of a vector with an index that only uniforms decide: fxc cannot unroll it into constant indices."""
+    if not (isinstance(e.base.type, NumericType) and e.base.type.is_vector) or const_value(e.index) is not None:
+        return False
+    reads = [n.var for n in N.walk(e.index) if isinstance(n, N.VarRef)]
+    return bool(reads) and all(v.is_uniform for v in reads)
