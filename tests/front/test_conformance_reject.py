@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED
+from fxtool.codes import (E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE,
+                          E_UNDECLARED, E_UNROLL)
 from fxtool.diagnostics import FxError
 
 
@@ -155,3 +156,16 @@ def test_a_vector_component_chosen_by_a_uniform_index_cannot_be_assigned():
     accepted(body.format(write="p[2] = 2.0"))
     accepted(body.format(write="p.x = p[i]"))  # read: fine
     accepted(body.format(write="for (int k = 0; k < 4; k++) p[k] = k"))  # fxc unrolls a loop counter
+
+
+# ---------------------------------------------------------------- [unroll]
+def test_a_bare_unroll_of_1024_iterations_is_refused():
+    loop = "float4 main() : COLOR {{ int i; {attr} for ({init}; {cond}; {step}); return float4(i, 0, 0, 0); }}"
+    assert rejected(loop.format(attr="[unroll]", init="i = 0", cond="i < 1024", step="++i")) == E_UNROLL
+    assert rejected(loop.format(attr="[unroll]", init="i = 2048", cond="0 < i", step="i -= 2")) == E_UNROLL
+    accepted(loop.format(attr="[unroll]", init="i = 0", cond="i < 1023", step="++i"))
+    accepted(loop.format(attr="[unroll(1337)]", init="i = 0", cond="i < 1337", step="++i"))
+    accepted(loop.format(attr="[loop]", init="i = 0", cond="i < 4096", step="++i"))
+    # a body that can leave early: the count is not known, left accepted
+    accepted("float4 main() : COLOR { int i; [unroll] for (i = 0; i < 4096; ++i) { if (i > 3) break; }"
+             " return i; }")

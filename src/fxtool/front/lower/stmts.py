@@ -6,8 +6,9 @@ from ...ir import nodes as N
 from ...ir.types import BOOL, ERROR, INT, VOID, NumericType, vector
 from ...proc.constfold import const_value
 from ..lalr import Tree
-from ...codes import E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_SWITCH_EXIT, E_TYPE
-from .util import is_void
+from ...codes import (E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_SWITCH_EXIT, E_TYPE,
+                      E_UNROLL)
+from .util import counted_trips, is_void
 
 
 class StmtLowering:
@@ -107,7 +108,13 @@ class StmtLowering:
         if isinstance(init, N.DeclStmt):
             for v in init.vars:
                 self.scopes[-1][("loop", v.name)] = v
-        return N.For(sp, init, cond, step, body, attrs)
+        loop = N.For(sp, init, cond, step, body, attrs)
+        bare_unroll = any(str(a.children[0]).lower() == "unroll" and len(a.children) == 1
+                          for a in (t.children[0].children if t.children[0] is not None else ()))
+        if bare_unroll and counted_trips(loop, UNROLL_LIMIT) == UNROLL_LIMIT:
+            self.error(E_UNROLL, f"[unroll] of a loop of {UNROLL_LIMIT} iterations or more: fxc gives up (give the "
+                       "count, [unroll(n)], or use [loop])", sp)
+        return loop
 
     def stmt_while_stmt(self, t) -> N.While:
         sp = self.span(t)
@@ -339,6 +346,7 @@ class StmtLowering:
         return self.bad(e.span)
 
 
+UNROLL_LIMIT = 1024  # fxc's X3511: a bare [unroll] gives up at 1024 iterations (unroll.shader_test)
 _CONTRADICTING_ATTRIBUTES = {frozenset(p) for p in (("branch", "flatten"), ("loop", "unroll"), ("fastopt", "unroll"))}
 
 

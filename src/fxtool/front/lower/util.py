@@ -114,3 +114,55 @@ def uniform_vector_index(e: N.Index) -> bool:
         return False
     reads = [n.var for n in N.walk(e.index) if isinstance(n, N.VarRef)]
     return bool(reads) and all(v.is_uniform for v in reads)
+
+
+def _counter(e: N.Expr):
+    """The variable an expression reads, through base conversions (`(float)i`), or None."""
+    while isinstance(e, N.Convert) and e.kind == "base":
+        e = e.expr
+    return e.var if isinstance(e, N.VarRef) else None
+
+
+_COMPARE = {"<": lambda a, b: a < b, "<=": lambda a, b: a <= b, ">": lambda a, b: a > b,
+            ">=": lambda a, b: a >= b, "!=": lambda a, b: a != b}
+_MIRROR = {"<": ">", "<=": ">=", ">": "<", ">=": "<=", "!=": "!="}
+
+
+def counted_trips(loop: N.For, limit: int) -> int | None:
+    """How many times `for (i = a; i < b; i += c)` runs, counting up to `limit`, with a, b, c constants; None for
+    any other loop, or one whose body writes the counter or can leave early."""
+    init, cond, step = loop.init, loop.cond, loop.step
+    if isinstance(init, N.DeclStmt) and len(init.vars) == 1 and init.vars[0].init is not None:
+        var, start = init.vars[0], const_value(init.vars[0].init)
+    elif isinstance(init, N.ExprStmt) and isinstance(init.expr, N.Assign) and init.expr.op == "=":
+        var, start = _counter(init.expr.target), const_value(init.expr.value)
+    else:
+        return None
+    if var is None or not isinstance(start, (int, float)) or isinstance(start, bool):
+        return None
+    while isinstance(cond, N.Convert) and cond.kind == "base":
+        cond = cond.expr
+    if not (isinstance(cond, N.Binary) and cond.op in _COMPARE):
+        return None
+    op, bound = cond.op, const_value(cond.right)
+    if _counter(cond.right) is var:
+        op, bound = _MIRROR[op], const_value(cond.left)
+    elif _counter(cond.left) is not var:
+        return None
+    if isinstance(step, N.IncDec) and _counter(step.target) is var:
+        delta = 1 if step.op == "++" else -1
+    elif isinstance(step, N.Assign) and step.op in ("+=", "-=") and _counter(step.target) is var:
+        delta = const_value(step.value)
+        delta = -delta if step.op == "-=" and isinstance(delta, (int, float)) else delta
+    else:
+        return None
+    if not isinstance(bound, (int, float)) or not isinstance(delta, (int, float)) or not delta:
+        return None
+    for n in N.walk(loop.body):
+        if isinstance(n, (N.Break, N.Return, N.Discard)) or \
+                isinstance(n, (N.Assign, N.IncDec)) and _counter(n.target) is var:
+            return None
+    trips, i = 0, start
+    while trips < limit and _COMPARE[op](i, bound):
+        trips, i = trips + 1, i + delta
+    return trips
