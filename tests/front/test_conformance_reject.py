@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import (E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE,
-                          E_UNDECLARED, E_UNROLL)
+from fxtool.codes import (E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NO_OVERLOAD, E_SWITCH_EXIT, E_SWIZZLE,
+                          E_TYPE, E_UNDECLARED, E_UNROLL)
 from fxtool.diagnostics import FxError
 
 
@@ -169,3 +169,20 @@ def test_a_bare_unroll_of_1024_iterations_is_refused():
     # a body that can leave early: the count is not known, left accepted
     accepted("float4 main() : COLOR { int i; [unroll] for (i = 0; i < 4096; ++i) { if (i > 3) break; }"
              " return i; }")
+
+
+# ---------------------------------------------------------------- float1 and float1x1: scalars that fxc tells apart
+def test_float1_is_a_vector_to_the_intrinsics_and_indexing():
+    main = "float4 main() : COLOR {{ {decl}; return {value}; }}"
+    m = "float2x2 a = {1, 2, 3, 4}"
+    for one in ("float1 b = {3}", "float1x1 b = 3"):
+        for call in ("dst(b, b)", "determinant(b)" if one.startswith("float1 ") else "dot(b, float4(1, 2, 3, 4))"):
+            assert rejected(main.format(decl=one, value=call)) == E_NO_OVERLOAD, (one, call)
+    for fn in ("step", "ldexp"):  # a matrix with a vector, as with float2
+        assert rejected(main.format(decl=f"{m}; float1 b = {{3}}", value=f"{fn}(a, b)._m00")) == E_NO_OVERLOAD
+        accepted(main.format(decl=f"{m}; float b = 3", value=f"{fn}(a, b)._m00"))  # a scalar splats
+    assert rejected(main.format(decl="float4 v = {0, 1, 2, 3}; int1 i = {3}", value="v[i]")) == E_TYPE
+    # the scalar spellings stay valid, and float1 values still act as scalars where fxc agrees
+    accepted(main.format(decl="float b = 3", value="dst(b, b) + determinant(b) + dot(b, float4(1, 2, 3, 4))"))
+    accepted(main.format(decl="float4 v = {0, 1, 2, 3}; int2 i = {1, 3}", value="v[i.y]"))
+    accepted(main.format(decl="float1 b = {3}", value="b + float4(1, 2, 3, 4)"))

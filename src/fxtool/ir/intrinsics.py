@@ -87,6 +87,9 @@ def _common_shape(ts):
     if not shaped:
         return (0, 0)
     mats = [t for t in shaped if t.is_matrix]
+    ones = [t for t in ts if t.is_scalar and t.spelled == "vector"]
+    if mats and ones:  # a float1 is a vector to fxc: with a matrix, refused as any vector is
+        raise LookupError(f"cannot combine a matrix and a vector ('{mats[0]}' and '{ones[0].base}1')")
     if mats and len(mats) == len(shaped):
         return (min(t.rows for t in mats), min(t.cols for t in mats))
     if mats:  # fxc's component-wise intrinsics take matrices or vectors, not both (the operators do)
@@ -111,8 +114,9 @@ def _vec(t: NumericType, base="float") -> NumericType:
 def _no_matrix(name: str, ts) -> list:
     """fxc's vector intrinsics take scalars and vectors only: a matrix argument, even 1xN or Nx1, is refused."""
     for i, t in enumerate(ts):
-        if t.is_matrix:
-            raise LookupError(f"argument {i + 1} of '{name}' must be a scalar or vector, not '{t}'")
+        if t.is_matrix or t.spelled == "matrix":
+            what = f"{t.base}1x1" if t.spelled == "matrix" else t
+            raise LookupError(f"argument {i + 1} of '{name}' must be a scalar or vector, not '{what}'")
     return ts
 
 
@@ -203,6 +207,8 @@ def resolve(name: str, args: list):
     if name == "determinant":
         want(1)
         t = _num(args[0], 0)
+        if t.is_scalar and t.spelled == "vector":  # a float1 is a vector to fxc
+            raise LookupError(f"'determinant' needs a matrix, not '{t.base}1'")
         if t.is_scalar:  # fxc: a scalar is its own 1x1 determinant
             return [t.with_base("float")], FLOAT, ()
         if not t.is_matrix:
@@ -218,7 +224,7 @@ def resolve(name: str, args: list):
     if name == "dst":
         want(2)
         for i, t in enumerate(_no_matrix(name, [_num(a, i) for i, a in enumerate(args)])):
-            if t.is_vector and t.cols < 4:  # float4 parameters: a shorter vector does not widen
+            if t.spelled == "vector" or t.is_vector and t.cols < 4:  # float4 parameters: no shorter vector
                 raise LookupError(f"argument {i + 1} of 'dst' must be a scalar or float4, not '{t}'")
         return [FLOAT4, FLOAT4], FLOAT4, ()
     if name == "sincos":

@@ -33,6 +33,9 @@ class NumericType(Type):
     base: str
     rows: int = 0
     cols: int = 0
+    # "vector" / "matrix" for a scalar written `float1` / `float1x1`: typed as a scalar everywhere (equal to it),
+    # but fxc's intrinsics and indexing refuse some of those (one_component_error)
+    spelled: str = field(default="", compare=False)
 
     @property
     def is_scalar(self) -> bool:
@@ -212,10 +215,12 @@ def _parse_builtin(name: str) -> Type | None:
             real = BASE_ALIASES.get(base, base)
             if rest == "":
                 return scalar(real)
-            if len(rest) == 1 and rest in "1234":
-                return vector(real, int(rest))  # float1 behaves as a scalar
+            if rest == "1":
+                return NumericType(real, spelled="vector")  # float1 behaves as a scalar
+            if len(rest) == 1 and rest in "234":
+                return vector(real, int(rest))
             if rest == "1x1":
-                return scalar(real)  # float1x1 behaves as a scalar, like float1
+                return NumericType(real, spelled="matrix")  # float1x1 behaves as a scalar, like float1
             if len(rest) == 3 and rest[0] in "1234" and rest[1] == "x" and rest[2] in "1234":
                 return matrix(real, int(rest[0]), int(rest[2]))
     return None

@@ -121,8 +121,9 @@ class ExprLowering:
         if base.type is ERROR or idx.type is ERROR:
             return self.bad(sp, base, idx)
         bt = base.type
-        if not (isinstance(idx.type, NumericType) and idx.type.is_scalar):
-            self.error(E_TYPE, f"index must be a scalar, not '{idx.type}'", idx.span)
+        if not (isinstance(idx.type, NumericType) and idx.type.is_scalar and idx.type.spelled != "vector"):
+            one = isinstance(idx.type, NumericType) and idx.type.spelled == "vector"  # int1: a vector to fxc
+            self.error(E_TYPE, f"index must be a scalar, not '{f'{idx.type.base}1' if one else idx.type}'", idx.span)
             return self.bad(sp)
         idx = self.convert(idx, INT) if idx.type.base not in ("int", "uint") else idx
         count = bt.size if isinstance(bt, ArrayType) else bt.rows if isinstance(bt, NumericType) and bt.is_matrix \
