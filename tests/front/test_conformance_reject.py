@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import (E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NO_OVERLOAD, E_SWITCH_EXIT, E_SWIZZLE,
-                          E_TYPE, E_UNDECLARED, E_UNROLL)
+from fxtool.codes import (E_CONST, E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NO_OVERLOAD, E_SWITCH_EXIT,
+                          E_SWIZZLE, E_TYPE, E_UNDECLARED, E_UNROLL)
 from fxtool.diagnostics import FxError
 
 
@@ -186,3 +186,10 @@ def test_float1_is_a_vector_to_the_intrinsics_and_indexing():
     accepted(main.format(decl="float b = 3", value="dst(b, b) + determinant(b) + dot(b, float4(1, 2, 3, 4))"))
     accepted(main.format(decl="float4 v = {0, 1, 2, 3}; int2 i = {1, 3}", value="v[i.y]"))
     accepted(main.format(decl="float1 b = {3}", value="b + float4(1, 2, 3, 4)"))
+
+
+# ---------------------------------------------------------------- implicitly sized arrays
+def test_an_array_its_initializer_cannot_size_is_refused():
+    main = "struct emp {{ }};\nfloat4 main() : COLOR {{ {decl}; return 0; }}"
+    assert rejected(main.format(decl="struct emp arr[] = (struct emp) 42")) == E_CONST
+    accepted(main.format(decl="float arr[] = {1, 2, 3}"))

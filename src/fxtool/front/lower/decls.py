@@ -205,7 +205,7 @@ class DeclLowering:
                             var.texture = s.value
                 else:
                     var.init = self.initializer(init_node, ty)
-                    var.type = _sized(ty, var.init)
+                    var.type = self.sized(var, ty)
                     read = next((n for n in N.walk(var.init) if isinstance(n, N.VarRef)
                                  and not {"static", "const"} <= n.var.storage), None)
                     if read is not None and "static" not in mods:  # a uniform's default value is stored data
@@ -451,7 +451,7 @@ class DeclLowering:
                     and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
             if init:
                 var.init = self.initializer(init[-1], ty)
-                var.type = _sized(ty, var.init)
+                var.type = self.sized(var, ty)
             elif _unsized(ty):
                 self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
                            var.span)
@@ -462,6 +462,15 @@ class DeclLowering:
                 self.func.locals.append(var)
             out.append(var)
         return N.DeclStmt(self.span(t), out)
+
+    def sized(self, var: N.Variable, declared: Type) -> Type:
+        """The declared type with an unsized outer dimension taken from `var`'s initializer; one the initializer
+        cannot size (elements of no components, `struct emp arr[] = (struct emp)42;`) is refused."""
+        t = _sized(declared, var.init)
+        if _unsized(t) and var.init.type is not ERROR:
+            self.error(E_CONST, f"the size of '{var.name}' cannot be taken from its initializer (its elements "
+                       "have no components)", var.span)
+        return t
 
     def initializer(self, node, ty: Type) -> N.Expr:
         if isinstance(node, Tree) and node.data == "init_list":
