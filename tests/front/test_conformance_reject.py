@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import (E_CONST, E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NO_OVERLOAD, E_SWITCH_EXIT,
-                          E_SWIZZLE, E_TYPE, E_UNDECLARED, E_UNROLL)
+from fxtool.codes import (E_CONST, E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NO_OVERLOAD, E_REGISTER,
+                          E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED, E_UNROLL)
 from fxtool.diagnostics import FxError
 
 
@@ -193,3 +193,14 @@ def test_an_array_its_initializer_cannot_size_is_refused():
     main = "struct emp {{ }};\nfloat4 main() : COLOR {{ {decl}; return 0; }}"
     assert rejected(main.format(decl="struct emp arr[] = (struct emp) 42")) == E_CONST
     accepted(main.format(decl="float arr[] = {1, 2, 3}"))
+
+
+# ---------------------------------------------------------------- register reservations at SM 1-3
+def test_a_value_read_needs_a_c_register_beside_an_i_or_b_one():
+    loop = "float4 main() : COLOR { float f = 0; for (int i = 0; i < k; ++i) f += i; return f; }"
+    assert rejected(compiled("int k : register(i0); float4 main() : COLOR { return k; }")) == E_REGISTER
+    assert rejected(compiled("bool b : register(b0); float4 main() : COLOR { return b * 2; }")) == E_REGISTER
+    accepted(compiled("int k : register(i0) : register(c1); float4 main() : COLOR { return k; }"))
+    accepted(compiled("int k : register(i0);\n" + loop))  # a loop count lives in the i register
+    accepted(compiled("bool b : register(b0); float4 main() : COLOR { if (b) return 1; return 0; }"))
+    accepted("int k : register(i0); float4 main() : COLOR { return k; }")  # SM 4 has no such rule

@@ -7,8 +7,8 @@ from ..ir import nodes as N
 from ..ir.types import NumericType, SamplerType, TextureType
 from .interface import d3d9_registers, interface
 from .reach import first_reachable
-from .zero_divisors import zero_division
-from ..codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LEGACY_BITWISE, E_SWITCH_EXIT
+from .zero_divisors import reachable_nodes, zero_division
+from ..codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LEGACY_BITWISE, E_REGISTER, E_SWITCH_EXIT
 
 
 BITWISE_OPS = frozenset({"&", "|", "^", "~", "<<", ">>", "&=", "|=", "^=", "<<=", ">>="})
@@ -49,7 +49,30 @@ def profile_error(fn: N.Function, profile: str, args=()) -> FxError | None:
         return error(E_FOLDED_DIV_ZERO, f"'{div.op}' by zero in '{fn.name}' compiled for {profile}: the divisor "
                      "is a constant zero once its variable's value is propagated, and SM 1-3 profiles have no "
                      "infinity or NaN constant for the result", div.right.span)
+    read = c_register_read(fn)
+    if read is not None:
+        v = read.var
+        return error(E_REGISTER, f"'{v.name}' is read as a value in '{fn.name}' compiled for {profile}, so it needs a "
+                     "constant register: its register(i/bN) needs a register(cN) beside it", read.span)
     return interface_error(fn, "vertex" if profile.startswith("vs_") else "pixel", profile)
+
+
+def c_register_read(fn: N.Function) -> N.VarRef | None:
+    """The first read of a uniform reserved only `register(iN)`/`register(bN)` that needs it in a constant (c)
+    register too: any read but those in a loop's or branch's condition (the i and b registers' own uses;
+    register-reservations-numeric.shader_test)."""
+    nodes = list(reachable_nodes(fn))
+    conditions = set()
+    for n in nodes:
+        cond = n.cond if isinstance(n, (N.For, N.While, N.DoWhile, N.If, N.Ternary)) else None
+        if cond is not None:
+            conditions.update(id(x) for x in N.walk(cond) if isinstance(x, N.VarRef))
+    for n in nodes:
+        if isinstance(n, N.VarRef) and id(n) not in conditions and n.var.kind == "global" and n.var.is_uniform:
+            regs = {r.cls for r in n.var.registers}
+            if regs & {"i", "b"} and "c" not in regs and isinstance(n.var.type, NumericType):
+                return n
+    return None
 
 
 def interface_error(fn: N.Function, stage: str, profile: str) -> FxError | None:
