@@ -41,7 +41,11 @@ def compile_shader(shader, stage: str = "pixel"):
     from fxtool.codes import E_ENTRY
     from fxtool.proc.select import find_entry
     effect = compile_effect(prefix(shader) + shader.source, shader.file)
-    if stage == "effect":
+    if stage == "effect":  # a D3D9 runner compiles an [effect] for fx_2_0
+        from fxtool.proc.profiles import effect_profile_error
+        err = effect_profile_error(effect, "fx_2_0")
+        if err is not None:
+            raise err
         return effect, None
     fn = find_entry(effect, ENTRY, E_ENTRY)
     interface(fn, stage, require=E_ENTRY)  # every input and output of an entry needs a semantic

@@ -5,9 +5,10 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import (E_CONST, E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NO_OVERLOAD, E_REGISTER,
-                          E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED, E_UNROLL)
+from fxtool.codes import (E_CONST, E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NO_OVERLOAD, E_PROFILE,
+                          E_REGISTER, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED, E_UNROLL)
 from fxtool.diagnostics import FxError
+from fxtool.proc.profiles import effect_profile_error
 
 
 def compiled(src: str, entry: str = "main", profile: str = "ps_3_0") -> str:
@@ -204,3 +205,17 @@ def test_a_value_read_needs_a_c_register_beside_an_i_or_b_one():
     accepted(compiled("int k : register(i0);\n" + loop))  # a loop count lives in the i register
     accepted(compiled("bool b : register(b0); float4 main() : COLOR { if (b) return 1; return 0; }"))
     accepted("int k : register(i0); float4 main() : COLOR { return k; }")  # SM 4 has no such rule
+
+
+# ---------------------------------------------------------------- the fx_2_0 effect profile
+def test_what_fx_2_0_refuses_in_a_whole_effect():
+    def fx2(src):
+        err = effect_profile_error(fxtool.loads(src), "fx_2_0")
+        return err.diagnostics[0].code if err is not None else None
+
+    assert fx2("float4 f;") == E_PROFILE  # no technique
+    assert fx2("technique {}\ntechnique11 {}") == E_PROFILE
+    assert fx2("struct s { texture t; float4 f; };\ns var;\ntechnique {}") == E_PROFILE
+    assert fx2("technique {}\ntechnique10 {}") is None  # technique10 is skipped
+    assert fx2("struct s { texture t; float4 f; };\ntechnique {}") is None  # the type alone is fine
+    accepted("float4 f;")  # a plain file: no fx_2_0 compile, no such rule

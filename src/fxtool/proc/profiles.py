@@ -2,13 +2,14 @@
 no early exit from a switch inside a loop, no infinity constant, and a stricter entry interface."""
 from __future__ import annotations
 
-from ..diagnostics import FxError, error
+from ..diagnostics import FxError, Span, error
 from ..ir import nodes as N
-from ..ir.types import NumericType, SamplerType, TextureType
+from ..ir.types import ArrayType, NumericType, SamplerType, TextureType, struct_of
 from .interface import d3d9_registers, interface
 from .reach import first_reachable
 from .zero_divisors import reachable_nodes, zero_division
-from ..codes import E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LEGACY_BITWISE, E_REGISTER, E_SWITCH_EXIT
+from ..codes import (E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LEGACY_BITWISE, E_PROFILE, E_REGISTER, E_SWITCH_EXIT,
+                     W_D3D10_TECHNIQUE)
 
 
 BITWISE_OPS = frozenset({"&", "|", "^", "~", "<<", ">>", "&=", "|=", "^=", "<<=", ">>="})
@@ -96,3 +97,31 @@ def interface_error(fn: N.Function, stage: str, profile: str) -> FxError | None:
                          f"{seen[key].what} has too", s.span)
         seen[key] = s
     return None
+
+
+def effect_profile_error(effect: N.Effect, profile: str = "fx_2_0") -> FxError | None:
+    """What the fx_2_0 effect profile (D3D9 effects compiled as a whole, `fxc /T fx_2_0`) refuses beyond the
+    language: an effect without a technique, a `technique11` block (fx_5_0's keyword; `technique10` is skipped),
+    a global of a struct holding a texture or sampler (vkd3d's effect-technique-fx_2, effect-variables-fx_2)."""
+    eleven = next((w for w in effect.warnings if w.code == W_D3D10_TECHNIQUE and "technique11" in w.message), None)
+    if eleven is not None:
+        return error(E_PROFILE, f"a technique11 block in an effect compiled for {profile} (technique11 is fx_5_0's)",
+                     eleven.span)
+    for g in effect.globals:
+        st = struct_of(g.type)
+        if st is not None and _holds_object(st):
+            return error(E_PROFILE, f"'{g.name}' is a struct holding a texture or sampler, which {profile} cannot "
+                         "store", g.span)
+    if not effect.techniques and not any(w.code == W_D3D10_TECHNIQUE for w in effect.warnings):
+        return error(E_PROFILE, f"an effect compiled for {profile} needs a technique",
+                     Span(effect.filename, 1, 1, 1, 1))
+    return None
+
+
+def _holds_object(t) -> bool:
+    st = struct_of(t)
+    if st is not None:
+        return any(_holds_object(f.type) for f in st.fields)
+    while isinstance(t, ArrayType):
+        t = t.elem
+    return isinstance(t, (SamplerType, TextureType))
