@@ -219,3 +219,13 @@ def test_what_fx_2_0_refuses_in_a_whole_effect():
     assert fx2("technique {}\ntechnique10 {}") is None  # technique10 is skipped
     assert fx2("struct s { texture t; float4 f; };\ntechnique {}") is None  # the type alone is fine
     accepted("float4 f;")  # a plain file: no fx_2_0 compile, no such rule
+
+
+def test_float_and_float1_parameters_are_two_overloads():
+    fns = "void func(float arg){body_a}\nvoid func(float1 arg) {{}}\n"
+    call = "float4 main() : COLOR {{ {decl}; func(x); return 1; }}"
+    accepted(fns.format(body_a=" {}") + "float4 main() : COLOR { return 1; }")  # not a redefinition
+    for body_a in (" {}", ";"):  # a call is ambiguous, even with one of them only declared
+        for decl in ("float1 x = {1.0}", "float x = 1.0"):
+            assert rejected(fns.format(body_a=body_a) + call.format(decl=decl)) == E_NO_OVERLOAD, (body_a, decl)
+    accepted("void func(float arg);\nvoid func(float arg) {}\n" + call.format(decl="float x = 1"))

@@ -394,7 +394,8 @@ class DeclLowering:
             self.error(E_TYPE, f"parameter of type '{params_node.children[0]}' needs a name", self.span(params_node))
         # Link to an earlier declaration with the same parameter types.
         overloads = self.functions.setdefault(name, [])
-        prev = next((f for f in overloads if [str(p.type) for p in f.params] == [str(p.type) for p in fn.params]), None)
+        key = [_spelled(p.type) for p in fn.params]
+        prev = next((f for f in overloads if [_spelled(p.type) for p in f.params] == key), None)
         if prev is not None:
             if prev.body is not None and body_node is not None:
                 self.error(E_REDEFINED, f"redefinition of function '{fn.signature}'", fn.span,
@@ -490,6 +491,13 @@ def _sized(declared: Type, init: N.Expr) -> Type:
     if isinstance(declared, ArrayType) and declared.size == 0 and isinstance(init.type, ArrayType):
         return init.type
     return declared
+
+
+def _spelled(t: Type) -> str:
+    """A parameter type as fxc tells overloads apart: `f(float1)` is another function than `f(float)`."""
+    if isinstance(t, NumericType) and t.spelled:
+        return f"{t.base}1" if t.spelled == "vector" else f"{t.base}1x1"
+    return str(t)
 
 
 def _unsized(t: Type) -> bool:
