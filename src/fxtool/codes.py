@@ -71,6 +71,7 @@ E_ENTRY_INTERFACE = _code("E0241", "an SM 1-3 entry interface fxc refuses: a sem
                           "object output")
 E_FOLDED_DIV_ZERO = _code("E0242", "(SM 1-3) `/` or `%` by a local or static that holds a constant zero")
 E_UNROLL = _code("E0243", "a bare [unroll] on a loop of 1024 iterations or more")
+E_NEGATIVE_UINT = _code("E0244", "(SM 1-3) a negative int constant converted to uint")
 
 # ---------------------------------------------------------------- command line (every command)
 E_MISSING_PACKAGE = _code("E0010", "a feature needs an optional package that cannot be imported")

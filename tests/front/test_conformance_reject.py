@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 import fxtool
-from fxtool.codes import (E_CONST, E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NO_OVERLOAD, E_PROFILE,
-                          E_REGISTER, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED, E_UNROLL)
+from fxtool.codes import (E_CONST, E_ENTRY_INTERFACE, E_FOLDED_DIV_ZERO, E_LVALUE, E_NEGATIVE_UINT, E_NO_OVERLOAD,
+                          E_PROFILE, E_REGISTER, E_SWITCH_EXIT, E_SWIZZLE, E_TYPE, E_UNDECLARED, E_UNROLL)
 from fxtool.diagnostics import FxError
 from fxtool.proc.profiles import effect_profile_error
 
@@ -229,3 +229,14 @@ def test_float_and_float1_parameters_are_two_overloads():
         for decl in ("float1 x = {1.0}", "float x = 1.0"):
             assert rejected(fns.format(body_a=body_a) + call.format(decl=decl)) == E_NO_OVERLOAD, (body_a, decl)
     accepted("void func(float arg);\nvoid func(float arg) {}\n" + call.format(decl="float x = 1"))
+
+
+# ---------------------------------------------------------------- integer literals at SM 1-3
+def test_an_unsuffixed_literal_above_int_max_cannot_become_a_uint_at_sm3():
+    main = "float4 main() : COLOR {{ {decl}; return float4(x, 0, 0, 0); }}"
+    for decl in ("uint x = 3000000000", "uint x = 3000000000 + 3000000000"):
+        assert rejected(compiled(main.format(decl=decl))) == E_NEGATIVE_UINT, decl
+        accepted(main.format(decl=decl))  # SM 4 takes it
+    for decl in ("uint x = 3000000000u", "int x = 3000000000", "uint x = 3000000000u + 3000000000u",
+                 "float x = 3000000000", "uint x = 7"):
+        accepted(compiled(main.format(decl=decl)))

@@ -160,6 +160,7 @@ class Function:
     body: Block | None = None  # None for a forward declaration without definition
     storage: frozenset[str] = frozenset()
     locals: list[Variable] = field(default_factory=list)  # every local declared in the body
+    legacy_refusals: list = field(default_factory=list)  # (code, message, span) SM 1-3 profiles refuse in the body
 
     @property
     def signature(self) -> str:

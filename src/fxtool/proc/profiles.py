@@ -50,6 +50,11 @@ def profile_error(fn: N.Function, profile: str, args=()) -> FxError | None:
         return error(E_FOLDED_DIV_ZERO, f"'{div.op}' by zero in '{fn.name}' compiled for {profile}: the divisor "
                      "is a constant zero once its variable's value is propagated, and SM 1-3 profiles have no "
                      "infinity or NaN constant for the result", div.right.span)
+    functions = [fn] + [n.function for n in reachable_nodes(fn) if isinstance(n, N.Call)]
+    refusal = next((r for f in functions for r in f.legacy_refusals), None)
+    if refusal is not None:  # what lowering found and only SM 1-3 refuses
+        code, message, span = refusal
+        return error(code, f"{message} ('{fn.name}' compiled for {profile})", span)
     read = c_register_read(fn)
     if read is not None:
         v = read.var

@@ -6,7 +6,7 @@ from ...ir import intrinsics
 from ...ir import nodes as N
 from ...ir.types import ERROR, INT, UINT, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import cast_scalar as _cast_literal
-from ...codes import E_ARGS, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
+from ...codes import E_ARGS, E_NEGATIVE_UINT, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
 from .util import flat_numeric, is_aggregate, is_void, leaf_types, same_type
 
 
@@ -206,6 +206,12 @@ class CallLowering:
                     self.warn(W_TRUNCATION, f"implicit truncation of '{frm}' to '{to}'", sp)
                 cur = N.Convert(NumericType(frm.base, to.rows, to.cols), sp, cur, shape_kind, explicit)
             if cur.type.base != to.base:
+                if to.base == "uint" and cur.type.base == "int" and not explicit and self.func is not None and any(
+                        isinstance(n, N.Literal) and n.type.base == "int" and isinstance(n.value, int)
+                        and n.value > 0x7FFFFFFF for n in N.walk(cur)):
+                    self.func.legacy_refusals.append((E_NEGATIVE_UINT, "an unsuffixed integer literal above "
+                                                      "2147483647 is a negative int, and SM 1-3 uint values must "
+                                                      "be positive (write it with a 'u')", sp))
                 if isinstance(cur, N.Literal) and not explicit:
                     value = _cast_literal(cur.value, to.base)
                     if value is not None:  # None: an infinite float to int, left to run time
