@@ -69,7 +69,7 @@ E_ATTRIBUTE = _code("E0225", "a statement attribute repeated, or two that contra
 E_SWITCH_EXIT = _code("E0240", "`continue` in a switch; (SM 1-3) `return` or `continue` in a switch inside a loop")
 E_ENTRY_INTERFACE = _code("E0241", "an SM 1-3 entry interface fxc refuses: a semantic twice, a wide FOG/PSIZE, an "
                           "object output")
-E_FOLDED_DIV_ZERO = _code("E0242", "(SM 1-3) `/` or `%` by a local or static that holds a constant zero")
+E_FOLDED_DIV_ZERO = _code("E0242", "(SM 1-3) a constant `/` or `%` by a local or static that holds zero")
 E_UNROLL = _code("E0243", "a bare [unroll] on a loop of 1024 iterations or more")
 E_NEGATIVE_UINT = _code("E0244", "(SM 1-3) a negative int constant converted to uint")
 

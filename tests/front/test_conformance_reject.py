@@ -113,6 +113,8 @@ def test_division_by_a_variable_written_later_or_a_uniform_stays_valid():
     accepted(compiled("static float s; void set(out float v) { v = 2; }\n"
                       "float4 main() : COLOR { set(s); return 1 / s; }"))
     accepted(compiled("float4 main() : COLOR { float y = 2; return 1 / y; }"))
+    # a varying dividend: the quotient is not folded (fxc's behaviour there is not shown by the suite)
+    accepted(compiled("float4 main(float4 c : COLOR0) : COLOR { float y = 0; return c / y; }"))
 
 
 # ---------------------------------------------------------------- the block of a (skipped) Direct3D 10 state object

@@ -1,5 +1,5 @@
-"""Divisions by zero that fxc finds once it propagates constants: a divisor that is a local or static holding one
-constant value (SM 1-3 have no infinity or NaN constant, so fxc refuses the folded quotient)."""
+"""Divisions by zero that fxc finds once it propagates constants: a quotient of constants, locals or statics holding
+one constant value, by zero (SM 1-3 have no infinity or NaN constant, so fxc refuses the folded quotient)."""
 from __future__ import annotations
 
 from ..ir import nodes as N
@@ -42,24 +42,37 @@ def _has_zero(v) -> bool:
     return any(x == 0 and not isinstance(x, bool) for x in (v if isinstance(v, tuple) else (v,)))
 
 
+def _bare(e: N.Expr) -> N.Expr:
+    while isinstance(e, N.Convert) and e.kind in ("base", "splat") or isinstance(e, N.Unary) and e.op in "+-":
+        e = e.expr if isinstance(e, N.Convert) else e.operand  # the sign does not change a zero, nor constness
+    return e
+
+
+def _propagated(e: N.Expr, written: set):
+    """The constant value of `e` (through conversions and a sign), a local or static that is never written after
+    its declaration replaced by its value (an uninitialized static is 0); None where it has none."""
+    e = _bare(e)
+    v = const_value(e)
+    if v is None and isinstance(e, N.VarRef) and id(e.var) not in written:
+        var = e.var
+        if var.kind == "local" and var.init is not None:
+            v = static_value(var.init)
+        elif var.kind == "global" and "static" in var.storage:
+            v = 0 if var.init is None else static_value(var.init)
+    return v
+
+
 def zero_division(fn: N.Function) -> N.Binary | None:
-    """The first `/` or `%` reachable from entry `fn` whose divisor is zero once the locals and statics that
-    are never written after their declaration are replaced by their values (an uninitialized static is 0)."""
+    """The first `/` or `%` reachable from entry `fn` whose quotient folds to infinity or NaN once propagated:
+    the divisor a variable (a local or static never written after its declaration) holding a zero (in one
+    component), the dividend a constant or such a variable. What the suite shows; a varying dividend, or a
+    literal zero divisor (`x / 0`, lint's H002), is left alone."""
     nodes = list(reachable_nodes(fn))
     written = _written(nodes)
     for n in nodes:
-        if not (isinstance(n, N.Binary) and n.op in ("/", "%")):
-            continue
-        d = n.right
-        while isinstance(d, N.Convert) and d.kind in ("base", "splat") or isinstance(d, N.Unary) and d.op in "+-":
-            d = d.expr if isinstance(d, N.Convert) else d.operand
-        v = const_value(d)
-        if v is None and isinstance(d, N.VarRef) and id(d.var) not in written:
-            var = d.var
-            if var.kind == "local" and var.init is not None:
-                v = static_value(var.init)
-            elif var.kind == "global" and "static" in var.storage:
-                v = 0 if var.init is None else static_value(var.init)
-        if v is not None and _has_zero(v):
-            return n
+        if isinstance(n, N.Binary) and n.op in ("/", "%") and isinstance(_bare(n.right), N.VarRef) \
+                and _propagated(n.left, written) is not None:
+            v = _propagated(n.right, written)
+            if v is not None and _has_zero(v):
+                return n
     return None
