@@ -160,6 +160,7 @@ class Function:
     body: Block | None = None  # None for a forward declaration without definition
     storage: frozenset[str] = frozenset()
     locals: list[Variable] = field(default_factory=list)  # every local declared in the body
+    legacy_refusals: list = field(default_factory=list)  # (code, message, span) SM 1-3 profiles refuse in the body
 
     @property
     def signature(self) -> str:
@@ -433,12 +434,13 @@ class Break(Stmt):
 
 @dataclass(slots=True, eq=False)
 class Continue(Stmt):
-    pass
+    in_looped_switch: bool = False  # inside a switch that a loop holds (SM 1-3 profiles refuse it)
 
 
 @dataclass(slots=True, eq=False)
 class Return(Stmt):
     value: Expr | None
+    in_looped_switch: bool = False  # inside a switch that a loop holds (SM 1-3 profiles refuse it)
 
 
 @dataclass(slots=True, eq=False)

@@ -7,6 +7,7 @@ from ...ir.types import ArrayType, NumericType, SamplerType, StructType, Texture
 from ...proc.constfold import static_value
 from ...proc.reach import sampler_dim
 from . import matrices as M
+from .arrays import leaf_count, leaf_type
 
 
 def column_shape(t: Type):
@@ -35,12 +36,11 @@ def uniform_columns(effect: N.Effect, used: set, target) -> dict:
     """The uniforms kept as columns (back/glsl/matrices.py): on a target without matCxR, each non-square uniform
     matrix the pass uses, id(global) -> (rows, cols, array size or None)."""
     columns = {}
-    if not target.non_square:
-        for g in effect.globals:
-            if id(g) in used and g.is_uniform and not is_preshader(g):
-                shape = column_shape(g.type)
-                if shape is not None:
-                    columns[id(g)] = shape
+    for g in effect.globals:
+        if id(g) in used and g.is_uniform and not is_preshader(g):
+            shape = column_shape(g.type)
+            if shape is not None and (not target.non_square or 1 in shape[:2]):  # GLSL has no mat4x1
+                columns[id(g)] = shape
     return columns
 
 
@@ -67,9 +67,9 @@ def matrix_upload(g: N.Variable, t: NumericType, columns: dict, pack_matrix: str
     out = {"d3d9_registers": (t.rows if packing == "row_major" else t.cols) * count, "d3d9_packing": packing}
     if id(g) in columns:
         out["layout"] = "columns"
-        out["type"] = f"vec{t.rows}[{t.cols * count}]"
+        out["type"] = f"{M.vec(t.rows)}[{t.cols * count}]"
         out["vectors"] = t.cols * count
-        out["upload_as"] = (f"{t.cols * count} vec{t.rows}: for each matrix k, its column j "
+        out["upload_as"] = (f"{t.cols * count} {M.vec(t.rows)}: for each matrix k, its column j "
                             f"(M[0][j] .. M[{t.rows - 1}][j]) at element {t.cols}*k+j")
     else:
         out["layout"] = "rows"
@@ -86,7 +86,7 @@ class DeclsMixin:
             if t.is_matrix:
                 if base not in ("float", "half", "double") and check:
                     raise self.unsupported(f"the {base} matrix type '{t}'", span)
-                if t.rows != t.cols and not self.target.non_square:
+                if self.emulated(t):
                     return f"mat{M.side(t.rows, t.cols)}"  # padded (back/glsl/matrices.py)
                 return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
             if base in ("half", "double", "int", "uint"):
@@ -104,21 +104,19 @@ class DeclsMixin:
         raise self.unsupported(f"the type '{t}'", span)
 
     def type_decl(self, t: Type, span: Span, check: bool = True) -> str:
-        """GLSL type with array suffix as used in reflection (`mat4x3[26]`)."""
-        dims = ""
-        while isinstance(t, ArrayType):
-            dims += f"[{t.size}]"
-            t = t.elem
-        return self.gtype(t, span, check) + dims
+        """GLSL type with array suffix as used in reflection (`mat4x3[26]`); an array of arrays flat
+        (back/glsl/arrays.py: `float[2][3]` is `float[6]`)."""
+        dims = f"[{leaf_count(t)}]" if isinstance(t, ArrayType) else ""
+        return self.gtype(leaf_type(t), span, check) + dims
 
     def decl(self, t: Type, name: str, span: Span) -> str:
-        dims = ""
-        while isinstance(t, ArrayType):
-            if t.size == 0:
+        n = t
+        while isinstance(n, ArrayType):
+            if n.size == 0:
                 raise self.unsupported("an unsized array", span)
-            dims += f"[{t.size}]"
-            t = t.elem
-        return f"{self.gtype(t, span)} {name}{dims}"
+            n = n.elem
+        dims = f"[{leaf_count(t)}]" if isinstance(t, ArrayType) else ""
+        return f"{self.gtype(leaf_type(t), span)} {name}{dims}"
 
     def sampler_type(self, g: N.Variable) -> str:
         functions = [f for r in (self.gen.reach_vs, self.gen.reach_ps) if r for f in r.functions]
@@ -149,7 +147,8 @@ class DeclsMixin:
                 continue
             if id(g) in gen.columns:
                 rows, cols, n = gen.columns[id(g)]
-                decls.append(f"uniform vec{rows} {name}[{cols * (n or 1)}];  // {g.type}: {cols} columns per matrix")
+                decls.append(f"uniform {M.vec(rows)} {name}[{cols * (n or 1)}];  // {g.type}: {cols} columns per "
+                             "matrix")
                 continue
             if g.is_uniform and not is_preshader(g):
                 text = f"uniform {self.decl(g.type, name, g.span)}"

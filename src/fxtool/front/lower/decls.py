@@ -45,7 +45,7 @@ class DeclLowering:
         for fd in t.children[2:]:
             mods, type_node, decls = self._split_decl(fd.children)
             base = self.type_of(type_node)
-            self.check_modifiers(mods, base, self.span(type_node), "field")
+            self.check_modifiers(mods, base, self.span(type_node), "field", type_node)
             if base == STRING:
                 self.error(E_TYPE, "a struct field cannot be a string", self.span(type_node))
             interp = tuple(m for m in mods if m in ("linear", "centroid", "nointerpolation", "noperspective"))
@@ -102,14 +102,15 @@ class DeclLowering:
             mods.append("const")  # a patch outside a tessellation stage is a const array
         if isinstance(children[i], Tree) and children[i].data == "type":  # a typedef's majority comes with it
             majority = self.typedef_majority.get(str(children[i].children[0]))
-            if majority is not None and majority not in mods:
-                mods.append(majority)
+            if majority is not None and not {"row_major", "column_major"} & set(mods):
+                mods.append(majority)  # one written at the use is checked against it (check_modifiers)
         return mods, children[i], children[i + 1:]
 
-    def check_modifiers(self, mods: list, ty, sp, where: str) -> None:
+    def check_modifiers(self, mods: list, ty, sp, where: str, type_node=None) -> None:
         """fxc's rules for declaration modifiers: none twice, not both majorities, a majority only on a matrix
-        (or an array of them), no `static uniform`, no `uniform` local, no storage modifier on a return type.
-        `where`: "global", "local", "param", "field", "typedef" or "return"."""
+        (or an array of them, not a typedef of an array), none contradicting a typedef's, no `static uniform`,
+        no `uniform` local, no storage modifier on a return type. `where`: "global", "local", "param", "field",
+        "typedef" or "return"; `type_node` the type as written (a typedef's name)."""
         seen = set()
         for m in mods:
             if m in seen:
@@ -119,8 +120,14 @@ class DeclLowering:
         elem = ty
         while isinstance(elem, ArrayType):
             elem = elem.elem
+        named = str(type_node.children[0]) if isinstance(type_node, Tree) and type_node.data == "type" else None
         if len(majority) == 2:
             self.error(E_TYPE, "'row_major' and 'column_major' cannot both be given", sp)
+        elif majority and named in self.array_typedefs and self.typedef_majority.get(named) != majority[0]:
+            self.error(E_TYPE, f"'{majority[0]}' applies to matrices only, not the array type '{named}'", sp)
+        elif majority and self.typedef_majority.get(named, majority[0]) != majority[0]:
+            self.error(E_TYPE, f"'{majority[0]}' contradicts typedef '{named}', which is "
+                       f"{self.typedef_majority[named]}", sp)
         elif majority and not (isinstance(elem, NumericType) and elem.is_matrix) and elem is not ERROR:
             self.error(E_TYPE, f"'{majority[0]}' applies to matrices only, not '{ty}'", sp)
         if where == "global" and {"static", "uniform"} <= seen:
@@ -138,10 +145,14 @@ class DeclLowering:
     def top_typedef_decl(self, t: Tree):
         mods, type_node, rest = self._split_decl(t.children)
         base = self.type_of(type_node)
-        self.check_modifiers(mods, base, self.span(type_node), "typedef")
+        self.check_modifiers(mods, base, self.span(type_node), "typedef", type_node)
         for i in range(0, len(rest), 2):
             name = str(rest[i])
             ty = self.array_type(base, rest[i + 1])
+            self.typedef_majority.pop(name, None)
+            self.array_typedefs.discard(name)
+            if isinstance(ty, ArrayType):
+                self.array_typedefs.add(name)
             self.reserved_name(name, self.span(rest[i]))
             if name in ("matrix", "vector") or len(self.scopes) == 1 and parse_builtin(name) is not None \
                     and name.lower() not in ("matrix", "vector"):  # a function may shadow one (`float`), not the file
@@ -172,9 +183,13 @@ class DeclLowering:
             names = ", ".join(f"'{d.children[0]}'" for d in decls)
             self.warn(W_D3D10_TECHNIQUE, f"{word} {names} skipped: Direct3D 10/11 state objects are not built for "
                       "DX9", self.span(type_node))
+            for d in decls:
+                for r in d.children[2:]:
+                    if isinstance(r, Tree) and r.data == "state_block":
+                        self.check_skipped_states(r)
             return
         base = self.type_of(type_node)
-        self.check_modifiers(mods, base, self.span(type_node), "global")
+        self.check_modifiers(mods, base, self.span(type_node), "global", type_node)
         for d in decls:
             name_tok, dims, *rest = d.children
             ty = self.array_type(base, dims, sized_by_initializer=True)
@@ -220,7 +235,7 @@ class DeclLowering:
                             var.texture = s.value
                 else:
                     var.init = self.initializer(init_node, ty)
-                    var.type = _sized(ty, var.init)
+                    var.type = self.sized(var, ty)
                     read = next((n for n in N.walk(var.init) if isinstance(n, N.VarRef)
                                  and not {"static", "const"} <= n.var.storage), None)
                     if read is not None and "static" not in mods:  # a uniform's default value is stored data
@@ -424,7 +439,8 @@ class DeclLowering:
             self.error(E_TYPE, f"parameter of type '{params_node.children[0]}' needs a name", self.span(params_node))
         # Link to an earlier declaration with the same parameter types.
         overloads = self.functions.setdefault(name, [])
-        prev = next((f for f in overloads if [str(p.type) for p in f.params] == [str(p.type) for p in fn.params]), None)
+        key = [_spelled(p.type) for p in fn.params]
+        prev = next((f for f in overloads if [_spelled(p.type) for p in f.params] == key), None)
         if prev is not None:
             if prev.body is not None and body_node is not None:
                 self.error(E_REDEFINED, f"redefinition of function '{fn.signature}'", fn.span,
@@ -476,7 +492,7 @@ class DeclLowering:
     def local_decl(self, t: Tree) -> N.DeclStmt:
         mods, type_node, decls = self._split_decl(t.children)
         base = self.type_of(type_node)
-        self.check_modifiers(mods, base, self.span(type_node), "local")
+        self.check_modifiers(mods, base, self.span(type_node), "local", type_node)
         out = []
         for d in decls:
             name_tok, dims, *rest = d.children
@@ -488,7 +504,7 @@ class DeclLowering:
                     and not (isinstance(r, Tree) and r.data in ("semantic", "register", "packoffset"))]
             if init:
                 var.init = self.initializer(init[-1], ty)
-                var.type = _sized(ty, var.init)
+                var.type = self.sized(var, ty)
             elif _unsized(ty):
                 self.error(E_CONST, f"array size must be given for '{var.name}' (or an initializer that sets it)",
                            var.span)
@@ -515,6 +531,15 @@ class DeclLowering:
         self.effect.globals.append(var)
         return True
 
+    def sized(self, var: N.Variable, declared: Type) -> Type:
+        """The declared type with an unsized outer dimension taken from `var`'s initializer; one the initializer
+        cannot size (elements of no components, `struct emp arr[] = (struct emp)42;`) is refused."""
+        t = _sized(declared, var.init)
+        if _unsized(t) and var.init.type is not ERROR:
+            self.error(E_CONST, f"the size of '{var.name}' cannot be taken from its initializer (its elements "
+                       "have no components)", var.span)
+        return t
+
     def initializer(self, node, ty: Type) -> N.Expr:
         if isinstance(node, Tree) and node.data == "init_list":
             return self.init_list(node, ty)
@@ -536,6 +561,13 @@ def _sized(declared: Type, init: N.Expr) -> Type:
     if isinstance(declared, ArrayType) and declared.size == 0 and isinstance(init.type, ArrayType):
         return init.type
     return declared
+
+
+def _spelled(t: Type) -> str:
+    """A parameter type as fxc tells overloads apart: `f(float1)` is another function than `f(float)`."""
+    if isinstance(t, NumericType) and t.spelled:
+        return f"{t.base}1" if t.spelled == "vector" else f"{t.base}1x1"
+    return str(t)
 
 
 def _unsized(t: Type) -> bool:

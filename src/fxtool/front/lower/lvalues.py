@@ -5,7 +5,7 @@ from ...diagnostics import Span
 from ...ir import nodes as N
 from ...ir.types import NumericType, SamplerType, TextureType, Type, vector
 from ...codes import E_LVALUE, E_TYPE, W_UNIFORM_WRITTEN
-from .util import same_type
+from .util import same_type, uniform_vector_index
 
 
 class LvalueLowering:
@@ -104,6 +104,10 @@ class LvalueLowering:
                                root.span)
                     return False
                 root = root.base
+            elif isinstance(root, N.Index) and uniform_vector_index(root):
+                self.error(E_LVALUE, "a vector component chosen by a uniform index cannot be assigned (fxc before "
+                           "SM 6: not natively addressable; index with a constant or a loop counter)", root.span)
+                return False
             elif isinstance(root, (N.Member, N.Index)):
                 root = root.base
             else:

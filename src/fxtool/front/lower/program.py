@@ -41,12 +41,14 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, LvalueLowering, CallLowe
         self.warnings: list = list(getattr(pre, "warnings", []))
         self.scopes: list = [{}]
         self.types: dict = {}  # struct and typedef names -> Type
-        self.typedef_majority: dict = {}  # typedef name -> the row_major/column_major it was declared with
+        self.typedef_majority: dict = {}  # matrix typedef name -> the row_major/column_major it was declared with
+        self.array_typedefs: set = set()  # typedef names of array types (a majority modifier cannot apply)
         self.functions: dict = {}  # name -> list[Function]
         self.effect = N.Effect(filename, [], [], [], [])
         self.func: N.Function | None = None
         self.loop_depth = 0
         self.switch_depth = 0  # > 0 while lowering a switch body outside any loop nested in it
+        self.looped_switches = 0  # switches being lowered that a loop holds (their returns, continues: SM 4)
         self.temp_count = 0
         self.uniform_defaults_read: list = []  # (uniform, VarRef in its initializer)
         self.sampler_dims: dict = {}  # id of a plain `sampler` -> (dimension, the first lookup reading it)

@@ -6,8 +6,9 @@ from ...ir import nodes as N
 from ...ir.types import BOOL, ERROR, INT, VOID, NumericType, vector
 from ...proc.constfold import const_value
 from ..lalr import Tree
-from ...codes import E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_TYPE
-from .util import is_void
+from ...codes import (E_ARGS, E_ATTRIBUTE, E_BAD_STMT, E_CONST, E_LVALUE, E_REDEFINED, E_SWITCH_EXIT, E_TYPE,
+                      E_UNROLL)
+from .util import counted_trips, is_void
 
 
 class StmtLowering:
@@ -124,7 +125,13 @@ class StmtLowering:
         if isinstance(init, N.DeclStmt):
             for v in init.vars:
                 self.scopes[-1][("loop", v.name)] = v
-        return N.For(sp, init, cond, step, body, attrs)
+        loop = N.For(sp, init, cond, step, body, attrs)
+        bare_unroll = any(str(a.children[0]).lower() == "unroll" and len(a.children) == 1
+                          for a in (t.children[0].children if t.children[0] is not None else ()))
+        if bare_unroll and counted_trips(loop, UNROLL_LIMIT) == UNROLL_LIMIT:
+            self.error(E_UNROLL, f"[unroll] of a loop of {UNROLL_LIMIT} iterations or more: fxc gives up (give the "
+                       "count, [unroll(n)], or use [loop])", sp)
+        return loop
 
     def stmt_while_stmt(self, t) -> N.While:
         sp = self.span(t)
@@ -158,7 +165,10 @@ class StmtLowering:
     def stmt_continue_stmt(self, t) -> N.Continue:
         sp = self.span(t)
         self.check_in_loop("continue", sp)
-        return N.Continue(sp)
+        if self.switch_depth and self.loop_depth:  # fxc before SM 6: a switch has no `continue`
+            self.error(E_SWITCH_EXIT, "'continue' inside a switch (fxc before shader model 6 refuses it; move it "
+                       "after the switch)", sp)
+        return N.Continue(sp, self.looped_switches > 0)
 
     def check_in_loop(self, word: str, sp: Span) -> None:
         if self.loop_depth == 0:
@@ -171,12 +181,12 @@ class StmtLowering:
         if value is None:
             if not is_void(ret) and ret is not ERROR:
                 self.error(E_TYPE, f"function must return a value of type '{ret}'", sp)
-            return N.Return(sp, None)
+            return N.Return(sp, None, self.looped_switches > 0)
         e = self.expr(value)
         if is_void(ret):
             self.error(E_TYPE, "void function cannot return a value", e.span)
-            return N.Return(sp, e)
-        return N.Return(sp, self.convert(e, ret))
+            return N.Return(sp, e, self.looped_switches > 0)
+        return N.Return(sp, self.convert(e, ret), self.looped_switches > 0)
 
     def stmt_discard_stmt(self, t) -> N.Discard:
         return N.Discard(self.span(t))
@@ -199,6 +209,8 @@ class StmtLowering:
         sel = self.convert(sel, INT)
         groups = []  # [labels (int values or "default"), statements]
         self.switch_depth += 1
+        looped = self.loop_depth > 0
+        self.looped_switches += looped
         self.scopes.append({})
         for item in t.children[2:]:
             if isinstance(item, Tree) and item.data in ("case_label", "default_label"):
@@ -219,6 +231,7 @@ class StmtLowering:
                 self.error(E_BAD_STMT, "statement in a switch before any case label", self.span(item))
         self.scopes.pop()
         self.switch_depth -= 1
+        self.looped_switches -= looped
         self.check_case_ends(groups, sp)
         labels = [x for g in groups for x in g[0] if x != "default"]
         if len(set(labels)) != len(labels):
@@ -357,6 +370,7 @@ class StmtLowering:
         return self.bad(e.span)
 
 
+UNROLL_LIMIT = 1024  # fxc's X3511: a bare [unroll] gives up at 1024 iterations (unroll.shader_test)
 _CONTRADICTING_ATTRIBUTES = {frozenset(p) for p in (("branch", "flatten"), ("loop", "unroll"), ("fastopt", "unroll"))}
 
 
