@@ -313,7 +313,10 @@ class Parser:
         return None
 
     # ---------------------------------------------------------------- parser
-    def parse(self, text: str):
+    def parse(self, text: str, postlex=None, trace=None):
+        """The tree of `text`. `postlex` replaces the parser's post-lexer for this parse; `trace` (a list) gets the
+        first token (None before any) and, once the last token is in, the state stack it left (what the
+        incremental front end needs to tell whether a declaration may end there, front/incremental.py)."""
         tables = self.tables
         states, rules = tables.STATES, tables.RULES
         end_state = tables.END
@@ -321,9 +324,13 @@ class Parser:
         state_stack = [tables.START]
         value_stack = []
         stream = self._lex(text, state_stack)
-        if self.postlex is not None:
-            stream = self.postlex.process(stream)
+        postlex = postlex or self.postlex
+        if postlex is not None:
+            stream = postlex.process(stream)
         token = None
+        if trace is not None:
+            trace[:] = [None, None]
+            stream = _first_noted(stream, trace)
         for token in stream:
             while True:
                 actions = states[state_stack[-1]]
@@ -335,6 +342,8 @@ class Parser:
                     value_stack.append(token)
                     break
                 self._reduce(~a, rules, states, state_stack, value_stack, callbacks)
+        if trace is not None:
+            trace[1] = tuple(state_stack)
         token = Token.new_borrow_pos('$END', '', token) if token else Token('$END', '', 0, 1, 1)
         while True:
             actions = states[state_stack[-1]]
@@ -358,6 +367,15 @@ class Parser:
             cb = callbacks[r] = _tree_builder(rules[r])
         state_stack.append(states[state_stack[-1]][origin])
         value_stack.append(cb(children))
+
+
+def _first_noted(stream, trace):
+    """The token stream, with its first token put in trace[0] (the rest pass through untouched)."""
+    for tok in stream:
+        trace[0] = tok
+        yield tok
+        break
+    yield from stream
 
 
 def _tree_builder(rule):

@@ -45,9 +45,15 @@ class TypeNames:
 
     lost_types: frozenset = frozenset()  # struct and typedef names of declarations lost in recovery mode
 
+    def __init__(self, declared=frozenset(), names=frozenset()):
+        # what the text before declared (the incremental front end parses a declaration at a time)
+        self.declared_before, self.names_before = declared, names
+        self.declared = self.names = None
+
     def process(self, stream):
-        declared: set = set(self.lost_types)
-        names: set = set()  # type words declared as variable names
+        declared: set = set(self.lost_types) | self.declared_before
+        names: set = set(self.names_before)  # type words declared as variable names
+        self.declared, self.names = declared, names  # the sets as the stream fills them in
         after_type = False
         after_struct = False
         in_typedef = False
@@ -127,7 +133,7 @@ _EXPECT_NAMES = {"SEMICOLON": "';'", "RBRACE": "'}'", "RPAR": "')'", "LPAR": "'(
                  "COLON": "':'", "MORETHAN": "'>'", "STRUCT_NAME": "struct name"}
 
 
-def parse(pre, recover: bool = False):
+def parse(pre, recover: bool = False, pieces=None):
     """Parse a front.preprocess.Preprocessed result; syntax errors raise FxError with original locations.
 
     With `recover` (lint mode) a syntax error costs only the top-level declaration it is in: the text of that
@@ -138,10 +144,10 @@ def parse(pre, recover: bool = False):
     struct and typedef names declared earlier stays the same in every attempt. The names a lost declaration
     may have declared (the words before its first '{' or '=') come back in `lost_names`, so that the lowerer
     does not report their uses as undeclared; every word of them comes back in `lost_words` (what they may
-    have used)."""
+    have used). `pieces` (front/incremental.py) parses from cached declarations, to the same result."""
     if not recover:
         try:
-            return _parse_text(pre, pre.text)
+            return _parse_text(pre, pre.text, pieces)
         except _Failed as f:
             raise f.err from None
     text = pre.text
@@ -149,7 +155,7 @@ def parse(pre, recover: bool = False):
     try:
         while True:
             try:
-                result.tree = _parse_text(pre, text)
+                result.tree = _parse_text(pre, text, pieces)
                 return result
             except _Failed as f:
                 decls = _declarations(text)
@@ -256,19 +262,28 @@ def _declarations(text: str) -> list:
     return out
 
 
-def _parse_text(pre, text: str):
+def _parse_text(pre, text: str, pieces=None):
+    """The tree of `text` (the preprocessed text, or it with lost declarations blanked); `pieces`: the
+    incremental front end (front/incremental.py) that gives the same tree, or raises the same errors, from the
+    parses of the declarations it has cached."""
     from .lalr import UnexpectedCharacters, UnexpectedToken
-    parser = get_parser()
     try:
-        return parser.parse(text)
-    except _TooDeep as e:
+        return pieces.parse(text) if pieces is not None else get_parser().parse(text)
+    except (_TooDeep, UnexpectedToken, UnexpectedCharacters) as e:
+        raise _failure(pre, text, e) from None
+
+
+def _failure(pre, text: str, e) -> _Failed:
+    """The _Failed of a parser exception, its positions in `text`."""
+    from .lalr import UnexpectedToken
+    if isinstance(e, _TooDeep):
         err = error(E_NESTING, f"nesting deeper than {MAX_NESTING} levels", _tok_span(pre, e.tok))
-        raise _Failed(err, e.tok.start_pos) from None
-    except UnexpectedToken as e:
+        return _Failed(err, e.tok.start_pos)
+    if isinstance(e, UnexpectedToken):
         tok = e.token
         unknown = _unknown_type_before(pre, text, tok)
         if unknown is not None:
-            raise _Failed(error(E_UNDECLARED, f"unknown type '{unknown[0]}'", unknown[1]), tok.start_pos) from None
+            return _Failed(error(E_UNDECLARED, f"unknown type '{unknown[0]}'", unknown[1]), tok.start_pos)
         expected = sorted(_EXPECT_NAMES.get(x, x.lower()) for x in (e.expected or ()) if not x.startswith("__"))
         msg = f"syntax error: unexpected {_describe(tok)}"
         if expected and len(expected) <= 6:
@@ -277,15 +292,13 @@ def _parse_text(pre, text: str):
             span, offset = _end_span(pre), len(text.rstrip()) - 1
         else:
             span, offset = _tok_span(pre, tok), tok.start_pos
-        raise _Failed(error(E_SYNTAX, msg, span), max(0, offset)) from None
-    except UnexpectedCharacters as e:
-        ch = text[e.pos_in_stream] if e.pos_in_stream < len(text) else ""
-        what = {'"': "unterminated string", "\x00": "NUL byte in source"}.get(ch)
-        if ch.startswith("/") and text.startswith("/*", e.pos_in_stream):
-            what = "unterminated comment"
-        msg = what or f"syntax error: unexpected character {ch!r}"
-        raise _Failed(error(E_LEXICAL, msg, pre.span(e.line, e.column, e.line, e.column + 1)),
-                      e.pos_in_stream) from None
+        return _Failed(error(E_SYNTAX, msg, span), max(0, offset))
+    ch = text[e.pos_in_stream] if e.pos_in_stream < len(text) else ""  # UnexpectedCharacters
+    what = {'"': "unterminated string", "\x00": "NUL byte in source"}.get(ch)
+    if ch.startswith("/") and text.startswith("/*", e.pos_in_stream):
+        what = "unterminated comment"
+    msg = what or f"syntax error: unexpected character {ch!r}"
+    return _Failed(error(E_LEXICAL, msg, pre.span(e.line, e.column, e.line, e.column + 1)), e.pos_in_stream)
 
 
 # compiled on first use, as the patterns above

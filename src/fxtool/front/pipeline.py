@@ -33,11 +33,13 @@ def _asm_version(source: str):
 
 def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str, str] | None = None,
                    include_dirs: Sequence[str] | None = None, recover: bool = False, fs=None,
-                   encoding: str = "auto", source_warnings: Sequence = ()):
+                   encoding: str = "auto", source_warnings: Sequence = (), pieces=None):
     """The Effect of `source`; FxError on any error. With `recover` (lint mode) syntax and semantic errors are
     lowered past and listed in `effect.errors` (preprocessor errors still raise). `fs` is where includes are
     read from (front.includefs; the real file system by default), `encoding` how they are decoded;
-    `source_warnings` are the warnings of reading `source` itself (W0006), first in `effect.warnings`."""
+    `source_warnings` are the warnings of reading `source` itself (W0006), first in `effect.warnings`.
+    `pieces`: a front.incremental.Pieces, whose cached declaration parses the parse is made from (an editor's
+    buffer, parsed again after each edit); the result is the same."""
     from . import lower, parser, preprocess
     m = _asm_version(source)
     if m:
@@ -50,8 +52,8 @@ def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str
     pre.warnings[:0] = source_warnings
     pre.files.setdefault(filename, source)
     if not recover:
-        return lower.lower(parser.parse(pre), pre, filename)
-    parsed = parser.parse(pre, recover=True)
+        return lower.lower(parser.parse(pre, pieces=pieces), pre, filename)
+    parsed = parser.parse(pre, recover=True, pieces=pieces)
     if parsed.tree is None:
         raise FxError(parsed.diagnostics)
     effect = lower.lower(parsed.tree, pre, filename, recover=True, lost_names=parsed.lost_names)

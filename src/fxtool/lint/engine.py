@@ -105,14 +105,16 @@ def read_text(path: str, encoding: str = "auto") -> str:
     return read_source(path, encoding)
 
 
-def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | None = None) -> FileResult:
+def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | None = None,
+              load=None) -> FileResult:
     """Lint source text that belongs to `path`. Errors in it are findings (ruff's way): the front end lowers
     past them (`recover=True`) and every rule runs on what could be lowered; only an internal error marks
     the result failed. `fs`: where includes are read from (front.includefs; the language server's open buffers);
-    `loaded`: a list the model is appended to (the language server keeps it)."""
+    `loaded`: a list the model is appended to (the language server keeps it); `load`: what loads the model, called
+    as `fxtool.loads` is in lint mode (the language server's loads from its cached parses)."""
     codes = enabled_codes(cfg, opts, path)
     try:
-        effect = _load(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts), fs)
+        effect = _load(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts), fs, load)
         if loaded is not None:
             loaded.append(effect)
     except FxError as e:  # the preprocessor failed, or no declaration parsed: nothing to run the rules on
@@ -130,9 +132,10 @@ def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | 
     return FileResult(path, diags, failed=failed, text=text, sources=sorted(effect.files or {}))
 
 
-def _load(text: str, path: str, opts: Options, encoding: str = "auto", fs=None):
-    from .. import loads
-    return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding, fs=fs)
+def _load(text: str, path: str, opts: Options, encoding: str = "auto", fs=None, load=None):
+    if load is None:
+        from .. import loads as load
+    return load(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding, fs=fs)
 
 
 def _with_sources(cfg, opts: Options) -> Options:

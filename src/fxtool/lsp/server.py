@@ -179,6 +179,7 @@ def did_close(ls: FxServer, params: T.DidCloseTextDocumentParams):
     path = path_of(params.text_document.uri)
     ls.ws.docs.pop(path, None)
     ls.ws.analyses.pop(path, None)
+    ls.ws.pieces.pop(path, None)
     ls.text_document_publish_diagnostics(T.PublishDiagnosticsParams(params.text_document.uri, []))
     for r in ls.ws.dependents(path):  # the effects that read its buffer read the file again
         ls.schedule(r, 0)

@@ -147,6 +147,16 @@ class Analysis:
         return Namer("glsl", identifiers(self.effect)).fresh(var.name)
 
 
+def _loads_with(pieces):
+    """`fxtool.loads`, its parse made from (and kept in) `pieces` (front/incremental.py): the same model."""
+    def load(source, filename, defines, include_dirs, recover, encoding, fs):
+        from ..effect import as_user_effect
+        from ..front.pipeline import compile_effect
+        return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover, fs=fs,
+                                             encoding=encoding, pieces=pieces))
+    return load
+
+
 def is_header(path: str) -> bool:
     return path.lower().endswith(HEADER_EXTENSIONS)
 
@@ -164,6 +174,7 @@ class Workspace:
         self.roots: list = []  # workspace folders
         self.settings: dict = {}  # the client's `fxtool` settings: include, defines, select, ignore, config
         self.analyses: dict = {}  # root path -> Analysis
+        self.pieces: dict = {}  # root path -> front.incremental.Pieces: its declarations' parses, for the next run
         self._configs = ConfigCache()
         self._lock = threading.RLock()
         self._scanned: dict = {}  # header -> the workspace effect found to include it (or itself)
@@ -260,7 +271,11 @@ class Workspace:
             a = Analysis(root, text, engine.FileResult(root, [d], text=text), None, {root: text}, cfg)
             self.analyses[root] = a
             return a
-        res = engine.lint_text(text, root, cfg, opts, fs, loaded)
+        from ..front.incremental import Pieces
+        pieces = self.pieces.get(root)
+        if pieces is None:
+            pieces = self.pieces[root] = Pieces()
+        res = engine.lint_text(text, root, cfg, opts, fs, loaded, load=_loads_with(pieces))
         effect = loaded[0] if loaded else None
         files = {root: text}
         if effect is not None:
