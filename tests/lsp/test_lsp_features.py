@@ -62,7 +62,10 @@ async def test_hover_uniform_annotations_register_glsl_name(client, fx):
     h = await hover(client, path, at(text, "light_dir_world", 0, 2))
     assert "(uniform) float3 light_dir_world" in h
     assert 'UIName = "Light", UIMin = -1.0, UIMax = 1.0' in h
-    assert "register: assigned by the compiler; GLSL name: `light_dir_world`" in h
+    # the reflection's allocation (fxc's): tint (probe.fxh, declared first) takes c0 in ps_main
+    assert "register: c1 in ps_main; GLSL name: `light_dir_world`" in h
+    assert "register: c0-c3 in vs_main;" in await hover(client, path, at(text, "object_to_clip", 0, 2))
+    assert "register: s0 in ps_main;" in await hover(client, path, at(text, "albedo_sampler", 0, 2))
 
 
 async def test_hover_semantic_intrinsic_state_macro_overloads(client, fx):

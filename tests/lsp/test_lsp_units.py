@@ -153,3 +153,18 @@ def test_folding_of_preprocessor_regions_and_blocks():
             "    return 1;\n"
             "}\n")               # 17
     assert folding_ranges(Lines(text)) == [(1, 2), (3, 4), (5, 7), (8, 12), (10, 11), (14, 17)]
+
+
+def test_hover_register_is_the_reflections_allocation_with_the_declared_one(tmp_path):
+    from fxtool.lsp import hover
+    from fxtool.lsp.workspace import Workspace
+    f = tmp_path / "r.fx"
+    f.write_text("float4 a;\nfloat4x4 m : register(c8);\nfloat4 unused;\n"
+                 "float4 ps_main() : COLOR0 { return a + m[1]; }\n"
+                 "technique t { pass p { PixelShader = compile ps_2_0 ps_main(); } }\n")
+    a = Workspace().analyse(str(f))
+    text = {g.name: hover.variable_hover(g, a) for g in a.effect.globals}
+    assert "register: c0 in ps_main;" in text["a"]
+    # column-major: a row of the matrix reads all four column registers, from the one its declaration asks for
+    assert "register: c8-c11 in ps_main (declared register(c8));" in text["m"]
+    assert "register: none allocated (no shader entry reads it);" in text["unused"]

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from ..ir import nodes as N
-from ..ir.types import NumericType, StructField, StructType
+from ..ir.types import NumericType, StructField, StructType, TextureType
 from ..proc.ranges.interval import INF
 from . import intrinsic_docs
 
@@ -77,11 +77,25 @@ def variable_hover(v: N.Variable, analysis, node=None) -> str:
     if v.annotations:
         out.append("annotations: " + ", ".join(f"{a.name} = {_fmt(a.value)}" for a in v.annotations))
     if v.kind == "global" and v.is_uniform:
-        regs = ", ".join(f"{r.stage + ':' if r.stage else ''}{r.cls}{r.number}" for r in v.registers)
-        out.append(f"register: {regs or 'assigned by the compiler'}; GLSL name: `{analysis.glsl_name(v)}`")
+        out.append(f"register: {register_text(v, analysis.d3d9_registers.get(v.name))}; "
+                   f"GLSL name: `{analysis.glsl_name(v)}`")
     for st in v.states:
         out.append(f"- {st.name} = {_fmt(st.value)}")
     return "\n\n".join(out[:1] + ["\n".join(out[1:])]) if len(out) > 1 else out[0]
+
+
+def register_text(v: N.Variable, allocated) -> str:
+    """The D3D9 registers the reflection allocates a uniform in each shader entry that reads it (`fxtool reflect`'s
+    `d3d9_registers`, as fxc allocates them), and the register its declaration asks for."""
+    def one(r):
+        first, count = r["register"], r["count"]
+        last = f"-{first[0]}{int(first[1:]) + count - 1}" if count > 1 else ""
+        return f"{first}{last} in {r['entry']}"
+    if isinstance(v.type, TextureType):
+        return "none (a texture is bound through the samplers that name it)"
+    text = ", ".join(one(r) for r in allocated or ()) or "none allocated (no shader entry reads it)"
+    declared = ", ".join(f"{r.stage + ':' if r.stage else ''}{r.cls}{r.number}" for r in v.registers)
+    return text + (f" (declared register({declared}))" if declared else "")
 
 
 def function_hover(fn: N.Function, analysis) -> str:

@@ -141,6 +141,19 @@ class Analysis:
         except Exception:
             return None
 
+    @cached_property
+    def d3d9_registers(self) -> dict:
+        """Uniform or sampler name -> the reflection's `d3d9_registers` of it (proc/reflect.py: per shader entry
+        that reads it, the registers fxc allocates), computed on first use; empty where reflection fails."""
+        from ..proc.reflect import effect_to_dict
+        if self.effect is None:
+            return {}
+        try:
+            d = effect_to_dict(self.effect)
+        except Exception:  # a model lint recovered past may not reflect: the hover says less, never fails
+            return {}
+        return {r["name"]: r.get("d3d9_registers", []) for r in d["uniforms"] + d["samplers"]}
+
     def glsl_name(self, var) -> str:
         """The name `fxtool glsl` gives a global (kept unless GLSL reserves it)."""
         from ..proc.namer import Namer, identifiers
