@@ -1,13 +1,15 @@
 """Language-server latency and memory: `fxtool lsp` driven over stdio on a generated 2,000-line effect.
 
-Measured: time from a `didChange` to the `publishDiagnostics` of that version (p50/p95), against the baseline of
-linting the same text in-process (engine.lint_text, the work a run does), one after each edit; hover and
-completion p95; the server's resident memory after 100 and after 1,100 edits (edits sent `--burst` at a time,
-each burst linted once). Targets (issue 24): p95 didChange -> diagnostics < 300 ms, hover and completion p95
+Measured: time from a `didChange` to the `publishDiagnostics` of that version (p50/p95) for the server as shipped
+(its incremental parser, front/incremental.py) and, in the same run and taken in turn, for the baseline: the same
+server with `incremental: false` (a whole parse each run, what it did before); medians over `--rounds` server runs
+of each. Also the in-process lint of the same text (engine.lint_text), between the server runs; hover and completion
+p95; the shipped server's resident memory after 100 and after 1,100 edits (edits sent `--burst` at a time, each
+burst linted once). Targets (issue 24): p95 didChange -> diagnostics < 300 ms, hover and completion p95
 < 50 ms, memory after 1,100 edits <= 1.1 x after 100.
 
-    python benchmarks/bench_lsp.py              # 20 edits timed, 200 hovers and completions
-    python benchmarks/bench_lsp.py --edits 50 --lines 2000
+    python benchmarks/bench_lsp.py              # 3 x 2 server runs, 20 edits timed in each, 200 hovers and completions
+    python benchmarks/bench_lsp.py --edit insert --rounds 5
 """
 from __future__ import annotations
 
@@ -84,52 +86,39 @@ def pct(xs, q):
     return xs[min(len(xs) - 1, int(round(q * (len(xs) - 1))))]
 
 
-def main() -> int:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--lines", type=int, default=2000)
-    ap.add_argument("--edits", type=int, default=20, help="edits timed one at a time")
-    ap.add_argument("--requests", type=int, default=200, help="hovers and completions each")
-    ap.add_argument("--burst", type=int, default=10, help="memory phase: edits sent together, then one run waited for")
-    ap.add_argument("--skip-memory", action="store_true")
-    args = ap.parse_args()
-
-    text = effect_of_lines(args.lines)
-    tmp = tempfile.mkdtemp()
-    path = os.path.join(os.path.realpath(tmp), "big.fx")
-    Path(path).write_text(text)
+def session(text: str, path: str, tmp: str, incremental: bool, args) -> dict:
+    """One server run: `args.edits` edits timed one at a time, the hovers and completions, and (unless skipped)
+    resident memory after 100 and 1,100 edits."""
     uri = Path(path).as_uri()
     lines = text.split("\n")
     # the edited place: the `16.0` of the first shade function's pow
     edit_line = next(i for i, s in enumerate(lines) if "16.0" in s)
     edit_col = lines[edit_line].index("16.0") + 1  # the `6`
-
-    from fxtool.lint import engine
-    from fxtool.lint.config import Config
-    baseline = []
-
-    def lint_in_process(k: int) -> None:
-        """The baseline: the same text linted in this process, taken in turn with the server's runs (same load)."""
-        t = text.replace("16.0", f"1{k % 10}.0", 1)
-        a = time.perf_counter()
-        engine.lint_text(t, path, Config(), engine.Options())
-        baseline.append(time.perf_counter() - a)
-
     c = Client([sys.executable, "-m", "fxtool", "lsp"])
-    c.request("initialize", {"processId": os.getpid(), "rootUri": Path(tmp).as_uri(), "capabilities": {}})
+    c.request("initialize", {"processId": os.getpid(), "rootUri": Path(tmp).as_uri(), "capabilities": {},
+                             "initializationOptions": {"fxtool": {"incremental": incremental}}})
     c.send("initialized", {}, request=False)
     c.send("textDocument/didOpen", {"textDocument": {"uri": uri, "languageId": "hlsl", "version": 1,
                                                      "text": text}}, request=False)
     c.wait(lambda m: m.get("method") == "textDocument/publishDiagnostics" and m["params"]["uri"] == uri)
     version = 1
+    typed = [0]  # --edit insert: characters typed after the `6` so far (each edit types one, or takes all back)
 
     def change(digit: int):
         nonlocal version
         version += 1
+        if args.edit == "insert":  # typing: one more character each time, the line grows (every later offset moves)
+            at, end, new = edit_col + 1 + typed[0], edit_col + 1 + typed[0], str(digit)
+            typed[0] += 1
+            if typed[0] > 8:
+                at, new, typed[0] = edit_col + 1, "", 0
+        else:
+            at, end, new = edit_col, edit_col + 1, str(digit)
         c.send("textDocument/didChange", {
             "textDocument": {"uri": uri, "version": version},
-            "contentChanges": [{"range": {"start": {"line": edit_line, "character": edit_col},
-                                          "end": {"line": edit_line, "character": edit_col + 1}},
-                                "text": str(digit)}]}, request=False)
+            "contentChanges": [{"range": {"start": {"line": edit_line, "character": at},
+                                          "end": {"line": edit_line, "character": end}},
+                                "text": new}]}, request=False)
         return version
 
     def published(v):
@@ -142,7 +131,6 @@ def main() -> int:
         v = change(k % 10)
         c.wait(published(v))
         latencies.append(time.perf_counter() - a)
-        lint_in_process(k)
 
     hover_t, complete_t = [], []
     body_lines = [i for i, s in enumerate(lines) if "normalize(" in s]
@@ -157,15 +145,6 @@ def main() -> int:
                                               "position": {"line": ln, "character": col}})
         complete_t.append(time.perf_counter() - a)
 
-    base = statistics.median(baseline)
-    p50, p95 = statistics.median(latencies), pct(latencies, 0.95)
-    print(f"effect: {args.lines} lines; in-process lint of it (baseline, median of {len(baseline)}, taken in turn "
-          f"with the edits): {base * 1e3:.0f} ms")
-    print(f"didChange -> publishDiagnostics over {len(latencies)} edits: p50 {p50 * 1e3:.0f} ms, "
-          f"p95 {p95 * 1e3:.0f} ms (target < 300 ms); p50 / baseline = {p50 / base:.2f}")
-    print(f"hover p95 {pct(hover_t, 0.95) * 1e3:.1f} ms, completion p95 {pct(complete_t, 0.95) * 1e3:.1f} ms "
-          f"over {args.requests} each (target < 50 ms)", flush=True)
-
     rss = {}
     if not args.skip_memory:
         done = args.edits
@@ -176,14 +155,72 @@ def main() -> int:
                     done += 1
                 c.wait(published(v))
             rss[target] = c.rss_kib()
-            print(f"resident memory after {target} edits: {rss[target] / 1024:.1f} MiB", flush=True)
-
     c.request("shutdown", None)
     c.send("exit", None, request=False)
     c.proc.wait(30)
+    return {"p50": statistics.median(latencies), "p95": pct(latencies, 0.95),
+            "hover": pct(hover_t, 0.95), "completion": pct(complete_t, 0.95), "rss": rss}
 
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--lines", type=int, default=2000)
+    ap.add_argument("--edits", type=int, default=20, help="edits timed one at a time, per server run")
+    ap.add_argument("--rounds", type=int, default=3, help="server runs of each kind, taken in turn")
+    ap.add_argument("--requests", type=int, default=200, help="hovers and completions each")
+    ap.add_argument("--burst", type=int, default=10, help="memory phase: edits sent together, then one run waited for")
+    ap.add_argument("--edit", choices=("replace", "insert"), default="replace",
+                    help="replace: a digit replaced by a digit; insert: digits typed one after another (the line "
+                         "grows, every later position moves), taken back after eight")
+    ap.add_argument("--skip-memory", action="store_true")
+    args = ap.parse_args()
+
+    text = effect_of_lines(args.lines)
+    tmp = tempfile.mkdtemp()
+    path = os.path.join(os.path.realpath(tmp), "big.fx")
+    Path(path).write_text(text)
+
+    from fxtool.lint import engine
+    from fxtool.lint.config import Config
+    baseline = []
+
+    def lint_in_process(k: int) -> None:
+        """The in-process lint of the same text (what a run without the incremental parser does), between the
+        server runs (so that it does not share the CPU with them)."""
+        t = text.replace("16.0", f"1{k % 10}.0", 1)
+        a = time.perf_counter()
+        engine.lint_text(t, path, Config(), engine.Options())
+        baseline.append(time.perf_counter() - a)
+
+    # the baseline server (a whole parse each run, `incremental: false`) and the shipped one, in turn
+    runs: dict = {False: [], True: []}
+    for r in range(args.rounds):
+        for incremental in (False, True):
+            last = r == args.rounds - 1 and incremental
+            runs[incremental].append(session(text, path, tmp, incremental, argparse.Namespace(
+                **{**vars(args), "skip_memory": args.skip_memory or not last})))
+        for k in range(3):
+            lint_in_process(k)
+
+    def med(incremental, key):
+        return statistics.median(x[key] for x in runs[incremental])
+
+    base = statistics.median(baseline)
+    print(f"effect: {args.lines} lines, edit: {args.edit}; load average {os.getloadavg()[0]:.2f}; medians over "
+          f"{args.rounds} server runs of each kind, {args.edits} edits each")
+    print(f"in-process lint of the text (median of {len(baseline)}, between the server runs): {base * 1e3:.0f} ms")
+    for incremental, name in ((False, "whole parse (incremental: false)"), (True, "incremental (shipped)")):
+        print(f"{name}: didChange -> publishDiagnostics p50 {med(incremental, 'p50') * 1e3:.0f} ms, "
+              f"p95 {med(incremental, 'p95') * 1e3:.0f} ms (target < 300 ms); hover p95 "
+              f"{med(incremental, 'hover') * 1e3:.1f} ms, completion p95 {med(incremental, 'completion') * 1e3:.1f} ms "
+              f"(target < 50 ms)")
+    print(f"incremental / whole parse: p50 {med(True, 'p50') / med(False, 'p50'):.2f}, "
+          f"p95 {med(True, 'p95') / med(False, 'p95'):.2f}; incremental p50 / in-process lint "
+          f"{med(True, 'p50') / base:.2f}", flush=True)
+    rss = runs[True][-1]["rss"]
     if rss:
-        print(f"resident memory ratio, 1,100 edits / 100: {rss[1100] / rss[100]:.3f} (target <= 1.1)")
+        print(f"resident memory (incremental) after 100 edits {rss[100] / 1024:.1f} MiB, after 1,100 "
+              f"{rss[1100] / 1024:.1f} MiB: ratio {rss[1100] / rss[100]:.3f} (target <= 1.1)")
     return 0
 
 

@@ -83,8 +83,8 @@ def enabled_codes(cfg, opts: Options, path: str) -> set:
     return {c for c in base if not any(registry.matches(c, s) for s in per_file)}
 
 
-def run_rules(effect, path: str, cfg, codes: set) -> list:
-    ctx = Context(effect, path, cfg)
+def run_rules(effect, path: str, cfg, codes: set, ctx: Context | None = None) -> list:
+    ctx = ctx or Context(effect, path, cfg)
     out = []
     for code, rule in registry.all_rules().items():
         if code not in codes or code == UNUSED_NOQA:
@@ -110,19 +110,21 @@ def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | 
     """Lint source text that belongs to `path`. Errors in it are findings (ruff's way): the front end lowers
     past them (`recover=True`) and every rule runs on what could be lowered; only an internal error marks
     the result failed. `fs`: where includes are read from (front.includefs; the language server's open buffers);
-    `loaded`: a list the model is appended to (the language server keeps it); `load`: what loads the model, called
-    as `fxtool.loads` is in lint mode (the language server's loads from its cached parses)."""
+    `loaded`: a list the model is appended to, then the rules' Context of it with the analyses they ran (the
+    language server keeps both); `load`: what loads the model, called as `fxtool.loads` is in lint mode (the
+    language server's loads from its cached parses)."""
     codes = enabled_codes(cfg, opts, path)
     try:
         effect = _load(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts), fs, load)
+        ctx = Context(effect, path, cfg)
         if loaded is not None:
-            loaded.append(effect)
+            loaded += [effect, ctx]
     except FxError as e:  # the preprocessor failed, or no declaration parsed: nothing to run the rules on
         return FileResult(path, list(e.diagnostics), text=text)
     except RecursionError:
         return FileResult(path, [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))], text=text)
     try:
-        diags = run_rules(effect, path, cfg, codes)
+        diags = run_rules(effect, path, cfg, codes, ctx)
     except RecursionError:
         return FileResult(path, effect.errors + [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))],
                           text=text)

@@ -15,7 +15,7 @@ from . import features
 from .convert import Converter, path_of, uri_of
 from .workspace import Workspace, includes_of, is_header
 
-DEBOUNCE_S = 0.05  # edits closer together than this are linted once
+DEBOUNCE_S = 0.02  # edits closer together than this are linted once (keys typed are 100 ms or more apart)
 TRIGGERS = [".", ":", "<", "=", " "]
 
 

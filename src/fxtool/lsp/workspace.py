@@ -185,7 +185,8 @@ class Workspace:
     def __init__(self):
         self.docs: dict = {}  # absolute real path -> text
         self.roots: list = []  # workspace folders
-        self.settings: dict = {}  # the client's `fxtool` settings: include, defines, select, ignore, config
+        self.settings: dict = {}  # the client's `fxtool` settings: include, defines, select, ignore, config,
+        # maxDocumentBytes, incremental
         self.analyses: dict = {}  # root path -> Analysis
         self.pieces: dict = {}  # root path -> front.incremental.Pieces: its declarations' parses, for the next run
         self._configs = ConfigCache()
@@ -257,6 +258,18 @@ class Workspace:
                               defines=defines, include_dirs=include)
         return cfg, opts, OverlayFS(self.docs, st.virtual)
 
+    def _loader(self, root: str):
+        """How a run of `root` loads its model: from its cached declaration parses (front/incremental.py), unless
+        the client's `incremental` setting is false (then `fxtool.loads` itself, a whole parse each run)."""
+        if self.settings.get("incremental", True) is False:
+            self.pieces.pop(root, None)
+            return None
+        from ..front.incremental import Pieces
+        pieces = self.pieces.get(root)
+        if pieces is None:
+            pieces = self.pieces[root] = Pieces()
+        return _loads_with(pieces)
+
     def analyse(self, root: str) -> Analysis:
         """Lint `root` from its buffer (or the file) as `fxtool lint` lints it, the open buffers as includes; one
         run at a time, whichever thread asks (the front end's parser is shared)."""
@@ -284,11 +297,7 @@ class Workspace:
             a = Analysis(root, text, engine.FileResult(root, [d], text=text), None, {root: text}, cfg)
             self.analyses[root] = a
             return a
-        from ..front.incremental import Pieces
-        pieces = self.pieces.get(root)
-        if pieces is None:
-            pieces = self.pieces[root] = Pieces()
-        res = engine.lint_text(text, root, cfg, opts, fs, loaded, load=_loads_with(pieces))
+        res = engine.lint_text(text, root, cfg, opts, fs, loaded, load=self._loader(root))
         effect = loaded[0] if loaded else None
         files = {root: text}
         if effect is not None:
@@ -296,6 +305,8 @@ class Workspace:
                 if isinstance(t, str):
                     files.setdefault(os.path.realpath(os.path.abspath(name)), t)
         a = Analysis(root, text, res, effect, files, cfg)
+        if len(loaded) > 1:
+            a.context = loaded[1]  # the rules' Context: its space and range analyses are the ones hovers show
         self.analyses[root] = a
         return a
 
