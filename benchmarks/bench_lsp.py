@@ -1,6 +1,7 @@
 """Language-server latency and memory: `fxtool lsp` driven over stdio on a generated 2,000-line effect.
 
-Measured: time from a `didChange` to the `publishDiagnostics` of that version (p50/p95) for the server as shipped
+Measured: time from a `didChange` to the `publishDiagnostics` of that version (p50/p95), and the server's CPU time
+per edit (user + system, from /proc: what load from other processes does not inflate), for the server as shipped
 (its incremental parser, front/incremental.py) and, in the same run and taken in turn, for the baseline: the same
 server with `incremental: false` (a whole parse each run, what it did before); medians over `--rounds` server runs
 of each. Also the in-process lint of the same text (engine.lint_text), between the server runs; hover and completion
@@ -76,6 +77,12 @@ class Client:
         i = self.send(method, params)
         return self.wait(lambda m: m.get("id") == i)
 
+    def cpu_s(self) -> float:
+        """The server's CPU time so far (user + system), which load from other processes does not inflate."""
+        with open(f"/proc/{self.proc.pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
     def rss_kib(self) -> int:
         with open(f"/proc/{self.proc.pid}/status") as f:
             return next(int(line.split()[1]) for line in f if line.startswith("VmRSS:"))
@@ -126,11 +133,13 @@ def session(text: str, path: str, tmp: str, incremental: bool, args) -> dict:
                           and m["params"].get("version") == v)
 
     latencies = []
+    cpu = c.cpu_s()
     for k in range(args.edits):
         a = time.perf_counter()
         v = change(k % 10)
         c.wait(published(v))
         latencies.append(time.perf_counter() - a)
+    cpu = (c.cpu_s() - cpu) / args.edits
 
     hover_t, complete_t = [], []
     body_lines = [i for i, s in enumerate(lines) if "normalize(" in s]
@@ -158,7 +167,7 @@ def session(text: str, path: str, tmp: str, incremental: bool, args) -> dict:
     c.request("shutdown", None)
     c.send("exit", None, request=False)
     c.proc.wait(30)
-    return {"p50": statistics.median(latencies), "p95": pct(latencies, 0.95),
+    return {"p50": statistics.median(latencies), "p95": pct(latencies, 0.95), "cpu": cpu,
             "hover": pct(hover_t, 0.95), "completion": pct(complete_t, 0.95), "rss": rss}
 
 
@@ -211,11 +220,13 @@ def main() -> int:
     print(f"in-process lint of the text (median of {len(baseline)}, between the server runs): {base * 1e3:.0f} ms")
     for incremental, name in ((False, "whole parse (incremental: false)"), (True, "incremental (shipped)")):
         print(f"{name}: didChange -> publishDiagnostics p50 {med(incremental, 'p50') * 1e3:.0f} ms, "
-              f"p95 {med(incremental, 'p95') * 1e3:.0f} ms (target < 300 ms); hover p95 "
+              f"p95 {med(incremental, 'p95') * 1e3:.0f} ms (target < 300 ms), server CPU per edit "
+              f"{med(incremental, 'cpu') * 1e3:.0f} ms; hover p95 "
               f"{med(incremental, 'hover') * 1e3:.1f} ms, completion p95 {med(incremental, 'completion') * 1e3:.1f} ms "
               f"(target < 50 ms)")
     print(f"incremental / whole parse: p50 {med(True, 'p50') / med(False, 'p50'):.2f}, "
-          f"p95 {med(True, 'p95') / med(False, 'p95'):.2f}; incremental p50 / in-process lint "
+          f"p95 {med(True, 'p95') / med(False, 'p95'):.2f}, CPU per edit {med(True, 'cpu') / med(False, 'cpu'):.2f}; "
+          f"incremental p50 / in-process lint "
           f"{med(True, 'p50') / base:.2f}", flush=True)
     rss = runs[True][-1]["rss"]
     if rss:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import asyncio
+import gc
 import logging
 import os
 import sys
@@ -17,6 +18,7 @@ from .workspace import Workspace, includes_of, is_header
 
 DEBOUNCE_S = 0.02  # edits closer together than this are linted once (keys typed are 100 ms or more apart)
 TRIGGERS = [".", ":", "<", "=", " "]
+FREEZE_AT_LEAST = 20_000  # objects in the oldest generation before the first gc.freeze()
 
 
 class FxServer(LanguageServer):
@@ -73,6 +75,7 @@ class FxServer(LanguageServer):
         if self.ws.docs.get(root, a.text) != a.text:
             return  # an edit came while it ran: its own run publishes
         self.publish(a)
+        _freeze_long_lived()
 
     def publish(self, a) -> None:
         """Diagnostics of the run for its root and for every open header it read (each from its own file)."""
@@ -92,6 +95,16 @@ class FxServer(LanguageServer):
             doc = self.workspace.text_documents.get(uri_of(path)) if self.workspace else None
             self.text_document_publish_diagnostics(T.PublishDiagnosticsParams(
                 uri_of(path), diags, version=doc.version if doc is not None else None))
+
+
+def _freeze_long_lived() -> None:
+    """After a run, gc.freeze() what is alive when the collector's oldest generation has grown past what was frozen
+    before: the modules, the parser's tables and the cached declaration parses (front/incremental.py) live as long
+    as the server, and each full collection walked them again (a fifth of a run on benchmarks/bench_lsp.py's
+    effect). Collected first, so that only live objects are frozen; a model frozen so is kept once, not per run."""
+    if len(gc.get_objects(generation=2)) > max(gc.get_freeze_count(), FREEZE_AT_LEAST):
+        gc.collect()
+        gc.freeze()
 
 
 def _include_anchor(a, path: str, file: str):
