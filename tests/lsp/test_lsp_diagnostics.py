@@ -4,7 +4,8 @@ import os
 import pytest
 from lsprotocol import types as T
 
-from lsp_session import close_doc, diagnostics_after, lint_json, open_doc, uri
+from fxtool.codes import E_SYNTAX
+from lsp_session import change_doc, close_doc, diagnostics_after, lint_json, open_doc, uri
 from helpers import CORPORA, SAMPLES
 
 pytestmark = [pytest.mark.asyncio(loop_scope="module"),
@@ -86,3 +87,28 @@ async def test_related_places_hazard_call_and_include(client, tmp_path):
     inc = [d for d in diags if d.message.startswith(str(os.path.realpath(tmp_path / "bad.fxh")))]
     assert inc and all(d.range.start.line == 1 for d in inc)
     assert any(r.location.uri == uri(tmp_path / "bad.fxh") for d in inc for r in d.related_information or [])
+
+
+@pytest.mark.parametrize("name", ["blinn_phong.fx", "point_lights.fx", "parallax_occlusion.fx"])
+async def test_diagnostics_after_edits_equal_lint_json_of_the_edited_text(client, tmp_path, name):
+    """The server parses an edited buffer from its cached declarations (front/incremental.py): after a syntax
+    error in one function, a line put in above it and the fix, its diagnostics are still lint's of that text."""
+    src = next(SAMPLES.rglob(name))
+    path = tmp_path / name
+    for inc in src.parent.glob("*.fxh"):
+        (tmp_path / inc.name).write_text(inc.read_text())
+    text = src.read_text()
+    path.write_text(text)
+    assert seen(await diagnostics_after(client, lambda: open_doc(client, path), path)) == expected(path)
+    lines = text.split("\n")
+    k = max(i for i, s in enumerate(lines) if s.strip().startswith("return"))
+    broken = lines[:k] + [lines[k].replace("return", "return (", 1)] + lines[k + 1:]
+    moved = broken[:1] + ["float extra_gain = 2.0;"] + broken[1:]
+    for version, edited in enumerate(["\n".join(broken), "\n".join(moved), "\n".join(lines[:1] + [
+            "float extra_gain = 2.0;"] + lines[1:])], start=2):
+        path.write_text(edited)
+        diags = await diagnostics_after(client, lambda: change_doc(client, path, edited, version), path)
+        assert seen(diags) == expected(path)
+        if version < 4:
+            assert any(d.code == E_SYNTAX for d in diags)
+    close_doc(client, path)
