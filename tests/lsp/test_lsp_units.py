@@ -168,3 +168,16 @@ def test_hover_register_is_the_reflections_allocation_with_the_declared_one(tmp_
     # column-major: a row of the matrix reads all four column registers, from the one its declaration asks for
     assert "register: c8-c11 in ps_main (declared register(c8));" in text["m"]
     assert "register: none allocated (no shader entry reads it);" in text["unused"]
+
+
+def test_words_of_some_names_are_those_of_all_words_filtered():
+    """Lines.words(names) skips lines without the names: what it finds is what the full scan finds of them, also
+    where block comments and strings cross lines."""
+    texts = [p.read_text() for p in sorted(SAMPLES.rglob("*.fx*"))]
+    texts.append('S a; /* S\nS */ S b; "S /*" S\n// S\n/*\nS\n*/ T c = S(1); /* x */ S\n')
+    for text in texts:
+        lines = Lines(text)
+        for names in ({"S", "T"}, {"float4"}, {"VS_OUTPUT", "main"}):
+            assert [w for w in lines.words(names) if w[2] in names] == [w for w in lines.words() if w[2] in names]
+    lines = Lines(texts[-1])
+    assert [w[:2] for w in lines.words({"S"}) if w[2] == "S"] == [(1, 1), (2, 6), (2, 18), (6, 10), (6, 24)]

@@ -124,8 +124,8 @@ class Index:
         # type names in declarations are not in the model: every word that names a struct or typedef is one
         types = {s.name: s for s in effect.structs} | {t.name: t for t in effect.typedefs}
         declared = {(o.file, o.line, o.col) for o in self.occurrences}
-        for path, lines in self.lines.items():
-            for line, col, word in lines.words():
+        for path, lines in self.lines.items() if types else ():
+            for line, col, word in lines.words(types):
                 if word in types and (path, line, col) not in declared:
                     self.occurrences.append(Occurrence(path, line, col, col + len(word), types[word]))
 
@@ -176,7 +176,7 @@ class Index:
     def macro_references(self, name: str) -> list:
         out = []
         for path, lines in self.lines.items():
-            for line, col, word in lines.words():
+            for line, col, word in lines.words((name,)):
                 if word == name:
                     out.append(Occurrence(path, line, col, col + len(name), ("macro", name)))
         return out

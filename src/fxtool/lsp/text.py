@@ -99,10 +99,14 @@ class Lines:
             i += 1
         return None
 
-    def words(self):
-        """(line, start column, word) of every identifier outside comments and strings."""
+    def words(self, containing=None):
+        """(line, start column, word) of every identifier outside comments and strings; with `containing` (names)
+        only on the lines that hold one of them (the others are skipped where no comment starts or ends in them,
+        which is most, so a search for a few names does not scan every word)."""
         in_block = False
         for no, s in enumerate(self.lines, 1):
+            if containing is not None and not any(n in s for n in containing) and "/*" not in s and "*/" not in s:
+                continue
             i = 0
             if in_block:
                 j = s.find("*/")
