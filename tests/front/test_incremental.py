@@ -134,12 +134,17 @@ def test_an_edit_parses_only_the_declaration_it_is_in():
     assert (pieces.parsed, pieces.reused) == (1, 29)  # the rest moved down a line, from the cache
 
 
-def test_pieces_unused_for_a_few_parses_are_dropped():
+def test_pieces_unused_for_a_few_runs_are_dropped():
     pieces = Pieces()
     text = "float a;\nfloat b;\n"
     for k in range(10):
+        pieces.new_run()
         pieces.parse(text + f"float c{k};\n")
-    assert len(pieces._cache) <= 2 + incremental.KEEP_PARSES
+        pieces.parse(text + f"float d{k};\n")  # a run parses again (after a syntax error)
+    assert len(pieces._cache) == 2 + 2 * (incremental.KEEP_RUNS + 1)  # this run and the last KEEP_RUNS
+    pieces.new_run()
+    pieces.parse(text)
+    assert (pieces.parsed, pieces.reused) == (0, 2)
 
 
 def _dump(root):

@@ -29,7 +29,7 @@ from .parser import TypeNames, _TooDeep, get_parser
 # what can hide a `;`, `}` or newline from the cut: strings and comments (the lexer's), and brackets
 _LEXEME = re.compile(r'"(?:[^"\\\n]|\\.)*"?|//[^\n]*|(?s:/\*.*?(?:\*/|\Z))|[{}()\[\];\n]')
 _OPEN, _CLOSE = frozenset("{(["), frozenset("})]")
-KEEP_PARSES = 3  # a cached piece unused in this many parses is dropped (a run in recovery mode parses again)
+KEEP_RUNS = 2  # a cached piece unused in this many runs is dropped (a run in recovery mode parses many times)
 
 
 def cuts(text: str) -> list:
@@ -72,15 +72,22 @@ class _Piece:
 
 class Pieces:
     """The cache of piece parses, for one document edited again and again (the language server keeps one per root
-    effect). `parse(text)` gives the tree `get_parser().parse(text)` gives, or raises what it raises."""
+    effect). `parse(text)` gives the tree `get_parser().parse(text)` gives, or raises what it raises; `new_run()`
+    starts the parses of one run (parser.parse calls it: a run in recovery mode parses again after each error)."""
 
     def __init__(self):
         self._cache: dict = {}
-        self._tick = 0
+        self._run = 0
         self.parsed = self.reused = 0  # pieces parsed / taken from the cache by the last parse (for the tests)
 
+    def new_run(self) -> None:
+        """Drop the pieces no parse of the last KEEP_RUNS runs used, and count the parses after as a new run."""
+        old = self._run - KEEP_RUNS
+        if any(p.used <= old for p in self._cache.values()):
+            self._cache = {k: p for k, p in self._cache.items() if p.used > old}
+        self._run += 1
+
     def parse(self, text: str):
-        self._tick += 1
         self.parsed = self.reused = 0
         parser = get_parser()
         starts = cuts(text) + [len(text)]
@@ -115,7 +122,6 @@ class Pieces:
             declared |= piece.declared
             names |= piece.names
             i = j
-        self._evict()
         children = [c for _, p in done for c in p.children]
         tree = Tree("start", children)
         _propagate_positions(tree.meta, children)
@@ -128,7 +134,7 @@ class Pieces:
         piece = self._cache.get(key)
         if piece is not None:
             self.reused += 1
-            piece.used = self._tick
+            piece.used = self._run
             return piece
         self.parsed += 1
         piece = _Piece()
@@ -144,14 +150,9 @@ class Pieces:
             piece.error = e
         first = trace[0] if trace else None
         piece.first = None if first is None else (first.type, first.start_pos)
-        piece.used = self._tick
+        piece.used = self._run
         self._cache[key] = piece
         return piece
-
-    def _evict(self) -> None:
-        old = self._tick - KEEP_PARSES
-        if any(p.used <= old for p in self._cache.values()):
-            self._cache = {k: p for k, p in self._cache.items() if p.used > old}
 
 
 def _at_end(piece: _Piece) -> bool:

@@ -145,6 +145,8 @@ def parse(pre, recover: bool = False, pieces=None):
     may have declared (the words before its first '{' or '=') come back in `lost_names`, so that the lowerer
     does not report their uses as undeclared; every word of them comes back in `lost_words` (what they may
     have used). `pieces` (front/incremental.py) parses from cached declarations, to the same result."""
+    if pieces is not None:
+        pieces.new_run()
     if not recover:
         try:
             return _parse_text(pre, pre.text, pieces)
