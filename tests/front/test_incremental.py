@@ -104,6 +104,10 @@ def test_cuts_are_line_starts_after_a_semicolon_or_brace_at_depth_zero():
     "float a;\n",
     "",
     "// only a comment\n",
+    # nesting deeper than the parser takes, in the second declaration
+    "float a;\nfloat4 f() { return " + "(" * 250 + "1" + ")" * 250 + "; }\nfloat b;\n",
+    # the same declaration twice (a header included twice): each gets its own tree
+    "float4 g(float4 c) { return c; }\n" * 2 + "float b;\n",
 ])
 def test_pieces_give_the_whole_parse_where_a_cut_is_not_a_declaration_boundary(text):
     assert _outcome(Pieces().parse, text) == _outcome(parser.get_parser().parse, text)
@@ -122,6 +126,13 @@ def test_every_sample_and_corpus_effect_edited_at_random_places_parses_as_a_whol
                 differ.append((f, t))
     assert checked > 300
     assert [f for f, _ in differ] == []
+
+
+def test_equal_declarations_get_trees_of_their_own():
+    text = "float4 g(float4 c) { return c; }\n" * 3
+    tree = Pieces().parse(text)
+    assert len({id(c) for c in tree.children}) == 3
+    assert [c.meta.line for c in tree.children] == [1, 2, 3]
 
 
 def test_an_edit_parses_only_the_declaration_it_is_in():
