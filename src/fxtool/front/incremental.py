@@ -4,9 +4,9 @@ An editor changes one declaration at a time; the language server parses the buff
 text is cut at line starts after a `;` or `}` at bracket depth 0, each piece is parsed on its own (its cached parse
 reused where its text, and what the post-lexer knows of the names declared before it, are the same), and the
 pieces' declarations are put together into the tree of the whole text, their positions shifted to where the piece
-now stands. The result is that of parsing the whole text (parser.parse compares it on every sample and corpus
-effect, edited at random places, in tests/front/test_incremental.py), errors included, because a cut is kept only
-where the whole parse would cut too:
+now stands. The result is that of parsing the whole text, errors included (tests/front/test_incremental.py
+compares them on every sample and corpus effect, edited at random places), because a cut is kept only where the
+whole parse would cut too:
 
 - a piece whose parse runs out of text (an annotation's `;`, `struct S {...}` then `s;` on the next line) is
   parsed together with the next one;
