@@ -83,8 +83,8 @@ def enabled_codes(cfg, opts: Options, path: str) -> set:
     return {c for c in base if not any(registry.matches(c, s) for s in per_file)}
 
 
-def run_rules(effect, path: str, cfg, codes: set) -> list:
-    ctx = Context(effect, path, cfg)
+def run_rules(effect, path: str, cfg, codes: set, ctx: Context | None = None) -> list:
+    ctx = ctx or Context(effect, path, cfg)
     out = []
     for code, rule in registry.all_rules().items():
         if code not in codes or code == UNUSED_NOQA:
@@ -105,22 +105,26 @@ def read_text(path: str, encoding: str = "auto") -> str:
     return read_source(path, encoding)
 
 
-def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | None = None) -> FileResult:
+def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | None = None,
+              load=None) -> FileResult:
     """Lint source text that belongs to `path`. Errors in it are findings (ruff's way): the front end lowers
     past them (`recover=True`) and every rule runs on what could be lowered; only an internal error marks
     the result failed. `fs`: where includes are read from (front.includefs; the language server's open buffers);
-    `loaded`: a list the model is appended to (the language server keeps it)."""
+    `loaded`: a list the model is appended to, then the rules' Context of it with the analyses they ran (the
+    language server keeps both); `load`: what loads the model, called as `fxtool.loads` is in lint mode (the
+    language server's loads from its cached parses)."""
     codes = enabled_codes(cfg, opts, path)
     try:
-        effect = _load(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts), fs)
+        effect = _load(text, path, _with_sources(cfg, opts), encoding_for(cfg, opts), fs, load)
+        ctx = Context(effect, path, cfg)
         if loaded is not None:
-            loaded.append(effect)
+            loaded += [effect, ctx]
     except FxError as e:  # the preprocessor failed, or no declaration parsed: nothing to run the rules on
         return FileResult(path, list(e.diagnostics), text=text)
     except RecursionError:
         return FileResult(path, [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))], text=text)
     try:
-        diags = run_rules(effect, path, cfg, codes)
+        diags = run_rules(effect, path, cfg, codes, ctx)
     except RecursionError:
         return FileResult(path, effect.errors + [Diagnostic(E_NESTING, "input nested too deeply", Span(path, 1, 1))],
                           text=text)
@@ -130,9 +134,10 @@ def lint_text(text: str, path: str, cfg, opts: Options, fs=None, loaded: list | 
     return FileResult(path, diags, failed=failed, text=text, sources=sorted(effect.files or {}))
 
 
-def _load(text: str, path: str, opts: Options, encoding: str = "auto", fs=None):
-    from .. import loads
-    return loads(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding, fs=fs)
+def _load(text: str, path: str, opts: Options, encoding: str = "auto", fs=None, load=None):
+    if load is None:
+        from .. import loads as load
+    return load(text, path, opts.defines, opts.include_dirs, recover=True, encoding=encoding, fs=fs)
 
 
 def _with_sources(cfg, opts: Options) -> Options:

@@ -141,10 +141,33 @@ class Analysis:
         except Exception:
             return None
 
+    @cached_property
+    def d3d9_registers(self) -> dict:
+        """Uniform or sampler name -> the reflection's `d3d9_registers` of it (proc/reflect.py: per shader entry
+        that reads it, the registers fxc allocates), computed on first use; empty where reflection fails."""
+        from ..proc.reflect import effect_to_dict
+        if self.effect is None:
+            return {}
+        try:
+            d = effect_to_dict(self.effect)
+        except Exception:  # a model lint recovered past may not reflect: the hover says less, never fails
+            return {}
+        return {r["name"]: r.get("d3d9_registers", []) for r in d["uniforms"] + d["samplers"]}
+
     def glsl_name(self, var) -> str:
         """The name `fxtool glsl` gives a global (kept unless GLSL reserves it)."""
         from ..proc.namer import Namer, identifiers
         return Namer("glsl", identifiers(self.effect)).fresh(var.name)
+
+
+def _loads_with(pieces):
+    """`fxtool.loads`, its parse made from (and kept in) `pieces` (front/incremental.py): the same model."""
+    def load(source, filename, defines, include_dirs, recover, encoding, fs):
+        from ..effect import as_user_effect
+        from ..front.pipeline import compile_effect
+        return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover, fs=fs,
+                                             encoding=encoding, pieces=pieces))
+    return load
 
 
 def is_header(path: str) -> bool:
@@ -162,8 +185,10 @@ class Workspace:
     def __init__(self):
         self.docs: dict = {}  # absolute real path -> text
         self.roots: list = []  # workspace folders
-        self.settings: dict = {}  # the client's `fxtool` settings: include, defines, select, ignore, config
+        self.settings: dict = {}  # the client's `fxtool` settings: include, defines, select, ignore, config,
+        # maxDocumentBytes, incremental
         self.analyses: dict = {}  # root path -> Analysis
+        self.pieces: dict = {}  # root path -> front.incremental.Pieces: its declarations' parses, for the next run
         self._configs = ConfigCache()
         self._lock = threading.RLock()
         self._scanned: dict = {}  # header -> the workspace effect found to include it (or itself)
@@ -233,6 +258,18 @@ class Workspace:
                               defines=defines, include_dirs=include)
         return cfg, opts, OverlayFS(self.docs, st.virtual)
 
+    def _loader(self, root: str):
+        """How a run of `root` loads its model: from its cached declaration parses (front/incremental.py), unless
+        the client's `incremental` setting is false (then `fxtool.loads` itself, a whole parse each run)."""
+        if self.settings.get("incremental", True) is False:
+            self.pieces.pop(root, None)
+            return None
+        from ..front.incremental import Pieces
+        pieces = self.pieces.get(root)
+        if pieces is None:
+            pieces = self.pieces[root] = Pieces()
+        return _loads_with(pieces)
+
     def analyse(self, root: str) -> Analysis:
         """Lint `root` from its buffer (or the file) as `fxtool lint` lints it, the open buffers as includes; one
         run at a time, whichever thread asks (the front end's parser is shared)."""
@@ -260,7 +297,7 @@ class Workspace:
             a = Analysis(root, text, engine.FileResult(root, [d], text=text), None, {root: text}, cfg)
             self.analyses[root] = a
             return a
-        res = engine.lint_text(text, root, cfg, opts, fs, loaded)
+        res = engine.lint_text(text, root, cfg, opts, fs, loaded, load=self._loader(root))
         effect = loaded[0] if loaded else None
         files = {root: text}
         if effect is not None:
@@ -268,6 +305,8 @@ class Workspace:
                 if isinstance(t, str):
                     files.setdefault(os.path.realpath(os.path.abspath(name)), t)
         a = Analysis(root, text, res, effect, files, cfg)
+        if len(loaded) > 1:
+            a.context = loaded[1]  # the rules' Context: its space and range analyses are the ones hovers show
         self.analyses[root] = a
         return a
 
