@@ -247,3 +247,24 @@ def test_an_included_headers_declarations_come_from_the_cache(tmp_path):
     edited = main.replace("return c;", "return c * 2;")
     assert _model(edited, path, pieces) == _model(edited, path)
     assert (pieces.parsed, pieces.reused) == (1, 20)
+
+
+def test_spans_of_a_source_without_directives_equal_those_of_its_identity_line_table():
+    """Preprocessed.span's short cut for the fast path (no line table) gives what the general mapping gives with a
+    table that maps every line to itself, for every token of every sample and corpus effect (ends past the line
+    start, at it, before the start, and none)."""
+    from fxtool.front.preprocess_run import LineMap
+    for path, text in list(_effects())[:40]:
+        fast = preprocess.Preprocessed(text, {path: text}, [], _name=path)
+        table = LineMap()
+        table.names.append(path)
+        table.remaps.append({})
+        lines = text.split("\n")
+        general = preprocess.Preprocessed(text, {path: text}, [], [(0, n + 1) for n in range(len(lines))], {},
+                                          table, path)
+        rng = random.Random(path)
+        for ln, line in enumerate(lines[:400], 1):
+            for col in range(1, len(line) + 2, 3):
+                for end in ((0, 0), (ln, col + rng.randint(1, 9)), (ln + 1, 1), (ln + rng.randint(1, 3), 1),
+                            (ln, col), (ln - 1, 4), (ln + 2, rng.randint(0, 5))):
+                    assert fast.span(ln, col, *end) == general.span(ln, col, *end), (path, ln, col, end)

@@ -63,6 +63,8 @@ class Preprocessed:
 
     def span(self, line: int, col: int, end_line: int = 0, end_col: int = 0) -> Span:
         """Map a span of `text` (end exclusive) to a diagnostics.Span in the original source."""
+        if not self._homes:  # identity map (the fast path's text): no table, one lookup of the name
+            return self._identity_span(line, col, end_line, end_col)
         name, sl, sc, sw = self._where(line, col)
         if not end_line or (end_line, end_col) <= (line, col):
             return Span(name, sl, sc, sl, sc + sw)
@@ -77,6 +79,21 @@ class Preprocessed:
         if lname != name or (ll, lc) < (sl, sc):
             return Span(name, sl, sc, sl, sc + sw)
         return Span(name, sl, sc, ll, lc + lw)
+
+    def _identity_span(self, line: int, col: int, end_line: int, end_col: int) -> Span:
+        """span() where `text` is the source itself: what _where's identity branch gives, without its calls."""
+        name = self._name or next(iter(self.files), "<string>")
+        if not end_line or (end_line, end_col) <= (line, col):
+            return Span(name, line, col, line, col + 1)
+        if end_col > 1:
+            return Span(name, line, col, end_line, end_col)
+        if self._text_lines is None:
+            self._text_lines = self.text.split("\n")
+        prev = self._text_lines[end_line - 2] if 2 <= end_line <= len(self._text_lines) + 1 else ""
+        ll, lc = end_line - 1, max(1, len(prev))
+        if (ll, lc) < (line, col):
+            return Span(name, line, col, line, col + 1)
+        return Span(name, line, col, ll, lc + 1)
 
 
 def preprocess(source: str, filename: str = "<string>", defines: dict[str, str] | None = None,
