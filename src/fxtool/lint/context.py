@@ -183,11 +183,17 @@ class Context:
         return self.usage.get(id(var), {}).get("write", [])
 
     @cached_property
+    def bodies(self) -> dict:
+        """id(Function) -> its body's nodes (proc.reach.body_nodes), walked once for the rules and analyses."""
+        from ..proc.reach import body_nodes
+        return body_nodes(self.effect.functions)
+
+    @cached_property
     def called(self) -> set:
         """ids of functions called from any function body or bound in a pass."""
         out = set(self.entries)
         for fn in self.defined_functions:
-            for n in N.walk(fn.body):
+            for n in self.bodies[id(fn)]:
                 if isinstance(n, N.Call):
                     out.add(id(n.function))
         return out
@@ -203,7 +209,7 @@ class Context:
     @cached_property
     def spaces(self):
         from ..proc import spaces
-        return spaces.analyze(self.effect, self.config.spaces, self.stage_links, set(self.entries))
+        return spaces.analyze(self.effect, self.config.spaces, self.stage_links, set(self.entries), self.bodies)
 
     @cached_property
     def stage_links(self) -> list:

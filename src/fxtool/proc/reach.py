@@ -97,6 +97,51 @@ def reach(effect: N.Effect, entries, roots=()) -> Reach:
     return r
 
 
+def body_nodes(functions) -> dict:
+    """id(Function) -> every node of its body (N.walk's order), for the defined ones: walked once for analyses
+    that read a body's nodes several times."""
+    return {id(f): list(N.walk(f.body)) for f in functions if f.body is not None}
+
+
+def call_order(functions, bodies: dict) -> list:
+    """The functions reach(effect, functions) gives, in its order (callees before callers), found from the calls
+    alone: in bodies (body_nodes), parameters' defaults and the initializers of the globals they read."""
+    order: list = []
+    done: set = set()
+    used: set = set()
+
+    def visit_fn(fn):
+        if id(fn) in done:
+            return
+        done.add(id(fn))
+        for p in fn.params:
+            if p.init is not None:
+                scan(N.walk(p.init))
+        if fn.body is not None:
+            scan(bodies[id(fn)] if id(fn) in bodies else N.walk(fn.body))
+        order.append(fn)
+
+    def scan(nodes):
+        for n in nodes:
+            if isinstance(n, N.Call):
+                visit_fn(n.function)
+            elif isinstance(n, N.VarRef) and n.var.kind == "global":
+                use_global(n.var)
+
+    def use_global(g):
+        if id(g) in used:
+            return
+        used.add(id(g))
+        if g.init is not None:
+            scan(N.walk(g.init))
+        if g.texture is not None:
+            use_global(g.texture)
+
+    for f in functions:
+        visit_fn(f)
+    return order
+
+
 def first_reachable(fn: N.Function, pred, done=None):
     """The first node for which `pred` holds in `fn` or in a function it calls (depth first), or None."""
     done = set() if done is None else done

@@ -183,12 +183,12 @@ class _Analyzer:
         self.result.findings.append(SpaceFinding(kind, node, message))
 
     # ---------------------------------------------------------------- column-vector detection
-    def detect_convention(self, functions):
+    def detect_convention(self, functions, bodies):
         row = col = 0
         for fn in functions:
             if fn.body is None:
                 continue
-            for n in N.walk(fn.body):
+            for n in bodies[id(fn)] if id(fn) in bodies else N.walk(fn.body):
                 if isinstance(n, N.IntrinsicCall) and n.name == "mul" and len(n.args) == 2:
                     a, b = n.args
                     if _is_vector(a.type) and _is_matrix(b.type) and self._static_transform(b):
@@ -207,8 +207,8 @@ class _Analyzer:
         return None
 
     # ---------------------------------------------------------------- functions and statements
-    def run(self, functions):
-        self.detect_convention(functions)
+    def run(self, functions, bodies):
+        self.detect_convention(functions, bodies)
         for fn in functions:
             if fn.body is None:
                 continue
@@ -479,7 +479,7 @@ class _Analyzer:
         return None
 
 
-def analyze(effect: N.Effect, spaces=DEFAULT_SPACES, links=(), entries=frozenset()) -> SpaceResult:
+def analyze(effect: N.Effect, spaces=DEFAULT_SPACES, links=(), entries=frozenset(), bodies=None) -> SpaceResult:
     """Run the space analysis over every defined function (callees first, so returns flow to callers).
 
     It also infers the space of unsuffixed vectors (`result.inferred`): a local, parameter or struct field
@@ -487,17 +487,19 @@ def analyze(effect: N.Effect, spaces=DEFAULT_SPACES, links=(), entries=frozenset
     `entries`) take the space that every call passes; `links` are (output, input) pairs of a pass (a vertex
     shader's output and the pixel shader's input under the same semantic: struct fields or parameters), and
     the input takes the output's space. These spaces from outside a function need a second run, which gives
-    the inferred spaces only: the findings are the first run's."""
-    from .reach import reach
-    order = reach(effect, [f for f in effect.functions if f.body is not None]).functions
-    result = _Analyzer(effect, spaces).run(order)
+    the inferred spaces only: the findings are the first run's. `bodies`: reach.body_nodes of the effect's
+    functions, where the caller has them."""
+    from .reach import body_nodes, call_order
+    bodies = body_nodes(effect.functions) if bodies is None else bodies
+    order = call_order([f for f in effect.functions if f.body is not None], bodies)
+    result = _Analyzer(effect, spaces).run(order, bodies)
     seeds: dict = {}
     for _ in range(3):  # spaces from call sites and links can feed each other: a few rounds reach them
         new = _seeds(result, links, entries, spaces)
         if new == seeds:
             break
         seeds = new
-        later = _Analyzer(effect, spaces, seeds).run(order)
+        later = _Analyzer(effect, spaces, seeds).run(order, bodies)
         later.findings = result.findings
         result = later
     result.inferred = _single_spaces(result, seeds, spaces)

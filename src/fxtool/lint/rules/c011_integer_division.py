@@ -31,10 +31,10 @@ def _is_int(t) -> bool:
 
 @rule("C011", "integer-division")
 def check(ctx):
-    roots = [g.init for g in ctx.effect.globals if g.init is not None]
-    roots += [fn.body for fn in ctx.defined_functions]
-    for root in roots:
-        for n in N.walk(root):
+    roots = [N.walk(g.init) for g in ctx.effect.globals if g.init is not None]
+    roots += [ctx.bodies[id(fn)] for fn in ctx.defined_functions]
+    for nodes in roots:
+        for n in nodes:
             if isinstance(n, N.Convert) and n.kind == "base" and isinstance(n.type, NumericType) \
                     and n.type.is_float:
                 e = n.expr
