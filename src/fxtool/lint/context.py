@@ -117,7 +117,7 @@ class Context:
             out.setdefault(id(b.function), set()).add(b.stage)
         if not self.effect.techniques:  # a plain shader file: its stage entries (proc.entries)
             from ..proc.entries import stage_entries
-            for fn, stage in stage_entries(self.effect):
+            for fn, stage in stage_entries(self.effect, self.bodies):
                 out.setdefault(id(fn), set()).add(stage)
         return out
 

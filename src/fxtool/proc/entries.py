@@ -36,13 +36,15 @@ def entry_stage(fn: N.Function):
     return None
 
 
-def stage_entries(effect: N.Effect) -> list:
+def stage_entries(effect: N.Effect, bodies: dict | None = None) -> list:
     """(function, stage) for every defined function that is a stage entry and that no other function calls
-    (a helper returning a POSITION struct is not an entry), in source order."""
+    (a helper returning a POSITION struct is not an entry), in source order. `bodies`: reach.body_nodes of the
+    effect's functions, where the caller has them."""
     called = set()
     for f in effect.functions:
         if f.body is not None:
-            called.update(id(n.function) for n in N.walk(f.body) if isinstance(n, N.Call))
+            nodes = bodies[id(f)] if bodies is not None else N.walk(f.body)
+            called.update(id(n.function) for n in nodes if isinstance(n, N.Call))
     out = []
     for f in effect.functions:
         if f.body is None or id(f) in called:
