@@ -112,10 +112,10 @@ class _Analyzer:
         elif isinstance(s, (N.For, N.While, N.DoWhile)):
             if isinstance(s, N.For) and s.init is not None:
                 self.stmt(s.init)
-            for v in loop_written(s.body) | (loop_written(N.ExprStmt(s.span, s.step)) if
-                                               isinstance(s, N.For) and s.step is not None else set()):
-                self.env[v] = TOP
             written = loop_written(s.body)
+            for v in written | (loop_written(N.ExprStmt(s.span, s.step)) if
+                                isinstance(s, N.For) and s.step is not None else set()):
+                self.env[v] = TOP
             self.env = {k: v for k, v in self.env.items() if not any(mentions(k, w) for w in written)}
             if s.cond is not None:
                 self.expr(s.cond)
