@@ -268,3 +268,21 @@ def test_spans_of_a_source_without_directives_equal_those_of_its_identity_line_t
                 for end in ((0, 0), (ln, col + rng.randint(1, 9)), (ln + 1, 1), (ln + rng.randint(1, 3), 1),
                             (ln, col), (ln - 1, 4), (ln + 2, rng.randint(0, 5))):
                     assert fast.span(ln, col, *end) == general.span(ln, col, *end), (path, ln, col, end)
+
+
+def test_spans_taken_over_from_the_last_run_equal_a_cold_parse_after_edits_that_move_lines():
+    """Where the text maps to itself (no directives) a run takes over the last run's spans of the positions that
+    kept their place (Preprocessed.reuse_spans): after edits that insert and remove lines and characters, one
+    after another, the whole model, spans included, equals a cold parse's."""
+    rng = random.Random(24)
+    plain = [(f, src) for f, src in _effects() if not preprocess._DIRECTIVE_LINE.search(src)
+             and not preprocess._PCPP_ONLY.search(src)]
+    assert len(plain) >= 5
+    for f, src in plain[:12]:
+        pieces = Pieces()
+        text = src
+        for _ in range(5):
+            assert _model(text, f, pieces) == _model(text, f), f
+            text = _edited(text, rng)
+        name, spans = pieces._spans
+        assert name == f and spans  # spans were kept for the next run

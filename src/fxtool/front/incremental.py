@@ -79,6 +79,7 @@ class Pieces:
         self._cache: dict = {}
         self._run = 0
         self.parsed = self.reused = 0  # pieces parsed / taken from the cache by the last parse (for the tests)
+        self._spans: tuple = ("", {})  # the name of the text and its spans of the last run (span_reuse)
 
     def new_run(self) -> None:
         """Drop the pieces no parse of the last KEEP_RUNS runs used, and count the parses after as a new run."""
@@ -86,6 +87,14 @@ class Pieces:
         if any(p.used <= old for p in self._cache.values()):
             self._cache = {k: p for k, p in self._cache.items() if p.used > old}
         self._run += 1
+
+    def span_reuse(self, name: str) -> tuple:
+        """(the last run's spans, this run's) for Preprocessed._span_reuse of an identity-mapped text named `name`:
+        a position that keeps its place keeps its (immutable) Span, and only the two last runs' are held."""
+        last_name, last = self._spans
+        now: dict = {}
+        self._spans = (name, now)
+        return (last if last_name == name else {}), now
 
     def parse(self, text: str):
         self.parsed = self.reused = 0

@@ -51,6 +51,8 @@ def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str
     pre = preprocess.preprocess(source, filename, dict(defines or {}), list(include_dirs or []), fs, encoding)
     pre.warnings[:0] = source_warnings
     pre.files.setdefault(filename, source)
+    if pieces is not None:
+        pre.reuse_spans(pieces)
     if not recover:
         return lower.lower(parser.parse(pre, pieces=pieces), pre, filename)
     parsed = parser.parse(pre, recover=True, pieces=pieces)

@@ -30,6 +30,9 @@ class Preprocessed:
     _name: str = field(default="", repr=False)
     _text_lines: list | None = field(default=None, repr=False)
     warnings: list = field(default_factory=list)  # Diagnostics: W0003 (include case), W0006 (encoding), W0007
+    # (the last run's, this run's) spans by (line, col, end_line, end_col), where an editor's buffer is linted
+    # again and again (front.incremental.Pieces.span_reuse): equal spans of an identity map are taken over
+    _span_reuse: tuple | None = field(default=None, repr=False)
 
     def _where(self, line: int, col: int) -> tuple[str, int, int, int]:
         """(file, line, col, width): width is 1 for a real character, the macro name's length inside an expansion."""
@@ -80,13 +83,25 @@ class Preprocessed:
             return Span(name, sl, sc, sl, sc + sw)
         return Span(name, sl, sc, ll, lc + lw)
 
+    def reuse_spans(self, pieces) -> None:
+        """Take over from the last run of `pieces` (front.incremental.Pieces) the spans of positions that kept their
+        place, where `text` maps to itself (a line table changes from run to run)."""
+        if not self._homes:
+            self._span_reuse = pieces.span_reuse(self._name)
+
     def _identity_span(self, line: int, col: int, end_line: int, end_col: int) -> Span:
         """span() where `text` is the source itself: what _where's identity branch gives, without its calls."""
+        if end_col > 1 or not end_line or (end_line, end_col) <= (line, col):  # what the text does not change
+            if self._span_reuse is None:
+                return self._plain_span(line, col, end_line, end_col)
+            before, now = self._span_reuse
+            key = (line, col, end_line, end_col)
+            sp = before.get(key)
+            if sp is None:
+                sp = self._plain_span(line, col, end_line, end_col)
+            now[key] = sp
+            return sp
         name = self._name or next(iter(self.files), "<string>")
-        if not end_line or (end_line, end_col) <= (line, col):
-            return Span(name, line, col, line, col + 1)
-        if end_col > 1:
-            return Span(name, line, col, end_line, end_col)
         if self._text_lines is None:
             self._text_lines = self.text.split("\n")
         prev = self._text_lines[end_line - 2] if 2 <= end_line <= len(self._text_lines) + 1 else ""
@@ -94,6 +109,12 @@ class Preprocessed:
         if (ll, lc) < (line, col):
             return Span(name, line, col, line, col + 1)
         return Span(name, line, col, ll, lc + 1)
+
+    def _plain_span(self, line: int, col: int, end_line: int, end_col: int) -> Span:
+        name = self._name or next(iter(self.files), "<string>")
+        if not end_line or (end_line, end_col) <= (line, col):
+            return Span(name, line, col, line, col + 1)
+        return Span(name, line, col, end_line, end_col)
 
 
 def preprocess(source: str, filename: str = "<string>", defines: dict[str, str] | None = None,
