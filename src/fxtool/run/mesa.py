@@ -95,7 +95,7 @@ def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
         img = textures.get(s["name"])
         if img is None and s.get("texture"):
             img = textures.get(s["texture"])
-        if img is None or s["glsl_name"] not in prog:
+        if img is None or _sampler_uniform(prog, s["glsl_name"]) is None:
             continue
         mips = [np.ascontiguousarray(np.asarray(m, dtype=np.float32)) for m in img[1:]] \
             if isinstance(img, MipChain) else []
@@ -131,8 +131,32 @@ def bind_samplers(ctx, prog, reflection: dict, textures: dict) -> list:
             _gl().glSamplerParameterfv(glo, _TEXTURE_BORDER_COLOR, (ctypes.c_float * 4)(*border))
             sampler.use(unit)
             keep += [tex, sampler]
-        prog[s["glsl_name"]].value = unit
+        _set_unit(prog, s["glsl_name"], unit)
     return keep
+
+
+def _sampler_uniform(prog, glsl_name: str):
+    """(moderngl uniform, element index or None) of a sampler or of one element of a sampler array (`samB[1]`:
+    moderngl lists the array once, as `samB`); None where the linker dropped it (unused)."""
+    base, _, rest = glsl_name.partition("[")
+    if base not in prog:
+        return None
+    if not rest:
+        return prog[base], None
+    k = int(rest.rstrip("]"))
+    return (prog[base], k) if k < prog[base].array_length else None
+
+
+def _set_unit(prog, glsl_name: str, unit: int):
+    """Set a sampler uniform, or one element of a sampler array, to texture unit `unit`."""
+    uniform, k = _sampler_uniform(prog, glsl_name)
+    if k is None:
+        uniform.value = unit
+        return
+    units = uniform.value
+    units = list(units) if isinstance(units, (list, tuple)) else [units]
+    units[k] = unit
+    uniform.value = units if uniform.array_length > 1 else units[0]
 
 
 def _min_filter(s: dict, mips: list):

@@ -5,7 +5,7 @@ from ...diagnostics import Span
 from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
 from ...proc.constfold import static_value
-from ...proc.reach import sampler_dim
+from ...proc.reach import elements_read, sampler_dim
 from . import matrices as M
 from .arrays import leaf_count, leaf_type
 
@@ -44,18 +44,35 @@ def uniform_columns(effect: N.Effect, used: set, target) -> dict:
     return columns
 
 
-def sampler_units(effect: N.Effect, used: set) -> dict:
-    """Sampler units, id(global) -> unit: one per sampler used by the pass, shared by both stages; an explicit
-    register(sN) is unit N, the others take the free units in declaration order."""
-    units = {}
-    samplers = [g for g in effect.globals if isinstance(g.type, SamplerType) and id(g) in used]
+def is_sampler_array(t: Type) -> bool:
+    """An array of samplers (`sampler samB[2]`, of arrays too): each element is bound to a unit of its own."""
+    return isinstance(t, ArrayType) and isinstance(leaf_type(t), SamplerType)
+
+
+def sampler_units(effect: N.Effect, used: set, functions) -> dict:
+    """Sampler units, id(global) -> [unit of each element] (one for a plain sampler): each sampler the pass uses,
+    shared by both stages; a sampler array's elements up to the last one `functions` read (all of them where an
+    index is not constant) in consecutive units, as D3D9 allocates its sampler registers
+    (proc/reflect.py d3d9_sampler_registers). An explicit register(sN) starts at unit N, the others take the
+    lowest free units in declaration order."""
+    samplers = [g for g in effect.globals if id(g) in used
+                and (isinstance(g.type, SamplerType) or is_sampler_array(g.type))]
+    counts = {id(g): 1 if isinstance(g.type, SamplerType) else leaf_count(g.type) for g in samplers}
+    for g in samplers:
+        if is_sampler_array(g.type) and isinstance(g.type.elem, SamplerType):  # of arrays: all (arrays.py)
+            counts[id(g)] = max(elements_read(g, functions) or {counts[id(g)] - 1}) + 1
+    units: dict = {}
     for g in samplers:
         if g.register_number("s") is not None:
-            units[id(g)] = g.register_number("s")
-    free = (u for u in range(len(samplers) + len(units)) if u not in units.values())
+            units[id(g)] = [g.register_number("s") + k for k in range(counts[id(g)])]
+    taken = {u for us in units.values() for u in us}
     for g in samplers:
         if id(g) not in units:
-            units[id(g)] = next(free)
+            first = 0
+            while any(first + k in taken for k in range(counts[id(g)])):
+                first += 1
+            units[id(g)] = [first + k for k in range(counts[id(g)])]
+            taken.update(units[id(g)])
     return units
 
 
@@ -119,14 +136,20 @@ class DeclsMixin:
         return f"{self.gtype(leaf_type(t), span)} {name}{dims}"
 
     def sampler_type(self, g: N.Variable) -> str:
+        """The GLSL sampler type of a sampler global (of each element of a sampler array)."""
         functions = [f for r in (self.gen.reach_vs, self.gen.reach_ps) if r for f in r.functions]
+        if isinstance(g.type, ArrayType):
+            declared = leaf_type(g.type)
+            dims = (sampler_dim(g, functions, k) for k in range(g.type.size or 0)) \
+                if isinstance(g.type.elem, SamplerType) else ()
+            return self.gtype(SamplerType("sampler" + next((d for d in dims if d != declared.dim), declared.dim)),
+                              g.span)  # GLSL's elements share one type: that of the first lookup
         dim = sampler_dim(g, functions)  # a generic sampler takes the dimension of its lookups
         if g.type.kind == "sampler" and dim == g.type.dim:  # ... or of those through an entry parameter bound to it
             bound = [p for iface in (self.gen.vs_iface, self.gen.ps_iface) if iface for p, arg in iface.uniforms
                      if isinstance(arg, N.VarRef) and arg.var is g and isinstance(p.type, SamplerType)]
             dim = next((d for d in (sampler_dim(p, functions) for p in bound) if d != g.type.dim), dim)
         return self.gtype(SamplerType("sampler" + dim), g.span)
-
 
     def declarations(self, r) -> tuple:
         """The stage's structs (in dependency order) and globals (uniforms, samplers, statics, preshader values)
@@ -143,7 +166,11 @@ class DeclsMixin:
                 continue
             name = self.namer.of(g, g.name)
             if isinstance(g.type, SamplerType):
-                decls.append(f"uniform {self.sampler_type(g)} {name};  // unit {gen.units[id(g)]}")
+                decls.append(f"uniform {self.sampler_type(g)} {name};  // unit {gen.units[id(g)][0]}")
+                continue
+            if id(g) in gen.units:  # a sampler array
+                units = ", ".join(map(str, gen.units[id(g)]))
+                decls.append(f"uniform {self.sampler_type(g)} {name}[{leaf_count(g.type)}];  // units {units}")
                 continue
             if id(g) in gen.columns:
                 rows, cols, n = gen.columns[id(g)]

@@ -134,7 +134,8 @@ class GlslGenerator:
         self.known = constant_locals(effect.functions)  # int locals fxc folds into their uses
         # Non-square uniform matrices on targets without matCxR: id(global) -> (rows, cols, array size or None)
         self.columns = uniform_columns(effect, used, target)
-        self.units = sampler_units(effect, used)
+        self.units = sampler_units(effect, used, [f for r in (self.reach_vs, self.reach_ps) if r
+                                                  for f in r.functions])
         self._check_duplicates()
         name_colliding_overloads(effect, self.namer)
         # Varyings: VS outputs the PS reads (POSITION and PSIZE go to built-ins).
@@ -193,9 +194,15 @@ class GlslGenerator:
             uniforms.append(entry)
         samplers = []
         for g in self.effect.globals:
-            if id(g) in self.units:
-                samplers.append({"name": g.name, "glsl_name": self.namer.of(g, g.name),
-                                 "type": vs_writer.sampler_type(g), "unit": self.units[id(g)],
+            if id(g) not in self.units:
+                continue
+            glsl_name = self.namer.of(g, g.name)
+            # a sampler array: one entry per element bound, `samB[1]` (HLSL and GLSL), as D3D9's `name[k]`
+            names = [(g.name, glsl_name)] if isinstance(g.type, SamplerType) else \
+                [(f"{g.name}[{k}]", f"{glsl_name}[{k}]") for k in range(len(self.units[id(g)]))]
+            for (name, element_glsl_name), unit in zip(names, self.units[id(g)]):
+                samplers.append({"name": name, "glsl_name": element_glsl_name,
+                                 "type": vs_writer.sampler_type(g), "unit": unit,
                                  "texture": g.texture.name if g.texture is not None else None,
                                  "states": sampler_states(g)})
         attributes = [{"semantic": s.semantic, "name": vs_writer.attr_name(s),

@@ -1,0 +1,96 @@
+"""Sampler arrays in the GLSL backend: `uniform sampler2D samB[2];`, each element bound to its own texture unit in
+the reflection (`samB[1]`, as D3D9's sampler registers name it), checked with glslangValidator on the five targets
+and drawn in Mesa against the NumPy backend given the same textures."""
+import subprocess
+
+import numpy as np
+import pytest
+
+import fxtool
+from fxtool.back.glsl import emit_pass
+from gl_util import draw, quad
+
+TARGETS = ["110", "120", "330", "100es", "300es"]
+
+# vkd3d's sampler.shader_test (the SM 1-3 probe): three samplers, two of them arrays read at constant indices
+SAMPLERS = """sampler samA;
+sampler samB[2];
+sampler samC[3];
+float4 main() : COLOR {
+    return 100 * tex2D(samC[2], float2(0, 0)) + 10 * tex2D(samB[0], float2(0, 0)) + tex2D(samA, float2(0, 0));
+}
+technique t { pass p { PixelShader = compile ps_3_0 main(); } }
+"""
+
+# an explicit register on an array, and both elements read: units 2 and 3; samA takes the lowest free unit
+REGISTERED = """sampler samA;
+sampler pair[2] : register(s2);
+float4 main() : COLOR {
+    return 100 * tex2D(pair[1], float2(0, 0)) + 10 * tex2D(pair[0], float2(0, 0)) + tex2D(samA, float2(0, 0));
+}
+technique t { pass p { PixelShader = compile ps_3_0 main(); } }
+"""
+
+
+def one_texel(value: float) -> np.ndarray:
+    """A 1x1 RGBA texture: (value, value, value, 1)."""
+    return np.array([[[value, value, value, 1.0]]], np.float32)
+
+
+@pytest.fixture(scope="module")
+def gl():
+    from gl_util import egl_context
+    return egl_context()
+
+
+def validated(program, tmp_path):
+    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
+        f = tmp_path / f"s.{stage}"
+        f.write_text(text)
+        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + text
+
+
+def numpy_colour(effect, textures) -> np.ndarray:
+    out = effect.compile_numpy("main", dtype="float64")({}, {}, textures, n=1)
+    return np.asarray(out["COLOR0"]).reshape(4)
+
+
+@pytest.mark.parametrize("target", TARGETS)
+@pytest.mark.parametrize("src,units", [
+    (SAMPLERS, {"samA": 0, "samB[0]": 1, "samC[0]": 2, "samC[1]": 3, "samC[2]": 4}),
+    (REGISTERED, {"samA": 0, "pair[0]": 2, "pair[1]": 3}),
+], ids=["sampler_test", "registered"])
+def test_each_element_of_a_sampler_array_reads_its_own_texture(gl, tmp_path, target, src, units):
+    effect = fxtool.loads(src, filename="arrays.fx")
+    program = emit_pass(effect, "t", "p", target)
+    samplers = program.reflection["samplers"]
+    assert {s["name"]: s["unit"] for s in samplers} == units
+    assert all(s["glsl_name"] == s["name"] and s["type"] == "sampler2D" for s in samplers)
+    validated(program, tmp_path)
+    textures = {name: one_texel(k + 1) for k, name in enumerate(units)}  # each element its own value
+    expected = numpy_colour(effect, textures)
+    got = draw(gl, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
+    np.testing.assert_allclose(got, expected, rtol=1e-6)
+    # the values themselves: element k's texture, weighted as the shader weights it
+    if src is SAMPLERS:
+        assert got[0] == 100 * 5 + 10 * 2 + 1
+    else:
+        assert got[0] == 100 * 3 + 10 * 2 + 1
+
+
+@pytest.mark.parametrize("target", ["110", "330", "300es"])
+def test_a_generic_sampler_array_takes_the_dimension_of_its_lookups(gl, tmp_path, target):
+    src = """sampler vol[2];
+    float4 main() : COLOR { return 10 * tex3D(vol[1], float3(0.5, 0.5, 0.5)) + tex3D(vol[0], float3(0, 0, 0)); }
+    technique t { pass p { PixelShader = compile ps_3_0 main(); } }"""
+    effect = fxtool.loads(src, filename="volume.fx")
+    program = emit_pass(effect, "t", "p", target)
+    assert [(s["name"], s["type"], s["unit"]) for s in program.reflection["samplers"]] == [
+        ("vol[0]", "sampler3D", 0), ("vol[1]", "sampler3D", 1)]
+    validated(program, tmp_path)
+    textures = {"vol[0]": np.full((1, 1, 1, 4), 1.0, np.float32), "vol[1]": np.full((1, 1, 1, 4), 2.0, np.float32)}
+    expected = numpy_colour(effect, textures)
+    got = draw(gl, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
+    np.testing.assert_allclose(got, expected, rtol=1e-6)
+    assert got[0] == 21
