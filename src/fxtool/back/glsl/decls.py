@@ -103,8 +103,8 @@ class DeclsMixin:
             if t.is_matrix:
                 if base not in ("float", "half", "double") and check:
                     raise self.unsupported(f"the {base} matrix type '{t}'", span)
-                if self.emulated(t):
-                    return f"mat{M.side(t.rows, t.cols)}"  # padded (back/glsl/matrices.py)
+                if self.emulated(t) or t.rows == t.cols == 1:
+                    return M.mat(M.side(t.rows, t.cols))  # padded; 1x1 a float (back/glsl/matrices.py)
                 return f"mat{t.rows}" if t.rows == t.cols else f"mat{t.rows}x{t.cols}"
             if base in ("half", "double", "int", "uint"):
                 base = "float"  # SM 2/3 integers are floats (module docstring)

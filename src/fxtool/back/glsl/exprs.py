@@ -95,7 +95,8 @@ class ExprsMixin:
             parts = [M.comp(cols[c], r, e.base.type.rows) for r, c in e.elements]
         else:
             base = self.expr(e.base, P_POST)
-            parts = [f"{base}[{r}][{c}]" for r, c in e.elements]
+            n = M.side(e.base.type.rows, e.base.type.cols)
+            parts = [M.elem(base, r, c, n) for r, c in e.elements]
         if len(parts) == 1:
             return parts[0], P_POST
         return f"{self.gtype(e.type, e.span)}({', '.join(parts)})", P_POST
@@ -150,6 +151,8 @@ class ExprsMixin:
                                                e.span)
                     parts = [c if bt.rows == 1 else f"{c}[{self.index_text(e.index)}]" for c in cols]
                 return f"{M.vec(len(cols))}({', '.join(parts)})", P_POST
+        if isinstance(bt, NumericType) and bt.rows == bt.cols == 1:  # row 0 of a 1x1 matrix: the float itself
+            return self.expr(e.base, P_POST), P_POST
         text = f"{self.expr(e.base, P_POST)}[{self.index_text(e.index)}]"
         if self.emulated(bt):  # row i of a padded matrix: its first C components
             return M.head(text, bt.cols, M.side(bt.rows, bt.cols)), P_POST
@@ -346,7 +349,7 @@ class ExprsMixin:
         if e.kind == "truncate":
             if to.is_scalar:
                 if frm.is_matrix:
-                    return f"{self.expr(e.expr, P_POST)}[0][0]", P_POST
+                    return M.elem(self.expr(e.expr, P_POST), 0, 0, M.side(frm.rows, frm.cols)), P_POST
                 return f"{self.expr(e.expr, P_POST)}.x", P_POST
             if to.is_vector:
                 return f"{self.expr(e.expr, P_POST)}.{'xyzw'[:to.cols]}", P_POST
@@ -362,7 +365,7 @@ class ExprsMixin:
             return f"{gto}({', '.join(self.matrix_rows(e.expr))})", P_POST
         if frm.is_matrix:
             m = self.expr(e.expr, P_POST)
-            return f"{gto}({', '.join(f'{m}[{i}]' for i in range(frm.rows))})", P_POST
+            return f"{gto}({', '.join(M.row(m, i, M.side(frm.rows, frm.cols)) for i in range(frm.rows))})", P_POST
         return f"{gto}({self.expr(e.expr)})", P_POST
 
     def struct_from_scalar(self, t: Type, x: N.Expr, span: Span) -> str:
@@ -446,7 +449,7 @@ class ExprsMixin:
             raise self.unsupported("a matrix expression with side effects taken apart row by row", e.span)
         m = self.expr(e, P_POST)
         width = M.side(t.rows, t.cols) if self.emulated(t) else t.cols
-        return [M.head(f"{m}[{i}]", c, width) for i in range(r)]
+        return [M.head(M.row(m, i, M.side(t.rows, t.cols)), c, width) for i in range(r)]
 
     def build_matrix(self, t: NumericType, pieces: list, span: Span) -> str:
         """A matrix of type t from (text, components, node) pieces in HLSL row-major order."""

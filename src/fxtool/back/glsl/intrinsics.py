@@ -264,6 +264,8 @@ class IntrinsicsMixin:
 
     def intrinsic_transpose(self, e):
         t = e.args[0].type
+        if t.rows == t.cols == 1:  # a 1x1 matrix is a float (back/glsl/matrices.py): its own transpose
+            return self.expr_passthrough(e.args[0])
         if self.target.transpose:
             return f"transpose({self.arg_text(e, 0)})", P_POST
         if self.emulated(t):
@@ -278,6 +280,8 @@ class IntrinsicsMixin:
 
     def intrinsic_determinant(self, e):
         t = e.args[0].type
+        if t.rows == t.cols == 1:  # a 1x1 matrix is a float: its own determinant
+            return self.expr_passthrough(e.args[0])
         if self.target.determinant:
             return f"determinant({self.arg_text(e, 0)})", P_POST
         self.helper(f"fx_determinant:{t.rows}", {2: DET2, 3: DET3, 4: DET4}[t.rows])

@@ -4,8 +4,10 @@ The helper functions multiply, build and transpose them (docs/design.md, "Non-sq
 
 Values (locals, parameters, struct fields, temporaries) are a square `matN`, N = max(R, C), that holds the
 transpose as on the other targets (GLSL column i = HLSL row i) in its top-left corner; the rest is padding that
-no helper reads, so a component-wise operation may leave anything there. A uniform is uploaded in the column
-form: C `vecR` per matrix, HLSL column j as vector j, like D3D9's default column_major register packing.
+no helper reads, so a component-wise operation may leave anything there. A 1x1 matrix (mul(float1x3, float3x1);
+GLSL has no mat1) is a `float` on every target: its row 0 and element [0][0] are the value itself (mat, row, elem).
+A uniform is uploaded in the column form: C `vecR` per matrix, HLSL column j as vector j, like D3D9's default
+column_major register packing.
 """
 from __future__ import annotations
 
@@ -21,6 +23,21 @@ def vec(n: int) -> str:
     return "float" if n == 1 else f"vec{n}"
 
 
+def mat(n: int) -> str:
+    """The GLSL type of a square (or padded) n x n matrix value: a float for n = 1."""
+    return "float" if n == 1 else f"mat{n}"
+
+
+def row(text: str, i: int, n: int) -> str:
+    """GLSL column i (HLSL row i) of a matrix value of side n."""
+    return text if n == 1 else f"{text}[{i}]"
+
+
+def elem(text: str, i: int, j: int, n: int) -> str:
+    """Element [i][j] (HLSL row i, column j) of a matrix value of side n."""
+    return text if n == 1 else f"{text}[{i}][{j}]"
+
+
 def comp(text: str, i: int, n: int) -> str:
     """Component i of a vector of n components (a float when n is 1: GLSL 330 swizzles no scalar)."""
     return text if n == 1 else f"{text}.{SWZ[i]}"
@@ -34,7 +51,9 @@ def head(text: str, n: int, width: int) -> str:
 def from_rows(rows: list, r: int, c: int) -> str:
     """The GLSL value of an HLSL r x c matrix from its rows (each a vecC text, used once)."""
     n = side(r, c)
-    cols = [row if c == n else f"vec{n}({row}, {', '.join(['0.0'] * (n - c))})" for row in rows]
+    if n == 1:
+        return rows[0]
+    cols = [text if c == n else f"vec{n}({text}, {', '.join(['0.0'] * (n - c))})" for text in rows]
     cols += [f"vec{n}(0.0)"] * (n - r)
     return f"mat{n}({', '.join(cols)})"
 
@@ -77,8 +96,9 @@ def mul_matrix_matrix(r: int, k: int, c: int):
     """mul(A, B), A r x k, B k x c (either may be square): row i of the result is sum_k A[i][k] B[k]."""
     name = f"fx_mul_{r}x{k}_{k}x{c}"
     na, nb = side(r, k), side(k, c)
-    rows = [" + ".join(f"a[{i}][{j}] * {head(f'b[{j}]', c, nb)}" for j in range(k)) for i in range(r)]
-    return name, (f"mat{side(r, c)} {name}(mat{na} a, mat{nb} b) {{ return {from_rows(rows, r, c)}; }}")
+    rows = [" + ".join(f"{elem('a', i, j, na)} * {head(row('b', j, nb), c, nb)}" for j in range(k))
+            for i in range(r)]
+    return name, f"{mat(side(r, c))} {name}({mat(na)} a, {mat(nb)} b) {{ return {from_rows(rows, r, c)}; }}"
 
 
 def transpose(r: int, c: int):
