@@ -8,6 +8,7 @@ import pytest
 
 import fxtool
 from fxtool.back.glsl import emit_pass
+from fxtool.codes import G_UNSUPPORTED
 from gl_util import draw, quad
 
 TARGETS = ["110", "120", "330", "100es", "300es"]
@@ -94,3 +95,47 @@ def test_a_generic_sampler_array_takes_the_dimension_of_its_lookups(gl, tmp_path
     got = draw(gl, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
     np.testing.assert_allclose(got, expected, rtol=1e-6)
     assert got[0] == 21
+
+
+MIXED = {
+    # vkd3d's combined-samplers.shader_test: tex1D and tex2D of one array's elements (fxc allows it below SM 4)
+    "1d_2d": ("10 * tex2D(sam[0], float2(0, 0)) + tex1D(sam[1], 0)", ["sampler2D", "sampler1D"],
+              {"sam[0]": one_texel(0.5), "sam[1]": np.array([[1.0, 1.0, 1.0, 1.0]], np.float32)}, 6),
+    "2d_3d": ("10 * tex2D(sam[0], float2(0, 0)) + tex3D(sam[1], float3(0, 0, 0))", ["sampler2D", "sampler3D"],
+              {"sam[0]": one_texel(0.5), "sam[1]": np.full((1, 1, 1, 4), 2.0, np.float32)}, 7),
+}
+
+
+@pytest.mark.parametrize("target", TARGETS)
+@pytest.mark.parametrize("case", sorted(MIXED))
+def test_a_sampler_array_of_mixed_dimensions_is_a_uniform_per_element(gl, tmp_path, target, case):
+    body, types, textures, red = MIXED[case]
+    src = f"""sampler sam[2];
+    float4 main() : COLOR {{ return {body}; }}
+    technique t {{ pass p {{ PixelShader = compile ps_3_0 main(); }} }}"""
+    effect = fxtool.loads(src, filename="mixed.fx")
+    if target == "100es" and case == "2d_3d":  # GLSL ES 1.00 has no 3D textures
+        with pytest.raises(fxtool.FxError):
+            emit_pass(effect, "t", "p", target)
+        return
+    program = emit_pass(effect, "t", "p", target)
+    if target in ("100es", "300es"):  # no 1D textures: bound as N x 1 2D textures
+        types = [t.replace("1D", "2D") for t in types]
+    assert [(s["name"], s["glsl_name"], s["type"], s["unit"]) for s in program.reflection["samplers"]] == [
+        ("sam[0]", "sam_0", types[0], 0), ("sam[1]", "sam_1", types[1], 1)]
+    validated(program, tmp_path)
+    expected = numpy_colour(effect, textures)
+    got = draw(gl, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
+    np.testing.assert_allclose(got, expected, rtol=1e-6)
+    assert got[0] == red
+
+
+def test_a_lookup_that_does_not_fit_the_glsl_type_of_a_sampler_array_is_reported():
+    # a non-constant index: the array stays one GLSL array (sampler2D by sam[0]'s lookup), which tex1D cannot read
+    src = """sampler sam[2]; int k;
+    float4 main() : COLOR { return tex2D(sam[0], float2(0, 0)) + tex1D(sam[k], 0); }
+    technique t { pass p { PixelShader = compile ps_3_0 main(); } }"""
+    with pytest.raises(fxtool.FxError) as e:
+        emit_pass(fxtool.loads(src, filename="dynamic.fx"), "t", "p", "330")
+    d = e.value.diagnostics[0]
+    assert d.code == G_UNSUPPORTED and "tex1D" in d.message and d.span.line == 2

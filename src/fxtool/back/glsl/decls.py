@@ -76,6 +76,20 @@ def sampler_units(effect: N.Effect, used: set, functions) -> dict:
     return units
 
 
+def split_sampler_arrays(effect: N.Effect, units: dict, functions, namer) -> dict:
+    """The sampler arrays whose elements are looked up in different dimensions (tex2D(sam[0]), tex1D(sam[1]): fxc
+    allows it below SM 4), id(global) -> the GLSL name of each element bound: a GLSL array has one sampler type, so
+    each element is a uniform of its own (`sam_1`), read at constant indices."""
+    out = {}
+    for g in effect.globals:
+        if id(g) in units and is_sampler_array(g.type) and isinstance(g.type.elem, SamplerType):
+            count = len(units[id(g)])
+            if len({sampler_dim(g, functions, k) for k in range(count)}) > 1:
+                base = namer.of(g, g.name)
+                out[id(g)] = [namer.numbered(f"{base}_{k}") for k in range(count)]
+    return out
+
+
 def matrix_upload(g: N.Variable, t: NumericType, columns: dict, pack_matrix: str) -> dict:
     """How a matrix uniform is uploaded here (its layout: `columns`, the uniforms kept as columns), and the D3D9
     constant registers it takes (for comparison; `pack_matrix`: the effect's default packing)."""
@@ -135,9 +149,12 @@ class DeclsMixin:
         dims = f"[{leaf_count(t)}]" if isinstance(t, ArrayType) else ""
         return f"{self.gtype(leaf_type(t), span)} {name}{dims}"
 
-    def sampler_type(self, g: N.Variable) -> str:
-        """The GLSL sampler type of a sampler global (of each element of a sampler array)."""
+    def sampler_type(self, g: N.Variable, element: int | None = None) -> str:
+        """The GLSL sampler type of a sampler global (of each element of a sampler array; of its `element` where
+        the array is split, split_sampler_arrays)."""
         functions = [f for r in (self.gen.reach_vs, self.gen.reach_ps) if r for f in r.functions]
+        if element is not None:
+            return self.gtype(SamplerType("sampler" + sampler_dim(g, functions, element)), g.span)
         if isinstance(g.type, ArrayType):
             declared = leaf_type(g.type)
             dims = (sampler_dim(g, functions, k) for k in range(g.type.size or 0)) \
@@ -167,6 +184,10 @@ class DeclsMixin:
             name = self.namer.of(g, g.name)
             if isinstance(g.type, SamplerType):
                 decls.append(f"uniform {self.sampler_type(g)} {name};  // unit {gen.units[id(g)][0]}")
+                continue
+            if id(g) in gen.split_samplers:  # a sampler array of mixed dimensions: a uniform per element
+                for k, (element, unit) in enumerate(zip(gen.split_samplers[id(g)], gen.units[id(g)])):
+                    decls.append(f"uniform {self.sampler_type(g, k)} {element};  // unit {unit}: {g.name}[{k}]")
                 continue
             if id(g) in gen.units:  # a sampler array
                 units = ", ".join(map(str, gen.units[id(g)]))

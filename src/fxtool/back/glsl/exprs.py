@@ -121,6 +121,13 @@ class ExprsMixin:
 
     def expr_Index(self, e: N.Index):
         bt = e.base.type
+        if isinstance(e.base, N.VarRef) and id(e.base.var) in self.gen.split_samplers:
+            names = self.gen.split_samplers[id(e.base.var)]  # an element of a split sampler array: its uniform
+            k = constfold.const_value(e.index)
+            if not isinstance(k, int) or isinstance(k, bool) or not 0 <= k < len(names):
+                raise self.unsupported("a sampler array with elements of different dimensions indexed by a "
+                                       "non-constant", e.span)
+            return names[k], P_POST
         if is_sub_array(e):  # a sub-array as a value: built from its elements
             if not self.target.array_constructors:
                 raise self.unsupported("a sub-array of an array of arrays as a value (no array constructors)",

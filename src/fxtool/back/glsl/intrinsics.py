@@ -364,6 +364,12 @@ class IntrinsicsMixin:
         st = s.type
         if isinstance(st, SamplerType) and st.kind != "sampler":
             dim = st.dim
+        if isinstance(s, N.Index) and isinstance(s.base, N.VarRef) and id(s.base.var) in self.gen.units \
+                and id(s.base.var) not in self.gen.split_samplers \
+                and self.sampler_type(s.base.var) != self.gtype(SamplerType("sampler" + dim), e.span):
+            raise self.unsupported(f"{name} of an element of the sampler array '{s.base.var.name}', declared "
+                                   f"{self.sampler_type(s.base.var)} in GLSL by its other lookups (a non-constant "
+                                   "index)", e.span)
         sampler = self.expr(s)
         coord = e.args[1]
         c = self.expr(coord, P_POST)

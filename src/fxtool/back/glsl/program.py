@@ -27,7 +27,8 @@ from ...proc.reach import binding_reach
 from ...proc.select import find_pass, find_technique
 from .calls import CallsMixin, name_colliding_overloads
 from ...codes import G_SELECT, G_SEMANTIC, G_TARGET, G_UNSUPPORTED
-from .decls import DeclsMixin, has_array, is_preshader, matrix_upload, sampler_units, uniform_columns
+from .decls import (DeclsMixin, has_array, is_preshader, matrix_upload, sampler_units, split_sampler_arrays,
+                    uniform_columns)
 from .effect import (check_pass, choices_and_fixed_function, fixed_uniforms, json_value, pass_states,
                      sampler_states)
 from .exprs import ExprsMixin
@@ -134,8 +135,9 @@ class GlslGenerator:
         self.known = constant_locals(effect.functions)  # int locals fxc folds into their uses
         # Non-square uniform matrices on targets without matCxR: id(global) -> (rows, cols, array size or None)
         self.columns = uniform_columns(effect, used, target)
-        self.units = sampler_units(effect, used, [f for r in (self.reach_vs, self.reach_ps) if r
-                                                  for f in r.functions])
+        functions = [f for r in (self.reach_vs, self.reach_ps) if r for f in r.functions]
+        self.units = sampler_units(effect, used, functions)
+        self.split_samplers = split_sampler_arrays(effect, self.units, functions, self.namer)
         self._check_duplicates()
         name_colliding_overloads(effect, self.namer)
         # Varyings: VS outputs the PS reads (POSITION and PSIZE go to built-ins).
@@ -198,11 +200,12 @@ class GlslGenerator:
                 continue
             glsl_name = self.namer.of(g, g.name)
             # a sampler array: one entry per element bound, `samB[1]` (HLSL and GLSL), as D3D9's `name[k]`
+            split = self.split_samplers.get(id(g))  # or a uniform per element (split_sampler_arrays)
             names = [(g.name, glsl_name)] if isinstance(g.type, SamplerType) else \
-                [(f"{g.name}[{k}]", f"{glsl_name}[{k}]") for k in range(len(self.units[id(g)]))]
-            for (name, element_glsl_name), unit in zip(names, self.units[id(g)]):
+                [(f"{g.name}[{k}]", split[k] if split else f"{glsl_name}[{k}]") for k in range(len(self.units[id(g)]))]
+            for k, ((name, element_glsl_name), unit) in enumerate(zip(names, self.units[id(g)])):
                 samplers.append({"name": name, "glsl_name": element_glsl_name,
-                                 "type": vs_writer.sampler_type(g), "unit": unit,
+                                 "type": vs_writer.sampler_type(g, k if split else None), "unit": unit,
                                  "texture": g.texture.name if g.texture is not None else None,
                                  "states": sampler_states(g)})
         attributes = [{"semantic": s.semantic, "name": vs_writer.attr_name(s),
