@@ -59,6 +59,9 @@ def upload_uniforms(prog, reflection: dict, values: dict, strict: bool = False) 
         v = values.get(u["name"], u.get("default"))
         if v is None and strict:
             raise KeyError(f"no value for uniform '{u['name']}' ({u.get('hlsl_type', u['type'])})")
+        if v is not None and "fields" in u:  # a struct (or an array of them): field by field
+            _upload_struct(prog, u["glsl_name"], u["fields"], v)
+            continue
         if v is None or u["glsl_name"] not in prog:
             continue  # no value to give, or the linker dropped it
         arr = np.asarray(v, dtype=np.int32 if _int_type(u["type"]) else np.float32)
@@ -72,6 +75,35 @@ def upload_uniforms(prog, reflection: dict, values: dict, strict: bool = False) 
         data = arr.tobytes()
         size = target.array_length * target.dimension * 4  # the linker may shorten an array to its last used element
         target.write(data[:size])
+
+
+def _upload_struct(prog, glsl_name: str, fields: list, value) -> None:
+    """Set a struct uniform's members (`value`: field name -> value, a list of them for an array) through the
+    names moderngl lists (`s.a`, `s[1].a`); a padded matrix field (matN, back/glsl/matrices.py) gets its HLSL
+    rows in its top-left corner."""
+    import numpy as np
+    if isinstance(value, (list, tuple)):
+        for i, element in enumerate(value):
+            _upload_struct(prog, f"{glsl_name}[{i}]", fields, element)
+        return
+    for f in fields:
+        v = value.get(f["name"])
+        name = f"{glsl_name}.{f['glsl_name']}"
+        if v is None:
+            continue
+        if "fields" in f:
+            _upload_struct(prog, name, f["fields"], v)
+            continue
+        arr = np.asarray(v, dtype=np.int32 if _int_type(f["type"]) else np.float32)
+        side = f["type"].split("[")[0]
+        if side.startswith("mat") and "x" not in side and arr.ndim >= 2 and arr.shape[-1] != arr.shape[-2]:
+            n = int(side[3:])
+            padded = np.zeros(arr.shape[:-2] + (n, n), arr.dtype)
+            padded[..., :arr.shape[-2], :arr.shape[-1]] = arr
+            arr = padded
+        if name in prog:  # else the linker dropped it
+            target = prog[name]
+            target.write(np.ascontiguousarray(arr).tobytes()[:target.array_length * target.dimension * 4])
 
 
 def _states(s: dict):

@@ -164,6 +164,21 @@ class GlslGenerator:
                            self.reflection(vs_writer, ps_writer))
 
     # ------------------------------------------------------------------ reflection
+    def struct_fields(self, t: StructType, writer: "GlslStageWriter") -> list:
+        """A struct uniform's fields as the application sets them (`glsl_name` after the uniform's name and a
+        dot): HLSL and GLSL types, nested structs' own fields."""
+        out = []
+        for f in t.fields:
+            base = f.type
+            while isinstance(base, ArrayType):
+                base = base.elem
+            field = {"name": f.name, "glsl_name": self.namer.of(f, f.name), "hlsl_type": str(f.type),
+                     "type": writer.type_decl(f.type, f.span or t.span, check=False)}
+            if isinstance(base, StructType):
+                field["fields"] = self.struct_fields(base, writer)
+            out.append(field)
+        return out
+
     def reflection(self, vs_writer: "GlslStageWriter", ps_writer: "GlslStageWriter") -> dict:
         t = self.target
         uniforms = []
@@ -187,6 +202,8 @@ class GlslGenerator:
             }
             if isinstance(base, NumericType) and base.is_matrix:
                 entry.update(matrix_upload(g, base, self.columns, self.effect.pack_matrix))
+            if isinstance(base, StructType):
+                entry["fields"] = self.struct_fields(base, vs_writer)
             if computed:
                 reads = sorted({n.var.name for n in N.walk(g.init) if isinstance(n, N.VarRef)
                                 and n.var.kind == "global"})
