@@ -264,6 +264,8 @@ class IntrinsicsMixin:
 
     def intrinsic_transpose(self, e):
         t = e.args[0].type
+        if t.rows == t.cols == 1:  # a 1x1 matrix is a float (back/glsl/matrices.py): its own transpose
+            return self.expr_passthrough(e.args[0])
         if self.target.transpose:
             return f"transpose({self.arg_text(e, 0)})", P_POST
         if self.emulated(t):
@@ -278,6 +280,8 @@ class IntrinsicsMixin:
 
     def intrinsic_determinant(self, e):
         t = e.args[0].type
+        if t.rows == t.cols == 1:  # a 1x1 matrix is a float: its own determinant
+            return self.expr_passthrough(e.args[0])
         if self.target.determinant:
             return f"determinant({self.arg_text(e, 0)})", P_POST
         self.helper(f"fx_determinant:{t.rows}", {2: DET2, 3: DET3, 4: DET4}[t.rows])
@@ -360,6 +364,12 @@ class IntrinsicsMixin:
         st = s.type
         if isinstance(st, SamplerType) and st.kind != "sampler":
             dim = st.dim
+        if isinstance(s, N.Index) and isinstance(s.base, N.VarRef) and id(s.base.var) in self.gen.units \
+                and id(s.base.var) not in self.gen.split_samplers \
+                and self.sampler_type(s.base.var) != self.gtype(SamplerType("sampler" + dim), e.span):
+            raise self.unsupported(f"{name} of an element of the sampler array '{s.base.var.name}', declared "
+                                   f"{self.sampler_type(s.base.var)} in GLSL by its other lookups (a non-constant "
+                                   "index)", e.span)
         sampler = self.expr(s)
         coord = e.args[1]
         c = self.expr(coord, P_POST)

@@ -27,7 +27,8 @@ from ...proc.reach import binding_reach
 from ...proc.select import find_pass, find_technique
 from .calls import CallsMixin, name_colliding_overloads
 from ...codes import G_SELECT, G_SEMANTIC, G_TARGET, G_UNSUPPORTED
-from .decls import DeclsMixin, has_array, is_preshader, matrix_upload, sampler_units, uniform_columns
+from .decls import (DeclsMixin, has_array, is_preshader, matrix_upload, sampler_units, split_sampler_arrays,
+                    uniform_columns)
 from .effect import (check_pass, choices_and_fixed_function, fixed_uniforms, json_value, pass_states,
                      sampler_states)
 from .exprs import ExprsMixin
@@ -134,7 +135,9 @@ class GlslGenerator:
         self.known = constant_locals(effect.functions)  # int locals fxc folds into their uses
         # Non-square uniform matrices on targets without matCxR: id(global) -> (rows, cols, array size or None)
         self.columns = uniform_columns(effect, used, target)
-        self.units = sampler_units(effect, used)
+        functions = [f for r in (self.reach_vs, self.reach_ps) if r for f in r.functions]
+        self.units = sampler_units(effect, used, functions)
+        self.split_samplers = split_sampler_arrays(effect, self.units, functions, self.namer)
         self._check_duplicates()
         name_colliding_overloads(effect, self.namer)
         # Varyings: VS outputs the PS reads (POSITION and PSIZE go to built-ins).
@@ -161,6 +164,21 @@ class GlslGenerator:
                            self.reflection(vs_writer, ps_writer))
 
     # ------------------------------------------------------------------ reflection
+    def struct_fields(self, t: StructType, writer: "GlslStageWriter") -> list:
+        """A struct uniform's fields as the application sets them (`glsl_name` after the uniform's name and a
+        dot): HLSL and GLSL types, nested structs' own fields."""
+        out = []
+        for f in t.fields:
+            base = f.type
+            while isinstance(base, ArrayType):
+                base = base.elem
+            field = {"name": f.name, "glsl_name": self.namer.of(f, f.name), "hlsl_type": str(f.type),
+                     "type": writer.type_decl(f.type, f.span or t.span, check=False)}
+            if isinstance(base, StructType):
+                field["fields"] = self.struct_fields(base, writer)
+            out.append(field)
+        return out
+
     def reflection(self, vs_writer: "GlslStageWriter", ps_writer: "GlslStageWriter") -> dict:
         t = self.target
         uniforms = []
@@ -184,6 +202,8 @@ class GlslGenerator:
             }
             if isinstance(base, NumericType) and base.is_matrix:
                 entry.update(matrix_upload(g, base, self.columns, self.effect.pack_matrix))
+            if isinstance(base, StructType):
+                entry["fields"] = self.struct_fields(base, vs_writer)
             if computed:
                 reads = sorted({n.var.name for n in N.walk(g.init) if isinstance(n, N.VarRef)
                                 and n.var.kind == "global"})
@@ -193,9 +213,16 @@ class GlslGenerator:
             uniforms.append(entry)
         samplers = []
         for g in self.effect.globals:
-            if id(g) in self.units:
-                samplers.append({"name": g.name, "glsl_name": self.namer.of(g, g.name),
-                                 "type": vs_writer.sampler_type(g), "unit": self.units[id(g)],
+            if id(g) not in self.units:
+                continue
+            glsl_name = self.namer.of(g, g.name)
+            # a sampler array: one entry per element bound, `samB[1]` (HLSL and GLSL), as D3D9's `name[k]`
+            split = self.split_samplers.get(id(g))  # or a uniform per element (split_sampler_arrays)
+            names = [(g.name, glsl_name)] if isinstance(g.type, SamplerType) else \
+                [(f"{g.name}[{k}]", split[k] if split else f"{glsl_name}[{k}]") for k in range(len(self.units[id(g)]))]
+            for k, ((name, element_glsl_name), unit) in enumerate(zip(names, self.units[id(g)])):
+                samplers.append({"name": name, "glsl_name": element_glsl_name,
+                                 "type": vs_writer.sampler_type(g, k if split else None), "unit": unit,
                                  "texture": g.texture.name if g.texture is not None else None,
                                  "states": sampler_states(g)})
         attributes = [{"semantic": s.semantic, "name": vs_writer.attr_name(s),
