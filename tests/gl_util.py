@@ -1,12 +1,24 @@
-"""Shared helpers for GL tests: the EGL moderngl context (conftest.py's gl_ctx fixture holds it), a driver that
-draws a pass through its reflection, and the NumPy-vs-Mesa cross-check's textures and pixel comparison
-(tests/run/test_crosscheck*.py)."""
+"""Shared helpers for GL tests: the EGL moderngl context (conftest.py's gl_ctx fixture holds it), glslangValidator
+on both stages of a program, a driver that draws a pass through its reflection, and the NumPy-vs-Mesa
+cross-check's textures and pixel comparison (tests/run/test_crosscheck*.py)."""
 from __future__ import annotations
+
+import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from fxtool.testing.images import interior  # the covered pixels whose neighbours are covered too
+
+
+def assert_glslang_accepts(program, folder) -> None:
+    """Both stages of an emitted GLSL program pass glslangValidator (each written to `folder` first)."""
+    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
+        path = Path(folder) / f"s.{stage}"
+        path.write_text(text)
+        r = subprocess.run(["glslangValidator", str(path)], capture_output=True, text=True)
+        assert r.returncode == 0, r.stdout + text
 
 
 def egl_context():

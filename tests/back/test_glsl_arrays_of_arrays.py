@@ -1,6 +1,5 @@
 """Arrays of arrays in the GLSL backend: one flat GLSL array (GLSL 330 and ES 300 have no `float a[2][3]`), drawn in
 Mesa on 110, 100es and 330, checked with glslangValidator, against values NumPy works out here from the initializers."""
-import subprocess
 
 import numpy as np
 import pytest
@@ -9,7 +8,7 @@ import fxtool
 from fxtool.back.glsl import emit_pass
 from fxtool.codes import G_UNSUPPORTED
 from fxtool.diagnostics import FxError
-from gl_util import draw, quad
+from gl_util import assert_glslang_accepts, draw, quad
 
 HEAD = """
 float k;
@@ -43,15 +42,9 @@ CASES = [
 ]
 
 
-@pytest.fixture(scope="module")
-def gl():
-    from gl_util import egl_context
-    return egl_context()
-
-
 @pytest.mark.parametrize("target", ["110", "100es", "330"])
 @pytest.mark.parametrize("name,body,expected", CASES, ids=[c[0] for c in CASES])
-def test_arrays_of_arrays_draw_as_their_initializers_say(gl, tmp_path, target, name, body, expected):
+def test_arrays_of_arrays_draw_as_their_initializers_say(gl_ctx, tmp_path, target, name, body, expected):
     effect = fxtool.loads(HEAD.replace("BODY", body), filename=f"{name}.fx")
     if target in ("110", "100es") and "sum3(" in body:  # a sub-array value needs an array constructor
         with pytest.raises(FxError) as e:
@@ -60,10 +53,6 @@ def test_arrays_of_arrays_draw_as_their_initializers_say(gl, tmp_path, target, n
         return
     program = emit_pass(effect, "t", "p", target)
     assert "][" not in program.vertex  # one flat array: no `float a[2][3]`
-    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
-        f = tmp_path / f"s.{stage}"
-        f.write_text(text)
-        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
-        assert r.returncode == 0, r.stdout + text
-    out = draw(gl, program, {"POSITION0": quad()}, {"k": 1.0}, size=(2, 2))[0]
+    assert_glslang_accepts(program, tmp_path)
+    out = draw(gl_ctx, program, {"POSITION0": quad()}, {"k": 1.0}, size=(2, 2))[0]
     np.testing.assert_allclose(out[0, 0], expected, rtol=1e-6)

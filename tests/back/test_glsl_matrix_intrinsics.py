@@ -1,14 +1,13 @@
 """Component-wise intrinsics of matrices in the GLSL backend (GLSL's built-ins have no matrix overloads: each row is
 one call), and matrices of one row or column (GLSL has no mat4x1: padded, back/glsl/matrices.py), drawn in Mesa on
 110, 100es and 330 and compared with the NumPy formulas written here."""
-import subprocess
 
 import numpy as np
 import pytest
 
 import fxtool
 from fxtool.back.glsl import emit_pass
-from gl_util import draw, quad
+from gl_util import assert_glslang_accepts, draw, quad
 
 HEAD = """
 float2x3 a;
@@ -63,37 +62,23 @@ ONE_WIDE = [
 ]
 
 
-@pytest.fixture(scope="module")
-def gl():
-    from gl_util import egl_context
-    return egl_context()
-
-
 @pytest.mark.parametrize("target", ["110", "100es", "330"])
 @pytest.mark.parametrize("name,body,expected", CASES, ids=[c[0] for c in CASES])
-def test_componentwise_intrinsics_of_matrices_draw_as_numpy_computes_them(gl, tmp_path, target, name, body,
+def test_componentwise_intrinsics_of_matrices_draw_as_numpy_computes_them(gl_ctx, tmp_path, target, name, body,
                                                                           expected):
     src = HEAD.replace("BODY", body + " return float4(r[0].xy, r[1].xy);")
     program = emit_pass(fxtool.loads(src, filename=f"{name}.fx"), "t", "p", target)
-    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
-        f = tmp_path / f"s.{stage}"
-        f.write_text(text)
-        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
-        assert r.returncode == 0, r.stdout + text
-    out = draw(gl, program, {"POSITION0": quad()}, U, size=(2, 2))[0]
+    assert_glslang_accepts(program, tmp_path)
+    out = draw(gl_ctx, program, {"POSITION0": quad()}, U, size=(2, 2))[0]
     np.testing.assert_allclose(out[0, 0], expected, rtol=1e-5, atol=1e-6)
 
 
 @pytest.mark.parametrize("target", ["110", "100es", "330"])
 @pytest.mark.parametrize("name,value,expected", ONE_WIDE, ids=[c[0] for c in ONE_WIDE])
-def test_one_row_or_column_matrices_draw_as_numpy_computes_them(gl, tmp_path, target, name, value, expected):
+def test_one_row_or_column_matrices_draw_as_numpy_computes_them(gl_ctx, tmp_path, target, name, value, expected):
     body = value if "return" in value else f"return {value};"
     program = emit_pass(fxtool.loads(HEAD.replace("BODY", body), filename=f"{name}.fx"), "t", "p", target)
-    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
-        f = tmp_path / f"s.{stage}"
-        f.write_text(text)
-        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
-        assert r.returncode == 0, r.stdout + text
+    assert_glslang_accepts(program, tmp_path)
     assert "x1 " not in program.vertex and "mat1x" not in program.vertex
-    out = draw(gl, program, {"POSITION0": quad()}, U, size=(2, 2))[0]
+    out = draw(gl_ctx, program, {"POSITION0": quad()}, U, size=(2, 2))[0]
     np.testing.assert_allclose(out[0, 0], expected, rtol=1e-5, atol=1e-6)

@@ -1,14 +1,13 @@
 """Non-square matrices on GLSL 110 and 100es (no matCxR there): every shape of mul, transpose, constructors,
 indexing, swizzles, struct members, arrays, parameters and returns, drawn in Mesa on 110, 100es and 330 (which
 has mat4x3 and friends) and compared with NumPy formulas written here, uniforms uploaded through the reflection."""
-import subprocess
 
 import numpy as np
 import pytest
 
 import fxtool
 from fxtool.back.glsl import emit_pass
-from gl_util import draw, quad
+from gl_util import assert_glslang_accepts, draw, quad
 
 HEAD = """
 float4x3 bones[3];
@@ -99,22 +98,12 @@ def _source(value: str) -> str:
     return HEAD.replace("VALUE", value)
 
 
-@pytest.fixture(scope="module")
-def gl():
-    from gl_util import egl_context
-    return egl_context()
-
-
 @pytest.mark.parametrize("target", ["110", "100es", "330"])
 @pytest.mark.parametrize("name,value,expected", CASES, ids=[c[0] for c in CASES])
-def test_non_square_values_draw_as_numpy_computes_them(gl, tmp_path, target, name, value, expected):
+def test_non_square_values_draw_as_numpy_computes_them(gl_ctx, tmp_path, target, name, value, expected):
     program = emit_pass(fxtool.loads(_source(value), filename=f"{name}.fx"), "t", "p", target)
-    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
-        f = tmp_path / f"s.{stage}"
-        f.write_text(text)
-        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
-        assert r.returncode == 0, r.stdout + text
-    out = draw(gl, program, {"POSITION0": quad()}, U, size=(2, 2))[0]
+    assert_glslang_accepts(program, tmp_path)
+    out = draw(gl_ctx, program, {"POSITION0": quad()}, U, size=(2, 2))[0]
     np.testing.assert_allclose(out[0, 0], expected, rtol=1e-5, atol=1e-5)
 
 

@@ -1,14 +1,13 @@
 """1x1 matrices in the GLSL backend: mul(float1x3, float3x1) is a float1x1, which GLSL has no type for (no mat1):
 it is a float on every target. Checked with glslangValidator on the five targets and drawn in Mesa against the
 NumPy backend and NumPy formulas written here."""
-import subprocess
 
 import numpy as np
 import pytest
 
 import fxtool
 from fxtool.back.glsl import emit_pass
-from gl_util import draw, quad
+from gl_util import assert_glslang_accepts, draw, quad
 
 HEAD = """
 float1x3 row3;
@@ -32,25 +31,15 @@ CASES = [
 ]
 
 
-@pytest.fixture(scope="module")
-def gl():
-    from gl_util import egl_context
-    return egl_context()
-
-
 @pytest.mark.parametrize("target", ["110", "120", "330", "100es", "300es"])
 @pytest.mark.parametrize("name,value,expected", CASES, ids=[c[0] for c in CASES])
-def test_a_one_by_one_matrix_is_a_float_in_glsl(gl, tmp_path, target, name, value, expected):
+def test_a_one_by_one_matrix_is_a_float_in_glsl(gl_ctx, tmp_path, target, name, value, expected):
     effect = fxtool.loads(HEAD.replace("VALUE", value), filename=f"{name}.fx")
     program = emit_pass(effect, "t", "p", target)
     for text in (program.vertex, program.fragment):
         assert "mat1" not in text.replace("mat1x", "")  # no mat1 type (fx_mat1x3 helpers are fine)
-    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
-        f = tmp_path / f"s.{stage}"
-        f.write_text(text)
-        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
-        assert r.returncode == 0, r.stdout + text
+    assert_glslang_accepts(program, tmp_path)
     numpy_out = np.asarray(effect.compile_numpy("main", dtype="float64")({}, U, {}, n=1)["COLOR0"]).reshape(4)
     np.testing.assert_allclose(numpy_out, expected)
-    got = draw(gl, program, {"POSITION0": quad()}, U, size=(2, 2))[0][0, 0]
+    got = draw(gl_ctx, program, {"POSITION0": quad()}, U, size=(2, 2))[0][0, 0]
     np.testing.assert_allclose(got, numpy_out, rtol=1e-6)

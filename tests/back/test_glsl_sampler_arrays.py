@@ -1,7 +1,6 @@
 """Sampler arrays in the GLSL backend: `uniform sampler2D samB[2];`, each element bound to its own texture unit in
 the reflection (`samB[1]`, as D3D9's sampler registers name it), checked with glslangValidator on the five targets
 and drawn in Mesa against the NumPy backend given the same textures."""
-import subprocess
 
 import numpy as np
 import pytest
@@ -9,7 +8,7 @@ import pytest
 import fxtool
 from fxtool.back.glsl import emit_pass
 from fxtool.codes import G_UNSUPPORTED
-from gl_util import draw, quad
+from gl_util import assert_glslang_accepts, draw, quad
 
 TARGETS = ["110", "120", "330", "100es", "300es"]
 
@@ -38,18 +37,8 @@ def one_texel(value: float) -> np.ndarray:
     return np.array([[[value, value, value, 1.0]]], np.float32)
 
 
-@pytest.fixture(scope="module")
-def gl():
-    from gl_util import egl_context
-    return egl_context()
-
-
 def validated(program, tmp_path):
-    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
-        f = tmp_path / f"s.{stage}"
-        f.write_text(text)
-        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
-        assert r.returncode == 0, r.stdout + text
+    assert_glslang_accepts(program, tmp_path)
 
 
 def numpy_colour(effect, textures) -> np.ndarray:
@@ -62,7 +51,7 @@ def numpy_colour(effect, textures) -> np.ndarray:
     (SAMPLERS, {"samA": 0, "samB[0]": 1, "samC[0]": 2, "samC[1]": 3, "samC[2]": 4}),
     (REGISTERED, {"samA": 0, "pair[0]": 2, "pair[1]": 3}),
 ], ids=["sampler_test", "registered"])
-def test_each_element_of_a_sampler_array_reads_its_own_texture(gl, tmp_path, target, src, units):
+def test_each_element_of_a_sampler_array_reads_its_own_texture(gl_ctx, tmp_path, target, src, units):
     effect = fxtool.loads(src, filename="arrays.fx")
     program = emit_pass(effect, "t", "p", target)
     samplers = program.reflection["samplers"]
@@ -71,7 +60,7 @@ def test_each_element_of_a_sampler_array_reads_its_own_texture(gl, tmp_path, tar
     validated(program, tmp_path)
     textures = {name: one_texel(k + 1) for k, name in enumerate(units)}  # each element its own value
     expected = numpy_colour(effect, textures)
-    got = draw(gl, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
+    got = draw(gl_ctx, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
     np.testing.assert_allclose(got, expected, rtol=1e-6)
     # the values themselves: element k's texture, weighted as the shader weights it
     if src is SAMPLERS:
@@ -81,7 +70,7 @@ def test_each_element_of_a_sampler_array_reads_its_own_texture(gl, tmp_path, tar
 
 
 @pytest.mark.parametrize("target", ["110", "330", "300es"])
-def test_a_generic_sampler_array_takes_the_dimension_of_its_lookups(gl, tmp_path, target):
+def test_a_generic_sampler_array_takes_the_dimension_of_its_lookups(gl_ctx, tmp_path, target):
     src = """sampler vol[2];
     float4 main() : COLOR { return 10 * tex3D(vol[1], float3(0.5, 0.5, 0.5)) + tex3D(vol[0], float3(0, 0, 0)); }
     technique t { pass p { PixelShader = compile ps_3_0 main(); } }"""
@@ -92,7 +81,7 @@ def test_a_generic_sampler_array_takes_the_dimension_of_its_lookups(gl, tmp_path
     validated(program, tmp_path)
     textures = {"vol[0]": np.full((1, 1, 1, 4), 1.0, np.float32), "vol[1]": np.full((1, 1, 1, 4), 2.0, np.float32)}
     expected = numpy_colour(effect, textures)
-    got = draw(gl, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
+    got = draw(gl_ctx, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
     np.testing.assert_allclose(got, expected, rtol=1e-6)
     assert got[0] == 21
 
@@ -108,7 +97,7 @@ MIXED = {
 
 @pytest.mark.parametrize("target", TARGETS)
 @pytest.mark.parametrize("case", sorted(MIXED))
-def test_a_sampler_array_of_mixed_dimensions_is_a_uniform_per_element(gl, tmp_path, target, case):
+def test_a_sampler_array_of_mixed_dimensions_is_a_uniform_per_element(gl_ctx, tmp_path, target, case):
     body, types, textures, red = MIXED[case]
     src = f"""sampler sam[2];
     float4 main() : COLOR {{ return {body}; }}
@@ -125,7 +114,7 @@ def test_a_sampler_array_of_mixed_dimensions_is_a_uniform_per_element(gl, tmp_pa
         ("sam[0]", "sam_0", types[0], 0), ("sam[1]", "sam_1", types[1], 1)]
     validated(program, tmp_path)
     expected = numpy_colour(effect, textures)
-    got = draw(gl, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
+    got = draw(gl_ctx, program, {"POSITION0": quad()}, {}, textures, size=(2, 2))[0][0, 0]
     np.testing.assert_allclose(got, expected, rtol=1e-6)
     assert got[0] == red
 

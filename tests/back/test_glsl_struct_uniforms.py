@@ -25,14 +25,8 @@ VALUES = {
 }
 
 
-@pytest.fixture(scope="module")
-def gl():
-    from gl_util import egl_context
-    return egl_context()
-
-
 @pytest.mark.parametrize("target", ["110", "330", "100es"])
-def test_struct_uniforms_are_set_field_by_field(gl, target):
+def test_struct_uniforms_are_set_field_by_field(gl_ctx, target):
     effect = fxtool.loads(SRC, filename="structs.fx")
     program = emit_pass(effect, "t", "p", target)
     refl = {u["name"]: u for u in program.reflection["uniforms"]}
@@ -41,5 +35,5 @@ def test_struct_uniforms_are_set_field_by_field(gl, target):
     expected = np.asarray(effect.compile_numpy("main", dtype="float64")({}, VALUES, {}, n=1)["COLOR0"]).reshape(4)
     # by hand: in1 (1, 2, 3, 0) + c + (1, 10) m = (41, 52, 63) + (0.1, 0.2, 9, 0.3) * 100
     np.testing.assert_allclose(expected, [1 + 0.5 + 41 + 10, 2 + 0.25 + 52 + 20, 3 + 0.125 + 63 + 900, 4 + 30])
-    got = draw(gl, program, {"POSITION0": quad()}, VALUES, size=(2, 2))[0][0, 0]
+    got = draw(gl_ctx, program, {"POSITION0": quad()}, VALUES, size=(2, 2))[0][0, 0]
     np.testing.assert_allclose(got, expected, rtol=1e-5)

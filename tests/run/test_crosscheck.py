@@ -51,14 +51,8 @@ def _cases():
     return out
 
 
-@pytest.fixture(scope="module")
-def gl():
-    from gl_util import egl_context
-    return egl_context()
-
-
 @pytest.mark.parametrize("path,technique,pass_", _cases())
-def test_numpy_and_mesa_draw_the_same_pixels(gl, path, technique, pass_):
+def test_numpy_and_mesa_draw_the_same_pixels(gl_ctx, path, technique, pass_):
     from fxtool.back.glsl import emit_pass
     from fxtool.run.render import render, standard_matrices
     e = fxtool.load(path)

@@ -11,7 +11,7 @@ import pytest
 import fxtool
 from fxtool.back.glsl import emit_effect, emit_pass
 
-from gl_util import draw, pixel_centres_ndc, quad
+from gl_util import assert_glslang_accepts, draw, pixel_centres_ndc, quad
 from helpers import SAMPLES as _SAMPLES
 from helpers import pass_effect_text as _effect_text
 
@@ -377,13 +377,8 @@ technique t { pass p { VertexShader = compile vs_3_0 vs_main(); PixelShader = co
 
 @pytest.mark.parametrize("target", ["110", "120", "330", "100es", "300es"])
 def test_for_variable_used_after_its_loop_validates(target, tmp_path):
-    import subprocess
     program = emit_pass(fxtool.loads(LEGACY_LOOP, filename="legacy.fx"), "t", "p", target)
-    for stage, text in (("vert", program.vertex), ("frag", program.fragment)):
-        f = tmp_path / f"s.{stage}"
-        f.write_text(text)
-        r = subprocess.run(["glslangValidator", str(f)], capture_output=True, text=True)
-        assert r.returncode == 0, r.stdout + text
+    assert_glslang_accepts(program, tmp_path)
 
 
 def test_for_variable_used_after_its_loop_draws(gl_ctx):
