@@ -105,9 +105,9 @@ def test_batches_as_small_as_a_vector_equal_the_same_lanes_of_a_large_one(path):
 
 @pytest.mark.parametrize("dtype", [np.float32, np.float64, np.int32])
 def test_select_picks_the_same_bits_as_where(dtype):
-    """runtime.select blends bits for many lanes; it must return exactly np.where's values and dtype, NaN payloads,
+    """arith.select blends bits for many lanes; it must return exactly np.where's values and dtype, NaN payloads,
     signed zeros and infinities included, for every broadcast the generated code makes."""
-    from fxtool.back.numpy import runtime as rt
+    from fxtool.back.numpy import arith as rt
     rng = np.random.default_rng(7)
     n = 3 * rt._MANY
     special = np.array([np.nan, -0.0, 0.0, np.inf, -np.inf, 1e-45, -1.5], np.float64)
