@@ -30,8 +30,9 @@ def error_codes(src: str) -> list:
     return [d.code for d in e.value.diagnostics if d.severity == "error"]
 
 
-def accepted(src: str) -> None:
-    fxtool.loads(src)
+def accepted(src: str):
+    """`src` loads without an error (fxtool.loads raises FxError on one); the effect."""
+    return fxtool.loads(src)
 
 
 # ---------------------------------------------------------------- switch: continue, and early exits in loops
@@ -108,13 +109,15 @@ def test_division_by_a_local_or_static_holding_zero_is_refused_at_sm3():
 
 
 def test_division_by_a_variable_written_later_or_a_uniform_stays_valid():
-    accepted(compiled("float u; float4 main() : COLOR { return 1 / u; }"))
-    accepted(compiled("float u; float4 main() : COLOR { float y = 0; y += u; return 1 / y; }"))
-    accepted(compiled("static float s; void set(out float v) { v = 2; }\n"
-                      "float4 main() : COLOR { set(s); return 1 / s; }"))
-    accepted(compiled("float4 main() : COLOR { float y = 2; return 1 / y; }"))
-    # a varying dividend: the quotient is not folded (fxc's behaviour there is not shown by the suite)
-    accepted(compiled("float4 main(float4 c : COLOR0) : COLOR { float y = 0; return c / y; }"))
+    for src in ("float u; float4 main() : COLOR { return 1 / u; }",
+                "float u; float4 main() : COLOR { float y = 0; y += u; return 1 / y; }",
+                "static float s; void set(out float v) { v = 2; }\nfloat4 main() : COLOR { set(s); return 1 / s; }",
+                "float4 main() : COLOR { float y = 2; return 1 / y; }",
+                # a varying dividend: the quotient is not folded (fxc's behaviour there is not shown by the suite)
+                "float4 main(float4 c : COLOR0) : COLOR { float y = 0; return c / y; }"):
+        effect = accepted(compiled(src))
+        assert E_FOLDED_DIV_ZERO not in [d.code for d in effect.warnings], src
+        assert [p.pixel_shader.function.name for t in effect.techniques for p in t.passes] == ["main"], src
 
 
 # ---------------------------------------------------------------- the block of a (skipped) Direct3D 10 state object

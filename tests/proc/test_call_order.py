@@ -48,4 +48,5 @@ def test_every_sample_and_corpus_effect(path, defines):
         effect = fxtool.loads(text, path, defines, recover=True)
     except FxError:
         pytest.skip("no model to order")
-    _same_order(effect)
+    order = _same_order(effect)
+    assert sorted(order) == sorted(f.name for f in effect.functions if f.body is not None)  # every body, once

@@ -92,14 +92,9 @@ class LvalueLowering:
     def check_lvalue(self, e: N.Expr) -> bool:
         root = e
         while True:
-            if isinstance(root, N.Swizzle):
-                if len(set(root.indices)) != len(root.indices):
-                    self.error(E_LVALUE, f"swizzle '.{root.text}' repeats a component and cannot be assigned",
-                               root.span)
-                    return False
-                root = root.base
-            elif isinstance(root, N.MatrixSwizzle):
-                if len(set(root.elements)) != len(root.elements):
+            if isinstance(root, (N.Swizzle, N.MatrixSwizzle)):
+                picked = root.indices if isinstance(root, N.Swizzle) else root.elements
+                if len(set(picked)) != len(picked):
                     self.error(E_LVALUE, f"swizzle '.{root.text}' repeats a component and cannot be assigned",
                                root.span)
                     return False
