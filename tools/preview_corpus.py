@@ -1,4 +1,5 @@
-"""Counts the effects of a corpus folder (default tests/corpus/nvidia) whose every pass transpiles to GLSL ES 3.00
+"""Counts the effects of a corpus folder (default tests/corpus/nvidia; its sub-folders too, each file with the host
+macros tests/helpers.corpus_defines gives it) whose every pass transpiles to GLSL ES 3.00
 and that `fxtool preview` draws in headless Chromium (SwiftShader WebGL 2) without an error: every technique
 selected in turn, its Script chain run, no compile, link or WebGL error on the page or in the console.
 
@@ -13,12 +14,14 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 sys.path.insert(0, str(REPO / "tests" / "preview"))
+sys.path.insert(0, str(REPO / "tests"))
 
 import fxtool  # noqa: E402
 from fxtool.back.glsl import emit_pass  # noqa: E402
 from fxtool.preview import build_page, page_data  # noqa: E402
 
 from browser import browser_missing, console, open_page, page_state, start_browser  # noqa: E402
+from helpers import corpus_defines  # noqa: E402
 
 
 def transpiles(effect) -> bool:
@@ -52,31 +55,35 @@ def main(argv=None):
     ap.add_argument("--json", help="write the per-effect results here")
     ap.add_argument("--limit", type=int, default=0, help="only the first N effects (sorted by name)")
     args = ap.parse_args(argv)
+
+    def name(f: Path) -> str:
+        return f.relative_to(root).as_posix()
     why = browser_missing()
     if why:
         print(f"preview_corpus: {why}", file=sys.stderr)
         return 2
-    files = sorted(Path(args.folder).glob("*.fx"))[:args.limit or None]
+    root = Path(args.folder).resolve()
+    files = sorted(root.rglob("*.fx"))[:args.limit or None]
     results, driver = {}, start_browser()
     try:
         with tempfile.TemporaryDirectory() as tmp:
             for f in files:
                 try:
-                    effect = fxtool.load(f)
+                    effect = fxtool.load(f, corpus_defines(f))
                 except fxtool.FxError:
-                    results[f.name] = {"status": "does not load"}
+                    results[name(f)] = {"status": "does not load"}
                     continue
                 if not transpiles(effect):
-                    results[f.name] = {"status": "does not transpile to 300es"}
+                    results[name(f)] = {"status": "does not transpile to 300es"}
                     continue
-                page = Path(tmp) / (f.stem + ".html")
+                page = Path(tmp) / (name(f).replace("/", "_")[:-3] + ".html")
                 page.write_text(build_page(page_data(effect)), encoding="utf-8")
                 r = draw_all(driver, page)
                 has_passes = any(t.passes for t in effect.techniques)  # pre_color.fx: a Script that only clears
                 ok = not r["errors"] and not r["console"] and r["webgl"] == 2 and (r["drawn"] or not has_passes)
-                results[f.name] = {"status": "draws" if ok else "fails", **r}
+                results[name(f)] = {"status": "draws" if ok else "fails", **r}
                 if not ok:
-                    print(f"{f.name}: {(r['errors'] + r['console'] + ['nothing drawn'])[0][:300]}")
+                    print(f"{name(f)}: {(r['errors'] + r['console'] + ['nothing drawn'])[0][:300]}")
     finally:
         driver.quit()
     transpiled = [k for k, v in results.items() if v["status"] in ("draws", "fails")]
