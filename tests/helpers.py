@@ -1,5 +1,6 @@
 """Paths and small helpers shared by the test modules (import as `from helpers import ...`)."""
 import contextlib
+import dataclasses
 import difflib
 import importlib.util
 import os
@@ -443,3 +444,34 @@ def main_in_process(*argv, cwd=None) -> tuple:
     finally:
         os.chdir(old)
     return rc, out.getvalue(), err.getvalue()
+
+
+def model_as_data(root):
+    """A model as plain data, every field of every node (shared nodes as references to their first dump; values
+    such as types and spans by value), spans included; the preprocessor's result (`source`) left out."""
+    from fxtool.front import lalr
+    seen: dict = {}
+
+    def d(x):
+        if x is None or type(x) in (int, float, bool, str, complex):
+            return x
+        assert not isinstance(x, (lalr.Tree, lalr.Token, lalr.Meta)), "the model holds a parse tree"
+        if isinstance(x, (list, tuple)):
+            return (type(x).__name__, tuple(d(v) for v in x))
+        if isinstance(x, (set, frozenset)):
+            return ("set", tuple(sorted(map(repr, x))))
+        if isinstance(x, dict):
+            return ("dict", tuple((d(k), d(v)) for k, v in x.items()))
+        frozen = dataclasses.is_dataclass(x) and x.__dataclass_params__.frozen
+        if not frozen:  # a value (type, span) may be shared or copied; a node's identity is part of the model
+            if id(x) in seen:
+                return ("ref", seen[id(x)])
+            seen[id(x)] = len(seen)
+        fields = dict(getattr(x, "__dict__", {}))
+        for cls in type(x).__mro__:
+            for s in getattr(cls, "__slots__", ()):
+                if hasattr(x, s):
+                    fields[s] = getattr(x, s)
+        fields.pop("source", None)
+        return (type(x).__name__, tuple((k, d(v)) for k, v in sorted(fields.items())))
+    return d(root)

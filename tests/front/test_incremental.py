@@ -4,7 +4,7 @@ places; and it parses again only the declarations an edit touched."""
 import random
 
 import pytest
-from helpers import CORPORA, all_samples
+from helpers import CORPORA, all_samples, model_as_data
 
 from fxtool._generated import fx_parser as tables
 from fxtool.front import incremental, lalr, parser, preprocess
@@ -158,37 +158,9 @@ def test_pieces_unused_for_a_few_runs_are_dropped():
     assert (pieces.parsed, pieces.reused) == (0, 2)
 
 
-def _dump(root):
-    """A model as plain data, every field of every node (shared nodes as references to their first dump), spans
-    included; the preprocessor's result (`source`) left out."""
-    seen: dict = {}
-
-    def d(x):
-        if x is None or type(x) in (int, float, bool, str, complex):
-            return x
-        assert not isinstance(x, (lalr.Tree, lalr.Token, lalr.Meta)), "the model holds a parse tree"
-        if isinstance(x, (list, tuple)):
-            return (type(x).__name__, tuple(d(v) for v in x))
-        if isinstance(x, (set, frozenset)):
-            return ("set", tuple(sorted(map(repr, x))))
-        if isinstance(x, dict):
-            return ("dict", tuple((d(k), d(v)) for k, v in x.items()))
-        if id(x) in seen:
-            return ("ref", seen[id(x)])
-        seen[id(x)] = len(seen)
-        fields = dict(getattr(x, "__dict__", {}))
-        for cls in type(x).__mro__:
-            for s in getattr(cls, "__slots__", ()):
-                if hasattr(x, s):
-                    fields[s] = getattr(x, s)
-        fields.pop("source", None)
-        return (type(x).__name__, tuple((k, d(v)) for k, v in sorted(fields.items())))
-    return d(root)
-
-
 def _model(text, path, pieces=None):
     try:
-        return _dump(compile_effect(text, path, recover=True, pieces=pieces))
+        return model_as_data(compile_effect(text, path, recover=True, pieces=pieces))
     except Exception as e:  # noqa: BLE001 - the error (FxError's diagnostics) is the outcome to compare
         return (type(e).__name__, [(d.code, d.message, str(d.span)) for d in getattr(e, "diagnostics", [])])
 

@@ -58,7 +58,7 @@ def compile_effect(source: str, filename: str = "<string>", defines: Mapping[str
     parsed = parser.parse(pre, recover=True, pieces=pieces)
     if parsed.tree is None:
         raise FxError(parsed.diagnostics)
-    effect = lower.lower(parsed.tree, pre, filename, recover=True, lost_names=parsed.lost_names)
+    effect = lower.lower(parsed.tree, pre, filename, recover=True, lost_names=parsed.lost_names, memo=pieces)
     effect.lost_words = parsed.lost_words
     effect.errors = sorted(parsed.diagnostics + effect.errors,
                            key=lambda d: (d.span.file != filename, d.span.file, d.span.line, d.span.col))

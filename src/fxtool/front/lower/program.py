@@ -137,7 +137,21 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, LvalueLowering, CallLowe
         return N.Invalid(ERROR, sp,
                          [p for p in parts if p is not None and not (isinstance(p, N.Invalid) and not p.parts)])
 
-    def lower(self, tree: Tree) -> N.Effect:
+    def lower(self, tree: Tree, memo=None) -> N.Effect:
+        """The Effect of `tree`. `memo`: an object that keeps the record of the last lowering of the same document
+        (an editor's buffer: front.incremental.Pieces), from which only the function bodies an edit changed are
+        lowered again (reuse.py); the result is the same."""
+        self.read_pragmas()
+        items = [item for item in tree.children if isinstance(item, Tree)]
+        if memo is None:
+            for item in items:
+                self.top(item)
+        else:
+            from .reuse import lower_items
+            lower_items(self, items, memo)
+        return self.finish()
+
+    def read_pragmas(self) -> None:
         self.pack_pragmas = []  # (span, mode) of each #pragma pack_matrix: it packs the declarations after it
         for pragma_span, text in self.preprocessed.pragmas:
             t = text.replace(" ", "").lower()
@@ -146,12 +160,15 @@ class Lowerer(DeclLowering, StmtLowering, ExprLowering, LvalueLowering, CallLowe
                 if mode in ("row_major", "column_major"):
                     self.effect.pack_matrix = mode
                     self.pack_pragmas.append((pragma_span, mode))
-        for item in tree.children:
-            if not isinstance(item, Tree):
-                continue
-            handler = getattr(self, "top_" + item.data, None)
-            if handler is not None:
-                handler(item)
+
+    def top(self, item: Tree) -> None:
+        """Lower one top-level declaration."""
+        handler = getattr(self, "top_" + item.data, None)
+        if handler is not None:
+            handler(item)
+
+    def finish(self) -> N.Effect:
+        """The whole-program checks after every declaration is lowered, then the Effect with its diagnostics."""
         self.check_recursion()
         if not self.effect.techniques:  # a plain ps_/vs_ shader; fx_2_0's rule is unknown (docs/language.md)
             for var, read in self.uniform_defaults_read:
@@ -250,5 +267,5 @@ def _is_discard(n) -> bool:
     return isinstance(n, N.Discard) or (isinstance(n, N.IntrinsicCall) and n.name == "clip")
 
 
-def lower(tree, pre, filename: str, recover: bool = False, lost_names=frozenset()) -> N.Effect:
-    return Lowerer(pre, filename, recover, lost_names).lower(tree)
+def lower(tree, pre, filename: str, recover: bool = False, lost_names=frozenset(), memo=None) -> N.Effect:
+    return Lowerer(pre, filename, recover, lost_names).lower(tree, memo)
