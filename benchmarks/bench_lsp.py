@@ -11,6 +11,7 @@ burst linted once). Targets (issue 24): p95 didChange -> diagnostics < 300 ms, h
 
     python benchmarks/bench_lsp.py              # 3 x 2 server runs, 20 edits timed in each, 200 hovers and completions
     python benchmarks/bench_lsp.py --edit insert --rounds 5
+    python benchmarks/bench_lsp.py --edit newline --skip-memory
 """
 from __future__ import annotations
 
@@ -119,6 +120,21 @@ def session(text: str, path: str, tmp: str, incremental: bool, args) -> dict:
             typed[0] += 1
             if typed[0] > 8:
                 at, new, typed[0] = edit_col + 1, "", 0
+        elif args.edit == "newline":  # a line broken after the `6`, then joined again: every later line moves
+            if typed[0]:
+                c.send("textDocument/didChange", {
+                    "textDocument": {"uri": uri, "version": version},
+                    "contentChanges": [{"range": {"start": {"line": edit_line, "character": edit_col + 1},
+                                                  "end": {"line": edit_line + 1, "character": 0}}, "text": ""}]},
+                       request=False)
+            else:
+                c.send("textDocument/didChange", {
+                    "textDocument": {"uri": uri, "version": version},
+                    "contentChanges": [{"range": {"start": {"line": edit_line, "character": edit_col + 1},
+                                                  "end": {"line": edit_line, "character": edit_col + 1}},
+                                        "text": "\n"}]}, request=False)
+            typed[0] ^= 1
+            return version
         else:
             at, end, new = edit_col, edit_col + 1, str(digit)
         c.send("textDocument/didChange", {
@@ -178,9 +194,10 @@ def main() -> int:
     ap.add_argument("--rounds", type=int, default=3, help="server runs of each kind, taken in turn")
     ap.add_argument("--requests", type=int, default=200, help="hovers and completions each")
     ap.add_argument("--burst", type=int, default=10, help="memory phase: edits sent together, then one run waited for")
-    ap.add_argument("--edit", choices=("replace", "insert"), default="replace",
+    ap.add_argument("--edit", choices=("replace", "insert", "newline"), default="replace",
                     help="replace: a digit replaced by a digit; insert: digits typed one after another (the line "
-                         "grows, every later position moves), taken back after eight")
+                         "grows, every later position moves), taken back after eight; newline: a line broken in "
+                         "a function body and joined again (every later line moves)")
     ap.add_argument("--skip-memory", action="store_true")
     args = ap.parse_args()
 

@@ -70,13 +70,13 @@ def _findings(text, path, pieces=None):
 
 def _lowered(pieces) -> int:
     """How many declarations the last run lowered."""
-    return pieces.lowering.lowered
+    return pieces.lowerings[0].lowered
 
 
 def test_an_edit_inside_a_function_body_lowers_only_that_body():
     pieces = Pieces()
     first = _lower(TEXT, pieces)
-    n = len(pieces.lowering.items)
+    n = len(pieces.lowerings[0].items)
     assert _lowered(pieces) == n
     shade7 = first.function("shade7")
     edited = TEXT.replace("* 7.5;", "* 7.25;")
@@ -94,6 +94,21 @@ def test_an_edit_inside_a_function_body_lowers_only_that_body():
     assert _lowered(pieces) == 1
     assert any("normal_wrold" in msg for _, msg, *_ in _findings(broken, PATH))
     assert _findings(edited, PATH, pieces) == _findings(edited, PATH)
+
+
+def test_after_a_syntax_error_in_a_body_its_fix_lowers_only_that_body():
+    """Typing goes through syntax errors: the run that lost `shade7` lowers everything, the next one patches the
+    record from before it."""
+    pieces = Pieces()
+    _lower(TEXT, pieces)
+    broken = TEXT.replace("    return c * k + 7.0;", "    return c * k + 7.0 +;")
+    assert model_as_data(_lower(broken, pieces)) == model_as_data(_lower(broken))
+    assert _lowered(pieces) == len(pieces.lowerings[0].items)
+    assert len(pieces.lowerings[0].items) == len(pieces.lowerings[1].items) - 1  # shade7 was lost
+    fixed = TEXT.replace("    return c * k + 7.0;", "    return c * k + 7.25;")
+    assert model_as_data(_lower(fixed, pieces)) == model_as_data(_lower(fixed))
+    assert _lowered(pieces) == 1
+    assert _findings(fixed, PATH, pieces) == _findings(fixed, PATH)
 
 
 @pytest.mark.parametrize("old, new, why", [
@@ -119,7 +134,7 @@ def test_what_a_body_does_not_keep_to_itself_lowers_everything(old, new, why):
     if why.startswith("no new"):
         assert _lowered(pieces) == 1  # the pair exists: the body reads it, adds nothing
     else:
-        assert _lowered(pieces) == len(pieces.lowering.items), why
+        assert _lowered(pieces) == len(pieces.lowerings[0].items), why
     # back to the original text: a body edit again (or everything, after a full run), the cold model either way
     assert model_as_data(_lower(TEXT, pieces)) == model_as_data(_lower(TEXT))
 
@@ -133,7 +148,7 @@ def test_a_body_that_needs_another_temporary_lowers_everything():
     edited = text.replace("    return c * k + 7.0;", "    int j = 1;\n    twice(j);\n    return c * k + 7.0;")
     edited = edited.replace("    float k = lit(normal_world) * 7.5;\n", "", 1)  # the line count stays
     assert model_as_data(_lower(edited, pieces)) == model_as_data(_lower(edited))
-    assert _lowered(pieces) == len(pieces.lowering.items)
+    assert _lowered(pieces) == len(pieces.lowerings[0].items)
 
 
 def _effects():
@@ -181,7 +196,7 @@ def test_every_sample_and_corpus_effect_edited_inside_its_bodies_lowers_as_a_col
             edits += 1
             try:
                 model = model_as_data(_lower(t, pieces, f))
-                reused += _lowered(pieces) < len(pieces.lowering.items)
+                reused += _lowered(pieces) < len(pieces.lowerings[0].items)
             except Exception as e:  # noqa: BLE001 - the error is the outcome to compare
                 model = repr(e)
             try:

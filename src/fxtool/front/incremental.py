@@ -80,6 +80,7 @@ class Pieces:
         self._run = 0
         self.parsed = self.reused = 0  # pieces parsed / taken from the cache by the last parse (for the tests)
         self._spans: tuple = ("", {})  # the name of the text and its spans of the last run (span_reuse)
+        self.lowerings: list = []  # the last runs' lowerings of the text (front/lower/reuse.py), newest first
 
     def new_run(self) -> None:
         """Drop the pieces no parse of the last KEEP_RUNS runs used, and count the parses after as a new run."""

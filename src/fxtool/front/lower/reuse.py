@@ -10,7 +10,9 @@ passes hold it). That is the cold result only if the body changes no state that 
 qualifies only where neither its last lowering nor the new one adds a global, a struct or typedef, a sampler's
 dimension, a written uniform, a binding, or a different number of compiler temporaries; anything else (and any
 change outside function bodies, or lines that moved) lowers everything and records afresh. The whole-program checks
-(recursion, discards in vertex shaders, profiles) run on every run. tests/front/test_incremental.py compares the
+(recursion, discards in vertex shaders, profiles) run on every run. The record of the run before the last is kept
+too: typing passes through syntax errors, and a run that lost a declaration to one cannot be patched into the
+next. tests/front/test_incremental.py compares the
 model and the lint findings with a cold lowering after edits on every sample and corpus effect."""
 from __future__ import annotations
 
@@ -71,13 +73,21 @@ class Record:
         self.lowered = len(items)  # declarations the run that made or last updated this record lowered
 
 
+KEEP_RECORDS = 2  # the last run's, and the one before: typing passes through syntax errors that lose a declaration
+
+
 def lower_items(lo, items: list, memo) -> None:
-    """Lower the top-level declarations `items` into the lowerer `lo`, taking over what the record in `memo` (the
-    last run's) allows, and leave `memo` the record of this run."""
-    rec = getattr(memo, "lowering", None)
-    if rec is not None and _patch(lo, items, rec):
-        return
-    memo.lowering = _record(lo, items)
+    """Lower the top-level declarations `items` into the lowerer `lo`, taking over what a record in `memo` allows
+    (the last run's, else the one before: after a run that lost a declaration to a syntax error, the record from
+    before it), and leave the record of this run first in `memo.lowerings`."""
+    records = memo.lowerings
+    for rec in records:
+        if _patch(lo, items, rec):
+            records.remove(rec)
+            records.insert(0, rec)
+            return
+    records.insert(0, _record(lo, items))
+    del records[KEEP_RECORDS:]
 
 
 def _record(lo, items: list) -> Record:
