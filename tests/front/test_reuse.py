@@ -96,6 +96,34 @@ def test_an_edit_inside_a_function_body_lowers_only_that_body():
     assert _findings(edited, PATH, pieces) == _findings(edited, PATH)
 
 
+PROTOTYPED = """float3 tint_world;
+float3 shade(float3 c, float k = 2.0);
+float4 ps_main(float3 c : COLOR0) : COLOR0
+{
+    return float4(shade(c) + shade(c, 1.0), 1);
+}
+float3 shade(float3 c, float k = 2.0)
+{
+    return c * k * tint_world;
+}
+technique T { pass P { PixelShader = compile ps_3_0 ps_main(); } }
+"""
+
+
+@pytest.mark.parametrize("old, new", [("return c * k * tint_world;", "return c * k * tint_world * 0.5;"),
+                                      ("shade(c) + shade(c, 1.0)", "shade(c) - shade(c, 1.0)")])
+def test_a_definition_after_its_prototype_and_a_body_that_calls_it_before_it(old, new):
+    """A definition takes over its prototype's Function (and parameters); a body lowered before it saw the
+    prototype's parameters (their default values are the call's arguments)."""
+    pieces = Pieces()
+    _lower(PROTOTYPED, pieces)
+    edited = PROTOTYPED.replace(old, new)
+    effect = _lower(edited, pieces)
+    assert _lowered(pieces) == 1
+    assert model_as_data(effect) == model_as_data(_lower(edited))
+    assert _findings(edited, PATH, pieces) == _findings(edited, PATH)
+
+
 def test_after_a_syntax_error_in_a_body_its_fix_lowers_only_that_body():
     """Typing goes through syntax errors: the run that lost `shade7` lowers everything, the next one patches the
     record from before it."""

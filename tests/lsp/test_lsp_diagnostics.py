@@ -111,4 +111,16 @@ async def test_diagnostics_after_edits_equal_lint_json_of_the_edited_text(client
         assert seen(diags) == expected(path)
         if version < 4:
             assert any(d.code == E_SYNTAX for d in diags)
+    # edits inside one body that keep every line in its place: the server lowers only that body again
+    # (front/lower/reuse.py); a local put in, a name that does not exist, then the text as it was
+    base = lines[:1] + ["float extra_gain = 2.0;"] + lines[1:]
+    k += 1
+    indent = base[k][:len(base[k]) - len(base[k].lstrip())]
+    for version, first in enumerate(["float unused_here = 1.0; ", "float unused_here = 1.0 + no_such_name; ", ""],
+                                    start=5):
+        edited = "\n".join(base[:k] + [indent + first + base[k].lstrip()] + base[k + 1:])
+        path.write_text(edited)
+        diags = await diagnostics_after(client, lambda: change_doc(client, path, edited, version), path)
+        assert seen(diags) == expected(path)
+        assert any("no_such_name" in d.message for d in diags) == (version == 6)
     close_doc(client, path)

@@ -181,3 +181,27 @@ def test_words_of_some_names_are_those_of_all_words_filtered():
             assert [w for w in lines.words(names) if w[2] in names] == [w for w in lines.words() if w[2] in names]
     lines = Lines(texts[-1])
     assert [w[:2] for w in lines.words({"S"}) if w[2] == "S"] == [(1, 1), (2, 6), (2, 18), (6, 10), (6, 24)]
+
+
+def test_a_workspace_run_after_an_edit_in_a_body_lowers_only_that_body(tmp_path):
+    """The server's runs keep their declarations' parses and lowerings (front/incremental.py, front/lower/reuse.py):
+    an edit inside one function body lowers that body alone, and the findings are a cold lint's of the text."""
+    from fxtool.lint import engine
+    from fxtool.lint.config import Config
+    from fxtool.lsp.workspace import Workspace
+    src = next(SAMPLES.rglob("blinn_phong.fx"))
+    for f in src.parent.glob("*.fx*"):
+        (tmp_path / f.name).write_text(f.read_text())
+    root = str((tmp_path / src.name).resolve())
+    ws = Workspace()
+    text = ws.docs[root] = (tmp_path / src.name).read_text()
+    ws.analyse(root)
+    lines = text.split("\n")
+    k = max(i for i, s in enumerate(lines) if s.strip().startswith("return"))
+    edited = "\n".join(lines[:k] + ["float unused_here = 1.0; " + lines[k]] + lines[k + 1:])
+    ws.docs[root] = edited
+    got = ws.analyse(root).result.diagnostics
+    assert ws.pieces[root].lowerings[0].lowered == 1
+    cold = engine.lint_text(edited, root, Config(), engine.Options()).diagnostics
+    assert [(d.code, d.message, str(d.span)) for d in got] == [(d.code, d.message, str(d.span)) for d in cold]
+    assert any("unused_here" in d.message for d in got)

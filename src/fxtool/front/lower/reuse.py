@@ -27,7 +27,7 @@ MAX_CHANGED = 4  # more changed bodies than this: as cheap to lower everything
 class _Entry:
     """The lowerer's state where the last run came to a function definition, and what lowering it gave."""
     __slots__ = ("scope", "types", "majority", "array_typedefs", "sampler_dims", "globals", "structs", "typedefs",
-                 "n_techniques", "n_functions", "temp_count", "temps", "target", "header")
+                 "n_techniques", "n_functions", "temp_count", "temps", "target", "linked", "header")
 
     def __init__(self, lo, item: Tree):
         e = lo.effect
@@ -39,15 +39,17 @@ class _Entry:
         self.temp_count = lo.temp_count
         self.temps = 0
         self.target = None
+        self.linked = False  # the definition of a function declared before (its prototype's Function)
         self.header = _header(item)
 
-    def kept_to_itself(self, lo, shared: tuple) -> bool:
-        """Whether lowering the definition into `lo` (its state as this entry's) added one new function with a
-        body and nothing else that a later declaration reads; `shared`: the lengths of the lowerer's lists of
-        uniform initializer reads, bindings and written uniforms before it."""
+    def kept_to_itself(self, lo, shared: tuple, target, linked: bool) -> bool:
+        """Whether lowering the definition into `lo` (its state as this entry's) gave `target` a body (a new
+        function, or with `linked` the prototype's) and added nothing else that a later declaration reads;
+        `shared`: the lengths of the lowerer's lists of uniform initializer reads, bindings and written uniforms
+        before it."""
         e = lo.effect
-        return (self.header is not None and len(e.functions) == self.n_functions + 1
-                and e.functions[-1].body is not None and len(e.globals) == len(self.globals)
+        return (self.header is not None and target is not None and target.body is not None
+                and len(e.functions) == self.n_functions + (not linked) and len(e.globals) == len(self.globals)
                 and len(e.structs) == len(self.structs) and len(e.typedefs) == len(self.typedefs)
                 and len(e.techniques) == self.n_techniques and len(lo.scopes) == 1
                 and len(lo.scopes[0]) == len(self.scope) and len(lo.types) == len(self.types)
@@ -69,6 +71,9 @@ class Record:
         self.diags: list = []  # per declaration
         self.warnings: list = []  # per declaration (the preprocessor's are the new run's own)
         self.entries: dict = {}  # declaration index -> _Entry
+        # (declaration index, Function, its params, span and return semantic before): each prototype a later
+        # definition took over, as it stood before (what a body lowered before the definition saw)
+        self.links: list = []
         self.effect = self.after = None
         self.lowered = len(items)  # declarations the run that made or last updated this record lowered
 
@@ -95,17 +100,34 @@ def _record(lo, items: list) -> Record:
     start = len(lo.warnings)  # the preprocessor's warnings come first
     for i, item in enumerate(items):
         d0, w0 = len(lo.diags), len(lo.warnings)
-        entry = _Entry(lo, item) if item.data == "function" else None
+        entry = protos = None
+        if item.data == "function":
+            entry = _Entry(lo, item)
+            protos = [(f, f.params, f.span, f.return_semantic) for f in lo.functions.get(_name(lo, item), ())]
         shared = (len(lo.uniform_defaults_read), len(lo.bindings), len(lo.written_uniforms))
         lo.top(item)
         rec.diags.append(lo.diags[d0:])
         rec.warnings.append(lo.warnings[max(w0, start):])
-        if entry is not None and entry.kept_to_itself(lo, shared):
-            entry.target, entry.temps = lo.effect.functions[-1], lo.temp_count - entry.temp_count
+        if entry is None:
+            continue
+        target, linked = None, len(lo.effect.functions) == entry.n_functions
+        if not linked:
+            target = lo.effect.functions[-1]
+        for f, params, span, sem in protos:
+            if f.params is not params:  # a definition takes its prototype's Function over, with its parameters
+                rec.links.append((i, f, params, span, sem))
+                target = f
+        if entry.kept_to_itself(lo, shared, target, linked):
+            entry.target, entry.linked, entry.temps = target, linked, lo.temp_count - entry.temp_count
             rec.entries[i] = entry
     rec.effect = lo.effect
     rec.after = _state(lo)
     return rec
+
+
+def _name(lo, item: Tree) -> str:
+    """The name a function definition declares."""
+    return str(lo._split_decl(item.children)[2][0])
 
 
 def _state(lo) -> tuple:
@@ -135,14 +157,21 @@ def _patch(lo, items: list, rec: Record) -> bool:
     lowered = []
     for i in changed:
         entry = rec.entries[i]
-        sub = _lowerer_at(lo, rec, entry)
+        sub, real = _lowerer_at(lo, rec, i, entry)
         sub.top(items[i])
-        if not entry.kept_to_itself(sub, (0, 0, 0)) or sub.temp_count - entry.temp_count != entry.temps:
+        if entry.linked:
+            target = next((f for f in sub.functions.get(entry.target.name, ()) if real.get(id(f)) is entry.target),
+                          None)
+        else:
+            target = sub.effect.functions[-1] if len(sub.effect.functions) > entry.n_functions else None
+        if not entry.kept_to_itself(sub, (0, 0, 0), target, entry.linked) \
+                or sub.temp_count - entry.temp_count != entry.temps:
             return False
-        lowered.append((i, sub))
+        real[id(target)] = entry.target
+        lowered.append((i, sub, target, real))
     # every changed body qualifies: put each into the last run's Function, then the last run's model is this one's
-    for i, sub in lowered:
-        _adopt(rec.entries[i].target, sub.effect.functions[-1])
+    for i, sub, target, real in lowered:
+        _adopt(rec.entries[i].target, target, real)
         rec.items[i] = items[i]
         rec.diags[i], rec.warnings[i] = sub.diags, sub.warnings
     lo.effect = dataclasses.replace(rec.effect)  # the same lists: no declaration was added or taken away
@@ -154,8 +183,10 @@ def _patch(lo, items: list, rec: Record) -> bool:
     return True
 
 
-def _lowerer_at(lo, rec: Record, entry: _Entry):
-    """A lowerer of `lo`'s kind and input, in the state the last run lowered `entry`'s definition in."""
+def _lowerer_at(lo, rec: Record, i: int, entry: _Entry) -> tuple:
+    """A lowerer of `lo`'s kind and input in the state the last run lowered declaration `i` (`entry`'s) in, and
+    {id(stand-in): Function}: a prototype that declaration `i` or a later one defined stands in as it was before
+    (its parameters, no body), as a copy, so that the last run's model is not touched."""
     sub = type(lo)(lo.preprocessed, lo.filename, lo.recover, lo.lost_names)
     sub.warnings = []
     sub.pack_pragmas = lo.pack_pragmas
@@ -163,20 +194,27 @@ def _lowerer_at(lo, rec: Record, entry: _Entry):
     e.pack_matrix = lo.effect.pack_matrix
     e.globals, e.structs, e.typedefs = list(entry.globals), list(entry.structs), list(entry.typedefs)
     e.techniques = rec.effect.techniques[:entry.n_techniques]  # both lists only grow: a prefix is the state
-    e.functions = rec.effect.functions[:entry.n_functions]
+    stand_ins, real = {}, {}
+    for j, f, params, span, sem in rec.links:
+        if j >= i:
+            s = N.Function(f.name, f.return_type, params, span, sem, None, f.storage)
+            stand_ins[id(f)] = s
+            real[id(s)] = f
+    e.functions = [stand_ins.get(id(f), f) for f in rec.effect.functions[:entry.n_functions]]
     for f in e.functions:
         sub.functions.setdefault(f.name, []).append(f)
     sub.scopes = [dict(entry.scope)]
     sub.types, sub.typedef_majority = dict(entry.types), dict(entry.majority)
     sub.array_typedefs, sub.sampler_dims = set(entry.array_typedefs), dict(entry.sampler_dims)
     sub.temp_count = entry.temp_count
-    return sub
+    return sub, real
 
 
-def _adopt(fn: N.Function, new: N.Function) -> None:
+def _adopt(fn: N.Function, new: N.Function, real: dict) -> None:
     """Put the body `new` was lowered with into `fn`, the last run's Function of the same header: its parameters
-    stay (callers' default arguments are their initializers), the new body's references to `new` and its
-    parameters become references to `fn` and fn's."""
+    stay (callers' default arguments are their initializers); in the new body, references to `new` and its
+    parameters become references to `fn` and fn's, and calls of a stand-in (`real`: id -> Function) calls of the
+    Function it stands for."""
     params = {id(p): q for p, q in zip(new.params, fn.params)}
     inits = {id(p.init): q.init for p, q in zip(new.params, fn.params) if p.init is not None}
     roots = [new.body] + [v.init for v in new.locals if v.init is not None]
@@ -187,9 +225,12 @@ def _adopt(fn: N.Function, new: N.Function) -> None:
                 q = params.get(id(n.var))
                 if q is not None:
                     n.var = q
-            elif t is N.Call and n.function is new:
-                n.function = fn
-                n.args = [inits.get(id(a), a) for a in n.args]
+            elif t is N.Call:
+                f = real.get(id(n.function))
+                if f is not None:
+                    n.function = f
+                    if f is fn:
+                        n.args = [inits.get(id(a), a) for a in n.args]
     fn.body, fn.locals, fn.legacy_refusals = new.body, new.locals, new.legacy_refusals
 
 
