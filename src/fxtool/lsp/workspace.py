@@ -259,8 +259,11 @@ class Workspace:
         return cfg, opts, OverlayFS(self.docs, st.virtual)
 
     def _loader(self, root: str):
-        """How a run of `root` loads its model: from its cached declaration parses (front/incremental.py), unless
-        the client's `incremental` setting is false (then `fxtool.loads` itself, a whole parse each run)."""
+        """How a run of `root` loads its model: from its cached declaration parses (front/incremental.py) and the
+        last runs' lowerings (front/lower/reuse.py), unless the client's `incremental` setting is false (then
+        `fxtool.loads` itself, a whole parse and lowering each run). reuse.py puts a changed body into the last
+        run's Function, which a request answered from the last analysis meanwhile may see: the edit that made the
+        body is already in the client's buffer."""
         if self.settings.get("incremental", True) is False:
             self.pieces.pop(root, None)
             return None
