@@ -1,18 +1,19 @@
 """Mutation fuzzer: mutated samples and corpus effects through load, lint, GLSL, NumPy, render and stress, executed.
 
-Every input is a seed (a sample, an effect of the three corpora, DX9 SDK, NVIDIA and MonoGame, with its defines,
-or a DX9 SDK plain shader file) with 1-3 mutations (token deletion, swap, duplication, byte flip), chosen
-deterministically from --seed and the input's number; for one input in two whose seed includes a header beside
-it, that header is mutated instead (read through a file system that gives the mutated text for it). Each runs
-through the front end, the lint rules, the GLSL backend on a few targets, NumPy compilation of every pass entry
-(of a plain file: every stage entry, and its GLSL), and a run of every entry that compiles on a few lanes: once
-with every input, uniform and texture it needs (fxtool.run.batch), once without one of them. What loads then goes
-through `fxtool render` (NumPy, 8x8) of one pass and `fxtool stress` of one entry (both chosen at random),
-written to a temporary folder with the mutated header beside it and `-I` the seed's folder. Anything but
-FxError (and, for the run without something, a ValueError naming it; for a command, exit 0, 1 or 2 without
-E0999) is a crash; an input that takes longer than --timeout is a hang. One reproducer per distinct crash goes to
---out (the mutated text, and a .txt with the traceback, the seed effect and its macros; a mutated header goes
-beside it as crash-NNNN-NAME). Not run in CI.
+Every input is a seed (a sample, an effect of the three corpora, DX9 SDK, NVIDIA and MonoGame, with its defines, or
+a DX9 SDK plain shader file) with 1-3 mutations (token deletion, swap, duplication, byte flip), chosen
+deterministically from --seed and the input's number; for one input in two whose seed includes a header beside it,
+that header is mutated instead (read through a file system that gives the mutated text for it). Each runs through
+the language server's incremental runs (lint of the seed, then of the input from the same cache: the findings must
+be a cold lint's), the front end, the lint rules, the GLSL backend on a few targets, NumPy compilation of every pass
+entry (of a plain file: every stage entry, and its GLSL), and a run of every entry that compiles on a few lanes:
+once with every input, uniform and texture it needs (fxtool.run.batch), once without one of them. What loads then
+goes through `fxtool render` (NumPy, 8x8) of one pass and `fxtool stress` of one entry (both chosen at random),
+written to a temporary folder with the mutated header beside it and `-I` the seed's folder. Anything but FxError
+(and, for the run without something, a ValueError naming it; for a command, exit 0, 1 or 2 without E0999) is a
+crash; an input that takes longer than --timeout is a hang. One reproducer per distinct crash goes to --out (the
+mutated text, and a .txt with the traceback, the seed effect and its macros; a mutated header goes beside it as
+crash-NNNN-NAME). Not run in CI.
 
     python3 tools/fuzz.py -n 20000 -j 2 --seed 1 --out out/fuzz     # prints counts; exit 1 on crashes/hangs
     python3 tools/fuzz.py -n 1000000 --minutes 10 --out out/fuzz     # as many as 10 minutes take
@@ -35,7 +36,8 @@ sys.path.insert(0, str(REPO / "src"))
 sys.path.insert(0, str(REPO / "tests"))
 
 TARGETS = ("330", "110", "300es")
-_COUNTS = {"inputs": 0, "loaded": 0, "compiled": 0, "run": 0, "render": 0, "stress": 0, "hangs": 0}
+_COUNTS = {"inputs": 0, "loaded": 0, "incremental": 0, "compiled": 0, "run": 0, "render": 0, "stress": 0,
+           "hangs": 0}
 LANES = 4
 
 # identifiers, numbers, comments, strings, whitespace, then any single character
@@ -126,9 +128,10 @@ def _where(exc) -> str:
 
 
 def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts: dict, crashes: list,
-            headers=None):
-    """The whole pipeline on one input (`headers`: real path -> text read instead of that file); counts go to
-    `counts`, (phase, signature, detail) to `crashes`."""
+            headers=None, before=None):
+    """The whole pipeline on one input (`headers`: real path -> text read instead of that file; `before`: the
+    seed's text, the buffer before the edit for the language server's incremental runs); counts go to `counts`,
+    (phase, signature, detail) to `crashes`."""
     from fxtool import lint
     from fxtool.front.includefs import OsFS
     from fxtool.front.pipeline import compile_effect
@@ -142,6 +145,8 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
         detail = "".join(traceback.format_exception(exc)) if exc is not None else ""
         crashes.append((phase, sig, f"{context}{message or ''}\n{detail}"))
 
+    if before is not None:
+        run_incremental(before, text, filename, defines, headers, counts, crash)
     try:
         effect = compile_effect(text, filename, defines, fs=_Overlay(headers) if headers else OsFS())
     except FxError:
@@ -167,6 +172,39 @@ def run_one(text: str, filename: str, defines: dict, rng: random.Random, counts:
     for binding, stage in pass_entries(effect):
         run_entry(effect, binding.function, stage, binding, rng, counts, crash)
     run_commands(effect, text, filename, defines, headers, rng, counts, crash)
+
+
+def run_incremental(before, text, filename, defines, headers, counts, crash):
+    """The language server's runs: lint of the seed (`before`, its headers unmutated), then of the input from the
+    same cache of parses and lowerings (front/incremental.py, front/lower/reuse.py); its findings must be those of
+    a cold lint of the input (a difference is a crash too)."""
+    from fxtool.front.includefs import OsFS
+    from fxtool.front.incremental import Pieces
+    from fxtool.front.pipeline import compile_effect
+    from fxtool.lint import engine
+    from fxtool.lint.config import Config
+
+    pieces = Pieces()
+
+    def load(source, name, defs, include_dirs, recover, encoding, fs):
+        return compile_effect(source, name, defs, include_dirs, recover, fs=fs, encoding=encoding, pieces=pieces)
+
+    def findings(res):
+        return [(d.code, d.message, str(d.span)) for d in res.diagnostics]
+
+    opts = engine.Options(defines=dict(defines))
+    fs = _Overlay(headers) if headers else OsFS()
+    try:
+        engine.lint_text(before, filename, Config(), opts, OsFS(), load=load)
+        got = findings(engine.lint_text(text, filename, Config(), opts, fs, load=load))
+    except Exception as e:  # noqa: BLE001 - lint_text turns what it can diagnose into findings
+        return crash("incremental", e)
+    want = findings(engine.lint_text(text, filename, Config(), opts, fs))
+    counts["incremental"] += 1
+    if got != want:
+        extra = [x for x in got if x not in want][:3]
+        missing = [x for x in want if x not in got][:3]
+        crash("incremental", message=f"findings differ from a cold lint: extra {extra}, missing {missing}")
 
 
 def run_commands(effect, text, filename, defines, headers, rng, counts, crash):
@@ -324,7 +362,7 @@ def work(job):
         counts["inputs"] += 1
         signal.setitimer(signal.ITIMER_REAL, timeout)
         try:
-            run_one(text, str(path), defines, rng, counts, crashes, headers)
+            run_one(text, str(path), defines, rng, counts, crashes, headers, _read(path))
         except Hang:
             counts["hangs"] += 1
             crashes.append(("hang", f"hang: over {timeout} s", traceback.format_exc()))
@@ -366,7 +404,8 @@ def replay(path, like, defines):
 
 
 def _summary(c, crashes, distinct):
-    return (f"inputs {c['inputs']}, loaded {c['loaded']}, entries compiled {c['compiled']}, entries run {c['run']}, "
+    return (f"inputs {c['inputs']}, incremental runs {c['incremental']}, loaded {c['loaded']}, "
+            f"entries compiled {c['compiled']}, entries run {c['run']}, "
             f"renders {c['render']}, stress runs {c['stress']}, crashes {crashes} ({distinct} distinct), "
             f"hangs {c['hangs']}")
 
