@@ -472,13 +472,47 @@ _CHILDREN = {
 }
 
 
+# The same children, last first and as tuples, for the walkers' stacks (no list to build and reverse per node);
+# kinds without children are absent.
+_CHILDREN_LAST_FIRST = {
+    Swizzle: lambda n: (n.base,), MatrixSwizzle: lambda n: (n.base,), Member: lambda n: (n.base,),
+    Index: lambda n: (n.index, n.base), Unary: lambda n: (n.operand,), Binary: lambda n: (n.right, n.left),
+    Ternary: lambda n: (n.otherwise, n.then, n.cond), Assign: lambda n: (n.value, n.target),
+    IncDec: lambda n: (n.target,), Call: lambda n: n.args[::-1], IntrinsicCall: lambda n: n.args[::-1],
+    Construct: lambda n: n.args[::-1], Convert: lambda n: (n.expr,), InitList: lambda n: n.elems[::-1],
+    Invalid: lambda n: n.parts[::-1], Block: lambda n: n.stmts[::-1],
+    DeclStmt: lambda n: [v.init for v in reversed(n.vars) if v.init is not None],
+    ExprStmt: lambda n: (n.expr,),
+    If: lambda n: (n.then, n.cond) if n.otherwise is None else (n.otherwise, n.then, n.cond),
+    For: lambda n: [x for x in (n.body, n.step, n.cond, n.init) if x is not None],
+    While: lambda n: (n.body, n.cond), DoWhile: lambda n: (n.cond, n.body),
+    Return: lambda n: (n.value,) if n.value is not None else (),
+}
+
+
 def walk(node):
     """Every node below and including `node`, pre-order, without recursion (deep inputs are safe)."""
     stack = [node]
+    pop, push, last_first = stack.pop, stack.extend, _CHILDREN_LAST_FIRST.get
     while stack:
-        n = stack.pop()
+        n = pop()
         yield n
-        stack.extend(reversed(children(n)))
+        f = last_first(type(n))
+        if f is not None:
+            push(f(n))
+
+
+def walk_list(node) -> list:
+    """`list(walk(node))`, built without a generator (for the analyses that keep a body's nodes)."""
+    out, stack = [], [node]
+    pop, push, add, last_first = stack.pop, stack.extend, out.append, _CHILDREN_LAST_FIRST.get
+    while stack:
+        n = pop()
+        add(n)
+        f = last_first(type(n))
+        if f is not None:
+            push(f(n))
+    return out
 
 
 def has_effects(e) -> bool:

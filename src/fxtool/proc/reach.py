@@ -100,7 +100,7 @@ def reach(effect: N.Effect, entries, roots=()) -> Reach:
 def body_nodes(functions) -> dict:
     """id(Function) -> every node of its body (N.walk's order), for the defined ones: walked once for analyses
     that read a body's nodes several times."""
-    return {id(f): list(N.walk(f.body)) for f in functions if f.body is not None}
+    return {id(f): N.walk_list(f.body) for f in functions if f.body is not None}
 
 
 def call_order(functions, bodies: dict) -> list:
