@@ -177,106 +177,118 @@ class _Analyzer:
 
     # ---------------------------------------------------------------- expressions
     def expr(self, e) -> Range:
-        r = self._expr(e)
+        r = _EXPR_KINDS.get(type(e), _Analyzer._other)(self, e)
         self.result.ranges[id(e)] = r
         return r
 
-    def _expr(self, e) -> Range:
+    def _literal(self, e) -> Range:
+        v = e.value
+        if isinstance(v, bool):
+            v = 1.0 if v else 0.0
+        if isinstance(v, (int, float)):
+            return scalar(float(v), float(v))
+        return TOP
+
+    def _var_ref(self, e) -> Range:
+        v = e.var
+        if v.kind in ("local", "param"):
+            return self.env.get(v, TOP)
+        if v.kind == "global" and "static" in v.storage and v.is_const and v.init is not None:
+            return self.expr(v.init)
+        return TOP
+
+    def _member(self, e) -> Range:
+        self.expr(e.base)
+        if isinstance(e.base, N.VarRef):
+            return self.env.get((e.base.var, e.field.name), TOP)
+        return TOP
+
+    def _swizzle(self, e) -> Range:
+        b = self.expr(e.base)
+        k = env_key(e)
+        if k is not None and k in self.env:
+            return self.env[k]  # narrowed by a condition
+        if b.top:
+            return TOP
+        n = vector_size(e.type)
+        bn = vector_size(e.base.type)
+        if n == bn and sorted(e.indices) == list(range(bn)):
+            return b  # a permutation keeps the length
+        if n <= 1:
+            return scalar(b.lo, b.hi)
+        return vec(b.lo, b.hi, n, len_hi=b.len_hi)
+
+    def _convert(self, e) -> Range:
         t = e.type
-        n = vector_size(t)
-        if isinstance(e, N.Literal):
-            v = e.value
-            if isinstance(v, bool):
-                v = 1.0 if v else 0.0
-            if isinstance(v, (int, float)):
-                return scalar(float(v), float(v))
+        b = self.expr(e.expr)
+        if b.top or not isinstance(t, NumericType) or t.is_matrix:
             return TOP
-        if isinstance(e, N.VarRef):
-            v = e.var
-            if v.kind in ("local", "param"):
-                return self.env.get(v, TOP)
-            if v.kind == "global" and "static" in v.storage and v.is_const and v.init is not None:
-                return self.expr(v.init)
+        n = t.size
+        if e.kind == "splat":
+            return vec(b.lo, b.hi, n) if n > 1 else b
+        if e.kind == "truncate":
+            return vec(b.lo, b.hi, n, len_hi=b.len_hi) if n > 1 else scalar(b.lo, b.hi)
+        if e.kind == "base":
+            if t.base == "bool":
+                return BOOLS if n <= 1 else vec(0.0, 1.0, n)
+            if t.base in ("int", "uint"):
+                return vec(math.trunc(b.lo) if math.isfinite(b.lo) else b.lo,
+                           math.trunc(b.hi) if math.isfinite(b.hi) else b.hi, max(n, 1))
+            return b
+        return TOP
+
+    def _unary(self, e) -> Range:
+        b = self.expr(e.operand)
+        if e.op == "-":
+            return TOP if b.top else Range(-b.hi, -b.lo, False, b.len_lo, b.len_hi)
+        if e.op == "!":
+            return BOOLS
+        return b if e.op == "+" else TOP
+
+    def _binary(self, e) -> Range:
+        return self.binary(e, vector_size(e.type))
+
+    def _ternary(self, e) -> Range:
+        self.expr(e.cond)
+        saved = dict(self.env)
+        self.narrow(e.cond, True)
+        a = self.expr(e.then)
+        self.env = dict(saved)
+        self.narrow(e.cond, False)
+        b = self.expr(e.otherwise)
+        self.env = saved
+        if a.top or b.top:
             return TOP
-        if isinstance(e, N.Member):
-            self.expr(e.base)
-            if isinstance(e.base, N.VarRef):
-                return self.env.get((e.base.var, e.field.name), TOP)
+        return Range(min(a.lo, b.lo), max(a.hi, b.hi), False, min(a.len_lo, b.len_lo), max(a.len_hi, b.len_hi))
+
+    def _construct(self, e) -> Range:
+        rs = [self.expr(a) for a in e.args]
+        n = vector_size(e.type)
+        if not rs or any(r.top for r in rs) or n == 0:
             return TOP
-        if isinstance(e, N.Swizzle):
-            b = self.expr(e.base)
-            k = env_key(e)
-            if k is not None and k in self.env:
-                return self.env[k]  # narrowed by a condition
-            if b.top:
-                return TOP
-            bn = vector_size(e.base.type)
-            if n == bn and sorted(e.indices) == list(range(bn)):
-                return b  # a permutation keeps the length
-            if n <= 1:
-                return scalar(b.lo, b.hi)
-            return vec(b.lo, b.hi, n, len_hi=b.len_hi)
-        if isinstance(e, N.Convert):
-            b = self.expr(e.expr)
-            if b.top or not isinstance(t, NumericType) or t.is_matrix:
-                return TOP
-            if e.kind == "splat":
-                return vec(b.lo, b.hi, n) if n > 1 else b
-            if e.kind == "truncate":
-                return vec(b.lo, b.hi, n, len_hi=b.len_hi) if n > 1 else scalar(b.lo, b.hi)
-            if e.kind == "base":
-                if t.base == "bool":
-                    return BOOLS if n <= 1 else vec(0.0, 1.0, n)
-                if t.base in ("int", "uint"):
-                    return vec(math.trunc(b.lo) if math.isfinite(b.lo) else b.lo,
-                               math.trunc(b.hi) if math.isfinite(b.hi) else b.hi, max(n, 1))
-                return b
-            return TOP
-        if isinstance(e, N.Unary):
-            b = self.expr(e.operand)
-            if e.op == "-":
-                return TOP if b.top else Range(-b.hi, -b.lo, False, b.len_lo, b.len_hi)
-            if e.op == "!":
-                return BOOLS
-            return b if e.op == "+" else TOP
-        if isinstance(e, N.Binary):
-            return self.binary(e, n)
-        if isinstance(e, N.Ternary):
-            self.expr(e.cond)
-            saved = dict(self.env)
-            self.narrow(e.cond, True)
-            a = self.expr(e.then)
-            self.env = dict(saved)
-            self.narrow(e.cond, False)
-            b = self.expr(e.otherwise)
-            self.env = saved
-            if a.top or b.top:
-                return TOP
-            return Range(min(a.lo, b.lo), max(a.hi, b.hi), False, min(a.len_lo, b.len_lo), max(a.len_hi, b.len_hi))
-        if isinstance(e, N.Construct):
-            rs = [self.expr(a) for a in e.args]
-            if not rs or any(r.top for r in rs) or n == 0:
-                return TOP
-            # |(a, b, ...)|^2 is the sum of the parts' squared lengths
-            lo2 = sum(r.len_lo ** 2 for r in rs)
-            hi2 = sum(r.len_hi ** 2 for r in rs)
-            return vec(min(r.lo for r in rs), max(r.hi for r in rs), n, len_lo=math.sqrt(lo2),
-                       len_hi=math.sqrt(hi2))
-        if isinstance(e, N.Assign):
-            return self.assign(e)
-        if isinstance(e, N.IntrinsicCall):
-            return self.intrinsic(e, n)
-        if isinstance(e, N.IncDec):
-            self.expr(e.target)
-            self.invalidate(e.target)
-            return TOP
-        if isinstance(e, N.Call):
-            args = [self.expr(a) for a in e.args]
-            self.in_context(e, args)
-            for a, p in zip(e.args, e.function.params):
-                if p.direction != "in":
-                    self.invalidate(a)
-            return TOP
+        # |(a, b, ...)|^2 is the sum of the parts' squared lengths
+        lo2 = sum(r.len_lo ** 2 for r in rs)
+        hi2 = sum(r.len_hi ** 2 for r in rs)
+        return vec(min(r.lo for r in rs), max(r.hi for r in rs), n, len_lo=math.sqrt(lo2),
+                   len_hi=math.sqrt(hi2))
+
+    def _intrinsic_call(self, e) -> Range:
+        return self.intrinsic(e, vector_size(e.type))
+
+    def _inc_dec(self, e) -> Range:
+        self.expr(e.target)
+        self.invalidate(e.target)
+        return TOP
+
+    def _call(self, e) -> Range:
+        args = [self.expr(a) for a in e.args]
+        self.in_context(e, args)
+        for a, p in zip(e.args, e.function.params):
+            if p.direction != "in":
+                self.invalidate(a)
+        return TOP
+
+    def _other(self, e) -> Range:
         for c in N.children(e):
             self.expr(c)
         return TOP
@@ -482,6 +494,16 @@ class _Analyzer:
                     self.invalidate(e.args[i])
         return TOP
 
+
+
+# expression kind -> its method (the kinds are final classes: a lookup by type is an isinstance chain's answer)
+_EXPR_KINDS = {
+    N.Literal: _Analyzer._literal, N.VarRef: _Analyzer._var_ref, N.Member: _Analyzer._member,
+    N.Swizzle: _Analyzer._swizzle, N.Convert: _Analyzer._convert, N.Unary: _Analyzer._unary,
+    N.Binary: _Analyzer._binary, N.Ternary: _Analyzer._ternary, N.Construct: _Analyzer._construct,
+    N.Assign: _Analyzer.assign, N.IntrinsicCall: _Analyzer._intrinsic_call, N.IncDec: _Analyzer._inc_dec,
+    N.Call: _Analyzer._call,
+}
 
 def analyze_function(fn: N.Function) -> RangeResult:
     a = _Analyzer()
