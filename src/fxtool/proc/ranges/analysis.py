@@ -177,9 +177,12 @@ class _Analyzer:
 
     # ---------------------------------------------------------------- expressions
     def expr(self, e) -> Range:
-        r = _EXPR_KINDS.get(type(e), _Analyzer._other)(self, e)
+        r = self._expr(e)
         self.result.ranges[id(e)] = r
         return r
+
+    def _expr(self, e) -> Range:
+        return _EXPR_KINDS.get(type(e), _Analyzer._other)(self, e)
 
     def _literal(self, e) -> Range:
         v = e.value
