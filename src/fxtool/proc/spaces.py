@@ -91,11 +91,11 @@ def _is_scalar_operand(e) -> bool:
 
 
 def _is_vector(t) -> bool:
-    return isinstance(t, NumericType) and t.is_vector
+    return isinstance(t, NumericType) and t.rows == 0 and t.cols > 0  # NumericType.is_vector, without the property
 
 
 def _is_matrix(t) -> bool:
-    return isinstance(t, NumericType) and t.is_matrix
+    return isinstance(t, NumericType) and t.rows > 0
 
 
 _PREC = {"||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6, "<": 7, ">": 7, "<=": 7, ">=": 7,
@@ -164,15 +164,25 @@ class _Analyzer:
         self.env: dict = {}  # unsuffixed local (or (local, field name)) -> space
         self.tenv: dict = {}  # unsuffixed matrix local -> (from, to)
         self.ret_spaces: list = []
+        self._declared: dict = {}  # name -> name_space(name): a regular expression per name, not per reference
+        self._transforms: dict = {}  # id(Variable) -> (it, var_transform(it))
 
     # ---------------------------------------------------------------- names
     def declared_space(self, name: str) -> str | None:
-        return name_space(name, self.spaces)
+        try:
+            return self._declared[name]
+        except KeyError:
+            sp = self._declared[name] = name_space(name, self.spaces)
+            return sp
 
     def var_transform(self, var: N.Variable) -> tuple | None:
+        known = self._transforms.get(id(var))
+        if known is not None and known[0] is var:
+            return known[1]
         t = matrix_transform(var.name, self.spaces)
         if t is None and var.semantic is not None:
             t = SEMANTIC_TRANSFORMS.get(var.semantic.name)
+        self._transforms[id(var)] = (var, t)
         return t
 
     def record(self, key, space) -> None:
@@ -340,72 +350,83 @@ class _Analyzer:
                                       f"{sb} space ('{_describe(b)}')")
 
     def _expr(self, e) -> str | None:
-        if isinstance(e, N.VarRef):
-            return self.space_ref(e)
-        if isinstance(e, N.Member):
-            self.expr(e.base)
+        return _EXPR_KINDS.get(type(e), _Analyzer._other)(self, e)
+
+    def _literal(self, e) -> None:
+        return None
+
+    def _member(self, e) -> str | None:
+        self.expr(e.base)
+        if not _is_vector(e.type):
+            return None
+        sp = self.declared_space(e.field.name)
+        if sp is None and isinstance(e.base, N.VarRef):
+            sp = self.env.get((e.base.var, e.field.name))
+        return sp or self.seeds.get(id(e.field))
+
+    def _swizzle(self, e) -> str | None:
+        sp = self.expr(e.base)
+        return sp if _is_vector(e.type) else None
+
+    def _convert(self, e) -> str | None:
+        sp = self.expr(e.expr)
+        return sp if _is_vector(e.type) else None
+
+    def _index(self, e) -> str | None:
+        self.expr(e.index)
+        sp = self.expr(e.base)
+        return sp if _is_vector(e.type) and _is_vector(e.base.type) else None
+
+    def _unary(self, e) -> str | None:
+        return self.expr(e.operand)
+
+    def _binary(self, e) -> str | None:
+        sa, sb = self.expr(e.left), self.expr(e.right)
+        if e.op in ("+", "-", "*", "/"):
+            if _is_vector(e.left.type) and _is_vector(e.right.type):
+                self._mix(e, e.left, e.right, sa, sb)
             if not _is_vector(e.type):
                 return None
-            sp = self.declared_space(e.field.name)
-            if sp is None and isinstance(e.base, N.VarRef):
-                sp = self.env.get((e.base.var, e.field.name))
-            return sp or self.seeds.get(id(e.field))
-        if isinstance(e, (N.Swizzle, N.Convert)):
-            inner = e.base if isinstance(e, N.Swizzle) else e.expr
-            sp = self.expr(inner)
-            return sp if _is_vector(e.type) else None
-        if isinstance(e, N.Index):
-            self.expr(e.index)
-            sp = self.expr(e.base)
-            return sp if _is_vector(e.type) and _is_vector(e.base.type) else None
-        if isinstance(e, N.Unary):
-            return self.expr(e.operand)
-        if isinstance(e, N.Assign):
-            return self.assign(e)
-        if isinstance(e, N.Binary):
-            sa, sb = self.expr(e.left), self.expr(e.right)
-            if e.op in ("+", "-", "*", "/"):
-                if _is_vector(e.left.type) and _is_vector(e.right.type):
-                    self._mix(e, e.left, e.right, sa, sb)
-                if not _is_vector(e.type):
-                    return None
-                if e.op in ("+", "-") and (_is_constant(e.left) or _is_constant(e.right)):
-                    return None  # an affine remap (`pos_clip.xy * 0.5 + 0.5`) leaves the space
-                if e.op == "/" and not _is_constant(e.right) and _is_scalar_operand(e.right):
-                    return None  # division by a varying scalar is a projection (`v.xy / v.z`)
-                return sa or sb
-            return None
-        if isinstance(e, N.Ternary):
-            self.expr(e.cond)
-            sa, sb = self.expr(e.then), self.expr(e.otherwise)
-            self._mix(e, e.then, e.otherwise, sa, sb, "selects between")
+            if e.op in ("+", "-") and (_is_constant(e.left) or _is_constant(e.right)):
+                return None  # an affine remap (`pos_clip.xy * 0.5 + 0.5`) leaves the space
+            if e.op == "/" and not _is_constant(e.right) and _is_scalar_operand(e.right):
+                return None  # division by a varying scalar is a projection (`v.xy / v.z`)
             return sa or sb
-        if isinstance(e, N.Construct):
-            sps = [self.expr(a) for a in e.args]
-            vec_args = [(a, s) for a, s in zip(e.args, sps) if _is_vector(a.type)]
-            if len(vec_args) == 1 and vec_args[0][0] is e.args[0] and _is_vector(e.type):
-                return vec_args[0][1]
-            return None
-        if isinstance(e, N.IntrinsicCall):
-            return self.intrinsic(e)
-        if isinstance(e, N.Call):
-            for a, p in zip(e.args, e.function.params):
-                sa = self.expr(a)
-                if p.direction in ("out", "inout"):
-                    root = a
-                    while isinstance(root, (N.Swizzle, N.Index)):
-                        root = root.base
-                    if isinstance(root, N.VarRef) and _is_vector(root.type) and not self.declared_space(root.var.name):
-                        self.record(root.var, None)
-                    elif isinstance(root, N.Member) and _is_vector(root.type):
-                        self.record(root.field, None)
-                if p.direction != "out" and _is_vector(p.type):
-                    self.result.call_args.setdefault(id(p), (p, set()))[1].add(sa)
-                want = self.declared_space(p.name) if _is_vector(p.type) else None
-                if want and sa and want != sa and p.direction != "out":
-                    self.finding("store", a, f"{sa}-space value '{_describe(a)}' passed as '{p.name}' of "
-                                             f"'{e.function.name}'")
-            return self.result.returns.get(id(e.function)) if _is_vector(e.type) else None
+        return None
+
+    def _ternary(self, e) -> str | None:
+        self.expr(e.cond)
+        sa, sb = self.expr(e.then), self.expr(e.otherwise)
+        self._mix(e, e.then, e.otherwise, sa, sb, "selects between")
+        return sa or sb
+
+    def _construct(self, e) -> str | None:
+        sps = [self.expr(a) for a in e.args]
+        vec_args = [(a, s) for a, s in zip(e.args, sps) if _is_vector(a.type)]
+        if len(vec_args) == 1 and vec_args[0][0] is e.args[0] and _is_vector(e.type):
+            return vec_args[0][1]
+        return None
+
+    def _call(self, e) -> str | None:
+        for a, p in zip(e.args, e.function.params):
+            sa = self.expr(a)
+            if p.direction in ("out", "inout"):
+                root = a
+                while isinstance(root, (N.Swizzle, N.Index)):
+                    root = root.base
+                if isinstance(root, N.VarRef) and _is_vector(root.type) and not self.declared_space(root.var.name):
+                    self.record(root.var, None)
+                elif isinstance(root, N.Member) and _is_vector(root.type):
+                    self.record(root.field, None)
+            if p.direction != "out" and _is_vector(p.type):
+                self.result.call_args.setdefault(id(p), (p, set()))[1].add(sa)
+            want = self.declared_space(p.name) if _is_vector(p.type) else None
+            if want and sa and want != sa and p.direction != "out":
+                self.finding("store", a, f"{sa}-space value '{_describe(a)}' passed as '{p.name}' of "
+                                         f"'{e.function.name}'")
+        return self.result.returns.get(id(e.function)) if _is_vector(e.type) else None
+
+    def _other(self, e) -> str | None:
         for c in N.children(e):
             self.expr(c)
         return None
@@ -478,6 +499,15 @@ class _Analyzer:
             self.expr(c)
         return None
 
+
+
+# expression kind -> its method (the kinds are final classes: a lookup by type is an isinstance chain's answer)
+_EXPR_KINDS = {
+    N.Literal: _Analyzer._literal, N.VarRef: _Analyzer.space_ref, N.Member: _Analyzer._member, N.Swizzle: _Analyzer._swizzle,
+    N.Convert: _Analyzer._convert, N.Index: _Analyzer._index, N.Unary: _Analyzer._unary,
+    N.Assign: _Analyzer.assign, N.Binary: _Analyzer._binary, N.Ternary: _Analyzer._ternary,
+    N.Construct: _Analyzer._construct, N.IntrinsicCall: _Analyzer.intrinsic, N.Call: _Analyzer._call,
+}
 
 def analyze(effect: N.Effect, spaces=DEFAULT_SPACES, links=(), entries=frozenset(), bodies=None) -> SpaceResult:
     """Run the space analysis over every defined function (callees first, so returns flow to callers).
