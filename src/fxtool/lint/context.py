@@ -20,28 +20,30 @@ def lvalue_root(e) -> N.Expr | None:
 
 def accesses(e, out: list) -> list:
     """Append ("read"|"write", Variable, node) for every variable access in `e`, in evaluation order."""
-    if isinstance(e, N.VarRef):
+    kind = type(e)  # the node kinds are final classes: `type(e) is K` is `isinstance(e, K)`
+    if kind is N.VarRef:
         out.append(("read", e.var, e))
-    elif isinstance(e, N.Assign):
+    elif kind is N.Assign:
         accesses(e.value, out)
         _lvalue(e.target, out, read=e.op != "=")
-    elif isinstance(e, N.IncDec):
+    elif kind is N.IncDec:
         _lvalue(e.target, out, read=True)
-    elif isinstance(e, N.Call):
+    elif kind is N.Call:
+        params = e.function.params
         for i, a in enumerate(e.args):
-            p = e.function.params[i] if i < len(e.function.params) else None
+            p = params[i] if i < len(params) else None
             if p is not None and p.direction in ("out", "inout"):
                 _lvalue(a, out, read=p.direction == "inout")
             else:
                 accesses(a, out)
-    elif isinstance(e, N.IntrinsicCall):
+    elif kind is N.IntrinsicCall:
         outs = INTRINSIC_OUT_ARGS.get(e.name, ())
         for i, a in enumerate(e.args):
             if i in outs:
                 _lvalue(a, out, read=False)
             else:
                 accesses(a, out)
-    else:
+    elif kind is not N.Literal:
         for c in N.children(e):
             accesses(c, out)
     return out
@@ -66,6 +68,16 @@ class Context:
         self.effect = effect
         self.filename = filename
         self.config = config
+        self._accesses: dict = {}  # id(expression) -> (it, accesses(it)), shared by usage and the rules
+
+    def accesses_of(self, expr) -> list:
+        """`accesses(expr, [])`, computed once per expression for usage and every rule (do not change the list)."""
+        hit = self._accesses.get(id(expr))
+        if hit is not None and hit[0] is expr:
+            return hit[1]
+        found = accesses(expr, [])
+        self._accesses[id(expr)] = (expr, found)
+        return found
 
     def in_file(self, span: Span) -> bool:
         """Diagnostics are reported only for the linted file (not for what it includes)."""
@@ -131,7 +143,7 @@ class Context:
             use.setdefault(id(var), {"read": [], "write": []})[kind].append(node)
 
         def scan(expr):
-            for kind, var, node in accesses(expr, []):
+            for kind, var, node in self.accesses_of(expr):
                 add(kind, var, node)
 
         for g in self.effect.globals:

@@ -24,20 +24,24 @@ result *= saturate(dot(normal_world, light_world));
 """
 from __future__ import annotations
 
-from ..context import accesses
 from ..registry import rule
 from ...ir import nodes as N
 
 
-def _writes_in(stmt) -> set:
+def _writes_in(ctx, stmt) -> set:
+    """The variables written anywhere in `stmt` (a statement, or the expression of a loop's step): by its
+    expressions' accesses (ctx.accesses_of, shared with usage; an expression's writes include those of every
+    expression inside it) and by declarations with an initializer."""
     out = set()
-    for n in N.walk(stmt):
-        if isinstance(n, N.Expr):
-            for kind, var, _ in accesses(n, []):
-                if kind == "write":
-                    out.add(var)
-        elif isinstance(n, N.DeclStmt):
-            out.update(v for v in n.vars if v.init is not None)
+    stack = [stmt]
+    while stack:
+        s = stack.pop()
+        if isinstance(s, N.Expr):
+            out.update(var for kind, var, _ in ctx.accesses_of(s) if kind == "write")
+            continue
+        if isinstance(s, N.DeclStmt):
+            out.update(v for v in s.vars if v.init is not None)
+        stack.extend(c for c in N.children(s) if c is not None)
     return out
 
 
@@ -50,7 +54,7 @@ def check(ctx):
         found = []
 
         def expr(e):
-            for kind, var, node in accesses(e, []):
+            for kind, var, node in ctx.accesses_of(e):
                 if kind == "write":
                     assigned.add(var)
                 elif var in pending and var not in assigned and var not in reported:
@@ -78,9 +82,9 @@ def check(ctx):
             elif isinstance(s, (N.For, N.While, N.DoWhile)):
                 if isinstance(s, N.For) and s.init is not None:
                     stmt(s.init)
-                assigned.update(_writes_in(s.body))
+                assigned.update(_writes_in(ctx, s.body))
                 if isinstance(s, N.For) and s.step is not None:
-                    assigned.update(_writes_in(N.ExprStmt(s.span, s.step)))
+                    assigned.update(_writes_in(ctx, s.step))
                 if s.cond is not None:
                     expr(s.cond)
                 stmt(s.body)
