@@ -503,8 +503,8 @@ class _Analyzer:
 
 # expression kind -> its method (the kinds are final classes: a lookup by type is an isinstance chain's answer)
 _EXPR_KINDS = {
-    N.Literal: _Analyzer._literal, N.VarRef: _Analyzer.space_ref, N.Member: _Analyzer._member, N.Swizzle: _Analyzer._swizzle,
-    N.Convert: _Analyzer._convert, N.Index: _Analyzer._index, N.Unary: _Analyzer._unary,
+    N.Literal: _Analyzer._literal, N.VarRef: _Analyzer.space_ref, N.Member: _Analyzer._member,
+    N.Swizzle: _Analyzer._swizzle, N.Convert: _Analyzer._convert, N.Index: _Analyzer._index, N.Unary: _Analyzer._unary,
     N.Assign: _Analyzer.assign, N.Binary: _Analyzer._binary, N.Ternary: _Analyzer._ternary,
     N.Construct: _Analyzer._construct, N.IntrinsicCall: _Analyzer.intrinsic, N.Call: _Analyzer._call,
 }

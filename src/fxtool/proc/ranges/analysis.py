@@ -82,49 +82,58 @@ class _Analyzer:
             self.result.hazards.append(Hazard(h.kind, h.node, h.operand, h.range, (call,) + h.via))
 
     def stmt(self, s):
-        if isinstance(s, N.Block):
-            for x in s.stmts:
-                self.stmt(x)
-        elif isinstance(s, N.DeclStmt):
-            for v in s.vars:
-                self.env[v] = self.expr(v.init) if v.init is not None else TOP
-                k = env_key(v.init) if v.init is not None else None
-                if isinstance(k, tuple) and k[1] == "dot":
-                    self.alias[v] = k  # a guard on `d = dot(n, l)` is a guard on dot(n, l)
-        elif isinstance(s, N.ExprStmt):
-            self.expr(s.expr)
-        elif isinstance(s, N.If):
+        f = _STMT_KINDS.get(type(s))
+        if f is not None:  # break, continue and discard change no range
+            f(self, s)
+
+    def _block(self, s):
+        for x in s.stmts:
+            self.stmt(x)
+
+    def _decl(self, s):
+        for v in s.vars:
+            self.env[v] = self.expr(v.init) if v.init is not None else TOP
+            k = env_key(v.init) if v.init is not None else None
+            if isinstance(k, tuple) and k[1] == "dot":
+                self.alias[v] = k  # a guard on `d = dot(n, l)` is a guard on dot(n, l)
+
+    def _expr_stmt(self, s):
+        self.expr(s.expr)
+
+    def _if(self, s):
+        self.expr(s.cond)
+        before = dict(self.env)
+        self.narrow(s.cond, True)
+        self.stmt(s.then)
+        after_then = self.env
+        self.env = dict(before)
+        self.narrow(s.cond, False)
+        if s.otherwise is not None:
+            self.stmt(s.otherwise)
+        if always_exits(s.then) and not (s.otherwise is not None and always_exits(s.otherwise)):
+            pass  # only the else path continues (`if (d < 0) discard;` leaves d >= 0)
+        elif s.otherwise is not None and always_exits(s.otherwise):
+            self.env = after_then
+        else:
+            self.env = self.join(after_then, self.env)
+
+    def _loop(self, s):
+        is_for = type(s) is N.For
+        if is_for and s.init is not None:
+            self.stmt(s.init)
+        written = loop_written(s.body)
+        for v in written | (loop_written(s.step) if is_for and s.step is not None else set()):
+            self.env[v] = TOP
+        self.env = {k: v for k, v in self.env.items() if not any(mentions(k, w) for w in written)}
+        if s.cond is not None:
             self.expr(s.cond)
-            before = dict(self.env)
-            self.narrow(s.cond, True)
-            self.stmt(s.then)
-            after_then = self.env
-            self.env = dict(before)
-            self.narrow(s.cond, False)
-            if s.otherwise is not None:
-                self.stmt(s.otherwise)
-            if always_exits(s.then) and not (s.otherwise is not None and always_exits(s.otherwise)):
-                pass  # only the else path continues (`if (d < 0) discard;` leaves d >= 0)
-            elif s.otherwise is not None and always_exits(s.otherwise):
-                self.env = after_then
-            else:
-                self.env = self.join(after_then, self.env)
-        elif isinstance(s, (N.For, N.While, N.DoWhile)):
-            if isinstance(s, N.For) and s.init is not None:
-                self.stmt(s.init)
-            written = loop_written(s.body)
-            for v in written | (loop_written(N.ExprStmt(s.span, s.step)) if
-                                isinstance(s, N.For) and s.step is not None else set()):
-                self.env[v] = TOP
-            self.env = {k: v for k, v in self.env.items() if not any(mentions(k, w) for w in written)}
-            if s.cond is not None:
-                self.expr(s.cond)
-            self.stmt(s.body)
-            if isinstance(s, N.For) and s.step is not None:
-                self.expr(s.step)
-        elif isinstance(s, N.Return):
-            if s.value is not None:
-                self.expr(s.value)
+        self.stmt(s.body)
+        if is_for and s.step is not None:
+            self.expr(s.step)
+
+    def _return(self, s):
+        if s.value is not None:
+            self.expr(s.value)
 
     @staticmethod
     def join(a: dict, b: dict) -> dict:
@@ -499,6 +508,11 @@ class _Analyzer:
 
 
 
+# statement kind -> its method
+_STMT_KINDS = {
+    N.Block: _Analyzer._block, N.DeclStmt: _Analyzer._decl, N.ExprStmt: _Analyzer._expr_stmt, N.If: _Analyzer._if,
+    N.For: _Analyzer._loop, N.While: _Analyzer._loop, N.DoWhile: _Analyzer._loop, N.Return: _Analyzer._return,
+}
 # expression kind -> its method (the kinds are final classes: a lookup by type is an isinstance chain's answer)
 _EXPR_KINDS = {
     N.Literal: _Analyzer._literal, N.VarRef: _Analyzer._var_ref, N.Member: _Analyzer._member,

@@ -7,7 +7,8 @@ from ...ir.types import NumericType
 
 
 def vector_size(t) -> int:
-    return t.size if isinstance(t, NumericType) and not t.is_matrix else 0
+    """Components of a scalar (1) or vector type, else 0 (NumericType.size, read from the fields)."""
+    return (t.cols or 1) if isinstance(t, NumericType) and t.rows == 0 else 0
 
 
 def env_key(e):
@@ -83,6 +84,7 @@ def same_expr(a, b) -> bool:
 
 
 def loop_written(stmt) -> set:
+    """The variables a loop's body (or its step, an expression) assigns, passes as an argument or declares."""
     out = set()
     for n in N.walk(stmt):
         if isinstance(n, (N.Assign, N.IncDec)):
