@@ -140,11 +140,17 @@ class Context:
         use: dict = {}
 
         def add(kind, var, node):
-            use.setdefault(id(var), {"read": [], "write": []})[kind].append(node)
+            entry = use.get(id(var))
+            if entry is None:  # (setdefault would build a dict and two lists per access)
+                entry = use[id(var)] = {"read": [], "write": []}
+            entry[kind].append(node)
 
         def scan(expr):
             for kind, var, node in self.accesses_of(expr):
-                add(kind, var, node)
+                entry = use.get(id(var))
+                if entry is None:
+                    entry = use[id(var)] = {"read": [], "write": []}
+                entry[kind].append(node)
 
         for g in self.effect.globals:
             if g.init is not None:
