@@ -39,7 +39,8 @@ class _Analyzer:
         self.alias: dict = {}  # local -> the `dot(a, b)` key it was initialised with
         self.depth = depth
         # across the contexts of one analysis: context key -> hazards found there, and a budget
-        self.shared = shared if shared is not None else {"seen": {}, "budget": MAX_CONTEXTS}
+        self.shared = shared if shared is not None else {"seen": {}, "budget": MAX_CONTEXTS, "literals": {}}
+        self.literals = self.shared["literals"]  # float -> its Range, across the contexts of one analysis
 
     def hazard(self, kind, node, operand, r):
         self.result.hazards.append(Hazard(kind, node, operand, r))
@@ -124,7 +125,11 @@ class _Analyzer:
         written = loop_written(s.body)
         for v in written | (loop_written(s.step) if is_for and s.step is not None else set()):
             self.env[v] = TOP
-        self.env = {k: v for k, v in self.env.items() if not any(mentions(k, w) for w in written)}
+        if written:  # drop the facts on parts of what the loop writes (shapes.mentions, one set lookup per key)
+            self.env = {k: v for k, v in self.env.items()
+                        if not (isinstance(k, tuple) and (k[0] in written or (k[1] == "dot" and k[2] in written)))}
+        else:
+            self.env = dict(self.env)
         if s.cond is not None:
             self.expr(s.cond)
         self.stmt(s.body)
@@ -198,7 +203,13 @@ class _Analyzer:
         if isinstance(v, bool):
             v = 1.0 if v else 0.0
         if isinstance(v, (int, float)):
-            return scalar(float(v), float(v))
+            v = float(v)
+            if v == 0.0:  # 0.0 and -0.0 are one dict key but two ranges
+                return scalar(v, v)
+            known = self.literals.get(v)
+            if known is None:
+                known = self.literals[v] = scalar(v, v)  # a Range is never changed: one per value is shared
+            return known
         return TOP
 
     def _var_ref(self, e) -> Range:
@@ -257,9 +268,6 @@ class _Analyzer:
             return BOOLS
         return b if e.op == "+" else TOP
 
-    def _binary(self, e) -> Range:
-        return self.binary(e, vector_size(e.type))
-
     def _ternary(self, e) -> Range:
         self.expr(e.cond)
         saved = dict(self.env)
@@ -283,9 +291,6 @@ class _Analyzer:
         hi2 = sum(r.len_hi ** 2 for r in rs)
         return vec(min(r.lo for r in rs), max(r.hi for r in rs), n, len_lo=math.sqrt(lo2),
                    len_hi=math.sqrt(hi2))
-
-    def _intrinsic_call(self, e) -> Range:
-        return self.intrinsic(e, vector_size(e.type))
 
     def _inc_dec(self, e) -> Range:
         self.expr(e.target)
@@ -342,7 +347,8 @@ class _Analyzer:
         return v
 
     # ---------------------------------------------------------------- arithmetic
-    def binary(self, e: N.Binary, n: int) -> Range:
+    def binary(self, e: N.Binary) -> Range:
+        n = vector_size(e.type)
         a, b = self.expr(e.left), self.expr(e.right)
         if e.op == "-" and n > 1 and not b.top:
             normal = reflection_normal(e)
@@ -406,7 +412,8 @@ class _Analyzer:
         return TOP
 
     # ---------------------------------------------------------------- intrinsics
-    def intrinsic(self, e: N.IntrinsicCall, n: int) -> Range:
+    def intrinsic(self, e: N.IntrinsicCall) -> Range:
+        n = vector_size(e.type)
         name = e.name
         if name == "dot" and len(e.args) == 2 and same_expr(e.args[0], e.args[1]):
             a = self.expr(e.args[0])
@@ -517,8 +524,8 @@ _STMT_KINDS = {
 _EXPR_KINDS = {
     N.Literal: _Analyzer._literal, N.VarRef: _Analyzer._var_ref, N.Member: _Analyzer._member,
     N.Swizzle: _Analyzer._swizzle, N.Convert: _Analyzer._convert, N.Unary: _Analyzer._unary,
-    N.Binary: _Analyzer._binary, N.Ternary: _Analyzer._ternary, N.Construct: _Analyzer._construct,
-    N.Assign: _Analyzer.assign, N.IntrinsicCall: _Analyzer._intrinsic_call, N.IncDec: _Analyzer._inc_dec,
+    N.Binary: _Analyzer.binary, N.Ternary: _Analyzer._ternary, N.Construct: _Analyzer._construct,
+    N.Assign: _Analyzer.assign, N.IntrinsicCall: _Analyzer.intrinsic, N.IncDec: _Analyzer._inc_dec,
     N.Call: _Analyzer._call,
 }
 

@@ -86,19 +86,20 @@ def same_expr(a, b) -> bool:
 def loop_written(stmt) -> set:
     """The variables a loop's body (or its step, an expression) assigns, passes as an argument or declares."""
     out = set()
-    for n in N.walk(stmt):
-        if isinstance(n, (N.Assign, N.IncDec)):
+    for n in N.walk_list(stmt):
+        kind = type(n)  # the node kinds are final classes: `type(n) is K` is `isinstance(n, K)`
+        if kind is N.Assign or kind is N.IncDec:
             t = n.target
             while isinstance(t, (N.Swizzle, N.MatrixSwizzle, N.Member, N.Index)):
                 t = t.base
             if isinstance(t, N.VarRef):
                 out.add(t.var)
-        elif isinstance(n, (N.Call, N.IntrinsicCall)):
+        elif kind is N.Call or kind is N.IntrinsicCall:
             for a in n.args:  # out arguments
                 while isinstance(a, (N.Swizzle, N.Member, N.Index)):
                     a = a.base
                 if isinstance(a, N.VarRef):
                     out.add(a.var)
-        elif isinstance(n, N.DeclStmt):
+        elif kind is N.DeclStmt:
             out.update(n.vars)
     return out
