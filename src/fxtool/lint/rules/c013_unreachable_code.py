@@ -25,14 +25,25 @@ from ...proc.flow import always_exits
 _EXITS = (N.Return, N.Discard, N.Break, N.Continue)
 
 
+# The statements directly inside a statement, in N.children's order (its expressions left out: they hold none).
+_INNER_STATEMENTS = {
+    N.Block: lambda s: s.stmts,
+    N.If: lambda s: (s.then,) if s.otherwise is None else (s.then, s.otherwise),
+    N.For: lambda s: (s.body,) if s.init is None else (s.init, s.body),
+    N.While: lambda s: (s.body,), N.DoWhile: lambda s: (s.body,),
+}
+
+
 def _blocks(body):
     """Every Block of a function body (statements only: expressions hold no blocks)."""
     stack = [body]
     while stack:
         s = stack.pop()
-        if isinstance(s, N.Block):
-            yield s
-        stack.extend(c for c in N.children(s) if isinstance(c, N.Stmt))
+        inner = _INNER_STATEMENTS.get(type(s))
+        if inner is not None:
+            if type(s) is N.Block:
+                yield s
+            stack.extend(inner(s))
 
 
 @rule("C013", "unreachable-code")
