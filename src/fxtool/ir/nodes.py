@@ -502,14 +502,17 @@ def walk(node):
             push(f(n))
 
 
-def walk_list(node) -> list:
-    """`list(walk(node))`, built without a generator (for the analyses that keep a body's nodes)."""
+def walk_list(node, kinds=None) -> list:
+    """`list(walk(node))`, built without a generator (for the analyses that keep a body's nodes); with `kinds`
+    (a set of node classes), only the nodes of those kinds, in the same order."""
     out, stack = [], [node]
     pop, push, add, last_first = stack.pop, stack.extend, out.append, _CHILDREN_LAST_FIRST.get
     while stack:
         n = pop()
-        add(n)
-        f = last_first(type(n))
+        t = type(n)
+        if kinds is None or t in kinds:
+            add(n)
+        f = last_first(t)
         if f is not None:
             push(f(n))
     return out

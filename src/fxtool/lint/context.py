@@ -129,7 +129,7 @@ class Context:
             out.setdefault(id(b.function), set()).add(b.stage)
         if not self.effect.techniques:  # a plain shader file: its stage entries (proc.entries)
             from ..proc.entries import stage_entries
-            for fn, stage in stage_entries(self.effect, self.bodies):
+            for fn, stage in stage_entries(self.effect, self.scan_nodes):  # it reads only the calls
                 out.setdefault(id(fn), set()).add(stage)
         return out
 
@@ -207,11 +207,18 @@ class Context:
         return body_nodes(self.effect.functions)
 
     @cached_property
+    def scan_nodes(self) -> dict:
+        """id(Function) -> its body's calls, variable references, intrinsic calls and conversions in walk order
+        (proc.reach.body_scan_nodes): all that the scans of entries, called, the space analysis and C011 read."""
+        from ..proc.reach import body_scan_nodes
+        return body_scan_nodes(self.effect.functions)
+
+    @cached_property
     def called(self) -> set:
         """ids of functions called from any function body or bound in a pass."""
         out = set(self.entries)
         for fn in self.defined_functions:
-            for n in self.bodies[id(fn)]:
+            for n in self.scan_nodes[id(fn)]:
                 if isinstance(n, N.Call):
                     out.add(id(n.function))
         return out
@@ -227,7 +234,7 @@ class Context:
     @cached_property
     def spaces(self):
         from ..proc import spaces
-        return spaces.analyze(self.effect, self.config.spaces, self.stage_links, set(self.entries), self.bodies)
+        return spaces.analyze(self.effect, self.config.spaces, self.stage_links, set(self.entries), self.scan_nodes)
 
     @cached_property
     def stage_links(self) -> list:

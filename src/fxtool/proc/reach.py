@@ -103,9 +103,21 @@ def body_nodes(functions) -> dict:
     return {id(f): N.walk_list(f.body) for f in functions if f.body is not None}
 
 
+# The kinds of node that the body scans of call_order, proc.entries.stage_entries, the space analysis's
+# convention detection and lint's C011 look for: calls, variable references, intrinsic calls, conversions.
+SCANNED_KINDS = frozenset((N.Call, N.VarRef, N.IntrinsicCall, N.Convert))
+
+
+def body_scan_nodes(functions) -> dict:
+    """body_nodes less every node that is not of SCANNED_KINDS (same order): for those scans, which pass over
+    the other nodes, a list a few times shorter, made in the same one walk."""
+    return {id(f): N.walk_list(f.body, SCANNED_KINDS) for f in functions if f.body is not None}
+
+
 def call_order(functions, bodies: dict) -> list:
     """The functions reach(effect, functions) gives, in its order (callees before callers), found from the calls
-    alone: in bodies (body_nodes), parameters' defaults and the initializers of the globals they read."""
+    alone: in bodies (body_nodes, or body_scan_nodes), parameters' defaults and the initializers of the globals
+    they read."""
     order: list = []
     done: set = set()
     used: set = set()

@@ -517,8 +517,9 @@ def analyze(effect: N.Effect, spaces=DEFAULT_SPACES, links=(), entries=frozenset
     `entries`) take the space that every call passes; `links` are (output, input) pairs of a pass (a vertex
     shader's output and the pixel shader's input under the same semantic: struct fields or parameters), and
     the input takes the output's space. These spaces from outside a function need a second run, which gives
-    the inferred spaces only: the findings are the first run's. `bodies`: reach.body_nodes of the effect's
-    functions, where the caller has them."""
+    the inferred spaces only: the findings are the first run's. `bodies`: reach.body_nodes (or body_scan_nodes:
+    the scans here read only calls, variable references and intrinsic calls) of the effect's functions, where
+    the caller has them."""
     from .reach import body_nodes, call_order
     bodies = body_nodes(effect.functions) if bodies is None else bodies
     order = call_order([f for f in effect.functions if f.body is not None], bodies)

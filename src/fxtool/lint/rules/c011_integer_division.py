@@ -32,7 +32,7 @@ def _is_int(t) -> bool:
 @rule("C011", "integer-division")
 def check(ctx):
     roots = [N.walk(g.init) for g in ctx.effect.globals if g.init is not None]
-    roots += [ctx.bodies[id(fn)] for fn in ctx.defined_functions]
+    roots += [ctx.scan_nodes[id(fn)] for fn in ctx.defined_functions]  # the conversions are among them
     for nodes in roots:
         for n in nodes:
             if isinstance(n, N.Convert) and n.kind == "base" and isinstance(n.type, NumericType) \
