@@ -23,6 +23,15 @@ def accesses(e, out: list) -> list:
     kind = type(e)  # the node kinds are final classes: `type(e) is K` is `isinstance(e, K)`
     if kind is N.VarRef:
         out.append(("read", e.var, e))
+    elif kind is N.Literal:
+        pass
+    elif kind is N.Binary:  # the commonest kinds first, their children as N.children orders them
+        accesses(e.left, out)
+        accesses(e.right, out)
+    elif kind is N.Convert:
+        accesses(e.expr, out)
+    elif kind is N.Swizzle or kind is N.Member:
+        accesses(e.base, out)
     elif kind is N.Assign:
         accesses(e.value, out)
         _lvalue(e.target, out, read=e.op != "=")
@@ -43,7 +52,7 @@ def accesses(e, out: list) -> list:
                 _lvalue(a, out, read=False)
             else:
                 accesses(a, out)
-    elif kind is not N.Literal:
+    else:
         for c in N.children(e):
             accesses(c, out)
     return out
@@ -171,7 +180,7 @@ class Context:
             stack = [fn.body]
             while stack:  # statements only; expressions are walked once, by accesses()
                 st = stack.pop()
-                if isinstance(st, N.DeclStmt):
+                if type(st) is N.DeclStmt:
                     for v in st.vars:
                         if v.init is not None:
                             scan(v.init)
