@@ -233,16 +233,17 @@ class _Analyzer:
         return self.result
 
     def stmt(self, s):
-        if isinstance(s, N.Block):
+        kind = type(s)  # the node kinds are final classes: `type(s) is K` is `isinstance(s, K)`
+        if kind is N.Block:
             for x in s.stmts:
                 self.stmt(x)
-        elif isinstance(s, N.DeclStmt):
+        elif kind is N.DeclStmt:
             for v in s.vars:
                 if v.init is not None:
                     self.store_var(v, v.init, v.span)
-        elif isinstance(s, N.ExprStmt):
+        elif kind is N.ExprStmt:
             self.expr(s.expr)
-        elif isinstance(s, N.If):
+        elif kind is N.If:
             self.expr(s.cond)
             before = dict(self.env), dict(self.tenv)
             self.stmt(s.then)
@@ -252,7 +253,7 @@ class _Analyzer:
                 self.stmt(s.otherwise)
             self.env = {k: v for k, v in self.env.items() if after_then[0].get(k) == v}
             self.tenv = {k: v for k, v in self.tenv.items() if after_then[1].get(k) == v}
-        elif isinstance(s, N.For):
+        elif kind is N.For:
             if s.init is not None:
                 self.stmt(s.init)
             if s.cond is not None:
@@ -260,10 +261,10 @@ class _Analyzer:
             self.stmt(s.body)
             if s.step is not None:
                 self.expr(s.step)
-        elif isinstance(s, (N.While, N.DoWhile)):
+        elif kind is N.While or kind is N.DoWhile:
             self.expr(s.cond)
             self.stmt(s.body)
-        elif isinstance(s, N.Return):
+        elif kind is N.Return:
             if s.value is not None:
                 self.ret_spaces.append(self.expr(s.value))
 

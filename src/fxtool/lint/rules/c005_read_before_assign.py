@@ -62,35 +62,36 @@ def check(ctx):
                     found.append((var, node))
 
         def stmt(s):
-            if isinstance(s, N.Block):
+            kind = type(s)  # the node kinds are final classes: `type(s) is K` is `isinstance(s, K)`
+            if kind is N.Block:
                 for x in s.stmts:
                     stmt(x)
-            elif isinstance(s, N.DeclStmt):
+            elif kind is N.DeclStmt:
                 for v in s.vars:
                     if v.init is not None:
                         expr(v.init)
                         assigned.add(v)
                     else:
                         pending.add(v)
-            elif isinstance(s, N.ExprStmt):
+            elif kind is N.ExprStmt:
                 expr(s.expr)
-            elif isinstance(s, N.If):
+            elif kind is N.If:
                 expr(s.cond)
                 stmt(s.then)
                 if s.otherwise is not None:
                     stmt(s.otherwise)
-            elif isinstance(s, (N.For, N.While, N.DoWhile)):
-                if isinstance(s, N.For) and s.init is not None:
+            elif kind is N.For or kind is N.While or kind is N.DoWhile:
+                if kind is N.For and s.init is not None:
                     stmt(s.init)
                 assigned.update(_writes_in(ctx, s.body))
-                if isinstance(s, N.For) and s.step is not None:
+                if kind is N.For and s.step is not None:
                     assigned.update(_writes_in(ctx, s.step))
                 if s.cond is not None:
                     expr(s.cond)
                 stmt(s.body)
-                if isinstance(s, N.For) and s.step is not None:
+                if kind is N.For and s.step is not None:
                     expr(s.step)
-            elif isinstance(s, N.Return):
+            elif kind is N.Return:
                 if s.value is not None:
                     expr(s.value)
 

@@ -42,23 +42,24 @@ def check(ctx):
             scopes[-1][v.name] = v
 
         def stmt(s, new_scope=True):
-            if isinstance(s, N.Block):
+            kind = type(s)  # the node kinds are final classes: `type(s) is K` is `isinstance(s, K)`
+            if kind is N.Block:
                 if new_scope:
                     scopes.append({})
                 for x in s.stmts:
                     stmt(x)
                 if new_scope:
                     scopes.pop()
-            elif isinstance(s, N.DeclStmt):
+            elif kind is N.DeclStmt:
                 for v in s.vars:
                     declare(v)
-            elif isinstance(s, N.If):
+            elif kind is N.If:
                 stmt(s.then)
                 if s.otherwise is not None:
                     stmt(s.otherwise)
-            elif isinstance(s, (N.For, N.While, N.DoWhile)):
+            elif kind is N.For or kind is N.While or kind is N.DoWhile:
                 scopes.append({})
-                if isinstance(s, N.For) and s.init is not None:
+                if kind is N.For and s.init is not None:
                     stmt(s.init)
                 stmt(s.body)
                 scopes.pop()
