@@ -107,7 +107,7 @@ class _Analyzer:
         self.narrow(s.cond, True)
         self.stmt(s.then)
         after_then = self.env
-        self.env = dict(before)
+        self.env = before  # (its only use: no copy needed)
         self.narrow(s.cond, False)
         if s.otherwise is not None:
             self.stmt(s.otherwise)
