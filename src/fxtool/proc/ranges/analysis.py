@@ -13,6 +13,8 @@ from .shapes import (dot_key, env_key, loop_written, mentions, plain_var, reflec
                      vector_size)
 
 MAX_CALL_DEPTH = 4
+_FLIPPED = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}  # `k < x` is `x > k`
+_NEGATED = {"<": ">=", ">": "<=", "<=": ">", ">=": "<"}  # the else branch of `x < k` has `x >= k`
 MAX_CONTEXTS = 400  # analyses of callees in context per effect (a bound on the cost of deep call trees)
 
 
@@ -111,9 +113,10 @@ class _Analyzer:
         self.narrow(s.cond, False)
         if s.otherwise is not None:
             self.stmt(s.otherwise)
-        if always_exits(s.then) and not (s.otherwise is not None and always_exits(s.otherwise)):
+        else_exits = s.otherwise is not None and always_exits(s.otherwise)
+        if always_exits(s.then) and not else_exits:
             pass  # only the else path continues (`if (d < 0) discard;` leaves d >= 0)
-        elif s.otherwise is not None and always_exits(s.otherwise):
+        elif else_exits:
             self.env = after_then
         else:
             self.env = self.join(after_then, self.env)
@@ -163,14 +166,14 @@ class _Analyzer:
         if not (isinstance(cond, N.Binary) and cond.op in ("<", ">", "<=", ">=")):
             return
         op, a, b = cond.op, cond.left, cond.right
-        flip = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}
-        if env_key(a) is None:
-            a, b, op = b, a, flip[op]
         key = env_key(a)
+        if key is None:
+            a, b, op = b, a, _FLIPPED[op]
+            key = env_key(a)
         if key is None or not isinstance(a.type, NumericType) or not a.type.is_scalar:
             return
         if not positive:
-            op = {"<": ">=", ">": "<=", "<=": ">", ">=": "<"}[op]
+            op = _NEGATED[op]
         k = self.result.ranges.get(id(b)) or self.expr(b)
         if k.top:
             return
