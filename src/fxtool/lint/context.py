@@ -154,8 +154,16 @@ class Context:
                 entry = use[id(var)] = {"read": [], "write": []}
             entry[kind].append(node)
 
-        def scan(expr):
-            for kind, var, node in self.accesses_of(expr):
+        cache = self._accesses
+
+        def scan(expr):  # self.accesses_of(expr), inline: usage asks for every expression of the effect
+            hit = cache.get(id(expr))
+            if hit is not None and hit[0] is expr:
+                found = hit[1]
+            else:
+                found = accesses(expr, [])
+                cache[id(expr)] = (expr, found)
+            for kind, var, node in found:
                 entry = use.get(id(var))
                 if entry is None:
                     entry = use[id(var)] = {"read": [], "write": []}

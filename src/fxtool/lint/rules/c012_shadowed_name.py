@@ -33,7 +33,11 @@ def check(ctx):
 
         def declare(v):
             g = globals_.get(v.name)
-            outer = next((s[v.name] for s in reversed(scopes[:-1]) if v.name in s), None)
+            outer = None
+            for i in range(len(scopes) - 2, -1, -1):  # the enclosing scopes, innermost first
+                if v.name in scopes[i]:
+                    outer = scopes[i][v.name]
+                    break
             if outer is not None:
                 found.append((v, f"local '{v.name}' shadows the {outer.kind if outer.kind == 'local' else 'parameter'}"
                                  f" '{v.name}' of an enclosing block"))
