@@ -248,7 +248,7 @@ class _Analyzer:
             before = dict(self.env), dict(self.tenv)
             self.stmt(s.then)
             after_then = self.env, self.tenv
-            self.env, self.tenv = dict(before[0]), dict(before[1])
+            self.env, self.tenv = before  # (their only use: no copies needed)
             if s.otherwise is not None:
                 self.stmt(s.otherwise)
             self.env = {k: v for k, v in self.env.items() if after_then[0].get(k) == v}
@@ -340,7 +340,7 @@ class _Analyzer:
         return None
 
     def expr(self, e) -> str | None:
-        sp = self._expr(e)
+        sp = _EXPR_KINDS.get(type(e), _Analyzer._other)(self, e)
         if sp is not None:
             self.result.space_of[id(e)] = sp
         return sp
@@ -349,9 +349,6 @@ class _Analyzer:
         if sa and sb and sa != sb:
             self.finding("mix", node, f"'{_describe(node)}' {what} {sa} space ('{_describe(a)}') and "
                                       f"{sb} space ('{_describe(b)}')")
-
-    def _expr(self, e) -> str | None:
-        return _EXPR_KINDS.get(type(e), _Analyzer._other)(self, e)
 
     def _literal(self, e) -> None:
         return None
