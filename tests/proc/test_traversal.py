@@ -63,3 +63,5 @@ def test_walk_is_preorder_of_children(path, defines):
 def test_tables_cover_the_same_kinds():
     kinds = {c for c in vars(N).values() if isinstance(c, type) and issubclass(c, (N.Expr, N.Stmt))}
     assert set(N._CHILDREN) <= kinds and set(N._CHILDREN) == set(N._CHILDREN_LAST_FIRST)
+    # the walkers and the analyses dispatch on type(node): every kind is a final class
+    assert all(not k.__subclasses__() for k in kinds - {N.Expr, N.Stmt})
