@@ -20,21 +20,32 @@ def lvalue_root(e) -> N.Expr | None:
 
 def accesses(e, out: list) -> list:
     """Append ("read"|"write", Variable, node) for every variable access in `e`, in evaluation order."""
-    if isinstance(e, N.VarRef):
+    kind = type(e)  # the node kinds are final classes: `type(e) is K` is `isinstance(e, K)`
+    if kind is N.VarRef:
         out.append(("read", e.var, e))
-    elif isinstance(e, N.Assign):
+    elif kind is N.Literal:
+        pass
+    elif kind is N.Binary:  # the commonest kinds first, their children as N.children orders them
+        accesses(e.left, out)
+        accesses(e.right, out)
+    elif kind is N.Convert:
+        accesses(e.expr, out)
+    elif kind is N.Swizzle or kind is N.Member:
+        accesses(e.base, out)
+    elif kind is N.Assign:
         accesses(e.value, out)
         _lvalue(e.target, out, read=e.op != "=")
-    elif isinstance(e, N.IncDec):
+    elif kind is N.IncDec:
         _lvalue(e.target, out, read=True)
-    elif isinstance(e, N.Call):
+    elif kind is N.Call:
+        params = e.function.params
         for i, a in enumerate(e.args):
-            p = e.function.params[i] if i < len(e.function.params) else None
+            p = params[i] if i < len(params) else None
             if p is not None and p.direction in ("out", "inout"):
                 _lvalue(a, out, read=p.direction == "inout")
             else:
                 accesses(a, out)
-    elif isinstance(e, N.IntrinsicCall):
+    elif kind is N.IntrinsicCall:
         outs = INTRINSIC_OUT_ARGS.get(e.name, ())
         for i, a in enumerate(e.args):
             if i in outs:
@@ -66,6 +77,16 @@ class Context:
         self.effect = effect
         self.filename = filename
         self.config = config
+        self._accesses: dict = {}  # id(expression) -> (it, accesses(it)), shared by usage and the rules
+
+    def accesses_of(self, expr) -> list:
+        """`accesses(expr, [])`, computed once per expression for usage and every rule (do not change the list)."""
+        hit = self._accesses.get(id(expr))
+        if hit is not None and hit[0] is expr:
+            return hit[1]
+        found = accesses(expr, [])
+        self._accesses[id(expr)] = (expr, found)
+        return found
 
     def in_file(self, span: Span) -> bool:
         """Diagnostics are reported only for the linted file (not for what it includes)."""
@@ -117,7 +138,7 @@ class Context:
             out.setdefault(id(b.function), set()).add(b.stage)
         if not self.effect.techniques:  # a plain shader file: its stage entries (proc.entries)
             from ..proc.entries import stage_entries
-            for fn, stage in stage_entries(self.effect, self.bodies):
+            for fn, stage in stage_entries(self.effect, self.scan_nodes):  # it reads only the calls
                 out.setdefault(id(fn), set()).add(stage)
         return out
 
@@ -128,11 +149,25 @@ class Context:
         use: dict = {}
 
         def add(kind, var, node):
-            use.setdefault(id(var), {"read": [], "write": []})[kind].append(node)
+            entry = use.get(id(var))
+            if entry is None:  # (setdefault would build a dict and two lists per access)
+                entry = use[id(var)] = {"read": [], "write": []}
+            entry[kind].append(node)
 
-        def scan(expr):
-            for kind, var, node in accesses(expr, []):
-                add(kind, var, node)
+        cache = self._accesses
+
+        def scan(expr):  # self.accesses_of(expr), inline: usage asks for every expression of the effect
+            hit = cache.get(id(expr))
+            if hit is not None and hit[0] is expr:
+                found = hit[1]
+            else:
+                found = accesses(expr, [])
+                cache[id(expr)] = (expr, found)
+            for kind, var, node in found:
+                entry = use.get(id(var))
+                if entry is None:
+                    entry = use[id(var)] = {"read": [], "write": []}
+                entry[kind].append(node)
 
         for g in self.effect.globals:
             if g.init is not None:
@@ -153,7 +188,7 @@ class Context:
             stack = [fn.body]
             while stack:  # statements only; expressions are walked once, by accesses()
                 st = stack.pop()
-                if isinstance(st, N.DeclStmt):
+                if type(st) is N.DeclStmt:
                     for v in st.vars:
                         if v.init is not None:
                             scan(v.init)
@@ -189,11 +224,18 @@ class Context:
         return body_nodes(self.effect.functions)
 
     @cached_property
+    def scan_nodes(self) -> dict:
+        """id(Function) -> its body's calls, variable references, intrinsic calls and conversions in walk order
+        (proc.reach.body_scan_nodes): all that the scans of entries, called, the space analysis and C011 read."""
+        from ..proc.reach import body_scan_nodes
+        return body_scan_nodes(self.effect.functions)
+
+    @cached_property
     def called(self) -> set:
         """ids of functions called from any function body or bound in a pass."""
         out = set(self.entries)
         for fn in self.defined_functions:
-            for n in self.bodies[id(fn)]:
+            for n in self.scan_nodes[id(fn)]:
                 if isinstance(n, N.Call):
                     out.add(id(n.function))
         return out
@@ -209,7 +251,7 @@ class Context:
     @cached_property
     def spaces(self):
         from ..proc import spaces
-        return spaces.analyze(self.effect, self.config.spaces, self.stage_links, set(self.entries), self.bodies)
+        return spaces.analyze(self.effect, self.config.spaces, self.stage_links, set(self.entries), self.scan_nodes)
 
     @cached_property
     def stage_links(self) -> list:

@@ -24,20 +24,24 @@ result *= saturate(dot(normal_world, light_world));
 """
 from __future__ import annotations
 
-from ..context import accesses
 from ..registry import rule
 from ...ir import nodes as N
 
 
-def _writes_in(stmt) -> set:
+def _writes_in(ctx, stmt) -> set:
+    """The variables written anywhere in `stmt` (a statement, or the expression of a loop's step): by its
+    expressions' accesses (ctx.accesses_of, shared with usage; an expression's writes include those of every
+    expression inside it) and by declarations with an initializer."""
     out = set()
-    for n in N.walk(stmt):
-        if isinstance(n, N.Expr):
-            for kind, var, _ in accesses(n, []):
-                if kind == "write":
-                    out.add(var)
-        elif isinstance(n, N.DeclStmt):
-            out.update(v for v in n.vars if v.init is not None)
+    stack = [stmt]
+    while stack:
+        s = stack.pop()
+        if isinstance(s, N.Expr):
+            out.update(var for kind, var, _ in ctx.accesses_of(s) if kind == "write")
+            continue
+        if isinstance(s, N.DeclStmt):
+            out.update(v for v in s.vars if v.init is not None)
+        stack.extend(c for c in N.children(s) if c is not None)
     return out
 
 
@@ -50,7 +54,7 @@ def check(ctx):
         found = []
 
         def expr(e):
-            for kind, var, node in accesses(e, []):
+            for kind, var, node in ctx.accesses_of(e):
                 if kind == "write":
                     assigned.add(var)
                 elif var in pending and var not in assigned and var not in reported:
@@ -58,35 +62,36 @@ def check(ctx):
                     found.append((var, node))
 
         def stmt(s):
-            if isinstance(s, N.Block):
+            kind = type(s)  # the node kinds are final classes: `type(s) is K` is `isinstance(s, K)`
+            if kind is N.Block:
                 for x in s.stmts:
                     stmt(x)
-            elif isinstance(s, N.DeclStmt):
+            elif kind is N.DeclStmt:
                 for v in s.vars:
                     if v.init is not None:
                         expr(v.init)
                         assigned.add(v)
                     else:
                         pending.add(v)
-            elif isinstance(s, N.ExprStmt):
+            elif kind is N.ExprStmt:
                 expr(s.expr)
-            elif isinstance(s, N.If):
+            elif kind is N.If:
                 expr(s.cond)
                 stmt(s.then)
                 if s.otherwise is not None:
                     stmt(s.otherwise)
-            elif isinstance(s, (N.For, N.While, N.DoWhile)):
-                if isinstance(s, N.For) and s.init is not None:
+            elif kind is N.For or kind is N.While or kind is N.DoWhile:
+                if kind is N.For and s.init is not None:
                     stmt(s.init)
-                assigned.update(_writes_in(s.body))
-                if isinstance(s, N.For) and s.step is not None:
-                    assigned.update(_writes_in(N.ExprStmt(s.span, s.step)))
+                assigned.update(_writes_in(ctx, s.body))
+                if kind is N.For and s.step is not None:
+                    assigned.update(_writes_in(ctx, s.step))
                 if s.cond is not None:
                     expr(s.cond)
                 stmt(s.body)
-                if isinstance(s, N.For) and s.step is not None:
+                if kind is N.For and s.step is not None:
                     expr(s.step)
-            elif isinstance(s, N.Return):
+            elif kind is N.Return:
                 if s.value is not None:
                     expr(s.value)
 

@@ -33,7 +33,11 @@ def check(ctx):
 
         def declare(v):
             g = globals_.get(v.name)
-            outer = next((s[v.name] for s in reversed(scopes[:-1]) if v.name in s), None)
+            outer = None
+            for i in range(len(scopes) - 2, -1, -1):  # the enclosing scopes, innermost first
+                if v.name in scopes[i]:
+                    outer = scopes[i][v.name]
+                    break
             if outer is not None:
                 found.append((v, f"local '{v.name}' shadows the {outer.kind if outer.kind == 'local' else 'parameter'}"
                                  f" '{v.name}' of an enclosing block"))
@@ -42,23 +46,24 @@ def check(ctx):
             scopes[-1][v.name] = v
 
         def stmt(s, new_scope=True):
-            if isinstance(s, N.Block):
+            kind = type(s)  # the node kinds are final classes: `type(s) is K` is `isinstance(s, K)`
+            if kind is N.Block:
                 if new_scope:
                     scopes.append({})
                 for x in s.stmts:
                     stmt(x)
                 if new_scope:
                     scopes.pop()
-            elif isinstance(s, N.DeclStmt):
+            elif kind is N.DeclStmt:
                 for v in s.vars:
                     declare(v)
-            elif isinstance(s, N.If):
+            elif kind is N.If:
                 stmt(s.then)
                 if s.otherwise is not None:
                     stmt(s.otherwise)
-            elif isinstance(s, (N.For, N.While, N.DoWhile)):
+            elif kind is N.For or kind is N.While or kind is N.DoWhile:
                 scopes.append({})
-                if isinstance(s, N.For) and s.init is not None:
+                if kind is N.For and s.init is not None:
                     stmt(s.init)
                 stmt(s.body)
                 scopes.pop()

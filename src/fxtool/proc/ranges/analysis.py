@@ -13,6 +13,8 @@ from .shapes import (dot_key, env_key, loop_written, mentions, plain_var, reflec
                      vector_size)
 
 MAX_CALL_DEPTH = 4
+_FLIPPED = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}  # `k < x` is `x > k`
+_NEGATED = {"<": ">=", ">": "<=", "<=": ">", ">=": "<"}  # the else branch of `x < k` has `x >= k`
 MAX_CONTEXTS = 400  # analyses of callees in context per effect (a bound on the cost of deep call trees)
 
 
@@ -39,7 +41,8 @@ class _Analyzer:
         self.alias: dict = {}  # local -> the `dot(a, b)` key it was initialised with
         self.depth = depth
         # across the contexts of one analysis: context key -> hazards found there, and a budget
-        self.shared = shared if shared is not None else {"seen": {}, "budget": MAX_CONTEXTS}
+        self.shared = shared if shared is not None else {"seen": {}, "budget": MAX_CONTEXTS, "literals": {}}
+        self.literals = self.shared["literals"]  # float -> its Range, across the contexts of one analysis
 
     def hazard(self, kind, node, operand, r):
         self.result.hazards.append(Hazard(kind, node, operand, r))
@@ -82,49 +85,63 @@ class _Analyzer:
             self.result.hazards.append(Hazard(h.kind, h.node, h.operand, h.range, (call,) + h.via))
 
     def stmt(self, s):
-        if isinstance(s, N.Block):
-            for x in s.stmts:
-                self.stmt(x)
-        elif isinstance(s, N.DeclStmt):
-            for v in s.vars:
-                self.env[v] = self.expr(v.init) if v.init is not None else TOP
-                k = env_key(v.init) if v.init is not None else None
-                if isinstance(k, tuple) and k[1] == "dot":
-                    self.alias[v] = k  # a guard on `d = dot(n, l)` is a guard on dot(n, l)
-        elif isinstance(s, N.ExprStmt):
-            self.expr(s.expr)
-        elif isinstance(s, N.If):
+        f = _STMT_KINDS.get(type(s))
+        if f is not None:  # break, continue and discard change no range
+            f(self, s)
+
+    def _block(self, s):
+        for x in s.stmts:
+            self.stmt(x)
+
+    def _decl(self, s):
+        for v in s.vars:
+            self.env[v] = self.expr(v.init) if v.init is not None else TOP
+            k = env_key(v.init) if v.init is not None else None
+            if isinstance(k, tuple) and k[1] == "dot":
+                self.alias[v] = k  # a guard on `d = dot(n, l)` is a guard on dot(n, l)
+
+    def _expr_stmt(self, s):
+        self.expr(s.expr)
+
+    def _if(self, s):
+        self.expr(s.cond)
+        before = dict(self.env)
+        self.narrow(s.cond, True)
+        self.stmt(s.then)
+        after_then = self.env
+        self.env = before  # (its only use: no copy needed)
+        self.narrow(s.cond, False)
+        if s.otherwise is not None:
+            self.stmt(s.otherwise)
+        else_exits = s.otherwise is not None and always_exits(s.otherwise)
+        if always_exits(s.then) and not else_exits:
+            pass  # only the else path continues (`if (d < 0) discard;` leaves d >= 0)
+        elif else_exits:
+            self.env = after_then
+        else:
+            self.env = self.join(after_then, self.env)
+
+    def _loop(self, s):
+        is_for = type(s) is N.For
+        if is_for and s.init is not None:
+            self.stmt(s.init)
+        written = loop_written(s.body)
+        for v in written | (loop_written(s.step) if is_for and s.step is not None else set()):
+            self.env[v] = TOP
+        if written:  # drop the facts on parts of what the loop writes (shapes.mentions, one set lookup per key)
+            self.env = {k: v for k, v in self.env.items()
+                        if not (isinstance(k, tuple) and (k[0] in written or (k[1] == "dot" and k[2] in written)))}
+        else:
+            self.env = dict(self.env)
+        if s.cond is not None:
             self.expr(s.cond)
-            before = dict(self.env)
-            self.narrow(s.cond, True)
-            self.stmt(s.then)
-            after_then = self.env
-            self.env = dict(before)
-            self.narrow(s.cond, False)
-            if s.otherwise is not None:
-                self.stmt(s.otherwise)
-            if always_exits(s.then) and not (s.otherwise is not None and always_exits(s.otherwise)):
-                pass  # only the else path continues (`if (d < 0) discard;` leaves d >= 0)
-            elif s.otherwise is not None and always_exits(s.otherwise):
-                self.env = after_then
-            else:
-                self.env = self.join(after_then, self.env)
-        elif isinstance(s, (N.For, N.While, N.DoWhile)):
-            if isinstance(s, N.For) and s.init is not None:
-                self.stmt(s.init)
-            written = loop_written(s.body)
-            for v in written | (loop_written(N.ExprStmt(s.span, s.step)) if
-                                isinstance(s, N.For) and s.step is not None else set()):
-                self.env[v] = TOP
-            self.env = {k: v for k, v in self.env.items() if not any(mentions(k, w) for w in written)}
-            if s.cond is not None:
-                self.expr(s.cond)
-            self.stmt(s.body)
-            if isinstance(s, N.For) and s.step is not None:
-                self.expr(s.step)
-        elif isinstance(s, N.Return):
-            if s.value is not None:
-                self.expr(s.value)
+        self.stmt(s.body)
+        if is_for and s.step is not None:
+            self.expr(s.step)
+
+    def _return(self, s):
+        if s.value is not None:
+            self.expr(s.value)
 
     @staticmethod
     def join(a: dict, b: dict) -> dict:
@@ -149,14 +166,14 @@ class _Analyzer:
         if not (isinstance(cond, N.Binary) and cond.op in ("<", ">", "<=", ">=")):
             return
         op, a, b = cond.op, cond.left, cond.right
-        flip = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}
-        if env_key(a) is None:
-            a, b, op = b, a, flip[op]
         key = env_key(a)
+        if key is None:
+            a, b, op = b, a, _FLIPPED[op]
+            key = env_key(a)
         if key is None or not isinstance(a.type, NumericType) or not a.type.is_scalar:
             return
         if not positive:
-            op = {"<": ">=", ">": "<=", "<=": ">", ">=": "<"}[op]
+            op = _NEGATED[op]
         k = self.result.ranges.get(id(b)) or self.expr(b)
         if k.top:
             return
@@ -182,101 +199,116 @@ class _Analyzer:
         return r
 
     def _expr(self, e) -> Range:
+        return _EXPR_KINDS.get(type(e), _Analyzer._other)(self, e)
+
+    def _literal(self, e) -> Range:
+        v = e.value
+        if isinstance(v, bool):
+            v = 1.0 if v else 0.0
+        if isinstance(v, (int, float)):
+            v = float(v)
+            if v == 0.0:  # 0.0 and -0.0 are one dict key but two ranges
+                return scalar(v, v)
+            known = self.literals.get(v)
+            if known is None:
+                known = self.literals[v] = scalar(v, v)  # a Range is never changed: one per value is shared
+            return known
+        return TOP
+
+    def _var_ref(self, e) -> Range:
+        v = e.var
+        if v.kind in ("local", "param"):
+            return self.env.get(v, TOP)
+        if v.kind == "global" and "static" in v.storage and v.is_const and v.init is not None:
+            return self.expr(v.init)
+        return TOP
+
+    def _member(self, e) -> Range:
+        self.expr(e.base)
+        if isinstance(e.base, N.VarRef):
+            return self.env.get((e.base.var, e.field.name), TOP)
+        return TOP
+
+    def _swizzle(self, e) -> Range:
+        b = self.expr(e.base)
+        k = env_key(e)
+        if k is not None and k in self.env:
+            return self.env[k]  # narrowed by a condition
+        if b.top:
+            return TOP
+        n = vector_size(e.type)
+        bn = vector_size(e.base.type)
+        if n == bn and sorted(e.indices) == list(range(bn)):
+            return b  # a permutation keeps the length
+        if n <= 1:
+            return scalar(b.lo, b.hi)
+        return vec(b.lo, b.hi, n, len_hi=b.len_hi)
+
+    def _convert(self, e) -> Range:
         t = e.type
-        n = vector_size(t)
-        if isinstance(e, N.Literal):
-            v = e.value
-            if isinstance(v, bool):
-                v = 1.0 if v else 0.0
-            if isinstance(v, (int, float)):
-                return scalar(float(v), float(v))
+        b = self.expr(e.expr)
+        if b.top or not isinstance(t, NumericType) or t.is_matrix:
             return TOP
-        if isinstance(e, N.VarRef):
-            v = e.var
-            if v.kind in ("local", "param"):
-                return self.env.get(v, TOP)
-            if v.kind == "global" and "static" in v.storage and v.is_const and v.init is not None:
-                return self.expr(v.init)
+        n = t.size
+        if e.kind == "splat":
+            return vec(b.lo, b.hi, n) if n > 1 else b
+        if e.kind == "truncate":
+            return vec(b.lo, b.hi, n, len_hi=b.len_hi) if n > 1 else scalar(b.lo, b.hi)
+        if e.kind == "base":
+            if t.base == "bool":
+                return BOOLS if n <= 1 else vec(0.0, 1.0, n)
+            if t.base in ("int", "uint"):
+                return vec(math.trunc(b.lo) if math.isfinite(b.lo) else b.lo,
+                           math.trunc(b.hi) if math.isfinite(b.hi) else b.hi, max(n, 1))
+            return b
+        return TOP
+
+    def _unary(self, e) -> Range:
+        b = self.expr(e.operand)
+        if e.op == "-":
+            return TOP if b.top else Range(-b.hi, -b.lo, False, b.len_lo, b.len_hi)
+        if e.op == "!":
+            return BOOLS
+        return b if e.op == "+" else TOP
+
+    def _ternary(self, e) -> Range:
+        self.expr(e.cond)
+        saved = dict(self.env)
+        self.narrow(e.cond, True)
+        a = self.expr(e.then)
+        self.env = dict(saved)
+        self.narrow(e.cond, False)
+        b = self.expr(e.otherwise)
+        self.env = saved
+        if a.top or b.top:
             return TOP
-        if isinstance(e, N.Member):
-            self.expr(e.base)
-            if isinstance(e.base, N.VarRef):
-                return self.env.get((e.base.var, e.field.name), TOP)
+        return Range(min(a.lo, b.lo), max(a.hi, b.hi), False, min(a.len_lo, b.len_lo), max(a.len_hi, b.len_hi))
+
+    def _construct(self, e) -> Range:
+        rs = [self.expr(a) for a in e.args]
+        n = vector_size(e.type)
+        if not rs or any(r.top for r in rs) or n == 0:
             return TOP
-        if isinstance(e, N.Swizzle):
-            b = self.expr(e.base)
-            k = env_key(e)
-            if k is not None and k in self.env:
-                return self.env[k]  # narrowed by a condition
-            if b.top:
-                return TOP
-            bn = vector_size(e.base.type)
-            if n == bn and sorted(e.indices) == list(range(bn)):
-                return b  # a permutation keeps the length
-            if n <= 1:
-                return scalar(b.lo, b.hi)
-            return vec(b.lo, b.hi, n, len_hi=b.len_hi)
-        if isinstance(e, N.Convert):
-            b = self.expr(e.expr)
-            if b.top or not isinstance(t, NumericType) or t.is_matrix:
-                return TOP
-            if e.kind == "splat":
-                return vec(b.lo, b.hi, n) if n > 1 else b
-            if e.kind == "truncate":
-                return vec(b.lo, b.hi, n, len_hi=b.len_hi) if n > 1 else scalar(b.lo, b.hi)
-            if e.kind == "base":
-                if t.base == "bool":
-                    return BOOLS if n <= 1 else vec(0.0, 1.0, n)
-                if t.base in ("int", "uint"):
-                    return vec(math.trunc(b.lo) if math.isfinite(b.lo) else b.lo,
-                               math.trunc(b.hi) if math.isfinite(b.hi) else b.hi, max(n, 1))
-                return b
-            return TOP
-        if isinstance(e, N.Unary):
-            b = self.expr(e.operand)
-            if e.op == "-":
-                return TOP if b.top else Range(-b.hi, -b.lo, False, b.len_lo, b.len_hi)
-            if e.op == "!":
-                return BOOLS
-            return b if e.op == "+" else TOP
-        if isinstance(e, N.Binary):
-            return self.binary(e, n)
-        if isinstance(e, N.Ternary):
-            self.expr(e.cond)
-            saved = dict(self.env)
-            self.narrow(e.cond, True)
-            a = self.expr(e.then)
-            self.env = dict(saved)
-            self.narrow(e.cond, False)
-            b = self.expr(e.otherwise)
-            self.env = saved
-            if a.top or b.top:
-                return TOP
-            return Range(min(a.lo, b.lo), max(a.hi, b.hi), False, min(a.len_lo, b.len_lo), max(a.len_hi, b.len_hi))
-        if isinstance(e, N.Construct):
-            rs = [self.expr(a) for a in e.args]
-            if not rs or any(r.top for r in rs) or n == 0:
-                return TOP
-            # |(a, b, ...)|^2 is the sum of the parts' squared lengths
-            lo2 = sum(r.len_lo ** 2 for r in rs)
-            hi2 = sum(r.len_hi ** 2 for r in rs)
-            return vec(min(r.lo for r in rs), max(r.hi for r in rs), n, len_lo=math.sqrt(lo2),
-                       len_hi=math.sqrt(hi2))
-        if isinstance(e, N.Assign):
-            return self.assign(e)
-        if isinstance(e, N.IntrinsicCall):
-            return self.intrinsic(e, n)
-        if isinstance(e, N.IncDec):
-            self.expr(e.target)
-            self.invalidate(e.target)
-            return TOP
-        if isinstance(e, N.Call):
-            args = [self.expr(a) for a in e.args]
-            self.in_context(e, args)
-            for a, p in zip(e.args, e.function.params):
-                if p.direction != "in":
-                    self.invalidate(a)
-            return TOP
+        # |(a, b, ...)|^2 is the sum of the parts' squared lengths
+        lo2 = sum(r.len_lo ** 2 for r in rs)
+        hi2 = sum(r.len_hi ** 2 for r in rs)
+        return vec(min(r.lo for r in rs), max(r.hi for r in rs), n, len_lo=math.sqrt(lo2),
+                   len_hi=math.sqrt(hi2))
+
+    def _inc_dec(self, e) -> Range:
+        self.expr(e.target)
+        self.invalidate(e.target)
+        return TOP
+
+    def _call(self, e) -> Range:
+        args = [self.expr(a) for a in e.args]
+        self.in_context(e, args)
+        for a, p in zip(e.args, e.function.params):
+            if p.direction != "in":
+                self.invalidate(a)
+        return TOP
+
+    def _other(self, e) -> Range:
         for c in N.children(e):
             self.expr(c)
         return TOP
@@ -318,7 +350,8 @@ class _Analyzer:
         return v
 
     # ---------------------------------------------------------------- arithmetic
-    def binary(self, e: N.Binary, n: int) -> Range:
+    def binary(self, e: N.Binary) -> Range:
+        n = vector_size(e.type)
         a, b = self.expr(e.left), self.expr(e.right)
         if e.op == "-" and n > 1 and not b.top:
             normal = reflection_normal(e)
@@ -382,7 +415,8 @@ class _Analyzer:
         return TOP
 
     # ---------------------------------------------------------------- intrinsics
-    def intrinsic(self, e: N.IntrinsicCall, n: int) -> Range:
+    def intrinsic(self, e: N.IntrinsicCall) -> Range:
+        n = vector_size(e.type)
         name = e.name
         if name == "dot" and len(e.args) == 2 and same_expr(e.args[0], e.args[1]):
             a = self.expr(e.args[0])
@@ -482,6 +516,21 @@ class _Analyzer:
                     self.invalidate(e.args[i])
         return TOP
 
+
+
+# statement kind -> its method
+_STMT_KINDS = {
+    N.Block: _Analyzer._block, N.DeclStmt: _Analyzer._decl, N.ExprStmt: _Analyzer._expr_stmt, N.If: _Analyzer._if,
+    N.For: _Analyzer._loop, N.While: _Analyzer._loop, N.DoWhile: _Analyzer._loop, N.Return: _Analyzer._return,
+}
+# expression kind -> its method (the kinds are final classes: a lookup by type is an isinstance chain's answer)
+_EXPR_KINDS = {
+    N.Literal: _Analyzer._literal, N.VarRef: _Analyzer._var_ref, N.Member: _Analyzer._member,
+    N.Swizzle: _Analyzer._swizzle, N.Convert: _Analyzer._convert, N.Unary: _Analyzer._unary,
+    N.Binary: _Analyzer.binary, N.Ternary: _Analyzer._ternary, N.Construct: _Analyzer._construct,
+    N.Assign: _Analyzer.assign, N.IntrinsicCall: _Analyzer.intrinsic, N.IncDec: _Analyzer._inc_dec,
+    N.Call: _Analyzer._call,
+}
 
 def analyze_function(fn: N.Function) -> RangeResult:
     a = _Analyzer()
