@@ -4,7 +4,11 @@ measured in one run. The cold `fxtool lint FILE` against glslangValidator is ben
 
     python benchmarks/bench_lint.py            # samples + a generated 5 000-line effect, 3 runs
     python benchmarks/bench_lint.py --full     # samples + a generated 20 000-line effect, 5 runs
-    python benchmarks/bench_lint.py --only parallel|warm
+    python benchmarks/bench_lint.py --only parallel|warm|edit
+
+`edit`: linting the generated effect again after an edit inside one function, as `fxtool lint --watch` and the
+language server do (the last runs' parse and lowering kept: `fxtool.loads(..., pieces=)`), against linting it
+from nothing, on the same edits.
 """
 from __future__ import annotations
 
@@ -72,6 +76,36 @@ def warm(args) -> None:
     print(f"  ratio lint / front end: {t_lint / t_front:.2f}x   target <= 1.5x")
 
 
+def edit(args) -> None:
+    from functools import partial
+    from fxtool.front.incremental import Pieces
+    text = effect_of_lines(args.lines)
+    lines = text.split("\n")
+    returns = [i for i, s in enumerate(lines) if s.strip().startswith("return")]
+    edits = []
+    for j in range(15):  # a declaration added before a return, in functions spread over the file
+        k = returns[(j * 7) % len(returns)]
+        edits.append("\n".join(lines[:k] + [f"float unused_{j} = 1.0; " + lines[k]] + lines[k + 1:]))
+    cfg, opts = Config(), engine.Options()
+    pieces = Pieces()
+    kept = partial(fxtool.loads, pieces=pieces)
+    engine.lint_text(text, "big.fx", cfg, opts, load=kept)
+
+    def each(load):
+        times = []
+        for t in edits:
+            start = time.perf_counter()
+            engine.lint_text(t, "big.fx", cfg, opts, load=load)
+            times.append(time.perf_counter() - start)
+        return statistics.median(times)
+    t_cold = statistics.median(each(None) for _ in range(args.runs))
+    t_kept = statistics.median(each(kept) for _ in range(args.runs))
+    print(f"lint after an edit inside a function, a generated {args.lines}-line effect "
+          f"(median of {len(edits)} edits x {args.runs} runs):")
+    print(f"  from nothing                  {t_cold * 1e3:8.0f} ms")
+    print(f"  last parse + lowering kept    {t_kept * 1e3:8.0f} ms   ({t_cold / t_kept:.1f}x faster)")
+
+
 def parallel(args) -> None:
     """`fxtool lint TREE -j 1` against the default number of workers; TREE is the corpus copied four times."""
     load0 = os.getloadavg()[0]
@@ -114,12 +148,14 @@ def main() -> None:
     ap.add_argument("--full", action="store_true", help="the issue's size: a 20 000-line effect, 5 runs")
     ap.add_argument("--lines", type=int, default=None)
     ap.add_argument("--runs", type=int, default=None)
-    ap.add_argument("--only", choices=("warm", "parallel"), help="run one of the two parts")
+    ap.add_argument("--only", choices=("warm", "edit", "parallel"), help="run one of the two parts")
     args = ap.parse_args()
     args.lines = args.lines or (20000 if args.full else 5000)
     args.runs = args.runs or (5 if args.full else 3)
     if args.only in (None, "warm"):
         warm(args)
+    if args.only in (None, "edit"):
+        edit(args)
     if args.only in (None, "parallel"):
         parallel(args)
 

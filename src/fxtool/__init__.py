@@ -17,12 +17,15 @@ def load(path, defines=None, include_dirs=None, encoding: str = "auto"):
 
 
 def loads(source: str, filename: str = "<string>", defines=None, include_dirs=None, recover: bool = False,
-          encoding: str = "auto", fs=None):
+          encoding: str = "auto", fs=None, pieces=None):
     """Like `load`, for source text; `filename` is used in diagnostics and for relative includes.
     `recover=True` is lint mode: syntax and semantic errors do not raise but are listed in `effect.errors`
     (a syntax error costs the top-level declaration it is in; an undeclared name gets an error type).
     `encoding` is how includes are decoded (as in `load`); `fs` where they are read from (front.includefs: the real
-    file system by default)."""
+    file system by default). `pieces` (a front.incremental.Pieces kept for one document that is loaded again and
+    again after edits: the language server, `lint --watch`) lets a load reuse the last loads' parse and lowering of
+    what the edit left alone; the model is the same as without it."""
     from .effect import as_user_effect
     from .front.pipeline import compile_effect
-    return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover, fs=fs, encoding=encoding))
+    return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover, fs=fs, encoding=encoding,
+                                         pieces=pieces))

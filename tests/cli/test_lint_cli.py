@@ -221,6 +221,27 @@ def test_watch_lints_again_when_an_include_changes(tmp_path):
     assert rc == 130
 
 
+
+def test_watch_relints_an_edited_body_alone_and_finds_what_a_cold_lint_finds(tmp_path, monkeypatch):
+    """--watch keeps each file's parses and lowerings (cli/lint.py _WATCH_PIECES): after an edit inside one function
+    only that body is lowered again, and the findings are those of a lint that starts from nothing."""
+    import fxtool.cli.lint as cli_lint
+    for f in SAMPLES.glob("*.fx*"):
+        (tmp_path / f.name).write_text(f.read_text())
+    path = tmp_path / "blinn_phong.fx"
+    argv = ("lint", "--output-format", "json", "-j", "1", str(path))
+    monkeypatch.setattr(cli_lint, "_WATCH_PIECES", {})
+    first = run_cli(*argv)
+    lines = path.read_text().split("\n")
+    k = max(i for i, s in enumerate(lines) if s.strip().startswith("return"))
+    path.write_text("\n".join(lines[:k] + ["float unused_here = 1.0; " + lines[k]] + lines[k + 1:]))
+    again = run_cli(*argv)
+    (pieces,) = cli_lint._WATCH_PIECES.values()
+    assert pieces.lowerings[0].lowered == 1
+    monkeypatch.setattr(cli_lint, "_WATCH_PIECES", None)
+    cold = run_cli(*argv)
+    assert again == cold and again != first and "unused_here" in again[1]
+
 # ---------------------------------------------------------------------------- progress
 def test_lint_of_many_files_shows_progress_on_a_terminal_and_none_in_a_pipe(tmp_path):
     for i in range(12):

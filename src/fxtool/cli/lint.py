@@ -152,6 +152,8 @@ def _watch(args, cache, opts) -> int:
         return out
 
     from ..lint.config import collect_files
+    global _WATCH_PIECES
+    _WATCH_PIECES = {}
     while True:
         _, results = _run_once(args, cache, opts)
         watched = sorted({s for r in results for s in r.sources if os.path.isfile(s)}
@@ -183,11 +185,14 @@ def _jobs(requested, n_files: int) -> int:
 
 _JOB = None  # (config path, engine.Options, fix, diff) of this process's lint run
 _CACHE = None  # its lint.config.ConfigCache
+_PIECES = None  # where files are linted in this process: path -> front.incremental.Pieces, the last runs' parses
+# and lowerings (as the language server keeps them), so that a run after an edit redoes only what it changed
+_WATCH_PIECES = None  # --watch: that store, kept across its runs (workers of a pool do not keep theirs: None)
 
 
-def _init_worker(job, cache=None) -> None:
-    global _JOB, _CACHE
-    _JOB, _CACHE = job, cache
+def _init_worker(job, cache=None, pieces=None) -> None:
+    global _JOB, _CACHE, _PIECES
+    _JOB, _CACHE, _PIECES = job, cache, pieces
 
 
 def _lint_one(path: str):
@@ -199,7 +204,13 @@ def _lint_one(path: str):
     if _CACHE is None:
         _CACHE = ConfigCache(config)
     cfg = _CACHE.for_file(path)
-    res = engine.lint_file(path, cfg, opts)
+    load = None
+    if _PIECES is not None:
+        from functools import partial
+        from .. import loads
+        from ..front.incremental import Pieces
+        load = partial(loads, pieces=_PIECES.setdefault(path, Pieces()))
+    res = engine.lint_file(path, cfg, opts, load)
     if fix == "noqa":
         return _add_noqa(res, path, cfg, opts)
     if (fix or diff) and not res.failed and engine.applicable_fixes(res.diagnostics, opts):
@@ -240,7 +251,7 @@ def _lint_all(files: list, job, jobs: int, cache=None, progress=None) -> list:
         from ..bench.report import Progress
         progress = Progress(False)
     if jobs <= 1:
-        _init_worker(job, cache)
+        _init_worker(job, cache, _WATCH_PIECES)
         out = []
         for i, f in enumerate(files):
             with progress.watch(f if len(files) == 1 else f"{i + 1}/{len(files)} {f}"):

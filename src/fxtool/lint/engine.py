@@ -184,12 +184,13 @@ def suppress(diags: list, text: str, path: str, codes: set) -> list:
     return kept
 
 
-def lint_file(path: str, cfg, opts: Options) -> FileResult:
+def lint_file(path: str, cfg, opts: Options, load=None) -> FileResult:
+    """Lint the file at `path` (`load`: as lint_text's)."""
     try:
         text = read_text(path, encoding_for(cfg, opts))
     except FxError as e:
         return FileResult(path, list(e.diagnostics), failed=True)
-    return lint_text(text, path, cfg, opts)
+    return lint_text(text, path, cfg, opts, load=load)
 
 
 # ---------------------------------------------------------------------------- fixes

@@ -6,7 +6,7 @@ import os
 import re
 import threading
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, partial
 
 from ..front.includefs import OsFS
 from ..lint import engine
@@ -160,16 +160,6 @@ class Analysis:
         return Namer("glsl", identifiers(self.effect)).fresh(var.name)
 
 
-def _loads_with(pieces):
-    """`fxtool.loads`, its parse made from (and kept in) `pieces` (front/incremental.py): the same model."""
-    def load(source, filename, defines, include_dirs, recover, encoding, fs):
-        from ..effect import as_user_effect
-        from ..front.pipeline import compile_effect
-        return as_user_effect(compile_effect(source, filename, defines, include_dirs, recover, fs=fs,
-                                             encoding=encoding, pieces=pieces))
-    return load
-
-
 def is_header(path: str) -> bool:
     return path.lower().endswith(HEADER_EXTENSIONS)
 
@@ -271,7 +261,8 @@ class Workspace:
         pieces = self.pieces.get(root)
         if pieces is None:
             pieces = self.pieces[root] = Pieces()
-        return _loads_with(pieces)
+        from .. import loads
+        return partial(loads, pieces=pieces)
 
     def analyse(self, root: str) -> Analysis:
         """Lint `root` from its buffer (or the file) as `fxtool lint` lints it, the open buffers as includes; one
