@@ -242,6 +242,7 @@ def test_watch_relints_an_edited_body_alone_and_finds_what_a_cold_lint_finds(tmp
     cold = run_cli(*argv)
     assert again == cold and again != first and "unused_here" in again[1]
 
+
 # ---------------------------------------------------------------------------- progress
 def test_lint_of_many_files_shows_progress_on_a_terminal_and_none_in_a_pipe(tmp_path):
     for i in range(12):
@@ -258,8 +259,10 @@ def test_lint_of_many_files_shows_progress_on_a_terminal_and_none_in_a_pipe(tmp_
 
 def test_a_single_large_file_shows_its_phases_after_a_second(tmp_path):
     big = tmp_path / "big.fx"
+    # 12,000 functions: about 3.5 s of lint on the development machine, well past the second after which the
+    # phase shows (2,500 took 1.2 s before the rules got faster and then finished inside the second)
     body = "".join(f"float4 f{i}(float4 v_world) {{ float4 t = v_world * {i}.0; return t + sin(t); }}\n"
-                   for i in range(2500))
+                   for i in range(12000))
     big.write_text(body + "float4 ps_main(float4 c : COLOR0) : COLOR { return f1(c); }\n"
                    "technique t { pass p { PixelShader = compile ps_2_0 ps_main(); } }\n")
     rc, out, shown = on_terminal(["lint", big])

@@ -329,8 +329,7 @@ class Context:
         return self._rename_edits(spans, fld.name, new, message, safe=safe)
 
     def _rename_edits(self, spans, old: str, new: str, message: str, safe: bool = True) -> Fix | None:
-        text = (self.effect.files or {}).get(self.filename)
-        lines = text.splitlines() if isinstance(text, str) else None
+        lines = self._file_lines
         edits, seen = [], set()
         for sp in spans:
             key = (sp.file, sp.line, sp.col)
@@ -346,18 +345,34 @@ class Context:
             edits.append((sp, new))
         return Fix(message, edits, safe=safe)
 
+    @cached_property
+    def _file_lines(self) -> list | None:
+        """The linted file's lines (the text fixes edit), split once: a rename checks each of its spans."""
+        text = (self.effect.files or {}).get(self.filename)
+        return text.splitlines() if isinstance(text, str) else None
+
     def name_in_use(self, name: str, var: N.Variable) -> bool:
-        e = self.effect
-        if any(g.name == name for g in e.globals) or any(f.name == name for f in e.functions):
-            return True
-        if any(s.name == name for s in e.structs) or any(t.name == name for t in e.typedefs):
+        """Whether renaming `var` to `name` would clash: a global, function, struct or typedef of that name, or,
+        for a global, a parameter or local anywhere; for a parameter or local, one of its function's."""
+        top, everywhere, by_var = self._names
+        if name in top:
             return True
         if var.kind == "global":
-            return any(v.name == name for f in e.functions for v in list(f.params) + list(f.locals))
+            return name in everywhere
+        return name in by_var.get(id(var), ())
+
+    @cached_property
+    def _names(self) -> tuple:
+        """name_in_use's sets, made once per run (a file of thousands of findings asks once per rename fix)."""
+        e = self.effect
+        top = {x.name for group in (e.globals, e.functions, e.structs, e.typedefs) for x in group}
+        everywhere, by_var = set(), {}
         for f in e.functions:
-            if var in f.params or var in f.locals:
-                return any(v.name == name for v in list(f.params) + list(f.locals))
-        return False
+            names = frozenset(v.name for v in (*f.params, *f.locals))
+            everywhere |= names
+            for v in (*f.params, *f.locals):
+                by_var.setdefault(id(v), names)
+        return top, everywhere, by_var
 
 
 def _contains_struct(t, struct) -> bool:

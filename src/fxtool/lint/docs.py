@@ -42,7 +42,10 @@ sampler; see each rule's page).
 on new findings (errors cannot be suppressed and keep theirs). Both write a file back in the encoding it was
 read in (a Windows-1252 file stays Windows-1252, a BOM and CRLF line endings stay), atomically, and leave a file
 that changed since it was read alone. `--watch` lints again whenever a linted file
-or one of its includes changes (polling twice a second; Ctrl-C stops, exit 130). On a terminal a progress
+or one of its includes changes (polling twice a second; Ctrl-C stops, exit 130); linting a file in its own
+process (one file, or `-j 1`) it keeps the last runs' parse and lowering, as the language server does, so that
+after an edit inside a function only that body is parsed and lowered again (the findings are those of a fresh
+run). On a terminal a progress
 line (files done, rate, time left; a single long file's phase after a second) goes to standard error;
 `--quiet` prints the findings only. A folder with no effect files gives a warning.
 
