@@ -410,6 +410,17 @@ def test_sampler_state_initializes_samplers_only(decl):
     assert rejected(decl + "\nfloat4 main() : COLOR { return 0; }") == E_TYPE
 
 
+
+@pytest.mark.parametrize("decl", ["float t; sampler s = sampler_state { Texture = <t>; };",
+                                  "float4 t[2]; sampler s = sampler_state { Texture = <t[1]>; };",
+                                  "sampler u; sampler s = sampler_state { Texture = (u); };"])
+def test_a_samplers_texture_state_names_a_texture(decl):
+    # found by tools/fuzz.py: `float source_map` bound as a sampler's texture reached the NumPy run
+    assert rejected(decl + "\nfloat4 main() : COLOR { return tex2D(s, 0); }") == E_TYPE
+    kept = "texture t[2]; sampler s = sampler_state { Texture = <t[1]>; };"
+    assert run(kept + "\nfloat4 main() : COLOR { return 1; }").tolist() == [1, 1, 1, 1]
+
+
 def test_a_vector_and_a_matrix_of_its_count_rank_alike():
     overloads = "float4 f(float2x2 x) { return 2.0; }\nfloat4 f(float4 x) { return 1.0; }\n"
     assert rejected(overloads + "float4 main() : COLOR { return f(float4(0, 0, 0, 0)); }") == E_NO_OVERLOAD

@@ -1,7 +1,8 @@
 """The NumPy rasterizer draws the part of a triangle in front of the eye, as GL's clipping does: a vertex behind
 the eye (w < 0) or at infinity (w = 0, a shadow volume's extrusion) is no reason to drop the triangle. Each case
 drawn by both renderers from one effect whose vertex shader moves the quad's corners in clip space; compared with
-gl_util.assert_same_pixels, and its coverage against where the triangle is in front, worked out by hand."""
+gl_util.assert_same_pixels, and its coverage against where the triangle is in front, worked out by hand. A float3
+POSITION output is drawn with w = 1 by both."""
 import numpy as np
 import pytest
 
@@ -35,3 +36,17 @@ def test_triangles_behind_the_eye_are_drawn_in_front_as_gl_clips_them(gl_ctx, co
     else:  # the part in front: drawn, and not the quad the corners make when all are in front
         whole = np.abs(render(effect, size=(32, 32), mesh="quad", sets={"corner_w": np.ones(4)})).sum(-1) > 0
         assert covered.sum() > 100 and (covered != whole).sum() > 50
+
+
+def test_a_float3_position_output_has_w_1_in_both_renderers(gl_ctx):
+    # found by tools/fuzz.py: a vertex shader's POSITION as float3 stopped the NumPy rasterizer (IndexError); D3D9
+    # reads an unwritten component as (0, 0, 0, 1)'s, as the GLSL backend pads gl_Position
+    src = SOURCE.replace("float4 vs_main", "float3 vs_main").replace("0.5 * abs(w), w)", "0.5 * abs(w), w).xyz")
+    effect = fxtool.loads(src, filename="clip3.fx")
+    sets = {"corner_w": np.array([0.4, 0.8, 1.2, 1.6])}  # z = 0.5 |w| stays in [0, 1]
+    a = render(effect, size=(32, 32), mesh="quad", sets=sets)
+    b = render(effect, size=(32, 32), mesh="quad", sets=sets, backend="gl")
+    assert_same_pixels(a, b, emit_pass(effect, "t", "p", "330").reflection, rtol=1e-4, atol=1e-5)
+    unit_w = render(fxtool.loads(SOURCE, filename="clip.fx"), size=(32, 32), mesh="quad",
+                    sets={"corner_w": np.ones(4)})
+    assert np.array_equal(a, unit_w)  # z = 0.5 |w| of the real w, w = 1: the quad at 0.8 of the viewport

@@ -273,6 +273,18 @@ def _writes_depth(effect, ps) -> bool:
     return any(s is not None and s.name == "DEPTH" for s in sems)
 
 
+def d3d_columns(data, k: int):
+    """The first `k` columns of per-vertex `data` ((N, c), or (N,) for a scalar), a missing one read as D3D9 reads
+    an unwritten register component: (0, 0, 0, 1)."""
+    if data.ndim == 1:
+        data = data[:, None]
+    c = data.shape[1]
+    if c >= k:
+        return data[:, :k]
+    fill = np.array([0, 0, 0, 1], data.dtype)[c:k]
+    return np.concatenate([data, np.broadcast_to(fill, (len(data), k - c))], 1)
+
+
 def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None, textures=None,
                  vpos_origin="upper-left", derivatives="coarse"):
     """(H, W, 4) float image of a pass's (vertex, pixel) shaders drawn by the NumPy rasterizer; background 0.
@@ -286,7 +298,7 @@ def render_numpy(effect, shaders, mesh="sphere", size=(256, 256), uniforms=None,
         if "POSITION0" not in vout:  # e.g. its position output has a semantic D3D9 does not know
             raise error(E_RENDER, "the vertex shader writes no POSITION (nothing to rasterize)",
                         Span(effect.filename, 1, 1))
-        pos_clip = np.asarray(vout["POSITION0"], np.float64)
+        pos_clip = d3d_columns(np.asarray(vout["POSITION0"], np.float64), 4)  # a float3 one: w = 1, as GL's
         varyings = {k: v for k, v in vout.items() if k not in ("POSITION0", "discarded")}
     else:
         pos_clip = attrs["POSITION0"]
@@ -358,8 +370,7 @@ def render_gl(effect, technique, pass_name, mesh="sphere", size=(256, 256), unif
                 continue
             k = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4}.get(a["type"], 4)
             data = np.asarray(attrs.get(a["semantic"], np.zeros((len(attrs["POSITION0"]), k))), np.float32)
-            data = np.ascontiguousarray(data[:, :k]) if data.shape[1] >= k else np.concatenate(
-                [data, np.tile(np.array([0, 0, 0, 1], np.float32)[data.shape[1]:k], (len(data), 1))], 1)
+            data = np.ascontiguousarray(d3d_columns(data, k))
             buffers.append((ctx.buffer(data.tobytes()), f"{k}f", a["name"]))
         ibo = ctx.buffer(np.asarray(tris, np.int32).tobytes())
         objects += [b for b, _, _ in buffers] + [ibo]

@@ -232,7 +232,12 @@ class DeclLowering:
                                   if isinstance(s, Tree) and s.data != "call_state"]
                     for s in var.states:
                         if s.key == "texture" and isinstance(s.value, N.Variable):
-                            var.texture = s.value
+                            if isinstance(_leaf(s.value.type), TextureType):
+                                var.texture = s.value
+                            elif s.value.type != ERROR:  # what binds it would sample a number
+                                self.error(E_TYPE, f"sampler state 'Texture' needs a texture, not "
+                                           f"'{s.value.name}' of type '{s.value.type}'", s.expr.span
+                                           if s.expr is not None else s.span)
                 else:
                     var.init = self.initializer(init_node, ty)
                     var.type = self.sized(var, ty)
