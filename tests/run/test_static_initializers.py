@@ -79,3 +79,23 @@ def test_vertex_shader_static_from_a_function():
     vs = fxtool.loads(text, filename="vs_static.fx").compile_numpy("vs_main")
     pos = np.array([[0, 0, 0, 1], [1, 1, 1, 1]], np.float32)
     np.testing.assert_allclose(vs({"POSITION0": pos})["POSITION0"], pos + [0.5, 1, 0, 0])
+
+
+@pytest.mark.parametrize("target", ["110", "100es", "330"])
+def test_a_static_without_initializer_is_zero_on_every_target(gl_ctx, tmp_path, target):
+    # D3D9 zero-fills a static global; GLSL leaves an uninitialized global undefined (a struct of them read as
+    # garbage in Mesa: vkd3d's static-initializer.shader_test:56). Fields with arrays are filled in main() where
+    # the target has no array constructors (110, 100es)
+    from gl_util import assert_glslang_accepts
+    globals_ = ("struct S { float4 a[2]; bool b; int3 c; float2x2 m; };\nstatic S s;\nstatic float k[3];\n"
+                "static bool flag;\nstatic float3x2 m32;\nstatic float4 v;\n")
+    ret = ("float4(k[0] + k[2] + v.w + 1, s.a[1].x + s.c.y + s.m[1][0] + m32[2][1] + 2, flag || s.b, "
+           "s.a[0].w + v.x + 4)")
+    effect = fxtool.loads(_effect(globals_, ret), filename="zero_statics.fx")
+    expected = np.tile(np.array([1, 2, 0, 4], np.float32), (4, 1))
+    got = effect.compile_numpy("ps_main")({}, {}, n=4)["COLOR0"]
+    np.testing.assert_array_equal(got, expected)
+    program = emit_pass(effect, "t", "p", target)
+    assert_glslang_accepts(program, tmp_path)
+    drawn = draw(gl_ctx, program, {"POSITION0": quad()}, {}, size=(2, 2))[0]
+    np.testing.assert_array_equal(drawn.reshape(-1, 4), expected)

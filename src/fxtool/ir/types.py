@@ -242,3 +242,18 @@ def struct_of(t: Type) -> StructType | None:
     while isinstance(t, ArrayType):
         t = t.elem
     return t if isinstance(t, StructType) else None
+
+
+def leaf_types(t: Type):
+    """The scalar (or non-numeric) leaves of `t`, in flattened order (an unsized array counts one element)."""
+    if isinstance(t, ArrayType):
+        for _ in range(max(t.size, 1)):
+            yield from leaf_types(t.elem)
+    elif isinstance(t, StructType):
+        for f in t.fields:
+            yield from leaf_types(f.type)
+    elif isinstance(t, NumericType):
+        for _ in range(t.components):
+            yield NumericType(t.base)
+    else:
+        yield t

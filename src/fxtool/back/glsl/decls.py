@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from ...diagnostics import Span
 from ...ir import nodes as N
-from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type
+from ...ir.types import ArrayType, NumericType, SamplerType, StructType, TextureType, Type, leaf_types
 from ...proc.constfold import static_value
 from ...proc.reach import elements_read, sampler_dim
 from . import matrices as M
@@ -205,14 +205,24 @@ class DeclsMixin:
                 decls.append(text + ";")
                 continue
             # static globals and preshader values: a constant initializer stays, anything else runs in main()
-            is_const = static_value(g.init) is not None
-            if g.init is not None and is_const and (self.target.array_constructors
-                                                    or not isinstance(g.type, ArrayType)):
+            init = g.init if g.init is not None or g.is_uniform else _zeros(g.type, g.span)
+            is_const = static_value(init) is not None
+            if init is not None and is_const and (self.target.array_constructors or not has_array(g.type)):
                 qual = "const " if g.is_const or ("static" in g.storage and g.is_const) else ""
-                decls.append(f"{qual}{self.decl(g.type, name, g.span)} = {self.init_text(g.init, g.type, g.span)};")
+                decls.append(f"{qual}{self.decl(g.type, name, g.span)} = {self.init_text(init, g.type, g.span)};")
             else:
                 what = "preshader value, computed in main()" if g.is_uniform else "static global"
                 decls.append(f"{self.decl(g.type, name, g.span)};  // {what}")
-                if g.init is not None:
-                    init_in_main.append((g, name))
+                if init is not None:
+                    init_in_main.append((g, name, init))
         return decls, init_in_main
+
+
+def _zeros(t: Type, span: Span) -> N.InitList | None:
+    """The value a static global without initializer has in D3D9, zero in every component, as an initializer
+    (GLSL leaves an uninitialized global undefined); None for one that holds a texture or sampler."""
+    leaves = list(leaf_types(t))
+    if not all(isinstance(lt, NumericType) for lt in leaves):
+        return None
+    zero = {"bool": False, "int": 0, "uint": 0}
+    return N.InitList(t, span, [N.Literal(lt, span, zero.get(lt.base, 0.0)) for lt in leaves])

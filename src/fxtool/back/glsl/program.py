@@ -453,8 +453,8 @@ class GlslStageWriter(DeclsMixin, StmtsMixin, ExprsMixin, CallsMixin, Intrinsics
         lines = ["void main()", "{"]
         self.lines = []
         self.indent = 1
-        for g, name in init_in_main:
-            self.assign_init(name, g.init, g.type, g.span)
+        for g, name, init in init_in_main:
+            self.assign_init(name, init, g.type, g.span)
         lines += self.lines
         iface = self.gen.vs_iface if self.stage == "vertex" else self.gen.ps_iface
         args, post = [], []

@@ -6,6 +6,7 @@ from ...ir import nodes as N
 from ...ir.types import ArrayType, NumericType, StructType, Type
 from ...codes import G_STAGE
 from .arrays import leaf_count, leaf_type
+from .decls import has_array
 from .exprs import P_ASSIGN, P_POST, P_REL
 
 
@@ -47,7 +48,8 @@ class StmtsMixin:
                 self.emit(f"{self.decl(v.type, name, v.span)} = {self.init_text(v.init, v.type, v.span)};")
 
     def assign_init(self, name: str, init: N.Expr, t: Type, span: Span):
-        if isinstance(t, ArrayType) and not self.target.array_constructors:
+        if (isinstance(t, ArrayType) or has_array(t) and isinstance(init, N.InitList)) \
+                and not self.target.array_constructors:
             if isinstance(init, N.VarRef) and isinstance(t.elem, ArrayType):  # flat arrays: leaf by leaf
                 for i in range(leaf_count(t)):
                     self.emit(f"{name}[{i}] = {self.expr(init, P_POST)}[{i}];")
@@ -65,9 +67,14 @@ class StmtsMixin:
             self.emit(f"{name} = {self.init_text(init, t, span)};")
 
     def flat_init(self, t: Type, it, path: str, span: Span):
+        """(place, value text) assignments that fill `path` of type `t` from the initializer leaves `it`, without
+        an array constructor (GLSL 110, ES 100): element by element, and field by field where a field holds one."""
         if isinstance(t, ArrayType):  # an array of arrays is one flat array (back/glsl/arrays.py)
             for i in range(leaf_count(t)):
                 yield from self.flat_init(leaf_type(t), it, f"{path}[{i}]", span)
+        elif isinstance(t, StructType) and has_array(t):
+            for f in t.fields:
+                yield from self.flat_init(f.type, it, f"{path}.{self.namer.of(f, f.name)}", span)
         else:
             yield path, self.group(t, it, span)
 

@@ -4,10 +4,11 @@ from __future__ import annotations
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
-from ...ir.types import ERROR, INT, UINT, ArrayType, NumericType, SamplerType, StructType, TextureType, Type
+from ...ir.types import (ERROR, INT, UINT, ArrayType, NumericType, SamplerType, StructType, TextureType, Type,
+                         leaf_types)
 from ...proc.constfold import const_value, convert_value
 from ...codes import E_ARGS, E_NEGATIVE_UINT, E_NO_FUNCTION, E_NO_OVERLOAD, E_TYPE, W_TRUNCATION
-from .util import is_aggregate, is_void, leaf_types, leaves_match, same_type
+from .util import is_aggregate, is_void, leaves_match, same_type
 
 
 TEXTURE_METHODS = {"Sample": 2, "SampleGrad": 4, "SampleLevel": 3, "SampleBias": 3}  # method: arguments

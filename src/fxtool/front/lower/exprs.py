@@ -6,11 +6,12 @@ import re
 from ...diagnostics import Span
 from ...ir import intrinsics
 from ...ir import nodes as N
-from ...ir.types import (BOOL, ERROR, INT, STRING, UINT, ArrayType, NumericType, StructType, Type, promote, vector)
+from ...ir.types import (BOOL, ERROR, INT, STRING, UINT, ArrayType, NumericType, StructType, Type, leaf_types,
+                         promote, vector)
 from ...proc.constfold import const_value
 from ..lalr import Token, Tree
 from ...codes import E_ARGS, E_DIV_ZERO, E_LEXICAL, E_SWIZZLE, E_TYPE, E_UNDECLARED
-from .util import cast_counts_fit, flat_numeric, is_aggregate, leaf_types, same_type
+from .util import cast_counts_fit, flat_numeric, is_aggregate, same_type
 
 SWIZZLE_SETS = ("xyzw", "rgba")
 

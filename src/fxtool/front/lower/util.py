@@ -5,7 +5,7 @@ import dataclasses
 import math
 
 from ...ir import nodes as N
-from ...ir.types import VOID, ArrayType, NumericType, StructType, Type
+from ...ir.types import VOID, ArrayType, NumericType, StructType, Type, leaf_types
 from ...proc.constfold import cast_scalar, const_value, f32, static_value
 
 
@@ -16,21 +16,6 @@ def same_type(a: Type, b: Type) -> bool:
     if isinstance(a, StructType) or isinstance(b, StructType):
         return False
     return a == b
-
-
-def leaf_types(t: Type):
-    """The scalar (or non-numeric) leaves of `t`, in flattened order (an unsized array counts one element)."""
-    if isinstance(t, ArrayType):
-        for _ in range(max(t.size, 1)):
-            yield from leaf_types(t.elem)
-    elif isinstance(t, StructType):
-        for f in t.fields:
-            yield from leaf_types(f.type)
-    elif isinstance(t, NumericType):
-        for _ in range(t.components):
-            yield NumericType(t.base)
-    else:
-        yield t
 
 
 def is_aggregate(t: Type) -> bool:
