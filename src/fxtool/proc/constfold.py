@@ -110,6 +110,19 @@ def const_value(e: N.Expr, known=None):
         return None
     if isinstance(e, N.Construct):
         return _flat([const_value(a, known) for a in e.args])
+    if isinstance(e, (N.Swizzle, N.MatrixSwizzle)):  # `float2(4, 4).y`: an initializer list's flattened part
+        v = const_value(e.base, known)
+        if v is None:
+            return None
+        parts = v if isinstance(v, tuple) else (v,)
+        if isinstance(e, N.Swizzle):
+            picked = [parts[i] if i < len(parts) else None for i in e.indices]
+        else:  # a matrix's components are row-major (its constructor's order)
+            cols = e.base.type.cols
+            picked = [parts[r * cols + c] if r * cols + c < len(parts) else None for r, c in e.elements]
+        if None in picked:
+            return None
+        return picked[0] if len(picked) == 1 else tuple(picked)
     return None
 
 

@@ -108,7 +108,7 @@ uniform vec3 ambient_color;
 uniform float depth_bias;
 uniform vec2 shadow_texel_size;
 uniform sampler2D shadow_sampler;  // unit 0
-vec2 pcf_offsets[4];  // static global
+const vec2 pcf_offsets[4] = vec2[4](vec2(vec2(-0.5, -0.5).x, vec2(-0.5, -0.5).y), vec2(vec2(0.5, -0.5).x, vec2(0.5, -0.5).y), vec2(vec2(-0.5, 0.5).x, vec2(-0.5, 0.5).y), vec2(vec2(0.5, 0.5).x, vec2(0.5, 0.5).y));
 in vec4 v_TEXCOORD0;
 in vec3 v_TEXCOORD1;
 layout(location = 0) out vec4 o_COLOR0;
@@ -131,7 +131,6 @@ vec4 ps_receiver(ps_in input_)
 
 void main()
 {
-    pcf_offsets = vec2[4](vec2(vec2(-0.5, -0.5).x, vec2(-0.5, -0.5).y), vec2(vec2(0.5, -0.5).x, vec2(0.5, -0.5).y), vec2(vec2(-0.5, 0.5).x, vec2(-0.5, 0.5).y), vec2(vec2(0.5, 0.5).x, vec2(0.5, 0.5).y));
     vec4 fx_result = ps_receiver(ps_in(v_TEXCOORD0, v_TEXCOORD1));
     o_COLOR0 = fx_result;
 }

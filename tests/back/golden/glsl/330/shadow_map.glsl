@@ -100,7 +100,7 @@ uniform vec3 ambient_color = vec3(0.15, 0.17, 0.2);
 uniform float depth_bias = 0.0015;
 uniform vec2 shadow_texel_size = vec2(1.0 / 1024.0, 1.0 / 1024.0);
 uniform sampler2D shadow_sampler;  // unit 0
-vec2 pcf_offsets[4];  // static global
+const vec2 pcf_offsets[4] = vec2[4](vec2(vec2(-0.5, -0.5).x, vec2(-0.5, -0.5).y), vec2(vec2(0.5, -0.5).x, vec2(0.5, -0.5).y), vec2(vec2(-0.5, 0.5).x, vec2(-0.5, 0.5).y), vec2(vec2(0.5, 0.5).x, vec2(0.5, 0.5).y));
 in vec4 v_TEXCOORD0;
 in vec3 v_TEXCOORD1;
 layout(location = 0) out vec4 o_COLOR0;
@@ -123,7 +123,6 @@ vec4 ps_receiver(ps_in input_)
 
 void main()
 {
-    pcf_offsets = vec2[4](vec2(vec2(-0.5, -0.5).x, vec2(-0.5, -0.5).y), vec2(vec2(0.5, -0.5).x, vec2(0.5, -0.5).y), vec2(vec2(-0.5, 0.5).x, vec2(-0.5, 0.5).y), vec2(vec2(0.5, 0.5).x, vec2(0.5, 0.5).y));
     vec4 fx_result = ps_receiver(ps_in(v_TEXCOORD0, v_TEXCOORD1));
     o_COLOR0 = fx_result;
 }
