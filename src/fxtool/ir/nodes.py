@@ -521,3 +521,38 @@ def walk_list(node, kinds=None) -> list:
 def has_effects(e) -> bool:
     """An assignment, increment or user call inside `e`: its text may not be repeated or dropped."""
     return any(isinstance(n, (Assign, IncDec, Call)) for n in walk(e))
+
+
+def changes_state(e, _seen=None) -> bool:
+    """Whether evaluating `e` changes what outlives it (so it may not be skipped): an assignment or increment, or a
+    call of a user function that writes a global, has an out or inout parameter, discards, or calls one that does.
+    A call of a function that only computes (`eon_albedo(mu, r)`) does not."""
+    seen = set() if _seen is None else _seen
+    for n in walk(e):
+        if isinstance(n, (Assign, IncDec)) or isinstance(n, IntrinsicCall) and n.name == "clip":
+            return True
+        if isinstance(n, Call) and id(n.function) not in seen:
+            seen.add(id(n.function))
+            fn = n.function
+            if fn.body is None or any(p.direction != "in" for p in fn.params) or _body_changes_state(fn, seen):
+                return True
+    return False
+
+
+def _body_changes_state(fn: Function, seen: set) -> bool:
+    # a static local keeps its value from call to call: writing it is a change too
+    own = {id(v) for v in fn.params} | {id(v) for v in fn.locals if "static" not in v.storage}
+    for n in walk(fn.body):
+        if isinstance(n, Discard) or isinstance(n, IntrinsicCall) and n.name == "clip":
+            return True
+        if isinstance(n, (Assign, IncDec)):
+            root = n.target
+            while not isinstance(root, VarRef):
+                if not isinstance(root, (Index, Member, Swizzle, MatrixSwizzle)):
+                    return True  # an l-value of another form: assume the worst
+                root = root.base
+            if id(root.var) not in own:
+                return True
+        if isinstance(n, Call) and changes_state(n, seen):
+            return True
+    return False

@@ -194,6 +194,8 @@ class ExprsMixin:
             if lt.is_matrix:
                 raise self.unsupported("a comparison of matrices", e.span)
             return f"{VEC_CMP[op]}({self.expr(e.left)}, {self.expr(e.right)})", P_POST
+        if op in ("&&", "||") and (N.changes_state(e.left) or N.changes_state(e.right)):
+            return self.both_operands(e), P_POST
         if op in ("&&", "||") and vec:
             n = lt.cols
             a, b = self.expr(e.left, P_POST), self.expr(e.right, P_POST)
@@ -243,6 +245,8 @@ class ExprsMixin:
 
     def expr_Ternary(self, e: N.Ternary):
         ct = e.cond.type
+        if isinstance(e.type, NumericType) and (N.changes_state(e.then) or N.changes_state(e.otherwise)):
+            return self.select_both(e), P_POST
         if isinstance(ct, NumericType) and not ct.is_scalar:
             n = ct.cols
             t = e.type
@@ -253,6 +257,31 @@ class ExprsMixin:
             return f"{self.gtype(t, e.span)}({', '.join(comps)})", P_POST
         return (f"{self.expr(e.cond, P_OR)} ? {self.expr(e.then, P_ASSIGN)} : {self.expr(e.otherwise, P_TERN)}",
                 P_TERN)
+
+    def select_both(self, e: N.Ternary) -> str:
+        """`c ? a : b` whose branches change state (ir.nodes.changes_state), as SM 2/3 runs it: both branches
+        evaluated (a, then b), then one chosen. GLSL's `?:` evaluates only the chosen branch; a function's
+        arguments are all evaluated, in order, once."""
+        gt, ct = self.gtype(e.type, e.span), e.cond.type
+        if ct.is_scalar:
+            body = "return c ? a : b;"
+        else:  # component-wise
+            body = f"return {gt}({', '.join(f'c.{k} ? a.{k} : b.{k}' for k in 'xyzw'[:ct.cols])});"
+        bt = self.gtype(ct, e.span)
+        self.helper(f"fx_select:{bt}:{gt}", f"{gt} fx_select({bt} c, {gt} a, {gt} b) {{ {body} }}")
+        return f"fx_select({', '.join(self.expr(x) for x in (e.cond, e.then, e.otherwise))})"
+
+    def both_operands(self, e: N.Binary) -> str:
+        """`a && b`, `a || b` with an operand that changes state: SM 2/3 evaluates both (GLSL's operators stop early):
+        a helper function, whose arguments are all evaluated, in order, once."""
+        bt = self.gtype(e.left.type, e.span)
+        name = {"&&": "fx_and", "||": "fx_or"}[e.op]
+        if e.left.type.is_scalar:
+            body = f"return a {e.op} b;"
+        else:  # component-wise
+            body = f"return {bt}({', '.join(f'a.{k} {e.op} b.{k}' for k in 'xyzw'[:e.left.type.cols])});"
+        self.helper(f"{name}:{bt}", f"{bt} {name}({bt} a, {bt} b) {{ {body} }}")
+        return f"{name}({self.expr(e.left)}, {self.expr(e.right)})"
 
     def expr_Assign(self, e: N.Assign):
         tt = e.target.type

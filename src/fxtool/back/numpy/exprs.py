@@ -77,7 +77,7 @@ class ExprWriter:
         value = f"{paren(cur)} {'+' if e.op == '++' else '-'} 1"
         self.store(e.target, value, self.mask)
         if want_value:
-            return old if old else self.expr(e.target)
+            return old if old else self.value_now(self.expr(e.target))
         return None
 
     def store(self, target, value, mask):
@@ -307,9 +307,15 @@ class ExprWriter:
         return self.binop(e.op, self.operand(e.left), self.operand(e.right), base, e.type, e)
 
     def expr_Ternary(self, e):
+        effects = N.changes_state(e.then) or N.changes_state(e.otherwise)
+        # branches that change state: SM 2/3 runs the condition, then both branches, in order; each value is bound
+        # before the next part's statements run (a Python `x if c else y` would also skip a call in the other one)
         c = self.expr(e.cond)
+        c = self.value_now(c) if effects else c
         a = self.expr(e.then)
+        a = self.value_now(a) if effects else a
         b = self.expr(e.otherwise)
+        b = self.value_now(b) if effects else b
         if isinstance(e.cond.type, NumericType) and e.cond.type.is_scalar:
             if not self.varying(e.cond):
                 return f"({a} if {c} else {b})"
@@ -319,7 +325,16 @@ class ExprWriter:
 
     def expr_Assign(self, e):
         self.assign(e)
-        return self.expr(e.target)
+        return self.value_now(self.expr(e.target))  # `(g += 1)` is g's value now, not after a later write to g
+
+    def value_now(self, text: str) -> str:
+        """`text` evaluated here, bound to a temporary: what statements emitted after it do cannot change it
+        (stores rebind names, so no copy is needed)."""
+        if self._pyconst(text):
+            return text
+        tmp = self.new_tmp()
+        self.emit(f"{tmp} = {text}")
+        return tmp
 
     def expr_IncDec(self, e):
         return self.incdec(e, want_value=True)
