@@ -99,3 +99,18 @@ def test_a_static_without_initializer_is_zero_on_every_target(gl_ctx, tmp_path, 
     assert_glslang_accepts(program, tmp_path)
     drawn = draw(gl_ctx, program, {"POSITION0": quad()}, {}, size=(2, 2))[0]
     np.testing.assert_array_equal(drawn.reshape(-1, 4), expected)
+
+
+@pytest.mark.parametrize("target", ["330", "100es"])
+def test_a_struct_array_uniforms_default_is_uploaded_field_by_field(gl_ctx, target):
+    # as NVIDIA's Ocean.fx `Wave wave[2] = {...}`: the initializer's vectors fold (a uniform, not a preshader), and
+    # the reflection's default is shaped as the application sets it ({field: value} per element)
+    globals_ = "struct W { float a; float2 d; };\nW w[2] = { 1, float2(2, 3), 4, float2(5, 6) };\n"
+    effect = fxtool.loads(_effect(globals_, "float4(w[1].a, w[1].d, w[0].d.y)"), filename="struct_default.fx")
+    program = emit_pass(effect, "t", "p", target)
+    (entry,) = [u for u in program.reflection["uniforms"] if u["name"] == "w"]
+    assert entry["upload"] and entry["default"] == [{"a": 1, "d": [2, 3]}, {"a": 4, "d": [5, 6]}]
+    expected = np.tile(np.array([4, 5, 6, 3], np.float32), (4, 1))
+    np.testing.assert_array_equal(effect.compile_numpy("ps_main")({}, {}, n=4)["COLOR0"], expected)
+    drawn = draw(gl_ctx, program, {"POSITION0": quad()}, {}, size=(2, 2))[0]
+    np.testing.assert_array_equal(drawn.reshape(-1, 4), expected)

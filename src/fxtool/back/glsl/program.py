@@ -197,7 +197,8 @@ class GlslGenerator:
                 "type": vs_writer.type_decl(g.type, g.span, check=False), "hlsl_type": str(g.type),
                 "semantic": str(g.semantic) if g.semantic else None,
                 "annotations": {a.name: json_value(a.value) for a in g.annotations},
-                "default": json_value(static_value(g.init)), "used": used, "upload": used and not computed,
+                "default": json_value(_shaped(g.type, static_value(g.init))), "used": used,
+                "upload": used and not computed,
                 "register": g.register,
             }
             if isinstance(base, NumericType) and base.is_matrix:
@@ -588,3 +589,28 @@ def emit_effect(effect: N.Effect, target: str = "330", technique=None, pass_=Non
         raise error(G_SELECT, "no pass selected" + (f" (no pass '{pass_}' in any technique)" if pass_ else ""),
                    Span(effect.filename, 1, 1))
     return out
+
+
+def _shaped(t, value):
+    """A uniform's folded default as the application sets it: a struct's as {field: value} (a list of them for an
+    array; a matrix field as its rows), what run/mesa.upload_uniforms takes; other types' as folded (flat)."""
+    base = t
+    while isinstance(base, ArrayType):
+        base = base.elem
+    if not isinstance(value, tuple) or not isinstance(base, StructType):
+        return value
+    it = iter(value)
+
+    def build(t):
+        if isinstance(t, ArrayType):
+            return [build(t.elem) for _ in range(max(t.size, 1))]
+        if isinstance(t, StructType):
+            return {f.name: build(f.type) for f in t.fields}
+        vals = [next(it) for _ in range(t.components)]
+        if t.is_matrix:
+            return [vals[r * t.cols:(r + 1) * t.cols] for r in range(t.rows)]
+        return vals[0] if t.is_scalar else vals
+    try:
+        return build(t)
+    except StopIteration:  # fewer components than the type has: not a default to upload
+        return None
