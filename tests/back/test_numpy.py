@@ -283,6 +283,20 @@ def test_missing_inputs_and_uniforms_are_clear_errors():
         ps({"TEXCOORD0": np.ones((2, 3)), "TEXCOORD1": np.ones((2, 3))}, {})
 
 
+
+def test_an_input_the_code_never_reads_may_be_left_out():
+    # as NVIDIA's Ocean.fx declares IN.Tangent and derives its tangent from the waves: fxc leaves such an input out
+    # of the shader's input declaration, GLSL's linker drops the attribute; read through a copy still counts
+    src = """struct vs_in { float4 pos : POSITION; float3 tangent : TEXCOORD1; float3 normal : NORMAL; };
+float4 vs_main(vs_in input) : POSITION { vs_in c = input; return c.pos + float4(c.normal, 0); }
+technique t { pass p { VertexShader = compile vs_3_0 vs_main(); } }
+"""
+    vs = compile_entry(fxtool.loads(src, filename="unread.fx"), "vs_main", stage="vertex")
+    pos, normal = np.ones((2, 4)), np.full((2, 3), 2.0)
+    assert vs({"POSITION": pos, "NORMAL": normal})["POSITION0"].tolist() == [[3, 3, 3, 1]] * 2
+    with pytest.raises(ValueError, match="NORMAL"):  # read through the copy `c`
+        vs({"POSITION": pos, "TEXCOORD1": normal})
+
 def test_a_uniform_of_the_wrong_shape_is_rejected_even_in_the_lane_last_layout():
     e = fxtool.load(SAMPLES / "seed" / "part3_diffuse.fx")
     ps = compile_entry(e, "ps_main")

@@ -24,6 +24,17 @@ def read_paths(functions) -> dict:
     return {v: paths for v, paths in r.needs.items() if paths}
 
 
+def input_read(slot, reads: dict) -> bool:
+    """Whether an entry's code reads input slot `slot` (proc.interface.Slot of an `in` parameter), given the
+    entry's `read_paths`: some part of its parameter read at, inside or around the slot's field path. fxc leaves
+    an input the code never reads out of the shader's input declaration (as GLSL's linker drops the attribute), so
+    the application need not feed it. An out or inout parameter's slot counts as read."""
+    if slot.param is None or slot.param.direction != "in":
+        return True
+    path = tuple(("f", f.name) for f in slot.fields)
+    return any(r[:len(path)] == path[:len(r)] for r in reads.get(slot.param, ()))
+
+
 def _components(t) -> frozenset:
     """Every component path of a numeric value."""
     rows, cols = (t.rows, t.cols) if t.is_matrix else (1, t.cols if t.is_vector else 1)

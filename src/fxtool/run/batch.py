@@ -11,6 +11,7 @@ from ..diagnostics import FxError
 from ..ir.types import ArrayType, NumericType, SamplerType, StructType
 from ..proc.interface import d3d9_registers, interface
 from ..proc.reach import reach, sampler_dim
+from ..proc.reads import input_read, read_paths
 
 
 @dataclass
@@ -21,7 +22,8 @@ class Batch:
     n: int = 0
     fn: object = None  # the entry (ir Function) and the stage it runs as
     stage: str = "pixel"
-    # the names a caller may leave out without a ValueError: uniforms with an initializer, POSITION of a pixel shader
+    # the names a caller may leave out without a ValueError: uniforms with an initializer, POSITION of a pixel shader,
+    # inputs the code never reads
     optional: set = field(default_factory=set)
 
 
@@ -55,12 +57,13 @@ def random_batch(effect, fn, stage, n=4, binding=None, seed=0) -> Batch:
     rng = np.random.default_rng(seed)
     b = Batch(n=n, fn=fn, stage=stage)
     face = interface(fn, stage, binding.args if binding is not None else ())
+    reached = reach(effect, [fn], binding.args if binding is not None else ())
+    reads = read_paths(reached.functions)
     for slot in d3d9_registers(face.inputs, effect.pack_matrix, matrices=True):  # arrays, matrices: by register
         if slot.sem is not None and isinstance(slot.type, NumericType):
             b.inputs[slot.semantic] = rng.uniform(-1.0, 1.0, (n, slot.type.components)).astype(np.float32)
-            if stage == "pixel" and slot.name == "POSITION":
-                b.optional.add(slot.semantic)
-    reached = reach(effect, [fn], binding.args if binding is not None else ())
+            if stage == "pixel" and slot.name == "POSITION" or slot.part is None and not input_read(slot, reads):
+                b.optional.add(slot.semantic)  # a matrix's registers stay required, as the backend binds them
     for g in reached.globals:  # compile args read too
         if isinstance(g.type, SamplerType):
             shape = _TEXTURE_SHAPE.get(sampler_dim(g, reached.functions), (4, 4))

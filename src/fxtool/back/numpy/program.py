@@ -17,6 +17,7 @@ from ...proc.constfold import const_value, constant_locals
 from ...proc.interface import array_elements, d3d9_registers, interface
 from ...proc.namer import Namer
 from ...proc.reach import reach
+from ...proc.reads import input_read, read_paths
 from ...proc.select import find_entry
 from .arguments import key_variants
 from .calls import CallWriter
@@ -71,6 +72,7 @@ class NumpyGenerator(ModuleDecls):
             if isinstance(p.type, SamplerType) and isinstance(bound, VarRef) and bound.var.kind == "global":
                 self.sampler_aliases.setdefault(id(bound.var), []).append(p.name)
         self.input_names, self.ambiguous_inputs = input_keys(self.interface.inputs)
+        self._reads = None  # proc.reads.read_paths of the functions reached, made when an input is bound
 
     def bound_only_globals(self, binding_args) -> set:
         """ids of the globals only a pass's compile arguments read, each of them as the whole argument (`f(g)`):
@@ -275,10 +277,18 @@ class NumpyGenerator(ModuleDecls):
             regs = d3d9_registers([s], self.effect.pack_matrix, matrices=True)
             return (f"_rt.bind_matrix_input(_I, {[r.semantic for r in regs]!r}, {comp_shape(t)!r}, "
                     f"{regs[0].part.packing!r}, {self.np_dtype(t.base)}, names={names!r}, what={what!r})")
-        # a D3D9 pixel shader cannot read POSITION: it may be left out of the inputs
-        opt = ", optional=True" if self.stage == "pixel" and s.name == "POSITION" else ""
+        # a D3D9 pixel shader cannot read POSITION, and an input the code never reads is not in the shader's
+        # input declaration: either may be left out
+        opt = ", optional=True" if self.stage == "pixel" and s.name == "POSITION" or not self.read(s) else ""
         return (f"_rt.bind_input(_I, {s.semantic!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt}, "
                 f"names={names!r}, what={what!r})")
+
+
+    def read(self, s) -> bool:
+        """Whether the entry's code reads input slot `s` (proc.reads.input_read)."""
+        if self._reads is None:
+            self._reads = read_paths(self.reach.functions)
+        return input_read(s, self._reads)
 
 
 class NumpyFunctionWriter(StmtWriter, ExprWriter, CallWriter, IntrinsicWriter):
