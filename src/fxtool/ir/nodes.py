@@ -523,6 +523,13 @@ def has_effects(e) -> bool:
     return any(isinstance(n, (Assign, IncDec, Call)) for n in walk(e))
 
 
+def lvalue_var(e) -> Variable | None:
+    """The variable an l-value (a swizzle, member or index chain: `a.b[i].xy`) writes, or None."""
+    while isinstance(e, (Swizzle, MatrixSwizzle, Member, Index)):
+        e = e.base
+    return e.var if isinstance(e, VarRef) else None
+
+
 def changes_state(e, _seen=None) -> bool:
     """Whether evaluating `e` changes what outlives it (so it may not be skipped): an assignment or increment, or a
     call of a user function that writes a global, has an out or inout parameter, discards, or calls one that does.
@@ -546,12 +553,8 @@ def _body_changes_state(fn: Function, seen: set) -> bool:
         if isinstance(n, Discard) or isinstance(n, IntrinsicCall) and n.name == "clip":
             return True
         if isinstance(n, (Assign, IncDec)):
-            root = n.target
-            while not isinstance(root, VarRef):
-                if not isinstance(root, (Index, Member, Swizzle, MatrixSwizzle)):
-                    return True  # an l-value of another form: assume the worst
-                root = root.base
-            if id(root.var) not in own:
+            var = lvalue_var(n.target)
+            if var is None or id(var) not in own:  # (an l-value of another form: assume the worst)
                 return True
         if isinstance(n, Call) and changes_state(n, seen):
             return True

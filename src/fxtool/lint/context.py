@@ -11,13 +11,6 @@ from ..ir.types import ArrayType, NumericType, StructType
 INTRINSIC_OUT_ARGS = {"sincos": (1, 2), "modf": (1,), "frexp": (1,)}
 
 
-def lvalue_root(e) -> N.Expr | None:
-    """The VarRef (or Member of a non-variable) at the root of an l-value like `a.b[i].xy`."""
-    while isinstance(e, (N.Swizzle, N.MatrixSwizzle, N.Index, N.Member)):
-        e = e.base
-    return e if isinstance(e, N.VarRef) else None
-
-
 def accesses(e, out: list) -> list:
     """Append ("read"|"write", Variable, node) for every variable access in `e`, in evaluation order."""
     kind = type(e)  # the node kinds are final classes: `type(e) is K` is `isinstance(e, K)`

@@ -260,28 +260,28 @@ class ExprsMixin:
 
     def select_both(self, e: N.Ternary) -> str:
         """`c ? a : b` whose branches change state (ir.nodes.changes_state), as SM 2/3 runs it: both branches
-        evaluated (a, then b), then one chosen. GLSL's `?:` evaluates only the chosen branch; a function's
-        arguments are all evaluated, in order, once."""
-        gt, ct = self.gtype(e.type, e.span), e.cond.type
-        if ct.is_scalar:
-            body = "return c ? a : b;"
-        else:  # component-wise
-            body = f"return {gt}({', '.join(f'c.{k} ? a.{k} : b.{k}' for k in 'xyzw'[:ct.cols])});"
-        bt = self.gtype(ct, e.span)
-        self.helper(f"fx_select:{bt}:{gt}", f"{gt} fx_select({bt} c, {gt} a, {gt} b) {{ {body} }}")
-        return f"fx_select({', '.join(self.expr(x) for x in (e.cond, e.then, e.otherwise))})"
+        evaluated (a, then b), then one chosen; GLSL's `?:` evaluates only the chosen one."""
+        gt, bt = self.gtype(e.type, e.span), self.gtype(e.cond.type, e.span)
+        return self.all_evaluated("fx_select", gt, (bt, gt, gt), "c{k} ? a{k} : b{k}", e.cond.type.cols,
+                                  (e.cond, e.then, e.otherwise))
 
     def both_operands(self, e: N.Binary) -> str:
-        """`a && b`, `a || b` with an operand that changes state: SM 2/3 evaluates both (GLSL's operators stop early):
-        a helper function, whose arguments are all evaluated, in order, once."""
+        """`a && b`, `a || b` with an operand that changes state: SM 2/3 evaluates both, GLSL's operators stop
+        early."""
         bt = self.gtype(e.left.type, e.span)
-        name = {"&&": "fx_and", "||": "fx_or"}[e.op]
-        if e.left.type.is_scalar:
-            body = f"return a {e.op} b;"
-        else:  # component-wise
-            body = f"return {bt}({', '.join(f'a.{k} {e.op} b.{k}' for k in 'xyzw'[:e.left.type.cols])});"
-        self.helper(f"{name}:{bt}", f"{bt} {name}({bt} a, {bt} b) {{ {body} }}")
-        return f"{name}({self.expr(e.left)}, {self.expr(e.right)})"
+        return self.all_evaluated({"&&": "fx_and", "||": "fx_or"}[e.op], bt, (bt, bt), f"a{{k}} {e.op} b{{k}}",
+                                  e.left.type.cols, (e.left, e.right))
+
+    def all_evaluated(self, name: str, ret: str, params: tuple, value: str, cols: int, args: tuple) -> str:
+        """A call of helper `name` (parameters a, b, ... or c, a, b for a select, of the GLSL types `params`)
+        returning `value` with `{k}` the component (component-wise where `cols` says the operands are vectors):
+        a function's arguments are all evaluated, in order, once."""
+        names = ("c", "a", "b") if len(params) == 3 else ("a", "b")
+        parts = [value.format(k=f".{c}") for c in "xyzw"[:cols]] if cols else [value.format(k="")]
+        body = f"{ret}({', '.join(parts)})" if cols else parts[0]
+        signature = ", ".join(f"{t} {n}" for t, n in zip(params, names))
+        self.helper(f"{name}:{signature}", f"{ret} {name}({signature}) {{ return {body}; }}")
+        return f"{name}({', '.join(self.expr(x) for x in args)})"
 
     def expr_Assign(self, e: N.Assign):
         tt = e.target.type

@@ -310,12 +310,7 @@ class ExprWriter:
         effects = N.changes_state(e.then) or N.changes_state(e.otherwise)
         # branches that change state: SM 2/3 runs the condition, then both branches, in order; each value is bound
         # before the next part's statements run (a Python `x if c else y` would also skip a call in the other one)
-        c = self.expr(e.cond)
-        c = self.value_now(c) if effects else c
-        a = self.expr(e.then)
-        a = self.value_now(a) if effects else a
-        b = self.expr(e.otherwise)
-        b = self.value_now(b) if effects else b
+        c, a, b = (self.value_now(self.expr(x)) if effects else self.expr(x) for x in (e.cond, e.then, e.otherwise))
         if isinstance(e.cond.type, NumericType) and e.cond.type.is_scalar:
             if not self.varying(e.cond):
                 return f"({a} if {c} else {b})"

@@ -283,7 +283,6 @@ class NumpyGenerator(ModuleDecls):
         return (f"_rt.bind_input(_I, {s.semantic!r}, {comp_shape(t)!r}, {rank(t)}, {self.np_dtype(t.base)}{opt}, "
                 f"names={names!r}, what={what!r})")
 
-
     def read(self, s) -> bool:
         """Whether the entry's code reads input slot `s` (proc.reads.input_read)."""
         if self._reads is None:

@@ -8,13 +8,6 @@ from __future__ import annotations
 from ...ir import nodes as N
 
 
-def root_variable(e):
-    """The variable an l-value (a swizzle, member or index chain) writes, or None."""
-    while isinstance(e, (N.Swizzle, N.MatrixSwizzle, N.Member, N.Index)):
-        e = e.base
-    return e.var if isinstance(e, N.VarRef) else None
-
-
 def retires(node, loop_level=True):
     """Does a statement contain return/discard (or break/continue targeting the enclosing loop)?"""
     stack = [(node, False)]
@@ -105,7 +98,7 @@ class VaryingAnalysis:
         return False
 
     def mark(self, target, ctx, value_varying):
-        v = root_variable(target)
+        v = N.lvalue_var(target)
         if v is None:
             return
         if ctx or value_varying or self._index_varying(target):
@@ -208,13 +201,13 @@ def global_writes(functions) -> dict:
         written = set()
         for n in N.walk(f.body):
             if isinstance(n, (N.Assign, N.IncDec)):
-                v = root_variable(n.target)
+                v = N.lvalue_var(n.target)
                 if v is not None and v.kind == "global":
                     written.add(id(v))
             if isinstance(n, N.Call):
                 for a, p in zip(n.args, n.function.params):
                     if p.direction != "in" and a is not None:
-                        v = root_variable(a)
+                        v = N.lvalue_var(a)
                         if v is not None and v.kind == "global":
                             written.add(id(v))
         out[id(f)] = written
